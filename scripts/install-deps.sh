@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that tessera's build, app and tests need. Idempotent; uses apt only.
+set -euo pipefail
+PKGS=(
+  build-essential cmake ninja-build pkg-config git
+  libglfw3-dev libglm-dev libopenmesh-dev libembree-dev libeigen3-dev
+  libosmesa6-dev libegl-dev libgl-dev libgles-dev libegl1-mesa-dev libgl1-mesa-dri mesa-utils
+  libimgui-dev libstb-dev libhidapi-dev
+  gemmi-dev tao-pegtl-dev zlib1g-dev
+  nlohmann-json3-dev libcli11-dev python3-glad
+  libgtest-dev libgmock-dev libbenchmark-dev
+  glslang-tools xvfb xauth
+  python3 python3-numpy python3-mdanalysis python3-gemmi python3-vtk9
+  clang libclang-rt-14-dev
+)
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PKGS[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO=sudo
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

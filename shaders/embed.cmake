@@ -1,0 +1,13 @@
+# Writes a C++ table {relative path, source} of the shader files (run by shaders/CMakeLists.txt).
+set(body "// Generated from shaders/ by embed.cmake; do not edit.\n#include <string_view>\n#include <utility>\n")
+string(APPEND body "namespace tessera::render::detail {\nextern const std::pair<std::string_view, std::string_view> kEmbeddedShaders[];\nextern const int kEmbeddedShaderCount;\n")
+string(APPEND body "const std::pair<std::string_view, std::string_view> kEmbeddedShaders[] = {\n")
+set(n 0)
+foreach(f ${FILES})
+  file(READ ${ROOT}/${f} src)
+  string(APPEND body "  {\"${f}\", R\"tsglsl(${src})tsglsl\"},\n")
+  math(EXPR n "${n}+1")
+endforeach()
+string(APPEND body "  {\"\", \"\"}};\nconst int kEmbeddedShaderCount = ${n};\n}  // namespace tessera::render::detail\n")
+file(WRITE ${OUT}.tmp "${body}")
+file(RENAME ${OUT}.tmp ${OUT})

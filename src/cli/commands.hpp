@@ -1,0 +1,23 @@
+#pragma once
+// Subcommand registration. Each domain registers its subcommands on the CLI11 app in its own file;
+// a callback sets ctx.exit_code (0 ok, 1 failure, 2 usage, 3 quality gate) or throws tessera::Error
+// (reported as one line on stderr, exit 1).
+#include <CLI/CLI.hpp>
+
+namespace tessera::cli {
+
+struct CommandContext {
+  int exit_code = 0;
+};
+
+void register_render_commands(CLI::App& app, CommandContext& ctx);  // render, info, bench render
+void register_fe_commands(CLI::App& fe, CommandContext& ctx);       // fe_*.cpp: convert, check
+void register_mol_commands(CLI::App& mol, CommandContext& ctx);     // mol_*.cpp: info, select, rmsd, rmsf
+
+// Per-file hooks called by register_fe_commands / register_mol_commands.
+void register_fe_convert(CLI::App& fe, CommandContext& ctx);   // owner: FE model + I/O
+void register_fe_check(CLI::App& fe, CommandContext& ctx);     // owner: FE quality
+void register_mol_structure(CLI::App& mol, CommandContext& ctx);  // owner: mol structure (info, select)
+void register_mol_trajectory(CLI::App& mol, CommandContext& ctx); // owner: mol trajectory (rmsd, rmsf)
+
+}  // namespace tessera::cli

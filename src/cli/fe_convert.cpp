@@ -1,0 +1,5 @@
+#include "commands.hpp"
+
+namespace tessera::cli {
+void register_fe_convert(CLI::App&, CommandContext&) {}
+}  // namespace tessera::cli

@@ -1,0 +1,18 @@
+#pragma once
+#include <filesystem>
+#include <string>
+
+namespace tessera::test {
+
+inline std::filesystem::path source_dir(const std::string& rel = "") { return std::filesystem::path(TESSERA_SOURCE_DIR) / rel; }
+/// ../shared/data beside the checkout: the real data the tests run on.
+inline std::filesystem::path shared_data(const std::string& rel = "") { return std::filesystem::path(TESSERA_SHARED_DATA_DIR) / rel; }
+inline std::filesystem::path exe() { return TESSERA_EXE; }
+/// Scratch folder for a test's outputs (actual/diff images, written files).
+inline std::filesystem::path out_dir(const std::string& sub = "") {
+  auto p = std::filesystem::path(TESSERA_BINARY_DIR) / "test-out" / sub;
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+}  // namespace tessera::test
