@@ -1,0 +1,33 @@
+#pragma once
+// FE deck and mesh I/O: Nastran bulk data (.bdf .dat .nas .fem), LS-DYNA keyword (.k .key .dyn),
+// Abaqus (.inp), and OBJ / OFF / PLY / STL through OpenMesh (their faces become one part).
+// Decks read and written back reproduce every card tessera did not change byte for byte.
+#include <filesystem>
+#include <string>
+
+#include "tessera/core/progress.hpp"
+#include "tessera/fe/model.hpp"
+
+namespace tessera::io {
+
+enum class FeFormat { unknown, nastran, lsdyna, abaqus, obj, off, ply, stl };
+
+const char* to_string(FeFormat format);
+/// By extension, then by content (first non-comment lines) when the extension is unknown or
+/// ambiguous. Returns unknown when neither tells.
+FeFormat detect_fe_format(const std::filesystem::path& path);
+FeFormat fe_format_from_extension(const std::filesystem::path& path);
+
+/// Reads a deck or mesh; throws ParseError (file:line:col: what was expected) on malformed input
+/// and Error(io_error) when a file cannot be read.
+fe::FeModel read_fe_model(const std::filesystem::path& path, Progress& progress = Progress::none());
+/// Parses deck text already in memory (`name` is used in messages and to resolve INCLUDEs).
+fe::FeModel parse_fe_model(std::string text, FeFormat format, const std::filesystem::path& name = "input");
+
+/// Writes atomically, format by extension (`format` overrides). Writing to the model's own deck
+/// format reproduces untouched cards byte for byte; other formats are generated.
+void write_fe_model(const fe::FeModel& model, const std::filesystem::path& path, FeFormat format = FeFormat::unknown);
+/// Same, into a string (deck formats only: nastran, lsdyna, abaqus, obj, off).
+std::string format_fe_model(const fe::FeModel& model, FeFormat format);
+
+}  // namespace tessera::io
