@@ -6,10 +6,11 @@ set(abs_files)
 foreach(f ${shader_files})
   list(APPEND abs_files ${CMAKE_CURRENT_SOURCE_DIR}/${f})
 endforeach()
+string(REPLACE ";" "|" shader_files_arg "${shader_files}")
 add_custom_command(OUTPUT ${out}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${out} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} "-DFILES=${shader_files}"
+  COMMAND ${CMAKE_COMMAND} -DOUT=${out} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} "-DFILES=${shader_files_arg}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   DEPENDS ${abs_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
-  COMMENT "Embedding shaders")
+  COMMENT "Embedding shaders" VERBATIM)
 add_library(tessera_shaders STATIC ${out})
 target_compile_definitions(tessera_shaders PUBLIC TESSERA_SHADER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

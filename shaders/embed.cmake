@@ -2,6 +2,7 @@
 set(body "// Generated from shaders/ by embed.cmake; do not edit.\n#include <string_view>\n#include <utility>\n")
 string(APPEND body "namespace tessera::render::detail {\nextern const std::pair<std::string_view, std::string_view> kEmbeddedShaders[];\nextern const int kEmbeddedShaderCount;\n")
 string(APPEND body "const std::pair<std::string_view, std::string_view> kEmbeddedShaders[] = {\n")
+string(REPLACE "|" ";" FILES "${FILES}")
 set(n 0)
 foreach(f ${FILES})
   file(READ ${ROOT}/${f} src)

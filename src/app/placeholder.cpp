@@ -1,1 +1,1 @@
-// placeholder until the workbench lands
+namespace tessera::app {}

@@ -1,0 +1,36 @@
+#pragma once
+// The one renderer shared by both workspaces, the GUI and `tessera render`. Needs a current GL
+// context (any backend); programs are compiled on construction so a broken shader fails early.
+#include <memory>
+
+#include "tessera/core/camera.hpp"
+#include "tessera/core/color.hpp"
+#include "tessera/render/framebuffer.hpp"
+#include "tessera/render/gpu_buffers.hpp"
+
+namespace tessera::render {
+
+class Program;
+
+struct FrameView {
+  glm::dmat4 view{1.0}, proj{1.0};
+  glm::ivec2 size{1, 1};   // pixels
+  bool orthographic = false;
+};
+
+class Renderer {
+ public:
+  Renderer();
+  ~Renderer();
+
+  /// Binds the target, clears it to the background, returns the matrices for this frame.
+  FrameView begin(const Framebuffer& target, const Camera& camera, Rgba background) const;
+  void draw(const FrameView& f, const GpuMesh& mesh, const MeshStyle& style) const;
+  void draw(const FrameView& f, const GpuLines& lines) const;
+  void draw(const FrameView& f, const GpuSpheres& spheres, const SphereStyle& style) const;
+
+ private:
+  std::unique_ptr<Program> mesh_, lines_, spheres_;
+};
+
+}  // namespace tessera::render

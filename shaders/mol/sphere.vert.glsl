@@ -1,0 +1,42 @@
+// Raycast sphere impostors: one 4-vertex proxy per sphere, the tightest square around the
+// sphere's silhouette (in the plane through the centre facing the eye), corners from gl_VertexID.
+layout(location = 0) in vec4 a_center_radius;
+layout(location = 1) in vec4 a_color;
+
+uniform mat4 u_model_view;
+uniform mat4 u_proj;
+uniform int u_orthographic;
+uniform float u_radius_scale;
+
+flat out vec4 v_sphere;   // view-space centre, radius
+flat out vec4 v_color;
+out vec3 v_ray_origin;    // view space
+out vec3 v_ray_dir;       // view space, not normalised
+
+void main() {
+  vec3 c = (u_model_view * vec4(a_center_radius.xyz, 1.0)).xyz;
+  float r = a_center_radius.w * u_radius_scale;
+  vec2 corner = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1)) * 2.0 - 1.0;
+  v_sphere = vec4(c, r);
+  v_color = a_color;
+  if (u_orthographic != 0) {
+    vec3 p = c + vec3(corner * r, r);
+    v_ray_origin = vec3(p.xy, 0.0);
+    v_ray_dir = vec3(0.0, 0.0, -1.0);
+    gl_Position = u_proj * vec4(p, 1.0);
+    return;
+  }
+  float d = length(c);
+  if (d <= r * 1.0001) {  // the eye is inside the sphere: nothing sensible to draw
+    gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+    return;
+  }
+  vec3 w = c / d;
+  vec3 u = normalize(cross(w, abs(w.y) < 0.99 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
+  vec3 v = cross(u, w);
+  float s = r * d / sqrt(d * d - r * r);  // radius of the tangent cone's section at the centre
+  vec3 p = c + (corner.x * u + corner.y * v) * s;
+  v_ray_origin = vec3(0.0);
+  v_ray_dir = p;
+  gl_Position = u_proj * vec4(p, 1.0);
+}
