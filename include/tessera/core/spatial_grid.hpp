@@ -24,7 +24,7 @@ class SpatialGrid {
   /// Calls f(index, distance_squared) for every point within radius of p (inclusive).
   template <class F>
   void for_each_within(const glm::vec3& p, float radius, F&& f) const {
-    if (order_.empty() || !(radius >= 0.0f)) return;
+    if (order_.empty() || !(radius >= 0.0f) || !finite(p)) return;
     const float r2 = radius * radius;
     glm::ivec3 lo = cell_of_clamped(p - glm::vec3(radius));
     glm::ivec3 hi = cell_of_clamped(p + glm::vec3(radius));

@@ -67,6 +67,7 @@ struct Molecule {
   // --- file level ---
   std::string title;                      // header/title line when present
   int model_count = 1;                    // MODEL records in the file (frames for multi-model PDB)
+  bool has_coordinates = true;            // false for topology-only files (PSF): positions are 0
   bool has_cell = false;                  // unit cell / periodic box known
   glm::vec3 cell_lengths{0.0f};           // Å (a, b, c)
   glm::vec3 cell_angles_deg{90.0f};       // degrees (alpha, beta, gamma)

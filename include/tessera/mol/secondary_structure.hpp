@@ -12,7 +12,7 @@ namespace tessera::mol {
 struct DsspParams {
   float hbond_energy_cutoff = -0.5f;  // kcal/mol; E below this is an H-bond (DSSP default)
   float ca_cutoff = 9.0f;             // Å; residue pairs with Cα farther apart are not tested
-  bool pi_helix_as_helix = true;      // report G/I helices as helix (else turn)
+  bool minor_helix_as_helix = true;   // report 3-10 (G) and pi (I) helices as helix, else turn
 };
 
 struct DsspResult {

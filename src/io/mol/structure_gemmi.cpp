@@ -1,0 +1,168 @@
+// PDB and mmCIF through gemmi. gemmi ignores CONECT, so those records are scanned here.
+#include <charconv>
+#include <cstdlib>
+#include <map>
+#include <tuple>
+#include <unordered_map>
+#include <string>
+
+#include <gemmi/cif.hpp>
+#include <gemmi/mmcif.hpp>
+#include <gemmi/pdb.hpp>
+
+#include "structure_parsers.hpp"
+#include "tessera/core/status.hpp"
+#include "tessera/mol/molecule_builder.hpp"
+
+namespace tessera::io::detail {
+namespace {
+
+// gemmi reports "Problem in line N: ..." (PDB) or "file:N:..." (CIF); recover N for ParseError.
+[[noreturn]] void rethrow_gemmi(const std::exception& e, const std::string& name) {
+  std::string msg = e.what();
+  int line = 0;
+  auto pos = msg.find("line ");
+  if (pos != std::string::npos) line = std::atoi(msg.c_str() + pos + 5);
+  else if ((pos = msg.find(name + ":")) == 0) line = std::atoi(msg.c_str() + name.size() + 1);
+  throw ParseError(SourceLocation{name, line, 0}, msg);
+}
+
+int read_int_field(std::string_view line, std::size_t col, std::size_t width, bool& ok) {
+  ok = false;
+  if (line.size() <= col) return 0;
+  std::string_view f = line.substr(col, width);
+  while (!f.empty() && f.front() == ' ') f.remove_prefix(1);
+  while (!f.empty() && (f.back() == ' ' || f.back() == '\r' || f.back() == '\n')) f.remove_suffix(1);
+  int v = 0;
+  if (f.empty()) return 0;
+  auto r = std::from_chars(f.data(), f.data() + f.size(), v);
+  ok = r.ec == std::errc() && r.ptr == f.data() + f.size();
+  return v;
+}
+
+// CONECT serial pairs, mapped through the serial -> index table of the first model.
+void read_conect(std::string_view text, const std::string& name, mol::Molecule& mol) {
+  std::unordered_map<int, std::uint32_t> index_of;
+  index_of.reserve(mol.atom_count());
+  for (std::uint32_t i = 0; i < mol.atom_count(); ++i) index_of.emplace(mol.serial[i], i);
+  std::size_t start = 0;
+  int line_no = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(start, end - start);
+    start = end + 1;
+    ++line_no;
+    if (line.size() < 11 || line.substr(0, 6) != "CONECT") continue;
+    bool ok = false;
+    const int from = read_int_field(line, 6, 5, ok);
+    if (!ok) throw ParseError(SourceLocation{name, line_no, 7}, "CONECT: expected an atom serial number in columns 7-11");
+    auto a = index_of.find(from);
+    for (std::size_t col = 11; col + 1 < line.size() && col < 31; col += 5) {
+      const int to = read_int_field(line, col, 5, ok);
+      if (!ok) continue;  // blank field
+      auto b = index_of.find(to);
+      if (a == index_of.end() || b == index_of.end() || a->second == b->second) continue;  // other model / altloc
+      mol.bonds.push_back({std::min(a->second, b->second), std::max(a->second, b->second)});
+    }
+  }
+}
+
+mol::Molecule convert(const gemmi::Structure& st, const std::string& name) {
+  mol::Molecule out;
+  if (st.models.empty()) throw ParseError(SourceLocation{name, 0, 0}, "no ATOM/HETATM records found");
+  mol::MoleculeBuilder b;
+  const gemmi::Model& model = st.models.front();
+  std::size_t total = 0;
+  for (const auto& ch : model.chains)
+    for (const auto& r : ch.residues) total += r.atoms.size();
+  b.reserve(total);
+  // Residue lookup for HELIX/SHEET ranges: (chain, seq num, icode) -> our residue index.
+  std::map<std::tuple<std::string, int, char>, std::uint32_t> res_index;
+  for (const auto& ch : model.chains) {
+    for (const auto& r : ch.residues) {
+      char first_alt = '\0';
+      bool added = false;
+      for (const auto& a : r.atoms) {
+        if (a.altloc != '\0') {
+          if (first_alt == '\0') first_alt = a.altloc;
+          if (a.altloc != first_alt) continue;  // first alternate location only
+        }
+        mol::AtomRecord rec;
+        rec.position = glm::vec3(float(a.pos.x), float(a.pos.y), float(a.pos.z));
+        rec.name = a.name;
+        rec.resname = r.name;
+        rec.chain = ch.name;
+        rec.segid = r.segment;
+        rec.resid = r.seqid.num.has_value() ? int(r.seqid.num) : 0;
+        rec.insertion_code = r.seqid.icode == '\0' ? ' ' : r.seqid.icode;
+        rec.serial = a.serial;
+        rec.element = a.element.atomic_number();
+        rec.b_factor = a.b_iso;
+        rec.occupancy = a.occ;
+        rec.charge = float(a.charge);
+        rec.hetatm = r.het_flag == 'H';
+        b.add_atom(rec);
+        added = true;
+      }
+      if (added)
+        res_index[{ch.name, r.seqid.num.has_value() ? int(r.seqid.num) : 0, r.seqid.icode == '\0' ? ' ' : r.seqid.icode}] =
+            std::uint32_t(b.molecule().residues.size() - 1);
+    }
+  }
+  out = b.finish();
+  out.title = st.name;
+  out.model_count = int(st.models.size());
+  if (st.cell.is_crystal()) {
+    out.has_cell = true;
+    out.cell_lengths = glm::vec3(float(st.cell.a), float(st.cell.b), float(st.cell.c));
+    out.cell_angles_deg = glm::vec3(float(st.cell.alpha), float(st.cell.beta), float(st.cell.gamma));
+  }
+  // Secondary structure records.
+  auto lookup = [&](const gemmi::AtomAddress& a, std::uint32_t& idx) {
+    if (!a.res_id.seqid.num.has_value()) return false;
+    char ic = a.res_id.seqid.icode == '\0' ? ' ' : a.res_id.seqid.icode;
+    auto it = res_index.find({a.chain_name, int(a.res_id.seqid.num), ic});
+    if (it == res_index.end()) return false;
+    idx = it->second;
+    return true;
+  };
+  auto mark = [&](const gemmi::AtomAddress& s, const gemmi::AtomAddress& e, mol::SecondaryStructure ss) {
+    std::uint32_t i0, i1;
+    if (!lookup(s, i0) || !lookup(e, i1) || i1 < i0) return;
+    if (out.residues[i0].chain != out.residues[i1].chain) return;
+    for (std::uint32_t i = i0; i <= i1; ++i) out.residues[i].ss = ss;
+  };
+  for (const auto& h : st.helices) mark(h.start, h.end, mol::SecondaryStructure::helix);
+  for (const auto& sh : st.sheets)
+    for (const auto& s : sh.strands) mark(s.start, s.end, mol::SecondaryStructure::strand);
+  if (!st.helices.empty() || !st.sheets.empty()) out.ss_source = mol::SecondarySource::file;
+  return out;
+}
+
+}  // namespace
+
+mol::Molecule parse_pdb(std::string_view text, const std::string& name) {
+  gemmi::Structure st;
+  try {
+    st = gemmi::read_pdb_from_memory(text.data(), text.size(), name);
+  } catch (const std::exception& e) {
+    rethrow_gemmi(e, name);
+  }
+  mol::Molecule m = convert(st, name);
+  read_conect(text, name, m);
+  return m;
+}
+
+mol::Molecule parse_mmcif(std::string_view text, const std::string& name) {
+  gemmi::Structure st;
+  try {
+    gemmi::cif::Document doc = gemmi::cif::read_memory(text.data(), text.size(), name.c_str());
+    st = gemmi::make_structure(doc);
+  } catch (const std::exception& e) {
+    rethrow_gemmi(e, name);
+  }
+  return convert(st, name);
+}
+
+}  // namespace tessera::io::detail

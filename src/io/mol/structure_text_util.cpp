@@ -1,0 +1,54 @@
+#include <charconv>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "structure_parsers.hpp"
+#include "tessera/core/status.hpp"
+
+namespace tessera::io::detail {
+
+void split_tokens(std::string_view line, std::vector<Token>& out) {
+  out.clear();
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+    if (i >= line.size()) break;
+    std::size_t j = i;
+    while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
+    out.push_back({line.substr(i, j - i), int(i) + 1});
+    i = j;
+  }
+}
+
+namespace {
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+}  // namespace
+
+double parse_real(std::string_view s, const std::string& file, int line, int column, const char* what) {
+  std::string_view t = trim(s);
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  double v = 0;
+  auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
+    throw ParseError(SourceLocation{file, line, column},
+                     std::string("expected a real number for ") + what + ", got \"" + std::string(s) + "\"");
+  return v;
+}
+
+long parse_integer(std::string_view s, const std::string& file, int line, int column, const char* what) {
+  std::string_view t = trim(s);
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  long v = 0;
+  auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
+    throw ParseError(SourceLocation{file, line, column},
+                     std::string("expected an integer for ") + what + ", got \"" + std::string(s) + "\"");
+  return v;
+}
+
+}  // namespace tessera::io::detail
