@@ -1,0 +1,51 @@
+#include "io/traj/binary_file.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "tessera/core/status.hpp"
+
+namespace tessera::io::traj {
+
+BinaryFile::BinaryFile(const std::filesystem::path& path) : path_(path) {
+  fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd_ < 0) throw Error(StatusCode::io_error, path.string() + ": cannot open: " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    throw Error(StatusCode::io_error, path.string() + ": not a regular file");
+  }
+  size_ = static_cast<std::uint64_t>(st.st_size);
+  mtime_ns_ = static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000LL + st.st_mtim.tv_nsec;
+}
+
+BinaryFile::~BinaryFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+std::size_t BinaryFile::read_at(std::uint64_t offset, void* dst, std::size_t n) const {
+  std::size_t done = 0;
+  auto* out = static_cast<char*>(dst);
+  while (done < n) {
+    ssize_t r = ::pread(fd_, out + done, n - done, static_cast<off_t>(offset + done));
+    if (r < 0) {
+      if (errno == EINTR) continue;
+      throw Error(StatusCode::io_error, path_.string() + ": read failed: " + std::strerror(errno));
+    }
+    if (r == 0) break;
+    done += static_cast<std::size_t>(r);
+  }
+  return done;
+}
+
+void BinaryFile::read_exact(std::uint64_t offset, void* dst, std::size_t n, const char* what) const {
+  if (read_at(offset, dst, n) != n)
+    throw ParseError(SourceLocation{path_.string()},
+                     "byte " + std::to_string(offset) + ": file ends inside " + what + " (" +
+                         std::to_string(n) + " bytes expected)");
+}
+
+}  // namespace tessera::io::traj

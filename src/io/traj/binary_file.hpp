@@ -1,0 +1,60 @@
+#pragma once
+// Positional reads (pread) on a trajectory file: no shared file cursor, so the index scan and frame
+// reads need no seeking state, and a short read at the end is reported, never undefined.
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace tessera::io::traj {
+
+class BinaryFile {
+ public:
+  explicit BinaryFile(const std::filesystem::path& path);  // throws Error(io_error)
+  ~BinaryFile();
+  BinaryFile(const BinaryFile&) = delete;
+  BinaryFile& operator=(const BinaryFile&) = delete;
+
+  std::uint64_t size() const { return size_; }
+  std::int64_t mtime_ns() const { return mtime_ns_; }
+  const std::filesystem::path& path() const { return path_; }
+  std::string name() const { return path_.filename().string(); }
+
+  /// Reads up to n bytes at offset; returns how many were read (less only at end of file).
+  std::size_t read_at(std::uint64_t offset, void* dst, std::size_t n) const;
+  /// Reads exactly n bytes or throws ParseError naming the offset and `what`.
+  void read_exact(std::uint64_t offset, void* dst, std::size_t n, const char* what) const;
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+  std::uint64_t size_ = 0;
+  std::int64_t mtime_ns_ = 0;
+};
+
+inline std::uint32_t bswap32(std::uint32_t v) { return __builtin_bswap32(v); }
+inline std::uint64_t bswap64(std::uint64_t v) { return __builtin_bswap64(v); }
+
+/// Big-endian (XDR) loads from a byte buffer.
+inline std::uint32_t load_be32(const unsigned char* p) {
+  std::uint32_t v;
+  __builtin_memcpy(&v, p, 4);
+  return bswap32(v);
+}
+inline std::int32_t load_be_i32(const unsigned char* p) { return static_cast<std::int32_t>(load_be32(p)); }
+inline float load_be_f32(const unsigned char* p) {
+  std::uint32_t v = load_be32(p);
+  float f;
+  __builtin_memcpy(&f, &v, 4);
+  return f;
+}
+inline double load_be_f64(const unsigned char* p) {
+  std::uint64_t v;
+  __builtin_memcpy(&v, p, 8);
+  v = bswap64(v);
+  double d;
+  __builtin_memcpy(&d, &v, 8);
+  return d;
+}
+
+}  // namespace tessera::io::traj

@@ -1,0 +1,32 @@
+#pragma once
+// Per-format reader factories behind io::open_trajectory, plus the shared index-cache plumbing.
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "io/traj/binary_file.hpp"
+#include "io/traj/frame_index.hpp"
+#include "tessera/io/trajectory.hpp"
+
+namespace tessera::io::traj {
+
+std::unique_ptr<mol::TrajectoryReader> open_dcd(const std::filesystem::path& path, const TrajectoryOpenOptions& opt);
+std::unique_ptr<mol::TrajectoryReader> open_xtc(const std::filesystem::path& path, const TrajectoryOpenOptions& opt);
+std::unique_ptr<mol::TrajectoryReader> open_trr(const std::filesystem::path& path, const TrajectoryOpenOptions& opt);
+std::unique_ptr<mol::TrajectoryReader> open_pdb_frames(const std::filesystem::path& path, const TrajectoryOpenOptions& opt);
+std::unique_ptr<mol::TrajectoryReader> open_gro_frames(const std::filesystem::path& path, const TrajectoryOpenOptions& opt);
+
+/// Loads the cached index when allowed and current, else runs `build` and caches its result.
+FrameIndex load_or_build_index(const BinaryFile& file, const TrajectoryOpenOptions& opt, const char* tag,
+                               const std::function<FrameIndex()>& build);
+
+/// Records where a scan broke: "<file>: frame N at byte B: what".
+void mark_damage(FrameIndex& index, const BinaryFile& file, std::size_t frame, std::uint64_t offset,
+                 const std::string& what);
+
+/// "file: frame N at byte B: what" as a ParseError, for errors found when decoding a frame.
+[[noreturn]] void throw_frame_error(const BinaryFile& file, std::size_t frame, std::uint64_t offset,
+                                    const std::string& what);
+
+}  // namespace tessera::io::traj
