@@ -1,10 +1,68 @@
 #include <cstdio>
+#include <string>
 
+#include "commands.hpp"
 #include "tessera/app/cli.hpp"
+#include "tessera/app/gui.hpp"
+#include "tessera/core/status.hpp"
 
 namespace tessera::cli {
-int run(int, char**) {
-  std::puts("tessera " TESSERA_VERSION);
-  return 0;
+
+void register_fe_commands(CLI::App& fe, CommandContext& ctx) {
+  register_fe_convert(fe, ctx);
+  register_fe_check(fe, ctx);
 }
+
+void register_mol_commands(CLI::App& mol, CommandContext& ctx) {
+  register_mol_structure(mol, ctx);
+  register_mol_trajectory(mol, ctx);
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"tessera: geometry processing for visualization (FE shell meshes, molecules)", "tessera"};
+  app.set_version_flag("--version", std::string("tessera ") + TESSERA_VERSION);
+  CommandContext ctx;
+
+  // No subcommand: the workbench GUI on the given files or session.
+  std::vector<std::string> open_files;
+  std::string gl;
+  app.add_option("files", open_files, "Files or a session (.json) to open in the workbench");
+  app.add_option("--gl", gl, "OpenGL backend: window (default with a display), egl, osmesa");
+  int frames = 0;
+  std::string screenshot;
+  app.add_option("--frames", frames, "Quit after this many frames (scripted runs)");
+  app.add_option("--screenshot", screenshot, "PNG written when quitting after --frames (or the no-display preview)");
+
+  register_render_commands(app, ctx);
+  auto* fe = app.add_subcommand("fe", "FE shell models: convert, check");
+  fe->require_subcommand(1);
+  register_fe_commands(*fe, ctx);
+  auto* mol = app.add_subcommand("mol", "Molecules and trajectories: info, select, rmsd, rmsf");
+  mol->require_subcommand(1);
+  register_mol_commands(*mol, ctx);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int rc = app.exit(e);  // prints help/version (rc 0) or the usage error
+    return rc == 0 ? 0 : 2;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "tessera: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tessera: error: %s\n", e.what());
+    return 1;
+  }
+  if (app.get_subcommands().empty()) {
+    try {
+      return app::run_gui({.files = {open_files.begin(), open_files.end()}, .backend = gl,
+                           .max_frames = frames, .screenshot = screenshot});
+    } catch (const Error& e) {
+      std::fprintf(stderr, "tessera: error: %s\n", e.what());
+      return 1;
+    }
+  }
+  return ctx.exit_code;
+}
+
 }  // namespace tessera::cli

@@ -47,7 +47,7 @@ void Camera::fit(const Bounds& bounds) {
   target = bounds.center();
   scene_radius = std::max(bounds.radius(), 1e-6);
   // The bounding sphere fits the vertical field of view with a little margin.
-  distance = scene_radius * 1.1 / std::sin(glm::radians(fov_y_deg) * 0.5);
+  distance = scene_radius / std::sin(glm::radians(fov_y_deg) * 0.5);
 }
 
 void Camera::set_view(StandardView v) {

@@ -1,0 +1,41 @@
+#pragma once
+// A loaded file in a workspace with its representations. Documents turn their data into plain
+// render batches and keep the GPU copies; settings round-trip through the session, and keys this
+// version does not know are kept in `extra` and written back.
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tessera/core/bounds.hpp"
+#include "tessera/render/renderer.hpp"
+
+namespace tessera::app {
+
+class Document {
+ public:
+  virtual ~Document() = default;
+  virtual const char* kind() const = 0;  // "mesh" or "molecule": the session's document kind
+  virtual Bounds bounds() const = 0;
+  /// Draws with the current GL context; builds GPU buffers on first use or when dirty.
+  virtual void draw(const render::Renderer& renderer, const render::FrameView& frame) = 0;
+  /// Forgets GPU objects (the context is about to go away).
+  virtual void release_gpu() = 0;
+  /// Representation settings as session JSON, and back (unknown keys preserved by the caller).
+  virtual nlohmann::json settings() const = 0;
+  virtual void apply_settings(const nlohmann::json& settings) = 0;
+  /// One line for the tree and `tessera info`: counts and sizes.
+  virtual std::string summary() const = 0;
+
+  std::filesystem::path path;  // absolute
+  bool visible = true;
+  nlohmann::json extra = nlohmann::json::object();  // the session entry as loaded
+};
+
+/// Opens a file as a document of the right kind (mesh formats and FE decks, or structures).
+/// Throws tessera::Error naming the file when it cannot be read.
+std::unique_ptr<Document> open_document(const std::filesystem::path& path);
+bool is_structure_file(const std::filesystem::path& path);
+bool is_mesh_file(const std::filesystem::path& path);
+
+}  // namespace tessera::app

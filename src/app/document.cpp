@@ -1,0 +1,33 @@
+#include "tessera/app/document.hpp"
+
+#include <algorithm>
+
+#include "tessera/app/mesh_document.hpp"
+#include "tessera/app/molecule_document.hpp"
+#include "tessera/core/status.hpp"
+#include "tessera/io/fe.hpp"
+#include "tessera/io/structure.hpp"
+
+namespace tessera::app {
+
+bool is_structure_file(const std::filesystem::path& p) {
+  return io::structure_format_from_path(p) != io::StructureFormat::unknown;
+}
+
+bool is_mesh_file(const std::filesystem::path& p) { return io::fe_format_from_extension(p) != io::FeFormat::unknown; }
+
+std::unique_ptr<Document> open_document(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) throw Error(StatusCode::io_error, path.string() + ": no such file");
+  std::unique_ptr<Document> doc;
+  if (is_structure_file(path)) {
+    doc = std::make_unique<MoleculeDocument>(std::make_shared<mol::Molecule>(io::read_structure(path)));
+  } else if (is_mesh_file(path) || io::detect_fe_format(path) != io::FeFormat::unknown) {
+    doc = std::make_unique<MeshDocument>(std::make_shared<fe::FeModel>(io::read_fe_model(path)));
+  } else {
+    throw Error(StatusCode::unsupported, path.string() + ": unknown file type (tessera reads FE decks, OBJ/OFF/PLY/STL meshes and PDB/mmCIF/PQR/GRO/PSF structures)");
+  }
+  doc->path = std::filesystem::absolute(path);
+  return doc;
+}
+
+}  // namespace tessera::app

@@ -1,0 +1,285 @@
+// [SECTION] menu  [SECTION] workspace tree  [SECTION] log  [SECTION] status bar
+#include "tessera/app/panels.hpp"
+
+#include <imgui.h>
+
+#include "tessera/app/mesh_document.hpp"
+#include "tessera/app/molecule_document.hpp"
+#include "tessera/core/status.hpp"
+#include "tessera/io/fe.hpp"
+
+namespace tessera::app {
+
+namespace fs = std::filesystem;
+
+bool is_openable(const fs::path& p) {
+  return p.extension() == ".json" || is_structure_file(p) || is_mesh_file(p);
+}
+
+void open_async(Workbench& wb, GuiState& gui, const fs::path& path) {
+  if (path.extension() == ".json") {
+    try {
+      wb.load_session(path);
+      gui.status = "loaded session " + path.filename().string();
+    } catch (const Error& e) {
+      wb.log.error(e.what());
+    }
+    return;
+  }
+  auto doc = std::make_shared<std::unique_ptr<Document>>();
+  wb.jobs.submit("Open " + path.filename().string(),
+                 [doc, path](Progress& p) {
+                   p.set_stage("reading");
+                   *doc = open_document(path);
+                 },
+                 [&wb, &gui, doc, path](const Status& s) {
+                   if (!s.ok()) {
+                     wb.log.error(s.message);
+                     return;
+                   }
+                   auto ws = std::string((*doc)->kind()) == "molecule" ? WorkspaceKind::mol : WorkspaceKind::fe;
+                   bool first = wb.workspace(ws).documents.empty();
+                   wb.log.info("opened " + path.string() + ": " + (*doc)->summary());
+                   wb.workspace(ws).documents.push_back(std::move(*doc));
+                   wb.set_active(ws);
+                   if (first) wb.fit_view();
+                   wb.recent_files.insert(wb.recent_files.begin(), fs::absolute(path));
+                   gui.status = "opened " + path.filename().string();
+                 });
+}
+
+// [SECTION] menu
+
+void draw_main_menu(Workbench& wb, GuiState& gui) {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) gui.browser = {.open = true, .dir = gui.browser.dir};
+    if (ImGui::BeginMenu("Open recent", !wb.recent_files.empty())) {
+      for (const auto& f : wb.recent_files)
+        if (ImGui::MenuItem(f.filename().string().c_str())) gui.pending_opens.push_back(f);
+      ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Save session", "Ctrl+S")) {
+      if (wb.session_path.empty()) gui.browser = {.open = true, .save_mode = true, .dir = gui.browser.dir, .filename = "session.json"};
+      else try { wb.save_session(wb.session_path); } catch (const Error& e) { wb.log.error(e.what()); }
+    }
+    if (ImGui::MenuItem("Save session as...")) gui.browser = {.open = true, .save_mode = true, .dir = gui.browser.dir, .filename = "session.json"};
+    if (ImGui::MenuItem("Screenshot", "F12")) gui.request_screenshot = true;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) gui.request_quit = true;
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem(("Undo " + wb.undo.undo_name()).c_str(), "Ctrl+Z", false, wb.undo.can_undo())) wb.undo.undo();
+    if (ImGui::MenuItem(("Redo " + wb.undo.redo_name()).c_str(), "Ctrl+Y", false, wb.undo.can_redo())) wb.undo.redo();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Fit", "F")) wb.fit_view();
+    static const std::pair<const char*, StandardView> views[] = {
+        {"Front", StandardView::front}, {"Back", StandardView::back}, {"Left", StandardView::left},
+        {"Right", StandardView::right}, {"Top", StandardView::top}, {"Bottom", StandardView::bottom}, {"Isometric", StandardView::iso}};
+    for (auto& [name, v] : views)
+      if (ImGui::MenuItem(name)) { wb.camera.set_view(v); wb.fit_view(); }
+    bool ortho = wb.camera.projection == Projection::orthographic;
+    if (ImGui::MenuItem("Orthographic", "O", &ortho)) wb.camera.projection = ortho ? Projection::orthographic : Projection::perspective;
+    ImGui::MenuItem("Log", nullptr, &gui.show_log);
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+// [SECTION] workspace tree
+
+namespace {
+
+void mesh_tree(Workbench& wb, MeshDocument& d) {
+  auto& rep = d.representation();
+  bool changed = false;
+  const char* shading[] = {"flat", "smooth"};
+  int sh = rep.smooth ? 1 : 0;
+  changed |= ImGui::Combo("Shading", &sh, shading, 2);
+  rep.smooth = sh == 1;
+  changed |= ImGui::Checkbox("Element edges", &rep.show_edges);
+  int by = rep.color_by == MeshColorBy::part ? 1 : 0;
+  const char* bys[] = {"uniform", "part"};
+  changed |= ImGui::Combo("Colour by", &by, bys, 2);
+  rep.color_by = by == 1 ? MeshColorBy::part : MeshColorBy::uniform;
+  if (ImGui::TreeNode("Parts")) {
+    const auto& m = d.model();
+    for (std::size_t p = 0; p < m.part_count(); ++p) {
+      auto id = m.part(p).id;
+      auto it = std::find(rep.hidden_parts.begin(), rep.hidden_parts.end(), id);
+      bool shown = it == rep.hidden_parts.end();
+      std::string label = "PID " + std::to_string(id) + (m.part(p).name.empty() ? "" : " " + m.part(p).name);
+      if (ImGui::Checkbox(label.c_str(), &shown)) {
+        if (shown) rep.hidden_parts.erase(it); else rep.hidden_parts.push_back(id);
+        changed = true;
+      }
+    }
+    ImGui::TreePop();
+  }
+  if (changed) d.mark_dirty();
+  (void)wb;
+}
+
+void molecule_tree(Workbench& wb, MoleculeDocument& d) {
+  bool changed = false;
+  auto& reps = d.representations();
+  for (std::size_t i = 0; i < reps.size(); ++i) {
+    auto& r = reps[i];
+    ImGui::PushID(int(i));
+    std::string label = std::string(r.style == AtomStyle::sas ? "SAS" : "Spacefill") + ": " + r.selection;
+    if (ImGui::TreeNode(label.c_str())) {
+      changed |= ImGui::Checkbox("Visible", &r.visible);
+      int style = r.style == AtomStyle::sas ? 1 : 0;
+      const char* styles[] = {"spacefill", "sas"};
+      changed |= ImGui::Combo("Style", &style, styles, 2);
+      r.style = style == 1 ? AtomStyle::sas : AtomStyle::spacefill;
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "%s", r.selection.c_str());
+      if (ImGui::InputText("Selection", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue)) {
+        std::string old = r.selection;
+        r.selection = buf;
+        try { (void)d.selected_atoms(r); changed = true; }
+        catch (const Error& e) { wb.log.error(e.what()); r.selection = old; }
+      }
+      const char* schemes[] = {"element", "chain", "residue_type", "secondary_structure", "b_factor", "charge", "index", "uniform"};
+      int cs = int(r.color);
+      if (cs > 7) cs = 0;
+      if (ImGui::Combo("Colour", &cs, schemes, 8)) { r.color = mol::ColorScheme(cs); changed = true; }
+      changed |= ImGui::SliderFloat("Radius scale", &r.radius_scale, 0.1f, 2.0f);
+      if (r.style == AtomStyle::sas) changed |= ImGui::SliderFloat("Probe [A]", &r.probe_radius, 0.5f, 3.0f);
+      ImGui::TreePop();
+    }
+    ImGui::PopID();
+  }
+  if (ImGui::SmallButton("+ representation")) { reps.push_back({}); changed = true; }
+  if (changed) d.mark_dirty();
+}
+
+}  // namespace
+
+void draw_workspace_panel(Workbench& wb, GuiState& gui) {
+  ImGui::Begin("Workspace");
+  int active = wb.active_kind() == WorkspaceKind::fe ? 0 : 1;
+  if (ImGui::RadioButton("FE", active == 0)) wb.set_active(WorkspaceKind::fe);
+  ImGui::SameLine();
+  if (ImGui::RadioButton("Molecular", active == 1)) wb.set_active(WorkspaceKind::mol);
+  ImGui::Separator();
+  auto& docs = wb.active().documents;
+  if (docs.empty()) ImGui::TextDisabled("Drop files here or use File > Open");
+  std::optional<std::size_t> close;
+  for (std::size_t i = 0; i < docs.size(); ++i) {
+    auto& d = *docs[i];
+    ImGui::PushID(int(i));
+    ImGui::Checkbox("##visible", &d.visible);
+    ImGui::SameLine();
+    if (ImGui::TreeNodeEx(d.path.filename().string().c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+      ImGui::TextWrapped("%s", d.summary().c_str());
+      if (auto* m = dynamic_cast<MeshDocument*>(&d)) mesh_tree(wb, *m);
+      if (auto* m = dynamic_cast<MoleculeDocument*>(&d)) molecule_tree(wb, *m);
+      if (ImGui::SmallButton("Close")) close = i;
+      ImGui::TreePop();
+    }
+    ImGui::PopID();
+  }
+  if (close) wb.close(wb.active_kind(), *close);
+  (void)gui;
+  ImGui::End();
+}
+
+// [SECTION] log
+
+void draw_log_panel(Workbench& wb, GuiState& gui) {
+  if (!gui.show_log) return;
+  ImGui::Begin("Log", &gui.show_log);
+  if (ImGui::SmallButton("Clear")) wb.log.clear();
+  ImGui::BeginChild("entries");
+  for (const auto& e : wb.log.entries()) {
+    ImVec4 c = e.level == LogLevel::error ? ImVec4(1, 0.35f, 0.3f, 1) : e.level == LogLevel::warning ? ImVec4(1, 0.8f, 0.2f, 1) : ImVec4(0.85f, 0.85f, 0.85f, 1);
+    ImGui::TextColored(c, "%s", e.text.c_str());
+  }
+  if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY()) ImGui::SetScrollHereY(1.0f);
+  ImGui::EndChild();
+  ImGui::End();
+}
+
+// [SECTION] status bar
+
+void draw_status_bar(Workbench& wb, GuiState& gui) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float h = ImGui::GetFrameHeight() + 6;
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + vp->Size.y - h));
+  ImGui::SetNextWindowSize(ImVec2(vp->Size.x, h));
+  ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+  auto jobs = wb.jobs.jobs();
+  for (const auto& j : jobs) {
+    ImGui::PushID(j.id);
+    ImGui::Text("%s", j.name.c_str());
+    ImGui::SameLine();
+    ImGui::ProgressBar(float(j.fraction), ImVec2(120, 0), j.running ? j.stage.c_str() : "queued");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Cancel")) wb.jobs.cancel(j.id);
+    ImGui::SameLine();
+    ImGui::PopID();
+  }
+  if (jobs.empty()) ImGui::TextDisabled("%s", gui.status.empty() ? "ready" : gui.status.c_str());
+  ImGui::End();
+}
+
+// [SECTION] file browser
+
+void draw_file_browser(Workbench& wb, GuiState& gui) {
+  auto& b = gui.browser;
+  if (!b.open) return;
+  ImGui::SetNextWindowSize(ImVec2(560, 420), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin(b.save_mode ? "Save session" : "Open", &b.open)) { ImGui::End(); return; }
+  ImGui::TextWrapped("%s", b.dir.string().c_str());
+  if (ImGui::Button("..")) b.dir = b.dir.parent_path();
+  ImGui::BeginChild("files", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 1.5f), true);
+  std::error_code ec;
+  std::vector<fs::directory_entry> entries;
+  for (const auto& e : fs::directory_iterator(b.dir, fs::directory_options::skip_permission_denied, ec)) entries.push_back(e);
+  std::sort(entries.begin(), entries.end(), [](auto& x, auto& y) {
+    return x.is_directory() != y.is_directory() ? x.is_directory() : x.path().filename() < y.path().filename();
+  });
+  for (const auto& e : entries) {
+    const auto name = e.path().filename().string();
+    if (name.starts_with(".")) continue;
+    if (e.is_directory()) {
+      if (ImGui::Selectable((name + "/").c_str())) b.dir = e.path();
+    } else if (b.save_mode ? e.path().extension() == ".json" : is_openable(e.path())) {
+      if (ImGui::Selectable(name.c_str(), false, ImGuiSelectableFlags_AllowDoubleClick)) {
+        if (b.save_mode) b.filename = name;
+        else if (ImGui::IsMouseDoubleClicked(0)) { gui.pending_opens.push_back(e.path()); b.open = false; }
+        else b.filename = name;
+      }
+    }
+  }
+  ImGui::EndChild();
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s", b.filename.c_str());
+  if (ImGui::InputText("##name", buf, sizeof buf)) b.filename = buf;
+  ImGui::SameLine();
+  if (ImGui::Button(b.save_mode ? "Save" : "Open") && !b.filename.empty()) {
+    fs::path p = b.dir / b.filename;
+    if (b.save_mode) {
+      try { wb.save_session(p); gui.status = "saved " + p.filename().string(); } catch (const Error& e) { wb.log.error(e.what()); }
+    } else {
+      gui.pending_opens.push_back(p);
+    }
+    b.open = false;
+  }
+  ImGui::End();
+}
+
+void draw_panels(Workbench& wb, GuiState& gui) {
+  draw_main_menu(wb, gui);
+  draw_workspace_panel(wb, gui);
+  draw_log_panel(wb, gui);
+  draw_file_browser(wb, gui);
+  draw_status_bar(wb, gui);
+}
+
+}  // namespace tessera::app
