@@ -119,6 +119,8 @@ class FeModel {
   bool shell_modified(std::size_t s) const { return shell_dirty_[s] != 0; }
   std::int32_t shell_origin(std::size_t s) const { return shell_origin_[s]; }  // shell index at read time, -1 if new
   std::int32_t node_origin(std::size_t n) const { return n < source_node_count_ ? std::int32_t(n) : -1; }
+  std::size_t source_node_count() const { return source_node_count_; }  // nodes at read time (the first ones)
+  std::size_t source_part_count() const { return source_part_count_; }  // parts at read time (the first ones)
 
   // ---- building (readers) ----
   /// Appends a node as read; `position` is global. Does not mark it modified.
@@ -158,7 +160,7 @@ class FeModel {
   AttributeSet node_attr_, shell_attr_;
 
   std::int64_t max_node_id_ = 0, max_element_id_ = 0;
-  std::size_t source_node_count_ = 0;
+  std::size_t source_node_count_ = 0, source_part_count_ = 0;
   std::shared_ptr<const DeckSource> source_;
 
   // Lazily built id -> index lookups (sorted (id, index) pairs); reset by edits that add ids.

@@ -1,0 +1,98 @@
+#include "deck_text.hpp"
+
+#include <algorithm>
+
+#include "tessera/io/atomic_file.hpp"
+
+namespace tessera::io::fe_detail {
+
+SourceLocation DeckText::locate(std::uint64_t offset) const {
+  SourceLocation loc;
+  if (chunks.empty()) return loc;
+  auto it = std::upper_bound(chunks.begin(), chunks.end(), offset, [](std::uint64_t o, const TextChunk& c) { return o < c.begin; });
+  if (it != chunks.begin()) --it;
+  loc.file = files[it->file];
+  const std::string& t = text_ref ? *text_ref : text;
+  offset = std::min<std::uint64_t>(offset, t.size());
+  int line = it->first_line;
+  std::uint64_t line_start = it->begin;
+  for (std::uint64_t i = it->begin; i < offset; ++i)
+    if (t[i] == '\n') { ++line; line_start = i + 1; }
+  loc.line = line;
+  loc.column = int(offset - line_start) + 1;
+  return loc;
+}
+
+namespace {
+
+void splice(DeckText& out, const std::string& content, const std::filesystem::path& name, IncludeMatcher matcher, int depth) {
+  const std::size_t file = out.files.size();
+  out.files.push_back(name.filename().string());
+  out.chunks.push_back({out.text.size(), file, 1});
+  std::size_t pos = 0, line_no = 1;
+  while (pos < content.size()) {
+    std::size_t eol = content.find('\n', pos);
+    std::size_t end = eol == std::string::npos ? content.size() : eol + 1;
+    std::string_view line(content.data() + pos, (eol == std::string::npos ? content.size() : eol) - pos);
+    std::string_view next;
+    if (end < content.size()) {
+      std::size_t e2 = content.find('\n', end);
+      next = std::string_view(content.data() + end, (e2 == std::string::npos ? content.size() : e2) - end);
+    }
+    bool uses_next = false;
+    std::string inc = matcher ? matcher(line, next, uses_next) : std::string();
+    if (!inc.empty()) {
+      if (depth >= 16) {
+        SourceLocation loc{out.files[file], int(line_no), 1};
+        throw ParseError(loc, "INCLUDE nested deeper than 16 levels (recursive include?)");
+      }
+      std::filesystem::path p(inc);
+      if (p.is_relative()) p = name.parent_path() / p;
+      std::string sub;
+      try {
+        sub = read_file(p);
+      } catch (const Error&) {
+        throw ParseError(SourceLocation{out.files[file], int(line_no), 1}, "cannot read included file \"" + p.string() + "\"");
+      }
+      if (!sub.empty() && sub.back() != '\n') sub.push_back('\n');
+      splice(out, sub, p, matcher, depth + 1);
+      if (uses_next && end < content.size()) {
+        std::size_t e2 = content.find('\n', end);
+        end = e2 == std::string::npos ? content.size() : e2 + 1;
+        ++line_no;
+      }
+      out.chunks.push_back({out.text.size(), file, int(line_no) + 1});
+    } else {
+      out.text.append(content, pos, end - pos);
+    }
+    pos = end;
+    ++line_no;
+  }
+}
+
+}  // namespace
+
+DeckText make_deck_text(std::string text, const std::filesystem::path& name, IncludeMatcher matcher) {
+  DeckText out;
+  // Fast path: no include statement anywhere (the common, big case) -> no copy.
+  bool maybe_include = false;
+  for (const char* pat : {"NCLUDE", "nclude", "Nclude"}) {
+    for (std::size_t i = text.find(pat); i != std::string::npos && !maybe_include; i = text.find(pat, i + 1))
+      if (i >= 1 && (text[i - 1] == 'I' || text[i - 1] == 'i')) maybe_include = true;
+  }
+  if (!maybe_include || !matcher) {
+    out.files.push_back(name.filename().string());
+    out.chunks.push_back({0, 0, 1});
+    out.text = std::move(text);
+  } else {
+    splice(out, text, name, matcher, 0);
+  }
+  if (!out.text.empty() && out.text.back() != '\n') out.text.push_back('\n');
+  return out;
+}
+
+DeckText load_deck_text(const std::filesystem::path& path, IncludeMatcher matcher) {
+  return make_deck_text(read_file(path), path, matcher);
+}
+
+}  // namespace tessera::io::fe_detail

@@ -1,0 +1,84 @@
+#pragma once
+// Shared pieces of the deck readers: the whole text with INCLUDEs inlined, mapping a byte offset
+// back to file:line:col for messages, and allocation-free number parsing with std::from_chars.
+#include <charconv>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tessera/core/status.hpp"
+
+namespace tessera::io::fe_detail {
+
+/// A stretch of DeckText::text that came from one file, starting at `first_line` of it.
+struct TextChunk {
+  std::uint64_t begin = 0;
+  std::size_t file = 0;
+  int first_line = 1;
+};
+
+struct DeckText {
+  std::string text;
+  std::vector<std::string> files;  // display names
+  std::vector<TextChunk> chunks;   // sorted by begin
+  const std::string* text_ref = nullptr;  // where `text` went when a reader moved it out
+  SourceLocation locate(std::uint64_t offset) const;
+  [[noreturn]] void fail(std::uint64_t offset, const std::string& what) const { throw ParseError(locate(offset), what); }
+  [[noreturn]] void fail(const char* at, const std::string& what) const { fail(std::uint64_t(at - text.data()), what); }
+};
+
+/// How an include statement looks in a format: returns the included file name (may be relative)
+/// if `line` is one, else empty. `line` has no newline.
+using IncludeMatcher = std::string (*)(std::string_view line, std::string_view next_line, bool& uses_next);
+
+/// Reads `path` and splices included files in place of their include statement (depth <= 16).
+DeckText load_deck_text(const std::filesystem::path& path, IncludeMatcher matcher);
+/// Same for text already in memory; includes resolve relative to `name`'s folder.
+DeckText make_deck_text(std::string text, const std::filesystem::path& name, IncludeMatcher matcher);
+
+inline std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+inline bool iequals_prefix(std::string_view s, std::string_view prefix) {
+  if (s.size() < prefix.size()) return false;
+  for (std::size_t i = 0; i < prefix.size(); ++i) {
+    char c = s[i];
+    if (c >= 'a' && c <= 'z') c = char(c - 32);
+    if (c != prefix[i]) return false;
+  }
+  return true;
+}
+
+inline bool parse_int(std::string_view s, std::int64_t& out) {
+  s = trim(s);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty()) return false;
+  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && p == s.data() + s.size();
+}
+
+/// Reals as FE decks write them: 1.5, -2.E+4, 1.5D-3, and Nastran's shorthand 1.5-3, -2.+4, 7.+.
+inline bool parse_real(std::string_view s, double& out) {
+  s = trim(s);
+  if (s.empty() || s.size() > 40) return false;
+  char buf[48];
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    char c = s[i];
+    if (c == 'D' || c == 'd') c = 'e';
+    if (c == 'E') c = 'e';
+    if ((c == '+' || c == '-') && i > 0 && buf[n - 1] != 'e') buf[n++] = 'e';  // shorthand exponent
+    if (c == '+' && (n == 0 || buf[n - 1] == 'e')) continue;                  // from_chars rejects '+'
+    buf[n++] = c;
+  }
+  if (n > 0 && buf[n - 1] == 'e') return false;
+  auto [p, ec] = std::from_chars(buf, buf + n, out);
+  return ec == std::errc() && p == buf + n;
+}
+
+}  // namespace tessera::io::fe_detail
