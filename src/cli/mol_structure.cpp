@@ -1,5 +1,117 @@
+// tessera mol info FILE [TRAJ] / tessera mol select FILE "SEL": structure summary and selections.
+#include <array>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
+#include "tessera/core/status.hpp"
+#include "tessera/io/structure.hpp"
+#include "tessera/io/trajectory.hpp"
+#include "tessera/mol/selection.hpp"
 
 namespace tessera::cli {
-void register_mol_structure(CLI::App&, CommandContext&) {}
+namespace {
+
+struct InfoArgs {
+  std::string file, traj;
+  bool json = false;
+};
+
+struct SelectArgs {
+  std::string file, selection;
+  bool json = false;
+};
+
+// Frames: the trajectory's when one is given, else the models of a multi-model file.
+std::size_t frame_count(const mol::Molecule& m, const std::string& traj) {
+  if (!traj.empty()) return io::open_trajectory(traj, m.atom_count())->frame_count();
+  return m.has_coordinates ? std::size_t(m.model_count) : 0;
+}
+
+void run_info(const InfoArgs& a, CommandContext& ctx) {
+  const mol::Molecule m = io::read_structure(a.file);
+  const std::size_t frames = frame_count(m, a.traj);
+  std::array<std::size_t, 5> by_class{};
+  for (auto c : m.classification) ++by_class[std::size_t(c)];
+  std::array<std::size_t, 4> by_ss{};
+  for (const auto& r : m.residues)
+    if (r.atom_count && m.classification[r.first_atom] == mol::AtomClass::protein) ++by_ss[std::size_t(r.ss)];
+  const char* ss_source = m.ss_source == mol::SecondarySource::file ? "file" : m.ss_source == mol::SecondarySource::dssp ? "dssp" : "none";
+  if (a.json) {
+    nlohmann::json j;
+    j["file"] = a.file;
+    if (!a.traj.empty()) j["trajectory"] = a.traj;
+    j["atoms"] = m.atom_count();
+    j["residues"] = m.residue_count();
+    j["chains"] = m.distinct_chain_count();
+    j["chain_segments"] = m.chain_count();
+    j["frames"] = frames;
+    j["bonds"] = m.bonds.size();
+    j["models"] = m.model_count;
+    j["has_coordinates"] = m.has_coordinates;
+    nlohmann::json cls;
+    for (int c = 0; c < 5; ++c) cls[mol::to_string(mol::AtomClass(c))] = by_class[c];
+    j["classes"] = cls;
+    nlohmann::json ss;
+    for (int s = 0; s < 4; ++s) ss[mol::to_string(mol::SecondaryStructure(s))] = by_ss[s];
+    j["secondary_structure"] = ss;
+    j["secondary_source"] = ss_source;
+    j["file_charges"] = m.has_file_charges;
+    j["file_radii"] = m.has_file_radii;
+    if (m.has_cell) j["cell"] = {m.cell_lengths.x, m.cell_lengths.y, m.cell_lengths.z,
+                                 m.cell_angles_deg.x, m.cell_angles_deg.y, m.cell_angles_deg.z};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("%s\n  atoms     %zu\n  residues  %zu\n  chains    %zu\n  frames    %zu\n  bonds     %zu\n", a.file.c_str(),
+                m.atom_count(), m.residue_count(), m.distinct_chain_count(), frames, m.bonds.size());
+    std::printf("  classes   protein %zu, nucleic %zu, water %zu, ion %zu, ligand %zu\n", by_class[0], by_class[1],
+                by_class[2], by_class[3], by_class[4]);
+    std::printf("  secondary helix %zu, strand %zu, turn %zu, coil %zu residues (%s)\n", by_ss[1], by_ss[2], by_ss[3],
+                by_ss[0], ss_source);
+  }
+  ctx.exit_code = 0;
+}
+
+void run_select(const SelectArgs& a, CommandContext& ctx) {
+  mol::Selection sel(a.selection);  // parse first: a syntax error needs no file
+  io::StructureReadParams params;
+  params.compute_secondary = false;
+  params.detect_bonds = false;
+  const mol::Molecule m = io::read_structure(a.file, params);
+  const auto idx = sel.evaluate(m);
+  if (a.json) {
+    nlohmann::json j;
+    j["selection"] = a.selection;
+    j["count"] = idx.size();
+    j["indices"] = idx;
+    std::cout << j.dump() << "\n";
+  } else {
+    std::printf("%zu atoms\n", idx.size());
+    for (std::size_t k = 0; k < idx.size(); ++k) std::printf("%u%c", idx[k], (k + 1) % 16 == 0 || k + 1 == idx.size() ? '\n' : ' ');
+  }
+  ctx.exit_code = 0;
+}
+
+}  // namespace
+
+void register_mol_structure(CLI::App& mol, CommandContext& ctx) {
+  auto info_args = std::make_shared<InfoArgs>();
+  auto* info = mol.add_subcommand("info", "Summarise a structure (atoms, residues, chains, frames, bonds)");
+  info->add_option("file", info_args->file, "Structure: .pdb .ent .cif .mmcif .pqr .gro .psf (optionally .gz)")->required();
+  info->add_option("traj", info_args->traj, "Trajectory whose frames to count (.dcd .xtc .trr ...)");
+  info->add_flag("--json", info_args->json, "Print JSON");
+  info->callback([info_args, &ctx] { run_info(*info_args, ctx); });
+
+  auto sel_args = std::make_shared<SelectArgs>();
+  auto* sel = mol.add_subcommand("select", "Evaluate an atom selection (VMD-style), print count and indices");
+  sel->add_option("file", sel_args->file, "Structure file")->required();
+  sel->add_option("selection", sel_args->selection, "Selection text, e.g. \"protein and within 5 of resname HEM\"")->required();
+  sel->add_flag("--json", sel_args->json, "Print JSON");
+  sel->callback([sel_args, &ctx] { run_select(*sel_args, ctx); });
+}
+
 }  // namespace tessera::cli

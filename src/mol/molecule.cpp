@@ -1,6 +1,8 @@
 #include "tessera/mol/molecule.hpp"
 
+#include <set>
 #include <string>
+#include <utility>
 
 #include "tessera/core/status.hpp"
 
@@ -34,6 +36,12 @@ char to_char(SecondaryStructure s) {
     case SecondaryStructure::turn: return 'T';
     default: return 'C';
   }
+}
+
+std::size_t Molecule::distinct_chain_count() const {
+  std::set<std::pair<std::string, std::string>> ids;
+  for (const Chain& c : chains) ids.emplace(c.name, c.segid);
+  return ids.size();
 }
 
 void Molecule::resize_atoms(std::size_t n) {

@@ -41,6 +41,23 @@ class SpatialGrid {
       }
   }
 
+  /// True when some point lies within radius of p (inclusive); stops at the first one.
+  bool any_within(const glm::vec3& p, float radius) const {
+    if (order_.empty() || !(radius >= 0.0f) || !finite(p)) return false;
+    const float r2 = radius * radius;
+    glm::ivec3 lo = cell_of_clamped(p - glm::vec3(radius));
+    glm::ivec3 hi = cell_of_clamped(p + glm::vec3(radius));
+    for (int z = lo.z; z <= hi.z; ++z)
+      for (int y = lo.y; y <= hi.y; ++y) {
+        const std::size_t row = (std::size_t(z) * dims_.y + y) * dims_.x;
+        for (std::uint32_t k = start_[row + lo.x], e = start_[row + hi.x + 1]; k < e; ++k) {
+          const glm::vec3 d = points_[order_[k]] - p;
+          if (glm::dot(d, d) <= r2) return true;
+        }
+      }
+    return false;
+  }
+
   /// Calls f(i, j, distance_squared) once for each pair i < j closer than radius (inclusive).
   template <class F>
   void for_each_pair(float radius, F&& f) const {

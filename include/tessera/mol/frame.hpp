@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <glm/mat3x3.hpp>
@@ -34,5 +35,11 @@ struct Frame {
 /// Linear interpolation between two frames of the same atom count; t in [0,1] (0 gives a).
 /// The box is interpolated too; positions are not unwrapped, so interpolate made-whole frames.
 void interpolate(const Frame& a, const Frame& b, float t, Frame& out);
+
+/// Periodic make-whole for display: within each group (residue or molecule) every atom is moved
+/// by whole cell vectors to its minimum image relative to the group's first atom, so molecules
+/// split across the box are drawn in one piece. group_offsets: groups.size()+1 atom offsets
+/// (group g is atoms [offsets[g], offsets[g+1])). Does nothing without a box.
+void make_whole(Frame& frame, std::span<const std::uint32_t> group_offsets);
 
 }  // namespace tessera::mol

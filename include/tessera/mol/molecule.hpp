@@ -76,7 +76,8 @@ struct Molecule {
 
   std::size_t atom_count() const { return positions.size(); }
   std::size_t residue_count() const { return residues.size(); }
-  std::size_t chain_count() const { return chains.size(); }
+  std::size_t chain_count() const { return chains.size(); }  // contiguous runs (a chain's ligands after TER are a second run)
+  std::size_t distinct_chain_count() const;                  // distinct (name, segid) pairs
 
   // Convenience per-atom views through the residue/chain tables.
   const Residue& residue_of(std::size_t atom) const { return residues[residue[atom]]; }

@@ -1,4 +1,5 @@
 // PDB and mmCIF through gemmi. gemmi ignores CONECT, so those records are scanned here.
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <map>
@@ -66,6 +67,10 @@ void read_conect(std::string_view text, const std::string& name, mol::Molecule& 
       mol.bonds.push_back({std::min(a->second, b->second), std::max(a->second, b->second)});
     }
   }
+  // CONECT lists each bond from both ends.
+  auto& b = mol.bonds;
+  std::sort(b.begin(), b.end(), [](const mol::Bond& x, const mol::Bond& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+  b.erase(std::unique(b.begin(), b.end(), [](const mol::Bond& x, const mol::Bond& y) { return x.a == y.a && x.b == y.b; }), b.end());
 }
 
 mol::Molecule convert(const gemmi::Structure& st, const std::string& name) {
@@ -76,6 +81,7 @@ mol::Molecule convert(const gemmi::Structure& st, const std::string& name) {
   std::size_t total = 0;
   for (const auto& ch : model.chains)
     for (const auto& r : ch.residues) total += r.atoms.size();
+  if (total == 0) throw ParseError(SourceLocation{name, 0, 0}, "no ATOM/HETATM records found");
   b.reserve(total);
   // Residue lookup for HELIX/SHEET ranges: (chain, seq num, icode) -> our residue index.
   std::map<std::tuple<std::string, int, char>, std::uint32_t> res_index;

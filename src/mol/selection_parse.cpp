@@ -1,0 +1,242 @@
+// Recursive-descent parser for the selection language; precedence: not > and > or.
+#include <cctype>
+#include <charconv>
+#include <string>
+#include <vector>
+
+#include "selection_node.hpp"
+#include "tessera/core/status.hpp"
+
+namespace tessera::mol::detail {
+namespace {
+
+enum class Tok { word, number, quoted, lparen, rparen, cmp, end };
+
+struct Token {
+  Tok kind = Tok::end;
+  std::string text;
+  double number = 0;
+  int column = 0;  // 1-based
+};
+
+[[noreturn]] void fail(int column, const std::string& what) {
+  throw ParseError(SourceLocation{"selection", 1, column}, what);
+}
+
+std::vector<Token> tokenize(const std::string& s) {
+  std::vector<Token> out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const char c = s[i];
+    if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
+    Token t;
+    t.column = int(i) + 1;
+    if (c == '(') { t.kind = Tok::lparen; t.text = "("; ++i; }
+    else if (c == ')') { t.kind = Tok::rparen; t.text = ")"; ++i; }
+    else if (c == '<' || c == '>' || c == '=' || c == '!') {
+      t.kind = Tok::cmp;
+      t.text = c;
+      if (i + 1 < s.size() && s[i + 1] == '=') t.text += '=';
+      i += t.text.size();
+      if (t.text == "!" ) fail(t.column, "expected \"!=\", got \"!\"");
+      if (t.text == "=") t.text = "==";
+    } else if (c == '"' || c == '\'') {
+      std::size_t j = s.find(c, i + 1);
+      if (j == std::string::npos) fail(t.column, "unterminated quoted string");
+      t.kind = Tok::quoted;
+      t.text = s.substr(i + 1, j - i - 1);
+      i = j + 1;
+    } else {
+      std::size_t j = i;
+      while (j < s.size() && !std::isspace(static_cast<unsigned char>(s[j])) && s[j] != '(' && s[j] != ')' &&
+             s[j] != '<' && s[j] != '>' && s[j] != '=' && s[j] != '!')
+        ++j;
+      t.text = s.substr(i, j - i);
+      double v = 0;
+      auto r = std::from_chars(t.text.data(), t.text.data() + t.text.size(), v);
+      if (r.ec == std::errc() && r.ptr == t.text.data() + t.text.size()) { t.kind = Tok::number; t.number = v; }
+      else t.kind = Tok::word;
+      i = j;
+    }
+    out.push_back(std::move(t));
+  }
+  Token e;
+  e.column = int(s.size()) + 1;
+  out.push_back(e);
+  return out;
+}
+
+bool keyword_of(const std::string& w, Keyword& k) {
+  static const std::pair<const char*, Keyword> table[] = {
+      {"protein", Keyword::protein}, {"nucleic", Keyword::nucleic},     {"water", Keyword::water},
+      {"waters", Keyword::water},    {"ion", Keyword::ion},             {"ions", Keyword::ion},
+      {"ligand", Keyword::ligand},   {"backbone", Keyword::backbone},   {"sidechain", Keyword::sidechain},
+      {"hydrogen", Keyword::hydrogen}, {"hetatm", Keyword::hetatm}};
+  for (auto& [name, kw] : table)
+    if (w == name) { k = kw; return true; }
+  return false;
+}
+
+bool string_field_of(const std::string& w, StringField& f) {
+  if (w == "name") f = StringField::name;
+  else if (w == "resname") f = StringField::resname;
+  else if (w == "chain") f = StringField::chain;
+  else if (w == "segid" || w == "segname") f = StringField::segid;
+  else if (w == "element") f = StringField::element;
+  else return false;
+  return true;
+}
+
+bool number_field_of(const std::string& w, NumberField& f) {
+  static const std::pair<const char*, NumberField> table[] = {
+      {"resid", NumberField::resid},   {"resnum", NumberField::resid}, {"index", NumberField::index},
+      {"serial", NumberField::serial}, {"x", NumberField::x},          {"y", NumberField::y},
+      {"z", NumberField::z},           {"beta", NumberField::beta},    {"occupancy", NumberField::occupancy},
+      {"charge", NumberField::charge}, {"mass", NumberField::mass},    {"radius", NumberField::radius}};
+  for (auto& [name, nf] : table)
+    if (w == name) { f = nf; return true; }
+  return false;
+}
+
+Compare compare_of(const std::string& t) {
+  if (t == "<") return Compare::lt;
+  if (t == "<=") return Compare::le;
+  if (t == ">") return Compare::gt;
+  if (t == ">=") return Compare::ge;
+  if (t == "!=") return Compare::ne;
+  return Compare::eq;
+}
+
+bool ends_values(const Token& t) {
+  return t.kind == Tok::end || t.kind == Tok::rparen || t.kind == Tok::lparen || t.kind == Tok::cmp ||
+         (t.kind == Tok::word && (t.text == "and" || t.text == "or" || t.text == "of" || t.text == "as" || t.text == "not"));
+}
+
+class Parser {
+ public:
+  explicit Parser(const std::string& text) : toks_(tokenize(text)) {}
+
+  std::unique_ptr<SelectionNode> parse() {
+    if (peek().kind == Tok::end) fail(peek().column, "empty selection: expected a keyword, field or \"(\"");
+    auto n = parse_or();
+    if (peek().kind != Tok::end) fail(peek().column, "expected \"and\", \"or\" or end of selection, got \"" + peek().text + "\"");
+    return n;
+  }
+
+ private:
+  const Token& peek() const { return toks_[pos_]; }
+  const Token& take() { return toks_[pos_ < toks_.size() - 1 ? pos_++ : pos_]; }
+  bool word(const char* w) const { return peek().kind == Tok::word && peek().text == w; }
+  void expect_word(const char* w, const char* after) {
+    if (!word(w)) fail(peek().column, std::string("expected \"") + w + "\" after \"" + after + "\", got " + describe(peek()));
+    take();
+  }
+  static std::string describe(const Token& t) { return t.kind == Tok::end ? "end of selection" : "\"" + t.text + "\""; }
+
+  static std::unique_ptr<SelectionNode> binary(NodeKind k, std::unique_ptr<SelectionNode> a, std::unique_ptr<SelectionNode> b) {
+    auto n = std::make_unique<SelectionNode>();
+    n->kind = k;
+    n->a = std::move(a);
+    n->b = std::move(b);
+    return n;
+  }
+
+  std::unique_ptr<SelectionNode> parse_or() {
+    auto n = parse_and();
+    while (word("or")) { take(); n = binary(NodeKind::op_or, std::move(n), parse_and()); }
+    return n;
+  }
+  std::unique_ptr<SelectionNode> parse_and() {
+    auto n = parse_not();
+    while (word("and")) { take(); n = binary(NodeKind::op_and, std::move(n), parse_not()); }
+    return n;
+  }
+  std::unique_ptr<SelectionNode> parse_not() {
+    if (word("not")) { take(); return binary(NodeKind::op_not, parse_not(), nullptr); }
+    return parse_primary();
+  }
+
+  std::unique_ptr<SelectionNode> parse_primary() {
+    const Token& t = peek();
+    auto n = std::make_unique<SelectionNode>();
+    if (t.kind == Tok::lparen) {
+      take();
+      auto inner = parse_or();
+      if (peek().kind != Tok::rparen) fail(peek().column, "expected \")\" to close \"(\" at column " + std::to_string(t.column) + ", got " + describe(peek()));
+      take();
+      return inner;
+    }
+    if (t.kind != Tok::word) fail(t.column, "expected a keyword, field or \"(\", got " + describe(t));
+    const std::string w = t.text;
+    const int col = t.column;
+    take();
+    if (w == "all" || w == "everything") { n->kind = NodeKind::all; return n; }
+    if (w == "none" || w == "nothing") { n->kind = NodeKind::none; return n; }
+    if (keyword_of(w, n->keyword)) { n->kind = NodeKind::keyword; return n; }
+    if (w == "within") {
+      if (peek().kind != Tok::number) fail(peek().column, "expected a distance in Å after \"within\", got " + describe(peek()));
+      n->distance = take().number;
+      if (n->distance < 0) fail(col, "\"within\" distance must be >= 0");
+      expect_word("of", "within D");
+      n->kind = NodeKind::within;
+      n->a = parse_not();
+      return n;
+    }
+    if (w == "same") {
+      if (word("residue")) n->kind = NodeKind::same_residue;
+      else if (word("chain")) n->kind = NodeKind::same_chain;
+      else fail(peek().column, "expected \"residue\" or \"chain\" after \"same\", got " + describe(peek()));
+      take();
+      expect_word("as", "same residue");
+      n->a = parse_not();
+      return n;
+    }
+    if (string_field_of(w, n->sfield)) {
+      n->kind = NodeKind::string_field;
+      while (!ends_values(peek())) {
+        const Token& v = take();
+        Pattern p;
+        p.text = v.text;
+        p.glob = v.kind == Tok::word && v.text.find_first_of("*?") != std::string::npos;
+        n->patterns.push_back(std::move(p));
+      }
+      if (n->patterns.empty()) fail(peek().column, "expected one or more values after \"" + w + "\", got " + describe(peek()));
+      return n;
+    }
+    if (number_field_of(w, n->nfield)) {
+      n->kind = NodeKind::number_field;
+      if (peek().kind == Tok::cmp) {
+        NumberTest nt;
+        nt.op = compare_of(take().text);
+        if (peek().kind != Tok::number) fail(peek().column, "expected a number after the comparison, got " + describe(peek()));
+        nt.lo = take().number;
+        n->tests.push_back(nt);
+        return n;
+      }
+      while (!ends_values(peek())) {
+        if (peek().kind != Tok::number) fail(peek().column, "expected a number for \"" + w + "\", got " + describe(peek()));
+        NumberTest nt;
+        nt.lo = take().number;
+        if (word("to") || word(":")) {
+          take();
+          if (peek().kind != Tok::number) fail(peek().column, "expected a number after \"to\", got " + describe(peek()));
+          nt.range = true;
+          nt.hi = take().number;
+        }
+        n->tests.push_back(nt);
+      }
+      if (n->tests.empty()) fail(peek().column, "expected a number or comparison after \"" + w + "\", got " + describe(peek()));
+      return n;
+    }
+    fail(col, "unknown keyword or field \"" + w + "\"");
+  }
+
+  std::vector<Token> toks_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<SelectionNode> parse_selection(const std::string& text) { return Parser(text).parse(); }
+
+}  // namespace tessera::mol::detail

@@ -1,0 +1,95 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include <glm/glm.hpp>
+
+#include "tessera/core/status.hpp"
+#include "tessera/io/structure.hpp"
+#include "tessera/mol/selection.hpp"
+#include "test_paths.hpp"
+
+using namespace tessera;
+using mol::Selection;
+
+namespace {
+const mol::Molecule& crambin() {
+  static mol::Molecule m = io::read_structure(test::shared_data("mol/pdb/1crn.pdb"));
+  return m;
+}
+std::size_t count(const std::string& s) { return Selection(s).evaluate(crambin()).size(); }
+int error_column(const std::string& s) {
+  try {
+    Selection sel(s);
+  } catch (const ParseError& e) {
+    return e.where().column;
+  }
+  return -1;
+}
+}  // namespace
+
+TEST(Selection, KeywordsFieldsAndBooleans) {
+  EXPECT_EQ(count("all"), 327u);
+  EXPECT_EQ(count("none"), 0u);
+  EXPECT_EQ(count("protein"), 327u);
+  EXPECT_EQ(count("name CA"), 46u);
+  EXPECT_EQ(count("backbone"), 4u * 46u);
+  EXPECT_EQ(count("not backbone"), 327u - 184u);
+  EXPECT_EQ(count("resname CYS and name SG"), 6u);
+  EXPECT_EQ(count("resid 1 to 4 and name CA"), 4u);
+  EXPECT_EQ(count("resid 1 3 5 and name CA"), 3u);
+  EXPECT_EQ(count("name C*"), count("element C"));
+  EXPECT_EQ(count("name CA or name CB"), count("name CA CB"));
+  EXPECT_EQ(count("not (name CA or name CB)"), 327u - count("name CA CB"));
+  EXPECT_EQ(count("index 0 to 9"), 10u);
+  EXPECT_EQ(count("serial 1 to 10"), 10u);
+  EXPECT_EQ(count("chain A"), 327u);
+  EXPECT_EQ(count("chain B"), 0u);
+  EXPECT_EQ(count("water or ion"), 0u);
+  EXPECT_EQ(count("hydrogen"), 0u);
+  EXPECT_EQ(count("same residue as name SG"), count("resname CYS"));
+  EXPECT_EQ(count("sidechain and resname GLY"), 0u);
+}
+
+TEST(Selection, ComparisonsAndWithinFollowPositions) {
+  const auto& m = crambin();
+  std::size_t below = 0, hot = 0;
+  for (std::size_t i = 0; i < m.atom_count(); ++i) {
+    below += m.positions[i].x < 10.0f;
+    hot += m.b_factor[i] > 10.0f;
+  }
+  EXPECT_EQ(count("x < 10"), below);
+  EXPECT_EQ(count("beta > 10"), hot);
+  EXPECT_EQ(count("x >= 10") + count("x < 10"), 327u);
+
+  Selection near("within 3 of index 0");
+  EXPECT_TRUE(near.depends_on_positions());
+  EXPECT_FALSE(Selection("name CA").depends_on_positions());
+  auto base = near.evaluate(m);
+  std::size_t want = 0;
+  for (std::size_t i = 0; i < m.atom_count(); ++i) want += glm::distance(m.positions[i], m.positions[0]) <= 3.0f;
+  EXPECT_EQ(base.size(), want);
+  // Re-evaluate for moved positions without recompiling: pull atom 100 onto atom 0.
+  std::vector<glm::vec3> moved = m.positions;
+  moved[100] = m.positions[0] + glm::vec3(0.5f, 0, 0);
+  auto after = near.evaluate(m, moved);
+  EXPECT_EQ(after.size(), base.size() + (glm::distance(m.positions[100], m.positions[0]) <= 3.0f ? 0 : 1));
+  EXPECT_TRUE(std::binary_search(after.begin(), after.end(), 100u));
+  EXPECT_THROW(near.evaluate(m, std::span<const glm::vec3>(moved.data(), 5)), Error);
+}
+
+TEST(Selection, SyntaxErrorsReportTheColumn) {
+  EXPECT_EQ(error_column("name CA and"), 12);
+  EXPECT_EQ(error_column("resid 1 to"), 11);
+  EXPECT_EQ(error_column("name CA or (resid 5"), 20);
+  EXPECT_EQ(error_column("foo 3"), 1);
+  EXPECT_EQ(error_column("within x of protein"), 8);
+  EXPECT_EQ(error_column("resid abc"), 7);
+  EXPECT_EQ(error_column("protein )"), 9);
+  EXPECT_EQ(error_column("x < "), 5);
+  EXPECT_EQ(error_column(""), 1);
+  EXPECT_EQ(error_column("same residue name CA"), 14);
+  EXPECT_EQ(error_column("name 'CA"), 6);
+  EXPECT_EQ(error_column("protein and not"), 16);
+}

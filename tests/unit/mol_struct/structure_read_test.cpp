@@ -1,0 +1,178 @@
+// Reading real structure files: counts against the data README and MDAnalysis, cross-format
+// agreement (PDB vs mmCIF of the same entry), file charges/radii, and located errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+#include <numeric>
+
+#include "tessera/core/status.hpp"
+#include "tessera/io/structure.hpp"
+#include "tessera/mol/element.hpp"
+#include "test_paths.hpp"
+
+using namespace tessera;
+using tessera::test::shared_data;
+
+TEST(StructureRead, Crambin_PdbCountsAndFileSecondaryStructure) {
+  auto m = io::read_structure(shared_data("mol/pdb/1crn.pdb"));
+  EXPECT_EQ(m.atom_count(), 327u);
+  EXPECT_EQ(m.residue_count(), 46u);
+  EXPECT_EQ(m.chain_count(), 1u);
+  EXPECT_EQ(m.chains[0].name, "A");
+  EXPECT_EQ(m.ss_source, mol::SecondarySource::file);
+  // HELIX 7-19, 23-30; SHEET 1-4, 32-35 (resid = index + 1 in crambin).
+  EXPECT_EQ(m.residues[6].ss, mol::SecondaryStructure::helix);
+  EXPECT_EQ(m.residues[18].ss, mol::SecondaryStructure::helix);
+  EXPECT_EQ(m.residues[19].ss, mol::SecondaryStructure::coil);
+  EXPECT_EQ(m.residues[0].ss, mol::SecondaryStructure::strand);
+  EXPECT_EQ(m.residues[34].ss, mol::SecondaryStructure::strand);
+  // First atom: ATOM 1 N THR A 1 17.047 14.099 3.625 1.00 13.79 N
+  EXPECT_EQ(m.name[0], "N");
+  EXPECT_EQ(m.resname(0), "THR");
+  EXPECT_EQ(m.element[0], 7);
+  EXPECT_NEAR(m.positions[0].x, 17.047f, 1e-4f);
+  EXPECT_NEAR(m.positions[0].z, 3.625f, 1e-4f);
+  EXPECT_NEAR(m.b_factor[0], 13.79f, 1e-4f);
+  EXPECT_FLOAT_EQ(m.radius[0], 1.55f);  // Bondi N
+  for (auto c : m.classification) EXPECT_EQ(c, mol::AtomClass::protein);
+  EXPECT_TRUE(m.has_cell);
+  EXPECT_NEAR(m.cell_lengths.x, 40.96f, 1e-3f);
+}
+
+TEST(StructureRead, Crambin_MmcifMatchesPdb) {
+  auto p = io::read_structure(shared_data("mol/pdb/1crn.pdb"));
+  auto c = io::read_structure(shared_data("mol/pdb/1CRN.cif"));
+  ASSERT_EQ(c.atom_count(), p.atom_count());
+  EXPECT_EQ(c.residue_count(), p.residue_count());
+  EXPECT_EQ(c.ss_source, mol::SecondarySource::file);
+  for (std::size_t i = 0; i < p.atom_count(); ++i) {
+    EXPECT_EQ(c.name[i], p.name[i]) << i;
+    EXPECT_EQ(c.element[i], p.element[i]) << i;
+    EXPECT_LT(glm::distance(c.positions[i], p.positions[i]), 1e-3f) << i;
+  }
+  for (std::size_t r = 0; r < p.residue_count(); ++r) EXPECT_EQ(c.residues[r].ss, p.residues[r].ss) << r;
+}
+
+TEST(StructureRead, GroEL_GzCountsAndChains) {
+  auto m = io::read_structure(shared_data("mol/pdb/1aon.pdb.gz"));
+  EXPECT_EQ(m.atom_count(), 58870u);
+  std::set<std::string> names;
+  for (const auto& c : m.chains) names.insert(c.name);
+  EXPECT_EQ(names.size(), 21u);
+  EXPECT_GT(m.bonds.size(), m.atom_count() * 9 / 10);
+}
+
+TEST(StructureRead, AdkPsf_TopologyChargesMassesBonds) {
+  auto m = io::read_structure(shared_data("mol/traj/adk.psf"));
+  EXPECT_EQ(m.atom_count(), 3341u);
+  EXPECT_EQ(m.residue_count(), 214u);
+  EXPECT_FALSE(m.has_coordinates);
+  EXPECT_TRUE(m.has_file_charges);
+  EXPECT_EQ(m.bonds.size(), 3365u);  // !NBOND
+  EXPECT_NEAR(m.charge[0], -0.30f, 1e-6f);
+  EXPECT_NEAR(m.mass[0], 14.007f, 1e-4f);
+  EXPECT_EQ(m.element[0], 7);
+  EXPECT_EQ(m.element[1], 1);
+  EXPECT_EQ(m.chains[0].segid, "4AKE");
+  const double q = std::accumulate(m.charge.begin(), m.charge.end(), 0.0);
+  EXPECT_NEAR(q, std::round(q), 1e-3);  // integral net charge
+}
+
+TEST(StructureRead, AdkGroAndPqr_SameAtomsChargesAndRadii) {
+  auto g = io::read_structure(shared_data("mol/traj/adk_oplsaa.gro"));
+  auto q = io::read_structure(shared_data("mol/traj/adk_oplsaa.pqr"));
+  ASSERT_EQ(g.atom_count(), 47681u);
+  ASSERT_EQ(q.atom_count(), 47681u);
+  EXPECT_EQ(g.residue_count(), q.residue_count());
+  EXPECT_TRUE(q.has_file_radii);
+  EXPECT_TRUE(q.has_file_charges);
+  EXPECT_TRUE(g.has_cell);
+  EXPECT_NEAR(g.cell_lengths.x, 80.017f, 1e-2f);
+  for (std::size_t i = 0; i < g.atom_count(); ++i)
+    ASSERT_LT(glm::distance(g.positions[i], q.positions[i]), 1e-3f) << i;  // nm*10 vs Å with 3 decimals
+  // ATOM 1 N MET s 1 52.020 43.560 31.550 -0.3000 1.5500
+  EXPECT_FLOAT_EQ(q.charge[0], -0.3f);
+  EXPECT_FLOAT_EQ(q.radius[0], 1.55f);
+  std::size_t water = 0, ions = 0;
+  for (auto c : g.classification) { water += c == mol::AtomClass::water; ions += c == mol::AtomClass::ion; }
+  EXPECT_EQ(water, 11084u * 4);
+  EXPECT_EQ(ions, 4u);
+  // The PQR carries Bondi radii by element: our table agrees for every real atom.
+  for (std::size_t i = 0; i < q.atom_count(); ++i)
+    if (q.element[i] != 0) ASSERT_FLOAT_EQ(mol::vdw_radius(q.element[i]), q.radius[i]) << i << " " << q.name[i];
+}
+
+TEST(StructureRead, Tem1Pqr_NetChargeIsIntegral) {
+  auto q = io::read_structure(shared_data("mol/traj/tem1/tem1_water.pqr"));
+  EXPECT_EQ(q.atom_count(), 29616u);
+  const double total = std::accumulate(q.charge.begin(), q.charge.end(), 0.0);
+  EXPECT_NEAR(total, 0.0, 2e-3);  // REMARK total charge +0.0000 e
+}
+
+TEST(StructureRead, MultiModelPdb_FirstModelAndCount) {
+  auto m = io::read_structure(shared_data("mol/pdb/nmr_neopetrosiamide.pdb"));
+  EXPECT_EQ(m.atom_count(), 392u);
+  EXPECT_EQ(m.model_count, 24);
+}
+
+TEST(StructureRead, Errors_AreLocated) {
+  EXPECT_THROW(io::read_structure(shared_data("mol/pdb/nope.pdb")), Error);
+  EXPECT_THROW(io::read_structure("x.xyz"), Error);
+  try {
+    io::read_structure_text("t\n2\n    1SOL     OW    1   1.0x0   2.000   3.000\n", io::StructureFormat::gro, "w.gro");
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_EQ(e.where().column, 21);
+    EXPECT_NE(std::string(e.what()).find("1.0x0"), std::string::npos);
+  }
+  try {
+    io::read_structure_text("t\n2\n    1SOL     OW    1   1.000   2.000   3.000\n", io::StructureFormat::gro, "w.gro");
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.where().line, 4);
+  }
+  try {
+    io::read_structure_text("ATOM 1 N MET 1 1.0 2.0 3.0 -0.3\n", io::StructureFormat::pqr, "a.pqr");
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.where().line, 1);
+  }
+  try {
+    io::read_structure_text("ATOM 1 N MET 1 1.0 2.0 abc -0.3 1.5\n", io::StructureFormat::pqr, "a.pqr");
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.where().column, 24);
+  }
+  EXPECT_THROW(io::read_structure_text("HEADER\nEND\n", io::StructureFormat::pdb, "e.pdb"), ParseError);
+  EXPECT_THROW(io::read_structure_text("PSF\n\n   2 !NATOM\n 1 A 1 ALA N NH1 -0.3 14.0 0\n", io::StructureFormat::psf, "t.psf"),
+               ParseError);
+}
+
+TEST(StructureRead, AltLocs_FirstOnly) {
+  const char* pdb =
+      "ATOM      1  N   SER A   1       0.000   0.000   0.000  1.00 10.00           N\n"
+      "ATOM      2  CA ASER A   1       1.450   0.000   0.000  0.60 10.00           C\n"
+      "ATOM      3  CA BSER A   1       1.460   0.100   0.000  0.40 10.00           C\n"
+      "ATOM      4  C   SER A   1       2.000   1.400   0.000  1.00 10.00           C\n"
+      "HETATM    5 ZN    ZN A 101       9.000   9.000   9.000  1.00 10.00          ZN\n"
+      "CONECT    1    4\n"
+      "END\n";
+  auto m = io::read_structure_text(pdb, io::StructureFormat::pdb, "alt.pdb");
+  ASSERT_EQ(m.atom_count(), 4u);
+  EXPECT_NEAR(m.positions[1].x, 1.45f, 1e-5f);
+  EXPECT_NEAR(m.occupancy[1], 0.6f, 1e-5f);
+  EXPECT_EQ(m.classification[3], mol::AtomClass::ion);
+  EXPECT_EQ(m.hetatm[3], 1);
+  EXPECT_EQ(m.element[3], 30);
+  // CONECT 1-4 (N..C, 2.4 Å: not a distance bond; serial 4 is index 2) kept beside N-CA, CA-C.
+  bool conect = false;
+  for (auto b : m.bonds) conect |= (b.a == 0 && b.b == 2);
+  EXPECT_TRUE(conect);
+  EXPECT_EQ(m.bonds.size(), 3u);
+}
