@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 namespace tessera::mol {
 namespace {
@@ -55,6 +57,23 @@ void interpolate(const Frame& a, const Frame& b, float t, Frame& out) {
   out.time_ps = double(s) * a.time_ps + double(t) * b.time_ps;
   out.step = t < 0.5f ? a.step : b.step;
   out.index = t < 0.5f ? a.index : b.index;
+}
+
+void make_whole(Frame& frame, std::span<const std::uint32_t> group_offsets) {
+  if (!frame.box.present || group_offsets.size() < 2) return;
+  const glm::dmat3 m(frame.box.matrix());
+  const glm::dmat3 inv = glm::inverse(m);
+  const std::size_t n = frame.positions.size();
+  for (std::size_t g = 0; g + 1 < group_offsets.size(); ++g) {
+    const std::size_t b = group_offsets[g], e = std::min<std::size_t>(group_offsets[g + 1], n);
+    if (b >= e) continue;
+    const glm::dvec3 p0(frame.positions[b]);
+    for (std::size_t a = b + 1; a < e; ++a) {
+      glm::dvec3 s = inv * (glm::dvec3(frame.positions[a]) - p0);
+      glm::dvec3 shift(std::round(s.x), std::round(s.y), std::round(s.z));
+      if (shift != glm::dvec3(0)) frame.positions[a] = glm::vec3(glm::dvec3(frame.positions[a]) - m * shift);
+    }
+  }
 }
 
 }  // namespace tessera::mol

@@ -37,7 +37,7 @@ class GroFramesReader final : public mol::TrajectoryReader {
     };
     std::string_view title = next_line();
     out.index = i;
-    out.time_ps = 0;
+    out.time_ps = double(i);  // no time in the file: frame index x 1 ps (MDAnalysis convention)
     out.step = std::int64_t(i);
     if (auto t = title.find("t="); t != std::string_view::npos) {
       std::string_view v = trim(title.substr(t + 2));

@@ -59,7 +59,7 @@ class PdbFramesReader final : public mol::TrajectoryReader {
     if (file_.read_at(off, text_.data(), bytes) != bytes) throw_frame_error(file_, i, off, "file ends inside the frame");
     out.index = i;
     out.step = std::int64_t(i);
-    out.time_ps = 0;
+    out.time_ps = double(i);  // no time in the file: frame index x 1 ps (MDAnalysis convention)
     out.box = default_box_;
     out.positions.resize(atom_count());
     std::size_t a = 0;

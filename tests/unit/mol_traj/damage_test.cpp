@@ -1,0 +1,115 @@
+// Truncated and corrupt files: play up to the last good frame, say where it broke, never crash.
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "test_paths.hpp"
+#include "tessera/io/trajectory.hpp"
+
+namespace tessera {
+namespace {
+
+io::TrajectoryOpenOptions no_cache() {
+  io::TrajectoryOpenOptions o;
+  o.use_index_cache = false;
+  return o;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream is(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(is), {}};
+}
+
+std::filesystem::path write_copy(const std::string& name, const std::string& bytes) {
+  auto p = test::out_dir("mol_traj_damage") / name;
+  std::ofstream(p, std::ios::binary | std::ios::trunc).write(bytes.data(), std::streamsize(bytes.size()));
+  return p;
+}
+
+// Cuts each file in the middle of a frame and checks the reader keeps exactly the frames before.
+struct CutCase {
+  const char* rel;
+  std::size_t cut_frame;
+};
+
+TEST(TrajDamage, TruncatedFilePlaysUpToLastGoodFrameAndSaysWhere) {
+  for (CutCase c : {CutCase{"mol/traj/md.xtc", 30}, CutCase{"mol/traj/adk_dims.dcd", 50},
+                    CutCase{"mol/dcd-cases/mrmd_h2so4-64bit-be.dcd", 20}, CutCase{"mol/dcd-cases/water.pdb", 40},
+                    CutCase{"mol/pdb/nmr_neopetrosiamide.pdb", 10}}) {
+    SCOPED_TRACE(c.rel);
+    auto src = test::shared_data(c.rel);
+    auto full = io::open_trajectory(src, 0, no_cache());
+    ASSERT_GT(full->frame_count(), c.cut_frame + 1);
+    // Locate the cut: the byte where frame cut_frame starts in the full file, plus a bit.
+    mol::Frame f, g;
+    std::string bytes = slurp(src);
+    // Binary search the smallest prefix that still holds cut_frame+1 complete frames.
+    std::size_t lo = 0, hi = bytes.size();
+    while (hi - lo > 1) {
+      std::size_t mid = (lo + hi) / 2;
+      auto p = write_copy("probe" + src.extension().string(), bytes.substr(0, mid));
+      std::size_t n = 0;
+      try { n = io::open_trajectory(p, 0, no_cache())->frame_count(); } catch (const Error&) {}
+      (n >= c.cut_frame + 1 ? hi : lo) = mid;
+    }
+    // hi: just enough for cut_frame+1 frames; cutting a few bytes less leaves cut_frame frames.
+    auto p = write_copy("cut" + src.extension().string(), bytes.substr(0, hi - 3));
+    auto r = io::open_trajectory(p, 0, no_cache());
+    EXPECT_EQ(r->frame_count(), c.cut_frame);
+    ASSERT_TRUE(r->damage().damaged);
+    EXPECT_EQ(r->damage().first_bad_frame, c.cut_frame);
+    EXPECT_FALSE(r->status().ok());
+    EXPECT_NE(r->damage().message.find("frame " + std::to_string(c.cut_frame)), std::string::npos) << r->damage().message;
+    EXPECT_LT(r->damage().byte_offset, hi);
+    // The good frames read exactly as in the intact file.
+    for (std::size_t i : {std::size_t(0), c.cut_frame - 1}) {
+      r->read_frame(i, f);
+      full->read_frame(i, g);
+      ASSERT_EQ(f.positions.size(), g.positions.size());
+      EXPECT_EQ(f.positions.back(), g.positions.back());
+    }
+  }
+}
+
+TEST(TrajDamage, CorruptXtcBytesNeverCrash) {
+  auto src = test::shared_data("mol/traj/tip3p_300K_1ATM.xtc");
+  std::string good = slurp(src);
+  std::mt19937 rng(7);
+  int threw = 0, opened = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::string bad = good.substr(0, 40000);
+    for (int k = 0; k < 1 + trial % 5; ++k) bad[std::uniform_int_distribution<std::size_t>(0, bad.size() - 1)(rng)] ^= char(1 + rng() % 255);
+    auto p = write_copy("corrupt.xtc", bad);
+    try {
+      auto r = io::open_trajectory(p, 0, no_cache());
+      ++opened;
+      mol::Frame f;
+      for (std::size_t i = 0; i < r->frame_count(); ++i) {
+        try {
+          r->read_frame(i, f);
+          ASSERT_EQ(f.positions.size(), r->atom_count());
+        } catch (const ParseError& e) {
+          ++threw;
+          EXPECT_NE(std::string(e.what()).find("byte"), std::string::npos) << e.what();
+        }
+      }
+    } catch (const ParseError&) {
+      ++threw;
+    }
+  }
+  EXPECT_GT(opened, 0);
+  EXPECT_GT(threw, 0);  // corruption is noticed, not silently decoded, at least sometimes
+}
+
+TEST(TrajDamage, AtomCountMismatchAndUnknownFormatAreErrors) {
+  EXPECT_THROW(io::open_trajectory(test::shared_data("mol/traj/md.xtc"), 17410, no_cache()), Error);
+  EXPECT_THROW(io::open_trajectory(test::shared_data("mol/traj/adk.psf"), 0, no_cache()), Error);
+  EXPECT_THROW(io::open_trajectory(test::out_dir() / "does-not-exist.xtc", 0, no_cache()), Error);
+  auto p = write_copy("garbage.dcd", std::string(200, 'x'));
+  EXPECT_THROW(io::open_trajectory(p, 0, no_cache()), ParseError);
+}
+
+}  // namespace
+}  // namespace tessera

@@ -1,0 +1,111 @@
+// Frame index cache, FrameSource (LRU + prefetch thread), random access and O(atoms) memory.
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "test_paths.hpp"
+#include "tessera/io/trajectory.hpp"
+#include "tessera/mol/align.hpp"
+#include "tessera/mol/frame_cache.hpp"
+
+namespace tessera {
+namespace {
+
+TEST(TrajIndex, CachedIndexIsWrittenReusedAndKeyedByFile) {
+  auto dir = test::out_dir("mol_traj_index_cache");
+  std::filesystem::remove_all(dir);
+  io::TrajectoryOpenOptions o;
+  o.cache_dir = dir;
+  auto src = test::shared_data("mol/traj/tem1/tem1_water_40ps.xtc");
+  auto a = io::open_trajectory(src, 0, o);
+  std::size_t files = 0;
+  for (auto& e : std::filesystem::directory_iterator(dir)) files += e.path().string().ends_with(".tessera-index");
+  EXPECT_EQ(files, 1u);
+  auto b = io::open_trajectory(src, 0, o);  // from the cache
+  ASSERT_EQ(a->frame_count(), b->frame_count());
+  mol::Frame fa, fb;
+  a->read_frame(123, fa);
+  b->read_frame(123, fb);
+  EXPECT_EQ(fa.positions, fb.positions);
+  // A copy with another mtime/size gets its own index, and a stale cache entry is not trusted.
+  auto copy = dir / "copy.xtc";
+  std::filesystem::copy_file(test::shared_data("mol/traj/md.xtc"), copy);
+  auto c = io::open_trajectory(copy, 0, o);
+  EXPECT_EQ(c->frame_count(), 51u);
+  std::filesystem::resize_file(copy, std::filesystem::file_size(copy) / 2);
+  auto d = io::open_trajectory(copy, 0, o);
+  EXPECT_LT(d->frame_count(), 51u);
+  EXPECT_TRUE(d->damage().damaged);
+}
+
+TEST(FrameSource, ServesSameFramesAsReaderAndPrefetchesInPlayDirection) {
+  io::TrajectoryOpenOptions o;
+  o.use_index_cache = false;
+  auto src = test::shared_data("mol/traj/md.xtc");
+  auto direct = io::open_trajectory(src, 0, o);
+  mol::FrameSource source(io::open_trajectory(src, 0, o), {.cache_frames = 6, .prefetch = 3});
+  ASSERT_EQ(source.frame_count(), 51u);
+  mol::Frame f;
+  for (std::size_t i = 0; i < 20; ++i) {
+    auto shared = source.request(i, +1);
+    direct->read_frame(i, f);
+    ASSERT_EQ(shared->index, i);
+    ASSERT_EQ(shared->positions, f.positions);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  // Wait for the worker to decode ahead, then the next frame must be a hit.
+  for (int k = 0; k < 200 && !source.try_get(20); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  auto before = source.stats();
+  auto next = source.request(20, +1);
+  EXPECT_EQ(source.stats().hits, before.hits + 1);
+  EXPECT_GT(before.prefetched, 0u);
+  // Backwards playback prefetches frames below.
+  source.request(40, -1);
+  for (int k = 0; k < 200 && !source.try_get(39); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_TRUE(source.try_get(39) != nullptr);
+  // Frames handed out stay valid after eviction (shared ownership, no copies needed by readers).
+  auto keep = source.request(0);
+  for (std::size_t i = 10; i < 30; ++i) source.request(i);
+  direct->read_frame(0, f);
+  EXPECT_EQ(keep->positions, f.positions);
+}
+
+TEST(FrameSource, ScrubbingCancelsQueuedPrefetchAndTransformsApply) {
+  io::TrajectoryOpenOptions o;
+  o.use_index_cache = false;
+  auto src = test::shared_data("mol/traj/adk_dims.dcd");
+  auto direct = io::open_trajectory(src, 0, o);
+  mol::FrameSource source(io::open_trajectory(src, 0, o), {.cache_frames = 4, .prefetch = 3});
+  for (std::size_t i : {5u, 60u, 17u, 90u, 3u}) source.request(i);
+  EXPECT_GT(source.stats().cancelled + source.stats().prefetched, 0u);
+  mol::Frame ref;
+  direct->read_frame(0, ref);
+  mol::FrameAligner aligner(ref.positions, {});
+  source.set_transform([&](mol::Frame& fr) { aligner(fr); });
+  auto aligned = source.request(50);
+  mol::Frame raw;
+  direct->read_frame(50, raw);
+  double fitted = mol::rmsd_no_fit(aligned->positions, ref.positions, {});
+  EXPECT_NEAR(fitted, mol::kabsch_fit(raw.positions, ref.positions, {}).rmsd, 1e-4);
+  EXPECT_LT(fitted, mol::rmsd_no_fit(raw.positions, ref.positions, {}));
+  EXPECT_TRUE(source.worker_status().ok());
+}
+
+TEST(FrameSource, AnyFrameWithin20msAfterIndexBuilt) {
+  io::TrajectoryOpenOptions o;
+  o.cache_dir = test::out_dir("mol_traj_index");
+  mol::FrameSource source(io::open_trajectory(test::shared_data("mol/traj/tem1/tem1_water_40ps.xtc"), 0, o));
+  double worst_ms = 0;
+  for (std::size_t i : {199u, 3u, 150u, 77u, 0u, 120u, 42u}) {
+    auto t0 = std::chrono::steady_clock::now();
+    auto f = source.request(i);
+    worst_ms = std::max(worst_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ASSERT_EQ(f->index, i);
+  }
+  EXPECT_LT(worst_ms, 20.0);
+}
+
+}  // namespace
+}  // namespace tessera
