@@ -1,4 +1,9 @@
+#extension GL_ARB_conservative_depth : enable
 #include "common/lighting.glsl"
+
+#ifdef GL_ARB_conservative_depth
+layout(depth_greater) out float gl_FragDepth;
+#endif
 
 flat in vec4 v_sphere;
 flat in vec4 v_color;

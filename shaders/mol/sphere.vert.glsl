@@ -20,7 +20,7 @@ void main() {
   v_sphere = vec4(c, r);
   v_color = a_color;
   if (u_orthographic != 0) {
-    vec3 p = c + vec3(corner * r, r);
+    vec3 p = c + vec3(corner * r, r);  // near face of the bounding box: depth_greater holds
     v_ray_origin = vec3(p.xy, 0.0);
     v_ray_dir = vec3(0.0, 0.0, -1.0);
     gl_Position = u_proj * vec4(p, 1.0);
@@ -34,8 +34,11 @@ void main() {
   vec3 w = c / d;
   vec3 u = normalize(cross(w, abs(w.y) < 0.99 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
   vec3 v = cross(u, w);
-  float s = r * d / sqrt(d * d - r * r);  // radius of the tangent cone's section at the centre
-  vec3 p = c + (corner.x * u + corner.y * v) * s;
+  // The proxy sits on the sphere's near tangent plane, sized to the tangent cone's section there,
+  // so the true depth is never nearer than the proxy's: the fragment shader declares
+  // depth_greater and the hardware may reject hidden spheres before shading them.
+  float s = r * (d - r) / sqrt(d * d - r * r);
+  vec3 p = c - w * r + (corner.x * u + corner.y * v) * s;
   v_ray_origin = vec3(0.0);
   v_ray_dir = p;
   gl_Position = u_proj * vec4(p, 1.0);

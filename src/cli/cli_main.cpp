@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "commands.hpp"
@@ -54,6 +55,11 @@ int run(int argc, char** argv) {
     return 1;
   }
   if (app.get_subcommands().empty()) {
+    for (const auto& f : open_files)
+      if (!std::filesystem::exists(f)) {
+        std::fprintf(stderr, "tessera: error: \"%s\" is neither a subcommand nor an existing file (see tessera --help)\n", f.c_str());
+        return 2;
+      }
     try {
       return app::run_gui({.files = {open_files.begin(), open_files.end()}, .backend = gl,
                            .max_frames = frames, .screenshot = screenshot});

@@ -40,7 +40,10 @@ void drop_callback(GLFWwindow*, int count, const char** paths) {
 // Viewport: renders the workbench into an offscreen framebuffer shown as an ImGui image, so the
 // GUI frame and `tessera render` share Workbench::render exactly.
 void draw_viewport(Workbench& wb, const render::Renderer& renderer, render::Framebuffer& fb) {
-  ImGui::SetNextWindowSize(ImVec2(900, 640), ImGuiCond_FirstUseEver);
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float top = ImGui::GetFrameHeight(), bottom = ImGui::GetFrameHeight() + 6 + 160;
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + 320, vp->Pos.y + top), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(vp->Size.x - 320, vp->Size.y - top - bottom), ImGuiCond_FirstUseEver);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
   ImGui::Begin("Viewport");
   ImVec2 size = ImGui::GetContentRegionAvail();

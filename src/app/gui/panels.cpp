@@ -160,7 +160,12 @@ void molecule_tree(Workbench& wb, MoleculeDocument& d) {
 
 }  // namespace
 
+// Default layout: tree on the left, log along the bottom, viewport in the rest (see gui_main).
 void draw_workspace_panel(Workbench& wb, GuiState& gui) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float top = ImGui::GetFrameHeight(), bottom = ImGui::GetFrameHeight() + 6;
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + top), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(320, vp->Size.y - top - bottom), ImGuiCond_FirstUseEver);
   ImGui::Begin("Workspace");
   int active = wb.active_kind() == WorkspaceKind::fe ? 0 : 1;
   if (ImGui::RadioButton("FE", active == 0)) wb.set_active(WorkspaceKind::fe);
@@ -193,6 +198,10 @@ void draw_workspace_panel(Workbench& wb, GuiState& gui) {
 
 void draw_log_panel(Workbench& wb, GuiState& gui) {
   if (!gui.show_log) return;
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float bottom = ImGui::GetFrameHeight() + 6;
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + 320, vp->Pos.y + vp->Size.y - bottom - 160), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(vp->Size.x - 320, 160), ImGuiCond_FirstUseEver);
   ImGui::Begin("Log", &gui.show_log);
   if (ImGui::SmallButton("Clear")) wb.log.clear();
   ImGui::BeginChild("entries");
