@@ -1,5 +1,52 @@
+// tessera fe convert IN OUT: any FE deck or mesh format to any other (by extension).
+#include <iostream>
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
+#include "tessera/fe/topology.hpp"
+#include "tessera/io/fe.hpp"
 
 namespace tessera::cli {
-void register_fe_convert(CLI::App&, CommandContext&) {}
+
+void register_fe_convert(CLI::App& fe, CommandContext& ctx) {
+  auto* cmd = fe.add_subcommand("convert", "Convert an FE deck or mesh (Nastran, LS-DYNA, Abaqus, OBJ, OFF, PLY, STL)");
+  struct Opts {
+    std::string in, out, format;
+    bool json = false;
+  };
+  auto opts = std::make_shared<Opts>();
+  cmd->add_option("input", opts->in, "input deck or mesh")->required();
+  cmd->add_option("output", opts->out, "output file; format from its extension")->required();
+  cmd->add_option("--to", opts->format, "output format: nastran, lsdyna, abaqus, obj, off, ply, stl (default: by extension)");
+  cmd->add_flag("--json", opts->json, "print a JSON summary on stdout");
+  cmd->callback([opts, &ctx] {
+    io::FeFormat to = io::FeFormat::unknown;
+    if (!opts->format.empty()) {
+      for (auto f : {io::FeFormat::nastran, io::FeFormat::lsdyna, io::FeFormat::abaqus, io::FeFormat::obj, io::FeFormat::off,
+                     io::FeFormat::ply, io::FeFormat::stl})
+        if (opts->format == io::to_string(f)) to = f;
+      if (to == io::FeFormat::unknown) {
+        std::cerr << "fe convert: unknown format \"" << opts->format << "\"\n";
+        ctx.exit_code = 2;
+        return;
+      }
+    } else if (io::fe_format_from_extension(opts->out) == io::FeFormat::unknown) {
+      std::cerr << "fe convert: cannot tell the output format from \"" << opts->out << "\" (use --to)\n";
+      ctx.exit_code = 2;
+      return;
+    }
+    const fe::FeModel model = io::read_fe_model(opts->in);
+    io::write_fe_model(model, opts->out, to);
+    if (opts->json) {
+      nlohmann::json j{{"input", opts->in}, {"output", opts->out}, {"nodes", model.node_count()},
+                       {"shells", model.shell_count()}, {"parts", model.part_count()}};
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::cout << model.node_count() << " nodes, " << model.shell_count() << " shells, " << model.part_count() << " parts -> "
+                << opts->out << "\n";
+    }
+    ctx.exit_code = 0;
+  });
+}
+
 }  // namespace tessera::cli

@@ -79,6 +79,8 @@ class FeModel {
   // ---- parts ----
   std::size_t part_count() const { return parts_.size(); }
   const Part& part(std::size_t p) const { return parts_[p]; }
+  /// Editable part (name, thickness); an existing property card is still written back as read.
+  Part& part(std::size_t p) { return parts_[p]; }
   std::int32_t find_part(std::int64_t id) const;  // index of a PID, -1 if absent
   std::vector<std::int32_t> part_shells(std::int32_t part) const;
 

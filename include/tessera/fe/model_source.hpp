@@ -21,6 +21,7 @@ struct SourceRecord {
   std::uint32_t length = 0;  // bytes, including the trailing newline(s) and continuation lines
   RecordKind kind = RecordKind::verbatim;
   std::int32_t entity = -1;  // node or shell index at read time, -1 for verbatim
+  std::uint8_t style = 0;    // layout of the line for regeneration (LS-DYNA: 0 I8, 1 I10 '%', 2 long '+', 3 comma)
 };
 
 /// The whole deck as read (INCLUDEd files inlined in place of the INCLUDE statement) and the
