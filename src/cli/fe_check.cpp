@@ -1,5 +1,130 @@
+// tessera fe check DECK [--profile FILE] [--json] [--histograms]: element quality report (thesis
+// §2.1.2) and model topology; exit 3 when a hard limit is violated so it can gate a pipeline.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
 #include "commands.hpp"
+#include "tessera/core/status.hpp"
+#include "tessera/fe/quality.hpp"
+#include "tessera/fe/quality_json.hpp"
+#include "tessera/fe/quality_report.hpp"
+#include "tessera/fe/topology.hpp"
+#include "tessera/io/fe.hpp"
 
 namespace tessera::cli {
-void register_fe_check(CLI::App&, CommandContext&) {}
+
+namespace {
+
+struct CheckArgs {
+  std::string deck, profile;
+  bool json = false, histograms = false;
+};
+
+std::string limits_text(const fe::MetricLimits& l) {
+  char buf[96];
+  std::string s;
+  auto add = [&](const char* what, const std::optional<double>& v) {
+    if (!v) return;
+    std::snprintf(buf, sizeof buf, "%s%s %g", s.empty() ? "" : ", ", what, *v);
+    s += buf;
+  };
+  add("hard >=", l.hard_min);
+  add("hard <=", l.hard_max);
+  add("target >=", l.target_min);
+  add("target <=", l.target_max);
+  return s.empty() ? "-" : s;
+}
+
+void print_text(const fe::FeModel& model, const fe::TopologyResult& topo, const fe::QualityReport& rep,
+                const CheckArgs& args) {
+  std::printf("%s\n", args.deck.c_str());
+  std::printf("  nodes %zu, shells %d (%d quads, %d trias), parts %zu\n", model.node_count(), rep.shells, rep.quads,
+              rep.trias, model.part_count());
+  std::printf("  components %d, boundary loops %d, non-manifold edges %d, coincident nodes %d\n", topo.components,
+              topo.boundary_loops, topo.nonmanifold_edges, topo.coincident_nodes);
+  std::printf("  profile \"%s\": %d elements violate a hard limit, %d miss a target\n\n", rep.profile.name.c_str(),
+              rep.hard_failing_elements, rep.target_failing_elements);
+  std::printf("  %-16s %9s %9s %12s %10s  %s\n", "criterion", "failing", "!target", "worst", "element", "limits");
+  for (fe::Metric m : fe::all_metrics) {
+    const fe::CriterionStats& s = rep.criteria[int(m)];
+    const long long id = s.worst_shell >= 0 ? (long long)model.shell_id(std::size_t(s.worst_shell)) : 0;
+    std::printf("  %-16s %9d %9d %12.6g %10lld  %s\n", fe::metric_name(m), s.hard_failing, s.target_failing, s.worst,
+                id, limits_text(rep.profile[m]).c_str());
+  }
+  std::printf("\n  %-8s %-24s %7s %7s %9s %9s %9s %9s\n", "part", "name", "shells", "failing", "min_ang", "max_ang",
+              "warp", "aspect");
+  for (const fe::PartQuality& p : rep.parts) {
+    if (p.shells == 0) continue;
+    auto w = [&](fe::Metric m) { return p.criteria[int(m)].worst; };
+    std::printf("  %-8lld %-24.24s %7d %7d %9.3f %9.3f %9.3f %9.4f\n", (long long)p.part_id, p.name.c_str(), p.shells,
+                p.hard_failing_elements, w(fe::Metric::min_angle), w(fe::Metric::max_angle), w(fe::Metric::warping),
+                w(fe::Metric::aspect));
+  }
+  if (!args.histograms) return;
+  for (fe::Metric m : fe::all_metrics) {
+    const fe::CriterionStats& s = rep.criteria[int(m)];
+    const fe::Histogram& h = s.histogram;
+    std::printf("\n  %s histogram (%d elements, bins of %g %s):\n", fe::metric_name(m), s.count, h.bin_width(),
+                fe::metric_unit(m));
+    if (h.below) std::printf("    %10s < %-9g %8d\n", "", h.lo, h.below);
+    for (std::size_t i = 0; i < h.counts.size(); ++i)
+      std::printf("    %10g .. %-9g %8d\n", h.lo + double(i) * h.bin_width(), h.lo + double(i + 1) * h.bin_width(),
+                  h.counts[i]);
+    if (h.above) std::printf("    %10s > %-9g %8d\n", "", h.hi, h.above);
+  }
+}
+
+nlohmann::json make_json(const fe::FeModel& model, const fe::TopologyResult& topo, const fe::QualityReport& rep,
+                         const CheckArgs& args) {
+  nlohmann::json j = fe::to_json(rep);
+  nlohmann::json worst_element;
+  for (fe::Metric m : fe::all_metrics) {
+    const std::int32_t s = rep.criteria[int(m)].worst_shell;
+    worst_element[fe::metric_name(m)] = s >= 0 ? nlohmann::json(model.shell_id(std::size_t(s))) : nlohmann::json();
+  }
+  j["file"] = args.deck;
+  j["nodes"] = model.node_count();
+  j["parts"] = model.part_count();
+  j["components"] = topo.components;
+  j["boundary_loops"] = topo.boundary_loops;
+  j["nonmanifold_edges"] = topo.nonmanifold_edges;
+  j["coincident_nodes"] = topo.coincident_nodes;
+  j["worst_element"] = worst_element;
+  j["hard_violation"] = rep.hard_violation();
+  return j;
+}
+
+}  // namespace
+
+void register_fe_check(CLI::App& fe, CommandContext& ctx) {
+  auto args = std::make_shared<CheckArgs>();
+  auto* cmd = fe.add_subcommand("check", "Element quality report (thesis limits by default); exit 3 on a hard violation");
+  cmd->add_option("deck", args->deck, "FE deck or mesh (.bdf .dat .k .inp .obj .off ...)")->required();
+  cmd->add_option("--profile", args->profile, "Threshold profile (JSON, see docs/quality.md)");
+  cmd->add_flag("--json", args->json, "Print one JSON object instead of the text report");
+  cmd->add_flag("--histograms", args->histograms, "Also print the histogram of every criterion (text report)");
+  cmd->callback([args, &ctx] {
+    try {
+      fe::QualityParams params;
+      if (!args->profile.empty()) params.profile = fe::load_quality_profile(args->profile);
+      const fe::FeModel model = io::read_fe_model(args->deck);
+      const fe::QualityResult quality = fe::compute_quality(model, params);
+      const fe::QualityReport report = fe::build_quality_report(model, quality);
+      fe::TopologyParams tp;
+      tp.collect_loops = false;
+      const fe::TopologyResult topo = fe::analyze_topology(model, tp);
+      if (args->json) std::cout << make_json(model, topo, report, *args).dump(2) << "\n";
+      else print_text(model, topo, report, *args);
+      ctx.exit_code = report.hard_violation() ? 3 : 0;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "tessera: error: %s\n", e.what());
+      ctx.exit_code = 1;
+    }
+  });
+}
+
 }  // namespace tessera::cli

@@ -1,0 +1,231 @@
+// Whole-model quality: typed arrays, flags, report, warp highlight data, profiles and colours on
+// small models built in code.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tessera/fe/quality.hpp"
+#include "tessera/fe/quality_colors.hpp"
+#include "tessera/fe/quality_json.hpp"
+#include "tessera/fe/quality_report.hpp"
+#include "tessera/fe/quality_warp.hpp"
+#include "test_paths.hpp"
+
+using namespace tessera;
+using namespace tessera::fe;
+
+namespace {
+
+// Part 1: a flat unit square and a square with corner 3 lifted by `lift`; part 2: one sliver triangle.
+FeModel small_model(double lift) {
+  FeModel m;
+  const int p1 = m.push_part({.id = 1, .name = "flat"});
+  const int p2 = m.push_part({.id = 2, .name = "sliver"});
+  const glm::dvec3 pts[] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 0, 0}, {2, 1, lift}, {3, 0, 0}, {3, 0.05, 0}};
+  for (int i = 0; i < 8; ++i) m.push_node(i + 1, pts[i]);
+  m.push_shell(10, p1, {0, 1, 2, 3}, "CQUAD4");
+  m.push_shell(11, p1, {1, 4, 5, 2}, "CQUAD4");
+  m.push_shell(12, p2, {4, 6, 7, -1}, "CTRIA3");
+  return m;
+}
+
+}  // namespace
+
+TEST(ModelQuality, ArraysMatchPerElementFunctions) {
+  const FeModel m = small_model(1.0);
+  const QualityResult r = compute_quality(m);
+  ASSERT_TRUE(r.status.ok());
+  ASSERT_EQ(r.field.size(), 3u);
+  EXPECT_EQ(r.quads, 2);
+  EXPECT_EQ(r.trias, 1);
+  for (std::size_t s = 0; s < 3; ++s) {
+    const ElementQuality q = shell_quality(m, s);
+    for (Metric k : all_metrics) {
+      const double a = r.field[k][s], b = q.value(k);
+      EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << metric_name(k) << " shell " << s;
+    }
+  }
+  // Lifted square: warping 60 deg (> 45 hard); sliver: min angle ~2.9 deg (< 10 hard).
+  EXPECT_NEAR(r.field[Metric::warping][1], 60.0, 1e-10);
+  EXPECT_TRUE(r.field.hard_fail[1] & metric_bit(Metric::warping));
+  EXPECT_TRUE(r.field.hard_fail[2] & metric_bit(Metric::min_angle));
+  EXPECT_EQ(r.field.hard_fail[0], 0);
+  EXPECT_EQ(r.hard_failing[int(Metric::warping)], 1);
+  EXPECT_EQ(r.hard_failing_elements, 2);
+}
+
+TEST(ModelQuality, ReportCountsWorstAndHistogramsPerPart) {
+  const FeModel m = small_model(0.2);  // warping acos(1/1.04) = 15.9 deg: beyond target, within hard
+  const QualityResult r = compute_quality(m);
+  const QualityReport rep = build_quality_report(m, r);
+  EXPECT_EQ(rep.shells, 3);
+  const CriterionStats& w = rep.criteria[int(Metric::warping)];
+  EXPECT_EQ(w.count, 3);
+  EXPECT_EQ(w.hard_failing, 0);
+  EXPECT_EQ(w.target_failing, 1);
+  EXPECT_NEAR(w.worst, std::acos(1 / 1.04) * 180 / M_PI, 1e-10);
+  EXPECT_EQ(w.worst_shell, 1);
+  EXPECT_EQ(w.histogram.counts[0], 2);  // 0 deg twice (flat quad, triangle) in [0, 5)
+  EXPECT_EQ(w.histogram.counts[3], 1);  // 15.9 deg in [15, 20)
+  int total = w.histogram.below + w.histogram.above;
+  for (int c : w.histogram.counts) total += c;
+  EXPECT_EQ(total, w.count);
+  EXPECT_EQ(rep.criteria[int(Metric::skew)].count, 2);  // not applicable to the triangle
+  ASSERT_EQ(rep.parts.size(), 2u);
+  EXPECT_EQ(rep.parts[0].shells, 2);
+  EXPECT_EQ(rep.parts[1].trias, 1);
+  EXPECT_EQ(rep.parts[1].criteria[int(Metric::min_angle)].hard_failing, 1);
+  EXPECT_EQ(rep.parts[0].criteria[int(Metric::min_angle)].hard_failing, 0);
+  EXPECT_EQ(rep.parts[0].criteria[int(Metric::min_angle)].worst, r.field[Metric::min_angle][1]);  // lifted quad
+  EXPECT_LT(r.field[Metric::min_angle][1], 90.0);
+  EXPECT_TRUE(rep.hard_violation());
+}
+
+TEST(ModelQuality, ApplyProfileRecountsWithoutRecomputing) {
+  const FeModel m = small_model(1.0);
+  QualityResult r = compute_quality(m);
+  QualityProfile lax = QualityProfile::thesis();
+  lax[Metric::warping].hard_max = 70.0;
+  lax[Metric::min_angle].hard_min = 1.0;
+  apply_profile(r, lax);
+  EXPECT_EQ(r.hard_failing_elements, 1);  // the sliver's aspect and distortion still fail
+  EXPECT_EQ(r.hard_failing[int(Metric::warping)], 0);
+  EXPECT_EQ(r.target_failing[int(Metric::warping)], 1);
+  EXPECT_EQ(r.profile, lax);
+}
+
+TEST(ModelQuality, CancelledComputationReportsCancelled) {
+  const FeModel m = small_model(0);
+  Progress p;
+  p.cancel();
+  EXPECT_EQ(compute_quality(m, {}, p).status.code, StatusCode::cancelled);
+}
+
+TEST(WarpHighlight, ThickDiagonalIsTheMoreWarpedSplitAndColoursFollowLimits) {
+  const FeModel m = small_model(1.0);
+  const auto hl = warp_highlights(m, WarpHighlightParams::from_profile(QualityProfile::thesis()));
+  ASSERT_EQ(hl.size(), 1u);  // the flat quad is not warped, triangles never are
+  const WarpHighlight& h = hl[0];
+  EXPECT_EQ(h.shell, 1);
+  // Corners 1 4 5 2 with node 5 (corner 2) lifted: the split along the diagonal through the lifted
+  // corner, 1-5, gives 60 deg, the split along 4-2 gives 54.7 deg.
+  EXPECT_EQ(h.thick.nodes, (std::array<std::int32_t, 2>{1, 5}));
+  EXPECT_EQ(h.thin.nodes, (std::array<std::int32_t, 2>{4, 2}));
+  EXPECT_NEAR(h.thick.warping_deg, 60.0, 1e-10);
+  EXPECT_NEAR(h.thin.warping_deg, std::acos(1 / std::sqrt(3.0)) * 180 / M_PI, 1e-10);
+  EXPECT_EQ(h.severity(), WarpSeverity::beyond_limit);                   // red
+  EXPECT_EQ(h.thin.severity, WarpSeverity::beyond_limit);
+  WarpHighlightParams lax{.warped_above_deg = 15, .hard_limit_deg = 58};
+  const auto hl2 = warp_highlights(m, lax);
+  ASSERT_EQ(hl2.size(), 1u);
+  EXPECT_EQ(hl2[0].thick.severity, WarpSeverity::beyond_limit);
+  EXPECT_EQ(hl2[0].thin.severity, WarpSeverity::within_limit);  // yellow
+  EXPECT_TRUE(warp_highlights(m, {.warped_above_deg = 61, .hard_limit_deg = 90}).empty());
+}
+
+TEST(QualityProfile, ThesisDefaults) {
+  const QualityProfile p = QualityProfile::thesis();
+  EXPECT_EQ(p[Metric::distortion].hard_min, 0.4);
+  EXPECT_EQ(p[Metric::aspect].hard_min, 0.5);
+  EXPECT_EQ(p[Metric::min_angle].hard_min, 10.0);
+  EXPECT_EQ(p[Metric::min_angle].target_min, 40.0);
+  EXPECT_EQ(p[Metric::max_angle].target_max, 140.0);
+  EXPECT_EQ(p[Metric::warping].hard_max, 45.0);
+  EXPECT_EQ(p[Metric::warping].target_max, 15.0);
+  EXPECT_EQ(check_limits(p[Metric::warping], 45.0), LimitCheck::outside_target);  // the limit itself is allowed
+  EXPECT_EQ(check_limits(p[Metric::warping], 45.01), LimitCheck::beyond_hard);
+  EXPECT_EQ(check_limits(p[Metric::warping], 15.0), LimitCheck::ok);
+  EXPECT_EQ(check_limits(p[Metric::skew], std::nan("")), LimitCheck::ok);
+}
+
+TEST(QualityProfile, JsonRoundTripAndFile) {
+  QualityProfile p = QualityProfile::thesis();
+  p.name = "strict";
+  p[Metric::warping].hard_max = 10.0;
+  p[Metric::taper] = {};
+  EXPECT_EQ(quality_profile_from_json(to_json(p)), p);
+  const auto path = test::out_dir("fe_quality") / "strict.json";
+  save_quality_profile(p, path);
+  EXPECT_EQ(load_quality_profile(path), p);
+}
+
+TEST(QualityProfile, PartialJsonOverridesTheThesisBase) {
+  const QualityProfile p = quality_profile_from_json(
+      nlohmann::json::parse(R"({"name":"w30","limits":{"warping":{"hard_max":30}}})"));
+  EXPECT_EQ(p.name, "w30");
+  EXPECT_EQ(p[Metric::warping].hard_max, 30.0);
+  EXPECT_FALSE(p[Metric::warping].target_max.has_value());  // a listed metric is replaced whole
+  EXPECT_EQ(p[Metric::min_angle], QualityProfile::thesis()[Metric::min_angle]);
+  const QualityProfile none = quality_profile_from_json(nlohmann::json::parse(R"({"base":"none"})"));
+  EXPECT_EQ(none[Metric::min_angle], MetricLimits{});
+}
+
+TEST(QualityProfile, BadJsonIsRejectedWithWhereAndWhat) {
+  auto err = [](const char* text) {
+    try {
+      quality_profile_from_json(nlohmann::json::parse(text), "p.json");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(err(R"({"limits":{"warpage":{}}})").find("unknown metric \"warpage\""), std::string::npos);
+  EXPECT_NE(err(R"({"limits":{"warping":{"max":3}}})").find("unknown bound \"max\""), std::string::npos);
+  EXPECT_NE(err(R"({"limits":{"warping":{"hard_max":"x"}}})").find("expected a number"), std::string::npos);
+  EXPECT_NE(err(R"({"base":"ansa"})").find("\"base\""), std::string::npos);
+  EXPECT_NE(err(R"([1])").find("p.json"), std::string::npos);
+  const auto path = test::out_dir("fe_quality") / "broken.json";
+  io::write_file_atomic(path, "{\n  \"name\": \"x\",\n  \"limits\": {,}\n}\n");
+  try {
+    load_quality_profile(path);
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.where().line, 3);
+  }
+}
+
+TEST(QualityColors, RampEndsNaNAndFailingOverride) {
+  const std::vector<double> v{0.0, 1.0, 0.5, std::nan(""), -5.0, 7.0, 0.25};
+  QualityColorParams p;  // viridis over [0, 1]
+  std::vector<std::uint16_t> flags(v.size(), 0);
+  flags[6] = metric_bit(Metric::warping);
+  p.hard_fail = flags.data();
+  p.fail_mask = metric_bit(Metric::warping);
+  const std::vector<Rgba> c = quality_colors(v, p);
+  EXPECT_EQ(c[0], pack_rgbaf(0.2670f, 0.0049f, 0.3294f));  // viridis(0), matplotlib
+  EXPECT_EQ(c[1], pack_rgbaf(0.9932f, 0.9062f, 0.1439f));  // viridis(1)
+  const Rgba mid = ramp_color(ColorRamp::viridis, 0.5);  // through the 256-entry table: within 1 step
+  EXPECT_LE(std::abs(int(green(c[2])) - int(green(mid))), 1);
+  EXPECT_LE(std::abs(int(blue(c[2])) - int(blue(mid))), 1);
+  EXPECT_EQ(c[3], p.not_applicable);
+  EXPECT_EQ(c[4], c[0]);  // clamped
+  EXPECT_EQ(c[5], c[1]);
+  EXPECT_EQ(c[6], p.fail_color);
+  // Reversed range: warping 45 -> 0 puts 0 deg at the bright end.
+  const QualityColorParams w = default_color_params(Metric::warping);
+  EXPECT_EQ(quality_colors(std::vector<double>{0.0}, w)[0], c[1]);
+  // Viridis lightness rises monotonically (perceptual ramp).
+  double last = -1;
+  for (int i = 0; i <= 32; ++i) {
+    const Rgba x = ramp_color(ColorRamp::viridis, i / 32.0);
+    const double lum = 0.2126 * red(x) + 0.7152 * green(x) + 0.0722 * blue(x);
+    EXPECT_GT(lum, last);
+    last = lum;
+  }
+}
+
+TEST(QualityColors, LegendTicksAreNiceAndInsideTheRange) {
+  const Legend l = make_legend(default_color_params(Metric::warping), "warping [deg]");
+  ASSERT_GE(l.ticks.size(), 3u);
+  EXPECT_EQ(l.ticks.front().value, 0.0);
+  EXPECT_EQ(l.ticks.front().label, "0");
+  EXPECT_EQ(l.ticks.back().value, 40.0);
+  EXPECT_DOUBLE_EQ(l.ticks.front().position, 1.0);  // 0 deg is the hi end of 45 -> 0
+  for (const LegendTick& t : l.ticks) {
+    EXPECT_EQ(std::fmod(t.value, 10.0), 0.0);
+    EXPECT_EQ(t.color, ramp_color(l.ramp, t.position));
+  }
+  const Legend r = make_legend({.lo = 0, .hi = 1}, "aspect");
+  EXPECT_EQ(r.ticks[1].label, "0.2");
+  EXPECT_EQ(r.ticks.size(), 6u);
+}
