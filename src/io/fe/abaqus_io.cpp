@@ -97,7 +97,7 @@ fe::FeModel read_abaqus(DeckText deck) {
   bool generate = false, section_pending = false;
   std::string section_elset;
   std::vector<std::string_view> f;
-  std::string joined;
+  std::int64_t tagged_pid = 0;
 
   std::size_t pos = 0;
   while (pos < t.size()) {
@@ -116,10 +116,17 @@ fe::FeModel read_abaqus(DeckText deck) {
     }
     pos = next;
     const std::string_view tl = trim(l);
-    if (tl.empty() || tl.starts_with("**")) { add(begin, next, fe::RecordKind::verbatim, -1); continue; }
+    if (tl.empty() || tl.starts_with("**")) {
+      // Our own writer notes the PID of each part so it survives a trip through Abaqus.
+      if (tl.starts_with("** tessera part id=")) parse_int(tl.substr(19), tagged_pid);
+      add(begin, next, fe::RecordKind::verbatim, -1);
+      continue;
+    }
     if (tl[0] == '*') {
       add(begin, next, fe::RecordKind::verbatim, -1);
       const std::string kw = keyword(tl, params);
+      const std::int64_t pid_tag = tagged_pid;
+      tagged_pid = 0;
       block = Block::ignore;
       if (kw == "*NODE") block = Block::node;
       else if (kw == "*ELEMENT") {
@@ -131,7 +138,7 @@ fe::FeModel read_abaqus(DeckText deck) {
           auto it = part_of_name.find(upper(name));
           if (it == part_of_name.end()) {
             fe::Part p;
-            p.id = std::int64_t(model.part_count()) + 1;
+            p.id = pid_tag > 0 && model.find_part(pid_tag) < 0 ? pid_tag : model.max_part_id() + 1;
             p.name = name;
             p.property = "*ELEMENT";
             it = part_of_name.emplace(upper(name), model.push_part(std::move(p))).first;
@@ -277,6 +284,7 @@ void shell_block(std::string& out, const fe::FeModel& m, bool only_new) {
         if (std::size_t(m.shell_part(s)) != p || m.shell_corner_count(s) != nc || (only_new && m.shell_origin(s) >= 0)) continue;
         if (!header) {
           const auto& part = m.part(p);
+          out += "** tessera part id=" + std::to_string(part.id) + "\n";
           out += std::string("*ELEMENT, TYPE=") + (nc == 3 ? "S3R" : "S4R") + ", ELSET=" +
                  (part.name.empty() ? "PART_" + std::to_string(part.id) : part.name) + "\n";
           header = true;

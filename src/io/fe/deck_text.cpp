@@ -87,7 +87,6 @@ DeckText make_deck_text(std::string text, const std::filesystem::path& name, Inc
   } else {
     splice(out, text, name, matcher, 0);
   }
-  if (!out.text.empty() && out.text.back() != '\n') out.text.push_back('\n');
   return out;
 }
 
