@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,8 +23,10 @@ struct InfoArgs {
 };
 
 struct SelectArgs {
-  std::string file, selection;
+  std::string file;
+  std::vector<std::string> selections;  // one, or several evaluated on one read of the file
   bool json = false;
+  bool dump = false;  // with --json: per-atom fields of the selected atoms (oracle tests)
 };
 
 // Frames: the trajectory's when one is given, else the models of a multi-model file.
@@ -76,24 +79,64 @@ void run_info(const InfoArgs& a, CommandContext& ctx) {
   ctx.exit_code = 0;
 }
 
+nlohmann::json select_json(const mol::Molecule& m, const std::string& text, const std::vector<std::uint32_t>& idx,
+                           bool dump);
+
 void run_select(const SelectArgs& a, CommandContext& ctx) {
-  mol::Selection sel(a.selection);  // parse first: a syntax error needs no file
+  std::vector<mol::Selection> sels;
+  for (const auto& t : a.selections) sels.emplace_back(t);  // parse first: a syntax error needs no file
   io::StructureReadParams params;
   params.compute_secondary = false;
   params.detect_bonds = false;
   const mol::Molecule m = io::read_structure(a.file, params);
-  const auto idx = sel.evaluate(m);
+  if (sels.size() > 1) {
+    nlohmann::json results = nlohmann::json::array();
+    for (std::size_t k = 0; k < sels.size(); ++k) {
+      const auto idx = sels[k].evaluate(m);
+      if (a.json) results.push_back(select_json(m, a.selections[k], idx, a.dump));
+      else std::printf("%zu\t%s\n", idx.size(), a.selections[k].c_str());
+    }
+    if (a.json) std::cout << nlohmann::json{{"results", results}}.dump() << "\n";
+    ctx.exit_code = 0;
+    return;
+  }
+  const auto idx = sels[0].evaluate(m);
   if (a.json) {
-    nlohmann::json j;
-    j["selection"] = a.selection;
-    j["count"] = idx.size();
-    j["indices"] = idx;
-    std::cout << j.dump() << "\n";
+    std::cout << select_json(m, a.selections[0], idx, a.dump).dump() << "\n";
   } else {
     std::printf("%zu atoms\n", idx.size());
     for (std::size_t k = 0; k < idx.size(); ++k) std::printf("%u%c", idx[k], (k + 1) % 16 == 0 || k + 1 == idx.size() ? '\n' : ' ');
   }
   ctx.exit_code = 0;
+}
+
+nlohmann::json select_json(const mol::Molecule& m, const std::string& text, const std::vector<std::uint32_t>& idx,
+                           bool dump) {
+  {
+    nlohmann::json j;
+    j["selection"] = text;
+    j["count"] = idx.size();
+    j["indices"] = idx;
+    if (dump) {
+      nlohmann::json pos = nlohmann::json::array(), name = nlohmann::json::array(), resname = nlohmann::json::array(),
+                     resid = nlohmann::json::array(), charge = nlohmann::json::array(), mass = nlohmann::json::array(),
+                     radius = nlohmann::json::array(), element = nlohmann::json::array();
+      for (auto i : idx) {
+        pos.push_back({m.positions[i].x, m.positions[i].y, m.positions[i].z});
+        name.push_back(m.name[i]);
+        resname.push_back(m.resname(i));
+        resid.push_back(m.resid(i));
+        charge.push_back(m.charge[i]);
+        mass.push_back(m.mass[i]);
+        radius.push_back(m.radius[i]);
+        element.push_back(m.element[i]);
+      }
+      j["positions"] = pos; j["names"] = name; j["resnames"] = resname; j["resids"] = resid;
+      j["charges"] = charge; j["masses"] = mass; j["radii"] = radius; j["elements"] = element;
+      j["has_coordinates"] = m.has_coordinates;
+    }
+    return j;
+  }
 }
 
 }  // namespace
@@ -109,8 +152,11 @@ void register_mol_structure(CLI::App& mol, CommandContext& ctx) {
   auto sel_args = std::make_shared<SelectArgs>();
   auto* sel = mol.add_subcommand("select", "Evaluate an atom selection (VMD-style), print count and indices");
   sel->add_option("file", sel_args->file, "Structure file")->required();
-  sel->add_option("selection", sel_args->selection, "Selection text, e.g. \"protein and within 5 of resname HEM\"")->required();
+  sel->add_option("selection", sel_args->selections,
+                  "Selection text, e.g. \"protein and within 5 of resname HEM\"; several give {\"results\": [...]}")
+      ->required();
   sel->add_flag("--json", sel_args->json, "Print JSON");
+  sel->add_flag("--dump", sel_args->dump, "With --json: also print positions, names, residues, charges, masses, radii");
   sel->callback([sel_args, &ctx] { run_select(*sel_args, ctx); });
 }
 
