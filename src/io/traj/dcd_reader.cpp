@@ -5,6 +5,7 @@
 // index is arithmetic; only a short last frame is damage.
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 #include "io/traj/readers.hpp"
@@ -49,16 +50,31 @@ class DcdReader final : public mol::TrajectoryReader {
     for (int axis = 0; axis < 3; ++axis) {
       const unsigned char* q = record(p, 4 * n, i, off) - 4 * n - marker_;
       p = q + 4 * n + marker_;
-      if (n == natoms_) {
-        for (std::size_t a = 0; a < n; ++a) out.positions[a][axis] = f32(q + 4 * a);
-      } else {
-        for (std::size_t a = 0; a < n; ++a) out.positions[free_[a]][axis] = f32(q + 4 * a);
-      }
+      scatter(q, n, axis, n == natoms_ ? nullptr : free_.data(), out.positions.data());
     }
     if (i == 0 && nfixed_ != 0) first_positions_ = out.positions;
   }
 
  private:
+  // One coordinate record into one axis of the positions; byte order fixed per loop so the
+  // compiler vectorises it.
+  void scatter(const unsigned char* q, std::size_t n, int axis, const std::size_t* index, glm::vec3* pos) const {
+    float* base = &pos[0].x + axis;
+    auto loop = [&](auto swap, auto indexed) {
+      for (std::size_t a = 0; a < n; ++a) {
+        std::uint32_t v;
+        std::memcpy(&v, q + 4 * a, 4);
+        if constexpr (decltype(swap)::value) v = __builtin_bswap32(v);
+        float f;
+        std::memcpy(&f, &v, 4);
+        if constexpr (decltype(indexed)::value) base[3 * index[a]] = f;
+        else base[3 * a] = f;
+      }
+    };
+    if (swap_) index ? loop(std::true_type{}, std::true_type{}) : loop(std::true_type{}, std::false_type{});
+    else index ? loop(std::false_type{}, std::true_type{}) : loop(std::false_type{}, std::false_type{});
+  }
+
   // Checks the record at p (leading marker, payload of `len` bytes, trailing marker) and returns
   // the pointer past it.
   const unsigned char* record(const unsigned char* p, std::size_t len, std::size_t frame, std::uint64_t off) {

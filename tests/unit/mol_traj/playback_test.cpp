@@ -1,6 +1,7 @@
 // Frame index cache, FrameSource (LRU + prefetch thread), random access and O(atoms) memory.
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -105,6 +106,28 @@ TEST(FrameSource, AnyFrameWithin20msAfterIndexBuilt) {
     ASSERT_EQ(f->index, i);
   }
   EXPECT_LT(worst_ms, 20.0);
+}
+
+long rss_kb() {
+  std::ifstream is("/proc/self/status");
+  std::string line;
+  while (std::getline(is, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
+}
+
+TEST(FrameSource, PlayingKeepsMemoryIndependentOfFrameCount) {
+  io::TrajectoryOpenOptions o;
+  o.cache_dir = test::out_dir("mol_traj_index");
+  mol::FrameSource source(io::open_trajectory(test::shared_data("mol/traj/tem1/tem1_water_40ps.xtc"), 0, o));
+  const double frame_kb = double(source.atom_count()) * sizeof(glm::vec3) / 1024.0;
+  for (std::size_t i = 0; i < 20; ++i) source.request(i);
+  const long after_20 = rss_kb();
+  for (std::size_t i = 20; i < source.frame_count(); ++i) source.request(i);
+  const long after_all = rss_kb();
+  ASSERT_GT(after_20, 0);
+  // 180 more frames would be ~62 MB if kept; the cache holds 8 frames (~2.8 MB) at most.
+  EXPECT_LT(double(after_all - after_20), 12 * frame_kb) << "RSS grew from " << after_20 << " kB to " << after_all << " kB";
 }
 
 }  // namespace
