@@ -1,5 +1,7 @@
 #include "tessera/mol/frame.hpp"
 
+#include "tessera/mol/molecule.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -74,6 +76,14 @@ void make_whole(Frame& frame, std::span<const std::uint32_t> group_offsets) {
       if (shift != glm::dvec3(0)) frame.positions[a] = glm::vec3(glm::dvec3(frame.positions[a]) - m * shift);
     }
   }
+}
+
+std::vector<std::uint32_t> residue_groups(const Molecule& mol) {
+  std::vector<std::uint32_t> offsets;
+  offsets.reserve(mol.residues.size() + 1);
+  for (const Residue& r : mol.residues) offsets.push_back(r.first_atom);
+  offsets.push_back(std::uint32_t(mol.atom_count()));
+  return offsets;
 }
 
 }  // namespace tessera::mol

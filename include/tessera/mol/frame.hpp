@@ -42,4 +42,8 @@ void interpolate(const Frame& a, const Frame& b, float t, Frame& out);
 /// (group g is atoms [offsets[g], offsets[g+1])). Does nothing without a box.
 void make_whole(Frame& frame, std::span<const std::uint32_t> group_offsets);
 
+struct Molecule;
+/// Group offsets for make_whole: one group per residue (waters, ions, ligands are residues).
+std::vector<std::uint32_t> residue_groups(const Molecule& mol);
+
 }  // namespace tessera::mol

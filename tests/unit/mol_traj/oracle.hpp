@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -24,6 +28,9 @@ struct RefFrame {
 inline const std::filesystem::path& oracle_dir() {
   static const std::filesystem::path dir = [] {
     auto d = out_dir("mol_traj_ref");
+    // ctest may run several of these tests at once: one generates, the others wait.
+    int lock = ::open((d / ".lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+    if (lock >= 0) ::flock(lock, LOCK_EX);
     auto script = source_dir("tests/scripts/mol_traj_oracle.py");
     auto manifest = d / "manifest.json";
     std::error_code ec;
@@ -36,6 +43,7 @@ inline const std::filesystem::path& oracle_dir() {
         ADD_FAILURE() << "MDAnalysis oracle failed: see " << (d / "oracle.log");
       }
     }
+    if (lock >= 0) ::close(lock);  // releases the flock
     return d;
   }();
   return dir;

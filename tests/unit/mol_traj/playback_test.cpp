@@ -132,3 +132,54 @@ TEST(FrameSource, PlayingKeepsMemoryIndependentOfFrameCount) {
 
 }  // namespace
 }  // namespace tessera
+
+namespace tessera {
+namespace {
+
+TEST(TrajRandomAccess, FixedAtomDcdAndXtcGiveSameFramesInAnyOrder) {
+  io::TrajectoryOpenOptions o;
+  o.use_index_cache = false;
+  for (const char* rel : {"mol/dcd-cases/fixed-atoms.dcd", "mol/traj/cobrotoxin.xtc", "mol/dcd-cases/water.pdb"}) {
+    SCOPED_TRACE(rel);
+    auto seq = io::open_trajectory(test::shared_data(rel), 0, o);
+    std::vector<mol::Frame> frames(seq->frame_count());
+    for (std::size_t i = 0; i < frames.size(); ++i) seq->read_frame(i, frames[i]);
+    auto rnd = io::open_trajectory(test::shared_data(rel), 0, o);
+    mol::Frame f;
+    for (std::size_t i = frames.size(); i-- > 0;) {
+      rnd->read_frame(i, f);
+      ASSERT_EQ(f.positions, frames[i].positions) << "frame " << i;
+      EXPECT_EQ(f.time_ps, frames[i].time_ps);
+    }
+  }
+}
+
+TEST(TrajMakeWhole, WatersOfTem1AreWholeAfterMakeWhole) {
+  // Residue groups from the GRO structure: every O-H distance in water must be < 1.2 Å.
+  io::TrajectoryOpenOptions o;
+  o.use_index_cache = false;
+  auto r = io::open_trajectory(test::shared_data("mol/traj/tem1/tem1_water_40ps.gro"), 0, o);
+  mol::Frame f;
+  r->read_frame(0, f);
+  // tem1: protein first, then 8,512 three-site waters, then 7 ions at the end.
+  const std::uint32_t n = std::uint32_t(f.positions.size()), water0 = n - 7 - 3 * 8512;
+  std::vector<std::uint32_t> groups;
+  for (std::uint32_t a = water0; a < n - 7; a += 3) groups.push_back(a);
+  groups.push_back(n - 7);
+  auto longest = [&] {
+    float worst = 0;
+    for (std::size_t g = 0; g + 1 < groups.size(); ++g)
+      for (std::uint32_t a = groups[g] + 1; a < groups[g + 1]; ++a)
+        worst = std::max(worst, glm::distance(f.positions[a], f.positions[groups[g]]));
+    return worst;
+  };
+  // Wrap some hydrogens across the cell to make the test independent of the file's state.
+  const glm::mat3 m = f.box.matrix();
+  for (std::size_t g = 0; g + 1 < groups.size(); g += 7) f.positions[groups[g] + 1] += m[g % 3];
+  EXPECT_GT(longest(), 30.0f);
+  mol::make_whole(f, groups);
+  EXPECT_LT(longest(), 1.2f);
+}
+
+}  // namespace
+}  // namespace tessera
