@@ -115,6 +115,7 @@ void BM_ReadAndQuality_1M(benchmark::State& state) {
     shells = m.shell_count();
     benchmark::DoNotOptimize(q.hard_failing_elements);
   }
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(shells));
   state.counters["shells"] = double(shells);
   state.counters["peak_rss_MiB"] = peak_rss_mib();
   state.counters["deck_MiB"] = double(std::filesystem::file_size(path)) / (1024.0 * 1024.0);
@@ -130,8 +131,7 @@ BENCHMARK(BM_Read_1M)->Unit(benchmark::kMillisecond)->Iterations(3);
 void BM_QualityOnly_1M(benchmark::State& state) {
   const fe::FeModel m = io::read_fe_model(tiled_deck());
   for (auto _ : state) benchmark::DoNotOptimize(fe::compute_quality(m).hard_failing_elements);
-  state.counters["ns_per_shell"] =
-      benchmark::Counter(double(m.shell_count()) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(m.shell_count()));
 }
 BENCHMARK(BM_QualityOnly_1M)->Unit(benchmark::kMillisecond)->Iterations(5);
 
@@ -145,6 +145,7 @@ void BM_Recolour_100k(benchmark::State& state) {
     fe::quality_colors(q.field[metric], fe::default_color_params(metric), rgba);
     benchmark::DoNotOptimize(rgba.data());
   }
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(m.shell_count()));
   state.counters["shells"] = double(m.shell_count());
 }
 BENCHMARK(BM_Recolour_100k)->Unit(benchmark::kMicrosecond);
