@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "tessera/fe/quality.hpp"
+#include "tessera/fe/quality_analysis.hpp"
+#include "tessera/io/fe.hpp"
 #include "tessera/fe/quality_colors.hpp"
 #include "tessera/fe/quality_json.hpp"
 #include "tessera/fe/quality_report.hpp"
@@ -228,4 +230,26 @@ TEST(QualityColors, LegendTicksAreNiceAndInsideTheRange) {
   const Legend r = make_legend({.lo = 0, .hi = 1}, "aspect");
   EXPECT_EQ(r.ticks[1].label, "0.2");
   EXPECT_EQ(r.ticks.size(), 6u);
+}
+
+TEST(QualityAnalysis, OneCallGivesArraysReportAndHighlightsConsistently) {
+  const FeModel m = io::read_fe_model(test::shared_data("fe/pynastran__W1000BOstat.dat"));
+  const QualityAnalysis a = analyze_quality(m);
+  ASSERT_TRUE(a.status.ok());
+  EXPECT_EQ(a.report.shells, int(m.shell_count()));
+  // Every quad over the 15 deg target is highlighted, and only those; red exactly above 45 deg.
+  const auto w = a.quality.field[Metric::warping];
+  std::size_t warped = 0;
+  for (std::size_t s = 0; s < m.shell_count(); ++s) warped += w[s] > 15.0;
+  ASSERT_EQ(a.warped.size(), warped);
+  EXPECT_EQ(int(warped), a.report.criteria[int(Metric::warping)].target_failing);
+  for (const WarpHighlight& h : a.warped) {
+    EXPECT_DOUBLE_EQ(h.thick.warping_deg, w[std::size_t(h.shell)]);
+    EXPECT_GE(h.thick.warping_deg, h.thin.warping_deg);
+    EXPECT_EQ(h.severity(), WarpSeverity::within_limit);  // max 38 deg: all yellow
+    const auto c = m.shell_corners(std::size_t(h.shell));
+    EXPECT_TRUE((h.thick.nodes == std::array<std::int32_t, 2>{c[0], c[2]}) ||
+                (h.thick.nodes == std::array<std::int32_t, 2>{c[1], c[3]}));
+    EXPECT_NE(h.thick.nodes, h.thin.nodes);
+  }
 }
