@@ -1,19 +1,21 @@
 #pragma once
 // JSON form of quality profiles (session files, `--profile FILE`) and reports (`fe check --json`).
-// Header-only so the fe library needs no JSON dependency; users link tessera_io, which brings
-// nlohmann_json. Profile form (docs/quality.md):
+// Header-only so the fe library needs no JSON dependency (users link tessera_io, which brings
+// nlohmann_json) and fe stays below io: write a profile with
+// io::write_file_atomic(path, to_json(profile).dump(2)). Profile form (docs/quality.md):
 //   {"name": "thesis", "base": "thesis" | "none",
 //    "limits": {"warping": {"hard_max": 45, "target_max": 15}, "skew": {}, ...}}
 // A metric listed in "limits" replaces the base's limits for that metric; an empty object removes them.
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "tessera/core/status.hpp"
 #include "tessera/fe/quality_profile.hpp"
 #include "tessera/fe/quality_report.hpp"
-#include "tessera/io/atomic_file.hpp"
 
 namespace tessera::fe {
 
@@ -77,25 +79,29 @@ inline QualityProfile quality_profile_from_json(const nlohmann::json& j, const s
   return p;
 }
 
-/// Reads a profile file; ParseError with line:column for malformed JSON, Error(invalid_input) for bad content.
-inline QualityProfile load_quality_profile(const std::filesystem::path& path) {
-  const std::string text = io::read_file(path);
+/// Parses profile text; ParseError with line:column for malformed JSON, Error(invalid_input) for bad content.
+inline QualityProfile quality_profile_from_text(const std::string& text, const std::string& name = "profile") {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    SourceLocation where{path.string(), 1, 1};
+    SourceLocation where{name, 1, 1};
     for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
       if (text[i] == '\n') ++where.line, where.column = 1;
       else ++where.column;
     }
     throw ParseError(where, std::string("expected valid JSON: ") + e.what());
   }
-  return quality_profile_from_json(j, path.string());
+  return quality_profile_from_json(j, name);
 }
 
-inline void save_quality_profile(const QualityProfile& profile, const std::filesystem::path& path) {
-  io::write_file_atomic(path, to_json(profile).dump(2) + "\n");
+/// Reads a profile file (Error(io_error) when it cannot be read).
+inline QualityProfile load_quality_profile(const std::filesystem::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw Error(StatusCode::io_error, path.string() + ": cannot open quality profile");
+  std::ostringstream text;
+  text << f.rdbuf();
+  return quality_profile_from_text(text.str(), path.string());
 }
 
 inline nlohmann::json to_json(const Histogram& h) {

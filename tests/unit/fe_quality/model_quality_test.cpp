@@ -6,6 +6,7 @@
 
 #include "tessera/fe/quality.hpp"
 #include "tessera/fe/quality_analysis.hpp"
+#include "tessera/io/atomic_file.hpp"
 #include "tessera/io/fe.hpp"
 #include "tessera/fe/quality_colors.hpp"
 #include "tessera/fe/quality_json.hpp"
@@ -147,7 +148,7 @@ TEST(QualityProfile, JsonRoundTripAndFile) {
   p[Metric::taper] = {};
   EXPECT_EQ(quality_profile_from_json(to_json(p)), p);
   const auto path = test::out_dir("fe_quality") / "strict.json";
-  save_quality_profile(p, path);
+  io::write_file_atomic(path, to_json(p).dump(2));
   EXPECT_EQ(load_quality_profile(path), p);
 }
 
