@@ -152,8 +152,13 @@ class Parser {
     return n;
   }
   std::unique_ptr<SelectionNode> parse_not() {
-    if (word("not")) { take(); return binary(NodeKind::op_not, parse_not(), nullptr); }
-    return parse_primary();
+    // Nesting is bounded so that a hostile string cannot exhaust the stack.
+    if (++depth_ > kMaxDepth) fail(peek().column, "selection nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    std::unique_ptr<SelectionNode> n;
+    if (word("not")) { take(); n = binary(NodeKind::op_not, parse_not(), nullptr); }
+    else n = parse_primary();
+    --depth_;
+    return n;
   }
 
   std::unique_ptr<SelectionNode> parse_primary() {
@@ -231,8 +236,10 @@ class Parser {
     fail(col, "unknown keyword or field \"" + w + "\"");
   }
 
+  static constexpr int kMaxDepth = 256;
   std::vector<Token> toks_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace

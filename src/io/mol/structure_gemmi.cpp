@@ -73,22 +73,19 @@ void read_conect(std::string_view text, const std::string& name, mol::Molecule& 
   b.erase(std::unique(b.begin(), b.end(), [](const mol::Bond& x, const mol::Bond& y) { return x.a == y.a && x.b == y.b; }), b.end());
 }
 
-mol::Molecule convert(const gemmi::Structure& st, const std::string& name) {
+mol::Molecule convert(const gemmi::Structure& st, const std::string& name, const std::vector<int>& file_serials) {
   mol::Molecule out;
   if (st.models.empty()) throw ParseError(SourceLocation{name, 0, 0}, "no ATOM/HETATM records found");
-  mol::MoleculeBuilder b;
   const gemmi::Model& model = st.models.front();
   std::size_t total = 0;
   for (const auto& ch : model.chains)
     for (const auto& r : ch.residues) total += r.atoms.size();
   if (total == 0) throw ParseError(SourceLocation{name, 0, 0}, "no ATOM/HETATM records found");
-  b.reserve(total);
-  // Residue lookup for HELIX/SHEET ranges: (chain, seq num, icode) -> our residue index.
-  std::map<std::tuple<std::string, int, char>, std::uint32_t> res_index;
+  std::vector<mol::AtomRecord> recs;
+  recs.reserve(total);
   for (const auto& ch : model.chains) {
     for (const auto& r : ch.residues) {
       char first_alt = '\0';
-      bool added = false;
       for (const auto& a : r.atoms) {
         if (a.altloc != '\0') {
           if (first_alt == '\0') first_alt = a.altloc;
@@ -108,15 +105,34 @@ mol::Molecule convert(const gemmi::Structure& st, const std::string& name) {
         rec.occupancy = a.occ;
         rec.charge = float(a.charge);
         rec.hetatm = r.het_flag == 'H';
-        b.add_atom(rec);
-        added = true;
+        recs.push_back(std::move(rec));
       }
-      if (added)
-        res_index[{ch.name, r.seqid.num.has_value() ? int(r.seqid.num) : 0, r.seqid.icode == '\0' ? ' ' : r.seqid.icode}] =
-            std::uint32_t(b.molecule().residues.size() - 1);
     }
   }
+  // gemmi gathers atoms of a residue id that reappears later in the same chain (MD files whose
+  // resids wrap) into the first residue; put them back in file order, by serial.
+  if (!file_serials.empty()) {
+    std::unordered_map<int, std::size_t> line_of;
+    line_of.reserve(file_serials.size());
+    bool unique = true;
+    for (std::size_t k = 0; k < file_serials.size() && unique; ++k) unique = line_of.emplace(file_serials[k], k).second;
+    bool known = unique;
+    for (std::size_t i = 0; i < recs.size() && known; ++i) known = line_of.count(recs[i].serial) > 0;
+    if (known)
+      std::stable_sort(recs.begin(), recs.end(), [&](const mol::AtomRecord& x, const mol::AtomRecord& y) {
+        return line_of[x.serial] < line_of[y.serial];
+      });
+  }
+  mol::MoleculeBuilder b;
+  b.reserve(recs.size());
+  for (const auto& r : recs) b.add_atom(r);
   out = b.finish();
+  // Residue lookup for HELIX/SHEET ranges: (chain, seq num, icode) -> first residue with that id.
+  std::map<std::tuple<std::string, int, char>, std::uint32_t> res_index;
+  for (std::uint32_t i = 0; i < out.residues.size(); ++i) {
+    const auto& r = out.residues[i];
+    res_index.emplace(std::make_tuple(out.chains[r.chain].name, r.resid, r.insertion_code), i);
+  }
   out.title = st.name;
   out.model_count = int(st.models.size());
   if (st.cell.is_crystal()) {
@@ -155,7 +171,22 @@ mol::Molecule parse_pdb(std::string_view text, const std::string& name) {
   } catch (const std::exception& e) {
     rethrow_gemmi(e, name);
   }
-  mol::Molecule m = convert(st, name);
+  // Serials of the first model in file order (empty when one is unreadable, e.g. hybrid-36).
+  std::vector<int> serials;
+  {
+    std::size_t start = 0;
+    bool ok = true;
+    while (start < text.size() && ok) {
+      std::size_t end = text.find('\n', start);
+      if (end == std::string_view::npos) end = text.size();
+      std::string_view line = text.substr(start, end - start);
+      start = end + 1;
+      if (line.rfind("ENDMDL", 0) == 0 || (line.rfind("END", 0) == 0 && line.size() <= 6 && !serials.empty())) break;
+      if (line.rfind("ATOM  ", 0) == 0 || line.rfind("HETATM", 0) == 0) serials.push_back(read_int_field(line, 6, 5, ok));
+    }
+    if (!ok) serials.clear();
+  }
+  mol::Molecule m = convert(st, name, serials);
   read_conect(text, name, m);
   return m;
 }
@@ -168,7 +199,7 @@ mol::Molecule parse_mmcif(std::string_view text, const std::string& name) {
   } catch (const std::exception& e) {
     rethrow_gemmi(e, name);
   }
-  return convert(st, name);
+  return convert(st, name, {});
 }
 
 }  // namespace tessera::io::detail

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
 #include <set>
 
 #include <glm/glm.hpp>
@@ -92,4 +93,28 @@ TEST(Selection, SyntaxErrorsReportTheColumn) {
   EXPECT_EQ(error_column("same residue name CA"), 14);
   EXPECT_EQ(error_column("name 'CA"), 6);
   EXPECT_EQ(error_column("protein and not"), 16);
+}
+
+TEST(Selection, HostileInput_ThrowsParseErrorNeverCrashes) {
+  EXPECT_EQ(error_column(std::string(100000, '(') + "all"), 257);
+  EXPECT_GT(error_column(std::string(100000, 'n') ), 0);
+  std::string nots;
+  for (int i = 0; i < 50000; ++i) nots += "not ";
+  EXPECT_GT(error_column(nots + "all"), 0);
+  // Long but shallow expressions are fine (and/or chains are loops, not recursion).
+  std::string chain = "index 0";
+  for (int i = 1; i < 5000; ++i) chain += " or index " + std::to_string(i);
+  EXPECT_EQ(Selection(chain).evaluate(crambin()).size(), 327u);
+  std::mt19937 rng(3);
+  const char alphabet[] = "abcdehinorstwxyz0123456789 ()<>=!.*?\"'-";
+  for (int t = 0; t < 2000; ++t) {
+    std::string s;
+    for (int k = std::uniform_int_distribution<int>(0, 30)(rng); k > 0; --k) s += alphabet[rng() % (sizeof alphabet - 1)];
+    try {
+      Selection(s).evaluate(crambin());
+    } catch (const ParseError& e) {
+      EXPECT_GE(e.where().column, 1) << s;
+      EXPECT_LE(e.where().column, int(s.size()) + 1) << s;
+    }
+  }
 }

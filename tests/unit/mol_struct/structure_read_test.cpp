@@ -8,7 +8,10 @@
 #include <glm/glm.hpp>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <numeric>
+#include <random>
 
 #include "tessera/core/status.hpp"
 #include "tessera/io/structure.hpp"
@@ -175,4 +178,46 @@ TEST(StructureRead, AltLocs_FirstOnly) {
   for (auto b : m.bonds) conect |= (b.a == 0 && b.b == 2);
   EXPECT_TRUE(conect);
   EXPECT_EQ(m.bonds.size(), 3u);
+}
+
+TEST(StructureRead, WrappedResids_KeepFileOrderAndResidues) {
+  // MD files restart resids (9999 -> 0); gemmi would merge the second "HOH 1" into the first.
+  const char* pdb =
+      "ATOM      1  OH2 HOH W   1       0.000   0.000   0.000  1.00  0.00      WAT  O\n"
+      "ATOM      2  OH2 HOH W   2       3.000   0.000   0.000  1.00  0.00      WAT  O\n"
+      "ATOM      3  OH2 HOH W   1       6.000   0.000   0.000  1.00  0.00      WAT  O\n"
+      "END\n";
+  auto m = io::read_structure_text(pdb, io::StructureFormat::pdb, "wrap.pdb");
+  ASSERT_EQ(m.atom_count(), 3u);
+  EXPECT_EQ(m.residue_count(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(m.serial[i], i + 1);
+    EXPECT_FLOAT_EQ(m.positions[i].x, 3.0f * i);
+  }
+  EXPECT_EQ(m.classification[2], mol::AtomClass::water);
+}
+
+TEST(StructureRead, GarbageAndTruncation_ThrowOrValidate) {
+  // Every prefix of a real file, and bytes flipped at random, either parse into a consistent
+  // Molecule or throw tessera::Error; nothing else escapes.
+  std::string files[] = {"mol/pdb/1crn.pdb", "mol/traj/adk_oplsaa.pqr", "mol/traj/md.gro", "mol/traj/adk.psf", "mol/pdb/1CRN.cif"};
+  std::mt19937 rng(11);
+  for (const auto& f : files) {
+    std::ifstream in(shared_data(f), std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    text.resize(std::min<std::size_t>(text.size(), 60000));
+    auto fmt = io::structure_format_from_path(f);
+    for (int trial = 0; trial < 40; ++trial) {
+      std::string t = text.substr(0, std::uniform_int_distribution<std::size_t>(0, text.size())(rng));
+      if (trial % 2)
+        for (int k = 0; k < 20 && !t.empty(); ++k) t[std::uniform_int_distribution<std::size_t>(0, t.size() - 1)(rng)] = char(rng());
+      try {
+        auto m = io::read_structure_text(t, fmt, f);
+        m.validate();
+      } catch (const Error&) {
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << f << " trial " << trial << ": non-tessera exception " << e.what();
+      }
+    }
+  }
 }
