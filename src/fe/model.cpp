@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace tessera::fe {
 
@@ -100,11 +103,26 @@ Bounds FeModel::bounds() const {
 
 // ---- building ----
 
+namespace {
+// Million-entry arrays: ask for transparent huge pages before first touch; page faults on 4 KiB
+// pages cost more than parsing the deck (THP is "madvise" on common distributions).
+template <class V> void reserve_huge(V& v, std::size_t n) {
+  v.reserve(n);
+#ifdef __linux__
+  const std::size_t bytes = v.capacity() * sizeof(typename V::value_type);
+  if (bytes < (8u << 20)) return;
+  const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(v.data()), huge = 2u << 20;
+  const std::uintptr_t b = (a + huge - 1) & ~(huge - 1), e = (a + bytes) & ~(huge - 1);
+  if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+#endif
+}
+}  // namespace
+
 void FeModel::reserve(std::size_t nodes, std::size_t shells) {
-  node_ids_.reserve(nodes); positions_.reserve(nodes); node_cp_.reserve(nodes); node_cd_.reserve(nodes);
-  node_dirty_.reserve(nodes);
-  shell_ids_.reserve(shells); corners_.reserve(shells); shell_part_.reserve(shells); shell_type_.reserve(shells);
-  shell_dirty_.reserve(shells); shell_origin_.reserve(shells);
+  reserve_huge(node_ids_, nodes); reserve_huge(positions_, nodes); reserve_huge(node_cp_, nodes); reserve_huge(node_cd_, nodes);
+  reserve_huge(node_dirty_, nodes);
+  reserve_huge(shell_ids_, shells); reserve_huge(corners_, shells); reserve_huge(shell_part_, shells);
+  reserve_huge(shell_type_, shells); reserve_huge(shell_dirty_, shells); reserve_huge(shell_origin_, shells);
 }
 
 std::int32_t FeModel::intern_type(std::string_view type) {
@@ -117,8 +135,8 @@ std::int32_t FeModel::intern_type(std::string_view type) {
 std::int32_t FeModel::push_node(std::int64_t id, const glm::dvec3& position, std::int64_t cp, std::int64_t cd) {
   node_ids_.push_back(id);
   positions_.push_back(position);
-  node_cp_.push_back(cp);
-  node_cd_.push_back(cd);
+  node_cp_.push_back(std::int32_t(cp));
+  node_cd_.push_back(std::int32_t(cd));
   node_dirty_.push_back(0);
   max_node_id_ = std::max(max_node_id_, id);
   node_lookup_valid_ = false;

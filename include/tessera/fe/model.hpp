@@ -144,7 +144,7 @@ class FeModel {
 
   std::vector<std::int64_t> node_ids_;
   std::vector<glm::dvec3> positions_;
-  std::vector<std::int64_t> node_cp_, node_cd_;
+  std::vector<std::int32_t> node_cp_, node_cd_;  // coordinate system ids fit 31 bits
   std::vector<std::uint8_t> node_dirty_;
 
   std::vector<std::int64_t> shell_ids_;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tessera/core/progress.hpp"
+#include "tessera/core/status.hpp"
 #include "tessera/fe/model.hpp"
 
 namespace tessera::io {

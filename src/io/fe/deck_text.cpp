@@ -1,6 +1,10 @@
 #include "deck_text.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 #include "tessera/io/atomic_file.hpp"
 
@@ -22,6 +26,8 @@ SourceLocation DeckText::locate(std::uint64_t offset) const {
   loc.column = int(offset - line_start) + 1;
   return loc;
 }
+
+std::string read_whole_file(const std::filesystem::path& path);
 
 namespace {
 
@@ -50,7 +56,7 @@ void splice(DeckText& out, const std::string& content, const std::filesystem::pa
       if (p.is_relative()) p = name.parent_path() / p;
       std::string sub;
       try {
-        sub = read_file(p);
+        sub = read_whole_file(p);
       } catch (const Error&) {
         throw ParseError(SourceLocation{out.files[file], int(line_no), 1}, "cannot read included file \"" + p.string() + "\"");
       }
@@ -90,8 +96,33 @@ DeckText make_deck_text(std::string text, const std::filesystem::path& name, Inc
   return out;
 }
 
+std::string read_whole_file(const std::filesystem::path& path) {
+  // One read into a buffer of the file's size (no stream buffering, no regrowth copies).
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw Error(StatusCode::io_error, path.string() + ": cannot open file");
+  std::string s;
+  if (std::fseek(f, 0, SEEK_END) == 0) {
+    const long size = std::ftell(f);
+    if (size > 0) {
+      std::fseek(f, 0, SEEK_SET);
+      s.reserve(std::size_t(size));
+#ifdef __linux__
+      const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(s.data()), huge = 2u << 20;
+      const std::uintptr_t b = (a + huge - 1) & ~(huge - 1), e = (a + std::size_t(size)) & ~(huge - 1);
+      if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+#endif
+      s.resize(std::size_t(size));
+      s.resize(std::fread(s.data(), 1, s.size(), f));
+    }
+  }
+  const bool bad = std::ferror(f) != 0;
+  std::fclose(f);
+  if (bad) throw Error(StatusCode::io_error, path.string() + ": read error");
+  return s;
+}
+
 DeckText load_deck_text(const std::filesystem::path& path, IncludeMatcher matcher) {
-  return make_deck_text(read_file(path), path, matcher);
+  return make_deck_text(read_whole_file(path), path, matcher);
 }
 
 }  // namespace tessera::io::fe_detail

@@ -33,14 +33,16 @@ struct DeckText {
 /// if `line` is one, else empty. `line` has no newline.
 using IncludeMatcher = std::string (*)(std::string_view line, std::string_view next_line, bool& uses_next);
 
+/// The whole file in one read; throws Error(io_error).
+std::string read_whole_file(const std::filesystem::path& path);
 /// Reads `path` and splices included files in place of their include statement (depth <= 16).
 DeckText load_deck_text(const std::filesystem::path& path, IncludeMatcher matcher);
 /// Same for text already in memory; includes resolve relative to `name`'s folder.
 DeckText make_deck_text(std::string text, const std::filesystem::path& name, IncludeMatcher matcher);
 
 inline std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r' || s.front() == '\n')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r' || s.back() == '\n')) s.remove_suffix(1);
   return s;
 }
 

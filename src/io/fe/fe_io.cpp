@@ -117,7 +117,7 @@ fe::FeModel read_fe_model(const std::filesystem::path& path, Progress& progress)
       throw ParseError(SourceLocation{path.filename().string(), 1, 1},
                        "unrecognised FE format (expected a Nastran, LS-DYNA, Abaqus deck or an OBJ/OFF/PLY/STL mesh)");
     default:
-      m = parse_fe_model(read_file(path), f, path);
+      m = parse_fe_model(fe_detail::read_whole_file(path), f, path);
   }
   progress.report(1.0);
   return m;

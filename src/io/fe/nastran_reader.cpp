@@ -2,6 +2,9 @@
 // INCLUDE, GRDSET defaults, CORD1x/CORD2x chains, GRID CP resolution, shells and their properties.
 // One pass over the text with string_views; fields are never copied.
 #include <algorithm>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 #include <unordered_map>
 
 #include "formats.hpp"
@@ -40,9 +43,10 @@ struct RawCoord {
 struct RawShell {
   std::int64_t id, pid;
   std::int64_t g[4];
-  std::int64_t mid[4];
-  std::uint16_t type;
   std::uint32_t record;
+  std::uint16_t type;
+  std::uint16_t has_mid;  // midside ids in the side table, at index mid
+  std::uint32_t mid;
 };
 
 std::string comment_part_name(std::string_view c) {
@@ -80,14 +84,25 @@ fe::FeModel read_nastran(DeckText deck) {
   deck.text_ref = &src->text;  // messages count lines in the moved text
 
   fe::FeModel model;
-  const std::size_t estimate = text.size() / 64;
-  model.reserve(estimate / 2, estimate / 2);
+  // Reserve from the line count: regrowing million-entry arrays costs more than the parse.
+  const std::size_t lines = std::size_t(std::count(text.begin(), text.end(), '\n')) + 1;
+  model.reserve(lines / 2 + 16, lines / 2 + 16);
   std::vector<RawShell> shells;
-  shells.reserve(estimate / 2);
+  shells.reserve(lines / 2 + 16);
+  src->records.reserve(lines + 16);
+#ifdef __linux__
+  for (auto [ptr, bytes] : {std::pair<void*, std::size_t>{src->records.data(), src->records.capacity() * sizeof(fe::SourceRecord)},
+                            std::pair<void*, std::size_t>{shells.data(), shells.capacity() * sizeof(RawShell)}}) {
+    const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(ptr), huge = 2u << 20;
+    const std::uintptr_t b = (a + huge - 1) & ~(huge - 1), e = (a + bytes) & ~(huge - 1);
+    if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+  }
+#endif
   std::vector<RawCoord> coords;
   std::vector<std::pair<std::int32_t, std::uint64_t>> cp_nodes;  // node index, GRID offset
   std::vector<std::uint64_t> grid_offsets;                       // for duplicate-id messages
   std::vector<std::string> shell_types;
+  std::vector<std::array<std::int64_t, 4>> midsides;
   std::unordered_map<std::int64_t, std::int32_t> part_of_pid;
   std::int64_t grdset_cp = 0, grdset_cd = 0;
   std::string pending_name;
@@ -158,11 +173,16 @@ fe::FeModel read_nastran(DeckText deck) {
       s.pid = field_int(card, 2, s.id, "PID");
       const bool tri = name[1] == 'T';
       const int nc = tri ? 3 : 4;
-      for (int k = 0; k < 4; ++k) s.g[k] = s.mid[k] = 0;
+      for (int k = 0; k < 4; ++k) s.g[k] = 0;
       static const char* gname[] = {"G1", "G2", "G3", "G4", "G5", "G6", "G7", "G8"};
       for (int k = 0; k < nc; ++k) s.g[k] = required_id(card, 3 + k, gname[k]);
-      if (name == "CQUAD8" || name == "CTRIA6")
-        for (int k = 0; k < nc; ++k) s.mid[k] = field_int(card, 3 + nc + k, 0, gname[nc + k]);
+      if (name == "CQUAD8" || name == "CTRIA6") {
+        std::array<std::int64_t, 4> mid{0, 0, 0, 0};
+        for (int k = 0; k < nc; ++k) mid[k] = field_int(card, 3 + nc + k, 0, gname[nc + k]);
+        s.has_mid = 1;
+        s.mid = std::uint32_t(midsides.size());
+        midsides.push_back(mid);
+      }
       auto it = std::find(shell_types.begin(), shell_types.end(), name);
       s.type = std::uint16_t(it - shell_types.begin());
       if (it == shell_types.end()) shell_types.emplace_back(name);
@@ -343,11 +363,11 @@ fe::FeModel read_nastran(DeckText deck) {
       if (c[k] < 0)
         fail(std::string_view(text).substr(records[r.record].begin),
              type + " " + std::to_string(r.id) + ": node " + std::to_string(r.g[k]) + " (G" + std::to_string(k + 1) + ") is not defined by any GRID");
-      if (r.mid[k] > 0) {
-        m[k] = node_index(r.mid[k]);
+      if (r.has_mid && midsides[r.mid][k] > 0) {
+        m[k] = node_index(midsides[r.mid][k]);
         if (m[k] < 0)
           fail(std::string_view(text).substr(records[r.record].begin),
-               type + " " + std::to_string(r.id) + ": midside node " + std::to_string(r.mid[k]) + " is not defined by any GRID");
+               type + " " + std::to_string(r.id) + ": midside node " + std::to_string(midsides[r.mid][k]) + " is not defined by any GRID");
       }
     }
     model.push_shell(r.id, last_part, c, type, m);
