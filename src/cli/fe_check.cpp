@@ -51,7 +51,12 @@ void print_text(const fe::FeModel& model, const fe::TopologyResult& topo, const 
   std::printf("  %-16s %9s %9s %12s %10s  %s\n", "criterion", "failing", "!target", "worst", "element", "limits");
   for (fe::Metric m : fe::all_metrics) {
     const fe::CriterionStats& s = rep.criteria[int(m)];
-    const long long id = s.worst_shell >= 0 ? (long long)model.shell_id(std::size_t(s.worst_shell)) : 0;
+    if (s.count == 0) {  // skew and taper of a triangle-only mesh
+      std::printf("  %-16s %9s %9s %12s %10s  %s\n", fe::metric_name(m), "-", "-", "n/a", "-",
+                  limits_text(rep.profile[m]).c_str());
+      continue;
+    }
+    const long long id = (long long)model.shell_id(std::size_t(s.worst_shell));
     std::printf("  %-16s %9d %9d %12.6g %10lld  %s\n", fe::metric_name(m), s.hard_failing, s.target_failing, s.worst,
                 id, limits_text(rep.profile[m]).c_str());
   }

@@ -19,9 +19,11 @@ namespace tessera::test {
 
 struct VtkQuad {
   double edge_ratio, min_angle, max_angle, warpage, skew, taper, scaled_jacobian;
+  double diagonal_ratio;  // numpy, not VTK
 };
 struct VtkTria {
   double edge_ratio, min_angle, max_angle, scaled_jacobian;
+  double median_ratio;  // numpy, not VTK
 };
 
 inline void run_vtk_oracle(const std::vector<std::array<glm::dvec3, 4>>& quads,
@@ -81,6 +83,7 @@ inline int compare_with_vtk(const std::vector<std::array<glm::dvec3, 4>>& quads,
     check(std::abs(q.scaled_jacobian - v.scaled_jacobian) <= tol.value, "scaled_jacobian", i, q.scaled_jacobian,
           v.scaled_jacobian);
     check(std::abs(q.aspect * v.edge_ratio - 1.0) <= tol.ratio, "aspect = 1/edge_ratio", i, q.aspect, v.edge_ratio);
+    check(std::abs(q.distortion - v.diagonal_ratio) <= tol.value, "distortion", i, q.distortion, v.diagonal_ratio);
   }
   for (std::size_t i = 0; i < trias.size(); ++i) {
     const fe::ElementQuality q = fe::tria_quality(trias[i]);
@@ -90,6 +93,8 @@ inline int compare_with_vtk(const std::vector<std::array<glm::dvec3, 4>>& quads,
     check(std::abs(q.max_angle_deg - v.max_angle) <= tol.angle_deg, "tria max_angle", i, q.max_angle_deg, v.max_angle);
     check(std::abs(q.scaled_jacobian - v.scaled_jacobian) <= tol.value, "tria scaled_jacobian", i, q.scaled_jacobian,
           v.scaled_jacobian);
+    check(std::abs(q.distortion - v.median_ratio) <= tol.value, "tria distortion", i, q.distortion, v.median_ratio);
+    check(std::abs(q.aspect * v.edge_ratio - 1.0) <= tol.ratio, "tria aspect", i, q.aspect, v.edge_ratio);
   }
   return bad;
 }

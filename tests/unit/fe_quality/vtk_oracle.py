@@ -3,8 +3,11 @@
 
 Usage: vtk_oracle.py IN OUT
 IN  (little-endian): int64 nq, int64 nt, nq*4*3 float64 quad corners, nt*3*3 float64 triangle corners
-OUT: nq*7 float64 (edge_ratio, min_angle, max_angle, warpage, skew, taper, scaled_jacobian) then
-     nt*4 float64 (edge_ratio, min_angle, max_angle, scaled_jacobian)
+OUT: nq*8 float64 (edge_ratio, min_angle, max_angle, warpage, skew, taper, scaled_jacobian from VTK,
+     diagonal ratio from numpy) then
+     nt*5 float64 (edge_ratio, min_angle, max_angle, scaled_jacobian from VTK, median ratio from numpy)
+Distortion is not a Verdict metric (Verdict's "distortion" is a Jacobian measure), so the thesis'
+diagonal ratio and our triangle median ratio are computed here with numpy from the same corners.
 """
 import sys
 
@@ -48,6 +51,12 @@ def main():
     trias = data[nq * 12: nq * 12 + nt * 9].reshape(nt, 3, 3)
     rq = measure(quads, 4, QUAD, "SetQuadQualityMeasureTo")
     rt = measure(trias, 3, TRIA, "SetTriangleQualityMeasureTo")
+    d = np.stack([np.linalg.norm(quads[:, 2] - quads[:, 0], axis=1), np.linalg.norm(quads[:, 3] - quads[:, 1], axis=1)])
+    rq = np.column_stack([rq, d.min(axis=0) / d.max(axis=0)])
+    # Median from each corner to the midpoint of the opposite side.
+    m = np.stack([np.linalg.norm(0.5 * (trias[:, (k + 1) % 3] + trias[:, (k + 2) % 3]) - trias[:, k], axis=1)
+                  for k in range(3)])
+    rt = np.column_stack([rt, m.min(axis=0) / m.max(axis=0)])
     with open(sys.argv[2], "wb") as f:
         f.write(rq.astype("<f8").tobytes())
         f.write(rt.astype("<f8").tobytes())
