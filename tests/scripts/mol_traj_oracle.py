@@ -80,6 +80,16 @@ with mda.Writer(trr, u.atoms.n_atoms) as w:
         w.write(u.atoms)
 universe_case("md_trr", P("traj/md.gro"), trr)
 
+# XTC with <= 9 atoms is stored uncompressed; 2 atoms keep both paths of the reader covered.
+small = os.path.join(out, "tiny.xtc")
+with mda.Writer(small, 5) as w:
+    for ts in u.trajectory[:7]:
+        w.write(u.atoms[:5])
+ut = mda.Universe(P("traj/md.gro"))
+ut = mda.Merge(ut.atoms[:5])
+ut.load_new(small)
+dump("tiny_xtc", small, ts_frames(ut.trajectory), 5)
+
 # Multi-frame GRO: single-frame GRO files written by MDAnalysis, concatenated; each read back.
 u = mda.Universe(P("traj/tip3p_300K_1ATM.pdb"), P("traj/tip3p_300K_1ATM.xtc"))
 frames = []

@@ -6,13 +6,17 @@
 
 namespace tessera::io::traj {
 
+/// Bytes after the compressed block the decoder may touch: one loop iteration (a large atom and a
+/// run of up to 10 small ones, <= 111 bytes) can pass the end before the overrun check fires.
+inline constexpr std::size_t kXtcPadding = 256;
+
 struct XtcCompressedHeader {
   float precision = 0;   // integer units per nm
   std::int32_t minint[3]{}, maxint[3]{};
   std::int32_t smallidx = 0;
 };
 
-/// Decodes `natoms` atoms from `data` (`size` bytes, followed by at least 16 readable padding
+/// Decodes `natoms` atoms from `data` (`size` bytes, followed by at least kXtcPadding readable padding
 /// bytes) into out_xyz (3*natoms floats), scaled by `scale` per integer unit (10/precision for Å).
 /// Returns an empty string on success, else what went wrong (bit stream overrun, bad sizes).
 const char* decode_xtc_coords(const XtcCompressedHeader& header, const unsigned char* data, std::size_t size,

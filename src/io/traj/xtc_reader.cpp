@@ -55,8 +55,8 @@ class XtcReader final : public mol::TrajectoryReader {
   void read_frame(std::size_t i, mol::Frame& out) override {
     const std::uint64_t off = index_.offsets.at(i);
     const std::size_t bytes = std::size_t(index_.offsets[i + 1] - off);
-    buf_.resize(bytes + 16);
-    std::memset(buf_.data() + bytes, 0, 16);
+    buf_.resize(bytes + kXtcPadding);
+    std::memset(buf_.data() + bytes, 0, kXtcPadding);
     if (file_.read_at(off, buf_.data(), bytes) != bytes) throw_frame_error(file_, i, off, "file ends inside the frame");
     const unsigned char* h = buf_.data();
     std::int32_t natoms = 0;
