@@ -1,6 +1,7 @@
 // tessera mol info FILE [TRAJ] / tessera mol select FILE "SEL": structure summary and selections.
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -29,15 +30,28 @@ struct SelectArgs {
   bool dump = false;  // with --json: per-atom fields of the selected atoms (oracle tests)
 };
 
-// Frames: the trajectory's when one is given, else the models of a multi-model file.
-std::size_t frame_count(const mol::Molecule& m, const std::string& traj) {
-  if (!traj.empty()) return io::open_trajectory(traj, m.atom_count())->frame_count();
-  return m.has_coordinates ? std::size_t(m.model_count) : 0;
+// Frames: the trajectory's when one is given; for a PDB or GRO alone, its own frames (MODEL or
+// END-separated PDB, concatenated GRO) through the trajectory reader, else its model count.
+std::size_t frame_count(const mol::Molecule& m, const std::string& file, const std::string& traj) {
+  io::TrajectoryOpenOptions opt;
+  opt.use_index_cache = false;  // a summary should not write cache files
+  if (!traj.empty()) return io::open_trajectory(traj, m.atom_count(), opt)->frame_count();
+  if (!m.has_coordinates) return 0;
+  const auto fmt = io::structure_format_from_path(file);
+  const bool gz = std::filesystem::path(file).extension() == ".gz";  // the frame readers take plain files
+  if ((fmt == io::StructureFormat::pdb || fmt == io::StructureFormat::gro) && !gz) {
+    try {
+      return io::open_trajectory(file, m.atom_count(), opt)->frame_count();
+    } catch (const Error&) {
+      // fall through: the structure itself read fine, so report what it says
+    }
+  }
+  return std::size_t(m.model_count);
 }
 
 void run_info(const InfoArgs& a, CommandContext& ctx) {
   const mol::Molecule m = io::read_structure(a.file);
-  const std::size_t frames = frame_count(m, a.traj);
+  const std::size_t frames = frame_count(m, a.file, a.traj);
   std::array<std::size_t, 5> by_class{};
   for (auto c : m.classification) ++by_class[std::size_t(c)];
   std::array<std::size_t, 4> by_ss{};
