@@ -1,5 +1,7 @@
 #include "tessera/fe/quality.hpp"
 
+#include <cmath>
+
 namespace tessera::fe {
 
 ElementQuality QualityField::element(std::size_t shell) const {
@@ -27,7 +29,9 @@ namespace {
 
 void flag_element(QualityResult& r, std::size_t s, const ElementQuality& q, const QualityProfile& profile) {
   std::uint16_t hard = 0, target = 0;
-  for (Metric m : all_metrics) {
+  // Non-finite corners make every metric NaN, which would otherwise read as "not applicable".
+  if (std::isnan(q.min_angle_deg)) hard = target = std::uint16_t((1u << metric_count) - 1);
+  else for (Metric m : all_metrics) {
     const LimitCheck c = check_limits(profile[m], q.value(m));
     if (c == LimitCheck::ok) continue;
     target |= metric_bit(m);

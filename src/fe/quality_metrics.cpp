@@ -13,6 +13,17 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* names[metric_count] = {"distortion", "aspect",  "edge_ratio", "min_angle",      "max_angle",
                                              "warping",    "skew",    "taper",      "scaled_jacobian"};
 
+template <std::size_t N>
+bool all_finite(const std::array<glm::dvec3, N>& p) {
+  double sum = 0;  // inf - inf and NaN both end up NaN; one test instead of 3N
+  for (const glm::dvec3& x : p) sum += 0.0 * (x.x + x.y + x.z);
+  return sum == 0.0;
+}
+
+ElementQuality all_nan() {
+  return {nan, nan, nan, nan, nan, nan, nan, nan, nan};
+}
+
 double angle_deg_from_cos(double c) { return std::acos(std::clamp(c, -1.0, 1.0)) * rad_to_deg; }
 
 // Angle between two normals, accurate near 0 (acos of a dot product loses half the digits there).
@@ -75,6 +86,7 @@ QuadWarpSplits quad_warp_splits(const std::array<glm::dvec3, 4>& p) {
 }
 
 ElementQuality quad_quality(const std::array<glm::dvec3, 4>& p) {
+  if (!all_finite(p)) return all_nan();
   ElementQuality q;
   const glm::dvec3 e[4] = {p[1] - p[0], p[2] - p[1], p[3] - p[2], p[0] - p[3]};
   const double l[4] = {glm::length(e[0]), glm::length(e[1]), glm::length(e[2]), glm::length(e[3])};
@@ -133,6 +145,7 @@ ElementQuality quad_quality(const std::array<glm::dvec3, 4>& p) {
 }
 
 ElementQuality tria_quality(const std::array<glm::dvec3, 3>& p) {
+  if (!all_finite(p)) return all_nan();
   ElementQuality q;
   const double a2 = glm::dot(p[2] - p[1], p[2] - p[1]);  // side opposite corner 0
   const double b2 = glm::dot(p[0] - p[2], p[0] - p[2]);

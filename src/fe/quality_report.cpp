@@ -38,8 +38,10 @@ struct Accumulator {
     stats.worst = stats.min = stats.max = stats.mean = std::numeric_limits<double>::quiet_NaN();
   }
   void add(double v, std::int32_t shell, bool hard, bool target) {
-    if (std::isnan(v)) return;
     CriterionStats& s = stats;
+    s.hard_failing += hard;  // before the NaN test: non-finite corners fail without a value
+    s.target_failing += target;
+    if (std::isnan(v)) return;
     if (s.count == 0) {
       s.min = s.max = s.worst = v;
       s.worst_shell = shell;
@@ -53,8 +55,6 @@ struct Accumulator {
     }
     ++s.count;
     sum += v;
-    s.hard_failing += hard;
-    s.target_failing += target;
     Histogram& h = s.histogram;
     if (v < h.lo) ++h.below;
     else if (v > h.hi) ++h.above;

@@ -35,7 +35,8 @@ std::optional<Metric> metric_from_name(std::string_view name);
 /// Unit for labels: "deg" for angles, "" for ratios.
 const char* metric_unit(Metric metric);
 
-/// All metrics of one element. Not-applicable metrics (skew, taper of triangles) are NaN.
+/// All metrics of one element. Not-applicable metrics (skew, taper of triangles) are NaN; all are
+/// NaN when a corner is not finite (compute_quality then flags every criterion as failing).
 struct ElementQuality {
   double distortion = 1;       // see Metric
   double aspect = 1;

@@ -102,6 +102,13 @@ TEST(QuadMetrics, DegenerateQuadGivesFailingValuesNotNaN) {
   EXPECT_EQ(c.aspect, 0);
 }
 
+TEST(QuadMetrics, NonFiniteCornerGivesNaNEverywhere) {
+  const ElementQuality q = quad({0, 0, 0}, {1, 0, 0}, {1, INFINITY, 0}, {0, 1, 0});
+  for (Metric m : all_metrics) EXPECT_TRUE(std::isnan(q.value(m))) << metric_name(m);
+  const ElementQuality t = tria_quality({dvec3{0, 0, 0}, {NAN, 0, 0}, {0, 1, 0}});
+  for (Metric m : all_metrics) EXPECT_TRUE(std::isnan(t.value(m))) << metric_name(m);
+}
+
 TEST(TriaMetrics, EquilateralIsIdealAndSkewTaperDoNotApply) {
   const ElementQuality q = tria_quality({dvec3{0, 0, 0}, {1, 0, 0}, {0.5, s3 / 2, 0}});
   EXPECT_NEAR(q.distortion, 1, eps);

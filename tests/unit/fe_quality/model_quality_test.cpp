@@ -97,6 +97,18 @@ TEST(ModelQuality, ApplyProfileRecountsWithoutRecomputing) {
   EXPECT_EQ(r.profile, lax);
 }
 
+TEST(ModelQuality, NonFiniteCornersFailEveryCriterion) {
+  FeModel m = small_model(0);
+  const std::int32_t bad = m.push_node(99, {std::nan(""), 0, 0});
+  m.push_shell(13, 0, {0, 1, bad, 3}, "CQUAD4");
+  const QualityResult r = compute_quality(m);
+  EXPECT_EQ(r.field.hard_fail[3], (1u << metric_count) - 1);
+  EXPECT_EQ(r.hard_failing_elements, 2);  // the sliver and the NaN quad
+  const QualityReport rep = build_quality_report(m, r);
+  EXPECT_EQ(rep.criteria[int(Metric::warping)].hard_failing, 1);
+  EXPECT_EQ(rep.criteria[int(Metric::warping)].count, 3);  // NaN values are not in the statistics
+}
+
 TEST(ModelQuality, CancelledComputationReportsCancelled) {
   const FeModel m = small_model(0);
   Progress p;
