@@ -103,6 +103,10 @@ void run_select(const SelectArgs& a, CommandContext& ctx) {
   params.compute_secondary = false;
   params.detect_bonds = false;
   const mol::Molecule m = io::read_structure(a.file, params);
+  for (const auto& sel : sels)
+    if (!m.has_coordinates && sel.depends_on_positions())
+      throw Error(StatusCode::invalid_input, a.file + " has no coordinates (topology only); \"" + sel.text() +
+                                                 "\" needs positions");
   if (sels.size() > 1) {
     nlohmann::json results = nlohmann::json::array();
     for (std::size_t k = 0; k < sels.size(); ++k) {

@@ -119,11 +119,16 @@ DsspResult compute_dssp(const Molecule& mol, const DsspParams& params, Progress&
     for (int i = 0; i + k < n; ++i)
       if (no_break(i, i + k) && hbond(i, i + k)) turn[k][i] = 1;
   }
+  // Alpha helices win over everything; 3-10 and pi helices are placed only where all k residues
+  // are still free (or already that helix), as in DSSP, so they never nibble at H or E ends.
   auto helix = [&](int k, char letter) {
-    for (int i = 1; i + k < n; ++i)
-      if (turn[k][i - 1] && turn[k][i])
-        for (int r = i; r < i + k; ++r)
-          if (code[r] == ' ' || (letter == 'H' && code[r] != 'H')) code[r] = letter;
+    for (int i = 1; i + k < n; ++i) {
+      if (!turn[k][i - 1] || !turn[k][i]) continue;
+      bool free = true;
+      for (int r = i; r < i + k && letter != 'H'; ++r) free = free && (code[r] == ' ' || code[r] == letter);
+      if (free)
+        for (int r = i; r < i + k; ++r) code[r] = letter;
+    }
   };
   helix(4, 'H');
 

@@ -69,6 +69,6 @@ TEST(DsspReference, GroEL_AgreesWithMkdssp) {
   EXPECT_EQ(a.compared, 8015u);
   const double exact = double(a.exact) / a.compared, three_state = double(a.three_state) / a.compared;
   std::printf("1aon vs mkdssp: %zu residues, 8-state %.2f%%, 3-state %.2f%%\n", a.compared, 100 * exact, 100 * three_state);
-  EXPECT_GE(exact, 0.97);  // 98.50% measured
-  EXPECT_GE(three_state, 0.975);
+  EXPECT_GE(exact, 0.999);  // 100.00% measured (8,015 of 8,015)
+  EXPECT_GE(three_state, 0.999);
 }
