@@ -21,7 +21,7 @@ namespace {
 struct TrajArgs {
   std::string top, traj, sel, fit;
   std::size_t ref = 0;
-  bool no_fit = false, json = false;
+  bool no_fit = false, json = false, to_average = false;
 };
 
 struct Loaded {
@@ -90,6 +90,8 @@ void run_rmsf(const TrajArgs& a, CommandContext& ctx) {
   p.atoms = select_or_fail(l.mol, a.sel);
   if (!a.fit.empty()) p.fit_selection = select_or_fail(l.mol, a.fit);
   p.reference_frame = a.ref;
+  p.fit_to_average = a.to_average;
+  if (a.to_average && a.fit.empty()) throw Error(StatusCode::invalid_input, "--average needs --fit SELECTION");
   mol::RmsfResult r = mol::rmsf(*l.reader, p, Progress::none());
   if (!r.status.ok() && r.status.code != StatusCode::parse_error) {
     ctx.exit_code = finish(r.status);
@@ -102,6 +104,7 @@ void run_rmsf(const TrajArgs& a, CommandContext& ctx) {
     j["trajectory"] = a.traj;
     j["selection"] = a.sel;
     j["fit_selection"] = a.fit;
+    j["fit_to_average"] = a.to_average;
     j["frames"] = r.frames;
     for (std::size_t k = 0; k < r.atoms.size(); ++k) {
       const std::uint32_t i = r.atoms[k];
@@ -143,6 +146,7 @@ void register_mol_trajectory(CLI::App& mol, CommandContext& ctx) {
   add_common(rmsf, *fa);
   rmsf->add_option("--sel", fa->sel, "Atoms reported")->default_val("name CA");
   rmsf->add_option("--fit", fa->fit, "Fit every frame on these atoms first (e.g. backbone); default: no fit");
+  rmsf->add_flag("--average", fa->to_average, "With --fit: fit to the average conformation (thesis §3.4), one extra pass");
   rmsf->callback([fa, &ctx] { run_rmsf(*fa, ctx); });
 }
 

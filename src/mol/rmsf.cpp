@@ -38,6 +38,19 @@ RmsfResult rmsf(TrajectoryReader& reader, const RmsfParams& params, Progress& pr
   try {
     Frame ref, f;
     if (fit) reader.read_frame(params.reference_frame, ref);
+    const long long passes = fit && params.fit_to_average ? 2 : 1;
+    if (passes == 2) {
+      // Pass 1: mean of the fitted selection over the frame range becomes the fit target.
+      std::vector<glm::dvec3> sum(natoms, glm::dvec3(0));
+      for (std::size_t i = first; i < last; ++i) {
+        progress.check();
+        reader.read_frame(i, f);
+        RigidTransform t = kabsch_fit(f.positions, ref.positions, params.fit_selection).transform;
+        for (std::uint32_t a : params.fit_selection) sum[a] += glm::dvec3(t.apply(f.positions[a]));
+        progress.report((long long)(i - first + 1), passes * (long long)(last - first));
+      }
+      for (std::uint32_t a : params.fit_selection) ref.positions[a] = glm::vec3(sum[a] / double(last - first));
+    }
     std::size_t k = 0;
     for (std::size_t i = first; i < last; ++i) {
       progress.check();
@@ -51,7 +64,8 @@ RmsfResult rmsf(TrajectoryReader& reader, const RmsfParams& params, Progress& pr
         mean[a] += d / double(k);
         m2[a] += d * (p - mean[a]);
       }
-      progress.report((long long)(i - first + 1), (long long)(last - first));
+      progress.report((passes - 1) * (long long)(last - first) + (long long)(i - first + 1),
+                      passes * (long long)(last - first));
     }
     result.frames = k;
     result.rmsf_angstrom.resize(m);

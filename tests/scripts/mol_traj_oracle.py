@@ -114,8 +114,13 @@ for label, u, sel in [("adk", u_adk, "backbone"), ("tem1", u_tem1, "backbone")]:
     raw = rms.RMSF(u.select_atoms("name CA")).run().results.rmsf.tolist()  # no fit
     align.AlignTraj(u, u, select=sel, ref_frame=0, in_memory=True).run()
     fitted = rms.RMSF(u.select_atoms("name CA")).run().results.rmsf.tolist()
+    # Thesis §3.4: superimpose on the average conformation (after a first fit to frame 0).
+    avg = align.AverageStructure(u, u, select=sel, ref_frame=0).run().results.universe
+    align.AlignTraj(u, avg, select=sel, in_memory=True).run()
+    to_average = rms.RMSF(u.select_atoms("name CA")).run().results.rmsf.tolist()
     analyses.append({"label": label, "path": u.trajectory.filename if False else None, "selection": idx,
-                     "ca": ca, "rmsd": rmsd, "rmsf_nofit": raw, "rmsf_fit": fitted})
+                     "ca": ca, "rmsd": rmsd, "rmsf_nofit": raw, "rmsf_fit": fitted,
+                     "rmsf_fit_average": to_average})
 analyses[0]["path"] = P("traj/adk_dims.dcd")
 analyses[1]["path"] = P("traj/tem1/tem1_water_40ps.xtc")
 

@@ -17,6 +17,8 @@ struct RmsfParams {
   std::vector<std::uint32_t> atoms;          // atoms reported (empty: all)
   std::vector<std::uint32_t> fit_selection;  // fit each frame on these first (empty: no fit, as MDAnalysis RMSF)
   std::size_t reference_frame = 0;           // fit target frame
+  bool fit_to_average = false;               // thesis §3.4: fit to frame, average, then fit every frame to
+                                             // that average conformation (one extra pass)
   std::size_t first_frame = 0;               // frames [first_frame, last_frame) are used
   std::size_t last_frame = SIZE_MAX;         // clamped to frame_count()
 };

@@ -103,6 +103,35 @@ TEST(TrajDamage, CorruptXtcBytesNeverCrash) {
   EXPECT_GT(threw, 0);  // corruption is noticed, not silently decoded, at least sometimes
 }
 
+TEST(TrajDamage, CorruptOrCutFilesOfEveryFormatNeverCrash) {
+  std::mt19937 rng(11);
+  for (const char* rel : {"mol/dcd-cases/fixed-atoms.dcd", "mol/dcd-cases/mrmd_h2so4-64bit-be.dcd",
+                          "mol/dcd-cases/withpbc.dcd", "mol/pdb/nmr_neopetrosiamide.pdb", "mol/traj/md.xtc"}) {
+    SCOPED_TRACE(rel);
+    std::string good = slurp(test::shared_data(rel)).substr(0, 120000);
+    const std::string ext = std::filesystem::path(rel).extension().string();
+    for (int trial = 0; trial < 40; ++trial) {
+      std::string bad = good;
+      if (trial % 2) bad.resize(std::uniform_int_distribution<std::size_t>(0, bad.size() - 1)(rng));
+      else
+        for (int k = 0; k < 3; ++k) bad[std::uniform_int_distribution<std::size_t>(0, bad.size() - 1)(rng)] ^= char(1 + rng() % 255);
+      auto p = write_copy("corrupt" + ext, bad);
+      try {
+        auto r = io::open_trajectory(p, 0, no_cache());
+        mol::Frame f;
+        for (std::size_t i = 0; i < r->frame_count(); ++i) {
+          try {
+            r->read_frame(i, f);
+            ASSERT_EQ(f.positions.size(), r->atom_count());
+          } catch (const Error&) {
+          }
+        }
+      } catch (const Error&) {
+      }
+    }
+  }
+}
+
 TEST(TrajDamage, AtomCountMismatchAndUnknownFormatAreErrors) {
   EXPECT_THROW(io::open_trajectory(test::shared_data("mol/traj/md.xtc"), 17410, no_cache()), Error);
   EXPECT_THROW(io::open_trajectory(test::shared_data("mol/traj/adk.psf"), 0, no_cache()), Error);

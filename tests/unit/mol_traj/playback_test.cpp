@@ -189,3 +189,35 @@ TEST(TrajMakeWhole, WatersOfTem1AreWholeAfterMakeWhole) {
 
 }  // namespace
 }  // namespace tessera
+
+#include "tessera/mol/rmsd.hpp"
+#include "tessera/mol/rmsf.hpp"
+
+namespace tessera {
+namespace {
+
+// Progress that cancels itself once the work passes a fraction.
+TEST(TrajAnalysis, RmsfAndRmsdReportProgressAndStopWhenCancelled) {
+  io::TrajectoryOpenOptions o;
+  o.use_index_cache = false;
+  auto r = io::open_trajectory(test::shared_data("mol/traj/adk_dims.dcd"), 0, o);
+  Progress progress;
+  mol::RmsfParams p;
+  auto done = mol::rmsf(*r, p, progress);
+  EXPECT_TRUE(done.status.ok());
+  EXPECT_DOUBLE_EQ(progress.fraction(), 1.0);
+  EXPECT_EQ(done.rmsf_angstrom.size(), r->atom_count());
+  Progress cancelled;
+  cancelled.cancel();
+  auto c = mol::rmsf(*r, p, cancelled);
+  EXPECT_EQ(c.status.code, StatusCode::cancelled);
+  EXPECT_TRUE(c.rmsf_angstrom.empty());
+  auto d = mol::rmsd_over_time(*r, {}, cancelled);
+  EXPECT_EQ(d.status.code, StatusCode::cancelled);
+  mol::RmsdParams bad;
+  bad.reference_frame = 1000;
+  EXPECT_EQ(mol::rmsd_over_time(*r, bad, Progress::none()).status.code, StatusCode::invalid_input);
+}
+
+}  // namespace
+}  // namespace tessera

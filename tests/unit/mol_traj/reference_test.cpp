@@ -83,6 +83,13 @@ TEST(TrajReference, RmsdAndRmsfMatchMDAnalysis) {
     ASSERT_EQ(fit.rmsf_angstrom.size(), want_fit.size());
     for (std::size_t i = 0; i < want_fit.size(); ++i) EXPECT_NEAR(fit.rmsf_angstrom[i], want_fit[i], 1e-3) << "atom " << i;
     EXPECT_EQ(fit.frames, reader->frame_count());
+
+    fp.fit_to_average = true;
+    auto avg = mol::rmsf(*reader, fp, Progress::none());
+    ASSERT_TRUE(avg.status.ok()) << avg.status.message;
+    auto want_avg = a["rmsf_fit_average"].get<std::vector<double>>();
+    ASSERT_EQ(avg.rmsf_angstrom.size(), want_avg.size());
+    for (std::size_t i = 0; i < want_avg.size(); ++i) EXPECT_NEAR(avg.rmsf_angstrom[i], want_avg[i], 1e-3) << "atom " << i;
   }
 }
 
