@@ -11,6 +11,7 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   glslang-tools xvfb xauth
   python3 python3-numpy python3-mdanalysis python3-gemmi python3-vtk9
+  dssp  # mkdssp: regenerates tests/unit/mol_struct/data/*.dssp.txt (not needed to run the tests)
   clang libclang-rt-14-dev
 )
 missing=()
