@@ -209,8 +209,9 @@ fe::FeModel read_abaqus(DeckText deck) {
         }
         if (generate && vals.size() >= 2) {
           const std::int64_t step = vals.size() > 2 && vals[2] > 0 ? vals[2] : 1;
-          if ((vals[1] - vals[0]) / step > 100000000) fail(l, "*SET GENERATE: range too large");
-          for (std::int64_t i = vals[0]; i <= vals[1]; i += step) sets.back().ids.push_back(i);
+          const long double count = ((long double)vals[1] - (long double)vals[0]) / (long double)step;
+          if (vals[1] < vals[0] || count > 1e7L) fail(l, "*ELSET/*NSET GENERATE: expected first <= last and at most 10 million ids");
+          for (std::int64_t k = 0; k <= std::int64_t(count); ++k) sets.back().ids.push_back(vals[0] + k * step);
         } else {
           sets.back().ids.insert(sets.back().ids.end(), vals.begin(), vals.end());
         }

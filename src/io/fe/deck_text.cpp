@@ -55,6 +55,9 @@ void splice(DeckText& out, const std::string& content, const std::filesystem::pa
       std::filesystem::path p(inc);
       if (p.is_relative()) p = name.parent_path() / p;
       std::string sub;
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(p, ec))  // never block on a device or FIFO
+        throw ParseError(SourceLocation{out.files[file], int(line_no), 1}, "included file \"" + p.string() + "\" does not exist or is not a regular file");
       try {
         sub = read_whole_file(p);
       } catch (const Error&) {

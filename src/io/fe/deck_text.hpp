@@ -2,6 +2,7 @@
 // Shared pieces of the deck readers: the whole text with INCLUDEs inlined, mapping a byte offset
 // back to file:line:col for messages, and allocation-free number parsing with std::from_chars.
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -80,7 +81,7 @@ inline bool parse_real(std::string_view s, double& out) {
   }
   if (n > 0 && buf[n - 1] == 'e') return false;
   auto [p, ec] = std::from_chars(buf, buf + n, out);
-  return ec == std::errc() && p == buf + n;
+  return ec == std::errc() && p == buf + n && std::isfinite(out);  // "nan"/"inf" are not FE numbers
 }
 
 }  // namespace tessera::io::fe_detail
