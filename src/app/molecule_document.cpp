@@ -11,12 +11,14 @@ using nlohmann::json;
 
 namespace {
 
-const char* to_string(AtomStyle s) { return s == AtomStyle::sas ? "sas" : "spacefill"; }
+constexpr std::pair<AtomStyle, const char*> kStyles[] = {
+    {AtomStyle::spacefill, "spacefill"}, {AtomStyle::sas, "sas"}, {AtomStyle::stick, "stick"},
+    {AtomStyle::ball_and_stick, "ball_and_stick"}, {AtomStyle::lines, "lines"}};
 
 AtomStyle parse_style(const std::string& s) {
-  if (s == "spacefill") return AtomStyle::spacefill;
-  if (s == "sas") return AtomStyle::sas;
-  throw Error(StatusCode::invalid_input, "session: unknown atom representation \"" + s + "\" (expected spacefill or sas)");
+  for (auto& [style, name] : kStyles)
+    if (s == name) return style;
+  throw Error(StatusCode::invalid_input, "session: unknown atom representation \"" + s + "\" (expected spacefill, sas, stick, ball_and_stick or lines)");
 }
 
 }  // namespace
@@ -35,6 +37,12 @@ Bounds MoleculeDocument::bounds() const {
   return b;
 }
 
+const char* to_string(AtomStyle s) {
+  for (auto& [style, name] : kStyles)
+    if (s == style) return name;
+  return "spacefill";
+}
+
 std::vector<std::uint32_t> MoleculeDocument::selected_atoms(const AtomRepresentation& rep) const {
   if (rep.selection.empty() || rep.selection == "all") {
     std::vector<std::uint32_t> all(molecule_->atom_count());
@@ -45,7 +53,7 @@ std::vector<std::uint32_t> MoleculeDocument::selected_atoms(const AtomRepresenta
 }
 
 void MoleculeDocument::release_gpu() {
-  spheres_.clear();
+  gpu_.clear();
   dirty_ = true;
 }
 
@@ -53,21 +61,55 @@ void MoleculeDocument::rebuild() {
   const auto& m = *molecule_;
   Bounds b = bounds();
   glm::dvec3 origin = b.empty() ? glm::dvec3(0) : b.center();
-  spheres_.clear();
+  auto rel = [&](std::uint32_t i) { return glm::vec3(glm::dvec3(m.positions[i]) - origin); };
+  gpu_.clear();
   for (const auto& rep : reps_) {
+    RepGpu g;
     auto atoms = selected_atoms(rep);
-    auto colors_all = mol::color_atoms(m, {.scheme = rep.color, .uniform = rep.uniform_color});
-    std::vector<glm::vec4> cr(atoms.size());
-    std::vector<Rgba> col(atoms.size());
-    const float extra = rep.style == AtomStyle::sas ? rep.probe_radius : 0.0f;
-    for (std::size_t k = 0; k < atoms.size(); ++k) {
-      auto i = atoms[k];
-      cr[k] = glm::vec4(glm::vec3(glm::dvec3(m.positions[i]) - origin), m.radius[i] * rep.radius_scale + extra);
-      col[k] = colors_all[i];
+    auto colors = mol::color_atoms(m, {.scheme = rep.color, .uniform = rep.uniform_color});
+    std::vector<std::uint8_t> in(m.atom_count(), 0);
+    for (auto i : atoms) in[i] = 1;
+    if (rep.style != AtomStyle::lines) {
+      std::vector<glm::vec4> cr(atoms.size());
+      std::vector<Rgba> col(atoms.size());
+      for (std::size_t k = 0; k < atoms.size(); ++k) {
+        auto i = atoms[k];
+        float r = m.radius[i] * rep.radius_scale;
+        if (rep.style == AtomStyle::sas) r = m.radius[i] + rep.probe_radius;
+        if (rep.style == AtomStyle::stick) r = rep.bond_radius;
+        if (rep.style == AtomStyle::ball_and_stick) r = m.radius[i] * rep.ball_scale * rep.radius_scale;
+        cr[k] = glm::vec4(rel(i), r);
+        col[k] = colors[i];
+      }
+      g.spheres = std::make_unique<render::GpuSpheres>();
+      g.spheres->upload({.origin = origin, .center_radius = cr, .colors = col});
     }
-    auto gpu = std::make_unique<render::GpuSpheres>();
-    gpu->upload({.origin = origin, .center_radius = cr, .colors = col});
-    spheres_.push_back(std::move(gpu));
+    if (rep.style == AtomStyle::stick || rep.style == AtomStyle::ball_and_stick || rep.style == AtomStyle::lines) {
+      std::vector<glm::vec4> start;
+      std::vector<glm::vec3> end, line_pos;
+      std::vector<Rgba> col, line_col;
+      for (const auto& bond : m.bonds) {
+        if (!in[bond.a] || !in[bond.b]) continue;
+        if (rep.style == AtomStyle::lines) {
+          glm::vec3 pa = rel(bond.a), pb = rel(bond.b), mid = 0.5f * (pa + pb);
+          line_pos.insert(line_pos.end(), {pa, mid, mid, pb});
+          line_col.insert(line_col.end(), {colors[bond.a], colors[bond.b]});
+        } else {
+          start.emplace_back(rel(bond.a), rep.style == AtomStyle::stick ? rep.bond_radius : rep.bond_radius * 0.75f);
+          end.push_back(rel(bond.b));
+          col.insert(col.end(), {colors[bond.a], colors[bond.b]});
+        }
+      }
+      if (rep.style == AtomStyle::lines) {
+        std::vector<float> w(line_col.size(), 1.5f);
+        g.lines = std::make_unique<render::GpuLines>();
+        g.lines->upload({.origin = origin, .positions = line_pos, .colors = line_col, .widths_px = w});
+      } else {
+        g.bonds = std::make_unique<render::GpuCylinders>();
+        g.bonds->upload({.origin = origin, .start_radius = start, .end = end, .colors = col});
+      }
+    }
+    gpu_.push_back(std::move(g));
   }
   dirty_ = false;
 }
@@ -75,8 +117,12 @@ void MoleculeDocument::rebuild() {
 void MoleculeDocument::draw(const render::Renderer& r, const render::FrameView& f) {
   if (!visible) return;
   if (dirty_) rebuild();
-  for (std::size_t i = 0; i < reps_.size(); ++i)
-    if (reps_[i].visible) r.draw(f, *spheres_[i], {});
+  for (std::size_t i = 0; i < reps_.size(); ++i) {
+    if (!reps_[i].visible) continue;
+    if (gpu_[i].spheres) r.draw(f, *gpu_[i].spheres, {});
+    if (gpu_[i].bonds) r.draw(f, *gpu_[i].bonds, {});
+    if (gpu_[i].lines) r.draw(f, *gpu_[i].lines);
+  }
 }
 
 json MoleculeDocument::settings() const {
@@ -87,6 +133,8 @@ json MoleculeDocument::settings() const {
                     {"color", mol::to_string(r.color)},
                     {"radius_scale", r.radius_scale},
                     {"probe_radius", r.probe_radius},
+                    {"bond_radius", r.bond_radius},
+                    {"ball_scale", r.ball_scale},
                     {"visible", r.visible}});
   return {{"representations", reps}};
 }
@@ -104,6 +152,8 @@ void MoleculeDocument::apply_settings(const json& s) {
     r.color = *scheme;
     r.radius_scale = j.value("radius_scale", 1.0f);
     r.probe_radius = j.value("probe_radius", 1.4f);
+    r.bond_radius = j.value("bond_radius", r.bond_radius);
+    r.ball_scale = j.value("ball_scale", r.ball_scale);
     r.visible = j.value("visible", true);
     if (r.selection != "all") mol::Selection check(r.selection);  // report bad selections at load
     reps.push_back(r);

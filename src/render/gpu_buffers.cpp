@@ -191,4 +191,50 @@ void GpuSpheres::draw() const {
   glBindVertexArray(0);
 }
 
+// [SECTION] GpuCylinders
+
+GpuCylinders::GpuCylinders() {
+  glGenVertexArrays(1, &vao_);
+  unsigned b[3];
+  glGenBuffers(3, b);
+  start_ = b[0]; end_ = b[1]; col_ = b[2];
+}
+
+GpuCylinders::~GpuCylinders() {
+  unsigned b[3] = {start_, end_, col_};
+  glDeleteBuffers(3, b);
+  glDeleteVertexArrays(1, &vao_);
+}
+
+void GpuCylinders::upload(const CylinderBatch& c) {
+  check_sizes(c.end.size() == c.start_radius.size(), "one end per cylinder expected");
+  check_sizes(c.colors.size() == 2 * c.start_radius.size(), "two colours per cylinder expected");
+  origin_ = c.origin;
+  count_ = c.start_radius.size();
+  glBindVertexArray(vao_);
+  buffer_data(GL_ARRAY_BUFFER, start_, c.start_radius);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glVertexAttribDivisor(0, 1);
+  buffer_data(GL_ARRAY_BUFFER, end_, c.end);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glVertexAttribDivisor(1, 1);
+  buffer_data(GL_ARRAY_BUFFER, col_, c.colors);
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 8, nullptr);
+  glVertexAttribDivisor(2, 1);
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, 8, reinterpret_cast<void*>(4));
+  glVertexAttribDivisor(3, 1);
+  glBindVertexArray(0);
+}
+
+void GpuCylinders::draw() const {
+  if (!count_) return;
+  glBindVertexArray(vao_);
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 14, GLsizei(count_));
+  glBindVertexArray(0);
+}
+
 }  // namespace tessera::render

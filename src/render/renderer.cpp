@@ -20,7 +20,8 @@ glm::mat4 model_view(const FrameView& f, const glm::dvec3& origin) {
 Renderer::Renderer()
     : mesh_(std::make_unique<Program>("mesh/surface")),
       lines_(std::make_unique<Program>("mesh/lines")),
-      spheres_(std::make_unique<Program>("mol/sphere")) {}
+      spheres_(std::make_unique<Program>("mol/sphere")),
+      cylinders_(std::make_unique<Program>("mol/cylinder")) {}
 
 Renderer::~Renderer() = default;
 
@@ -75,6 +76,16 @@ void Renderer::draw(const FrameView& f, const GpuSpheres& spheres, const SphereS
   spheres_->set("u_radius_scale", s.radius_scale);
   spheres_->set("u_material", glm::vec3(s.ambient, s.specular, s.shininess));
   spheres.draw();
+}
+
+void Renderer::draw(const FrameView& f, const GpuCylinders& c, const SphereStyle& s) const {
+  cylinders_->use();
+  cylinders_->set("u_model_view", model_view(f, c.origin()));
+  cylinders_->set("u_proj", glm::mat4(f.proj));
+  cylinders_->set("u_orthographic", int(f.orthographic));
+  cylinders_->set("u_radius_scale", s.radius_scale);
+  cylinders_->set("u_material", glm::vec3(s.ambient, s.specular, s.shininess));
+  c.draw();
 }
 
 }  // namespace tessera::render

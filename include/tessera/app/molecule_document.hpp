@@ -10,7 +10,9 @@
 
 namespace tessera::app {
 
-enum class AtomStyle { spacefill, sas };
+enum class AtomStyle { spacefill, sas, stick, ball_and_stick, lines };
+
+const char* to_string(AtomStyle s);
 
 struct AtomRepresentation {
   AtomStyle style = AtomStyle::spacefill;
@@ -19,6 +21,8 @@ struct AtomRepresentation {
   Rgba uniform_color = pack_rgba(200, 200, 200);
   float radius_scale = 1.0f;                   // times the van der Waals radius
   float probe_radius = 1.4f;                   // Å, SAS spheres: radius + probe
+  float bond_radius = 0.2f;                    // Å, stick and ball-and-stick bonds
+  float ball_scale = 0.25f;                    // ball-and-stick: ball radius = ball_scale * vdW
   bool visible = true;
 };
 
@@ -44,7 +48,12 @@ class MoleculeDocument final : public Document {
   std::shared_ptr<mol::Molecule> molecule_;
   std::vector<AtomRepresentation> reps_{AtomRepresentation{}};
   bool dirty_ = true;
-  std::vector<std::unique_ptr<render::GpuSpheres>> spheres_;  // one per representation
+  struct RepGpu {
+    std::unique_ptr<render::GpuSpheres> spheres;
+    std::unique_ptr<render::GpuCylinders> bonds;
+    std::unique_ptr<render::GpuLines> lines;
+  };
+  std::vector<RepGpu> gpu_;  // one per representation
 };
 
 }  // namespace tessera::app

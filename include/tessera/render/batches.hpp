@@ -32,6 +32,13 @@ struct SphereBatch {
   std::span<const Rgba> colors;                // 1 per sphere
 };
 
+struct CylinderBatch {
+  glm::dvec3 origin{0.0};
+  std::span<const glm::vec4> start_radius;     // xyz relative to origin, w = radius (world units)
+  std::span<const glm::vec3> end;              // relative to origin
+  std::span<const Rgba> colors;                // 2 per cylinder: first half, second half
+};
+
 enum class ColorSource { uniform, vertex, triangle };
 
 struct MeshStyle {

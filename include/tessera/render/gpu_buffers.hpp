@@ -67,4 +67,21 @@ class GpuSpheres {
   glm::dvec3 origin_{0.0};
 };
 
+class GpuCylinders {
+ public:
+  GpuCylinders();
+  ~GpuCylinders();
+  GpuCylinders(const GpuCylinders&) = delete;
+  GpuCylinders& operator=(const GpuCylinders&) = delete;
+  void upload(const CylinderBatch& batch);
+  void draw() const;
+  std::size_t count() const { return count_; }
+  glm::dvec3 origin() const { return origin_; }
+
+ private:
+  unsigned vao_ = 0, start_ = 0, end_ = 0, col_ = 0;
+  std::size_t count_ = 0;
+  glm::dvec3 origin_{0.0};
+};
+
 }  // namespace tessera::render

@@ -28,9 +28,10 @@ class Renderer {
   void draw(const FrameView& f, const GpuMesh& mesh, const MeshStyle& style) const;
   void draw(const FrameView& f, const GpuLines& lines) const;
   void draw(const FrameView& f, const GpuSpheres& spheres, const SphereStyle& style) const;
+  void draw(const FrameView& f, const GpuCylinders& cylinders, const SphereStyle& style) const;
 
  private:
-  std::unique_ptr<Program> mesh_, lines_, spheres_;
+  std::unique_ptr<Program> mesh_, lines_, spheres_, cylinders_;
 };
 
 }  // namespace tessera::render

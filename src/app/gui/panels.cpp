@@ -129,13 +129,13 @@ void molecule_tree(Workbench& wb, MoleculeDocument& d) {
   for (std::size_t i = 0; i < reps.size(); ++i) {
     auto& r = reps[i];
     ImGui::PushID(int(i));
-    std::string label = std::string(r.style == AtomStyle::sas ? "SAS" : "Spacefill") + ": " + r.selection;
+    std::string label = std::string(to_string(r.style)) + ": " + r.selection;
     if (ImGui::TreeNode(label.c_str())) {
       changed |= ImGui::Checkbox("Visible", &r.visible);
-      int style = r.style == AtomStyle::sas ? 1 : 0;
-      const char* styles[] = {"spacefill", "sas"};
-      changed |= ImGui::Combo("Style", &style, styles, 2);
-      r.style = style == 1 ? AtomStyle::sas : AtomStyle::spacefill;
+      int style = int(r.style);
+      const char* styles[] = {"spacefill", "sas", "stick", "ball_and_stick", "lines"};
+      changed |= ImGui::Combo("Style", &style, styles, 5);
+      r.style = AtomStyle(style);
       char buf[256];
       std::snprintf(buf, sizeof buf, "%s", r.selection.c_str());
       if (ImGui::InputText("Selection", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue)) {
