@@ -35,9 +35,9 @@ std::vector<Token> tokenize(const std::string& s) {
     else if (c == ')') { t.kind = Tok::rparen; t.text = ")"; ++i; }
     else if (c == '<' || c == '>' || c == '=' || c == '!') {
       t.kind = Tok::cmp;
-      t.text = c;
-      if (i + 1 < s.size() && s[i + 1] == '=') t.text += '=';
-      i += t.text.size();
+      const std::size_t len = (i + 1 < s.size() && s[i + 1] == '=') ? 2 : 1;
+      t.text = s.substr(i, len);
+      i += len;
       if (t.text == "!" ) fail(t.column, "expected \"!=\", got \"!\"");
       if (t.text == "=") t.text = "==";
     } else if (c == '"' || c == '\'') {
