@@ -45,8 +45,9 @@ TEST(TrajReference, EveryFileMatchesMDAnalysisOnEveryFrame) {
           worst_box = std::max(worst_box, double(std::abs(f.box.lengths[k] - ref[i].box[k])));
           worst_box = std::max(worst_box, double(std::abs(f.box.angles_deg[k] - ref[i].box[3 + k])));
         }
-      if (!c.value("time_tolerance_skip", false))
+      if (!c.value("time_tolerance_skip", false)) {
         EXPECT_NEAR(f.time_ps, ref[i].time, 1e-4 * std::max(1.0, std::abs(ref[i].time))) << "frame " << i;
+      }
     }
     EXPECT_LE(worst, 1e-3) << "largest coordinate difference, Å";
     EXPECT_LE(worst_box, 1e-3) << "largest box length (Å) / angle (deg) difference";
