@@ -72,6 +72,7 @@ inline bool parse_real(std::string_view s, double& out) {
   char buf[48];
   std::size_t n = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
+    if (n + 2 > sizeof buf) return false;  // each char may add an 'e': stay inside buf
     char c = s[i];
     if (c == 'D' || c == 'd') c = 'e';
     if (c == 'E') c = 'e';

@@ -40,6 +40,14 @@ TEST(Malformed, NastranMessagesAreLocated) {
             std::string::npos);
 }
 
+TEST(Malformed, LongShorthandExponentChainIsRejectedNotOverrun) {
+  // Found by fuzz_abaqus: every sign inserts an 'e', so a 40-char field grew past the buffer.
+  std::string field;
+  while (field.size() < 40) field += "1-";
+  EXPECT_NE(error_of("GRID,1,," + field + ",0.,0.\n", io::FeFormat::nastran, "d.bdf").find("expected a real number for X1"), std::string::npos);
+  EXPECT_NE(error_of("*NODE\n1," + field + ",0,0\n", io::FeFormat::abaqus, "a.inp").find("expected a real coordinate"), std::string::npos);
+}
+
 TEST(Malformed, LsDynaAndAbaqusMessagesAreLocated) {
   EXPECT_EQ(error_of("*KEYWORD\n*NODE\n       1             abc             0.0             0.0\n", io::FeFormat::lsdyna, "m.k"),
             "m.k:3:9: *NODE 1: expected a real number for X, got \"abc\"");
