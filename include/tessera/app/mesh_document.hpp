@@ -2,12 +2,19 @@
 // FE model or surface mesh in the viewport: shaded shells, element edges, colour by part.
 #include <memory>
 
+#include <optional>
+
 #include "tessera/app/document.hpp"
 #include "tessera/fe/model.hpp"
+#include "tessera/fe/quality_analysis.hpp"
+#include "tessera/fe/quality_colors.hpp"
+#include "tessera/fe/topology.hpp"
 
 namespace tessera::app {
 
-enum class MeshColorBy { uniform, part };
+enum class MeshColorBy { uniform, part, metric };
+
+const char* to_string(MeshColorBy c);
 
 struct MeshRepresentation {
   bool smooth = false;                         // false: flat shading per element
@@ -17,6 +24,15 @@ struct MeshRepresentation {
   Rgba edge_color = pack_rgba(20, 20, 25);
   float edge_width_px = 1.0f;
   std::vector<std::int64_t> hidden_parts;      // part ids (PIDs) not drawn
+  std::vector<std::int64_t> isolated_parts;    // when non-empty, only these part ids are drawn
+  // Quality inspection (thesis §2.1.2, §2.3.1)
+  fe::Metric metric = fe::Metric::warping;     // for color_by == metric
+  std::optional<double> range_lo, range_hi;    // colour range; default per metric (good end bright)
+  bool highlight_failing = true;               // elements beyond a hard limit of `metric` in red
+  bool warp_diagonals = false;                 // Fig. 2.11: thick/thin diagonals, yellow/red
+  bool boundary_edges = false;                 // edges of exactly one element (orange)
+  bool nonmanifold_edges = false;              // T-joints, edges of 3+ elements (magenta)
+  fe::QualityProfile profile = fe::QualityProfile::thesis();
 };
 
 class MeshDocument final : public Document {
@@ -33,10 +49,25 @@ class MeshDocument final : public Document {
   const fe::FeModel& model() const { return *model_; }
   std::shared_ptr<fe::FeModel> model_ptr() { return model_; }
   MeshRepresentation& representation() { return rep_; }
-  void mark_dirty() { dirty_ = true; }  // after a model edit or a representation change
+  void mark_dirty() { dirty_ = true; analysis_.reset(); topology_.reset(); }  // model edit or representation change
+  /// Colours only (metric, range, failing highlight): the cheap path, one buffer upload.
+  void mark_colors_dirty() { colors_dirty_ = true; }
+
+  /// Quality of every element under the current profile (computed on first use, cached).
+  const fe::QualityAnalysis& quality();
+  const fe::TopologyResult& topology();
+  fe::QualityColorParams color_params() const;  // the metric ramp in effect
+  /// Element colours as drawn (one per shell).
+  std::vector<Rgba> element_colors();
 
  private:
   void rebuild();
+  void upload_colors();
+  std::optional<fe::QualityAnalysis> analysis_;
+  std::optional<fe::TopologyResult> topology_;
+  std::vector<std::int32_t> tri_shell_;  // shell of each drawn triangle
+  bool colors_dirty_ = true;
+  std::unique_ptr<render::GpuLines> overlay_;  // boundary, T-joint and warp diagonal lines
   std::shared_ptr<fe::FeModel> model_;
   MeshRepresentation rep_;
   bool dirty_ = true;

@@ -29,7 +29,9 @@ static const GoldenCase kCases[] = {
     {"crn_spacefill", {}},    // 1CRN spacefill, CPK colours, van der Waals radii
     {"sphere_in_mesh", {}},   // a sulfur impostor half-sunk into a plane: depth at the intersection
     {"w1000_parts", {}},      // a real Nastran deck coloured by part with edges
-    {"crn_ball_and_stick", {}},  // cylinder impostors for bonds, sphere impostors for atoms
+    {"crn_ball_and_stick", {}},
+    {"w1000_warping", {}},    // colour by warping, failing in red, Fig. 2.11 diagonals (thick/thin, yellow/red)
+    {"wingbox_topology", {}}, // colour by part, boundary edges orange, T-joint edges magenta  // cylinder impostors for bonds, sphere impostors for atoms
 };
 
 INSTANTIATE_TEST_SUITE_P(Sessions, Golden,
