@@ -41,17 +41,20 @@ struct UnionFind {
 };
 
 int count_coincident(const FeModel& m, double tol) {
+  // Sweep along a generic direction: FE meshes are full of nodes sharing one x (structured rows,
+  // tiled copies), which makes an x-sorted window quadratic; a skew unit direction does not.
   const auto pos = m.node_positions();
-  std::vector<std::int32_t> order(pos.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return pos[a].x < pos[b].x; });
+  const glm::dvec3 dir = glm::normalize(glm::dvec3(1.0, 0.6180339887, 0.4142135624));
+  std::vector<std::pair<double, std::int32_t>> order(pos.size());
+  for (std::size_t i = 0; i < pos.size(); ++i) order[i] = {glm::dot(pos[i], dir), std::int32_t(i)};
+  std::sort(order.begin(), order.end());
   // A node counts when it lies within tol of a node with a smaller index.
   std::vector<bool> hit(pos.size(), false);
   const double tol2 = tol * tol;
   for (std::size_t i = 0; i < order.size(); ++i)
-    for (std::size_t j = i + 1; j < order.size() && pos[order[j]].x - pos[order[i]].x <= tol; ++j) {
-      const glm::dvec3 d = pos[order[j]] - pos[order[i]];
-      if (glm::dot(d, d) <= tol2) hit[std::max(order[i], order[j])] = true;
+    for (std::size_t j = i + 1; j < order.size() && order[j].first - order[i].first <= tol; ++j) {
+      const glm::dvec3 d = pos[order[j].second] - pos[order[i].second];
+      if (glm::dot(d, d) <= tol2) hit[std::max(order[i].second, order[j].second)] = true;
     }
   return int(std::count(hit.begin(), hit.end(), true));
 }
