@@ -3,6 +3,9 @@
 #include <sstream>
 
 #include "tessera/core/status.hpp"
+#include "tessera/io/trajectory.hpp"
+#include "tessera/mol/align.hpp"
+#include "tessera/mol/frame_cache.hpp"
 #include "tessera/mol/selection.hpp"
 
 namespace tessera::app {
@@ -26,10 +29,23 @@ AtomStyle parse_style(const std::string& s) {
 MoleculeDocument::MoleculeDocument(std::shared_ptr<mol::Molecule> m) : molecule_(std::move(m)) {}
 
 Bounds MoleculeDocument::bounds() const {
+  // What is shown: the atoms of the visible representations (fit ignores hidden water).
   Bounds b;
   const auto& m = *molecule_;
+  const auto pos = positions();
+  std::vector<std::uint8_t> shown(m.atom_count(), 0);
+  bool any = false;
+  for (const auto& r : reps_) {
+    if (!r.visible) continue;
+    try {
+      for (auto i : selected_atoms(r)) shown[i] = 1;
+      any = true;
+    } catch (const Error&) {
+    }
+  }
   for (std::size_t i = 0; i < m.atom_count(); ++i) {
-    glm::dvec3 p(m.positions[i]);
+    if (any && !shown[i]) continue;
+    glm::dvec3 p(pos[i]);
     double r = m.radius[i];
     b.add(p - r);
     b.add(p + r);
@@ -49,7 +65,51 @@ std::vector<std::uint32_t> MoleculeDocument::selected_atoms(const AtomRepresenta
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = std::uint32_t(i);
     return all;
   }
-  return mol::Selection(rep.selection).evaluate(*molecule_);
+  return mol::Selection(rep.selection).evaluate(*molecule_, positions());
+}
+
+std::span<const glm::vec3> MoleculeDocument::positions() const {
+  return current_ ? std::span<const glm::vec3>(current_->positions) : std::span<const glm::vec3>(molecule_->positions);
+}
+
+std::size_t MoleculeDocument::frame_count() const { return source_ ? source_->frame_count() : 1; }
+
+void MoleculeDocument::attach_trajectory(const std::filesystem::path& path) {
+  auto reader = io::open_trajectory(path, molecule_->atom_count());
+  if (reader->atom_count() != molecule_->atom_count())
+    throw Error(StatusCode::invalid_input, path.string() + ": trajectory has " + std::to_string(reader->atom_count()) +
+                                               " atoms, the structure " + std::to_string(molecule_->atom_count()));
+  source_ = std::make_shared<mol::FrameSource>(std::move(reader));
+  trajectory_path_ = std::filesystem::absolute(path);
+  frame_ = 0;
+  current_ = source_->request(0);
+  if (!align_selection_.empty()) set_alignment(align_selection_);
+  dirty_ = true;
+}
+
+void MoleculeDocument::set_frame(std::size_t i, int direction) {
+  if (!source_) return;
+  i = std::min(i, source_->frame_count() - 1);
+  if (current_ && i == frame_) return;
+  current_ = source_->request(i, direction);
+  frame_ = i;
+  dirty_ = true;
+}
+
+void MoleculeDocument::set_alignment(const std::string& sel) {
+  align_selection_ = sel;
+  if (!source_) return;
+  if (sel.empty()) {
+    source_->set_transform({});
+  } else {
+    auto atoms = mol::Selection(sel).evaluate(*molecule_);
+    if (atoms.size() < 3) throw Error(StatusCode::invalid_input, "alignment selection \"" + sel + "\" has fewer than 3 atoms");
+    auto first = source_->request(0);
+    mol::FrameAligner aligner(first->positions, atoms);
+    source_->set_transform([aligner](mol::Frame& f) { aligner(f); });
+  }
+  current_ = source_->request(frame_);
+  dirty_ = true;
 }
 
 void MoleculeDocument::release_gpu() {
@@ -61,7 +121,8 @@ void MoleculeDocument::rebuild() {
   const auto& m = *molecule_;
   Bounds b = bounds();
   glm::dvec3 origin = b.empty() ? glm::dvec3(0) : b.center();
-  auto rel = [&](std::uint32_t i) { return glm::vec3(glm::dvec3(m.positions[i]) - origin); };
+  const auto pos = positions();
+  auto rel = [&](std::uint32_t i) { return glm::vec3(glm::dvec3(pos[i]) - origin); };
   gpu_.clear();
   for (const auto& rep : reps_) {
     RepGpu g;
@@ -136,13 +197,20 @@ json MoleculeDocument::settings() const {
                     {"bond_radius", r.bond_radius},
                     {"ball_scale", r.ball_scale},
                     {"visible", r.visible}});
-  return {{"representations", reps}};
+  json s = {{"representations", reps}};
+  if (source_) {
+    s["trajectory"] = trajectory_path_.string();  // made relative by the workbench
+    s["frame"] = frame_;
+    s["align"] = align_selection_;
+  }
+  return s;
 }
 
 void MoleculeDocument::apply_settings(const json& s) {
-  if (!s.is_object() || !s.contains("representations")) return;
-  std::vector<AtomRepresentation> reps;
-  for (const auto& j : s["representations"]) {
+  if (!s.is_object()) return;
+  std::vector<AtomRepresentation> reps = reps_;
+  if (s.contains("representations")) reps.clear();
+  for (const auto& j : s.value("representations", json::array())) {
     AtomRepresentation r;
     r.style = parse_style(j.value("type", "spacefill"));
     r.selection = j.value("selection", "all");
@@ -160,6 +228,12 @@ void MoleculeDocument::apply_settings(const json& s) {
   }
   reps_ = std::move(reps);
   dirty_ = true;
+  if (s.contains("align")) align_selection_ = s["align"].get<std::string>();
+  if (s.contains("trajectory")) {
+    std::filesystem::path t = s["trajectory"].get<std::string>();
+    attach_trajectory(t);
+    set_frame(s.value("frame", std::size_t(0)));
+  }
 }
 
 std::string MoleculeDocument::summary() const {

@@ -97,6 +97,9 @@ void apply_camera(Camera& c, const json& j) {
   }
 }
 
+// Document settings that hold file paths (written relative to the session file).
+constexpr const char* kPathKeys[] = {"trajectory"};
+
 std::string relative_path(const fs::path& p, const fs::path& base) {
   std::error_code ec;
   auto rel = fs::relative(p, base, ec);
@@ -123,6 +126,8 @@ json Workbench::session_json(const fs::path& dir) const {
       e["kind"] = d->kind();
       e["visible"] = d->visible;
       e.update(d->settings());
+      for (const char* key : kPathKeys)
+        if (e.contains(key) && e[key].is_string()) e[key] = relative_path(e[key].get<std::string>(), dir);
       docs.push_back(e);
     }
     json w = s.contains(to_string(ws->kind)) && s[to_string(ws->kind)].is_object() ? s[to_string(ws->kind)] : json::object();
@@ -149,7 +154,11 @@ void Workbench::apply_session_json(const json& s, const fs::path& dir) {
       auto doc = open_document(p);
       doc->extra = e;
       doc->visible = e.value("visible", true);
-      doc->apply_settings(e);
+      json settings = e;
+      for (const char* key : kPathKeys)  // paths in settings are relative to the session too
+        if (settings.contains(key) && settings[key].is_string() && fs::path(settings[key].get<std::string>()).is_relative())
+          settings[key] = (dir / settings[key].get<std::string>()).string();
+      doc->apply_settings(settings);
       ws->documents.push_back(std::move(doc));
     }
   }

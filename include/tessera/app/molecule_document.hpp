@@ -6,7 +6,12 @@
 
 #include "tessera/app/document.hpp"
 #include "tessera/mol/color_scheme.hpp"
+#include "tessera/mol/frame.hpp"
 #include "tessera/mol/molecule.hpp"
+
+namespace tessera::mol {
+class FrameSource;
+}
 
 namespace tessera::app {
 
@@ -40,8 +45,25 @@ class MoleculeDocument final : public Document {
   const mol::Molecule& molecule() const { return *molecule_; }
   std::vector<AtomRepresentation>& representations() { return reps_; }
   void mark_dirty() { dirty_ = true; }
-  /// Atoms each representation draws (selection evaluated); throws ParseError for bad selections.
+  /// Atoms each representation draws (selection evaluated on the current frame); throws
+  /// ParseError for bad selections.
   std::vector<std::uint32_t> selected_atoms(const AtomRepresentation& rep) const;
+
+  // ---- trajectory (streamed, out of core; docs/trajectory.md) ----
+  /// Attaches a trajectory; throws when unreadable or its atom count differs from the structure.
+  void attach_trajectory(const std::filesystem::path& path);
+  bool has_trajectory() const { return source_ != nullptr; }
+  const std::filesystem::path& trajectory_path() const { return trajectory_path_; }
+  std::size_t frame_count() const;
+  std::size_t frame() const { return frame_; }
+  double frame_time_ps() const { return current_ ? current_->time_ps : 0.0; }
+  /// Shows frame i (clamped); direction tells the prefetcher where playback goes.
+  void set_frame(std::size_t i, int direction = +1);
+  /// Positions drawn now: the current frame's, or the structure's when no trajectory.
+  std::span<const glm::vec3> positions() const;
+  /// Fit every frame to the first on a selection (empty: off), applied on the fly for display.
+  void set_alignment(const std::string& selection);
+  const std::string& alignment() const { return align_selection_; }
 
  private:
   void rebuild();
@@ -54,6 +76,11 @@ class MoleculeDocument final : public Document {
     std::unique_ptr<render::GpuLines> lines;
   };
   std::vector<RepGpu> gpu_;  // one per representation
+  std::filesystem::path trajectory_path_;
+  std::shared_ptr<mol::FrameSource> source_;
+  std::shared_ptr<const mol::Frame> current_;
+  std::size_t frame_ = 0;
+  std::string align_selection_;
 };
 
 }  // namespace tessera::app

@@ -27,6 +27,11 @@ struct GuiState {
   bool show_log = true;
   bool show_demo = false;
   std::string status;                // last message for the status bar
+  // Trajectory playback (timeline panel)
+  bool playing = false;
+  bool loop = true;
+  float play_fps = 10.0f;            // trajectory frames per second
+  double play_accumulator = 0.0;     // seconds towards the next frame
 };
 
 /// True for files the browser lists: FE decks, meshes, structures and sessions.
@@ -41,6 +46,8 @@ void draw_workspace_panel(Workbench& wb, GuiState& gui);
 void draw_log_panel(Workbench& wb, GuiState& gui);
 void draw_status_bar(Workbench& wb, GuiState& gui);
 void draw_file_browser(Workbench& wb, GuiState& gui);
+/// Play, pause, scrub, step, speed, loop; frame and time. Advances playback by `dt_s` seconds.
+void draw_timeline_panel(Workbench& wb, GuiState& gui, double dt_s);
 /// Every panel of one frame except the 3D viewport (which the main loop owns).
 void draw_panels(Workbench& wb, GuiState& gui);
 

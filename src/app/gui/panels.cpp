@@ -283,8 +283,50 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
   ImGui::End();
 }
 
+// [SECTION] timeline
+
+void draw_timeline_panel(Workbench& wb, GuiState& gui, double dt_s) {
+  MoleculeDocument* doc = nullptr;
+  for (auto& d : wb.workspace(WorkspaceKind::mol).documents)
+    if (auto* m = dynamic_cast<MoleculeDocument*>(d.get()); m && m->has_trajectory()) { doc = m; break; }
+  if (!doc || wb.active_kind() != WorkspaceKind::mol) return;
+  const int last = int(doc->frame_count()) - 1;
+  if (gui.playing && last > 0) {
+    gui.play_accumulator += dt_s;
+    const double step = 1.0 / std::max(0.1f, gui.play_fps);
+    int next = int(doc->frame());
+    while (gui.play_accumulator >= step) { gui.play_accumulator -= step; ++next; }
+    if (next > last) { if (gui.loop) next = 0; else { next = last; gui.playing = false; } }
+    doc->set_frame(std::size_t(next), +1);
+  }
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + 340, vp->Pos.y + vp->Size.y - 250), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(620, 80), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Timeline");
+  if (ImGui::Button("|<")) doc->set_frame(0, +1);
+  ImGui::SameLine();
+  if (ImGui::Button("<")) doc->set_frame(doc->frame() > 0 ? doc->frame() - 1 : 0, -1);
+  ImGui::SameLine();
+  if (ImGui::Button(gui.playing ? "Pause" : "Play")) gui.playing = !gui.playing;
+  ImGui::SameLine();
+  if (ImGui::Button(">")) doc->set_frame(doc->frame() + 1, +1);
+  ImGui::SameLine();
+  if (ImGui::Button(">|")) doc->set_frame(std::size_t(std::max(last, 0)), -1);
+  ImGui::SameLine();
+  ImGui::Checkbox("Loop", &gui.loop);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(100);
+  ImGui::SliderFloat("fps", &gui.play_fps, 1.0f, 60.0f, "%.0f");
+  int f = int(doc->frame());
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::SliderInt("##frame", &f, 0, std::max(last, 0), "frame %d")) doc->set_frame(std::size_t(f), f < int(doc->frame()) ? -1 : +1);
+  ImGui::Text("frame %zu / %d, t = %.2f ps", doc->frame(), last + 1, doc->frame_time_ps());
+  ImGui::End();
+}
+
 void draw_panels(Workbench& wb, GuiState& gui) {
   draw_main_menu(wb, gui);
+  draw_timeline_panel(wb, gui, ImGui::GetIO().DeltaTime);
   draw_workspace_panel(wb, gui);
   draw_log_panel(wb, gui);
   draw_file_browser(wb, gui);

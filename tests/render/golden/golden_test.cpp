@@ -31,7 +31,10 @@ static const GoldenCase kCases[] = {
     {"w1000_parts", {}},      // a real Nastran deck coloured by part with edges
     {"crn_ball_and_stick", {}},
     {"w1000_warping", {}},    // colour by warping, failing in red, Fig. 2.11 diagonals (thick/thin, yellow/red)
-    {"wingbox_topology", {}}, // colour by part, boundary edges orange, T-joint edges magenta  // cylinder impostors for bonds, sphere impostors for atoms
+    {"wingbox_topology", {}}, // colour by part, boundary edges orange, T-joint edges magenta
+    {"aon_chains", {}},       // 1AON (58,870 atoms) spacefill coloured by chain
+    {"tem1_no_water", {}},    // TEM-1 trajectory frame 150 (streamed XTC), water hidden
+    {"tem1_water_lines", {}}, // the same frame, protein ball-and-stick, water as lines  // cylinder impostors for bonds, sphere impostors for atoms
 };
 
 INSTANTIATE_TEST_SUITE_P(Sessions, Golden,
