@@ -19,5 +19,6 @@ void register_fe_convert(CLI::App& fe, CommandContext& ctx);   // owner: FE mode
 void register_fe_check(CLI::App& fe, CommandContext& ctx);     // owner: FE quality
 void register_mol_structure(CLI::App& mol, CommandContext& ctx);  // owner: mol structure (info, select)
 void register_mol_trajectory(CLI::App& mol, CommandContext& ctx); // owner: mol trajectory (rmsd, rmsf)
+void register_bench_spheres(CLI::App& bench, CommandContext& ctx);  // impostors vs tessellation
 
 }  // namespace tessera::cli

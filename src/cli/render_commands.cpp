@@ -105,6 +105,7 @@ void register_render_commands(CLI::App& app, CommandContext& ctx) {
   auto bargs = std::make_shared<BenchArgs>();
   auto* bench = app.add_subcommand("bench", "Benchmarks");
   bench->require_subcommand(1);
+  register_bench_spheres(*bench, ctx);
   auto* brender = bench->add_subcommand("render", "ms per frame of a session or file, headless");
   brender->add_option("target", bargs->target, "Session (.json) or a file to show with default representations")->required();
   brender->add_option("--size", bargs->size, "WIDTHxHEIGHT")->capture_default_str();
