@@ -76,7 +76,8 @@ inline bool parse_real(std::string_view s, double& out) {
     char c = s[i];
     if (c == 'D' || c == 'd') c = 'e';
     if (c == 'E') c = 'e';
-    if ((c == '+' || c == '-') && i > 0 && buf[n - 1] != 'e') buf[n++] = 'e';  // shorthand exponent
+    if ((c == '+' || c == '-') && i > 0 && n == 0) return false;                // "++1", "+-1"
+    if ((c == '+' || c == '-') && n > 0 && buf[n - 1] != 'e') buf[n++] = 'e';  // shorthand exponent
     if (c == '+' && (n == 0 || buf[n - 1] == 'e')) continue;                  // from_chars rejects '+'
     buf[n++] = c;
   }

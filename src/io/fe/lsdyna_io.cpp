@@ -95,10 +95,15 @@ fe::FeModel read_lsdyna(DeckText deck) {
     const std::size_t begin = pos;
     pos = next;
     if (ended || l.empty() || l[0] == '$' || trim(l).empty()) {
-      add(begin, next, fe::RecordKind::verbatim, -1, 0);
+      // Inside a multi-line shell record the comment belongs to that record's byte range.
+      if (!(block == Block::shell && shell_line != 0 && !ended)) add(begin, next, fe::RecordKind::verbatim, -1, 0);
       continue;
     }
     if (l[0] == '*') {
+      if (block == Block::shell && shell_line != 0) {  // option lines cut short by a keyword
+        add(shell_begin, begin, fe::RecordKind::shell, std::int32_t(shells.size() - 1), 0);
+        shell_line = 0;
+      }
       add(begin, next, fe::RecordKind::verbatim, -1, 0);
       std::string_view kw = trim(l);
       std::string up;

@@ -161,6 +161,8 @@ fe::FeModel read_nastran(DeckText deck) {
       const auto cp = field_int(card, 2, grdset_cp, "CP");
       const glm::dvec3 x{field_real(card, 3, 0.0, "X1"), field_real(card, 4, 0.0, "X2"), field_real(card, 5, 0.0, "X3")};
       const auto cd = field_int(card, 6, grdset_cd, "CD");
+      if (cp < 0 || cp > INT32_MAX || cd < -1 || cd > INT32_MAX)
+        fail(card.field_at(cp < 0 || cp > INT32_MAX ? 2 : 6), "GRID " + std::to_string(id) + ": expected a coordinate system id between 0 and 2147483647");
       const auto n = model.push_node(id, x, cp, cd);
       if (cp != 0) cp_nodes.push_back({n, card.begin});
       grid_offsets.push_back(card.begin);

@@ -48,6 +48,16 @@ TEST(Malformed, LongShorthandExponentChainIsRejectedNotOverrun) {
   EXPECT_NE(error_of("*NODE\n1," + field + ",0,0\n", io::FeFormat::abaqus, "a.inp").find("expected a real coordinate"), std::string::npos);
 }
 
+TEST(Malformed, FuzzFindingsStayFixed) {
+  // Leading double sign: the shorthand-exponent rule looked one char before the buffer.
+  EXPECT_NE(error_of("GRID,1,,++1,0.,0.\n", io::FeFormat::nastran, "d.bdf").find("expected a real number for X1"), std::string::npos);
+  // A *ELEMENT_SHELL_THICKNESS element cut short by a keyword is still written back exactly once.
+  const std::string deck = "*NODE\n1,0,0,0\n2,1,0,0\n3,1,1,0\n*ELEMENT_SHELL_THICKNESS\n1,1,1,2,3,3\n$ c\n*END\n";
+  const auto m = io::parse_fe_model(deck, io::FeFormat::lsdyna, "t.k");
+  EXPECT_EQ(m.shell_count(), 1u);
+  EXPECT_TRUE(io::format_fe_model(m, io::FeFormat::lsdyna) == deck);
+}
+
 TEST(Malformed, LsDynaAndAbaqusMessagesAreLocated) {
   EXPECT_EQ(error_of("*KEYWORD\n*NODE\n       1             abc             0.0             0.0\n", io::FeFormat::lsdyna, "m.k"),
             "m.k:3:9: *NODE 1: expected a real number for X, got \"abc\"");
