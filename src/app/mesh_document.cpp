@@ -58,10 +58,30 @@ std::vector<Rgba> MeshDocument::element_colors() {
 
 void MeshDocument::upload_colors() {
   auto colors = element_colors();
+  for (auto sh : selection_.shells) colors[std::size_t(sh)] = pack_rgba(0, 230, 255);
   std::vector<Rgba> tri(tri_shell_.size());
   for (std::size_t t = 0; t < tri.size(); ++t) tri[t] = colors[std::size_t(tri_shell_[t])];
   if (!tri.empty()) mesh_->update_triangle_colors(tri);
   colors_dirty_ = false;
+}
+
+void MeshDocument::triangulate() {
+  const fe::FeModel& m = *model_;
+  std::unordered_set<std::int64_t> hidden(rep_.hidden_parts.begin(), rep_.hidden_parts.end());
+  std::unordered_set<std::int64_t> isolated(rep_.isolated_parts.begin(), rep_.isolated_parts.end());
+  tri_shell_.clear();
+  drawn_tris_.clear();
+  drawn_tris_.reserve(m.shell_count() * 6);
+  for (std::size_t s = 0; s < m.shell_count(); ++s) {
+    const auto pid = m.part(std::size_t(m.shell_part(s))).id;
+    if (hidden.count(pid) || (!isolated.empty() && !isolated.count(pid))) continue;
+    const auto c = m.shell_corners(s);
+    for (int t = 0; t + 2 < m.shell_corner_count(s); ++t) {  // quads split along corner 0-2
+      drawn_tris_.insert(drawn_tris_.end(), {std::uint32_t(c[0]), std::uint32_t(c[t + 1]), std::uint32_t(c[t + 2])});
+      tri_shell_.push_back(std::int32_t(s));
+    }
+  }
+  bvh_.reset();
 }
 
 void MeshDocument::rebuild() {
@@ -71,29 +91,22 @@ void MeshDocument::rebuild() {
   std::vector<glm::vec3> pos(m.node_count());
   for (std::size_t i = 0; i < pos.size(); ++i) pos[i] = glm::vec3(m.node_position(i) - origin);
 
-  std::unordered_set<std::int64_t> hidden(rep_.hidden_parts.begin(), rep_.hidden_parts.end());
-  std::unordered_set<std::int64_t> isolated(rep_.isolated_parts.begin(), rep_.isolated_parts.end());
-  tri_shell_.clear();
-  std::vector<std::uint32_t> tris;
+  triangulate();
+  const std::vector<std::uint32_t>& tris = drawn_tris_;
   std::vector<glm::vec3> normals(pos.size(), glm::vec3(0));
-  std::vector<glm::vec3> edge_pos;
-  tris.reserve(m.shell_count() * 6);
+  for (std::size_t t = 0; t < tris.size(); t += 3) {
+    glm::vec3 fn = glm::cross(pos[tris[t + 1]] - pos[tris[t]], pos[tris[t + 2]] - pos[tris[t]]);
+    for (int k = 0; k < 3; ++k) normals[tris[t + k]] += fn;
+  }
   // Element edges, each once even where elements share it.
+  std::vector<glm::vec3> edge_pos;
   std::vector<std::uint64_t> edge_keys;
   edge_keys.reserve(m.shell_count() * 4);
-  for (std::size_t s = 0; s < m.shell_count(); ++s) {
-    const auto part = m.shell_part(s);
-    const auto pid = m.part(std::size_t(part)).id;
-    if (hidden.count(pid) || (!isolated.empty() && !isolated.count(pid))) continue;
+  for (std::size_t i = 0; i < tri_shell_.size(); ++i) {
+    if (i > 0 && tri_shell_[i] == tri_shell_[i - 1]) continue;  // the second triangle of a quad
+    const auto s = std::size_t(tri_shell_[i]);
     const auto c = m.shell_corners(s);
     const int n = m.shell_corner_count(s);
-    for (int t = 0; t + 2 < n; ++t) {  // quads split along corner 0-2
-      std::uint32_t a = std::uint32_t(c[0]), bb = std::uint32_t(c[t + 1]), cc = std::uint32_t(c[t + 2]);
-      tris.insert(tris.end(), {a, bb, cc});
-      tri_shell_.push_back(std::int32_t(s));
-      glm::vec3 fn = glm::cross(pos[bb] - pos[a], pos[cc] - pos[a]);
-      normals[a] += fn; normals[bb] += fn; normals[cc] += fn;
-    }
     for (int k = 0; k < n; ++k) {
       std::uint32_t u = std::uint32_t(c[k]), v = std::uint32_t(c[(k + 1) % n]);
       edge_keys.push_back((std::uint64_t(std::min(u, v)) << 32) | std::max(u, v));
@@ -139,6 +152,18 @@ void MeshDocument::rebuild() {
       add(h.thin.nodes[0], h.thin.nodes[1], color(h.thin.severity), 1.5f);
     }
   }
+  // Selected nodes as small spheres, a fifth of the mean element edge.
+  double edge_sum = 0;
+  for (std::size_t i = 0; i + 1 < edge_pos.size(); i += 2) edge_sum += glm::length(edge_pos[i + 1] - edge_pos[i]);
+  node_marker_radius_ = edge_pos.empty() ? 1.0f : float(0.2 * edge_sum / double(edge_pos.size() / 2));
+  std::vector<glm::vec4> markers;
+  std::vector<Rgba> marker_col;
+  for (auto n : selection_.nodes) {
+    markers.emplace_back(pos[std::size_t(n)], node_marker_radius_);
+    marker_col.push_back(pack_rgba(0, 200, 255));
+  }
+  if (!selected_nodes_) selected_nodes_ = std::make_unique<render::GpuSpheres>();
+  selected_nodes_->upload({.origin = origin, .center_radius = markers, .colors = marker_col});
   if (!overlay_) overlay_ = std::make_unique<render::GpuLines>();
   overlay_->upload({.origin = origin, .positions = opos, .colors = ocol, .widths_px = owid});
   dirty_ = false;
@@ -155,6 +180,72 @@ void MeshDocument::draw(const render::Renderer& r, const render::FrameView& f) {
   r.draw(f, *mesh_, style);
   if (rep_.show_edges) r.draw(f, *edges_);
   r.draw(f, *overlay_);
+  if (selected_nodes_->count()) r.draw(f, *selected_nodes_, {});
+}
+
+std::optional<MeshPick> MeshDocument::pick(const glm::dvec3& o, const glm::dvec3& d) {
+  if (dirty_ || drawn_tris_.empty()) triangulate();  // CPU only: picking works without a GL context
+  if (!bvh_) bvh_ = std::make_unique<TriangleBvh>(model_->node_positions(), drawn_tris_);
+  auto hit = bvh_->intersect(o, d);
+  if (!hit) return std::nullopt;
+  MeshPick p;
+  p.shell = tri_shell_[hit->triangle];
+  p.point = hit->point;
+  double best = 1e300;
+  const auto c = model_->shell_corners(std::size_t(p.shell));
+  for (int k = 0; k < model_->shell_corner_count(std::size_t(p.shell)); ++k) {
+    double dist = glm::length(model_->node_position(std::size_t(c[k])) - hit->point);
+    if (dist < best) { best = dist; p.node = c[k]; }
+  }
+  return p;
+}
+
+namespace {
+bool inside(std::span<const glm::dvec2> poly, const glm::dvec2& p) {
+  bool in = false;  // even-odd rule
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
+        p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
+      in = !in;
+  return in;
+}
+}  // namespace
+
+std::size_t MeshDocument::select_in_polygon(std::span<const glm::dvec2> poly, const glm::dmat4& vp, bool elements, bool add) {
+  if (!add) { selection_.nodes.clear(); selection_.shells.clear(); }
+  if (poly.size() < 3) return 0;
+  auto project = [&](const glm::dvec3& w, glm::dvec2& out) {
+    glm::dvec4 c = vp * glm::dvec4(w, 1.0);
+    if (c.w <= 0) return false;
+    out = glm::dvec2(c) / c.w;
+    return true;
+  };
+  std::size_t n = 0;
+  const auto& m = *model_;
+  glm::dvec2 s;
+  if (elements) {
+    for (std::size_t e = 0; e < m.shell_count(); ++e) {
+      glm::dvec3 cen(0.0);
+      const auto c = m.shell_corners(e);
+      const int k = m.shell_corner_count(e);
+      for (int i = 0; i < k; ++i) cen += m.node_position(std::size_t(c[i]));
+      if (project(cen / double(k), s) && inside(poly, s)) { selection_.shells.push_back(std::int32_t(e)); ++n; }
+    }
+  } else {
+    for (std::size_t v = 0; v < m.node_count(); ++v)
+      if (project(m.node_position(v), s) && inside(poly, s)) { selection_.nodes.push_back(std::int32_t(v)); ++n; }
+  }
+  auto dedupe = [](std::vector<std::int32_t>& v) { std::sort(v.begin(), v.end()); v.erase(std::unique(v.begin(), v.end()), v.end()); };
+  dedupe(selection_.nodes);
+  dedupe(selection_.shells);
+  dirty_ = true;  // markers and highlight colours
+  return n;
+}
+
+void MeshDocument::clear_selection() {
+  selection_.nodes.clear();
+  selection_.shells.clear();
+  dirty_ = true;
 }
 
 namespace {

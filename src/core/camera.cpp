@@ -25,6 +25,13 @@ glm::dmat4 Camera::proj(double aspect) const {
   return glm::perspective(glm::radians(fov_y_deg), aspect, near_plane, far_plane);
 }
 
+void Camera::ray(double x, double y, double aspect, glm::dvec3& origin, glm::dvec3& direction) const {
+  glm::dmat4 inv = glm::inverse(proj(aspect) * view());
+  glm::dvec4 a = inv * glm::dvec4(x, y, -1.0, 1.0), b = inv * glm::dvec4(x, y, 1.0, 1.0);
+  origin = glm::dvec3(a) / a.w;
+  direction = glm::normalize(glm::dvec3(b) / b.w - origin);
+}
+
 void Camera::orbit(double dx, double dy) {
   // Turntable: yaw about the world-up of the camera frame, pitch about the camera's right axis.
   glm::dquat yaw = glm::angleAxis(-dx * glm::pi<double>(), up());

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "tessera/app/document.hpp"
+#include "tessera/core/triangle_bvh.hpp"
 #include "tessera/fe/model.hpp"
 #include "tessera/fe/quality_analysis.hpp"
 #include "tessera/fe/quality_colors.hpp"
@@ -15,6 +16,12 @@ namespace tessera::app {
 enum class MeshColorBy { uniform, part, metric };
 
 const char* to_string(MeshColorBy c);
+
+struct MeshPick {
+  std::int32_t shell = -1;      // element under the cursor
+  std::int32_t node = -1;       // its corner nearest to the hit point
+  glm::dvec3 point{0.0};        // hit point, world units
+};
 
 struct MeshRepresentation {
   bool smooth = false;                         // false: flat shading per element
@@ -49,7 +56,7 @@ class MeshDocument final : public Document {
   const fe::FeModel& model() const { return *model_; }
   std::shared_ptr<fe::FeModel> model_ptr() { return model_; }
   MeshRepresentation& representation() { return rep_; }
-  void mark_dirty() { dirty_ = true; analysis_.reset(); topology_.reset(); }  // model edit or representation change
+  void mark_dirty() { dirty_ = true; analysis_.reset(); topology_.reset(); bvh_.reset(); }  // model edit or representation change
   /// Colours only (metric, range, failing highlight): the cheap path, one buffer upload.
   void mark_colors_dirty() { colors_dirty_ = true; }
 
@@ -60,7 +67,16 @@ class MeshDocument final : public Document {
   /// Element colours as drawn (one per shell).
   std::vector<Rgba> element_colors();
 
+  // ---- picking and selection (Embree ray casts; screen-space box and lasso) ----
+  std::optional<MeshPick> pick(const glm::dvec3& origin, const glm::dvec3& direction);
+  /// Selects nodes (or elements, by centroid) whose projection lies inside `polygon` (NDC, a
+  /// rectangle is a 4-point polygon). `add` keeps the previous selection. Returns how many.
+  std::size_t select_in_polygon(std::span<const glm::dvec2> polygon, const glm::dmat4& view_proj, bool elements, bool add);
+  const fe::Selection& selection() const { return selection_; }
+  void clear_selection();
+
  private:
+  void triangulate();  // drawn triangles and their shells (hidden/isolated parts respected)
   void rebuild();
   void upload_colors();
   std::optional<fe::QualityAnalysis> analysis_;
@@ -68,6 +84,11 @@ class MeshDocument final : public Document {
   std::vector<std::int32_t> tri_shell_;  // shell of each drawn triangle
   bool colors_dirty_ = true;
   std::unique_ptr<render::GpuLines> overlay_;  // boundary, T-joint and warp diagonal lines
+  std::unique_ptr<TriangleBvh> bvh_;           // over the drawn triangles, built on first pick
+  std::vector<std::uint32_t> drawn_tris_;
+  fe::Selection selection_{"selection", {}, {}, {}};
+  std::unique_ptr<render::GpuSpheres> selected_nodes_;
+  float node_marker_radius_ = 1.0f;
   std::shared_ptr<fe::FeModel> model_;
   MeshRepresentation rep_;
   bool dirty_ = true;

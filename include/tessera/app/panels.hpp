@@ -2,7 +2,9 @@
 // ImGui panels of the workbench. Thin: they edit settings, issue commands (open, save, undo) and
 // show results; they never touch GL, so they run on ImGui's null backend in tests.
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,15 @@ struct GuiState {
   bool show_log = true;
   bool show_demo = false;
   std::string status;                // last message for the status bar
+  // FE picking and selection (viewport): click picks, Ctrl+drag box, Alt+drag lasso
+  struct Pick {
+    std::size_t document = 0;
+    std::int32_t shell = -1, node = -1;
+    glm::dvec3 point{0.0};
+  };
+  std::optional<Pick> pick;
+  bool select_elements = true;               // box/lasso select elements (else nodes)
+  std::vector<glm::dvec2> lasso;             // NDC points while dragging
   // Trajectory playback (timeline panel)
   bool playing = false;
   bool loop = true;
@@ -48,6 +59,13 @@ void draw_status_bar(Workbench& wb, GuiState& gui);
 void draw_file_browser(Workbench& wb, GuiState& gui);
 /// Play, pause, scrub, step, speed, loop; frame and time. Advances playback by `dt_s` seconds.
 void draw_timeline_panel(Workbench& wb, GuiState& gui, double dt_s);
+/// FE quality inspector: metric, colour range and legend, failing counts, histogram, per-part
+/// table, warp diagonals, boundary/T-joint edges, the picked element's metrics.
+void draw_quality_panel(Workbench& wb, GuiState& gui);
+/// Viewport mouse handling for picking (click) and box (Ctrl+drag) / lasso (Alt+drag) selection;
+/// x, y in NDC of the viewport. Returns true when it consumed the drag.
+void viewport_pick(Workbench& wb, GuiState& gui, double x, double y, double aspect);
+void viewport_select(Workbench& wb, GuiState& gui, std::span<const glm::dvec2> polygon, double aspect, bool add);
 /// Every panel of one frame except the 3D viewport (which the main loop owns).
 void draw_panels(Workbench& wb, GuiState& gui);
 

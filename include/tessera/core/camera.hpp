@@ -26,6 +26,9 @@ struct Camera {
   /// Half height of the view at the target plane (used by orthographic and for pan speed).
   double half_height() const;
 
+  /// World-space ray through normalised device coordinates (x, y in [-1, 1], y up).
+  void ray(double ndc_x, double ndc_y, double aspect, glm::dvec3& origin, glm::dvec3& direction) const;
+
   /// Interaction, in normalised viewport units (a drag across the viewport height is 1).
   void orbit(double dx, double dy);
   void pan(double dx, double dy);

@@ -39,7 +39,7 @@ void drop_callback(GLFWwindow*, int count, const char** paths) {
 
 // Viewport: renders the workbench into an offscreen framebuffer shown as an ImGui image, so the
 // GUI frame and `tessera render` share Workbench::render exactly.
-void draw_viewport(Workbench& wb, const render::Renderer& renderer, render::Framebuffer& fb) {
+void draw_viewport(Workbench& wb, GuiState& gui, const render::Renderer& renderer, render::Framebuffer& fb) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float top = ImGui::GetFrameHeight(), bottom = ImGui::GetFrameHeight() + 6 + 160;
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + 320, vp->Pos.y + top), ImGuiCond_FirstUseEver);
@@ -54,8 +54,35 @@ void draw_viewport(Workbench& wb, const render::Renderer& renderer, render::Fram
   wb.render(renderer, fb);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(fb.color_texture())), size, ImVec2(0, 1), ImVec2(1, 0));
-  if (ImGui::IsItemHovered()) {
-    ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 lo = ImGui::GetItemRectMin();
+  ImGuiIO& io = ImGui::GetIO();
+  auto ndc = [&](ImVec2 m) { return glm::dvec2(2.0 * (m.x - lo.x) / w - 1.0, 1.0 - 2.0 * (m.y - lo.y) / h); };
+  const double aspect = double(w) / double(h);
+  const bool selecting = io.KeyCtrl || io.KeyAlt;
+  if (ImGui::IsItemHovered() && selecting && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) gui.lasso = {ndc(io.MousePos)};
+  if (!gui.lasso.empty()) {
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      if (io.KeyAlt) gui.lasso.push_back(ndc(io.MousePos));
+      else gui.lasso.resize(1), gui.lasso.push_back(ndc(io.MousePos));
+      std::vector<ImVec2> pts;
+      auto to_px = [&](glm::dvec2 p) { return ImVec2(lo.x + float((p.x + 1) * 0.5 * w), lo.y + float((1 - p.y) * 0.5 * h)); };
+      if (io.KeyAlt) for (auto& p : gui.lasso) pts.push_back(to_px(p));
+      else {
+        auto a = gui.lasso.front(), b = gui.lasso.back();
+        pts = {to_px(a), to_px({b.x, a.y}), to_px(b), to_px({a.x, b.y})};
+      }
+      ImGui::GetWindowDrawList()->AddPolyline(pts.data(), int(pts.size()), IM_COL32(0, 200, 255, 255), ImDrawFlags_Closed, 1.5f);
+    } else {
+      std::vector<glm::dvec2> poly = gui.lasso;
+      if (poly.size() == 2) poly = {poly[0], {poly[1].x, poly[0].y}, poly[1], {poly[0].x, poly[1].y}};
+      viewport_select(wb, gui, poly, aspect, io.KeyShift);
+      gui.lasso.clear();
+    }
+  } else if (ImGui::IsItemHovered()) {
+    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] < 9.0f) {
+      auto p = ndc(io.MousePos);
+      viewport_pick(wb, gui, p.x, p.y, aspect);
+    }
     double dx = io.MouseDelta.x / double(h), dy = io.MouseDelta.y / double(h);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left) && !io.KeyShift) wb.camera.orbit(dx, dy);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle) || (ImGui::IsMouseDragging(ImGuiMouseButton_Left) && io.KeyShift))
@@ -134,7 +161,7 @@ int run_gui(const GuiOptions& o) {
       ImGui::NewFrame();
       shortcuts(wb, gui);
       draw_panels(wb, gui);
-      draw_viewport(wb, renderer, fb);
+      draw_viewport(wb, gui, renderer, fb);
       ImGui::Render();
       int dw = 0, dh = 0;
       glfwGetFramebufferSize(win->window(), &dw, &dh);

@@ -328,6 +328,7 @@ void draw_panels(Workbench& wb, GuiState& gui) {
   draw_main_menu(wb, gui);
   draw_timeline_panel(wb, gui, ImGui::GetIO().DeltaTime);
   draw_workspace_panel(wb, gui);
+  draw_quality_panel(wb, gui);
   draw_log_panel(wb, gui);
   draw_file_browser(wb, gui);
   draw_status_bar(wb, gui);

@@ -1,0 +1,45 @@
+#pragma once
+// Ray and closest-point queries on a triangle soup through Embree: picking in the viewer, and
+// later projection onto the original surface (relaxation, remeshing). Built once, queried from
+// any thread.
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <memory>
+#include <optional>
+#include <span>
+
+namespace tessera {
+
+struct RayHit {
+  std::uint32_t triangle = 0;  // index into the triangles given to the BVH
+  double t = 0;                // distance along the (unit) ray direction, world units
+  glm::dvec3 point{0.0};
+};
+
+struct ClosestPoint {
+  std::uint32_t triangle = 0;
+  glm::dvec3 point{0.0};
+  double distance = 0;
+};
+
+class TriangleBvh {
+ public:
+  /// `positions` relative to `origin` (like the render batches); `triangles` 3 indices each.
+  TriangleBvh(std::span<const glm::dvec3> positions, std::span<const std::uint32_t> triangles);
+  ~TriangleBvh();
+  TriangleBvh(const TriangleBvh&) = delete;
+  TriangleBvh& operator=(const TriangleBvh&) = delete;
+
+  std::optional<RayHit> intersect(const glm::dvec3& origin, const glm::dvec3& direction,
+                                  double max_t = 1e300) const;
+  /// Nearest point of the surface within `max_distance` (world units).
+  std::optional<ClosestPoint> closest_point(const glm::dvec3& p, double max_distance = 1e300) const;
+  std::size_t triangle_count() const;
+
+  struct Impl;  // Embree scene and the float copy of the geometry
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tessera

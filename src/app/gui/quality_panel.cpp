@@ -1,0 +1,160 @@
+// [SECTION] quality inspector  [SECTION] picking and selection
+#include <imgui.h>
+
+#include <cstdio>
+
+#include "tessera/app/mesh_document.hpp"
+#include "tessera/app/panels.hpp"
+#include "tessera/fe/quality_report.hpp"
+
+namespace tessera::app {
+
+namespace {
+
+MeshDocument* first_mesh(Workbench& wb, std::size_t* index = nullptr) {
+  auto& docs = wb.workspace(WorkspaceKind::fe).documents;
+  for (std::size_t i = 0; i < docs.size(); ++i)
+    if (auto* m = dynamic_cast<MeshDocument*>(docs[i].get()); m && m->visible) {
+      if (index) *index = i;
+      return m;
+    }
+  return nullptr;
+}
+
+ImU32 im_color(Rgba c) { return IM_COL32(red(c), green(c), blue(c), alpha(c)); }
+
+void legend(MeshDocument& d) {
+  auto p = d.color_params();
+  auto lg = fe::make_legend(p, fe::metric_name(d.representation().metric));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  ImVec2 o = ImGui::GetCursorScreenPos();
+  const float w = ImGui::GetContentRegionAvail().x, h = 14;
+  for (int i = 0; i < 64; ++i) {
+    float t0 = float(i) / 64, t1 = float(i + 1) / 64;
+    dl->AddRectFilled(ImVec2(o.x + t0 * w, o.y), ImVec2(o.x + t1 * w, o.y + h), im_color(fe::ramp_color(p.ramp, t0)));
+  }
+  for (const auto& t : lg.ticks) {
+    float x = o.x + float(t.position) * w;
+    dl->AddLine(ImVec2(x, o.y + h), ImVec2(x, o.y + h + 4), IM_COL32(220, 220, 220, 255));
+    dl->AddText(ImVec2(x - 8, o.y + h + 4), IM_COL32(220, 220, 220, 255), t.label.c_str());
+  }
+  ImGui::Dummy(ImVec2(w, h + 20));
+}
+
+}  // namespace
+
+void draw_quality_panel(Workbench& wb, GuiState& gui) {
+  if (wb.active_kind() != WorkspaceKind::fe) return;
+  MeshDocument* d = first_mesh(wb);
+  if (!d) return;
+  auto& rep = d->representation();
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x - 380, vp->Pos.y + 30), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(370, 560), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Quality");
+  bool colors = false, geometry = false;
+  bool by_metric = rep.color_by == MeshColorBy::metric;
+  if (ImGui::Checkbox("Colour by metric", &by_metric)) {
+    rep.color_by = by_metric ? MeshColorBy::metric : MeshColorBy::part;
+    colors = true;
+  }
+  int mi = int(rep.metric);
+  const char* names[fe::metric_count];
+  for (int i = 0; i < fe::metric_count; ++i) names[i] = fe::metric_name(fe::all_metrics[std::size_t(i)]);
+  if (ImGui::Combo("Metric", &mi, names, fe::metric_count)) {
+    rep.metric = fe::Metric(mi);
+    rep.range_lo.reset();
+    rep.range_hi.reset();
+    colors = true;
+  }
+  auto p = d->color_params();
+  float range[2] = {float(p.lo), float(p.hi)};
+  if (ImGui::InputFloat2("Range", range)) {
+    rep.range_lo = range[0];
+    rep.range_hi = range[1];
+    colors = true;
+  }
+  colors |= ImGui::Checkbox("Failing in red", &rep.highlight_failing);
+  geometry |= ImGui::Checkbox("Warped quad diagonals (Fig. 2.11)", &rep.warp_diagonals);
+  geometry |= ImGui::Checkbox("Boundary edges", &rep.boundary_edges);
+  ImGui::SameLine();
+  geometry |= ImGui::Checkbox("T-joints", &rep.nonmanifold_edges);
+  if (rep.color_by == MeshColorBy::metric) legend(*d);
+
+  const auto& q = d->quality();
+  const auto& crit = q.report.criteria[std::size_t(rep.metric)];
+  ImGui::Separator();
+  ImGui::Text("%d shells (%d quads, %d trias), %d violate a hard limit", q.report.shells, q.report.quads, q.report.trias,
+              q.report.hard_failing_elements);
+  ImGui::Text("%s: %d beyond hard limit, %d outside target, worst %.4g", fe::metric_name(rep.metric), crit.hard_failing,
+              crit.target_failing, crit.worst);
+  std::vector<float> hist(crit.histogram.counts.begin(), crit.histogram.counts.end());
+  if (!hist.empty()) {
+    char label[64];
+    std::snprintf(label, sizeof label, "%.3g .. %.3g", crit.histogram.lo, crit.histogram.hi);
+    ImGui::PlotHistogram("##hist", hist.data(), int(hist.size()), 0, label, 0.0f, FLT_MAX, ImVec2(-1, 90));
+  }
+  if (ImGui::BeginTable("parts", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY, ImVec2(0, 150))) {
+    ImGui::TableSetupColumn("PID");
+    ImGui::TableSetupColumn("shells");
+    ImGui::TableSetupColumn("failing");
+    ImGui::TableSetupColumn("worst");
+    ImGui::TableHeadersRow();
+    for (const auto& part : q.report.parts) {
+      const auto& c = part.criteria[std::size_t(rep.metric)];
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("%lld %s", static_cast<long long>(part.part_id), part.name.c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%d", part.shells);
+      ImGui::TableNextColumn();
+      ImGui::Text("%d", c.hard_failing);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.4g", c.worst);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::Separator();
+  ImGui::Checkbox("Box/lasso select elements (off: nodes)", &gui.select_elements);
+  ImGui::TextDisabled("click: pick   Ctrl+drag: box   Alt+drag: lasso");
+  const auto& sel = d->selection();
+  ImGui::Text("selected: %zu elements, %zu nodes", sel.shells.size(), sel.nodes.size());
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Clear")) d->clear_selection();
+  if (gui.pick && gui.pick->shell >= 0) {
+    const auto& m = d->model();
+    auto s = std::size_t(gui.pick->shell);
+    auto e = q.quality.field.element(s);
+    ImGui::Text("element %lld (%s), part %lld", static_cast<long long>(m.shell_id(s)), m.shell_type(s).c_str(),
+                static_cast<long long>(m.part(std::size_t(m.shell_part(s))).id));
+    for (fe::Metric metric : fe::all_metrics) ImGui::BulletText("%s = %.4g", fe::metric_name(metric), e.value(metric));
+    auto n = std::size_t(gui.pick->node);
+    auto pos = m.node_position(n);
+    ImGui::Text("node %lld at (%.4g, %.4g, %.4g)", static_cast<long long>(m.node_id(n)), pos.x, pos.y, pos.z);
+  }
+  ImGui::End();
+  if (geometry) d->mark_dirty();
+  else if (colors) d->mark_colors_dirty();
+}
+
+// [SECTION] picking and selection
+
+void viewport_pick(Workbench& wb, GuiState& gui, double x, double y, double aspect) {
+  std::size_t index = 0;
+  MeshDocument* d = wb.active_kind() == WorkspaceKind::fe ? first_mesh(wb, &index) : nullptr;
+  if (!d) return;
+  glm::dvec3 o, dir;
+  wb.camera.ray(x, y, aspect, o, dir);
+  if (auto p = d->pick(o, dir)) gui.pick = GuiState::Pick{index, p->shell, p->node, p->point};
+  else gui.pick.reset();
+}
+
+void viewport_select(Workbench& wb, GuiState& gui, std::span<const glm::dvec2> polygon, double aspect, bool add) {
+  MeshDocument* d = wb.active_kind() == WorkspaceKind::fe ? first_mesh(wb) : nullptr;
+  if (!d) return;
+  glm::dmat4 vp = wb.camera.proj(aspect) * wb.camera.view();
+  std::size_t n = d->select_in_polygon(polygon, vp, gui.select_elements, add);
+  gui.status = "selected " + std::to_string(n) + (gui.select_elements ? " elements" : " nodes");
+}
+
+}  // namespace tessera::app
