@@ -1,11 +1,13 @@
 #include "tessera/app/molecule_document.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "tessera/core/status.hpp"
 #include "tessera/io/trajectory.hpp"
 #include "tessera/mol/align.hpp"
 #include "tessera/mol/frame_cache.hpp"
+#include "tessera/mol/rmsf.hpp"
 #include "tessera/mol/selection.hpp"
 
 namespace tessera::app {
@@ -83,7 +85,7 @@ void MoleculeDocument::attach_trajectory(const std::filesystem::path& path) {
   trajectory_path_ = std::filesystem::absolute(path);
   frame_ = 0;
   current_ = source_->request(0);
-  if (!align_selection_.empty()) set_alignment(align_selection_);
+  if (!align_selection_.empty() || make_whole_) update_transform();
   dirty_ = true;
 }
 
@@ -96,20 +98,83 @@ void MoleculeDocument::set_frame(std::size_t i, int direction) {
   dirty_ = true;
 }
 
+void MoleculeDocument::set_frame_interpolated(std::size_t i, float t) {
+  if (!source_) return;
+  const std::size_t last = source_->frame_count() - 1;
+  i = std::min(i, last);
+  if (t <= 0.0f || i == last) { set_frame(i, +1); return; }
+  auto a = source_->request(i, +1), b = source_->request(i + 1, +1);
+  auto f = std::make_shared<mol::Frame>();
+  mol::interpolate(*a, *b, t, *f);
+  current_ = f;
+  frame_ = i;
+  dirty_ = true;
+}
+
 void MoleculeDocument::set_alignment(const std::string& sel) {
   align_selection_ = sel;
+  update_transform();
+}
+
+void MoleculeDocument::set_make_whole(bool on) {
+  make_whole_ = on;
+  update_transform();
+}
+
+void MoleculeDocument::update_transform() {
   if (!source_) return;
-  if (sel.empty()) {
+  std::vector<std::uint32_t> groups;
+  if (make_whole_) groups = mol::residue_groups(*molecule_);
+  std::optional<mol::FrameAligner> aligner;
+  if (!align_selection_.empty()) {
+    auto atoms = mol::Selection(align_selection_).evaluate(*molecule_);
+    if (atoms.size() < 3) throw Error(StatusCode::invalid_input, "alignment selection \"" + align_selection_ + "\" has fewer than 3 atoms");
+    source_->set_transform({});
+    auto first = std::make_shared<mol::Frame>(*source_->request(0));
+    if (make_whole_) mol::make_whole(*first, groups);
+    aligner.emplace(first->positions, atoms);
+  }
+  if (!make_whole_ && !aligner) {
     source_->set_transform({});
   } else {
-    auto atoms = mol::Selection(sel).evaluate(*molecule_);
-    if (atoms.size() < 3) throw Error(StatusCode::invalid_input, "alignment selection \"" + sel + "\" has fewer than 3 atoms");
-    auto first = source_->request(0);
-    mol::FrameAligner aligner(first->positions, atoms);
-    source_->set_transform([aligner](mol::Frame& f) { aligner(f); });
+    source_->set_transform([groups, aligner, whole = make_whole_](mol::Frame& f) {
+      if (whole) mol::make_whole(f, groups);
+      if (aligner) (*aligner)(f);
+    });
   }
   current_ = source_->request(frame_);
   dirty_ = true;
+}
+
+void MoleculeDocument::set_per_atom_values(std::vector<float> values, std::string label) {
+  if (!values.empty() && values.size() != molecule_->atom_count())
+    throw Error(StatusCode::invalid_input, "per-atom values: " + std::to_string(values.size()) + " for " +
+                                               std::to_string(molecule_->atom_count()) + " atoms");
+  per_atom_ = std::move(values);
+  per_atom_label_ = std::move(label);
+  dirty_ = true;
+}
+
+std::vector<float> MoleculeDocument::rmsf_values(const std::string& fit_selection, Progress& progress) const {
+  if (!source_) throw Error(StatusCode::invalid_input, "RMSF needs a trajectory");
+  auto reader = io::open_trajectory(trajectory_path_, molecule_->atom_count());
+  mol::RmsfParams p;
+  if (!fit_selection.empty()) p.fit_selection = mol::Selection(fit_selection).evaluate(*molecule_);
+  auto r = mol::rmsf(*reader, p, progress);
+  if (r.status.code == StatusCode::cancelled) throw Cancelled();
+  std::vector<float> v(molecule_->atom_count(), 0.0f);
+  for (std::size_t k = 0; k < r.atoms.size(); ++k) v[r.atoms[k]] = float(r.rmsf_angstrom[k]);
+  return v;
+}
+
+void MoleculeDocument::apply_rmsf(std::vector<float> values, const std::string& fit_selection) {
+  set_per_atom_values(std::move(values), "RMSF [A]");
+  rmsf_fit_ = fit_selection;
+  rmsf_requested_ = true;
+}
+
+void MoleculeDocument::compute_rmsf(const std::string& fit_selection, Progress& progress) {
+  apply_rmsf(rmsf_values(fit_selection, progress), fit_selection);
 }
 
 void MoleculeDocument::release_gpu() {
@@ -127,7 +192,18 @@ void MoleculeDocument::rebuild() {
   for (const auto& rep : reps_) {
     RepGpu g;
     auto atoms = selected_atoms(rep);
-    auto colors = mol::color_atoms(m, {.scheme = rep.color, .uniform = rep.uniform_color});
+    // Scalar schemes span the range of the atoms this representation shows (RMSF of the protein
+    // is not drowned by the waters' large values).
+    float lo = 0, hi = 0;
+    const std::vector<float>* scalar = rep.color == mol::ColorScheme::per_atom ? &per_atom_
+                                     : rep.color == mol::ColorScheme::b_factor ? &m.b_factor : nullptr;
+    if (scalar && scalar->size() == m.atom_count() && !atoms.empty()) {
+      lo = hi = (*scalar)[atoms[0]];
+      for (auto i : atoms) { lo = std::min(lo, (*scalar)[i]); hi = std::max(hi, (*scalar)[i]); }
+      if (hi <= lo) hi = lo + 1.0f;
+    }
+    auto colors = mol::color_atoms(m, {.scheme = rep.color, .uniform = rep.uniform_color, .per_atom = per_atom_,
+                                       .range_min = lo, .range_max = hi});
     std::vector<std::uint8_t> in(m.atom_count(), 0);
     for (auto i : atoms) in[i] = 1;
     if (rep.style != AtomStyle::lines) {
@@ -202,6 +278,8 @@ json MoleculeDocument::settings() const {
     s["trajectory"] = trajectory_path_.string();  // made relative by the workbench
     s["frame"] = frame_;
     s["align"] = align_selection_;
+    s["make_whole"] = make_whole_;
+    if (rmsf_requested_) s["rmsf"] = {{"fit", rmsf_fit_}};
   }
   return s;
 }
@@ -229,10 +307,12 @@ void MoleculeDocument::apply_settings(const json& s) {
   reps_ = std::move(reps);
   dirty_ = true;
   if (s.contains("align")) align_selection_ = s["align"].get<std::string>();
+  make_whole_ = s.value("make_whole", make_whole_);
   if (s.contains("trajectory")) {
     std::filesystem::path t = s["trajectory"].get<std::string>();
     attach_trajectory(t);
     set_frame(s.value("frame", std::size_t(0)));
+    if (s.contains("rmsf") && s["rmsf"].is_object()) compute_rmsf(s["rmsf"].value("fit", ""), Progress::none());
   }
 }
 

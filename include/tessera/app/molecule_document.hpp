@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "tessera/app/document.hpp"
+#include "tessera/core/progress.hpp"
 #include "tessera/mol/color_scheme.hpp"
 #include "tessera/mol/frame.hpp"
 #include "tessera/mol/molecule.hpp"
@@ -61,9 +62,26 @@ class MoleculeDocument final : public Document {
   void set_frame(std::size_t i, int direction = +1);
   /// Positions drawn now: the current frame's, or the structure's when no trajectory.
   std::span<const glm::vec3> positions() const;
+  /// Frame i blended linearly towards frame i+1 by t in [0,1) (smooth playback).
+  void set_frame_interpolated(std::size_t i, float t);
   /// Fit every frame to the first on a selection (empty: off), applied on the fly for display.
   void set_alignment(const std::string& selection);
   const std::string& alignment() const { return align_selection_; }
+  /// Periodic make-whole of residues split across the box, applied on the fly for display.
+  void set_make_whole(bool on);
+  bool make_whole() const { return make_whole_; }
+
+  /// Per-atom values for the "per_atom" colour scheme (e.g. RMSF in Å); empty clears them.
+  void set_per_atom_values(std::vector<float> values, std::string label);
+  const std::vector<float>& per_atom_values() const { return per_atom_; }
+  const std::string& per_atom_label() const { return per_atom_label_; }
+  /// RMSF of every atom over the whole trajectory (fit on `fit_selection`, empty: none), stored
+  /// as the per-atom values. Streams the trajectory once more; progress and cancel honoured.
+  void compute_rmsf(const std::string& fit_selection, Progress& progress);
+  /// The same values without touching the document (safe on a job thread); apply them with
+  /// apply_rmsf on the UI thread.
+  std::vector<float> rmsf_values(const std::string& fit_selection, Progress& progress) const;
+  void apply_rmsf(std::vector<float> values, const std::string& fit_selection);
 
  private:
   void rebuild();
@@ -81,6 +99,12 @@ class MoleculeDocument final : public Document {
   std::shared_ptr<const mol::Frame> current_;
   std::size_t frame_ = 0;
   std::string align_selection_;
+  bool make_whole_ = false;
+  std::vector<float> per_atom_;
+  std::string per_atom_label_;
+  std::string rmsf_fit_;   // set when the session asked for RMSF colouring
+  bool rmsf_requested_ = false;
+  void update_transform();
 };
 
 }  // namespace tessera::app

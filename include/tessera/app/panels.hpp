@@ -3,6 +3,7 @@
 // show results; they never touch GL, so they run on ImGui's null backend in tests.
 #include <filesystem>
 #include <glm/glm.hpp>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -43,6 +44,12 @@ struct GuiState {
   bool loop = true;
   float play_fps = 10.0f;            // trajectory frames per second
   double play_accumulator = 0.0;     // seconds towards the next frame
+  bool interpolate = false;          // blend between frames while playing
+  // Trajectory analysis (RMSD over time, RMSF per residue)
+  std::string rmsd_selection = "backbone";
+  std::string rmsf_fit = "backbone";
+  std::shared_ptr<std::vector<float>> rmsd;          // Å per frame, filled by a job
+  std::vector<float> rmsf_per_residue;               // Å, mean over each residue's atoms
 };
 
 /// True for files the browser lists: FE decks, meshes, structures and sessions.
@@ -59,6 +66,8 @@ void draw_status_bar(Workbench& wb, GuiState& gui);
 void draw_file_browser(Workbench& wb, GuiState& gui);
 /// Play, pause, scrub, step, speed, loop; frame and time. Advances playback by `dt_s` seconds.
 void draw_timeline_panel(Workbench& wb, GuiState& gui, double dt_s);
+/// RMSD over time and RMSF per residue (jobs with progress and cancel); RMSF maps to colour.
+void draw_trajectory_analysis_panel(Workbench& wb, GuiState& gui);
 /// FE quality inspector: metric, colour range and legend, failing counts, histogram, per-part
 /// table, warp diagonals, boundary/T-joint edges, the picked element's metrics.
 void draw_quality_panel(Workbench& wb, GuiState& gui);

@@ -297,7 +297,8 @@ void draw_timeline_panel(Workbench& wb, GuiState& gui, double dt_s) {
     int next = int(doc->frame());
     while (gui.play_accumulator >= step) { gui.play_accumulator -= step; ++next; }
     if (next > last) { if (gui.loop) next = 0; else { next = last; gui.playing = false; } }
-    doc->set_frame(std::size_t(next), +1);
+    if (gui.interpolate) doc->set_frame_interpolated(std::size_t(next), float(gui.play_accumulator / step));
+    else doc->set_frame(std::size_t(next), +1);
   }
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + 340, vp->Pos.y + vp->Size.y - 250), ImGuiCond_FirstUseEver);
@@ -321,12 +322,24 @@ void draw_timeline_panel(Workbench& wb, GuiState& gui, double dt_s) {
   ImGui::SetNextItemWidth(-1);
   if (ImGui::SliderInt("##frame", &f, 0, std::max(last, 0), "frame %d")) doc->set_frame(std::size_t(f), f < int(doc->frame()) ? -1 : +1);
   ImGui::Text("frame %zu / %d, t = %.2f ps", doc->frame(), last + 1, doc->frame_time_ps());
+  ImGui::SameLine();
+  ImGui::Checkbox("Interpolate", &gui.interpolate);
+  ImGui::SameLine();
+  bool whole = doc->make_whole();
+  if (ImGui::Checkbox("Make whole", &whole)) doc->set_make_whole(whole);
+  char align[128];
+  std::snprintf(align, sizeof align, "%s", doc->alignment().c_str());
+  ImGui::SetNextItemWidth(200);
+  if (ImGui::InputText("Align on (empty: off)", align, sizeof align, ImGuiInputTextFlags_EnterReturnsTrue)) {
+    try { doc->set_alignment(align); } catch (const Error& e) { wb.log.error(e.what()); }
+  }
   ImGui::End();
 }
 
 void draw_panels(Workbench& wb, GuiState& gui) {
   draw_main_menu(wb, gui);
   draw_timeline_panel(wb, gui, ImGui::GetIO().DeltaTime);
+  draw_trajectory_analysis_panel(wb, gui);
   draw_workspace_panel(wb, gui);
   draw_quality_panel(wb, gui);
   draw_log_panel(wb, gui);

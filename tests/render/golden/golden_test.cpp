@@ -34,7 +34,8 @@ static const GoldenCase kCases[] = {
     {"wingbox_topology", {}}, // colour by part, boundary edges orange, T-joint edges magenta
     {"aon_chains", {}},       // 1AON (58,870 atoms) spacefill coloured by chain
     {"tem1_no_water", {}},    // TEM-1 trajectory frame 150 (streamed XTC), water hidden
-    {"tem1_water_lines", {}}, // the same frame, protein ball-and-stick, water as lines  // cylinder impostors for bonds, sphere impostors for atoms
+    {"tem1_water_lines", {}}, // the same frame, protein ball-and-stick, water as lines
+    {"tem1_rmsf", {}},        // TEM-1 aligned on the backbone, coloured by RMSF over the 200 frames  // cylinder impostors for bonds, sphere impostors for atoms
 };
 
 INSTANTIATE_TEST_SUITE_P(Sessions, Golden,
