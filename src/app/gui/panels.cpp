@@ -116,6 +116,14 @@ void mesh_tree(Workbench& wb, MeshDocument& d) {
         if (shown) rep.hidden_parts.erase(it); else rep.hidden_parts.push_back(id);
         changed = true;
       }
+      ImGui::SameLine();
+      ImGui::PushID(int(p));
+      bool isolated = rep.isolated_parts.size() == 1 && rep.isolated_parts[0] == id;
+      if (ImGui::SmallButton(isolated ? "show all" : "isolate")) {
+        rep.isolated_parts = isolated ? std::vector<std::int64_t>{} : std::vector<std::int64_t>{id};
+        changed = true;
+      }
+      ImGui::PopID();
     }
     ImGui::TreePop();
   }
