@@ -7,6 +7,7 @@
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/panels.hpp"
 #include "tessera/fe/quality_colors.hpp"
+#include "null_imgui.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;
@@ -86,20 +87,12 @@ TEST(FeViewer, MetricColoursFollowTheQualityArrays) {
 }
 
 TEST(FeViewer, QualityPanelRunsOnNullBackend) {
-  ImGui::CreateContext();
-  ImGui::GetIO().DisplaySize = ImVec2(1280, 800);
-  unsigned char* px; int w, h;
-  ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&px, &w, &h);
+  test::NullImGui imgui;
   Workbench wb;
   GuiState gui;
   auto& d = open_w1000(wb);
   d.representation().color_by = MeshColorBy::metric;
   gui.pick = GuiState::Pick{0, 10, d.model().shell_corners(10)[0], {}};
-  for (int i = 0; i < 2; ++i) {
-    ImGui::NewFrame();
-    draw_panels(wb, gui);
-    ImGui::Render();
-  }
+  for (int i = 0; i < 2; ++i) imgui.frame([&] { draw_panels(wb, gui); });
   EXPECT_GT(ImGui::GetDrawData()->TotalVtxCount, 500);
-  ImGui::DestroyContext();
 }

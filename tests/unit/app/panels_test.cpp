@@ -6,45 +6,24 @@
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/app/panels.hpp"
+#include "null_imgui.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;
 using namespace tessera::app;
 
-namespace {
-
-struct NullImGui {
-  NullImGui() {
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(1280, 800);
-    io.IniFilename = nullptr;
-    unsigned char* px = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);  // builds the atlas; no texture upload needed
-  }
-  ~NullImGui() { ImGui::DestroyContext(); }
-  void frame(Workbench& wb, GuiState& gui) {
-    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
-    ImGui::NewFrame();
-    draw_panels(wb, gui);
-    ImGui::Render();
-  }
-};
-
-}  // namespace
 
 TEST(Panels, RunOnNullBackendWithBothWorkspaces) {
-  NullImGui imgui;
+  test::NullImGui imgui;
   Workbench wb;
   GuiState gui;
   wb.open(test::shared_data("mol/pdb/1crn.pdb"));
   wb.open(test::shared_data("fe/pynastran__W1000BOstat.dat"));
   gui.browser.open = true;
   gui.browser.dir = test::shared_data("fe");
-  for (int i = 0; i < 3; ++i) imgui.frame(wb, gui);
+  for (int i = 0; i < 3; ++i) imgui.frame([&] { draw_panels(wb, gui); });
   wb.set_active(WorkspaceKind::mol);
-  for (int i = 0; i < 3; ++i) imgui.frame(wb, gui);
+  for (int i = 0; i < 3; ++i) imgui.frame([&] { draw_panels(wb, gui); });
   EXPECT_EQ(wb.workspace(WorkspaceKind::fe).documents.size(), 1u);
   EXPECT_EQ(wb.workspace(WorkspaceKind::mol).documents.size(), 1u);
   EXPECT_GT(ImGui::GetDrawData()->TotalVtxCount, 100);

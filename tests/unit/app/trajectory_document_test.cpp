@@ -7,6 +7,7 @@
 #include "tessera/app/panels.hpp"
 #include "tessera/io/session_file.hpp"
 #include "tessera/io/trajectory.hpp"
+#include "null_imgui.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;
@@ -38,26 +39,18 @@ TEST(TrajectoryDocument, ShowsTheRequestedFrameAndRoundTripsThroughTheSession) {
 }
 
 TEST(TrajectoryDocument, TimelineAdvancesWhilePlayingAndLoops) {
-  ImGui::CreateContext();
-  ImGui::GetIO().DisplaySize = ImVec2(1280, 800);
-  unsigned char* px; int w, h;
-  ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&px, &w, &h);
+  test::NullImGui imgui;
   Workbench wb;
   GuiState gui;
   auto& doc = dynamic_cast<MoleculeDocument&>(wb.open(test::shared_data("mol/traj/md.gro")));
   doc.attach_trajectory(test::shared_data("mol/traj/md.xtc"));
   gui.playing = true;
   gui.play_fps = 10;
-  ImGui::NewFrame();
-  draw_timeline_panel(wb, gui, 0.35);  // 3.5 frames at 10 fps
-  ImGui::Render();
+  imgui.frame([&] { draw_timeline_panel(wb, gui, 0.35); });  // 3.5 frames at 10 fps
   EXPECT_EQ(doc.frame(), 3u);
   doc.set_frame(50);
-  ImGui::NewFrame();
-  draw_timeline_panel(wb, gui, 0.1);
-  ImGui::Render();
+  imgui.frame([&] { draw_timeline_panel(wb, gui, 0.1); });
   EXPECT_EQ(doc.frame(), 0u);  // looped
-  ImGui::DestroyContext();
 }
 
 TEST(TrajectoryDocument, MismatchedAtomCountIsRefused) {
