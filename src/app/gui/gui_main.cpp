@@ -43,9 +43,10 @@ void draw_viewport(Workbench& wb, GuiState& gui, const render::Renderer& rendere
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float top = ImGui::GetFrameHeight(), bottom = ImGui::GetFrameHeight() + 6 + 160;
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + 320, vp->Pos.y + top), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(vp->Size.x - 320, vp->Size.y - top - bottom), ImGuiCond_FirstUseEver);
+  // The right column (380 px) is kept for the inspectors (Quality, Trajectory analysis).
+  ImGui::SetNextWindowSize(ImVec2(vp->Size.x - 320 - 380, vp->Size.y - top - bottom), ImGuiCond_FirstUseEver);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-  ImGui::Begin("Viewport");
+  ImGui::Begin("Viewport", nullptr, ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
   ImVec2 size = ImGui::GetContentRegionAvail();
   int w = std::max(1, int(size.x)), h = std::max(1, int(size.y));
   fb.resize(w, h);

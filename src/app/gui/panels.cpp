@@ -98,13 +98,17 @@ void mesh_tree(Workbench& wb, MeshDocument& d) {
   bool changed = false;
   const char* shading[] = {"flat", "smooth"};
   int sh = rep.smooth ? 1 : 0;
-  changed |= ImGui::Combo("Shading", &sh, shading, 2);
-  rep.smooth = sh == 1;
+  if (ImGui::Combo("Shading", &sh, shading, 2)) {
+    rep.smooth = sh == 1;
+    changed = true;
+  }
   changed |= ImGui::Checkbox("Element edges", &rep.show_edges);
-  int by = rep.color_by == MeshColorBy::part ? 1 : 0;
-  const char* bys[] = {"uniform", "part"};
-  changed |= ImGui::Combo("Colour by", &by, bys, 2);
-  rep.color_by = by == 1 ? MeshColorBy::part : MeshColorBy::uniform;
+  int by = int(rep.color_by);
+  const char* bys[] = {"uniform", "part", "metric"};  // MeshColorBy order
+  if (ImGui::Combo("Colour by", &by, bys, 3)) {
+    rep.color_by = MeshColorBy(by);
+    changed = true;
+  }
   if (ImGui::TreeNode("Parts")) {
     const auto& m = d.model();
     for (std::size_t p = 0; p < m.part_count(); ++p) {
@@ -142,8 +146,10 @@ void molecule_tree(Workbench& wb, MoleculeDocument& d) {
       changed |= ImGui::Checkbox("Visible", &r.visible);
       int style = int(r.style);
       const char* styles[] = {"spacefill", "sas", "stick", "ball_and_stick", "lines"};
-      changed |= ImGui::Combo("Style", &style, styles, 5);
-      r.style = AtomStyle(style);
+      if (ImGui::Combo("Style", &style, styles, 5)) {
+        r.style = AtomStyle(style);
+        changed = true;
+      }
       char buf[256];
       std::snprintf(buf, sizeof buf, "%s", r.selection.c_str());
       if (ImGui::InputText("Selection", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue)) {
@@ -152,10 +158,9 @@ void molecule_tree(Workbench& wb, MoleculeDocument& d) {
         try { (void)d.selected_atoms(r); changed = true; }
         catch (const Error& e) { wb.log.error(e.what()); r.selection = old; }
       }
-      const char* schemes[] = {"element", "chain", "residue_type", "secondary_structure", "b_factor", "charge", "index", "uniform"};
-      int cs = int(r.color);
-      if (cs > 7) cs = 0;
-      if (ImGui::Combo("Colour", &cs, schemes, 8)) { r.color = mol::ColorScheme(cs); changed = true; }
+      const char* schemes[] = {"element", "chain", "residue_type", "secondary_structure", "b_factor", "charge", "index", "uniform", "per_atom (RMSF)"};
+      int cs = int(r.color);  // mol::ColorScheme order
+      if (ImGui::Combo("Colour", &cs, schemes, 9)) { r.color = mol::ColorScheme(cs); changed = true; }
       changed |= ImGui::SliderFloat("Radius scale", &r.radius_scale, 0.1f, 2.0f);
       if (r.style == AtomStyle::sas) changed |= ImGui::SliderFloat("Probe [A]", &r.probe_radius, 0.5f, 3.0f);
       ImGui::TreePop();
