@@ -28,6 +28,27 @@ void mark_damage(FrameIndex& index, const BinaryFile& file, std::size_t frame, s
                          ": " + what + "; " + std::to_string(frame) + " good frame(s) before it";
 }
 
+bool accept_scanned_frame(FrameIndex& index, const BinaryFile& file, std::uint64_t offset, std::uint64_t natoms,
+                          std::uint64_t bytes, const char* error) {
+  const std::size_t frame = index.offsets.size();
+  if (error) {
+    mark_damage(index, file, frame, offset, error);
+    return false;
+  }
+  if (frame == 0) {
+    index.atom_count = natoms;
+  } else if (natoms != index.atom_count) {
+    mark_damage(index, file, frame, offset, "atom count differs from frame 0");
+    return false;
+  }
+  if (offset + bytes > file.size()) {
+    mark_damage(index, file, frame, offset, "file ends inside the frame (truncated)");
+    return false;
+  }
+  index.offsets.push_back(offset);
+  return true;
+}
+
 void throw_frame_error(const BinaryFile& file, std::size_t frame, std::uint64_t offset, const std::string& what) {
   throw ParseError(SourceLocation{file.path().string()},
                    "frame " + std::to_string(frame) + " at byte " + std::to_string(offset) + ": " + what);

@@ -25,6 +25,12 @@ FrameIndex load_or_build_index(const BinaryFile& file, const TrajectoryOpenOptio
 void mark_damage(FrameIndex& index, const BinaryFile& file, std::size_t frame, std::uint64_t offset,
                  const std::string& what);
 
+/// One step of a frame-offset scan: records the frame at `offset` (header said `natoms` atoms and
+/// `bytes` bytes, or `error`) and returns false, with the damage noted, where the scan must stop:
+/// a bad header, an atom count that differs from frame 0, or a frame running past the end.
+bool accept_scanned_frame(FrameIndex& index, const BinaryFile& file, std::uint64_t offset, std::uint64_t natoms,
+                          std::uint64_t bytes, const char* error);
+
 /// "file: frame N at byte B: what" as a ParseError, for errors found when decoding a frame.
 [[noreturn]] void throw_frame_error(const BinaryFile& file, std::size_t frame, std::uint64_t offset,
                                     const std::string& what);

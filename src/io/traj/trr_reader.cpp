@@ -103,18 +103,7 @@ class TrrReader final : public mol::TrajectoryReader {
     while (off < file_.size()) {
       std::size_t have = file_.read_at(off, h, sizeof h);
       TrrHeader t = parse_header(h, have);
-      const std::size_t frame = index.offsets.size();
-      if (t.error) { mark_damage(index, file_, frame, off, t.error); break; }
-      if (frame == 0) index.atom_count = std::uint64_t(t.natoms);
-      else if (std::uint64_t(t.natoms) != index.atom_count) {
-        mark_damage(index, file_, frame, off, "atom count differs from frame 0");
-        break;
-      }
-      if (off + t.frame_bytes > file_.size()) {
-        mark_damage(index, file_, frame, off, "file ends inside the frame (truncated)");
-        break;
-      }
-      index.offsets.push_back(off);
+      if (!accept_scanned_frame(index, file_, off, std::uint64_t(t.natoms), t.frame_bytes, t.error)) break;
       off += t.frame_bytes;
     }
     index.offsets.push_back(off);

@@ -102,18 +102,7 @@ class XtcReader final : public mol::TrajectoryReader {
       std::size_t have = file_.read_at(off, h, sizeof h);
       std::int32_t natoms = 0;
       FrameLayout l = frame_layout(h, have, natoms);
-      const std::size_t frame = index.offsets.size();
-      if (l.error) { mark_damage(index, file_, frame, off, l.error); break; }
-      if (frame == 0) index.atom_count = std::uint64_t(natoms);
-      else if (std::uint64_t(natoms) != index.atom_count) {
-        mark_damage(index, file_, frame, off, "atom count differs from frame 0");
-        break;
-      }
-      if (off + l.bytes > file_.size()) {
-        mark_damage(index, file_, frame, off, "file ends inside the frame (truncated)");
-        break;
-      }
-      index.offsets.push_back(off);
+      if (!accept_scanned_frame(index, file_, off, std::uint64_t(natoms), l.bytes, l.error)) break;
       off += l.bytes;
     }
     index.offsets.push_back(off);
