@@ -5,6 +5,7 @@ PKGS=(
   build-essential cmake ninja-build pkg-config git
   libglfw3-dev libglm-dev libopenmesh-dev libembree-dev libeigen3-dev
   libosmesa6-dev libegl-dev libgl-dev libgles-dev libegl1-mesa-dev libgl1-mesa-dri mesa-utils
+  libegl-mesa0 libglx-mesa0 libgbm1  # Mesa vendor libraries for glvnd: --no-install-recommends would skip them
   libimgui-dev libstb-dev libhidapi-dev
   gemmi-dev tao-pegtl-dev zlib1g-dev
   nlohmann-json3-dev libcli11-dev python3-glad
