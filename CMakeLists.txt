@@ -38,7 +38,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(HIDAPI IMPORTED_TARGET hidapi-hidraw)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Designated initialisers that leave members at their defaults are the house style for Params.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 
 # One static library per module: tessera_<module> from src/<module>/**.cpp, public headers in
 # include/tessera/<module>/. Sources are globbed so a new file needs no CMake edit.

@@ -106,8 +106,11 @@ TEST(StructureRead, AdkGroAndPqr_SameAtomsChargesAndRadii) {
   EXPECT_EQ(water, 11084u * 4);
   EXPECT_EQ(ions, 4u);
   // The PQR carries Bondi radii by element: our table agrees for every real atom.
-  for (std::size_t i = 0; i < q.atom_count(); ++i)
-    if (q.element[i] != 0) ASSERT_FLOAT_EQ(mol::vdw_radius(q.element[i]), q.radius[i]) << i << " " << q.name[i];
+  for (std::size_t i = 0; i < q.atom_count(); ++i) {
+    if (q.element[i] != 0) {
+      ASSERT_FLOAT_EQ(mol::vdw_radius(q.element[i]), q.radius[i]) << i << " " << q.name[i];
+    }
+  }
 }
 
 TEST(StructureRead, Tem1Pqr_NetChargeIsIntegral) {
