@@ -47,15 +47,36 @@ class DcdReader final : public mol::TrajectoryReader {
     const std::size_t n = (i == 0 || nfixed_ == 0) ? natoms_ : free_.size();
     if (i == 0 || nfixed_ == 0) out.positions.resize(natoms_);
     else out.positions = first_positions_;
+    const unsigned char* axes[3];
     for (int axis = 0; axis < 3; ++axis) {
-      const unsigned char* q = record(p, 4 * n, i, off) - 4 * n - marker_;
-      p = q + 4 * n + marker_;
-      scatter(q, n, axis, n == natoms_ ? nullptr : free_.data(), out.positions.data());
+      axes[axis] = record(p, 4 * n, i, off) - 4 * n - marker_;
+      p = axes[axis] + 4 * n + marker_;
+    }
+    if (n == natoms_) {
+      interleave(axes, n, out.positions.data());  // one pass, contiguous writes
+    } else {
+      for (int axis = 0; axis < 3; ++axis) scatter(axes[axis], n, axis, free_.data(), out.positions.data());
     }
     if (i == 0 && nfixed_ != 0) first_positions_ = out.positions;
   }
 
  private:
+  // The three coordinate records (x, y, z blocks) into interleaved positions in one pass.
+  void interleave(const unsigned char* const axes[3], std::size_t n, glm::vec3* pos) const {
+    auto loop = [&](auto swap) {
+      for (std::size_t a = 0; a < n; ++a) {
+        std::uint32_t v[3];
+        for (int k = 0; k < 3; ++k) {
+          std::memcpy(&v[k], axes[k] + 4 * a, 4);
+          if constexpr (decltype(swap)::value) v[k] = __builtin_bswap32(v[k]);
+        }
+        std::memcpy(&pos[a], v, 12);
+      }
+    };
+    if (swap_) loop(std::true_type{});
+    else loop(std::false_type{});
+  }
+
   // One coordinate record into one axis of the positions; byte order fixed per loop so the
   // compiler vectorises it.
   void scatter(const unsigned char* q, std::size_t n, int axis, const std::size_t* index, glm::vec3* pos) const {
