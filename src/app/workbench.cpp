@@ -33,7 +33,11 @@ Document& Workbench::open(const fs::path& path, std::optional<WorkspaceKind> int
 
 void Workbench::close(WorkspaceKind ws, std::size_t index) {
   auto& list = workspace(ws).documents;
-  if (index < list.size()) list.erase(list.begin() + std::ptrdiff_t(index));
+  if (index >= list.size()) return;
+  // Jobs may hold the document (RMSF, quality): stop them before it goes.
+  jobs.cancel_all();
+  jobs.wait_all();
+  list.erase(list.begin() + std::ptrdiff_t(index));
 }
 
 Bounds Workbench::bounds() const {
