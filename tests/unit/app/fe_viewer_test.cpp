@@ -41,11 +41,22 @@ TEST(FeViewer, PickFindsTheElementUnderTheRay) {
       for (int i = 0; i < k; ++i) corner |= p->node == c[i];
       EXPECT_TRUE(corner);
       ++exact;
+    } else {
+      // Which of two overlapping shells Embree reports depends on the CPU's SIMD width, so the
+      // other one must at least be a shell of the same surface at that point: parallel and
+      // through the hit point.
+      auto c2 = m.shell_corners(std::size_t(p->shell));
+      int k2 = m.shell_corner_count(std::size_t(p->shell));
+      glm::dvec3 a = m.node_position(std::size_t(c2[0]));
+      glm::dvec3 n2 = glm::normalize(glm::cross(m.node_position(std::size_t(c2[1])) - a,
+                                                m.node_position(std::size_t(c2[k2 - 1])) - a));
+      EXPECT_GT(std::abs(glm::dot(n, n2)), 0.99) << "shell " << s << " hit " << p->shell;
+      EXPECT_LT(std::abs(glm::dot(p->point - a, n2)), 0.05) << "shell " << s << " hit " << p->shell;
     }
     ++checked;
   }
   EXPECT_GT(checked, 10);
-  EXPECT_GE(exact, checked - 1);
+  EXPECT_GE(exact, checked * 3 / 4);
 }
 
 TEST(FeViewer, BoxAndLassoSelectWhatProjectsInside) {
