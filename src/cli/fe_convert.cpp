@@ -36,15 +36,24 @@ void register_fe_convert(CLI::App& fe, CommandContext& ctx) {
       return;
     }
     const fe::FeModel model = io::read_fe_model(opts->in);
-    io::write_fe_model(model, opts->out, to);
+    const io::FeWriteResult written = io::write_fe_model(model, opts->out, to);
+    auto names = [](const std::vector<std::filesystem::path>& v) {
+      std::vector<std::string> s;
+      for (const auto& p : v) s.push_back(p.string());
+      return s;
+    };
     if (opts->json) {
       nlohmann::json j{{"input", opts->in}, {"output", opts->out}, {"nodes", model.node_count()},
-                       {"shells", model.shell_count()}, {"parts", model.part_count()}};
+                       {"shells", model.shell_count()}, {"parts", model.part_count()}, {"written", names(written.written)},
+                       {"unchanged", names(written.unchanged)}, {"inlined", names(written.inlined)}};
       std::cout << j.dump(2) << "\n";
     } else {
       std::cout << model.node_count() << " nodes, " << model.shell_count() << " shells, " << model.part_count() << " parts -> "
                 << opts->out << "\n";
+      if (written.written.size() > 1) std::cout << "  with " << written.written.size() - 1 << " included file(s) written beside it\n";
     }
+    for (const auto& p : written.inlined)
+      std::cerr << "fe convert: warning: " << p.string() << " is included by absolute path and was not overwritten; its text is inlined\n";
     ctx.exit_code = 0;
   });
 }

@@ -24,12 +24,26 @@ struct SourceRecord {
   std::uint8_t style = 0;    // layout of the line for regeneration (LS-DYNA: 0 I8, 1 I10 '%', 2 long '+', 3 comma)
 };
 
+/// Where an INCLUDEd file's text lies in DeckSource::text, so a writer can put it back into its own
+/// file and the include statement back into the including one.
+struct IncludeSpan {
+  std::uint64_t begin = 0, end = 0;  // [begin, end) of DeckSource::text
+  std::int32_t parent = -1;          // enclosing span, -1 = the main file
+  std::string statement;             // the include line(s) as they stood, newline included
+  std::string name;                  // the file name as written (relative to the including file)
+  std::string source;                // the file it was read from
+  std::uint64_t original_size = 0;   // bytes of that file
+  bool added_newline = false;        // it lacked a final newline and the reader added one
+};
+
 /// The whole deck as read (INCLUDEd files inlined in place of the INCLUDE statement) and the
 /// records that cover it in order. Shared read-only between copies of a model.
 struct DeckSource {
   DeckFormat format = DeckFormat::none;
   std::string text;
   std::vector<SourceRecord> records;
+  std::vector<IncludeSpan> includes;  // in statement order; a parent before its children
+  std::string path;                   // the main file as read ("" when parsed from memory)
   bool large_field = false;  // Nastran: GRIDs were mostly large field (new GRIDs follow suit)
   bool long_format = false;  // LS-DYNA: long (20 wide) fields
 };

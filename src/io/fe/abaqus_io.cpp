@@ -261,6 +261,7 @@ fe::FeModel read_abaqus(DeckText deck) {
     }
     model.selections().push_back(std::move(sel));
   }
+  adopt_includes(deck, *src);
   model.finish_read(std::move(src));
   return model;
 }
@@ -308,7 +309,7 @@ void emit_new(std::string& out, const fe::FeModel& m) {
 
 }  // namespace
 
-std::string write_abaqus(const fe::FeModel& m) {
+std::string write_abaqus(const fe::FeModel& m, std::vector<std::uint64_t>* record_out) {
   std::string out;
   const auto& src = m.source();
   if (!src || src->format != fe::DeckFormat::abaqus) {
@@ -327,7 +328,9 @@ std::string write_abaqus(const fe::FeModel& m) {
   const std::string& t = src->text;
   out.reserve(t.size() + 1024);
   const std::int64_t after = std::max(plan.last_node_record, plan.last_shell_record);
+  if (record_out) record_out->assign(src->records.size() + 1, 0);
   for (std::size_t i = 0; i < src->records.size(); ++i) {
+    if (record_out) (*record_out)[i] = out.size();
     const auto& r = src->records[i];
     std::string_view raw(t.data() + r.begin, r.length);
     if (r.kind == fe::RecordKind::verbatim) out.append(raw);
@@ -341,6 +344,7 @@ std::string write_abaqus(const fe::FeModel& m) {
     if (std::int64_t(i) == after) emit_new(out, m);
   }
   if (after < 0) emit_new(out, m);
+  if (record_out) record_out->back() = out.size();
   return out;
 }
 

@@ -31,7 +31,8 @@ std::string read_whole_file(const std::filesystem::path& path);
 
 namespace {
 
-void splice(DeckText& out, const std::string& content, const std::filesystem::path& name, IncludeMatcher matcher, int depth) {
+void splice(DeckText& out, const std::string& content, const std::filesystem::path& name, IncludeMatcher matcher, int depth,
+            std::int32_t span) {
   const std::size_t file = out.files.size();
   out.files.push_back(name.filename().string());
   out.chunks.push_back({out.text.size(), file, 1});
@@ -63,13 +64,26 @@ void splice(DeckText& out, const std::string& content, const std::filesystem::pa
       } catch (const Error&) {
         throw ParseError(SourceLocation{out.files[file], int(line_no), 1}, "cannot read included file \"" + p.string() + "\"");
       }
-      if (!sub.empty() && sub.back() != '\n') sub.push_back('\n');
-      splice(out, sub, p, matcher, depth + 1);
+      fe::IncludeSpan inc_span;
+      inc_span.parent = span;
+      inc_span.name = inc;
+      inc_span.source = p.string();
+      inc_span.original_size = sub.size();
+      inc_span.added_newline = !sub.empty() && sub.back() != '\n';
+      if (inc_span.added_newline) sub.push_back('\n');
+      const std::size_t statement_begin = pos;
       if (uses_next && end < content.size()) {
         std::size_t e2 = content.find('\n', end);
         end = e2 == std::string::npos ? content.size() : e2 + 1;
         ++line_no;
       }
+      inc_span.statement = content.substr(statement_begin, end - statement_begin);
+      if (inc_span.statement.empty() || inc_span.statement.back() != '\n') inc_span.statement.push_back('\n');
+      inc_span.begin = out.text.size();
+      const auto k = std::int32_t(out.includes.size());
+      out.includes.push_back(std::move(inc_span));
+      splice(out, sub, p, matcher, depth + 1, k);
+      out.includes[std::size_t(k)].end = out.text.size();
       out.chunks.push_back({out.text.size(), file, int(line_no) + 1});
     } else {
       out.text.append(content, pos, end - pos);
@@ -94,9 +108,38 @@ DeckText make_deck_text(std::string text, const std::filesystem::path& name, Inc
     out.chunks.push_back({0, 0, 1});
     out.text = std::move(text);
   } else {
-    splice(out, text, name, matcher, 0);
+    splice(out, text, name, matcher, 0, -1);
   }
+  out.path = name.string();
   return out;
+}
+
+void adopt_includes(DeckText& deck, fe::DeckSource& src) {
+  src.path = deck.path;
+  src.includes = std::move(deck.includes);
+  if (src.includes.empty()) return;
+  std::vector<std::uint64_t> cuts;
+  for (const auto& s : src.includes) { cuts.push_back(s.begin); cuts.push_back(s.end); }
+  std::sort(cuts.begin(), cuts.end());
+  std::vector<fe::SourceRecord> out;
+  out.reserve(src.records.size() + cuts.size());
+  for (const auto& r : src.records) {
+    fe::SourceRecord rest = r;
+    if (r.kind == fe::RecordKind::verbatim) {
+      // Cuts strictly inside this record split it; a card that continues across a file edge
+      // (not verbatim) stays whole and is written back where it began.
+      auto it = std::upper_bound(cuts.begin(), cuts.end(), r.begin);
+      for (; it != cuts.end() && *it < r.begin + r.length; ++it) {
+        fe::SourceRecord head = rest;
+        head.length = std::uint32_t(*it - rest.begin);
+        out.push_back(head);
+        rest.length -= head.length;
+        rest.begin = *it;
+      }
+    }
+    out.push_back(rest);
+  }
+  src.records = std::move(out);
 }
 
 std::string read_whole_file(const std::filesystem::path& path) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tessera/core/status.hpp"
+#include "tessera/fe/model_source.hpp"
 
 namespace tessera::io::fe_detail {
 
@@ -24,6 +25,8 @@ struct DeckText {
   std::string text;
   std::vector<std::string> files;  // display names
   std::vector<TextChunk> chunks;   // sorted by begin
+  std::vector<fe::IncludeSpan> includes;
+  std::string path;                // the main file
   const std::string* text_ref = nullptr;  // where `text` went when a reader moved it out
   SourceLocation locate(std::uint64_t offset) const;
   [[noreturn]] void fail(std::uint64_t offset, const std::string& what) const { throw ParseError(locate(offset), what); }
@@ -40,6 +43,9 @@ std::string read_whole_file(const std::filesystem::path& path);
 DeckText load_deck_text(const std::filesystem::path& path, IncludeMatcher matcher);
 /// Same for text already in memory; includes resolve relative to `name`'s folder.
 DeckText make_deck_text(std::string text, const std::filesystem::path& name, IncludeMatcher matcher);
+/// Hands the include spans to the source and splits verbatim records at their edges, so every
+/// record lies in one file and a writer can put each file back together.
+void adopt_includes(DeckText& deck, fe::DeckSource& src);
 
 inline std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r' || s.front() == '\n')) s.remove_prefix(1);

@@ -132,7 +132,7 @@ std::string format_fe_model(const fe::FeModel& model, FeFormat format) {
   }
 }
 
-void write_fe_model(const fe::FeModel& model, const std::filesystem::path& path, FeFormat format) {
+FeWriteResult write_fe_model(const fe::FeModel& model, const std::filesystem::path& path, FeFormat format) {
   if (format == FeFormat::unknown) format = fe_format_from_extension(path);
   if (format == FeFormat::unknown && model.source()) {
     switch (model.source()->format) {
@@ -143,12 +143,21 @@ void write_fe_model(const fe::FeModel& model, const std::filesystem::path& path,
     }
   }
   switch (format) {
-    case FeFormat::nastran: case FeFormat::lsdyna: case FeFormat::abaqus:
+    case FeFormat::nastran: case FeFormat::lsdyna: case FeFormat::abaqus: {
+      const auto& src = model.source();
+      const bool same = src && ((format == FeFormat::nastran && src->format == fe::DeckFormat::nastran) ||
+                                (format == FeFormat::lsdyna && src->format == fe::DeckFormat::lsdyna) ||
+                                (format == FeFormat::abaqus && src->format == fe::DeckFormat::abaqus));
+      if (same && !src->includes.empty())
+        return fe_detail::write_deck_files(model, path, format == FeFormat::nastran  ? fe_detail::write_nastran
+                                                        : format == FeFormat::lsdyna ? fe_detail::write_lsdyna
+                                                                                     : fe_detail::write_abaqus);
       write_file_atomic(path, format_fe_model(model, format));
-      return;
+      return {{path}, {}, {}};
+    }
     case FeFormat::obj: case FeFormat::off: case FeFormat::ply: case FeFormat::stl:
       fe_detail::write_openmesh(model, path, format);
-      return;
+      return {{path}, {}, {}};
     default:
       throw Error(StatusCode::unsupported, "cannot tell the FE format to write from \"" + path.string() + "\"");
   }

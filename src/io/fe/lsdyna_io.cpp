@@ -236,6 +236,7 @@ fe::FeModel read_lsdyna(DeckText deck) {
     }
     model.push_shell(s.id, it->second, c, "*ELEMENT_SHELL");
   }
+  adopt_includes(deck, *src);
   model.finish_read(std::move(src));
   return model;
 }
@@ -314,7 +315,7 @@ void emit_new(std::string& out, const fe::FeModel& m, bool nodes, bool parts, bo
 
 }  // namespace
 
-std::string write_lsdyna(const fe::FeModel& m) {
+std::string write_lsdyna(const fe::FeModel& m, std::vector<std::uint64_t>* record_out) {
   std::string out;
   const auto& src = m.source();
   if (!src || src->format != fe::DeckFormat::lsdyna) {
@@ -336,8 +337,10 @@ std::string write_lsdyna(const fe::FeModel& m) {
   std::size_t end_kw = std::string::npos;
   if (after < 0)
     for (std::size_t i = t.find("*END"); i != std::string::npos; i = t.find("*END", i + 1))
-      if ((i == 0 || t[i - 1] == '\n') && trim(std::string_view(t).substr(i, t.find('\n', i) - i)).size() == 4) { end_kw = i; break; }
+      if ((i == 0 || t[i - 1] == '\n') && plan.in_main(i) && trim(std::string_view(t).substr(i, t.find('\n', i) - i)).size() == 4) { end_kw = i; break; }
+  if (record_out) record_out->assign(src->records.size() + 1, 0);
   for (std::size_t i = 0; i < src->records.size(); ++i) {
+    if (record_out) (*record_out)[i] = out.size();
     const auto& r = src->records[i];
     std::string_view raw(t.data() + r.begin, r.length);
     if (r.kind == fe::RecordKind::verbatim) {
@@ -363,6 +366,7 @@ std::string write_lsdyna(const fe::FeModel& m) {
     }
   }
   if (pending) emit_new(out, m, true, true, true);
+  if (record_out) record_out->back() = out.size();
   return out;
 }
 

@@ -374,6 +374,7 @@ fe::FeModel read_nastran(DeckText deck) {
     }
     model.push_shell(r.id, last_part, c, type, m);
   }
+  adopt_includes(deck, *src);
   model.finish_read(std::move(src));
   return model;
 }

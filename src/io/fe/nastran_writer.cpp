@@ -111,7 +111,7 @@ void emit_new(std::string& out, const fe::FeModel& m, bool nodes, bool parts, bo
 
 }  // namespace
 
-std::string write_nastran(const fe::FeModel& m) {
+std::string write_nastran(const fe::FeModel& m, std::vector<std::uint64_t>* record_out) {
   std::string out;
   const auto& src = m.source();
   if (!src || src->format != fe::DeckFormat::nastran) {
@@ -131,9 +131,11 @@ std::string write_nastran(const fe::FeModel& m) {
   bool pending = after < 0;  // new entities still to place
   if (after < 0) {
     for (std::size_t i = text.find("ENDDATA"); i != std::string::npos; i = text.find("ENDDATA", i + 1))
-      if (i == 0 || text[i - 1] == '\n') { enddata = i; break; }
+      if ((i == 0 || text[i - 1] == '\n') && plan.in_main(i)) { enddata = i; break; }
   }
+  if (record_out) record_out->assign(src->records.size() + 1, 0);
   for (std::size_t i = 0; i < src->records.size(); ++i) {
+    if (record_out) (*record_out)[i] = out.size();
     const auto& r = src->records[i];
     std::string_view raw(text.data() + r.begin, r.length);
     if (r.kind == fe::RecordKind::verbatim) {
@@ -160,6 +162,7 @@ std::string write_nastran(const fe::FeModel& m) {
     if (std::int64_t(i) == plan.last_shell_record) emit_new(out, m, plan.last_node_record < 0, true, true);
   }
   if (pending) emit_new(out, m, true, true, true);
+  if (record_out) record_out->back() = out.size();
   return out;
 }
 
