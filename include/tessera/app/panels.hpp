@@ -29,6 +29,7 @@ struct GuiState {
   bool request_quit = false;
   bool show_log = true;
   bool show_demo = false;
+  bool histogram_log = true;          // quality histogram bars on a log scale
   std::string status;                // last message for the status bar
   // FE picking and selection (viewport): click picks, Ctrl+drag box, Alt+drag lasso
   struct Pick {

@@ -1,6 +1,8 @@
 // [SECTION] quality inspector  [SECTION] picking and selection
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "tessera/app/mesh_document.hpp"
@@ -39,6 +41,54 @@ void legend(MeshDocument& d) {
     dl->AddText(ImVec2(x - 8, o.y + h + 4), IM_COL32(220, 220, 220, 255), t.label.c_str());
   }
   ImGui::Dummy(ImVec2(w, h + 20));
+}
+
+/// Bars coloured as the elements in the viewport, dashed lines at the hard limit (red) and the
+/// target (yellow), a log scale because the best bin usually dwarfs the rest, and a tooltip per
+/// bin. ImGui's PlotHistogram has neither colours nor limits.
+void histogram(const fe::Histogram& h, const fe::QualityColorParams& p, const fe::MetricLimits& lim, bool log_scale) {
+  const int n = int(h.counts.size());
+  if (n == 0) return;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 o = ImGui::GetCursorScreenPos();
+  const float w = std::max(60.0f, ImGui::GetContentRegionAvail().x), ht = 90, axis = 16;
+  dl->AddRectFilled(o, ImVec2(o.x + w, o.y + ht), IM_COL32(30, 30, 36, 255));
+  int peak = 1;
+  for (int c : h.counts) peak = std::max(peak, c);
+  auto bar_height = [&](int c) {
+    if (c <= 0) return 0.0f;
+    const double f = log_scale ? std::log10(1.0 + c) / std::log10(1.0 + peak) : double(c) / peak;
+    return float(f) * (ht - 4);
+  };
+  auto x_of = [&](double v) { return o.x + float((v - h.lo) / (h.hi - h.lo)) * w; };
+  const double span = p.hi - p.lo;
+  for (int i = 0; i < n; ++i) {
+    const double v = h.lo + (i + 0.5) * h.bin_width();
+    const double t = span != 0 ? std::clamp((v - p.lo) / span, 0.0, 1.0) : 0.0;
+    const float x0 = o.x + w * float(i) / float(n), x1 = o.x + w * float(i + 1) / float(n);
+    dl->AddRectFilled(ImVec2(x0 + 1, o.y + ht - bar_height(h.counts[std::size_t(i)])), ImVec2(x1 - 1, o.y + ht),
+                      im_color(fe::ramp_color(p.ramp, t)));
+  }
+  auto limit_line = [&](std::optional<double> v, ImU32 col) {
+    if (!v || *v < h.lo || *v > h.hi) return;
+    const float x = x_of(*v);
+    for (float y = o.y; y < o.y + ht; y += 6) dl->AddLine(ImVec2(x, y), ImVec2(x, std::min(y + 3, o.y + ht)), col, 2.0f);
+  };
+  limit_line(lim.target_min, IM_COL32(240, 200, 40, 255));
+  limit_line(lim.target_max, IM_COL32(240, 200, 40, 255));
+  limit_line(lim.hard_min, IM_COL32(228, 26, 28, 255));
+  limit_line(lim.hard_max, IM_COL32(228, 26, 28, 255));
+  char b[64];
+  std::snprintf(b, sizeof b, "%.3g", h.lo);
+  dl->AddText(ImVec2(o.x, o.y + ht + 1), IM_COL32(200, 200, 200, 255), b);
+  std::snprintf(b, sizeof b, "%.3g", h.hi);
+  dl->AddText(ImVec2(o.x + w - ImGui::CalcTextSize(b).x, o.y + ht + 1), IM_COL32(200, 200, 200, 255), b);
+  ImGui::InvisibleButton("##hist", ImVec2(w, ht + axis));
+  if (ImGui::IsItemHovered()) {
+    const int i = std::clamp(int((ImGui::GetIO().MousePos.x - o.x) / w * float(n)), 0, n - 1);
+    ImGui::SetTooltip("%.4g .. %.4g: %d elements\n(%d below, %d above the plotted range)", h.lo + i * h.bin_width(),
+                      h.lo + (i + 1) * h.bin_width(), h.counts[std::size_t(i)], h.below, h.above);
+  }
 }
 
 }  // namespace
@@ -84,16 +134,12 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
   const auto& q = d->quality();
   const auto& crit = q.report.criteria[std::size_t(rep.metric)];
   ImGui::Separator();
-  ImGui::Text("%d shells (%d quads, %d trias), %d violate a hard limit", q.report.shells, q.report.quads, q.report.trias,
-              q.report.hard_failing_elements);
-  ImGui::Text("%s: %d beyond hard limit, %d outside target, worst %.4g", fe::metric_name(rep.metric), crit.hard_failing,
-              crit.target_failing, crit.worst);
-  std::vector<float> hist(crit.histogram.counts.begin(), crit.histogram.counts.end());
-  if (!hist.empty()) {
-    char label[64];
-    std::snprintf(label, sizeof label, "%.3g .. %.3g", crit.histogram.lo, crit.histogram.hi);
-    ImGui::PlotHistogram("##hist", hist.data(), int(hist.size()), 0, label, 0.0f, FLT_MAX, ImVec2(-1, 90));
-  }
+  ImGui::TextWrapped("%d shells (%d quads, %d trias), %d violate a hard limit", q.report.shells, q.report.quads, q.report.trias,
+                     q.report.hard_failing_elements);
+  ImGui::TextWrapped("%s: %d beyond hard limit, %d outside target, worst %.4g", fe::metric_name(rep.metric), crit.hard_failing,
+                     crit.target_failing, crit.worst);
+  histogram(crit.histogram, p, rep.profile[rep.metric], gui.histogram_log);
+  ImGui::Checkbox("Log scale", &gui.histogram_log);
   if (ImGui::BeginTable("parts", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY, ImVec2(0, 150))) {
     ImGui::TableSetupColumn("PID");
     ImGui::TableSetupColumn("shells");

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <algorithm>
+#include <set>
+
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/panels.hpp"
 #include "tessera/fe/quality_colors.hpp"
@@ -105,5 +108,22 @@ TEST(FeViewer, QualityPanelRunsOnNullBackend) {
   d.representation().color_by = MeshColorBy::metric;
   gui.pick = GuiState::Pick{0, 10, d.model().shell_corners(10)[0], {}};
   for (int i = 0; i < 2; ++i) imgui.frame([&] { draw_panels(wb, gui); });
-  EXPECT_GT(ImGui::GetDrawData()->TotalVtxCount, 500);
+  const ImDrawData* dd = ImGui::GetDrawData();
+  EXPECT_GT(dd->TotalVtxCount, 500);
+  // Every non-empty histogram bin is drawn as a bar in the colour its elements have in the
+  // viewport (the ramp at the bin centre).
+  std::set<ImU32> drawn;
+  for (int l = 0; l < dd->CmdListsCount; ++l)
+    for (const ImDrawVert& v : dd->CmdLists[l]->VtxBuffer) drawn.insert(v.col);
+  const auto& h = d.quality().report.criteria[std::size_t(fe::Metric::warping)].histogram;
+  const auto p = d.color_params();
+  int bars = 0;
+  for (std::size_t i = 0; i < h.counts.size(); ++i) {
+    if (h.counts[i] == 0) continue;
+    const double t = std::clamp((h.lo + (double(i) + 0.5) * h.bin_width() - p.lo) / (p.hi - p.lo), 0.0, 1.0);
+    const Rgba c = fe::ramp_color(p.ramp, t);
+    EXPECT_TRUE(drawn.count(IM_COL32(red(c), green(c), blue(c), alpha(c)))) << "bin " << i;
+    ++bars;
+  }
+  EXPECT_GE(bars, 3);
 }
