@@ -13,7 +13,21 @@ namespace tessera::app {
 
 using nlohmann::json;
 
-MeshDocument::MeshDocument(std::shared_ptr<fe::FeModel> model) : model_(std::move(model)) {}
+MeshDocument::MeshDocument(std::shared_ptr<fe::FeModel> model)
+    : model_(std::move(model)), built_revision_(model_->revision()), saved_revision_(model_->revision()) {}
+
+void MeshDocument::sync() {
+  if (model_->revision() == built_revision_) return;
+  built_revision_ = model_->revision();
+  mark_dirty();
+}
+
+io::FeWriteResult MeshDocument::save(const std::filesystem::path& target) {
+  auto r = io::write_fe_model(*model_, target);
+  path = std::filesystem::absolute(target);
+  saved_revision_ = model_->revision();
+  return r;
+}
 
 void MeshDocument::release_gpu() {
   mesh_.reset();
@@ -23,11 +37,13 @@ void MeshDocument::release_gpu() {
 }
 
 const fe::QualityAnalysis& MeshDocument::quality() {
+  sync();
   if (!analysis_) analysis_ = fe::analyze_quality(*model_, {.profile = rep_.profile});
   return *analysis_;
 }
 
 const fe::TopologyResult& MeshDocument::topology() {
+  sync();
   if (!topology_) topology_ = fe::analyze_topology(*model_, {.collect_loops = false});
   return *topology_;
 }
@@ -171,6 +187,7 @@ void MeshDocument::rebuild() {
 
 void MeshDocument::draw(const render::Renderer& r, const render::FrameView& f) {
   if (!visible) return;
+  sync();
   if (dirty_ || !mesh_) rebuild();
   if (colors_dirty_) upload_colors();
   render::MeshStyle style;
@@ -184,6 +201,7 @@ void MeshDocument::draw(const render::Renderer& r, const render::FrameView& f) {
 }
 
 std::optional<MeshPick> MeshDocument::pick(const glm::dvec3& o, const glm::dvec3& d) {
+  sync();
   if (dirty_ || drawn_tris_.empty()) triangulate();  // CPU only: picking works without a GL context
   if (!bvh_) bvh_ = std::make_unique<TriangleBvh>(model_->node_positions(), drawn_tris_);
   auto hit = bvh_->intersect(o, d);
@@ -211,9 +229,39 @@ bool inside(std::span<const glm::dvec2> poly, const glm::dvec2& p) {
 }
 }  // namespace
 
-std::size_t MeshDocument::select_in_polygon(std::span<const glm::dvec2> poly, const glm::dmat4& vp, bool elements, bool add) {
+std::size_t MeshDocument::select_in_polygon(std::span<const glm::dvec2> poly, const glm::dmat4& vp, bool elements, bool add,
+                                            bool visible_only) {
+  sync();
   if (!add) { selection_.nodes.clear(); selection_.shells.clear(); }
   if (poly.size() < 3) return 0;
+  // Visibility: a ray from the near plane through the point; anything drawn in front of it, other
+  // than the element itself (or one the node is a corner of), hides it. Embree holds floats, so
+  // "in front" allows a small fraction of the model size.
+  std::vector<std::uint8_t> drawn_shell, drawn_node;
+  double tol = 0;
+  const glm::dmat4 inv = glm::inverse(vp);
+  if (visible_only) {
+    if (dirty_ || drawn_tris_.empty()) triangulate();
+    if (!bvh_) bvh_ = std::make_unique<TriangleBvh>(model_->node_positions(), drawn_tris_);
+    drawn_shell.assign(model_->shell_count(), 0);
+    drawn_node.assign(model_->node_count(), 0);
+    for (auto t : tri_shell_) drawn_shell[std::size_t(t)] = 1;
+    for (std::size_t e = 0; e < drawn_shell.size(); ++e)
+      if (drawn_shell[e]) {
+        const auto c = model_->shell_corners(e);
+        for (int k = 0; k < model_->shell_corner_count(e); ++k) drawn_node[std::size_t(c[k])] = 1;
+      }
+    const Bounds b = model_->bounds();
+    tol = 1e-4 * (b.empty() ? 1.0 : glm::length(b.hi - b.lo));
+  }
+  auto visible = [&](const glm::dvec3& w, const glm::dvec2& ndc, auto&& is_own) {
+    glm::dvec4 n = inv * glm::dvec4(ndc, -1.0, 1.0);
+    const glm::dvec3 from = glm::dvec3(n) / n.w;
+    const double dist = glm::length(w - from);
+    if (dist <= tol) return true;
+    auto hit = bvh_->intersect(from, (w - from) / dist, dist - tol);
+    return !hit || is_own(tri_shell_[hit->triangle]);
+  };
   auto project = [&](const glm::dvec3& w, glm::dvec2& out) {
     glm::dvec4 c = vp * glm::dvec4(w, 1.0);
     if (c.w <= 0) return false;
@@ -229,11 +277,25 @@ std::size_t MeshDocument::select_in_polygon(std::span<const glm::dvec2> poly, co
       const auto c = m.shell_corners(e);
       const int k = m.shell_corner_count(e);
       for (int i = 0; i < k; ++i) cen += m.node_position(std::size_t(c[i]));
-      if (project(cen / double(k), s) && inside(poly, s)) { selection_.shells.push_back(std::int32_t(e)); ++n; }
+      cen /= double(k);
+      if (!project(cen, s) || !inside(poly, s)) continue;
+      if (visible_only && (!drawn_shell[e] || !visible(cen, s, [&](std::int32_t h) { return std::size_t(h) == e; }))) continue;
+      selection_.shells.push_back(std::int32_t(e));
+      ++n;
     }
   } else {
-    for (std::size_t v = 0; v < m.node_count(); ++v)
-      if (project(m.node_position(v), s) && inside(poly, s)) { selection_.nodes.push_back(std::int32_t(v)); ++n; }
+    for (std::size_t v = 0; v < m.node_count(); ++v) {
+      if (!project(m.node_position(v), s) || !inside(poly, s)) continue;
+      auto own = [&](std::int32_t h) {
+        const auto c = m.shell_corners(std::size_t(h));
+        for (int k = 0; k < m.shell_corner_count(std::size_t(h)); ++k)
+          if (std::size_t(c[k]) == v) return true;
+        return false;
+      };
+      if (visible_only && (!drawn_node[v] || !visible(m.node_position(v), s, own))) continue;
+      selection_.nodes.push_back(std::int32_t(v));
+      ++n;
+    }
   }
   auto dedupe = [](std::vector<std::int32_t>& v) { std::sort(v.begin(), v.end()); v.erase(std::unique(v.begin(), v.end()), v.end()); };
   dedupe(selection_.nodes);

@@ -192,10 +192,33 @@ std::vector<glm::dvec3> FeModel::apply_node_moves(std::span<const std::int32_t> 
     positions_[nodes[i]] = positions[i];
     node_dirty_[nodes[i]] = 1;
   }
+  ++revision_;
   return old;
 }
 
+FeModel::NodeState FeModel::node_state(std::span<const std::int32_t> nodes) const {
+  NodeState st;
+  st.nodes.assign(nodes.begin(), nodes.end());
+  for (auto n : nodes) {
+    if (n < 0 || std::size_t(n) >= positions_.size()) throw std::out_of_range("node_state: bad node index");
+    st.positions.push_back(positions_[n]);
+    st.modified.push_back(node_dirty_[n]);
+  }
+  return st;
+}
+
+void FeModel::restore_node_state(const NodeState& st) {
+  for (std::size_t i = 0; i < st.nodes.size(); ++i) {
+    const auto n = st.nodes[i];
+    if (n < 0 || std::size_t(n) >= positions_.size()) throw std::out_of_range("restore_node_state: bad node index");
+    positions_[n] = st.positions[i];
+    node_dirty_[n] = st.modified[i];
+  }
+  ++revision_;
+}
+
 std::int32_t FeModel::add_node(const glm::dvec3& position, std::int64_t id) {
+  ++revision_;
   if (id == 0) id = max_node_id_ + 1;
   const std::int32_t n = push_node(id, position, 0, 0);
   node_dirty_[n] = 1;
@@ -204,6 +227,7 @@ std::int32_t FeModel::add_node(const glm::dvec3& position, std::int64_t id) {
 }
 
 std::int32_t FeModel::add_shell(const NewShell& shell, std::int64_t id, const std::string& type) {
+  ++revision_;
   const int nc = shell.corners[3] < 0 ? 3 : 4;
   for (int k = 0; k < nc; ++k)
     if (shell.corners[k] < 0 || std::size_t(shell.corners[k]) >= node_ids_.size())
@@ -218,12 +242,14 @@ std::int32_t FeModel::add_shell(const NewShell& shell, std::int64_t id, const st
 }
 
 std::int32_t FeModel::add_part(Part part) {
+  ++revision_;
   if (part.id == 0) part.id = max_part_id() + 1;
   if (part.property.empty()) part.property = "PSHELL";
   return push_part(std::move(part));
 }
 
 void FeModel::remove_shells(std::span<const std::int32_t> shells) {
+  ++revision_;
   std::vector<bool> keep(shell_ids_.size(), true);
   for (auto s : shells)
     if (s >= 0 && std::size_t(s) < keep.size()) keep[s] = false;

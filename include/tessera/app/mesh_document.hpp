@@ -10,6 +10,7 @@
 #include "tessera/fe/quality_analysis.hpp"
 #include "tessera/fe/quality_colors.hpp"
 #include "tessera/fe/topology.hpp"
+#include "tessera/io/fe.hpp"
 
 namespace tessera::app {
 
@@ -55,6 +56,11 @@ class MeshDocument final : public Document {
 
   const fe::FeModel& model() const { return *model_; }
   std::shared_ptr<fe::FeModel> model_ptr() { return model_; }
+  /// Edits since the last load or save (the model's revision moved).
+  bool modified() const { return model_->revision() != saved_revision_; }
+  /// Writes the model (format by extension; the deck's own format keeps untouched cards and
+  /// INCLUDEd files) and makes `target` the document's path. Throws tessera::Error.
+  io::FeWriteResult save(const std::filesystem::path& target);
   MeshRepresentation& representation() { return rep_; }
   void mark_dirty() { dirty_ = true; analysis_.reset(); topology_.reset(); bvh_.reset(); }  // model edit or representation change
   /// Colours only (metric, range, failing highlight): the cheap path, one buffer upload.
@@ -70,12 +76,16 @@ class MeshDocument final : public Document {
   // ---- picking and selection (Embree ray casts; screen-space box and lasso) ----
   std::optional<MeshPick> pick(const glm::dvec3& origin, const glm::dvec3& direction);
   /// Selects nodes (or elements, by centroid) whose projection lies inside `polygon` (NDC, a
-  /// rectangle is a 4-point polygon). `add` keeps the previous selection. Returns how many.
-  std::size_t select_in_polygon(std::span<const glm::dvec2> polygon, const glm::dmat4& view_proj, bool elements, bool add);
+  /// rectangle is a 4-point polygon). `add` keeps the previous selection. `visible_only` skips
+  /// what other drawn elements hide from the camera (an Embree ray per candidate) and what lies
+  /// only in hidden parts. Returns how many.
+  std::size_t select_in_polygon(std::span<const glm::dvec2> polygon, const glm::dmat4& view_proj, bool elements, bool add,
+                                bool visible_only = false);
   const fe::Selection& selection() const { return selection_; }
   void clear_selection();
 
  private:
+  void sync();         // rebuilds what an edit of the model (a new revision) made stale
   void triangulate();  // drawn triangles and their shells (hidden/isolated parts respected)
   void rebuild();
   void upload_colors();
@@ -90,6 +100,7 @@ class MeshDocument final : public Document {
   std::unique_ptr<render::GpuSpheres> selected_nodes_;
   float node_marker_radius_ = 1.0f;
   std::shared_ptr<fe::FeModel> model_;
+  std::uint64_t built_revision_ = 0, saved_revision_ = 0;
   MeshRepresentation rep_;
   bool dirty_ = true;
   std::unique_ptr<render::GpuMesh> mesh_;

@@ -16,7 +16,8 @@ namespace tessera::app {
 /// In-app file browser state (std::filesystem listing filtered by the formats tessera reads).
 struct FileBrowser {
   bool open = false;
-  bool save_mode = false;            // true: choose a session file to write
+  bool save_mode = false;            // true: choose a file to write (a session unless save_document)
+  std::optional<std::size_t> save_document;  // save mode: FE document (index) to write as a deck/mesh
   std::filesystem::path dir = std::filesystem::current_path();
   std::string filename;              // typed name in save mode
   std::optional<std::filesystem::path> chosen;
@@ -39,6 +40,8 @@ struct GuiState {
   };
   std::optional<Pick> pick;
   bool select_elements = true;               // box/lasso select elements (else nodes)
+  bool select_visible_only = true;           // box/lasso skip what other elements hide
+  double move_offset[3] = {0.0, 0.0, 0.0};   // "Move selection" offset, model units
   std::vector<glm::dvec2> lasso;             // NDC points while dragging
   // Trajectory playback (timeline panel)
   bool playing = false;

@@ -114,6 +114,17 @@ class FeModel {
   void replace_part_shells(std::int32_t part, std::span<const NewShell> shells);
   /// Removes shells (indices); keeps the relative order of the rest.
   void remove_shells(std::span<const std::int32_t> shells);
+  /// What a batch of node moves replaced, so an undo restores the nodes exactly: positions and
+  /// whether each node was already modified (a node moved back is written byte for byte again).
+  struct NodeState {
+    std::vector<std::int32_t> nodes;
+    std::vector<glm::dvec3> positions;
+    std::vector<std::uint8_t> modified;
+  };
+  NodeState node_state(std::span<const std::int32_t> nodes) const;
+  void restore_node_state(const NodeState& state);
+  /// Counts edits; views compare it with the revision they were built from.
+  std::uint64_t revision() const { return revision_; }
 
   // ---- write-back support ----
   const std::shared_ptr<const DeckSource>& source() const { return source_; }
@@ -161,6 +172,7 @@ class FeModel {
   std::vector<Selection> selections_;
   AttributeSet node_attr_, shell_attr_;
 
+  std::uint64_t revision_ = 0;
   std::int64_t max_node_id_ = 0, max_element_id_ = 0;
   std::size_t source_node_count_ = 0, source_part_count_ = 0;
   std::shared_ptr<const DeckSource> source_;

@@ -93,7 +93,7 @@ void draw_main_menu(Workbench& wb, GuiState& gui) {
 
 namespace {
 
-void mesh_tree(Workbench& wb, MeshDocument& d) {
+void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
   auto& rep = d.representation();
   bool changed = false;
   const char* shading[] = {"flat", "smooth"};
@@ -131,8 +131,23 @@ void mesh_tree(Workbench& wb, MeshDocument& d) {
     }
     ImGui::TreePop();
   }
+  if (ImGui::SmallButton(d.modified() ? "Save *" : "Save")) {
+    try {
+      const auto r = d.save(d.path);
+      wb.log.info("saved " + d.path.string() + (r.written.size() > 1 ? " and " + std::to_string(r.written.size() - 1) + " included file(s)" : ""));
+      for (const auto& f : r.inlined) wb.log.warning(f.string() + " is included by absolute path; its text was inlined instead of overwritten");
+    } catch (const Error& e) {
+      wb.log.error(e.what());
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Save as...")) {
+    const auto& docs = wb.workspace(WorkspaceKind::fe).documents;
+    for (std::size_t i = 0; i < docs.size(); ++i)
+      if (docs[i].get() == &d)
+        gui.browser = {.open = true, .save_mode = true, .save_document = i, .dir = d.path.parent_path(), .filename = d.path.filename().string()};
+  }
   if (changed) d.mark_dirty();
-  (void)wb;
 }
 
 void molecule_tree(Workbench& wb, MoleculeDocument& d) {
@@ -195,7 +210,7 @@ void draw_workspace_panel(Workbench& wb, GuiState& gui) {
     ImGui::SameLine();
     if (ImGui::TreeNodeEx(d.path.filename().string().c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
       ImGui::TextWrapped("%s", d.summary().c_str());
-      if (auto* m = dynamic_cast<MeshDocument*>(&d)) mesh_tree(wb, *m);
+      if (auto* m = dynamic_cast<MeshDocument*>(&d)) mesh_tree(wb, gui, *m);
       if (auto* m = dynamic_cast<MoleculeDocument*>(&d)) molecule_tree(wb, *m);
       if (ImGui::SmallButton("Close")) close = i;
       ImGui::TreePop();
@@ -256,7 +271,7 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
   auto& b = gui.browser;
   if (!b.open) return;
   ImGui::SetNextWindowSize(ImVec2(560, 420), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin(b.save_mode ? "Save session" : "Open", &b.open)) { ImGui::End(); return; }
+  if (!ImGui::Begin(!b.save_mode ? "Open" : b.save_document ? "Save deck as" : "Save session", &b.open)) { ImGui::End(); return; }
   ImGui::TextWrapped("%s", b.dir.string().c_str());
   if (ImGui::Button("..")) b.dir = b.dir.parent_path();
   ImGui::BeginChild("files", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 1.5f), true);
@@ -271,7 +286,7 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
     if (name.starts_with(".")) continue;
     if (e.is_directory()) {
       if (ImGui::Selectable((name + "/").c_str())) b.dir = e.path();
-    } else if (b.save_mode ? e.path().extension() == ".json" : is_openable(e.path())) {
+    } else if (b.save_mode && !b.save_document ? e.path().extension() == ".json" : is_openable(e.path())) {
       if (ImGui::Selectable(name.c_str(), false, ImGuiSelectableFlags_AllowDoubleClick)) {
         if (b.save_mode) b.filename = name;
         else if (ImGui::IsMouseDoubleClicked(0)) { gui.pending_opens.push_back(e.path()); b.open = false; }
@@ -286,7 +301,17 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
   ImGui::SameLine();
   if (ImGui::Button(b.save_mode ? "Save" : "Open") && !b.filename.empty()) {
     fs::path p = b.dir / b.filename;
-    if (b.save_mode) {
+    if (b.save_mode && b.save_document) {
+      auto& docs = wb.workspace(WorkspaceKind::fe).documents;
+      auto* d = *b.save_document < docs.size() ? dynamic_cast<MeshDocument*>(docs[*b.save_document].get()) : nullptr;
+      try {
+        if (!d) throw Error(StatusCode::invalid_input, "the document to save was closed");
+        d->save(p);
+        gui.status = "saved " + p.filename().string();
+      } catch (const Error& e) {
+        wb.log.error(e.what());
+      }
+    } else if (b.save_mode) {
       try { wb.save_session(p); gui.status = "saved " + p.filename().string(); } catch (const Error& e) { wb.log.error(e.what()); }
     } else {
       gui.pending_opens.push_back(p);

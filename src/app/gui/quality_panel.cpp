@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "tessera/app/mesh_document.hpp"
+#include "tessera/app/mesh_edits.hpp"
 #include "tessera/app/panels.hpp"
 #include "tessera/fe/quality_report.hpp"
 
@@ -164,9 +165,18 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
   ImGui::Checkbox("Box/lasso select elements (off: nodes)", &gui.select_elements);
   ImGui::TextDisabled("click: pick   Ctrl+drag: box   Alt+drag: lasso");
   const auto& sel = d->selection();
+  ImGui::Checkbox("Visible only", &gui.select_visible_only);
   ImGui::Text("selected: %zu elements, %zu nodes", sel.shells.size(), sel.nodes.size());
   ImGui::SameLine();
   if (ImGui::SmallButton("Clear")) d->clear_selection();
+  if (!sel.nodes.empty() || !sel.shells.empty()) {
+    ImGui::InputScalarN("Offset", ImGuiDataType_Double, gui.move_offset, 3);
+    ImGui::SameLine();
+    if (ImGui::Button("Move")) {
+      const auto n = translate_selection(wb.undo, *d, {gui.move_offset[0], gui.move_offset[1], gui.move_offset[2]});
+      gui.status = "moved " + std::to_string(n) + " nodes (Ctrl+Z undoes)";
+    }
+  }
   if (gui.pick && gui.pick->shell >= 0) {
     const auto& m = d->model();
     auto s = std::size_t(gui.pick->shell);
@@ -199,7 +209,7 @@ void viewport_select(Workbench& wb, GuiState& gui, std::span<const glm::dvec2> p
   MeshDocument* d = wb.active_kind() == WorkspaceKind::fe ? first_mesh(wb) : nullptr;
   if (!d) return;
   glm::dmat4 vp = wb.camera.proj(aspect) * wb.camera.view();
-  std::size_t n = d->select_in_polygon(polygon, vp, gui.select_elements, add);
+  std::size_t n = d->select_in_polygon(polygon, vp, gui.select_elements, add, gui.select_visible_only);
   gui.status = "selected " + std::to_string(n) + (gui.select_elements ? " elements" : " nodes");
 }
 

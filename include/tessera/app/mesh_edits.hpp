@@ -1,0 +1,24 @@
+#pragma once
+// Mesh edits as undoable commands. A command holds the model weakly: closing the document makes
+// its undo entries no-ops rather than dangling. The document notices the edit through the model's
+// revision and rebuilds what it draws, picks and measures.
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+#include "tessera/app/mesh_document.hpp"
+#include "tessera/app/undo.hpp"
+
+namespace tessera::app {
+
+/// Moves nodes[i] to positions[i] (global coordinates) as one command named `name`. Undo puts
+/// every node back exactly, including its "unmodified" state, so an undone edit writes the
+/// original cards again. Throws std::out_of_range on a bad index (nothing is pushed).
+void move_nodes(UndoStack& undo, MeshDocument& doc, std::vector<std::int32_t> nodes, std::vector<glm::dvec3> positions,
+                std::string name);
+
+/// Translates the selected nodes and the corners of the selected elements by `offset` (model
+/// units); returns how many nodes moved (0: nothing pushed).
+std::size_t translate_selection(UndoStack& undo, MeshDocument& doc, const glm::dvec3& offset);
+
+}  // namespace tessera::app
