@@ -28,6 +28,7 @@ struct SelectArgs {
   std::vector<std::string> selections;  // one, or several evaluated on one read of the file
   bool json = false;
   bool dump = false;  // with --json: per-atom fields of the selected atoms (oracle tests)
+  bool periodic = false;  // within over minimum images of the file's cell
 };
 
 // Frames: the trajectory's when one is given; for a PDB or GRO alone, its own frames (MODEL or
@@ -107,10 +108,18 @@ void run_select(const SelectArgs& a, CommandContext& ctx) {
     if (!m.has_coordinates && sel.depends_on_positions())
       throw Error(StatusCode::invalid_input, a.file + " has no coordinates (topology only); \"" + sel.text() +
                                                  "\" needs positions");
+  mol::Box cell;
+  if (a.periodic) {
+    if (!m.has_cell) throw Error(StatusCode::invalid_input, a.file + " has no unit cell (CRYST1 / GRO box); --periodic needs one");
+    cell.present = true;
+    cell.lengths = {m.cell_lengths.x, m.cell_lengths.y, m.cell_lengths.z};
+    cell.angles_deg = {m.cell_angles_deg.x, m.cell_angles_deg.y, m.cell_angles_deg.z};
+  }
+  const mol::Box* box = a.periodic ? &cell : nullptr;
   if (sels.size() > 1) {
     nlohmann::json results = nlohmann::json::array();
     for (std::size_t k = 0; k < sels.size(); ++k) {
-      const auto idx = sels[k].evaluate(m);
+      const auto idx = sels[k].evaluate(m, m.positions, box);
       if (a.json) results.push_back(select_json(m, a.selections[k], idx, a.dump));
       else std::printf("%zu\t%s\n", idx.size(), a.selections[k].c_str());
     }
@@ -118,7 +127,7 @@ void run_select(const SelectArgs& a, CommandContext& ctx) {
     ctx.exit_code = 0;
     return;
   }
-  const auto idx = sels[0].evaluate(m);
+  const auto idx = sels[0].evaluate(m, m.positions, box);
   if (a.json) {
     std::cout << select_json(m, a.selections[0], idx, a.dump).dump() << "\n";
   } else {
@@ -175,6 +184,7 @@ void register_mol_structure(CLI::App& mol, CommandContext& ctx) {
       ->required();
   sel->add_flag("--json", sel_args->json, "Print JSON");
   sel->add_flag("--dump", sel_args->dump, "With --json: also print positions, names, residues, charges, masses, radii");
+  sel->add_flag("--periodic", sel_args->periodic, "\"within\" uses minimum-image distances in the file's unit cell");
   sel->callback([sel_args, &ctx] { run_select(*sel_args, ctx); });
 }
 

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
+
+#include <glm/glm.hpp>
 
 #include "selection_node.hpp"
 #include "tessera/core/spatial_grid.hpp"
@@ -65,9 +68,39 @@ bool test(const detail::NumberTest& t, double v) {
   return false;
 }
 
+/// Minimum-image support for `within`: points wrapped into the cell, and the images of a point
+/// set that can lie within `d` of a wrapped point (the 27 shifts by -1..1 cell vectors, kept when
+/// inside the cell's bounding box grown by d).
+struct Periodic {
+  glm::dmat3 cell, inverse;
+  glm::dvec3 lo{1e300}, hi{-1e300};
+  explicit Periodic(const Box& box) : cell(glm::dmat3(box.matrix())), inverse(glm::inverse(cell)) {
+    for (int c = 0; c < 8; ++c) {
+      const glm::dvec3 corner = cell * glm::dvec3(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+      lo = glm::min(lo, corner);
+      hi = glm::max(hi, corner);
+    }
+  }
+  glm::vec3 wrap(const glm::vec3& p) const {
+    glm::dvec3 f = inverse * glm::dvec3(p);
+    f -= glm::floor(f);
+    return glm::vec3(cell * f);
+  }
+  void add_images(const glm::vec3& p, double d, std::vector<glm::vec3>& out) const {
+    const glm::dvec3 w(wrap(p));
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j)
+        for (int k = -1; k <= 1; ++k) {
+          const glm::dvec3 q = w + cell * glm::dvec3(i, j, k);
+          if (glm::all(glm::greaterThanEqual(q, lo - d)) && glm::all(glm::lessThanEqual(q, hi + d))) out.push_back(glm::vec3(q));
+        }
+  }
+};
+
 struct Evaluator {
   const Molecule& mol;
   std::span<const glm::vec3> pos;
+  const Periodic* periodic = nullptr;
 
   Mask eval(const SelectionNode& n) const {
     const std::size_t count = mol.atom_count();
@@ -109,11 +142,15 @@ struct Evaluator {
         const Mask inner = eval(*n.a);
         std::vector<glm::vec3> pts;
         for (std::size_t i = 0; i < count; ++i)
-          if (inner[i]) pts.push_back(pos[i]);
+          if (inner[i]) {
+            if (periodic) periodic->add_images(pos[i], n.distance, pts);
+            else pts.push_back(pos[i]);
+          }
         if (pts.empty()) break;
         const float d = float(n.distance);
         SpatialGrid grid(pts, std::max(d, 1.0f));
-        for (std::size_t i = 0; i < count; ++i) m[i] = inner[i] || grid.any_within(pos[i], d);
+        for (std::size_t i = 0; i < count; ++i)
+          m[i] = inner[i] || grid.any_within(periodic ? periodic->wrap(pos[i]) : pos[i], d);
         break;
       }
       case NodeKind::same_residue: {
@@ -200,15 +237,17 @@ Selection& Selection::operator=(Selection&&) noexcept = default;
 
 bool Selection::depends_on_positions() const { return uses_positions(root_.get()); }
 
-std::vector<std::uint8_t> Selection::mask(const Molecule& mol, std::span<const glm::vec3> positions) const {
+std::vector<std::uint8_t> Selection::mask(const Molecule& mol, std::span<const glm::vec3> positions, const Box* box) const {
   if (positions.size() != mol.atom_count())
     throw Error(StatusCode::invalid_input, "selection: " + std::to_string(positions.size()) + " positions for " +
                                                std::to_string(mol.atom_count()) + " atoms");
-  return Evaluator{mol, positions}.eval(*root_);
+  std::optional<Periodic> periodic;
+  if (box && box->present && box->lengths[0] > 0 && box->lengths[1] > 0 && box->lengths[2] > 0) periodic.emplace(*box);
+  return Evaluator{mol, positions, periodic ? &*periodic : nullptr}.eval(*root_);
 }
 
-std::vector<std::uint32_t> Selection::evaluate(const Molecule& mol, std::span<const glm::vec3> positions) const {
-  const Mask m = mask(mol, positions);
+std::vector<std::uint32_t> Selection::evaluate(const Molecule& mol, std::span<const glm::vec3> positions, const Box* box) const {
+  const Mask m = mask(mol, positions, box);
   std::vector<std::uint32_t> out;
   for (std::uint32_t i = 0; i < m.size(); ++i)
     if (m[i]) out.push_back(i);

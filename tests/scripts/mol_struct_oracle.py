@@ -146,6 +146,29 @@ try:
 except Exception as e:
     check(False, f"1CRN.cif: {e}")
 
+# Periodic within: minimum-image distances in the cell, as MDAnalysis' periodic=True. TEM-1's
+# cell is triclinic (a rhombic dodecahedron, angles 60/60/90), so the wrapping is not just per axis.
+def compare_periodic():
+    path = f"{DATA}/mol/traj/tem1/tem1_water_40ps.gro"
+    u = mda.Universe(path)
+    pairs = [("water and within 3.5 of protein", "resname SOL and (around 3.5 protein)"),
+             ("within 8 of (resname NA CL)", "(around 8 (resname NA CL)) or (resname NA CL)"),
+             ("water and within 5 of (resid 26 to 40)", "resname SOL and ((around 5 (resid 26:40)) or (resid 26:40))")]
+    res = tessera("select", "--periodic", path, *[p[0] for p in pairs])["results"]
+    flat = tessera("select", path, *[p[0] for p in pairs])["results"]
+    for (ours_sel, mda_sel), r, f in zip(pairs, res, flat):
+        theirs = len(u.select_atoms(mda_sel, periodic=True))
+        check(r["count"] == theirs, f"periodic '{ours_sel}' -> {r['count']}, MDAnalysis periodic=True -> {theirs}")
+        plain = len(u.select_atoms(mda_sel, periodic=False))
+        check(f["count"] == plain, f"'{ours_sel}' -> {f['count']}, MDAnalysis periodic=False -> {plain}")
+    print(f"tem1 periodic within: {[r['count'] for r in res]} vs non-periodic {[f['count'] for f in flat]}")
+
+
+try:
+    compare_periodic()
+except Exception as e:
+    check(False, f"periodic within: {e}")
+
 # Syntax errors name the column.
 r = subprocess.run([EXE, "mol", "select", f"{DATA}/mol/pdb/1crn.pdb", "name CA and (resid 5"], capture_output=True, text=True)
 check(r.returncode != 0 and "selection:1:21" in r.stderr, f"syntax error column: rc={r.returncode} {r.stderr.strip()}")

@@ -4,6 +4,7 @@
 //   name resname resid chain segid element index serial  (several values, "to" ranges, * wildcards)
 //   x y z beta occupancy charge mass radius with < <= > >= == !=
 //   and or not ( )   within D of SEL   same residue as SEL
+// (within is periodic when evaluated with a cell; see evaluate())
 // A syntax error throws tessera::ParseError whose column points into the selection text.
 #include <cstdint>
 #include <memory>
@@ -13,6 +14,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "tessera/mol/frame.hpp"
 #include "tessera/mol/molecule.hpp"
 
 namespace tessera::mol {
@@ -31,11 +33,14 @@ class Selection {
   /// True when the result depends on positions (x/y/z, within); re-evaluate per frame then.
   bool depends_on_positions() const;
 
-  /// Sorted atom indices. positions must have mol.atom_count() entries.
-  std::vector<std::uint32_t> evaluate(const Molecule& mol, std::span<const glm::vec3> positions) const;
+  /// Sorted atom indices. positions must have mol.atom_count() entries. With `periodic` (a cell
+  /// that is present), `within` measures minimum-image distances, as MDAnalysis' default does;
+  /// without it distances are plain, as VMD's are (what a display of unwrapped atoms wants).
+  /// Images up to one cell away are considered, so D should stay below half the cell's width.
+  std::vector<std::uint32_t> evaluate(const Molecule& mol, std::span<const glm::vec3> positions, const Box* periodic = nullptr) const;
   std::vector<std::uint32_t> evaluate(const Molecule& mol) const { return evaluate(mol, mol.positions); }
   /// One byte per atom, 1 when selected.
-  std::vector<std::uint8_t> mask(const Molecule& mol, std::span<const glm::vec3> positions) const;
+  std::vector<std::uint8_t> mask(const Molecule& mol, std::span<const glm::vec3> positions, const Box* periodic = nullptr) const;
 
  private:
   std::string text_;

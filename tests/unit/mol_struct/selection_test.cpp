@@ -78,6 +78,21 @@ TEST(Selection, ComparisonsAndWithinFollowPositions) {
   EXPECT_EQ(after.size(), base.size() + (glm::distance(m.positions[100], m.positions[0]) <= 3.0f ? 0 : 1));
   EXPECT_TRUE(std::binary_search(after.begin(), after.end(), 100u));
   EXPECT_THROW(near.evaluate(m, std::span<const glm::vec3>(moved.data(), 5)), Error);
+  // Periodic: in a 30 A cube, crambin's atom 0 and a copy of it shifted by 29 A along x are
+  // 1 A apart through the face; without the cell they are 29 A apart.
+  mol::Box cube;
+  cube.present = true;
+  cube.lengths = {30.0f, 30.0f, 30.0f};
+  std::vector<glm::vec3> far = m.positions;
+  far[200] = m.positions[0] + glm::vec3(29.0f, 0, 0);
+  const bool was_near = glm::distance(m.positions[200], m.positions[0]) <= 3.0f;
+  EXPECT_EQ(std::binary_search(base.begin(), base.end(), 200u), was_near);
+  auto plain = near.evaluate(m, far);
+  auto periodic = near.evaluate(m, far, &cube);
+  EXPECT_FALSE(std::binary_search(plain.begin(), plain.end(), 200u));
+  EXPECT_TRUE(std::binary_search(periodic.begin(), periodic.end(), 200u));
+  mol::Box absent;  // a frame without a cell: plain distances
+  EXPECT_EQ(near.evaluate(m, far, &absent), plain);
 }
 
 TEST(Selection, SyntaxErrorsReportTheColumn) {
