@@ -93,6 +93,17 @@ void draw_main_menu(Workbench& wb, GuiState& gui) {
 
 namespace {
 
+void save_mesh(Workbench& wb, GuiState& gui, MeshDocument& d, const fs::path& target) {
+  try {
+    const auto r = d.save(target);
+    wb.log.info("saved " + d.path.string() + (r.written.size() > 1 ? " and " + std::to_string(r.written.size() - 1) + " included file(s)" : ""));
+    for (const auto& f : r.inlined) wb.log.warning(f.string() + " is included by absolute path; its text was inlined instead of overwritten");
+    gui.status = "saved " + d.path.filename().string();
+  } catch (const Error& e) {
+    wb.log.error(e.what());
+  }
+}
+
 void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
   auto& rep = d.representation();
   bool changed = false;
@@ -131,15 +142,7 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
     }
     ImGui::TreePop();
   }
-  if (ImGui::SmallButton(d.modified() ? "Save *" : "Save")) {
-    try {
-      const auto r = d.save(d.path);
-      wb.log.info("saved " + d.path.string() + (r.written.size() > 1 ? " and " + std::to_string(r.written.size() - 1) + " included file(s)" : ""));
-      for (const auto& f : r.inlined) wb.log.warning(f.string() + " is included by absolute path; its text was inlined instead of overwritten");
-    } catch (const Error& e) {
-      wb.log.error(e.what());
-    }
-  }
+  if (ImGui::SmallButton(d.modified() ? "Save *" : "Save")) save_mesh(wb, gui, d, d.path);
   ImGui::SameLine();
   if (ImGui::SmallButton("Save as...")) {
     const auto& docs = wb.workspace(WorkspaceKind::fe).documents;
@@ -304,13 +307,8 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
     if (b.save_mode && b.save_document) {
       auto& docs = wb.workspace(WorkspaceKind::fe).documents;
       auto* d = *b.save_document < docs.size() ? dynamic_cast<MeshDocument*>(docs[*b.save_document].get()) : nullptr;
-      try {
-        if (!d) throw Error(StatusCode::invalid_input, "the document to save was closed");
-        d->save(p);
-        gui.status = "saved " + p.filename().string();
-      } catch (const Error& e) {
-        wb.log.error(e.what());
-      }
+      if (d) save_mesh(wb, gui, *d, p);
+      else wb.log.error("the document to save was closed");
     } else if (b.save_mode) {
       try { wb.save_session(p); gui.status = "saved " + p.filename().string(); } catch (const Error& e) { wb.log.error(e.what()); }
     } else {
