@@ -126,16 +126,20 @@ struct Evaluator {
         for (auto& b : m) b = !b;
         break;
       case NodeKind::op_and: {
-        m = eval(*n.a);
-        if (std::find(m.begin(), m.end(), 1) == m.end()) break;  // short-cut, e.g. before "within"
-        Mask r = eval(*n.b);
-        for (std::size_t i = 0; i < count; ++i) m[i] &= r[i];
+        m = eval(*n.operands.front());
+        for (std::size_t k = 1; k < n.operands.size(); ++k) {
+          if (std::find(m.begin(), m.end(), 1) == m.end()) break;  // short-cut, e.g. before "within"
+          const Mask r = eval(*n.operands[k]);
+          for (std::size_t i = 0; i < count; ++i) m[i] &= r[i];
+        }
         break;
       }
       case NodeKind::op_or: {
-        m = eval(*n.a);
-        Mask r = eval(*n.b);
-        for (std::size_t i = 0; i < count; ++i) m[i] |= r[i];
+        m = eval(*n.operands.front());
+        for (std::size_t k = 1; k < n.operands.size(); ++k) {
+          const Mask r = eval(*n.operands[k]);
+          for (std::size_t i = 0; i < count; ++i) m[i] |= r[i];
+        }
         break;
       }
       case NodeKind::within: {
@@ -225,6 +229,8 @@ bool uses_positions(const SelectionNode* n) {
   if (n->kind == NodeKind::number_field &&
       (n->nfield == detail::NumberField::x || n->nfield == detail::NumberField::y || n->nfield == detail::NumberField::z))
     return true;
+  for (const auto& o : n->operands)
+    if (uses_positions(o.get())) return true;
   return uses_positions(n->a.get()) || uses_positions(n->b.get());
 }
 

@@ -27,7 +27,10 @@ struct SelectionNode {
   std::vector<Pattern> patterns;   // string_field: any matches
   std::vector<NumberTest> tests;   // number_field: any passes
   double distance = 0;             // within, Å
-  std::unique_ptr<SelectionNode> a, b;  // children
+  std::unique_ptr<SelectionNode> a, b;  // children (not, within, same ... as: a only)
+  // and / or: all operands of one chain, so "index 0 or index 1 or ..." with thousands of terms
+  // (pasted lists) is a loop, not a tree thousands of levels deep that recursion walks.
+  std::vector<std::unique_ptr<SelectionNode>> operands;
 };
 
 std::unique_ptr<SelectionNode> parse_selection(const std::string& text);  // selection_parse.cpp

@@ -142,13 +142,21 @@ class Parser {
   }
 
   std::unique_ptr<SelectionNode> parse_or() {
-    auto n = parse_and();
-    while (word("or")) { take(); n = binary(NodeKind::op_or, std::move(n), parse_and()); }
+    auto first = parse_and();
+    if (!word("or")) return first;
+    auto n = std::make_unique<SelectionNode>();
+    n->kind = NodeKind::op_or;
+    n->operands.push_back(std::move(first));
+    while (word("or")) { take(); n->operands.push_back(parse_and()); }
     return n;
   }
   std::unique_ptr<SelectionNode> parse_and() {
-    auto n = parse_not();
-    while (word("and")) { take(); n = binary(NodeKind::op_and, std::move(n), parse_not()); }
+    auto first = parse_not();
+    if (!word("and")) return first;
+    auto n = std::make_unique<SelectionNode>();
+    n->kind = NodeKind::op_and;
+    n->operands.push_back(std::move(first));
+    while (word("and")) { take(); n->operands.push_back(parse_not()); }
     return n;
   }
   std::unique_ptr<SelectionNode> parse_not() {

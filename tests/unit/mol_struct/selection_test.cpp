@@ -118,7 +118,7 @@ TEST(Selection, HostileInput_ThrowsParseErrorNeverCrashes) {
   EXPECT_GT(error_column(nots + "all"), 0);
   // Long but shallow expressions are fine (and/or chains are loops, not recursion).
   std::string chain = "index 0";
-  for (int i = 1; i < 5000; ++i) chain += " or index " + std::to_string(i);
+  for (int i = 1; i < 50000; ++i) chain += " or index " + std::to_string(i % 327);
   EXPECT_EQ(Selection(chain).evaluate(crambin()).size(), 327u);
   std::mt19937 rng(3);
   const char alphabet[] = "abcdehinorstwxyz0123456789 ()<>=!.*?\"'-";
