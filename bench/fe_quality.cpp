@@ -15,6 +15,8 @@
 #include <string>
 #include <unistd.h>
 
+#include "tessera/app/mesh_document.hpp"
+#include "tessera/core/camera.hpp"
 #include "tessera/fe/quality.hpp"
 #include "tessera/fe/quality_colors.hpp"
 #include "tessera/io/atomic_file.hpp"
@@ -149,6 +151,24 @@ void BM_Recolour_100k(benchmark::State& state) {
   state.counters["shells"] = double(m.shell_count());
 }
 BENCHMARK(BM_Recolour_100k)->Unit(benchmark::kMicrosecond);
+
+/// Box selection over the whole view of a 103k-shell model, plain vs visible only (one Embree
+/// occlusion ray per candidate); arg 0 = nodes, 1 = elements.
+void BM_BoxSelect_100k(benchmark::State& state) {
+  static app::MeshDocument doc(std::make_shared<fe::FeModel>(tile(io::read_fe_model(source_deck), 18)));
+  Camera cam;
+  cam.set_view(StandardView::iso);
+  cam.fit(doc.bounds());
+  const glm::dmat4 vp = cam.proj(16.0 / 9.0) * cam.view();
+  const std::vector<glm::dvec2> all = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  const bool elements = state.range(0) != 0, visible = state.range(1) != 0;
+  doc.select_in_polygon(all, vp, elements, false, visible);  // builds the BVH once, outside the loop
+  std::size_t n = 0;
+  for (auto _ : state) n = doc.select_in_polygon(all, vp, elements, false, visible);
+  state.counters["selected"] = double(n);
+  state.counters["candidates"] = double(elements ? doc.model().shell_count() : doc.model().node_count());
+}
+BENCHMARK(BM_BoxSelect_100k)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"elements", "visible"})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "tessera/core/palette.hpp"
+#include "tessera/core/parallel.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/fe/quality_json.hpp"
 
@@ -270,33 +271,37 @@ std::size_t MeshDocument::select_in_polygon(std::span<const glm::dvec2> poly, co
   };
   std::size_t n = 0;
   const auto& m = *model_;
-  glm::dvec2 s;
-  if (elements) {
-    for (std::size_t e = 0; e < m.shell_count(); ++e) {
-      glm::dvec3 cen(0.0);
-      const auto c = m.shell_corners(e);
-      const int k = m.shell_corner_count(e);
-      for (int i = 0; i < k; ++i) cen += m.node_position(std::size_t(c[i]));
-      cen /= double(k);
-      if (!project(cen, s) || !inside(poly, s)) continue;
-      if (visible_only && (!drawn_shell[e] || !visible(cen, s, [&](std::int32_t h) { return std::size_t(h) == e; }))) continue;
-      selection_.shells.push_back(std::int32_t(e));
-      ++n;
+  // Candidates are independent (each may cast a ray): decide them in parallel chunks, then append
+  // in index order.
+  const std::size_t count = elements ? m.shell_count() : m.node_count();
+  std::vector<std::uint8_t> take(count, 0);
+  parallel_chunks(count, 4096, [&](std::size_t begin, std::size_t end) {
+    glm::dvec2 s;
+    for (std::size_t i = begin; i < end; ++i) {
+      if (elements) {
+        glm::dvec3 cen(0.0);
+        const auto c = m.shell_corners(i);
+        const int k = m.shell_corner_count(i);
+        for (int j = 0; j < k; ++j) cen += m.node_position(std::size_t(c[j]));
+        cen /= double(k);
+        if (!project(cen, s) || !inside(poly, s)) continue;
+        if (visible_only && (!drawn_shell[i] || !visible(cen, s, [&](std::int32_t h) { return std::size_t(h) == i; }))) continue;
+      } else {
+        if (!project(m.node_position(i), s) || !inside(poly, s)) continue;
+        auto own = [&](std::int32_t h) {
+          const auto c = m.shell_corners(std::size_t(h));
+          for (int j = 0; j < m.shell_corner_count(std::size_t(h)); ++j)
+            if (std::size_t(c[j]) == i) return true;
+          return false;
+        };
+        if (visible_only && (!drawn_node[i] || !visible(m.node_position(i), s, own))) continue;
+      }
+      take[i] = 1;
     }
-  } else {
-    for (std::size_t v = 0; v < m.node_count(); ++v) {
-      if (!project(m.node_position(v), s) || !inside(poly, s)) continue;
-      auto own = [&](std::int32_t h) {
-        const auto c = m.shell_corners(std::size_t(h));
-        for (int k = 0; k < m.shell_corner_count(std::size_t(h)); ++k)
-          if (std::size_t(c[k]) == v) return true;
-        return false;
-      };
-      if (visible_only && (!drawn_node[v] || !visible(m.node_position(v), s, own))) continue;
-      selection_.nodes.push_back(std::int32_t(v));
-      ++n;
-    }
-  }
+  });
+  auto& out = elements ? selection_.shells : selection_.nodes;
+  for (std::size_t i = 0; i < count; ++i)
+    if (take[i]) { out.push_back(std::int32_t(i)); ++n; }
   auto dedupe = [](std::vector<std::int32_t>& v) { std::sort(v.begin(), v.end()); v.erase(std::unique(v.begin(), v.end()), v.end()); };
   dedupe(selection_.nodes);
   dedupe(selection_.shells);
