@@ -123,6 +123,9 @@ long rss_kb() {
 }
 
 TEST(FrameSource, PlayingKeepsMemoryIndependentOfFrameCount) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "ASan's quarantine keeps freed frames resident, so RSS says nothing here";
+#endif
   io::TrajectoryOpenOptions o;
   o.cache_dir = test::out_dir("mol_traj_index");
   mol::FrameSource source(io::open_trajectory(test::shared_data("mol/traj/tem1/tem1_water_40ps.xtc"), 0, o));
