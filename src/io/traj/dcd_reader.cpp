@@ -4,6 +4,10 @@
 // cell, X, Y, Z float records and an optional 4th dimension. Frames have a fixed size, so the
 // index is arithmetic; only a short last frame is damage.
 #include <cmath>
+#include <bit>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <cstring>
 #include <type_traits>
 #include <vector>
@@ -63,14 +67,45 @@ class DcdReader final : public mol::TrajectoryReader {
  private:
   // The three coordinate records (x, y, z blocks) into interleaved positions in one pass.
   void interleave(const unsigned char* const axes[3], std::size_t n, glm::vec3* pos) const {
+    // Straight float stores (a 12-byte temporary made GCC bounce every atom through the stack),
+    // and an SSE2 transpose of four atoms where the byte order is native.
+    float* out = &pos[0].x;
     auto loop = [&](auto swap) {
-      for (std::size_t a = 0; a < n; ++a) {
-        std::uint32_t v[3];
-        for (int k = 0; k < 3; ++k) {
-          std::memcpy(&v[k], axes[k] + 4 * a, 4);
-          if constexpr (decltype(swap)::value) v[k] = __builtin_bswap32(v[k]);
+      const unsigned char *x = axes[0], *y = axes[1], *z = axes[2];
+      std::size_t a = 0;
+#if defined(__SSE2__)
+      if constexpr (!decltype(swap)::value) {
+        // Four atoms at a time: (x0..x3, y0..y3, z0..z3) -> x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3.
+        for (; a + 4 <= n; a += 4) {
+          const __m128 vx = _mm_loadu_ps(reinterpret_cast<const float*>(x + 4 * a));
+          const __m128 vy = _mm_loadu_ps(reinterpret_cast<const float*>(y + 4 * a));
+          const __m128 vz = _mm_loadu_ps(reinterpret_cast<const float*>(z + 4 * a));
+          const __m128 xy01 = _mm_unpacklo_ps(vx, vy);                        // x0 y0 x1 y1
+          const __m128 xy23 = _mm_unpackhi_ps(vx, vy);                        // x2 y2 x3 y3
+          const __m128 z0x1 = _mm_shuffle_ps(vz, vx, _MM_SHUFFLE(1, 1, 0, 0));   // z0 z0 x1 x1
+          const __m128 y1z1 = _mm_shuffle_ps(vy, vz, _MM_SHUFFLE(1, 1, 1, 1));   // y1 y1 z1 z1
+          const __m128 z2x3 = _mm_shuffle_ps(vz, xy23, _MM_SHUFFLE(2, 2, 2, 2)); // z2 z2 x3 x3
+          const __m128 y3z3 = _mm_shuffle_ps(xy23, vz, _MM_SHUFFLE(3, 3, 3, 2)); // x3 y3 z3 z3
+          float* d = out + 3 * a;
+          _mm_storeu_ps(d, _mm_shuffle_ps(xy01, z0x1, _MM_SHUFFLE(2, 0, 1, 0)));
+          _mm_storeu_ps(d + 4, _mm_shuffle_ps(y1z1, xy23, _MM_SHUFFLE(1, 0, 2, 0)));
+          _mm_storeu_ps(d + 8, _mm_shuffle_ps(z2x3, y3z3, _MM_SHUFFLE(2, 1, 2, 0)));
         }
-        std::memcpy(&pos[a], v, 12);
+      }
+#endif
+      for (; a < n; ++a) {
+        std::uint32_t vx, vy, vz;
+        std::memcpy(&vx, x + 4 * a, 4);
+        std::memcpy(&vy, y + 4 * a, 4);
+        std::memcpy(&vz, z + 4 * a, 4);
+        if constexpr (decltype(swap)::value) {
+          vx = __builtin_bswap32(vx);
+          vy = __builtin_bswap32(vy);
+          vz = __builtin_bswap32(vz);
+        }
+        out[3 * a] = std::bit_cast<float>(vx);
+        out[3 * a + 1] = std::bit_cast<float>(vy);
+        out[3 * a + 2] = std::bit_cast<float>(vz);
       }
     };
     if (swap_) loop(std::true_type{});
