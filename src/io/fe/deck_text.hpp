@@ -63,12 +63,28 @@ inline bool iequals_prefix(std::string_view s, std::string_view prefix) {
   return true;
 }
 
+/// An integer with optional sign and surrounding blanks, in one pass (the hot path of every deck
+/// reader: three to eight of these per card).
 inline bool parse_int(std::string_view s, std::int64_t& out) {
-  s = trim(s);
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return false;
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && p == s.data() + s.size();
+  const char *p = s.data(), *e = p + s.size();
+  auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+  while (p < e && blank(*p)) ++p;
+  while (e > p && blank(e[-1])) --e;
+  bool neg = false;
+  if (p < e && (*p == '+' || *p == '-')) neg = *p++ == '-';
+  if (p == e || e - p > 18) {  // 19+ digits may overflow: let from_chars decide
+    if (p == e) return false;
+    auto [q, ec] = std::from_chars(neg ? p - 1 : p, e, out);
+    return ec == std::errc() && q == e;
+  }
+  std::int64_t v = 0;
+  for (; p < e; ++p) {
+    const unsigned d = unsigned(*p) - '0';
+    if (d > 9) return false;
+    v = v * 10 + d;
+  }
+  out = neg ? -v : v;
+  return true;
 }
 
 /// Reals as FE decks write them: 1.5, -2.E+4, 1.5D-3, and Nastran's shorthand 1.5-3, -2.+4, 7.+.

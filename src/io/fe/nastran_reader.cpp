@@ -123,12 +123,12 @@ fe::FeModel read_nastran(DeckText deck) {
   const auto fail = [&](std::string_view at, const std::string& what) { throw ParseError(deck.locate(std::uint64_t(at.data() - text.data())), what); };
   auto field_int = [&](const Card& c, std::size_t i, std::int64_t dflt, const char* what) -> std::int64_t {
     auto f = c.field(i);
-    if (trim(f).empty()) return dflt;
     std::int64_t v;
-    if (!parse_int(f, v))
-      fail(c.field_at(i), std::string(c.name) + " " + std::string(trim(c.field(1))) + ": expected an integer for " + what +
-                              ", got \"" + std::string(trim(f)) + "\"");
-    return v;
+    if (parse_int(f, v)) return v;  // the common case first: one pass, no separate trim
+    if (trim(f).empty()) return dflt;
+    fail(c.field_at(i), std::string(c.name) + " " + std::string(trim(c.field(1))) + ": expected an integer for " + what +
+                            ", got \"" + std::string(trim(f)) + "\"");
+    return dflt;  // not reached: fail throws
   };
   auto field_real = [&](const Card& c, std::size_t i, double dflt, const char* what) -> double {
     auto f = c.field(i);
@@ -240,8 +240,14 @@ fe::FeModel read_nastran(DeckText deck) {
   // Node id -> index.
   const std::size_t nn = model.node_count();
   std::int64_t max_id = model.max_node_id();
+  // Dense table when ids are compact. Otherwise (car bodies number nodes per part in millions)
+  // the ids sorted, plus the runs of consecutive ids in them: a lookup searches the few runs
+  // (cache resident) and lands on its entry directly, where a binary search over a million ids
+  // took ~20 dependent cache misses per shell corner.
   std::vector<std::int32_t> dense;
   std::vector<std::pair<std::int64_t, std::int32_t>> sorted;
+  struct Run { std::int64_t first_id; std::size_t first, count; };
+  std::vector<Run> runs;
   const bool use_dense = max_id <= std::int64_t(4 * nn + 1000000);
   if (use_dense) {
     dense.assign(std::size_t(max_id) + 1, -1);
@@ -257,11 +263,24 @@ fe::FeModel read_nastran(DeckText deck) {
     for (std::size_t i = 1; i < nn; ++i)
       if (sorted[i].first == sorted[i - 1].first)
         fail(std::string_view(text).substr(grid_offsets[sorted[i].second]), "GRID " + std::to_string(sorted[i].first) + ": duplicate node id");
+    for (std::size_t i = 0; i < nn; ++i) {
+      if (!runs.empty() && sorted[i].first == runs.back().first_id + std::int64_t(runs.back().count)) ++runs.back().count;
+      else runs.push_back({sorted[i].first, i, 1});
+    }
   }
+  std::size_t last_run = 0;  // neighbouring shells use neighbouring nodes: try the last run first
   auto node_index = [&](std::int64_t id) -> std::int32_t {
     if (use_dense) return id >= 0 && id <= max_id ? dense[id] : -1;
-    auto it = std::lower_bound(sorted.begin(), sorted.end(), std::pair<std::int64_t, std::int32_t>{id, INT32_MIN});
-    return it != sorted.end() && it->first == id ? it->second : -1;
+    if (runs.empty()) return -1;
+    const Run* r = &runs[last_run];
+    if (id < r->first_id || id >= r->first_id + std::int64_t(r->count)) {
+      auto it = std::upper_bound(runs.begin(), runs.end(), id, [](std::int64_t v, const Run& x) { return v < x.first_id; });
+      if (it == runs.begin()) return -1;
+      r = &*(it - 1);
+      last_run = std::size_t(r - runs.data());
+    }
+    const std::int64_t k = id - r->first_id;
+    return k < std::int64_t(r->count) ? sorted[r->first + std::size_t(k)].second : -1;
   };
 
   // Coordinate systems: resolve in dependency order (RID chains, CORD1 grids in other systems).
