@@ -76,8 +76,10 @@ bool same_content(const std::filesystem::path& p, const std::string& text) {
 }
 
 bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
-  std::error_code ec;
-  return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
+  std::error_code ea, eb;
+  const auto ca = std::filesystem::weakly_canonical(a, ea), cb = std::filesystem::weakly_canonical(b, eb);
+  if (ea || eb) return std::filesystem::absolute(a, ea).lexically_normal() == std::filesystem::absolute(b, eb).lexically_normal();
+  return ca == cb;
 }
 
 }  // namespace
@@ -101,7 +103,7 @@ FeWriteResult write_deck_files(const fe::FeModel& model, const std::filesystem::
   // Decide which included files cannot be written as files of their own: an absolute path outside
   // an in-place save (writing there would change a file of the original deck), or a second
   // inclusion of one file whose two copies now differ.
-  for (int pass = 0; pass < 2; ++pass) {
+  for (std::size_t pass = 0; pass <= n; ++pass) {  // each pass that changes something inlines one more
     const auto files = split_deck_files(src, out, record_out, inlined);
     bool changed = false;
     std::map<std::filesystem::path, std::string> seen;
