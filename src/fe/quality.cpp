@@ -1,6 +1,7 @@
 #include "tessera/fe/quality.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace tessera::fe {
 
@@ -27,15 +28,36 @@ ElementQuality shell_quality(const FeModel& model, std::size_t s) {
 
 namespace {
 
-void flag_element(QualityResult& r, std::size_t s, const ElementQuality& q, const QualityProfile& profile) {
+/// The profile as four plain bounds per metric (absent = infinite), so flagging an element is
+/// branch-free comparisons; NaN (not applicable) fails none of them, as check_limits says.
+struct FlatLimits {
+  double hard_min[metric_count], hard_max[metric_count], target_min[metric_count], target_max[metric_count];
+  explicit FlatLimits(const QualityProfile& p) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    for (Metric m : all_metrics) {
+      const auto& l = p[m];
+      hard_min[int(m)] = l.hard_min.value_or(-inf);
+      hard_max[int(m)] = l.hard_max.value_or(inf);
+      target_min[int(m)] = l.target_min.value_or(-inf);
+      target_max[int(m)] = l.target_max.value_or(inf);
+    }
+  }
+};
+
+void flag_element(QualityResult& r, std::size_t s, const ElementQuality& q, const FlatLimits& lim) {
   std::uint16_t hard = 0, target = 0;
   // Non-finite corners make every metric NaN, which would otherwise read as "not applicable".
-  if (std::isnan(q.min_angle_deg)) hard = target = std::uint16_t((1u << metric_count) - 1);
-  else for (Metric m : all_metrics) {
-    const LimitCheck c = check_limits(profile[m], q.value(m));
-    if (c == LimitCheck::ok) continue;
-    target |= metric_bit(m);
-    if (c == LimitCheck::beyond_hard) hard |= metric_bit(m);
+  if (std::isnan(q.min_angle_deg)) {
+    hard = target = std::uint16_t((1u << metric_count) - 1);
+  } else {
+    const double v[metric_count] = {q.distortion, q.aspect,  q.edge_ratio, q.min_angle_deg, q.max_angle_deg,
+                                    q.warping_deg, q.skew,   q.taper,      q.scaled_jacobian};  // Metric order
+    for (int m = 0; m < metric_count; ++m) {
+      const bool h = v[m] < lim.hard_min[m] || v[m] > lim.hard_max[m];
+      const bool t = h || v[m] < lim.target_min[m] || v[m] > lim.target_max[m];
+      hard |= std::uint16_t(h) << m;
+      target |= std::uint16_t(t) << m;
+    }
   }
   r.field.hard_fail[s] = hard;
   r.field.target_fail[s] = target;
@@ -58,6 +80,7 @@ QualityResult compute_quality(const FeModel& model, const QualityParams& params,
   r.field.target_fail.assign(n, 0);
   double* out[metric_count];
   for (int m = 0; m < metric_count; ++m) out[m] = r.field.values[m].data();
+  const FlatLimits limits(params.profile);
   try {
     for (std::size_t s = 0; s < n; ++s) {
       if ((s & 0xffff) == 0) {
@@ -75,7 +98,7 @@ QualityResult compute_quality(const FeModel& model, const QualityParams& params,
       out[int(Metric::skew)][s] = q.skew;
       out[int(Metric::taper)][s] = q.taper;
       out[int(Metric::scaled_jacobian)][s] = q.scaled_jacobian;
-      flag_element(r, s, q, params.profile);
+      flag_element(r, s, q, limits);
     }
   } catch (const Cancelled&) {
     r.status = Status::cancelled();
@@ -90,7 +113,8 @@ void apply_profile(QualityResult& r, const QualityProfile& profile) {
   r.hard_failing.fill(0);
   r.target_failing.fill(0);
   r.hard_failing_elements = 0;
-  for (std::size_t s = 0; s < r.field.size(); ++s) flag_element(r, s, r.field.element(s), profile);
+  const FlatLimits limits(profile);
+  for (std::size_t s = 0; s < r.field.size(); ++s) flag_element(r, s, r.field.element(s), limits);
 }
 
 }  // namespace tessera::fe
