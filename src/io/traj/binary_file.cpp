@@ -1,8 +1,10 @@
 #include "io/traj/binary_file.hpp"
 
 #include <cerrno>
+#include <algorithm>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -23,7 +25,32 @@ BinaryFile::BinaryFile(const std::filesystem::path& path) : path_(path) {
 }
 
 BinaryFile::~BinaryFile() {
+  if (map_) ::munmap(const_cast<unsigned char*>(map_), map_size_);
   if (fd_ >= 0) ::close(fd_);
+}
+
+const unsigned char* BinaryFile::view(std::uint64_t offset, std::size_t n) const {
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0 || std::uint64_t(st.st_size) < offset + n) return nullptr;
+  if (!map_) {
+    if (size_ == 0) return nullptr;
+    void* m = ::mmap(nullptr, size_, PROT_READ, MAP_SHARED, fd_, 0);
+    if (m == MAP_FAILED) return nullptr;
+    map_ = static_cast<const unsigned char*>(m);
+    map_size_ = size_;
+  }
+  return offset + n <= map_size_ ? map_ + offset : nullptr;  // grown since open: read_at covers it
+}
+
+void BinaryFile::release(std::uint64_t offset, std::size_t n) const {
+  (void)offset;
+  if (!map_) return;
+  // Dropping pages frame by frame made every later frame fault them back in (2-4x slower than
+  // pread); dropping the whole mapping once 64 MiB have been viewed bounds RSS just as well.
+  viewed_ += n;
+  if (viewed_ < kViewBudget) return;
+  ::madvise(const_cast<unsigned char*>(map_), map_size_, MADV_DONTNEED);
+  viewed_ = 0;
 }
 
 std::size_t BinaryFile::read_at(std::uint64_t offset, void* dst, std::size_t n) const {

@@ -25,8 +25,23 @@ class BinaryFile {
   /// Reads exactly n bytes or throws ParseError naming the offset and `what`.
   void read_exact(std::uint64_t offset, void* dst, std::size_t n, const char* what) const;
 
+  /// The bytes at [offset, offset + n) in place, through a read-only mapping of the file (made on
+  /// first use), or nullptr when that range is not in the file as it is now: the size is checked
+  /// with fstat on every call, so a file truncated after opening takes the read_at path and its
+  /// error, never SIGBUS. Saves the kernel's copy into a buffer, which was half the time of a
+  /// DCD frame.
+  const unsigned char* view(std::uint64_t offset, std::size_t n) const;
+  /// Says a viewed range is done with. Once 64 MiB have been viewed the mapping's pages are
+  /// dropped from this process (the page cache keeps them), so playing through a long trajectory
+  /// keeps RSS bounded, independent of its length.
+  void release(std::uint64_t offset, std::size_t n) const;
+  static constexpr std::uint64_t kViewBudget = 64ull << 20;
+
  private:
   std::filesystem::path path_;
+  mutable const unsigned char* map_ = nullptr;
+  mutable std::uint64_t map_size_ = 0;
+  mutable std::uint64_t viewed_ = 0;  // bytes viewed since the last release of the mapping
   int fd_ = -1;
   std::uint64_t size_ = 0;
   std::int64_t mtime_ns_ = 0;
