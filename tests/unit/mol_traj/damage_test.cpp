@@ -142,3 +142,22 @@ TEST(TrajDamage, AtomCountMismatchAndUnknownFormatAreErrors) {
 
 }  // namespace
 }  // namespace tessera
+
+namespace tessera {
+
+// DCD frames are read through a mapping of the file; a file cut while it is open (a simulation
+// restarted over its output) must give the usual error on the frames that are gone, not SIGBUS.
+TEST(TrajDamage, DcdCutWhileOpenGivesAnErrorNotACrash) {
+  const auto p = test::out_dir("mol_traj_damage") / "cut_while_open.dcd";
+  std::filesystem::copy_file(test::shared_data("mol/traj/adk_dims.dcd"), p, std::filesystem::copy_options::overwrite_existing);
+  auto r = io::open_trajectory(p, 0, []{ io::TrajectoryOpenOptions o; o.use_index_cache = false; return o; }());
+  mol::Frame first, again;
+  r->read_frame(0, first);
+  r->read_frame(r->frame_count() - 1, again);  // maps the whole file
+  std::filesystem::resize_file(p, std::filesystem::file_size(p) / 2);
+  EXPECT_THROW(r->read_frame(r->frame_count() - 1, again), Error);
+  r->read_frame(0, again);  // what is left still reads, and is what it was
+  EXPECT_EQ(again.positions, first.positions);
+}
+
+}  // namespace tessera
