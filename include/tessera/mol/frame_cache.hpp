@@ -42,7 +42,8 @@ class FrameSource {
   std::shared_ptr<const Frame> request(std::size_t i, int direction = +1);
   /// Cached frame or nullptr; never blocks on decoding (schedules i when missing).
   std::shared_ptr<const Frame> try_get(std::size_t i);
-  /// Drops cached frames and sets the per-frame transform (empty: none).
+  /// Drops cached frames and sets the per-frame transform (empty: none). It runs on the worker
+  /// thread, possibly until this source is destroyed: capture what it uses by value.
   void set_transform(Transform transform);
   /// The last error the worker met while prefetching (ok when none).
   Status worker_status() const;

@@ -84,7 +84,7 @@ TEST(FrameSource, ScrubbingCancelsQueuedPrefetchAndTransformsApply) {
   mol::Frame ref;
   direct->read_frame(0, ref);
   mol::FrameAligner aligner(ref.positions, {});
-  source.set_transform([&](mol::Frame& fr) { aligner(fr); });
+  source.set_transform([aligner](mol::Frame& fr) { aligner(fr); });  // by value: the worker may run it until source dies
   auto aligned = source.request(50);
   mol::Frame raw;
   direct->read_frame(50, raw);
@@ -95,6 +95,9 @@ TEST(FrameSource, ScrubbingCancelsQueuedPrefetchAndTransformsApply) {
 }
 
 TEST(FrameSource, AnyFrameWithin20msAfterIndexBuilt) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "a latency bound says nothing about an instrumented debug build";
+#endif
   io::TrajectoryOpenOptions o;
   o.cache_dir = test::out_dir("mol_traj_index");
   // Wall time on a shared 2-core machine: the best of a few fresh sources filters scheduler noise
