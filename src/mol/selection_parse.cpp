@@ -141,24 +141,19 @@ class Parser {
     return n;
   }
 
-  std::unique_ptr<SelectionNode> parse_or() {
-    auto first = parse_and();
-    if (!word("or")) return first;
+  // "a op b op c ..." as one n-ary node (a lone operand stays itself).
+  template <class Operand>
+  std::unique_ptr<SelectionNode> chain(NodeKind kind, const char* op, Operand operand) {
+    auto first = (this->*operand)();
+    if (!word(op)) return first;
     auto n = std::make_unique<SelectionNode>();
-    n->kind = NodeKind::op_or;
+    n->kind = kind;
     n->operands.push_back(std::move(first));
-    while (word("or")) { take(); n->operands.push_back(parse_and()); }
+    while (word(op)) { take(); n->operands.push_back((this->*operand)()); }
     return n;
   }
-  std::unique_ptr<SelectionNode> parse_and() {
-    auto first = parse_not();
-    if (!word("and")) return first;
-    auto n = std::make_unique<SelectionNode>();
-    n->kind = NodeKind::op_and;
-    n->operands.push_back(std::move(first));
-    while (word("and")) { take(); n->operands.push_back(parse_not()); }
-    return n;
-  }
+  std::unique_ptr<SelectionNode> parse_or() { return chain(NodeKind::op_or, "or", &Parser::parse_and); }
+  std::unique_ptr<SelectionNode> parse_and() { return chain(NodeKind::op_and, "and", &Parser::parse_not); }
   std::unique_ptr<SelectionNode> parse_not() {
     // Nesting is bounded so that a hostile string cannot exhaust the stack.
     if (++depth_ > kMaxDepth) fail(peek().column, "selection nested deeper than " + std::to_string(kMaxDepth) + " levels");
