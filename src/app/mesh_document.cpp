@@ -240,8 +240,9 @@ std::size_t MeshDocument::select_in_polygon(std::span<const glm::dvec2> poly, co
   // "in front" allows a small fraction of the model size.
   std::vector<std::uint8_t> drawn_shell, drawn_node;
   double tol = 0;
-  const glm::dmat4 inv = glm::inverse(vp);
+  glm::dmat4 inv(1.0);
   if (visible_only) {
+    inv = glm::inverse(vp);
     if (dirty_ || drawn_tris_.empty()) triangulate();
     if (!bvh_) bvh_ = std::make_unique<TriangleBvh>(model_->node_positions(), drawn_tris_);
     drawn_shell.assign(model_->shell_count(), 0);

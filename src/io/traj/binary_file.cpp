@@ -39,18 +39,13 @@ const unsigned char* BinaryFile::view(std::uint64_t offset, std::size_t n) const
     map_ = static_cast<const unsigned char*>(m);
     map_size_ = size_;
   }
-  return offset + n <= map_size_ ? map_ + offset : nullptr;  // grown since open: read_at covers it
-}
-
-void BinaryFile::release(std::uint64_t offset, std::size_t n) const {
-  (void)offset;
-  if (!map_) return;
-  // Dropping pages frame by frame made every later frame fault them back in (2-4x slower than
-  // pread); dropping the whole mapping once 64 MiB have been viewed bounds RSS just as well.
+  if (offset + n > map_size_) return nullptr;  // grown since open: read_at covers it
   viewed_ += n;
-  if (viewed_ < kViewBudget) return;
-  ::madvise(const_cast<unsigned char*>(map_), map_size_, MADV_DONTNEED);
-  viewed_ = 0;
+  if (viewed_ > kViewBudget) {
+    ::madvise(const_cast<unsigned char*>(map_), map_size_, MADV_DONTNEED);
+    viewed_ = n;
+  }
+  return map_ + offset;
 }
 
 std::size_t BinaryFile::read_at(std::uint64_t offset, void* dst, std::size_t n) const {

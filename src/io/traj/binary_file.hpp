@@ -29,19 +29,17 @@ class BinaryFile {
   /// first use), or nullptr when that range is not in the file as it is now: the size is checked
   /// with fstat on every call, so a file truncated after opening takes the read_at path and its
   /// error, never SIGBUS. Saves the kernel's copy into a buffer, which was half the time of a
-  /// DCD frame.
+  /// DCD frame. Once 64 MiB have been viewed the mapping's pages are dropped from this process
+  /// (the page cache keeps them), so playing a long trajectory keeps RSS bounded; dropping them
+  /// frame by frame instead made every frame fault them back in (2-4x slower than pread).
   const unsigned char* view(std::uint64_t offset, std::size_t n) const;
-  /// Says a viewed range is done with. Once 64 MiB have been viewed the mapping's pages are
-  /// dropped from this process (the page cache keeps them), so playing through a long trajectory
-  /// keeps RSS bounded, independent of its length.
-  void release(std::uint64_t offset, std::size_t n) const;
   static constexpr std::uint64_t kViewBudget = 64ull << 20;
 
  private:
   std::filesystem::path path_;
   mutable const unsigned char* map_ = nullptr;
   mutable std::uint64_t map_size_ = 0;
-  mutable std::uint64_t viewed_ = 0;  // bytes viewed since the last release of the mapping
+  mutable std::uint64_t viewed_ = 0;  // bytes viewed since the mapping's pages were last dropped
   int fd_ = -1;
   std::uint64_t size_ = 0;
   std::int64_t mtime_ns_ = 0;

@@ -36,19 +36,11 @@ class DcdReader final : public mol::TrajectoryReader {
     std::uint64_t off = i == 0 ? first_frame_ : first_frame_ + first_size_ + (i - 1) * other_size_;
     const std::size_t bytes = std::size_t(i == 0 ? first_size_ : other_size_);
     const unsigned char* p = file_.view(off, bytes);
-    const bool mapped = p != nullptr;
-    if (!mapped) {
+    if (!p) {
       buf_.resize(bytes);
       if (file_.read_at(off, buf_.data(), bytes) != bytes) throw_frame_error(file_, i, off, "file ends inside the frame");
       p = buf_.data();
     }
-    struct Release {  // also when a corrupt record throws below
-      const BinaryFile& f;
-      std::uint64_t off;
-      std::size_t n;
-      bool on;
-      ~Release() { if (on) f.release(off, n); }
-    } release{file_, off, bytes, mapped};
     out.index = i;
     out.step = std::int64_t(istart_) + std::int64_t(i) * nsavc_;
     out.time_ps = (double(i) + (nsavc_ ? double(istart_) / nsavc_ : 0.0)) * dt_ps_;
