@@ -17,10 +17,10 @@
 
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/core/camera.hpp"
-#include "tessera/fe/quality.hpp"
-#include "tessera/fe/quality_colors.hpp"
+#include "tessera/fe/quality/quality.hpp"
+#include "tessera/fe/quality/quality_colors.hpp"
 #include "tessera/io/atomic_file.hpp"
-#include "tessera/io/fe.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 
 using namespace tessera;
 

@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "tessera/fe/topology.hpp"
+#include "tessera/fe/topology/topology.hpp"
 #include "tessera/io/atomic_file.hpp"
-#include "tessera/io/fe.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 
 using namespace tessera;
 

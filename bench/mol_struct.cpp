@@ -2,10 +2,10 @@
 //   ninja -C build bench_mol_struct && ./build/bench/bench_mol_struct
 #include <benchmark/benchmark.h>
 
-#include "tessera/io/structure.hpp"
-#include "tessera/mol/bonds.hpp"
-#include "tessera/mol/secondary_structure.hpp"
-#include "tessera/mol/selection.hpp"
+#include "tessera/io/mol/structure.hpp"
+#include "tessera/mol/structure/bonds.hpp"
+#include "tessera/mol/structure/secondary_structure.hpp"
+#include "tessera/mol/selection/selection.hpp"
 
 using namespace tessera;
 

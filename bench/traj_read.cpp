@@ -5,8 +5,8 @@
 #include <random>
 #include <string>
 
-#include "tessera/io/trajectory.hpp"
-#include "tessera/mol/frame_cache.hpp"
+#include "tessera/io/traj/open_trajectory.hpp"
+#include "tessera/mol/traj/frame_cache.hpp"
 
 namespace {
 

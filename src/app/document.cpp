@@ -5,8 +5,8 @@
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/core/status.hpp"
-#include "tessera/io/fe.hpp"
-#include "tessera/io/structure.hpp"
+#include "tessera/io/fe/fe_io.hpp"
+#include "tessera/io/mol/structure.hpp"
 
 namespace tessera::app {
 

@@ -8,7 +8,7 @@
 #include "tessera/core/palette.hpp"
 #include "tessera/core/parallel.hpp"
 #include "tessera/core/status.hpp"
-#include "tessera/fe/quality_json.hpp"
+#include "tessera/io/fe/quality_json.hpp"
 
 namespace tessera::app {
 

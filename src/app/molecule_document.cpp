@@ -4,11 +4,11 @@
 #include <sstream>
 
 #include "tessera/core/status.hpp"
-#include "tessera/io/trajectory.hpp"
-#include "tessera/mol/align.hpp"
-#include "tessera/mol/frame_cache.hpp"
-#include "tessera/mol/rmsf.hpp"
-#include "tessera/mol/selection.hpp"
+#include "tessera/io/traj/open_trajectory.hpp"
+#include "tessera/mol/analysis/align.hpp"
+#include "tessera/mol/traj/frame_cache.hpp"
+#include "tessera/mol/analysis/rmsf.hpp"
+#include "tessera/mol/selection/selection.hpp"
 
 namespace tessera::app {
 

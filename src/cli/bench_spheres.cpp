@@ -7,8 +7,8 @@
 
 #include "commands.hpp"
 #include "tessera/core/status.hpp"
-#include "tessera/io/structure.hpp"
-#include "tessera/mol/color_scheme.hpp"
+#include "tessera/io/mol/structure.hpp"
+#include "tessera/mol/structure/color_scheme.hpp"
 #include "tessera/render/context.hpp"
 #include "tessera/render/gl.hpp"
 #include "tessera/render/renderer.hpp"

@@ -9,11 +9,11 @@
 
 #include "commands.hpp"
 #include "tessera/core/status.hpp"
-#include "tessera/fe/quality.hpp"
-#include "tessera/fe/quality_json.hpp"
-#include "tessera/fe/quality_report.hpp"
-#include "tessera/fe/topology.hpp"
-#include "tessera/io/fe.hpp"
+#include "tessera/fe/quality/quality.hpp"
+#include "tessera/io/fe/quality_json.hpp"
+#include "tessera/fe/quality/quality_report.hpp"
+#include "tessera/fe/topology/topology.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 
 namespace tessera::cli {
 

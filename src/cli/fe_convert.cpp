@@ -3,8 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "tessera/fe/topology.hpp"
-#include "tessera/io/fe.hpp"
+#include "tessera/fe/topology/topology.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 
 namespace tessera::cli {
 

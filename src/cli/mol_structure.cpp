@@ -11,9 +11,9 @@
 
 #include "commands.hpp"
 #include "tessera/core/status.hpp"
-#include "tessera/io/structure.hpp"
-#include "tessera/io/trajectory.hpp"
-#include "tessera/mol/selection.hpp"
+#include "tessera/io/mol/structure.hpp"
+#include "tessera/io/traj/open_trajectory.hpp"
+#include "tessera/mol/selection/selection.hpp"
 
 namespace tessera::cli {
 namespace {

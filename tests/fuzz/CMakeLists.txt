@@ -12,7 +12,7 @@ target_compile_definitions(fuzz_fe_objs PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EX
 target_include_directories(fuzz_fe_objs PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/src/io/fe)
 target_compile_options(fuzz_fe_objs PUBLIC -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
 target_link_libraries(fuzz_fe_objs PUBLIC OpenMeshCore glm::glm Threads::Threads)
-# FeFormat values: nastran = 1, lsdyna = 2, abaqus = 3 (include/tessera/io/fe.hpp).
+# FeFormat values: nastran = 1, lsdyna = 2, abaqus = 3 (include/tessera/io/fe/fe_io.hpp).
 foreach(pair nastran:1 lsdyna:2 abaqus:3)
   string(REPLACE ":" ";" p ${pair})
   list(GET p 0 fmt)

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "tessera/io/fe.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace tessera;

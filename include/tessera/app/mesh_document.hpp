@@ -6,11 +6,11 @@
 
 #include "tessera/app/document.hpp"
 #include "tessera/core/triangle_bvh.hpp"
-#include "tessera/fe/model.hpp"
-#include "tessera/fe/quality_analysis.hpp"
-#include "tessera/fe/quality_colors.hpp"
-#include "tessera/fe/topology.hpp"
-#include "tessera/io/fe.hpp"
+#include "tessera/fe/model/model.hpp"
+#include "tessera/fe/quality/quality_analysis.hpp"
+#include "tessera/fe/quality/quality_colors.hpp"
+#include "tessera/fe/topology/topology.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 
 namespace tessera::app {
 
@@ -81,7 +81,7 @@ class MeshDocument final : public Document {
   /// only in hidden parts. Returns how many.
   std::size_t select_in_polygon(std::span<const glm::dvec2> polygon, const glm::dmat4& view_proj, bool elements, bool add,
                                 bool visible_only = false);
-  const fe::Selection& selection() const { return selection_; }
+  const fe::EntitySet& selection() const { return selection_; }
   void clear_selection();
 
  private:
@@ -96,7 +96,7 @@ class MeshDocument final : public Document {
   std::unique_ptr<render::GpuLines> overlay_;  // boundary, T-joint and warp diagonal lines
   std::unique_ptr<TriangleBvh> bvh_;           // over the drawn triangles, built on first pick
   std::vector<std::uint32_t> drawn_tris_;
-  fe::Selection selection_{"selection", {}, {}, {}};
+  fe::EntitySet selection_{"selection", {}, {}, {}};
   std::unique_ptr<render::GpuSpheres> selected_nodes_;
   float node_marker_radius_ = 1.0f;
   std::shared_ptr<fe::FeModel> model_;

@@ -6,9 +6,9 @@
 
 #include "tessera/app/document.hpp"
 #include "tessera/core/progress.hpp"
-#include "tessera/mol/color_scheme.hpp"
-#include "tessera/mol/frame.hpp"
-#include "tessera/mol/molecule.hpp"
+#include "tessera/mol/structure/color_scheme.hpp"
+#include "tessera/mol/traj/frame.hpp"
+#include "tessera/mol/structure/molecule.hpp"
 
 namespace tessera::mol {
 class FrameSource;

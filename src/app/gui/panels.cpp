@@ -6,7 +6,7 @@
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/core/status.hpp"
-#include "tessera/io/fe.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 
 namespace tessera::app {
 

@@ -8,7 +8,7 @@
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/mesh_edits.hpp"
 #include "tessera/app/panels.hpp"
-#include "tessera/fe/quality_report.hpp"
+#include "tessera/fe/quality/quality_report.hpp"
 
 namespace tessera::app {
 

@@ -6,9 +6,9 @@
 
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/app/panels.hpp"
-#include "tessera/io/trajectory.hpp"
-#include "tessera/mol/rmsd.hpp"
-#include "tessera/mol/selection.hpp"
+#include "tessera/io/traj/open_trajectory.hpp"
+#include "tessera/mol/analysis/rmsd.hpp"
+#include "tessera/mol/selection/selection.hpp"
 
 namespace tessera::app {
 

@@ -253,13 +253,13 @@ fe::FeModel read_abaqus(DeckText deck) {
     if (it != part_of_name.end()) model.part(it->second).thickness = th;
   }
   for (const auto& rs : sets) {
-    fe::Selection sel;
+    fe::EntitySet sel;
     sel.name = rs.name;
     for (auto id : rs.ids) {
       const auto i = rs.elements ? model.find_shell(id) : model.find_node(id);
       if (i >= 0) (rs.elements ? sel.shells : sel.nodes).push_back(i);
     }
-    model.selections().push_back(std::move(sel));
+    model.entity_sets().push_back(std::move(sel));
   }
   adopt_includes(deck, *src);
   model.finish_read(std::move(src));

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "tessera/core/status.hpp"
-#include "tessera/fe/model_source.hpp"
+#include "tessera/fe/model/model_source.hpp"
 
 namespace tessera::io::fe_detail {
 

@@ -6,7 +6,7 @@
 
 #include "formats.hpp"
 #include "tessera/io/atomic_file.hpp"
-#include "tessera/io/fe.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 
 namespace tessera::io {
 

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "deck_text.hpp"
-#include "tessera/fe/model.hpp"
-#include "tessera/io/fe.hpp"
+#include "tessera/fe/model/model.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 
 namespace tessera::io::fe_detail {
 

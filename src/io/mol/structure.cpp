@@ -1,4 +1,4 @@
-#include "tessera/io/structure.hpp"
+#include "tessera/io/mol/structure.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -9,8 +9,8 @@
 
 #include "structure_parsers.hpp"
 #include "tessera/core/status.hpp"
-#include "tessera/mol/bonds.hpp"
-#include "tessera/mol/secondary_structure.hpp"
+#include "tessera/mol/structure/bonds.hpp"
+#include "tessera/mol/structure/secondary_structure.hpp"
 
 namespace tessera::io {
 namespace {

@@ -13,7 +13,7 @@
 
 #include "structure_parsers.hpp"
 #include "tessera/core/status.hpp"
-#include "tessera/mol/molecule_builder.hpp"
+#include "tessera/mol/structure/molecule_builder.hpp"
 
 namespace tessera::io::detail {
 namespace {

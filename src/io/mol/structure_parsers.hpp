@@ -3,7 +3,7 @@
 #include <string>
 #include <string_view>
 
-#include "tessera/mol/molecule.hpp"
+#include "tessera/mol/structure/molecule.hpp"
 
 namespace tessera::io::detail {
 

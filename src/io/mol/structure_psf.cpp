@@ -7,8 +7,8 @@
 
 #include "structure_parsers.hpp"
 #include "tessera/core/status.hpp"
-#include "tessera/mol/element.hpp"
-#include "tessera/mol/molecule_builder.hpp"
+#include "tessera/mol/structure/element.hpp"
+#include "tessera/mol/structure/molecule_builder.hpp"
 
 namespace tessera::io::detail {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tessera/mol/trajectory.hpp"
+#include "tessera/mol/traj/trajectory.hpp"
 
 namespace tessera::io::traj {
 

@@ -7,7 +7,7 @@
 
 #include "io/traj/binary_file.hpp"
 #include "io/traj/frame_index.hpp"
-#include "tessera/io/trajectory.hpp"
+#include "tessera/io/traj/open_trajectory.hpp"
 
 namespace tessera::io::traj {
 

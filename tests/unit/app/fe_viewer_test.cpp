@@ -9,7 +9,7 @@
 
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/panels.hpp"
-#include "tessera/fe/quality_colors.hpp"
+#include "tessera/fe/quality/quality_colors.hpp"
 #include "null_imgui.hpp"
 #include "test_paths.hpp"
 

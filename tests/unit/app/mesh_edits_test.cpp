@@ -9,7 +9,7 @@
 #include "tessera/app/mesh_edits.hpp"
 #include "tessera/app/workbench.hpp"
 #include "tessera/io/atomic_file.hpp"
-#include "tessera/io/fe.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;

@@ -6,7 +6,7 @@
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/app/panels.hpp"
 #include "tessera/io/session_file.hpp"
-#include "tessera/io/trajectory.hpp"
+#include "tessera/io/traj/open_trajectory.hpp"
 #include "null_imgui.hpp"
 #include "test_paths.hpp"
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 
 #include "tessera/io/atomic_file.hpp"
-#include "tessera/io/fe.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;

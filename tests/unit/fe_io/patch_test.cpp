@@ -1,9 +1,9 @@
 // OpenMesh patches cover every shell once, are manifold, keep node identity and write moves back.
 #include <gtest/gtest.h>
 
-#include "tessera/fe/topology.hpp"
-#include "tessera/fe/topology_patch.hpp"
-#include "tessera/io/fe.hpp"
+#include "tessera/fe/topology/topology.hpp"
+#include "tessera/fe/topology/topology_patch.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "tessera/fe/topology.hpp"
-#include "tessera/io/fe.hpp"
+#include "tessera/fe/topology/topology.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;

@@ -6,9 +6,9 @@
 #include <set>
 #include <sstream>
 
-#include "tessera/fe/topology.hpp"
+#include "tessera/fe/topology/topology.hpp"
 #include "tessera/io/atomic_file.hpp"
-#include "tessera/io/fe.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "tessera/fe/topology.hpp"
+#include "tessera/fe/topology/topology.hpp"
 #include "tessera/io/atomic_file.hpp"
-#include "tessera/io/fe.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;
@@ -174,9 +174,9 @@ TEST(AbaqusSyntax, ElementsElsetsPartsAndSections) {
   EXPECT_EQ(m.part(0).name, "SKIN");
   EXPECT_DOUBLE_EQ(m.part(0).thickness, 0.8);
   EXPECT_EQ(m.max_element_id(), 9);
-  ASSERT_EQ(m.selections().size(), 2u);
-  EXPECT_EQ(m.selections()[0].shells.size(), 2u);
-  EXPECT_EQ(m.selections()[1].nodes.size(), 2u);
+  ASSERT_EQ(m.entity_sets().size(), 2u);
+  EXPECT_EQ(m.entity_sets()[0].shells.size(), 2u);
+  EXPECT_EQ(m.entity_sets()[1].nodes.size(), 2u);
   EXPECT_TRUE(io::format_fe_model(m, io::FeFormat::abaqus) == deck);
 }
 

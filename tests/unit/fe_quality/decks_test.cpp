@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tessera/fe/quality.hpp"
-#include "tessera/fe/quality_report.hpp"
-#include "tessera/io/fe.hpp"
+#include "tessera/fe/quality/quality.hpp"
+#include "tessera/fe/quality/quality_report.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 #include "test_paths.hpp"
 #include "vtk_oracle.hpp"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "tessera/fe/quality_metrics.hpp"
+#include "tessera/fe/quality/quality_metrics.hpp"
 #include "vtk_oracle.hpp"
 
 using namespace tessera::fe;

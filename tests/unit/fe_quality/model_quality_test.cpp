@@ -4,14 +4,14 @@
 
 #include <cmath>
 
-#include "tessera/fe/quality.hpp"
-#include "tessera/fe/quality_analysis.hpp"
+#include "tessera/fe/quality/quality.hpp"
+#include "tessera/fe/quality/quality_analysis.hpp"
 #include "tessera/io/atomic_file.hpp"
-#include "tessera/io/fe.hpp"
-#include "tessera/fe/quality_colors.hpp"
-#include "tessera/fe/quality_json.hpp"
-#include "tessera/fe/quality_report.hpp"
-#include "tessera/fe/quality_warp.hpp"
+#include "tessera/io/fe/fe_io.hpp"
+#include "tessera/fe/quality/quality_colors.hpp"
+#include "tessera/io/fe/quality_json.hpp"
+#include "tessera/fe/quality/quality_report.hpp"
+#include "tessera/fe/quality/quality_warp.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;

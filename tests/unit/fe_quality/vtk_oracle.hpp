@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "tessera/fe/quality_metrics.hpp"
+#include "tessera/fe/quality/quality_metrics.hpp"
 #include "test_paths.hpp"
 
 namespace tessera::test {

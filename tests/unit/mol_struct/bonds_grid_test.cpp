@@ -5,9 +5,9 @@
 #include <set>
 
 #include "tessera/core/spatial_grid.hpp"
-#include "tessera/io/structure.hpp"
-#include "tessera/mol/bonds.hpp"
-#include "tessera/mol/element.hpp"
+#include "tessera/io/mol/structure.hpp"
+#include "tessera/mol/structure/bonds.hpp"
+#include "tessera/mol/structure/element.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <tuple>
 
-#include "tessera/io/structure.hpp"
-#include "tessera/mol/secondary_structure.hpp"
+#include "tessera/io/mol/structure.hpp"
+#include "tessera/mol/structure/secondary_structure.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;

@@ -1,8 +1,8 @@
 // DSSP on crambin against the HELIX/SHEET records of the same file (assigned by the depositors).
 #include <gtest/gtest.h>
 
-#include "tessera/io/structure.hpp"
-#include "tessera/mol/secondary_structure.hpp"
+#include "tessera/io/mol/structure.hpp"
+#include "tessera/mol/structure/secondary_structure.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;

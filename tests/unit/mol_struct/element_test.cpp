@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "tessera/mol/element.hpp"
+#include "tessera/mol/structure/element.hpp"
 
 using namespace tessera;
 using namespace tessera::mol;

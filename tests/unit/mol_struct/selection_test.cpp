@@ -7,8 +7,8 @@
 #include <glm/glm.hpp>
 
 #include "tessera/core/status.hpp"
-#include "tessera/io/structure.hpp"
-#include "tessera/mol/selection.hpp"
+#include "tessera/io/mol/structure.hpp"
+#include "tessera/mol/selection/selection.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;

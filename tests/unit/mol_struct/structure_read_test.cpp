@@ -14,8 +14,8 @@
 #include <random>
 
 #include "tessera/core/status.hpp"
-#include "tessera/io/structure.hpp"
-#include "tessera/mol/element.hpp"
+#include "tessera/io/mol/structure.hpp"
+#include "tessera/mol/structure/element.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;

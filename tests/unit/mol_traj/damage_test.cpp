@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "test_paths.hpp"
-#include "tessera/io/trajectory.hpp"
+#include "tessera/io/traj/open_trajectory.hpp"
 
 namespace tessera {
 namespace {

@@ -5,9 +5,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "tessera/mol/align.hpp"
-#include "tessera/mol/frame.hpp"
-#include "tessera/mol/rmsf.hpp"
+#include "tessera/mol/analysis/align.hpp"
+#include "tessera/mol/traj/frame.hpp"
+#include "tessera/mol/analysis/rmsf.hpp"
 
 namespace tessera {
 namespace {

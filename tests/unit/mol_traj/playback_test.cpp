@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "test_paths.hpp"
-#include "tessera/io/trajectory.hpp"
-#include "tessera/mol/align.hpp"
-#include "tessera/mol/frame_cache.hpp"
+#include "tessera/io/traj/open_trajectory.hpp"
+#include "tessera/mol/analysis/align.hpp"
+#include "tessera/mol/traj/frame_cache.hpp"
 
 namespace tessera {
 namespace {
@@ -196,8 +196,8 @@ TEST(TrajMakeWhole, WatersOfTem1AreWholeAfterMakeWhole) {
 }  // namespace
 }  // namespace tessera
 
-#include "tessera/mol/rmsd.hpp"
-#include "tessera/mol/rmsf.hpp"
+#include "tessera/mol/analysis/rmsd.hpp"
+#include "tessera/mol/analysis/rmsf.hpp"
 
 namespace tessera {
 namespace {

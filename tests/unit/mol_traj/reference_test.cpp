@@ -3,10 +3,10 @@
 #include <cmath>
 
 #include "oracle.hpp"
-#include "tessera/io/trajectory.hpp"
-#include "tessera/mol/align.hpp"
-#include "tessera/mol/rmsd.hpp"
-#include "tessera/mol/rmsf.hpp"
+#include "tessera/io/traj/open_trajectory.hpp"
+#include "tessera/mol/analysis/align.hpp"
+#include "tessera/mol/analysis/rmsd.hpp"
+#include "tessera/mol/analysis/rmsf.hpp"
 
 namespace tessera {
 namespace {

@@ -1,0 +1,40 @@
+#pragma once
+// Whole-model shell topology (thesis §2.4.2): edge use counts over all parts, so an edge shared by
+// two parts is interior, a T-joint (3+ elements) is non-manifold and never a boundary, and a
+// boundary edge is an edge of exactly one element.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "tessera/core/status.hpp"
+#include "tessera/fe/model/model.hpp"
+
+namespace tessera::fe {
+
+struct TopologyParams {
+  double coincident_tolerance = 1e-4;  // distance under which two distinct nodes count as coincident (model units; 0 = skip)
+  bool collect_loops = true;           // fill TopologyResult::boundary_loop_nodes
+  std::span<const std::int32_t> only_shells;  // restrict to these shells (empty = all)
+};
+
+struct TopologyResult {
+  int components = 0;          // edge-connected shell sets (shells sharing a node only are separate)
+  int boundary_loops = 0;      // connected sets of boundary edges (node-connected; a pinch node or a T-joint end joins chains; docs/fe_model.md)
+  int nonmanifold_edges = 0;   // edges used by 3+ shells (T-joints)
+  int boundary_edge_count = 0; // edges used by exactly one shell
+  int edge_count = 0;          // distinct edges
+  int coincident_nodes = 0;    // nodes within coincident_tolerance of an earlier distinct node (= nodes a merge would remove)
+  int duplicate_shells = 0;    // shells with the same corner set as an earlier shell
+  int unused_nodes = 0;        // nodes referenced by no shell
+  std::vector<std::array<std::int32_t, 2>> boundary_edges;         // node index pairs, as oriented in their shell
+  std::vector<std::array<std::int32_t, 2>> nonmanifold_edge_list;  // node index pairs, lower index first
+  std::vector<std::int32_t> boundary_edge_loop;                    // loop (0..boundary_loops-1) of each boundary edge
+  std::vector<std::vector<std::int32_t>> boundary_loop_nodes;      // ordered walks (closed unless through a T-joint end), nodes not repeated; several per loop at pinch nodes
+  std::vector<std::int32_t> shell_component;                       // component of each shell (-1 if not analysed)
+  Status status;
+};
+
+TopologyResult analyze_topology(const FeModel& model, const TopologyParams& params = {});
+
+}  // namespace tessera::fe

@@ -1,0 +1,31 @@
+#pragma once
+// Covalent bond detection by distance with covalent radii on a uniform spatial grid.
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "tessera/core/progress.hpp"
+#include "tessera/core/status.hpp"
+#include "tessera/mol/structure/molecule.hpp"
+
+namespace tessera::mol {
+
+struct BondParams {
+  float tolerance = 0.45f;      // Å added to r_cov(a)+r_cov(b) (VMD/Jmol-style slack, 0.4–0.45 usual)
+  float min_distance = 0.4f;    // Å; closer pairs are overlapping alt-locs or errors, never bonded
+  bool skip_water_water = true; // no bonds between different water residues
+  bool keep_existing = true;    // keep bonds already in the molecule (CONECT) and add detected ones
+};
+
+struct BondResult {
+  std::size_t detected = 0;     // pairs found by distance
+  std::size_t total = 0;        // bonds in the molecule afterwards
+  Status status;
+};
+
+/// Replace/extend mol.bonds with distance-detected covalent bonds (sorted, unique, a < b).
+BondResult detect_bonds(Molecule& mol, const BondParams& params = {},
+                        Progress& progress = Progress::none());
+
+}  // namespace tessera::mol

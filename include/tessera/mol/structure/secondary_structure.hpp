@@ -1,0 +1,33 @@
+#pragma once
+// Secondary structure by the DSSP hydrogen-bond energy method (Kabsch & Sander 1983), collapsed
+// to helix / strand / turn / coil per residue.
+#include <vector>
+
+#include "tessera/core/progress.hpp"
+#include "tessera/core/status.hpp"
+#include "tessera/mol/structure/molecule.hpp"
+
+namespace tessera::mol {
+
+struct DsspParams {
+  float hbond_energy_cutoff = -0.5f;  // kcal/mol; E below this is an H-bond (DSSP default)
+  float ca_cutoff = 9.0f;             // Å; residue pairs with Cα farther apart are not tested
+  bool minor_helix_as_helix = true;   // report 3-10 (G) and pi (I) helices as helix, else turn
+};
+
+struct DsspResult {
+  std::vector<SecondaryStructure> per_residue;  // one per Molecule::residues entry
+  std::vector<char> dssp_code;                  // full DSSP letters H G I E B T S ' '
+  std::size_t hbonds = 0;                       // backbone H-bonds found
+  Status status;
+};
+
+/// Compute DSSP on the protein residues of mol (others are coil); does not modify mol.
+DsspResult compute_dssp(const Molecule& mol, const DsspParams& params = {},
+                        Progress& progress = Progress::none());
+
+/// Compute and store into mol.residues[].ss, setting ss_source = dssp.
+DsspResult assign_secondary_structure(Molecule& mol, const DsspParams& params = {},
+                                      Progress& progress = Progress::none());
+
+}  // namespace tessera::mol

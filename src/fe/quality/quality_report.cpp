@@ -1,0 +1,130 @@
+#include "tessera/fe/quality/quality_report.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace tessera::fe {
+
+Histogram empty_histogram(Metric metric) {
+  auto bins = [](double lo, double hi, int n) { return Histogram{lo, hi, std::vector<int>(n, 0), 0, 0}; };
+  switch (metric) {
+    case Metric::distortion:
+    case Metric::aspect:
+    case Metric::skew: return bins(0.0, 1.0, 20);
+    case Metric::edge_ratio: return bins(1.0, 5.0, 16);
+    case Metric::min_angle: return bins(0.0, 90.0, 18);
+    case Metric::max_angle: return bins(60.0, 180.0, 24);
+    case Metric::warping: return bins(0.0, 90.0, 18);
+    case Metric::taper: return bins(0.0, 2.0, 20);
+    case Metric::scaled_jacobian: return bins(-1.0, 1.0, 20);
+  }
+  return bins(0.0, 1.0, 1);
+}
+
+bool higher_is_worse(Metric m) {
+  return m == Metric::edge_ratio || m == Metric::max_angle || m == Metric::warping || m == Metric::skew ||
+         m == Metric::taper;
+}
+
+namespace {
+
+struct Accumulator {
+  CriterionStats stats;
+  double sum = 0;
+
+  explicit Accumulator(Metric m) {
+    stats.metric = m;
+    stats.histogram = empty_histogram(m);
+    stats.worst = stats.min = stats.max = stats.mean = std::numeric_limits<double>::quiet_NaN();
+  }
+  void add(double v, std::int32_t shell, bool hard, bool target) {
+    CriterionStats& s = stats;
+    s.hard_failing += hard;  // before the NaN test: non-finite corners fail without a value
+    s.target_failing += target;
+    if (std::isnan(v)) return;
+    if (s.count == 0) {
+      s.min = s.max = s.worst = v;
+      s.worst_shell = shell;
+    } else {
+      s.min = std::min(s.min, v);
+      s.max = std::max(s.max, v);
+      if (higher_is_worse(s.metric) ? v > s.worst : v < s.worst) {
+        s.worst = v;
+        s.worst_shell = shell;
+      }
+    }
+    ++s.count;
+    sum += v;
+    Histogram& h = s.histogram;
+    if (v < h.lo) ++h.below;
+    else if (v > h.hi) ++h.above;
+    else {
+      const int n = int(h.counts.size());
+      int bin = int((v - h.lo) / (h.hi - h.lo) * n);
+      ++h.counts[std::min(bin, n - 1)];
+    }
+  }
+  CriterionStats finish() {
+    if (stats.count) stats.mean = sum / stats.count;
+    return stats;
+  }
+};
+
+struct Group {
+  std::vector<Accumulator> acc;
+  int shells = 0, quads = 0, trias = 0, hard = 0, target = 0;
+  Group() {
+    for (Metric m : all_metrics) acc.emplace_back(m);
+  }
+  void add(const QualityField& f, std::size_t s, bool quad) {
+    ++shells;
+    (quad ? quads : trias)++;
+    hard += f.hard_fail[s] != 0;
+    target += f.target_fail[s] != 0;
+    for (Metric m : all_metrics)
+      acc[int(m)].add(f.values[int(m)][s], std::int32_t(s), f.hard_fail[s] & metric_bit(m),
+                      f.target_fail[s] & metric_bit(m));
+  }
+  std::array<CriterionStats, metric_count> finish() {
+    std::array<CriterionStats, metric_count> out;
+    for (int m = 0; m < metric_count; ++m) out[m] = acc[m].finish();
+    return out;
+  }
+};
+
+}  // namespace
+
+QualityReport build_quality_report(const FeModel& model, const QualityResult& quality) {
+  QualityReport r;
+  r.profile = quality.profile;
+  const QualityField& f = quality.field;
+  Group all;
+  std::vector<Group> parts(model.part_count());
+  for (std::size_t s = 0; s < f.size(); ++s) {
+    const bool quad = model.shell_corner_count(s) == 4;
+    all.add(f, s, quad);
+    const std::int32_t p = model.shell_part(s);
+    if (p >= 0 && std::size_t(p) < parts.size()) parts[p].add(f, s, quad);
+  }
+  r.shells = all.shells;
+  r.quads = all.quads;
+  r.trias = all.trias;
+  r.hard_failing_elements = all.hard;
+  r.target_failing_elements = all.target;
+  r.criteria = all.finish();
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    PartQuality pq;
+    pq.part = std::int32_t(p);
+    pq.part_id = model.part(p).id;
+    pq.name = model.part(p).name;
+    pq.shells = parts[p].shells;
+    pq.quads = parts[p].quads;
+    pq.trias = parts[p].trias;
+    pq.hard_failing_elements = parts[p].hard;
+    pq.criteria = parts[p].finish();
+    r.parts.push_back(std::move(pq));
+  }
+  return r;
+}
+
+}  // namespace tessera::fe
