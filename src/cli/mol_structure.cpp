@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "mol_frames.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/io/mol/structure.hpp"
 #include "tessera/io/traj/open_trajectory.hpp"
@@ -21,6 +22,7 @@ namespace {
 struct InfoArgs {
   std::string file, traj;
   bool json = false;
+  bool skip_bad_frames = false, drop_nonfinite = false;
 };
 
 struct SelectArgs {
@@ -29,30 +31,51 @@ struct SelectArgs {
   bool json = false;
   bool dump = false;  // with --json: per-atom fields of the selected atoms (oracle tests)
   bool periodic = false;  // within over minimum images of the file's cell
+  bool drop_nonfinite = false;
+};
+
+struct FramesReport {
+  std::size_t frames = 0;        // readable frames (or the model count when no frame reader applies)
+  bool checked = false;          // frames were read one by one
+  io::FrameCheckResult check;
 };
 
 // Frames: the trajectory's when one is given; for a PDB or GRO alone, its own frames (MODEL or
-// END-separated PDB, concatenated GRO) through the trajectory reader, else its model count.
-std::size_t frame_count(const mol::Molecule& m, const std::string& file, const std::string& traj) {
+// END-separated PDB, concatenated GRO) through the trajectory reader, else its model count. Every
+// frame is read once, so damage anywhere is found and counted.
+FramesReport count_frames(const mol::Molecule& m, const std::string& file, const std::string& traj) {
   io::TrajectoryOpenOptions opt;
   opt.use_index_cache = false;  // a summary should not write cache files
-  if (!traj.empty()) return io::open_trajectory(traj, m.atom_count(), opt)->frame_count();
-  if (!m.has_coordinates) return 0;
-  const auto fmt = io::structure_format_from_path(file);
-  const bool gz = std::filesystem::path(file).extension() == ".gz";  // the frame readers take plain files
-  if ((fmt == io::StructureFormat::pdb || fmt == io::StructureFormat::gro) && !gz) {
-    try {
-      return io::open_trajectory(file, m.atom_count(), opt)->frame_count();
-    } catch (const Error&) {
-      // fall through: the structure itself read fine, so report what it says
+  FramesReport r;
+  std::unique_ptr<mol::TrajectoryReader> reader;
+  if (!traj.empty()) {
+    reader = io::open_trajectory(traj, m.atom_count(), opt);
+  } else if (m.has_coordinates) {
+    const auto fmt = io::structure_format_from_path(file);
+    const bool gz = std::filesystem::path(file).extension() == ".gz";  // the frame readers take plain files
+    if ((fmt == io::StructureFormat::pdb || fmt == io::StructureFormat::gro) && !gz) {
+      try {
+        reader = io::open_trajectory(file, m.atom_count(), opt);
+      } catch (const Error&) {
+        // the structure itself read fine; its frames are not a trajectory: report its models
+      }
     }
   }
-  return std::size_t(m.model_count);
+  if (!reader) {
+    r.frames = m.has_coordinates ? std::size_t(m.model_count) : 0;
+    return r;
+  }
+  r.check = io::check_frames(*reader);
+  r.checked = true;
+  r.frames = r.check.readable_count();
+  return r;
 }
 
 void run_info(const InfoArgs& a, CommandContext& ctx) {
-  const mol::Molecule m = io::read_structure(a.file);
-  const std::size_t frames = frame_count(m, a.file, a.traj);
+  io::StructureReadParams params;
+  const mol::Molecule m = read_topology(a.file, params, a.drop_nonfinite);
+  const FramesReport fr = count_frames(m, a.file, a.traj);
+  const std::size_t frames = fr.frames;
   std::array<std::size_t, 5> by_class{};
   for (auto c : m.classification) ++by_class[std::size_t(c)];
   std::array<std::size_t, 4> by_ss{};
@@ -68,6 +91,12 @@ void run_info(const InfoArgs& a, CommandContext& ctx) {
     j["chains"] = m.distinct_chain_count();
     j["chain_segments"] = m.chain_count();
     j["frames"] = frames;
+    if (fr.checked && fr.check.damaged()) {
+      j["frames_indexed"] = fr.check.indexed_count;
+      j["damaged_frames"] = fr.check.bad_frames;
+      j["damage"] = fr.check.first_damage();
+      if (fr.check.scan_damage.damaged) j["unreadable_from_frame"] = fr.check.scan_damage.first_bad_frame;
+    }
     j["bonds"] = m.bonds.size();
     j["models"] = m.model_count;
     j["has_coordinates"] = m.has_coordinates;
@@ -90,8 +119,18 @@ void run_info(const InfoArgs& a, CommandContext& ctx) {
                 by_class[2], by_class[3], by_class[4]);
     std::printf("  secondary helix %zu, strand %zu, turn %zu, coil %zu residues (%s)\n", by_ss[1], by_ss[2], by_ss[3],
                 by_ss[0], ss_source);
+    if (fr.checked && fr.check.damaged()) {
+      std::printf("  readable  %zu of %zu indexed frames%s\n", frames, fr.check.indexed_count,
+                  fr.check.scan_damage.damaged ? ", the index stops at the damage" : "");
+      std::printf("  damage    %s\n", fr.check.first_damage().c_str());
+    }
   }
+  std::fflush(stdout);
   ctx.exit_code = 0;
+  if (fr.checked && fr.check.damaged()) {
+    if (!a.skip_bad_frames) throw Error(StatusCode::parse_error, fr.check.first_damage() + kSkipHint);
+    std::fprintf(stderr, "tessera: warning: %s\n", skipped_warning(fr.check).c_str());
+  }
 }
 
 nlohmann::json select_json(const mol::Molecule& m, const std::string& text, const std::vector<std::uint32_t>& idx,
@@ -103,7 +142,7 @@ void run_select(const SelectArgs& a, CommandContext& ctx) {
   io::StructureReadParams params;
   params.compute_secondary = false;
   params.detect_bonds = false;
-  const mol::Molecule m = io::read_structure(a.file, params);
+  const mol::Molecule m = read_topology(a.file, params, a.drop_nonfinite);
   for (const auto& sel : sels)
     if (!m.has_coordinates && sel.depends_on_positions())
       throw Error(StatusCode::invalid_input, a.file + " has no coordinates (topology only); \"" + sel.text() +
@@ -174,6 +213,10 @@ void register_mol_structure(CLI::App& mol, CommandContext& ctx) {
   info->add_option("file", info_args->file, "Structure: .pdb .ent .cif .mmcif .pqr .gro .psf (optionally .gz)")->required();
   info->add_option("traj", info_args->traj, "Trajectory whose frames to count (.dcd .xtc .trr ...)");
   info->add_flag("--json", info_args->json, "Print JSON");
+  info->add_flag("--skip-bad-frames", info_args->skip_bad_frames,
+                 "A damaged trajectory is a warning (readable frames counted), not an error");
+  info->add_flag("--drop-nonfinite", info_args->drop_nonfinite,
+                 "Leave out atoms with a NaN/inf coordinate and say how many (default: error)");
   info->callback([info_args, &ctx] { run_info(*info_args, ctx); });
 
   auto sel_args = std::make_shared<SelectArgs>();
@@ -185,6 +228,8 @@ void register_mol_structure(CLI::App& mol, CommandContext& ctx) {
   sel->add_flag("--json", sel_args->json, "Print JSON");
   sel->add_flag("--dump", sel_args->dump, "With --json: also print positions, names, residues, charges, masses, radii");
   sel->add_flag("--periodic", sel_args->periodic, "\"within\" uses minimum-image distances in the file's unit cell");
+  sel->add_flag("--drop-nonfinite", sel_args->drop_nonfinite,
+                "Leave out atoms with a NaN/inf coordinate and say how many (default: error)");
   sel->callback([sel_args, &ctx] { run_select(*sel_args, ctx); });
 }
 

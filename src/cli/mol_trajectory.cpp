@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "mol_frames.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/io/mol/structure.hpp"
 #include "tessera/io/traj/open_trajectory.hpp"
@@ -22,6 +23,7 @@ struct TrajArgs {
   std::string top, traj, sel, fit;
   std::size_t ref = 0;
   bool no_fit = false, json = false, to_average = false;
+  bool skip_bad_frames = false, drop_nonfinite = false;
 };
 
 struct Loaded {
@@ -34,9 +36,8 @@ Loaded load(const TrajArgs& a) {
   io::StructureReadParams p;
   p.detect_bonds = false;
   p.compute_secondary = false;
-  l.mol = io::read_structure(a.top, p);
+  l.mol = read_topology(a.top, p, a.drop_nonfinite);
   l.reader = io::open_trajectory(a.traj, l.mol.atom_count());
-  if (l.reader->damage().damaged) std::fprintf(stderr, "tessera: warning: %s\n", l.reader->damage().message.c_str());
   return l;
 }
 
@@ -46,24 +47,29 @@ std::vector<std::uint32_t> select_or_fail(const mol::Molecule& m, const std::str
   return idx;
 }
 
-int finish(const Status& s) {
-  if (s.ok()) return 0;
-  if (s.code == StatusCode::parse_error) return 0;  // damage warning already printed; good frames used
-  std::fprintf(stderr, "tessera: error: %s\n", s.message.c_str());
-  return 1;
+// Nothing is printed unless the whole analysis succeeded: an error leaves stdout empty.
+void fail_unless_ok(const Status& s) {
+  if (!s.ok()) throw Error(s.code, s.message);
+}
+
+void put_frames(nlohmann::json& j, const UsedFrames& used) {
+  if (used.skipped.empty() && used.damage.empty()) return;
+  j["skipped_frames"] = used.skipped;
+  j["damage"] = used.damage;
+  j["file_frames"] = used.file_frames;
 }
 
 void run_rmsd(const TrajArgs& a, CommandContext& ctx) {
   Loaded l = load(a);
   mol::RmsdParams p;
   p.selection = select_or_fail(l.mol, a.sel);
-  p.reference_frame = a.ref;
   p.superimpose = !a.no_fit;
-  mol::RmsdResult r = mol::rmsd_over_time(*l.reader, p, Progress::none());
-  if (!r.status.ok() && r.status.code != StatusCode::parse_error) {
-    ctx.exit_code = finish(r.status);
-    return;
-  }
+  UsedFrames used;
+  mol::RmsdResult r = analyse_frames(l.reader, a.skip_bad_frames, a.ref, used, [&](mol::TrajectoryReader& t, std::size_t ref) {
+    p.reference_frame = ref;
+    return mol::rmsd_over_time(t, p, Progress::none());
+  });
+  fail_unless_ok(r.status);
   if (a.json) {
     nlohmann::json j;
     j["topology"] = a.top;
@@ -75,28 +81,32 @@ void run_rmsd(const TrajArgs& a, CommandContext& ctx) {
     j["frames"] = r.rmsd_angstrom.size();
     j["time_ps"] = r.time_ps;
     j["rmsd_angstrom"] = r.rmsd_angstrom;
-    if (!r.status.ok()) j["warning"] = r.status.message;
+    put_frames(j, used);
     std::cout << j.dump(2) << "\n";
   } else {
     std::printf("# frame time_ps rmsd_A  (%zu atoms, reference frame %zu)\n", r.atoms, a.ref);
-    for (std::size_t i = 0; i < r.rmsd_angstrom.size(); ++i) std::printf("%zu %.4f %.4f\n", i, r.time_ps[i], r.rmsd_angstrom[i]);
+    for (std::size_t i = 0; i < r.rmsd_angstrom.size(); ++i)
+      std::printf("%zu %.4f %.4f\n", used.file_frame(i), r.time_ps[i], r.rmsd_angstrom[i]);
   }
-  ctx.exit_code = finish(r.status);
+  ctx.exit_code = 0;
 }
 
 void run_rmsf(const TrajArgs& a, CommandContext& ctx) {
+  if (a.to_average && a.fit.empty()) throw Error(StatusCode::invalid_input, "--average needs --fit SELECTION");
   Loaded l = load(a);
   mol::RmsfParams p;
   p.atoms = select_or_fail(l.mol, a.sel);
   if (!a.fit.empty()) p.fit_selection = select_or_fail(l.mol, a.fit);
-  p.reference_frame = a.ref;
   p.fit_to_average = a.to_average;
-  if (a.to_average && a.fit.empty()) throw Error(StatusCode::invalid_input, "--average needs --fit SELECTION");
-  mol::RmsfResult r = mol::rmsf(*l.reader, p, Progress::none());
-  if (!r.status.ok() && r.status.code != StatusCode::parse_error) {
-    ctx.exit_code = finish(r.status);
-    return;
-  }
+  UsedFrames used;
+  mol::RmsfResult r = analyse_frames(l.reader, a.skip_bad_frames, a.ref, used, [&](mol::TrajectoryReader& t, std::size_t ref) {
+    p.reference_frame = ref;
+    return mol::rmsf(t, p, Progress::none());
+  });
+  fail_unless_ok(r.status);
+  if (r.rmsf_angstrom.size() != r.atoms.size())
+    throw Error(StatusCode::internal, "RMSF returned " + std::to_string(r.rmsf_angstrom.size()) + " values for " +
+                                          std::to_string(r.atoms.size()) + " atoms");
   const auto& m = l.mol;
   if (a.json) {
     nlohmann::json j, atoms = nlohmann::json::array();
@@ -112,7 +122,7 @@ void run_rmsf(const TrajArgs& a, CommandContext& ctx) {
                        {"rmsf_angstrom", r.rmsf_angstrom[k]}});
     }
     j["atoms"] = atoms;
-    if (!r.status.ok()) j["warning"] = r.status.message;
+    put_frames(j, used);
     std::cout << j.dump(2) << "\n";
   } else {
     std::printf("# index name resname resid rmsf_A  (%zu frames%s)\n", r.frames, a.fit.empty() ? ", no fit" : "");
@@ -121,7 +131,7 @@ void run_rmsf(const TrajArgs& a, CommandContext& ctx) {
       std::printf("%u %s %s %d %.4f\n", i, m.name[i].c_str(), m.resname(i).c_str(), m.resid(i), r.rmsf_angstrom[k]);
     }
   }
-  ctx.exit_code = finish(r.status);
+  ctx.exit_code = 0;
 }
 
 void add_common(CLI::App* c, TrajArgs& a) {
@@ -129,6 +139,10 @@ void add_common(CLI::App* c, TrajArgs& a) {
   c->add_option("trajectory", a.traj, "Trajectory: .xtc .dcd .trr .pdb (multi-model) .gro (multi-frame)")->required();
   c->add_option("--ref", a.ref, "Reference frame (0-based) for the fit")->default_val(0);
   c->add_flag("--json", a.json, "Print JSON");
+  c->add_flag("--skip-bad-frames", a.skip_bad_frames,
+              "Analyse the readable frames of a damaged trajectory and say which were left out (default: error)");
+  c->add_flag("--drop-nonfinite", a.drop_nonfinite,
+              "Leave out topology atoms with a NaN/inf coordinate and say how many (default: error)");
 }
 
 }  // namespace

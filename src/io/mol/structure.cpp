@@ -9,6 +9,7 @@
 
 #include "structure_parsers.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/io/input_file.hpp"
 #include "tessera/mol/structure/bonds.hpp"
 #include "tessera/mol/structure/secondary_structure.hpp"
 
@@ -23,29 +24,41 @@ std::string lower(std::string s) {
 bool is_gz(const std::filesystem::path& p) { return lower(p.extension().string()) == ".gz"; }
 
 std::string read_all(const std::filesystem::path& path) {
-  if (!std::filesystem::is_regular_file(path))
-    throw Error(StatusCode::io_error, path.string() + ": no such file");
-  if (is_gz(path)) {
-    gzFile f = gzopen(path.string().c_str(), "rb");
-    if (!f) throw Error(StatusCode::io_error, path.string() + ": cannot open");
-    std::string out;
-    char buf[1 << 16];
-    int n;
-    while ((n = gzread(f, buf, sizeof buf)) > 0) out.append(buf, std::size_t(n));
-    int err = 0;
-    const char* msg = gzerror(f, &err);
-    const bool bad = n < 0 || (err != Z_OK && err != Z_STREAM_END);
-    std::string why = bad ? msg : "";
-    gzclose(f);
-    if (bad) throw Error(StatusCode::io_error, path.string() + ": gzip error: " + why);
-    return out;
+  if (!is_gz(path)) return read_input_file(path);
+  check_input_file(path);  // before gzopen: a FIFO would block it
+  gzFile f = gzopen(path.string().c_str(), "rb");
+  if (!f) throw Error(StatusCode::io_error, path.string() + ": cannot open");
+  std::string out;
+  char buf[1 << 16];
+  int n;
+  while ((n = gzread(f, buf, sizeof buf)) > 0) {
+    out.append(buf, std::size_t(n));
+    if (out.size() > max_text_input_bytes) {
+      gzclose(f);
+      throw Error(StatusCode::io_error, path.string() + ": decompresses to more than the limit of " +
+                                            std::to_string(max_text_input_bytes) + " bytes");
+    }
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(StatusCode::io_error, path.string() + ": cannot open");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw Error(StatusCode::io_error, path.string() + ": read error");
-  return std::move(ss).str();
+  int err = 0;
+  const char* msg = gzerror(f, &err);
+  const bool bad = n < 0 || (err != Z_OK && err != Z_STREAM_END);
+  std::string why = bad ? msg : "";
+  gzclose(f);
+  if (bad) throw Error(StatusCode::io_error, path.string() + ": gzip error: " + why);
+  return out;
+}
+
+mol::Molecule parse(std::string_view text, StructureFormat format, const std::string& name,
+                    detail::NonfiniteAtoms& nonfinite) {
+  switch (format) {
+    case StructureFormat::pdb: return detail::parse_pdb(text, name, nonfinite);
+    case StructureFormat::mmcif: return detail::parse_mmcif(text, name, nonfinite);
+    case StructureFormat::pqr: return detail::parse_pqr(text, name, nonfinite);
+    case StructureFormat::gro: return detail::parse_gro(text, name, nonfinite);
+    case StructureFormat::psf: return detail::parse_psf(text, name);
+    case StructureFormat::unknown: break;
+  }
+  throw Error(StatusCode::unsupported, name + ": unknown structure format");
 }
 
 void finish(mol::Molecule& m, const StructureReadParams& params, Progress& progress) {
@@ -71,21 +84,14 @@ StructureFormat structure_format_from_path(const std::filesystem::path& path) {
 
 mol::Molecule read_structure_text(std::string_view text, StructureFormat format, const std::string& name,
                                   const StructureReadParams& params) {
-  mol::Molecule m;
-  switch (format) {
-    case StructureFormat::pdb: m = detail::parse_pdb(text, name); break;
-    case StructureFormat::mmcif: m = detail::parse_mmcif(text, name); break;
-    case StructureFormat::pqr: m = detail::parse_pqr(text, name); break;
-    case StructureFormat::gro: m = detail::parse_gro(text, name); break;
-    case StructureFormat::psf: m = detail::parse_psf(text, name); break;
-    case StructureFormat::unknown:
-      throw Error(StatusCode::unsupported, name + ": unknown structure format");
-  }
+  detail::NonfiniteAtoms nonfinite{params.drop_nonfinite};
+  mol::Molecule m = parse(text, format, name, nonfinite);
   finish(m, params, Progress::none());
   return m;
 }
 
-mol::Molecule read_structure(const std::filesystem::path& path, const StructureReadParams& params, Progress& progress) {
+StructureReadResult read_structure_checked(const std::filesystem::path& path, const StructureReadParams& params,
+                                           Progress& progress) {
   const StructureFormat fmt = structure_format_from_path(path);
   if (fmt == StructureFormat::unknown)
     throw Error(StatusCode::unsupported,
@@ -93,19 +99,18 @@ mol::Molecule read_structure(const std::filesystem::path& path, const StructureR
   progress.set_stage("reading " + path.filename().string());
   const std::string text = read_all(path);
   progress.check();
-  const std::string name = path.filename().string();
-  mol::Molecule m;
-  switch (fmt) {
-    case StructureFormat::pdb: m = detail::parse_pdb(text, name); break;
-    case StructureFormat::mmcif: m = detail::parse_mmcif(text, name); break;
-    case StructureFormat::pqr: m = detail::parse_pqr(text, name); break;
-    case StructureFormat::gro: m = detail::parse_gro(text, name); break;
-    case StructureFormat::psf: m = detail::parse_psf(text, name); break;
-    case StructureFormat::unknown: break;
-  }
+  detail::NonfiniteAtoms nonfinite{params.drop_nonfinite};
+  StructureReadResult r;
+  r.molecule = parse(text, fmt, path.filename().string(), nonfinite);
+  r.dropped_nonfinite_count = nonfinite.dropped_count;
+  r.first_dropped = nonfinite.first;
   progress.check();
-  finish(m, params, progress);
-  return m;
+  finish(r.molecule, params, progress);
+  return r;
+}
+
+mol::Molecule read_structure(const std::filesystem::path& path, const StructureReadParams& params, Progress& progress) {
+  return read_structure_checked(path, params, progress).molecule;
 }
 
 }  // namespace tessera::io

@@ -1,6 +1,9 @@
 // PDB and mmCIF through gemmi. gemmi ignores CONECT, so those records are scanned here.
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <new>
+#include <stdexcept>
 #include <cstdlib>
 #include <map>
 #include <tuple>
@@ -13,6 +16,7 @@
 
 #include "structure_parsers.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/io/input_file.hpp"
 #include "tessera/mol/structure/molecule_builder.hpp"
 
 namespace tessera::io::detail {
@@ -20,7 +24,9 @@ namespace {
 
 // gemmi reports "Problem in line N: ..." (PDB) or "file:N:..." (CIF); recover N for ParseError.
 [[noreturn]] void rethrow_gemmi(const std::exception& e, const std::string& name) {
-  std::string msg = e.what();
+  if (dynamic_cast<const std::bad_alloc*>(&e) || dynamic_cast<const std::length_error*>(&e))
+    throw ParseError(SourceLocation{name, 0, 0}, "a record announces more data than the file can hold (out of memory)");
+  std::string msg = shorten_for_message(e.what(), 200);
   int line = 0;
   auto pos = msg.find("line ");
   if (pos != std::string::npos) line = std::atoi(msg.c_str() + pos + 5);
@@ -73,7 +79,36 @@ void read_conect(std::string_view text, const std::string& name, mol::Molecule& 
   b.erase(std::unique(b.begin(), b.end(), [](const mol::Bond& x, const mol::Bond& y) { return x.a == y.a && x.b == y.b; }), b.end());
 }
 
-mol::Molecule convert(const gemmi::Structure& st, const std::string& name, const std::vector<int>& file_serials) {
+// Line (and column of the coordinates) of the ATOM/HETATM record with this serial, for errors
+// about an atom that gemmi has already parsed; {0, 0} when it cannot be found.
+std::pair<int, int> atom_line(std::string_view text, int serial, bool cif) {
+  std::size_t start = 0;
+  int line_no = 0;
+  const std::string want = std::to_string(serial);
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(start, end - start);
+    start = end + 1;
+    ++line_no;
+    if (line.rfind("ATOM", 0) != 0 && line.rfind("HETATM", 0) != 0) continue;
+    if (!cif) {
+      bool ok = false;
+      if (read_int_field(line, 6, 5, ok) == serial && ok) return {line_no, 31};
+      continue;
+    }
+    std::size_t a = line.find_first_of(" \t");
+    if (a == std::string_view::npos) continue;
+    a = line.find_first_not_of(" \t", a);
+    if (a == std::string_view::npos) continue;
+    std::size_t b = line.find_first_of(" \t", a);
+    if (line.substr(a, b == std::string_view::npos ? std::string_view::npos : b - a) == want) return {line_no, 1};
+  }
+  return {0, 0};
+}
+
+mol::Molecule convert(const gemmi::Structure& st, const std::string& name, const std::vector<int>& file_serials,
+                      std::string_view text, bool cif, NonfiniteAtoms& nonfinite) {
   mol::Molecule out;
   if (st.models.empty()) throw ParseError(SourceLocation{name, 0, 0}, "no ATOM/HETATM records found");
   const gemmi::Model& model = st.models.front();
@@ -93,6 +128,14 @@ mol::Molecule convert(const gemmi::Structure& st, const std::string& name, const
         }
         mol::AtomRecord rec;
         rec.position = glm::vec3(float(a.pos.x), float(a.pos.y), float(a.pos.z));
+        if (!std::isfinite(rec.position.x) || !std::isfinite(rec.position.y) || !std::isfinite(rec.position.z)) {
+          const auto [line, column] = atom_line(text, a.serial, cif);
+          if (!nonfinite.keep(rec.position, SourceLocation{name, line, column},
+                              "atom " + std::to_string(a.serial) + " " + shorten_for_message(a.name) + " " +
+                                  shorten_for_message(r.name) + " " + shorten_for_message(ch.name) + " " +
+                                  std::to_string(r.seqid.num.has_value() ? int(r.seqid.num) : 0)))
+            continue;
+        }
         rec.name = a.name;
         rec.resname = r.name;
         rec.chain = ch.name;
@@ -123,6 +166,7 @@ mol::Molecule convert(const gemmi::Structure& st, const std::string& name, const
         return line_of[x.serial] < line_of[y.serial];
       });
   }
+  if (recs.empty()) throw ParseError(SourceLocation{name, 0, 0}, "every atom has a non-finite coordinate");
   mol::MoleculeBuilder b;
   b.reserve(recs.size());
   for (const auto& r : recs) b.add_atom(r);
@@ -164,7 +208,7 @@ mol::Molecule convert(const gemmi::Structure& st, const std::string& name, const
 
 }  // namespace
 
-mol::Molecule parse_pdb(std::string_view text, const std::string& name) {
+mol::Molecule parse_pdb(std::string_view text, const std::string& name, NonfiniteAtoms& nonfinite) {
   gemmi::Structure st;
   try {
     st = gemmi::read_pdb_from_memory(text.data(), text.size(), name);
@@ -186,12 +230,12 @@ mol::Molecule parse_pdb(std::string_view text, const std::string& name) {
     }
     if (!ok) serials.clear();
   }
-  mol::Molecule m = convert(st, name, serials);
+  mol::Molecule m = convert(st, name, serials, text, false, nonfinite);
   read_conect(text, name, m);
   return m;
 }
 
-mol::Molecule parse_mmcif(std::string_view text, const std::string& name) {
+mol::Molecule parse_mmcif(std::string_view text, const std::string& name, NonfiniteAtoms& nonfinite) {
   gemmi::Structure st;
   try {
     gemmi::cif::Document doc = gemmi::cif::read_memory(text.data(), text.size(), name.c_str());
@@ -199,7 +243,7 @@ mol::Molecule parse_mmcif(std::string_view text, const std::string& name) {
   } catch (const std::exception& e) {
     rethrow_gemmi(e, name);
   }
-  return convert(st, name, {});
+  return convert(st, name, {}, text, true, nonfinite);
 }
 
 }  // namespace tessera::io::detail

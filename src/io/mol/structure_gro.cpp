@@ -8,6 +8,7 @@
 
 #include "structure_parsers.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/io/input_file.hpp"
 #include "tessera/mol/structure/molecule_builder.hpp"
 
 namespace tessera::io::detail {
@@ -21,14 +22,18 @@ std::string trimmed(std::string_view s) {
 
 }  // namespace
 
-mol::Molecule parse_gro(std::string_view text, const std::string& name) {
+mol::Molecule parse_gro(std::string_view text, const std::string& name, NonfiniteAtoms& nonfinite) {
   LineReader lines(text);
   std::string_view line;
   if (!lines.next(line)) throw ParseError(SourceLocation{name, 1, 1}, "empty file, expected a title line");
   std::string title = trimmed(line);
   if (!lines.next(line)) throw ParseError(SourceLocation{name, 2, 1}, "expected the atom count, got end of file");
   const long n = parse_integer(line, name, 2, 1, "the atom count");
-  if (n <= 0 || n > 100'000'000) throw ParseError(SourceLocation{name, 2, 1}, "atom count out of range: " + std::string(line));
+  if (n <= 0 || n > 100'000'000)
+    throw ParseError(SourceLocation{name, 2, 1}, "atom count out of range: " + shorten_for_message(line));
+  // An atom line has at least 20 + 3 * 4 columns and its newline.
+  check_count_fits(n, 33, text.size() - std::size_t(line.data() + line.size() - text.data()), SourceLocation{name, 2, 1},
+                   "atom count");
   mol::MoleculeBuilder b;
   b.reserve(std::size_t(n));
   int width = 8;
@@ -55,6 +60,9 @@ mol::Molecule parse_gro(std::string_view text, const std::string& name) {
     a.position.x = float(10.0 * parse_real(line.substr(20, width), name, L, 21, "x"));
     a.position.y = float(10.0 * parse_real(line.substr(20 + width, width), name, L, 21 + width, "y"));
     a.position.z = float(10.0 * parse_real(line.substr(20 + 2 * width, width), name, L, 21 + 2 * width, "z"));
+    if (!nonfinite.keep(a.position, SourceLocation{name, L, 21},
+                        "atom " + std::to_string(i + 1) + " " + a.name + " " + a.resname + " " + std::to_string(a.resid)))
+      continue;
     b.add_atom(a);
   }
   mol::Molecule m;
@@ -62,10 +70,17 @@ mol::Molecule parse_gro(std::string_view text, const std::string& name) {
   std::vector<double> box;
   if (lines.next(line)) {
     split_tokens(line, tok);
-    for (const Token& t : tok) box.push_back(parse_real(t.text, name, lines.line(), t.column, "a box vector"));
+    for (const Token& t : tok) {
+      box.push_back(parse_real(t.text, name, lines.line(), t.column, "a box vector"));
+      if (!std::isfinite(box.back()) || std::fabs(box.back()) > 1e30)
+        throw ParseError(SourceLocation{name, lines.line(), t.column}, "box vector is not a finite number: " +
+                                                                          shorten_for_message(t.text));
+      if (box.size() > 9) break;
+    }
     if (box.size() != 3 && box.size() != 9)
       throw ParseError(SourceLocation{name, lines.line(), 1}, "box line: expected 3 or 9 numbers, got " + std::to_string(box.size()));
   }
+  if (b.atom_count() == 0) throw ParseError(SourceLocation{name, 2, 1}, "every atom has a non-finite coordinate");
   m = b.finish();
   m.title = title;
   if (box.size() >= 3) {

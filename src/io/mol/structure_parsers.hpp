@@ -2,16 +2,36 @@
 // Per-format parsers behind tessera::io::read_structure; each takes the whole (decompressed) text.
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include <glm/vec3.hpp>
+
+#include "tessera/core/status.hpp"
 #include "tessera/mol/structure/molecule.hpp"
 
 namespace tessera::io::detail {
 
-mol::Molecule parse_pdb(std::string_view text, const std::string& name);    // structure_gemmi.cpp
-mol::Molecule parse_mmcif(std::string_view text, const std::string& name);  // structure_gemmi.cpp
-mol::Molecule parse_pqr(std::string_view text, const std::string& name);    // structure_pqr.cpp
-mol::Molecule parse_gro(std::string_view text, const std::string& name);    // structure_gro.cpp
-mol::Molecule parse_psf(std::string_view text, const std::string& name);    // structure_psf.cpp
+/// What a reader does with an atom whose coordinate is NaN or infinite: an error naming the atom
+/// and its place (the default), or, with drop, leave it out and count it.
+struct NonfiniteAtoms {
+  bool drop = false;
+  std::size_t dropped_count = 0;
+  std::string first;  // "file:line: atom ..." of the first atom left out
+  /// True when the atom is kept; throws ParseError at `where` when the position is not finite and
+  /// atoms are not dropped. `atom` names it ("atom 17 CA ALA 3").
+  bool keep(const glm::vec3& position, const SourceLocation& where, const std::string& atom);
+};
+
+mol::Molecule parse_pdb(std::string_view text, const std::string& name, NonfiniteAtoms& nonfinite);    // structure_gemmi.cpp
+mol::Molecule parse_mmcif(std::string_view text, const std::string& name, NonfiniteAtoms& nonfinite);  // structure_gemmi.cpp
+mol::Molecule parse_pqr(std::string_view text, const std::string& name, NonfiniteAtoms& nonfinite);    // structure_pqr.cpp
+mol::Molecule parse_gro(std::string_view text, const std::string& name, NonfiniteAtoms& nonfinite);    // structure_gro.cpp
+mol::Molecule parse_psf(std::string_view text, const std::string& name);    // structure_psf.cpp (no coordinates)
+
+/// Bytes of the smallest line a record of this format can take, for checking a count from a
+/// header against the bytes that follow it before anything is sized by that count.
+void check_count_fits(long count, std::size_t min_line_bytes, std::size_t bytes_left, const SourceLocation& where,
+                      const char* what);
 
 /// Splits text into lines (without '\n' or '\r'), numbered from 1.
 class LineReader {
@@ -28,6 +48,7 @@ class LineReader {
     return true;
   }
   int line() const { return line_; }
+  std::size_t offset() const { return pos_ < text_.size() ? pos_ : text_.size(); }  // start of the next line
 
  private:
   std::string_view text_;

@@ -1,15 +1,18 @@
 // PQR (PDB2PQR / APBS / MDAnalysis flavour): whitespace-separated
 //   ATOM serial name resname [chain] resid x y z charge radius
+#include <cctype>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "structure_parsers.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/io/input_file.hpp"
 #include "tessera/mol/structure/molecule_builder.hpp"
 
 namespace tessera::io::detail {
 
-mol::Molecule parse_pqr(std::string_view text, const std::string& name) {
+mol::Molecule parse_pqr(std::string_view text, const std::string& name, NonfiniteAtoms& nonfinite) {
   mol::MoleculeBuilder b;
   LineReader lines(text);
   std::string_view line;
@@ -46,11 +49,21 @@ mol::Molecule parse_pqr(std::string_view text, const std::string& name) {
     a.position.z = float(parse_real(tok[7 + o].text, name, L, tok[7 + o].column, "z"));
     a.charge = float(parse_real(tok[8 + o].text, name, L, tok[8 + o].column, "charge"));
     a.radius = float(parse_real(tok[9 + o].text, name, L, tok[9 + o].column, "radius"));
-    if (!(a.radius >= 0.0f))
-      throw ParseError(SourceLocation{name, L, tok[9 + o].column}, "radius must be >= 0, got " + std::string(tok[9 + o].text));
+    if (!(a.radius >= 0.0f) || !std::isfinite(a.radius))
+      throw ParseError(SourceLocation{name, L, tok[9 + o].column},
+                       "radius must be a finite number >= 0, got " + shorten_for_message(tok[9 + o].text));
+    if (!std::isfinite(a.charge))
+      throw ParseError(SourceLocation{name, L, tok[8 + o].column},
+                       "charge must be a finite number, got " + shorten_for_message(tok[8 + o].text));
+    if (!nonfinite.keep(a.position, SourceLocation{name, L, tok[5 + o].column},
+                        "atom " + std::to_string(a.serial) + " " + shorten_for_message(a.name) + " " +
+                            shorten_for_message(a.resname) + " " + std::to_string(a.resid)))
+      continue;
     b.add_atom(a);
   }
-  if (b.atom_count() == 0) throw ParseError(SourceLocation{name, 0, 0}, "no ATOM/HETATM records found");
+  if (b.atom_count() == 0)
+    throw ParseError(SourceLocation{name, 0, 0}, nonfinite.dropped_count ? "every atom has a non-finite coordinate"
+                                                                       : "no ATOM/HETATM records found");
   mol::Molecule m = b.finish();
   m.has_file_charges = true;
   m.has_file_radii = true;

@@ -1,6 +1,7 @@
 // CHARMM/NAMD/X-PLOR PSF topology: atoms (segid, resid, resname, name, type, charge, mass) and
 // bonds. No coordinates: pair it with a trajectory (DCD). Elements come from the mass, which is
 // more reliable than CHARMM atom names and types.
+#include <cctype>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -43,6 +44,8 @@ mol::Molecule parse_psf(std::string_view text, const std::string& name) {
   while (lines.next(line))
     if ((natom = section_count(line, "!NATOM", name, lines.line())) >= 0) break;
   if (natom < 0) throw ParseError(SourceLocation{name, lines.line(), 1}, "expected a !NATOM section, got end of file");
+  // An atom line holds 8 fields: at least 16 bytes with separators and newline.
+  check_count_fits(natom, 16, text.size() - lines.offset(), SourceLocation{name, lines.line(), 1}, "!NATOM count");
   mol::MoleculeBuilder b;
   b.reserve(std::size_t(natom));
   std::vector<Token> tok;
@@ -64,6 +67,9 @@ mol::Molecule parse_psf(std::string_view text, const std::string& name) {
     a.name = std::string(tok[4].text);
     a.charge = float(parse_real(tok[6].text, name, L, tok[6].column, "charge"));
     a.mass = float(parse_real(tok[7].text, name, L, tok[7].column, "mass"));
+    if (!std::isfinite(a.charge) || !std::isfinite(a.mass))
+      throw ParseError(SourceLocation{name, L, tok[std::isfinite(a.charge) ? 7 : 6].column},
+                       "charge and mass must be finite numbers");
     int z = element_from_mass(a.mass);
     a.element = z > 0 ? z : -1;
     b.add_atom(a);
@@ -80,21 +86,32 @@ mol::Molecule parse_psf(std::string_view text, const std::string& name) {
     break;
   }
   if (nbond > 0) {
-    std::vector<long> ids;
-    ids.reserve(std::size_t(2 * nbond));
-    while (long(ids.size()) < 2 * nbond && lines.next(line)) {
-      split_tokens(line, tok);
-      for (const Token& t : tok) ids.push_back(parse_integer(t.text, name, lines.line(), t.column, "a bonded atom id"));
-    }
-    if (long(ids.size()) < 2 * nbond)
-      throw ParseError(SourceLocation{name, lines.line(), 1}, "expected " + std::to_string(nbond) + " bonds, file ends");
+    const int header_line = lines.line();
+    check_count_fits(nbond, 4, text.size() - lines.offset(), SourceLocation{name, header_line, 1}, "!NBOND count");
     m.bonds.reserve(std::size_t(nbond));
-    for (long k = 0; k < nbond; ++k) {
-      long i = ids[2 * k] - 1, j = ids[2 * k + 1] - 1;
-      if (i < 0 || j < 0 || i >= natom || j >= natom || i == j)
-        throw ParseError(SourceLocation{name, 0, 0}, "bond " + std::to_string(k + 1) + " refers to atom out of range");
-      m.bonds.push_back({std::uint32_t(std::min(i, j)), std::uint32_t(std::max(i, j))});
+    long pending = -1;  // first atom of a pair whose second is on the next token
+    while (long(m.bonds.size()) < nbond && lines.next(line)) {
+      split_tokens(line, tok);
+      for (const Token& t : tok) {
+        if (long(m.bonds.size()) >= nbond) break;
+        const long id = parse_integer(t.text, name, lines.line(), t.column, "a bonded atom id");
+        if (id < 1 || id > natom)
+          throw ParseError(SourceLocation{name, lines.line(), t.column},
+                           "bond " + std::to_string(m.bonds.size() + 1) + ": atom id " + std::to_string(id) +
+                               " is not between 1 and " + std::to_string(natom));
+        if (pending < 0) { pending = id - 1; continue; }
+        const long i = pending, j = id - 1;
+        pending = -1;
+        if (i == j)
+          throw ParseError(SourceLocation{name, lines.line(), t.column},
+                           "bond " + std::to_string(m.bonds.size() + 1) + " joins atom " + std::to_string(id) + " to itself");
+        m.bonds.push_back({std::uint32_t(std::min(i, j)), std::uint32_t(std::max(i, j))});
+      }
     }
+    if (long(m.bonds.size()) < nbond)
+      throw ParseError(SourceLocation{name, lines.line(), 1}, "expected " + std::to_string(nbond) + " bonds (!NBOND at line " +
+                                                                  std::to_string(header_line) + "), file ends after " +
+                                                                  std::to_string(m.bonds.size()));
   }
   return m;
 }

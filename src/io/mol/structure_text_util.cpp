@@ -1,10 +1,12 @@
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "structure_parsers.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/io/input_file.hpp"
 
 namespace tessera::io::detail {
 
@@ -36,7 +38,7 @@ double parse_real(std::string_view s, const std::string& file, int line, int col
   auto r = std::from_chars(t.data(), t.data() + t.size(), v);
   if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
     throw ParseError(SourceLocation{file, line, column},
-                     std::string("expected a real number for ") + what + ", got \"" + std::string(s) + "\"");
+                     std::string("expected a real number for ") + what + ", got \"" + shorten_for_message(s) + "\"");
   return v;
 }
 
@@ -47,8 +49,26 @@ long parse_integer(std::string_view s, const std::string& file, int line, int co
   auto r = std::from_chars(t.data(), t.data() + t.size(), v);
   if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
     throw ParseError(SourceLocation{file, line, column},
-                     std::string("expected an integer for ") + what + ", got \"" + std::string(s) + "\"");
+                     std::string("expected an integer for ") + what + ", got \"" + shorten_for_message(s) + "\"");
   return v;
+}
+
+bool NonfiniteAtoms::keep(const glm::vec3& p, const SourceLocation& where, const std::string& atom) {
+  if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) return true;
+  if (!drop)
+    throw ParseError(where, atom + ": coordinate is not a finite number (" + std::to_string(p.x) + ", " +
+                                std::to_string(p.y) + ", " + std::to_string(p.z) +
+                                "); --drop-nonfinite leaves such atoms out");
+  if (dropped_count++ == 0) first = where.str() + ": " + atom;
+  return false;
+}
+
+void check_count_fits(long count, std::size_t min_line_bytes, std::size_t bytes_left, const SourceLocation& where,
+                      const char* what) {
+  if (count < 0 || std::uint64_t(count) > bytes_left / min_line_bytes + 1)
+    throw ParseError(where, std::string(what) + " " + std::to_string(count) + " does not fit in the " +
+                                std::to_string(bytes_left) + " bytes that follow (at least " +
+                                std::to_string(min_line_bytes) + " per entry)");
 }
 
 }  // namespace tessera::io::detail

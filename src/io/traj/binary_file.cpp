@@ -9,16 +9,20 @@
 #include <unistd.h>
 
 #include "tessera/core/status.hpp"
+#include "tessera/io/input_file.hpp"
 
 namespace tessera::io::traj {
 
 BinaryFile::BinaryFile(const std::filesystem::path& path) : path_(path) {
-  fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // The input policy first: a FIFO or device is refused before open(), which would block on one.
+  check_input_file(path);
+  // O_NONBLOCK: should the path become a FIFO between the check and here, open still returns.
+  fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd_ < 0) throw Error(StatusCode::io_error, path.string() + ": cannot open: " + std::strerror(errno));
   struct stat st {};
   if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd_);
-    throw Error(StatusCode::io_error, path.string() + ": not a regular file");
+    throw Error(StatusCode::io_error, path.string() + ": is not a regular file");
   }
   size_ = static_cast<std::uint64_t>(st.st_size);
   mtime_ns_ = static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000LL + st.st_mtim.tv_nsec;

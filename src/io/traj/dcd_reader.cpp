@@ -1,10 +1,12 @@
 // CHARMM / NAMD / X-PLOR DCD: Fortran unformatted records (4- or 8-byte length markers, either
-// byte order). Header record "CORD" + 20 ints, title record, atom count, optional free-atom list
-// (fixed atoms: later frames hold only the free ones), then per frame an optional 6-double unit
-// cell, X, Y, Z float records and an optional 4th dimension. Frames have a fixed size, so the
-// index is arithmetic; only a short last frame is damage.
-#include <cmath>
+// byte order). Header (dcd_layout.cpp), then per frame an optional 6-double unit cell, X, Y, Z
+// float records and an optional 4th dimension. Frames have a fixed size, so the index is
+// arithmetic; opening still checks the leading record marker of every frame (one 8-byte read per
+// frame), which finds a second header where DCD files were concatenated: its frames continue the
+// trajectory when the atom count matches, else the file is damaged there.
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -12,16 +14,22 @@
 #include <type_traits>
 #include <vector>
 
+#include "io/traj/dcd_layout.hpp"
 #include "io/traj/readers.hpp"
 
 namespace tessera::io::traj {
 namespace {
 
-constexpr double kAkmaPs = 0.0488882129;  // AKMA time unit in ps (MDAnalysis: 4.888821e-14 s)
+struct Segment {
+  DcdLayout layout;
+  std::size_t first_index = 0;              // trajectory frame number of this header's frame 0
+  std::size_t frames = 0;
+  std::vector<glm::vec3> first_positions;   // fixed atoms keep their positions of the segment's frame 0
+};
 
 class DcdReader final : public mol::TrajectoryReader {
  public:
-  DcdReader(const std::filesystem::path& path) : file_(path) { read_header(); }
+  DcdReader(const std::filesystem::path& path) : file_(path) { index(); }
 
   std::size_t frame_count() const override { return frames_; }
   std::size_t atom_count() const override { return natoms_; }
@@ -29,60 +37,84 @@ class DcdReader final : public mol::TrajectoryReader {
 
   void read_frame(std::size_t i, mol::Frame& out) override {
     if (i >= frames_) throw Error(StatusCode::invalid_input, "DCD frame index out of range");
-    if (i > 0 && nfixed_ != 0 && first_positions_.empty()) {
+    auto it = std::upper_bound(segments_.begin(), segments_.end(), i,
+                               [](std::size_t v, const Segment& s) { return v < s.first_index; });
+    Segment& seg = *(it - 1);
+    const DcdLayout& L = seg.layout;
+    const std::size_t k = i - seg.first_index;
+    if (k > 0 && L.nfixed != 0 && seg.first_positions.empty()) {
       mol::Frame f0;
-      read_frame(0, f0);
+      read_frame(seg.first_index, f0);
     }
-    std::uint64_t off = i == 0 ? first_frame_ : first_frame_ + first_size_ + (i - 1) * other_size_;
-    const std::size_t bytes = std::size_t(i == 0 ? first_size_ : other_size_);
-    const unsigned char* p = file_.view(off, bytes);
-    if (!p) {
+    const std::uint64_t off = L.frame_offset(k);
+    const std::size_t bytes = std::size_t(k == 0 ? L.first_size : L.other_size);
+    const unsigned char* base = file_.view(off, bytes);
+    if (!base) {
       buf_.resize(bytes);
       if (file_.read_at(off, buf_.data(), bytes) != bytes) throw_frame_error(file_, i, off, "file ends inside the frame");
-      p = buf_.data();
+      base = buf_.data();
     }
+    const unsigned char* p = base;
     out.index = i;
-    out.step = std::int64_t(istart_) + std::int64_t(i) * nsavc_;
-    out.time_ps = (double(i) + (nsavc_ ? double(istart_) / nsavc_ : 0.0)) * dt_ps_;
+    out.step = std::int64_t(L.istart) + std::int64_t(k) * L.nsavc;
+    out.time_ps = (double(k) + (L.nsavc ? double(L.istart) / L.nsavc : 0.0)) * L.dt_ps;
     out.box = {};
-    if (has_cell_) {
+    const std::uint64_t m = std::uint64_t(L.marker);
+    if (L.has_cell) {
+      const unsigned char* q = record(L, p, 48, i, off, base);
       double uc[6];
-      p = record(p, 48, i, off);
-      for (int k = 0; k < 6; ++k) uc[k] = f64(p - 48 - marker_ + 8 * k + 0);
+      for (int c = 0; c < 6; ++c) uc[c] = f64(q + 8 * c);
       set_box(uc, out.box);
+      p = q + 48 + m;
     }
-    const std::size_t n = (i == 0 || nfixed_ == 0) ? natoms_ : free_.size();
-    if (i == 0 || nfixed_ == 0) out.positions.resize(natoms_);
-    else out.positions = first_positions_;
+    const bool full = k == 0 || L.nfixed == 0;
+    const std::size_t n = full ? natoms_ : L.free.size();
+    if (full) out.positions.resize(natoms_);
+    else out.positions = seg.first_positions;
     const unsigned char* axes[3];
     for (int axis = 0; axis < 3; ++axis) {
-      axes[axis] = record(p, 4 * n, i, off) - 4 * n - marker_;
-      p = axes[axis] + 4 * n + marker_;
+      axes[axis] = record(L, p, 4 * n, i, off, base);
+      p = axes[axis] + 4 * n + m;
     }
+    if (L.has_4d) record(L, p, 4 * n, i, off, base);
+    bool finite = true;
     if (n == natoms_) {
-      interleave(axes, n, out.positions.data());  // one pass, contiguous writes
+      finite = interleave(axes, n, out.positions.data());  // one pass, contiguous writes
     } else {
-      for (int axis = 0; axis < 3; ++axis) scatter(axes[axis], n, axis, free_.data(), out.positions.data());
+      for (int axis = 0; axis < 3; ++axis) scatter(axes[axis], n, axis, L.free.data(), out.positions.data());
     }
-    if (i == 0 && nfixed_ != 0) first_positions_ = out.positions;
+    if (!finite || n != natoms_) check_finite_positions(file_, i, off, out.positions);
+    if (k == 0 && L.nfixed != 0) seg.first_positions = out.positions;
   }
 
  private:
   // The three coordinate records (x, y, z blocks) into interleaved positions in one pass.
-  void interleave(const unsigned char* const axes[3], std::size_t n, glm::vec3* pos) const {
+  // Returns false when a value is not finite (exponent bits all set), checked on the way at the
+  // cost of a compare per vector rather than a second pass over the frame.
+  bool interleave(const unsigned char* const axes[3], std::size_t n, glm::vec3* pos) const {
     // Straight float stores (a 12-byte temporary made GCC bounce every atom through the stack),
     // and an SSE2 transpose of four atoms where the byte order is native.
     float* out = &pos[0].x;
+    std::uint32_t bad = 0;
     auto loop = [&](auto swap) {
       const unsigned char *x = axes[0], *y = axes[1], *z = axes[2];
       std::size_t a = 0;
 #if defined(__SSE2__)
       if constexpr (!decltype(swap)::value) {
         // Four atoms at a time: (x0..x3, y0..y3, z0..z3) -> x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3.
+        const __m128i exp = _mm_set1_epi32(0x7f800000);
+        __m128i nonfinite = _mm_setzero_si128();
+        auto check = [&](__m128 v) {
+          const __m128i e = _mm_and_si128(_mm_castps_si128(v), exp);
+          nonfinite = _mm_or_si128(nonfinite, _mm_cmpeq_epi32(e, exp));
+        };
         for (; a + 4 <= n; a += 4) {
           const __m128 vx = _mm_loadu_ps(reinterpret_cast<const float*>(x + 4 * a));
           const __m128 vy = _mm_loadu_ps(reinterpret_cast<const float*>(y + 4 * a));
           const __m128 vz = _mm_loadu_ps(reinterpret_cast<const float*>(z + 4 * a));
+          check(vx);
+          check(vy);
+          check(vz);
           const __m128 xy01 = _mm_unpacklo_ps(vx, vy);                        // x0 y0 x1 y1
           const __m128 xy23 = _mm_unpackhi_ps(vx, vy);                        // x2 y2 x3 y3
           const __m128 z0x1 = _mm_shuffle_ps(vz, vx, _MM_SHUFFLE(1, 1, 0, 0));   // z0 z0 x1 x1
@@ -94,6 +126,7 @@ class DcdReader final : public mol::TrajectoryReader {
           _mm_storeu_ps(d + 4, _mm_shuffle_ps(y1z1, xy23, _MM_SHUFFLE(1, 0, 2, 0)));
           _mm_storeu_ps(d + 8, _mm_shuffle_ps(z2x3, y3z3, _MM_SHUFFLE(2, 1, 2, 0)));
         }
+        bad |= std::uint32_t(_mm_movemask_epi8(nonfinite));
       }
 #endif
       for (; a < n; ++a) {
@@ -106,6 +139,8 @@ class DcdReader final : public mol::TrajectoryReader {
           vy = __builtin_bswap32(vy);
           vz = __builtin_bswap32(vz);
         }
+        bad |= std::uint32_t((vx & 0x7f800000u) == 0x7f800000u) | std::uint32_t((vy & 0x7f800000u) == 0x7f800000u) |
+               std::uint32_t((vz & 0x7f800000u) == 0x7f800000u);
         out[3 * a] = std::bit_cast<float>(vx);
         out[3 * a + 1] = std::bit_cast<float>(vy);
         out[3 * a + 2] = std::bit_cast<float>(vz);
@@ -113,6 +148,7 @@ class DcdReader final : public mol::TrajectoryReader {
     };
     if (swap_) loop(std::true_type{});
     else loop(std::false_type{});
+    return bad == 0;
   }
 
   // One coordinate record into one axis of the positions; byte order fixed per loop so the
@@ -135,30 +171,20 @@ class DcdReader final : public mol::TrajectoryReader {
   }
 
   // Checks the record at p (leading marker, payload of `len` bytes, trailing marker) and returns
-  // the pointer past it.
-  const unsigned char* record(const unsigned char* p, std::size_t len, std::size_t frame, std::uint64_t off) {
-    if (marker(p) != len || marker(p + marker_ + len) != len)
-      throw_frame_error(file_, frame, off + std::uint64_t(p - buf_.data()), "record length marker mismatch (corrupt DCD)");
-    return p + 2 * marker_ + len;
+  // its payload; errors name the byte offset of the marker in the file.
+  const unsigned char* record(const DcdLayout& L, const unsigned char* p, std::size_t len, std::size_t frame,
+                              std::uint64_t off, const unsigned char* base) const {
+    const std::uint64_t at = off + std::uint64_t(p - base);
+    const std::uint64_t lead = dcd_marker(L, p);
+    if (lead != len)
+      throw_frame_error(file_, frame, at, "record length marker is " + std::to_string(lead) + ", expected " +
+                                              std::to_string(len) + " (corrupt DCD)");
+    if (dcd_marker(L, p + L.marker + len) != len)
+      throw_frame_error(file_, frame, at + std::uint64_t(L.marker) + len,
+                        "trailing record marker does not match the leading one (corrupt DCD)");
+    return p + L.marker;
   }
 
-  std::uint64_t marker(const unsigned char* p) const {
-    if (marker_ == 4) return std::uint32_t(i32(p));
-    std::uint64_t v;
-    std::memcpy(&v, p, 8);
-    return swap_ ? __builtin_bswap64(v) : v;
-  }
-  std::int32_t i32(const unsigned char* p) const {
-    std::uint32_t v;
-    std::memcpy(&v, p, 4);
-    return std::int32_t(swap_ ? __builtin_bswap32(v) : v);
-  }
-  float f32(const unsigned char* p) const {
-    std::uint32_t v = std::uint32_t(i32(p));
-    float f;
-    std::memcpy(&f, &v, 4);
-    return f;
-  }
   double f64(const unsigned char* p) const {
     std::uint64_t v;
     std::memcpy(&v, p, 8);
@@ -192,106 +218,85 @@ class DcdReader final : public mol::TrajectoryReader {
     }
   }
 
-  void read_header() {
-    unsigned char h[16];
-    if (file_.read_at(0, h, 16) != 16) throw ParseError(SourceLocation{file_.path().string()}, "too short for a DCD file");
-    if (std::memcmp(h + 4, "CORD", 4) == 0) marker_ = 4;
-    else if (std::memcmp(h + 8, "CORD", 4) == 0) marker_ = 8;
-    else throw ParseError(SourceLocation{file_.path().string()}, "no \"CORD\" signature: not a DCD file");
-    swap_ = false;
-    if (marker(h) != 84) {
-      swap_ = true;
-      if (marker(h) != 84) throw ParseError(SourceLocation{file_.path().string()}, "first record is not 84 bytes long");
-    }
-    // Header, title and atom-count records, then the free-atom list when atoms are fixed.
-    std::vector<unsigned char> head(std::size_t(std::min<std::uint64_t>(file_.size(), 1 << 20)));
-    head.resize(file_.read_at(0, head.data(), head.size()));
-    auto need = [&](std::uint64_t end) {
-      if (end > head.size()) {
-        if (end > file_.size()) throw ParseError(SourceLocation{file_.path().string()}, "file ends inside the DCD header");
-        std::size_t old = head.size();
-        head.resize(std::size_t(end));
-        file_.read_exact(old, head.data() + old, head.size() - old, "DCD header");
+  // Frames of each header in turn; a header found where a frame should start opens the next
+  // segment. Stops, with damage_ set, at the first frame whose marker is wrong or that is cut.
+  void index() {
+    segments_.push_back({read_dcd_header(file_, 0), 0, 0, {}});
+    natoms_ = segments_[0].layout.natoms;
+    swap_ = segments_[0].layout.swap;
+    for (;;) {
+      Segment& s = segments_.back();
+      const DcdLayout& L = s.layout;
+      std::uint64_t off = L.first_frame;
+      std::size_t k = 0;
+      bool header = false;
+      while (off < file_.size() && !damage_.damaged) {
+        const std::size_t frame = s.first_index + k;
+        const std::uint64_t bytes = k == 0 ? L.first_size : L.other_size;
+        unsigned char h[8];
+        const std::size_t have = file_.read_at(off, h, std::size_t(L.marker));
+        const std::uint64_t want = L.first_record_length(k);
+        if (have == std::size_t(L.marker) && dcd_marker(L, h) == want) {
+          if (off + bytes > file_.size()) {
+            damage(frame, off, "file ends inside the frame (truncated, " + std::to_string(file_.size() - off) +
+                                   " of " + std::to_string(bytes) + " bytes)");
+            break;
+          }
+          ++k;
+          off += bytes;
+          continue;
+        }
+        if (dcd_header_starts_at(file_, off)) {
+          header = true;
+          break;
+        }
+        if (have < std::size_t(L.marker)) damage(frame, off, "file ends inside the frame (truncated)");
+        else
+          damage(frame, off, "record length marker is " + std::to_string(dcd_marker(L, h)) + ", expected " +
+                                 std::to_string(want) + " (corrupt DCD)");
       }
-    };
-    auto rec = [&](std::uint64_t at, std::uint64_t& len) -> std::uint64_t {  // returns payload offset
-      need(at + marker_);
-      len = marker(head.data() + at);
-      need(at + 2 * marker_ + len);
-      if (marker(head.data() + at + marker_ + len) != len)
-        throw ParseError(SourceLocation{file_.path().string()},
-                         "byte " + std::to_string(at) + ": DCD header record markers disagree");
-      return at + marker_;
-    };
-    std::uint64_t len = 0;
-    std::uint64_t p = rec(0, len);
-    const unsigned char* c = head.data() + p;
-    const bool charmm = i32(c + 80) != 0;
-    istart_ = i32(c + 8);
-    nsavc_ = i32(c + 12);
-    nfixed_ = i32(c + 36);
-    double delta = charmm ? double(f32(c + 40)) : f64(c + 40);
-    has_cell_ = charmm && i32(c + 44) != 0;
-    has_4d_ = charmm && i32(c + 48) == 1;
-    dt_ps_ = delta * nsavc_ * kAkmaPs;
-    std::uint64_t at = p + len + marker_;
-    rec(at, len);  // title
-    at += 2 * marker_ + len;
-    p = rec(at, len);
-    if (len != 4) throw ParseError(SourceLocation{file_.path().string()}, "atom-count record is not 4 bytes");
-    std::int32_t n = i32(head.data() + p);
-    if (n <= 0) throw ParseError(SourceLocation{file_.path().string()}, "atom count " + std::to_string(n));
-    natoms_ = std::size_t(n);
-    at = p + len + marker_;
-    if (nfixed_ < 0 || (nfixed_ > 0 && std::size_t(nfixed_) >= natoms_))
-      throw ParseError(SourceLocation{file_.path().string()}, "fixed atom count " + std::to_string(nfixed_));
-    if (nfixed_ > 0) {
-      p = rec(at, len);
-      const std::size_t nfree = natoms_ - std::size_t(nfixed_);
-      if (len != 4 * nfree) throw ParseError(SourceLocation{file_.path().string()}, "free-atom list has the wrong length");
-      free_.resize(nfree);
-      for (std::size_t k = 0; k < nfree; ++k) {
-        std::int32_t idx = i32(head.data() + p + 4 * k);
-        if (idx < 1 || std::size_t(idx) > natoms_)
-          throw ParseError(SourceLocation{file_.path().string()}, "free-atom index " + std::to_string(idx) + " out of range");
-        free_[k] = std::size_t(idx - 1);
+      s.frames = k;
+      frames_ = s.first_index + k;
+      if (!header) break;
+      // A second header: files concatenated with cat. Its frames continue the trajectory when it
+      // describes the same atoms in the same encoding.
+      DcdLayout next;
+      try {
+        next = read_dcd_header(file_, off);
+      } catch (const ParseError& e) {
+        damage(frames_, off, std::string("a second DCD header (concatenated files?) cannot be read: ") + e.what());
+        break;
       }
-      at = p + len + marker_;
+      if (next.natoms != natoms_) {
+        damage(frames_, off, "a second DCD header (concatenated files) for " + std::to_string(next.natoms) +
+                                 " atoms, not " + std::to_string(natoms_));
+        break;
+      }
+      if (next.swap != swap_ || next.marker != L.marker) {
+        damage(frames_, off, "a second DCD header (concatenated files) in another byte order or marker width");
+        break;
+      }
+      segments_.push_back({std::move(next), frames_, 0, {}});
     }
-    first_frame_ = at;
-    const std::uint64_t cell = has_cell_ ? 48 + 2 * marker_ : 0;
-    const std::uint64_t dims = 3 + (has_4d_ ? 1 : 0);
-    first_size_ = cell + dims * (4 * natoms_ + 2 * marker_);
-    other_size_ = nfixed_ ? cell + dims * (4 * free_.size() + 2 * marker_) : first_size_;
-    const std::uint64_t body = file_.size() - first_frame_;
-    if (body < first_size_) {
-      damage_.damaged = file_.size() > first_frame_;
-      frames_ = 0;
-      throw ParseError(SourceLocation{file_.path().string()}, "byte " + std::to_string(first_frame_) +
-                                                                  ": file ends inside frame 0 (no complete frame)");
-    }
-    frames_ = 1 + std::size_t((body - first_size_) / other_size_);
-    const std::uint64_t tail = (body - first_size_) % other_size_;
-    if (tail != 0) {
-      FrameIndex tmp;
-      mark_damage(tmp, file_, frames_, first_frame_ + first_size_ + (frames_ - 1) * other_size_,
-                  "file ends inside the frame (truncated, " + std::to_string(tail) + " of " +
-                      std::to_string(other_size_) + " bytes)");
-      damage_ = tmp.damage;
-    }
+    if (frames_ == 0)
+      throw ParseError(SourceLocation{file_.path().string()},
+                       damage_.damaged ? damage_.message.substr(damage_.message.find(": ") + 2)
+                                       : "byte " + std::to_string(segments_[0].layout.first_frame) +
+                                             ": no complete frame after the header");
+    if (segments_.size() > 1 && segments_.back().frames == 0 && !damage_.damaged) segments_.pop_back();
+  }
+
+  void damage(std::size_t frame, std::uint64_t off, const std::string& what) {
+    FrameIndex tmp;
+    mark_damage(tmp, file_, frame, off, what);
+    damage_ = tmp.damage;
   }
 
   BinaryFile file_;
-  int marker_ = 4;
   bool swap_ = false;
-  bool has_cell_ = false, has_4d_ = false;
-  std::int32_t istart_ = 0, nsavc_ = 1, nfixed_ = 0;
-  double dt_ps_ = 0;
   std::size_t natoms_ = 0, frames_ = 0;
-  std::vector<std::size_t> free_;
-  std::uint64_t first_frame_ = 0, first_size_ = 0, other_size_ = 0;
+  std::vector<Segment> segments_;
   std::vector<unsigned char> buf_;
-  std::vector<glm::vec3> first_positions_;  // fixed atoms keep their frame-0 positions
 };
 
 }  // namespace

@@ -83,6 +83,8 @@ class GroFramesReader final : public mol::TrajectoryReader {
       throw_frame_error(file_, i, off + std::uint64_t(boxl.data() - text_.data()), "box line needs 3 or 9 numbers");
     out.box = mol::Box::from_vectors(glm::vec3(b[0], b[3], b[4]) * 10.0f, glm::vec3(b[5], b[1], b[6]) * 10.0f,
                                      glm::vec3(b[7], b[8], b[2]) * 10.0f);
+    check_finite_box(file_, i, off, out.box);
+    check_finite_positions(file_, i, off, out.positions);
   }
 
  private:

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 #include "io/traj/readers.hpp"
 #include "tessera/core/status.hpp"
@@ -52,6 +53,28 @@ bool accept_scanned_frame(FrameIndex& index, const BinaryFile& file, std::uint64
 void throw_frame_error(const BinaryFile& file, std::size_t frame, std::uint64_t offset, const std::string& what) {
   throw ParseError(SourceLocation{file.path().string()},
                    "frame " + std::to_string(frame) + " at byte " + std::to_string(offset) + ": " + what);
+}
+
+void check_finite_positions(const BinaryFile& file, std::size_t frame, std::uint64_t offset,
+                            const std::vector<glm::vec3>& positions) {
+  const float* v = &positions.data()->x;
+  const std::size_t n = 3 * positions.size();
+  bool bad = false;
+  for (std::size_t k = 0; k < n; ++k) bad |= !std::isfinite(v[k]);
+  if (!bad) return;
+  for (std::size_t a = 0; a < positions.size(); ++a)
+    for (int c = 0; c < 3; ++c)
+      if (!std::isfinite(positions[a][c]))
+        throw_frame_error(file, frame, offset,
+                          "atom " + std::to_string(a + 1) + " has a non-finite " + "xyz"[c] + " coordinate (" +
+                              (std::isnan(positions[a][c]) ? "nan" : "inf") + ")");
+}
+
+void check_finite_box(const BinaryFile& file, std::size_t frame, std::uint64_t offset, const mol::Box& box) {
+  if (!box.present) return;
+  for (int c = 0; c < 3; ++c)
+    if (!std::isfinite(box.lengths[c]) || !std::isfinite(box.angles_deg[c]))
+      throw_frame_error(file, frame, offset, "the unit cell has a non-finite length or angle");
 }
 
 }  // namespace traj

@@ -86,6 +86,8 @@ class PdbFramesReader final : public mol::TrajectoryReader {
       line_start += nl + 1;
     }
     if (a != atom_count()) throw_frame_error(file_, i, off, "fewer atoms than frame 0");
+    check_finite_box(file_, i, off, out.box);
+    check_finite_positions(file_, i, off, out.positions);
   }
 
  private:

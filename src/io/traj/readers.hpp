@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "io/traj/binary_file.hpp"
 #include "io/traj/frame_index.hpp"
@@ -34,5 +35,12 @@ bool accept_scanned_frame(FrameIndex& index, const BinaryFile& file, std::uint64
 /// "file: frame N at byte B: what" as a ParseError, for errors found when decoding a frame.
 [[noreturn]] void throw_frame_error(const BinaryFile& file, std::size_t frame, std::uint64_t offset,
                                     const std::string& what);
+
+/// Throws the frame error "atom N (1-based) has a non-finite coordinate" when a position is NaN or
+/// infinite, so no analysis ever averages one in (an RMSD of "null").
+void check_finite_positions(const BinaryFile& file, std::size_t frame, std::uint64_t offset,
+                            const std::vector<glm::vec3>& positions);
+/// The same for the cell of a frame.
+void check_finite_box(const BinaryFile& file, std::size_t frame, std::uint64_t offset, const mol::Box& box);
 
 }  // namespace tessera::io::traj

@@ -93,6 +93,8 @@ class TrrReader final : public mol::TrajectoryReader {
     if (!t.x_size) throw_frame_error(file_, i, off, "frame has no positions (velocities/forces only)");
     for (std::size_t a = 0; a < atom_count(); ++a)
       for (int c = 0; c < 3; ++c) out.positions[a][c] = real(p + w * (3 * a + c)) * 10.0f;
+    check_finite_box(file_, i, off, out.box);
+    check_finite_positions(file_, i, off, out.positions);
   }
 
  private:

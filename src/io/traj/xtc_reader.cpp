@@ -1,7 +1,10 @@
 // GROMACS XTC: per frame a big-endian header (magic 1995, natoms, step, time, box in nm) and the
 // compressed coordinates. The index scan reads only the 92-byte header of each frame and jumps by
 // the compressed byte count, so it touches a few KB of a GB file.
+#include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "io/traj/readers.hpp"
@@ -35,6 +38,9 @@ FrameLayout frame_layout(const unsigned char* h, std::size_t have, std::int32_t&
                             : std::uint64_t(std::uint32_t(load_be_i32(h + 88)));
   if (magic == kMagic && load_be_i32(h + 88) < 0) { l.error = "negative compressed size"; return l; }
   l.bytes = need + ((count + 3) & ~std::uint64_t(3));
+  // The densest run encoding still spends more than a bit per atom; a larger count is a header
+  // that lies, and must not size a buffer.
+  if (std::uint64_t(natoms) > 8 * count + 64) { l.error = "atom count is too large for the compressed size"; return l; }
   return l;
 }
 
@@ -72,8 +78,10 @@ class XtcReader final : public mol::TrajectoryReader {
     out.box = mol::Box::from_vectors(v[0], v[1], v[2]);
     out.positions.resize(std::size_t(natoms));
     float* xyz = &out.positions[0].x;
+    check_finite_box(file_, i, off, out.box);
     if (natoms <= 9) {
       for (int k = 0; k < 3 * natoms; ++k) xyz[k] = load_be_f32(h + 56 + 4 * k) * 10.0f;
+      check_finite_positions(file_, i, off, out.positions);
       return;
     }
     XtcCompressedHeader ch;
@@ -83,7 +91,12 @@ class XtcReader final : public mol::TrajectoryReader {
       ch.maxint[k] = load_be_i32(h + 72 + 4 * k);
     }
     ch.smallidx = load_be_i32(h + 84);
-    if (!(ch.precision > 0)) throw_frame_error(file_, i, off, "precision is not positive");
+    if (!(ch.precision > 0) || !std::isfinite(ch.precision))
+    {
+      char v[32];
+      std::snprintf(v, sizeof v, "%g", double(ch.precision));
+      throw_frame_error(file_, i, off, std::string("precision ") + v + " is not a positive number");
+    }
     const std::size_t data_at = load_be_i32(h) == kMagicLarge ? 96 : 92;
     const std::size_t count = std::size_t(l.bytes - data_at);
     // Same arithmetic as xdrfile (int * (1/precision)) so values round alike, then nm -> Å.
@@ -91,6 +104,7 @@ class XtcReader final : public mol::TrajectoryReader {
     if (const char* err = decode_xtc_coords(ch, h + data_at, count, std::size_t(natoms), inv, xyz))
       throw_frame_error(file_, i, off, err);
     for (int k = 0; k < 3 * natoms; ++k) xyz[k] *= 10.0f;
+    check_finite_positions(file_, i, off, out.positions);
   }
 
  private:

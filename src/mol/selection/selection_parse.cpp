@@ -1,6 +1,8 @@
 // Recursive-descent parser for the selection language; precedence: not > and > or.
 #include <cctype>
 #include <charconv>
+#include <cmath>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,35 @@ struct Token {
   throw ParseError(SourceLocation{"selection", 1, column}, what);
 }
 
+// A token quoted in an error: at most 40 characters (UTF-8 aware), control bytes as '?'. The same
+// rule as io::shorten_for_message, which mol cannot reach (mol does not depend on io).
+std::string shorten(std::string_view v, std::size_t max_chars = 40) {
+  std::string out;
+  std::size_t chars = 0, i = 0;
+  for (; i < v.size() && chars < max_chars; ++chars) {
+    const unsigned char c = static_cast<unsigned char>(v[i]);
+    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 1;
+    if (i + len > v.size()) len = 1;
+    if (len == 1) out += (c < 0x20 || c == 0x7f || c >= 0x80) ? '?' : char(c);
+    else out.append(v.substr(i, len));
+    i += len;
+  }
+  if (i < v.size()) out += "... (" + std::to_string(v.size()) + " bytes)";
+  return out;
+}
+
+// 1-based column of byte i counted in characters: UTF-8 continuation bytes do not start one.
+int column_of(const std::string& s, std::size_t i) {
+  int col = 1;
+  for (std::size_t k = 0; k < i && k < s.size(); ++k) col += (static_cast<unsigned char>(s[k]) & 0xC0) != 0x80;
+  return col;
+}
+
+bool word_char(char c) {
+  return !std::isspace(static_cast<unsigned char>(c)) && c != '(' && c != ')' && c != '<' && c != '>' && c != '=' &&
+         c != '!' && c != '&' && c != '|';
+}
+
 std::vector<Token> tokenize(const std::string& s) {
   std::vector<Token> out;
   std::size_t i = 0;
@@ -30,15 +61,25 @@ std::vector<Token> tokenize(const std::string& s) {
     const char c = s[i];
     if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
     Token t;
-    t.column = int(i) + 1;
+    t.column = column_of(s, i);
     if (c == '(') { t.kind = Tok::lparen; t.text = "("; ++i; }
     else if (c == ')') { t.kind = Tok::rparen; t.text = ")"; ++i; }
-    else if (c == '<' || c == '>' || c == '=' || c == '!') {
+    else if ((c == '&' || c == '|') && i + 1 < s.size() && s[i + 1] == c) {
+      // VMD's C-style operators read as the words.
+      t.kind = Tok::word;
+      t.text = c == '&' ? "and" : "or";
+      i += 2;
+    } else if (c == '&' || c == '|') {
+      fail(t.column, std::string("expected \"") + c + c + "\" (or \"" + (c == '&' ? "and" : "or") + "\"), got \"" + c + "\"");
+    } else if (c == '!' && !(i + 1 < s.size() && s[i + 1] == '=')) {
+      t.kind = Tok::word;
+      t.text = "not";
+      ++i;
+    } else if (c == '<' || c == '>' || c == '=' || c == '!') {
       t.kind = Tok::cmp;
       const std::size_t len = (i + 1 < s.size() && s[i + 1] == '=') ? 2 : 1;
       t.text = s.substr(i, len);
       i += len;
-      if (t.text == "!" ) fail(t.column, "expected \"!=\", got \"!\"");
       if (t.text == "=") t.text = "==";
     } else if (c == '"' || c == '\'') {
       std::size_t j = s.find(c, i + 1);
@@ -48,9 +89,7 @@ std::vector<Token> tokenize(const std::string& s) {
       i = j + 1;
     } else {
       std::size_t j = i;
-      while (j < s.size() && !std::isspace(static_cast<unsigned char>(s[j])) && s[j] != '(' && s[j] != ')' &&
-             s[j] != '<' && s[j] != '>' && s[j] != '=' && s[j] != '!')
-        ++j;
+      while (j < s.size() && word_char(s[j])) ++j;
       t.text = s.substr(i, j - i);
       double v = 0;
       auto r = std::from_chars(t.text.data(), t.text.data() + t.text.size(), v);
@@ -61,7 +100,7 @@ std::vector<Token> tokenize(const std::string& s) {
     out.push_back(std::move(t));
   }
   Token e;
-  e.column = int(s.size()) + 1;
+  e.column = column_of(s, s.size());
   out.push_back(e);
   return out;
 }
@@ -107,9 +146,20 @@ Compare compare_of(const std::string& t) {
   return Compare::eq;
 }
 
+// Words of the language: never taken as a value of a field ("name CA resid 5" is not three
+// names; quote one to match an atom of that name).
+bool reserved(const std::string& w) {
+  Keyword k;
+  StringField sf;
+  NumberField nf;
+  return w == "and" || w == "or" || w == "not" || w == "of" || w == "as" || w == "within" || w == "same" ||
+         w == "all" || w == "everything" || w == "none" || w == "nothing" || keyword_of(w, k) ||
+         string_field_of(w, sf) || number_field_of(w, nf);
+}
+
 bool ends_values(const Token& t) {
   return t.kind == Tok::end || t.kind == Tok::rparen || t.kind == Tok::lparen || t.kind == Tok::cmp ||
-         (t.kind == Tok::word && (t.text == "and" || t.text == "or" || t.text == "of" || t.text == "as" || t.text == "not"));
+         (t.kind == Tok::word && reserved(t.text));
 }
 
 class Parser {
@@ -119,7 +169,12 @@ class Parser {
   std::unique_ptr<SelectionNode> parse() {
     if (peek().kind == Tok::end) fail(peek().column, "empty selection: expected a keyword, field or \"(\"");
     auto n = parse_or();
-    if (peek().kind != Tok::end) fail(peek().column, "expected \"and\", \"or\" or end of selection, got \"" + peek().text + "\"");
+    if (peek().kind != Tok::end) {
+      if (peek().kind == Tok::word && reserved(peek().text))
+        fail(peek().column, "expected \"and\" or \"or\" before \"" + peek().text +
+                                "\" (a keyword; quote it to use it as a value)");
+      fail(peek().column, "expected \"and\", \"or\" or end of selection, got " + describe(peek()));
+    }
     return n;
   }
 
@@ -131,7 +186,13 @@ class Parser {
     if (!word(w)) fail(peek().column, std::string("expected \"") + w + "\" after \"" + after + "\", got " + describe(peek()));
     take();
   }
-  static std::string describe(const Token& t) { return t.kind == Tok::end ? "end of selection" : "\"" + t.text + "\""; }
+  static std::string describe(const Token& t) {
+    if (t.kind == Tok::end) return "end of selection";
+    std::string out = "\"";
+    out += shorten(t.text);
+    out += "\"";
+    return out;
+  }
 
   static std::unique_ptr<SelectionNode> binary(NodeKind k, std::unique_ptr<SelectionNode> a, std::unique_ptr<SelectionNode> b) {
     auto n = std::make_unique<SelectionNode>();
@@ -183,8 +244,10 @@ class Parser {
     if (keyword_of(w, n->keyword)) { n->kind = NodeKind::keyword; return n; }
     if (w == "within") {
       if (peek().kind != Tok::number) fail(peek().column, "expected a distance in Å after \"within\", got " + describe(peek()));
+      const int dcol = peek().column;
       n->distance = take().number;
-      if (n->distance < 0) fail(col, "\"within\" distance must be >= 0");
+      if (!(n->distance >= 0) || !(n->distance <= kMaxDistance))
+        fail(dcol, "\"within\" distance must be between 0 and 1e6 Å, got " + describe(toks_[pos_ - 1]));
       expect_word("of", "within D");
       n->kind = NodeKind::within;
       n->a = parse_not();
@@ -236,10 +299,11 @@ class Parser {
       if (n->tests.empty()) fail(peek().column, "expected a number or comparison after \"" + w + "\", got " + describe(peek()));
       return n;
     }
-    fail(col, "unknown keyword or field \"" + w + "\"");
+    fail(col, "unknown keyword or field \"" + shorten(w) + "\"");
   }
 
   static constexpr int kMaxDepth = 256;
+  static constexpr double kMaxDistance = 1e6;  // Å; a float grid radius stays exact enough below it
   std::vector<Token> toks_;
   std::size_t pos_ = 0;
   int depth_ = 0;
