@@ -1,5 +1,6 @@
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -55,10 +56,11 @@ long parse_integer(std::string_view s, const std::string& file, int line, int co
 
 bool NonfiniteAtoms::keep(const glm::vec3& p, const SourceLocation& where, const std::string& atom) {
   if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) return true;
-  if (!drop)
-    throw ParseError(where, atom + ": coordinate is not a finite number (" + std::to_string(p.x) + ", " +
-                                std::to_string(p.y) + ", " + std::to_string(p.z) +
-                                "); --drop-nonfinite leaves such atoms out");
+  if (!drop) {
+    char v[96];
+    std::snprintf(v, sizeof v, "(%g, %g, %g)", double(p.x), double(p.y), double(p.z));
+    throw ParseError(where, atom + ": coordinate " + v + " is not finite; --drop-nonfinite leaves such atoms out");
+  }
   if (dropped_count++ == 0) first = where.str() + ": " + atom;
   return false;
 }
