@@ -15,7 +15,8 @@ class GroFramesReader final : public mol::TrajectoryReader {
   GroFramesReader(const std::filesystem::path& path, const TrajectoryOpenOptions& opt) : file_(path) {
     index_ = load_or_build_index(file_, opt, "gro", [this] { return scan(); });
     if (index_.frame_count() == 0)
-      throw ParseError(SourceLocation{path.string()}, index_.damage.damaged ? index_.damage.message : "no frames in GRO file");
+      throw ParseError(SourceLocation{path.string()}, index_.damage.damaged ? index_.damage.message
+                                             : "byte " + std::to_string(file_.size()) + ": no frame before the end of the file");
     damage_ = index_.damage;
   }
   std::size_t frame_count() const override { return index_.frame_count(); }

@@ -35,7 +35,8 @@ class PdbFramesReader final : public mol::TrajectoryReader {
   PdbFramesReader(const std::filesystem::path& path, const TrajectoryOpenOptions& opt) : file_(path) {
     index_ = load_or_build_index(file_, opt, "pdb", [this] { return scan(); });
     if (index_.frame_count() == 0)
-      throw ParseError(SourceLocation{path.string()}, index_.damage.damaged ? index_.damage.message : "no ATOM/HETATM records");
+      throw ParseError(SourceLocation{path.string()}, index_.damage.damaged ? index_.damage.message
+                                                              : "byte " + std::to_string(file_.size()) + ": no ATOM/HETATM records before the end of the file");
     damage_ = index_.damage;
     // The cell before the first frame applies to frames that carry none.
     if (index_.offsets[0] > 0) {

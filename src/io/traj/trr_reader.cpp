@@ -60,7 +60,7 @@ class TrrReader final : public mol::TrajectoryReader {
   TrrReader(const std::filesystem::path& path, const TrajectoryOpenOptions& opt) : file_(path) {
     index_ = load_or_build_index(file_, opt, "trr", [this] { return scan(); });
     if (index_.frame_count() == 0)
-      throw ParseError(SourceLocation{path.string()}, index_.damage.damaged ? index_.damage.message : "no frames in TRR file");
+      throw ParseError(SourceLocation{path.string()}, index_.damage.damaged ? index_.damage.message : "byte 0: no frames (the file is empty)");
     damage_ = index_.damage;
   }
   std::size_t frame_count() const override { return index_.frame_count(); }

@@ -50,7 +50,7 @@ class XtcReader final : public mol::TrajectoryReader {
     index_ = load_or_build_index(file_, opt, "xtc", [this] { return scan(); });
     if (index_.frame_count() == 0)
       throw ParseError(SourceLocation{path.string()},
-                       index_.damage.damaged ? index_.damage.message : "no frames in XTC file");
+                       index_.damage.damaged ? index_.damage.message : "byte 0: no frames (the file is empty)");
     damage_ = index_.damage;
   }
 

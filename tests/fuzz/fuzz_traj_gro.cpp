@@ -1,0 +1,7 @@
+// libFuzzer target: the GRO trajectory reader (open, check every frame, read the readable ones).
+#include "fuzz_mol_common.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  tessera::fuzz::trajectory(data, size, ".gro");
+  return 0;
+}
