@@ -9,6 +9,7 @@
 #include "tessera/core/parallel.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/io/fe/quality_json.hpp"
+#include "tessera/io/params_json.hpp"
 
 namespace tessera::app {
 
@@ -316,69 +317,23 @@ void MeshDocument::clear_selection() {
   dirty_ = true;
 }
 
-namespace {
-json rgba_json(Rgba c) { return json::array({red(c), green(c), blue(c), alpha(c)}); }
-Rgba json_rgba(const json& j, Rgba fallback) {
-  if (!j.is_array() || j.size() < 3) return fallback;
-  return pack_rgba(j[0].get<std::uint8_t>(), j[1].get<std::uint8_t>(), j[2].get<std::uint8_t>(),
-                   j.size() > 3 ? j[3].get<std::uint8_t>() : 255);
-}
-}  // namespace
-
-const char* to_string(MeshColorBy c) {
-  return c == MeshColorBy::part ? "part" : c == MeshColorBy::metric ? "metric" : "uniform";
-}
-
 json MeshDocument::settings() const {
-  return {{"shading", rep_.smooth ? "smooth" : "flat"},
-          {"edges", rep_.show_edges},
-          {"color_by", to_string(rep_.color_by)},
-          {"color", rgba_json(rep_.color)},
-          {"edge_color", rgba_json(rep_.edge_color)},
-          {"edge_width_px", rep_.edge_width_px},
-          {"hidden_parts", rep_.hidden_parts},
-          {"isolated_parts", rep_.isolated_parts},
-          {"metric", fe::metric_name(rep_.metric)},
-          {"range", rep_.range_lo && rep_.range_hi ? json{*rep_.range_lo, *rep_.range_hi} : json(nullptr)},
-          {"highlight_failing", rep_.highlight_failing},
-          {"warp_diagonals", rep_.warp_diagonals},
-          {"boundary_edges", rep_.boundary_edges},
-          {"nonmanifold_edges", rep_.nonmanifold_edges},
-          {"quality_profile", fe::to_json(rep_.profile)}};
+  json s = io::write_fields(mesh_representation_fields, rep_);
+  s["quality_profile"] = fe::to_json(rep_.profile);
+  return s;
 }
 
 void MeshDocument::apply_settings(const json& s) {
   if (!s.is_object()) return;
-  std::string shading = s.value("shading", rep_.smooth ? "smooth" : "flat");
-  if (shading != "flat" && shading != "smooth")
-    throw Error(StatusCode::invalid_input, "session: mesh \"shading\" must be \"flat\" or \"smooth\", got \"" + shading + "\"");
-  rep_.smooth = shading == "smooth";
-  rep_.show_edges = s.value("edges", rep_.show_edges);
-  std::string by = s.value("color_by", std::string(to_string(rep_.color_by)));
-  if (by == "part") rep_.color_by = MeshColorBy::part;
-  else if (by == "uniform") rep_.color_by = MeshColorBy::uniform;
-  else if (by == "metric") rep_.color_by = MeshColorBy::metric;
-  else throw Error(StatusCode::invalid_input, "session: mesh \"color_by\" must be part, uniform or metric, got \"" + by + "\"");
-  if (s.contains("metric")) {
-    auto m = fe::metric_from_name(s["metric"].get<std::string>());
-    if (!m) throw Error(StatusCode::invalid_input, "session: unknown quality metric \"" + s["metric"].get<std::string>() + "\"");
-    rep_.metric = *m;
+  MeshRepresentation rep = rep_;
+  io::read_fields(mesh_representation_fields, s, rep, "session: mesh");
+  if (auto r = s.find("range"); r != s.end() && r->is_array() && r->size() == 2) {  // sessions before range_lo/range_hi
+    rep.range_lo = (*r)[0].get<double>();
+    rep.range_hi = (*r)[1].get<double>();
   }
-  if (s.contains("range") && s["range"].is_array() && s["range"].size() == 2) {
-    rep_.range_lo = s["range"][0].get<double>();
-    rep_.range_hi = s["range"][1].get<double>();
-  }
-  rep_.highlight_failing = s.value("highlight_failing", rep_.highlight_failing);
-  rep_.warp_diagonals = s.value("warp_diagonals", rep_.warp_diagonals);
-  rep_.boundary_edges = s.value("boundary_edges", rep_.boundary_edges);
-  rep_.nonmanifold_edges = s.value("nonmanifold_edges", rep_.nonmanifold_edges);
-  if (s.contains("isolated_parts")) rep_.isolated_parts = s["isolated_parts"].get<std::vector<std::int64_t>>();
-  if (s.contains("quality_profile")) rep_.profile = fe::quality_profile_from_json(s["quality_profile"], "session quality_profile");
+  if (s.contains("quality_profile")) rep.profile = fe::quality_profile_from_json(s["quality_profile"], "session quality_profile");
+  rep_ = std::move(rep);
   analysis_.reset();
-  if (s.contains("color")) rep_.color = json_rgba(s["color"], rep_.color);
-  if (s.contains("edge_color")) rep_.edge_color = json_rgba(s["edge_color"], rep_.edge_color);
-  rep_.edge_width_px = s.value("edge_width_px", rep_.edge_width_px);
-  if (s.contains("hidden_parts")) rep_.hidden_parts = s["hidden_parts"].get<std::vector<std::int64_t>>();
   dirty_ = true;
 }
 

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "tessera/core/status.hpp"
+#include "tessera/io/params_json.hpp"
 #include "tessera/io/traj/open_trajectory.hpp"
 #include "tessera/mol/analysis/align.hpp"
 #include "tessera/mol/traj/frame_cache.hpp"
@@ -13,20 +14,6 @@
 namespace tessera::app {
 
 using nlohmann::json;
-
-namespace {
-
-constexpr std::pair<AtomStyle, const char*> kStyles[] = {
-    {AtomStyle::spacefill, "spacefill"}, {AtomStyle::sas, "sas"}, {AtomStyle::stick, "stick"},
-    {AtomStyle::ball_and_stick, "ball_and_stick"}, {AtomStyle::lines, "lines"}};
-
-AtomStyle parse_style(const std::string& s) {
-  for (auto& [style, name] : kStyles)
-    if (s == name) return style;
-  throw Error(StatusCode::invalid_input, "session: unknown atom representation \"" + s + "\" (expected spacefill, sas, stick, ball_and_stick or lines)");
-}
-
-}  // namespace
 
 MoleculeDocument::MoleculeDocument(std::shared_ptr<mol::Molecule> m) : molecule_(std::move(m)) {}
 
@@ -53,12 +40,6 @@ Bounds MoleculeDocument::bounds() const {
     b.add(p + r);
   }
   return b;
-}
-
-const char* to_string(AtomStyle s) {
-  for (auto& [style, name] : kStyles)
-    if (s == style) return name;
-  return "spacefill";
 }
 
 std::vector<std::uint32_t> MoleculeDocument::selected_atoms(const AtomRepresentation& rep) const {
@@ -264,15 +245,7 @@ void MoleculeDocument::draw(const render::Renderer& r, const render::FrameView& 
 
 json MoleculeDocument::settings() const {
   json reps = json::array();
-  for (const auto& r : reps_)
-    reps.push_back({{"type", to_string(r.style)},
-                    {"selection", r.selection},
-                    {"color", mol::to_string(r.color)},
-                    {"radius_scale", r.radius_scale},
-                    {"probe_radius", r.probe_radius},
-                    {"bond_radius", r.bond_radius},
-                    {"ball_scale", r.ball_scale},
-                    {"visible", r.visible}});
+  for (const auto& r : reps_) reps.push_back(io::write_fields(atom_representation_fields, r));
   json s = {{"representations", reps}};
   if (source_) {
     s["trajectory"] = trajectory_path_.string();  // made relative by the workbench
@@ -290,17 +263,7 @@ void MoleculeDocument::apply_settings(const json& s) {
   if (s.contains("representations")) reps.clear();
   for (const auto& j : s.value("representations", json::array())) {
     AtomRepresentation r;
-    r.style = parse_style(j.value("type", "spacefill"));
-    r.selection = j.value("selection", "all");
-    std::string c = j.value("color", "element");
-    auto scheme = mol::parse_color_scheme(c);
-    if (!scheme) throw Error(StatusCode::invalid_input, "session: unknown colour scheme \"" + c + "\"");
-    r.color = *scheme;
-    r.radius_scale = j.value("radius_scale", 1.0f);
-    r.probe_radius = j.value("probe_radius", 1.4f);
-    r.bond_radius = j.value("bond_radius", r.bond_radius);
-    r.ball_scale = j.value("ball_scale", r.ball_scale);
-    r.visible = j.value("visible", true);
+    io::read_fields(atom_representation_fields, j, r, "session: representation");
     if (r.selection != "all") mol::Selection check(r.selection);  // report bad selections at load
     reps.push_back(r);
   }

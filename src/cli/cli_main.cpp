@@ -35,6 +35,7 @@ int run(int argc, char** argv) {
   app.add_option("--screenshot", screenshot, "PNG written when quitting after --frames (or the no-display preview)");
 
   register_render_commands(app, ctx);
+  register_params_command(app, ctx);
   auto* fe = app.add_subcommand("fe", "FE shell models: convert, check");
   fe->require_subcommand(1);
   register_fe_commands(*fe, ctx);

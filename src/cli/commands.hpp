@@ -13,6 +13,7 @@ struct CommandContext {
 void register_render_commands(CLI::App& app, CommandContext& ctx);  // render, info, bench render
 void register_fe_commands(CLI::App& fe, CommandContext& ctx);       // fe_*.cpp: convert, check
 void register_mol_commands(CLI::App& mol, CommandContext& ctx);     // mol_*.cpp: info, select, rmsd, rmsf
+void register_params_command(CLI::App& app, CommandContext& ctx);   // params: the field tables
 
 // Per-file hooks called by register_fe_commands / register_mol_commands.
 void register_fe_convert(CLI::App& fe, CommandContext& ctx);   // owner: FE model + I/O

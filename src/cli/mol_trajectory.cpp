@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "param_options.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/io/mol/structure.hpp"
 #include "tessera/io/traj/open_trajectory.hpp"
@@ -20,8 +21,9 @@ namespace {
 
 struct TrajArgs {
   std::string top, traj, sel, fit;
-  std::size_t ref = 0;
-  bool no_fit = false, json = false, to_average = false;
+  bool json = false;
+  mol::RmsdParams rmsd;  // the table's flags write here (param_options.hpp)
+  mol::RmsfParams rmsf;
 };
 
 struct Loaded {
@@ -55,10 +57,8 @@ int finish(const Status& s) {
 
 void run_rmsd(const TrajArgs& a, CommandContext& ctx) {
   Loaded l = load(a);
-  mol::RmsdParams p;
+  mol::RmsdParams p = a.rmsd;
   p.selection = select_or_fail(l.mol, a.sel);
-  p.reference_frame = a.ref;
-  p.superimpose = !a.no_fit;
   mol::RmsdResult r = mol::rmsd_over_time(*l.reader, p, Progress::none());
   if (!r.status.ok() && r.status.code != StatusCode::parse_error) {
     ctx.exit_code = finish(r.status);
@@ -70,7 +70,7 @@ void run_rmsd(const TrajArgs& a, CommandContext& ctx) {
     j["trajectory"] = a.traj;
     j["selection"] = a.sel;
     j["atoms"] = r.atoms;
-    j["reference_frame"] = a.ref;
+    j["reference_frame"] = p.reference_frame;
     j["superimposed"] = p.superimpose;
     j["frames"] = r.rmsd_angstrom.size();
     j["time_ps"] = r.time_ps;
@@ -78,7 +78,7 @@ void run_rmsd(const TrajArgs& a, CommandContext& ctx) {
     if (!r.status.ok()) j["warning"] = r.status.message;
     std::cout << j.dump(2) << "\n";
   } else {
-    std::printf("# frame time_ps rmsd_A  (%zu atoms, reference frame %zu)\n", r.atoms, a.ref);
+    std::printf("# frame time_ps rmsd_A  (%zu atoms, reference frame %zu)\n", r.atoms, p.reference_frame);
     for (std::size_t i = 0; i < r.rmsd_angstrom.size(); ++i) std::printf("%zu %.4f %.4f\n", i, r.time_ps[i], r.rmsd_angstrom[i]);
   }
   ctx.exit_code = finish(r.status);
@@ -86,12 +86,10 @@ void run_rmsd(const TrajArgs& a, CommandContext& ctx) {
 
 void run_rmsf(const TrajArgs& a, CommandContext& ctx) {
   Loaded l = load(a);
-  mol::RmsfParams p;
+  mol::RmsfParams p = a.rmsf;
   p.atoms = select_or_fail(l.mol, a.sel);
   if (!a.fit.empty()) p.fit_selection = select_or_fail(l.mol, a.fit);
-  p.reference_frame = a.ref;
-  p.fit_to_average = a.to_average;
-  if (a.to_average && a.fit.empty()) throw Error(StatusCode::invalid_input, "--average needs --fit SELECTION");
+  if (p.fit_to_average && a.fit.empty()) throw Error(StatusCode::invalid_input, "--average needs --fit SELECTION");
   mol::RmsfResult r = mol::rmsf(*l.reader, p, Progress::none());
   if (!r.status.ok() && r.status.code != StatusCode::parse_error) {
     ctx.exit_code = finish(r.status);
@@ -104,7 +102,7 @@ void run_rmsf(const TrajArgs& a, CommandContext& ctx) {
     j["trajectory"] = a.traj;
     j["selection"] = a.sel;
     j["fit_selection"] = a.fit;
-    j["fit_to_average"] = a.to_average;
+    j["fit_to_average"] = p.fit_to_average;
     j["frames"] = r.frames;
     for (std::size_t k = 0; k < r.atoms.size(); ++k) {
       const std::uint32_t i = r.atoms[k];
@@ -127,7 +125,6 @@ void run_rmsf(const TrajArgs& a, CommandContext& ctx) {
 void add_common(CLI::App* c, TrajArgs& a) {
   c->add_option("topology", a.top, "Structure with the atom names: .pdb .gro .psf .pqr .cif")->required();
   c->add_option("trajectory", a.traj, "Trajectory: .xtc .dcd .trr .pdb (multi-model) .gro (multi-frame)")->required();
-  c->add_option("--ref", a.ref, "Reference frame (0-based) for the fit")->default_val(0);
   c->add_flag("--json", a.json, "Print JSON");
 }
 
@@ -138,7 +135,7 @@ void register_mol_trajectory(CLI::App& mol, CommandContext& ctx) {
   auto* rmsd = mol.add_subcommand("rmsd", "RMSD per frame after Kabsch fit to a reference frame (Å)");
   add_common(rmsd, *ra);
   rmsd->add_option("--sel", ra->sel, "Atoms fitted and measured")->default_val("backbone");
-  rmsd->add_flag("--no-fit", ra->no_fit, "Measure without superimposing");
+  add_field_options(*rmsd, mol::rmsd_fields, ra->rmsd);
   rmsd->callback([ra, &ctx] { run_rmsd(*ra, ctx); });
 
   auto fa = std::make_shared<TrajArgs>();
@@ -146,7 +143,7 @@ void register_mol_trajectory(CLI::App& mol, CommandContext& ctx) {
   add_common(rmsf, *fa);
   rmsf->add_option("--sel", fa->sel, "Atoms reported")->default_val("name CA");
   rmsf->add_option("--fit", fa->fit, "Fit every frame on these atoms first (e.g. backbone); default: no fit");
-  rmsf->add_flag("--average", fa->to_average, "With --fit: fit to the average conformation (thesis §3.4), one extra pass");
+  add_field_options(*rmsf, mol::rmsf_fields, fa->rmsf);
   rmsf->callback([fa, &ctx] { run_rmsf(*fa, ctx); });
 }
 

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "tessera/app/document.hpp"
+#include "tessera/app/mesh_representation.hpp"
 #include "tessera/core/triangle_bvh.hpp"
 #include "tessera/fe/model/model.hpp"
 #include "tessera/fe/quality/quality_analysis.hpp"
@@ -14,33 +15,10 @@
 
 namespace tessera::app {
 
-enum class MeshColorBy { uniform, part, metric };
-
-const char* to_string(MeshColorBy c);
-
 struct MeshPick {
   std::int32_t shell = -1;      // element under the cursor
   std::int32_t node = -1;       // its corner nearest to the hit point
   glm::dvec3 point{0.0};        // hit point, world units
-};
-
-struct MeshRepresentation {
-  bool smooth = false;                         // false: flat shading per element
-  bool show_edges = true;                      // element-edge overlay (quad edges, not diagonals)
-  MeshColorBy color_by = MeshColorBy::part;
-  Rgba color = pack_rgba(190, 195, 205);       // uniform colour
-  Rgba edge_color = pack_rgba(20, 20, 25);
-  float edge_width_px = 1.0f;
-  std::vector<std::int64_t> hidden_parts;      // part ids (PIDs) not drawn
-  std::vector<std::int64_t> isolated_parts;    // when non-empty, only these part ids are drawn
-  // Quality inspection (thesis §2.1.2, §2.3.1)
-  fe::Metric metric = fe::Metric::warping;     // for color_by == metric
-  std::optional<double> range_lo, range_hi;    // colour range; default per metric (good end bright)
-  bool highlight_failing = true;               // elements beyond a hard limit of `metric` in red
-  bool warp_diagonals = false;                 // Fig. 2.11: thick/thin diagonals, yellow/red
-  bool boundary_edges = false;                 // edges of exactly one element (orange)
-  bool nonmanifold_edges = false;              // T-joints, edges of 3+ elements (magenta)
-  fe::QualityProfile profile = fe::QualityProfile::thesis();
 };
 
 class MeshDocument final : public Document {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "tessera/app/atom_representation.hpp"
 #include "tessera/app/document.hpp"
 #include "tessera/core/progress.hpp"
 #include "tessera/mol/structure/color_scheme.hpp"
@@ -15,22 +16,6 @@ class FrameSource;
 }
 
 namespace tessera::app {
-
-enum class AtomStyle { spacefill, sas, stick, ball_and_stick, lines };
-
-const char* to_string(AtomStyle s);
-
-struct AtomRepresentation {
-  AtomStyle style = AtomStyle::spacefill;
-  std::string selection = "all";               // selection language (docs/selection.md)
-  mol::ColorScheme color = mol::ColorScheme::element;
-  Rgba uniform_color = pack_rgba(200, 200, 200);
-  float radius_scale = 1.0f;                   // times the van der Waals radius
-  float probe_radius = 1.4f;                   // Å, SAS spheres: radius + probe
-  float bond_radius = 0.2f;                    // Å, stick and ball-and-stick bonds
-  float ball_scale = 0.25f;                    // ball-and-stick: ball radius = ball_scale * vdW
-  bool visible = true;
-};
 
 class MoleculeDocument final : public Document {
  public:

@@ -23,7 +23,8 @@ RmsfResult rmsf(TrajectoryReader& reader, const RmsfParams& params, Progress& pr
         result.status = Status::error(StatusCode::invalid_input, "atom index " + std::to_string(i) + " out of range");
         return result;
       }
-  const std::size_t first = params.first_frame, last = std::min(params.last_frame, reader.frame_count());
+  const std::size_t n = reader.frame_count();
+  const std::size_t first = params.first_frame, last = params.last_frame == 0 ? n : std::min(params.last_frame, n);
   if (first >= last) {
     result.status = Status::error(StatusCode::invalid_input, "empty frame range");
     return result;

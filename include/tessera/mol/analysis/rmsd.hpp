@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "tessera/core/params.hpp"
 #include "tessera/core/progress.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/mol/traj/trajectory.hpp"
@@ -16,6 +17,12 @@ struct RmsdParams {
   std::size_t reference_frame = 0;       // frame of the same trajectory used as reference
   bool superimpose = true;               // false: RMSD of the coordinates as stored
 };
+
+inline const FieldTable<RmsdParams> rmsd_fields{"rmsd", "RMSD over time (`tessera mol rmsd`)", {
+    field<&RmsdParams::reference_frame>("reference_frame", "", "frame (0-based) every frame is fitted to").alias("--ref"),
+    field<&RmsdParams::superimpose>("superimpose", "", "Kabsch fit before measuring; false: coordinates as stored")
+        .alias("!--no-fit"),
+}};
 
 struct RmsdResult {
   std::vector<double> rmsd_angstrom;  // one per frame read, Å

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tessera/core/color.hpp"
+#include "tessera/core/params.hpp"
 #include "tessera/core/progress.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/mol/traj/trajectory.hpp"
@@ -20,8 +21,17 @@ struct RmsfParams {
   bool fit_to_average = false;               // thesis §3.4: fit to frame, average, then fit every frame to
                                              // that average conformation (one extra pass)
   std::size_t first_frame = 0;               // frames [first_frame, last_frame) are used
-  std::size_t last_frame = SIZE_MAX;         // clamped to frame_count()
+  std::size_t last_frame = 0;                // 0 or beyond the end: to the last frame
 };
+
+inline const FieldTable<RmsfParams> rmsf_fields{"rmsf", "RMSF per atom (`tessera mol rmsf`)", {
+    field<&RmsfParams::reference_frame>("reference_frame", "", "frame (0-based) the fit targets").alias("--ref"),
+    field<&RmsfParams::fit_to_average>("fit_to_average", "",
+                                       "with a fit selection: fit to the average conformation (thesis §3.4), one extra pass")
+        .alias("--average"),
+    field<&RmsfParams::first_frame>("first_frame", "", "first frame used (0-based)"),
+    field<&RmsfParams::last_frame>("last_frame", "", "frames before this one are used; 0: to the end"),
+}};
 
 struct RmsfResult {
   std::vector<double> rmsf_angstrom;       // one per reported atom, Å

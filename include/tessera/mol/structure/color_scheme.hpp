@@ -11,6 +11,7 @@
 namespace tessera::mol {
 
 enum class ColorScheme { element, chain, residue_type, secondary_structure, b_factor, charge, index, uniform, per_atom };
+inline constexpr int color_scheme_count = 9;  // values 0..8, in the order above
 
 const char* to_string(ColorScheme s);
 std::optional<ColorScheme> parse_color_scheme(std::string_view name);

@@ -1,0 +1,30 @@
+#include "tessera/app/param_tables.hpp"
+
+#include <array>
+
+#include "tessera/app/atom_representation.hpp"
+#include "tessera/app/mesh_representation.hpp"
+#include "tessera/mol/analysis/rmsd.hpp"
+#include "tessera/mol/analysis/rmsf.hpp"
+
+namespace tessera::app {
+
+std::span<const FieldList* const> all_param_tables() {
+  static const std::array<const FieldList*, 4> tables = {&mol::rmsd_fields, &mol::rmsf_fields,
+                                                         &atom_representation_fields, &mesh_representation_fields};
+  return tables;
+}
+
+const FieldList* find_param_table(std::string_view name) {
+  for (const FieldList* t : all_param_tables())
+    if (t->name() == name) return t;
+  return nullptr;
+}
+
+std::string param_tables_markdown() {
+  std::string s;
+  for (const FieldList* t : all_param_tables()) s += "### " + t->name() + "\n\n" + t->title() + ".\n\n" + markdown_table(*t) + "\n";
+  return s;
+}
+
+}  // namespace tessera::app
