@@ -1,5 +1,6 @@
 // tessera mol rmsd TOP TRAJ / tessera mol rmsf TOP TRAJ: Kabsch-fitted RMSD over time and per-atom
 // RMSF, streamed frame by frame (the trajectory is never held in memory).
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -9,6 +10,7 @@
 
 #include "commands.hpp"
 #include "mol_frames.hpp"
+#include "param_options.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/io/mol/structure.hpp"
 #include "tessera/io/traj/open_trajectory.hpp"
@@ -21,10 +23,18 @@ namespace {
 
 struct TrajArgs {
   std::string top, traj, sel, fit;
-  std::size_t ref = 0;
-  bool no_fit = false, json = false, to_average = false;
+  bool json = false;
   bool skip_bad_frames = false, drop_nonfinite = false;
+  mol::RmsdParams rmsd;  // the table's flags write here (param_options.hpp)
+  mol::RmsfParams rmsf;
 };
+
+// A file frame number as an index among the frames kept (the first kept frame at or after it).
+std::size_t kept_index(const UsedFrames& used, std::size_t file_frame) {
+  if (used.file_frames.empty()) return file_frame;
+  return std::size_t(std::lower_bound(used.file_frames.begin(), used.file_frames.end(), file_frame) -
+                     used.file_frames.begin());
+}
 
 struct Loaded {
   mol::Molecule mol;
@@ -61,11 +71,11 @@ void put_frames(nlohmann::json& j, const UsedFrames& used) {
 
 void run_rmsd(const TrajArgs& a, CommandContext& ctx) {
   Loaded l = load(a);
-  mol::RmsdParams p;
+  mol::RmsdParams p = a.rmsd;
   p.selection = select_or_fail(l.mol, a.sel);
-  p.superimpose = !a.no_fit;
   UsedFrames used;
-  mol::RmsdResult r = analyse_frames(l.reader, a.skip_bad_frames, a.ref, used, [&](mol::TrajectoryReader& t, std::size_t ref) {
+  mol::RmsdResult r = analyse_frames(l.reader, a.skip_bad_frames, a.rmsd.reference_frame, used,
+                                     [&](mol::TrajectoryReader& t, std::size_t ref) {
     p.reference_frame = ref;
     return mol::rmsd_over_time(t, p, Progress::none());
   });
@@ -76,7 +86,7 @@ void run_rmsd(const TrajArgs& a, CommandContext& ctx) {
     j["trajectory"] = a.traj;
     j["selection"] = a.sel;
     j["atoms"] = r.atoms;
-    j["reference_frame"] = a.ref;
+    j["reference_frame"] = a.rmsd.reference_frame;
     j["superimposed"] = p.superimpose;
     j["frames"] = r.rmsd_angstrom.size();
     j["time_ps"] = r.time_ps;
@@ -84,7 +94,7 @@ void run_rmsd(const TrajArgs& a, CommandContext& ctx) {
     put_frames(j, used);
     std::cout << j.dump(2) << "\n";
   } else {
-    std::printf("# frame time_ps rmsd_A  (%zu atoms, reference frame %zu)\n", r.atoms, a.ref);
+    std::printf("# frame time_ps rmsd_A  (%zu atoms, reference frame %zu)\n", r.atoms, a.rmsd.reference_frame);
     for (std::size_t i = 0; i < r.rmsd_angstrom.size(); ++i)
       std::printf("%zu %.4f %.4f\n", used.file_frame(i), r.time_ps[i], r.rmsd_angstrom[i]);
   }
@@ -92,15 +102,20 @@ void run_rmsd(const TrajArgs& a, CommandContext& ctx) {
 }
 
 void run_rmsf(const TrajArgs& a, CommandContext& ctx) {
-  if (a.to_average && a.fit.empty()) throw Error(StatusCode::invalid_input, "--average needs --fit SELECTION");
+  if (a.rmsf.fit_to_average && a.fit.empty()) throw Error(StatusCode::invalid_input, "--average needs --fit SELECTION");
   Loaded l = load(a);
-  mol::RmsfParams p;
+  mol::RmsfParams p = a.rmsf;
   p.atoms = select_or_fail(l.mol, a.sel);
   if (!a.fit.empty()) p.fit_selection = select_or_fail(l.mol, a.fit);
-  p.fit_to_average = a.to_average;
   UsedFrames used;
-  mol::RmsfResult r = analyse_frames(l.reader, a.skip_bad_frames, a.ref, used, [&](mol::TrajectoryReader& t, std::size_t ref) {
+  mol::RmsfResult r = analyse_frames(l.reader, a.skip_bad_frames, a.rmsf.reference_frame, used,
+                                     [&](mol::TrajectoryReader& t, std::size_t ref) {
     p.reference_frame = ref;
+    // first_frame / last_frame are file frame numbers; count them among the frames kept.
+    p.first_frame = kept_index(used, a.rmsf.first_frame);
+    p.last_frame = a.rmsf.last_frame == 0 ? 0 : kept_index(used, a.rmsf.last_frame);
+    if (a.rmsf.last_frame != 0 && p.last_frame == 0)
+      throw Error(StatusCode::invalid_input, "no readable frame before last_frame " + std::to_string(a.rmsf.last_frame));
     return mol::rmsf(t, p, Progress::none());
   });
   fail_unless_ok(r.status);
@@ -114,7 +129,7 @@ void run_rmsf(const TrajArgs& a, CommandContext& ctx) {
     j["trajectory"] = a.traj;
     j["selection"] = a.sel;
     j["fit_selection"] = a.fit;
-    j["fit_to_average"] = a.to_average;
+    j["fit_to_average"] = p.fit_to_average;
     j["frames"] = r.frames;
     for (std::size_t k = 0; k < r.atoms.size(); ++k) {
       const std::uint32_t i = r.atoms[k];
@@ -137,7 +152,6 @@ void run_rmsf(const TrajArgs& a, CommandContext& ctx) {
 void add_common(CLI::App* c, TrajArgs& a) {
   c->add_option("topology", a.top, "Structure with the atom names: .pdb .gro .psf .pqr .cif")->required();
   c->add_option("trajectory", a.traj, "Trajectory: .xtc .dcd .trr .pdb (multi-model) .gro (multi-frame)")->required();
-  c->add_option("--ref", a.ref, "Reference frame (0-based) for the fit")->default_val(0);
   c->add_flag("--json", a.json, "Print JSON");
   c->add_flag("--skip-bad-frames", a.skip_bad_frames,
               "Analyse the readable frames of a damaged trajectory and say which were left out (default: error)");
@@ -152,7 +166,7 @@ void register_mol_trajectory(CLI::App& mol, CommandContext& ctx) {
   auto* rmsd = mol.add_subcommand("rmsd", "RMSD per frame after Kabsch fit to a reference frame (Å)");
   add_common(rmsd, *ra);
   rmsd->add_option("--sel", ra->sel, "Atoms fitted and measured")->default_val("backbone");
-  rmsd->add_flag("--no-fit", ra->no_fit, "Measure without superimposing");
+  add_field_options(*rmsd, mol::rmsd_fields, ra->rmsd);
   rmsd->callback([ra, &ctx] { run_rmsd(*ra, ctx); });
 
   auto fa = std::make_shared<TrajArgs>();
@@ -160,7 +174,7 @@ void register_mol_trajectory(CLI::App& mol, CommandContext& ctx) {
   add_common(rmsf, *fa);
   rmsf->add_option("--sel", fa->sel, "Atoms reported")->default_val("name CA");
   rmsf->add_option("--fit", fa->fit, "Fit every frame on these atoms first (e.g. backbone); default: no fit");
-  rmsf->add_flag("--average", fa->to_average, "With --fit: fit to the average conformation (thesis §3.4), one extra pass");
+  add_field_options(*rmsf, mol::rmsf_fields, fa->rmsf);
   rmsf->callback([fa, &ctx] { run_rmsf(*fa, ctx); });
 }
 
