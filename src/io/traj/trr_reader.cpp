@@ -89,8 +89,10 @@ class TrrReader final : public mol::TrajectoryReader {
       out.box = mol::Box::from_vectors(v[0], v[1], v[2]);
     }
     p += std::size_t(t.box_size) + t.vir_size + t.pres_size;
-    out.positions.resize(atom_count());
+    // Before sizing anything by the atom count: only a position block (checked against the frame's
+    // bytes) vouches for it.
     if (!t.x_size) throw_frame_error(file_, i, off, "frame has no positions (velocities/forces only)");
+    out.positions.resize(atom_count());
     for (std::size_t a = 0; a < atom_count(); ++a)
       for (int c = 0; c < 3; ++c) out.positions[a][c] = real(p + w * (3 * a + c)) * 10.0f;
     check_finite_box(file_, i, off, out.box);
