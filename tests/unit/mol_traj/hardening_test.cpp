@@ -15,6 +15,7 @@
 #include "test_paths.hpp"
 #include "tessera/io/traj/frame_check.hpp"
 #include "tessera/io/traj/open_trajectory.hpp"
+#include "tessera/mol/traj/frame_cache.hpp"
 
 namespace tessera {
 namespace {
@@ -121,6 +122,19 @@ TEST(TrajHardening, Xtc_UndecodableFramesAreErrorsNamingFrameAndByte) {
   EXPECT_EQ(check.bad_frames, (std::vector<std::size_t>{3, 5}));
   EXPECT_EQ(check.readable_count(), 49u);
   EXPECT_EQ(io::describe_frames({1, 2, 3, 7, 9, 10}), "1-3, 7, 9-10");
+}
+
+TEST(TrajHardening, PlaybackOfAnUndecodableFrameGivesTheLocatedError) {
+  std::size_t off3 = 0;
+  mol::FrameSource source(io::open_trajectory(xtc_with_bad_frames(off3), 0, no_cache()));
+  EXPECT_EQ(source.request(2)->positions.size(), 17411u);
+  try {
+    source.request(3);
+    FAIL() << "frame 3 cannot be decoded";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("frame 3 at byte " + std::to_string(off3)), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(source.request(4)->positions.size(), 17411u);  // the frames after it still play
 }
 
 TEST(TrajHardening, NonFinitePositionIsAFrameErrorInEveryFormat) {
