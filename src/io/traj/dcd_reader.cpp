@@ -89,8 +89,8 @@ class DcdReader final : public mol::TrajectoryReader {
 
  private:
   // The three coordinate records (x, y, z blocks) into interleaved positions in one pass.
-  // Returns false when a value is not finite (exponent bits all set), checked on the way at the
-  // cost of a compare per vector rather than a second pass over the frame.
+  // Returns false when a value may not be finite (the caller then checks exactly), found on the
+  // way rather than in a second pass over the frame.
   bool interleave(const unsigned char* const axes[3], std::size_t n, glm::vec3* pos) const {
     // Straight float stores (a 12-byte temporary made GCC bounce every atom through the stack),
     // and an SSE2 transpose of four atoms where the byte order is native.
@@ -102,19 +102,15 @@ class DcdReader final : public mol::TrajectoryReader {
 #if defined(__SSE2__)
       if constexpr (!decltype(swap)::value) {
         // Four atoms at a time: (x0..x3, y0..y3, z0..z3) -> x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3.
-        const __m128i exp = _mm_set1_epi32(0x7f800000);
-        __m128i nonfinite = _mm_setzero_si128();
-        auto check = [&](__m128 v) {
-          const __m128i e = _mm_and_si128(_mm_castps_si128(v), exp);
-          nonfinite = _mm_or_si128(nonfinite, _mm_cmpeq_epi32(e, exp));
-        };
+        // A running sum of all coordinates: inf and NaN survive addition, so a finite sum means
+        // every value was finite (an overflowing sum of finite values only costs the exact
+        // check). Three adds per four atoms, one on the loop-carried chain.
+        __m128 sum = _mm_setzero_ps();
         for (; a + 4 <= n; a += 4) {
           const __m128 vx = _mm_loadu_ps(reinterpret_cast<const float*>(x + 4 * a));
           const __m128 vy = _mm_loadu_ps(reinterpret_cast<const float*>(y + 4 * a));
           const __m128 vz = _mm_loadu_ps(reinterpret_cast<const float*>(z + 4 * a));
-          check(vx);
-          check(vy);
-          check(vz);
+          sum = _mm_add_ps(sum, _mm_add_ps(_mm_add_ps(vx, vy), vz));
           const __m128 xy01 = _mm_unpacklo_ps(vx, vy);                        // x0 y0 x1 y1
           const __m128 xy23 = _mm_unpackhi_ps(vx, vy);                        // x2 y2 x3 y3
           const __m128 z0x1 = _mm_shuffle_ps(vz, vx, _MM_SHUFFLE(1, 1, 0, 0));   // z0 z0 x1 x1
@@ -126,7 +122,9 @@ class DcdReader final : public mol::TrajectoryReader {
           _mm_storeu_ps(d + 4, _mm_shuffle_ps(y1z1, xy23, _MM_SHUFFLE(1, 0, 2, 0)));
           _mm_storeu_ps(d + 8, _mm_shuffle_ps(z2x3, y3z3, _MM_SHUFFLE(2, 1, 2, 0)));
         }
-        bad |= std::uint32_t(_mm_movemask_epi8(nonfinite));
+        alignas(16) float lanes[4];
+        _mm_store_ps(lanes, sum);
+        for (float v : lanes) bad |= std::uint32_t(!std::isfinite(v));
       }
 #endif
       for (; a < n; ++a) {

@@ -169,7 +169,9 @@ TEST(TrajMutation, CommandsExitOneWithTheLocationOrPrintTheIntactResult) {
       ASSERT_EQ(r.rc, 0) << c << "\n" << r.err;
       intact.push_back(r.out);
     }
-    for (const test::Mutation& m : test::mutations(pr.traj, false, 2, seed++)) {
+    // One case of each kind: a process start costs ~0.1 s of CPU here, the readers' own campaign
+    // above covers the many.
+    for (const test::Mutation& m : test::mutations(pr.traj, false, 1, seed++)) {
       write_file(pr.traj_name, m.bytes);
       for (std::size_t k = 0; k < commands.size(); ++k) {
         auto r = test::run_command(test::tessera_cmd() + " " + commands[k]);
