@@ -2,6 +2,7 @@
 // touch only their own cards; new entities get ids above the maximum; cross-format conversion.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -65,7 +66,9 @@ TEST_P(DeckRoundTrip, MovedNodesRewriteOnlyTheirCards) {
     idx.push_back(std::int32_t(n));
     pos.push_back(m.node_position(n) + glm::dvec3(0.125, -0.25, 1.0 / 3.0));
   }
+  const fe::FeModel::NodeState before = m.node_state(idx);  // what the app's undo entry keeps
   const auto old = m.apply_node_moves(idx, pos);
+  ASSERT_EQ(old, before.positions);
   const std::string original = io::read_file(path);
   const auto out = test::out_dir("fe_io") / (std::string("moved_") + GetParam());
   io::write_fe_model(m, out);
@@ -87,9 +90,12 @@ TEST_P(DeckRoundTrip, MovedNodesRewriteOnlyTheirCards) {
     for (const auto& l : a) if (auto it = bs.find(l); it != bs.end()) { ++common; bs.erase(it); }
     EXPECT_GE(common + idx.size() * 2 + 2, a.size());
   }
-  // Undo restores the original bytes.
-  m.apply_node_moves(idx, old);
-  EXPECT_EQ(io::format_fe_model(m, nastran ? io::FeFormat::nastran : io::FeFormat::lsdyna).size() > 0, true);
+  // Undo restores the original bytes: the moved cards are written as they were read.
+  m.restore_node_state(before);
+  const std::string undone = io::format_fe_model(m, nastran ? io::FeFormat::nastran : io::FeFormat::lsdyna);
+  EXPECT_EQ(undone.size(), original.size());
+  EXPECT_TRUE(undone == original) << "first difference at byte "
+                                  << std::mismatch(undone.begin(), undone.end(), original.begin(), original.end()).first - undone.begin();
 }
 
 TEST_P(DeckRoundTrip, NewEntitiesGetFreshIdsAndSurvive) {
