@@ -1,5 +1,7 @@
 // Frame index cache, FrameSource (LRU + prefetch thread), random access and O(atoms) memory.
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -73,48 +75,90 @@ TEST(FrameSource, ServesSameFramesAsReaderAndPrefetchesInPlayDirection) {
   EXPECT_EQ(keep->positions, f.positions);
 }
 
-TEST(FrameSource, ScrubbingCancelsQueuedPrefetchAndTransformsApply) {
+// The worker is held inside its first decode (a transform that waits on the worker thread only),
+// so the queue's content at each request is known exactly and nothing races the counts.
+TEST(FrameSource, ScrubbingDropsQueuedPrefetchUndecoded) {
+  io::TrajectoryOpenOptions o;
+  o.use_index_cache = false;
+  mol::FrameSource source(io::open_trajectory(test::shared_data("mol/traj/adk_dims.dcd"), 0, o), {.cache_frames = 8, .prefetch = 3});
+  struct Gate {
+    std::mutex m;
+    std::condition_variable cv;
+    bool open = false;
+    std::vector<std::size_t> worker_frames;  // frames the worker decoded, in order
+  };
+  auto gate = std::make_shared<Gate>();
+  const auto test_thread = std::this_thread::get_id();
+  source.set_transform([gate, test_thread](mol::Frame& fr) {
+    if (std::this_thread::get_id() == test_thread) return;
+    std::unique_lock lock(gate->m);
+    gate->worker_frames.push_back(fr.index);
+    gate->cv.notify_all();
+    gate->cv.wait(lock, [&] { return gate->open; });
+  });
+  source.request(5);  // queue 6 7 8; the worker takes 6 and blocks in it
+  {
+    std::unique_lock lock(gate->m);
+    ASSERT_TRUE(gate->cv.wait_for(lock, std::chrono::seconds(30), [&] { return !gate->worker_frames.empty(); }));
+    ASSERT_EQ(gate->worker_frames, std::vector<std::size_t>{6});
+  }
+  EXPECT_EQ(source.stats().cancelled, 0u);
+  source.request(60);  // drops 7 8, queues 61 62 63
+  EXPECT_EQ(source.stats().cancelled, 2u);
+  source.request(17);  // drops 61 62 63, queues 18 19 20
+  EXPECT_EQ(source.stats().cancelled, 5u);
+  EXPECT_EQ(source.stats().prefetched, 0u);
+  {
+    std::lock_guard lock(gate->m);
+    gate->open = true;
+  }
+  gate->cv.notify_all();
+  for (int k = 0; k < 3000 && source.stats().prefetched < 4; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(source.stats().prefetched, 4u);
+  std::lock_guard lock(gate->m);
+  // Only the frame in flight and the last position's queue were decoded: 7 8 61 62 63 never were.
+  EXPECT_EQ(gate->worker_frames, (std::vector<std::size_t>{6, 18, 19, 20}));
+}
+
+TEST(FrameSource, TransformAppliesToServedFrames) {
   io::TrajectoryOpenOptions o;
   o.use_index_cache = false;
   auto src = test::shared_data("mol/traj/adk_dims.dcd");
   auto direct = io::open_trajectory(src, 0, o);
   mol::FrameSource source(io::open_trajectory(src, 0, o), {.cache_frames = 4, .prefetch = 3});
-  for (std::size_t i : {5u, 60u, 17u, 90u, 3u}) source.request(i);
-  EXPECT_GT(source.stats().cancelled + source.stats().prefetched, 0u);
+  source.request(49);  // cached and queued frames from before the transform must not be served
   mol::Frame ref;
   direct->read_frame(0, ref);
   mol::FrameAligner aligner(ref.positions, {});
   source.set_transform([aligner](mol::Frame& fr) { aligner(fr); });  // by value: the worker may run it until source dies
-  auto aligned = source.request(50);
-  mol::Frame raw;
-  direct->read_frame(50, raw);
-  double fitted = mol::rmsd_no_fit(aligned->positions, ref.positions, {});
-  EXPECT_NEAR(fitted, mol::kabsch_fit(raw.positions, ref.positions, {}).rmsd, 1e-4);
-  EXPECT_LT(fitted, mol::rmsd_no_fit(raw.positions, ref.positions, {}));
+  for (std::size_t i : {50u, 49u}) {
+    auto aligned = source.request(i);
+    mol::Frame raw;
+    direct->read_frame(i, raw);
+    double fitted = mol::rmsd_no_fit(aligned->positions, ref.positions, {});
+    EXPECT_NEAR(fitted, mol::kabsch_fit(raw.positions, ref.positions, {}).rmsd, 1e-4) << "frame " << i;
+    EXPECT_LT(fitted, mol::rmsd_no_fit(raw.positions, ref.positions, {}));
+  }
   EXPECT_TRUE(source.worker_status().ok());
 }
 
-TEST(FrameSource, AnyFrameWithin20msAfterIndexBuilt) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "a latency bound says nothing about an instrumented debug build";
-#endif
+// Random access on a fresh source (cache miss, decode on the calling thread) serves the frame asked
+// for; its latency is a benchmark (bench_traj_read random_access, docs/performance.md), not a test.
+TEST(FrameSource, AnyFrameInAnyOrderIsTheFrameAskedFor) {
   io::TrajectoryOpenOptions o;
   o.cache_dir = test::out_dir("mol_traj_index");
-  // Wall time on a shared 2-core machine: the best of a few fresh sources filters scheduler noise
-  // (another process holding the core), not slowness of ours.
-  double best_worst_ms = 1e9;
-  for (int trial = 0; trial < 5 && best_worst_ms >= 20.0; ++trial) {
-    mol::FrameSource source(io::open_trajectory(test::shared_data("mol/traj/tem1/tem1_water_40ps.xtc"), 0, o));
-    double worst_ms = 0;
-    for (std::size_t i : {199u, 3u, 150u, 77u, 0u, 120u, 42u}) {
-      auto t0 = std::chrono::steady_clock::now();
-      auto f = source.request(i);
-      worst_ms = std::max(worst_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      ASSERT_EQ(f->index, i);
-    }
-    best_worst_ms = std::min(best_worst_ms, worst_ms);
+  const auto src = test::shared_data("mol/traj/tem1/tem1_water_40ps.xtc");
+  auto seq = io::open_trajectory(src, 0, o);
+  mol::FrameSource source(io::open_trajectory(src, 0, o), {.cache_frames = 2, .prefetch = 0});
+  mol::Frame f;
+  for (std::size_t i : {199u, 3u, 150u, 77u, 0u, 120u, 42u}) {
+    auto got = source.request(i);
+    seq->read_frame(i, f);
+    ASSERT_EQ(got->index, i);
+    EXPECT_EQ(got->positions, f.positions) << "frame " << i;
+    EXPECT_EQ(got->time_ps, f.time_ps) << "frame " << i;
   }
-  EXPECT_LT(best_worst_ms, 20.0);
+  EXPECT_EQ(source.stats().misses, 7u);
 }
 
 long rss_kb() {
