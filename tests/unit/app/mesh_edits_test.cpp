@@ -61,10 +61,41 @@ TEST(MeshEdits, MoveUndoRedoAndSaveOnARealDeck) {
 
   wb.undo.redo();
   EXPECT_EQ(d.model().node_position(std::size_t(c[0])), p0 + glm::dvec3(0, 0, 5));
-  // Closing the document leaves undo entries that no longer point anywhere: they must do nothing.
+}
+
+TEST(MeshEdits, UndoEntriesOfAClosedDocumentChangeNothing) {
+  Workbench wb;
+  auto& a = dynamic_cast<MeshDocument&>(wb.open(copy_of_w1000("w1000_closed.dat")));
+  const auto b_path = test::out_dir("mesh_edits") / "a101x_open.dat";
+  std::filesystem::copy_file(test::shared_data("fe/pynastran__a101x.dat"), b_path, std::filesystem::copy_options::overwrite_existing);
+  auto& b = dynamic_cast<MeshDocument&>(wb.open(b_path));
+  const glm::dvec3 b0 = b.model().node_position(0);
+  move_nodes(wb.undo, b, {0}, {b0 + glm::dvec3(0, 0, 1)}, "Lift B");
+  move_nodes(wb.undo, a, {0}, {a.model().node_position(0) + glm::dvec3(0, 0, 5)}, "Lift A");
+  const auto span = b.model().node_positions();
+  const std::vector<glm::dvec3> b_state(span.begin(), span.end());
+  const auto b_revision = b.model().revision();
+  const std::weak_ptr<fe::FeModel> closed = a.model_ptr();
   wb.close(WorkspaceKind::fe, 0);
-  EXPECT_NO_THROW(wb.undo.undo());
-  EXPECT_NO_THROW(wb.undo.redo());
+  ASSERT_EQ(wb.workspace(WorkspaceKind::fe).documents.size(), 1u);
+  EXPECT_TRUE(closed.expired()) << "an undo entry keeps the closed model alive";
+  auto b_unchanged = [&] {
+    const auto now = b.model().node_positions();
+    return b.model().revision() == b_revision && std::equal(now.begin(), now.end(), b_state.begin(), b_state.end());
+  };
+  // "Lift A" undone and redone: nothing anywhere moves, the stack still steps over it.
+  wb.undo.undo();
+  EXPECT_TRUE(b_unchanged());
+  EXPECT_EQ(wb.undo.redo_name(), "Lift A");
+  EXPECT_EQ(wb.undo.undo_name(), "Lift B");
+  wb.undo.redo();
+  EXPECT_TRUE(b_unchanged());
+  EXPECT_FALSE(wb.undo.can_redo());
+  // The live document's entry below it still works.
+  wb.undo.undo();
+  wb.undo.undo();
+  EXPECT_EQ(b.model().node_position(0), b0);
+  EXPECT_FALSE(wb.undo.can_undo());
 }
 
 TEST(MeshEdits, TranslateSelectionMovesNodesAndElementCornersOnce) {
