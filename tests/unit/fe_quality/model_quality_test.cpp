@@ -2,6 +2,7 @@
 // small models built in code.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tessera/fe/quality/quality.hpp"
@@ -13,6 +14,7 @@
 #include "tessera/fe/quality/quality_report.hpp"
 #include "tessera/fe/quality/quality_warp.hpp"
 #include "test_paths.hpp"
+#include "vtk_oracle.hpp"
 
 using namespace tessera;
 using namespace tessera::fe;
@@ -34,20 +36,48 @@ FeModel small_model(double lift) {
 
 }  // namespace
 
-TEST(ModelQuality, ArraysMatchPerElementFunctions) {
+TEST(ModelQuality, ArraysMatchVtkAndHandValues) {
   const FeModel m = small_model(1.0);
   const QualityResult r = compute_quality(m);
   ASSERT_TRUE(r.status.ok());
   ASSERT_EQ(r.field.size(), 3u);
   EXPECT_EQ(r.quads, 2);
   EXPECT_EQ(r.trias, 1);
-  for (std::size_t s = 0; s < 3; ++s) {
-    const ElementQuality q = shell_quality(m, s);
-    for (Metric k : all_metrics) {
-      const double a = r.field[k][s], b = q.value(k);
-      EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << metric_name(k) << " shell " << s;
-    }
+  // VTK's vtkMeshQuality (and the oracle script's numpy diagonal/median ratios) on the same corners.
+  auto at = [&](int n) { return m.node_position(std::size_t(n)); };
+  std::vector<test::VtkQuad> vq;
+  std::vector<test::VtkTria> vt;
+  test::run_vtk_oracle({{at(0), at(1), at(2), at(3)}, {at(1), at(4), at(5), at(2)}}, {{at(4), at(6), at(7)}}, "model_quality", vq, vt);
+  ASSERT_EQ(vq.size(), 2u);
+  ASSERT_EQ(vt.size(), 1u);
+  for (std::size_t s = 0; s < 2; ++s) {
+    SCOPED_TRACE("quad " + std::to_string(s));
+    const auto& v = vq[s];
+    EXPECT_NEAR(r.field[Metric::distortion][s], v.diagonal_ratio, 1e-12);
+    EXPECT_NEAR(r.field[Metric::aspect][s], 1.0 / v.edge_ratio, 1e-12);
+    EXPECT_NEAR(r.field[Metric::edge_ratio][s], v.edge_ratio, 1e-12);
+    EXPECT_NEAR(r.field[Metric::min_angle][s], v.min_angle, 1e-9);
+    EXPECT_NEAR(r.field[Metric::max_angle][s], v.max_angle, 1e-9);
+    EXPECT_NEAR(r.field[Metric::warping][s], std::acos(std::clamp(std::cbrt(v.warpage), -1.0, 1.0)) * 180 / M_PI, 1e-5);
+    EXPECT_NEAR(r.field[Metric::skew][s], v.skew, 1e-12);
+    EXPECT_NEAR(r.field[Metric::taper][s], v.taper, 1e-12);
+    EXPECT_NEAR(r.field[Metric::scaled_jacobian][s], v.scaled_jacobian, 1e-12);
   }
+  EXPECT_NEAR(r.field[Metric::distortion][2], vt[0].median_ratio, 1e-12);
+  EXPECT_NEAR(r.field[Metric::edge_ratio][2], vt[0].edge_ratio, 1e-12);
+  EXPECT_NEAR(r.field[Metric::min_angle][2], vt[0].min_angle, 1e-9);
+  EXPECT_NEAR(r.field[Metric::max_angle][2], vt[0].max_angle, 1e-9);
+  EXPECT_NEAR(r.field[Metric::scaled_jacobian][2], vt[0].scaled_jacobian, 1e-12);
+  EXPECT_EQ(r.field[Metric::warping][2], 0.0);  // a triangle is flat
+  EXPECT_TRUE(std::isnan(r.field[Metric::skew][2]) && std::isnan(r.field[Metric::taper][2]));  // not defined for triangles
+  // By hand: the unit square is ideal; the lifted quad has edges 1, sqrt 2, sqrt 2, 1 and diagonals
+  // sqrt 3, sqrt 2; the sliver's smallest angle is atan(0.05).
+  for (Metric k : {Metric::distortion, Metric::aspect, Metric::edge_ratio, Metric::scaled_jacobian}) EXPECT_NEAR(r.field[k][0], 1.0, 1e-12) << metric_name(k);
+  EXPECT_NEAR(r.field[Metric::min_angle][0], 90.0, 1e-12);
+  EXPECT_NEAR(r.field[Metric::warping][0], 0.0, 1e-12);
+  EXPECT_NEAR(r.field[Metric::aspect][1], 1 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(r.field[Metric::distortion][1], std::sqrt(2.0 / 3.0), 1e-12);
+  EXPECT_NEAR(r.field[Metric::min_angle][2], std::atan(0.05) * 180 / M_PI, 1e-9);
   // Lifted square: warping 60 deg (> 45 hard); sliver: min angle ~2.9 deg (< 10 hard).
   EXPECT_NEAR(r.field[Metric::warping][1], 60.0, 1e-10);
   EXPECT_TRUE(r.field.hard_fail[1] & metric_bit(Metric::warping));
