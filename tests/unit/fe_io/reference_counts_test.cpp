@@ -2,7 +2,10 @@
 // /work/shared/data/README.md.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 
 #include "tessera/fe/topology/topology.hpp"
 #include "tessera/io/fe/fe_io.hpp"
@@ -50,10 +53,34 @@ TEST_P(ReferenceCounts, MatchReadme) {
   EXPECT_EQ(t.nonmanifold_edges, r.nonmanifold);
   EXPECT_EQ(int(t.nonmanifold_edge_list.size()), t.nonmanifold_edges);
   EXPECT_EQ(int(t.boundary_edges.size()), t.boundary_edge_count);
-  // Every boundary edge belongs to exactly one loop and the walks cover every boundary edge once.
-  std::size_t walked = 0;
-  for (const auto& l : t.boundary_loop_nodes) walked += l.size();
-  EXPECT_GE(walked, t.boundary_edges.size() - t.boundary_loop_nodes.size());
+  // Every boundary edge belongs to exactly one loop and the walks cover every boundary edge once:
+  // each step of a walk (and its closing step, where the walk is closed) is a boundary edge, used by
+  // no other step, of the same loop.
+  std::map<std::pair<std::int32_t, std::int32_t>, int> edge_index;
+  auto key = [](std::int32_t a, std::int32_t b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+  for (std::size_t e = 0; e < t.boundary_edges.size(); ++e) edge_index[key(t.boundary_edges[e][0], t.boundary_edges[e][1])] = int(e);
+  ASSERT_EQ(edge_index.size(), t.boundary_edges.size()) << "a boundary edge listed twice";
+  ASSERT_EQ(t.boundary_edge_loop.size(), t.boundary_edges.size());
+  std::vector<int> walked(t.boundary_edges.size(), 0);
+  for (const auto& w : t.boundary_loop_nodes) {
+    ASSERT_GE(w.size(), 2u);
+    int loop = -1;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      const bool closing = i + 1 == w.size();
+      if (closing && w.size() == 2) break;  // one edge: the closing step would walk it back
+      const auto it = edge_index.find(key(w[i], w[closing ? 0 : i + 1]));
+      if (it == edge_index.end()) {
+        ASSERT_TRUE(closing) << "walk step " << i << " is not a boundary edge";
+        continue;  // an open walk (through a T-joint end)
+      }
+      ++walked[std::size_t(it->second)];
+      if (loop < 0) loop = t.boundary_edge_loop[std::size_t(it->second)];
+      EXPECT_EQ(t.boundary_edge_loop[std::size_t(it->second)], loop) << "one walk spans two loops";
+    }
+  }
+  for (std::size_t e = 0; e < walked.size(); ++e) ASSERT_EQ(walked[e], 1) << "boundary edge " << e << " walked " << walked[e] << " times";
+  std::set<std::int32_t> loops(t.boundary_edge_loop.begin(), t.boundary_edge_loop.end());
+  EXPECT_EQ(int(loops.size()), r.loops);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, ReferenceCounts, ::testing::ValuesIn(kRefs),
