@@ -5,11 +5,11 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/panels.hpp"
-#include "tessera/fe/quality/quality_colors.hpp"
 #include "null_imgui.hpp"
 #include "test_paths.hpp"
 
@@ -84,20 +84,69 @@ TEST(FeViewer, BoxAndLassoSelectWhatProjectsInside) {
   EXPECT_TRUE(d.selection().nodes.empty());
 }
 
-TEST(FeViewer, MetricColoursFollowTheQualityArrays) {
+// Expected colours are written down, not computed by the ramp code: matplotlib's viridis at 0,
+// 0.5 and 1 (_cm_listed.py: #440154, #21918c, #fde725), the documented not-applicable grey and
+// fail red (quality_colors.hpp), each within 1 per channel (8-bit rounding).
+static testing::AssertionResult is_colour(Rgba c, int r, int g, int b) {
+  if (std::abs(red(c) - r) <= 1 && std::abs(green(c) - g) <= 1 && std::abs(blue(c) - b) <= 1) return testing::AssertionSuccess();
+  return testing::AssertionFailure() << "got (" << int(red(c)) << "," << int(green(c)) << "," << int(blue(c)) << "), expected ("
+                                     << r << "," << g << "," << b << ")";
+}
+
+TEST(FeViewer, MetricColoursAreTheRampsKnownColours) {
   Workbench wb;
   auto& d = open_w1000(wb);
-  d.representation().color_by = MeshColorBy::metric;
-  d.representation().metric = fe::Metric::warping;
-  d.representation().highlight_failing = false;
-  auto colors = d.element_colors();
+  auto& rep = d.representation();
+  rep.color_by = MeshColorBy::metric;
+  rep.metric = fe::Metric::warping;
+  rep.highlight_failing = false;
   const auto& w = d.quality().quality.field[fe::Metric::warping];
-  auto expect = fe::quality_colors(w, d.color_params());
-  ASSERT_EQ(colors.size(), expect.size());
-  EXPECT_EQ(colors, expect);
-  // The worst-warped element (38 deg) and a flat one get different colours.
-  auto worst = std::max_element(w.begin(), w.end()) - w.begin();
-  EXPECT_NE(colors[std::size_t(worst)], colors[0]);
+  const std::size_t worst = std::size_t(std::max_element(w.begin(), w.end()) - w.begin());
+  ASSERT_GT(w[worst], 30.0);
+  // Default range 45 -> 0 deg: flat elements (below half a table step, 45/255/2 deg) are the bright end.
+  auto colors = d.element_colors();
+  ASSERT_EQ(colors.size(), d.model().shell_count());
+  int flat = 0;
+  for (std::size_t s = 0; s < w.size(); ++s)
+    if (w[s] < 0.05) {
+      EXPECT_TRUE(is_colour(colors[s], 253, 231, 37)) << "shell " << s << " warping " << w[s];
+      ++flat;
+    }
+  EXPECT_GT(flat, 1000);
+  // The worst element at the dark end, then at the midpoint of the range.
+  rep.range_lo = w[worst];
+  rep.range_hi = 0.0;
+  EXPECT_TRUE(is_colour(d.element_colors()[worst], 68, 1, 84));
+  rep.range_lo = 2 * w[worst];
+  EXPECT_TRUE(is_colour(d.element_colors()[worst], 33, 145, 140));
+  // Skew is not defined for triangles: grey. Aspect failing (shortest / longest edge < 0.5, the
+  // thesis bound, measured here from the corners): the fail red; the others are on the ramp.
+  rep.range_lo.reset();
+  rep.range_hi.reset();
+  rep.metric = fe::Metric::skew;
+  colors = d.element_colors();
+  const auto& m = d.model();
+  for (std::size_t s = 0; s < m.shell_count(); ++s)
+    if (m.shell_corner_count(s) == 3) EXPECT_TRUE(is_colour(colors[s], 128, 128, 128)) << "triangle " << s;
+  rep.metric = fe::Metric::aspect;
+  rep.highlight_failing = true;
+  colors = d.element_colors();
+  int failing = 0;
+  for (std::size_t s = 0; s < m.shell_count(); ++s) {
+    const int k = m.shell_corner_count(s);
+    double lo = 1e300, hi = 0;
+    for (int i = 0; i < k; ++i) {
+      const double e = glm::length(m.node_position(std::size_t(m.shell_corners(s)[(i + 1) % k])) - m.node_position(std::size_t(m.shell_corners(s)[i])));
+      lo = std::min(lo, e);
+      hi = std::max(hi, e);
+    }
+    const double aspect = lo / hi;
+    if (std::abs(aspect - 0.5) < 1e-9) continue;  // on the bound: rounding decides
+    const bool red = is_colour(colors[s], 228, 26, 28);
+    EXPECT_EQ(red, aspect < 0.5) << "shell " << s << " aspect " << aspect;
+    failing += aspect < 0.5;
+  }
+  EXPECT_EQ(failing, 866);
 }
 
 TEST(FeViewer, QualityPanelRunsOnNullBackend) {
