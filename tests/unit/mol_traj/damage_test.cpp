@@ -103,32 +103,73 @@ TEST(TrajDamage, CorruptXtcBytesNeverCrash) {
   EXPECT_GT(threw, 0);  // corruption is noticed, not silently decoded, at least sometimes
 }
 
-TEST(TrajDamage, CorruptOrCutFilesOfEveryFormatNeverCrash) {
+// Every outcome on a cut or corrupted file is either a located error or frames that are right.
+// A cut file keeps exactly the frames of the intact file before the cut (bit for bit) and reports
+// the first frame it lost; an error names the file, and a frame error names the frame.
+TEST(TrajDamage, CutOrCorruptFilesGiveTheIntactFramesOrALocatedError) {
   std::mt19937 rng(11);
   for (const char* rel : {"mol/dcd-cases/fixed-atoms.dcd", "mol/dcd-cases/mrmd_h2so4-64bit-be.dcd",
                           "mol/dcd-cases/withpbc.dcd", "mol/pdb/nmr_neopetrosiamide.pdb", "mol/traj/md.xtc"}) {
     SCOPED_TRACE(rel);
-    std::string good = slurp(test::shared_data(rel)).substr(0, 120000);
+    const auto src = test::shared_data(rel);
+    auto intact = io::open_trajectory(src, 0, no_cache());
+    ASSERT_FALSE(intact->damage().damaged);
+    std::vector<mol::Frame> frames(intact->frame_count());
+    for (std::size_t i = 0; i < frames.size(); ++i) intact->read_frame(i, frames[i]);
+    const std::string good = slurp(src);
     const std::string ext = std::filesystem::path(rel).extension().string();
+    int cut_opened = 0, cut_refused = 0, flipped_opened = 0, frame_errors = 0;
     for (int trial = 0; trial < 40; ++trial) {
-      std::string bad = good;
-      if (trial % 2) bad.resize(std::uniform_int_distribution<std::size_t>(0, bad.size() - 1)(rng));
+      const bool cut = trial % 2;
+      std::string bad = good.substr(0, std::min<std::size_t>(good.size(), 120000));
+      if (cut) bad.resize(std::uniform_int_distribution<std::size_t>(0, bad.size() - 1)(rng));
       else
         for (int k = 0; k < 3; ++k) bad[std::uniform_int_distribution<std::size_t>(0, bad.size() - 1)(rng)] ^= char(1 + rng() % 255);
-      auto p = write_copy("corrupt" + ext, bad);
+      const auto p = write_copy("corrupt" + ext, bad);
+      SCOPED_TRACE("trial " + std::to_string(trial) + (cut ? ": cut at byte " + std::to_string(bad.size()) : ": 3 bytes flipped"));
+      std::unique_ptr<mol::TrajectoryReader> r;
       try {
-        auto r = io::open_trajectory(p, 0, no_cache());
-        mol::Frame f;
+        r = io::open_trajectory(p, intact->atom_count(), no_cache());  // as the structure gives it
+      } catch (const Error& e) {
+        // issue 9: header errors will also say "byte N"; today they name the file.
+        EXPECT_NE(std::string(e.what()).find(p.filename().string()), std::string::npos) << e.what();
+        (cut ? cut_refused : frame_errors)++;
+        continue;
+      }
+      ASSERT_EQ(r->atom_count(), intact->atom_count());
+      if (cut) {
+        ++cut_opened;
+        ASSERT_LE(r->frame_count(), frames.size());
         for (std::size_t i = 0; i < r->frame_count(); ++i) {
+          mol::Frame f;
+          r->read_frame(i, f);
+          ASSERT_EQ(f.positions, frames[i].positions) << "frame " << i << " of the cut file";
+        }
+        if (r->damage().damaged) {
+          EXPECT_EQ(r->damage().first_bad_frame, r->frame_count());
+          EXPECT_NE(r->damage().message.find("frame " + std::to_string(r->frame_count())), std::string::npos) << r->damage().message;
+        } else {
+          // Cut exactly between frames: whole frames are left, a strict prefix of the intact file's.
+          EXPECT_LT(r->frame_count(), frames.size());
+        }
+      } else {
+        ++flipped_opened;
+        for (std::size_t i = 0; i < r->frame_count(); ++i) {
+          mol::Frame f;
           try {
             r->read_frame(i, f);
             ASSERT_EQ(f.positions.size(), r->atom_count());
-          } catch (const Error&) {
+            // issue 9: non-finite coordinates from a flipped byte will be an error naming the atom.
+          } catch (const Error& e) {
+            ++frame_errors;
+            EXPECT_NE(std::string(e.what()).find("frame " + std::to_string(i)), std::string::npos) << e.what();
           }
         }
-      } catch (const Error&) {
       }
     }
+    EXPECT_GT(cut_opened, 0);
+    EXPECT_EQ(cut_opened + cut_refused, 20);
+    EXPECT_GT(flipped_opened, 0);
   }
 }
 
