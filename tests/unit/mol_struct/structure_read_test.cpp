@@ -7,7 +7,9 @@
 
 #include <glm/glm.hpp>
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <numeric>
@@ -200,27 +202,156 @@ TEST(StructureRead, WrappedResids_KeepFileOrderAndResidues) {
   EXPECT_EQ(m.classification[2], mol::AtomClass::water);
 }
 
-TEST(StructureRead, GarbageAndTruncation_ThrowOrValidate) {
-  // Every prefix of a real file, and bytes flipped at random, either parse into a consistent
-  // Molecule or throw tessera::Error; nothing else escapes.
-  std::string files[] = {"mol/pdb/1crn.pdb", "mol/traj/adk_oplsaa.pqr", "mol/traj/md.gro", "mol/traj/adk.psf", "mol/pdb/1CRN.cif"};
+namespace {
+
+// What a prefix of a file holds, counted from the text alone: complete lines, and the atom records
+// among them (PDB/PQR ATOM/HETATM lines; GRO lines 3..2+N; PSF lines after !NATOM; mmCIF
+// ATOM/HETATM rows of the atom_site loop); `partial` is the cut line.
+struct Prefix {
+  std::size_t complete_lines = 0, atoms = 0;
+  std::string partial;
+  bool partial_is_atom = false;
+};
+
+Prefix count_prefix(const std::string& text, io::StructureFormat fmt) {
+  Prefix p;
+  std::size_t psf_atoms_left = 0, gro_atoms = 0;
+  bool psf_in_atoms = false;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t nl = text.find('\n', start);
+    const std::string line = text.substr(start, nl == std::string::npos ? std::string::npos : nl - start);
+    const std::size_t n = p.complete_lines + 1;  // 1-based number of this line
+    bool atom = false;
+    switch (fmt) {
+      case io::StructureFormat::pdb:
+      case io::StructureFormat::pqr:
+      case io::StructureFormat::mmcif: atom = line.rfind("ATOM", 0) == 0 || line.rfind("HETATM", 0) == 0; break;
+      case io::StructureFormat::gro:
+        if (n == 2 && nl != std::string::npos) gro_atoms = std::stoul(line);
+        atom = n >= 3 && n < 3 + gro_atoms;
+        break;
+      case io::StructureFormat::psf:
+        if (psf_in_atoms && psf_atoms_left) { atom = true; --psf_atoms_left; }
+        if (line.find("!NATOM") != std::string::npos && nl != std::string::npos) { psf_in_atoms = true; psf_atoms_left = std::stoul(line); }
+        break;
+      default: break;
+    }
+    if (nl == std::string::npos) {
+      p.partial = line;
+      p.partial_is_atom = atom;
+      return p;
+    }
+    ++p.complete_lines;
+    p.atoms += atom;
+    start = nl + 1;
+  }
+}
+
+// "FILE:LINE:..." -> LINE, or 0 when the message names no line.
+std::size_t line_of(const std::string& msg, const std::string& file) {
+  if (msg.rfind(file + ":", 0) != 0) return 0;
+  const char* q = msg.c_str() + file.size() + 1;
+  return std::isdigit(static_cast<unsigned char>(*q)) ? std::strtoul(q, nullptr, 10) : 0;
+}
+
+}  // namespace
+
+// Every prefix of a real file either reads exactly the atom records it holds complete (counted from
+// the text), or fails naming the file and the line where it was cut. GRO and PSF declare their atom
+// count, so any cut inside the atom block fails at the cut line.
+TEST(StructureRead, PrefixesReadTheCompleteAtomsOrFailAtTheCutLine) {
+  const char* files[] = {"mol/pdb/1crn.pdb", "mol/traj/adk_oplsaa.pqr", "mol/traj/md.gro", "mol/traj/adk.psf", "mol/pdb/1CRN.cif"};
   std::mt19937 rng(11);
-  for (const auto& f : files) {
+  for (const std::string f : files) {
+    SCOPED_TRACE(f);
     std::ifstream in(shared_data(f), std::ios::binary);
-    std::string text((std::istreambuf_iterator<char>(in)), {});
-    text.resize(std::min<std::size_t>(text.size(), 60000));
-    auto fmt = io::structure_format_from_path(f);
-    for (int trial = 0; trial < 40; ++trial) {
-      std::string t = text.substr(0, std::uniform_int_distribution<std::size_t>(0, text.size())(rng));
-      if (trial % 2)
-        for (int k = 0; k < 20 && !t.empty(); ++k) t[std::uniform_int_distribution<std::size_t>(0, t.size() - 1)(rng)] = char(rng());
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    const auto fmt = io::structure_format_from_path(f);
+    const Prefix whole = count_prefix(text, fmt);
+    ASSERT_EQ(io::read_structure_text(text, fmt, f).atom_count(), whole.atoms);
+    // Cut points: random, and at, just after and mid-way through a line in the middle of the atoms.
+    std::vector<std::size_t> cuts;
+    const std::size_t mid = text.find('\n', text.size() / 2) + 1;
+    for (std::size_t k : {0, 1, 6, 30, 56}) cuts.push_back(mid + k);
+    for (int trial = 0; trial < 30; ++trial) cuts.push_back(std::uniform_int_distribution<std::size_t>(0, text.size() - 1)(rng));
+    int ok = 0, failed = 0;
+    for (std::size_t cut : cuts) {
+      const std::string t = text.substr(0, cut);
+      const Prefix p = count_prefix(t, fmt);
+      SCOPED_TRACE("cut at byte " + std::to_string(cut) + ", line " + std::to_string(p.complete_lines + 1) + " \"" + p.partial.substr(0, 40) + "\"");
+      const bool declared = fmt == io::StructureFormat::gro || fmt == io::StructureFormat::psf;
+      const bool inside_declared_atoms = declared && p.atoms + (p.partial_is_atom ? 1 : 0) < whole.atoms &&
+                                         (p.atoms > 0 || p.partial_is_atom || p.complete_lines >= 1);
       try {
-        auto m = io::read_structure_text(t, fmt, f);
+        const auto m = io::read_structure_text(t, fmt, f);
+        ++ok;
         m.validate();
-      } catch (const Error&) {
+        EXPECT_FALSE(inside_declared_atoms) << "a cut inside the declared atoms read " << m.atom_count() << " atoms";
+        if (p.partial.empty() || !p.partial_is_atom) {
+          EXPECT_EQ(m.atom_count(), p.atoms);
+        } else {
+          // A cut atom line read without an error must be whole enough to count (PDB columns 31-54
+          // complete); dropping it silently would lose an atom.
+          EXPECT_EQ(m.atom_count(), p.atoms + 1);
+        }
+      } catch (const Error& e) {
+        ++failed;
+        const std::string msg = e.what();
+        // issue 9: an empty mmCIF gives "vector::_M_range_check" after the file name today; the
+        // library's text will not reach the user.
+        ASSERT_EQ(msg.rfind(f + ":", 0), 0u) << msg;
+        const std::size_t line = line_of(msg, f);
+        if (p.atoms == 0 && !p.partial_is_atom) continue;  // "no atoms": may name no line
+        // PDB and PQR records stand alone: only a cut atom line can fail.
+        if (fmt == io::StructureFormat::pdb || fmt == io::StructureFormat::pqr) EXPECT_TRUE(p.partial_is_atom) << msg;
+        if (fmt == io::StructureFormat::mmcif) {
+          // gemmi names the line where the cut atom_site loop starts.
+          // issue 9: today the location is printed twice ("1CRN.cif:542: 1CRN.cif:542:1: Wrong number
+          // of values in the loop"); it will be one file:line:col and what was expected.
+          EXPECT_GT(line, 0u) << msg;
+          EXPECT_LE(line, p.complete_lines + 1) << msg;
+          continue;
+        }
+        // The cut line, or the next one when the cut line still held a whole atom record.
+        if (line) EXPECT_TRUE(line == p.complete_lines + 1 || (p.partial_is_atom && line == p.complete_lines + 2)) << msg;
+        else EXPECT_FALSE(declared) << "no line in: " << msg;
       } catch (const std::exception& e) {
-        ADD_FAILURE() << f << " trial " << trial << ": non-tessera exception " << e.what();
+        ADD_FAILURE() << "non-tessera exception " << e.what();
       }
     }
+    if (fmt != io::StructureFormat::gro) EXPECT_GT(ok, 0);  // a GRO cut anywhere misses declared atoms
+    EXPECT_GT(failed, 0);
+  }
+}
+
+// Bytes replaced at random: a Molecule that validates (and holds no more atoms than the text has
+// atom-like lines), or an error naming the file. Never another exception.
+TEST(StructureRead, CorruptBytesGiveAValidMoleculeOrAnErrorNamingTheFile) {
+  const char* files[] = {"mol/pdb/1crn.pdb", "mol/traj/adk_oplsaa.pqr", "mol/traj/md.gro", "mol/traj/adk.psf", "mol/pdb/1CRN.cif"};
+  std::mt19937 rng(11);
+  for (const std::string f : files) {
+    SCOPED_TRACE(f);
+    std::ifstream in(shared_data(f), std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const auto fmt = io::structure_format_from_path(f);
+    const std::size_t lines = std::size_t(std::count(text.begin(), text.end(), '\n')) + 1;
+    int ok = 0, failed = 0;
+    for (int trial = 0; trial < 20; ++trial) {
+      std::string t = text;
+      for (int k = 0; k < 20; ++k) t[std::uniform_int_distribution<std::size_t>(0, t.size() - 1)(rng)] = char(rng());
+      try {
+        const auto m = io::read_structure_text(t, fmt, f);
+        m.validate();
+        EXPECT_LE(m.atom_count(), lines);
+        ++ok;
+      } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(f + ":", 0), 0u) << e.what();
+        ++failed;
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "trial " << trial << ": non-tessera exception " << e.what();
+      }
+    }
+    EXPECT_EQ(ok + failed, 20);
   }
 }
