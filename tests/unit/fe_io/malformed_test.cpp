@@ -84,22 +84,69 @@ TEST(Malformed, IncludedFileLinesAreReportedInThatFile) {
   EXPECT_THROW(io::parse_fe_model("hello\n", io::FeFormat::unknown, "x.txt"), ParseError);
 }
 
-TEST(Malformed, FuzzCorpusReplays) {
-  // Each kept fuzz input must parse or fail with a tessera::Error, never crash or hang.
+// Each kept fuzz input has a known outcome, written down from reading the file: a model with the
+// node and shell counts of its cards, or an error at a given line and column saying what was
+// expected. What parses is written back and parsed again with the same counts (the fuzz target's
+// own check, tests/fuzz/fuzz_fe.cpp).
+TEST(Malformed, FuzzCorpusReplaysToKnownOutcomes) {
+  struct Expected {
+    const char* file;  // tests/fuzz/corpus/<format>/<file>
+    std::size_t nodes, shells;  // when it parses
+    const char* error;  // else: the message from "name:" on
+  };
+  const Expected expected[] = {
+      {"abaqus/crash_parse_real_overflow.inp", 0, 0, ":3:3: *NODE 1: expected a real coordinate"},
+      {"abaqus/tri.inp", 3, 1, nullptr},  // 3 *NODE lines, one S3 continued over two lines
+      {"lsdyna/beer_head.k", 0, 0, ":4:1: *ELEMENT_SHELL 1: node 1 (N1) is not defined by *NODE"},  // no *NODE at all
+      {"lsdyna/crash_thickness_cut_by_keyword.k", 2, 1, nullptr},  // nodes 2, 3; one element cut by a keyword line
+      {"lsdyna/mixed.k", 3, 1, nullptr},  // node 1 fixed-width, 2 and 3 free; one *ELEMENT_SHELL_THICKNESS
+      {"nastran/a101x_part.bdf", 0, 0, ":2:1: GRID 10006: coordinate system CP 1 is not defined"},
+      {"nastran/crash_parse_real_sign.bdf", 0, 0, ":14:9: CORD2R 3: expected a real number for A3"},
+      {"nastran/free_large.bdf", 0, 0, ":3:9: GRID 0  1.0  2.0: expected an integer for ID"},  // GRID* fields are 16 wide
+      {"nastran/isat_cord_grid.bdf", 0, 0, ":41:1: coordinate system 10: expected three non-collinear points"},  // cut inside its last CORD2R
+  };
   const auto dir = test::source_dir("tests/fuzz/corpus");
-  int files = 0;
-  for (const auto& sub : std::filesystem::directory_iterator(dir)) {
-    if (!sub.is_directory()) continue;
-    const std::string fmt = sub.path().filename().string();
-    const io::FeFormat f = fmt == "nastran" ? io::FeFormat::nastran : fmt == "lsdyna" ? io::FeFormat::lsdyna : io::FeFormat::abaqus;
+  std::size_t files = 0;
+  for (const auto& sub : std::filesystem::directory_iterator(dir))
     for (const auto& e : std::filesystem::directory_iterator(sub.path())) {
+      (void)e;
       ++files;
-      try {
-        const auto m = io::parse_fe_model(io::read_file(e.path()), f, e.path().filename());
-        (void)io::format_fe_model(m, f);
-      } catch (const Error&) {
-      }
     }
+  EXPECT_EQ(files, std::size(expected)) << "a corpus file without an expected outcome here";
+  for (const Expected& x : expected) {
+    SCOPED_TRACE(x.file);
+    const std::filesystem::path path = dir / x.file;
+    const std::string fmt = path.parent_path().filename().string();
+    const io::FeFormat f = fmt == "nastran" ? io::FeFormat::nastran : fmt == "lsdyna" ? io::FeFormat::lsdyna : io::FeFormat::abaqus;
+    const std::string name = path.filename().string();
+    std::string text;
+    ASSERT_NO_THROW(text = io::read_file(path));
+    if (x.error) {
+      const std::string msg = error_of(text, f, name.c_str());
+      EXPECT_EQ(msg.rfind(name + x.error, 0), 0u) << msg;
+      continue;
+    }
+    const fe::FeModel m = io::parse_fe_model(text, f, name);
+    EXPECT_EQ(m.node_count(), x.nodes);
+    EXPECT_EQ(m.shell_count(), x.shells);
+    const fe::FeModel again = io::parse_fe_model(io::format_fe_model(m, f), f, "again");
+    EXPECT_EQ(again.node_count(), m.node_count());
+    EXPECT_EQ(again.shell_count(), m.shell_count());
   }
-  EXPECT_GE(files, 6);
+}
+
+TEST(Malformed, EmptyDeckAndDeckWithoutEnddata) {
+  // issue 9: an empty deck (or one without any FE data) will be the error "no FE data found";
+  // today it reads as an empty model.
+  for (const char* text : {"", "\n\n", "$ only a comment\n"}) {
+    const auto m = io::parse_fe_model(text, io::FeFormat::nastran, "empty.bdf");
+    EXPECT_EQ(m.node_count(), 0u);
+    EXPECT_EQ(m.shell_count(), 0u);
+  }
+  // A deck cut before ENDDATA keeps every complete card (issue 9: plus a warning naming the last card).
+  const auto m = io::parse_fe_model("BEGIN BULK\nGRID    1               0.      0.      0.\nGRID    2               1.      0.      0.\n"
+                                    "GRID    3               1.      1.      0.\nCTRIA3  1       1       1       2       3\n",
+                                    io::FeFormat::nastran, "cut.bdf");
+  EXPECT_EQ(m.node_count(), 3u);
+  EXPECT_EQ(m.shell_count(), 1u);
 }
