@@ -48,8 +48,8 @@ bool is_backbone_name(AtomClass c, const std::string& n) {
 
 // Backbone-attached hydrogens and terminal oxygens: neither backbone (N CA C O) nor sidechain.
 bool is_backbone_extra(const std::string& n) {
-  static const char* names[] = {"H", "HN", "HA", "HA2", "HA3", "H1", "H2", "H3", "HT1", "HT2", "HT3",
-                                "OXT", "OT1", "OT2", "OC1", "OC2"};
+  static const char* names[] = {"H", "HN", "HA", "HA1", "HA2", "HA3", "H1", "H2", "H3", "HT1", "HT2", "HT3",
+                                "OXT", "OT1", "OT2", "OC1", "OC2", "O1", "O2"};
   for (const char* x : names)
     if (n == x) return true;
   return false;
