@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../../render/golden/golden_content.hpp"
 #include "run_command.hpp"
 #include "tessera/io/png.hpp"
 
@@ -41,6 +42,14 @@ TEST(Cli, RenderWritesPngOfRequestedSize) {
   Image img = io::read_png(out);
   EXPECT_EQ(img.width, 200);
   EXPECT_EQ(img.height, 150);
+  // Crambin in CPK colours on the white background: oxygens red, nitrogens blue, corners empty.
+  for (auto [x, y] : {std::pair{0, 0}, {199, 0}, {0, 149}, {199, 149}}) {
+    const auto* p = img.pixel(x, y);
+    EXPECT_TRUE(is_background(p[0], p[1], p[2])) << "corner " << x << "," << y;
+  }
+  EXPECT_GT(foreground(img), 200u * 150u / 20);
+  EXPECT_GT(count(img, is_red), 20u);
+  EXPECT_GT(count(img, is_blue), 10u);
 }
 
 TEST(Cli, MissingFileGivesOneLineErrorExitOne) {
@@ -107,4 +116,9 @@ TEST(Cli, WithoutDisplaySaysSoAndRendersTheSampleSession) {
   EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
   Image img = io::read_png(out);
   EXPECT_EQ(img.width, 1280);
+  EXPECT_EQ(img.height, 800);
+  // The sample's beer can, coloured by part (can and lid): drawn, in two colours, with dark edges.
+  EXPECT_GT(foreground(img), std::size_t(1280 * 800 / 50));
+  EXPECT_GE(hues_with_at_least(img, 500), 2);
+  EXPECT_GT(count(img, is_dark), 1000u);
 }

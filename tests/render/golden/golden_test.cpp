@@ -3,7 +3,16 @@
 #include <gtest/gtest.h>
 
 #include "golden.hpp"
+#include "golden_content.hpp"
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+
 #include "tessera/app/headless.hpp"
+#include "tessera/io/atomic_file.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;
@@ -22,6 +31,7 @@ TEST_P(Golden, MatchesReference) {
   if (test::updating_goldens() && backend != render::Backend::egl) GTEST_SKIP() << "references are written from egl";
   auto outcome = test::compare_with_golden(img, c.session, c.tolerance);
   EXPECT_TRUE(outcome.matched) << c.session << " on " << render::to_string(backend) << ": " << outcome.message;
+  test::expect_content(c.session, img);  // what the picture must show, whatever the reference says
 }
 
 static const GoldenCase kCases[] = {
@@ -30,7 +40,7 @@ static const GoldenCase kCases[] = {
     {"sphere_in_mesh", {}},   // a sulfur impostor half-sunk into a plane: depth at the intersection
     {"w1000_parts", {}},      // a real Nastran deck coloured by part with edges
     {"crn_ball_and_stick", {}},
-    {"w1000_warping", {}},    // colour by warping, failing in red, Fig. 2.11 diagonals (thick/thin, yellow/red)
+    {"w1000_warping", {}},    // colour by warping, Fig. 2.11 diagonals (thick/thin); none beyond 45 deg, so no red (see StricterWarpLimitTurnsRed)
     {"wingbox_topology", {}}, // colour by part, boundary edges orange, T-joint edges magenta
     {"aon_chains", {}},       // 1AON (58,870 atoms) spacefill coloured by chain
     {"tem1_no_water", {}},    // TEM-1 trajectory frame 150 (streamed XTC), water hidden
@@ -43,3 +53,35 @@ INSTANTIATE_TEST_SUITE_P(Sessions, Golden,
                          [](const auto& info) {
                            return std::string(std::get<0>(info.param).session) + "_" + render::to_string(std::get<1>(info.param));
                          });
+
+// The w1000_warping golden has no red because no W1000 quad warps beyond 45 deg. With the hard
+// limit at 30 deg, the quads above it (measured here from the corners, not by the code under test)
+// turn red, and so do their diagonals.
+TEST(GoldenContent, StricterWarpLimitTurnsRed) {
+  const auto src = test::source_dir("tests/sessions/w1000_warping.json");
+  nlohmann::json s = nlohmann::json::parse(io::read_file(src));
+  auto& doc = s["fe"]["documents"][0];
+  const auto deck = (src.parent_path() / doc["path"].get<std::string>()).lexically_normal();
+  doc["path"] = deck.string();
+  doc["quality_profile"] = {{"name", "strict"}, {"base", "thesis"}, {"limits", {{"warping", {{"hard_max", 30.0}, {"target_max", 15.0}}}}}};
+  const auto strict = test::out_dir("golden") / "w1000_warping_strict.json";
+  io::write_file_atomic(strict, s.dump(2));
+  // Quads of the isolated part warped beyond 30 deg: the larger angle of the two diagonal splits.
+  const fe::FeModel m = io::read_fe_model(deck);
+  const std::int64_t part = doc["isolated_parts"][0].get<std::int64_t>();
+  int beyond = 0;
+  for (std::size_t e = 0; e < m.shell_count(); ++e) {
+    if (m.shell_corner_count(e) != 4 || m.part(m.shell_part(e)).id != part) continue;
+    glm::dvec3 p[4];
+    for (int k = 0; k < 4; ++k) p[k] = m.node_position(std::size_t(m.shell_corners(e)[k]));
+    auto angle = [](glm::dvec3 a, glm::dvec3 b) { return glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0))); };
+    const double w = std::max(angle(glm::cross(p[1] - p[0], p[2] - p[0]), glm::cross(p[2] - p[0], p[3] - p[0])),
+                              angle(glm::cross(p[2] - p[1], p[3] - p[1]), glm::cross(p[3] - p[1], p[0] - p[1])));
+    beyond += w > 30.0;
+  }
+  ASSERT_GT(beyond, 0);
+  const Image img = app::render_session(strict);
+  EXPECT_GT(test::count(img, test::is_red), 500u) << beyond << " quads beyond 30 deg";
+  const Image plain = app::render_session(src);
+  EXPECT_EQ(test::count(plain, test::is_red), 0u);
+}

@@ -127,7 +127,9 @@ TEST(FeViewer, MetricColoursAreTheRampsKnownColours) {
   colors = d.element_colors();
   const auto& m = d.model();
   for (std::size_t s = 0; s < m.shell_count(); ++s)
-    if (m.shell_corner_count(s) == 3) EXPECT_TRUE(is_colour(colors[s], 128, 128, 128)) << "triangle " << s;
+    if (m.shell_corner_count(s) == 3) {
+      EXPECT_TRUE(is_colour(colors[s], 128, 128, 128)) << "triangle " << s;
+    }
   rep.metric = fe::Metric::aspect;
   rep.highlight_failing = true;
   colors = d.element_colors();

@@ -304,7 +304,9 @@ TEST(StructureRead, PrefixesReadTheCompleteAtomsOrFailAtTheCutLine) {
         const std::size_t line = line_of(msg, f);
         if (p.atoms == 0 && !p.partial_is_atom) continue;  // "no atoms": may name no line
         // PDB and PQR records stand alone: only a cut atom line can fail.
-        if (fmt == io::StructureFormat::pdb || fmt == io::StructureFormat::pqr) EXPECT_TRUE(p.partial_is_atom) << msg;
+        if (fmt == io::StructureFormat::pdb || fmt == io::StructureFormat::pqr) {
+          EXPECT_TRUE(p.partial_is_atom) << msg;
+        }
         if (fmt == io::StructureFormat::mmcif) {
           // gemmi names the line where the cut atom_site loop starts.
           // issue 9: today the location is printed twice ("1CRN.cif:542: 1CRN.cif:542:1: Wrong number
@@ -314,13 +316,18 @@ TEST(StructureRead, PrefixesReadTheCompleteAtomsOrFailAtTheCutLine) {
           continue;
         }
         // The cut line, or the next one when the cut line still held a whole atom record.
-        if (line) EXPECT_TRUE(line == p.complete_lines + 1 || (p.partial_is_atom && line == p.complete_lines + 2)) << msg;
-        else EXPECT_FALSE(declared) << "no line in: " << msg;
+        if (line) {
+          EXPECT_TRUE(line == p.complete_lines + 1 || (p.partial_is_atom && line == p.complete_lines + 2)) << msg;
+        } else {
+          EXPECT_FALSE(declared) << "no line in: " << msg;
+        }
       } catch (const std::exception& e) {
         ADD_FAILURE() << "non-tessera exception " << e.what();
       }
     }
-    if (fmt != io::StructureFormat::gro) EXPECT_GT(ok, 0);  // a GRO cut anywhere misses declared atoms
+    if (fmt != io::StructureFormat::gro) {
+      EXPECT_GT(ok, 0);  // a GRO cut anywhere misses declared atoms
+    }
     EXPECT_GT(failed, 0);
   }
 }

@@ -1,0 +1,151 @@
+#pragma once
+// Independent assertions on rendered images, one set per golden session: a golden reference is
+// written by the code, so each is paired with facts about the picture that come from elsewhere —
+// the data README (7 Na+ ions in TEM-1, T-joints in the wingbox), the documented overlay colours
+// (boundary edges orange 255,140,0; T-joints magenta 220,0,220; warp diagonals yellow 255,220,0
+// or red beyond the hard limit), CPK colour conventions (O red, N blue, S yellow) and the viridis
+// ramp (purple low, green-yellow high; no red in it).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "tessera/core/image.hpp"
+
+namespace tessera::test {
+
+using PixelTest = std::function<bool(int r, int g, int b)>;
+
+inline bool is_background(int r, int g, int b) { return r > 245 && g > 245 && b > 245; }  // white
+inline bool is_red(int r, int g, int b) { return r > 150 && g < 80 && b < 80; }
+inline bool is_blue(int r, int g, int b) { return b > 120 && r < 100 && g < 130; }
+inline bool is_yellow(int r, int g, int b) { return r > 200 && g > 180 && b < 60; }
+inline bool is_orange(int r, int g, int b) { return r > 220 && g > 100 && g < 170 && b < 40; }
+inline bool is_magenta(int r, int g, int b) { return r > 180 && g < 40 && b > 180; }
+inline bool is_dark(int r, int g, int b) { return r < 60 && g < 60 && b < 60; }
+inline bool is_violet(int r, int g, int b) { return b > g + 20 && r > g + 20; }  // viridis' low end, lit
+inline bool is_bluish(int r, int g, int b) { return b > r + 30; }               // viridis below its middle
+inline bool is_green(int r, int g, int b) { return g > b + 40 && g > 100; }      // viridis' high end
+inline bool is_warp_yellow(int r, int g, int b) { return r > 245 && g > 205 && g < 235 && b < 15; }  // 255,220,0 unlit
+
+inline std::size_t count(const Image& img, const PixelTest& t) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 3 < img.rgba.size(); i += 4) n += t(img.rgba[i], img.rgba[i + 1], img.rgba[i + 2]);
+  return n;
+}
+
+inline std::size_t foreground(const Image& img) {
+  return count(img, [](int r, int g, int b) { return !is_background(r, g, b); });
+}
+
+/// Pixels per hue bin (12 bins of 30 deg) among saturated pixels (max - min channel > 60).
+inline std::array<std::size_t, 12> hue_bins(const Image& img) {
+  std::array<std::size_t, 12> bins{};
+  for (std::size_t i = 0; i + 3 < img.rgba.size(); i += 4) {
+    const int r = img.rgba[i], g = img.rgba[i + 1], b = img.rgba[i + 2];
+    const int mx = std::max({r, g, b}), mn = std::min({r, g, b});
+    if (mx - mn <= 60) continue;
+    double h = mx == r ? double(g - b) / (mx - mn) : mx == g ? 2.0 + double(b - r) / (mx - mn) : 4.0 + double(r - g) / (mx - mn);
+    h = h < 0 ? h + 6 : h;
+    ++bins[std::size_t(h * 2) % 12];
+  }
+  return bins;
+}
+
+inline int hues_with_at_least(const Image& img, std::size_t pixels) {
+  int n = 0;
+  for (auto c : hue_bins(img)) n += c >= pixels;
+  return n;
+}
+
+/// Connected (4-neighbour) foreground regions of at least `min_pixels`.
+inline int foreground_regions(const Image& img, std::size_t min_pixels) {
+  const int w = img.width, h = img.height;
+  std::vector<int> label(std::size_t(w) * h, 0);
+  int regions = 0, next = 0;
+  std::vector<int> stack;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t k = std::size_t(y) * w + x;
+      const auto* p = img.pixel(x, y);
+      if (label[k] || is_background(p[0], p[1], p[2])) continue;
+      label[k] = ++next;
+      std::size_t size = 0;
+      stack.assign(1, int(k));
+      while (!stack.empty()) {
+        const int c = stack.back();
+        stack.pop_back();
+        ++size;
+        const int cx = c % w, cy = c / w;
+        const int nb[4][2] = {{cx - 1, cy}, {cx + 1, cy}, {cx, cy - 1}, {cx, cy + 1}};
+        for (const auto& q : nb) {
+          if (q[0] < 0 || q[1] < 0 || q[0] >= w || q[1] >= h) continue;
+          const std::size_t j = std::size_t(q[1]) * w + q[0];
+          const auto* s = img.pixel(q[0], q[1]);
+          if (label[j] || is_background(s[0], s[1], s[2])) continue;
+          label[j] = next;
+          stack.push_back(int(j));
+        }
+      }
+      regions += size >= min_pixels;
+    }
+  return regions;
+}
+
+/// The independent assertions for one golden session (every session in golden_test.cpp has some).
+inline void expect_content(const std::string& session, const Image& img) {
+  SCOPED_TRACE("content of " + session);
+  const double fg = double(foreground(img)) / double(img.width * img.height);
+  auto n = [&](const PixelTest& t) { return count(img, t); };
+  if (session == "shark_edges") {  // one uniform mesh with dark element edges, no overlays
+    EXPECT_GT(fg, 0.1);
+    EXPECT_GT(n(is_dark), 100u);
+    EXPECT_EQ(n(is_red) + n(is_orange) + n(is_magenta), 0u);
+  } else if (session == "crn_spacefill" || session == "crn_ball_and_stick") {  // CPK: O red, N blue
+    EXPECT_GT(n(is_red), 50u);
+    EXPECT_GT(n(is_blue), 50u);
+    // Spheres of van der Waals radius cover more than balls and sticks.
+    if (session == "crn_spacefill") {
+      EXPECT_GT(fg, 0.09);
+    } else {
+      EXPECT_LT(fg, 0.08);
+    }
+  } else if (session == "sphere_in_mesh") {  // a sulfur (CPK yellow) sphere on a uniform plane
+    EXPECT_GT(n(is_yellow), 500u);
+    EXPECT_GT(fg, 0.5);
+  } else if (session == "w1000_parts") {  // parts in distinct categorical colours
+    EXPECT_GE(hues_with_at_least(img, 100), 3);
+    EXPECT_EQ(n(is_red), 0u);
+  } else if (session == "w1000_warping") {
+    // No W1000 quad warps beyond the 45 deg hard limit (max 38.06 deg, docs/quality.md): no red
+    // element and no red diagonal; quads beyond the 15 deg target carry yellow diagonals, and
+    // their colours run down the ramp towards blue and violet.
+    EXPECT_EQ(n(is_red), 0u);
+    EXPECT_GT(n(is_warp_yellow), 100u);
+    EXPECT_GT(n(is_bluish), 1000u);
+  } else if (session == "wingbox_topology") {  // 6 boundary loops (orange), 256 T-joint edges (magenta)
+    EXPECT_GT(n(is_orange), 500u);
+    EXPECT_GT(n(is_magenta), 100u);
+  } else if (session == "aon_chains") {  // 21 chains by chain colour
+    EXPECT_GE(hues_with_at_least(img, 100), 5);
+  } else if (session == "tem1_no_water") {
+    // Water hidden: the protein and TEM-1's 7 Na+ ions (README) are all that is drawn, each ion
+    // a separate sphere beside the protein.
+    EXPECT_EQ(foreground_regions(img, 20), 8);
+  } else if (session == "tem1_water_lines") {  // 8,512 waters as lines: red oxygens dominate
+    EXPECT_GT(double(n(is_red)), 0.5 * fg * img.width * img.height);
+  } else if (session == "tem1_rmsf") {
+    // RMSF on viridis: mostly the violet low end, the mobile loops at the green-yellow end, and no
+    // red (the ramp has none, CPK oxygens would).
+    EXPECT_EQ(n(is_red), 0u);
+    EXPECT_GT(double(n(is_violet)), 0.3 * fg * img.width * img.height);
+    EXPECT_GT(n(is_green), 5u);
+  } else {
+    ADD_FAILURE() << "golden session " << session << " has no independent assertion";
+  }
+}
+
+}  // namespace tessera::test
