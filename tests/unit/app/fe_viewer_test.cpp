@@ -10,6 +10,7 @@
 
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/panels.hpp"
+#include "imgui_text.hpp"
 #include "null_imgui.hpp"
 #include "test_paths.hpp"
 
@@ -161,6 +162,12 @@ TEST(FeViewer, QualityPanelRunsOnNullBackend) {
   for (int i = 0; i < 2; ++i) imgui.frame([&] { draw_panels(wb, gui); });
   const ImDrawData* dd = ImGui::GetDrawData();
   EXPECT_GT(dd->TotalVtxCount, 500);
+  // The text it drew: the README counts, warping's worst value (38.06 deg, VTK-checked in
+  // test_fe_quality) and nothing beyond the 45 deg limit.
+  const std::string text = test::drawn_text("Quality");
+  EXPECT_TRUE(test::shows(text, "5740 shells (5641 quads, 99 trias)")) << text;
+  EXPECT_TRUE(test::shows(text, "warping: 0 beyond hard limit")) << text;
+  EXPECT_TRUE(test::shows(text, "worst 38.06")) << text;
   // Every non-empty histogram bin is drawn as a bar in the colour its elements have in the
   // viewport (the ramp at the bin centre).
   std::set<ImU32> drawn;
