@@ -31,11 +31,9 @@ mol::Molecule parse_gro(std::string_view text, const std::string& name, Nonfinit
   const long n = parse_integer(line, name, 2, 1, "the atom count");
   if (n <= 0 || n > 100'000'000)
     throw ParseError(SourceLocation{name, 2, 1}, "atom count out of range: " + shorten_for_message(line));
-  // An atom line has at least 20 + 3 * 4 columns and its newline.
-  check_count_fits(n, 33, text.size() - std::size_t(line.data() + line.size() - text.data()), SourceLocation{name, 2, 1},
-                   "atom count");
   mol::MoleculeBuilder b;
-  b.reserve(std::size_t(n));
+  // An atom line has at least 20 + 3 * 4 columns and its newline.
+  b.reserve(reserve_bound(n, 33, text.size() - std::size_t(line.data() + line.size() - text.data())));
   int width = 8;
   for (long i = 0; i < n; ++i) {
     if (!lines.next(line))

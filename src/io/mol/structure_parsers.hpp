@@ -28,10 +28,10 @@ mol::Molecule parse_pqr(std::string_view text, const std::string& name, Nonfinit
 mol::Molecule parse_gro(std::string_view text, const std::string& name, NonfiniteAtoms& nonfinite);    // structure_gro.cpp
 mol::Molecule parse_psf(std::string_view text, const std::string& name);    // structure_psf.cpp (no coordinates)
 
-/// Bytes of the smallest line a record of this format can take, for checking a count from a
-/// header against the bytes that follow it before anything is sized by that count.
-void check_count_fits(long count, std::size_t min_line_bytes, std::size_t bytes_left, const SourceLocation& where,
-                      const char* what);
+/// A count from a header capped by the entries the bytes that follow can hold (each at least
+/// `min_entry_bytes`): what to reserve, so a count that lies costs no memory and the reader fails
+/// where the entries run out, at that line.
+std::size_t reserve_bound(long count, std::size_t min_entry_bytes, std::size_t bytes_left);
 
 /// Splits text into lines (without '\n' or '\r'), numbered from 1.
 class LineReader {

@@ -44,10 +44,9 @@ mol::Molecule parse_psf(std::string_view text, const std::string& name) {
   while (lines.next(line))
     if ((natom = section_count(line, "!NATOM", name, lines.line())) >= 0) break;
   if (natom < 0) throw ParseError(SourceLocation{name, lines.line(), 1}, "expected a !NATOM section, got end of file");
-  // An atom line holds 8 fields: at least 16 bytes with separators and newline.
-  check_count_fits(natom, 16, text.size() - lines.offset(), SourceLocation{name, lines.line(), 1}, "!NATOM count");
   mol::MoleculeBuilder b;
-  b.reserve(std::size_t(natom));
+  // An atom line holds 8 fields: at least 16 bytes with separators and newline.
+  b.reserve(reserve_bound(natom, 16, text.size() - lines.offset()));
   std::vector<Token> tok;
   for (long i = 0; i < natom; ++i) {
     if (!lines.next(line))
@@ -87,8 +86,7 @@ mol::Molecule parse_psf(std::string_view text, const std::string& name) {
   }
   if (nbond > 0) {
     const int header_line = lines.line();
-    check_count_fits(nbond, 4, text.size() - lines.offset(), SourceLocation{name, header_line, 1}, "!NBOND count");
-    m.bonds.reserve(std::size_t(nbond));
+    m.bonds.reserve(reserve_bound(nbond, 4, text.size() - lines.offset()));  // "1 2 " at least
     long pending = -1;  // first atom of a pair whose second is on the next token
     while (long(m.bonds.size()) < nbond && lines.next(line)) {
       split_tokens(line, tok);

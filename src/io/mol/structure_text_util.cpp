@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -65,12 +66,9 @@ bool NonfiniteAtoms::keep(const glm::vec3& p, const SourceLocation& where, const
   return false;
 }
 
-void check_count_fits(long count, std::size_t min_line_bytes, std::size_t bytes_left, const SourceLocation& where,
-                      const char* what) {
-  if (count < 0 || std::uint64_t(count) > bytes_left / min_line_bytes + 1)
-    throw ParseError(where, std::string(what) + " " + std::to_string(count) + " does not fit in the " +
-                                std::to_string(bytes_left) + " bytes that follow (at least " +
-                                std::to_string(min_line_bytes) + " per entry)");
+std::size_t reserve_bound(long count, std::size_t min_entry_bytes, std::size_t bytes_left) {
+  if (count <= 0) return 0;
+  return std::min<std::size_t>(std::size_t(count), bytes_left / min_entry_bytes + 1);
 }
 
 }  // namespace tessera::io::detail

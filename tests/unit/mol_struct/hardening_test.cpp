@@ -95,10 +95,16 @@ TEST(StructureHardening, NonFiniteCoordinateIsAnErrorNamingTheAtomAndLine_OrDrop
 }
 
 TEST(StructureHardening, HeaderCountsBeyondTheFileAreLocatedErrorsNotAllocations) {
-  struct Bad { const char* name; std::string text; int line; };
-  for (const Bad& b : {Bad{"natom.psf", "PSF\n\n2147483647 !NATOM\n 1 A 1 ALA N NH1 -0.3 14.0 0\n", 3},
-                       Bad{"nbond.psf", "PSF\n\n       1 !NATOM\n 1 A 1 ALA N NH1 -0.3 14.0 0\n\n 2000000000 !NBOND\n1 1\n", 6},
-                       Bad{"count.gro", "title\n99999999\n    1SOL     OW    1   1.000   2.000   3.000\n 1 1 1\n", 2}}) {
+  // The count sizes no buffer beyond what the bytes after it can hold; the reader then fails
+  // where the records run out, at that line (was std::bad_alloc for the PSF).
+  struct Bad { const char* name; std::string text; int line; const char* what; };
+  for (const Bad& b : {Bad{"natom.psf", "PSF\n\n2147483647 !NATOM\n 1 A 1 ALA N NH1 -0.3 14.0 0\n", 5, "expected 2147483647 atoms"},
+                       Bad{"nbond.psf",
+                           "PSF\n\n       2 !NATOM\n 1 A 1 ALA N NH1 -0.3 14.0 0\n 2 A 1 ALA CA C 0.1 12.0 0\n\n"
+                           " 2000000000 !NBOND\n1 2\n",
+                           8, "expected 2000000000 bonds"},
+                       Bad{"count.gro", "title\n99999999\n    1SOL     OW    1   1.000   2.000   3.000\n", 4,
+                           "expected 99999999 atom lines"}}) {
     SCOPED_TRACE(b.name);
     const auto fmt = io::structure_format_from_path(b.name);
     try {
@@ -106,7 +112,7 @@ TEST(StructureHardening, HeaderCountsBeyondTheFileAreLocatedErrorsNotAllocations
       FAIL() << "a count the file cannot hold must be refused";
     } catch (const ParseError& e) {
       EXPECT_EQ(e.where().line, b.line) << e.what();
-      EXPECT_NE(std::string(e.what()).find("does not fit"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(b.what), std::string::npos) << e.what();
     }
   }
   // A bond to an atom that does not exist names its line.
