@@ -8,7 +8,6 @@ uniform int u_smooth;
 uniform int u_color_source;      // 0 uniform, 1 per vertex, 2 per triangle
 uniform vec4 u_color;
 uniform samplerBuffer u_face_colors;
-uniform vec3 u_material;
 
 out vec4 frag_color;
 

@@ -1,14 +1,13 @@
 // Raycast cylinder impostors (bonds): the proxy is the cylinder's bounding box, drawn as one
 // 14-vertex strip per instance; the fragment shader intersects the true cylinder. Caps come from
 // the sphere impostors at the atoms, so only the body is drawn here.
+#include "common/impostor.glsl"
+
 layout(location = 0) in vec4 a_p0_radius;  // start, radius (world units)
 layout(location = 1) in vec3 a_p1;         // end
 layout(location = 2) in vec4 a_color0;     // first half
 layout(location = 3) in vec4 a_color1;     // second half
 
-uniform mat4 u_model_view;
-uniform mat4 u_proj;
-uniform int u_orthographic;
 uniform float u_radius_scale;
 
 flat out vec3 v_p0;       // view space
@@ -17,15 +16,13 @@ flat out float v_length;
 flat out float v_radius;
 flat out vec4 v_color0;
 flat out vec4 v_color1;
-out vec3 v_ray_origin;
-out vec3 v_ray_dir;
 
 // Unit-cube corners in strip order (covers all six faces with 14 vertices).
 const int kStrip[14] = int[14](3, 2, 7, 6, 4, 2, 0, 3, 1, 7, 5, 4, 1, 0);
 
 void main() {
-  vec3 p0 = (u_model_view * vec4(a_p0_radius.xyz, 1.0)).xyz;
-  vec3 p1 = (u_model_view * vec4(a_p1, 1.0)).xyz;
+  vec3 p0 = camera_view_position(a_p0_radius.xyz).xyz;
+  vec3 p1 = camera_view_position(a_p1).xyz;
   float r = a_p0_radius.w * u_radius_scale;
   vec3 axis = p1 - p0;
   float len = length(axis);
@@ -34,19 +31,11 @@ void main() {
   vec3 v = cross(d, u);
   int c = kStrip[gl_VertexID];
   vec3 corner = vec3(float(c & 1), float((c >> 1) & 1), float((c >> 2) & 1));
-  vec3 p = p0 + d * (corner.z * len) + (u * (2.0 * corner.x - 1.0) + v * (2.0 * corner.y - 1.0)) * r;
   v_p0 = p0;
   v_axis = d;
   v_length = len;
   v_radius = r;
   v_color0 = a_color0;
   v_color1 = a_color1;
-  if (u_orthographic != 0) {
-    v_ray_origin = vec3(p.xy, 0.0);
-    v_ray_dir = vec3(0.0, 0.0, -1.0);
-  } else {
-    v_ray_origin = vec3(0.0);
-    v_ray_dir = p;
-  }
-  gl_Position = u_proj * vec4(p, 1.0);
+  impostor_emit(p0 + d * (corner.z * len) + (u * (2.0 * corner.x - 1.0) + v * (2.0 * corner.y - 1.0)) * r);
 }

@@ -8,53 +8,41 @@
 
 namespace tessera::render {
 
-Framebuffer::Framebuffer(int width, int height) : width_(std::max(1, width)), height_(std::max(1, height)) { create(); }
-Framebuffer::~Framebuffer() { destroy(); }
+Framebuffer::Framebuffer(int width, int height) : width_(std::max(1, width)), height_(std::max(1, height)) { allocate(); }
 
-void Framebuffer::create() {
-  glGenTextures(1, &color_);
-  glBindTexture(GL_TEXTURE_2D, color_);
+void Framebuffer::allocate() {
+  glBindTexture(GL_TEXTURE_2D, color_.id());
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width_, height_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glGenRenderbuffers(1, &depth_);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width_, height_);
-  glGenFramebuffers(1, &fbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_, 0);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_.id(), 0);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
   GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (status != GL_FRAMEBUFFER_COMPLETE)
     throw Error(StatusCode::unsupported, "framebuffer " + std::to_string(width_) + "x" + std::to_string(height_) + " incomplete");
 }
 
-void Framebuffer::destroy() {
-  if (fbo_) glDeleteFramebuffers(1, &fbo_);
-  if (color_) glDeleteTextures(1, &color_);
-  if (depth_) glDeleteRenderbuffers(1, &depth_);
-  fbo_ = color_ = depth_ = 0;
-}
-
 void Framebuffer::resize(int width, int height) {
   width = std::max(1, width);
   height = std::max(1, height);
   if (width == width_ && height == height_) return;
-  destroy();
   width_ = width;
   height_ = height;
-  create();
+  allocate();
 }
 
 void Framebuffer::bind() const {
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   glViewport(0, 0, width_, height_);
 }
 
 Image Framebuffer::read() const {
   Image img(width_, height_);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
   // GL's origin is bottom-left; images are stored top row first.

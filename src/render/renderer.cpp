@@ -10,9 +10,19 @@ namespace {
 
 glm::vec4 to_vec4(Rgba c) { return glm::vec4(red(c), green(c), blue(c), alpha(c)) / 255.0f; }
 
-// Model-view for a batch stored relative to `origin`: the translation is folded in double precision.
-glm::mat4 model_view(const FrameView& f, const glm::dvec3& origin) {
-  return glm::mat4(f.view * glm::translate(glm::dmat4(1.0), origin));
+// The uniforms of shaders/common/camera.glsl. The model-view of a batch stored relative to
+// `origin` folds the translation in double precision.
+void set_camera(const Program& p, const FrameView& f, const glm::dvec3& origin) {
+  p.set("u_model_view", glm::mat4(f.view * glm::translate(glm::dmat4(1.0), origin)));
+  p.set("u_proj", glm::mat4(f.proj));
+  p.set("u_orthographic", int(f.orthographic));
+}
+
+// Every ray-cast impostor pass (shaders/common/impostor.glsl) takes the same style.
+void set_impostor(const Program& p, const FrameView& f, const glm::dvec3& origin, const SphereStyle& s) {
+  set_camera(p, f, origin);
+  p.set("u_radius_scale", s.radius_scale);
+  p.set("u_material", glm::vec3(s.ambient, s.specular, s.shininess));
 }
 
 }  // namespace
@@ -45,8 +55,7 @@ FrameView Renderer::begin(const Framebuffer& target, const Camera& camera, Rgba 
 
 void Renderer::draw(const FrameView& f, const GpuMesh& mesh, const MeshStyle& s) const {
   mesh_->use();
-  mesh_->set("u_model_view", model_view(f, mesh.origin()));
-  mesh_->set("u_proj", glm::mat4(f.proj));
+  set_camera(*mesh_, f, mesh.origin());
   mesh_->set("u_smooth", int(s.smooth && mesh.has_normals()));
   mesh_->set("u_color_source", int(s.color_source));
   mesh_->set("u_color", to_vec4(s.color));
@@ -62,29 +71,20 @@ void Renderer::draw(const FrameView& f, const GpuMesh& mesh, const MeshStyle& s)
 
 void Renderer::draw(const FrameView& f, const GpuLines& lines) const {
   lines_->use();
-  lines_->set("u_model_view", model_view(f, lines.origin()));
-  lines_->set("u_proj", glm::mat4(f.proj));
+  set_camera(*lines_, f, lines.origin());
   lines_->set("u_viewport", glm::vec2(f.size));
   lines.draw();
 }
 
 void Renderer::draw(const FrameView& f, const GpuSpheres& spheres, const SphereStyle& s) const {
   spheres_->use();
-  spheres_->set("u_model_view", model_view(f, spheres.origin()));
-  spheres_->set("u_proj", glm::mat4(f.proj));
-  spheres_->set("u_orthographic", int(f.orthographic));
-  spheres_->set("u_radius_scale", s.radius_scale);
-  spheres_->set("u_material", glm::vec3(s.ambient, s.specular, s.shininess));
+  set_impostor(*spheres_, f, spheres.origin(), s);
   spheres.draw();
 }
 
 void Renderer::draw(const FrameView& f, const GpuCylinders& c, const SphereStyle& s) const {
   cylinders_->use();
-  cylinders_->set("u_model_view", model_view(f, c.origin()));
-  cylinders_->set("u_proj", glm::mat4(f.proj));
-  cylinders_->set("u_orthographic", int(f.orthographic));
-  cylinders_->set("u_radius_scale", s.radius_scale);
-  cylinders_->set("u_material", glm::vec3(s.ambient, s.specular, s.shininess));
+  set_impostor(*cylinders_, f, c.origin(), s);
   c.draw();
 }
 

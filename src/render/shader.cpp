@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string_view>
@@ -20,21 +21,37 @@ extern const int kEmbeddedShaderCount;
 
 namespace {
 
+std::optional<std::string_view> embedded(const std::string& rel) {
+  for (int i = 0; i < detail::kEmbeddedShaderCount; ++i)
+    if (detail::kEmbeddedShaders[i].first == rel) return detail::kEmbeddedShaders[i].second;
+  return std::nullopt;
+}
+
+const char* override_dir() {
+  const char* dir = std::getenv("TESSERA_SHADER_DIR");
+  return dir && *dir ? dir : nullptr;
+}
+
 std::string read_raw(const std::string& rel) {
-  if (const char* dir = std::getenv("TESSERA_SHADER_DIR"); dir && *dir) {
+  if (const char* dir = override_dir()) {
     std::ifstream in(std::filesystem::path(dir) / rel);
     if (!in) throw Error(StatusCode::io_error, "shaders/" + rel + ": not found in TESSERA_SHADER_DIR=" + dir);
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
   }
-  for (int i = 0; i < detail::kEmbeddedShaderCount; ++i)
-    if (detail::kEmbeddedShaders[i].first == rel) return std::string(detail::kEmbeddedShaders[i].second);
+  if (auto text = embedded(rel)) return std::string(*text);
   throw Error(StatusCode::internal, "shaders/" + rel + ": no such shader in this build");
 }
 
+bool shader_exists(const std::string& rel) {
+  if (const char* dir = override_dir()) return std::filesystem::exists(std::filesystem::path(dir) / rel);
+  return embedded(rel).has_value();
+}
+
 // Expands #include lines, recording which file each source-string number stands for so that a
-// compile error can be reported against the right file.
+// compile error can be reported against the right file. Snippets guard themselves against a
+// second inclusion (#ifndef), so a file may include what another of its includes includes.
 void expand(const std::string& rel, std::string& out, std::vector<std::string>& files, int depth) {
   if (depth > 8) throw Error(StatusCode::internal, "shaders/" + rel + ": #include nested too deeply");
   int index = int(files.size());
@@ -56,6 +73,33 @@ void expand(const std::string& rel, std::string& out, std::vector<std::string>& 
   }
 }
 
+struct Stage {
+  const char* suffix;
+  GLenum type;
+  const char* define;  // lets a snippet hold both sides of a stage interface (common/impostor.glsl)
+};
+constexpr Stage kStages[] = {{".vert.glsl", GL_VERTEX_SHADER, "TESSERA_VERTEX_SHADER"},
+                             {".geom.glsl", GL_GEOMETRY_SHADER, "TESSERA_GEOMETRY_SHADER"},
+                             {".frag.glsl", GL_FRAGMENT_SHADER, "TESSERA_FRAGMENT_SHADER"}};
+
+const Stage* stage_of(const std::string& rel) {
+  for (const Stage& s : kStages)
+    if (rel.ends_with(s.suffix)) return &s;
+  return nullptr;
+}
+
+struct ExpandedSource {
+  std::string text;
+  std::vector<std::string> files;  // by #line source-string number
+};
+
+ExpandedSource expand_file(const std::string& rel) {
+  ExpandedSource e{"#version 330 core\n", {}};
+  if (const Stage* s = stage_of(rel)) e.text += std::string("#define ") + s->define + " 1\n";
+  expand(rel, e.text, e.files, 0);
+  return e;
+}
+
 // Mesa and NVIDIA write "0:12(5): error: ..." or "0(12) : error ..."; map the first line to a file.
 std::string located_message(const std::string& log, const std::vector<std::string>& files) {
   std::string first = log.substr(0, log.find('\n'));
@@ -69,14 +113,29 @@ std::string located_message(const std::string& log, const std::vector<std::strin
   return "shaders/" + files.front() + ": " + first;
 }
 
+GlObject<GlKind::shader> compile_stage(const std::string& rel) {
+  const Stage* stage = stage_of(rel);
+  if (!stage) throw Error(StatusCode::internal, "shaders/" + rel + ": unknown stage (expected .vert/.geom/.frag.glsl)");
+  ExpandedSource src = expand_file(rel);
+  auto shader = GlObject<GlKind::shader>::adopt(glCreateShader(stage->type));
+  const char* p = src.text.c_str();
+  glShaderSource(shader.id(), 1, &p, nullptr);
+  glCompileShader(shader.id());
+  GLint ok = 0;
+  glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    GLint len = 0;
+    glGetShaderiv(shader.id(), GL_INFO_LOG_LENGTH, &len);
+    std::string log(std::size_t(std::max(len, 1)), '\0');
+    glGetShaderInfoLog(shader.id(), len, nullptr, log.data());
+    throw Error(StatusCode::internal, located_message(log, src.files));
+  }
+  return shader;
+}
+
 }  // namespace
 
-std::string shader_source(const std::string& rel_path) {
-  std::string out = "#version 330 core\n";
-  std::vector<std::string> files;
-  expand(rel_path, out, files, 0);
-  return out;
-}
+std::string shader_source(const std::string& rel_path) { return expand_file(rel_path).text; }
 
 std::vector<std::string> shader_files() {
   std::vector<std::string> v;
@@ -84,74 +143,31 @@ std::vector<std::string> shader_files() {
   return v;
 }
 
-unsigned compile_shader_file(const std::string& rel) {
-  GLenum type = rel.ends_with(".vert.glsl") ? GL_VERTEX_SHADER
-              : rel.ends_with(".frag.glsl") ? GL_FRAGMENT_SHADER
-              : rel.ends_with(".geom.glsl") ? GL_GEOMETRY_SHADER : 0;
-  if (!type) throw Error(StatusCode::internal, "shaders/" + rel + ": unknown stage (expected .vert/.geom/.frag.glsl)");
-  std::string src = "#version 330 core\n";
-  std::vector<std::string> files;
-  expand(rel, src, files, 0);
-  GLuint s = glCreateShader(type);
-  const char* p = src.c_str();
-  glShaderSource(s, 1, &p, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    GLint len = 0;
-    glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
-    std::string log(std::size_t(std::max(len, 1)), '\0');
-    glGetShaderInfoLog(s, len, nullptr, log.data());
-    glDeleteShader(s);
-    throw Error(StatusCode::internal, located_message(log, files));
-  }
-  return s;
-}
-
-static bool stage_exists(const std::string& rel) {
-  if (const char* dir = std::getenv("TESSERA_SHADER_DIR"); dir && *dir)
-    return std::filesystem::exists(std::filesystem::path(dir) / rel);
-  for (int i = 0; i < detail::kEmbeddedShaderCount; ++i)
-    if (detail::kEmbeddedShaders[i].first == rel) return true;
-  return false;
-}
+unsigned compile_shader_file(const std::string& rel) { return compile_stage(rel).release(); }
 
 Program::Program(const std::string& name) {
-  std::vector<GLuint> stages;
-  try {
-    for (const char* stage : {".vert.glsl", ".geom.glsl", ".frag.glsl"})
-      if (stage_exists(name + stage)) stages.push_back(compile_shader_file(name + stage));
-  } catch (...) {
-    for (GLuint s : stages) glDeleteShader(s);
-    throw;
-  }
+  std::vector<GlObject<GlKind::shader>> stages;  // deleted when linked or when a stage fails
+  for (const Stage& s : kStages)
+    if (shader_exists(name + s.suffix)) stages.push_back(compile_stage(name + s.suffix));
   if (stages.empty()) throw Error(StatusCode::internal, "shaders/" + name + ": no stages found");
-  id_ = glCreateProgram();
-  for (GLuint s : stages) glAttachShader(id_, s);
-  glLinkProgram(id_);
-  for (GLuint s : stages) glDeleteShader(s);
+  for (const auto& s : stages) glAttachShader(id_.id(), s.id());
+  glLinkProgram(id_.id());
   GLint ok = 0;
-  glGetProgramiv(id_, GL_LINK_STATUS, &ok);
+  glGetProgramiv(id_.id(), GL_LINK_STATUS, &ok);
   if (!ok) {
     char log[1024] = {};
-    glGetProgramInfoLog(id_, sizeof log, nullptr, log);
-    glDeleteProgram(id_);
+    glGetProgramInfoLog(id_.id(), sizeof log, nullptr, log);
     std::string first(log);
     throw Error(StatusCode::internal, "shaders/" + name + ": link failed: " + first.substr(0, first.find('\n')));
   }
 }
 
-Program::~Program() {
-  if (id_) glDeleteProgram(id_);
-}
-
-void Program::use() const { glUseProgram(id_); }
+void Program::use() const { glUseProgram(id_.id()); }
 
 int Program::uniform(const char* name) const {
   auto it = uniforms_.find(name);
   if (it != uniforms_.end()) return it->second;
-  int loc = glGetUniformLocation(id_, name);
+  int loc = glGetUniformLocation(id_.id(), name);
   uniforms_.emplace(name, loc);
   return loc;
 }

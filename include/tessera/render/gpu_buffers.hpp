@@ -1,87 +1,95 @@
 #pragma once
 // GPU-side copies of the batches. Upload once, redraw every frame; recolouring re-uploads only
-// the colour buffer.
+// the colour buffer. Each class lays out its vertex array once on construction (a GL context must
+// be current) and owns its GL objects through the handles of gl_object.hpp: copying is not
+// possible, moving hands the objects over, destruction deletes them.
 #include <cstddef>
+#include <utility>
 
 #include "tessera/render/batches.hpp"
+#include "tessera/render/buffer.hpp"
+#include "tessera/render/texture_buffer.hpp"
+#include "tessera/render/vertex_array.hpp"
 
 namespace tessera::render {
 
-class GpuMesh {
+/// What every GPU batch has: its vertex array, the origin its float positions are relative to and
+/// how many primitives (triangles, segments, spheres, cylinders) it holds.
+class GpuBatch {
+ public:
+  glm::dvec3 origin() const { return origin_; }
+
+ protected:
+  GpuBatch() = default;
+  // A moved-from batch is empty: it draws nothing (its GL objects went with the move).
+  GpuBatch(GpuBatch&& other) noexcept
+      : vao_(std::move(other.vao_)), origin_(other.origin_), count_(std::exchange(other.count_, 0)) {}
+  GpuBatch& operator=(GpuBatch&& other) noexcept {
+    vao_ = std::move(other.vao_);
+    origin_ = other.origin_;
+    count_ = std::exchange(other.count_, 0);
+    return *this;
+  }
+  ~GpuBatch() = default;
+
+  VertexArray vao_;
+  glm::dvec3 origin_{0.0};
+  std::size_t count_ = 0;
+};
+
+class GpuMesh : public GpuBatch {
  public:
   GpuMesh();
-  ~GpuMesh();
-  GpuMesh(const GpuMesh&) = delete;
-  GpuMesh& operator=(const GpuMesh&) = delete;
-
   void upload(const MeshBatch& batch);
   /// Element colours only (one per triangle): the cheap path for "colour by another metric".
   void update_triangle_colors(std::span<const Rgba> colors);
   void update_positions(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals);
   void draw() const;  // program bound by the caller
-  std::size_t triangle_count() const { return triangles_; }
-  glm::dvec3 origin() const { return origin_; }
+  std::size_t triangle_count() const { return count_; }
   bool has_normals() const { return has_normals_; }
-  unsigned face_color_texture() const { return face_tex_; }
+  unsigned face_color_texture() const { return face_colors_.texture_id(); }
 
  private:
-  unsigned vao_ = 0, pos_ = 0, nrm_ = 0, col_ = 0, ebo_ = 0, face_buf_ = 0, face_tex_ = 0;
-  std::size_t triangles_ = 0;
-  glm::dvec3 origin_{0.0};
+  Buffer positions_, normals_, vertex_colors_, indices_{BufferTarget::element_array};
+  TextureBuffer face_colors_;
   bool has_normals_ = false;
 };
 
-class GpuLines {
+class GpuLines : public GpuBatch {
  public:
   GpuLines();
-  ~GpuLines();
-  GpuLines(const GpuLines&) = delete;
-  GpuLines& operator=(const GpuLines&) = delete;
   void upload(const LineBatch& batch);
-  void draw() const;
-  std::size_t segment_count() const { return segments_; }
-  glm::dvec3 origin() const { return origin_; }
+  void draw() const { vao_.draw_arrays(Primitive::lines, 2 * count_); }
+  std::size_t segment_count() const { return count_; }
 
  private:
-  unsigned vao_ = 0, pos_ = 0, col_ = 0, wid_ = 0;
-  std::size_t segments_ = 0;
-  glm::dvec3 origin_{0.0};
+  Buffer positions_, colors_, widths_;
 };
 
-class GpuSpheres {
+class GpuSpheres : public GpuBatch {
  public:
   GpuSpheres();
-  ~GpuSpheres();
-  GpuSpheres(const GpuSpheres&) = delete;
-  GpuSpheres& operator=(const GpuSpheres&) = delete;
   void upload(const SphereBatch& batch);
   void update_centers(std::span<const glm::vec4> center_radius);  // per trajectory frame
   void update_colors(std::span<const Rgba> colors);
-  void draw() const;
+  /// One 4-vertex strip per sphere: the minimal screen-space proxy, corners from gl_VertexID.
+  void draw() const { vao_.draw_instanced(Primitive::triangle_strip, 4, count_); }
   std::size_t count() const { return count_; }
-  glm::dvec3 origin() const { return origin_; }
 
  private:
-  unsigned vao_ = 0, inst_ = 0, col_ = 0;
-  std::size_t count_ = 0;
-  glm::dvec3 origin_{0.0};
+  Buffer center_radius_, colors_;
 };
 
-class GpuCylinders {
+class GpuCylinders : public GpuBatch {
  public:
   GpuCylinders();
-  ~GpuCylinders();
-  GpuCylinders(const GpuCylinders&) = delete;
-  GpuCylinders& operator=(const GpuCylinders&) = delete;
   void upload(const CylinderBatch& batch);
-  void draw() const;
+  /// One 14-vertex strip per cylinder: its bounding box.
+  void draw() const { vao_.draw_instanced(Primitive::triangle_strip, 14, count_); }
   std::size_t count() const { return count_; }
-  glm::dvec3 origin() const { return origin_; }
 
  private:
-  unsigned vao_ = 0, start_ = 0, end_ = 0, col_ = 0;
-  std::size_t count_ = 0;
-  glm::dvec3 origin_{0.0};
+  Buffer start_radius_, end_, colors_;
 };
 
 }  // namespace tessera::render
