@@ -1,9 +1,6 @@
 // The camera every pass shares, set by the renderer for each batch (set_camera in
 // src/render/renderer.cpp). Batch positions are floats relative to the batch's origin; the
 // model-view folds that origin in double precision on the CPU, so far-off models keep precision.
-#ifndef TESSERA_COMMON_CAMERA_GLSL
-#define TESSERA_COMMON_CAMERA_GLSL
-
 uniform mat4 u_model_view;   // batch coordinates to view space; rigid (rotation and translation)
 uniform mat4 u_proj;         // view space to clip space
 uniform int u_orthographic;  // 1: parallel projection along -z (rays do not start at the eye)
@@ -14,5 +11,3 @@ vec4 camera_view_position(vec3 p) { return u_model_view * vec4(p, 1.0); }
 vec3 camera_view_direction(vec3 d) { return mat3(u_model_view) * d; }
 // A view-space point in clip space.
 vec4 camera_clip(vec3 view_position) { return u_proj * vec4(view_position, 1.0); }
-
-#endif

@@ -11,14 +11,12 @@
 // hidden proxies before shading. A fragment that misses the surface discards.
 // Include this file first in a fragment shader: it opens with an #extension line.
 // docs/rendering.md "How to add an impostor" has a worked example.
-#ifndef TESSERA_COMMON_IMPOSTOR_GLSL
-#define TESSERA_COMMON_IMPOSTOR_GLSL
-
 #ifdef TESSERA_FRAGMENT_SHADER
 #extension GL_ARB_conservative_depth : enable
 #endif
 
 #include "common/camera.glsl"
+#include "common/lighting.glsl"
 
 #ifdef TESSERA_VERTEX_SHADER
 
@@ -44,8 +42,6 @@ void impostor_cull() { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); }
 #endif  // TESSERA_VERTEX_SHADER
 
 #ifdef TESSERA_FRAGMENT_SHADER
-
-#include "common/lighting.glsl"
 
 #ifdef GL_ARB_conservative_depth
 layout(depth_greater) out float gl_FragDepth;  // the proxy bounds the surface on the eye's side
@@ -75,5 +71,3 @@ void impostor_write(Ray ray, vec3 hit, vec3 n, vec4 color) {
 }
 
 #endif  // TESSERA_FRAGMENT_SHADER
-
-#endif

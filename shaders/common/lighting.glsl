@@ -1,7 +1,4 @@
 // Headlight Blinn-Phong shared by every pass, so meshes and impostors shade alike.
-#ifndef TESSERA_COMMON_LIGHTING_GLSL
-#define TESSERA_COMMON_LIGHTING_GLSL
-
 uniform vec3 u_material;  // ambient, specular, shininess (the style of the batch)
 
 // n: unit normal in view space facing the viewer; v: unit vector from the point to the eye;
@@ -13,5 +10,3 @@ vec3 shade(vec3 base, vec3 n, vec3 v, vec3 material) {
   float spec = pow(max(dot(n, h), 0.0), material.z) * material.y;
   return base * (material.x + (1.0 - material.x) * diffuse) + vec3(spec);
 }
-
-#endif

@@ -1,5 +1,6 @@
 #include "tessera/render/shader.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -50,26 +51,34 @@ bool shader_exists(const std::string& rel) {
 }
 
 // Expands #include lines, recording which file each source-string number stands for so that a
-// compile error can be reported against the right file. Snippets guard themselves against a
-// second inclusion (#ifndef), so a file may include what another of its includes includes.
+// compile error can be reported against the right file. A file is expanded once per stage (as
+// with #pragma once), so a pass may include what one of its includes includes. Includes are
+// expanded before the GLSL preprocessor runs, so one inside #if/#ifdef would put the #line that
+// follows it into a skipped block and misnumber every later error: that is refused.
 void expand(const std::string& rel, std::string& out, std::vector<std::string>& files, int depth) {
   if (depth > 8) throw Error(StatusCode::internal, "shaders/" + rel + ": #include nested too deeply");
+  if (std::find(files.begin(), files.end(), rel) != files.end()) return;
   int index = int(files.size());
   files.push_back(rel);
   std::istringstream in(read_raw(rel));
   std::string line;
-  int n = 0;
+  int n = 0, open_conditionals = 0;
   out += "#line 1 " + std::to_string(index) + "\n";
-  static const std::regex include_re(R"(^\s*#include\s+"([^"]+)\"\s*$)");
+  static const std::regex include_re(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)"), if_re(R"(^\s*#\s*if(n?def)?\b.*)"),
+      endif_re(R"(^\s*#\s*endif\b.*)");
   std::smatch m;
   while (std::getline(in, line)) {
     ++n;
     if (std::regex_match(line, m, include_re)) {
+      if (open_conditionals > 0)
+        throw Error(StatusCode::internal, "shaders/" + rel + ":" + std::to_string(n) + ": #include inside #if/#ifdef; include at the top level");
       expand(m[1].str(), out, files, depth + 1);
       out += "#line " + std::to_string(n + 1) + " " + std::to_string(index) + "\n";
-    } else {
-      out += line + "\n";
+      continue;
     }
+    if (std::regex_match(line, if_re)) ++open_conditionals;
+    if (std::regex_match(line, endif_re)) --open_conditionals;
+    out += line + "\n";
   }
 }
 

@@ -30,7 +30,7 @@ TEST_P(Backends, EveryShaderFileCompiles) {
   auto ctx = create_headless_context(GetParam());
   int stages = 0;
   for (const auto& f : shader_files()) {
-    if (f.starts_with("common/")) continue;  // include-only snippets
+    if (f.starts_with("common/")) continue;  // include-only: compiled alone in shader_snippets_test.cpp
     unsigned s = 0;
     EXPECT_NO_THROW(s = compile_shader_file(f)) << f;
     glDeleteShader(s);
@@ -70,6 +70,43 @@ TEST_P(Backends, SphereImpostorSilhouetteIsExact) {
       wrong += covered != (d < 1.0);
     }
   EXPECT_GT(inside, 1800);  // pi * 25^2 pixels
+  EXPECT_EQ(wrong, 0);
+}
+
+// The same for a cylinder impostor lying across the view (its caps come from atom spheres, so
+// the body ends flat): covered are exactly the pixels over the axis-parallel band between the ends.
+TEST_P(Backends, CylinderImpostorSilhouetteIsExact) {
+  auto ctx = create_headless_context(GetParam());
+  Renderer renderer;
+  const int w = 101, h = 101;
+  Framebuffer fb(w, h);
+  Camera cam;
+  cam.projection = Projection::orthographic;
+  cam.target = {0, 0, 0};
+  cam.distance = 10;
+  cam.scene_radius = 2;
+  cam.fov_y_deg = 2.0 * glm::degrees(std::atan(2.0 / 10.0));  // half height 2 at the target
+  const double x0 = -1.2, x1 = 1.0, cy = 0.1, r = 0.5;
+  glm::vec4 start(float(x0), float(cy), 0.0f, float(r));
+  glm::vec3 end(float(x1), float(cy), 0.0f);
+  Rgba colors[2] = {pack_rgba(255, 255, 255), pack_rgba(255, 255, 255)};
+  GpuCylinders gpu;
+  gpu.upload({.start_radius = std::span(&start, 1), .end = std::span(&end, 1), .colors = colors});
+  auto frame = renderer.begin(fb, cam, pack_rgba(0, 0, 0, 255));
+  renderer.draw(frame, gpu, {});
+  Image img = fb.read();
+  int wrong = 0, inside = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      double px = (x + 0.5) / w * 4.0 - 2.0, py = 2.0 - (y + 0.5) / h * 4.0;
+      double across = std::abs(py - cy) - r, along = std::max(x0 - px, px - x1);  // < 0 inside
+      bool covered = img.pixel(x, y)[0] > 0 || img.pixel(x, y)[1] > 0;
+      if (std::abs(across) < 0.03 || std::abs(along) < 0.03) continue;  // on an edge: either is right
+      bool in = across < 0 && along < 0;
+      inside += in;
+      wrong += covered != in;
+    }
+  EXPECT_GT(inside, 1200);  // 2.2 x 1.0 of 4 x 4 over 101^2 pixels: 1,400 less the edge pixels
   EXPECT_EQ(wrong, 0);
 }
 
