@@ -95,19 +95,33 @@ TEST_P(Backends, CylinderImpostorSilhouetteIsExact) {
   auto frame = renderer.begin(fb, cam, pack_rgba(0, 0, 0, 255));
   renderer.draw(frame, gpu, {});
   Image img = fb.read();
-  int wrong = 0, inside = 0;
+  // Each pixel's ray runs along -z through its centre, so it meets the body where the normal is
+  // (0, dy / r, sqrt(1 - (dy / r)^2)): the headlight Blinn-Phong of shaders/common/lighting.glsl
+  // of that normal, in double precision, is what the pixel must show.
+  const SphereStyle style;
+  const glm::dvec3 l = glm::normalize(glm::dvec3(0.25, 0.35, 1.0)), hv = glm::normalize(l + glm::dvec3(0, 0, 1));
+  auto expected = [&](double dy) {
+    glm::dvec3 n(0.0, dy / r, std::sqrt(std::max(0.0, 1.0 - dy * dy / (r * r))));
+    double diffuse = std::max(glm::dot(n, l), 0.0);
+    double spec = std::pow(std::max(glm::dot(n, hv), 0.0), double(style.shininess)) * style.specular;
+    return std::min(1.0, style.ambient + (1.0 - style.ambient) * diffuse + spec) * 255.0;
+  };
+  int wrong = 0, inside = 0, off_shade = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       double px = (x + 0.5) / w * 4.0 - 2.0, py = 2.0 - (y + 0.5) / h * 4.0;
       double across = std::abs(py - cy) - r, along = std::max(x0 - px, px - x1);  // < 0 inside
-      bool covered = img.pixel(x, y)[0] > 0 || img.pixel(x, y)[1] > 0;
+      const auto* p = img.pixel(x, y);
+      bool covered = p[0] > 0 || p[1] > 0;
       if (std::abs(across) < 0.03 || std::abs(along) < 0.03) continue;  // on an edge: either is right
       bool in = across < 0 && along < 0;
       inside += in;
       wrong += covered != in;
+      if (in) off_shade += std::abs(p[0] - expected(py - cy)) > 3.0;
     }
   EXPECT_GT(inside, 1200);  // 2.2 x 1.0 of 4 x 4 over 101^2 pixels: 1,400 less the edge pixels
   EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(off_shade, 0) << "the lit colour does not follow the analytic normal: rays or normals are wrong";
 }
 
 // A sphere centred on a plane at z = 0: the upper half shows through, so the sphere covers the
