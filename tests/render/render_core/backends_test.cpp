@@ -11,6 +11,7 @@
 #include "tessera/render/gl.hpp"
 #include "tessera/render/renderer.hpp"
 #include "tessera/render/shader.hpp"
+#include "top_view.hpp"
 
 using namespace tessera;
 using namespace tessera::render;
@@ -43,26 +44,17 @@ TEST_P(Backends, EveryShaderFileCompiles) {
 // the covered pixels must be exactly those whose centre lies inside the circle.
 TEST_P(Backends, SphereImpostorSilhouetteIsExact) {
   auto ctx = create_headless_context(GetParam());
-  Renderer renderer;
   const int w = 101, h = 101;
-  Framebuffer fb(w, h);
-  Camera cam;
-  cam.projection = Projection::orthographic;
-  cam.target = {0, 0, 0};
-  cam.distance = 10;
-  cam.scene_radius = 2;
-  cam.fov_y_deg = 2.0 * glm::degrees(std::atan(2.0 / 10.0));  // half height 2 at the target
   glm::vec4 sphere(0.3f, -0.2f, 0.0f, 1.0f);
   Rgba white = pack_rgba(255, 255, 255);
   GpuSpheres gpu;
   gpu.upload({.center_radius = std::span(&sphere, 1), .colors = std::span(&white, 1)});
-  auto frame = renderer.begin(fb, cam, pack_rgba(0, 0, 0, 255));
-  renderer.draw(frame, gpu, {});
-  Image img = fb.read();
+  Image img = test::render_top_view(w, h, [&](const Renderer& r, const FrameView& f) { r.draw(f, gpu, {}); });
   int wrong = 0, inside = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      double px = (x + 0.5) / w * 4.0 - 2.0, py = 2.0 - (y + 0.5) / h * 4.0;
+      const glm::dvec2 centre = test::top_view_pixel(x, y, w, h);
+      const double px = centre.x, py = centre.y;
       double d = std::hypot(px - sphere.x, py - sphere.y);
       bool covered = img.pixel(x, y)[0] > 0 || img.pixel(x, y)[1] > 0;
       if (std::abs(d - 1.0) < 0.03) continue;  // pixel centre within 3% of the edge: either is right
@@ -77,24 +69,14 @@ TEST_P(Backends, SphereImpostorSilhouetteIsExact) {
 // the body ends flat): covered are exactly the pixels over the axis-parallel band between the ends.
 TEST_P(Backends, CylinderImpostorSilhouetteIsExact) {
   auto ctx = create_headless_context(GetParam());
-  Renderer renderer;
   const int w = 101, h = 101;
-  Framebuffer fb(w, h);
-  Camera cam;
-  cam.projection = Projection::orthographic;
-  cam.target = {0, 0, 0};
-  cam.distance = 10;
-  cam.scene_radius = 2;
-  cam.fov_y_deg = 2.0 * glm::degrees(std::atan(2.0 / 10.0));  // half height 2 at the target
   const double x0 = -1.2, x1 = 1.0, cy = 0.1, r = 0.5;
   glm::vec4 start(float(x0), float(cy), 0.0f, float(r));
   glm::vec3 end(float(x1), float(cy), 0.0f);
   Rgba colors[2] = {pack_rgba(255, 255, 255), pack_rgba(255, 255, 255)};
   GpuCylinders gpu;
   gpu.upload({.start_radius = std::span(&start, 1), .end = std::span(&end, 1), .colors = colors});
-  auto frame = renderer.begin(fb, cam, pack_rgba(0, 0, 0, 255));
-  renderer.draw(frame, gpu, {});
-  Image img = fb.read();
+  Image img = test::render_top_view(w, h, [&](const Renderer& r, const FrameView& f) { r.draw(f, gpu, {}); });
   // Each pixel's ray runs along -z through its centre, so it meets the body where the normal is
   // (0, dy / r, sqrt(1 - (dy / r)^2)): the headlight Blinn-Phong of shaders/common/lighting.glsl
   // of that normal, in double precision, is what the pixel must show.
@@ -109,7 +91,8 @@ TEST_P(Backends, CylinderImpostorSilhouetteIsExact) {
   int wrong = 0, inside = 0, off_shade = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      double px = (x + 0.5) / w * 4.0 - 2.0, py = 2.0 - (y + 0.5) / h * 4.0;
+      const glm::dvec2 centre = test::top_view_pixel(x, y, w, h);
+      const double px = centre.x, py = centre.y;
       double across = std::abs(py - cy) - r, along = std::max(x0 - px, px - x1);  // < 0 inside
       const auto* p = img.pixel(x, y);
       bool covered = p[0] > 0 || p[1] > 0;

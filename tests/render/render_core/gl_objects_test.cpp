@@ -2,13 +2,13 @@
 // hands the object over (the source is left empty), and a moved batch still draws.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <vector>
 
 #include "tessera/render/context.hpp"
 #include "tessera/render/gl.hpp"
 #include "tessera/render/renderer.hpp"
 #include "tessera/render/shader.hpp"
+#include "top_view.hpp"
 
 using namespace tessera;
 using namespace tessera::render;
@@ -78,22 +78,13 @@ TEST_P(GlObjects, VertexArrayTextureAndProgramAreDeletedWithTheirOwners) {
 // into another draws, and the moved-from one draws nothing.
 TEST_P(GlObjects, MovedSpheresStillDraw) {
   auto ctx = create_headless_context(GetParam());
-  Renderer renderer;
-  Framebuffer fb(32, 32);
-  Camera cam;
-  cam.projection = Projection::orthographic;
-  cam.distance = 10;
-  cam.scene_radius = 2;
-  cam.fov_y_deg = 2.0 * glm::degrees(std::atan(2.0 / 10.0));
   glm::vec4 sphere(0, 0, 0, 1);
   Rgba white = pack_rgba(255, 255, 255);
   GpuSpheres a;
   a.upload({.center_radius = std::span(&sphere, 1), .colors = std::span(&white, 1)});
   GpuSpheres b = std::move(a);
   auto covered = [&](const GpuSpheres& s) {
-    auto frame = renderer.begin(fb, cam, pack_rgba(0, 0, 0, 255));
-    renderer.draw(frame, s, {});
-    Image img = fb.read();
+    Image img = test::render_top_view(32, 32, [&](const Renderer& r, const FrameView& f) { r.draw(f, s, {}); });
     int n = 0;
     for (int y = 0; y < 32; ++y)
       for (int x = 0; x < 32; ++x) n += img.pixel(x, y)[0] > 0;
