@@ -1,8 +1,8 @@
 #pragma once
 // One owning handle for every kind of GL object: made with its object, deleted with it, moved and
 // never copied, so no class in render writes glGen*/glDelete* pairs of its own. Like the objects
-// they own, handles are made and destroyed while the context is current. No GL header here: app
-// and cli include the renderer's headers beside ImGui's GL loader.
+// they own, handles are made and destroyed while the context is current. No GL header here, so
+// the renderer's public headers, which app and cli include, stay free of GL declarations.
 #include <utility>
 
 namespace tessera::render {
