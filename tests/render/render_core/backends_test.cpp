@@ -11,7 +11,7 @@
 #include "tessera/render/gl.hpp"
 #include "tessera/render/renderer.hpp"
 #include "tessera/render/shader.hpp"
-#include "top_view.hpp"
+#include "test_views.hpp"
 
 using namespace tessera;
 using namespace tessera::render;
@@ -113,12 +113,7 @@ TEST_P(Backends, SphereHalfSunkIntoPlaneIntersectsByDepth) {
   auto ctx = create_headless_context(GetParam());
   Renderer renderer;
   Framebuffer fb(64, 64);
-  Camera cam;
-  cam.set_view(StandardView::iso);
-  Bounds b;
-  b.add({-2, -2, -2});
-  b.add({2, 2, 2});
-  cam.fit(b);
+  const Camera cam = test::iso_view();
   std::vector<glm::vec3> pos = {{-3, 0, -3}, {3, 0, -3}, {3, 0, 3}, {-3, 0, 3}};
   std::vector<std::uint32_t> tri = {0, 1, 2, 0, 2, 3};
   GpuMesh plane;

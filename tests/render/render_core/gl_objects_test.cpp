@@ -8,7 +8,7 @@
 #include "tessera/render/gl.hpp"
 #include "tessera/render/renderer.hpp"
 #include "tessera/render/shader.hpp"
-#include "top_view.hpp"
+#include "test_views.hpp"
 
 using namespace tessera;
 using namespace tessera::render;

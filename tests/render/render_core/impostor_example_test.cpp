@@ -15,7 +15,7 @@
 #include "tessera/render/renderer.hpp"
 #include "tessera/render/shader.hpp"
 #include "test_paths.hpp"
-#include "top_view.hpp"
+#include "test_views.hpp"
 
 using namespace tessera;
 using namespace tessera::render;
@@ -105,12 +105,7 @@ TEST_P(ImpostorExample, EqualRadiiDrawTheSpherePassPixels) {
   DocShaders shaders;
   Program program("mol/ellipsoid");
   Renderer renderer;
-  Camera cam;
-  cam.set_view(StandardView::iso);
-  Bounds b;
-  b.add({-2, -2, -2});
-  b.add({2, 2, 2});
-  cam.fit(b);
+  const Camera cam = test::iso_view();
   const glm::vec3 c(0.3f, -0.2f, 0.4f), r(1.0f);
   const glm::vec4 sphere(c, 1.0f);
   const Rgba white = pack_rgba(255, 255, 255);

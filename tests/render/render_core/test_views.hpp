@@ -1,6 +1,7 @@
 #pragma once
-// The view the exactness tests use: orthographic, looking down -z at the origin, spanning
-// [-2, 2] x [-2, 2] of the xy plane, so a pixel's centre is known in model units.
+// The views the render tests use: top_view() is orthographic, looking down -z at the origin and
+// spanning [-2, 2] x [-2, 2] of the xy plane, so a pixel's centre is known in model units;
+// iso_view() is the perspective standard view fitted to the cube [-2, 2]^3.
 #include <cmath>
 
 #include <glm/glm.hpp>
@@ -18,6 +19,16 @@ inline Camera top_view() {
   cam.distance = 10;
   cam.scene_radius = 2;
   cam.fov_y_deg = 2.0 * glm::degrees(std::atan(2.0 / 10.0));  // half height 2 at the target
+  return cam;
+}
+
+inline Camera iso_view() {
+  Camera cam;
+  cam.set_view(StandardView::iso);
+  Bounds b;
+  b.add({-2, -2, -2});
+  b.add({2, 2, 2});
+  cam.fit(b);
   return cam;
 }
 
