@@ -11,6 +11,7 @@
 #include "tessera/render/gl.hpp"
 #include "tessera/render/renderer.hpp"
 #include "tessera/render/shader.hpp"
+#include "test_views.hpp"
 
 using namespace tessera;
 using namespace tessera::render;
@@ -30,7 +31,7 @@ TEST_P(Backends, EveryShaderFileCompiles) {
   auto ctx = create_headless_context(GetParam());
   int stages = 0;
   for (const auto& f : shader_files()) {
-    if (f.starts_with("common/")) continue;  // include-only snippets
+    if (f.starts_with("common/")) continue;  // include-only: compiled alone in shader_snippets_test.cpp
     unsigned s = 0;
     EXPECT_NO_THROW(s = compile_shader_file(f)) << f;
     glDeleteShader(s);
@@ -43,26 +44,17 @@ TEST_P(Backends, EveryShaderFileCompiles) {
 // the covered pixels must be exactly those whose centre lies inside the circle.
 TEST_P(Backends, SphereImpostorSilhouetteIsExact) {
   auto ctx = create_headless_context(GetParam());
-  Renderer renderer;
   const int w = 101, h = 101;
-  Framebuffer fb(w, h);
-  Camera cam;
-  cam.projection = Projection::orthographic;
-  cam.target = {0, 0, 0};
-  cam.distance = 10;
-  cam.scene_radius = 2;
-  cam.fov_y_deg = 2.0 * glm::degrees(std::atan(2.0 / 10.0));  // half height 2 at the target
   glm::vec4 sphere(0.3f, -0.2f, 0.0f, 1.0f);
   Rgba white = pack_rgba(255, 255, 255);
   GpuSpheres gpu;
   gpu.upload({.center_radius = std::span(&sphere, 1), .colors = std::span(&white, 1)});
-  auto frame = renderer.begin(fb, cam, pack_rgba(0, 0, 0, 255));
-  renderer.draw(frame, gpu, {});
-  Image img = fb.read();
+  Image img = test::render_top_view(w, h, [&](const Renderer& r, const FrameView& f) { r.draw(f, gpu, {}); });
   int wrong = 0, inside = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      double px = (x + 0.5) / w * 4.0 - 2.0, py = 2.0 - (y + 0.5) / h * 4.0;
+      const glm::dvec2 centre = test::top_view_pixel(x, y, w, h);
+      const double px = centre.x, py = centre.y;
       double d = std::hypot(px - sphere.x, py - sphere.y);
       bool covered = img.pixel(x, y)[0] > 0 || img.pixel(x, y)[1] > 0;
       if (std::abs(d - 1.0) < 0.03) continue;  // pixel centre within 3% of the edge: either is right
@@ -73,18 +65,55 @@ TEST_P(Backends, SphereImpostorSilhouetteIsExact) {
   EXPECT_EQ(wrong, 0);
 }
 
+// The same for a cylinder impostor lying across the view (its caps come from atom spheres, so
+// the body ends flat): covered are exactly the pixels over the axis-parallel band between the ends.
+TEST_P(Backends, CylinderImpostorSilhouetteIsExact) {
+  auto ctx = create_headless_context(GetParam());
+  const int w = 101, h = 101;
+  const double x0 = -1.2, x1 = 1.0, cy = 0.1, r = 0.5;
+  glm::vec4 start(float(x0), float(cy), 0.0f, float(r));
+  glm::vec3 end(float(x1), float(cy), 0.0f);
+  Rgba colors[2] = {pack_rgba(255, 255, 255), pack_rgba(255, 255, 255)};
+  GpuCylinders gpu;
+  gpu.upload({.start_radius = std::span(&start, 1), .end = std::span(&end, 1), .colors = colors});
+  Image img = test::render_top_view(w, h, [&](const Renderer& r, const FrameView& f) { r.draw(f, gpu, {}); });
+  // Each pixel's ray runs along -z through its centre, so it meets the body where the normal is
+  // (0, dy / r, sqrt(1 - (dy / r)^2)): the headlight Blinn-Phong of shaders/common/lighting.glsl
+  // of that normal, in double precision, is what the pixel must show.
+  const SphereStyle style;
+  const glm::dvec3 l = glm::normalize(glm::dvec3(0.25, 0.35, 1.0)), hv = glm::normalize(l + glm::dvec3(0, 0, 1));
+  auto expected = [&](double dy) {
+    glm::dvec3 n(0.0, dy / r, std::sqrt(std::max(0.0, 1.0 - dy * dy / (r * r))));
+    double diffuse = std::max(glm::dot(n, l), 0.0);
+    double spec = std::pow(std::max(glm::dot(n, hv), 0.0), double(style.shininess)) * style.specular;
+    return std::min(1.0, style.ambient + (1.0 - style.ambient) * diffuse + spec) * 255.0;
+  };
+  int wrong = 0, inside = 0, off_shade = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const glm::dvec2 centre = test::top_view_pixel(x, y, w, h);
+      const double px = centre.x, py = centre.y;
+      double across = std::abs(py - cy) - r, along = std::max(x0 - px, px - x1);  // < 0 inside
+      const auto* p = img.pixel(x, y);
+      bool covered = p[0] > 0 || p[1] > 0;
+      if (std::abs(across) < 0.03 || std::abs(along) < 0.03) continue;  // on an edge: either is right
+      bool in = across < 0 && along < 0;
+      inside += in;
+      wrong += covered != in;
+      if (in) off_shade += std::abs(p[0] - expected(py - cy)) > 3.0;
+    }
+  EXPECT_GT(inside, 1200);  // 2.2 x 1.0 of 4 x 4 over 101^2 pixels: 1,400 less the edge pixels
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(off_shade, 0) << "the lit colour does not follow the analytic normal: rays or normals are wrong";
+}
+
 // A sphere centred on a plane at z = 0: the upper half shows through, so the sphere covers the
 // plane exactly where |p - c| < r and the plane shows elsewhere.
 TEST_P(Backends, SphereHalfSunkIntoPlaneIntersectsByDepth) {
   auto ctx = create_headless_context(GetParam());
   Renderer renderer;
   Framebuffer fb(64, 64);
-  Camera cam;
-  cam.set_view(StandardView::iso);
-  Bounds b;
-  b.add({-2, -2, -2});
-  b.add({2, 2, 2});
-  cam.fit(b);
+  const Camera cam = test::iso_view();
   std::vector<glm::vec3> pos = {{-3, 0, -3}, {3, 0, -3}, {3, 0, 3}, {-3, 0, 3}};
   std::vector<std::uint32_t> tri = {0, 1, 2, 0, 2, 3};
   GpuMesh plane;
