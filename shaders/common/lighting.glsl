@@ -1,4 +1,6 @@
 // Headlight Blinn-Phong shared by every pass, so meshes and impostors shade alike.
+uniform vec3 u_material;  // ambient, specular, shininess (the style of the batch)
+
 // n: unit normal in view space facing the viewer; v: unit vector from the point to the eye;
 // material: (ambient, specular, shininess).
 vec3 shade(vec3 base, vec3 n, vec3 v, vec3 material) {
