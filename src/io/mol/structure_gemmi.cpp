@@ -26,6 +26,8 @@ namespace {
 [[noreturn]] void rethrow_gemmi(const std::exception& e, const std::string& name) {
   if (dynamic_cast<const std::bad_alloc*>(&e) || dynamic_cast<const std::length_error*>(&e))
     throw ParseError(SourceLocation{name, 0, 0}, "a record announces more data than the file can hold (out of memory)");
+  if (dynamic_cast<const std::out_of_range*>(&e))  // a container index inside gemmi: no text of ours
+    throw ParseError(SourceLocation{name, 0, 0}, "a record refers to data the file does not hold");
   std::string msg = shorten_for_message(e.what(), 200);
   int line = 0;
   auto pos = msg.find("line ");
@@ -239,7 +241,10 @@ mol::Molecule parse_mmcif(std::string_view text, const std::string& name, Nonfin
   gemmi::Structure st;
   try {
     gemmi::cif::Document doc = gemmi::cif::read_memory(text.data(), text.size(), name.c_str());
+    if (doc.blocks.empty()) throw ParseError(SourceLocation{name, 1, 1}, "no data block (\"data_...\"), expected an mmCIF file");
     st = gemmi::make_structure(doc);
+  } catch (const ParseError&) {
+    throw;
   } catch (const std::exception& e) {
     rethrow_gemmi(e, name);
   }

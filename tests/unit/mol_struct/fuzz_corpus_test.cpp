@@ -47,6 +47,8 @@ TEST(FuzzCorpus, StructureInputsReadOrFailWithALocatedError) {
           for (const auto& x : m.positions) EXPECT_TRUE(std::isfinite(x.x + x.y + x.z));
         } catch (const Error& e) {
           EXPECT_EQ(std::string(e.what()).rfind(name, 0), 0u) << e.what();  // names the input first
+          for (const char* t : {"_M_", "bad_alloc", "vector::", "basic_string", "std::"})
+            EXPECT_EQ(std::string(e.what()).find(t), std::string::npos) << "library text: " << e.what();
         } catch (const std::exception& e) {
           ADD_FAILURE() << "foreign exception: " << e.what();
         }

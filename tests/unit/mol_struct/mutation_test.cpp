@@ -77,7 +77,8 @@ TEST(StructureMutation, EveryDamagedCopyIsALocatedErrorOrAValidMolecule) {
         if (!finite) why = "non-finite coordinate accepted";
       } catch (const Error& e) {
         why = e.what();
-        o = test::located(why, s.name) ? test::Outcome::located_error
+        o = test::library_text(why)        ? test::Outcome::crash
+            : test::located(why, s.name) ? test::Outcome::located_error
             : why.rfind(std::string(s.name) + ": ", 0) == 0 ? test::Outcome::file_error
                                                                : test::Outcome::unlocated_error;
       } catch (const std::exception& e) {

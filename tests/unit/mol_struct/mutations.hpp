@@ -148,6 +148,14 @@ struct Tally {
   }
 };
 
+/// True when a message carries a C++ library's text (std::bad_alloc, vector::_M_range_check, ...),
+/// which must never reach the user.
+inline bool library_text(const std::string& m) {
+  for (const char* t : {"_M_", "bad_alloc", "vector::", "basic_string", "std::", "max_size()", "out_of_range"})
+    if (m.find(t) != std::string::npos) return true;
+  return false;
+}
+
 /// A message is located when it names the file and a place in it: line (file:N), byte or frame.
 /// A whole-file error (an empty file, no atoms at all) names the file only.
 inline bool located(const std::string& message, const std::string& file) {

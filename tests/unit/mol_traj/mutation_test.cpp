@@ -132,7 +132,8 @@ TEST(TrajMutation, EveryDamagedCopyReadsTheSameFramesOrSaysWhereItBroke) {
         }
       } catch (const Error& e) {
         why = e.what();
-        o = test::located(why, s.name) ? test::Outcome::located_error
+        o = test::library_text(why)        ? test::Outcome::crash
+            : test::located(why, s.name) ? test::Outcome::located_error
             : why.find(std::string(s.name) + ": ") != std::string::npos ? test::Outcome::file_error
                                                                            : test::Outcome::unlocated_error;
       } catch (const std::exception& e) {
@@ -181,7 +182,9 @@ TEST(TrajMutation, CommandsExitOneWithTheLocationOrPrintTheIntactResult) {
           EXPECT_EQ(r.out.find("nan"), std::string::npos) << commands[k] << " " << m.kind;
           EXPECT_EQ(r.out.find("null"), std::string::npos) << commands[k] << " " << m.kind;
         } else if (r.rc == 1) {
-          o = test::located(r.err, pr.traj_name) ? test::Outcome::located_error : test::Outcome::unlocated_error;
+          o = test::library_text(r.err)                ? test::Outcome::crash
+              : test::located(r.err, pr.traj_name) ? test::Outcome::located_error
+                                                   : test::Outcome::unlocated_error;
           if (k > 0) EXPECT_EQ(r.out, "") << commands[k] << " " << m.kind;  // no partial answer
         } else {
           o = test::Outcome::crash;
