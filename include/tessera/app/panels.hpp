@@ -2,7 +2,10 @@
 // ImGui panels of the workbench. Thin: they edit settings, issue commands (open, save, undo) and
 // show results; they never touch GL, so they run on ImGui's null backend in tests.
 #include <filesystem>
+#include <functional>
 #include <glm/glm.hpp>
+#include <imgui.h>
+#include <map>
 #include <memory>
 #include <optional>
 #include <span>
@@ -32,6 +35,17 @@ struct GuiState {
   bool show_demo = false;
   bool histogram_log = true;          // quality histogram bars on a log scale
   std::string status;                // last message for the status bar
+  // Where named widgets were drawn this frame (screen pixels): tests and scripted runs click them.
+  struct ItemRect { float x0 = 0, y0 = 0, x1 = 0, y1 = 0; };
+  std::map<std::string, ItemRect> items;
+  // Text fields that validate on Enter (selections): what was typed, and why it was refused.
+  struct TextField {
+    std::string text;
+    std::string error;      // empty: accepted
+    int error_column = 0;   // 1-based column the error points at (0: none)
+    bool editing = false;   // text differs from the applied value
+  };
+  std::map<std::string, TextField> fields;
   // FE picking and selection (viewport): click picks, Ctrl+drag box, Alt+drag lasso
   struct Pick {
     std::size_t document = 0;
@@ -81,5 +95,13 @@ void viewport_pick(Workbench& wb, GuiState& gui, double x, double y, double aspe
 void viewport_select(Workbench& wb, GuiState& gui, std::span<const glm::dvec2> polygon, double aspect, bool add);
 /// Every panel of one frame except the 3D viewport (which the main loop owns).
 void draw_panels(Workbench& wb, GuiState& gui);
+/// The Viewport window: `render(width, height)` draws the 3D view at that size and returns its
+/// texture (nullptr on the null backend); mouse input over it orbits, pans, zooms, picks and
+/// selects.
+void draw_viewport(Workbench& wb, GuiState& gui, const std::function<ImTextureID(int width, int height)>& render);
+/// Keyboard shortcuts of the workbench (Ctrl+O/S/Z/Y/Q, F, O, F12); GLFW key codes.
+void handle_shortcuts(Workbench& wb, GuiState& gui);
+/// Records the last item's rectangle under `name` in gui.items.
+void note_item(GuiState& gui, const std::string& name);
 
 }  // namespace tessera::app

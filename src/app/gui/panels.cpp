@@ -143,6 +143,7 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
     ImGui::TreePop();
   }
   if (ImGui::SmallButton(d.modified() ? "Save *" : "Save")) save_mesh(wb, gui, d, d.path);
+  note_item(gui, "mesh.save");
   ImGui::SameLine();
   if (ImGui::SmallButton("Save as...")) {
     const auto& docs = wb.workspace(WorkspaceKind::fe).documents;
@@ -153,14 +154,16 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
   if (changed) d.mark_dirty();
 }
 
-void molecule_tree(Workbench& wb, MoleculeDocument& d) {
+void molecule_tree(Workbench& wb, GuiState& gui, MoleculeDocument& d) {
   bool changed = false;
   auto& reps = d.representations();
   for (std::size_t i = 0; i < reps.size(); ++i) {
     auto& r = reps[i];
     ImGui::PushID(int(i));
     std::string label = std::string(to_string(r.style)) + ": " + r.selection;
-    if (ImGui::TreeNode(label.c_str())) {
+    const bool open = ImGui::TreeNode(label.c_str());
+    note_item(gui, "rep" + std::to_string(i));
+    if (open) {
       changed |= ImGui::Checkbox("Visible", &r.visible);
       int style = int(r.style);
       const char* styles[] = {"spacefill", "sas", "stick", "ball_and_stick", "lines"};
@@ -176,10 +179,12 @@ void molecule_tree(Workbench& wb, MoleculeDocument& d) {
         try { (void)d.selected_atoms(r); changed = true; }
         catch (const Error& e) { wb.log.error(e.what()); r.selection = old; }
       }
+      note_item(gui, "rep" + std::to_string(i) + ".selection");
       const char* schemes[] = {"element", "chain", "residue_type", "secondary_structure", "b_factor", "charge", "index", "uniform", "per_atom (RMSF)"};
       int cs = int(r.color);  // mol::ColorScheme order
       if (ImGui::Combo("Colour", &cs, schemes, 9)) { r.color = mol::ColorScheme(cs); changed = true; }
       changed |= ImGui::SliderFloat("Radius scale", &r.radius_scale, 0.1f, 2.0f);
+      note_item(gui, "rep" + std::to_string(i) + ".radius");
       if (r.style == AtomStyle::sas) changed |= ImGui::SliderFloat("Probe [A]", &r.probe_radius, 0.5f, 3.0f);
       ImGui::TreePop();
     }
@@ -214,7 +219,7 @@ void draw_workspace_panel(Workbench& wb, GuiState& gui) {
     if (ImGui::TreeNodeEx(d.path.filename().string().c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
       ImGui::TextWrapped("%s", d.summary().c_str());
       if (auto* m = dynamic_cast<MeshDocument*>(&d)) mesh_tree(wb, gui, *m);
-      if (auto* m = dynamic_cast<MoleculeDocument*>(&d)) molecule_tree(wb, *m);
+      if (auto* m = dynamic_cast<MoleculeDocument*>(&d)) molecule_tree(wb, gui, *m);
       if (ImGui::SmallButton("Close")) close = i;
       ImGui::TreePop();
     }
@@ -369,10 +374,17 @@ void draw_timeline_panel(Workbench& wb, GuiState& gui, double dt_s) {
   if (ImGui::InputText("Align on (empty: off)", align, sizeof align, ImGuiInputTextFlags_EnterReturnsTrue)) {
     try { doc->set_alignment(align); } catch (const Error& e) { wb.log.error(e.what()); }
   }
+  note_item(gui, "timeline.align");
   ImGui::End();
 }
 
+void note_item(GuiState& gui, const std::string& name) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  gui.items[name] = {a.x, a.y, b.x, b.y};
+}
+
 void draw_panels(Workbench& wb, GuiState& gui) {
+  gui.items.clear();
   draw_main_menu(wb, gui);
   draw_timeline_panel(wb, gui, ImGui::GetIO().DeltaTime);
   draw_trajectory_analysis_panel(wb, gui);

@@ -176,6 +176,7 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
       const auto n = translate_selection(wb.undo, *d, {gui.move_offset[0], gui.move_offset[1], gui.move_offset[2]});
       gui.status = "moved " + std::to_string(n) + " nodes (Ctrl+Z undoes)";
     }
+    note_item(gui, "quality.move");
   }
   if (gui.pick && gui.pick->shell >= 0) {
     const auto& m = d->model();
@@ -183,6 +184,7 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
     auto e = q.quality.field.element(s);
     ImGui::Text("element %lld (%s), part %lld", static_cast<long long>(m.shell_id(s)), m.shell_type(s).c_str(),
                 static_cast<long long>(m.part(std::size_t(m.shell_part(s))).id));
+    note_item(gui, "quality.pick");
     for (fe::Metric metric : fe::all_metrics) ImGui::BulletText("%s = %.4g", fe::metric_name(metric), e.value(metric));
     auto n = std::size_t(gui.pick->node);
     auto pos = m.node_position(n);

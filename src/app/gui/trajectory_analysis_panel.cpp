@@ -40,7 +40,9 @@ void draw_trajectory_analysis_panel(Workbench& wb, GuiState& gui) {
   const bool busy = wb.jobs.busy();
   input("RMSD selection", gui.rmsd_selection);
   ImGui::BeginDisabled(busy);
-  if (ImGui::Button("RMSD over time")) {
+  const bool rmsd_clicked = ImGui::Button("RMSD over time");
+  note_item(gui, "analysis.rmsd");
+  if (rmsd_clicked) {
     try {
       auto atoms = mol::Selection(gui.rmsd_selection).evaluate(doc->molecule());
       auto path = doc->trajectory_path();
@@ -67,11 +69,14 @@ void draw_trajectory_analysis_panel(Workbench& wb, GuiState& gui) {
     char label[64];
     std::snprintf(label, sizeof label, "RMSD, max %.2f A", hi);
     ImGui::PlotLines("##rmsd", gui.rmsd->data(), int(gui.rmsd->size()), 0, label, 0.0f, hi * 1.1f, ImVec2(-1, 110));
+    note_item(gui, "analysis.rmsd_plot");
   }
   ImGui::Separator();
   input("RMSF fit on", gui.rmsf_fit);
   ImGui::BeginDisabled(busy);
-  if (ImGui::Button("RMSF per atom")) {
+  const bool rmsf_clicked = ImGui::Button("RMSF per atom");
+  note_item(gui, "analysis.rmsf");
+  if (rmsf_clicked) {
     std::string fit = gui.rmsf_fit;
     auto values = std::make_shared<std::vector<float>>();
     wb.jobs.submit("RMSF", [doc, fit, values](Progress& p) { *values = doc->rmsf_values(fit, p); },

@@ -1,0 +1,171 @@
+// Analysis plots, the file browser and legibility, driven by input on ImGui's null backend.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <fstream>
+#include <thread>
+
+#include "gui_driver.hpp"
+#include "tessera/app/mesh_document.hpp"
+#include "tessera/app/molecule_document.hpp"
+#include "test_paths.hpp"
+
+using namespace tessera;
+using namespace tessera::app;
+using tessera::test::GuiDriver;
+using tessera::test::window_rect;
+
+namespace {
+
+MoleculeDocument& open_md(Workbench& wb) {
+  auto& mol = dynamic_cast<MoleculeDocument&>(wb.open(test::shared_data("mol/traj/md.gro")));
+  mol.attach_trajectory(test::shared_data("mol/traj/md.xtc"));
+  wb.set_active(WorkspaceKind::mol);
+  wb.fit_view();
+  return mol;
+}
+
+bool tooltip_shown() {
+  ImGuiWindow* w = ImGui::FindWindowByName("##Tooltip_00");
+  return w && w->WasActive;
+}
+
+}  // namespace
+
+// [SECTION] trajectory analysis (defect 3)
+
+TEST(GuiAnalysis, RmsdPlotFillsThePanelReadsOutOnHoverAndAClickJumpsToThatFrame) {
+  Workbench wb;
+  GuiState gui;
+  GuiDriver g(wb, gui);
+  auto& mol = open_md(wb);
+  g.frames(3);
+  ASSERT_TRUE(g.has("analysis.rmsd"));
+  g.click(g.center("analysis.rmsd"));
+  wb.jobs.wait_all();
+  g.frames(3);
+  ASSERT_TRUE(gui.rmsd && gui.rmsd->size() == 51u);
+  ASSERT_TRUE(g.has("analysis.rmsd_plot"));
+  ImGuiWindow* w = ImGui::FindWindowByName("Trajectory analysis");
+  ASSERT_TRUE(w);
+  const auto plot = g.rect("analysis.rmsd_plot");
+  EXPECT_GE(plot.x1 - plot.x0, 0.97f * w->WorkRect.GetWidth()) << "the plot spans the panel";
+  EXPECT_GE(plot.y1 - plot.y0, 100.0f);
+  ASSERT_TRUE(g.has("analysis.rmsd_plot.data")) << "the data area inside the axes";
+  const auto data = g.rect("analysis.rmsd_plot.data");
+  const ImVec2 at(data.x0 + (data.x1 - data.x0) * 30.0f / 50.0f, (data.y0 + data.y1) / 2);
+  g.move_to(at);
+  g.frame();
+  EXPECT_TRUE(tooltip_shown()) << "hovering reads out the value";
+  g.click(at);
+  EXPECT_EQ(mol.frame(), 30u) << "a click on the plot shows that frame";
+}
+
+TEST(GuiAnalysis, AJobShowsItsProgressAndCanBeCancelledInThePanel) {
+  Workbench wb;
+  GuiState gui;
+  GuiDriver g(wb, gui);
+  open_md(wb);
+  g.frames(3);
+  // Hold the one job thread so the RMSD job stays queued while the panel is looked at.
+  std::atomic<bool> release{false};
+  wb.jobs.submit("hold", [&](Progress&) { while (!release) std::this_thread::yield(); });
+  g.click(g.center("analysis.rmsd"));
+  g.frames(2);
+  ASSERT_TRUE(g.has("analysis.progress")) << "the job's progress bar is in the panel";
+  ASSERT_TRUE(g.has("analysis.cancel"));
+  g.click(g.center("analysis.cancel"));
+  release = true;
+  wb.jobs.wait_all();
+  g.frames(2);
+  EXPECT_FALSE(gui.rmsd && !gui.rmsd->empty()) << "the cancelled job left no result";
+  for (const auto& e : wb.log.entries()) EXPECT_NE(e.level, LogLevel::error) << e.text;
+}
+
+// [SECTION] file browser (defect 5)
+
+TEST(GuiBrowser, ListsEveryReadableExtensionAndSniffsUnknownOnes) {
+  for (const char* f : {"a.bdf", "a.nas", "a.k", "a.key", "a.dyn", "a.inp", "a.obj", "a.off", "a.ply", "a.stl", "a.pdb", "a.cif",
+                        "a.gro", "a.pqr", "a.psf", "a.xtc", "a.trr", "a.dcd", "a.json"})
+    EXPECT_TRUE(is_openable(f)) << f;
+  EXPECT_TRUE(is_openable(test::shared_data("fe/pynastran__W1000BOstat.dat"))) << "a Nastran .dat deck";
+  const auto dir = test::out_dir("gui_browser");
+  std::ofstream(dir / "deck.txt") << "$ a deck with an odd name\nBEGIN BULK\nGRID,1,,0.,0.,0.\n";
+  std::ofstream(dir / "notes.txt") << "meeting notes\nnothing to open here\n";
+  EXPECT_TRUE(is_openable(dir / "deck.txt")) << "content sniffing";
+  EXPECT_FALSE(is_openable(dir / "notes.txt"));
+  EXPECT_FALSE(is_openable("image.png"));
+
+  Workbench wb;
+  GuiState gui;
+  GuiDriver g(wb, gui);
+  gui.browser.open = true;
+  gui.browser.dir = test::shared_data("fe");
+  g.frames(3);
+  EXPECT_TRUE(g.has("browser.pynastran__W1000BOstat.dat")) << "the folder of .dat decks is not empty";
+  EXPECT_TRUE(g.has("browser.pydyna__beer_can_mesh.k"));
+}
+
+// [SECTION] legibility (defects 12 and 14)
+
+TEST(GuiLegibility, LabelsAndPartNamesAreNotClipped) {
+  Workbench wb;
+  GuiState gui;
+  GuiDriver g(wb, gui, ImVec2(1000, 700));
+  wb.open(test::shared_data("mol/pdb/1crn.pdb"));
+  g.frames(3);
+  g.click(g.center("rep0"));
+  ImGuiWindow* w = ImGui::FindWindowByName("Workspace");
+  ASSERT_TRUE(w);
+  for (const char* item : {"rep0.selection", "rep0.radius"}) {
+    ASSERT_TRUE(g.has(item)) << item;
+    EXPECT_LE(g.rect(item).x1, w->InnerClipRect.Max.x + 0.5f) << item << ": its label is cut by the panel edge";
+  }
+  wb.open(test::shared_data("fe/pynastran__W1000BOstat.dat"));
+  g.frames(3);
+  ASSERT_TRUE(g.has("part0")) << "the parts are listed open";
+  for (int p = 0; p < 14; ++p) {
+    const std::string item = "part" + std::to_string(p);
+    ASSERT_TRUE(g.has(item)) << item;
+    EXPECT_LE(g.rect(item).x1, w->InnerClipRect.Max.x + 0.5f) << item << ": its name is cut";
+  }
+}
+
+TEST(GuiLegibility, LegendEndsAreInsideTheirPanelAndRangeEndsAreNamed) {
+  Workbench wb;
+  GuiState gui;
+  GuiDriver g(wb, gui, ImVec2(1000, 700));
+  auto& d = dynamic_cast<MeshDocument&>(wb.open(test::shared_data("fe/pynastran__W1000BOstat.dat")));
+  d.representation().color_by = MeshColorBy::metric;
+  g.frames(3);
+  ImGuiWindow* q = ImGui::FindWindowByName("Quality");
+  ASSERT_TRUE(q);
+  for (const char* item : {"quality.legend.first", "quality.legend.last"}) {
+    ASSERT_TRUE(g.has(item)) << item;
+    EXPECT_GE(g.rect(item).x0, q->InnerClipRect.Min.x - 0.5f) << item;
+    EXPECT_LE(g.rect(item).x1, q->InnerClipRect.Max.x + 0.5f) << item;
+  }
+  EXPECT_TRUE(g.has("quality.range_lo") && g.has("quality.range_hi")) << "both ends of the range carry a label";
+}
+
+TEST(GuiLegibility, RmsfColoursHaveALegend) {
+  Workbench wb;
+  GuiState gui;
+  GuiDriver g(wb, gui);
+  open_md(wb);
+  g.frames(3);
+  ASSERT_TRUE(g.has("analysis.rmsf"));
+  g.click(g.center("analysis.rmsf"));
+  wb.jobs.wait_all();
+  g.frames(3);
+  ASSERT_FALSE(gui.rmsf_per_residue.empty());
+  EXPECT_TRUE(g.has("analysis.rmsf_legend"));
+}
+
+TEST(GuiLegibility, CountsUseTheSingularForOne) {
+  Workbench wb;
+  auto& d = wb.open(test::shared_data("mol/pdb/1crn.pdb"));
+  const std::string s = d.summary();
+  EXPECT_NE(s.find("1 chain,"), std::string::npos) << s;
+  EXPECT_EQ(s.find("1 chains"), std::string::npos) << s;
+}
