@@ -120,7 +120,7 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
     rep.color_by = MeshColorBy(by);
     changed = true;
   }
-  if (ImGui::TreeNode("Parts")) {
+  if (ImGui::TreeNodeEx("Parts", ImGuiTreeNodeFlags_DefaultOpen)) {
     const auto& m = d.model();
     for (std::size_t p = 0; p < m.part_count(); ++p) {
       auto id = m.part(p).id;
@@ -131,6 +131,7 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
         if (shown) rep.hidden_parts.erase(it); else rep.hidden_parts.push_back(id);
         changed = true;
       }
+      note_item(gui, "part" + std::to_string(p));
       ImGui::SameLine();
       ImGui::PushID(int(p));
       bool isolated = rep.isolated_parts.size() == 1 && rep.isolated_parts[0] == id;
@@ -295,7 +296,9 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
     if (e.is_directory()) {
       if (ImGui::Selectable((name + "/").c_str())) b.dir = e.path();
     } else if (b.save_mode && !b.save_document ? e.path().extension() == ".json" : is_openable(e.path())) {
-      if (ImGui::Selectable(name.c_str(), false, ImGuiSelectableFlags_AllowDoubleClick)) {
+      const bool chosen = ImGui::Selectable(name.c_str(), false, ImGuiSelectableFlags_AllowDoubleClick);
+      note_item(gui, "browser." + name);
+      if (chosen) {
         if (b.save_mode) b.filename = name;
         else if (ImGui::IsMouseDoubleClicked(0)) { gui.pending_opens.push_back(e.path()); b.open = false; }
         else b.filename = name;

@@ -26,7 +26,7 @@ MeshDocument* first_mesh(Workbench& wb, std::size_t* index = nullptr) {
 
 ImU32 im_color(Rgba c) { return IM_COL32(red(c), green(c), blue(c), alpha(c)); }
 
-void legend(MeshDocument& d) {
+void legend(GuiState& gui, MeshDocument& d) {
   auto p = d.color_params();
   auto lg = fe::make_legend(p, fe::metric_name(d.representation().metric));
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -40,6 +40,10 @@ void legend(MeshDocument& d) {
     float x = o.x + float(t.position) * w;
     dl->AddLine(ImVec2(x, o.y + h), ImVec2(x, o.y + h + 4), IM_COL32(220, 220, 220, 255));
     dl->AddText(ImVec2(x - 8, o.y + h + 4), IM_COL32(220, 220, 220, 255), t.label.c_str());
+    const ImVec2 ts = ImGui::CalcTextSize(t.label.c_str());
+    const GuiState::ItemRect r{x - 8, o.y + h + 4, x - 8 + ts.x, o.y + h + 4 + ts.y};
+    if (&t == &lg.ticks.front()) gui.items["quality.legend.first"] = r;
+    if (&t == &lg.ticks.back()) gui.items["quality.legend.last"] = r;
   }
   ImGui::Dummy(ImVec2(w, h + 20));
 }
@@ -130,7 +134,7 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
   geometry |= ImGui::Checkbox("Boundary edges", &rep.boundary_edges);
   ImGui::SameLine();
   geometry |= ImGui::Checkbox("T-joints", &rep.nonmanifold_edges);
-  if (rep.color_by == MeshColorBy::metric) legend(*d);
+  if (rep.color_by == MeshColorBy::metric) legend(gui, *d);
 
   const auto& q = d->quality();
   const auto& crit = q.report.criteria[std::size_t(rep.metric)];
