@@ -217,6 +217,22 @@ TEST(GuiInput, SingleKeyShortcutsWorkWhenNoFieldHasTheKeyboard) {
   EXPECT_NE(wb.camera.projection, p);
 }
 
+TEST(GuiInput, SingleKeyShortcutsWaitWhileAWidgetHoldsTheKeyboard) {
+  Workbench wb;
+  GuiState gui;
+  GuiDriver g(wb, gui);
+  wb.open(test::shared_data("mol/pdb/1crn.pdb"));
+  g.frames(3);
+  g.click(g.center("rep0"));
+  ASSERT_TRUE(g.has("rep0.radius"));
+  const auto p = wb.camera.projection;
+  g.move_to(g.center("rep0.radius"));
+  g.button(0, true);  // dragging the slider: it holds mouse and keyboard
+  g.key(GLFW_KEY_O);
+  g.button(0, false);
+  EXPECT_EQ(wb.camera.projection, p) << "O reached the view while a slider was held";
+}
+
 // [SECTION] fields and representations (defects 9 and 11)
 
 TEST(GuiInput, RepresentationStaysOpenAfterItsSelectionChanges) {

@@ -69,6 +69,7 @@ TEST(GuiAnalysis, AJobShowsItsProgressAndCanBeCancelledInThePanel) {
   g.frames(3);
   // Hold the one job thread so the RMSD job stays queued while the panel is looked at.
   std::atomic<bool> release{false};
+  struct Release { std::atomic<bool>& r; ~Release() { r = true; } } guard{release};  // also when an assertion returns
   wb.jobs.submit("hold", [&](Progress&) { while (!release) std::this_thread::yield(); });
   g.click(g.center("analysis.rmsd"));
   g.frames(2);
