@@ -319,8 +319,9 @@ void MoleculeDocument::apply_settings(const json& s) {
 std::string MoleculeDocument::summary() const {
   const auto& m = *molecule_;
   std::ostringstream o;
-  o << m.atom_count() << " atoms, " << m.residue_count() << " residues, " << m.chain_count() << " chains, "
-    << m.bonds.size() << " bonds";
+  auto n = [&](std::size_t k, const char* word) { o << k << ' ' << word << (k == 1 ? "" : "s"); };
+  n(m.atom_count(), "atom"), o << ", ", n(m.residue_count(), "residue"), o << ", ", n(m.chain_count(), "chain"), o << ", ";
+  n(m.bonds.size(), "bond");
   return o.str();
 }
 

@@ -9,11 +9,14 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 
 #include "tessera/app/gui.hpp"
 #include "tessera/app/headless.hpp"
 #include "tessera/app/panels.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/io/atomic_file.hpp"
 #include "tessera/io/png.hpp"
 #include "tessera/render/gl.hpp"
 #include "tessera/render/window_context.hpp"
@@ -37,6 +40,25 @@ void drop_callback(GLFWwindow*, int count, const char** paths) {
   for (int i = 0; i < count; ++i) g_gui->pending_opens.emplace_back(paths[i]);
 }
 
+// Scripted runs: every Log line also goes to stderr, so scripts and CI see what the Log shows.
+void echo_log(const Log& log, std::size_t& echoed) {
+  const auto entries = log.entries();
+  if (entries.size() < echoed) echoed = 0;  // the log was cleared or trimmed
+  for (; echoed < entries.size(); ++echoed) {
+    const auto& e = entries[echoed];
+    std::fprintf(stderr, "tessera: %s%s\n", e.level == LogLevel::error ? "error: " : e.level == LogLevel::warning ? "warning: " : "",
+                 e.text.c_str());
+  }
+}
+
+// $TESSERA_GUI_ITEMS names a file that receives where the named widgets are (window pixels), so a
+// script driving the window with real input events (xdotool) knows where to click.
+void write_items(const GuiState& gui, const fs::path& file) {
+  std::ostringstream o;
+  for (const auto& [name, r] : gui.items) o << name << ' ' << r.x0 << ' ' << r.y0 << ' ' << r.x1 << ' ' << r.y1 << '\n';
+  try { io::write_file_atomic(file, o.str()); } catch (const Error&) {}
+}
+
 int render_instead(const GuiOptions& o, const std::string& why) {
   fs::path session = !o.files.empty() && o.files.front().extension() == ".json" ? o.files.front() : sample_session();
   if (session.empty()) throw Error(StatusCode::unsupported, why + " and no session to render");
@@ -56,6 +78,8 @@ int run_gui(const GuiOptions& o) {
   if (!render::display_available()) return render_instead(o, "no display ($DISPLAY and $WAYLAND_DISPLAY are unset)");
   auto ctx = render::create_context({.backend = render::Backend::window, .width = 1600, .height = 1000, .title = "tessera"});
   auto* win = static_cast<render::WindowContext*>(ctx.get());
+  if (const GLFWvidmode* mode = glfwGetVideoMode(glfwGetPrimaryMonitor()); mode && (mode->width < 1600 || mode->height < 1000))
+    glfwSetWindowSize(win->window(), std::min(1600, mode->width), std::min(1000, mode->height));  // a small screen: fit it
   Workbench wb;
   GuiState gui;
   g_gui = &gui;
@@ -64,8 +88,16 @@ int run_gui(const GuiOptions& o) {
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;  // layout is deterministic; sessions hold what matters
-  ImGui::StyleColorsDark();
+  // The layout and the browser's folder persist in the user's config dir; sessions hold the rest.
+  const fs::path ini = settings_file();
+  static std::string ini_name;
+  ini_name = ini.string();
+  std::error_code ec;
+  if (!ini.empty()) fs::create_directories(ini.parent_path(), ec);
+  ImGui::GetIO().IniFilename = ini.empty() || ec ? nullptr : ini_name.c_str();
+  ImGui::GetIO().ConfigWindowsMoveFromTitleBarOnly = true;
+  install_settings_handler(gui);
+  apply_workbench_style();
   ImGui_ImplGlfw_InitForOpenGL(win->window(), true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   {
@@ -75,6 +107,9 @@ int run_gui(const GuiOptions& o) {
     if (o.files.empty())
       if (auto s = sample_session(); !s.empty()) open_async(wb, gui, s);
     int frame = 0;
+    std::size_t echoed = 0;
+    const char* items_env = std::getenv("TESSERA_GUI_ITEMS");
+    const fs::path items_file = items_env ? fs::path(items_env) : fs::path();
     while (!glfwWindowShouldClose(win->window()) && !gui.request_quit) {
       glfwPollEvents();
       wb.jobs.poll();
@@ -101,6 +136,8 @@ int run_gui(const GuiOptions& o) {
       glClear(GL_COLOR_BUFFER_BIT);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       ++frame;
+      if (o.max_frames > 0) echo_log(wb.log, echoed);
+      if (!items_file.empty() && frame % 5 == 0) write_items(gui, items_file);
       const bool last = o.max_frames > 0 && frame >= o.max_frames;
       if (gui.request_screenshot || (last && !o.screenshot.empty())) {
         // The whole window as the user sees it, panels included.
@@ -119,6 +156,7 @@ int run_gui(const GuiOptions& o) {
     }
     wb.jobs.cancel_all();
     wb.jobs.wait_all();
+    if (o.max_frames > 0) echo_log(wb.log, echoed);
     wb.release_gpu();
   }
   ImGui_ImplOpenGL3_Shutdown();

@@ -1,7 +1,13 @@
 // [SECTION] menu  [SECTION] workspace tree  [SECTION] log  [SECTION] status bar
+// [SECTION] file browser  [SECTION] timeline
 #include "tessera/app/panels.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
 
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/molecule_document.hpp"
@@ -12,8 +18,28 @@ namespace tessera::app {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+bool is_trajectory_file(const fs::path& p) {
+  std::string e = p.extension().string();
+  for (auto& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e == ".xtc" || e == ".trr" || e == ".dcd";
+}
+
+std::string plural(std::size_t n, const std::string& word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
+
+}  // namespace
+
 bool is_openable(const fs::path& p) {
-  return p.extension() == ".json" || is_structure_file(p) || is_mesh_file(p);
+  if (p.extension() == ".json" || is_structure_file(p) || is_mesh_file(p) || is_trajectory_file(p)) return true;
+  // Unknown extensions (.dat, .txt, none): the deck reader's own content sniffing decides.
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) return false;
+  try {
+    return io::detect_fe_format(p) != io::FeFormat::unknown;
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 void open_async(Workbench& wb, GuiState& gui, const fs::path& path) {
@@ -84,6 +110,8 @@ void draw_main_menu(Workbench& wb, GuiState& gui) {
     bool ortho = wb.camera.projection == Projection::orthographic;
     if (ImGui::MenuItem("Orthographic", "O", &ortho)) wb.camera.projection = ortho ? Projection::orthographic : Projection::perspective;
     ImGui::MenuItem("Log", nullptr, &gui.show_log);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Reset layout")) reset_layout(gui);
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();
@@ -104,9 +132,15 @@ void save_mesh(Workbench& wb, GuiState& gui, MeshDocument& d, const fs::path& ta
   }
 }
 
-void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
+// Widgets leave room for their label: "Selectic" and "Radius s" were cut by the panel edge.
+void push_label_width(const char* longest) {
+  ImGui::PushItemWidth(-(ImGui::CalcTextSize(longest).x + ImGui::GetStyle().ItemInnerSpacing.x + 2));
+}
+
+void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d, std::size_t doc_index) {
   auto& rep = d.representation();
   bool changed = false;
+  push_label_width("Colour by");
   const char* shading[] = {"flat", "smooth"};
   int sh = rep.smooth ? 1 : 0;
   if (ImGui::Combo("Shading", &sh, shading, 2)) {
@@ -120,31 +154,39 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
     rep.color_by = MeshColorBy(by);
     changed = true;
   }
-  if (ImGui::TreeNodeEx("Parts", ImGuiTreeNodeFlags_DefaultOpen)) {
-    const auto& m = d.model();
+  ImGui::PopItemWidth();
+  const auto& m = d.model();
+  if (ImGui::TreeNodeEx("parts", ImGuiTreeNodeFlags_DefaultOpen, "%s", plural(m.part_count(), "part").c_str())) {
     for (std::size_t p = 0; p < m.part_count(); ++p) {
       auto id = m.part(p).id;
       auto it = std::find(rep.hidden_parts.begin(), rep.hidden_parts.end(), id);
       bool shown = it == rep.hidden_parts.end();
-      std::string label = "PID " + std::to_string(id) + (m.part(p).name.empty() ? "" : " " + m.part(p).name);
-      if (ImGui::Checkbox(label.c_str(), &shown)) {
+      ImGui::PushID(int(p));
+      if (ImGui::Checkbox("##shown", &shown)) {
         if (shown) rep.hidden_parts.erase(it); else rep.hidden_parts.push_back(id);
         changed = true;
       }
-      note_item(gui, "part" + std::to_string(p));
       ImGui::SameLine();
-      ImGui::PushID(int(p));
       bool isolated = rep.isolated_parts.size() == 1 && rep.isolated_parts[0] == id;
-      if (ImGui::SmallButton(isolated ? "show all" : "isolate")) {
+      if (ImGui::SmallButton(isolated ? "all" : "only")) {
         rep.isolated_parts = isolated ? std::vector<std::int64_t>{} : std::vector<std::int64_t>{id};
         changed = true;
       }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip(isolated ? "show every part again" : "show only this part");
+      ImGui::SameLine();
+      // The whole name, wrapped rather than cut.
+      const std::string label = "PID " + std::to_string(id) + (m.part(p).name.empty() ? "" : " " + m.part(p).name);
+      ImGui::PushTextWrapPos(0.0f);
+      ImGui::TextUnformatted(label.c_str());
+      ImGui::PopTextWrapPos();
+      note_item(gui, (doc_index ? "doc" + std::to_string(doc_index) + "." : std::string()) + "part" + std::to_string(p));
       ImGui::PopID();
     }
     ImGui::TreePop();
   }
   if (ImGui::SmallButton(d.modified() ? "Save *" : "Save")) save_mesh(wb, gui, d, d.path);
-  note_item(gui, "mesh.save");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("write %s (untouched cards kept as they were)", d.path.filename().string().c_str());
+  note_item(gui, doc_index ? "doc" + std::to_string(doc_index) + ".mesh.save" : std::string("mesh.save"));
   ImGui::SameLine();
   if (ImGui::SmallButton("Save as...")) {
     const auto& docs = wb.workspace(WorkspaceKind::fe).documents;
@@ -155,16 +197,20 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
   if (changed) d.mark_dirty();
 }
 
-void molecule_tree(Workbench& wb, GuiState& gui, MoleculeDocument& d) {
+void molecule_tree(Workbench& wb, GuiState& gui, MoleculeDocument& d, std::size_t doc_index) {
+  (void)wb;
   bool changed = false;
   auto& reps = d.representations();
+  const std::string prefix = doc_index ? "doc" + std::to_string(doc_index) + "." : std::string();
   for (std::size_t i = 0; i < reps.size(); ++i) {
     auto& r = reps[i];
     ImGui::PushID(int(i));
-    std::string label = std::string(to_string(r.style)) + ": " + r.selection;
-    const bool open = ImGui::TreeNode(label.c_str());
-    note_item(gui, "rep" + std::to_string(i));
+    const std::string key = prefix + "rep" + std::to_string(i);
+    // A fixed ID: the label shows style and selection, and changes when they do; the entry stays open.
+    const bool open = ImGui::TreeNodeEx("rep", ImGuiTreeNodeFlags_None, "%s: %s", to_string(r.style), r.selection.c_str());
+    note_item(gui, key);
     if (open) {
+      push_label_width("Radius scale");
       changed |= ImGui::Checkbox("Visible", &r.visible);
       int style = int(r.style);
       const char* styles[] = {"spacefill", "sas", "stick", "ball_and_stick", "lines"};
@@ -172,21 +218,19 @@ void molecule_tree(Workbench& wb, GuiState& gui, MoleculeDocument& d) {
         r.style = AtomStyle(style);
         changed = true;
       }
-      char buf[256];
-      std::snprintf(buf, sizeof buf, "%s", r.selection.c_str());
-      if (ImGui::InputText("Selection", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue)) {
-        std::string old = r.selection;
-        r.selection = buf;
-        try { (void)d.selected_atoms(r); changed = true; }
-        catch (const Error& e) { wb.log.error(e.what()); r.selection = old; }
-      }
-      note_item(gui, "rep" + std::to_string(i) + ".selection");
+      changed |= validated_input(gui, key + ".selection", "Selection", r.selection, [&](const std::string& text) {
+        AtomRepresentation trial = r;
+        trial.selection = text;
+        (void)d.selected_atoms(trial);  // throws ParseError with the column
+        r.selection = text;
+      });
       const char* schemes[] = {"element", "chain", "residue_type", "secondary_structure", "b_factor", "charge", "index", "uniform", "per_atom (RMSF)"};
       int cs = int(r.color);  // mol::ColorScheme order
       if (ImGui::Combo("Colour", &cs, schemes, 9)) { r.color = mol::ColorScheme(cs); changed = true; }
       changed |= ImGui::SliderFloat("Radius scale", &r.radius_scale, 0.1f, 2.0f);
-      note_item(gui, "rep" + std::to_string(i) + ".radius");
-      if (r.style == AtomStyle::sas) changed |= ImGui::SliderFloat("Probe [A]", &r.probe_radius, 0.5f, 3.0f);
+      note_item(gui, key + ".radius");
+      if (r.style == AtomStyle::sas) changed |= ImGui::SliderFloat("Probe [\xc3\x85]", &r.probe_radius, 0.5f, 3.0f);
+      ImGui::PopItemWidth();
       ImGui::TreePop();
     }
     ImGui::PopID();
@@ -197,37 +241,31 @@ void molecule_tree(Workbench& wb, GuiState& gui, MoleculeDocument& d) {
 
 }  // namespace
 
-// Default layout: tree on the left, log along the bottom, viewport in the rest (see gui_main).
 void draw_workspace_panel(Workbench& wb, GuiState& gui) {
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  const float top = ImGui::GetFrameHeight(), bottom = ImGui::GetFrameHeight() + 6;
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + top), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(320, vp->Size.y - top - bottom), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Workspace");
+  begin_tiled(gui, "Workspace", gui.tiles.workspace);
   int active = wb.active_kind() == WorkspaceKind::fe ? 0 : 1;
   if (ImGui::RadioButton("FE", active == 0)) wb.set_active(WorkspaceKind::fe);
   ImGui::SameLine();
   if (ImGui::RadioButton("Molecular", active == 1)) wb.set_active(WorkspaceKind::mol);
   ImGui::Separator();
   auto& docs = wb.active().documents;
-  if (docs.empty()) ImGui::TextDisabled("Drop files here or use File > Open");
+  if (docs.empty()) ImGui::TextWrapped("Drop files here or use File > Open");
   std::optional<std::size_t> close;
   for (std::size_t i = 0; i < docs.size(); ++i) {
     auto& d = *docs[i];
     ImGui::PushID(int(i));
     ImGui::Checkbox("##visible", &d.visible);
     ImGui::SameLine();
-    if (ImGui::TreeNodeEx(d.path.filename().string().c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (ImGui::TreeNodeEx("doc", ImGuiTreeNodeFlags_DefaultOpen, "%s", d.path.filename().string().c_str())) {
       ImGui::TextWrapped("%s", d.summary().c_str());
-      if (auto* m = dynamic_cast<MeshDocument*>(&d)) mesh_tree(wb, gui, *m);
-      if (auto* m = dynamic_cast<MoleculeDocument*>(&d)) molecule_tree(wb, gui, *m);
+      if (auto* m = dynamic_cast<MeshDocument*>(&d)) mesh_tree(wb, gui, *m, i);
+      if (auto* m = dynamic_cast<MoleculeDocument*>(&d)) molecule_tree(wb, gui, *m, i);
       if (ImGui::SmallButton("Close")) close = i;
       ImGui::TreePop();
     }
     ImGui::PopID();
   }
   if (close) wb.close(wb.active_kind(), *close);
-  (void)gui;
   ImGui::End();
 }
 
@@ -235,11 +273,7 @@ void draw_workspace_panel(Workbench& wb, GuiState& gui) {
 
 void draw_log_panel(Workbench& wb, GuiState& gui) {
   if (!gui.show_log) return;
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  const float bottom = ImGui::GetFrameHeight() + 6;
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + 320, vp->Pos.y + vp->Size.y - bottom - 160), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(vp->Size.x - 320, 160), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Log", &gui.show_log);
+  begin_tiled(gui, "Log", gui.tiles.log, &gui.show_log);
   if (ImGui::SmallButton("Clear")) wb.log.clear();
   ImGui::BeginChild("entries");
   for (const auto& e : wb.log.entries()) {
@@ -254,11 +288,10 @@ void draw_log_panel(Workbench& wb, GuiState& gui) {
 // [SECTION] status bar
 
 void draw_status_bar(Workbench& wb, GuiState& gui) {
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  const float h = ImGui::GetFrameHeight() + 6;
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + vp->Size.y - h));
-  ImGui::SetNextWindowSize(ImVec2(vp->Size.x, h));
-  ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 3));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1, 1));  // thinner than the 32 px default
+  begin_tiled(gui, "##status", gui.tiles.status, nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoFocusOnAppearing);
+  ImGui::PopStyleVar(2);
   auto jobs = wb.jobs.jobs();
   for (const auto& j : jobs) {
     ImGui::PushID(j.id);
@@ -276,38 +309,72 @@ void draw_status_bar(Workbench& wb, GuiState& gui) {
 
 // [SECTION] file browser
 
-void draw_file_browser(Workbench& wb, GuiState& gui) {
-  auto& b = gui.browser;
-  if (!b.open) return;
-  ImGui::SetNextWindowSize(ImVec2(560, 420), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin(!b.save_mode ? "Open" : b.save_document ? "Save deck as" : "Save session", &b.open)) { ImGui::End(); return; }
-  ImGui::TextWrapped("%s", b.dir.string().c_str());
-  if (ImGui::Button("..")) b.dir = b.dir.parent_path();
-  ImGui::BeginChild("files", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 1.5f), true);
+namespace {
+
+// One listing per folder visit: sniffing unknown extensions reads each file's head.
+void list_folder(FileBrowser& b) {
+  b.listing.clear();
+  b.listed_dir = b.dir;
   std::error_code ec;
-  std::vector<fs::directory_entry> entries;
-  for (const auto& e : fs::directory_iterator(b.dir, fs::directory_options::skip_permission_denied, ec)) entries.push_back(e);
-  std::sort(entries.begin(), entries.end(), [](auto& x, auto& y) {
-    return x.is_directory() != y.is_directory() ? x.is_directory() : x.path().filename() < y.path().filename();
-  });
-  for (const auto& e : entries) {
+  for (const auto& e : fs::directory_iterator(b.dir, fs::directory_options::skip_permission_denied, ec)) {
     const auto name = e.path().filename().string();
     if (name.starts_with(".")) continue;
-    if (e.is_directory()) {
-      if (ImGui::Selectable((name + "/").c_str())) b.dir = e.path();
-    } else if (b.save_mode && !b.save_document ? e.path().extension() == ".json" : is_openable(e.path())) {
-      const bool chosen = ImGui::Selectable(name.c_str(), false, ImGuiSelectableFlags_AllowDoubleClick);
-      note_item(gui, "browser." + name);
-      if (chosen) {
-        if (b.save_mode) b.filename = name;
-        else if (ImGui::IsMouseDoubleClicked(0)) { gui.pending_opens.push_back(e.path()); b.open = false; }
-        else b.filename = name;
-      }
+    std::error_code ec2;
+    const bool dir = e.is_directory(ec2);
+    if (dir || (b.save_mode && !b.save_document ? e.path().extension() == ".json" : is_openable(e.path())))
+      b.listing.push_back({e.path(), dir});
+  }
+  std::sort(b.listing.begin(), b.listing.end(), [](auto& x, auto& y) {
+    return x.directory != y.directory ? x.directory : x.path.filename() < y.path.filename();
+  });
+}
+
+void set_folder(FileBrowser& b, const fs::path& dir) {
+  b.dir = dir;
+  ImGui::MarkIniSettingsDirty();  // the folder is remembered for the next run
+}
+
+}  // namespace
+
+void draw_file_browser(Workbench& wb, GuiState& gui) {
+  auto& b = gui.browser;
+  if (!b.open) { b.listed_dir.clear(); return; }
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x / 2, vp->Pos.y + vp->Size.y / 2), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(std::min(620.0f, vp->Size.x - 40), std::min(460.0f, vp->Size.y - 80)), ImGuiCond_Appearing);
+  if (b.listed_dir.empty()) ImGui::SetNextWindowFocus();  // just opened
+  if (!ImGui::Begin(!b.save_mode ? "Open" : b.save_document ? "Save deck as" : "Save session", &b.open, ImGuiWindowFlags_NoCollapse)) {
+    ImGui::End();
+    return;
+  }
+  if (b.listed_dir != b.dir) list_folder(b);
+  if (ImGui::Button("..")) set_folder(b, b.dir.parent_path());
+  ImGui::SameLine();
+  if (ImGui::Button("Refresh")) list_folder(b);
+  ImGui::SameLine();
+  ImGui::TextWrapped("%s", b.dir.string().c_str());
+  ImGui::BeginChild("files", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 2.2f), true);
+  std::optional<fs::path> enter;
+  for (const auto& e : b.listing) {
+    const auto name = e.path.filename().string();
+    if (e.directory) {
+      if (ImGui::Selectable((name + "/").c_str())) enter = e.path;
+      continue;
+    }
+    const bool chosen = ImGui::Selectable(name.c_str(), b.filename == name, ImGuiSelectableFlags_AllowDoubleClick);
+    note_item(gui, "browser." + name);
+    if (chosen) {
+      b.filename = name;
+      if (!b.save_mode && ImGui::IsMouseDoubleClicked(0)) { gui.pending_opens.push_back(e.path); b.open = false; }
     }
   }
+  if (b.listing.empty()) ImGui::TextDisabled("no file tessera reads in this folder");
   ImGui::EndChild();
+  if (enter) set_folder(b, *enter);
+  ImGui::TextDisabled("decks (.bdf .dat .nas .k .key .inp), meshes, structures, trajectories, sessions");
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s", b.filename.c_str());
+  ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Cancel Open").x - 4 * ImGui::GetStyle().FramePadding.x - 2 * ImGui::GetStyle().ItemSpacing.x);
   if (ImGui::InputText("##name", buf, sizeof buf)) b.filename = buf;
   ImGui::SameLine();
   if (ImGui::Button(b.save_mode ? "Save" : "Open") && !b.filename.empty()) {
@@ -324,6 +391,8 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
     }
     b.open = false;
   }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) b.open = false;
   ImGui::End();
 }
 
@@ -344,10 +413,8 @@ void draw_timeline_panel(Workbench& wb, GuiState& gui, double dt_s) {
     if (gui.interpolate) doc->set_frame_interpolated(std::size_t(next), float(gui.play_accumulator / step));
     else doc->set_frame(std::size_t(next), +1);
   }
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + 340, vp->Pos.y + vp->Size.y - 250), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(620, 80), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Timeline");
+  // Four rows (tile_panels reserves their height): transport, frame, playback options, alignment.
+  begin_tiled(gui, "Timeline", gui.tiles.timeline, nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoScrollbar);
   if (ImGui::Button("|<")) doc->set_frame(0, +1);
   ImGui::SameLine();
   if (ImGui::Button("<")) doc->set_frame(doc->frame() > 0 ? doc->frame() - 1 : 0, -1);
@@ -360,24 +427,20 @@ void draw_timeline_panel(Workbench& wb, GuiState& gui, double dt_s) {
   ImGui::SameLine();
   ImGui::Checkbox("Loop", &gui.loop);
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(100);
-  ImGui::SliderFloat("fps", &gui.play_fps, 1.0f, 60.0f, "%.0f");
+  ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("fps").x - 8));
+  ImGui::SliderFloat("fps", &gui.play_fps, 1.0f, 60.0f, "%.0f fps");
   int f = int(doc->frame());
+  char fmt[96];
+  std::snprintf(fmt, sizeof fmt, "frame %%d / %d, t = %.2f ps", last + 1, doc->frame_time_ps());
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::SliderInt("##frame", &f, 0, std::max(last, 0), "frame %d")) doc->set_frame(std::size_t(f), f < int(doc->frame()) ? -1 : +1);
-  ImGui::Text("frame %zu / %d, t = %.2f ps", doc->frame(), last + 1, doc->frame_time_ps());
-  ImGui::SameLine();
+  if (ImGui::SliderInt("##frame", &f, 0, std::max(last, 0), fmt)) doc->set_frame(std::size_t(f), f < int(doc->frame()) ? -1 : +1);
   ImGui::Checkbox("Interpolate", &gui.interpolate);
   ImGui::SameLine();
   bool whole = doc->make_whole();
   if (ImGui::Checkbox("Make whole", &whole)) doc->set_make_whole(whole);
-  char align[128];
-  std::snprintf(align, sizeof align, "%s", doc->alignment().c_str());
-  ImGui::SetNextItemWidth(200);
-  if (ImGui::InputText("Align on (empty: off)", align, sizeof align, ImGuiInputTextFlags_EnterReturnsTrue)) {
-    try { doc->set_alignment(align); } catch (const Error& e) { wb.log.error(e.what()); }
-  }
-  note_item(gui, "timeline.align");
+  ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Align on").x - ImGui::GetStyle().ItemInnerSpacing.x - 2);
+  validated_input(gui, "timeline.align", "Align on", doc->alignment(), [&](const std::string& s) { doc->set_alignment(s); });
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("fit every frame to the first on this selection; empty: off");
   ImGui::End();
 }
 
@@ -386,8 +449,28 @@ void note_item(GuiState& gui, const std::string& name) {
   gui.items[name] = {a.x, a.y, b.x, b.y};
 }
 
+namespace {
+
+bool has_trajectory(Workbench& wb) {
+  for (auto& d : wb.workspace(WorkspaceKind::mol).documents)
+    if (auto* m = dynamic_cast<MoleculeDocument*>(d.get()); m && m->has_trajectory()) return true;
+  return false;
+}
+
+bool has_visible_mesh(Workbench& wb) {
+  for (auto& d : wb.workspace(WorkspaceKind::fe).documents)
+    if (dynamic_cast<MeshDocument*>(d.get()) && d->visible) return true;
+  return false;
+}
+
+}  // namespace
+
 void draw_panels(Workbench& wb, GuiState& gui) {
   gui.items.clear();
+  const bool fe = wb.active_kind() == WorkspaceKind::fe;
+  const bool traj = !fe && has_trajectory(wb);
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  gui.tiles = tile_panels(gui.layout, vp->Pos, vp->Size, fe ? has_visible_mesh(wb) : traj, traj, gui.show_log);
   draw_main_menu(wb, gui);
   draw_timeline_panel(wb, gui, ImGui::GetIO().DeltaTime);
   draw_trajectory_analysis_panel(wb, gui);

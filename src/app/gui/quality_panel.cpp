@@ -39,9 +39,11 @@ void legend(GuiState& gui, MeshDocument& d) {
   for (const auto& t : lg.ticks) {
     float x = o.x + float(t.position) * w;
     dl->AddLine(ImVec2(x, o.y + h), ImVec2(x, o.y + h + 4), IM_COL32(220, 220, 220, 255));
-    dl->AddText(ImVec2(x - 8, o.y + h + 4), IM_COL32(220, 220, 220, 255), t.label.c_str());
+    // Centred on the tick, but the end labels stay inside the bar (they were cut at the edge).
     const ImVec2 ts = ImGui::CalcTextSize(t.label.c_str());
-    const GuiState::ItemRect r{x - 8, o.y + h + 4, x - 8 + ts.x, o.y + h + 4 + ts.y};
+    const float tx = std::clamp(x - ts.x / 2, o.x, o.x + w - ts.x);
+    dl->AddText(ImVec2(tx, o.y + h + 4), IM_COL32(220, 220, 220, 255), t.label.c_str());
+    const GuiState::ItemRect r{tx, o.y + h + 4, tx + ts.x, o.y + h + 4 + ts.y};
     if (&t == &lg.ticks.front()) gui.items["quality.legend.first"] = r;
     if (&t == &lg.ticks.back()) gui.items["quality.legend.last"] = r;
   }
@@ -98,102 +100,140 @@ void histogram(const fe::Histogram& h, const fe::QualityColorParams& p, const fe
 
 }  // namespace
 
-void draw_quality_panel(Workbench& wb, GuiState& gui) {
-  if (wb.active_kind() != WorkspaceKind::fe) return;
-  MeshDocument* d = first_mesh(wb);
-  if (!d) return;
-  auto& rep = d->representation();
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x - 380, vp->Pos.y + 30), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(370, 560), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Quality");
-  bool colors = false, geometry = false;
-  bool by_metric = rep.color_by == MeshColorBy::metric;
-  if (ImGui::Checkbox("Colour by metric", &by_metric)) {
-    rep.color_by = by_metric ? MeshColorBy::metric : MeshColorBy::part;
-    colors = true;
-  }
-  int mi = int(rep.metric);
-  const char* names[fe::metric_count];
-  for (int i = 0; i < fe::metric_count; ++i) names[i] = fe::metric_name(fe::all_metrics[std::size_t(i)]);
-  if (ImGui::Combo("Metric", &mi, names, fe::metric_count)) {
-    rep.metric = fe::Metric(mi);
-    rep.range_lo.reset();
-    rep.range_hi.reset();
-    colors = true;
-  }
-  auto p = d->color_params();
-  float range[2] = {float(p.lo), float(p.hi)};
-  if (ImGui::InputFloat2("Range", range)) {
-    rep.range_lo = range[0];
-    rep.range_hi = range[1];
-    colors = true;
-  }
-  colors |= ImGui::Checkbox("Failing in red", &rep.highlight_failing);
-  geometry |= ImGui::Checkbox("Warped quad diagonals (Fig. 2.11)", &rep.warp_diagonals);
-  geometry |= ImGui::Checkbox("Boundary edges", &rep.boundary_edges);
-  ImGui::SameLine();
-  geometry |= ImGui::Checkbox("T-joints", &rep.nonmanifold_edges);
-  if (rep.color_by == MeshColorBy::metric) legend(gui, *d);
+namespace {
 
-  const auto& q = d->quality();
-  const auto& crit = q.report.criteria[std::size_t(rep.metric)];
-  ImGui::Separator();
-  ImGui::TextWrapped("%d shells (%d quads, %d trias), %d violate a hard limit", q.report.shells, q.report.quads, q.report.trias,
-                     q.report.hard_failing_elements);
-  ImGui::TextWrapped("%s: %d beyond hard limit, %d outside target, worst %.4g", fe::metric_name(rep.metric), crit.hard_failing,
-                     crit.target_failing, crit.worst);
-  histogram(crit.histogram, p, rep.profile[rep.metric], gui.histogram_log);
-  ImGui::Checkbox("Log scale", &gui.histogram_log);
-  if (ImGui::BeginTable("parts", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY, ImVec2(0, 150))) {
-    ImGui::TableSetupColumn("PID");
-    ImGui::TableSetupColumn("shells");
-    ImGui::TableSetupColumn("failing");
-    ImGui::TableSetupColumn("worst");
-    ImGui::TableHeadersRow();
-    for (const auto& part : q.report.parts) {
-      const auto& c = part.criteria[std::size_t(rep.metric)];
+std::string plural(std::size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
+
+// The picked element first: it is what the user just clicked, so it must be in view.
+void pick_inspector(GuiState& gui, MeshDocument& d, std::size_t doc_index) {
+  if (!gui.pick || gui.pick->document != doc_index || gui.pick->shell < 0) {
+    ImGui::TextDisabled("click an element to inspect it");
+    return;
+  }
+  const auto& m = d.model();
+  const auto s = std::size_t(gui.pick->shell);
+  if (s >= m.shell_count()) return;
+  const auto e = d.quality().quality.field.element(s);
+  ImGui::Text("element %lld (%s), part %lld", static_cast<long long>(m.shell_id(s)), m.shell_type(s).c_str(),
+              static_cast<long long>(m.part(std::size_t(m.shell_part(s))).id));
+  note_item(gui, "quality.pick");
+  if (ImGui::BeginTable("pick", 2, ImGuiTableFlags_SizingStretchProp)) {
+    for (fe::Metric metric : fe::all_metrics) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      ImGui::Text("%lld %s", static_cast<long long>(part.part_id), part.name.c_str());
+      ImGui::TextUnformatted(fe::metric_name(metric));
       ImGui::TableNextColumn();
-      ImGui::Text("%d", part.shells);
-      ImGui::TableNextColumn();
-      ImGui::Text("%d", c.hard_failing);
-      ImGui::TableNextColumn();
-      ImGui::Text("%.4g", c.worst);
+      ImGui::Text("%.4g", e.value(metric));
     }
     ImGui::EndTable();
   }
-  ImGui::Separator();
-  ImGui::Checkbox("Box/lasso select elements (off: nodes)", &gui.select_elements);
-  ImGui::TextDisabled("click: pick   Ctrl+drag: box   Alt+drag: lasso");
-  const auto& sel = d->selection();
+  if (gui.pick->node >= 0) {
+    const auto n = std::size_t(gui.pick->node);
+    const auto pos = m.node_position(n);
+    ImGui::TextWrapped("nearest node %lld at (%.4g, %.4g, %.4g)", static_cast<long long>(m.node_id(n)), pos.x, pos.y, pos.z);
+  }
+}
+
+void selection_section(Workbench& wb, GuiState& gui, MeshDocument& d) {
+  ImGui::Checkbox("Select elements (off: nodes)", &gui.select_elements);
   ImGui::Checkbox("Visible only", &gui.select_visible_only);
-  ImGui::Text("selected: %zu elements, %zu nodes", sel.shells.size(), sel.nodes.size());
+  ImGui::TextDisabled("click: pick   Ctrl+drag: box   Alt+drag: lasso   Shift: add");
+  const auto& sel = d.selection();
+  ImGui::Text("selected: %s, %s", plural(sel.shells.size(), "element").c_str(), plural(sel.nodes.size(), "node").c_str());
   ImGui::SameLine();
-  if (ImGui::SmallButton("Clear")) d->clear_selection();
-  if (!sel.nodes.empty() || !sel.shells.empty()) {
-    ImGui::InputScalarN("Offset", ImGuiDataType_Double, gui.move_offset, 3);
-    ImGui::SameLine();
-    if (ImGui::Button("Move")) {
-      const auto n = translate_selection(wb.undo, *d, {gui.move_offset[0], gui.move_offset[1], gui.move_offset[2]});
-      gui.status = "moved " + std::to_string(n) + " nodes (Ctrl+Z undoes)";
+  if (ImGui::SmallButton("Clear")) d.clear_selection();
+  if (sel.nodes.empty() && sel.shells.empty()) return;
+  ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Move").x - 2 * ImGui::GetStyle().FramePadding.x - ImGui::GetStyle().ItemSpacing.x);
+  ImGui::InputScalarN("##offset", ImGuiDataType_Double, gui.move_offset, 3, nullptr, nullptr, "%.4g");
+  note_item(gui, "quality.offset");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("offset x, y, z in model units");
+  ImGui::SameLine();
+  if (ImGui::Button("Move")) {
+    const auto n = translate_selection(wb.undo, d, {gui.move_offset[0], gui.move_offset[1], gui.move_offset[2]});
+    gui.status = "moved " + plural(n, "node") + " (Ctrl+Z undoes)";
+    wb.log.info(gui.status);
+  }
+  note_item(gui, "quality.move");
+}
+
+}  // namespace
+
+void draw_quality_panel(Workbench& wb, GuiState& gui) {
+  if (wb.active_kind() != WorkspaceKind::fe) return;
+  std::size_t doc_index = 0;
+  MeshDocument* d = first_mesh(wb, &doc_index);
+  if (!d) return;
+  auto& rep = d->representation();
+  begin_tiled(gui, "Quality", gui.tiles.inspector);
+  const float label_w = ImGui::CalcTextSize("good end").x + ImGui::GetStyle().ItemInnerSpacing.x + 2;
+  ImGui::PushItemWidth(-label_w);
+  if (ImGui::CollapsingHeader("Picked element", ImGuiTreeNodeFlags_DefaultOpen)) pick_inspector(gui, *d, doc_index);
+  if (ImGui::CollapsingHeader("Selection", ImGuiTreeNodeFlags_DefaultOpen)) selection_section(wb, gui, *d);
+  bool colors = false, geometry = false;
+  if (ImGui::CollapsingHeader("Quality", ImGuiTreeNodeFlags_DefaultOpen)) {
+    bool by_metric = rep.color_by == MeshColorBy::metric;
+    if (ImGui::Checkbox("Colour by metric", &by_metric)) {
+      rep.color_by = by_metric ? MeshColorBy::metric : MeshColorBy::part;
+      colors = true;
     }
-    note_item(gui, "quality.move");
+    int mi = int(rep.metric);
+    const char* names[fe::metric_count];
+    for (int i = 0; i < fe::metric_count; ++i) names[i] = fe::metric_name(fe::all_metrics[std::size_t(i)]);
+    if (ImGui::Combo("Metric", &mi, names, fe::metric_count)) {
+      rep.metric = fe::Metric(mi);
+      rep.range_lo.reset();
+      rep.range_hi.reset();
+      colors = true;
+    }
+    // The ramp runs from the bad end (dark) to the good end (bright) by default; lo > hi is fine.
+    auto p = d->color_params();
+    double lo = p.lo, hi = p.hi;
+    if (ImGui::InputDouble("bad end", &lo, 0, 0, "%.4g")) { rep.range_lo = lo; rep.range_hi = hi; colors = true; }
+    note_item(gui, "quality.range_lo");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("value drawn at the dark end of the ramp (left of the legend)");
+    if (ImGui::InputDouble("good end", &hi, 0, 0, "%.4g")) { rep.range_lo = lo; rep.range_hi = hi; colors = true; }
+    note_item(gui, "quality.range_hi");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("value drawn at the bright end of the ramp (right of the legend)");
+    colors |= ImGui::Checkbox("Failing in red", &rep.highlight_failing);
+    geometry |= ImGui::Checkbox("Warped quad diagonals (Fig. 2.11)", &rep.warp_diagonals);
+    geometry |= ImGui::Checkbox("Boundary edges", &rep.boundary_edges);
+    ImGui::SameLine();
+    geometry |= ImGui::Checkbox("T-joints", &rep.nonmanifold_edges);
+    if (rep.color_by == MeshColorBy::metric) legend(gui, *d);
+
+    const auto& q = d->quality();
+    const auto& crit = q.report.criteria[std::size_t(rep.metric)];
+    ImGui::TextWrapped("%s (%s, %s), %s beyond a hard limit", plural(std::size_t(q.report.shells), "shell").c_str(),
+                       plural(std::size_t(q.report.quads), "quad").c_str(), plural(std::size_t(q.report.trias), "tria").c_str(),
+                       plural(std::size_t(q.report.hard_failing_elements), "element").c_str());
+    ImGui::TextWrapped("%s: %d beyond hard limit, %d outside target, worst %.4g", fe::metric_name(rep.metric), crit.hard_failing,
+                       crit.target_failing, crit.worst);
+    histogram(crit.histogram, p, rep.profile[rep.metric], gui.histogram_log);
+    ImGui::Checkbox("Log scale", &gui.histogram_log);
+    if (ImGui::BeginTable("parts", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp,
+                          ImVec2(0, 170))) {
+      ImGui::TableSetupScrollFreeze(0, 1);
+      ImGui::TableSetupColumn("part", ImGuiTableColumnFlags_WidthStretch, 3.0f);
+      ImGui::TableSetupColumn("shells", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+      ImGui::TableSetupColumn("failing", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+      ImGui::TableSetupColumn("worst", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+      ImGui::TableHeadersRow();
+      for (const auto& part : q.report.parts) {
+        const auto& c = part.criteria[std::size_t(rep.metric)];
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextWrapped("%lld %s", static_cast<long long>(part.part_id), part.name.c_str());  // whole names, wrapped
+        ImGui::TableNextColumn();
+        ImGui::Text("%d", part.shells);
+        ImGui::TableNextColumn();
+        ImGui::Text("%d", c.hard_failing);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.4g", c.worst);
+      }
+      ImGui::EndTable();
+    }
   }
-  if (gui.pick && gui.pick->shell >= 0) {
-    const auto& m = d->model();
-    auto s = std::size_t(gui.pick->shell);
-    auto e = q.quality.field.element(s);
-    ImGui::Text("element %lld (%s), part %lld", static_cast<long long>(m.shell_id(s)), m.shell_type(s).c_str(),
-                static_cast<long long>(m.part(std::size_t(m.shell_part(s))).id));
-    note_item(gui, "quality.pick");
-    for (fe::Metric metric : fe::all_metrics) ImGui::BulletText("%s = %.4g", fe::metric_name(metric), e.value(metric));
-    auto n = std::size_t(gui.pick->node);
-    auto pos = m.node_position(n);
-    ImGui::Text("node %lld at (%.4g, %.4g, %.4g)", static_cast<long long>(m.node_id(n)), pos.x, pos.y, pos.z);
-  }
+  ImGui::PopItemWidth();
   ImGui::End();
   if (geometry) d->mark_dirty();
   else if (colors) d->mark_colors_dirty();
@@ -207,8 +247,12 @@ void viewport_pick(Workbench& wb, GuiState& gui, double x, double y, double aspe
   if (!d) return;
   glm::dvec3 o, dir;
   wb.camera.ray(x, y, aspect, o, dir);
-  if (auto p = d->pick(o, dir)) gui.pick = GuiState::Pick{index, p->shell, p->node, p->point};
-  else gui.pick.reset();
+  if (auto p = d->pick(o, dir)) {
+    gui.pick = GuiState::Pick{index, p->shell, p->node, p->point};
+    gui.status = "picked element " + std::to_string(d->model().shell_id(std::size_t(p->shell)));
+  } else {
+    gui.pick.reset();
+  }
 }
 
 void viewport_select(Workbench& wb, GuiState& gui, std::span<const glm::dvec2> polygon, double aspect, bool add) {
@@ -216,7 +260,8 @@ void viewport_select(Workbench& wb, GuiState& gui, std::span<const glm::dvec2> p
   if (!d) return;
   glm::dmat4 vp = wb.camera.proj(aspect) * wb.camera.view();
   std::size_t n = d->select_in_polygon(polygon, vp, gui.select_elements, add, gui.select_visible_only);
-  gui.status = "selected " + std::to_string(n) + (gui.select_elements ? " elements" : " nodes");
+  gui.status = "selected " + plural(n, gui.select_elements ? "element" : "node");
+  wb.log.info(gui.status);
 }
 
 }  // namespace tessera::app

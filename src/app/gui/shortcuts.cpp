@@ -1,4 +1,5 @@
-// Keyboard shortcuts of the workbench.
+// Keyboard shortcuts of the workbench. ImGui 1.86 repeats IsKeyPressed while a key is held unless
+// told not to: every shortcut acts on the press only (holding Ctrl+S saves once).
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -9,22 +10,26 @@
 namespace tessera::app {
 
 void handle_shortcuts(Workbench& wb, GuiState& gui) {
-  ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput) return;
-  bool ctrl = io.KeyCtrl;
-  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O)) gui.browser = {.open = true, .dir = gui.browser.dir};
-  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S)) {
-    if (wb.session_path.empty()) gui.browser = {.open = true, .save_mode = true, .dir = gui.browser.dir, .filename = "session.json"};
-    else try { wb.save_session(wb.session_path); } catch (const Error& e) { wb.log.error(e.what()); }
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;  // typing goes to the field, its Ctrl+Z too
+  auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  if (io.KeyCtrl) {
+    if (pressed(GLFW_KEY_O)) gui.browser.open = true, gui.browser.save_mode = false, gui.browser.save_document.reset();
+    if (pressed(GLFW_KEY_S)) {
+      if (wb.session_path.empty()) gui.browser = {.open = true, .save_mode = true, .dir = gui.browser.dir, .filename = "session.json"};
+      else try { wb.save_session(wb.session_path); } catch (const Error& e) { wb.log.error(e.what()); }
+    }
+    if (pressed(GLFW_KEY_Z)) wb.undo.undo();
+    if (pressed(GLFW_KEY_Y)) wb.undo.redo();
+    if (pressed(GLFW_KEY_Q)) gui.request_quit = true;
+    return;
   }
-  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) wb.undo.undo();
-  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) wb.undo.redo();
-  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) gui.request_quit = true;
-  if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_F)) wb.fit_view();
-  if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_O)) {
+  if (pressed(GLFW_KEY_F12)) gui.request_screenshot = true;
+  // Single keys: only while no widget holds the keyboard (an active slider, a field, a drag).
+  if (io.WantCaptureKeyboard || io.KeyAlt) return;
+  if (pressed(GLFW_KEY_F)) wb.fit_view();
+  if (pressed(GLFW_KEY_O))
     wb.camera.projection = wb.camera.projection == Projection::orthographic ? Projection::perspective : Projection::orthographic;
-  }
-  if (ImGui::IsKeyPressed(GLFW_KEY_F12)) gui.request_screenshot = true;
 }
 
 }  // namespace tessera::app

@@ -1,66 +1,173 @@
-// The Viewport window: the 3D view as an ImGui image, and the mouse over it.
+// The Viewport window: the 3D view as an ImGui image, and the mouse over it. An invisible button
+// covers the image, so a press there makes the view the active item: ImGui then never starts a
+// window move from it, and the drag is the camera's or the selection's.
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
+#include "tessera/app/mesh_document.hpp"
 #include "tessera/app/panels.hpp"
 
 namespace tessera::app {
 
-void draw_viewport(Workbench& wb, GuiState& gui, const std::function<ImTextureID(int, int)>& render) {
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  const float top = ImGui::GetFrameHeight(), bottom = ImGui::GetFrameHeight() + 6 + 160;
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + 320, vp->Pos.y + top), ImGuiCond_FirstUseEver);
-  // The right column (380 px) is kept for the inspectors (Quality, Trajectory analysis).
-  ImGui::SetNextWindowSize(ImVec2(vp->Size.x - 320 - 380, vp->Size.y - top - bottom), ImGuiCond_FirstUseEver);
-  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-  ImGui::Begin("Viewport", nullptr, ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
-  ImVec2 size = ImGui::GetContentRegionAvail();
-  int w = std::max(1, int(size.x)), h = std::max(1, int(size.y));
-  wb.viewport_width = w;
-  wb.viewport_height = h;
-  ImTextureID tex = render(w, h);
-  ImGui::Image(tex, size, ImVec2(0, 1), ImVec2(1, 0));
-  note_item(gui, "viewport");
-  const ImVec2 lo = ImGui::GetItemRectMin();
+namespace {
+
+using Drag = GuiState::ViewDrag;
+
+constexpr ImU32 kOutline = IM_COL32(0, 160, 255, 255);
+constexpr ImU32 kOutlineFill = IM_COL32(0, 160, 255, 40);
+
+struct ViewMap {
+  ImVec2 lo;
+  int w = 1, h = 1;
+  glm::dvec2 ndc(ImVec2 m) const { return {2.0 * (m.x - lo.x) / w - 1.0, 1.0 - 2.0 * (m.y - lo.y) / h}; }
+  ImVec2 px(glm::dvec2 p) const { return ImVec2(lo.x + float((p.x + 1) * 0.5 * w), lo.y + float((1 - p.y) * 0.5 * h)); }
+  double aspect() const { return double(w) / double(h); }
+};
+
+std::vector<glm::dvec2> box_polygon(glm::dvec2 a, glm::dvec2 b) { return {a, {b.x, a.y}, b, {a.x, b.y}}; }
+
+void note_rect(GuiState& gui, const std::string& name, ImVec2 a, ImVec2 b) {
+  gui.items[name] = {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
+}
+
+// The mouse on the view. Modifiers are read at the press: releasing Ctrl before the button still
+// finishes the box. Shift held at the release adds to the selection.
+void handle_mouse(Workbench& wb, GuiState& gui, const ViewMap& map) {
   ImGuiIO& io = ImGui::GetIO();
-  auto ndc = [&](ImVec2 m) { return glm::dvec2(2.0 * (m.x - lo.x) / w - 1.0, 1.0 - 2.0 * (m.y - lo.y) / h); };
-  const double aspect = double(w) / double(h);
-  const bool selecting = io.KeyCtrl || io.KeyAlt;
-  if (ImGui::IsItemHovered() && selecting && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) gui.lasso = {ndc(io.MousePos)};
-  if (!gui.lasso.empty()) {
-    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-      if (io.KeyAlt) gui.lasso.push_back(ndc(io.MousePos));
-      else gui.lasso.resize(1), gui.lasso.push_back(ndc(io.MousePos));
-      std::vector<ImVec2> pts;
-      auto to_px = [&](glm::dvec2 p) { return ImVec2(lo.x + float((p.x + 1) * 0.5 * w), lo.y + float((1 - p.y) * 0.5 * h)); };
-      if (io.KeyAlt) for (auto& p : gui.lasso) pts.push_back(to_px(p));
-      else {
-        auto a = gui.lasso.front(), b = gui.lasso.back();
-        pts = {to_px(a), to_px({b.x, a.y}), to_px(b), to_px({a.x, b.y})};
-      }
-      ImGui::GetWindowDrawList()->AddPolyline(pts.data(), int(pts.size()), IM_COL32(0, 200, 255, 255), ImDrawFlags_Closed, 1.5f);
-    } else {
-      std::vector<glm::dvec2> poly = gui.lasso;
-      if (poly.size() == 2) poly = {poly[0], {poly[1].x, poly[0].y}, poly[1], {poly[0].x, poly[1].y}};
-      viewport_select(wb, gui, poly, aspect, io.KeyShift);
-      gui.lasso.clear();
-    }
-  } else if (ImGui::IsItemHovered()) {
-    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] < 9.0f) {
-      auto p = ndc(io.MousePos);
-      viewport_pick(wb, gui, p.x, p.y, aspect);
-    }
-    double dx = io.MouseDelta.x / double(h), dy = io.MouseDelta.y / double(h);
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left) && !io.KeyShift) wb.camera.orbit(dx, dy);
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle) || (ImGui::IsMouseDragging(ImGuiMouseButton_Left) && io.KeyShift))
-      wb.camera.pan(dx, dy);
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) wb.camera.zoom(std::exp(-dy * 2.0));
-    if (io.MouseWheel != 0) wb.camera.zoom(std::pow(1.15, io.MouseWheel));
+  if (ImGui::IsItemActivated()) {
+    gui.drag_distance_px = 0;
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Right)) gui.drag = Drag::zoom;
+    else if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) gui.drag = Drag::pan;
+    else if (io.KeyCtrl) gui.drag = Drag::box;
+    else if (io.KeyAlt) gui.drag = Drag::lasso;
+    else if (io.KeyShift) gui.drag = Drag::pan;
+    else gui.drag = Drag::orbit;
+    gui.lasso.clear();
+    if (gui.drag == Drag::box || gui.drag == Drag::lasso) gui.lasso = {map.ndc(io.MousePos)};
   }
-  ImGui::End();
+  if (ImGui::IsItemActive() && gui.drag != Drag::none) {
+    gui.drag_distance_px += std::hypot(io.MouseDelta.x, io.MouseDelta.y);
+    const double dx = io.MouseDelta.x / double(map.h), dy = io.MouseDelta.y / double(map.h);
+    switch (gui.drag) {
+      case Drag::orbit: if (dx != 0 || dy != 0) wb.camera.orbit(dx, dy); break;
+      case Drag::pan: if (dx != 0 || dy != 0) wb.camera.pan(dx, dy); break;
+      case Drag::zoom: if (dy != 0) wb.camera.zoom(std::exp(-dy * 2.0)); break;
+      case Drag::box: gui.lasso.resize(1); gui.lasso.push_back(map.ndc(io.MousePos)); break;
+      case Drag::lasso: {
+        const ImVec2 last = map.px(gui.lasso.back());
+        if (std::hypot(io.MousePos.x - last.x, io.MousePos.y - last.y) >= 2.0f) gui.lasso.push_back(map.ndc(io.MousePos));
+        break;
+      }
+      case Drag::none: break;
+    }
+  }
+  if (ImGui::IsItemDeactivated()) {
+    const bool click = gui.drag_distance_px < 3.0f;
+    if (gui.drag == Drag::box && gui.lasso.size() == 2 && !click)
+      viewport_select(wb, gui, box_polygon(gui.lasso[0], gui.lasso[1]), map.aspect(), io.KeyShift);
+    else if (gui.drag == Drag::lasso && gui.lasso.size() >= 3)
+      viewport_select(wb, gui, gui.lasso, map.aspect(), io.KeyShift);
+    else if (gui.drag == Drag::orbit && click) {
+      const auto p = map.ndc(io.MousePos);
+      viewport_pick(wb, gui, p.x, p.y, map.aspect());
+    }
+    gui.drag = Drag::none;
+    gui.lasso.clear();
+  }
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0) wb.camera.zoom(std::pow(1.15, io.MouseWheel));
+}
+
+// The box or lasso as it is being drawn.
+void draw_selection_shape(const GuiState& gui, const ViewMap& map, ImDrawList* dl) {
+  if (gui.lasso.size() < 2) return;
+  if (gui.drag == Drag::box) {
+    const ImVec2 a = map.px(gui.lasso[0]), b = map.px(gui.lasso[1]);
+    const ImVec2 mn(std::min(a.x, b.x), std::min(a.y, b.y)), mx(std::max(a.x, b.x), std::max(a.y, b.y));
+    dl->AddRectFilled(mn, mx, kOutlineFill);
+    dl->AddRect(mn, mx, kOutline, 0, 0, 1.5f);
+  } else if (gui.drag == Drag::lasso) {
+    std::vector<ImVec2> pts;
+    for (const auto& p : gui.lasso) pts.push_back(map.px(p));
+    dl->AddPolyline(pts.data(), int(pts.size()), kOutline, ImDrawFlags_Closed, 1.5f);
+  }
+}
+
+// The picked element outlined and its nearest node ringed, drawn over the image so they stay
+// visible whatever the element's colour.
+void draw_pick(Workbench& wb, GuiState& gui, const ViewMap& map, ImDrawList* dl) {
+  if (!gui.pick || wb.active_kind() != WorkspaceKind::fe) return;
+  auto& docs = wb.workspace(WorkspaceKind::fe).documents;
+  auto* d = gui.pick->document < docs.size() ? dynamic_cast<MeshDocument*>(docs[gui.pick->document].get()) : nullptr;
+  if (!d || !d->visible) return;
+  const auto& m = d->model();
+  if (gui.pick->shell < 0 || std::size_t(gui.pick->shell) >= m.shell_count()) return;
+  const glm::dmat4 vp = wb.camera.proj(map.aspect()) * wb.camera.view();
+  auto project = [&](const glm::dvec3& w, ImVec2& out) {
+    const glm::dvec4 c = vp * glm::dvec4(w, 1.0);
+    if (c.w <= 0) return false;
+    out = map.px(glm::dvec2(c) / c.w);
+    return true;
+  };
+  const auto s = std::size_t(gui.pick->shell);
+  const auto corners = m.shell_corners(s);
+  std::vector<ImVec2> pts;
+  for (int k = 0; k < m.shell_corner_count(s); ++k) {
+    ImVec2 p;
+    if (!project(m.node_position(std::size_t(corners[k])), p)) return;
+    pts.push_back(p);
+  }
+  dl->AddPolyline(pts.data(), int(pts.size()), IM_COL32(20, 20, 20, 255), ImDrawFlags_Closed, 5.0f);
+  dl->AddPolyline(pts.data(), int(pts.size()), IM_COL32(255, 190, 0, 255), ImDrawFlags_Closed, 2.5f);
+  ImVec2 mn = pts[0], mx = pts[0];
+  for (auto p : pts) mn = ImVec2(std::min(mn.x, p.x), std::min(mn.y, p.y)), mx = ImVec2(std::max(mx.x, p.x), std::max(mx.y, p.y));
+  note_rect(gui, "viewport.pick", mn, mx);
+  if (gui.pick->node >= 0 && std::size_t(gui.pick->node) < m.node_count()) {
+    ImVec2 p;
+    if (project(m.node_position(std::size_t(gui.pick->node)), p)) {
+      dl->AddCircleFilled(p, 5.0f, IM_COL32(255, 60, 200, 255));
+      dl->AddCircle(p, 6.0f, IM_COL32(20, 20, 20, 255), 0, 1.5f);
+      note_rect(gui, "viewport.pick_node", ImVec2(p.x - 6, p.y - 6), ImVec2(p.x + 6, p.y + 6));
+    }
+  }
+}
+
+void draw_hint(const ViewMap& map, ImDrawList* dl) {
+  const char* hint = "drag: orbit   Shift/middle: pan   right/wheel: zoom   click: pick   Ctrl+drag: box   Alt+drag: lasso";
+  const ImVec2 ts = ImGui::CalcTextSize(hint);
+  if (ts.x + 12 > float(map.w)) hint = "drag orbit, Shift pan, wheel zoom, Ctrl box, Alt lasso";
+  const ImVec2 p(map.lo.x + 6, map.lo.y + float(map.h) - ImGui::GetFontSize() - 6);
+  const ImVec2 s = ImGui::CalcTextSize(hint);
+  dl->AddRectFilled(ImVec2(p.x - 3, p.y - 1), ImVec2(p.x + s.x + 3, p.y + s.y + 1), IM_COL32(255, 255, 255, 200), 3);
+  dl->AddText(p, IM_COL32(40, 40, 48, 255), hint);
+}
+
+}  // namespace
+
+void draw_viewport(Workbench& wb, GuiState& gui, const std::function<ImTextureID(int, int)>& render) {
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  begin_tiled(gui, "Viewport", gui.tiles.viewport, nullptr,
+              ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
   ImGui::PopStyleVar();
+  const ImVec2 size = ImGui::GetContentRegionAvail();
+  ViewMap map{ImGui::GetCursorScreenPos(), std::max(1, int(size.x)), std::max(1, int(size.y))};
+  wb.viewport_width = map.w;
+  wb.viewport_height = map.h;
+  const ImVec2 hi(map.lo.x + float(map.w), map.lo.y + float(map.h));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddImage(render(map.w, map.h), map.lo, hi, ImVec2(0, 1), ImVec2(1, 0));
+  ImGui::InvisibleButton("##view", ImVec2(float(map.w), float(map.h)),
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
+  note_item(gui, "viewport");
+  handle_mouse(wb, gui, map);
+  dl->PushClipRect(map.lo, hi, true);
+  draw_pick(wb, gui, map, dl);
+  draw_selection_shape(gui, map, dl);
+  draw_hint(map, dl);
+  dl->PopClipRect();
+  ImGui::End();
 }
 
 }  // namespace tessera::app

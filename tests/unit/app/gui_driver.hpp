@@ -60,7 +60,8 @@ class GuiDriver {
   }
   void move_to(ImVec2 p) { ImGui::GetIO().MousePos = p; frame(); }
   void button(int b, bool down) { ImGui::GetIO().MouseDown[b] = down; frame(); }
-  void click(ImVec2 p, int b = 0) { move_to(p); button(b, true); button(b, false); }
+  /// Press and release at `p`, then one more frame: panels drawn before the viewport show the result.
+  void click(ImVec2 p, int b = 0) { move_to(p); button(b, true); button(b, false); frame(); }
   /// Press at `from`, move in `steps` frames to `to`, release there.
   void drag(ImVec2 from, ImVec2 to, int b = 0, Mods m = {}, int steps = 10) {
     mods(m);
