@@ -140,6 +140,17 @@ void push_label_width(const char* longest) {
 void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d, std::size_t doc_index) {
   auto& rep = d.representation();
   bool changed = false;
+  // Save first: with many parts the list below runs past the fold.
+  if (ImGui::SmallButton(d.modified() ? "Save *" : "Save")) save_mesh(wb, gui, d, d.path);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("write %s (untouched cards kept as they were)", d.path.filename().string().c_str());
+  note_item(gui, doc_index ? "doc" + std::to_string(doc_index) + ".mesh.save" : std::string("mesh.save"));
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Save as...")) {
+    const auto& docs = wb.workspace(WorkspaceKind::fe).documents;
+    for (std::size_t i = 0; i < docs.size(); ++i)
+      if (docs[i].get() == &d)
+        gui.browser = {.open = true, .save_mode = true, .save_document = i, .dir = d.path.parent_path(), .filename = d.path.filename().string()};
+  }
   push_label_width("Colour by");
   const char* shading[] = {"flat", "smooth"};
   int sh = rep.smooth ? 1 : 0;
@@ -183,16 +194,6 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d, std::size_t doc_in
       ImGui::PopID();
     }
     ImGui::TreePop();
-  }
-  if (ImGui::SmallButton(d.modified() ? "Save *" : "Save")) save_mesh(wb, gui, d, d.path);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("write %s (untouched cards kept as they were)", d.path.filename().string().c_str());
-  note_item(gui, doc_index ? "doc" + std::to_string(doc_index) + ".mesh.save" : std::string("mesh.save"));
-  ImGui::SameLine();
-  if (ImGui::SmallButton("Save as...")) {
-    const auto& docs = wb.workspace(WorkspaceKind::fe).documents;
-    for (std::size_t i = 0; i < docs.size(); ++i)
-      if (docs[i].get() == &d)
-        gui.browser = {.open = true, .save_mode = true, .save_document = i, .dir = d.path.parent_path(), .filename = d.path.filename().string()};
   }
   if (changed) d.mark_dirty();
 }
@@ -256,7 +257,9 @@ void draw_workspace_panel(Workbench& wb, GuiState& gui) {
     ImGui::PushID(int(i));
     ImGui::Checkbox("##visible", &d.visible);
     ImGui::SameLine();
-    if (ImGui::TreeNodeEx("doc", ImGuiTreeNodeFlags_DefaultOpen, "%s", d.path.filename().string().c_str())) {
+    const bool open = ImGui::TreeNodeEx("doc", ImGuiTreeNodeFlags_DefaultOpen, "%s", d.path.filename().string().c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", d.path.string().c_str());
+    if (open) {
       ImGui::TextWrapped("%s", d.summary().c_str());
       if (auto* m = dynamic_cast<MeshDocument*>(&d)) mesh_tree(wb, gui, *m, i);
       if (auto* m = dynamic_cast<MoleculeDocument*>(&d)) molecule_tree(wb, gui, *m, i);

@@ -137,11 +137,13 @@ void pick_inspector(GuiState& gui, MeshDocument& d, std::size_t doc_index) {
 void selection_section(Workbench& wb, GuiState& gui, MeshDocument& d) {
   ImGui::Checkbox("Select elements (off: nodes)", &gui.select_elements);
   ImGui::Checkbox("Visible only", &gui.select_visible_only);
-  ImGui::TextDisabled("click: pick   Ctrl+drag: box   Alt+drag: lasso   Shift: add");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("click: pick   Ctrl+drag: box   Alt+drag: lasso   Shift: add");
+  ImGui::PopStyleColor();
   const auto& sel = d.selection();
-  ImGui::Text("selected: %s, %s", plural(sel.shells.size(), "element").c_str(), plural(sel.nodes.size(), "node").c_str());
-  ImGui::SameLine();
   if (ImGui::SmallButton("Clear")) d.clear_selection();
+  ImGui::SameLine();
+  ImGui::TextWrapped("selected: %s, %s", plural(sel.shells.size(), "element").c_str(), plural(sel.nodes.size(), "node").c_str());
   if (sel.nodes.empty() && sel.shells.empty()) return;
   ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Move").x - 2 * ImGui::GetStyle().FramePadding.x - ImGui::GetStyle().ItemSpacing.x);
   ImGui::InputScalarN("##offset", ImGuiDataType_Double, gui.move_offset, 3, nullptr, nullptr, "%.4g");
@@ -195,7 +197,7 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
     note_item(gui, "quality.range_hi");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("value drawn at the bright end of the ramp (right of the legend)");
     colors |= ImGui::Checkbox("Failing in red", &rep.highlight_failing);
-    geometry |= ImGui::Checkbox("Warped quad diagonals (Fig. 2.11)", &rep.warp_diagonals);
+    geometry |= ImGui::Checkbox("Warp diagonals (Fig. 2.11)", &rep.warp_diagonals);
     geometry |= ImGui::Checkbox("Boundary edges", &rep.boundary_edges);
     ImGui::SameLine();
     geometry |= ImGui::Checkbox("T-joints", &rep.nonmanifold_edges);
@@ -214,9 +216,9 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
                           ImVec2(0, 170))) {
       ImGui::TableSetupScrollFreeze(0, 1);
       ImGui::TableSetupColumn("part", ImGuiTableColumnFlags_WidthStretch, 3.0f);
-      ImGui::TableSetupColumn("shells", ImGuiTableColumnFlags_WidthStretch, 1.0f);
-      ImGui::TableSetupColumn("failing", ImGuiTableColumnFlags_WidthStretch, 1.0f);
-      ImGui::TableSetupColumn("worst", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+      ImGui::TableSetupColumn("shells", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("shells").x);
+      ImGui::TableSetupColumn("failing", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("failing").x);
+      ImGui::TableSetupColumn("worst", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("0.0000").x);
       ImGui::TableHeadersRow();
       for (const auto& part : q.report.parts) {
         const auto& c = part.criteria[std::size_t(rep.metric)];

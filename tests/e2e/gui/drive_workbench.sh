@@ -1,0 +1,114 @@
+#!/bin/bash
+# Drives the workbench with real X input events (xdotool), run inside xvfb-run by
+# tests/e2e/gui/gui_xdotool_test.cpp. The workbench writes where its named widgets are to
+# $TESSERA_GUI_ITEMS; this script clicks them.
+#   fe  EXE DECK OUT W H: open DECK, orbit, Ctrl+drag a box, type an offset, Move, Ctrl+Z, Save, quit
+#   mol EXE SESSION OUT W H: open a session with a trajectory, compute RMSD, click the plot, quit
+# Every step is logged to OUT/steps.txt; the workbench's log goes to OUT/stderr.txt.
+set -u
+mode=$1 exe=$2 input=$3 out=$4 width=$5 height=$6
+items=$out/items.txt
+steps=$out/steps.txt
+export TESSERA_GUI_ITEMS=$items XDG_CONFIG_HOME=$out/config
+rm -rf "$items" "$out/config" "$out/tessera-screenshot.png"
+: > "$steps"
+step() { echo "$*" >> "$steps"; }
+fail() { echo "FAIL: $*" >> "$steps"; kill "$pid" 2>/dev/null; exit 1; }
+
+cd "$out" || exit 1
+"$exe" --frames 200000 "$input" 2> "$out/stderr.txt" &
+pid=$!
+
+win=""
+for _ in $(seq 300); do
+  win=$(xdotool search --onlyvisible --name '^tessera$' 2>/dev/null | head -1)
+  [ -n "$win" ] && break
+  sleep 0.1
+done
+[ -n "$win" ] || fail "no tessera window"
+xdotool windowmove "$win" 0 0 windowsize "$win" "$width" "$height"
+step "window $win ${width}x${height}"
+
+# The centre of a named widget (window pixels), or of its left sixth with "left".
+item() { awk -v n="$1" -v part="${2:-}" '$1 == n { x = part == "left" ? $2 + ($4 - $2) / 6 : ($2 + $4) / 2; printf "%d %d\n", x, ($3 + $5) / 2 }' "$items" 2>/dev/null; }
+wait_item() {
+  for _ in $(seq 200); do [ -n "$(item "$1")" ] && return 0; sleep 0.1; done
+  fail "no item $1"
+}
+wait_log() {  # a line of the workbench's log (stderr) matching $1
+  for _ in $(seq 300); do grep -q -- "$1" "$out/stderr.txt" && return 0; sleep 0.1; done
+  fail "no log line matching '$1'"
+}
+press() {  # keys held for a few frames: ImGui 1.86 reads key state once per frame
+  for k in "$@"; do xdotool keydown "$k"; done
+  sleep 0.3
+  for ((i = $#; i > 0; i--)); do xdotool keyup "${!i}"; done
+  sleep 0.3
+}
+click() { xdotool mousemove --window "$win" "$1" "$2"; sleep 0.2; xdotool mousedown 1; sleep 0.2; xdotool mouseup 1; sleep 0.3; }
+drag() {  # x0 y0 x1 y1, in 10 steps
+  xdotool mousemove --window "$win" "$1" "$2"; sleep 0.2
+  xdotool mousedown 1; sleep 0.2
+  for i in $(seq 10); do
+    xdotool mousemove --window "$win" $(($1 + ($3 - $1) * i / 10)) $(($2 + ($4 - $2) * i / 10)); sleep 0.06
+  done
+  sleep 0.2; xdotool mouseup 1; sleep 0.4
+}
+screenshot() { rm -f tessera-screenshot.png; press F12; for _ in $(seq 50); do [ -s tessera-screenshot.png ] && break; sleep 0.1; done; mv tessera-screenshot.png "$1"; step "screenshot $1"; }
+quit() {
+  press ctrl q
+  for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+  kill -0 "$pid" 2>/dev/null && fail "did not quit on Ctrl+Q"
+  wait "$pid"
+  step "quit rc $?"
+}
+
+sleep 1.5  # the resize reaches the layout, the items file follows
+wait_item viewport
+read -r cx cy < <(item viewport)
+step "viewport centre $cx $cy"
+
+if [ "$mode" = fe ]; then
+  wait_log "opened "
+  drag "$cx" "$cy" $((cx + 40)) $((cy + 15))
+  step "orbit drag"
+  xdotool keydown ctrl; sleep 0.2
+  drag $((cx - 90)) $((cy - 70)) $((cx + 90)) $((cy + 70))
+  xdotool keyup ctrl; sleep 0.3
+  wait_log "selected [1-9][0-9]* element"
+  step "$(grep -o 'selected [0-9]* elements*' "$out/stderr.txt" | tail -1)"
+  wait_item quality.offset
+  screenshot "$out/fe_selected.png"
+  read -r ox oy < <(item quality.offset left)
+  click "$ox" "$oy"
+  press ctrl a
+  xdotool type --delay 120 "25"
+  press Return
+  wait_item quality.move
+  read -r mx my < <(item quality.move)
+  click "$mx" "$my"
+  wait_log "moved [1-9][0-9]* node"
+  step "$(grep -o 'moved [0-9]* nodes*' "$out/stderr.txt" | tail -1)"
+  screenshot "$out/fe_moved.png"
+  press ctrl z
+  step "undo"
+  wait_item mesh.save
+  read -r sx sy < <(item mesh.save)
+  click "$sx" "$sy"
+  wait_log "saved "
+  step "saved"
+else
+  wait_item analysis.rmsd
+  read -r rx ry < <(item analysis.rmsd)
+  click "$rx" "$ry"
+  wait_log "RMSD over [0-9]* frame"
+  step "$(grep -o 'RMSD over [0-9]* frames*' "$out/stderr.txt" | tail -1)"
+  wait_item analysis.rmsd_plot.data
+  read -r px py < <(item analysis.rmsd_plot.data)
+  click "$px" "$py"
+  step "clicked the plot"
+  xdotool mousemove --window "$win" "$px" "$py"; sleep 0.5
+  screenshot "$out/mol_rmsd.png"
+fi
+quit
+exit 0

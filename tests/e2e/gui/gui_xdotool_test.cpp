@@ -1,0 +1,76 @@
+// The workbench under Xvfb driven by real X input events (xdotool): open W1000, orbit, box-select,
+// Move, undo, save, and compare the saved deck with the original byte for byte; and the molecular
+// workspace: RMSD computed and its plot clicked. The runs' screenshots are the ones in docs/
+// (TESSERA_UPDATE_DOCS=1 copies them there).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "run_command.hpp"
+#include "tessera/io/atomic_file.hpp"
+#include "tessera/io/png.hpp"
+
+using namespace tessera;
+using namespace tessera::test;
+
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CommandResult drive(const std::string& mode, const std::filesystem::path& input, const std::filesystem::path& out, int w, int h) {
+  return run_command("xvfb-run -a -s '-screen 0 1920x1080x24' bash '" + source_dir("tests/e2e/gui/drive_workbench.sh").string() + "' " +
+                     mode + " " + tessera_cmd() + " '" + input.string() + "' '" + out.string() + "' " + std::to_string(w) + " " +
+                     std::to_string(h));
+}
+
+void update_docs(const std::filesystem::path& png, const std::string& name) {
+  if (!std::getenv("TESSERA_UPDATE_DOCS")) return;
+  std::filesystem::copy_file(png, source_dir("docs/" + name), std::filesystem::copy_options::overwrite_existing);
+}
+
+}  // namespace
+
+TEST(GuiXdotool, BoxSelectMoveUndoSaveGivesTheOriginalDeck) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  for (auto [w, h] : {std::pair{1000, 700}, std::pair{1920, 1080}}) {
+    const auto out = out_dir("gui_xdotool/fe_" + std::to_string(w));
+    const auto deck = out / "W1000.dat";
+    std::filesystem::copy_file(shared_data("fe/pynastran__W1000BOstat.dat"), deck, std::filesystem::copy_options::overwrite_existing);
+    const std::string original = io::read_file(deck);
+    auto r = drive("fe", deck, out, w, h);
+    const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
+    ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(steps, m, std::regex("selected ([0-9]+) element"))) << steps;
+    EXPECT_GT(std::stoi(m[1]), 0);
+    ASSERT_TRUE(std::regex_search(steps, m, std::regex("moved ([0-9]+) node"))) << steps;
+    EXPECT_GT(std::stoi(m[1]), 0) << "the move changed the model before the undo";
+    EXPECT_NE(log.find("saved "), std::string::npos) << log;
+    EXPECT_TRUE(io::read_file(deck) == original) << "move, undo, save wrote the original bytes";
+    for (const char* shot : {"fe_selected.png", "fe_moved.png"}) {
+      const Image img = io::read_png(out / shot);
+      EXPECT_EQ(img.width, w) << shot;
+      EXPECT_EQ(img.height, h) << shot;
+    }
+    if (w == 1000) update_docs(out / "fe_selected.png", "workbench_fe.png");
+  }
+}
+
+TEST(GuiXdotool, RmsdPlotAppearsAndAClickShowsThatFrame) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  const auto out = out_dir("gui_xdotool/mol");
+  auto r = drive("mol", source_dir("tests/sessions/tem1_rmsf.json"), out, 1000, 700);
+  const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
+  ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
+  EXPECT_NE(steps.find("RMSD over 200 frames"), std::string::npos) << steps;
+  const Image img = io::read_png(out / "mol_rmsd.png");
+  EXPECT_EQ(img.width, 1000);
+  update_docs(out / "mol_rmsd.png", "workbench_mol.png");
+}
