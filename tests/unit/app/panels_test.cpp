@@ -48,7 +48,7 @@ TEST(Panels, ShowTheActiveWorkspaceTheBrowserListingAndTheLog) {
   for (int i = 0; i < 3; ++i) imgui.frame([&] { draw_panels(wb, gui); });
   const std::string mol_ws = test::drawn_text("Workspace");
   EXPECT_TRUE(test::shows(mol_ws, "1crn.pdb")) << mol_ws;
-  EXPECT_TRUE(test::shows(mol_ws, "327 atoms, 46 residues, 1 chains")) << mol_ws;
+  EXPECT_TRUE(test::shows(mol_ws, "327 atoms, 46 residues, 1 chain,")) << mol_ws;
   EXPECT_FALSE(test::shows(mol_ws, "W1000BOstat")) << mol_ws;
 }
 
