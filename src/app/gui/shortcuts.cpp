@@ -14,7 +14,7 @@ void handle_shortcuts(Workbench& wb, GuiState& gui) {
   if (io.WantTextInput) return;  // typing goes to the field, its Ctrl+Z too
   auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
   if (io.KeyCtrl) {
-    if (pressed(GLFW_KEY_O)) gui.browser.open = true, gui.browser.save_mode = false, gui.browser.save_document.reset();
+    if (pressed(GLFW_KEY_O)) gui.browser = {.open = true, .dir = gui.browser.dir};
     if (pressed(GLFW_KEY_S)) {
       if (wb.session_path.empty()) gui.browser = {.open = true, .save_mode = true, .dir = gui.browser.dir, .filename = "session.json"};
       else try { wb.save_session(wb.session_path); } catch (const Error& e) { wb.log.error(e.what()); }
