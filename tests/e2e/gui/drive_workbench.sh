@@ -2,7 +2,7 @@
 # Drives the workbench with real X input events (xdotool), run inside xvfb-run by
 # tests/e2e/gui/gui_xdotool_test.cpp. The workbench writes where its named widgets are to
 # $TESSERA_GUI_ITEMS; this script clicks them.
-#   fe  EXE DECK OUT W H: open DECK, orbit, Ctrl+drag a box, type an offset, Move, Ctrl+Z, Save, quit
+#   fe  EXE DECK OUT W H: open DECK, orbit, pick, Ctrl+drag a box, type an offset, Move, Ctrl+Z, Save, quit
 #   mol EXE SESSION OUT W H: open a session with a trajectory, compute RMSD, click the plot, quit
 # Every step is logged to OUT/steps.txt; the workbench's log goes to OUT/stderr.txt.
 set -u
@@ -72,6 +72,8 @@ if [ "$mode" = fe ]; then
   wait_log "opened "
   drag "$cx" "$cy" $((cx + 40)) $((cy + 15))
   step "orbit drag"
+  click $((cx - 30)) $((cy + 10))
+  step "pick click"
   xdotool keydown ctrl; sleep 0.2
   drag $((cx - 90)) $((cy - 70)) $((cx + 90)) $((cy + 70))
   xdotool keyup ctrl; sleep 0.3
