@@ -27,9 +27,16 @@ void handle_shortcuts(Workbench& wb, GuiState& gui) {
   if (pressed(GLFW_KEY_F12)) gui.request_screenshot = true;
   // Single keys: only while no widget holds the keyboard (an active slider, a field, a drag).
   if (io.WantCaptureKeyboard || io.KeyAlt) return;
-  if (pressed(GLFW_KEY_F)) wb.fit_view();
-  if (pressed(GLFW_KEY_O))
-    wb.camera.projection = wb.camera.projection == Projection::orthographic ? Projection::perspective : Projection::orthographic;
+  if (pressed(GLFW_KEY_F)) {
+    wb.fit_view();
+    gui.status = "view fitted (F)";
+  }
+  if (pressed(GLFW_KEY_O)) {
+    const bool ortho = wb.camera.projection != Projection::orthographic;
+    wb.camera.projection = ortho ? Projection::orthographic : Projection::perspective;
+    gui.status = ortho ? "orthographic projection (O)" : "perspective projection (O)";
+    wb.log.info(gui.status);
+  }
 }
 
 }  // namespace tessera::app

@@ -75,7 +75,7 @@ void start_rmsd(Workbench& wb, GuiState& gui, MoleculeDocument& doc) {
                                     *out = mol::rmsd_over_time(*reader, {.selection = atoms}, p);
                                     if (out->status.code == StatusCode::cancelled) throw Cancelled();
                                   },
-                                  [&gui, &wb, out](const Status& s) {
+                                  [&gui, &wb, out, sel = gui.rmsd_selection](const Status& s) {
                                     if (!s.ok()) {
                                       if (s.code != StatusCode::cancelled) wb.log.error(s.message);
                                       return;
@@ -83,7 +83,7 @@ void start_rmsd(Workbench& wb, GuiState& gui, MoleculeDocument& doc) {
                                     if (!out->status.ok()) wb.log.warning(out->status.message);
                                     gui.rmsd = std::make_shared<std::vector<float>>(out->rmsd_angstrom.begin(), out->rmsd_angstrom.end());
                                     gui.rmsd_time_ps.assign(out->time_ps.begin(), out->time_ps.end());
-                                    wb.log.info("RMSD over " + std::to_string(gui.rmsd->size()) + " frame" +
+                                    wb.log.info("RMSD (" + sel + ") over " + std::to_string(gui.rmsd->size()) + " frame" +
                                                 (gui.rmsd->size() == 1 ? "" : "s"));
                                   });
   } catch (const Error& e) {

@@ -3,7 +3,8 @@
 # tests/e2e/gui/gui_xdotool_test.cpp. The workbench writes where its named widgets are to
 # $TESSERA_GUI_ITEMS; this script clicks them.
 #   fe  EXE DECK OUT W H: open DECK, orbit, pick, Ctrl+drag a box, type an offset, Move, Ctrl+Z, Save, quit
-#   mol EXE SESSION OUT W H: open a session with a trajectory, compute RMSD, click the plot, quit
+#   mol EXE SESSION OUT W H: open a session with a trajectory, type an RMSD selection, compute RMSD,
+#       click the plot, quit
 # Every step is logged to OUT/steps.txt; the workbench's log goes to OUT/stderr.txt.
 set -u
 mode=$1 exe=$2 input=$3 out=$4 width=$5 height=$6
@@ -100,11 +101,19 @@ if [ "$mode" = fe ]; then
   wait_log "saved "
   step "saved"
 else
+  # Typing a selection reaches the field only: o and f are shortcuts outside it.
+  wait_item analysis.rmsd_selection
+  read -r fx fy < <(item analysis.rmsd_selection left)
+  click "$fx" "$fy"
+  press ctrl a
+  xdotool type --delay 150 "protein and name CA"
+  press Return
+  step "typed a selection"
   wait_item analysis.rmsd
   read -r rx ry < <(item analysis.rmsd)
   click "$rx" "$ry"
-  wait_log "RMSD over [0-9]* frame"
-  step "$(grep -o 'RMSD over [0-9]* frames*' "$out/stderr.txt" | tail -1)"
+  wait_log "RMSD (.*) over [0-9]* frame"
+  step "$(grep -o 'RMSD (.*) over [0-9]* frames*' "$out/stderr.txt" | tail -1)"
   wait_item analysis.rmsd_plot.data
   read -r px py < <(item analysis.rmsd_plot.data)
   click "$px" "$py"

@@ -69,7 +69,8 @@ TEST(GuiXdotool, RmsdPlotAppearsAndAClickShowsThatFrame) {
   auto r = drive("mol", source_dir("tests/sessions/tem1_rmsf.json"), out, 1000, 700);
   const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
   ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
-  EXPECT_NE(steps.find("RMSD over 200 frames"), std::string::npos) << steps;
+  EXPECT_NE(steps.find("RMSD (protein and name CA) over 200 frames"), std::string::npos) << "the typed selection was used\n" << steps;
+  EXPECT_EQ(log.find("projection (O)"), std::string::npos) << "the o typed into the selection reached the view\n" << log;
   const Image img = io::read_png(out / "mol_rmsd.png");
   EXPECT_EQ(img.width, 1000);
   update_docs(out / "mol_rmsd.png", "workbench_mol.png");
