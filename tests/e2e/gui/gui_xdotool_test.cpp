@@ -24,7 +24,17 @@ std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
+CommandResult run_once(const std::string& mode, const std::filesystem::path& input, const std::filesystem::path& out, int w, int h);
+
 CommandResult drive(const std::string& mode, const std::filesystem::path& input, const std::filesystem::path& out, int w, int h) {
+  // xvfb-run -a can pick a display number another Xvfb takes at the same moment: try again then.
+  for (int attempt = 0;; ++attempt) {
+    auto r = run_once(mode, input, out, w, h);
+    if (r.rc == 0 || attempt == 2 || slurp(out / "stderr.txt").find("cannot open a display") == std::string::npos) return r;
+  }
+}
+
+CommandResult run_once(const std::string& mode, const std::filesystem::path& input, const std::filesystem::path& out, int w, int h) {
   return run_command("xvfb-run -a -s '-screen 0 1920x1080x24' bash '" + source_dir("tests/e2e/gui/drive_workbench.sh").string() + "' " +
                      mode + " " + tessera_cmd() + " '" + input.string() + "' '" + out.string() + "' " + std::to_string(w) + " " +
                      std::to_string(h));
