@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <unistd.h>
+
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -27,7 +29,8 @@ namespace {
 // names ("// shaders/mol/ellipsoid.vert.glsl"), used through TESSERA_SHADER_DIR.
 class DocShaders {
  public:
-  DocShaders() : dir_(test::out_dir("shaders_doc_example")) {
+  // One folder per process: ctest runs each test case as its own process, in parallel.
+  DocShaders() : dir_(test::out_dir("shaders_doc_example") / std::to_string(::getpid())) {
     fs::remove_all(dir_);
     fs::copy(TESSERA_SHADER_SOURCE_DIR, dir_, fs::copy_options::recursive);
     std::ifstream in(test::source_dir("docs/rendering.md"));
@@ -39,7 +42,11 @@ class DocShaders {
       std::ofstream(dir_ / (*it)[1].str()) << (*it)[2].str();
     setenv("TESSERA_SHADER_DIR", dir_.c_str(), 1);
   }
-  ~DocShaders() { unsetenv("TESSERA_SHADER_DIR"); }
+  ~DocShaders() {
+    unsetenv("TESSERA_SHADER_DIR");
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
   int count() const { return count_; }
 
  private:
