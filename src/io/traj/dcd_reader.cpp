@@ -248,6 +248,20 @@ class DcdReader final : public mol::TrajectoryReader {
           header = true;
           break;
         }
+        // A bad marker where the next frame starts right (or the file ends exactly) is damage of
+        // this frame only: keep it in the index, read_frame names it, --skip-bad-frames steps over.
+        if (off + bytes <= file_.size()) {
+          unsigned char g[8];
+          const std::uint64_t next = off + bytes;
+          const bool at_end = next == file_.size();
+          const bool next_ok = !at_end && file_.read_at(next, g, std::size_t(L.marker)) == std::size_t(L.marker) &&
+                               dcd_marker(L, g) == L.first_record_length(k + 1);
+          if (at_end || next_ok || dcd_header_starts_at(file_, next)) {
+            ++k;
+            off = next;
+            continue;
+          }
+        }
         if (have < std::size_t(L.marker)) damage(frame, off, "file ends inside the frame (truncated)");
         else
           damage(frame, off, "record length marker is " + std::to_string(dcd_marker(L, h)) + ", expected " +

@@ -50,7 +50,12 @@ std::vector<std::size_t> xtc_frame_offsets(const std::string& x) {
   return at;
 }
 
-std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+std::string q(const std::filesystem::path& p) {
+  std::string s = "'";  // built by appends: GCC 12 warns (-Wrestrict, falsely) on "'" + string
+  s += p.string();
+  s += "'";
+  return s;
+}
 std::string data(const char* rel) { return q(test::shared_data(rel)); }
 
 // An XTC whose frames 3 and 5 cannot be decoded: precision 0, and a small-difference index
@@ -105,6 +110,24 @@ TEST(TrajHardening, Dcd_CorruptRecordMarkerErrorQuotesAnOffsetInsideThatFrame) {
     const std::string m = e.what();
     EXPECT_NE(m.find("frame 10 at byte " + std::to_string(y_marker)), std::string::npos) << m;
   }
+}
+
+TEST(TrajHardening, Dcd_OneCorruptFrameIsSkippedNotTheRestOfTheFile) {
+  std::string d = slurp(test::shared_data("mol/traj/adk_dims.dcd"));
+  const std::size_t frame_bytes = 3 * (4 * 3341 + 8), first = d.size() - 98 * frame_bytes;
+  const std::size_t frame10 = first + 10 * frame_bytes;
+  d[frame10 + 1] ^= 0x10;  // the leading marker of frame 10
+  auto p = write_file("one_bad.dcd", d);
+  auto r = io::open_trajectory(p, 0, no_cache());
+  EXPECT_EQ(r->frame_count(), 98u);  // was 10, with the 88 frames after it lost
+  const auto check = io::check_frames(*r);
+  EXPECT_EQ(check.bad_frames, std::vector<std::size_t>{10});
+  EXPECT_NE(check.first_damage().find("frame 10 at byte " + std::to_string(frame10)), std::string::npos)
+      << check.first_damage();
+  auto cli = test::run_command(test::tessera_cmd() + " mol rmsd " + data("mol/traj/adk.psf") + " " + q(p) +
+                               " --json --skip-bad-frames");
+  ASSERT_EQ(cli.rc, 0) << cli.err;
+  EXPECT_EQ(nlohmann::json::parse(cli.out)["rmsd_angstrom"].size(), 97u);
 }
 
 TEST(TrajHardening, Xtc_UndecodableFramesAreErrorsNamingFrameAndByte) {
