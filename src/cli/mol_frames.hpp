@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <cstdio>
 #include <memory>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -59,6 +61,23 @@ auto analyse_frames(std::unique_ptr<mol::TrajectoryReader>& reader, bool skip, s
   if (!warning.empty()) std::fprintf(stderr, "tessera: warning: %s\n", warning.c_str());
   reader = io::keep_frames(std::move(reader), used.file_frames);
   return run(*reader, ref);
+}
+
+/// Runs a subcommand body so that no C++ library text reaches the user: an allocation or container
+/// failure that escaped the readers' own checks becomes an Error naming the input.
+template <class Body>
+void run_guarded(const std::string& input, Body body) {
+  try {
+    body();
+  } catch (const Error&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw Error(StatusCode::internal, input + ": not enough memory to process the input");
+  } catch (const std::length_error&) {
+    throw Error(StatusCode::internal, input + ": a size in the input is beyond what can be held");
+  } catch (const std::out_of_range&) {
+    throw Error(StatusCode::internal, input + ": an index in the input is out of range");
+  }
 }
 
 /// Reads a topology with the non-finite policy: an error naming the atom, or with `drop` the

@@ -217,7 +217,7 @@ void register_mol_structure(CLI::App& mol, CommandContext& ctx) {
                  "A damaged trajectory is a warning (readable frames counted), not an error");
   info->add_flag("--drop-nonfinite", info_args->drop_nonfinite,
                  "Leave out atoms with a NaN/inf coordinate and say how many (default: error)");
-  info->callback([info_args, &ctx] { run_info(*info_args, ctx); });
+  info->callback([info_args, &ctx] { run_guarded(info_args->file, [&] { run_info(*info_args, ctx); }); });
 
   auto sel_args = std::make_shared<SelectArgs>();
   auto* sel = mol.add_subcommand("select", "Evaluate an atom selection (VMD-style), print count and indices");
@@ -230,7 +230,7 @@ void register_mol_structure(CLI::App& mol, CommandContext& ctx) {
   sel->add_flag("--periodic", sel_args->periodic, "\"within\" uses minimum-image distances in the file's unit cell");
   sel->add_flag("--drop-nonfinite", sel_args->drop_nonfinite,
                 "Leave out atoms with a NaN/inf coordinate and say how many (default: error)");
-  sel->callback([sel_args, &ctx] { run_select(*sel_args, ctx); });
+  sel->callback([sel_args, &ctx] { run_guarded(sel_args->file, [&] { run_select(*sel_args, ctx); }); });
 }
 
 }  // namespace tessera::cli

@@ -167,7 +167,7 @@ void register_mol_trajectory(CLI::App& mol, CommandContext& ctx) {
   add_common(rmsd, *ra);
   rmsd->add_option("--sel", ra->sel, "Atoms fitted and measured")->default_val("backbone");
   add_field_options(*rmsd, mol::rmsd_fields, ra->rmsd);
-  rmsd->callback([ra, &ctx] { run_rmsd(*ra, ctx); });
+  rmsd->callback([ra, &ctx] { run_guarded(ra->traj, [&] { run_rmsd(*ra, ctx); }); });
 
   auto fa = std::make_shared<TrajArgs>();
   auto* rmsf = mol.add_subcommand("rmsf", "RMSF per atom over the trajectory (Å), one streaming pass");
@@ -175,7 +175,7 @@ void register_mol_trajectory(CLI::App& mol, CommandContext& ctx) {
   rmsf->add_option("--sel", fa->sel, "Atoms reported")->default_val("name CA");
   rmsf->add_option("--fit", fa->fit, "Fit every frame on these atoms first (e.g. backbone); default: no fit");
   add_field_options(*rmsf, mol::rmsf_fields, fa->rmsf);
-  rmsf->callback([fa, &ctx] { run_rmsf(*fa, ctx); });
+  rmsf->callback([fa, &ctx] { run_guarded(fa->traj, [&] { run_rmsf(*fa, ctx); }); });
 }
 
 }  // namespace tessera::cli
