@@ -25,7 +25,7 @@ namespace {
 // gemmi reports "Problem in line N: ..." (PDB) or "file:N:..." (CIF); recover N for ParseError.
 [[noreturn]] void rethrow_gemmi(const std::exception& e, const std::string& name) {
   if (dynamic_cast<const std::bad_alloc*>(&e) || dynamic_cast<const std::length_error*>(&e))
-    throw ParseError(SourceLocation{name, 0, 0}, "a record announces more data than the file can hold (out of memory)");
+    throw ParseError(SourceLocation{name, 0, 0}, "not enough memory to read it (or a record announces more data than the file holds)");
   if (dynamic_cast<const std::out_of_range*>(&e))  // a container index inside gemmi: no text of ours
     throw ParseError(SourceLocation{name, 0, 0}, "a record refers to data the file does not hold");
   std::string msg = shorten_for_message(e.what(), 200);

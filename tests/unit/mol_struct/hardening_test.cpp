@@ -221,17 +221,17 @@ namespace {
 // test looks for it and skips when no limit falls inside.
 TEST(StructureHardening, OutOfMemoryNamesTheInputNotTheLibraryException) {
   int in_window = 0;
-  for (int mb = 200; mb <= 440; mb += 30) {
+  for (int mb = 220; mb <= 320; mb += 10) {
     auto r = test::run_command("ulimit -v " + std::to_string(mb * 1000) + "; " + test::tessera_cmd() + " mol info '" +
                                test::shared_data("mol/pdb/1aon.pdb.gz").string() + "'");
     EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << mb << " MB: " << r.err;
-    if (r.err.find("not enough memory") != std::string::npos) {
+    if (r.err.find("not enough memory") != std::string::npos) {  // in the CLI guard or in gemmi
       ++in_window;
       EXPECT_NE(r.err.find("1aon.pdb.gz"), std::string::npos) << r.err;
       EXPECT_EQ(r.rc, 1);
     }
   }
-  if (in_window == 0) GTEST_SKIP() << "no address-space limit between 200 and 440 MB both starts tessera and starves it";
+  if (in_window == 0) GTEST_SKIP() << "no address-space limit between 220 and 320 MB both starts tessera and starves it";
 }
 
 }  // namespace
