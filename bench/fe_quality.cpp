@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "tessera/app/mesh_document.hpp"
+#include "tessera/app/picking/mesh_picking.hpp"
 #include "tessera/core/camera.hpp"
 #include "tessera/fe/quality/quality.hpp"
 #include "tessera/fe/quality/quality_colors.hpp"
@@ -162,9 +163,9 @@ void BM_BoxSelect_100k(benchmark::State& state) {
   const glm::dmat4 vp = cam.proj(16.0 / 9.0) * cam.view();
   const std::vector<glm::dvec2> all = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   const bool elements = state.range(0) != 0, visible = state.range(1) != 0;
-  doc.select_in_polygon(all, vp, elements, false, visible);  // builds the BVH once, outside the loop
+  app::select_in_polygon(doc, all, vp, elements, false, visible);  // builds the BVH once, outside the loop
   std::size_t n = 0;
-  for (auto _ : state) n = doc.select_in_polygon(all, vp, elements, false, visible);
+  for (auto _ : state) n = app::select_in_polygon(doc, all, vp, elements, false, visible);
   state.counters["selected"] = double(n);
   state.counters["candidates"] = double(elements ? doc.model().shell_count() : doc.model().node_count());
 }

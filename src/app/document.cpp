@@ -1,6 +1,7 @@
 #include "tessera/app/document.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/molecule_document.hpp"
@@ -16,6 +17,12 @@ bool is_structure_file(const std::filesystem::path& p) {
 
 bool is_mesh_file(const std::filesystem::path& p) { return io::fe_format_from_extension(p) != io::FeFormat::unknown; }
 
+bool is_trajectory_file(const std::filesystem::path& p) {
+  auto ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext == ".xtc" || ext == ".dcd" || ext == ".trr";
+}
+
 std::unique_ptr<Document> open_document(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw Error(StatusCode::io_error, path.string() + ": no such file");
   std::unique_ptr<Document> doc;
@@ -24,7 +31,8 @@ std::unique_ptr<Document> open_document(const std::filesystem::path& path) {
   } else if (is_mesh_file(path) || io::detect_fe_format(path) != io::FeFormat::unknown) {
     doc = std::make_unique<MeshDocument>(std::make_shared<fe::FeModel>(io::read_fe_model(path)));
   } else {
-    throw Error(StatusCode::unsupported, path.string() + ": unknown file type (tessera reads FE decks, OBJ/OFF/PLY/STL meshes and PDB/mmCIF/PQR/GRO/PSF structures)");
+    throw Error(StatusCode::unsupported, path.string() + (is_trajectory_file(path) ? ": a trajectory; open its structure first, then attach it"
+                                                                                      : ": unknown file type (tessera reads FE decks, OBJ/OFF/PLY/STL meshes and PDB/mmCIF/PQR/GRO/PSF structures)"));
   }
   doc->path = std::filesystem::absolute(path);
   return doc;

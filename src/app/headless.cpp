@@ -34,7 +34,7 @@ BenchResult bench_render(Workbench& wb, int width, int height, int frames, std::
   r.first_frame_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
   auto t1 = clock::now();
   for (int i = 0; i < frames; ++i) {
-    wb.camera.orbit(0.002, 0.0);
+    wb.camera().orbit(0.002, 0.0);
     wb.render(renderer, fb);
     glFinish();
   }

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 
+#include "tessera/app/molecule_document.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/io/session_file.hpp"
+#include "tessera/io/traj/open_trajectory.hpp"
 
 namespace tessera::app {
 
@@ -16,45 +18,126 @@ Workbench::Workbench() = default;
 Workbench::~Workbench() { jobs.cancel_all(); }
 
 Document& Workbench::open(const fs::path& path, std::optional<WorkspaceKind> into) {
-  auto doc = open_document(path);
-  WorkspaceKind ws = into ? *into : (std::string(doc->kind()) == "molecule" ? WorkspaceKind::mol : WorkspaceKind::fe);
-  if (ws == WorkspaceKind::fe && std::string(doc->kind()) == "molecule")
-    throw Error(StatusCode::invalid_input, path.string() + ": structures open in the molecular workspace");
-  auto& list = workspace(ws).documents;
-  list.push_back(std::move(doc));
+  if (is_trajectory_file(path)) return attach_trajectory(path);
+  return add_document(open_document(path), into);
+}
+
+Document& Workbench::add_document(std::unique_ptr<Document> doc, std::optional<WorkspaceKind> into) {
+  const bool molecule = std::string(doc->kind()) == "molecule";
+  WorkspaceKind ws = into ? *into : (molecule ? WorkspaceKind::mol : WorkspaceKind::fe);
+  if (ws == WorkspaceKind::fe && molecule)
+    throw Error(StatusCode::invalid_input, doc->path.string() + ": structures open in the molecular workspace");
+  auto& w = workspace(ws);
+  w.documents.push_back(std::move(doc));
+  w.current = w.documents.size() - 1;
   active_ = ws;
-  auto abs = fs::absolute(path);
+  fit_view();  // a second file is framed with the first
+  const fs::path abs = w.documents.back()->path;
   recent_files.erase(std::remove(recent_files.begin(), recent_files.end(), abs), recent_files.end());
   recent_files.insert(recent_files.begin(), abs);
   if (recent_files.size() > 10) recent_files.resize(10);
-  log.info("opened " + path.string() + ": " + list.back()->summary());
-  return *list.back();
+  log.info("opened " + abs.string() + ": " + w.documents.back()->summary());
+  return *w.documents.back();
 }
 
 void Workbench::close(WorkspaceKind ws, std::size_t index) {
-  auto& list = workspace(ws).documents;
-  if (index >= list.size()) return;
+  auto& w = workspace(ws);
+  if (index >= w.documents.size()) return;
   // Jobs may hold the document (RMSF, quality): stop them before it goes.
   jobs.cancel_all();
   jobs.wait_all();
-  list.erase(list.begin() + std::ptrdiff_t(index));
+  w.documents.erase(w.documents.begin() + std::ptrdiff_t(index));
+  if (w.current > index || w.current >= w.documents.size()) w.current = w.current > 0 ? w.current - 1 : 0;
 }
 
-Bounds Workbench::bounds() const {
+Document* Workbench::active_document() {
+  auto& w = active();
+  if (w.documents.empty()) return nullptr;
+  return w.documents[std::min(w.current, w.documents.size() - 1)].get();
+}
+
+void Workbench::set_current(WorkspaceKind ws, std::size_t index) {
+  auto& w = workspace(ws);
+  if (index < w.documents.size()) w.current = index;
+}
+
+void Workbench::set_active(WorkspaceKind k) {
+  active_ = k;
+  if (!active().camera_fitted && !active().documents.empty()) fit_view();
+}
+
+// [SECTION] trajectories
+
+TrajectoryFit Workbench::trajectory_fit(std::size_t atom_count) {
+  TrajectoryFit fit;
+  fit.atom_count = atom_count;
+  std::string others;
+  const auto& docs = mol_.documents;
+  for (std::size_t i = 0; i < docs.size(); ++i) {
+    auto* m = dynamic_cast<MoleculeDocument*>(docs[i].get());
+    if (!m) continue;
+    if (m->molecule().atom_count() == atom_count) fit.molecules.push_back(i);
+    else others += (others.empty() ? "" : ", ") + m->path.filename().string() + ": " + std::to_string(m->molecule().atom_count());
+  }
+  if (fit.molecules.empty())
+    fit.message = "trajectory has " + std::to_string(atom_count) + " atoms; " +
+                  (others.empty() ? std::string("no structure is open (open its structure first)")
+                                  : "no open structure has that many (" + others + ")");
+  return fit;
+}
+
+MoleculeDocument& Workbench::attach_trajectory(const fs::path& path, MoleculeDocument* target) {
+  return attach_trajectory(path, io::open_trajectory(path), target);
+}
+
+MoleculeDocument& Workbench::attach_trajectory(const fs::path& path, std::unique_ptr<mol::TrajectoryReader> reader,
+                                               MoleculeDocument* target) {
+  const std::size_t atoms = reader->atom_count();
+  std::size_t index = 0;
+  if (target) {
+    auto it = std::find_if(mol_.documents.begin(), mol_.documents.end(), [&](auto& d) { return d.get() == target; });
+    if (it == mol_.documents.end()) throw Error(StatusCode::invalid_input, path.string() + ": the structure to attach it to was closed");
+    index = std::size_t(it - mol_.documents.begin());
+    if (target->molecule().atom_count() != atoms)
+      throw Error(StatusCode::invalid_input, path.string() + ": trajectory has " + std::to_string(atoms) + " atoms, " +
+                                                 target->path.filename().string() + " " + std::to_string(target->molecule().atom_count()));
+  } else {
+    auto fit = trajectory_fit(atoms);
+    if (fit.molecules.empty()) throw Error(StatusCode::invalid_input, path.string() + ": " + fit.message);
+    index = std::find(fit.molecules.begin(), fit.molecules.end(), mol_.current) != fit.molecules.end() ? mol_.current : fit.molecules.front();
+    target = static_cast<MoleculeDocument*>(mol_.documents[index].get());
+  }
+  const std::size_t frames = reader->frame_count();
+  target->attach_trajectory(path, std::move(reader));
+  mol_.current = index;
+  set_active(WorkspaceKind::mol);
+  log.info(path.string() + ": " + std::to_string(frames) + " frames, attached to " + target->path.filename().string());
+  return *target;
+}
+
+Bounds Workbench::bounds() const { return bounds(active_); }
+
+Bounds Workbench::bounds(WorkspaceKind k) const {
   Bounds b;
-  const Workspace& ws = active_ == WorkspaceKind::fe ? fe_ : mol_;
-  for (const auto& d : ws.documents)
+  for (const auto& d : workspace(k).documents)
     if (d->visible) b.add(d->bounds());
   return b;
 }
 
-void Workbench::fit_view() { camera.fit(bounds()); }
+void Workbench::fit_view() {
+  Camera& c = camera();
+  const double fov = c.fov_y_deg;
+  c.fit(bounds());
+  c.fov_y_deg = fov;
+  active().camera_fitted = true;
+}
 
 void Workbench::render(const render::Renderer& renderer, const render::Framebuffer& target) {
   // Near/far follow the scene even when the session fixed the camera.
   Bounds b = bounds();
-  if (!b.empty()) camera.scene_radius = std::max(b.radius(), glm::length(camera.target - b.center()) + b.radius());
-  auto frame = renderer.begin(target, camera, background);
+  Camera& cam = camera();
+  if (!b.empty()) cam.scene_radius = std::max(b.radius(), glm::length(cam.target - b.center()) + b.radius());
+  auto frame = renderer.begin(target, cam, background);
   for (auto& d : active().documents) d->draw(renderer, frame);
 }
 
@@ -119,7 +202,7 @@ json Workbench::session_json(const fs::path& dir) const {
   json cam = s.contains("camera") && s["camera"].is_object() ? s["camera"] : json::object();
   cam.erase("view");   // the rotation now says it
   cam.erase("fit");
-  cam.update(camera_json(camera));
+  cam.update(camera_json(camera()));
   s["camera"] = cam;
   s["background"] = {red(background), green(background), blue(background)};
   for (const Workspace* ws : {&fe_, &mol_}) {
@@ -136,6 +219,7 @@ json Workbench::session_json(const fs::path& dir) const {
     }
     json w = s.contains(to_string(ws->kind)) && s[to_string(ws->kind)].is_object() ? s[to_string(ws->kind)] : json::object();
     w["documents"] = docs;
+    if (ws->camera_fitted) w["camera"] = camera_json(ws->camera);  // the top-level camera is the active one's
     s[to_string(ws->kind)] = w;
   }
   return s;
@@ -168,14 +252,20 @@ void Workbench::apply_session_json(const json& s, const fs::path& dir) {
   }
   std::string active = s.value("workspace", "fe");
   if (active != "fe" && active != "mol") throw Error(StatusCode::invalid_input, "session: \"workspace\" must be \"fe\" or \"mol\"");
-  Camera cam;
+  const WorkspaceKind active_kind = active == "mol" ? WorkspaceKind::mol : WorkspaceKind::fe;
+  // The top-level camera is the active workspace's; the other keeps its own when saved with one.
+  for (Workspace* ws : {&fe, &mol}) {
+    const char* key = to_string(ws->kind);
+    const json* c = ws->kind == active_kind ? (s.contains("camera") && s["camera"].is_object() ? &s["camera"] : nullptr)
+                    : s.contains(key) && s[key].contains("camera") && s[key]["camera"].is_object() ? &s[key]["camera"] : nullptr;
+    if (c) apply_camera(ws->camera, *c);
+    ws->camera_fitted = c != nullptr;
+  }
   const bool has_cam = s.contains("camera") && s["camera"].is_object();
-  if (has_cam) apply_camera(cam, s["camera"]);
   jobs.cancel_all();
   fe_ = std::move(fe);
   mol_ = std::move(mol);
-  active_ = active == "mol" ? WorkspaceKind::mol : WorkspaceKind::fe;
-  camera = cam;
+  active_ = active_kind;
   if (s.contains("viewport")) {
     viewport_width = s["viewport"].value("width", viewport_width);
     viewport_height = s["viewport"].value("height", viewport_height);
@@ -185,11 +275,7 @@ void Workbench::apply_session_json(const json& s, const fs::path& dir) {
     if (b.size() >= 3) background = pack_rgba(std::uint8_t(b[0]), std::uint8_t(b[1]), std::uint8_t(b[2]));
   }
   // A camera with "fit": true (or none at all) frames the scene from the stored direction.
-  if (!has_cam || s["camera"].value("fit", false)) {
-    double fov = camera.fov_y_deg;
-    camera.fit(bounds());
-    camera.fov_y_deg = fov;
-  }
+  if (!has_cam || s["camera"].value("fit", false)) fit_view();
   undo.clear();
   loaded_ = s;
 }

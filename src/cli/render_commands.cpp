@@ -122,7 +122,7 @@ void register_render_commands(CLI::App& app, CommandContext& ctx) {
         wb.load_session(bargs->target);
       } else {
         wb.open(bargs->target);
-        wb.camera.set_view(StandardView::front);
+        wb.camera().set_view(StandardView::front);
         wb.fit_view();
       }
       auto r = app::bench_render(wb, w, h, bargs->frames, backend);

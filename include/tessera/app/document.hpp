@@ -1,12 +1,13 @@
 #pragma once
-// A loaded file in a workspace with its representations. Documents turn their data into plain
-// render batches and keep the GPU copies; settings round-trip through the session, and keys this
-// version does not know are kept in `extra` and written back.
+// A loaded file in a workspace: its model plus an ordered list of layers (layer.hpp) that turn it
+// into plain render batches. Settings round-trip through the session, and keys this version does
+// not know are kept in `extra` and written back.
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tessera/app/layer.hpp"
 #include "tessera/core/bounds.hpp"
 #include "tessera/render/renderer.hpp"
 
@@ -17,7 +18,9 @@ class Document {
   virtual ~Document() = default;
   virtual const char* kind() const = 0;  // "mesh" or "molecule": the session's document kind
   virtual Bounds bounds() const = 0;
-  /// Draws with the current GL context; builds GPU buffers on first use or when dirty.
+  /// The layers, drawn in order.
+  virtual LayerStack& layers() = 0;
+  /// Draws the visible layers with the current GL context (each rebuilds what went stale).
   virtual void draw(const render::Renderer& renderer, const render::FrameView& frame) = 0;
   /// Forgets GPU objects (the context is about to go away).
   virtual void release_gpu() = 0;
@@ -37,5 +40,7 @@ class Document {
 std::unique_ptr<Document> open_document(const std::filesystem::path& path);
 bool is_structure_file(const std::filesystem::path& path);
 bool is_mesh_file(const std::filesystem::path& path);
+/// Trajectories attach to a structure rather than open as documents (.xtc .dcd .trr).
+bool is_trajectory_file(const std::filesystem::path& path);
 
 }  // namespace tessera::app

@@ -21,7 +21,8 @@ class Log {
   void error(std::string t) { add(LogLevel::error, std::move(t)); }
   std::vector<LogEntry> entries() const;
   void clear();
-  bool echo_to_stderr = false;  // headless runs print warnings and errors
+  bool echo_to_stderr = false;             // headless and scripted runs print to stderr too
+  LogLevel echo_from = LogLevel::warning;  // the least level echoed (scripted GUI runs: info)
 
  private:
   mutable std::mutex mutex_;

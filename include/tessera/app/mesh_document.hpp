@@ -1,11 +1,14 @@
 #pragma once
-// FE model or surface mesh in the viewport: shaded shells, element edges, colour by part.
+// An FE model or surface mesh and its layers (surface, quality colours, Fig. 2.11 diagonals,
+// boundary and T-joint edges). Derived data (quality, topology, the drawn geometry, the picking
+// BVH) is computed when first requested and kept until the revision it came from moves.
 #include <memory>
 
-#include <optional>
-
+#include "tessera/app/cached.hpp"
 #include "tessera/app/document.hpp"
+#include "tessera/app/layer.hpp"
 #include "tessera/core/triangle_bvh.hpp"
+#include "tessera/fe/mesh/geometry.hpp"
 #include "tessera/fe/model/model.hpp"
 #include "tessera/fe/quality/quality_analysis.hpp"
 #include "tessera/fe/quality/quality_colors.hpp"
@@ -14,40 +17,24 @@
 
 namespace tessera::app {
 
-enum class MeshColorBy { uniform, part, metric };
+class SurfaceLayer;
+class QualityLayer;
 
-const char* to_string(MeshColorBy c);
-
-struct MeshPick {
-  std::int32_t shell = -1;      // element under the cursor
-  std::int32_t node = -1;       // its corner nearest to the hit point
-  glm::dvec3 point{0.0};        // hit point, world units
-};
-
-struct MeshRepresentation {
-  bool smooth = false;                         // false: flat shading per element
-  bool show_edges = true;                      // element-edge overlay (quad edges, not diagonals)
-  MeshColorBy color_by = MeshColorBy::part;
-  Rgba color = pack_rgba(190, 195, 205);       // uniform colour
-  Rgba edge_color = pack_rgba(20, 20, 25);
-  float edge_width_px = 1.0f;
-  std::vector<std::int64_t> hidden_parts;      // part ids (PIDs) not drawn
-  std::vector<std::int64_t> isolated_parts;    // when non-empty, only these part ids are drawn
-  // Quality inspection (thesis §2.1.2, §2.3.1)
-  fe::Metric metric = fe::Metric::warping;     // for color_by == metric
-  std::optional<double> range_lo, range_hi;    // colour range; default per metric (good end bright)
-  bool highlight_failing = true;               // elements beyond a hard limit of `metric` in red
-  bool warp_diagonals = false;                 // Fig. 2.11: thick/thin diagonals, yellow/red
-  bool boundary_edges = false;                 // edges of exactly one element (orange)
-  bool nonmanifold_edges = false;              // T-joints, edges of 3+ elements (magenta)
-  fe::QualityProfile profile = fe::QualityProfile::thesis();
+/// Which parts are drawn. Every layer, Fit and box selection respect it.
+struct PartFilter {
+  std::vector<std::int64_t> hidden;    // part ids (PIDs) not drawn
+  std::vector<std::int64_t> isolated;  // when non-empty, only these part ids are drawn
 };
 
 class MeshDocument final : public Document {
  public:
+  /// With the default layers: surface, quality colours (hidden), warp diagonals, boundary and
+  /// T-joint edges (hidden).
   explicit MeshDocument(std::shared_ptr<fe::FeModel> model);
+  ~MeshDocument() override;
   const char* kind() const override { return "mesh"; }
-  Bounds bounds() const override { return model_->bounds(); }
+  /// Of the shown parts (Fit frames what is shown); the whole model when every part is hidden.
+  Bounds bounds() const override;
   void draw(const render::Renderer& renderer, const render::FrameView& frame) override;
   void release_gpu() override;
   nlohmann::json settings() const override;
@@ -61,50 +48,59 @@ class MeshDocument final : public Document {
   /// Writes the model (format by extension; the deck's own format keeps untouched cards and
   /// INCLUDEd files) and makes `target` the document's path. Throws tessera::Error.
   io::FeWriteResult save(const std::filesystem::path& target);
-  MeshRepresentation& representation() { return rep_; }
-  void mark_dirty() { dirty_ = true; analysis_.reset(); topology_.reset(); bvh_.reset(); }  // model edit or representation change
-  /// Colours only (metric, range, failing highlight): the cheap path, one buffer upload.
-  void mark_colors_dirty() { colors_dirty_ = true; }
 
-  /// Quality of every element under the current profile (computed on first use, cached).
-  const fe::QualityAnalysis& quality();
-  const fe::TopologyResult& topology();
-  fe::QualityColorParams color_params() const;  // the metric ramp in effect
-  /// Element colours as drawn (one per shell).
+  // ---- layers ----
+  LayerStack& layers() override { return layers_; }
+  SurfaceLayer& surface();              // the first surface layer (added back when removed)
+  QualityLayer& quality_colors();       // the quality colour layer (added back, hidden, when removed)
+  /// Element colours as drawn (one per shell): the visible quality layer's, else the surface's.
   std::vector<Rgba> element_colors();
 
-  // ---- picking and selection (Embree ray casts; screen-space box and lasso) ----
-  std::optional<MeshPick> pick(const glm::dvec3& origin, const glm::dvec3& direction);
-  /// Selects nodes (or elements, by centroid) whose projection lies inside `polygon` (NDC, a
-  /// rectangle is a 4-point polygon). `add` keeps the previous selection. `visible_only` skips
-  /// what other drawn elements hide from the camera (an Embree ray per candidate) and what lies
-  /// only in hidden parts. Returns how many.
-  std::size_t select_in_polygon(std::span<const glm::dvec2> polygon, const glm::dmat4& view_proj, bool elements, bool add,
-                                bool visible_only = false);
+  // ---- view state ----
+  const PartFilter& parts() const { return parts_; }
+  void set_parts(PartFilter parts);
+  /// False for a part hidden directly or by an isolation of other parts.
+  bool part_shown(std::int64_t part_id) const;
+  const fe::QualityProfile& quality_profile() const { return profile_; }
+  void set_quality_profile(const fe::QualityProfile& profile);
+
+  /// Moves with every model edit and every change of parts, profile or selection; layers key
+  /// their batches on it.
+  std::uint64_t revision() const;
+  /// Model-space origin of the render batches (float precision far from 0).
+  glm::dvec3 origin() const;
+
+  // ---- derived data, computed on request ----
+  const fe::QualityAnalysis& require_quality() const;     // under quality_profile()
+  const fe::TopologyResult& require_topology() const;     // whole model, no loops
+  const std::vector<std::uint8_t>& require_shown_shells() const;
+  const fe::MeshGeometry& require_geometry() const;       // shown shells, relative to origin()
+  const TriangleBvh& require_bvh() const;                 // over require_geometry().triangles
+  struct CacheCounts { std::size_t quality = 0, topology = 0, geometry = 0, bvh = 0; };
+  CacheCounts cache_counts() const;  // how often each was computed (tests)
+
+  // ---- selection (app/picking does the picking) ----
   const fe::EntitySet& selection() const { return selection_; }
+  void set_selection(fe::EntitySet selection);
   void clear_selection();
 
  private:
-  void sync();         // rebuilds what an edit of the model (a new revision) made stale
-  void triangulate();  // drawn triangles and their shells (hidden/isolated parts respected)
-  void rebuild();
-  void upload_colors();
-  std::optional<fe::QualityAnalysis> analysis_;
-  std::optional<fe::TopologyResult> topology_;
-  std::vector<std::int32_t> tri_shell_;  // shell of each drawn triangle
-  bool colors_dirty_ = true;
-  std::unique_ptr<render::GpuLines> overlay_;  // boundary, T-joint and warp diagonal lines
-  std::unique_ptr<TriangleBvh> bvh_;           // over the drawn triangles, built on first pick
-  std::vector<std::uint32_t> drawn_tris_;
-  fe::EntitySet selection_{"selection", {}, {}, {}};
-  std::unique_ptr<render::GpuSpheres> selected_nodes_;
-  float node_marker_radius_ = 1.0f;
+  using Rev2 = std::pair<std::uint64_t, std::uint64_t>;
   std::shared_ptr<fe::FeModel> model_;
-  std::uint64_t built_revision_ = 0, saved_revision_ = 0;
-  MeshRepresentation rep_;
-  bool dirty_ = true;
-  std::unique_ptr<render::GpuMesh> mesh_;
-  std::unique_ptr<render::GpuLines> edges_;
+  std::uint64_t saved_revision_ = 0;
+  PartFilter parts_;
+  fe::QualityProfile profile_ = fe::QualityProfile::thesis();
+  std::uint64_t parts_revision_ = 0, profile_revision_ = 0, selection_revision_ = 0;
+  fe::EntitySet selection_{"selection", {}, {}, {}};
+  LayerStack layers_;
+  mutable Cached<fe::QualityAnalysis, Rev2> quality_;
+  mutable Cached<fe::TopologyResult, std::uint64_t> topology_;
+  mutable Cached<std::vector<std::uint8_t>, Rev2> shown_;
+  mutable Cached<fe::MeshGeometry, Rev2> geometry_;
+  mutable Cached<std::unique_ptr<TriangleBvh>, Rev2> bvh_;
+  mutable Cached<Bounds, std::uint64_t> model_bounds_;
+  mutable Cached<Bounds, Rev2> shown_bounds_;
+  Rev2 view_key() const { return {model_->revision(), parts_revision_}; }
 };
 
 }  // namespace tessera::app

@@ -1,41 +1,33 @@
 #pragma once
-// A structure with several atom representations, each on its own selection and colour scheme.
+// A structure and its layers (one per atom representation, later SES, cartoon, pathlines), with
+// an optional trajectory played by a TrajectoryPlayer. Selections are compiled and evaluated once
+// per text, again per frame only when they depend on positions.
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "tessera/app/cached.hpp"
 #include "tessera/app/document.hpp"
+#include "tessera/app/layer.hpp"
+#include "tessera/app/layers/atom_layer.hpp"
+#include "tessera/app/trajectory_player.hpp"
 #include "tessera/core/progress.hpp"
-#include "tessera/mol/structure/color_scheme.hpp"
-#include "tessera/mol/traj/frame.hpp"
 #include "tessera/mol/structure/molecule.hpp"
 
 namespace tessera::mol {
-class FrameSource;
+class Selection;
 }
 
 namespace tessera::app {
 
-enum class AtomStyle { spacefill, sas, stick, ball_and_stick, lines };
-
-const char* to_string(AtomStyle s);
-
-struct AtomRepresentation {
-  AtomStyle style = AtomStyle::spacefill;
-  std::string selection = "all";               // selection language (docs/selection.md)
-  mol::ColorScheme color = mol::ColorScheme::element;
-  Rgba uniform_color = pack_rgba(200, 200, 200);
-  float radius_scale = 1.0f;                   // times the van der Waals radius
-  float probe_radius = 1.4f;                   // Å, SAS spheres: radius + probe
-  float bond_radius = 0.2f;                    // Å, stick and ball-and-stick bonds
-  float ball_scale = 0.25f;                    // ball-and-stick: ball radius = ball_scale * vdW
-  bool visible = true;
-};
-
 class MoleculeDocument final : public Document {
  public:
+  /// With one spacefill layer on all atoms.
   explicit MoleculeDocument(std::shared_ptr<mol::Molecule> molecule);
+  ~MoleculeDocument() override;
   const char* kind() const override { return "molecule"; }
+  /// Of the atoms the visible layers draw (fit ignores hidden water).
   Bounds bounds() const override;
   void draw(const render::Renderer& renderer, const render::FrameView& frame) override;
   void release_gpu() override;
@@ -44,67 +36,56 @@ class MoleculeDocument final : public Document {
   std::string summary() const override;
 
   const mol::Molecule& molecule() const { return *molecule_; }
-  std::vector<AtomRepresentation>& representations() { return reps_; }
-  void mark_dirty() { dirty_ = true; }
-  /// Atoms each representation draws (selection evaluated on the current frame); throws
-  /// ParseError for bad selections.
-  std::vector<std::uint32_t> selected_atoms(const AtomRepresentation& rep) const;
+  LayerStack& layers() override { return layers_; }
+  const LayerStack& layers() const { return layers_; }
+  std::vector<AtomLayer*> atom_layers() const { return layers_.all_of<AtomLayer>(); }
+
+  /// Sorted atom indices of a selection on the positions shown now, cached by text (and by frame
+  /// when it depends on positions). Throws ParseError for a bad selection.
+  const std::vector<std::uint32_t>& require_selection(const std::string& text) const;
+  std::size_t selection_evaluations() const { return selection_evaluations_; }  // (tests)
 
   // ---- trajectory (streamed, out of core; docs/trajectory.md) ----
   /// Attaches a trajectory; throws when unreadable or its atom count differs from the structure.
   void attach_trajectory(const std::filesystem::path& path);
-  bool has_trajectory() const { return source_ != nullptr; }
-  const std::filesystem::path& trajectory_path() const { return trajectory_path_; }
-  std::size_t frame_count() const;
-  std::size_t frame() const { return frame_; }
-  double frame_time_ps() const { return current_ ? current_->time_ps : 0.0; }
-  /// Shows frame i (clamped); direction tells the prefetcher where playback goes.
-  void set_frame(std::size_t i, int direction = +1);
-  /// Positions drawn now: the current frame's, or the structure's when no trajectory.
+  void attach_trajectory(const std::filesystem::path& path, std::unique_ptr<mol::TrajectoryReader> reader);
+  bool has_trajectory() const { return player_ != nullptr; }
+  TrajectoryPlayer* player() { return player_.get(); }
+  const TrajectoryPlayer* player() const { return player_.get(); }
+  /// Positions drawn now: the player's frame, or the structure's when no trajectory.
   std::span<const glm::vec3> positions() const;
-  /// Frame i blended linearly towards frame i+1 by t in [0,1) (smooth playback).
-  void set_frame_interpolated(std::size_t i, float t);
-  /// Fit every frame to the first on a selection (empty: off), applied on the fly for display.
-  void set_alignment(const std::string& selection);
-  const std::string& alignment() const { return align_selection_; }
-  /// Periodic make-whole of residues split across the box, applied on the fly for display.
-  void set_make_whole(bool on);
-  bool make_whole() const { return make_whole_; }
+
+  /// Moves when the drawn positions or per-atom values change; layers key their batches on it.
+  std::uint64_t revision() const;
+  /// Model-space origin of the render batches.
+  glm::dvec3 origin() const;
 
   /// Per-atom values for the "per_atom" colour scheme (e.g. RMSF in Å); empty clears them.
   void set_per_atom_values(std::vector<float> values, std::string label);
   const std::vector<float>& per_atom_values() const { return per_atom_; }
   const std::string& per_atom_label() const { return per_atom_label_; }
-  /// RMSF of every atom over the whole trajectory (fit on `fit_selection`, empty: none), stored
-  /// as the per-atom values. Streams the trajectory once more; progress and cancel honoured.
-  void compute_rmsf(const std::string& fit_selection, Progress& progress);
-  /// The same values without touching the document (safe on a job thread); apply them with
-  /// apply_rmsf on the UI thread.
+  /// RMSF of every atom over the whole trajectory (fit on `fit_selection`, empty: none), on a
+  /// reader of its own (safe on a job thread); apply the values with apply_rmsf on the UI thread.
   std::vector<float> rmsf_values(const std::string& fit_selection, Progress& progress) const;
   void apply_rmsf(std::vector<float> values, const std::string& fit_selection);
 
  private:
-  void rebuild();
-  std::shared_ptr<mol::Molecule> molecule_;
-  std::vector<AtomRepresentation> reps_{AtomRepresentation{}};
-  bool dirty_ = true;
-  struct RepGpu {
-    std::unique_ptr<render::GpuSpheres> spheres;
-    std::unique_ptr<render::GpuCylinders> bonds;
-    std::unique_ptr<render::GpuLines> lines;
+  struct SelectionEntry {
+    std::shared_ptr<const mol::Selection> compiled;  // null: all atoms
+    std::uint64_t positions_revision = ~0ull;        // of the positions it was evaluated on
+    std::vector<std::uint32_t> atoms;
   };
-  std::vector<RepGpu> gpu_;  // one per representation
-  std::filesystem::path trajectory_path_;
-  std::shared_ptr<mol::FrameSource> source_;
-  std::shared_ptr<const mol::Frame> current_;
-  std::size_t frame_ = 0;
-  std::string align_selection_;
-  bool make_whole_ = false;
+  std::shared_ptr<mol::Molecule> molecule_;
+  LayerStack layers_;
+  std::unique_ptr<TrajectoryPlayer> player_;
   std::vector<float> per_atom_;
   std::string per_atom_label_;
+  std::uint64_t values_revision_ = 0;
   std::string rmsf_fit_;   // set when the session asked for RMSF colouring
   bool rmsf_requested_ = false;
-  void update_transform();
+  mutable std::map<std::string, SelectionEntry> selections_;
+  mutable std::size_t selection_evaluations_ = 0;
+  mutable Cached<Bounds, std::pair<std::uint64_t, std::uint64_t>> bounds_;
 };
 
 }  // namespace tessera::app

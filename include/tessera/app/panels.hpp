@@ -2,6 +2,7 @@
 // ImGui panels of the workbench. Thin: they edit settings, issue commands (open, save, undo) and
 // show results; they never touch GL, so they run on ImGui's null backend in tests.
 #include <filesystem>
+#include <functional>
 #include <glm/glm.hpp>
 #include <memory>
 #include <optional>
@@ -21,6 +22,8 @@ struct FileBrowser {
   std::filesystem::path dir = std::filesystem::current_path();
   std::string filename;              // typed name in save mode
   std::optional<std::filesystem::path> chosen;
+  std::filesystem::path probed;      // trajectory whose fit `probe` holds
+  TrajectoryFit probe;
 };
 
 struct GuiState {
@@ -43,12 +46,17 @@ struct GuiState {
   bool select_visible_only = true;           // box/lasso skip what other elements hide
   double move_offset[3] = {0.0, 0.0, 0.0};   // "Move selection" offset, model units
   std::vector<glm::dvec2> lasso;             // NDC points while dragging
-  // Trajectory playback (timeline panel)
-  bool playing = false;
-  bool loop = true;
-  float play_fps = 10.0f;            // trajectory frames per second
-  double play_accumulator = 0.0;     // seconds towards the next frame
-  bool interpolate = false;          // blend between frames while playing
+  // Trajectories: attaching (the clock lives in the document's TrajectoryPlayer)
+  struct Attach {
+    std::filesystem::path path;
+    std::optional<std::size_t> molecule;  // index in the molecular workspace; none: the current structure
+  };
+  std::vector<Attach> pending_attaches;       // dropped on a molecule in the tree, or chosen in the browser
+  struct TreeRow {
+    std::size_t molecule = 0;
+    glm::vec2 min{0.0f}, max{0.0f};           // screen rectangle of its tree node this frame
+  };
+  std::vector<TreeRow> molecule_rows;         // where a dropped trajectory lands
   // Trajectory analysis (RMSD over time, RMSF per residue)
   std::string rmsd_selection = "backbone";
   std::string rmsf_fit = "backbone";
@@ -56,12 +64,18 @@ struct GuiState {
   std::vector<float> rmsf_per_residue;               // Å, mean over each residue's atoms
 };
 
-/// True for files the browser lists: FE decks, meshes, structures and sessions.
+/// True for files the browser lists: FE decks, meshes, structures, trajectories and sessions.
 bool is_openable(const std::filesystem::path& p);
 
 /// Opens files off the UI thread (one job each); sessions load on the UI thread (small JSON,
-/// and they replace the workspaces).
-void open_async(Workbench& wb, GuiState& gui, const std::filesystem::path& path);
+/// and they replace the workspaces). A trajectory is attached to `molecule` (an index in the
+/// molecular workspace) or, without one, to the current structure when its atom count fits.
+void open_async(Workbench& wb, GuiState& gui, const std::filesystem::path& path, std::optional<std::size_t> molecule = std::nullopt);
+/// The molecule whose tree row holds the screen point (a drop target), if any.
+std::optional<std::size_t> molecule_row_at(const GuiState& gui, glm::vec2 screen);
+/// A document's layers in the tree: shown/hidden, reordered, removed, added from the registry;
+/// `details` draws one layer's own settings when its node is open.
+void draw_layer_stack(Document& doc, const std::function<void(Layer&)>& details);
 
 void draw_main_menu(Workbench& wb, GuiState& gui);
 void draw_workspace_panel(Workbench& wb, GuiState& gui);

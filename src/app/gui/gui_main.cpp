@@ -32,9 +32,15 @@ namespace {
 
 GuiState* g_gui = nullptr;  // GLFW callbacks carry no user data we can use besides the window pointer
 
-void drop_callback(GLFWwindow*, int count, const char** paths) {
+void drop_callback(GLFWwindow* window, int count, const char** paths) {
   if (!g_gui) return;
-  for (int i = 0; i < count; ++i) g_gui->pending_opens.emplace_back(paths[i]);
+  double x = 0, y = 0;
+  glfwGetCursorPos(window, &x, &y);  // a trajectory dropped on a molecule's tree row attaches to it
+  const auto row = molecule_row_at(*g_gui, glm::vec2(float(x), float(y)));
+  for (int i = 0; i < count; ++i) {
+    if (is_trajectory_file(paths[i])) g_gui->pending_attaches.push_back({paths[i], row});
+    else g_gui->pending_opens.emplace_back(paths[i]);
+  }
 }
 
 // Viewport: renders the workbench into an offscreen framebuffer shown as an ImGui image, so the
@@ -85,11 +91,11 @@ void draw_viewport(Workbench& wb, GuiState& gui, const render::Renderer& rendere
       viewport_pick(wb, gui, p.x, p.y, aspect);
     }
     double dx = io.MouseDelta.x / double(h), dy = io.MouseDelta.y / double(h);
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left) && !io.KeyShift) wb.camera.orbit(dx, dy);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left) && !io.KeyShift) wb.camera().orbit(dx, dy);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle) || (ImGui::IsMouseDragging(ImGuiMouseButton_Left) && io.KeyShift))
-      wb.camera.pan(dx, dy);
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) wb.camera.zoom(std::exp(-dy * 2.0));
-    if (io.MouseWheel != 0) wb.camera.zoom(std::pow(1.15, io.MouseWheel));
+      wb.camera().pan(dx, dy);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) wb.camera().zoom(std::exp(-dy * 2.0));
+    if (io.MouseWheel != 0) wb.camera().zoom(std::pow(1.15, io.MouseWheel));
   }
   ImGui::End();
   ImGui::PopStyleVar();
@@ -109,7 +115,7 @@ void shortcuts(Workbench& wb, GuiState& gui) {
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) gui.request_quit = true;
   if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_F)) wb.fit_view();
   if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_O)) {
-    wb.camera.projection = wb.camera.projection == Projection::orthographic ? Projection::perspective : Projection::orthographic;
+    wb.camera().projection = wb.camera().projection == Projection::orthographic ? Projection::perspective : Projection::orthographic;
   }
   if (ImGui::IsKeyPressed(GLFW_KEY_F12)) gui.request_screenshot = true;
 }
@@ -148,15 +154,23 @@ int run_gui(const GuiOptions& o) {
   {
     render::Renderer renderer;
     render::Framebuffer fb(640, 480);
+    if (o.max_frames > 0) {  // scripted runs: the log goes to stderr too
+      wb.log.echo_to_stderr = true;
+      wb.log.echo_from = LogLevel::info;
+    }
+    // `tessera top.gro traj.xtc`: the structure first, then its trajectories (jobs run in order).
     for (const auto& f : o.files) open_async(wb, gui, f);
     if (o.files.empty())
       if (auto s = sample_session(); !s.empty()) open_async(wb, gui, s);
+    if (o.max_frames > 0) wb.jobs.wait_all();  // scripted frames show what was asked for
     int frame = 0;
     while (!glfwWindowShouldClose(win->window()) && !gui.request_quit) {
       glfwPollEvents();
       wb.jobs.poll();
       for (auto& p : gui.pending_opens) open_async(wb, gui, p);
       gui.pending_opens.clear();
+      for (auto& a : gui.pending_attaches) open_async(wb, gui, a.path, a.molecule);
+      gui.pending_attaches.clear();
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();

@@ -6,17 +6,55 @@
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/app/layers/atom_layer.hpp"
+#include "tessera/app/layers/surface_layer.hpp"
 #include "tessera/io/fe/fe_io.hpp"
+#include "tessera/io/traj/open_trajectory.hpp"
 
 namespace tessera::app {
 
 namespace fs = std::filesystem;
 
 bool is_openable(const fs::path& p) {
-  return p.extension() == ".json" || is_structure_file(p) || is_mesh_file(p);
+  return p.extension() == ".json" || is_structure_file(p) || is_mesh_file(p) || is_trajectory_file(p);
 }
 
-void open_async(Workbench& wb, GuiState& gui, const fs::path& path) {
+std::optional<std::size_t> molecule_row_at(const GuiState& gui, glm::vec2 q) {
+  for (const auto& r : gui.molecule_rows)
+    if (q.x >= r.min.x && q.x <= r.max.x && q.y >= r.min.y && q.y <= r.max.y) return r.molecule;
+  return std::nullopt;
+}
+
+namespace {
+
+// The reader (its frame index is the slow part) opens on the job thread; attaching is UI work.
+void attach_async(Workbench& wb, GuiState& gui, const fs::path& path, std::optional<std::size_t> molecule) {
+  auto reader = std::make_shared<std::unique_ptr<mol::TrajectoryReader>>();
+  MoleculeDocument* target = nullptr;
+  if (molecule && *molecule < wb.workspace(WorkspaceKind::mol).documents.size())
+    target = dynamic_cast<MoleculeDocument*>(wb.workspace(WorkspaceKind::mol).documents[*molecule].get());
+  wb.jobs.submit("Attach " + path.filename().string(),
+                 [reader, path](Progress& p) {
+                   p.set_stage("indexing frames");
+                   *reader = io::open_trajectory(path);
+                 },
+                 [&wb, &gui, reader, path, target](const Status& s) {
+                   if (!s.ok()) {
+                     if (s.code != StatusCode::cancelled) wb.log.error(s.message);
+                     return;
+                   }
+                   try {
+                     auto& d = wb.attach_trajectory(path, std::move(*reader), target);
+                     gui.status = "attached " + path.filename().string() + " to " + d.path.filename().string();
+                   } catch (const Error& e) {
+                     wb.log.error(e.what());
+                   }
+                 });
+}
+
+}  // namespace
+
+void open_async(Workbench& wb, GuiState& gui, const fs::path& path, std::optional<std::size_t> molecule) {
   if (path.extension() == ".json") {
     try {
       wb.load_session(path);
@@ -24,6 +62,10 @@ void open_async(Workbench& wb, GuiState& gui, const fs::path& path) {
     } catch (const Error& e) {
       wb.log.error(e.what());
     }
+    return;
+  }
+  if (is_trajectory_file(path)) {
+    attach_async(wb, gui, path, molecule);
     return;
   }
   auto doc = std::make_shared<std::unique_ptr<Document>>();
@@ -37,13 +79,7 @@ void open_async(Workbench& wb, GuiState& gui, const fs::path& path) {
                      wb.log.error(s.message);
                      return;
                    }
-                   auto ws = std::string((*doc)->kind()) == "molecule" ? WorkspaceKind::mol : WorkspaceKind::fe;
-                   bool first = wb.workspace(ws).documents.empty();
-                   wb.log.info("opened " + path.string() + ": " + (*doc)->summary());
-                   wb.workspace(ws).documents.push_back(std::move(*doc));
-                   wb.set_active(ws);
-                   if (first) wb.fit_view();
-                   wb.recent_files.insert(wb.recent_files.begin(), fs::absolute(path));
+                   wb.add_document(std::move(*doc));
                    gui.status = "opened " + path.filename().string();
                  });
 }
@@ -54,6 +90,8 @@ void draw_main_menu(Workbench& wb, GuiState& gui) {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("Open...", "Ctrl+O")) gui.browser = {.open = true, .dir = gui.browser.dir};
+    if (ImGui::MenuItem("Open trajectory...", nullptr, false, !wb.workspace(WorkspaceKind::mol).documents.empty()))
+      gui.browser = {.open = true, .dir = gui.browser.dir};  // the browser offers it for the structures it fits
     if (ImGui::BeginMenu("Open recent", !wb.recent_files.empty())) {
       for (const auto& f : wb.recent_files)
         if (ImGui::MenuItem(f.filename().string().c_str())) gui.pending_opens.push_back(f);
@@ -80,9 +118,9 @@ void draw_main_menu(Workbench& wb, GuiState& gui) {
         {"Front", StandardView::front}, {"Back", StandardView::back}, {"Left", StandardView::left},
         {"Right", StandardView::right}, {"Top", StandardView::top}, {"Bottom", StandardView::bottom}, {"Isometric", StandardView::iso}};
     for (auto& [name, v] : views)
-      if (ImGui::MenuItem(name)) { wb.camera.set_view(v); wb.fit_view(); }
-    bool ortho = wb.camera.projection == Projection::orthographic;
-    if (ImGui::MenuItem("Orthographic", "O", &ortho)) wb.camera.projection = ortho ? Projection::orthographic : Projection::perspective;
+      if (ImGui::MenuItem(name)) { wb.camera().set_view(v); wb.fit_view(); }
+    bool ortho = wb.camera().projection == Projection::orthographic;
+    if (ImGui::MenuItem("Orthographic", "O", &ortho)) wb.camera().projection = ortho ? Projection::orthographic : Projection::perspective;
     ImGui::MenuItem("Log", nullptr, &gui.show_log);
     ImGui::EndMenu();
   }
@@ -104,8 +142,8 @@ void save_mesh(Workbench& wb, GuiState& gui, MeshDocument& d, const fs::path& ta
   }
 }
 
-void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
-  auto& rep = d.representation();
+void surface_details(SurfaceLayer& layer) {
+  auto& rep = layer.representation();
   bool changed = false;
   const char* shading[] = {"flat", "smooth"};
   int sh = rep.smooth ? 1 : 0;
@@ -115,31 +153,50 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
   }
   changed |= ImGui::Checkbox("Element edges", &rep.show_edges);
   int by = int(rep.color_by);
-  const char* bys[] = {"uniform", "part", "metric"};  // MeshColorBy order
-  if (ImGui::Combo("Colour by", &by, bys, 3)) {
+  const char* bys[] = {"uniform", "part"};  // MeshColorBy order; the quality layer colours by metric
+  if (ImGui::Combo("Colour by", &by, bys, 2)) {
     rep.color_by = MeshColorBy(by);
     changed = true;
   }
+  if (changed) layer.touch();
+}
+
+void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
+  draw_layer_stack(d, [](Layer& l) {
+    if (auto* s = dynamic_cast<SurfaceLayer*>(&l)) surface_details(*s);
+  });
   if (ImGui::TreeNode("Parts")) {
     const auto& m = d.model();
+    PartFilter parts = d.parts();
+    bool changed = false;
     for (std::size_t p = 0; p < m.part_count(); ++p) {
       auto id = m.part(p).id;
-      auto it = std::find(rep.hidden_parts.begin(), rep.hidden_parts.end(), id);
-      bool shown = it == rep.hidden_parts.end();
+      bool shown = d.part_shown(id);  // parts hidden by an isolation lose their tick too
       std::string label = "PID " + std::to_string(id) + (m.part(p).name.empty() ? "" : " " + m.part(p).name);
       if (ImGui::Checkbox(label.c_str(), &shown)) {
-        if (shown) rep.hidden_parts.erase(it); else rep.hidden_parts.push_back(id);
+        auto& hidden = parts.hidden;
+        hidden.erase(std::remove(hidden.begin(), hidden.end(), id), hidden.end());
+        if (!parts.isolated.empty()) {
+          auto& iso = parts.isolated;
+          if (shown) iso.push_back(id);
+          else iso.erase(std::remove(iso.begin(), iso.end(), id), iso.end());
+          if (iso.empty()) hidden.push_back(id);  // the last isolated part unticked: hide it plainly
+        } else if (!shown) {
+          hidden.push_back(id);
+        }
         changed = true;
       }
       ImGui::SameLine();
       ImGui::PushID(int(p));
-      bool isolated = rep.isolated_parts.size() == 1 && rep.isolated_parts[0] == id;
+      bool isolated = parts.isolated.size() == 1 && parts.isolated[0] == id;
       if (ImGui::SmallButton(isolated ? "show all" : "isolate")) {
-        rep.isolated_parts = isolated ? std::vector<std::int64_t>{} : std::vector<std::int64_t>{id};
+        parts.isolated = isolated ? std::vector<std::int64_t>{} : std::vector<std::int64_t>{id};
+        if (isolated) parts.hidden.clear();
         changed = true;
       }
       ImGui::PopID();
     }
+    if (changed) d.set_parts(std::move(parts));
     ImGui::TreePop();
   }
   if (ImGui::SmallButton(d.modified() ? "Save *" : "Save")) save_mesh(wb, gui, d, d.path);
@@ -150,43 +207,41 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
       if (docs[i].get() == &d)
         gui.browser = {.open = true, .save_mode = true, .save_document = i, .dir = d.path.parent_path(), .filename = d.path.filename().string()};
   }
-  if (changed) d.mark_dirty();
+}
+
+void atom_details(Workbench& wb, MoleculeDocument& d, AtomLayer& layer) {
+  auto& r = layer.representation();
+  bool changed = false;
+  int style = int(r.style);
+  const char* styles[] = {"spacefill", "sas", "stick", "ball_and_stick", "lines"};
+  if (ImGui::Combo("Style", &style, styles, 5)) {
+    r.style = AtomStyle(style);
+    changed = true;
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s", r.selection.c_str());
+  if (ImGui::InputText("Selection", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue)) {
+    try {
+      (void)d.require_selection(buf);
+      r.selection = buf;
+      changed = true;
+    } catch (const Error& e) {
+      wb.log.error(e.what());
+    }
+  }
+  const char* schemes[] = {"element", "chain", "residue_type", "secondary_structure", "b_factor", "charge", "index", "uniform", "per_atom (RMSF)"};
+  int cs = int(r.color);  // mol::ColorScheme order
+  if (ImGui::Combo("Colour", &cs, schemes, 9)) { r.color = mol::ColorScheme(cs); changed = true; }
+  changed |= ImGui::SliderFloat("Radius scale", &r.radius_scale, 0.1f, 2.0f);
+  if (r.style == AtomStyle::sas) changed |= ImGui::SliderFloat("Probe [A]", &r.probe_radius, 0.5f, 3.0f);
+  if (changed) layer.touch();
 }
 
 void molecule_tree(Workbench& wb, MoleculeDocument& d) {
-  bool changed = false;
-  auto& reps = d.representations();
-  for (std::size_t i = 0; i < reps.size(); ++i) {
-    auto& r = reps[i];
-    ImGui::PushID(int(i));
-    std::string label = std::string(to_string(r.style)) + ": " + r.selection;
-    if (ImGui::TreeNode(label.c_str())) {
-      changed |= ImGui::Checkbox("Visible", &r.visible);
-      int style = int(r.style);
-      const char* styles[] = {"spacefill", "sas", "stick", "ball_and_stick", "lines"};
-      if (ImGui::Combo("Style", &style, styles, 5)) {
-        r.style = AtomStyle(style);
-        changed = true;
-      }
-      char buf[256];
-      std::snprintf(buf, sizeof buf, "%s", r.selection.c_str());
-      if (ImGui::InputText("Selection", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue)) {
-        std::string old = r.selection;
-        r.selection = buf;
-        try { (void)d.selected_atoms(r); changed = true; }
-        catch (const Error& e) { wb.log.error(e.what()); r.selection = old; }
-      }
-      const char* schemes[] = {"element", "chain", "residue_type", "secondary_structure", "b_factor", "charge", "index", "uniform", "per_atom (RMSF)"};
-      int cs = int(r.color);  // mol::ColorScheme order
-      if (ImGui::Combo("Colour", &cs, schemes, 9)) { r.color = mol::ColorScheme(cs); changed = true; }
-      changed |= ImGui::SliderFloat("Radius scale", &r.radius_scale, 0.1f, 2.0f);
-      if (r.style == AtomStyle::sas) changed |= ImGui::SliderFloat("Probe [A]", &r.probe_radius, 0.5f, 3.0f);
-      ImGui::TreePop();
-    }
-    ImGui::PopID();
-  }
-  if (ImGui::SmallButton("+ representation")) { reps.push_back({}); changed = true; }
-  if (changed) d.mark_dirty();
+  draw_layer_stack(d, [&](Layer& l) {
+    if (auto* a = dynamic_cast<AtomLayer*>(&l)) atom_details(wb, d, *a);
+  });
+  if (auto* p = d.player()) ImGui::TextWrapped("trajectory %s: %zu frames", p->path().filename().string().c_str(), p->frame_count());
 }
 
 }  // namespace
@@ -206,12 +261,18 @@ void draw_workspace_panel(Workbench& wb, GuiState& gui) {
   auto& docs = wb.active().documents;
   if (docs.empty()) ImGui::TextDisabled("Drop files here or use File > Open");
   std::optional<std::size_t> close;
+  gui.molecule_rows.clear();
   for (std::size_t i = 0; i < docs.size(); ++i) {
     auto& d = *docs[i];
     ImGui::PushID(int(i));
     ImGui::Checkbox("##visible", &d.visible);
     ImGui::SameLine();
-    if (ImGui::TreeNodeEx(d.path.filename().string().c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+    const bool open = ImGui::TreeNodeEx(d.path.filename().string().c_str(), ImGuiTreeNodeFlags_DefaultOpen |
+                                        (wb.active_document() == &d ? ImGuiTreeNodeFlags_Selected : 0));
+    if (ImGui::IsItemClicked()) wb.set_current(wb.active_kind(), i);
+    if (wb.active_kind() == WorkspaceKind::mol)  // a trajectory dropped here attaches to this structure
+      gui.molecule_rows.push_back({i, {ImGui::GetItemRectMin().x, ImGui::GetItemRectMin().y}, {ImGui::GetItemRectMax().x, ImGui::GetItemRectMax().y}});
+    if (open) {
       ImGui::TextWrapped("%s", d.summary().c_str());
       if (auto* m = dynamic_cast<MeshDocument*>(&d)) mesh_tree(wb, gui, *m);
       if (auto* m = dynamic_cast<MoleculeDocument*>(&d)) molecule_tree(wb, *m);
@@ -221,7 +282,6 @@ void draw_workspace_panel(Workbench& wb, GuiState& gui) {
     ImGui::PopID();
   }
   if (close) wb.close(wb.active_kind(), *close);
-  (void)gui;
   ImGui::End();
 }
 
@@ -270,6 +330,35 @@ void draw_status_bar(Workbench& wb, GuiState& gui) {
 
 // [SECTION] file browser
 
+namespace {
+
+// A trajectory chosen in the browser is offered for each open structure it fits.
+void trajectory_offer(Workbench& wb, GuiState& gui, const fs::path& p) {
+  auto& b = gui.browser;
+  if (b.probed != p) {
+    b.probed = p;
+    b.probe = {};
+    try {
+      b.probe = wb.trajectory_fit(io::open_trajectory(p)->atom_count());
+    } catch (const Error& e) {
+      b.probe.message = e.what();
+    }
+  }
+  const auto& docs = wb.workspace(WorkspaceKind::mol).documents;
+  for (auto i : b.probe.molecules) {
+    if (i >= docs.size()) continue;
+    if (ImGui::SmallButton(("Attach to " + docs[i]->path.filename().string()).c_str())) {
+      gui.pending_attaches.push_back({p, i});
+      b.open = false;
+    }
+    ImGui::SameLine();
+  }
+  if (!b.probe.message.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "%s", b.probe.message.c_str());
+  else ImGui::NewLine();
+}
+
+}  // namespace
+
 void draw_file_browser(Workbench& wb, GuiState& gui) {
   auto& b = gui.browser;
   if (!b.open) return;
@@ -298,6 +387,7 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
     }
   }
   ImGui::EndChild();
+  if (!b.save_mode && is_trajectory_file(b.filename)) trajectory_offer(wb, gui, b.dir / b.filename);
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s", b.filename.c_str());
   if (ImGui::InputText("##name", buf, sizeof buf)) b.filename = buf;
@@ -322,52 +412,46 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
 // [SECTION] timeline
 
 void draw_timeline_panel(Workbench& wb, GuiState& gui, double dt_s) {
-  MoleculeDocument* doc = nullptr;
-  for (auto& d : wb.workspace(WorkspaceKind::mol).documents)
-    if (auto* m = dynamic_cast<MoleculeDocument*>(d.get()); m && m->has_trajectory()) { doc = m; break; }
-  if (!doc || wb.active_kind() != WorkspaceKind::mol) return;
-  const int last = int(doc->frame_count()) - 1;
-  if (gui.playing && last > 0) {
-    gui.play_accumulator += dt_s;
-    const double step = 1.0 / std::max(0.1f, gui.play_fps);
-    int next = int(doc->frame());
-    while (gui.play_accumulator >= step) { gui.play_accumulator -= step; ++next; }
-    if (next > last) { if (gui.loop) next = 0; else { next = last; gui.playing = false; } }
-    if (gui.interpolate) doc->set_frame_interpolated(std::size_t(next), float(gui.play_accumulator / step));
-    else doc->set_frame(std::size_t(next), +1);
-  }
+  (void)gui;
+  if (wb.active_kind() != WorkspaceKind::mol) return;
+  auto* doc = wb.active_document_as<MoleculeDocument>();
+  TrajectoryPlayer* p = doc ? doc->player() : nullptr;
+  if (!p) return;
+  p->advance(dt_s);
+  auto& clock = p->clock();
+  const int last = int(p->frame_count()) - 1;
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + 340, vp->Pos.y + vp->Size.y - 250), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(620, 80), ImGuiCond_FirstUseEver);
   ImGui::Begin("Timeline");
-  if (ImGui::Button("|<")) doc->set_frame(0, +1);
+  if (ImGui::Button("|<")) p->set_frame(0, +1);
   ImGui::SameLine();
-  if (ImGui::Button("<")) doc->set_frame(doc->frame() > 0 ? doc->frame() - 1 : 0, -1);
+  if (ImGui::Button("<")) p->set_frame(p->frame() > 0 ? p->frame() - 1 : 0, -1);
   ImGui::SameLine();
-  if (ImGui::Button(gui.playing ? "Pause" : "Play")) gui.playing = !gui.playing;
+  if (ImGui::Button(clock.playing ? "Pause" : "Play")) clock.playing = !clock.playing;
   ImGui::SameLine();
-  if (ImGui::Button(">")) doc->set_frame(doc->frame() + 1, +1);
+  if (ImGui::Button(">")) p->set_frame(p->frame() + 1, +1);
   ImGui::SameLine();
-  if (ImGui::Button(">|")) doc->set_frame(std::size_t(std::max(last, 0)), -1);
+  if (ImGui::Button(">|")) p->set_frame(std::size_t(std::max(last, 0)), -1);
   ImGui::SameLine();
-  ImGui::Checkbox("Loop", &gui.loop);
+  ImGui::Checkbox("Loop", &clock.loop);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(100);
-  ImGui::SliderFloat("fps", &gui.play_fps, 1.0f, 60.0f, "%.0f");
-  int f = int(doc->frame());
+  ImGui::SliderFloat("fps", &clock.fps, 1.0f, 60.0f, "%.0f");
+  int f = int(p->frame());
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::SliderInt("##frame", &f, 0, std::max(last, 0), "frame %d")) doc->set_frame(std::size_t(f), f < int(doc->frame()) ? -1 : +1);
-  ImGui::Text("frame %zu / %d, t = %.2f ps", doc->frame(), last + 1, doc->frame_time_ps());
+  if (ImGui::SliderInt("##frame", &f, 0, std::max(last, 0), "frame %d")) p->set_frame(std::size_t(f), f < int(p->frame()) ? -1 : +1);
+  ImGui::Text("frame %zu / %d, t = %.2f ps", p->frame(), last + 1, p->time_ps());
   ImGui::SameLine();
-  ImGui::Checkbox("Interpolate", &gui.interpolate);
+  ImGui::Checkbox("Interpolate", &clock.interpolate);
   ImGui::SameLine();
-  bool whole = doc->make_whole();
-  if (ImGui::Checkbox("Make whole", &whole)) doc->set_make_whole(whole);
+  bool whole = p->make_whole();
+  if (ImGui::Checkbox("Make whole", &whole)) p->set_make_whole(whole);
   char align[128];
-  std::snprintf(align, sizeof align, "%s", doc->alignment().c_str());
+  std::snprintf(align, sizeof align, "%s", p->alignment().c_str());
   ImGui::SetNextItemWidth(200);
   if (ImGui::InputText("Align on (empty: off)", align, sizeof align, ImGuiInputTextFlags_EnterReturnsTrue)) {
-    try { doc->set_alignment(align); } catch (const Error& e) { wb.log.error(e.what()); }
+    try { p->set_alignment(align); } catch (const Error& e) { wb.log.error(e.what()); }
   }
   ImGui::End();
 }

@@ -5,8 +5,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "tessera/app/layers/quality_layer.hpp"
+#include "tessera/app/layers/registry.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/mesh_edits.hpp"
+#include "tessera/app/picking/mesh_picking.hpp"
 #include "tessera/app/panels.hpp"
 #include "tessera/fe/quality/quality_report.hpp"
 
@@ -14,21 +17,15 @@ namespace tessera::app {
 
 namespace {
 
-MeshDocument* first_mesh(Workbench& wb, std::size_t* index = nullptr) {
-  auto& docs = wb.workspace(WorkspaceKind::fe).documents;
-  for (std::size_t i = 0; i < docs.size(); ++i)
-    if (auto* m = dynamic_cast<MeshDocument*>(docs[i].get()); m && m->visible) {
-      if (index) *index = i;
-      return m;
-    }
-  return nullptr;
+MeshDocument* active_mesh(Workbench& wb) {
+  return wb.active_kind() == WorkspaceKind::fe ? wb.active_document_as<MeshDocument>() : nullptr;
 }
 
 ImU32 im_color(Rgba c) { return IM_COL32(red(c), green(c), blue(c), alpha(c)); }
 
-void legend(MeshDocument& d) {
-  auto p = d.color_params();
-  auto lg = fe::make_legend(p, fe::metric_name(d.representation().metric));
+void legend(const QualityLayer& q) {
+  auto p = q.color_params();
+  auto lg = fe::make_legend(p, fe::metric_name(q.params().metric));
   ImDrawList* dl = ImGui::GetWindowDrawList();
   ImVec2 o = ImGui::GetCursorScreenPos();
   const float w = ImGui::GetContentRegionAvail().x, h = 14;
@@ -95,20 +92,17 @@ void histogram(const fe::Histogram& h, const fe::QualityColorParams& p, const fe
 }  // namespace
 
 void draw_quality_panel(Workbench& wb, GuiState& gui) {
-  if (wb.active_kind() != WorkspaceKind::fe) return;
-  MeshDocument* d = first_mesh(wb);
+  MeshDocument* d = active_mesh(wb);
   if (!d) return;
-  auto& rep = d->representation();
+  QualityLayer& ql = d->quality_colors();
+  auto& rep = ql.params();
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x - 380, vp->Pos.y + 30), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(370, 560), ImGuiCond_FirstUseEver);
   ImGui::Begin("Quality");
-  bool colors = false, geometry = false;
-  bool by_metric = rep.color_by == MeshColorBy::metric;
-  if (ImGui::Checkbox("Colour by metric", &by_metric)) {
-    rep.color_by = by_metric ? MeshColorBy::metric : MeshColorBy::part;
-    colors = true;
-  }
+  bool colors = false;
+  bool by_metric = ql.visible();
+  if (ImGui::Checkbox("Colour by metric", &by_metric)) ql.set_visible(by_metric);
   int mi = int(rep.metric);
   const char* names[fe::metric_count];
   for (int i = 0; i < fe::metric_count; ++i) names[i] = fe::metric_name(fe::all_metrics[std::size_t(i)]);
@@ -118,7 +112,7 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
     rep.range_hi.reset();
     colors = true;
   }
-  auto p = d->color_params();
+  auto p = ql.color_params();
   float range[2] = {float(p.lo), float(p.hi)};
   if (ImGui::InputFloat2("Range", range)) {
     rep.range_lo = range[0];
@@ -126,20 +120,27 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
     colors = true;
   }
   colors |= ImGui::Checkbox("Failing in red", &rep.highlight_failing);
-  geometry |= ImGui::Checkbox("Warped quad diagonals (Fig. 2.11)", &rep.warp_diagonals);
-  geometry |= ImGui::Checkbox("Boundary edges", &rep.boundary_edges);
+  auto overlay = [&](const char* label, const char* type) {  // shows the overlay layer, adding it if removed
+    Layer* l = d->layers().find(type);
+    bool on = l && l->visible();
+    if (!ImGui::Checkbox(label, &on)) return;
+    if (!l) l = &d->layers().add(make_mesh_layer(type, *d));
+    l->set_visible(on);
+  };
+  overlay("Warped quad diagonals (Fig. 2.11)", "warp_diagonals");
+  overlay("Boundary edges", "boundary_edges");
   ImGui::SameLine();
-  geometry |= ImGui::Checkbox("T-joints", &rep.nonmanifold_edges);
-  if (rep.color_by == MeshColorBy::metric) legend(*d);
+  overlay("T-joints", "nonmanifold_edges");
+  if (ql.visible()) legend(ql);
 
-  const auto& q = d->quality();
+  const auto& q = d->require_quality();
   const auto& crit = q.report.criteria[std::size_t(rep.metric)];
   ImGui::Separator();
   ImGui::TextWrapped("%d shells (%d quads, %d trias), %d violate a hard limit", q.report.shells, q.report.quads, q.report.trias,
                      q.report.hard_failing_elements);
   ImGui::TextWrapped("%s: %d beyond hard limit, %d outside target, worst %.4g", fe::metric_name(rep.metric), crit.hard_failing,
                      crit.target_failing, crit.worst);
-  histogram(crit.histogram, p, rep.profile[rep.metric], gui.histogram_log);
+  histogram(crit.histogram, p, d->quality_profile()[rep.metric], gui.histogram_log);
   ImGui::Checkbox("Log scale", &gui.histogram_log);
   if (ImGui::BeginTable("parts", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY, ImVec2(0, 150))) {
     ImGui::TableSetupColumn("PID");
@@ -189,27 +190,25 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
     ImGui::Text("node %lld at (%.4g, %.4g, %.4g)", static_cast<long long>(m.node_id(n)), pos.x, pos.y, pos.z);
   }
   ImGui::End();
-  if (geometry) d->mark_dirty();
-  else if (colors) d->mark_colors_dirty();
+  if (colors) ql.touch();
 }
 
 // [SECTION] picking and selection
 
 void viewport_pick(Workbench& wb, GuiState& gui, double x, double y, double aspect) {
-  std::size_t index = 0;
-  MeshDocument* d = wb.active_kind() == WorkspaceKind::fe ? first_mesh(wb, &index) : nullptr;
+  MeshDocument* d = active_mesh(wb);
   if (!d) return;
   glm::dvec3 o, dir;
-  wb.camera.ray(x, y, aspect, o, dir);
-  if (auto p = d->pick(o, dir)) gui.pick = GuiState::Pick{index, p->shell, p->node, p->point};
+  wb.camera().ray(x, y, aspect, o, dir);
+  if (auto p = pick(*d, o, dir)) gui.pick = GuiState::Pick{wb.active().current, p->shell, p->node, p->point};
   else gui.pick.reset();
 }
 
 void viewport_select(Workbench& wb, GuiState& gui, std::span<const glm::dvec2> polygon, double aspect, bool add) {
-  MeshDocument* d = wb.active_kind() == WorkspaceKind::fe ? first_mesh(wb) : nullptr;
+  MeshDocument* d = active_mesh(wb);
   if (!d) return;
-  glm::dmat4 vp = wb.camera.proj(aspect) * wb.camera.view();
-  std::size_t n = d->select_in_polygon(polygon, vp, gui.select_elements, add, gui.select_visible_only);
+  glm::dmat4 vp = wb.camera().proj(aspect) * wb.camera().view();
+  std::size_t n = select_in_polygon(*d, polygon, vp, gui.select_elements, add, gui.select_visible_only);
   gui.status = "selected " + std::to_string(n) + (gui.select_elements ? " elements" : " nodes");
 }
 

@@ -6,7 +6,6 @@
 
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/app/panels.hpp"
-#include "tessera/io/traj/open_trajectory.hpp"
 #include "tessera/mol/analysis/rmsd.hpp"
 #include "tessera/mol/selection/selection.hpp"
 
@@ -15,9 +14,8 @@ namespace tessera::app {
 namespace {
 
 MoleculeDocument* trajectory_document(Workbench& wb) {
-  for (auto& d : wb.workspace(WorkspaceKind::mol).documents)
-    if (auto* m = dynamic_cast<MoleculeDocument*>(d.get()); m && m->has_trajectory()) return m;
-  return nullptr;
+  auto* m = wb.active_document_as<MoleculeDocument>();
+  return m && m->has_trajectory() ? m : nullptr;
 }
 
 bool input(const char* label, std::string& value) {
@@ -43,12 +41,12 @@ void draw_trajectory_analysis_panel(Workbench& wb, GuiState& gui) {
   if (ImGui::Button("RMSD over time")) {
     try {
       auto atoms = mol::Selection(gui.rmsd_selection).evaluate(doc->molecule());
-      auto path = doc->trajectory_path();
+      auto path = doc->player()->path();
       auto n = doc->molecule().atom_count();
       auto out = std::make_shared<std::vector<float>>();
       wb.jobs.submit("RMSD " + gui.rmsd_selection,
                      [atoms, path, n, out](Progress& p) {
-                       auto reader = io::open_trajectory(path, n);
+                       auto reader = open_trajectory_reader(path, n);
                        auto r = mol::rmsd_over_time(*reader, {.selection = atoms}, p);
                        out->assign(r.rmsd_angstrom.begin(), r.rmsd_angstrom.end());
                      },
@@ -86,8 +84,10 @@ void draw_trajectory_analysis_panel(Workbench& wb, GuiState& gui) {
                        for (std::uint32_t a = 0; a < res.atom_count; ++a) sum += doc->per_atom_values()[res.first_atom + a];
                        gui.rmsf_per_residue[r] = res.atom_count ? sum / float(res.atom_count) : 0.0f;
                      }
-                     for (auto& rep : doc->representations()) rep.color = mol::ColorScheme::per_atom;
-                     doc->mark_dirty();
+                     for (auto* layer : doc->atom_layers()) {
+                       layer->representation().color = mol::ColorScheme::per_atom;
+                       layer->touch();
+                     }
                    });
   }
   ImGui::EndDisabled();

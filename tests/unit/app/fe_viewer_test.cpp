@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <set>
 
+#include "tessera/app/layers/quality_layer.hpp"
 #include "tessera/app/mesh_document.hpp"
+#include "tessera/app/picking/mesh_picking.hpp"
 #include "tessera/app/panels.hpp"
 #include "tessera/fe/quality/quality_colors.hpp"
 #include "null_imgui.hpp"
@@ -34,7 +36,7 @@ TEST(FeViewer, PickFindsTheElementUnderTheRay) {
     n = glm::normalize(glm::cross(m.node_position(std::size_t(c[1])) - m.node_position(std::size_t(c[0])),
                                   m.node_position(std::size_t(c[k - 1])) - m.node_position(std::size_t(c[0]))));
     // A ray from just off the element's centroid along its normal hits the element itself.
-    auto p = d.pick(cen + n * 0.01, -n);
+    auto p = pick(d, cen + n * 0.01, -n);
     ASSERT_TRUE(p);
     // The hit is at the centroid; where another part's element lies on top of this one (real
     // decks have coincident shells), that element may be the one reported.
@@ -65,15 +67,15 @@ TEST(FeViewer, PickFindsTheElementUnderTheRay) {
 TEST(FeViewer, BoxAndLassoSelectWhatProjectsInside) {
   Workbench wb;
   auto& d = open_w1000(wb);
-  wb.camera.set_view(StandardView::front);
+  wb.camera().set_view(StandardView::front);
   wb.fit_view();
-  glm::dmat4 vp = wb.camera.proj(1.0) * wb.camera.view();
+  glm::dmat4 vp = wb.camera().proj(1.0) * wb.camera().view();
   std::vector<glm::dvec2> all = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-  EXPECT_EQ(d.select_in_polygon(all, vp, false, false), d.model().node_count());
-  EXPECT_EQ(d.select_in_polygon(all, vp, true, false), d.model().shell_count());
+  EXPECT_EQ(select_in_polygon(d, all, vp, false, false), d.model().node_count());
+  EXPECT_EQ(select_in_polygon(d, all, vp, true, false), d.model().shell_count());
   // Lasso: the left half triangle selects a strict, non-empty subset; adding keeps the old ones.
   std::vector<glm::dvec2> tri = {{-1, -1}, {0, -1}, {-1, 1}};
-  auto n = d.select_in_polygon(tri, vp, false, false);
+  auto n = select_in_polygon(d, tri, vp, false, false);
   EXPECT_GT(n, 0u);
   EXPECT_LT(n, d.model().node_count());
   for (auto v : d.selection().nodes) {
@@ -87,12 +89,13 @@ TEST(FeViewer, BoxAndLassoSelectWhatProjectsInside) {
 TEST(FeViewer, MetricColoursFollowTheQualityArrays) {
   Workbench wb;
   auto& d = open_w1000(wb);
-  d.representation().color_by = MeshColorBy::metric;
-  d.representation().metric = fe::Metric::warping;
-  d.representation().highlight_failing = false;
+  d.quality_colors().set_visible(true);
+  d.quality_colors().params().metric = fe::Metric::warping;
+  d.quality_colors().params().highlight_failing = false;
+  d.quality_colors().touch();
   auto colors = d.element_colors();
-  const auto& w = d.quality().quality.field[fe::Metric::warping];
-  auto expect = fe::quality_colors(w, d.color_params());
+  const auto& w = d.require_quality().quality.field[fe::Metric::warping];
+  auto expect = fe::quality_colors(w, d.quality_colors().color_params());
   ASSERT_EQ(colors.size(), expect.size());
   EXPECT_EQ(colors, expect);
   // The worst-warped element (38 deg) and a flat one get different colours.
@@ -105,7 +108,7 @@ TEST(FeViewer, QualityPanelRunsOnNullBackend) {
   Workbench wb;
   GuiState gui;
   auto& d = open_w1000(wb);
-  d.representation().color_by = MeshColorBy::metric;
+  d.quality_colors().set_visible(true);
   gui.pick = GuiState::Pick{0, 10, d.model().shell_corners(10)[0], {}};
   for (int i = 0; i < 2; ++i) imgui.frame([&] { draw_panels(wb, gui); });
   const ImDrawData* dd = ImGui::GetDrawData();
@@ -115,8 +118,8 @@ TEST(FeViewer, QualityPanelRunsOnNullBackend) {
   std::set<ImU32> drawn;
   for (int l = 0; l < dd->CmdListsCount; ++l)
     for (const ImDrawVert& v : dd->CmdLists[l]->VtxBuffer) drawn.insert(v.col);
-  const auto& h = d.quality().report.criteria[std::size_t(fe::Metric::warping)].histogram;
-  const auto p = d.color_params();
+  const auto& h = d.require_quality().report.criteria[std::size_t(fe::Metric::warping)].histogram;
+  const auto p = d.quality_colors().color_params();
   int bars = 0;
   for (std::size_t i = 0; i < h.counts.size(); ++i) {
     if (h.counts[i] == 0) continue;

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "tessera/app/mesh_edits.hpp"
+#include "tessera/app/picking/mesh_picking.hpp"
 #include "tessera/app/workbench.hpp"
 #include "tessera/io/atomic_file.hpp"
 #include "tessera/io/fe/fe_io.hpp"
@@ -33,7 +34,7 @@ TEST(MeshEdits, MoveUndoRedoAndSaveOnARealDeck) {
   auto& d = dynamic_cast<MeshDocument&>(wb.open(path));
   EXPECT_FALSE(d.modified());
   // Select the corners of the worst-warped element and lift them.
-  const auto& w = d.quality().quality.field[fe::Metric::warping];
+  const auto& w = d.require_quality().quality.field[fe::Metric::warping];
   const auto worst = std::size_t(std::max_element(w.begin(), w.end()) - w.begin());
   const double worst_before = w[worst];
   std::vector<std::int32_t> nodes;
@@ -44,7 +45,7 @@ TEST(MeshEdits, MoveUndoRedoAndSaveOnARealDeck) {
   EXPECT_EQ(wb.undo.undo_name(), "Lift");
   EXPECT_TRUE(d.modified());
   EXPECT_EQ(d.model().node_position(std::size_t(c[0])), p0 + glm::dvec3(0, 0, 5));
-  EXPECT_NE(d.quality().quality.field[fe::Metric::warping][worst], worst_before);  // re-measured after the edit
+  EXPECT_NE(d.require_quality().quality.field[fe::Metric::warping][worst], worst_before);  // re-measured after the edit
 
   d.save(path);
   EXPECT_FALSE(d.modified());
@@ -55,7 +56,7 @@ TEST(MeshEdits, MoveUndoRedoAndSaveOnARealDeck) {
   wb.undo.undo();
   EXPECT_EQ(d.model().node_position(std::size_t(c[0])), p0);
   EXPECT_TRUE(d.modified());
-  EXPECT_EQ(d.quality().quality.field[fe::Metric::warping][worst], worst_before);
+  EXPECT_EQ(d.require_quality().quality.field[fe::Metric::warping][worst], worst_before);
   d.save(path);
   EXPECT_TRUE(io::read_file(path) == original) << "an undone move writes the original card again";
 
@@ -70,11 +71,11 @@ TEST(MeshEdits, MoveUndoRedoAndSaveOnARealDeck) {
 TEST(MeshEdits, TranslateSelectionMovesNodesAndElementCornersOnce) {
   Workbench wb;
   auto& d = dynamic_cast<MeshDocument&>(wb.open(copy_of_w1000("w1000_translate.dat")));
-  wb.camera.set_view(StandardView::front);
+  wb.camera().set_view(StandardView::front);
   wb.fit_view();
-  const glm::dmat4 vp = wb.camera.proj(1.0) * wb.camera.view();
+  const glm::dmat4 vp = wb.camera().proj(1.0) * wb.camera().view();
   const std::vector<glm::dvec2> tri = {{-1, -1}, {0, -1}, {-1, 1}};
-  ASSERT_GT(d.select_in_polygon(tri, vp, true, false), 0u);
+  ASSERT_GT(select_in_polygon(d, tri, vp, true, false), 0u);
   const auto span = d.model().node_positions();
   const std::vector<glm::dvec3> before(span.begin(), span.end());
   const glm::dvec3 off(1.5, -2.0, 0.25);
@@ -110,14 +111,13 @@ TEST(MeshEdits, VisibleOnlySelectionSkipsTheHiddenPlate) {
   MeshDocument d(std::make_shared<fe::FeModel>(io::parse_fe_model(deck, io::FeFormat::nastran, "plates.bdf")));
   const glm::dmat4 vp = glm::ortho(-2.0, 2.0, -2.0, 2.0, 0.1, 10.0) * glm::lookAt(glm::dvec3(1, 0.5, 5), glm::dvec3(1, 0.5, 0), glm::dvec3(0, 1, 0));
   const std::vector<glm::dvec2> all = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-  EXPECT_EQ(d.select_in_polygon(all, vp, false, false, false), 12u);
-  EXPECT_EQ(d.select_in_polygon(all, vp, false, false, true), 6u);
+  EXPECT_EQ(select_in_polygon(d, all, vp, false, false, false), 12u);
+  EXPECT_EQ(select_in_polygon(d, all, vp, false, false, true), 6u);
   for (auto v : d.selection().nodes) EXPECT_LT(d.model().node_id(std::size_t(v)), 10);
-  EXPECT_EQ(d.select_in_polygon(all, vp, true, false, true), 2u);
+  EXPECT_EQ(select_in_polygon(d, all, vp, true, false, true), 2u);
   for (auto s : d.selection().shells) EXPECT_LT(d.model().shell_id(std::size_t(s)), 10);
   // Hiding the front part reveals the back plate.
-  d.representation().hidden_parts = {1};
-  d.mark_dirty();
-  EXPECT_EQ(d.select_in_polygon(all, vp, true, false, true), 2u);
+  d.set_parts({.hidden = {1}});
+  EXPECT_EQ(select_in_polygon(d, all, vp, true, false, true), 2u);
   for (auto s : d.selection().shells) EXPECT_GT(d.model().shell_id(std::size_t(s)), 10);
 }

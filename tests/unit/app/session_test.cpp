@@ -27,12 +27,12 @@ TEST(Session, RoundTripKeepsSettingsCameraAndUnknownKeys) {
   Workbench wb;
   wb.load_session(dir / "in.json");
   EXPECT_EQ(wb.active_kind(), WorkspaceKind::mol);
-  EXPECT_EQ(wb.camera.projection, Projection::orthographic);
-  EXPECT_DOUBLE_EQ(wb.camera.distance, 55.5);
+  EXPECT_EQ(wb.camera().projection, Projection::orthographic);
+  EXPECT_DOUBLE_EQ(wb.camera().distance, 55.5);
   auto& doc = dynamic_cast<MoleculeDocument&>(*wb.workspace(WorkspaceKind::mol).documents.at(0));
-  ASSERT_EQ(doc.representations().size(), 1u);
-  EXPECT_EQ(doc.representations()[0].style, AtomStyle::sas);
-  EXPECT_FLOAT_EQ(doc.representations()[0].probe_radius, 1.2f);
+  ASSERT_EQ(doc.atom_layers().size(), 1u);
+  EXPECT_EQ(doc.atom_layers()[0]->representation().style, AtomStyle::sas);
+  EXPECT_FLOAT_EQ(doc.atom_layers()[0]->representation().probe_radius, 1.2f);
   fs::create_directories(dir / "sub");
   wb.save_session(dir / "sub" / "out.json");
   json out = io::read_session_file(dir / "sub" / "out.json");
@@ -42,7 +42,7 @@ TEST(Session, RoundTripKeepsSettingsCameraAndUnknownKeys) {
   EXPECT_EQ(out["mol"]["documents"][0]["representations"][0]["color"], "chain");
   Workbench again;
   again.load_session(dir / "sub" / "out.json");
-  EXPECT_DOUBLE_EQ(again.camera.target.y, 2.0);
+  EXPECT_DOUBLE_EQ(again.camera().target.y, 2.0);
   EXPECT_EQ(again.workspace(WorkspaceKind::mol).documents.size(), 1u);
 }
 

@@ -17,8 +17,8 @@ TEST(TrajectoryDocument, ShowsTheRequestedFrameAndRoundTripsThroughTheSession) {
   Workbench wb;
   auto& doc = dynamic_cast<MoleculeDocument&>(wb.open(test::shared_data("mol/traj/md.gro")));
   doc.attach_trajectory(test::shared_data("mol/traj/md.xtc"));
-  EXPECT_EQ(doc.frame_count(), 51u);
-  doc.set_frame(37);
+  EXPECT_EQ(doc.player()->frame_count(), 51u);
+  doc.player()->set_frame(37);
   auto reader = io::open_trajectory(test::shared_data("mol/traj/md.xtc"));
   mol::Frame f;
   reader->read_frame(37, f);
@@ -34,7 +34,7 @@ TEST(TrajectoryDocument, ShowsTheRequestedFrameAndRoundTripsThroughTheSession) {
   Workbench again;
   again.load_session(path);
   auto& d2 = dynamic_cast<MoleculeDocument&>(*again.workspace(WorkspaceKind::mol).documents.at(0));
-  EXPECT_EQ(d2.frame(), 37u);
+  EXPECT_EQ(d2.player()->frame(), 37u);
   EXPECT_EQ(d2.positions()[5], f.positions[5]);
 }
 
@@ -44,13 +44,13 @@ TEST(TrajectoryDocument, TimelineAdvancesWhilePlayingAndLoops) {
   GuiState gui;
   auto& doc = dynamic_cast<MoleculeDocument&>(wb.open(test::shared_data("mol/traj/md.gro")));
   doc.attach_trajectory(test::shared_data("mol/traj/md.xtc"));
-  gui.playing = true;
-  gui.play_fps = 10;
+  doc.player()->clock().playing = true;
+  doc.player()->clock().fps = 10;
   imgui.frame([&] { draw_timeline_panel(wb, gui, 0.35); });  // 3.5 frames at 10 fps
-  EXPECT_EQ(doc.frame(), 3u);
-  doc.set_frame(50);
+  EXPECT_EQ(doc.player()->frame(), 3u);
+  doc.player()->set_frame(50);
   imgui.frame([&] { draw_timeline_panel(wb, gui, 0.1); });
-  EXPECT_EQ(doc.frame(), 0u);  // looped
+  EXPECT_EQ(doc.player()->frame(), 0u);  // looped
 }
 
 TEST(TrajectoryDocument, MismatchedAtomCountIsRefused) {

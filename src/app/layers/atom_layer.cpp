@@ -1,0 +1,126 @@
+#include "tessera/app/layers/atom_layer.hpp"
+
+#include <algorithm>
+
+#include "session_values.hpp"
+#include "tessera/app/molecule_document.hpp"
+#include "tessera/core/status.hpp"
+#include "tessera/mol/selection/selection.hpp"
+
+namespace tessera::app {
+
+using nlohmann::json;
+
+const char* to_string(AtomStyle s) {
+  switch (s) {
+    case AtomStyle::sas: return "sas";
+    case AtomStyle::stick: return "stick";
+    case AtomStyle::ball_and_stick: return "ball_and_stick";
+    case AtomStyle::lines: return "lines";
+    default: return "spacefill";
+  }
+}
+
+AtomLayer::AtomLayer(MoleculeDocument& doc, AtomStyle style) : Layer(to_string(style)), doc_(doc) { rep_.style = style; }
+
+std::string AtomLayer::label() const { return std::string(to_string(rep_.style)) + ": " + rep_.selection; }
+
+json AtomLayer::settings() const {
+  return {{"type", to_string(rep_.style)},
+          {"selection", rep_.selection},
+          {"color", mol::to_string(rep_.color)},
+          {"uniform_color", rgba_json(rep_.uniform_color)},
+          {"radius_scale", rep_.radius_scale},
+          {"probe_radius", rep_.probe_radius},
+          {"bond_radius", rep_.bond_radius},
+          {"ball_scale", rep_.ball_scale},
+          {"visible", visible()}};
+}
+
+void AtomLayer::apply_settings(const json& j) {
+  if (!j.is_object()) throw Error(StatusCode::invalid_input, "session: every representation must be an object");
+  AtomRepresentation r = rep_;
+  const std::string type = j.value("type", to_string(r.style));
+  auto style = std::find_if(std::begin(all_atom_styles), std::end(all_atom_styles), [&](AtomStyle s) { return type == to_string(s); });
+  if (style == std::end(all_atom_styles))
+    throw Error(StatusCode::invalid_input, "session: unknown atom representation \"" + type + "\" (expected spacefill, sas, stick, ball_and_stick or lines)");
+  r.style = *style;
+  r.selection = j.value("selection", r.selection);
+  const std::string c = j.value("color", std::string(mol::to_string(r.color)));
+  auto scheme = mol::parse_color_scheme(c);
+  if (!scheme) throw Error(StatusCode::invalid_input, "session: unknown colour scheme \"" + c + "\"");
+  r.color = *scheme;
+  if (j.contains("uniform_color")) r.uniform_color = json_rgba(j["uniform_color"], r.uniform_color);
+  r.radius_scale = j.value("radius_scale", r.radius_scale);
+  r.probe_radius = j.value("probe_radius", r.probe_radius);
+  r.bond_radius = j.value("bond_radius", r.bond_radius);
+  r.ball_scale = j.value("ball_scale", r.ball_scale);
+  if (r.selection != "all" && !r.selection.empty()) mol::Selection check(r.selection);  // report bad selections at load
+  rep_ = std::move(r);
+  set_visible(j.value("visible", visible()));
+  touch();
+}
+
+const std::vector<std::uint32_t>& AtomLayer::atoms() const { return doc_.require_selection(rep_.selection); }
+
+std::uint64_t AtomLayer::source_revision() const { return combine_revisions(doc_.revision(), doc_.layers().revision()); }
+
+void AtomLayer::build(LayerBatches& out) {
+  const auto& m = doc_.molecule();
+  const glm::dvec3 origin = doc_.origin();
+  const auto pos = doc_.positions();
+  auto rel = [&](std::uint32_t i) { return glm::vec3(glm::dvec3(pos[i]) - origin); };
+  const auto& atoms = this->atoms();
+  const AtomRepresentation& rep = rep_;
+  // Scalar schemes span the range of the atoms this layer shows (RMSF of the protein is not
+  // drowned by the waters' large values).
+  float lo = 0, hi = 0;
+  const std::vector<float>* scalar = rep.color == mol::ColorScheme::per_atom ? &doc_.per_atom_values()
+                                   : rep.color == mol::ColorScheme::b_factor ? &m.b_factor : nullptr;
+  if (scalar && scalar->size() == m.atom_count() && !atoms.empty()) {
+    lo = hi = (*scalar)[atoms[0]];
+    for (auto i : atoms) { lo = std::min(lo, (*scalar)[i]); hi = std::max(hi, (*scalar)[i]); }
+    if (hi <= lo) hi = lo + 1.0f;
+  }
+  auto colors = mol::color_atoms(m, {.scheme = rep.color, .uniform = rep.uniform_color, .per_atom = doc_.per_atom_values(),
+                                     .range_min = lo, .range_max = hi});
+  std::vector<std::uint8_t> in(m.atom_count(), 0);
+  for (auto i : atoms) in[i] = 1;
+  if (rep.style != AtomStyle::lines) {
+    SphereData& s = out.spheres.emplace_back();
+    s.origin = origin;
+    s.center_radius.resize(atoms.size());
+    s.colors.resize(atoms.size());
+    for (std::size_t k = 0; k < atoms.size(); ++k) {
+      const auto i = atoms[k];
+      float r = m.radius[i] * rep.radius_scale;
+      if (rep.style == AtomStyle::sas) r = m.radius[i] + rep.probe_radius;
+      if (rep.style == AtomStyle::stick) r = rep.bond_radius;
+      if (rep.style == AtomStyle::ball_and_stick) r = m.radius[i] * rep.ball_scale * rep.radius_scale;
+      s.center_radius[k] = glm::vec4(rel(i), r);
+      s.colors[k] = colors[i];
+    }
+  }
+  if (rep.style == AtomStyle::lines) {
+    LineData& l = out.lines.emplace_back();  // each bond in two halves, one per atom colour
+    l.origin = origin;
+    for (const auto& bond : m.bonds) {
+      if (!in[bond.a] || !in[bond.b]) continue;
+      const glm::vec3 pa = rel(bond.a), pb = rel(bond.b), mid = 0.5f * (pa + pb);
+      l.add(pa, mid, colors[bond.a], 1.5f);
+      l.add(mid, pb, colors[bond.b], 1.5f);
+    }
+  } else if (rep.style == AtomStyle::stick || rep.style == AtomStyle::ball_and_stick) {
+    CylinderData& c = out.cylinders.emplace_back();
+    c.origin = origin;
+    const float radius = rep.style == AtomStyle::stick ? rep.bond_radius : rep.bond_radius * 0.75f;
+    for (const auto& bond : m.bonds) {
+      if (!in[bond.a] || !in[bond.b]) continue;
+      c.start_radius.emplace_back(rel(bond.a), radius);
+      c.end.push_back(rel(bond.b));
+      c.colors.insert(c.colors.end(), {colors[bond.a], colors[bond.b]});
+    }
+  }
+}
+
+}  // namespace tessera::app

@@ -1,0 +1,80 @@
+#include "tessera/app/layers/registry.hpp"
+
+#include <functional>
+
+#include "tessera/app/layers/atom_layer.hpp"
+#include "tessera/app/layers/quality_layer.hpp"
+#include "tessera/app/layers/surface_layer.hpp"
+#include "tessera/app/layers/topology_edges_layer.hpp"
+#include "tessera/app/layers/warp_diagonals_layer.hpp"
+#include "tessera/core/status.hpp"
+
+namespace tessera::app {
+
+namespace {
+
+template <class Doc>
+struct Entry {
+  LayerTypeInfo info;
+  std::function<std::unique_ptr<Layer>(Doc&)> make;
+};
+
+// One row per layer type.
+const std::vector<Entry<MeshDocument>>& mesh_entries() {
+  static const std::vector<Entry<MeshDocument>> e = {
+      {{"surface", "surface and element edges"}, [](MeshDocument& d) { return std::make_unique<SurfaceLayer>(d); }},
+      {{"quality", "quality colours"}, [](MeshDocument& d) { return std::make_unique<QualityLayer>(d); }},
+      {{"boundary_edges", "boundary edges"}, [](MeshDocument& d) { return std::make_unique<TopologyEdgesLayer>(d, TopologyEdges::boundary); }},
+      {{"nonmanifold_edges", "T-joint edges"}, [](MeshDocument& d) { return std::make_unique<TopologyEdgesLayer>(d, TopologyEdges::nonmanifold); }},
+      {{"warp_diagonals", "warped quad diagonals (Fig. 2.11)"}, [](MeshDocument& d) { return std::make_unique<WarpDiagonalsLayer>(d); }},
+  };
+  return e;
+}
+
+const std::vector<Entry<MoleculeDocument>>& molecule_entries() {
+  static const std::vector<Entry<MoleculeDocument>> e = [] {
+    std::vector<Entry<MoleculeDocument>> v;
+    for (AtomStyle s : all_atom_styles)
+      v.push_back({{to_string(s), to_string(s)}, [s](MoleculeDocument& d) { return std::make_unique<AtomLayer>(d, s); }});
+    return v;
+  }();
+  return e;
+}
+
+template <class Doc>
+std::unique_ptr<Layer> make(const std::vector<Entry<Doc>>& entries, const std::string& type, Doc& doc, const char* what) {
+  for (const auto& e : entries)
+    if (type == e.info.type) return e.make(doc);
+  std::string known;
+  for (const auto& e : entries) known += std::string(known.empty() ? "" : ", ") + e.info.type;
+  throw Error(StatusCode::invalid_input, std::string("session: unknown ") + what + " \"" + type + "\" (expected " + known + ")");
+}
+
+template <class Doc>
+std::vector<LayerTypeInfo> infos(const std::vector<Entry<Doc>>& entries) {
+  std::vector<LayerTypeInfo> v;
+  for (const auto& e : entries) v.push_back(e.info);
+  return v;
+}
+
+}  // namespace
+
+const std::vector<LayerTypeInfo>& mesh_layer_types() {
+  static const auto v = infos(mesh_entries());
+  return v;
+}
+
+const std::vector<LayerTypeInfo>& molecule_layer_types() {
+  static const auto v = infos(molecule_entries());
+  return v;
+}
+
+std::unique_ptr<Layer> make_mesh_layer(const std::string& type, MeshDocument& doc) {
+  return make(mesh_entries(), type, doc, "mesh layer");
+}
+
+std::unique_ptr<Layer> make_molecule_layer(const std::string& type, MoleculeDocument& doc) {
+  return make(molecule_entries(), type, doc, "atom representation");
+}
+
+}  // namespace tessera::app
