@@ -157,7 +157,10 @@ json MeshDocument::settings() const {
     order.push_back({{"type", l.type()}, {"visible", l.visible()}});
     metric |= l.type() == "quality" && l.visible();
   }
-  if (metric) s["color_by"] = "metric";
+  if (metric) {  // what older sessions say; the surface's own choice comes back when metric colours go
+    s["surface_color_by"] = s["color_by"];
+    s["color_by"] = "metric";
+  }
   for (const char* key : kOverlayKeys) {
     const Layer* l = layers_.find(key);
     s[key] = l && l->visible();
@@ -183,7 +186,9 @@ void MeshDocument::apply_settings(const json& s) {
     layers_.clear();
     for (auto& [type, vis] : wanted) layers_.add(make_mesh_layer(type, *this)).set_visible(vis);
   }
-  for (std::size_t i = 0; i < layers_.size(); ++i) layers_[i].apply_settings(s);
+  json own = s;
+  if (s.contains("surface_color_by")) own["color_by"] = s["surface_color_by"];
+  for (std::size_t i = 0; i < layers_.size(); ++i) layers_[i].apply_settings(own);
   if (s.value("color_by", "") == "metric") quality_colors().set_visible(true);
   else if (auto* q = layers_.find_as<QualityLayer>(); q && s.contains("color_by")) q->set_visible(false);
   for (const char* key : kOverlayKeys) {
