@@ -8,6 +8,7 @@
 #include "tessera/app/layers/surface_layer.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/io/fe/quality_json.hpp"
+#include "tessera/io/params_json.hpp"
 
 namespace tessera::app {
 
@@ -166,8 +167,7 @@ json MeshDocument::settings() const {
     s[key] = l && l->visible();
   }
   s["layers"] = order;
-  s["hidden_parts"] = parts_.hidden;
-  s["isolated_parts"] = parts_.isolated;
+  io::write_fields(part_filter_fields, parts_, s);
   s["quality_profile"] = fe::to_json(profile_);
   return s;
 }
@@ -198,8 +198,7 @@ void MeshDocument::apply_settings(const json& s) {
     if (l) l->set_visible(s[key].get<bool>());
   }
   PartFilter parts = parts_;
-  if (s.contains("hidden_parts")) parts.hidden = s["hidden_parts"].get<std::vector<std::int64_t>>();
-  if (s.contains("isolated_parts")) parts.isolated = s["isolated_parts"].get<std::vector<std::int64_t>>();
+  io::read_fields(part_filter_fields, s, parts, "session: mesh");
   set_parts(std::move(parts));
   if (s.contains("quality_profile")) set_quality_profile(fe::quality_profile_from_json(s["quality_profile"], "session quality_profile"));
 }

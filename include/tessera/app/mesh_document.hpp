@@ -7,6 +7,7 @@
 #include "tessera/app/cached.hpp"
 #include "tessera/app/document.hpp"
 #include "tessera/app/layer.hpp"
+#include "tessera/core/params.hpp"
 #include "tessera/core/triangle_bvh.hpp"
 #include "tessera/fe/mesh/geometry.hpp"
 #include "tessera/fe/model/model.hpp"
@@ -25,6 +26,12 @@ struct PartFilter {
   std::vector<std::int64_t> hidden;    // part ids (PIDs) not drawn
   std::vector<std::int64_t> isolated;  // when non-empty, only these part ids are drawn
 };
+
+inline const FieldTable<PartFilter> part_filter_fields{
+    "part_filter", "Parts a mesh document shows (keys of its session entry)", {
+    field<&PartFilter::hidden>("hidden_parts", "", "part ids (PIDs) not drawn"),
+    field<&PartFilter::isolated>("isolated_parts", "", "when not empty, only these part ids are drawn"),
+}};
 
 class MeshDocument final : public Document {
  public:

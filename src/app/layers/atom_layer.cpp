@@ -2,62 +2,33 @@
 
 #include <algorithm>
 
-#include "session_values.hpp"
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/io/params_json.hpp"
 #include "tessera/mol/selection/selection.hpp"
 
 namespace tessera::app {
 
 using nlohmann::json;
 
-const char* to_string(AtomStyle s) {
-  switch (s) {
-    case AtomStyle::sas: return "sas";
-    case AtomStyle::stick: return "stick";
-    case AtomStyle::ball_and_stick: return "ball_and_stick";
-    case AtomStyle::lines: return "lines";
-    default: return "spacefill";
-  }
-}
-
 AtomLayer::AtomLayer(MoleculeDocument& doc, AtomStyle style) : Layer(to_string(style)), doc_(doc) { rep_.style = style; }
 
 std::string AtomLayer::label() const { return std::string(to_string(rep_.style)) + ": " + rep_.selection; }
 
 json AtomLayer::settings() const {
-  return {{"type", to_string(rep_.style)},
-          {"selection", rep_.selection},
-          {"color", mol::to_string(rep_.color)},
-          {"uniform_color", rgba_json(rep_.uniform_color)},
-          {"radius_scale", rep_.radius_scale},
-          {"probe_radius", rep_.probe_radius},
-          {"bond_radius", rep_.bond_radius},
-          {"ball_scale", rep_.ball_scale},
-          {"visible", visible()}};
+  AtomRepresentation r = rep_;
+  r.visible = visible();
+  return io::write_fields(atom_representation_fields, r);
 }
 
 void AtomLayer::apply_settings(const json& j) {
   if (!j.is_object()) throw Error(StatusCode::invalid_input, "session: every representation must be an object");
   AtomRepresentation r = rep_;
-  const std::string type = j.value("type", to_string(r.style));
-  auto style = std::find_if(std::begin(all_atom_styles), std::end(all_atom_styles), [&](AtomStyle s) { return type == to_string(s); });
-  if (style == std::end(all_atom_styles))
-    throw Error(StatusCode::invalid_input, "session: unknown atom representation \"" + type + "\" (expected spacefill, sas, stick, ball_and_stick or lines)");
-  r.style = *style;
-  r.selection = j.value("selection", r.selection);
-  const std::string c = j.value("color", std::string(mol::to_string(r.color)));
-  auto scheme = mol::parse_color_scheme(c);
-  if (!scheme) throw Error(StatusCode::invalid_input, "session: unknown colour scheme \"" + c + "\"");
-  r.color = *scheme;
-  if (j.contains("uniform_color")) r.uniform_color = json_rgba(j["uniform_color"], r.uniform_color);
-  r.radius_scale = j.value("radius_scale", r.radius_scale);
-  r.probe_radius = j.value("probe_radius", r.probe_radius);
-  r.bond_radius = j.value("bond_radius", r.bond_radius);
-  r.ball_scale = j.value("ball_scale", r.ball_scale);
+  r.visible = visible();
+  io::read_fields(atom_representation_fields, j, r, "session: representation");
   if (r.selection != "all" && !r.selection.empty()) mol::Selection check(r.selection);  // report bad selections at load
   rep_ = std::move(r);
-  set_visible(j.value("visible", visible()));
+  set_visible(rep_.visible);
   touch();
 }
 

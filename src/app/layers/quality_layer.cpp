@@ -2,6 +2,7 @@
 
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/io/params_json.hpp"
 
 namespace tessera::app {
 
@@ -9,25 +10,17 @@ using nlohmann::json;
 
 std::string QualityLayer::label() const { return std::string("quality colours: ") + fe::metric_name(params_.metric); }
 
-json QualityLayer::settings() const {
-  return {{"metric", fe::metric_name(params_.metric)},
-          {"range", params_.range_lo && params_.range_hi ? json{*params_.range_lo, *params_.range_hi} : json(nullptr)},
-          {"highlight_failing", params_.highlight_failing}};
-}
+json QualityLayer::settings() const { return io::write_fields(quality_layer_fields, params_); }
 
 void QualityLayer::apply_settings(const json& s) {
   if (!s.is_object()) return;
-  if (s.contains("metric")) {
-    const auto name = s["metric"].get<std::string>();
-    auto m = fe::metric_from_name(name);
-    if (!m) throw Error(StatusCode::invalid_input, "session: unknown quality metric \"" + name + "\"");
-    params_.metric = *m;
+  QualitySettings p = params_;
+  io::read_fields(quality_layer_fields, s, p, "session: mesh");
+  if (auto r = s.find("range"); r != s.end() && r->is_array() && r->size() == 2) {  // sessions before range_lo/range_hi
+    p.range_lo = (*r)[0].get<double>();
+    p.range_hi = (*r)[1].get<double>();
   }
-  if (s.contains("range") && s["range"].is_array() && s["range"].size() == 2) {
-    params_.range_lo = s["range"][0].get<double>();
-    params_.range_hi = s["range"][1].get<double>();
-  }
-  params_.highlight_failing = s.value("highlight_failing", params_.highlight_failing);
+  params_ = p;
   touch();
 }
 

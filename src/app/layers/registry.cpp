@@ -34,8 +34,10 @@ const std::vector<Entry<MeshDocument>>& mesh_entries() {
 const std::vector<Entry<MoleculeDocument>>& molecule_entries() {
   static const std::vector<Entry<MoleculeDocument>> e = [] {
     std::vector<Entry<MoleculeDocument>> v;
-    for (AtomStyle s : all_atom_styles)
+    for (int i = 0; i < atom_style_count; ++i) {
+      const AtomStyle s = AtomStyle(i);
       v.push_back({{to_string(s), to_string(s)}, [s](MoleculeDocument& d) { return std::make_unique<AtomLayer>(d, s); }});
+    }
     return v;
   }();
   return e;

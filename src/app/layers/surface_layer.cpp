@@ -1,40 +1,23 @@
 #include "tessera/app/layers/surface_layer.hpp"
 
-#include "session_values.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/core/palette.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/io/params_json.hpp"
 
 namespace tessera::app {
 
 using nlohmann::json;
 
-const char* to_string(MeshColorBy c) { return c == MeshColorBy::part ? "part" : "uniform"; }
-
-json SurfaceLayer::settings() const {
-  return {{"shading", rep_.smooth ? "smooth" : "flat"},
-          {"edges", rep_.show_edges},
-          {"color_by", to_string(rep_.color_by)},
-          {"color", rgba_json(rep_.color)},
-          {"edge_color", rgba_json(rep_.edge_color)},
-          {"edge_width_px", rep_.edge_width_px}};
-}
+json SurfaceLayer::settings() const { return io::write_fields(mesh_representation_fields, rep_); }
 
 void SurfaceLayer::apply_settings(const json& s) {
   if (!s.is_object()) return;
-  const std::string shading = s.value("shading", rep_.smooth ? "smooth" : "flat");
-  if (shading != "flat" && shading != "smooth")
-    throw Error(StatusCode::invalid_input, "session: mesh \"shading\" must be \"flat\" or \"smooth\", got \"" + shading + "\"");
-  rep_.smooth = shading == "smooth";
-  rep_.show_edges = s.value("edges", rep_.show_edges);
-  const std::string by = s.value("color_by", std::string(to_string(rep_.color_by)));
-  if (by == "part") rep_.color_by = MeshColorBy::part;
-  else if (by == "uniform") rep_.color_by = MeshColorBy::uniform;
-  else if (by != "metric")  // "metric" shows the quality layer; the document sees to that
-    throw Error(StatusCode::invalid_input, "session: mesh \"color_by\" must be part, uniform or metric, got \"" + by + "\"");
-  if (s.contains("color")) rep_.color = json_rgba(s["color"], rep_.color);
-  if (s.contains("edge_color")) rep_.edge_color = json_rgba(s["edge_color"], rep_.edge_color);
-  rep_.edge_width_px = s.value("edge_width_px", rep_.edge_width_px);
+  json own = s;
+  if (own.value("color_by", "") == "metric") own.erase("color_by");  // shows the quality layer; the document sees to that
+  MeshRepresentation rep = rep_;
+  io::read_fields(mesh_representation_fields, own, rep, "session: mesh");
+  rep_ = rep;
   touch();
 }
 

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "tessera/app/layer.hpp"
+#include "tessera/core/params.hpp"
 #include "tessera/fe/quality/quality_colors.hpp"
 
 namespace tessera::app {
@@ -16,6 +17,14 @@ struct QualitySettings {
   std::optional<double> range_lo, range_hi;    // colour range; default per metric
   bool highlight_failing = true;               // elements beyond a hard limit of `metric` in red
 };
+
+inline const FieldTable<QualitySettings> quality_layer_fields{
+    "quality_layer", "Quality colours of a mesh document (keys of its session entry)", {
+    choice_field<&QualitySettings::metric>("metric", choices<fe::Metric, fe::metric_count, fe::metric_name>(), "quality metric coloured"),
+    field<&QualitySettings::range_lo>("range_lo", "", "colour ramp start (none: the metric's default)"),
+    field<&QualitySettings::range_hi>("range_hi", "", "colour ramp end (none: the metric's default)"),
+    field<&QualitySettings::highlight_failing>("highlight_failing", "", "elements beyond a hard limit of the metric in red"),
+}};
 
 class QualityLayer final : public Layer {
  public:
