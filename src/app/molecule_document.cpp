@@ -168,10 +168,9 @@ void MoleculeDocument::apply_settings(const json& s) {
 
 std::string MoleculeDocument::summary() const {
   const auto& m = *molecule_;
-  auto count = [](std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); };
   std::ostringstream o;
-  o << count(m.atom_count(), "atom", "atoms") << ", " << count(m.residue_count(), "residue", "residues") << ", "
-    << count(m.chain_count(), "chain", "chains") << ", " << count(m.bonds.size(), "bond", "bonds");
+  o << m.atom_count() << " atoms, " << m.residue_count() << " residues, " << m.chain_count() << " chains, "
+    << m.bonds.size() << " bonds";
   return o.str();
 }
 

@@ -68,9 +68,9 @@ TEST(FeViewer, PickFindsTheElementUnderTheRay) {
 TEST(FeViewer, BoxAndLassoSelectWhatProjectsInside) {
   Workbench wb;
   auto& d = open_w1000(wb);
-  wb.camera.set_view(StandardView::front);
+  wb.camera().set_view(StandardView::front);
   wb.fit_view();
-  glm::dmat4 vp = wb.camera.proj(1.0) * wb.camera.view();
+  glm::dmat4 vp = wb.camera().proj(1.0) * wb.camera().view();
   std::vector<glm::dvec2> all = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   EXPECT_EQ(select_in_polygon(d, all, vp, false, false), d.model().node_count());
   EXPECT_EQ(select_in_polygon(d, all, vp, true, false), d.model().shell_count());
