@@ -366,7 +366,8 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
   if (!ImGui::Begin(!b.save_mode ? "Open" : b.save_document ? "Save deck as" : "Save session", &b.open)) { ImGui::End(); return; }
   ImGui::TextWrapped("%s", b.dir.string().c_str());
   if (ImGui::Button("..")) b.dir = b.dir.parent_path();
-  ImGui::BeginChild("files", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 1.5f), true);
+  const bool offer = !b.save_mode && is_trajectory_file(b.filename);  // room for the attach offer below the list
+  ImGui::BeginChild("files", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * (offer ? 3.0f : 1.5f)), true);
   std::error_code ec;
   std::vector<fs::directory_entry> entries;
   for (const auto& e : fs::directory_iterator(b.dir, fs::directory_options::skip_permission_denied, ec)) entries.push_back(e);
@@ -387,7 +388,7 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
     }
   }
   ImGui::EndChild();
-  if (!b.save_mode && is_trajectory_file(b.filename)) trajectory_offer(wb, gui, b.dir / b.filename);
+  if (offer) trajectory_offer(wb, gui, b.dir / b.filename);
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s", b.filename.c_str());
   if (ImGui::InputText("##name", buf, sizeof buf)) b.filename = buf;
