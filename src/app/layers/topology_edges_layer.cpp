@@ -4,8 +4,6 @@
 
 namespace tessera::app {
 
-std::uint64_t TopologyEdgesLayer::source_revision() const { return doc_.revision(); }
-
 void TopologyEdgesLayer::build(LayerBatches& out) {
   const auto& topo = doc_.require_topology();
   const auto& g = doc_.require_geometry();

@@ -4,8 +4,6 @@
 
 namespace tessera::app {
 
-std::uint64_t WarpDiagonalsLayer::source_revision() const { return doc_.revision(); }
-
 void WarpDiagonalsLayer::build(LayerBatches& out) {
   const auto& shown = doc_.require_shown_shells();
   const auto& pos = doc_.require_geometry().positions;

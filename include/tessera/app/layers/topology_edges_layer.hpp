@@ -1,28 +1,22 @@
 #pragma once
 // Whole-model topology edges drawn over the shown parts: boundary edges (one element, orange) or
 // T-joints (three or more elements, magenta). An edge shows when a shown shell has it.
-#include "tessera/app/layer.hpp"
+#include "tessera/app/layers/mesh_overlay_layer.hpp"
 
 namespace tessera::app {
 
-class MeshDocument;
-
 enum class TopologyEdges { boundary, nonmanifold };
 
-class TopologyEdgesLayer final : public Layer {
+class TopologyEdgesLayer final : public MeshOverlayLayer {
  public:
   TopologyEdgesLayer(MeshDocument& doc, TopologyEdges which)
-      : Layer(which == TopologyEdges::boundary ? "boundary_edges" : "nonmanifold_edges"), doc_(doc), which_(which) {}
+      : MeshOverlayLayer(which == TopologyEdges::boundary ? "boundary_edges" : "nonmanifold_edges", doc), which_(which) {}
   std::string label() const override { return which_ == TopologyEdges::boundary ? "boundary edges" : "T-joint edges"; }
-  nlohmann::json settings() const override { return nlohmann::json::object(); }
-  void apply_settings(const nlohmann::json&) override {}
 
  protected:
-  std::uint64_t source_revision() const override;
   void build(LayerBatches& out) override;
 
  private:
-  MeshDocument& doc_;
   TopologyEdges which_;
 };
 

@@ -1,25 +1,17 @@
 #pragma once
 // Fig. 2.11: each quad warped beyond the target shows both diagonals, the split with the higher
 // warping thick, the other thin; yellow within the hard limit, red beyond. Shown parts only.
-#include "tessera/app/layer.hpp"
+#include "tessera/app/layers/mesh_overlay_layer.hpp"
 
 namespace tessera::app {
 
-class MeshDocument;
-
-class WarpDiagonalsLayer final : public Layer {
+class WarpDiagonalsLayer final : public MeshOverlayLayer {
  public:
-  explicit WarpDiagonalsLayer(MeshDocument& doc) : Layer("warp_diagonals"), doc_(doc) {}
+  explicit WarpDiagonalsLayer(MeshDocument& doc) : MeshOverlayLayer("warp_diagonals", doc) {}
   std::string label() const override { return "warped quad diagonals (Fig. 2.11)"; }
-  nlohmann::json settings() const override { return nlohmann::json::object(); }
-  void apply_settings(const nlohmann::json&) override {}
 
  protected:
-  std::uint64_t source_revision() const override;
   void build(LayerBatches& out) override;
-
- private:
-  MeshDocument& doc_;
 };
 
 }  // namespace tessera::app
