@@ -1,12 +1,20 @@
 // [SECTION] menu  [SECTION] workspace tree  [SECTION] log  [SECTION] status bar
+// [SECTION] file browser  [SECTION] timeline
 #include "tessera/app/panels.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
 
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/app/layers/atom_layer.hpp"
+#include "tessera/app/layers/quality_layer.hpp"
+#include "tessera/app/layers/registry.hpp"
 #include "tessera/app/layers/surface_layer.hpp"
 #include "tessera/io/fe/fe_io.hpp"
 #include "tessera/io/traj/open_trajectory.hpp"
@@ -15,8 +23,22 @@ namespace tessera::app {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+std::string plural(std::size_t n, const std::string& word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
+
+}  // namespace
+
 bool is_openable(const fs::path& p) {
-  return p.extension() == ".json" || is_structure_file(p) || is_mesh_file(p) || is_trajectory_file(p);
+  if (p.extension() == ".json" || is_structure_file(p) || is_mesh_file(p) || is_trajectory_file(p)) return true;
+  // Unknown extensions (.dat, .txt, none): the deck reader's own content sniffing decides.
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) return false;
+  try {
+    return io::detect_fe_format(p) != io::FeFormat::unknown;
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 std::optional<std::size_t> molecule_row_at(const GuiState& gui, glm::vec2 q) {
@@ -122,6 +144,8 @@ void draw_main_menu(Workbench& wb, GuiState& gui) {
     bool ortho = wb.camera().projection == Projection::orthographic;
     if (ImGui::MenuItem("Orthographic", "O", &ortho)) wb.camera().projection = ortho ? Projection::orthographic : Projection::perspective;
     ImGui::MenuItem("Log", nullptr, &gui.show_log);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Reset layout")) reset_layout(gui);
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();
@@ -142,9 +166,26 @@ void save_mesh(Workbench& wb, GuiState& gui, MeshDocument& d, const fs::path& ta
   }
 }
 
-void surface_details(SurfaceLayer& layer) {
-  auto& rep = layer.representation();
+// Widgets leave room for their label: "Selectic" and "Radius s" were cut by the panel edge.
+void push_label_width(const char* longest) {
+  ImGui::PushItemWidth(-(ImGui::CalcTextSize(longest).x + ImGui::GetStyle().ItemInnerSpacing.x + 2));
+}
+
+void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d, std::size_t doc_index) {
+  auto& rep = d.surface().representation();
   bool changed = false;
+  // Save first: with many parts the list below runs past the fold.
+  if (ImGui::SmallButton(d.modified() ? "Save *" : "Save")) save_mesh(wb, gui, d, d.path);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("write %s (untouched cards kept as they were)", d.path.filename().string().c_str());
+  note_item(gui, doc_index ? "doc" + std::to_string(doc_index) + ".mesh.save" : std::string("mesh.save"));
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Save as...")) {
+    const auto& docs = wb.workspace(WorkspaceKind::fe).documents;
+    for (std::size_t i = 0; i < docs.size(); ++i)
+      if (docs[i].get() == &d)
+        gui.browser = {.open = true, .save_mode = true, .save_document = i, .dir = d.path.parent_path(), .filename = d.path.filename().string()};
+  }
+  push_label_width("Colour by");
   const char* shading[] = {"flat", "smooth"};
   int sh = rep.smooth ? 1 : 0;
   if (ImGui::Combo("Shading", &sh, shading, 2)) {
@@ -152,28 +193,27 @@ void surface_details(SurfaceLayer& layer) {
     changed = true;
   }
   changed |= ImGui::Checkbox("Element edges", &rep.show_edges);
-  int by = int(rep.color_by);
-  const char* bys[] = {"uniform", "part"};  // MeshColorBy order; the quality layer colours by metric
-  if (ImGui::Combo("Colour by", &by, bys, 2)) {
-    rep.color_by = MeshColorBy(by);
+  int by = d.quality_colors().visible() ? 2 : int(rep.color_by);
+  const char* bys[] = {"uniform", "part", "metric"};  // MeshColorBy order, then the quality layer
+  if (ImGui::Combo("Colour by", &by, bys, 3)) {
+    d.quality_colors().set_visible(by == 2);
+    if (by < 2) rep.color_by = MeshColorBy(by);
     changed = true;
   }
-  if (changed) layer.touch();
-}
-
-void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
-  draw_layer_stack(d, [](Layer& l) {
-    if (auto* s = dynamic_cast<SurfaceLayer*>(&l)) surface_details(*s);
-  });
-  if (ImGui::TreeNode("Parts")) {
-    const auto& m = d.model();
+  ImGui::PopItemWidth();
+  if (ImGui::TreeNodeEx("layers", ImGuiTreeNodeFlags_None, "%s", plural(d.layers().size(), "layer").c_str())) {
+    draw_layer_stack(d, [](Layer&) {});
+    ImGui::TreePop();
+  }
+  const auto& m = d.model();
+  if (ImGui::TreeNodeEx("parts", ImGuiTreeNodeFlags_DefaultOpen, "%s", plural(m.part_count(), "part").c_str())) {
     PartFilter parts = d.parts();
-    bool changed = false;
+    bool parts_changed = false;
     for (std::size_t p = 0; p < m.part_count(); ++p) {
       auto id = m.part(p).id;
       bool shown = d.part_shown(id);  // parts hidden by an isolation lose their tick too
-      std::string label = "PID " + std::to_string(id) + (m.part(p).name.empty() ? "" : " " + m.part(p).name);
-      if (ImGui::Checkbox(label.c_str(), &shown)) {
+      ImGui::PushID(int(p));
+      if (ImGui::Checkbox("##shown", &shown)) {
         auto& hidden = parts.hidden;
         hidden.erase(std::remove(hidden.begin(), hidden.end(), id), hidden.end());
         if (!parts.isolated.empty()) {
@@ -184,82 +224,97 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d) {
         } else if (!shown) {
           hidden.push_back(id);
         }
-        changed = true;
+        parts_changed = true;
       }
       ImGui::SameLine();
-      ImGui::PushID(int(p));
       bool isolated = parts.isolated.size() == 1 && parts.isolated[0] == id;
-      if (ImGui::SmallButton(isolated ? "show all" : "isolate")) {
+      if (ImGui::SmallButton(isolated ? "all" : "only")) {
         parts.isolated = isolated ? std::vector<std::int64_t>{} : std::vector<std::int64_t>{id};
         if (isolated) parts.hidden.clear();
-        changed = true;
+        parts_changed = true;
       }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip(isolated ? "show every part again" : "show only this part");
+      ImGui::SameLine();
+      // The whole name, wrapped rather than cut.
+      const std::string label = "PID " + std::to_string(id) + (m.part(p).name.empty() ? "" : " " + m.part(p).name);
+      ImGui::PushTextWrapPos(0.0f);
+      ImGui::TextUnformatted(label.c_str());
+      ImGui::PopTextWrapPos();
+      note_item(gui, (doc_index ? "doc" + std::to_string(doc_index) + "." : std::string()) + "part" + std::to_string(p));
       ImGui::PopID();
     }
-    if (changed) d.set_parts(std::move(parts));
+    if (parts_changed) d.set_parts(std::move(parts));
     ImGui::TreePop();
   }
-  if (ImGui::SmallButton(d.modified() ? "Save *" : "Save")) save_mesh(wb, gui, d, d.path);
-  ImGui::SameLine();
-  if (ImGui::SmallButton("Save as...")) {
-    const auto& docs = wb.workspace(WorkspaceKind::fe).documents;
-    for (std::size_t i = 0; i < docs.size(); ++i)
-      if (docs[i].get() == &d)
-        gui.browser = {.open = true, .save_mode = true, .save_document = i, .dir = d.path.parent_path(), .filename = d.path.filename().string()};
-  }
+  if (changed) d.surface().touch();
 }
 
-void atom_details(Workbench& wb, MoleculeDocument& d, AtomLayer& layer) {
-  auto& r = layer.representation();
-  bool changed = false;
-  int style = int(r.style);
-  const char* styles[] = {"spacefill", "sas", "stick", "ball_and_stick", "lines"};
-  if (ImGui::Combo("Style", &style, styles, 5)) {
-    r.style = AtomStyle(style);
-    changed = true;
-  }
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%s", r.selection.c_str());
-  if (ImGui::InputText("Selection", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue)) {
-    try {
-      (void)d.require_selection(buf);
-      r.selection = buf;
-      changed = true;
-    } catch (const Error& e) {
-      wb.log.error(e.what());
+void molecule_tree(Workbench& wb, GuiState& gui, MoleculeDocument& d, std::size_t doc_index) {
+  (void)wb;
+  const auto layers = d.atom_layers();
+  const std::string prefix = doc_index ? "doc" + std::to_string(doc_index) + "." : std::string();
+  std::optional<std::size_t> up, remove;
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    AtomLayer& layer = *layers[i];
+    auto& r = layer.representation();
+    bool changed = false;
+    ImGui::PushID(int(i));
+    const std::string key = prefix + "rep" + std::to_string(i);
+    // A fixed ID: the label shows style and selection, and changes when they do; the entry stays open.
+    const bool open = ImGui::TreeNodeEx("rep", ImGuiTreeNodeFlags_None, "%s: %s", to_string(r.style), r.selection.c_str());
+    note_item(gui, key);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("^") && i > 0) up = i;  // layers are drawn in this order
+    ImGui::SameLine();
+    if (ImGui::SmallButton("x")) remove = i;
+    if (open) {
+      push_label_width("Radius scale");
+      bool visible = layer.visible();
+      if (ImGui::Checkbox("Visible", &visible)) layer.set_visible(visible);
+      int style = int(r.style);
+      const char* styles[] = {"spacefill", "sas", "stick", "ball_and_stick", "lines"};
+      if (ImGui::Combo("Style", &style, styles, 5)) {
+        r.style = AtomStyle(style);
+        changed = true;
+      }
+      changed |= validated_input(gui, key + ".selection", "Selection", r.selection, [&](const std::string& text) {
+        (void)d.require_selection(text);  // throws ParseError with the column
+        r.selection = text;
+      });
+      const char* schemes[] = {"element", "chain", "residue_type", "secondary_structure", "b_factor", "charge", "index", "uniform", "per_atom (RMSF)"};
+      int cs = int(r.color);  // mol::ColorScheme order
+      if (ImGui::Combo("Colour", &cs, schemes, 9)) { r.color = mol::ColorScheme(cs); changed = true; }
+      changed |= ImGui::SliderFloat("Radius scale", &r.radius_scale, 0.1f, 2.0f);
+      note_item(gui, key + ".radius");
+      if (r.style == AtomStyle::sas) changed |= ImGui::SliderFloat("Probe [\xc3\x85]", &r.probe_radius, 0.5f, 3.0f);
+      ImGui::PopItemWidth();
+      ImGui::TreePop();
     }
+    if (changed) layer.touch();
+    ImGui::PopID();
   }
-  const char* schemes[] = {"element", "chain", "residue_type", "secondary_structure", "b_factor", "charge", "index", "uniform", "per_atom (RMSF)"};
-  int cs = int(r.color);  // mol::ColorScheme order
-  if (ImGui::Combo("Colour", &cs, schemes, 9)) { r.color = mol::ColorScheme(cs); changed = true; }
-  changed |= ImGui::SliderFloat("Radius scale", &r.radius_scale, 0.1f, 2.0f);
-  if (r.style == AtomStyle::sas) changed |= ImGui::SliderFloat("Probe [A]", &r.probe_radius, 0.5f, 3.0f);
-  if (changed) layer.touch();
-}
-
-void molecule_tree(Workbench& wb, MoleculeDocument& d) {
-  draw_layer_stack(d, [&](Layer& l) {
-    if (auto* a = dynamic_cast<AtomLayer*>(&l)) atom_details(wb, d, *a);
-  });
+  auto index_of = [&](std::size_t i) {  // position of the i-th atom layer in the whole stack
+    for (std::size_t k = 0; k < d.layers().size(); ++k)
+      if (&d.layers()[k] == layers[i]) return k;
+    return std::size_t(0);
+  };
+  if (up) d.layers().move(index_of(*up), index_of(*up - 1));
+  if (remove) d.layers().remove(index_of(*remove));
+  if (ImGui::SmallButton("+ representation")) d.layers().add(make_molecule_layer("spacefill", d));
   if (auto* p = d.player()) ImGui::TextWrapped("trajectory %s: %zu frames", p->path().filename().string().c_str(), p->frame_count());
 }
 
 }  // namespace
 
-// Default layout: tree on the left, log along the bottom, viewport in the rest (see gui_main).
 void draw_workspace_panel(Workbench& wb, GuiState& gui) {
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  const float top = ImGui::GetFrameHeight(), bottom = ImGui::GetFrameHeight() + 6;
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + top), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(320, vp->Size.y - top - bottom), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Workspace");
+  begin_tiled(gui, "Workspace", gui.tiles.workspace);
   int active = wb.active_kind() == WorkspaceKind::fe ? 0 : 1;
   if (ImGui::RadioButton("FE", active == 0)) wb.set_active(WorkspaceKind::fe);
   ImGui::SameLine();
   if (ImGui::RadioButton("Molecular", active == 1)) wb.set_active(WorkspaceKind::mol);
   ImGui::Separator();
   auto& docs = wb.active().documents;
-  if (docs.empty()) ImGui::TextDisabled("Drop files here or use File > Open");
+  if (docs.empty()) ImGui::TextWrapped("Drop files here or use File > Open");
   std::optional<std::size_t> close;
   gui.molecule_rows.clear();
   for (std::size_t i = 0; i < docs.size(); ++i) {
@@ -267,15 +322,16 @@ void draw_workspace_panel(Workbench& wb, GuiState& gui) {
     ImGui::PushID(int(i));
     ImGui::Checkbox("##visible", &d.visible);
     ImGui::SameLine();
-    const bool open = ImGui::TreeNodeEx(d.path.filename().string().c_str(), ImGuiTreeNodeFlags_DefaultOpen |
-                                        (wb.active_document() == &d ? ImGuiTreeNodeFlags_Selected : 0));
-    if (ImGui::IsItemClicked()) wb.set_current(wb.active_kind(), i);
+    const bool open = ImGui::TreeNodeEx("doc", ImGuiTreeNodeFlags_DefaultOpen | (wb.active_document() == &d ? ImGuiTreeNodeFlags_Selected : 0),
+                                        "%s", d.path.filename().string().c_str());
+    if (ImGui::IsItemClicked()) wb.set_current(wb.active_kind(), i);  // the document the panels act on
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", d.path.string().c_str());
     if (wb.active_kind() == WorkspaceKind::mol)  // a trajectory dropped here attaches to this structure
       gui.molecule_rows.push_back({i, {ImGui::GetItemRectMin().x, ImGui::GetItemRectMin().y}, {ImGui::GetItemRectMax().x, ImGui::GetItemRectMax().y}});
     if (open) {
       ImGui::TextWrapped("%s", d.summary().c_str());
-      if (auto* m = dynamic_cast<MeshDocument*>(&d)) mesh_tree(wb, gui, *m);
-      if (auto* m = dynamic_cast<MoleculeDocument*>(&d)) molecule_tree(wb, *m);
+      if (auto* m = dynamic_cast<MeshDocument*>(&d)) mesh_tree(wb, gui, *m, i);
+      if (auto* m = dynamic_cast<MoleculeDocument*>(&d)) molecule_tree(wb, gui, *m, i);
       if (ImGui::SmallButton("Close")) close = i;
       ImGui::TreePop();
     }
@@ -289,11 +345,7 @@ void draw_workspace_panel(Workbench& wb, GuiState& gui) {
 
 void draw_log_panel(Workbench& wb, GuiState& gui) {
   if (!gui.show_log) return;
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  const float bottom = ImGui::GetFrameHeight() + 6;
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + 320, vp->Pos.y + vp->Size.y - bottom - 160), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(vp->Size.x - 320, 160), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Log", &gui.show_log);
+  begin_tiled(gui, "Log", gui.tiles.log, &gui.show_log);
   if (ImGui::SmallButton("Clear")) wb.log.clear();
   ImGui::BeginChild("entries");
   for (const auto& e : wb.log.entries()) {
@@ -308,11 +360,10 @@ void draw_log_panel(Workbench& wb, GuiState& gui) {
 // [SECTION] status bar
 
 void draw_status_bar(Workbench& wb, GuiState& gui) {
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  const float h = ImGui::GetFrameHeight() + 6;
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + vp->Size.y - h));
-  ImGui::SetNextWindowSize(ImVec2(vp->Size.x, h));
-  ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 3));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1, 1));  // thinner than the 32 px default
+  begin_tiled(gui, "##status", gui.tiles.status, nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoFocusOnAppearing);
+  ImGui::PopStyleVar(2);
   auto jobs = wb.jobs.jobs();
   for (const auto& j : jobs) {
     ImGui::PushID(j.id);
@@ -357,40 +408,73 @@ void trajectory_offer(Workbench& wb, GuiState& gui, const fs::path& p) {
   else ImGui::NewLine();
 }
 
+
+// One listing per folder visit: sniffing unknown extensions reads each file's head.
+void list_folder(FileBrowser& b) {
+  b.listing.clear();
+  b.listed_dir = b.dir;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(b.dir, fs::directory_options::skip_permission_denied, ec)) {
+    const auto name = e.path().filename().string();
+    if (name.starts_with(".")) continue;
+    std::error_code ec2;
+    const bool dir = e.is_directory(ec2);
+    if (dir || (b.save_mode && !b.save_document ? e.path().extension() == ".json" : is_openable(e.path())))
+      b.listing.push_back({e.path(), dir});
+  }
+  std::sort(b.listing.begin(), b.listing.end(), [](auto& x, auto& y) {
+    return x.directory != y.directory ? x.directory : x.path.filename() < y.path.filename();
+  });
+}
+
+void set_folder(FileBrowser& b, const fs::path& dir) {
+  b.dir = dir;
+  ImGui::MarkIniSettingsDirty();  // the folder is remembered for the next run
+}
+
 }  // namespace
 
 void draw_file_browser(Workbench& wb, GuiState& gui) {
   auto& b = gui.browser;
-  if (!b.open) return;
-  ImGui::SetNextWindowSize(ImVec2(560, 420), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin(!b.save_mode ? "Open" : b.save_document ? "Save deck as" : "Save session", &b.open)) { ImGui::End(); return; }
+  if (!b.open) { b.listed_dir.clear(); return; }
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x / 2, vp->Pos.y + vp->Size.y / 2), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(std::min(620.0f, vp->Size.x - 40), std::min(460.0f, vp->Size.y - 80)), ImGuiCond_Appearing);
+  if (b.listed_dir.empty()) ImGui::SetNextWindowFocus();  // just opened
+  if (!ImGui::Begin(!b.save_mode ? "Open" : b.save_document ? "Save deck as" : "Save session", &b.open, ImGuiWindowFlags_NoCollapse)) {
+    ImGui::End();
+    return;
+  }
+  if (b.listed_dir != b.dir) list_folder(b);
+  if (ImGui::Button("..")) set_folder(b, b.dir.parent_path());
+  ImGui::SameLine();
+  if (ImGui::Button("Refresh")) list_folder(b);
+  ImGui::SameLine();
   ImGui::TextWrapped("%s", b.dir.string().c_str());
-  if (ImGui::Button("..")) b.dir = b.dir.parent_path();
   const bool offer = !b.save_mode && is_trajectory_file(b.filename);  // room for the attach offer below the list
-  ImGui::BeginChild("files", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * (offer ? 3.0f : 1.5f)), true);
-  std::error_code ec;
-  std::vector<fs::directory_entry> entries;
-  for (const auto& e : fs::directory_iterator(b.dir, fs::directory_options::skip_permission_denied, ec)) entries.push_back(e);
-  std::sort(entries.begin(), entries.end(), [](auto& x, auto& y) {
-    return x.is_directory() != y.is_directory() ? x.is_directory() : x.path().filename() < y.path().filename();
-  });
-  for (const auto& e : entries) {
-    const auto name = e.path().filename().string();
-    if (name.starts_with(".")) continue;
-    if (e.is_directory()) {
-      if (ImGui::Selectable((name + "/").c_str())) b.dir = e.path();
-    } else if (b.save_mode && !b.save_document ? e.path().extension() == ".json" : is_openable(e.path())) {
-      if (ImGui::Selectable(name.c_str(), false, ImGuiSelectableFlags_AllowDoubleClick)) {
-        if (b.save_mode) b.filename = name;
-        else if (ImGui::IsMouseDoubleClicked(0)) { gui.pending_opens.push_back(e.path()); b.open = false; }
-        else b.filename = name;
-      }
+  ImGui::BeginChild("files", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * (offer ? 3.7f : 2.2f)), true);
+  std::optional<fs::path> enter;
+  for (const auto& e : b.listing) {
+    const auto name = e.path.filename().string();
+    if (e.directory) {
+      if (ImGui::Selectable((name + "/").c_str())) enter = e.path;
+      continue;
+    }
+    const bool chosen = ImGui::Selectable(name.c_str(), b.filename == name, ImGuiSelectableFlags_AllowDoubleClick);
+    note_item(gui, "browser." + name);
+    if (chosen) {
+      b.filename = name;
+      if (!b.save_mode && ImGui::IsMouseDoubleClicked(0)) { gui.pending_opens.push_back(e.path); b.open = false; }
     }
   }
+  if (b.listing.empty()) ImGui::TextDisabled("no file tessera reads in this folder");
   ImGui::EndChild();
   if (offer) trajectory_offer(wb, gui, b.dir / b.filename);
+  if (enter) set_folder(b, *enter);
+  ImGui::TextDisabled("decks (.bdf .dat .nas .k .key .inp), meshes, structures, trajectories, sessions");
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s", b.filename.c_str());
+  ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Cancel Open").x - 4 * ImGui::GetStyle().FramePadding.x - 2 * ImGui::GetStyle().ItemSpacing.x);
   if (ImGui::InputText("##name", buf, sizeof buf)) b.filename = buf;
   ImGui::SameLine();
   if (ImGui::Button(b.save_mode ? "Save" : "Open") && !b.filename.empty()) {
@@ -407,24 +491,23 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
     }
     b.open = false;
   }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) b.open = false;
   ImGui::End();
 }
 
 // [SECTION] timeline
 
 void draw_timeline_panel(Workbench& wb, GuiState& gui, double dt_s) {
-  (void)gui;
   if (wb.active_kind() != WorkspaceKind::mol) return;
   auto* doc = wb.active_document_as<MoleculeDocument>();
   TrajectoryPlayer* p = doc ? doc->player() : nullptr;
   if (!p) return;
-  p->advance(dt_s);
+  p->advance(dt_s);  // the player owns the clock
   auto& clock = p->clock();
   const int last = int(p->frame_count()) - 1;
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + 340, vp->Pos.y + vp->Size.y - 250), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(620, 80), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Timeline");
+  // Four rows (tile_panels reserves their height): transport, frame, playback options, alignment.
+  begin_tiled(gui, "Timeline", gui.tiles.timeline, nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoScrollbar);
   if (ImGui::Button("|<")) p->set_frame(0, +1);
   ImGui::SameLine();
   if (ImGui::Button("<")) p->set_frame(p->frame() > 0 ? p->frame() - 1 : 0, -1);
@@ -437,27 +520,50 @@ void draw_timeline_panel(Workbench& wb, GuiState& gui, double dt_s) {
   ImGui::SameLine();
   ImGui::Checkbox("Loop", &clock.loop);
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(100);
-  ImGui::SliderFloat("fps", &clock.fps, 1.0f, 60.0f, "%.0f");
+  ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("fps").x - 8));
+  ImGui::SliderFloat("fps", &clock.fps, 1.0f, 60.0f, "%.0f fps");
   int f = int(p->frame());
+  char fmt[96];
+  std::snprintf(fmt, sizeof fmt, "frame %%d / %d, t = %.2f ps", last + 1, p->time_ps());
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::SliderInt("##frame", &f, 0, std::max(last, 0), "frame %d")) p->set_frame(std::size_t(f), f < int(p->frame()) ? -1 : +1);
-  ImGui::Text("frame %zu / %d, t = %.2f ps", p->frame(), last + 1, p->time_ps());
-  ImGui::SameLine();
+  if (ImGui::SliderInt("##frame", &f, 0, std::max(last, 0), fmt)) p->set_frame(std::size_t(f), f < int(p->frame()) ? -1 : +1);
   ImGui::Checkbox("Interpolate", &clock.interpolate);
   ImGui::SameLine();
   bool whole = p->make_whole();
   if (ImGui::Checkbox("Make whole", &whole)) p->set_make_whole(whole);
-  char align[128];
-  std::snprintf(align, sizeof align, "%s", p->alignment().c_str());
-  ImGui::SetNextItemWidth(200);
-  if (ImGui::InputText("Align on (empty: off)", align, sizeof align, ImGuiInputTextFlags_EnterReturnsTrue)) {
-    try { p->set_alignment(align); } catch (const Error& e) { wb.log.error(e.what()); }
-  }
+  ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Align on").x - ImGui::GetStyle().ItemInnerSpacing.x - 2);
+  validated_input(gui, "timeline.align", "Align on", p->alignment(), [&](const std::string& s) { p->set_alignment(s); });
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("fit every frame to the first on this selection; empty: off");
   ImGui::End();
 }
 
+void note_item(GuiState& gui, const std::string& name) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  gui.items[name] = {a.x, a.y, b.x, b.y};
+}
+
+namespace {
+
+bool has_trajectory(Workbench& wb) {  // the timeline and trajectory analysis show for the current structure
+  auto* m = wb.workspace(WorkspaceKind::mol).documents.empty() ? nullptr : dynamic_cast<MoleculeDocument*>(
+      wb.workspace(WorkspaceKind::mol).documents[std::min(wb.workspace(WorkspaceKind::mol).current, wb.workspace(WorkspaceKind::mol).documents.size() - 1)].get());
+  return m && m->has_trajectory();
+}
+
+bool has_visible_mesh(Workbench& wb) {
+  for (auto& d : wb.workspace(WorkspaceKind::fe).documents)
+    if (dynamic_cast<MeshDocument*>(d.get()) && d->visible) return true;
+  return false;
+}
+
+}  // namespace
+
 void draw_panels(Workbench& wb, GuiState& gui) {
+  gui.items.clear();
+  const bool fe = wb.active_kind() == WorkspaceKind::fe;
+  const bool traj = !fe && has_trajectory(wb);
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  gui.tiles = tile_panels(gui.layout, vp->Pos, vp->Size, fe ? has_visible_mesh(wb) : traj, traj, gui.show_log);
   draw_main_menu(wb, gui);
   draw_timeline_panel(wb, gui, ImGui::GetIO().DeltaTime);
   draw_trajectory_analysis_panel(wb, gui);
