@@ -86,7 +86,7 @@ TEST(GuiInput, CtrlDragSelectsTheElementsWhoseCentroidsTheBoxEncloses) {
   g.frames(3);
   const ImVec2 c = viewport_center(g);
   const ImVec2 a(c.x - 90, c.y - 60), b(c.x + 70, c.y + 80);
-  const auto cam = wb.camera;
+  const auto cam = wb.camera();
   g.drag(a, b, 0, {.ctrl = true});
   EXPECT_EQ(wb.camera().rotation, cam.rotation) << "a box drag does not orbit";
   std::size_t expected = 0;
@@ -198,7 +198,7 @@ TEST(GuiInput, TypingIntoASelectionFieldChangesNoViewSetting) {
   g.click(ImVec2(r.x0 + 30, (r.y0 + r.y1) / 2));  // into the text, not onto the label
   for (int i = 0; i < 4; ++i) g.key(GLFW_KEY_BACKSPACE);
   for (int i = 0; i < 4; ++i) g.key(GLFW_KEY_DELETE);
-  const auto cam = wb.camera;
+  const auto cam = wb.camera();
   g.type("protein or water");  // o toggles orthographic, f fits, when they reach the shortcuts
   g.key(GLFW_KEY_ENTER);
   EXPECT_EQ(wb.camera().projection, cam.projection);
