@@ -35,9 +35,15 @@ namespace {
 
 GuiState* g_gui = nullptr;  // GLFW callbacks carry no user data we can use besides the window pointer
 
-void drop_callback(GLFWwindow*, int count, const char** paths) {
+void drop_callback(GLFWwindow* window, int count, const char** paths) {
   if (!g_gui) return;
-  for (int i = 0; i < count; ++i) g_gui->pending_opens.emplace_back(paths[i]);
+  double x = 0, y = 0;
+  glfwGetCursorPos(window, &x, &y);  // a trajectory dropped on a molecule's tree row attaches to it
+  const auto row = molecule_row_at(*g_gui, glm::vec2(float(x), float(y)));
+  for (int i = 0; i < count; ++i) {
+    if (is_trajectory_file(paths[i])) g_gui->pending_attaches.push_back({paths[i], row});
+    else g_gui->pending_opens.emplace_back(paths[i]);
+  }
 }
 
 // Scripted runs: every Log line also goes to stderr, so scripts and CI see what the Log shows.
@@ -103,9 +109,11 @@ int run_gui(const GuiOptions& o) {
   {
     render::Renderer renderer;
     render::Framebuffer fb(640, 480);
+    // `tessera top.gro traj.xtc`: the structure first, then its trajectories (jobs run in order).
     for (const auto& f : o.files) open_async(wb, gui, f);
     if (o.files.empty())
       if (auto s = sample_session(); !s.empty()) open_async(wb, gui, s);
+    if (o.max_frames > 0) wb.jobs.wait_all();  // scripted frames show (and log) what was asked for
     int frame = 0;
     std::size_t echoed = 0;
     const char* items_env = std::getenv("TESSERA_GUI_ITEMS");
@@ -115,6 +123,8 @@ int run_gui(const GuiOptions& o) {
       wb.jobs.poll();
       for (auto& p : gui.pending_opens) open_async(wb, gui, p);
       gui.pending_opens.clear();
+      for (auto& a : gui.pending_attaches) open_async(wb, gui, a.path, a.molecule);
+      gui.pending_attaches.clear();
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();

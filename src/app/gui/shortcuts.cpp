@@ -32,8 +32,8 @@ void handle_shortcuts(Workbench& wb, GuiState& gui) {
     gui.status = "view fitted (F)";
   }
   if (pressed(GLFW_KEY_O)) {
-    const bool ortho = wb.camera.projection != Projection::orthographic;
-    wb.camera.projection = ortho ? Projection::orthographic : Projection::perspective;
+    const bool ortho = wb.camera().projection != Projection::orthographic;
+    wb.camera().projection = ortho ? Projection::orthographic : Projection::perspective;
     gui.status = ortho ? "orthographic projection (O)" : "perspective projection (O)";
     wb.log.info(gui.status);
   }

@@ -17,9 +17,8 @@ namespace tessera::app {
 namespace {
 
 MoleculeDocument* trajectory_document(Workbench& wb) {
-  for (auto& d : wb.workspace(WorkspaceKind::mol).documents)
-    if (auto* m = dynamic_cast<MoleculeDocument*>(d.get()); m && m->has_trajectory()) return m;
-  return nullptr;
+  auto* m = wb.active_document_as<MoleculeDocument>();
+  return m && m->has_trajectory() ? m : nullptr;
 }
 
 ImU32 im_color(Rgba c) { return IM_COL32(red(c), green(c), blue(c), 255); }
@@ -65,13 +64,13 @@ void ramp_legend(GuiState& gui, float lo, float hi, const char* title) {
 void start_rmsd(Workbench& wb, GuiState& gui, MoleculeDocument& doc) {
   try {
     auto atoms = mol::Selection(gui.rmsd_selection).evaluate(doc.molecule());
-    auto path = doc.trajectory_path();
+    auto path = doc.player()->path();
     auto n = doc.molecule().atom_count();
     auto out = std::make_shared<mol::RmsdResult>();
     gui.rmsd_job = wb.jobs.submit("RMSD " + gui.rmsd_selection,
                                   [atoms, path, n, out](Progress& p) {
                                     p.set_stage("RMSD");
-                                    auto reader = io::open_trajectory(path, n);
+                                    auto reader = open_trajectory_reader(path, n);
                                     *out = mol::rmsd_over_time(*reader, {.selection = atoms}, p);
                                     if (out->status.code == StatusCode::cancelled) throw Cancelled();
                                   },
@@ -108,11 +107,15 @@ void start_rmsf(Workbench& wb, GuiState& gui, MoleculeDocument* doc) {
           for (std::uint32_t a = 0; a < res.atom_count; ++a) sum += v[res.first_atom + a];
           gui.rmsf_per_residue[r] = res.atom_count ? sum / float(res.atom_count) : 0.0f;
         }
-        for (auto& rep : doc->representations()) rep.color = mol::ColorScheme::per_atom;
+        for (auto* layer : doc->atom_layers()) {
+          layer->representation().color = mol::ColorScheme::per_atom;
+          layer->touch();
+        }
         // The colour range the document uses: over the atoms the first representation shows.
         gui.rmsf_lo = gui.rmsf_hi = 0;
         try {
-          auto atoms = doc->selected_atoms(doc->representations().front());
+          const auto layers = doc->atom_layers();
+          const auto& atoms = layers.empty() ? doc->require_selection("all") : layers.front()->atoms();
           if (!atoms.empty()) {
             gui.rmsf_lo = gui.rmsf_hi = v[atoms[0]];
             for (auto a : atoms) gui.rmsf_lo = std::min(gui.rmsf_lo, v[a]), gui.rmsf_hi = std::max(gui.rmsf_hi, v[a]);
@@ -120,7 +123,6 @@ void start_rmsf(Workbench& wb, GuiState& gui, MoleculeDocument* doc) {
         } catch (const Error&) {
         }
         if (gui.rmsf_hi <= gui.rmsf_lo) gui.rmsf_hi = gui.rmsf_lo + 1.0f;
-        doc->mark_dirty();
       });
 }
 
@@ -148,7 +150,7 @@ void draw_trajectory_analysis_panel(Workbench& wb, GuiState& gui) {
     PlotOptions o;
     o.x_label = timed ? "time [ps]" : "frame";
     o.y_label = "RMSD [\xc3\x85]";
-    o.marker = int(doc->frame());
+    o.marker = int(doc->player()->frame());
     o.readout = [&](std::size_t i) {
       char b[128];
       std::snprintf(b, sizeof b, "frame %zu, t = %.2f ps\nRMSD %.3f \xc3\x85\nclick: show this frame", i,
@@ -156,7 +158,7 @@ void draw_trajectory_analysis_panel(Workbench& wb, GuiState& gui) {
       return std::string(b);
     };
     auto hit = plot_series(gui, "analysis.rmsd_plot", timed ? std::span<const float>(gui.rmsd_time_ps) : std::span<const float>{}, r, o);
-    if (hit.clicked >= 0) doc->set_frame(std::size_t(hit.clicked), std::size_t(hit.clicked) < doc->frame() ? -1 : +1);
+    if (hit.clicked >= 0) doc->player()->set_frame(std::size_t(hit.clicked), std::size_t(hit.clicked) < doc->player()->frame() ? -1 : +1);
   }
   ImGui::Separator();
   ImGui::TextUnformatted("RMSF per residue (colours the atoms)");

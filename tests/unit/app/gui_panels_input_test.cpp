@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "gui_driver.hpp"
+#include "tessera/app/layers/quality_layer.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/molecule_document.hpp"
 #include "test_paths.hpp"
@@ -58,7 +59,7 @@ TEST(GuiAnalysis, RmsdPlotFillsThePanelReadsOutOnHoverAndAClickJumpsToThatFrame)
   g.frame();
   EXPECT_TRUE(tooltip_shown()) << "hovering reads out the value";
   g.click(at);
-  EXPECT_EQ(mol.frame(), 30u) << "a click on the plot shows that frame";
+  EXPECT_EQ(mol.player()->frame(), 30u) << "a click on the plot shows that frame";
 }
 
 TEST(GuiAnalysis, AJobShowsItsProgressAndCanBeCancelledInThePanel) {
@@ -137,7 +138,7 @@ TEST(GuiLegibility, LegendEndsAreInsideTheirPanelAndRangeEndsAreNamed) {
   GuiState gui;
   GuiDriver g(wb, gui, ImVec2(1000, 700));
   auto& d = dynamic_cast<MeshDocument&>(wb.open(test::shared_data("fe/pynastran__W1000BOstat.dat")));
-  d.representation().color_by = MeshColorBy::metric;
+  d.quality_colors().set_visible(true);
   g.frames(3);
   ImGuiWindow* q = ImGui::FindWindowByName("Quality");
   ASSERT_TRUE(q);

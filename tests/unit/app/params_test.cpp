@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "run_command.hpp"
+#include "tessera/app/layers/quality_layer.hpp"
+#include "tessera/app/layers/surface_layer.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/app/param_tables.hpp"
@@ -161,26 +163,30 @@ TEST(Session, KeepsUniformColorAndEveryRepresentationField) {
   want.bond_radius = 0.33f;
   want.ball_scale = 0.4f;
   want.visible = false;
-  mol.representations() = {want};
+  mol.atom_layers().at(0)->apply_settings(io::write_fields(atom_representation_fields, want));
   auto& mesh = dynamic_cast<app::MeshDocument&>(wb.open(test::shared_data("fe/cgal__mech-holes-shark.off")));
-  app::MeshRepresentation& m = mesh.representation();
+  app::MeshRepresentation& m = mesh.surface().representation();
   m.smooth = true;
   m.show_edges = false;
-  m.color_by = app::MeshColorBy::metric;
+  m.color_by = app::MeshColorBy::uniform;
   m.color = pack_rgba(1, 2, 3, 4);
   m.edge_color = pack_rgba(5, 6, 7, 8);
   m.edge_width_px = 2.5f;
-  m.hidden_parts = {3, 4};
-  m.isolated_parts = {1};
-  m.metric = fe::Metric::skew;
-  m.range_lo = 0.125;
-  m.range_hi = 0.75;
-  m.highlight_failing = false;
-  m.warp_diagonals = true;
-  m.boundary_edges = true;
-  m.nonmanifold_edges = true;
-  m.profile[fe::Metric::skew].hard_max = 0.9;
+  mesh.surface().touch();
+  mesh.set_parts({.hidden = {3, 4}, .isolated = {1}});
+  app::QualitySettings& q = mesh.quality_colors().params();
+  q.metric = fe::Metric::skew;
+  q.range_lo = 0.125;
+  q.range_hi = 0.75;
+  q.highlight_failing = false;
+  mesh.quality_colors().set_visible(true);
+  for (const char* overlay : {"warp_diagonals", "boundary_edges", "nonmanifold_edges"}) mesh.layers().find(overlay)->set_visible(true);
+  auto profile = mesh.quality_profile();
+  profile[fe::Metric::skew].hard_max = 0.9;
+  mesh.set_quality_profile(profile);
   const app::MeshRepresentation mesh_want = m;
+  const app::QualitySettings quality_want = q;
+  const app::PartFilter parts_want = mesh.parts();
   wb.save_session(dir / "s.json");
 
   app::Workbench again;
@@ -193,12 +199,18 @@ TEST(Session, KeepsUniformColorAndEveryRepresentationField) {
       if (auto* p = dynamic_cast<app::MeshDocument*>(d.get())) mesh2 = p;
     }
   ASSERT_TRUE(mol2 && mesh2);
-  ASSERT_EQ(mol2->representations().size(), 1u);
-  const AtomRepresentation& got = mol2->representations()[0];
+  ASSERT_EQ(mol2->atom_layers().size(), 1u);
+  const AtomRepresentation& got = mol2->atom_layers()[0]->representation();
   EXPECT_EQ(got.uniform_color, want.uniform_color);
   for (const FieldInfo& f : atom_representation_fields.fields())
     EXPECT_EQ(f.get(&got), f.get(&want)) << f.key;
   for (const FieldInfo& f : mesh_representation_fields.fields())
-    EXPECT_EQ(f.get(&mesh2->representation()), f.get(&mesh_want)) << f.key;
-  EXPECT_EQ(mesh2->representation().profile, mesh_want.profile);
+    EXPECT_EQ(f.get(&mesh2->surface().representation()), f.get(&mesh_want)) << f.key;
+  for (const FieldInfo& f : quality_layer_fields.fields())
+    EXPECT_EQ(f.get(&mesh2->quality_colors().params()), f.get(&quality_want)) << f.key;
+  for (const FieldInfo& f : part_filter_fields.fields())
+    EXPECT_EQ(f.get(&mesh2->parts()), f.get(&parts_want)) << f.key;
+  EXPECT_TRUE(mesh2->quality_colors().visible());
+  for (const char* overlay : {"warp_diagonals", "boundary_edges", "nonmanifold_edges"}) EXPECT_TRUE(mesh2->layers().find(overlay)->visible()) << overlay;
+  EXPECT_EQ(mesh2->quality_profile(), mesh.quality_profile());
 }
