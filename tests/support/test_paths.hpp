@@ -1,4 +1,6 @@
 #pragma once
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <string>
 
@@ -13,6 +15,16 @@ inline std::filesystem::path out_dir(const std::string& sub = "") {
   auto p = std::filesystem::path(TESSERA_BINARY_DIR) / "test-out" / sub;
   std::filesystem::create_directories(p);
   return p;
+}
+
+/// A scratch folder of the running test case alone: ctest runs every case as its own process, in
+/// parallel, so files named alike in two cases must not share a folder.
+inline std::filesystem::path case_dir(const std::string& sub) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "no-test";
+  for (char& c : name)
+    if (c == '/') c = '_';
+  return out_dir(sub + "/" + name);
 }
 
 }  // namespace tessera::test

@@ -107,12 +107,13 @@ TEST(Malformed, FuzzCorpusReplaysToKnownOutcomes) {
   };
   const auto dir = test::source_dir("tests/fuzz/corpus");
   std::size_t files = 0;
-  for (const auto& sub : std::filesystem::directory_iterator(dir))
-    for (const auto& e : std::filesystem::directory_iterator(sub.path())) {
+  // The deck formats' folders only: the other readers' corpora have replay tests of their own.
+  for (const char* sub : {"abaqus", "lsdyna", "nastran"})
+    for (const auto& e : std::filesystem::directory_iterator(dir / sub)) {
       (void)e;
       ++files;
     }
-  EXPECT_EQ(files, std::size(expected)) << "a corpus file without an expected outcome here";
+  EXPECT_EQ(files, std::size(expected)) << "a deck corpus file without an expected outcome here";
   for (const Expected& x : expected) {
     SCOPED_TRACE(x.file);
     const std::filesystem::path path = dir / x.file;

@@ -23,7 +23,7 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 std::filesystem::path write_copy(const std::string& name, const std::string& bytes) {
-  auto p = test::out_dir("mol_traj_damage") / name;
+  auto p = test::case_dir("mol_traj_damage") / name;
   std::ofstream(p, std::ios::binary | std::ios::trunc).write(bytes.data(), std::streamsize(bytes.size()));
   return p;
 }
@@ -189,7 +189,7 @@ namespace tessera {
 // DCD frames are read through a mapping of the file; a file cut while it is open (a simulation
 // restarted over its output) must give the usual error on the frames that are gone, not SIGBUS.
 TEST(TrajDamage, DcdCutWhileOpenGivesAnErrorNotACrash) {
-  const auto p = test::out_dir("mol_traj_damage") / "cut_while_open.dcd";
+  const auto p = test::case_dir("mol_traj_damage") / "cut_while_open.dcd";
   std::filesystem::copy_file(test::shared_data("mol/traj/adk_dims.dcd"), p, std::filesystem::copy_options::overwrite_existing);
   auto r = io::open_trajectory(p, 0, []{ io::TrajectoryOpenOptions o; o.use_index_cache = false; return o; }());
   mol::Frame first, again;

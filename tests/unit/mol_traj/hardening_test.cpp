@@ -32,7 +32,7 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 std::filesystem::path write_file(const std::string& name, const std::string& bytes) {
-  auto p = test::out_dir("mol_traj_hardening") / name;
+  auto p = test::case_dir("mol_traj_hardening") / name;
   std::ofstream(p, std::ios::binary | std::ios::trunc).write(bytes.data(), std::streamsize(bytes.size()));
   return p;
 }
@@ -191,7 +191,7 @@ TEST(TrajHardening, NonFinitePositionIsAFrameErrorInEveryFormat) {
 }
 
 TEST(TrajHardening, FifoAndDirectoryAreRefusedWithoutBlocking) {
-  const auto dir = test::out_dir("mol_traj_hardening");
+  const auto dir = test::case_dir("mol_traj_hardening");
   const auto fifo = dir / "pipe.xtc";
   std::filesystem::remove(fifo);
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);

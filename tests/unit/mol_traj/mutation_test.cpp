@@ -26,7 +26,7 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 std::filesystem::path write_file(const std::string& name, const std::string& bytes) {
-  auto p = test::out_dir("mol_traj_mutation") / name;
+  auto p = test::case_dir("mol_traj_mutation") / name;
   std::ofstream(p, std::ios::binary | std::ios::trunc).write(bytes.data(), std::streamsize(bytes.size()));
   return p;
 }
@@ -158,7 +158,7 @@ TEST(TrajMutation, CommandsExitOneWithTheLocationOrPrintTheIntactResult) {
   std::uint32_t seed = 200;
   for (const Pair& pr : pairs) {
     const std::string top = "'" + test::shared_data(pr.top).string() + "'";
-    const auto path = test::out_dir("mol_traj_mutation") / pr.traj_name;
+    const auto path = test::case_dir("mol_traj_mutation") / pr.traj_name;
     const std::vector<std::string> commands = {
         "mol info " + top + " '" + path.string() + "'",
         "mol rmsd " + top + " '" + path.string() + "' --sel '" + pr.sel + "'",
