@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "../../../src/app/gui/param_widgets.hpp"  // private to the app library
+#include "null_imgui.hpp"
 #include "run_command.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/molecule_document.hpp"
@@ -201,4 +203,21 @@ TEST(Session, KeepsUniformColorAndEveryRepresentationField) {
   for (const FieldInfo& f : mesh_representation_fields.fields())
     EXPECT_EQ(f.get(&mesh2->representation()), f.get(&mesh_want)) << f.key;
   EXPECT_EQ(mesh2->representation().profile, mesh_want.profile);
+}
+
+TEST(ParamWidgets, EveryTableDraws_AndChangesNothingWithoutInput) {
+  test::NullImGui imgui;
+  for (const FieldList* table : app::all_param_tables()) {
+    auto object = table->make_default();
+    bool changed = true;
+    for (int frame = 0; frame < 2; ++frame)
+      imgui.frame([&] {
+        ImGui::Begin("params");
+        changed = app::draw_fields(*table, object.get());
+        ImGui::End();
+      });
+    EXPECT_FALSE(changed) << table->name();
+    for (const FieldInfo& f : table->fields()) EXPECT_EQ(f.get(object.get()), table->default_value(f)) << f.key;
+  }
+  EXPECT_EQ(app::field_label(*atom_representation_fields.find("probe_radius")), "Probe radius [Å]");
 }

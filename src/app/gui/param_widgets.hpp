@@ -1,0 +1,29 @@
+#pragma once
+// ImGui widgets drawn from a field table (core/params.hpp): the label is the key in words with
+// its unit, the help line is the tooltip, numbers are clamped to the field's range. A panel draws
+// one field where it needs a custom layout, or the whole table.
+#include <string_view>
+
+#include "tessera/core/params.hpp"
+
+namespace tessera::app {
+
+/// "radius_scale" -> "Radius scale", "probe_radius" with unit "Å" -> "Probe radius [Å]".
+std::string field_label(const FieldInfo& field);
+
+/// Draws one field of `object` (the table's struct); returns whether the user changed it.
+bool draw_field(const FieldInfo& field, void* object);
+/// Every field of the table, in table order; returns whether any changed.
+bool draw_fields(const FieldList& table, void* object);
+
+template <class S>
+bool draw_field(const FieldTable<S>& table, std::string_view key, S& object) {
+  const FieldInfo* f = table.find(key);
+  return f && draw_field(*f, &object);
+}
+template <class S>
+bool draw_fields(const FieldTable<S>& table, S& object) {
+  return draw_fields(static_cast<const FieldList&>(table), &object);
+}
+
+}  // namespace tessera::app
