@@ -4,14 +4,21 @@
 
 #include "tessera/app/atom_representation.hpp"
 #include "tessera/app/mesh_representation.hpp"
+#include "tessera/fe/quality/quality_profile.hpp"
+#include "tessera/fe/quality/quality_warp.hpp"
+#include "tessera/fe/topology/topology.hpp"
 #include "tessera/mol/analysis/rmsd.hpp"
 #include "tessera/mol/analysis/rmsf.hpp"
+#include "tessera/mol/structure/bonds.hpp"
+#include "tessera/mol/structure/secondary_structure.hpp"
 
 namespace tessera::app {
 
 std::span<const FieldList* const> all_param_tables() {
-  static const std::array<const FieldList*, 4> tables = {&mol::rmsd_fields, &mol::rmsf_fields,
-                                                         &atom_representation_fields, &mesh_representation_fields};
+  static const std::array<const FieldList*, 9> tables = {
+      &mol::rmsd_fields,          &mol::rmsf_fields,           &mol::bond_fields,          &mol::dssp_fields,
+      &fe::topology_fields,       &fe::metric_limits_fields,   &fe::warp_highlight_fields, &atom_representation_fields,
+      &mesh_representation_fields};
   return tables;
 }
 

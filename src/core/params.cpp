@@ -10,7 +10,7 @@ namespace tessera {
 namespace {
 
 [[noreturn]] void fail(const FieldInfo& f, const std::string& what) {
-  throw Error(StatusCode::invalid_input, "\"" + std::string(f.key) + "\" " + what);
+  throw Error(StatusCode::invalid_input, "\"" + std::string(f.key) + "\": " + what);
 }
 
 std::string number_text(double v) {
@@ -137,32 +137,32 @@ FieldValue parse_value(const FieldInfo& f, std::string_view t) {
     case FieldKind::flag:
       if (t == "true" || t == "1" || t == "on" || t == "yes") return true;
       if (t == "false" || t == "0" || t == "off" || t == "no") return false;
-      fail(f, "expects true or false, " + got);
+      fail(f, "expected true or false, " + got);
     case FieldKind::integer:
       if (auto v = parse_integer(t)) return *v;
-      fail(f, "expects an integer, " + got);
+      fail(f, "expected an integer, " + got);
     case FieldKind::real:
       if (auto v = parse_number(t)) return *v;
-      fail(f, "expects a number, " + got);
+      fail(f, "expected a number, " + got);
     case FieldKind::text: return std::string(t);
     case FieldKind::choice:
       for (int i = 0; i < f.choices.count; ++i)
         if (t == f.choices.name(i)) return std::int64_t(i);
-      fail(f, "expects one of " + choice_list(f) + ", " + got);
+      fail(f, "expected one of " + choice_list(f) + ", " + got);
     case FieldKind::color:
       if (auto c = parse_color(t)) return std::int64_t(*c);
-      fail(f, "expects a colour #rrggbb, #rrggbbaa or r,g,b[,a] (0..255), " + got);
+      fail(f, "expected a colour #rrggbb, #rrggbbaa or r,g,b[,a] (0..255), " + got);
     case FieldKind::optional_real:
       if (t == "none" || t.empty()) return std::optional<double>();
       if (auto v = parse_number(t)) return std::optional<double>(*v);
-      fail(f, "expects a number or none, " + got);
+      fail(f, "expected a number or none, " + got);
     case FieldKind::integer_list: {
       std::vector<std::int64_t> out;
       std::size_t start = 0;
       while (!t.empty() && start <= t.size()) {
         const std::size_t comma = std::min(t.find(',', start), t.size());
         auto v = parse_integer(t.substr(start, comma - start));
-        if (!v) fail(f, "expects integers separated by commas, " + got);
+        if (!v) fail(f, "expected integers separated by commas, " + got);
         out.push_back(*v);
         start = comma + 1;
       }
@@ -175,33 +175,33 @@ FieldValue parse_value(const FieldInfo& f, std::string_view t) {
 void check_value(const FieldInfo& f, const FieldValue& value) {
   switch (f.kind) {
     case FieldKind::flag:
-      if (!std::holds_alternative<bool>(value)) fail(f, "expects true or false");
+      if (!std::holds_alternative<bool>(value)) fail(f, "expected true or false");
       return;
     case FieldKind::integer:
     case FieldKind::choice:
     case FieldKind::color:
-      if (!std::holds_alternative<std::int64_t>(value)) fail(f, "expects an integer");
+      if (!std::holds_alternative<std::int64_t>(value)) fail(f, "expected an integer");
       if (f.kind == FieldKind::color) {
         if (std::get<std::int64_t>(value) < 0 || std::get<std::int64_t>(value) > 0xffffffffLL) fail(f, "is not an RGBA colour");
         return;
       }
       if (f.kind == FieldKind::choice && (std::get<std::int64_t>(value) < 0 || std::get<std::int64_t>(value) >= f.choices.count))
-        fail(f, "expects one of " + choice_list(f));
+        fail(f, "expected one of " + choice_list(f));
       check_number(f, double(std::get<std::int64_t>(value)));
       return;
     case FieldKind::real:
-      if (!std::holds_alternative<double>(value)) fail(f, "expects a number");
+      if (!std::holds_alternative<double>(value)) fail(f, "expected a number");
       check_number(f, std::get<double>(value));
       return;
     case FieldKind::text:
-      if (!std::holds_alternative<std::string>(value)) fail(f, "expects text");
+      if (!std::holds_alternative<std::string>(value)) fail(f, "expected text");
       return;
     case FieldKind::optional_real:
-      if (!std::holds_alternative<std::optional<double>>(value)) fail(f, "expects a number or none");
+      if (!std::holds_alternative<std::optional<double>>(value)) fail(f, "expected a number or none");
       if (const auto& v = std::get<std::optional<double>>(value)) check_number(f, *v);
       return;
     case FieldKind::integer_list:
-      if (!std::holds_alternative<std::vector<std::int64_t>>(value)) fail(f, "expects a list of integers");
+      if (!std::holds_alternative<std::vector<std::int64_t>>(value)) fail(f, "expected a list of integers");
       for (auto v : std::get<std::vector<std::int64_t>>(value)) check_number(f, double(v));
       return;
   }

@@ -30,7 +30,7 @@ json field_to_json(const FieldInfo& f, const FieldValue& v) {
 
 FieldValue field_from_json(const FieldInfo& f, const json& j, const std::string& where) {
   auto fail = [&](const std::string& expected) -> FieldValue {
-    throw Error(StatusCode::invalid_input, where + ": \"" + f.key + "\" expects " + expected + ", got " + j.dump());
+    throw Error(StatusCode::invalid_input, where + ": \"" + f.key + "\": expected " + expected + ", got " + j.dump());
   };
   auto integral = [](const json& x) {
     return x.is_number_integer() || (x.is_number_float() && std::floor(x.get<double>()) == x.get<double>());

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "tessera/core/params.hpp"
 #include "tessera/fe/quality/quality_metrics.hpp"
 
 namespace tessera::fe {
@@ -18,6 +19,14 @@ struct MetricLimits {
   std::optional<double> target_max;  // value > target_max is outside the productive range
   bool operator==(const MetricLimits&) const = default;
 };
+
+/// The four bounds of one metric in a profile (`limits.<metric>` of docs/quality.md).
+inline const FieldTable<MetricLimits> metric_limits_fields{"metric_limits", "Bounds of one metric in a quality profile", {
+    field<&MetricLimits::hard_min>("hard_min", "metric unit", "a value below this violates the hard limit"),
+    field<&MetricLimits::hard_max>("hard_max", "metric unit", "a value above this violates the hard limit"),
+    field<&MetricLimits::target_min>("target_min", "metric unit", "a value below this is outside the productive range"),
+    field<&MetricLimits::target_max>("target_max", "metric unit", "a value above this is outside the productive range"),
+}};
 
 enum class LimitCheck : std::uint8_t { ok, outside_target, beyond_hard };
 

@@ -7,6 +7,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "tessera/core/params.hpp"
+#include "tessera/core/progress.hpp"
+#include "tessera/core/status.hpp"
 #include "tessera/fe/model/model.hpp"
 #include "tessera/fe/quality/quality_profile.hpp"
 
@@ -36,6 +39,11 @@ struct WarpHighlightParams {
   double hard_limit_deg = 45.0;    // beyond this a diagonal is red (thesis hard limit, §2.1.2)
   static WarpHighlightParams from_profile(const QualityProfile& profile);  // warping target / hard max
 };
+
+inline const FieldTable<WarpHighlightParams> warp_highlight_fields{"warp_highlights", "Warped-quad diagonals (Fig. 2.11)", {
+    field<&WarpHighlightParams::warped_above_deg>("warped_above_deg", range(0.0, 180.0), "deg", "a quad is highlighted above this warping"),
+    field<&WarpHighlightParams::hard_limit_deg>("hard_limit_deg", range(0.0, 180.0), "deg", "beyond this a diagonal is red"),
+}};
 
 WarpSeverity warp_severity(double warping_deg, const WarpHighlightParams& params);
 

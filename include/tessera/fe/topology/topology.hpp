@@ -7,6 +7,8 @@
 #include <span>
 #include <vector>
 
+#include "tessera/core/params.hpp"
+#include "tessera/core/progress.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/fe/model/model.hpp"
 
@@ -17,6 +19,12 @@ struct TopologyParams {
   bool collect_loops = true;           // fill TopologyResult::boundary_loop_nodes
   std::span<const std::int32_t> only_shells;  // restrict to these shells (empty = all)
 };
+
+inline const FieldTable<TopologyParams> topology_fields{"topology", "Whole-model shell topology (`tessera fe check`)", {
+    field<&TopologyParams::coincident_tolerance>("coincident_tolerance", at_least(0.0), "model units",
+                                                 "distinct nodes closer than this count as coincident; 0 skips the test"),
+    field<&TopologyParams::collect_loops>("collect_loops", "", "walk the boundary loops node by node"),
+}};
 
 struct TopologyResult {
   int components = 0;          // edge-connected shell sets (shells sharing a node only are separate)

@@ -14,24 +14,21 @@
 #include <string>
 
 #include "tessera/core/status.hpp"
+#include "tessera/io/params_json.hpp"
 #include "tessera/fe/quality/quality_profile.hpp"
 #include "tessera/fe/quality/quality_report.hpp"
 
 namespace tessera::fe {
 
 namespace quality_json_detail {
-inline constexpr const char* bound_keys[4] = {"hard_min", "hard_max", "target_min", "target_max"};
-inline std::optional<double>* bound(MetricLimits& l, int i) {
-  return i == 0 ? &l.hard_min : i == 1 ? &l.hard_max : i == 2 ? &l.target_min : &l.target_max;
-}
 inline nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 }  // namespace quality_json_detail
 
+/// The bounds that are set (metric_limits_fields); an absent bound is left out.
 inline nlohmann::json to_json(const MetricLimits& l) {
   nlohmann::json j = nlohmann::json::object();
-  MetricLimits copy = l;
-  for (int i = 0; i < 4; ++i)
-    if (auto* b = quality_json_detail::bound(copy, i); b->has_value()) j[quality_json_detail::bound_keys[i]] = **b;
+  for (const FieldInfo& f : metric_limits_fields.fields())
+    if (auto v = std::get<std::optional<double>>(f.get(&l))) j[f.key] = *v;
   return j;
 }
 
@@ -65,15 +62,11 @@ inline QualityProfile quality_profile_from_json(const nlohmann::json& j, const s
     const auto m = metric_from_name(it.key());
     if (!m) fail("unknown metric \"" + it.key() + "\" in limits");
     if (!it.value().is_object()) fail("limits." + it.key() + " must be an object");
+    for (auto b = it.value().begin(); b != it.value().end(); ++b)
+      if (!metric_limits_fields.find(b.key()))
+        fail("limits." + it.key() + ": unknown bound \"" + b.key() + "\" (hard_min, hard_max, target_min, target_max)");
     MetricLimits l;
-    for (auto b = it.value().begin(); b != it.value().end(); ++b) {
-      int k = 0;
-      while (k < 4 && b.key() != quality_json_detail::bound_keys[k]) ++k;
-      if (k == 4) fail("limits." + it.key() + ": unknown bound \"" + b.key() + "\" (hard_min, hard_max, target_min, target_max)");
-      if (b.value().is_null()) continue;
-      if (!b.value().is_number()) fail("limits." + it.key() + "." + b.key() + ": expected a number, got " + b.value().dump());
-      *quality_json_detail::bound(l, k) = b.value().get<double>();
-    }
+    io::read_fields(metric_limits_fields, it.value(), l, where + ": limits." + it.key());
     p[*m] = l;
   }
   return p;

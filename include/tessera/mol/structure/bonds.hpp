@@ -5,6 +5,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "tessera/core/params.hpp"
 #include "tessera/core/progress.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/mol/structure/molecule.hpp"
@@ -17,6 +18,13 @@ struct BondParams {
   bool skip_water_water = true; // no bonds between different water residues
   bool keep_existing = true;    // keep bonds already in the molecule (CONECT) and add detected ones
 };
+
+inline const FieldTable<BondParams> bond_fields{"bonds", "Covalent bond detection by distance", {
+    field<&BondParams::tolerance>("tolerance", range(0.0, 2.0), "Å", "slack added to the sum of covalent radii"),
+    field<&BondParams::min_distance>("min_distance", range(0.0, 2.0), "Å", "closer pairs are never bonded (alt-locs, errors)"),
+    field<&BondParams::skip_water_water>("skip_water_water", "", "no bonds between different water residues"),
+    field<&BondParams::keep_existing>("keep_existing", "", "keep the file's bonds (CONECT) beside the detected ones"),
+}};
 
 struct BondResult {
   std::size_t detected = 0;     // pairs found by distance

@@ -3,6 +3,7 @@
 // to helix / strand / turn / coil per residue.
 #include <vector>
 
+#include "tessera/core/params.hpp"
 #include "tessera/core/progress.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/mol/structure/molecule.hpp"
@@ -14,6 +15,12 @@ struct DsspParams {
   float ca_cutoff = 9.0f;             // Å; residue pairs with Cα farther apart are not tested
   bool minor_helix_as_helix = true;   // report 3-10 (G) and pi (I) helices as helix, else turn
 };
+
+inline const FieldTable<DsspParams> dssp_fields{"dssp", "Secondary structure by DSSP (Kabsch & Sander 1983)", {
+    field<&DsspParams::hbond_energy_cutoff>("hbond_energy_cutoff", range(-10.0, 0.0), "kcal/mol", "an energy below this is an H-bond"),
+    field<&DsspParams::ca_cutoff>("ca_cutoff", range(0.0, 50.0), "Å", "residue pairs with C-alpha farther apart are not tested"),
+    field<&DsspParams::minor_helix_as_helix>("minor_helix_as_helix", "", "3-10 (G) and pi (I) helices count as helix, else turn"),
+}};
 
 struct DsspResult {
   std::vector<SecondaryStructure> per_residue;  // one per Molecule::residues entry
