@@ -162,7 +162,7 @@ void MeshDocument::rebuild() {
   if (rep_.boundary_edges)
     for (const auto& e : topology().boundary_edges) add(e[0], e[1], pack_rgba(255, 140, 0), 3.0f);
   if (rep_.nonmanifold_edges)
-    for (const auto& e : topology().nonmanifold_edge_list) add(e[0], e[1], pack_rgba(220, 0, 220), 3.0f);
+    for (const auto& e : topology().nonmanifold_edges) add(e[0], e[1], pack_rgba(220, 0, 220), 3.0f);
   if (rep_.warp_diagonals) {
     auto color = [](fe::WarpSeverity s) { return s == fe::WarpSeverity::beyond_limit ? pack_rgba(230, 20, 20) : pack_rgba(255, 220, 0); };
     for (const auto& h : quality().warped) {

@@ -44,8 +44,8 @@ void print_text(const fe::FeModel& model, const fe::TopologyResult& topo, const 
   std::printf("%s\n", args.deck.c_str());
   std::printf("  nodes %zu, shells %d (%d quads, %d trias), parts %zu\n", model.node_count(), rep.shells, rep.quads,
               rep.trias, model.part_count());
-  std::printf("  components %d, boundary loops %d, non-manifold edges %d, coincident nodes %d\n", topo.components,
-              topo.boundary_loops, topo.nonmanifold_edges, topo.coincident_nodes);
+  std::printf("  components %d, boundary loops %d, non-manifold edges %d, coincident nodes %d\n", topo.component_count,
+              topo.boundary_loop_count, topo.nonmanifold_edge_count, topo.coincident_node_count);
   std::printf("  profile \"%s\": %d elements violate a hard limit, %d miss a target\n\n", rep.profile.name.c_str(),
               rep.hard_failing_elements, rep.target_failing_elements);
   std::printf("  %-16s %9s %9s %12s %10s  %s\n", "criterion", "failing", "!target", "worst", "element", "limits");
@@ -94,10 +94,10 @@ nlohmann::json make_json(const fe::FeModel& model, const fe::TopologyResult& top
   j["file"] = args.deck;
   j["nodes"] = model.node_count();
   j["parts"] = model.part_count();
-  j["components"] = topo.components;
-  j["boundary_loops"] = topo.boundary_loops;
-  j["nonmanifold_edges"] = topo.nonmanifold_edges;
-  j["coincident_nodes"] = topo.coincident_nodes;
+  j["components"] = topo.component_count;
+  j["boundary_loops"] = topo.boundary_loop_count;
+  j["nonmanifold_edges"] = topo.nonmanifold_edge_count;
+  j["coincident_nodes"] = topo.coincident_node_count;
   j["worst_element"] = worst_element;
   j["hard_violation"] = rep.hard_violation();
   return j;

@@ -55,30 +55,36 @@ int finish(const Status& s) {
   return 1;
 }
 
+// A damaged file still gives the frames before the damage (parse_error): those results are printed.
+bool usable(const Status& s) { return s.ok() || s.code == StatusCode::parse_error; }
+
+nlohmann::json inputs_json(const TrajArgs& a) { return {{"topology", a.top}, {"trajectory", a.traj}, {"selection", a.sel}}; }
+
+void print_json(nlohmann::json j, const Status& s) {
+  if (!s.ok()) j["warning"] = s.message;
+  std::cout << j.dump(2) << "\n";
+}
+
 void run_rmsd(const TrajArgs& a, CommandContext& ctx) {
   Loaded l = load(a);
   mol::RmsdParams p = a.rmsd;
   p.selection = select_or_fail(l.mol, a.sel);
-  mol::RmsdResult r = mol::rmsd_over_time(*l.reader, p, Progress::none());
-  if (!r.status.ok() && r.status.code != StatusCode::parse_error) {
+  mol::RmsdResult r = mol::rmsd_over_time(*l.reader, p);
+  if (!usable(r.status)) {
     ctx.exit_code = finish(r.status);
     return;
   }
   if (a.json) {
-    nlohmann::json j;
-    j["topology"] = a.top;
-    j["trajectory"] = a.traj;
-    j["selection"] = a.sel;
-    j["atoms"] = r.atoms;
+    nlohmann::json j = inputs_json(a);
+    j["atoms"] = r.atom_count;
     j["reference_frame"] = p.reference_frame;
     j["superimposed"] = p.superimpose;
     j["frames"] = r.rmsd_angstrom.size();
     j["time_ps"] = r.time_ps;
     j["rmsd_angstrom"] = r.rmsd_angstrom;
-    if (!r.status.ok()) j["warning"] = r.status.message;
-    std::cout << j.dump(2) << "\n";
+    print_json(j, r.status);
   } else {
-    std::printf("# frame time_ps rmsd_A  (%zu atoms, reference frame %zu)\n", r.atoms, p.reference_frame);
+    std::printf("# frame time_ps rmsd_A  (%zu atoms, reference frame %zu)\n", r.atom_count, p.reference_frame);
     for (std::size_t i = 0; i < r.rmsd_angstrom.size(); ++i) std::printf("%zu %.4f %.4f\n", i, r.time_ps[i], r.rmsd_angstrom[i]);
   }
   ctx.exit_code = finish(r.status);
@@ -90,30 +96,26 @@ void run_rmsf(const TrajArgs& a, CommandContext& ctx) {
   p.atoms = select_or_fail(l.mol, a.sel);
   if (!a.fit.empty()) p.fit_selection = select_or_fail(l.mol, a.fit);
   if (p.fit_to_average && a.fit.empty()) throw Error(StatusCode::invalid_input, "--average needs --fit SELECTION");
-  mol::RmsfResult r = mol::rmsf(*l.reader, p, Progress::none());
-  if (!r.status.ok() && r.status.code != StatusCode::parse_error) {
+  mol::RmsfResult r = mol::rmsf(*l.reader, p);
+  if (!usable(r.status)) {
     ctx.exit_code = finish(r.status);
     return;
   }
   const auto& m = l.mol;
   if (a.json) {
-    nlohmann::json j, atoms = nlohmann::json::array();
-    j["topology"] = a.top;
-    j["trajectory"] = a.traj;
-    j["selection"] = a.sel;
+    nlohmann::json j = inputs_json(a), atoms = nlohmann::json::array();
     j["fit_selection"] = a.fit;
     j["fit_to_average"] = p.fit_to_average;
-    j["frames"] = r.frames;
+    j["frames"] = r.frame_count;
     for (std::size_t k = 0; k < r.atoms.size(); ++k) {
       const std::uint32_t i = r.atoms[k];
       atoms.push_back({{"index", i}, {"name", m.name[i]}, {"resname", m.resname(i)}, {"resid", m.resid(i)},
                        {"rmsf_angstrom", r.rmsf_angstrom[k]}});
     }
     j["atoms"] = atoms;
-    if (!r.status.ok()) j["warning"] = r.status.message;
-    std::cout << j.dump(2) << "\n";
+    print_json(j, r.status);
   } else {
-    std::printf("# index name resname resid rmsf_A  (%zu frames%s)\n", r.frames, a.fit.empty() ? ", no fit" : "");
+    std::printf("# index name resname resid rmsf_A  (%zu frames%s)\n", r.frame_count, a.fit.empty() ? ", no fit" : "");
     for (std::size_t k = 0; k < r.atoms.size(); ++k) {
       const std::uint32_t i = r.atoms[k];
       std::printf("%u %s %s %d %.4f\n", i, m.name[i].c_str(), m.resname(i).c_str(), m.resid(i), r.rmsf_angstrom[k]);

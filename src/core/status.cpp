@@ -1,5 +1,7 @@
 #include "tessera/core/status.hpp"
 
+#include <new>
+
 namespace tessera {
 
 const char* to_string(StatusCode code) {
@@ -26,5 +28,27 @@ std::string SourceLocation::str() const {
 
 ParseError::ParseError(SourceLocation where, const std::string& what)
     : Error(StatusCode::parse_error, where.str() + ": " + what), where_(std::move(where)) {}
+
+Status current_exception_status() {
+  try {
+    throw;
+  } catch (const Cancelled&) {
+    return Status::cancelled();
+  } catch (const Error& e) {
+    return Status::error(e.code(), e.what());
+  } catch (const std::bad_alloc&) {
+    return Status::error(StatusCode::internal, "out of memory");
+  } catch (const std::exception& e) {
+    return Status::error(StatusCode::internal, e.what());
+  } catch (...) {
+    return Status::error(StatusCode::internal, "unknown exception");
+  }
+}
+
+void throw_if_failed(const Status& status) {
+  if (status.ok()) return;
+  if (status.code == StatusCode::cancelled) throw Cancelled();
+  throw Error(status.code, status.message);
+}
 
 }  // namespace tessera

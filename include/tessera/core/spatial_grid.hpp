@@ -24,38 +24,15 @@ class SpatialGrid {
   /// Calls f(index, distance_squared) for every point within radius of p (inclusive).
   template <class F>
   void for_each_within(const glm::vec3& p, float radius, F&& f) const {
-    if (order_.empty() || !(radius >= 0.0f) || !finite(p)) return;
-    const float r2 = radius * radius;
-    glm::ivec3 lo = cell_of_clamped(p - glm::vec3(radius));
-    glm::ivec3 hi = cell_of_clamped(p + glm::vec3(radius));
-    for (int z = lo.z; z <= hi.z; ++z)
-      for (int y = lo.y; y <= hi.y; ++y) {
-        const std::size_t row = (std::size_t(z) * dims_.y + y) * dims_.x;
-        const std::uint32_t b = start_[row + lo.x], e = start_[row + hi.x + 1];
-        for (std::uint32_t k = b; k < e; ++k) {
-          const std::uint32_t i = order_[k];
-          const glm::vec3 d = points_[i] - p;
-          const float d2 = glm::dot(d, d);
-          if (d2 <= r2) f(i, d2);
-        }
-      }
+    visit_within(p, radius, [&](std::uint32_t i, float d2) {
+      f(i, d2);
+      return false;
+    });
   }
 
   /// True when some point lies within radius of p (inclusive); stops at the first one.
   bool any_within(const glm::vec3& p, float radius) const {
-    if (order_.empty() || !(radius >= 0.0f) || !finite(p)) return false;
-    const float r2 = radius * radius;
-    glm::ivec3 lo = cell_of_clamped(p - glm::vec3(radius));
-    glm::ivec3 hi = cell_of_clamped(p + glm::vec3(radius));
-    for (int z = lo.z; z <= hi.z; ++z)
-      for (int y = lo.y; y <= hi.y; ++y) {
-        const std::size_t row = (std::size_t(z) * dims_.y + y) * dims_.x;
-        for (std::uint32_t k = start_[row + lo.x], e = start_[row + hi.x + 1]; k < e; ++k) {
-          const glm::vec3 d = points_[order_[k]] - p;
-          if (glm::dot(d, d) <= r2) return true;
-        }
-      }
-    return false;
+    return visit_within(p, radius, [](std::uint32_t, float) { return true; });
   }
 
   /// Calls f(i, j, distance_squared) once for each pair i < j closer than radius (inclusive).
@@ -70,6 +47,25 @@ class SpatialGrid {
   }
 
  private:
+  /// The one cell walk: calls stop(index, distance_squared) for points within radius of p until
+  /// it returns true; returns whether it did.
+  template <class F>
+  bool visit_within(const glm::vec3& p, float radius, F&& stop) const {
+    if (order_.empty() || !(radius >= 0.0f) || !finite(p)) return false;
+    const float r2 = radius * radius;
+    const glm::ivec3 lo = cell_of_clamped(p - glm::vec3(radius)), hi = cell_of_clamped(p + glm::vec3(radius));
+    for (int z = lo.z; z <= hi.z; ++z)
+      for (int y = lo.y; y <= hi.y; ++y) {
+        const std::size_t row = (std::size_t(z) * dims_.y + y) * dims_.x;
+        for (std::uint32_t k = start_[row + lo.x], e = start_[row + hi.x + 1]; k < e; ++k) {
+          const std::uint32_t i = order_[k];
+          const glm::vec3 d = points_[i] - p;
+          const float d2 = glm::dot(d, d);
+          if (d2 <= r2 && stop(i, d2)) return true;
+        }
+      }
+    return false;
+  }
   static bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
   glm::ivec3 cell_of_clamped(const glm::vec3& p) const {
     glm::vec3 c = glm::floor((p - origin_) / cell_);

@@ -2,6 +2,7 @@
 // Status values returned in every ...Result, and the exceptions that parsers and loaders throw.
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace tessera {
 
@@ -52,5 +53,28 @@ class Cancelled : public Error {
  public:
   Cancelled() : Error(StatusCode::cancelled, "cancelled") {}
 };
+
+/// The Status of the exception being handled (call inside a catch block): Cancelled gives
+/// cancelled, Error its code and message, any other std::exception internal.
+Status current_exception_status();
+
+/// Runs `work` (returning void or a Status) and turns what it throws into the Status: the one
+/// place an algorithm catches, so every Result carries its Status the same way.
+template <class F>
+Status capture_status(F&& work) noexcept {
+  try {
+    if constexpr (std::is_void_v<std::invoke_result_t<F&>>) {
+      work();
+      return Status::success();
+    } else {
+      return work();
+    }
+  } catch (...) {
+    return current_exception_status();
+  }
+}
+
+/// Throws what a failed Status stands for (Cancelled, or Error with its code); nothing when ok.
+void throw_if_failed(const Status& status);
 
 }  // namespace tessera

@@ -81,7 +81,7 @@ QualityResult compute_quality(const FeModel& model, const QualityParams& params,
   double* out[metric_count];
   for (int m = 0; m < metric_count; ++m) out[m] = r.field.values[m].data();
   const FlatLimits limits(params.profile);
-  try {
+  r.status = capture_status([&] {
     for (std::size_t s = 0; s < n; ++s) {
       if ((s & 0xffff) == 0) {
         progress.report((long long)s, (long long)n);
@@ -100,10 +100,8 @@ QualityResult compute_quality(const FeModel& model, const QualityParams& params,
       out[int(Metric::scaled_jacobian)][s] = q.scaled_jacobian;
       flag_element(r, s, q, limits);
     }
-  } catch (const Cancelled&) {
-    r.status = Status::cancelled();
-    return r;
-  }
+  });
+  if (!r.status.ok()) return r;
   progress.report(1.0);
   return r;
 }

@@ -8,7 +8,7 @@ QualityAnalysis analyze_quality(const FeModel& model, const QualityParams& param
   a.status = a.quality.status;
   if (!a.status.ok()) return a;
   a.report = build_quality_report(model, a.quality);
-  a.warped = warp_highlights(model, WarpHighlightParams::from_profile(params.profile));
+  a.warped = warp_highlights(model, WarpHighlightParams::from_profile(params.profile)).highlights;
   return a;
 }
 

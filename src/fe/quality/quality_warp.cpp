@@ -19,10 +19,16 @@ WarpSeverity warp_severity(double w, const WarpHighlightParams& p) {
   return WarpSeverity::ok;
 }
 
-std::vector<WarpHighlight> warp_highlights(const FeModel& model, const WarpHighlightParams& params) {
+namespace {
+
+std::vector<WarpHighlight> highlights(const FeModel& model, const WarpHighlightParams& params, Progress& progress) {
   std::vector<WarpHighlight> out;
   const auto pos = model.node_positions();
   for (std::size_t s = 0; s < model.shell_count(); ++s) {
+    if ((s & 0xffff) == 0) {
+      progress.report((long long)s, (long long)model.shell_count());
+      progress.check();
+    }
     const std::array<std::int32_t, 4> c = model.shell_corners(s);
     if (c[3] < 0) continue;
     const QuadWarpSplits w = quad_warp_splits({pos[c[0]], pos[c[1]], pos[c[2]], pos[c[3]]});
@@ -35,6 +41,14 @@ std::vector<WarpHighlight> warp_highlights(const FeModel& model, const WarpHighl
     if (h.thick.warping_deg > params.warped_above_deg) out.push_back(h);
   }
   return out;
+}
+
+}  // namespace
+
+WarpHighlightResult warp_highlights(const FeModel& model, const WarpHighlightParams& params, Progress& progress) {
+  WarpHighlightResult result;
+  result.status = capture_status([&] { result.highlights = highlights(model, params, progress); });
+  return result;
 }
 
 }  // namespace tessera::fe

@@ -61,7 +61,10 @@ int count_coincident(const FeModel& m, double tol) {
 
 }  // namespace
 
-TopologyResult analyze_topology(const FeModel& m, const TopologyParams& params) {
+namespace {
+
+/// The whole analysis; a cancel between stages throws (analyze_topology turns it into the Status).
+TopologyResult analyze(const FeModel& m, const TopologyParams& params, Progress& progress) {
   TopologyResult r;
   std::vector<std::int32_t> shells;
   if (params.only_shells.empty()) {
@@ -88,10 +91,13 @@ TopologyResult analyze_topology(const FeModel& m, const TopologyParams& params) 
     std::sort(cs.begin(), cs.end());
     corner_sets.push_back(cs);
   }
+  progress.report(0.25);
+  progress.check();
   std::sort(uses.begin(), uses.end());
   std::sort(corner_sets.begin(), corner_sets.end());
+  progress.check();
   for (std::size_t i = 1; i < corner_sets.size(); ++i)
-    if (corner_sets[i] == corner_sets[i - 1]) ++r.duplicate_shells;
+    if (corner_sets[i] == corner_sets[i - 1]) ++r.duplicate_shell_count;
 
   // Components and edge classes.
   UnionFind uf(m.shell_count());
@@ -102,18 +108,18 @@ TopologyResult analyze_topology(const FeModel& m, const TopologyParams& params) 
     ++r.edge_count;
     const auto lo = std::int32_t(uses[i].key >> 32), hi = std::int32_t(uses[i].key & 0xffffffffu);
     if (j - i == 1) boundary_use.push_back(i);
-    else if (j - i >= 3) r.nonmanifold_edge_list.push_back({lo, hi});
+    else if (j - i >= 3) r.nonmanifold_edges.push_back({lo, hi});
     i = j;
   }
-  r.nonmanifold_edges = int(r.nonmanifold_edge_list.size());
+  r.nonmanifold_edge_count = int(r.nonmanifold_edges.size());
   r.boundary_edge_count = int(boundary_use.size());
-  r.shell_component.assign(m.shell_count(), -1);
+  r.shell_components.assign(m.shell_count(), -1);
   {
     std::vector<std::int32_t> label(m.shell_count(), -1);
     for (auto s : shells) {
       const auto root = uf.find(s);
-      if (label[root] < 0) label[root] = r.components++;
-      r.shell_component[s] = label[root];
+      if (label[root] < 0) label[root] = r.component_count++;
+      r.shell_components[s] = label[root];
     }
   }
 
@@ -206,11 +212,11 @@ TopologyResult analyze_topology(const FeModel& m, const TopologyParams& params) 
     UnionFind nodes(m.node_count());
     for (const auto& e : r.boundary_edges) nodes.unite(e[0], e[1]);
     std::vector<std::int32_t> label(m.node_count(), -1);
-    r.boundary_edge_loop.resize(nb);
+    r.boundary_edge_loops.resize(nb);
     for (std::size_t e = 0; e < nb; ++e) {
       const auto root = nodes.find(r.boundary_edges[e][0]);
-      if (label[root] < 0) label[root] = r.boundary_loops++;
-      r.boundary_edge_loop[e] = label[root];
+      if (label[root] < 0) label[root] = r.boundary_loop_count++;
+      r.boundary_edge_loops[e] = label[root];
     }
   }
 
@@ -219,8 +225,18 @@ TopologyResult analyze_topology(const FeModel& m, const TopologyParams& params) 
     const auto c = m.shell_corners(s);
     for (int i = 0; i < m.shell_corner_count(s); ++i) referenced[c[i]] = true;
   }
-  r.unused_nodes = int(std::count(referenced.begin(), referenced.end(), false));
-  if (params.coincident_tolerance > 0) r.coincident_nodes = count_coincident(m, params.coincident_tolerance);
+  r.unused_node_count = int(std::count(referenced.begin(), referenced.end(), false));
+  progress.check();
+  if (params.coincident_tolerance > 0) r.coincident_node_count = count_coincident(m, params.coincident_tolerance);
+  progress.report(1.0);
+  return r;
+}
+
+}  // namespace
+
+TopologyResult analyze_topology(const FeModel& m, const TopologyParams& params, Progress& progress) {
+  TopologyResult r;
+  r.status = capture_status([&] { r = analyze(m, params, progress); });
   return r;
 }
 

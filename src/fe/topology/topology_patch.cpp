@@ -55,15 +55,14 @@ std::vector<std::int32_t> fill_patch(const FeModel& m, const std::vector<std::in
   return refused;
 }
 
-}  // namespace
-
-std::vector<ManifoldPatch> build_manifold_patches(const FeModel& m, const PatchParams& params) {
+std::vector<ManifoldPatch> build_patches(const FeModel& m, const PatchParams& params, Progress& progress) {
   std::vector<std::int32_t> todo;
   if (params.shells.empty()) { todo.resize(m.shell_count()); std::iota(todo.begin(), todo.end(), 0); }
   else todo.assign(params.shells.begin(), params.shells.end());
 
   std::vector<ManifoldPatch> out;
   while (!todo.empty()) {
+    progress.check();
     // Group by manifold edges (used exactly twice within `todo`).
     std::vector<std::pair<std::uint64_t, std::int32_t>> uses;
     for (std::size_t i = 0; i < todo.size(); ++i) {
@@ -114,17 +113,34 @@ std::vector<ManifoldPatch> build_manifold_patches(const FeModel& m, const PatchP
   return out;
 }
 
-std::pair<std::vector<std::int32_t>, std::vector<glm::dvec3>> write_back_positions(const ManifoldPatch& patch, FeModel& model) {
-  std::vector<std::int32_t> nodes;
-  std::vector<glm::dvec3> pos;
+}  // namespace
+
+PatchResult build_manifold_patches(const FeModel& m, const PatchParams& params, Progress& progress) {
+  PatchResult result;
+  result.status = capture_status([&] { result.patches = build_patches(m, params, progress); });
+  return result;
+}
+
+PatchMovesResult patch_node_moves(const ManifoldPatch& patch, const FeModel& model, const PatchMovesParams& params,
+                                  Progress&) {
+  PatchMovesResult result;
   for (auto v : patch.mesh.vertices()) {
     const auto n = patch.vertex_node[v.idx()];
+    if (n < 0 || std::size_t(n) >= model.node_count()) {
+      result.status = Status::error(StatusCode::invalid_input, "patch vertex " + std::to_string(v.idx()) + " maps to node " +
+                                                                   std::to_string(n) + ", beyond the model's nodes");
+      result.nodes.clear();
+      result.positions.clear();
+      return result;
+    }
     const auto& p = patch.mesh.point(v);
     const glm::dvec3 g(p[0], p[1], p[2]);
-    if (g != model.node_position(n)) { nodes.push_back(n); pos.push_back(g); }
+    if (g != model.node_position(n) && glm::length(g - model.node_position(n)) > params.min_move) {
+      result.nodes.push_back(n);
+      result.positions.push_back(g);
+    }
   }
-  auto old = model.apply_node_moves(nodes, pos);
-  return {std::move(nodes), std::move(old)};
+  return result;
 }
 
 }  // namespace tessera::fe

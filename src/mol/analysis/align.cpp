@@ -34,9 +34,12 @@ glm::vec3 RigidTransform::apply(const glm::vec3& p) const {
   return glm::vec3(rotation * (glm::dvec3(p) - from_center) + to_center);
 }
 
-KabschResult kabsch_fit(std::span<const glm::vec3> mobile, std::span<const glm::vec3> reference,
-                        std::span<const std::uint32_t> selection) {
-  check(mobile, reference, selection);
+KabschResult kabsch_fit(const KabschInput& input, const KabschParams& params, Progress&) {
+  KabschResult result;
+  result.status = capture_status([&] { check(input.mobile, input.reference, params.selection); });
+  if (!result.status.ok()) return result;
+  const std::span<const glm::vec3> mobile = input.mobile, reference = input.reference;
+  const std::span<const std::uint32_t> selection = params.selection;
   const std::size_t count = selection.empty() ? mobile.size() : selection.size();
   Eigen::Vector3d cm = Eigen::Vector3d::Zero(), cr = Eigen::Vector3d::Zero();
   for_selection(mobile.size(), selection, [&](std::size_t i) {
@@ -65,7 +68,6 @@ KabschResult kabsch_fit(std::span<const glm::vec3> mobile, std::span<const glm::
     e += (m - r).squaredNorm();
   });
 
-  KabschResult result;
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) result.transform.rotation[c][r] = rot(r, c);  // glm is column-major
   result.transform.from_center = glm::dvec3(cm.x(), cm.y(), cm.z());
@@ -90,8 +92,15 @@ void apply_transform(const RigidTransform& t, std::span<glm::vec3> positions) {
   for (auto& p : positions) p = t.apply(p);
 }
 
+KabschResult fit_frames(const Frame& mobile, const Frame& reference, std::span<const std::uint32_t> selection) {
+  KabschResult fit = kabsch_fit({mobile.positions, reference.positions}, {selection});
+  throw_if_failed(fit.status);
+  return fit;
+}
+
 double FrameAligner::operator()(Frame& frame) const {
-  KabschResult fit = kabsch_fit(frame.positions, reference_, selection_);
+  KabschResult fit = kabsch_fit({frame.positions, reference_}, {selection_});
+  throw_if_failed(fit.status);
   apply_transform(fit.transform, frame.positions);
   return fit.rmsd;
 }

@@ -17,25 +17,21 @@ RmsdResult rmsd_over_time(TrajectoryReader& reader, const RmsdParams& params, Pr
       result.status = Status::error(StatusCode::invalid_input, "selection index " + std::to_string(i) + " out of range");
       return result;
     }
-  result.atoms = params.selection.empty() ? reader.atom_count() : params.selection.size();
-  try {
+  result.atom_count = params.selection.empty() ? reader.atom_count() : params.selection.size();
+  result.status = capture_status([&] {
     Frame ref, f;
     reader.read_frame(params.reference_frame, ref);
     result.rmsd_angstrom.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
       progress.check();
       reader.read_frame(i, f);
-      result.rmsd_angstrom.push_back(params.superimpose ? kabsch_fit(f.positions, ref.positions, params.selection).rmsd
+      result.rmsd_angstrom.push_back(params.superimpose ? fit_frames(f, ref, params.selection).rmsd
                                                         : rmsd_no_fit(f.positions, ref.positions, params.selection));
       result.time_ps.push_back(f.time_ps);
       progress.report((long long)i + 1, (long long)n);
     }
-    result.status = reader.status();
-  } catch (const Cancelled&) {
-    result.status = Status::cancelled();
-  } catch (const Error& e) {
-    result.status = Status::error(e.code(), e.what());
-  }
+    return reader.status();
+  });
   return result;
 }
 

@@ -36,7 +36,7 @@ RmsfResult rmsf(TrajectoryReader& reader, const RmsfParams& params, Progress& pr
   }
   const std::size_t m = result.atoms.size();
   std::vector<glm::dvec3> mean(m, glm::dvec3(0)), m2(m, glm::dvec3(0));  // Welford accumulators
-  try {
+  result.status = capture_status([&] {
     Frame ref, f;
     if (fit) reader.read_frame(params.reference_frame, ref);
     const long long passes = fit && params.fit_to_average ? 2 : 1;
@@ -46,7 +46,7 @@ RmsfResult rmsf(TrajectoryReader& reader, const RmsfParams& params, Progress& pr
       for (std::size_t i = first; i < last; ++i) {
         progress.check();
         reader.read_frame(i, f);
-        RigidTransform t = kabsch_fit(f.positions, ref.positions, params.fit_selection).transform;
+        RigidTransform t = fit_frames(f, ref, params.fit_selection).transform;
         for (std::uint32_t a : params.fit_selection) sum[a] += glm::dvec3(t.apply(f.positions[a]));
         progress.report((long long)(i - first + 1), passes * (long long)(last - first));
       }
@@ -57,7 +57,7 @@ RmsfResult rmsf(TrajectoryReader& reader, const RmsfParams& params, Progress& pr
       progress.check();
       reader.read_frame(i, f);
       RigidTransform t;
-      if (fit) t = kabsch_fit(f.positions, ref.positions, params.fit_selection).transform;
+      if (fit) t = fit_frames(f, ref, params.fit_selection).transform;
       ++k;
       for (std::size_t a = 0; a < m; ++a) {
         glm::dvec3 p = fit ? glm::dvec3(t.apply(f.positions[result.atoms[a]])) : glm::dvec3(f.positions[result.atoms[a]]);
@@ -68,16 +68,12 @@ RmsfResult rmsf(TrajectoryReader& reader, const RmsfParams& params, Progress& pr
       progress.report((passes - 1) * (long long)(last - first) + (long long)(i - first + 1),
                       passes * (long long)(last - first));
     }
-    result.frames = k;
+    result.frame_count = k;
     result.rmsf_angstrom.resize(m);
     for (std::size_t a = 0; a < m; ++a)
       result.rmsf_angstrom[a] = std::sqrt((m2[a].x + m2[a].y + m2[a].z) / double(k));
-    result.status = reader.status();
-  } catch (const Cancelled&) {
-    result.status = Status::cancelled();
-  } catch (const Error& e) {
-    result.status = Status::error(e.code(), e.what());
-  }
+    return reader.status();
+  });
   return result;
 }
 

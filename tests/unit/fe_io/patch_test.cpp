@@ -12,7 +12,7 @@ TEST(ManifoldPatches, CoverTJointModelsExactlyOnce) {
   for (const char* f : {"pynastran__wingbox_stitched_together-000.bdf", "pynastran__ISat_Dploy_Sm.dat", "pynastran__W1000BOstat.dat"}) {
     SCOPED_TRACE(f);
     fe::FeModel m = io::read_fe_model(test::shared_data(std::string("fe/") + f));
-    const auto patches = fe::build_manifold_patches(m);
+    const auto patches = fe::build_manifold_patches(m).patches;
     std::vector<int> covered(m.shell_count(), 0);
     std::size_t boundary_halfedges = 0;
     for (const auto& p : patches) {
@@ -37,18 +37,21 @@ TEST(ManifoldPatches, CoverTJointModelsExactlyOnce) {
   }
 }
 
-TEST(ManifoldPatches, MovesWriteBackToSharedNodes) {
+TEST(ManifoldPatches, MovesComeBackAsNodePositions) {
   fe::FeModel m = io::read_fe_model(test::shared_data("fe/pynastran__a101x.dat"));
-  auto patches = fe::build_manifold_patches(m);
+  auto patches = fe::build_manifold_patches(m).patches;
   ASSERT_EQ(patches.size(), 1u);
   auto& p = patches[0];
   auto v = *p.mesh.vertices().begin();
   p.mesh.point(v) += fe::PatchMesh::Point(0, 0, 1);
   const auto n = p.vertex_node[v.idx()];
   const auto before = m.node_position(n);
-  auto [nodes, old] = fe::write_back_positions(p, m);
-  ASSERT_EQ(nodes.size(), 1u);
+  auto moves = fe::patch_node_moves(p, m);
+  ASSERT_TRUE(moves.status.ok()) << moves.status.message;
+  ASSERT_EQ(moves.nodes.size(), 1u);
+  EXPECT_EQ(m.node_position(n), before) << "computing the moves leaves the model alone";
+  auto old = m.apply_node_moves(moves.nodes, moves.positions);
   EXPECT_EQ(m.node_position(n), before + glm::dvec3(0, 0, 1));
-  m.apply_node_moves(nodes, old);
+  m.apply_node_moves(moves.nodes, old);
   EXPECT_EQ(m.node_position(n), before);
 }

@@ -45,10 +45,10 @@ TEST_P(ReferenceCounts, MatchReadme) {
   const fe::TopologyResult t = fe::analyze_topology(m);
   EXPECT_EQ(m.shell_count(), r.shells);
   EXPECT_EQ(m.part_count(), r.parts);
-  EXPECT_EQ(t.components, r.components);
-  EXPECT_EQ(t.boundary_loops, r.loops);
-  EXPECT_EQ(t.nonmanifold_edges, r.nonmanifold);
-  EXPECT_EQ(int(t.nonmanifold_edge_list.size()), t.nonmanifold_edges);
+  EXPECT_EQ(t.component_count, r.components);
+  EXPECT_EQ(t.boundary_loop_count, r.loops);
+  EXPECT_EQ(t.nonmanifold_edge_count, r.nonmanifold);
+  EXPECT_EQ(int(t.nonmanifold_edges.size()), t.nonmanifold_edge_count);
   EXPECT_EQ(int(t.boundary_edges.size()), t.boundary_edge_count);
   // Every boundary edge belongs to exactly one loop and the walks cover every boundary edge once.
   std::size_t walked = 0;
@@ -85,7 +85,7 @@ TEST(ReferenceCounts, ShellTypes) {
 TEST(ReferenceCounts, IsatCoincidentNodesAndResolvedCp) {
   const auto m = io::read_fe_model(test::shared_data("fe/pynastran__ISat_Dploy_Sm.dat"));
   const auto t = fe::analyze_topology(m);
-  EXPECT_EQ(t.coincident_nodes, 400);
+  EXPECT_EQ(t.coincident_node_count, 400);
   EXPECT_EQ(m.coord_systems().size(), 73u);
   std::size_t local = 0;
   for (std::size_t n = 0; n < m.node_count(); ++n) local += m.node_cp(n) != 0;

@@ -153,8 +153,8 @@ TEST(CrossFormat, EveryWriterReadsBack) {
     } else {
       expect_same_model(m, b, 1e-8);
       const auto t = fe::analyze_topology(b);
-      EXPECT_EQ(t.components, topo.components);
-      EXPECT_EQ(t.nonmanifold_edges, topo.nonmanifold_edges);
+      EXPECT_EQ(t.component_count, topo.component_count);
+      EXPECT_EQ(t.nonmanifold_edge_count, topo.nonmanifold_edge_count);
     }
     // And back to Nastran again.
     const auto again = test::out_dir("fe_io") / (std::string("w1000_again") + ext + ".bdf");
@@ -172,8 +172,8 @@ TEST(CrossFormat, MeshFormatsKeepGeometry) {
     const fe::FeModel b = io::read_fe_model(out);
     EXPECT_EQ(b.shell_count(), m.shell_count());
     const auto t = fe::analyze_topology(b);
-    EXPECT_EQ(t.boundary_loops, 4);
-    EXPECT_EQ(t.components, 1);
+    EXPECT_EQ(t.boundary_loop_count, 4);
+    EXPECT_EQ(t.component_count, 1);
     const double tol = std::string(ext) == ".stl" ? 1e-5 : 1e-8;  // STL stores floats
     EXPECT_NEAR(b.bounds().lo.x, m.bounds().lo.x, tol * std::max(1.0, std::abs(m.bounds().lo.x)));
     EXPECT_NEAR(b.bounds().hi.z, m.bounds().hi.z, tol * std::max(1.0, std::abs(m.bounds().hi.z)));
@@ -187,7 +187,7 @@ TEST(CrossFormat, CliConvert) {
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const auto b = io::read_fe_model(out);
   EXPECT_EQ(b.shell_count(), 3320u);
-  EXPECT_EQ(fe::analyze_topology(b).boundary_loops, 3);
+  EXPECT_EQ(fe::analyze_topology(b).boundary_loop_count, 3);
   const std::string bad = test::exe().string() + " fe convert " + test::shared_data("fe/pydyna__beer_can_mesh.k").string() + " out.unknownext 2> /dev/null";
   EXPECT_NE(std::system(bad.c_str()), 0);
 }

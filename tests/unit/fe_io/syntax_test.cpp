@@ -190,9 +190,9 @@ TEST(Topology, TJointIsNotBoundaryAndPinchCountsOnce) {
       "CQUAD4  1       1       1       2       3       4\nCQUAD4  2       1       2       5       6       3\n"
       "CQUAD4  3       2       2       3       8       7\nCQUAD4  4       2       2       3       8       7\n");
   const auto t = fe::analyze_topology(m);
-  EXPECT_EQ(t.nonmanifold_edges, 1);   // edge 2-3 used by 4 shells
-  EXPECT_EQ(t.duplicate_shells, 1);    // shells 3 and 4
-  EXPECT_EQ(t.components, 1);
+  EXPECT_EQ(t.nonmanifold_edge_count, 1);   // edge 2-3 used by 4 shells
+  EXPECT_EQ(t.duplicate_shell_count, 1);    // shells 3 and 4
+  EXPECT_EQ(t.component_count, 1);
   EXPECT_EQ(t.boundary_edge_count, 6 + 0);  // outer rim of the flat pair; the fin's edges are shared by the duplicates
-  EXPECT_EQ(t.boundary_loops, 1);
+  EXPECT_EQ(t.boundary_loop_count, 1);
 }

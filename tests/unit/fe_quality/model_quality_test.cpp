@@ -118,7 +118,7 @@ TEST(ModelQuality, CancelledComputationReportsCancelled) {
 
 TEST(WarpHighlight, ThickDiagonalIsTheMoreWarpedSplitAndColoursFollowLimits) {
   const FeModel m = small_model(1.0);
-  const auto hl = warp_highlights(m, WarpHighlightParams::from_profile(QualityProfile::thesis()));
+  const auto hl = warp_highlights(m, WarpHighlightParams::from_profile(QualityProfile::thesis())).highlights;
   ASSERT_EQ(hl.size(), 1u);  // the flat quad is not warped, triangles never are
   const WarpHighlight& h = hl[0];
   EXPECT_EQ(h.shell, 1);
@@ -131,11 +131,11 @@ TEST(WarpHighlight, ThickDiagonalIsTheMoreWarpedSplitAndColoursFollowLimits) {
   EXPECT_EQ(h.severity(), WarpSeverity::beyond_limit);                   // red
   EXPECT_EQ(h.thin.severity, WarpSeverity::beyond_limit);
   WarpHighlightParams lax{.warped_above_deg = 15, .hard_limit_deg = 58};
-  const auto hl2 = warp_highlights(m, lax);
+  const auto hl2 = warp_highlights(m, lax).highlights;
   ASSERT_EQ(hl2.size(), 1u);
   EXPECT_EQ(hl2[0].thick.severity, WarpSeverity::beyond_limit);
   EXPECT_EQ(hl2[0].thin.severity, WarpSeverity::within_limit);  // yellow
-  EXPECT_TRUE(warp_highlights(m, {.warped_above_deg = 61, .hard_limit_deg = 90}).empty());
+  EXPECT_TRUE(warp_highlights(m, {.warped_above_deg = 61, .hard_limit_deg = 90}).highlights.empty());
 }
 
 TEST(QualityProfile, ThesisDefaults) {

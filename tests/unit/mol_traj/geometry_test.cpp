@@ -25,7 +25,7 @@ TEST(Kabsch, RecoversRigidMotionWithZeroRmsd) {
   glm::mat4 m = glm::rotate(glm::mat4(1), 1.1f, glm::normalize(glm::vec3(1, 2, 3)));
   std::vector<glm::vec3> mob;
   for (auto& p : ref) mob.push_back(glm::vec3(m * glm::vec4(p, 1)) + glm::vec3(5, -3, 12));
-  auto fit = mol::kabsch_fit(mob, ref, {});
+  auto fit = mol::kabsch_fit({mob, ref});
   EXPECT_LT(fit.rmsd, 1e-4);
   EXPECT_NEAR(glm::determinant(fit.transform.rotation), 1.0, 1e-9);
   mol::apply_transform(fit.transform, mob);
@@ -36,7 +36,7 @@ TEST(Kabsch, NeverReflectsAndSelectionRestrictsTheFit) {
   auto ref = cloud(50, 2);
   std::vector<glm::vec3> mirror = ref;
   for (auto& p : mirror) p.x = -p.x;
-  auto fit = mol::kabsch_fit(mirror, ref, {});
+  auto fit = mol::kabsch_fit({mirror, ref});
   EXPECT_NEAR(glm::determinant(fit.transform.rotation), 1.0, 1e-9);  // a proper rotation
   EXPECT_GT(fit.rmsd, 0.5);
   // Fitting on the first 10 atoms only: those match perfectly even if the rest moved.
@@ -44,8 +44,9 @@ TEST(Kabsch, NeverReflectsAndSelectionRestrictsTheFit) {
   for (std::size_t i = 10; i < mob.size(); ++i) mob[i] += glm::vec3(3, 0, 0);
   std::vector<std::uint32_t> sel(10);
   for (std::uint32_t i = 0; i < 10; ++i) sel[i] = i;
-  EXPECT_LT(mol::kabsch_fit(mob, ref, sel).rmsd, 1e-5);
-  EXPECT_THROW(mol::kabsch_fit(mob, ref, std::vector<std::uint32_t>{999}), Error);
+  EXPECT_LT(mol::kabsch_fit({mob, ref}, {sel}).rmsd, 1e-5);
+  const std::vector<std::uint32_t> bad{999};
+  EXPECT_EQ(mol::kabsch_fit({mob, ref}, {bad}).status.code, StatusCode::invalid_input);
 }
 
 TEST(Frame, InterpolateIsLinearAndEndpointsExact) {

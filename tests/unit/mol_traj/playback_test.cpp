@@ -89,7 +89,7 @@ TEST(FrameSource, ScrubbingCancelsQueuedPrefetchAndTransformsApply) {
   mol::Frame raw;
   direct->read_frame(50, raw);
   double fitted = mol::rmsd_no_fit(aligned->positions, ref.positions, {});
-  EXPECT_NEAR(fitted, mol::kabsch_fit(raw.positions, ref.positions, {}).rmsd, 1e-4);
+  EXPECT_NEAR(fitted, mol::kabsch_fit({raw.positions, ref.positions}).rmsd, 1e-4);
   EXPECT_LT(fitted, mol::rmsd_no_fit(raw.positions, ref.positions, {}));
   EXPECT_TRUE(source.worker_status().ok());
 }

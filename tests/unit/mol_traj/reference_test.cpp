@@ -83,7 +83,7 @@ TEST(TrajReference, RmsdAndRmsfMatchMDAnalysis) {
     auto want_fit = a["rmsf_fit"].get<std::vector<double>>();
     ASSERT_EQ(fit.rmsf_angstrom.size(), want_fit.size());
     for (std::size_t i = 0; i < want_fit.size(); ++i) EXPECT_NEAR(fit.rmsf_angstrom[i], want_fit[i], 1e-3) << "atom " << i;
-    EXPECT_EQ(fit.frames, reader->frame_count());
+    EXPECT_EQ(fit.frame_count, reader->frame_count());
 
     fp.fit_to_average = true;
     auto avg = mol::rmsf(*reader, fp, Progress::none());

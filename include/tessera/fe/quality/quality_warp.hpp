@@ -47,7 +47,12 @@ inline const FieldTable<WarpHighlightParams> warp_highlight_fields{"warp_highlig
 
 WarpSeverity warp_severity(double warping_deg, const WarpHighlightParams& params);
 
-/// One entry per quad whose warping exceeds params.warped_above_deg, in shell order.
-std::vector<WarpHighlight> warp_highlights(const FeModel& model, const WarpHighlightParams& params = {});
+struct WarpHighlightResult {
+  std::vector<WarpHighlight> highlights;  // one per quad whose warping exceeds params.warped_above_deg, in shell order
+  Status status;                          // ok or cancelled (highlights then empty)
+};
+
+WarpHighlightResult warp_highlights(const FeModel& model, const WarpHighlightParams& params = {},
+                                    Progress& progress = Progress::none());
 
 }  // namespace tessera::fe

@@ -27,22 +27,22 @@ inline const FieldTable<TopologyParams> topology_fields{"topology", "Whole-model
 }};
 
 struct TopologyResult {
-  int components = 0;          // edge-connected shell sets (shells sharing a node only are separate)
-  int boundary_loops = 0;      // connected sets of boundary edges (node-connected; a pinch node or a T-joint end joins chains; docs/fe_model.md)
-  int nonmanifold_edges = 0;   // edges used by 3+ shells (T-joints)
+  int component_count = 0;     // edge-connected shell sets (shells sharing a node only are separate)
+  int boundary_loop_count = 0; // connected sets of boundary edges (node-connected; a pinch node or a T-joint end joins chains; docs/fe_model.md)
+  int nonmanifold_edge_count = 0;  // edges used by 3+ shells (T-joints)
   int boundary_edge_count = 0; // edges used by exactly one shell
   int edge_count = 0;          // distinct edges
-  int coincident_nodes = 0;    // nodes within coincident_tolerance of an earlier distinct node (= nodes a merge would remove)
-  int duplicate_shells = 0;    // shells with the same corner set as an earlier shell
-  int unused_nodes = 0;        // nodes referenced by no shell
+  int coincident_node_count = 0;   // nodes within coincident_tolerance of an earlier distinct node (= nodes a merge would remove)
+  int duplicate_shell_count = 0;   // shells with the same corner set as an earlier shell
+  int unused_node_count = 0;       // nodes referenced by no shell
   std::vector<std::array<std::int32_t, 2>> boundary_edges;         // node index pairs, as oriented in their shell
-  std::vector<std::array<std::int32_t, 2>> nonmanifold_edge_list;  // node index pairs, lower index first
-  std::vector<std::int32_t> boundary_edge_loop;                    // loop (0..boundary_loops-1) of each boundary edge
+  std::vector<std::array<std::int32_t, 2>> nonmanifold_edges;      // node index pairs, lower index first
+  std::vector<std::int32_t> boundary_edge_loops;                   // loop (0..boundary_loop_count-1) of each boundary edge
   std::vector<std::vector<std::int32_t>> boundary_loop_nodes;      // ordered walks (closed unless through a T-joint end), nodes not repeated; several per loop at pinch nodes
-  std::vector<std::int32_t> shell_component;                       // component of each shell (-1 if not analysed)
-  Status status;
+  std::vector<std::int32_t> shell_components;                      // component of each shell (-1 if not analysed)
+  Status status;                                                   // ok or cancelled
 };
 
-TopologyResult analyze_topology(const FeModel& model, const TopologyParams& params = {});
+TopologyResult analyze_topology(const FeModel& model, const TopologyParams& params = {}, Progress& progress = Progress::none());
 
 }  // namespace tessera::fe

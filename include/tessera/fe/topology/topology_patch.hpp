@@ -7,6 +7,8 @@
 #include <span>
 #include <vector>
 
+#include "tessera/core/progress.hpp"
+#include "tessera/core/status.hpp"
 #include "tessera/fe/model/model.hpp"
 
 namespace tessera::fe {
@@ -28,14 +30,30 @@ struct PatchParams {
   std::span<const std::int32_t> shells;  // shells to cover (empty = all)
 };
 
+struct PatchResult {
+  std::vector<ManifoldPatch> patches;
+  Status status;  // ok or cancelled
+};
+
 /// Splits the shells into manifold, consistently oriented OpenMesh patches: shells are grouped by
 /// edges used exactly twice, then added face by face; a face OpenMesh refuses (T-joint, complex
-/// vertex, duplicate) is tried reversed, else left for a further patch. Every shell lands in
-/// exactly one patch.
-std::vector<ManifoldPatch> build_manifold_patches(const FeModel& model, const PatchParams& params = {});
+/// vertex, duplicate) is tried reversed, else left for a further patch. Every shell that can form
+/// a face lands in exactly one patch.
+PatchResult build_manifold_patches(const FeModel& model, const PatchParams& params = {}, Progress& progress = Progress::none());
 
-/// Moves the model's nodes to the patch's vertex positions (only those that differ); returns the
-/// node indices and old positions, for undo.
-std::pair<std::vector<std::int32_t>, std::vector<glm::dvec3>> write_back_positions(const ManifoldPatch& patch, FeModel& model);
+struct PatchMovesParams {
+  double min_move = 0;  // model units; vertices moved by no more than this are left out
+};
+
+struct PatchMovesResult {
+  std::vector<std::int32_t> nodes;      // model nodes whose patch vertex moved
+  std::vector<glm::dvec3> positions;    // their new positions, global
+  Status status;                        // invalid_input when the patch does not belong to the model
+};
+
+/// The node moves an algorithm made on a patch, as new positions; the model is not touched:
+/// apply them as one undoable step (app::move_nodes) or with FeModel::apply_node_moves.
+PatchMovesResult patch_node_moves(const ManifoldPatch& patch, const FeModel& model, const PatchMovesParams& params = {},
+                                  Progress& progress = Progress::none());
 
 }  // namespace tessera::fe

@@ -9,6 +9,8 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
+#include "tessera/core/progress.hpp"
+#include "tessera/core/status.hpp"
 #include "tessera/mol/traj/frame.hpp"
 
 namespace tessera::mol {
@@ -20,16 +22,28 @@ struct RigidTransform {
   glm::vec3 apply(const glm::vec3& p) const;
 };
 
+struct KabschInput {
+  std::span<const glm::vec3> mobile;     // Å, moved onto the reference
+  std::span<const glm::vec3> reference;  // Å, the same atoms in the same order
+};
+
+struct KabschParams {
+  std::span<const std::uint32_t> selection;  // atoms fitted (empty: every atom)
+};
+
 struct KabschResult {
   RigidTransform transform;  // moves mobile onto reference
   double rmsd = 0;           // Å, over the selection after the fit (unweighted)
+  Status status;             // invalid_input when the arrays differ in size, are empty or an index is out of range
 };
 
 /// Unweighted least-squares superposition of mobile[sel] onto reference[sel] (centres of
-/// geometry, proper rotation only). Empty selection: every atom. Throws Error(invalid_input) when
-/// the arrays differ in size or an index is out of range.
-KabschResult kabsch_fit(std::span<const glm::vec3> mobile, std::span<const glm::vec3> reference,
-                        std::span<const std::uint32_t> selection);
+/// geometry, proper rotation only).
+KabschResult kabsch_fit(const KabschInput& input, const KabschParams& params = {}, Progress& progress = Progress::none());
+
+/// kabsch_fit of two frames inside a computation that reports through capture_status: a failed
+/// fit throws its Status.
+KabschResult fit_frames(const Frame& mobile, const Frame& reference, std::span<const std::uint32_t> selection);
 
 /// RMSD without any fitting, over the selection (empty: all), Å.
 double rmsd_no_fit(std::span<const glm::vec3> a, std::span<const glm::vec3> b, std::span<const std::uint32_t> selection);

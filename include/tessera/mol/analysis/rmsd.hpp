@@ -27,10 +27,12 @@ inline const FieldTable<RmsdParams> rmsd_fields{"rmsd", "RMSD over time (`tesser
 struct RmsdResult {
   std::vector<double> rmsd_angstrom;  // one per frame read, Å
   std::vector<double> time_ps;        // time of each of those frames
-  std::size_t atoms = 0;              // atoms in the selection
+  std::size_t atom_count = 0;         // atoms in the selection
   Status status;                      // ok, cancelled, or the reader's damage warning / error
 };
 
-RmsdResult rmsd_over_time(TrajectoryReader& reader, const RmsdParams& params, Progress& progress);
+/// One RMSD per frame; a selection index out of range or a reference frame beyond the end gives
+/// Status invalid_input, a damaged file the reader's warning with the frames before the damage.
+RmsdResult rmsd_over_time(TrajectoryReader& reader, const RmsdParams& params = {}, Progress& progress = Progress::none());
 
 }  // namespace tessera::mol

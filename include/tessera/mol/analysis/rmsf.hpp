@@ -36,11 +36,11 @@ inline const FieldTable<RmsfParams> rmsf_fields{"rmsf", "RMSF per atom (`tessera
 struct RmsfResult {
   std::vector<double> rmsf_angstrom;       // one per reported atom, Å
   std::vector<std::uint32_t> atoms;        // the reported atom indices
-  std::size_t frames = 0;                  // frames averaged
+  std::size_t frame_count = 0;             // frames averaged
   Status status;                           // ok, cancelled, or the reader's damage warning / error
 };
 
-RmsfResult rmsf(TrajectoryReader& reader, const RmsfParams& params, Progress& progress);
+RmsfResult rmsf(TrajectoryReader& reader, const RmsfParams& params = {}, Progress& progress = Progress::none());
 
 /// B-factor equivalent of an RMSF: B = 8 pi^2 / 3 * RMSF^2 (Å^2).
 double rmsf_to_b_factor(double rmsf_angstrom);

@@ -1,1 +1,0 @@
-#include <GLFW/glfw3.h>
