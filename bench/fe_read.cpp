@@ -73,7 +73,7 @@ BENCHMARK(BM_ReadNastran_1M_FreeField)->Unit(benchmark::kMillisecond)->Iteration
 
 void BM_Topology_1M(benchmark::State& state) {
   const fe::FeModel m = io::read_fe_model(deck(false));
-  for (auto _ : state) benchmark::DoNotOptimize(fe::analyze_topology(m).components);
+  for (auto _ : state) benchmark::DoNotOptimize(fe::analyze_topology(m).component_count);
 }
 BENCHMARK(BM_Topology_1M)->Unit(benchmark::kMillisecond)->Iterations(3);
 

@@ -60,7 +60,7 @@ TEST_P(ReferenceCounts, MatchReadme) {
   auto key = [](std::int32_t a, std::int32_t b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
   for (std::size_t e = 0; e < t.boundary_edges.size(); ++e) edge_index[key(t.boundary_edges[e][0], t.boundary_edges[e][1])] = int(e);
   ASSERT_EQ(edge_index.size(), t.boundary_edges.size()) << "a boundary edge listed twice";
-  ASSERT_EQ(t.boundary_edge_loop.size(), t.boundary_edges.size());
+  ASSERT_EQ(t.boundary_edge_loops.size(), t.boundary_edges.size());
   std::vector<int> walked(t.boundary_edges.size(), 0);
   for (const auto& w : t.boundary_loop_nodes) {
     ASSERT_GE(w.size(), 2u);
@@ -74,12 +74,12 @@ TEST_P(ReferenceCounts, MatchReadme) {
         continue;  // an open walk (through a T-joint end)
       }
       ++walked[std::size_t(it->second)];
-      if (loop < 0) loop = t.boundary_edge_loop[std::size_t(it->second)];
-      EXPECT_EQ(t.boundary_edge_loop[std::size_t(it->second)], loop) << "one walk spans two loops";
+      if (loop < 0) loop = t.boundary_edge_loops[std::size_t(it->second)];
+      EXPECT_EQ(t.boundary_edge_loops[std::size_t(it->second)], loop) << "one walk spans two loops";
     }
   }
   for (std::size_t e = 0; e < walked.size(); ++e) ASSERT_EQ(walked[e], 1) << "boundary edge " << e << " walked " << walked[e] << " times";
-  std::set<std::int32_t> loops(t.boundary_edge_loop.begin(), t.boundary_edge_loop.end());
+  std::set<std::int32_t> loops(t.boundary_edge_loops.begin(), t.boundary_edge_loops.end());
   EXPECT_EQ(int(loops.size()), r.loops);
 }
 
