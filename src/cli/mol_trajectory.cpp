@@ -69,6 +69,8 @@ void put_frames(nlohmann::json& j, const UsedFrames& used) {
   j["file_frames"] = used.file_frames;
 }
 
+nlohmann::json inputs_json(const TrajArgs& a) { return {{"topology", a.top}, {"trajectory", a.traj}, {"selection", a.sel}}; }
+
 void run_rmsd(const TrajArgs& a, CommandContext& ctx) {
   Loaded l = load(a);
   mol::RmsdParams p = a.rmsd;
@@ -81,11 +83,8 @@ void run_rmsd(const TrajArgs& a, CommandContext& ctx) {
   });
   fail_unless_ok(r.status);
   if (a.json) {
-    nlohmann::json j;
-    j["topology"] = a.top;
-    j["trajectory"] = a.traj;
-    j["selection"] = a.sel;
-    j["atoms"] = r.atoms;
+    nlohmann::json j = inputs_json(a);
+    j["atoms"] = r.atom_count;
     j["reference_frame"] = a.rmsd.reference_frame;
     j["superimposed"] = p.superimpose;
     j["frames"] = r.rmsd_angstrom.size();
@@ -94,7 +93,7 @@ void run_rmsd(const TrajArgs& a, CommandContext& ctx) {
     put_frames(j, used);
     std::cout << j.dump(2) << "\n";
   } else {
-    std::printf("# frame time_ps rmsd_A  (%zu atoms, reference frame %zu)\n", r.atoms, a.rmsd.reference_frame);
+    std::printf("# frame time_ps rmsd_A  (%zu atoms, reference frame %zu)\n", r.atom_count, a.rmsd.reference_frame);
     for (std::size_t i = 0; i < r.rmsd_angstrom.size(); ++i)
       std::printf("%zu %.4f %.4f\n", used.file_frame(i), r.time_ps[i], r.rmsd_angstrom[i]);
   }
@@ -107,6 +106,7 @@ void run_rmsf(const TrajArgs& a, CommandContext& ctx) {
   mol::RmsfParams p = a.rmsf;
   p.atoms = select_or_fail(l.mol, a.sel);
   if (!a.fit.empty()) p.fit_selection = select_or_fail(l.mol, a.fit);
+  if (p.fit_to_average && a.fit.empty()) throw Error(StatusCode::invalid_input, "--average needs --fit SELECTION");
   UsedFrames used;
   mol::RmsfResult r = analyse_frames(l.reader, a.skip_bad_frames, a.rmsf.reference_frame, used,
                                      [&](mol::TrajectoryReader& t, std::size_t ref) {
@@ -124,13 +124,10 @@ void run_rmsf(const TrajArgs& a, CommandContext& ctx) {
                                           std::to_string(r.atoms.size()) + " atoms");
   const auto& m = l.mol;
   if (a.json) {
-    nlohmann::json j, atoms = nlohmann::json::array();
-    j["topology"] = a.top;
-    j["trajectory"] = a.traj;
-    j["selection"] = a.sel;
+    nlohmann::json j = inputs_json(a), atoms = nlohmann::json::array();
     j["fit_selection"] = a.fit;
     j["fit_to_average"] = p.fit_to_average;
-    j["frames"] = r.frames;
+    j["frames"] = r.frame_count;
     for (std::size_t k = 0; k < r.atoms.size(); ++k) {
       const std::uint32_t i = r.atoms[k];
       atoms.push_back({{"index", i}, {"name", m.name[i]}, {"resname", m.resname(i)}, {"resid", m.resid(i)},
@@ -140,7 +137,7 @@ void run_rmsf(const TrajArgs& a, CommandContext& ctx) {
     put_frames(j, used);
     std::cout << j.dump(2) << "\n";
   } else {
-    std::printf("# index name resname resid rmsf_A  (%zu frames%s)\n", r.frames, a.fit.empty() ? ", no fit" : "");
+    std::printf("# index name resname resid rmsf_A  (%zu frames%s)\n", r.frame_count, a.fit.empty() ? ", no fit" : "");
     for (std::size_t k = 0; k < r.atoms.size(); ++k) {
       const std::uint32_t i = r.atoms[k];
       std::printf("%u %s %s %d %.4f\n", i, m.name[i].c_str(), m.resname(i).c_str(), m.resid(i), r.rmsf_angstrom[k]);

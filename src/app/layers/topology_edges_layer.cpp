@@ -8,7 +8,7 @@ void TopologyEdgesLayer::build(LayerBatches& out) {
   const auto& topo = doc_.require_topology();
   const auto& g = doc_.require_geometry();
   const bool boundary = which_ == TopologyEdges::boundary;
-  const auto& edges = boundary ? topo.boundary_edges : topo.nonmanifold_edge_list;
+  const auto& edges = boundary ? topo.boundary_edges : topo.nonmanifold_edges;
   const Rgba color = boundary ? pack_rgba(255, 140, 0) : pack_rgba(220, 0, 220);
   LineData& lines = out.lines.emplace_back();
   lines.origin = doc_.origin();

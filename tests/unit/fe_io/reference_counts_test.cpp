@@ -48,10 +48,10 @@ TEST_P(ReferenceCounts, MatchReadme) {
   const fe::TopologyResult t = fe::analyze_topology(m);
   EXPECT_EQ(m.shell_count(), r.shells);
   EXPECT_EQ(m.part_count(), r.parts);
-  EXPECT_EQ(t.components, r.components);
-  EXPECT_EQ(t.boundary_loops, r.loops);
-  EXPECT_EQ(t.nonmanifold_edges, r.nonmanifold);
-  EXPECT_EQ(int(t.nonmanifold_edge_list.size()), t.nonmanifold_edges);
+  EXPECT_EQ(t.component_count, r.components);
+  EXPECT_EQ(t.boundary_loop_count, r.loops);
+  EXPECT_EQ(t.nonmanifold_edge_count, r.nonmanifold);
+  EXPECT_EQ(int(t.nonmanifold_edges.size()), t.nonmanifold_edge_count);
   EXPECT_EQ(int(t.boundary_edges.size()), t.boundary_edge_count);
   // Every boundary edge belongs to exactly one loop and the walks cover every boundary edge once:
   // each step of a walk (and its closing step, where the walk is closed) is a boundary edge, used by
@@ -60,7 +60,7 @@ TEST_P(ReferenceCounts, MatchReadme) {
   auto key = [](std::int32_t a, std::int32_t b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
   for (std::size_t e = 0; e < t.boundary_edges.size(); ++e) edge_index[key(t.boundary_edges[e][0], t.boundary_edges[e][1])] = int(e);
   ASSERT_EQ(edge_index.size(), t.boundary_edges.size()) << "a boundary edge listed twice";
-  ASSERT_EQ(t.boundary_edge_loop.size(), t.boundary_edges.size());
+  ASSERT_EQ(t.boundary_edge_loops.size(), t.boundary_edges.size());
   std::vector<int> walked(t.boundary_edges.size(), 0);
   for (const auto& w : t.boundary_loop_nodes) {
     ASSERT_GE(w.size(), 2u);
@@ -74,12 +74,12 @@ TEST_P(ReferenceCounts, MatchReadme) {
         continue;  // an open walk (through a T-joint end)
       }
       ++walked[std::size_t(it->second)];
-      if (loop < 0) loop = t.boundary_edge_loop[std::size_t(it->second)];
-      EXPECT_EQ(t.boundary_edge_loop[std::size_t(it->second)], loop) << "one walk spans two loops";
+      if (loop < 0) loop = t.boundary_edge_loops[std::size_t(it->second)];
+      EXPECT_EQ(t.boundary_edge_loops[std::size_t(it->second)], loop) << "one walk spans two loops";
     }
   }
   for (std::size_t e = 0; e < walked.size(); ++e) ASSERT_EQ(walked[e], 1) << "boundary edge " << e << " walked " << walked[e] << " times";
-  std::set<std::int32_t> loops(t.boundary_edge_loop.begin(), t.boundary_edge_loop.end());
+  std::set<std::int32_t> loops(t.boundary_edge_loops.begin(), t.boundary_edge_loops.end());
   EXPECT_EQ(int(loops.size()), r.loops);
 }
 
@@ -112,7 +112,7 @@ TEST(ReferenceCounts, ShellTypes) {
 TEST(ReferenceCounts, IsatCoincidentNodesAndResolvedCp) {
   const auto m = io::read_fe_model(test::shared_data("fe/pynastran__ISat_Dploy_Sm.dat"));
   const auto t = fe::analyze_topology(m);
-  EXPECT_EQ(t.coincident_nodes, 400);
+  EXPECT_EQ(t.coincident_node_count, 400);
   EXPECT_EQ(m.coord_systems().size(), 73u);
   std::size_t local = 0;
   for (std::size_t n = 0; n < m.node_count(); ++n) local += m.node_cp(n) != 0;

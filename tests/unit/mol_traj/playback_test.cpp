@@ -136,7 +136,7 @@ TEST(FrameSource, TransformAppliesToServedFrames) {
     mol::Frame raw;
     direct->read_frame(i, raw);
     double fitted = mol::rmsd_no_fit(aligned->positions, ref.positions, {});
-    EXPECT_NEAR(fitted, mol::kabsch_fit(raw.positions, ref.positions, {}).rmsd, 1e-4) << "frame " << i;
+    EXPECT_NEAR(fitted, mol::kabsch_fit({raw.positions, ref.positions}).rmsd, 1e-4) << "frame " << i;
     EXPECT_LT(fitted, mol::rmsd_no_fit(raw.positions, ref.positions, {}));
   }
   EXPECT_TRUE(source.worker_status().ok());

@@ -7,6 +7,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "tessera/core/params.hpp"
+#include "tessera/core/progress.hpp"
+#include "tessera/core/status.hpp"
 #include "tessera/fe/model/model.hpp"
 #include "tessera/fe/quality/quality_profile.hpp"
 
@@ -37,9 +40,19 @@ struct WarpHighlightParams {
   static WarpHighlightParams from_profile(const QualityProfile& profile);  // warping target / hard max
 };
 
+inline const FieldTable<WarpHighlightParams> warp_highlight_fields{"warp_highlights", "Warped-quad diagonals (Fig. 2.11)", {
+    field<&WarpHighlightParams::warped_above_deg>("warped_above_deg", range(0.0, 180.0), "deg", "a quad is highlighted above this warping"),
+    field<&WarpHighlightParams::hard_limit_deg>("hard_limit_deg", range(0.0, 180.0), "deg", "beyond this a diagonal is red"),
+}};
+
 WarpSeverity warp_severity(double warping_deg, const WarpHighlightParams& params);
 
-/// One entry per quad whose warping exceeds params.warped_above_deg, in shell order.
-std::vector<WarpHighlight> warp_highlights(const FeModel& model, const WarpHighlightParams& params = {});
+struct WarpHighlightResult {
+  std::vector<WarpHighlight> highlights;  // one per quad whose warping exceeds params.warped_above_deg, in shell order
+  Status status;                          // ok or cancelled (highlights then empty)
+};
+
+WarpHighlightResult warp_highlights(const FeModel& model, const WarpHighlightParams& params = {},
+                                    Progress& progress = Progress::none());
 
 }  // namespace tessera::fe
