@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "formats.hpp"
+#include "tessera/io/input_file.hpp"
 
 namespace tessera::io::fe_detail {
 namespace {
@@ -63,7 +64,7 @@ std::string abaqus_include(std::string_view line, std::string_view, bool& uses_n
   return it == p.end() ? std::string() : it->second;
 }
 
-fe::FeModel read_abaqus(DeckText deck) {
+fe::FeModel read_abaqus(DeckText deck, ReadContext& ctx) {
   auto src = std::make_shared<fe::DeckSource>();
   src->format = fe::DeckFormat::abaqus;
   src->text = std::move(deck.text);
@@ -98,6 +99,7 @@ fe::FeModel read_abaqus(DeckText deck) {
   std::string section_elset;
   std::vector<std::string_view> f;
   std::int64_t tagged_pid = 0;
+  std::uint64_t generated = 0;  // ids made by GENERATE so far (bounded: a line can ask for 10 million)
 
   std::size_t pos = 0;
   while (pos < t.size()) {
@@ -124,6 +126,7 @@ fe::FeModel read_abaqus(DeckText deck) {
     }
     if (tl[0] == '*') {
       add(begin, next, fe::RecordKind::verbatim, -1);
+      if (!printable_ascii(tl)) fail(tl, "expected a keyword, got \"" + shorten_for_message(tl) + "\"");
       const std::string kw = keyword(tl, params);
       const std::int64_t pid_tag = tagged_pid;
       tagged_pid = 0;
@@ -179,7 +182,8 @@ fe::FeModel read_abaqus(DeckText deck) {
         for (int k = 0; k < 3 && std::size_t(k + 1) < f.size(); ++k) {
           double x;
           if (trim(f[k + 1]).empty()) continue;
-          if (!parse_real(f[k + 1], x)) fail(f[k + 1], "*NODE " + std::to_string(v) + ": expected a real coordinate, got \"" + std::string(trim(f[k + 1])) + "\"");
+          if (!parse_real(f[k + 1], x) && is_nonfinite_number(f[k + 1])) x = nonfinite_coordinate(deck, ctx, f[k + 1].data(), "*NODE " + std::to_string(v), k == 0 ? "X" : k == 1 ? "Y" : "Z", f[k + 1]);
+          else if (!parse_real(f[k + 1], x)) fail(f[k + 1], "*NODE " + std::to_string(v) + ": expected a real coordinate, got \"" + std::string(trim(f[k + 1])) + "\"");
           p[k] = x;
         }
         node_offsets.push_back(begin);
@@ -211,6 +215,10 @@ fe::FeModel read_abaqus(DeckText deck) {
           const std::int64_t step = vals.size() > 2 && vals[2] > 0 ? vals[2] : 1;
           const long double count = ((long double)vals[1] - (long double)vals[0]) / (long double)step;
           if (vals[1] < vals[0] || count > 1e7L) fail(l, "*ELSET/*NSET GENERATE: expected first <= last and at most 10 million ids");
+          generated += std::uint64_t(count) + 1;
+          if (generated > std::max<std::uint64_t>(std::uint64_t(1e7), 64 * t.size()))
+            fail(l, "*ELSET/*NSET GENERATE: sets expand to more than " + std::to_string(std::max<std::uint64_t>(std::uint64_t(1e7), 64 * t.size())) +
+                        " ids, far more than the deck defines");
           for (std::int64_t k = 0; k <= std::int64_t(count); ++k) sets.back().ids.push_back(vals[0] + k * step);
         } else {
           sets.back().ids.insert(sets.back().ids.end(), vals.begin(), vals.end());
@@ -230,11 +238,17 @@ fe::FeModel read_abaqus(DeckText deck) {
     }
   }
 
+  {
+    std::vector<IdPlace> places(model.node_count());
+    for (std::size_t i = 0; i < places.size(); ++i) places[i] = {model.node_id(i), node_offsets[i], std::int32_t(i)};
+    handle_duplicates(deck, ctx, places, true, "node number", [](const IdPlace& p) { return "*NODE " + std::to_string(p.id); });
+    places.resize(shells.size());
+    for (std::size_t i = 0; i < shells.size(); ++i) places[i] = {shells[i].id, shells[i].offset, std::int32_t(i)};
+    handle_duplicates(deck, ctx, places, false, "element number", [](const IdPlace& p) { return "*ELEMENT " + std::to_string(p.id); });
+  }
   std::vector<std::pair<std::int64_t, std::int32_t>> ids(model.node_count());
   for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = {model.node_id(i), std::int32_t(i)};
   std::sort(ids.begin(), ids.end());
-  for (std::size_t i = 1; i < ids.size(); ++i)
-    if (ids[i].first == ids[i - 1].first) fail(std::string_view(t).substr(node_offsets[ids[i].second]), "*NODE: duplicate node number " + std::to_string(ids[i].first));
   auto node_index = [&](std::int64_t id) {
     auto it = std::lower_bound(ids.begin(), ids.end(), std::pair<std::int64_t, std::int32_t>{id, INT32_MIN});
     return it != ids.end() && it->first == id ? it->second : -1;

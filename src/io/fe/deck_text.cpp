@@ -1,12 +1,15 @@
 #include "deck_text.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #ifdef __linux__
 #include <sys/mman.h>
 #endif
 
 #include "tessera/io/atomic_file.hpp"
+#include "tessera/io/input_file.hpp"
 
 namespace tessera::io::fe_detail {
 
@@ -49,21 +52,32 @@ void splice(DeckText& out, const std::string& content, const std::filesystem::pa
     bool uses_next = false;
     std::string inc = matcher ? matcher(line, next, uses_next) : std::string();
     if (!inc.empty()) {
-      if (depth >= 16) {
-        SourceLocation loc{out.files[file], int(line_no), 1};
-        throw ParseError(loc, "INCLUDE nested deeper than 16 levels (recursive include?)");
-      }
+      const SourceLocation here{out.files[file], int(line_no), 1};
+      if (depth >= 16) throw ParseError(here, "INCLUDE nested deeper than 16 levels");
+      if (++out.include_count > max_include_count)
+        throw ParseError(here, "more than " + std::to_string(max_include_count) +
+                                   " INCLUDE statements expanded (files including each other many times?)");
       std::filesystem::path p(inc);
       if (p.is_relative()) p = name.parent_path() / p;
-      std::string sub;
       std::error_code ec;
-      if (!std::filesystem::is_regular_file(p, ec))  // never block on a device or FIFO
-        throw ParseError(SourceLocation{out.files[file], int(line_no), 1}, "included file \"" + p.string() + "\" does not exist or is not a regular file");
+      const auto canon = std::filesystem::weakly_canonical(p, ec);
+      for (const auto& open : out.include_stack)
+        if (!ec && open == canon) throw ParseError(here, "INCLUDE cycle: \"" + shorten_for_message(inc, 200) + "\" is already being read");
+      std::uint64_t size = 0;
       try {
-        sub = read_whole_file(p);
-      } catch (const Error&) {
-        throw ParseError(SourceLocation{out.files[file], int(line_no), 1}, "cannot read included file \"" + p.string() + "\"");
+        size = check_input_file(p);  // regular files only: never blocks on a FIFO or device
+      } catch (const Error& e) {
+        throw ParseError(here, "included file " + std::string(e.what()));
       }
+      if (out.text.size() + size > max_include_bytes)
+        throw ParseError(here, "INCLUDE expansion exceeds " + std::to_string(max_include_bytes) + " bytes");
+      std::string sub;
+      try {
+        sub = read_input_file(p);
+      } catch (const Error& e) {
+        throw ParseError(here, "cannot read included file: " + std::string(e.what()));
+      }
+      check_line_length(sub, p.filename().string());
       fe::IncludeSpan inc_span;
       inc_span.parent = span;
       inc_span.name = inc;
@@ -82,7 +96,9 @@ void splice(DeckText& out, const std::string& content, const std::filesystem::pa
       inc_span.begin = out.text.size();
       const auto k = std::int32_t(out.includes.size());
       out.includes.push_back(std::move(inc_span));
+      out.include_stack.push_back(ec ? p : canon);
       splice(out, sub, p, matcher, depth + 1, k);
+      out.include_stack.pop_back();
       out.includes[std::size_t(k)].end = out.text.size();
       out.chunks.push_back({out.text.size(), file, int(line_no) + 1});
     } else {
@@ -96,6 +112,7 @@ void splice(DeckText& out, const std::string& content, const std::filesystem::pa
 }  // namespace
 
 DeckText make_deck_text(std::string text, const std::filesystem::path& name, IncludeMatcher matcher) {
+  check_line_length(text, name.filename().string());
   DeckText out;
   // Fast path: no include statement anywhere (the common, big case) -> no copy.
   bool maybe_include = false;
@@ -108,6 +125,9 @@ DeckText make_deck_text(std::string text, const std::filesystem::path& name, Inc
     out.chunks.push_back({0, 0, 1});
     out.text = std::move(text);
   } else {
+    std::error_code ec;
+    const auto canon = std::filesystem::weakly_canonical(name, ec);
+    if (!ec) out.include_stack.push_back(canon);
     splice(out, text, name, matcher, 0, -1);
   }
   out.path = name.string();
@@ -143,23 +163,22 @@ void adopt_includes(DeckText& deck, fe::DeckSource& src) {
 }
 
 std::string read_whole_file(const std::filesystem::path& path) {
-  // One read into a buffer of the file's size (no stream buffering, no regrowth copies).
+  // One read into a buffer of the file's size (no stream buffering, no regrowth copies), after the
+  // input policy said it is a regular file of a size we accept.
+  const std::uint64_t size = check_input_file(path);
+  if (size > max_text_input_bytes) return read_input_file(path);  // throws the size message
   std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw Error(StatusCode::io_error, path.string() + ": cannot open file");
+  if (!f) throw Error(StatusCode::io_error, path.string() + ": cannot open: " + std::strerror(errno));
   std::string s;
-  if (std::fseek(f, 0, SEEK_END) == 0) {
-    const long size = std::ftell(f);
-    if (size > 0) {
-      std::fseek(f, 0, SEEK_SET);
-      s.reserve(std::size_t(size));
+  if (size > 0) {
+    s.reserve(std::size_t(size));
 #ifdef __linux__
-      const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(s.data()), huge = 2u << 20;
-      const std::uintptr_t b = (a + huge - 1) & ~(huge - 1), e = (a + std::size_t(size)) & ~(huge - 1);
-      if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+    const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(s.data()), huge = 2u << 20;
+    const std::uintptr_t b = (a + huge - 1) & ~(huge - 1), e = (a + std::size_t(size)) & ~(huge - 1);
+    if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
 #endif
-      s.resize(std::size_t(size));
-      s.resize(std::fread(s.data(), 1, s.size(), f));
-    }
+    s.resize(std::size_t(size));
+    s.resize(std::fread(s.data(), 1, s.size(), f));
   }
   const bool bad = std::ferror(f) != 0;
   std::fclose(f);

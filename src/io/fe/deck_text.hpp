@@ -28,6 +28,8 @@ struct DeckText {
   std::vector<fe::IncludeSpan> includes;
   std::string path;                // the main file
   const std::string* text_ref = nullptr;  // where `text` went when a reader moved it out
+  std::size_t include_count = 0;          // INCLUDE statements expanded so far
+  std::vector<std::filesystem::path> include_stack;  // files being read (cycle check)
   SourceLocation locate(std::uint64_t offset) const;
   [[noreturn]] void fail(std::uint64_t offset, const std::string& what) const { throw ParseError(locate(offset), what); }
   [[noreturn]] void fail(const char* at, const std::string& what) const { fail(std::uint64_t(at - text.data()), what); }

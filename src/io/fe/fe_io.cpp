@@ -2,11 +2,14 @@
 #include <algorithm>
 #include <cctype>
 #include <cstring>
-#include <fstream>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
 
 #include "formats.hpp"
 #include "tessera/io/atomic_file.hpp"
 #include "tessera/io/fe/fe_io.hpp"
+#include "tessera/io/input_file.hpp"
 
 namespace tessera::io {
 
@@ -80,47 +83,163 @@ FeFormat sniff(std::string_view head) {
 FeFormat detect_fe_format(const std::filesystem::path& path) {
   const FeFormat by_ext = fe_format_from_extension(path);
   if (by_ext != FeFormat::unknown) return by_ext;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(StatusCode::io_error, "cannot open \"" + path.string() + "\"");
-  std::string head(16384, '\0');
-  in.read(head.data(), std::streamsize(head.size()));
-  head.resize(std::size_t(in.gcount()));
-  FeFormat f = sniff(head);
-  if (f == FeFormat::unknown && head.size() >= 84) {
+  const std::uint64_t size = check_input_file(path);  // never opens a FIFO or device
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw Error(StatusCode::io_error, path.string() + ": cannot open: " + std::strerror(errno));
+  std::string head(std::size_t(std::min<std::uint64_t>(size, 16384)), '\0');
+  head.resize(std::fread(head.data(), 1, head.size(), f));
+  std::fclose(f);
+  FeFormat fmt = sniff(head);
+  if (fmt == FeFormat::unknown && head.size() >= 84) {
     std::uint32_t n;
     std::memcpy(&n, head.data() + 80, 4);
-    if (std::filesystem::file_size(path) == 84 + 50ull * n) f = FeFormat::stl;
+    if (size == 84 + 50ull * n) fmt = FeFormat::stl;
   }
-  return f;
+  return fmt;
+}
+
+namespace {
+
+bool is_mesh(FeFormat f) { return f == FeFormat::obj || f == FeFormat::off || f == FeFormat::ply || f == FeFormat::stl; }
+
+[[noreturn]] void no_fe_data(const std::string& text, const std::filesystem::path& name, FeFormat format) {
+  std::string why = describe_text_shape(text_shape(text));
+  if (why.empty())
+    why = is_mesh(format) ? std::string("the mesh has no vertices") : std::string("no node or element cards were recognised");
+  throw ParseError(SourceLocation{name.filename().string(), 0, 0}, std::string("no FE data found (") + why + ")");
+}
+
+/// The model again from its entities with repaired ids and without non-finite nodes; it no longer
+/// refers to the original text (fe_io.hpp, FeReadParams).
+fe::FeModel rebuild(const fe::FeModel& m, const fe_detail::ReadContext& ctx, std::vector<std::string>& warnings, const std::string& where) {
+  std::vector<std::int64_t> node_id(m.node_count()), shell_id(m.shell_count());
+  for (std::size_t i = 0; i < m.node_count(); ++i) node_id[i] = m.node_id(i);
+  for (std::size_t s = 0; s < m.shell_count(); ++s) shell_id[s] = m.shell_id(s);
+  std::int64_t next_node = m.max_node_id(), next_shell = m.max_element_id();
+  for (std::size_t s = 0; s < m.shell_count(); ++s) next_shell = std::max(next_shell, m.shell_id(s));
+  for (auto n : ctx.renumber_nodes) node_id[std::size_t(n)] = ++next_node;
+  for (auto s : ctx.renumber_shells) shell_id[std::size_t(s)] = ++next_shell;
+  std::vector<std::int32_t> node_new(m.node_count(), -1);
+  fe::FeModel out;
+  out.reserve(m.node_count(), m.shell_count());
+  for (const auto& cs : m.coord_systems()) out.push_coord_system(cs);
+  for (std::size_t p = 0; p < m.part_count(); ++p) out.push_part(m.part(p));
+  std::size_t dropped_nodes = 0, dropped_shells = 0;
+  for (std::size_t i = 0; i < m.node_count(); ++i) {
+    const glm::dvec3 x = m.node_position(i);
+    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z)) { ++dropped_nodes; continue; }
+    node_new[i] = out.push_node(node_id[i], x, m.node_cp(i), m.node_cd(i));
+  }
+  std::vector<std::int32_t> shell_new(m.shell_count(), -1);
+  for (std::size_t s = 0; s < m.shell_count(); ++s) {
+    auto c = m.shell_corners(s), mid = m.shell_midside(s);
+    bool ok = true;
+    for (int k = 0; k < 4; ++k) {
+      if (c[k] >= 0) { c[k] = node_new[std::size_t(c[k])]; ok = ok && c[k] >= 0; }
+      if (mid[k] >= 0) { mid[k] = node_new[std::size_t(mid[k])]; ok = ok && mid[k] >= 0; }
+    }
+    if (!ok) { ++dropped_shells; continue; }
+    shell_new[s] = out.push_shell(shell_id[s], m.shell_part(s), c, m.shell_type(s), mid);
+  }
+  for (const auto& set : m.entity_sets()) {
+    fe::EntitySet e;
+    e.name = set.name;
+    e.parts = set.parts;
+    for (auto n : set.nodes) if (node_new[std::size_t(n)] >= 0) e.nodes.push_back(node_new[std::size_t(n)]);
+    for (auto s : set.shells) if (shell_new[std::size_t(s)] >= 0) e.shells.push_back(shell_new[std::size_t(s)]);
+    out.entity_sets().push_back(std::move(e));
+  }
+  out.finish_read(nullptr);
+  std::string what;
+  auto add = [&](std::size_t n, const std::string& text) { if (n) what += (what.empty() ? "" : ", ") + std::to_string(n) + " " + text; };
+  add(ctx.renumber_nodes.size(), "node(s) with a repeated id renumbered");
+  add(ctx.renumber_shells.size(), "shell(s) with a repeated id renumbered");
+  add(ctx.dropped_elements, "other element card(s) with a repeated id dropped");
+  add(dropped_nodes, "node(s) with non-finite coordinates dropped");
+  add(dropped_shells, "shell(s) using them dropped");
+  const bool had_source = m.source() != nullptr;
+  warnings.push_back(where + ": " + what + (had_source ? "; the deck will be written as generated cards (other cards are not kept)" : ""));
+  return out;
+}
+
+}  // namespace
+
+FeReadResult parse_fe_text(std::string text, FeFormat format, const std::filesystem::path& name, const FeReadParams& params) {
+  using namespace fe_detail;
+  if (format == FeFormat::unknown) format = sniff(std::string_view(text).substr(0, 16384));
+  ReadContext ctx;
+  ctx.params = params;
+  const std::string display = name.filename().string();
+  FeReadResult r;
+  try {
+    if (is_mesh(format)) {
+      r.model = read_mesh(text, format, display, ctx);
+      if (r.model.node_count() == 0) no_fe_data(text, name, format);
+    } else {
+      if (format == FeFormat::unknown)
+        throw ParseError(SourceLocation{display, 1, 1}, "unrecognised FE format (expected a Nastran, LS-DYNA or Abaqus deck)");
+      // No line end in the first MiB: nothing a deck reader could use (CR-only, binary, NUL bytes).
+      if (text.empty() || !std::memchr(text.data(), '\n', std::min<std::size_t>(text.size(), std::size_t(1) << 20))) {
+        const std::string why = describe_text_shape(text_shape(text));
+        if (!why.empty()) throw ParseError(SourceLocation{display, 0, 0}, "no FE data found (" + why + ")");
+      }
+      // The text moves into the model; keep what the "no data" message needs.
+      const TextShape shape = text.size() < (std::size_t(1) << 20) ? text_shape(text) : TextShape{};
+      const std::string head = text.substr(0, std::min<std::size_t>(text.size(), 4096));
+      switch (format) {
+        case FeFormat::nastran: r.model = read_nastran(make_deck_text(std::move(text), name, nastran_include), ctx); break;
+        case FeFormat::lsdyna: r.model = read_lsdyna(make_deck_text(std::move(text), name, lsdyna_include), ctx); break;
+        default: r.model = read_abaqus(make_deck_text(std::move(text), name, abaqus_include), ctx); break;
+      }
+      if (r.model.node_count() == 0 && r.model.shell_count() == 0) {
+        std::string why = describe_text_shape(shape);
+        if (why.empty()) why = describe_text_shape(text_shape(head));
+        if (why.empty()) why = std::string("no node or element cards were recognised as ") + to_string(format);
+        throw ParseError(SourceLocation{display, 0, 0}, "no FE data found (" + why + ")");
+      }
+    }
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error(StatusCode::parse_error, user_message(e, name.string()));
+  }
+  r.warnings = std::move(ctx.warnings);
+  if (ctx.needs_rebuild()) r.model = rebuild(r.model, ctx, r.warnings, display);
+  return r;
 }
 
 fe::FeModel parse_fe_model(std::string text, FeFormat format, const std::filesystem::path& name) {
-  using namespace fe_detail;
-  if (format == FeFormat::unknown) format = sniff(std::string_view(text).substr(0, 16384));
-  switch (format) {
-    case FeFormat::nastran: return read_nastran(make_deck_text(std::move(text), name, nastran_include));
-    case FeFormat::lsdyna: return read_lsdyna(make_deck_text(std::move(text), name, lsdyna_include));
-    case FeFormat::abaqus: return read_abaqus(make_deck_text(std::move(text), name, abaqus_include));
-    default: throw ParseError(SourceLocation{name.filename().string(), 1, 1}, "unrecognised FE format (expected a Nastran, LS-DYNA or Abaqus deck)");
-  }
+  return parse_fe_text(std::move(text), format, name).model;
 }
 
-fe::FeModel read_fe_model(const std::filesystem::path& path, Progress& progress) {
+FeReadResult read_fe_file(const std::filesystem::path& path, const FeReadParams& params, Progress& progress) {
   const FeFormat f = detect_fe_format(path);
   progress.check();
-  fe::FeModel m;
-  switch (f) {
-    case FeFormat::obj: case FeFormat::off: case FeFormat::ply: case FeFormat::stl:
-      m = fe_detail::read_openmesh(path, f);
-      break;
-    case FeFormat::unknown:
-      throw ParseError(SourceLocation{path.filename().string(), 1, 1},
-                       "unrecognised FE format (expected a Nastran, LS-DYNA, Abaqus deck or an OBJ/OFF/PLY/STL mesh)");
-    default:
-      m = parse_fe_model(fe_detail::read_whole_file(path), f, path);
+  if (f == FeFormat::unknown) {
+    check_input_file(path);
+    throw ParseError(SourceLocation{path.filename().string(), 1, 1},
+                     "unrecognised FE format (expected a Nastran, LS-DYNA, Abaqus deck or an OBJ/OFF/PLY/STL mesh)");
   }
+  std::string text;
+  try {
+    text = fe_detail::read_whole_file(path);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error(StatusCode::io_error, user_message(e, path.string()));
+  }
+  FeReadResult r = parse_fe_text(std::move(text), f, path, params);
   progress.report(1.0);
-  return m;
+  return r;
+}
+
+fe::FeModel read_fe_model(const std::filesystem::path& path, Progress& progress) { return read_fe_file(path, {}, progress).model; }
+
+std::vector<std::filesystem::path> fe_input_files(const fe::FeModel& model, const std::filesystem::path& path) {
+  std::vector<std::filesystem::path> files{path};
+  if (model.source())
+    for (const auto& inc : model.source()->includes) files.emplace_back(inc.source);
+  return files;
 }
 
 std::string format_fe_model(const fe::FeModel& model, FeFormat format) {

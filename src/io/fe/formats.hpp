@@ -13,10 +13,56 @@ std::string nastran_include(std::string_view line, std::string_view next, bool& 
 std::string lsdyna_include(std::string_view line, std::string_view next, bool& uses_next);
 std::string abaqus_include(std::string_view line, std::string_view next, bool& uses_next);
 
-fe::FeModel read_nastran(DeckText deck);
-fe::FeModel read_lsdyna(DeckText deck);
-fe::FeModel read_abaqus(DeckText deck);
-fe::FeModel read_openmesh(const std::filesystem::path& path, FeFormat format);
+/// What a reader is asked to repair and what it reports back (see FeReadParams).
+struct ReadContext {
+  FeReadParams params;
+  std::vector<std::string> warnings;
+  std::vector<std::int32_t> renumber_nodes;   // node indices whose id repeats an earlier one
+  std::vector<std::int32_t> renumber_shells;  // shell indices whose id repeats an earlier one
+  std::size_t dropped_elements = 0;           // non-shell element cards with a repeated id (lost in a rebuild)
+  bool nonfinite = false;                     // some node position is NaN/inf (drop_nonfinite)
+  bool needs_rebuild() const { return !renumber_nodes.empty() || !renumber_shells.empty() || dropped_elements || nonfinite; }
+};
+
+/// Entities with their file ids and where they were defined, for the duplicate check.
+struct IdPlace {
+  std::int64_t id;
+  std::uint64_t offset;   // byte offset of the card / line
+  std::int32_t entity;    // shell index, node index, or -1 (an element tessera keeps verbatim)
+};
+/// Pairs (first, repeat) of indices into `places` for every id that occurs again, repeats in
+/// file order.
+std::vector<std::pair<std::size_t, std::size_t>> find_duplicate_ids(const std::vector<IdPlace>& places);
+/// Reports each duplicate: an error naming both places, or (renumber_duplicates) a renumbering
+/// recorded in `ctx`. `what` is e.g. "node id" or "element id"; `label(i)` names the entity ("GRID 7").
+template <class Label>
+void handle_duplicates(const DeckText& deck, ReadContext& ctx, const std::vector<IdPlace>& places, bool nodes, const char* what,
+                       Label label) {
+  for (auto [first, repeat] : find_duplicate_ids(places)) {
+    if (!ctx.params.renumber_duplicates)
+      deck.fail(places[repeat].offset, label(places[repeat]) + ": duplicate " + what + ", first defined at " +
+                                           deck.locate(places[first].offset).str() + " (--renumber-duplicates gives it a new id)");
+    const std::int32_t e = places[repeat].entity;
+    if (e < 0) ++ctx.dropped_elements;
+    else (nodes ? ctx.renumber_nodes : ctx.renumber_shells).push_back(e);
+  }
+}
+
+/// A coordinate field that is a number but not a finite one ("nan", "inf", "1e999"): an error
+/// naming the node, or (drop_nonfinite) NaN so the node is dropped later.
+double nonfinite_coordinate(const DeckText& deck, ReadContext& ctx, const char* at, const std::string& node, const char* axis,
+                            std::string_view field);
+/// True when `s` reads as a number outside the finite doubles (nan, inf, 1e999).
+bool is_nonfinite_number(std::string_view s);
+
+/// Card names and keywords are printable ASCII; anything else is damage, not an unknown card.
+bool printable_ascii(std::string_view s);
+
+fe::FeModel read_nastran(DeckText deck, ReadContext& ctx);
+fe::FeModel read_lsdyna(DeckText deck, ReadContext& ctx);
+fe::FeModel read_abaqus(DeckText deck, ReadContext& ctx);
+/// OBJ / OFF / PLY / STL from bytes in memory; `name` for messages (file:line:col, or file: byte N).
+fe::FeModel read_mesh(std::string_view bytes, FeFormat format, const std::string& name, ReadContext& ctx);
 
 /// Deck writers. `record_out`, when given, receives for each source record the output offset where
 /// it was written (size records + 1), which is how split_deck_files finds each file's text.

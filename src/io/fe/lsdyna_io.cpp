@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "formats.hpp"
+#include "tessera/io/input_file.hpp"
 
 namespace tessera::io::fe_detail {
 
@@ -50,7 +51,7 @@ struct RawShell { std::int64_t id, pid, n[4]; std::uint64_t offset; };
 
 }  // namespace
 
-fe::FeModel read_lsdyna(DeckText deck) {
+fe::FeModel read_lsdyna(DeckText deck, ReadContext& ctx) {
   auto src = std::make_shared<fe::DeckSource>();
   src->format = fe::DeckFormat::lsdyna;
   src->text = std::move(deck.text);
@@ -75,7 +76,8 @@ fe::FeModel read_lsdyna(DeckText deck) {
 
   enum class Block { none, node, shell, part, other_element, ignore } block = Block::none;
   Style style = i8;
-  bool global_long = false, ended = false;
+  bool global_long = false, ended = false, keyword_seen = false;
+  std::uint64_t last_keyword = 0;
   int shell_extra = 0;   // option lines after each shell line
   int shell_line = 0;    // position within a multi-line shell record
   int part_card = 0;     // *PART: 0 = title next, 1 = ids next, 2 = done (options)
@@ -106,6 +108,8 @@ fe::FeModel read_lsdyna(DeckText deck) {
       }
       add(begin, next, fe::RecordKind::verbatim, -1, 0);
       std::string_view kw = trim(l);
+      if (!printable_ascii(kw)) fail(l, "expected a keyword, got \"" + shorten_for_message(kw) + "\"");
+      last_keyword = begin;
       std::string up;
       for (char c : kw) up.push_back(c >= 'a' && c <= 'z' ? char(c - 32) : c);
       style = global_long ? wide : i8;
@@ -113,6 +117,7 @@ fe::FeModel read_lsdyna(DeckText deck) {
       else if (!up.empty() && up.back() == '%') { style = i10; up.pop_back(); }
       while (!up.empty() && up.back() == ' ') up.pop_back();
       if (up.starts_with("*KEYWORD")) {
+        keyword_seen = true;
         if (up.find("LONG=Y") != std::string::npos || up.find("LONG=S") != std::string::npos) global_long = true;
         block = Block::ignore;
       } else if (up == "*END") {
@@ -150,7 +155,8 @@ fe::FeModel read_lsdyna(DeckText deck) {
         const char* names[] = {"X", "Y", "Z"};
         for (int k = 0; k < 3; ++k) {
           if (std::size_t(k + 1) >= f.size() || trim(f[k + 1]).empty()) continue;
-          if (!parse_real(f[k + 1], x)) fail(f[k + 1], "*NODE " + std::to_string(v) + ": expected a real number for " + names[k] + ", got \"" + std::string(trim(f[k + 1])) + "\"");
+          if (!parse_real(f[k + 1], x) && is_nonfinite_number(f[k + 1])) x = nonfinite_coordinate(deck, ctx, f[k + 1].data(), "*NODE " + std::to_string(v), names[k], f[k + 1]);
+          else if (!parse_real(f[k + 1], x)) fail(f[k + 1], "*NODE " + std::to_string(v) + ": expected a real number for " + names[k] + ", got \"" + shorten_for_message(trim(f[k + 1])) + "\"");
           p[k] = x;
         }
         const auto n = model.push_node(v, p);
@@ -166,7 +172,7 @@ fe::FeModel read_lsdyna(DeckText deck) {
           for (int k = 0; k < 6; ++k) {
             std::int64_t val = 0;
             if (std::size_t(k) < f.size() && !trim(f[k]).empty() && !parse_int(f[k], val))
-              fail(f[k], "*ELEMENT_SHELL: expected an integer for " + std::string(names[k]) + ", got \"" + std::string(trim(f[k])) + "\"");
+              fail(f[k], "*ELEMENT_SHELL: expected an integer for " + std::string(names[k]) + ", got \"" + shorten_for_message(trim(f[k])) + "\"");
             if (k < 3 + 2 && val <= 0 && k != 5) fail(std::size_t(k) < f.size() ? f[k] : l, "*ELEMENT_SHELL: expected a positive id for " + std::string(names[k]));
             if (k == 0) s.id = val; else if (k == 1) s.pid = val; else s.n[k - 2] = val;
           }
@@ -211,12 +217,24 @@ fe::FeModel read_lsdyna(DeckText deck) {
   }
   if (shell_line != 0) add(shell_begin, t.size(), fe::RecordKind::shell, std::int32_t(shells.size() - 1), 0);
 
+  if (keyword_seen && !ended) {
+    std::string_view kw = std::string_view(t).substr(last_keyword);
+    kw = trim(kw.substr(0, kw.find('\n')));
+    ctx.warnings.push_back(deck.locate(last_keyword).str() + ": no *END after the last keyword, " + shorten_for_message(kw) +
+                           " (the deck may be cut short)");
+  }
   // Resolve nodes and parts.
+  {
+    std::vector<IdPlace> places(model.node_count());
+    for (std::size_t i = 0; i < places.size(); ++i) places[i] = {model.node_id(i), node_offsets[i], std::int32_t(i)};
+    handle_duplicates(deck, ctx, places, true, "node id", [](const IdPlace& p) { return "*NODE " + std::to_string(p.id); });
+    places.resize(shells.size());
+    for (std::size_t i = 0; i < shells.size(); ++i) places[i] = {shells[i].id, shells[i].offset, std::int32_t(i)};
+    handle_duplicates(deck, ctx, places, false, "element id", [](const IdPlace& p) { return "*ELEMENT_SHELL " + std::to_string(p.id); });
+  }
   std::vector<std::pair<std::int64_t, std::int32_t>> ids(model.node_count());
   for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = {model.node_id(i), std::int32_t(i)};
   std::sort(ids.begin(), ids.end());
-  for (std::size_t i = 1; i < ids.size(); ++i)
-    if (ids[i].first == ids[i - 1].first) fail(std::string_view(t).substr(node_offsets[ids[i].second]), "*NODE: duplicate node id " + std::to_string(ids[i].first));
   auto node_index = [&](std::int64_t id) {
     auto it = std::lower_bound(ids.begin(), ids.end(), std::pair<std::int64_t, std::int32_t>{id, INT32_MIN});
     return it != ids.end() && it->first == id ? it->second : -1;

@@ -1,8 +1,7 @@
-// OBJ / OFF / PLY / STL. Reading goes through OpenMesh (its faces become one part; polygons with
-// more than four corners are fan-split). Writing is done here because OpenMesh's halfedge mesh
-// cannot hold the T-joints and duplicate elements an FE model may have.
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+// OBJ / OFF / PLY / STL writing (reading: mesh_read_text.cpp, mesh_read_binary.cpp). Done here
+// because OpenMesh's halfedge mesh cannot hold the T-joints and duplicate elements an FE model may
+// have.
+#include <array>
 #include <cstdio>
 #include <cstring>
 
@@ -10,44 +9,6 @@
 #include "tessera/io/atomic_file.hpp"
 
 namespace tessera::io::fe_detail {
-namespace {
-struct Traits : OpenMesh::DefaultTraits {
-  typedef OpenMesh::Vec3d Point;
-};
-using Mesh = OpenMesh::PolyMesh_ArrayKernelT<Traits>;
-}  // namespace
-
-fe::FeModel read_openmesh(const std::filesystem::path& path, FeFormat format) {
-  Mesh mesh;
-  OpenMesh::IO::Options opt;
-  if (!std::filesystem::exists(path)) throw Error(StatusCode::io_error, "cannot open \"" + path.string() + "\"");
-  if (!OpenMesh::IO::read_mesh(mesh, path.string(), opt))
-    throw ParseError(SourceLocation{path.filename().string(), 0, 0}, std::string("OpenMesh could not read this ") + to_string(format) + " file");
-  fe::FeModel m;
-  m.reserve(mesh.n_vertices(), mesh.n_faces());
-  for (auto v : mesh.vertices()) {
-    const auto p = mesh.point(v);
-    m.push_node(std::int64_t(v.idx()) + 1, glm::dvec3(p[0], p[1], p[2]));
-  }
-  fe::Part part;
-  part.id = 1;
-  part.name = path.stem().string();
-  part.property = to_string(format);
-  m.push_part(std::move(part));
-  std::int64_t id = 1;
-  std::vector<std::int32_t> fv;
-  for (auto f : mesh.faces()) {
-    fv.clear();
-    for (auto v : mesh.fv_range(f)) fv.push_back(v.idx());
-    if (fv.size() == 3 || fv.size() == 4) {
-      m.push_shell(id++, 0, {fv[0], fv[1], fv[2], fv.size() == 4 ? fv[3] : -1}, fv.size() == 3 ? "TRIA" : "QUAD");
-    } else {
-      for (std::size_t k = 1; k + 1 < fv.size(); ++k) m.push_shell(id++, 0, {fv[0], fv[k], fv[k + 1], -1}, "TRIA");
-    }
-  }
-  m.finish_read(nullptr);
-  return m;
-}
 
 void write_openmesh(const fe::FeModel& m, const std::filesystem::path& path, FeFormat format) {
   std::string out;

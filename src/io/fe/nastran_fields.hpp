@@ -32,9 +32,12 @@ struct Card {
 class CardScanner {
  public:
   explicit CardScanner(std::string_view text) : t_(text) {
-    bulk_ = !find_begin_bulk();
+    has_begin_bulk_ = find_begin_bulk();
+    bulk_ = !has_begin_bulk_;
   }
   bool next(Card& c);
+  bool has_begin_bulk() const { return has_begin_bulk_; }
+  bool ended() const { return ended_; }
 
  private:
   bool find_begin_bulk();
@@ -63,7 +66,7 @@ class CardScanner {
 
   std::string_view t_;
   std::size_t pos_ = 0, bulk_start_ = 0;
-  bool bulk_ = false, ended_ = false, half_open_ = false;
+  bool bulk_ = false, ended_ = false, half_open_ = false, has_begin_bulk_ = false;
 };
 
 inline bool CardScanner::find_begin_bulk() {

@@ -2,6 +2,7 @@
 // INCLUDE, GRDSET defaults, CORD1x/CORD2x chains, GRID CP resolution, shells and their properties.
 // One pass over the text with string_views; fields are never copied.
 #include <algorithm>
+#include <cctype>
 #ifdef __linux__
 #include <sys/mman.h>
 #endif
@@ -9,6 +10,7 @@
 
 #include "formats.hpp"
 #include "nastran_fields.hpp"
+#include "tessera/io/input_file.hpp"
 
 namespace tessera::io::fe_detail {
 
@@ -67,6 +69,21 @@ std::string comment_part_name(std::string_view c) {
   return {};
 }
 
+/// "CQUAD4 17" for the card starting at `offset`: its name and first field, for messages.
+std::string card_label(std::string_view text, std::uint64_t offset) {
+  std::string_view l = text.substr(offset, 200);
+  l = l.substr(0, l.find('\n'));
+  std::size_t ne = 0;
+  while (ne < l.size() && ne < 8 && l[ne] != ',' && l[ne] != ' ' && l[ne] != '\t' && l[ne] != '*') ++ne;
+  std::string name = shorten_for_message(l.substr(0, ne));
+  for (char& c : name) c = char(std::toupper(static_cast<unsigned char>(c)));
+  std::string_view rest = l.substr(std::min(l.size(), ne));
+  while (!rest.empty() && (rest[0] == '*' || rest[0] == ',')) rest.remove_prefix(1);
+  const bool free = l.find(',') != std::string_view::npos;
+  std::string_view f1 = free ? rest.substr(0, rest.find(',')) : l.substr(std::min<std::size_t>(8, l.size()), l.size() > 8 && l.find('*') < 8 ? 16 : 8);
+  return name + " " + shorten_for_message(trim(f1));
+}
+
 bool is_element_card(std::string_view n) {
   if (n.size() >= 2 && n[0] == 'C' && !n.starts_with("CORD") && n != "CEND") return true;
   return n.starts_with("RBE") || n.starts_with("RBAR") || n.starts_with("RROD") || n.starts_with("RSPLINE") ||
@@ -75,7 +92,7 @@ bool is_element_card(std::string_view n) {
 
 }  // namespace
 
-fe::FeModel read_nastran(DeckText deck) {
+fe::FeModel read_nastran(DeckText deck, ReadContext& ctx) {
   auto src = std::make_shared<fe::DeckSource>();
   src->format = fe::DeckFormat::nastran;
   src->text = std::move(deck.text);
@@ -126,8 +143,8 @@ fe::FeModel read_nastran(DeckText deck) {
     std::int64_t v;
     if (parse_int(f, v)) return v;  // the common case first: one pass, no separate trim
     if (trim(f).empty()) return dflt;
-    fail(c.field_at(i), std::string(c.name) + " " + std::string(trim(c.field(1))) + ": expected an integer for " + what +
-                            ", got \"" + std::string(trim(f)) + "\"");
+    fail(c.field_at(i), std::string(c.name) + " " + shorten_for_message(trim(c.field(1))) + ": expected an integer for " + what +
+                            ", got \"" + shorten_for_message(trim(f)) + "\"");
     return dflt;  // not reached: fail throws
   };
   auto field_real = [&](const Card& c, std::size_t i, double dflt, const char* what) -> double {
@@ -135,15 +152,28 @@ fe::FeModel read_nastran(DeckText deck) {
     if (trim(f).empty()) return dflt;
     double v;
     if (!parse_real(f, v))
-      fail(c.field_at(i), std::string(c.name) + " " + std::string(trim(c.field(1))) + ": expected a real number for " + what +
-                              ", got \"" + std::string(trim(f)) + "\"");
+      fail(c.field_at(i), std::string(c.name) + " " + shorten_for_message(trim(c.field(1))) + ": expected a real number for " + what +
+                              ", got \"" + shorten_for_message(trim(f)) + "\"");
     return v;
   };
   auto required_id = [&](const Card& c, std::size_t i, const char* what) -> std::int64_t {
     const auto v = field_int(c, i, 0, what);
-    if (v <= 0) fail(c.field_at(i), std::string(c.name) + ": expected a positive integer for " + what + ", got \"" + std::string(trim(c.field(i))) + "\"");
+    if (v <= 0) fail(c.field_at(i), std::string(c.name) + ": expected a positive integer for " + what + ", got \"" + shorten_for_message(trim(c.field(i))) + "\"");
     return v;
   };
+
+  auto coordinate = [&](const Card& c, std::size_t i, std::int64_t id, const char* what) -> double {
+    auto f = c.field(i);
+    double v;
+    if (parse_real(f, v)) return v;
+    if (trim(f).empty()) return 0.0;
+    if (is_nonfinite_number(f)) return nonfinite_coordinate(deck, ctx, c.field_at(i).data(), "GRID " + std::to_string(id), what, f);
+    fail(c.field_at(i), "GRID " + std::to_string(id) + ": expected a real number for " + what + ", got \"" + shorten_for_message(trim(f)) + "\"");
+    return 0.0;
+  };
+  std::vector<IdPlace> element_places;  // every element card, for the duplicate check
+  std::uint64_t last_card = 0;
+  bool any_card = false;
 
   Card card;
   while (scan.next(card)) {
@@ -156,10 +186,14 @@ fe::FeModel read_nastran(DeckText deck) {
       continue;
     }
     const std::string_view name = card.name;
+    if (!printable_ascii(name) || name.empty())
+      fail(card.raw, "expected a card name (letters and digits), got \"" + shorten_for_message(name) + "\"");
+    last_card = card.begin;
+    any_card = true;
     if (name == "GRID") {
       const auto id = required_id(card, 1, "ID");
       const auto cp = field_int(card, 2, grdset_cp, "CP");
-      const glm::dvec3 x{field_real(card, 3, 0.0, "X1"), field_real(card, 4, 0.0, "X2"), field_real(card, 5, 0.0, "X3")};
+      const glm::dvec3 x{coordinate(card, 3, id, "X1"), coordinate(card, 4, id, "X2"), coordinate(card, 5, id, "X3")};
       const auto cd = field_int(card, 6, grdset_cd, "CD");
       if (cp < 0 || cp > INT32_MAX || cd < -1 || cd > INT32_MAX)
         fail(card.field_at(cp < 0 || cp > INT32_MAX ? 2 : 6), "GRID " + std::to_string(id) + ": expected a coordinate system id between 0 and 2147483647");
@@ -189,6 +223,7 @@ fe::FeModel read_nastran(DeckText deck) {
       s.type = std::uint16_t(it - shell_types.begin());
       if (it == shell_types.end()) shell_types.emplace_back(name);
       s.record = std::uint32_t(records.size());
+      element_places.push_back({s.id, card.begin, std::int32_t(shells.size())});
       add_record(card.begin, card.end, fe::RecordKind::shell, std::int32_t(shells.size()));
       shells.push_back(s);
     } else {
@@ -229,13 +264,20 @@ fe::FeModel read_nastran(DeckText deck) {
         if (!part_of_pid.count(p.id)) part_of_pid[p.id] = model.push_part(std::move(p));
       } else if (is_element_card(name)) {
         std::int64_t eid;
-        if (parse_int(card.field(1), eid)) model.note_element_id(eid);
+        if (parse_int(card.field(1), eid)) {
+          model.note_element_id(eid);
+          element_places.push_back({eid, card.begin, -1});
+        }
       }
       add_record(card.begin, card.end, fe::RecordKind::verbatim, -1);
     }
     pending_name.clear();
   }
   src->large_field = large_grids > small_grids;
+  if (scan.has_begin_bulk() && !scan.ended() && any_card) {
+    ctx.warnings.push_back(deck.locate(last_card).str() + ": no ENDDATA after the last card, " + card_label(text, last_card) +
+                           " (the deck may be cut short)");
+  }
 
   // Node id -> index.
   const std::size_t nn = model.node_count();
@@ -244,6 +286,15 @@ fe::FeModel read_nastran(DeckText deck) {
   // the ids sorted, plus the runs of consecutive ids in them: a lookup searches the few runs
   // (cache resident) and lands on its entry directly, where a binary search over a million ids
   // took ~20 dependent cache misses per shell corner.
+  {
+    std::vector<IdPlace> places(nn);
+    for (std::size_t i = 0; i < nn; ++i) places[i] = {model.node_id(i), grid_offsets[i], std::int32_t(i)};
+    handle_duplicates(deck, ctx, places, true, "node id", [](const IdPlace& p) { return "GRID " + std::to_string(p.id); });
+    handle_duplicates(deck, ctx, element_places, false, "element id", [&](const IdPlace& p) {
+      const std::string l = card_label(text, p.offset);
+      return l.substr(0, l.find(' ')) + " " + std::to_string(p.id);
+    });
+  }
   std::vector<std::int32_t> dense;
   std::vector<std::pair<std::int64_t, std::int32_t>> sorted;
   struct Run { std::int64_t first_id; std::size_t first, count; };
@@ -253,17 +304,14 @@ fe::FeModel read_nastran(DeckText deck) {
     dense.assign(std::size_t(max_id) + 1, -1);
     for (std::size_t i = 0; i < nn; ++i) {
       auto& d = dense[model.node_id(i)];
-      if (d >= 0) fail(std::string_view(text).substr(grid_offsets[i]), "GRID " + std::to_string(model.node_id(i)) + ": duplicate node id");
-      d = std::int32_t(i);
+      if (d < 0) d = std::int32_t(i);  // the first definition is the one elements use
     }
   } else {
     sorted.resize(nn);
     for (std::size_t i = 0; i < nn; ++i) sorted[i] = {model.node_id(i), std::int32_t(i)};
     std::sort(sorted.begin(), sorted.end());
-    for (std::size_t i = 1; i < nn; ++i)
-      if (sorted[i].first == sorted[i - 1].first)
-        fail(std::string_view(text).substr(grid_offsets[sorted[i].second]), "GRID " + std::to_string(sorted[i].first) + ": duplicate node id");
-    for (std::size_t i = 0; i < nn; ++i) {
+    sorted.erase(std::unique(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first == b.first; }), sorted.end());
+    for (std::size_t i = 0; i < sorted.size(); ++i) {
       if (!runs.empty() && sorted[i].first == runs.back().first_id + std::int64_t(runs.back().count)) ++runs.back().count;
       else runs.push_back({sorted[i].first, i, 1});
     }

@@ -31,7 +31,7 @@ TEST(Malformed, NastranMessagesAreLocated) {
   EXPECT_EQ(error_of("GRID    1       9       0.      0.      0.\n", io::FeFormat::nastran, "d.bdf"),
             "d.bdf:1:1: GRID 1: coordinate system CP 9 is not defined");
   EXPECT_EQ(error_of("GRID    1               0.      0.      0.\nGRID    1               0.      0.      0.\n", io::FeFormat::nastran, "d.bdf"),
-            "d.bdf:2:1: GRID 1: duplicate node id");
+            "d.bdf:2:1: GRID 1: duplicate node id, first defined at d.bdf:1:1 (--renumber-duplicates gives it a new id)");
   EXPECT_EQ(error_of("CORD2R  1       2       0.      0.      0.      0.      0.      1.\n+       1.      0.      0.\n"
                      "CORD2R  2       1       0.      0.      0.      0.      0.      1.\n+       1.      0.      0.\n",
                      io::FeFormat::nastran, "d.bdf").substr(0, 9),

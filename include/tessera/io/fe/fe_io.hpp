@@ -20,11 +20,33 @@ const char* to_string(FeFormat format);
 FeFormat detect_fe_format(const std::filesystem::path& path);
 FeFormat fe_format_from_extension(const std::filesystem::path& path);
 
-/// Reads a deck or mesh; throws ParseError (file:line:col: what was expected) on malformed input
-/// and Error(io_error) when a file cannot be read.
+/// Repairs a reader may make instead of refusing a file (CLI: --renumber-duplicates,
+/// --drop-nonfinite). A repaired model is rebuilt from its entities: it keeps nodes, shells, parts,
+/// coordinate systems and sets, but no longer the original cards (a deck written from it is
+/// generated, not copied byte for byte); a warning says so.
+struct FeReadParams {
+  bool renumber_duplicates = false;  // a repeated node or element id gets max id + 1, ...; else an error naming both places
+  bool drop_nonfinite = false;       // nodes with NaN/inf coordinates are dropped with the shells using them; else an error naming the node
+};
+
+struct FeReadResult {
+  fe::FeModel model;
+  std::vector<std::string> warnings;  // each "file:line:col: what" (missing ENDDATA / *END, repairs made)
+};
+
+/// Reads a deck or mesh. Throws ParseError (file:line:col: what was expected) on malformed input,
+/// including "no FE data found" for a file without nodes or elements (empty, binary, CR-only line
+/// endings), duplicate ids and non-finite coordinates (unless `params` repairs them); throws
+/// Error(io_error) when a file cannot be read (not a regular file, too big, ...). Never throws a
+/// library exception.
+FeReadResult read_fe_file(const std::filesystem::path& path, const FeReadParams& params = {}, Progress& progress = Progress::none());
+/// Same as read_fe_file(path).model; warnings are dropped.
 fe::FeModel read_fe_model(const std::filesystem::path& path, Progress& progress = Progress::none());
-/// Parses deck text already in memory (`name` is used in messages and to resolve INCLUDEs).
+/// Parses deck or mesh bytes already in memory (`name` is used in messages and to resolve INCLUDEs).
+FeReadResult parse_fe_text(std::string text, FeFormat format, const std::filesystem::path& name, const FeReadParams& params = {});
 fe::FeModel parse_fe_model(std::string text, FeFormat format, const std::filesystem::path& name = "input");
+/// Files read for `model` (the main file and every INCLUDEd one), e.g. to refuse writing over one.
+std::vector<std::filesystem::path> fe_input_files(const fe::FeModel& model, const std::filesystem::path& path);
 
 /// What write_fe_model did with each file.
 struct FeWriteResult {
