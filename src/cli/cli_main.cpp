@@ -6,6 +6,8 @@
 #include "tessera/app/cli.hpp"
 #include "tessera/app/gui.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/io/atomic_file.hpp"
+#include "tessera/io/input_file.hpp"
 
 namespace tessera::cli {
 
@@ -18,6 +20,18 @@ void register_mol_commands(CLI::App& mol, CommandContext& ctx) {
   register_mol_structure(mol, ctx);
   register_mol_trajectory(mol, ctx);
 }
+
+namespace {
+
+/// What an error message names when it did not come from a reader that knows the file: the
+/// command line as typed (shortened).
+std::string command_subject(int argc, char** argv) {
+  std::string s = "tessera";
+  for (int i = 1; i < argc; ++i) s += std::string(" ") + argv[i];
+  return io::shorten_for_message(s, 120);
+}
+
+}  // namespace
 
 int run(int argc, char** argv) {
   CLI::App app{"tessera: geometry processing for visualization (FE shell meshes, molecules)", "tessera"};
@@ -47,11 +61,9 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     int rc = app.exit(e);  // prints help/version (rc 0) or the usage error
     return rc == 0 ? 0 : 2;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "tessera: error: %s\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tessera: error: %s\n", e.what());
+  } catch (...) {
+    // The one place no exception passes: library exceptions become a sentence naming the command.
+    std::fprintf(stderr, "tessera: error: %s\n", io::user_message(std::current_exception(), command_subject(argc, argv)).c_str());
     return 1;
   }
   if (app.get_subcommands().empty()) {
@@ -61,10 +73,14 @@ int run(int argc, char** argv) {
         return 2;
       }
     try {
+      if (!screenshot.empty()) {
+        const std::vector<std::filesystem::path> inputs(open_files.begin(), open_files.end());
+        io::refuse_overwriting_input(screenshot, inputs);
+      }
       return app::run_gui({.files = {open_files.begin(), open_files.end()}, .backend = gl,
                            .max_frames = frames, .screenshot = screenshot});
-    } catch (const Error& e) {
-      std::fprintf(stderr, "tessera: error: %s\n", e.what());
+    } catch (...) {
+      std::fprintf(stderr, "tessera: error: %s\n", io::user_message(std::current_exception(), command_subject(argc, argv)).c_str());
       return 1;
     }
   }

@@ -14,6 +14,7 @@
 #include "tessera/fe/quality/quality_report.hpp"
 #include "tessera/fe/topology/topology.hpp"
 #include "tessera/io/fe/fe_io.hpp"
+#include "tessera/io/input_file.hpp"
 
 namespace tessera::cli {
 
@@ -21,7 +22,7 @@ namespace {
 
 struct CheckArgs {
   std::string deck, profile;
-  bool json = false, histograms = false;
+  bool json = false, histograms = false, renumber = false, drop_nonfinite = false;
 };
 
 std::string limits_text(const fe::MetricLimits& l) {
@@ -112,11 +113,15 @@ void register_fe_check(CLI::App& fe, CommandContext& ctx) {
   cmd->add_option("--profile", args->profile, "Threshold profile (JSON, see docs/quality.md)");
   cmd->add_flag("--json", args->json, "Print one JSON object instead of the text report");
   cmd->add_flag("--histograms", args->histograms, "Also print the histogram of every criterion (text report)");
+  cmd->add_flag("--renumber-duplicates", args->renumber, "Give repeated node/element ids new ids instead of failing");
+  cmd->add_flag("--drop-nonfinite", args->drop_nonfinite, "Drop nodes with NaN/inf coordinates and the shells using them instead of failing");
   cmd->callback([args, &ctx] {
     try {
       fe::QualityParams params;
       if (!args->profile.empty()) params.profile = fe::load_quality_profile(args->profile);
-      const fe::FeModel model = io::read_fe_model(args->deck);
+      io::FeReadResult read = io::read_fe_file(args->deck, {.renumber_duplicates = args->renumber, .drop_nonfinite = args->drop_nonfinite});
+      for (const auto& w : read.warnings) std::fprintf(stderr, "tessera: warning: %s\n", w.c_str());
+      const fe::FeModel& model = read.model;
       const fe::QualityResult quality = fe::compute_quality(model, params);
       const fe::QualityReport report = fe::build_quality_report(model, quality);
       fe::TopologyParams tp;
@@ -125,8 +130,8 @@ void register_fe_check(CLI::App& fe, CommandContext& ctx) {
       if (args->json) std::cout << make_json(model, topo, report, *args).dump(2) << "\n";
       else print_text(model, topo, report, *args);
       ctx.exit_code = report.hard_violation() ? 3 : 0;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "tessera: error: %s\n", e.what());
+    } catch (...) {
+      std::fprintf(stderr, "tessera: error: %s\n", io::user_message(std::current_exception(), args->deck).c_str());
       ctx.exit_code = 1;
     }
   });

@@ -4,7 +4,9 @@
 
 #include "commands.hpp"
 #include "tessera/fe/topology/topology.hpp"
+#include "tessera/io/atomic_file.hpp"
 #include "tessera/io/fe/fe_io.hpp"
+#include "tessera/io/input_file.hpp"
 
 namespace tessera::cli {
 
@@ -12,13 +14,15 @@ void register_fe_convert(CLI::App& fe, CommandContext& ctx) {
   auto* cmd = fe.add_subcommand("convert", "Convert an FE deck or mesh (Nastran, LS-DYNA, Abaqus, OBJ, OFF, PLY, STL)");
   struct Opts {
     std::string in, out, format;
-    bool json = false;
+    bool json = false, renumber = false, drop_nonfinite = false;
   };
   auto opts = std::make_shared<Opts>();
   cmd->add_option("input", opts->in, "input deck or mesh")->required();
   cmd->add_option("output", opts->out, "output file; format from its extension")->required();
   cmd->add_option("--to", opts->format, "output format: nastran, lsdyna, abaqus, obj, off, ply, stl (default: by extension)");
   cmd->add_flag("--json", opts->json, "print a JSON summary on stdout");
+  cmd->add_flag("--renumber-duplicates", opts->renumber, "give repeated node/element ids new ids instead of failing (the deck is then generated)");
+  cmd->add_flag("--drop-nonfinite", opts->drop_nonfinite, "drop nodes with NaN/inf coordinates and the shells using them instead of failing");
   cmd->callback([opts, &ctx] {
     io::FeFormat to = io::FeFormat::unknown;
     if (!opts->format.empty()) {
@@ -35,8 +39,19 @@ void register_fe_convert(CLI::App& fe, CommandContext& ctx) {
       ctx.exit_code = 2;
       return;
     }
-    const fe::FeModel model = io::read_fe_model(opts->in);
-    const io::FeWriteResult written = io::write_fe_model(model, opts->out, to);
+    io::FeReadResult read;
+    io::FeWriteResult written;
+    try {
+      read = io::read_fe_file(opts->in, {.renumber_duplicates = opts->renumber, .drop_nonfinite = opts->drop_nonfinite});
+      for (const auto& w : read.warnings) std::cerr << "tessera: warning: " << w << "\n";
+      io::refuse_overwriting_input(opts->out, io::fe_input_files(read.model, opts->in));
+      written = io::write_fe_model(read.model, opts->out, to);
+    } catch (...) {
+      std::cerr << "tessera: error: " << io::user_message(std::current_exception(), opts->in) << "\n";
+      ctx.exit_code = 1;
+      return;
+    }
+    const fe::FeModel& model = read.model;
     auto names = [](const std::vector<std::filesystem::path>& v) {
       std::vector<std::string> s;
       for (const auto& p : v) s.push_back(p.string());

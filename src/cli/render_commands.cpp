@@ -10,23 +10,52 @@
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/app/workbench.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/io/atomic_file.hpp"
+#include "tessera/io/input_file.hpp"
 #include "tessera/io/png.hpp"
+#include "tessera/io/session_file.hpp"
 
 namespace tessera::cli {
 
 namespace {
 
+/// Largest image side `--size` accepts, pixels (the session reader uses the same bound).
+constexpr int kMaxImageSide = 16384;
+
 void parse_size(const std::string& s, int& w, int& h) {
   if (s.empty()) return;
-  auto x = s.find('x');
-  try {
-    if (x == std::string::npos) throw std::invalid_argument(s);
-    w = std::stoi(s.substr(0, x));
-    h = std::stoi(s.substr(x + 1));
-  } catch (const std::exception&) {
-    throw CLI::ValidationError("--size", "expected WIDTHxHEIGHT, got \"" + s + "\"");
+  auto side = [&](std::string_view t, int& out) {
+    long long v = 0;
+    if (t.empty() || t.size() > 6) return false;
+    for (char c : t) {
+      if (c < '0' || c > '9') return false;
+      v = v * 10 + (c - '0');
+    }
+    out = int(v);
+    return v >= 1 && v <= kMaxImageSide;
+  };
+  const auto x = s.find('x');
+  if (x == std::string::npos || !side(std::string_view(s).substr(0, x), w) || !side(std::string_view(s).substr(x + 1), h))
+    throw CLI::ValidationError("--size", "expected WIDTHxHEIGHT with sides from 1 to " + std::to_string(kMaxImageSide) + " pixels, got \"" +
+                                             io::shorten_for_message(s) + "\"");
+}
+
+/// Every file a session reads (the session itself, its documents and trajectories), to refuse an
+/// output that would overwrite one of them.
+std::vector<std::filesystem::path> session_inputs(const std::filesystem::path& session) {
+  std::vector<std::filesystem::path> files{session};
+  const nlohmann::json s = io::read_session_file(session);
+  const auto dir = std::filesystem::absolute(session).parent_path();
+  for (const char* ws : {"fe", "mol"}) {
+    if (!s.contains(ws) || !s[ws].contains("documents")) continue;
+    for (const auto& d : s[ws]["documents"])
+      for (const char* key : {"path", "trajectory"})
+        if (d.contains(key) && d[key].is_string()) {
+          std::filesystem::path p = d[key].get<std::string>();
+          files.push_back(p.is_relative() ? dir / p : p);
+        }
   }
-  if (w <= 0 || h <= 0 || w > 16384 || h > 16384) throw CLI::ValidationError("--size", "must be between 1x1 and 16384x16384");
+  return files;
 }
 
 std::optional<render::Backend> parse_gl(const std::string& gl) {
@@ -37,16 +66,39 @@ std::optional<render::Backend> parse_gl(const std::string& gl) {
 }
 
 template <class F>
-void guarded(CommandContext& ctx, F&& f) {
+void guarded(CommandContext& ctx, const std::string& subject, F&& f) {
   try {
     f();
-  } catch (const Error& e) {
-    std::fprintf(stderr, "tessera: error: %s\n", e.what());
-    ctx.exit_code = 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tessera: error: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "tessera: error: %s\n", io::user_message(std::current_exception(), subject).c_str());
     ctx.exit_code = 1;
   }
+}
+
+/// `tessera info SESSION.json`: what the session holds, loaded as the workbench would (no GL).
+void print_session_info(const std::string& file, bool as_json) {
+  app::Workbench wb;
+  wb.load_session(file);
+  nlohmann::json docs = nlohmann::json::array();
+  std::size_t count = 0;
+  for (auto ws : {app::WorkspaceKind::fe, app::WorkspaceKind::mol})
+    for (const auto& d : wb.workspace(ws).documents) {
+      docs.push_back({{"workspace", app::to_string(ws)}, {"path", d->path.string()}, {"kind", d->kind()}, {"summary", d->summary()}});
+      ++count;
+    }
+  const Bounds b = wb.bounds();
+  nlohmann::json j = {{"file", file}, {"kind", "session"}, {"workspace", app::to_string(wb.active_kind())},
+                      {"viewport", {wb.viewport_width, wb.viewport_height}}, {"documents", docs}};
+  if (!b.empty()) j["bounds"] = {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}};
+  if (as_json) {
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << file << ": session, " << count << " document(s), workspace " << app::to_string(wb.active_kind()) << ", viewport "
+            << wb.viewport_width << "x" << wb.viewport_height << "\n";
+  for (const auto& d : docs)
+    std::cout << "  " << d["workspace"].get<std::string>() << ": " << d["path"].get<std::string>() << ": " << d["kind"].get<std::string>()
+              << ", " << d["summary"].get<std::string>() << "\n";
 }
 
 }  // namespace
@@ -63,7 +115,8 @@ void register_render_commands(CLI::App& app, CommandContext& ctx) {
     app::HeadlessOptions o;
     parse_size(args->size, o.width, o.height);
     o.backend = parse_gl(args->gl);
-    guarded(ctx, [&] {
+    guarded(ctx, args->session, [&] {
+      io::refuse_overwriting_input(args->out, session_inputs(args->session));
       auto t0 = std::chrono::steady_clock::now();
       Image img = app::render_session(args->session, o);
       io::write_png(args->out, img);
@@ -78,7 +131,11 @@ void register_render_commands(CLI::App& app, CommandContext& ctx) {
   info->add_option("file", iargs->file, "Mesh, FE deck, structure or session")->required();
   info->add_flag("--json", iargs->json, "One JSON object on stdout");
   info->callback([iargs, &ctx] {
-    guarded(ctx, [&] {
+    guarded(ctx, iargs->file, [&] {
+      if (std::filesystem::path(iargs->file).extension() == ".json") {
+        print_session_info(iargs->file, iargs->json);
+        return;
+      }
       auto doc = app::open_document(iargs->file);
       Bounds b = doc->bounds();
       nlohmann::json j = {{"file", iargs->file}, {"kind", doc->kind()}, {"summary", doc->summary()}};
@@ -116,7 +173,7 @@ void register_render_commands(CLI::App& app, CommandContext& ctx) {
     int w = 0, h = 0;
     parse_size(bargs->size, w, h);
     auto backend = parse_gl(bargs->gl);
-    guarded(ctx, [&] {
+    guarded(ctx, bargs->target, [&] {
       app::Workbench wb;
       if (bargs->target.ends_with(".json")) {
         wb.load_session(bargs->target);

@@ -171,6 +171,12 @@ FeReadResult parse_fe_text(std::string text, FeFormat format, const std::filesys
   ctx.params = params;
   const std::string display = name.filename().string();
   FeReadResult r;
+  // Formats without an end marker or counts (Abaqus, OBJ): a last line without its line end is the
+  // one sign of a cut.
+  if ((format == FeFormat::abaqus || format == FeFormat::obj) && !text.empty() && text.back() != '\n' && text.back() != '\r') {
+    const auto lines = std::count(text.begin(), text.end(), '\n') + 1;
+    ctx.warnings.push_back(display + ":" + std::to_string(lines) + ":1: the file ends in the middle of a line (cut short?)");
+  }
   try {
     if (is_mesh(format)) {
       r.model = read_mesh(text, format, display, ctx);
@@ -178,11 +184,9 @@ FeReadResult parse_fe_text(std::string text, FeFormat format, const std::filesys
     } else {
       if (format == FeFormat::unknown)
         throw ParseError(SourceLocation{display, 1, 1}, "unrecognised FE format (expected a Nastran, LS-DYNA or Abaqus deck)");
-      // No line end in the first MiB: nothing a deck reader could use (CR-only, binary, NUL bytes).
-      if (text.empty() || !std::memchr(text.data(), '\n', std::min<std::size_t>(text.size(), std::size_t(1) << 20))) {
-        const std::string why = describe_text_shape(text_shape(text));
-        if (!why.empty()) throw ParseError(SourceLocation{display, 0, 0}, "no FE data found (" + why + ")");
-      }
+      // Binary data, NUL bytes, CR-only line ends: judged on the first 64 KiB, nothing a deck reader could use.
+      if (const std::string why = describe_text_shape(text_shape(std::string_view(text).substr(0, 65536))); !why.empty())
+        throw ParseError(SourceLocation{display, 0, 0}, "no FE data found (" + why + ")");
       // The text moves into the model; keep what the "no data" message needs.
       const TextShape shape = text.size() < (std::size_t(1) << 20) ? text_shape(text) : TextShape{};
       const std::string head = text.substr(0, std::min<std::size_t>(text.size(), 4096));

@@ -16,6 +16,7 @@
 #include "tessera/core/status.hpp"
 #include "tessera/fe/quality/quality_profile.hpp"
 #include "tessera/fe/quality/quality_report.hpp"
+#include "tessera/io/input_file.hpp"
 
 namespace tessera::fe {
 
@@ -82,6 +83,7 @@ inline QualityProfile quality_profile_from_json(const nlohmann::json& j, const s
 /// Parses profile text; ParseError with line:column for malformed JSON, Error(invalid_input) for bad content.
 inline QualityProfile quality_profile_from_text(const std::string& text, const std::string& name = "profile") {
   nlohmann::json j;
+  io::check_json_depth(text, name);
   try {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
@@ -97,11 +99,7 @@ inline QualityProfile quality_profile_from_text(const std::string& text, const s
 
 /// Reads a profile file (Error(io_error) when it cannot be read).
 inline QualityProfile load_quality_profile(const std::filesystem::path& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw Error(StatusCode::io_error, path.string() + ": cannot open quality profile");
-  std::ostringstream text;
-  text << f.rdbuf();
-  return quality_profile_from_text(text.str(), path.string());
+  return quality_profile_from_text(io::read_input_file(path, io::max_json_input_bytes), path.string());
 }
 
 inline nlohmann::json to_json(const Histogram& h) {
