@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets of the FE deck parsers with clang under ASan+UBSan and runs each for
-# a fixed time. Usage: scripts/fuzz.sh [seconds per target, default 60] [build dir, default build-fuzz]
-# New crashing inputs are written as crash-* into the build dir; minimise one and add it to
-# tests/fuzz/corpus/<format>/ so test_fe_io replays it.
+# Builds every libFuzzer target (tests/fuzz/fuzz_*.cpp) with clang under ASan+UBSan and runs each for
+# a fixed time from its seeds in tests/fuzz/corpus/<name>/ (fuzz_nastran -> nastran/, fuzz_mesh_off
+# -> mesh_off/). Usage: scripts/fuzz.sh [seconds per target, default 60] [build dir, default build-fuzz]
+# New inputs found go to the build dir (fuzz-work/<name>/), crashes as crash-* there: minimise one
+# and add it to the corpus folder so the unit tests replay it (tests/unit/fe_io/corpus_replay_test.cpp).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 secs=${1:-60}
@@ -10,13 +11,18 @@ build=${2:-$root/build-fuzz}
 mkdir -p "$build"
 CC=clang CXX=clang++ cmake -G Ninja -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DTESSERA_FUZZ=ON -DTESSERA_TESTS=OFF -DTESSERA_BENCH=OFF > "$build/cmake-fuzz.log" 2>&1 || { cat "$build/cmake-fuzz.log"; exit 1; }
-ninja -C "$build" -j"${FUZZ_JOBS:-2}" fuzz_nastran fuzz_lsdyna fuzz_abaqus
+read -r -a targets < <(tr ';' ' ' < "$build/fuzz_targets.txt")
+ninja -C "$build" -j"${FUZZ_JOBS:-$(nproc)}" "${targets[@]}"
 status=0
-for fmt in nastran lsdyna abaqus; do
-  work="$build/fuzz-work/$fmt"
+for t in "${targets[@]}"; do
+  name=${t#fuzz_}
+  work="$build/fuzz-work/$name"
   mkdir -p "$work"
-  echo "== fuzz_$fmt for ${secs}s"
-  (cd "$build" && "$build/tests/fuzz/fuzz_$fmt" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
-      -print_final_stats=1 "$work" "$root/tests/fuzz/corpus/$fmt") || status=1
+  seeds="$root/tests/fuzz/corpus/$name"
+  [ -d "$seeds" ] || seeds=""
+  echo "== $t for ${secs}s"
+  (cd "$work" && "$build/tests/fuzz/$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+      -print_final_stats=1 "$work" $seeds > "$work/log.txt" 2>&1) || { status=1; tail -40 "$work/log.txt"; }
+  grep -E "^stat::number_of_executed_units|^stat::new_units_added" "$work/log.txt" | tr '\n' ' '; echo
 done
 exit $status

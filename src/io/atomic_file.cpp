@@ -144,8 +144,13 @@ std::string os_reason(int e) { return e ? std::string(std::strerror(e)) : std::s
 void sweep_once(const fs::path& dir) {
   static std::mutex mutex;
   static std::set<std::string> done;
+  static pid_t owner = 0;
   {
     std::lock_guard lock(mutex);
+    if (owner != ::getpid()) {  // a forked child is a new run: it sweeps again
+      done.clear();
+      owner = ::getpid();
+    }
     if (!done.insert(dir.string()).second) return;
   }
   remove_stale_temps(dir);

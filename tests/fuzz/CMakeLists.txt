@@ -1,25 +1,64 @@
-# libFuzzer targets for the FE deck parsers (configure with clang and -DTESSERA_FUZZ=ON; see
-# scripts/fuzz.sh). They compile the FE model and I/O sources directly so that a fuzz build needs
-# no other module.
+# libFuzzer targets (configure with clang and -DTESSERA_FUZZ=ON; scripts/fuzz.sh does it). Every
+# tests/fuzz/fuzz_<name>.cpp becomes the target fuzz_<name>, linked with only the sources its
+# prefix needs, all compiled with ASan + UBSan + fuzzer coverage; its seeds are
+# tests/fuzz/corpus/<name>/. fuzz_fe.cpp is the one exception: it becomes fuzz_nastran,
+# fuzz_lsdyna and fuzz_abaqus (corpus/<format>/).
+#   fuzz_fe, fuzz_mesh*          FE model + FE I/O
+#   fuzz_session*                session reader + the selection language
+#   fuzz_mol*, fuzz_traj*, fuzz_sel*   molecules + structure and trajectory I/O
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "TESSERA_FUZZ needs clang (CC=clang CXX=clang++)")
 endif()
-file(GLOB fuzz_fe_srcs CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/src/io/fe/*.cpp ${CMAKE_SOURCE_DIR}/src/fe/model*.cpp ${CMAKE_SOURCE_DIR}/src/fe/topology*.cpp)
-set(fuzz_support_srcs ${CMAKE_SOURCE_DIR}/src/core/status.cpp ${CMAKE_SOURCE_DIR}/src/core/progress.cpp ${CMAKE_SOURCE_DIR}/src/io/atomic_file.cpp)
-add_library(fuzz_fe_objs OBJECT ${fuzz_fe_srcs} ${fuzz_support_srcs})
-target_compile_definitions(fuzz_fe_objs PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL _USE_MATH_DEFINES)
-target_include_directories(fuzz_fe_objs PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/src/io/fe)
-target_compile_options(fuzz_fe_objs PUBLIC -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-target_link_libraries(fuzz_fe_objs PUBLIC OpenMeshCore glm::glm Threads::Threads)
-# FeFormat values: nastran = 1, lsdyna = 2, abaqus = 3 (include/tessera/io/fe/fe_io.hpp).
-foreach(pair nastran:1 lsdyna:2 abaqus:3)
-  string(REPLACE ":" ";" p ${pair})
-  list(GET p 0 fmt)
-  list(GET p 1 value)
-  add_executable(fuzz_${fmt} fuzz_fe.cpp)
-  target_compile_definitions(fuzz_${fmt} PRIVATE FUZZ_FORMAT=${value})
-  target_compile_options(fuzz_${fmt} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(fuzz_${fmt} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_${fmt} PRIVATE fuzz_fe_objs)
+set(fuzz_cflags -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+set(fuzz_lflags -fsanitize=fuzzer,address,undefined)
+set(S ${CMAKE_SOURCE_DIR}/src)
+
+function(fuzz_library name)
+  cmake_parse_arguments(L "" "" "GLOBS;DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${L_GLOBS})
+  add_library(${name} STATIC EXCLUDE_FROM_ALL ${srcs})
+  target_compile_definitions(${name} PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL _USE_MATH_DEFINES TESSERA_VERSION="fuzz")
+  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${S} ${S}/io/fe)
+  target_compile_options(${name} PUBLIC ${fuzz_cflags})
+  target_link_libraries(${name} PUBLIC ${L_DEPS})
+endfunction()
+
+fuzz_library(fuzz_core GLOBS ${S}/core/status.cpp ${S}/core/progress.cpp ${S}/core/spatial_grid.cpp ${S}/core/palette.cpp
+  DEPS glm::glm Threads::Threads Eigen3::Eigen)
+fuzz_library(fuzz_fe_lib GLOBS ${S}/fe/model/*.cpp ${S}/io/fe/*.cpp ${S}/io/input_file.cpp ${S}/io/atomic_file.cpp
+  DEPS fuzz_core nlohmann_json::nlohmann_json)
+fuzz_library(fuzz_mol_lib GLOBS ${S}/mol/*/*.cpp ${S}/io/mol/*.cpp ${S}/io/traj/*.cpp ${S}/io/input_file.cpp ${S}/io/atomic_file.cpp
+  DEPS fuzz_core nlohmann_json::nlohmann_json ZLIB::ZLIB)
+fuzz_library(fuzz_session_lib GLOBS ${S}/io/session_file.cpp DEPS fuzz_mol_lib)
+
+file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+set(fuzz_targets "")
+foreach(src ${fuzz_sources})
+  get_filename_component(name ${src} NAME_WE)
+  if(name STREQUAL "fuzz_fe")
+    # FeFormat values: nastran = 1, lsdyna = 2, abaqus = 3 (include/tessera/io/fe/fe_io.hpp).
+    set(targets fuzz_nastran:1 fuzz_lsdyna:2 fuzz_abaqus:3)
+  else()
+    set(targets ${name}:0)
+  endif()
+  if(name MATCHES "^fuzz_(fe|mesh)")
+    set(lib fuzz_fe_lib)
+  elseif(name MATCHES "^fuzz_session")
+    set(lib fuzz_session_lib)
+  else()
+    set(lib fuzz_mol_lib)
+  endif()
+  foreach(pair ${targets})
+    string(REPLACE ":" ";" p ${pair})
+    list(GET p 0 target)
+    list(GET p 1 value)
+    add_executable(${target} ${src})
+    target_compile_definitions(${target} PRIVATE FUZZ_FORMAT=${value})
+    target_link_options(${target} PRIVATE ${fuzz_lflags})
+    target_link_libraries(${target} PRIVATE ${lib})
+    list(APPEND fuzz_targets ${target})
+  endforeach()
 endforeach()
+# scripts/fuzz.sh builds and runs exactly these.
+file(WRITE ${CMAKE_BINARY_DIR}/fuzz_targets.txt "${fuzz_targets}")
+add_custom_target(fuzz_all DEPENDS ${fuzz_targets})

@@ -32,7 +32,9 @@ struct DeckText {
   std::vector<std::filesystem::path> include_stack;  // files being read (cycle check)
   SourceLocation locate(std::uint64_t offset) const;
   [[noreturn]] void fail(std::uint64_t offset, const std::string& what) const { throw ParseError(locate(offset), what); }
-  [[noreturn]] void fail(const char* at, const std::string& what) const { fail(std::uint64_t(at - text.data()), what); }
+  [[noreturn]] void fail(const char* at, const std::string& what) const {
+    fail(std::uint64_t(at - (text_ref ? *text_ref : text).data()), what);
+  }
 };
 
 /// How an include statement looks in a format: returns the included file name (may be relative)

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string exe() {
+std::string tessera_exe() {
   const char* e = std::getenv("TESSERA_TEST_EXE");
   return "'" + (e && *e ? std::string(e) : test::exe().string()) + "'";
 }
@@ -72,7 +72,7 @@ TEST(CliHardening, OutputEqualToAnInputIsRefusedByEveryWritingSubcommand) {
                                  " render " + q(d / "s.json") + " -o " + q(d / "m.off") + " --gl osmesa",
                                  " " + q(d / "s.json") + " --gl osmesa --frames 1 --screenshot " + q(d / "s.json")}) {
     SCOPED_TRACE(cmd);
-    const auto r = run_command(exe() + cmd);
+    const auto r = run_command(tessera_exe() + cmd);
     EXPECT_EQ(r.rc, 1) << r.err;
     EXPECT_NE(r.err.find("refusing to overwrite"), std::string::npos) << r.err;
   }
@@ -86,11 +86,11 @@ TEST(CliHardening, AFailedReadWritesNoOutput) {
   put(d / "empty.bdf", "");
   put(d / "out.bdf", "keep me\n");
   for (const char* in : {"empty.bdf", "missing.bdf"}) {
-    const auto r = run_command(exe() + " fe convert " + q(d / in) + " " + q(d / "out.bdf"));
+    const auto r = run_command(tessera_exe() + " fe convert " + q(d / in) + " " + q(d / "out.bdf"));
     EXPECT_TRUE(one_located_error(r, in)) << r.err;
     EXPECT_EQ(slurp(d / "out.bdf"), "keep me\n");
   }
-  const auto r = run_command(exe() + " fe convert " + q(d / "empty.bdf") + " " + q(d / "out.bdf"));
+  const auto r = run_command(tessera_exe() + " fe convert " + q(d / "empty.bdf") + " " + q(d / "out.bdf"));
   EXPECT_NE(r.err.find("no FE data found (the file is empty)"), std::string::npos) << r.err;
   for (const auto& e : fs::directory_iterator(d)) EXPECT_FALSE(io::is_atomic_temp_name(e.path().filename().string())) << e.path();
 }
@@ -98,7 +98,7 @@ TEST(CliHardening, AFailedReadWritesNoOutput) {
 TEST(CliHardening, InfoReadsASession) {
   const auto d = fresh("info");
   put(d / "s.json", session_for(shared_data("fe/cgal__mech-holes-shark.off")));
-  const auto r = run_command(exe() + " info " + q(d / "s.json"));
+  const auto r = run_command(tessera_exe() + " info " + q(d / "s.json"));
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.out.find("session, 1 document(s), workspace fe, viewport 64x48"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("5246 nodes, 10192 shells"), std::string::npos) << r.out;
@@ -106,7 +106,7 @@ TEST(CliHardening, InfoReadsASession) {
 
 TEST(CliHardening, AbsurdRenderSizesAreUsageErrors) {
   for (const char* size : {"100abcx10", "99999999999x10", "0x10", "10x-5", "16385x10", "1e3x10"}) {
-    const auto r = run_command(exe() + " render x.json -o y.png --size " + size);
+    const auto r = run_command(tessera_exe() + " render x.json -o y.png --size " + size);
     EXPECT_EQ(r.rc, 2) << size << ": " << r.err;
   }
 }
@@ -119,12 +119,12 @@ TEST(CliHardening, ResourceBombsFailFastWithOneLine) {
   std::string deep(100000, '{');
   put(d / "deep.json", deep + std::string(100000, '}'));
   put(d / "vp.json", R"({"format": "tessera-session", "version": 1, "viewport": {"width": 2147483647, "height": 2147483647}})");
-  for (const char* f : {"bomb.off", "neg.off"}) EXPECT_TRUE(one_located_error(run_command(exe() + " fe check " + q(d / f)), f)) << f;
-  const auto cr = run_command(exe() + " fe check " + q(d / "cr.off"));
+  for (const char* f : {"bomb.off", "neg.off"}) EXPECT_TRUE(one_located_error(run_command(tessera_exe() + " fe check " + q(d / f)), f)) << f;
+  const auto cr = run_command(tessera_exe() + " fe check " + q(d / "cr.off"));
   EXPECT_EQ(cr.rc, 0) << cr.err;
   EXPECT_NE(cr.out.find("nodes 3, shells 1"), std::string::npos) << cr.out;
   for (const char* f : {"deep.json", "vp.json"}) {
-    const auto r = run_command(exe() + " render " + q(d / f) + " -o " + q(d / "x.png") + " --gl osmesa");
+    const auto r = run_command(tessera_exe() + " render " + q(d / f) + " -o " + q(d / "x.png") + " --gl osmesa");
     EXPECT_TRUE(one_located_error(r, f)) << f << ": " << r.err;
   }
 }
@@ -133,18 +133,18 @@ TEST(CliHardening, DamagedDecksThroughFeCheckAndFeConvert) {
   const auto d = fresh("mut_fe");
   const std::string deck = slurp(shared_data("fe/pynastran__a101x.dat"));
   put(d / "a101x.dat", deck);
-  const auto check0 = run_command(exe() + " fe check " + q(d / "a101x.dat"));
-  ASSERT_EQ(check0.rc, 0) << check0.err;
-  ASSERT_EQ(run_command(exe() + " fe convert " + q(d / "a101x.dat") + " " + q(d / "good.off")).rc, 0);
+  const auto check0 = run_command(tessera_exe() + " fe check " + q(d / "a101x.dat"));
+  ASSERT_TRUE(check0.rc == 0 || check0.rc == 3) << check0.err;  // 3: a hard quality limit is violated (a101x has one)
+  ASSERT_EQ(run_command(tessera_exe() + " fe convert " + q(d / "a101x.dat") + " " + q(d / "good.off")).rc, 0);
   const std::string converted0 = slurp(d / "good.off");
   std::map<std::string, int> outcomes;
   int n = 0;
   for (const auto& m : mutations(deck, 3, 99)) {
     SCOPED_TRACE(m.label);
     put(d / "a101x.dat", m.text);
-    const auto c = run_command(exe() + " fe check " + q(d / "a101x.dat"));
+    const auto c = run_command(tessera_exe() + " fe check " + q(d / "a101x.dat"));
     const fs::path out = d / ("out" + std::to_string(n++) + ".off");
-    const auto v = run_command(exe() + " fe convert " + q(d / "a101x.dat") + " " + q(out));
+    const auto v = run_command(tessera_exe() + " fe convert " + q(d / "a101x.dat") + " " + q(out));
     if (one_located_error(c, "a101x.dat")) {
       ++outcomes["located error"];
       EXPECT_TRUE(one_located_error(v, "a101x.dat")) << v.err;
@@ -169,14 +169,14 @@ TEST(CliHardening, DamagedMeshesThroughRender) {
   const std::string off = slurp(shared_data("fe/cgal__mech-holes-shark.off"));
   put(d / "shark.off", off);
   put(d / "s.json", session_for(d / "shark.off"));
-  ASSERT_EQ(run_command(exe() + " render " + q(d / "s.json") + " -o " + q(d / "good.png") + " --gl osmesa").rc, 0);
+  ASSERT_EQ(run_command(tessera_exe() + " render " + q(d / "s.json") + " -o " + q(d / "good.png") + " --gl osmesa").rc, 0);
   const std::string png0 = slurp(d / "good.png");
   std::map<std::string, int> outcomes;
   for (const auto& m : mutations(off, 2, 7)) {
     SCOPED_TRACE(m.label);
     put(d / "shark.off", m.text);
     fs::remove(d / "x.png");
-    const auto r = run_command(exe() + " render " + q(d / "s.json") + " -o " + q(d / "x.png") + " --gl osmesa");
+    const auto r = run_command(tessera_exe() + " render " + q(d / "s.json") + " -o " + q(d / "x.png") + " --gl osmesa");
     if (one_located_error(r, "shark.off")) {
       ++outcomes["located error"];
       EXPECT_FALSE(fs::exists(d / "x.png"));

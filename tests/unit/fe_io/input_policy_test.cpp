@@ -98,7 +98,7 @@ TEST(InputPolicy, RenumberDuplicatesGivesFreshIdsAndSaysSo) {
 TEST(InputPolicy, NonFiniteCoordinatesNameTheNodeOrAreDropped) {
   const std::string deck = kGrids + "GRID,4,,nan,0.,0.\nCTRIA3  7       1       1       2       3\nCTRIA3  8       1       1       2       4\n";
   EXPECT_EQ(parse_error(deck, io::FeFormat::nastran, "n.bdf"),
-            "n.bdf:4:8: GRID 4: X1 is not a finite number, got \"nan\" (--drop-nonfinite drops such nodes)");
+            "n.bdf:4:9: GRID 4: X1 is not a finite number, got \"nan\" (--drop-nonfinite drops such nodes)");
   EXPECT_NE(parse_error("*NODE\n1,0,0,0\n2,1e999,0,0\n", io::FeFormat::abaqus, "a.inp").find("*NODE 2: X is not a finite number"), std::string::npos);
   EXPECT_NE(parse_error("*NODE\n1,0,0,inf\n", io::FeFormat::lsdyna, "m.k").find("*NODE 1: Z is not a finite number"), std::string::npos);
   EXPECT_EQ(parse_error("OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", io::FeFormat::off, "m.off"),
@@ -126,7 +126,7 @@ TEST(InputPolicy, OffCountsAreCheckedAgainstTheFile) {
   EXPECT_EQ(parse_error("OFF\n100000 100000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", io::FeFormat::off, "b.off"),
             "b.off:2:1: header says 100000 vertices and 100000 faces, which need at least 1400000 bytes; the rest of the file has 26");
   EXPECT_EQ(parse_error("OFF\n-1 1 0\n", io::FeFormat::off, "n.off"), "n.off:2:1: expected a vertex count between 0 and 2147483647, got \"-1\"");
-  EXPECT_NE(parse_error("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", io::FeFormat::off, "w.off").find("vertex 4: expected 3 numbers, got 4"), std::string::npos);
+  EXPECT_NE(parse_error("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n", io::FeFormat::off, "w.off").find("vertex 4: expected 3 numbers, got 4"), std::string::npos);
   EXPECT_NE(parse_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n", io::FeFormat::off, "x.off").find("more data after the 1 faces"), std::string::npos);
   EXPECT_NE(parse_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", io::FeFormat::off, "i.off").find("i.off:6:7: face 1: expected a vertex index between 0 and 2"), std::string::npos);
 }

@@ -75,6 +75,8 @@ void run(const Source& src) {
       else if (m.kind == "del_line" && fewer && original.model.node_count() - mm.node_count() + original.model.shell_count() - mm.shell_count() <= 1)
         outcome = "one entity removed";
       else if (!src.counts && (m.kind == "dup_line" || m.kind == "del_line")) outcome = "valid file, other model";
+      // A flipped bit in a binary float is another valid coordinate: nothing in the file can tell.
+      else if (src.binary && m.kind == "flip" && mm.shell_count() == original.model.shell_count()) outcome = "valid file, other model";
       else ADD_FAILURE() << "silently different model: " << mm.node_count() << " nodes, " << mm.shell_count() << " shells (was "
                          << original.model.node_count() << ", " << original.model.shell_count() << ")";
       for (const auto& w : r.warnings) EXPECT_TRUE(located(w, src.name)) << w;

@@ -1,0 +1,6 @@
+// libFuzzer target: the STL reader (fuzz_mesh.hpp).
+#include "fuzz_mesh.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return fuzz_mesh(data, size, tessera::io::FeFormat::stl, "fuzz.stl");
+}
