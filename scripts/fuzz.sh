@@ -11,7 +11,7 @@ build=${2:-$root/build-fuzz}
 mkdir -p "$build"
 CC=clang CXX=clang++ cmake -G Ninja -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DTESSERA_FUZZ=ON -DTESSERA_TESTS=OFF -DTESSERA_BENCH=OFF > "$build/cmake-fuzz.log" 2>&1 || { cat "$build/cmake-fuzz.log"; exit 1; }
-read -r -a targets < <(tr ';' ' ' < "$build/fuzz_targets.txt")
+IFS=";" read -r -a targets < "$build/fuzz_targets.txt" || true  # one line, no newline
 ninja -C "$build" -j"${FUZZ_JOBS:-$(nproc)}" "${targets[@]}"
 status=0
 for t in "${targets[@]}"; do

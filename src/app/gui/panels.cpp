@@ -7,6 +7,7 @@
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/io/fe/fe_io.hpp"
+#include "tessera/io/input_file.hpp"
 
 namespace tessera::app {
 
@@ -21,8 +22,8 @@ void open_async(Workbench& wb, GuiState& gui, const fs::path& path) {
     try {
       wb.load_session(path);
       gui.status = "loaded session " + path.filename().string();
-    } catch (const Error& e) {
-      wb.log.error(e.what());
+    } catch (...) {  // library exceptions too, as one sentence naming the file (io/input_file.hpp)
+      wb.log.error(io::user_message(std::current_exception(), path.string()));
     }
     return;
   }
@@ -30,7 +31,13 @@ void open_async(Workbench& wb, GuiState& gui, const fs::path& path) {
   wb.jobs.submit("Open " + path.filename().string(),
                  [doc, path](Progress& p) {
                    p.set_stage("reading");
-                   *doc = open_document(path);
+                   try {
+                     *doc = open_document(path);
+                   } catch (const Error&) {
+                     throw;
+                   } catch (...) {
+                     throw Error(StatusCode::io_error, io::user_message(std::current_exception(), path.string()));
+                   }
                  },
                  [&wb, &gui, doc, path](const Status& s) {
                    if (!s.ok()) {
