@@ -139,6 +139,12 @@ void check_session_values(const json& s, const std::string& name) {
       c.optional_number(d, "frame", path, kFrame);
       c.selection(d, "align", path);
       c.string(d, "trajectory", path);
+      for (const char* k : {"shading", "color_by", "metric", "kind"}) c.string(d, k, path);
+      for (const char* k : {"edges", "highlight_failing", "warp_diagonals", "boundary_edges", "nonmanifold_edges", "make_whole"}) c.boolean(d, k, path);
+      c.numbers(d, "hidden_parts", path, 0, 1u << 24, Range{-9.2e18, 9.2e18, true});
+      c.numbers(d, "isolated_parts", path, 0, 1u << 24, Range{-9.2e18, 9.2e18, true});
+      c.object(d, "rmsf", path);
+      c.object(d, "quality_profile", path);
       if (!d.contains("representations")) continue;
       if (!d["representations"].is_array()) c.fail(path + "representations", "expected an array, got " + Checker::shown(d["representations"]));
       for (std::size_t k = 0; k < d["representations"].size(); ++k) {
