@@ -132,6 +132,7 @@ TEST(AtomicWrite, SigkillLeavesOldOrWholeNewAndTheNextRunRemovesTheTemp) {
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   EXPECT_TRUE(is_whole_new(target));
   EXPECT_TRUE(temps_in(d).empty());
+  fs::remove_all(d);  // 100 MB
 }
 
 TEST(AtomicWrite, SigtermAndSigintRemoveTheTempAtOnce) {
@@ -145,6 +146,7 @@ TEST(AtomicWrite, SigtermAndSigintRemoveTheTempAtOnce) {
     EXPECT_TRUE(temps_in(d).empty()) << "signal " << sig;
     EXPECT_EQ(slurp(target), "old\n");
   }
+  fs::remove_all(d);
 }
 
 TEST(AtomicWrite, StaleTempsOfDeadProcessesAreRemovedOthersKept) {
