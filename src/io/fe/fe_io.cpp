@@ -184,16 +184,20 @@ FeReadResult parse_fe_text(std::string text, FeFormat format, const std::filesys
     } else {
       if (format == FeFormat::unknown)
         throw ParseError(SourceLocation{display, 1, 1}, "unrecognised FE format (expected a Nastran, LS-DYNA or Abaqus deck)");
-      // Binary data, NUL bytes, CR-only line ends: judged on the first 64 KiB, nothing a deck reader could use.
-      if (const std::string why = describe_text_shape(text_shape(std::string_view(text).substr(0, 65536))); !why.empty())
-        throw ParseError(SourceLocation{display, 0, 0}, "no FE data found (" + why + ")");
       // The text moves into the model; keep what the "no data" message needs.
       const TextShape shape = text.size() < (std::size_t(1) << 20) ? text_shape(text) : TextShape{};
-      const std::string head = text.substr(0, std::min<std::size_t>(text.size(), 4096));
-      switch (format) {
-        case FeFormat::nastran: r.model = read_nastran(make_deck_text(std::move(text), name, nastran_include), ctx); break;
-        case FeFormat::lsdyna: r.model = read_lsdyna(make_deck_text(std::move(text), name, lsdyna_include), ctx); break;
-        default: r.model = read_abaqus(make_deck_text(std::move(text), name, abaqus_include), ctx); break;
+      const std::string head = text.substr(0, std::min<std::size_t>(text.size(), 65536));
+      try {
+        switch (format) {
+          case FeFormat::nastran: r.model = read_nastran(make_deck_text(std::move(text), name, nastran_include), ctx); break;
+          case FeFormat::lsdyna: r.model = read_lsdyna(make_deck_text(std::move(text), name, lsdyna_include), ctx); break;
+          default: r.model = read_abaqus(make_deck_text(std::move(text), name, abaqus_include), ctx); break;
+        }
+      } catch (const ParseError& e) {
+        // Binary data or NUL bytes fail on their first lines: say what the file is, not which byte broke.
+        if (const std::string why = describe_text_shape(text_shape(head)); !why.empty() && e.where().line <= 2)
+          throw ParseError(SourceLocation{display, 0, 0}, "no FE data found (" + why + ")");
+        throw;
       }
       if (r.model.node_count() == 0 && r.model.shell_count() == 0) {
         std::string why = describe_text_shape(shape);

@@ -95,10 +95,10 @@ TEST(Malformed, FuzzCorpusReplaysToKnownOutcomes) {
     const char* error;  // else: the message from "name:" on
   };
   const Expected expected[] = {
-      {"abaqus/crash_parse_real_overflow.inp", 0, 0, ":3:3: *NODE 1: expected a real coordinate"},
+      {"abaqus/crash_parse_real_overflow.inp", 0, 0, ":1:1: expected a keyword, got \"*HEA?ING\""},  // a damaged keyword is an error, not an unknown one
       {"abaqus/tri.inp", 3, 1, nullptr},  // 3 *NODE lines, one S3 continued over two lines
       {"lsdyna/beer_head.k", 0, 0, ":4:1: *ELEMENT_SHELL 1: node 1 (N1) is not defined by *NODE"},  // no *NODE at all
-      {"lsdyna/crash_thickness_cut_by_keyword.k", 2, 1, nullptr},  // nodes 2, 3; one element cut by a keyword line
+      {"lsdyna/crash_thickness_cut_by_keyword.k", 0, 0, ":18:1: expected a keyword, got \""},  // NUL bytes in a keyword: damage, not an unknown keyword
       {"lsdyna/mixed.k", 3, 1, nullptr},  // node 1 fixed-width, 2 and 3 free; one *ELEMENT_SHELL_THICKNESS
       {"nastran/a101x_part.bdf", 0, 0, ":2:1: GRID 10006: coordinate system CP 1 is not defined"},
       {"nastran/crash_parse_real_sign.bdf", 0, 0, ":14:9: CORD2R 3: expected a real number for A3"},
@@ -107,11 +107,11 @@ TEST(Malformed, FuzzCorpusReplaysToKnownOutcomes) {
   };
   const auto dir = test::source_dir("tests/fuzz/corpus");
   std::size_t files = 0;
-  for (const auto& sub : std::filesystem::directory_iterator(dir))
-    for (const auto& e : std::filesystem::directory_iterator(sub.path())) {
-      (void)e;
-      ++files;
-    }
+  // The hand-kept deck inputs; the "fuzz-*" files and the mesh/session targets' folders are replayed
+  // with the generic assertion by CorpusReplay (corpus_replay_test.cpp).
+  for (const char* fmt : {"nastran", "lsdyna", "abaqus"})
+    for (const auto& e : std::filesystem::directory_iterator(dir / fmt))
+      if (!e.path().filename().string().starts_with("fuzz-")) ++files;
   EXPECT_EQ(files, std::size(expected)) << "a corpus file without an expected outcome here";
   for (const Expected& x : expected) {
     SCOPED_TRACE(x.file);
@@ -136,17 +136,17 @@ TEST(Malformed, FuzzCorpusReplaysToKnownOutcomes) {
 }
 
 TEST(Malformed, EmptyDeckAndDeckWithoutEnddata) {
-  // issue 9: an empty deck (or one without any FE data) will be the error "no FE data found";
-  // today it reads as an empty model.
+  // issue 9: an empty deck (or one without any FE data) is the error "no FE data found".
   for (const char* text : {"", "\n\n", "$ only a comment\n"}) {
-    const auto m = io::parse_fe_model(text, io::FeFormat::nastran, "empty.bdf");
-    EXPECT_EQ(m.node_count(), 0u);
-    EXPECT_EQ(m.shell_count(), 0u);
+    const std::string msg = error_of(text, io::FeFormat::nastran, "empty.bdf");
+    EXPECT_EQ(msg.rfind("empty.bdf: no FE data found (", 0), 0u) << msg;
   }
-  // A deck cut before ENDDATA keeps every complete card (issue 9: plus a warning naming the last card).
-  const auto m = io::parse_fe_model("BEGIN BULK\nGRID    1               0.      0.      0.\nGRID    2               1.      0.      0.\n"
-                                    "GRID    3               1.      1.      0.\nCTRIA3  1       1       1       2       3\n",
-                                    io::FeFormat::nastran, "cut.bdf");
-  EXPECT_EQ(m.node_count(), 3u);
-  EXPECT_EQ(m.shell_count(), 1u);
+  // A deck cut before ENDDATA keeps every complete card, plus a warning naming the last card.
+  const auto r = io::parse_fe_text("BEGIN BULK\nGRID    1               0.      0.      0.\nGRID    2               1.      0.      0.\n"
+                                   "GRID    3               1.      1.      0.\nCTRIA3  1       1       1       2       3\n",
+                                   io::FeFormat::nastran, "cut.bdf");
+  EXPECT_EQ(r.model.node_count(), 3u);
+  EXPECT_EQ(r.model.shell_count(), 1u);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.warnings[0], "cut.bdf:5:1: no ENDDATA after the last card, CTRIA3 1 (the deck may be cut short)");
 }
