@@ -2,13 +2,6 @@
 
 namespace tessera::app {
 
-const char* to_string(MeshColorBy c) {
-  switch (c) {
-    case MeshColorBy::uniform: return "uniform";
-    case MeshColorBy::part: return "part";
-    case MeshColorBy::metric: return "metric";
-  }
-  return "part";
-}
+const char* to_string(MeshColorBy c) { return c == MeshColorBy::uniform ? "uniform" : "part"; }
 
 }  // namespace tessera::app

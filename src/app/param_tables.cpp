@@ -3,6 +3,8 @@
 #include <array>
 
 #include "tessera/app/atom_representation.hpp"
+#include "tessera/app/layers/quality_layer.hpp"
+#include "tessera/app/mesh_document.hpp"
 #include "tessera/app/mesh_representation.hpp"
 #include "tessera/mol/analysis/rmsd.hpp"
 #include "tessera/mol/analysis/rmsf.hpp"
@@ -10,8 +12,9 @@
 namespace tessera::app {
 
 std::span<const FieldList* const> all_param_tables() {
-  static const std::array<const FieldList*, 4> tables = {&mol::rmsd_fields, &mol::rmsf_fields,
-                                                         &atom_representation_fields, &mesh_representation_fields};
+  static const std::array<const FieldList*, 6> tables = {&mol::rmsd_fields,          &mol::rmsf_fields,
+                                                         &atom_representation_fields, &mesh_representation_fields,
+                                                         &quality_layer_fields,       &part_filter_fields};
   return tables;
 }
 

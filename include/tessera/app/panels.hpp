@@ -27,6 +27,8 @@ struct FileBrowser {
   std::filesystem::path dir = std::filesystem::current_path();  // remembered between runs (imgui.ini)
   std::string filename;              // typed name in save mode
   std::optional<std::filesystem::path> chosen;
+  std::filesystem::path probed;      // trajectory whose fit `probe` holds
+  TrajectoryFit probe;
   struct Entry {
     std::filesystem::path path;
     bool directory = false;
@@ -88,12 +90,17 @@ struct GuiState {
   ViewDrag drag = ViewDrag::none;            // what the mouse held down over the viewport does
   float drag_distance_px = 0;                // travelled since the press: below 3 px a release is a click
   std::vector<glm::dvec2> lasso;             // NDC points of the box (2) or lasso while dragging
-  // Trajectory playback (timeline panel)
-  bool playing = false;
-  bool loop = true;
-  float play_fps = 10.0f;            // trajectory frames per second
-  double play_accumulator = 0.0;     // seconds towards the next frame
-  bool interpolate = false;          // blend between frames while playing
+  // Trajectories: attaching (the clock lives in the document's TrajectoryPlayer)
+  struct Attach {
+    std::filesystem::path path;
+    std::optional<std::size_t> molecule;  // index in the molecular workspace; none: the current structure
+  };
+  std::vector<Attach> pending_attaches;       // dropped on a molecule in the tree, or chosen in the browser
+  struct TreeRow {
+    std::size_t molecule = 0;
+    glm::vec2 min{0.0f}, max{0.0f};           // screen rectangle of its tree node this frame
+  };
+  std::vector<TreeRow> molecule_rows;         // where a dropped trajectory lands
   // Trajectory analysis (RMSD over time, RMSF per residue)
   std::string rmsd_selection = "backbone";
   std::string rmsf_fit = "backbone";
@@ -109,8 +116,14 @@ struct GuiState {
 bool is_openable(const std::filesystem::path& p);
 
 /// Opens files off the UI thread (one job each); sessions load on the UI thread (small JSON,
-/// and they replace the workspaces).
-void open_async(Workbench& wb, GuiState& gui, const std::filesystem::path& path);
+/// and they replace the workspaces). A trajectory is attached to `molecule` (an index in the
+/// molecular workspace) or, without one, to the current structure when its atom count fits.
+void open_async(Workbench& wb, GuiState& gui, const std::filesystem::path& path, std::optional<std::size_t> molecule = std::nullopt);
+/// The molecule whose tree row holds the screen point (a drop target), if any.
+std::optional<std::size_t> molecule_row_at(const GuiState& gui, glm::vec2 screen);
+/// A document's layers in the tree: shown/hidden, reordered, removed, added from the registry;
+/// `details` draws one layer's own settings when its node is open.
+void draw_layer_stack(Document& doc, const std::function<void(Layer&)>& details);
 
 // [SECTION] layout
 

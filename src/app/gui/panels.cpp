@@ -12,20 +12,19 @@
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/app/layers/atom_layer.hpp"
+#include "tessera/app/layers/quality_layer.hpp"
+#include "tessera/app/layers/registry.hpp"
+#include "tessera/app/layers/surface_layer.hpp"
 #include "tessera/io/fe/fe_io.hpp"
 #include "tessera/io/input_file.hpp"
+#include "tessera/io/traj/open_trajectory.hpp"
 
 namespace tessera::app {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-bool is_trajectory_file(const fs::path& p) {
-  std::string e = p.extension().string();
-  for (auto& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return e == ".xtc" || e == ".trr" || e == ".dcd";
-}
 
 std::string plural(std::size_t n, const std::string& word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
 
@@ -43,7 +42,42 @@ bool is_openable(const fs::path& p) {
   }
 }
 
-void open_async(Workbench& wb, GuiState& gui, const fs::path& path) {
+std::optional<std::size_t> molecule_row_at(const GuiState& gui, glm::vec2 q) {
+  for (const auto& r : gui.molecule_rows)
+    if (q.x >= r.min.x && q.x <= r.max.x && q.y >= r.min.y && q.y <= r.max.y) return r.molecule;
+  return std::nullopt;
+}
+
+namespace {
+
+// The reader (its frame index is the slow part) opens on the job thread; attaching is UI work.
+void attach_async(Workbench& wb, GuiState& gui, const fs::path& path, std::optional<std::size_t> molecule) {
+  auto reader = std::make_shared<std::unique_ptr<mol::TrajectoryReader>>();
+  MoleculeDocument* target = nullptr;
+  if (molecule && *molecule < wb.workspace(WorkspaceKind::mol).documents.size())
+    target = dynamic_cast<MoleculeDocument*>(wb.workspace(WorkspaceKind::mol).documents[*molecule].get());
+  wb.jobs.submit("Attach " + path.filename().string(),
+                 [reader, path](Progress& p) {
+                   p.set_stage("indexing frames");
+                   *reader = io::open_trajectory(path);
+                 },
+                 [&wb, &gui, reader, path, target](const Status& s) {
+                   if (!s.ok()) {
+                     if (s.code != StatusCode::cancelled) wb.log.error(s.message);
+                     return;
+                   }
+                   try {
+                     auto& d = wb.attach_trajectory(path, std::move(*reader), target);
+                     gui.status = "attached " + path.filename().string() + " to " + d.path.filename().string();
+                   } catch (const Error& e) {
+                     wb.log.error(e.what());
+                   }
+                 });
+}
+
+}  // namespace
+
+void open_async(Workbench& wb, GuiState& gui, const fs::path& path, std::optional<std::size_t> molecule) {
   if (path.extension() == ".json") {
     try {
       wb.load_session(path);
@@ -51,6 +85,10 @@ void open_async(Workbench& wb, GuiState& gui, const fs::path& path) {
     } catch (...) {  // library exceptions too, as one sentence naming the file (io/input_file.hpp)
       wb.log.error(io::user_message(std::current_exception(), path.string()));
     }
+    return;
+  }
+  if (is_trajectory_file(path)) {
+    attach_async(wb, gui, path, molecule);
     return;
   }
   auto doc = std::make_shared<std::unique_ptr<Document>>();
@@ -70,13 +108,7 @@ void open_async(Workbench& wb, GuiState& gui, const fs::path& path) {
                      wb.log.error(s.message);
                      return;
                    }
-                   auto ws = std::string((*doc)->kind()) == "molecule" ? WorkspaceKind::mol : WorkspaceKind::fe;
-                   bool first = wb.workspace(ws).documents.empty();
-                   wb.log.info("opened " + path.string() + ": " + (*doc)->summary());
-                   wb.workspace(ws).documents.push_back(std::move(*doc));
-                   wb.set_active(ws);
-                   if (first) wb.fit_view();
-                   wb.recent_files.insert(wb.recent_files.begin(), fs::absolute(path));
+                   wb.add_document(std::move(*doc));
                    gui.status = "opened " + path.filename().string();
                  });
 }
@@ -87,6 +119,8 @@ void draw_main_menu(Workbench& wb, GuiState& gui) {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("Open...", "Ctrl+O")) gui.browser = {.open = true, .dir = gui.browser.dir};
+    if (ImGui::MenuItem("Open trajectory...", nullptr, false, !wb.workspace(WorkspaceKind::mol).documents.empty()))
+      gui.browser = {.open = true, .dir = gui.browser.dir};  // the browser offers it for the structures it fits
     if (ImGui::BeginMenu("Open recent", !wb.recent_files.empty())) {
       for (const auto& f : wb.recent_files)
         if (ImGui::MenuItem(f.filename().string().c_str())) gui.pending_opens.push_back(f);
@@ -113,9 +147,9 @@ void draw_main_menu(Workbench& wb, GuiState& gui) {
         {"Front", StandardView::front}, {"Back", StandardView::back}, {"Left", StandardView::left},
         {"Right", StandardView::right}, {"Top", StandardView::top}, {"Bottom", StandardView::bottom}, {"Isometric", StandardView::iso}};
     for (auto& [name, v] : views)
-      if (ImGui::MenuItem(name)) { wb.camera.set_view(v); wb.fit_view(); }
-    bool ortho = wb.camera.projection == Projection::orthographic;
-    if (ImGui::MenuItem("Orthographic", "O", &ortho)) wb.camera.projection = ortho ? Projection::orthographic : Projection::perspective;
+      if (ImGui::MenuItem(name)) { wb.camera().set_view(v); wb.fit_view(); }
+    bool ortho = wb.camera().projection == Projection::orthographic;
+    if (ImGui::MenuItem("Orthographic", "O", &ortho)) wb.camera().projection = ortho ? Projection::orthographic : Projection::perspective;
     ImGui::MenuItem("Log", nullptr, &gui.show_log);
     ImGui::Separator();
     if (ImGui::MenuItem("Reset layout")) reset_layout(gui);
@@ -145,7 +179,7 @@ void push_label_width(const char* longest) {
 }
 
 void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d, std::size_t doc_index) {
-  auto& rep = d.representation();
+  auto& rep = d.surface().representation();
   bool changed = false;
   // Save first: with many parts the list below runs past the fold.
   if (ImGui::SmallButton(d.modified() ? "Save *" : "Save")) save_mesh(wb, gui, d, d.path);
@@ -166,29 +200,45 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d, std::size_t doc_in
     changed = true;
   }
   changed |= ImGui::Checkbox("Element edges", &rep.show_edges);
-  int by = int(rep.color_by);
-  const char* bys[] = {"uniform", "part", "metric"};  // MeshColorBy order
+  int by = d.quality_colors().visible() ? 2 : int(rep.color_by);
+  const char* bys[] = {"uniform", "part", "metric"};  // MeshColorBy order, then the quality layer
   if (ImGui::Combo("Colour by", &by, bys, 3)) {
-    rep.color_by = MeshColorBy(by);
+    d.quality_colors().set_visible(by == 2);
+    if (by < 2) rep.color_by = MeshColorBy(by);
     changed = true;
   }
   ImGui::PopItemWidth();
+  if (ImGui::TreeNodeEx("layers", ImGuiTreeNodeFlags_None, "%s", plural(d.layers().size(), "layer").c_str())) {
+    draw_layer_stack(d, [](Layer&) {});
+    ImGui::TreePop();
+  }
   const auto& m = d.model();
   if (ImGui::TreeNodeEx("parts", ImGuiTreeNodeFlags_DefaultOpen, "%s", plural(m.part_count(), "part").c_str())) {
+    PartFilter parts = d.parts();
+    bool parts_changed = false;
     for (std::size_t p = 0; p < m.part_count(); ++p) {
       auto id = m.part(p).id;
-      auto it = std::find(rep.hidden_parts.begin(), rep.hidden_parts.end(), id);
-      bool shown = it == rep.hidden_parts.end();
+      bool shown = d.part_shown(id);  // parts hidden by an isolation lose their tick too
       ImGui::PushID(int(p));
       if (ImGui::Checkbox("##shown", &shown)) {
-        if (shown) rep.hidden_parts.erase(it); else rep.hidden_parts.push_back(id);
-        changed = true;
+        auto& hidden = parts.hidden;
+        hidden.erase(std::remove(hidden.begin(), hidden.end(), id), hidden.end());
+        if (!parts.isolated.empty()) {
+          auto& iso = parts.isolated;
+          if (shown) iso.push_back(id);
+          else iso.erase(std::remove(iso.begin(), iso.end(), id), iso.end());
+          if (iso.empty()) hidden.push_back(id);  // the last isolated part unticked: hide it plainly
+        } else if (!shown) {
+          hidden.push_back(id);
+        }
+        parts_changed = true;
       }
       ImGui::SameLine();
-      bool isolated = rep.isolated_parts.size() == 1 && rep.isolated_parts[0] == id;
+      bool isolated = parts.isolated.size() == 1 && parts.isolated[0] == id;
       if (ImGui::SmallButton(isolated ? "all" : "only")) {
-        rep.isolated_parts = isolated ? std::vector<std::int64_t>{} : std::vector<std::int64_t>{id};
-        changed = true;
+        parts.isolated = isolated ? std::vector<std::int64_t>{} : std::vector<std::int64_t>{id};
+        if (isolated) parts.hidden.clear();
+        parts_changed = true;
       }
       if (ImGui::IsItemHovered()) ImGui::SetTooltip(isolated ? "show every part again" : "show only this part");
       ImGui::SameLine();
@@ -200,26 +250,34 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d, std::size_t doc_in
       note_item(gui, (doc_index ? "doc" + std::to_string(doc_index) + "." : std::string()) + "part" + std::to_string(p));
       ImGui::PopID();
     }
+    if (parts_changed) d.set_parts(std::move(parts));
     ImGui::TreePop();
   }
-  if (changed) d.mark_dirty();
+  if (changed) d.surface().touch();
 }
 
 void molecule_tree(Workbench& wb, GuiState& gui, MoleculeDocument& d, std::size_t doc_index) {
   (void)wb;
-  bool changed = false;
-  auto& reps = d.representations();
+  const auto layers = d.atom_layers();
   const std::string prefix = doc_index ? "doc" + std::to_string(doc_index) + "." : std::string();
-  for (std::size_t i = 0; i < reps.size(); ++i) {
-    auto& r = reps[i];
+  std::optional<std::size_t> up, remove;
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    AtomLayer& layer = *layers[i];
+    auto& r = layer.representation();
+    bool changed = false;
     ImGui::PushID(int(i));
     const std::string key = prefix + "rep" + std::to_string(i);
     // A fixed ID: the label shows style and selection, and changes when they do; the entry stays open.
     const bool open = ImGui::TreeNodeEx("rep", ImGuiTreeNodeFlags_None, "%s: %s", to_string(r.style), r.selection.c_str());
     note_item(gui, key);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("^") && i > 0) up = i;  // layers are drawn in this order
+    ImGui::SameLine();
+    if (ImGui::SmallButton("x")) remove = i;
     if (open) {
       push_label_width("Radius scale");
-      changed |= ImGui::Checkbox("Visible", &r.visible);
+      bool visible = layer.visible();
+      if (ImGui::Checkbox("Visible", &visible)) layer.set_visible(visible);
       int style = int(r.style);
       const char* styles[] = {"spacefill", "sas", "stick", "ball_and_stick", "lines"};
       if (ImGui::Combo("Style", &style, styles, 5)) {
@@ -227,9 +285,7 @@ void molecule_tree(Workbench& wb, GuiState& gui, MoleculeDocument& d, std::size_
         changed = true;
       }
       changed |= validated_input(gui, key + ".selection", "Selection", r.selection, [&](const std::string& text) {
-        AtomRepresentation trial = r;
-        trial.selection = text;
-        (void)d.selected_atoms(trial);  // throws ParseError with the column
+        (void)d.require_selection(text);  // throws ParseError with the column
         r.selection = text;
       });
       const char* schemes[] = {"element", "chain", "residue_type", "secondary_structure", "b_factor", "charge", "index", "uniform", "per_atom (RMSF)"};
@@ -241,10 +297,18 @@ void molecule_tree(Workbench& wb, GuiState& gui, MoleculeDocument& d, std::size_
       ImGui::PopItemWidth();
       ImGui::TreePop();
     }
+    if (changed) layer.touch();
     ImGui::PopID();
   }
-  if (ImGui::SmallButton("+ representation")) { reps.push_back({}); changed = true; }
-  if (changed) d.mark_dirty();
+  auto index_of = [&](std::size_t i) {  // position of the i-th atom layer in the whole stack
+    for (std::size_t k = 0; k < d.layers().size(); ++k)
+      if (&d.layers()[k] == layers[i]) return k;
+    return std::size_t(0);
+  };
+  if (up) d.layers().move(index_of(*up), index_of(*up - 1));
+  if (remove) d.layers().remove(index_of(*remove));
+  if (ImGui::SmallButton("+ representation")) d.layers().add(make_molecule_layer("spacefill", d));
+  if (auto* p = d.player()) ImGui::TextWrapped("trajectory %s: %zu frames", p->path().filename().string().c_str(), p->frame_count());
 }
 
 }  // namespace
@@ -259,13 +323,18 @@ void draw_workspace_panel(Workbench& wb, GuiState& gui) {
   auto& docs = wb.active().documents;
   if (docs.empty()) ImGui::TextWrapped("Drop files here or use File > Open");
   std::optional<std::size_t> close;
+  gui.molecule_rows.clear();
   for (std::size_t i = 0; i < docs.size(); ++i) {
     auto& d = *docs[i];
     ImGui::PushID(int(i));
     ImGui::Checkbox("##visible", &d.visible);
     ImGui::SameLine();
-    const bool open = ImGui::TreeNodeEx("doc", ImGuiTreeNodeFlags_DefaultOpen, "%s", d.path.filename().string().c_str());
+    const bool open = ImGui::TreeNodeEx("doc", ImGuiTreeNodeFlags_DefaultOpen | (wb.active_document() == &d ? ImGuiTreeNodeFlags_Selected : 0),
+                                        "%s", d.path.filename().string().c_str());
+    if (ImGui::IsItemClicked()) wb.set_current(wb.active_kind(), i);  // the document the panels act on
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", d.path.string().c_str());
+    if (wb.active_kind() == WorkspaceKind::mol)  // a trajectory dropped here attaches to this structure
+      gui.molecule_rows.push_back({i, {ImGui::GetItemRectMin().x, ImGui::GetItemRectMin().y}, {ImGui::GetItemRectMax().x, ImGui::GetItemRectMax().y}});
     if (open) {
       ImGui::TextWrapped("%s", d.summary().c_str());
       if (auto* m = dynamic_cast<MeshDocument*>(&d)) mesh_tree(wb, gui, *m, i);
@@ -321,6 +390,32 @@ void draw_status_bar(Workbench& wb, GuiState& gui) {
 
 namespace {
 
+// A trajectory chosen in the browser is offered for each open structure it fits.
+void trajectory_offer(Workbench& wb, GuiState& gui, const fs::path& p) {
+  auto& b = gui.browser;
+  if (b.probed != p) {
+    b.probed = p;
+    b.probe = {};
+    try {
+      b.probe = wb.trajectory_fit(io::open_trajectory(p)->atom_count());
+    } catch (const Error& e) {
+      b.probe.message = e.what();
+    }
+  }
+  const auto& docs = wb.workspace(WorkspaceKind::mol).documents;
+  for (auto i : b.probe.molecules) {
+    if (i >= docs.size()) continue;
+    if (ImGui::SmallButton(("Attach to " + docs[i]->path.filename().string()).c_str())) {
+      gui.pending_attaches.push_back({p, i});
+      b.open = false;
+    }
+    ImGui::SameLine();
+  }
+  if (!b.probe.message.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "%s", b.probe.message.c_str());
+  else ImGui::NewLine();
+}
+
+
 // One listing per folder visit: sniffing unknown extensions reads each file's head.
 void list_folder(FileBrowser& b) {
   b.listing.clear();
@@ -363,7 +458,8 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
   if (ImGui::Button("Refresh")) list_folder(b);
   ImGui::SameLine();
   ImGui::TextWrapped("%s", b.dir.string().c_str());
-  ImGui::BeginChild("files", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 2.2f), true);
+  const bool offer = !b.save_mode && is_trajectory_file(b.filename);  // room for the attach offer below the list
+  ImGui::BeginChild("files", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * (offer ? 3.7f : 2.2f)), true);
   std::optional<fs::path> enter;
   for (const auto& e : b.listing) {
     const auto name = e.path.filename().string();
@@ -380,6 +476,7 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
   }
   if (b.listing.empty()) ImGui::TextDisabled("no file tessera reads in this folder");
   ImGui::EndChild();
+  if (offer) trajectory_offer(wb, gui, b.dir / b.filename);
   if (enter) set_folder(b, *enter);
   ImGui::TextDisabled("decks (.bdf .dat .nas .k .key .inp), meshes, structures, trajectories, sessions");
   char buf[256];
@@ -409,47 +506,40 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
 // [SECTION] timeline
 
 void draw_timeline_panel(Workbench& wb, GuiState& gui, double dt_s) {
-  MoleculeDocument* doc = nullptr;
-  for (auto& d : wb.workspace(WorkspaceKind::mol).documents)
-    if (auto* m = dynamic_cast<MoleculeDocument*>(d.get()); m && m->has_trajectory()) { doc = m; break; }
-  if (!doc || wb.active_kind() != WorkspaceKind::mol) return;
-  const int last = int(doc->frame_count()) - 1;
-  if (gui.playing && last > 0) {
-    gui.play_accumulator += dt_s;
-    const double step = 1.0 / std::max(0.1f, gui.play_fps);
-    int next = int(doc->frame());
-    while (gui.play_accumulator >= step) { gui.play_accumulator -= step; ++next; }
-    if (next > last) { if (gui.loop) next = 0; else { next = last; gui.playing = false; } }
-    if (gui.interpolate) doc->set_frame_interpolated(std::size_t(next), float(gui.play_accumulator / step));
-    else doc->set_frame(std::size_t(next), +1);
-  }
+  if (wb.active_kind() != WorkspaceKind::mol) return;
+  auto* doc = wb.active_document_as<MoleculeDocument>();
+  TrajectoryPlayer* p = doc ? doc->player() : nullptr;
+  if (!p) return;
+  p->advance(dt_s);  // the player owns the clock
+  auto& clock = p->clock();
+  const int last = int(p->frame_count()) - 1;
   // Four rows (tile_panels reserves their height): transport, frame, playback options, alignment.
   begin_tiled(gui, "Timeline", gui.tiles.timeline, nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoScrollbar);
-  if (ImGui::Button("|<")) doc->set_frame(0, +1);
+  if (ImGui::Button("|<")) p->set_frame(0, +1);
   ImGui::SameLine();
-  if (ImGui::Button("<")) doc->set_frame(doc->frame() > 0 ? doc->frame() - 1 : 0, -1);
+  if (ImGui::Button("<")) p->set_frame(p->frame() > 0 ? p->frame() - 1 : 0, -1);
   ImGui::SameLine();
-  if (ImGui::Button(gui.playing ? "Pause" : "Play")) gui.playing = !gui.playing;
+  if (ImGui::Button(clock.playing ? "Pause" : "Play")) clock.playing = !clock.playing;
   ImGui::SameLine();
-  if (ImGui::Button(">")) doc->set_frame(doc->frame() + 1, +1);
+  if (ImGui::Button(">")) p->set_frame(p->frame() + 1, +1);
   ImGui::SameLine();
-  if (ImGui::Button(">|")) doc->set_frame(std::size_t(std::max(last, 0)), -1);
+  if (ImGui::Button(">|")) p->set_frame(std::size_t(std::max(last, 0)), -1);
   ImGui::SameLine();
-  ImGui::Checkbox("Loop", &gui.loop);
+  ImGui::Checkbox("Loop", &clock.loop);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("fps").x - 8));
-  ImGui::SliderFloat("fps", &gui.play_fps, 1.0f, 60.0f, "%.0f fps");
-  int f = int(doc->frame());
+  ImGui::SliderFloat("fps", &clock.fps, 1.0f, 60.0f, "%.0f fps");
+  int f = int(p->frame());
   char fmt[96];
-  std::snprintf(fmt, sizeof fmt, "frame %%d / %d, t = %.2f ps", last + 1, doc->frame_time_ps());
+  std::snprintf(fmt, sizeof fmt, "frame %%d / %d, t = %.2f ps", last + 1, p->time_ps());
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::SliderInt("##frame", &f, 0, std::max(last, 0), fmt)) doc->set_frame(std::size_t(f), f < int(doc->frame()) ? -1 : +1);
-  ImGui::Checkbox("Interpolate", &gui.interpolate);
+  if (ImGui::SliderInt("##frame", &f, 0, std::max(last, 0), fmt)) p->set_frame(std::size_t(f), f < int(p->frame()) ? -1 : +1);
+  ImGui::Checkbox("Interpolate", &clock.interpolate);
   ImGui::SameLine();
-  bool whole = doc->make_whole();
-  if (ImGui::Checkbox("Make whole", &whole)) doc->set_make_whole(whole);
+  bool whole = p->make_whole();
+  if (ImGui::Checkbox("Make whole", &whole)) p->set_make_whole(whole);
   ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Align on").x - ImGui::GetStyle().ItemInnerSpacing.x - 2);
-  validated_input(gui, "timeline.align", "Align on", doc->alignment(), [&](const std::string& s) { doc->set_alignment(s); });
+  validated_input(gui, "timeline.align", "Align on", p->alignment(), [&](const std::string& s) { p->set_alignment(s); });
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("fit every frame to the first on this selection; empty: off");
   ImGui::End();
 }
@@ -461,10 +551,10 @@ void note_item(GuiState& gui, const std::string& name) {
 
 namespace {
 
-bool has_trajectory(Workbench& wb) {
-  for (auto& d : wb.workspace(WorkspaceKind::mol).documents)
-    if (auto* m = dynamic_cast<MoleculeDocument*>(d.get()); m && m->has_trajectory()) return true;
-  return false;
+bool has_trajectory(Workbench& wb) {  // the timeline and trajectory analysis show for the current structure
+  auto* m = wb.workspace(WorkspaceKind::mol).documents.empty() ? nullptr : dynamic_cast<MoleculeDocument*>(
+      wb.workspace(WorkspaceKind::mol).documents[std::min(wb.workspace(WorkspaceKind::mol).current, wb.workspace(WorkspaceKind::mol).documents.size() - 1)].get());
+  return m && m->has_trajectory();
 }
 
 bool has_visible_mesh(Workbench& wb) {

@@ -5,8 +5,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "tessera/app/layers/quality_layer.hpp"
+#include "tessera/app/layers/registry.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/mesh_edits.hpp"
+#include "tessera/app/picking/mesh_picking.hpp"
 #include "tessera/app/panels.hpp"
 #include "tessera/fe/quality/quality_report.hpp"
 
@@ -14,21 +17,19 @@ namespace tessera::app {
 
 namespace {
 
+// The FE document the panels act on (selected in the tree; the last opened by default).
 MeshDocument* first_mesh(Workbench& wb, std::size_t* index = nullptr) {
-  auto& docs = wb.workspace(WorkspaceKind::fe).documents;
-  for (std::size_t i = 0; i < docs.size(); ++i)
-    if (auto* m = dynamic_cast<MeshDocument*>(docs[i].get()); m && m->visible) {
-      if (index) *index = i;
-      return m;
-    }
-  return nullptr;
+  if (wb.active_kind() != WorkspaceKind::fe) return nullptr;
+  auto* m = wb.active_document_as<MeshDocument>();
+  if (m && index) *index = std::min(wb.active().current, wb.active().documents.size() - 1);
+  return m;
 }
 
 ImU32 im_color(Rgba c) { return IM_COL32(red(c), green(c), blue(c), alpha(c)); }
 
 void legend(GuiState& gui, MeshDocument& d) {
-  auto p = d.color_params();
-  auto lg = fe::make_legend(p, fe::metric_name(d.representation().metric));
+  auto p = d.quality_colors().color_params();
+  auto lg = fe::make_legend(p, fe::metric_name(d.quality_colors().params().metric));
   ImDrawList* dl = ImGui::GetWindowDrawList();
   ImVec2 o = ImGui::GetCursorScreenPos();
   const float w = ImGui::GetContentRegionAvail().x, h = 14;
@@ -113,7 +114,7 @@ void pick_inspector(GuiState& gui, MeshDocument& d, std::size_t doc_index) {
   const auto& m = d.model();
   const auto s = std::size_t(gui.pick->shell);
   if (s >= m.shell_count()) return;
-  const auto e = d.quality().quality.field.element(s);
+  const auto e = d.require_quality().quality.field.element(s);
   ImGui::Text("element %lld (%s), part %lld", static_cast<long long>(m.shell_id(s)), m.shell_type(s).c_str(),
               static_cast<long long>(m.part(std::size_t(m.shell_part(s))).id));
   note_item(gui, "quality.pick");
@@ -165,19 +166,17 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
   std::size_t doc_index = 0;
   MeshDocument* d = first_mesh(wb, &doc_index);
   if (!d) return;
-  auto& rep = d->representation();
+  QualityLayer& ql = d->quality_colors();
+  auto& rep = ql.params();
   begin_tiled(gui, "Quality", gui.tiles.inspector);
   const float label_w = ImGui::CalcTextSize("good end").x + ImGui::GetStyle().ItemInnerSpacing.x + 2;
   ImGui::PushItemWidth(-label_w);
   if (ImGui::CollapsingHeader("Picked element", ImGuiTreeNodeFlags_DefaultOpen)) pick_inspector(gui, *d, doc_index);
   if (ImGui::CollapsingHeader("Selection", ImGuiTreeNodeFlags_DefaultOpen)) selection_section(wb, gui, *d);
-  bool colors = false, geometry = false;
+  bool colors = false;
   if (ImGui::CollapsingHeader("Quality", ImGuiTreeNodeFlags_DefaultOpen)) {
-    bool by_metric = rep.color_by == MeshColorBy::metric;
-    if (ImGui::Checkbox("Colour by metric", &by_metric)) {
-      rep.color_by = by_metric ? MeshColorBy::metric : MeshColorBy::part;
-      colors = true;
-    }
+    bool by_metric = ql.visible();
+    if (ImGui::Checkbox("Colour by metric", &by_metric)) ql.set_visible(by_metric);
     int mi = int(rep.metric);
     const char* names[fe::metric_count];
     for (int i = 0; i < fe::metric_count; ++i) names[i] = fe::metric_name(fe::all_metrics[std::size_t(i)]);
@@ -188,7 +187,7 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
       colors = true;
     }
     // The ramp runs from the bad end (dark) to the good end (bright) by default; lo > hi is fine.
-    auto p = d->color_params();
+    auto p = ql.color_params();
     double lo = p.lo, hi = p.hi;
     if (ImGui::InputDouble("bad end", &lo, 0, 0, "%.4g")) { rep.range_lo = lo; rep.range_hi = hi; colors = true; }
     note_item(gui, "quality.range_lo");
@@ -197,20 +196,27 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
     note_item(gui, "quality.range_hi");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("value drawn at the bright end of the ramp (right of the legend)");
     colors |= ImGui::Checkbox("Failing in red", &rep.highlight_failing);
-    geometry |= ImGui::Checkbox("Warp diagonals (Fig. 2.11)", &rep.warp_diagonals);
-    geometry |= ImGui::Checkbox("Boundary edges", &rep.boundary_edges);
+    auto overlay = [&](const char* label, const char* type) {  // shows the overlay layer, adding it if removed
+      Layer* l = d->layers().find(type);
+      bool on = l && l->visible();
+      if (!ImGui::Checkbox(label, &on)) return;
+      if (!l) l = &d->layers().add(make_mesh_layer(type, *d));
+      l->set_visible(on);
+    };
+    overlay("Warp diagonals (Fig. 2.11)", "warp_diagonals");
+    overlay("Boundary edges", "boundary_edges");
     ImGui::SameLine();
-    geometry |= ImGui::Checkbox("T-joints", &rep.nonmanifold_edges);
-    if (rep.color_by == MeshColorBy::metric) legend(gui, *d);
+    overlay("T-joints", "nonmanifold_edges");
+    if (ql.visible()) legend(gui, *d);
 
-    const auto& q = d->quality();
+    const auto& q = d->require_quality();
     const auto& crit = q.report.criteria[std::size_t(rep.metric)];
     ImGui::TextWrapped("%s (%s, %s), %s beyond a hard limit", plural(std::size_t(q.report.shells), "shell").c_str(),
                        plural(std::size_t(q.report.quads), "quad").c_str(), plural(std::size_t(q.report.trias), "tria").c_str(),
                        plural(std::size_t(q.report.hard_failing_elements), "element").c_str());
     ImGui::TextWrapped("%s: %d beyond hard limit, %d outside target, worst %.4g", fe::metric_name(rep.metric), crit.hard_failing,
                        crit.target_failing, crit.worst);
-    histogram(crit.histogram, p, rep.profile[rep.metric], gui.histogram_log);
+    histogram(crit.histogram, p, d->quality_profile()[rep.metric], gui.histogram_log);
     ImGui::Checkbox("Log scale", &gui.histogram_log);
     if (ImGui::BeginTable("parts", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp,
                           ImVec2(0, 170))) {
@@ -237,8 +243,7 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
   }
   ImGui::PopItemWidth();
   ImGui::End();
-  if (geometry) d->mark_dirty();
-  else if (colors) d->mark_colors_dirty();
+  if (colors) ql.touch();
 }
 
 // [SECTION] picking and selection
@@ -248,8 +253,8 @@ void viewport_pick(Workbench& wb, GuiState& gui, double x, double y, double aspe
   MeshDocument* d = wb.active_kind() == WorkspaceKind::fe ? first_mesh(wb, &index) : nullptr;
   if (!d) return;
   glm::dvec3 o, dir;
-  wb.camera.ray(x, y, aspect, o, dir);
-  if (auto p = d->pick(o, dir)) {
+  wb.camera().ray(x, y, aspect, o, dir);
+  if (auto p = pick(*d, o, dir)) {
     gui.pick = GuiState::Pick{index, p->shell, p->node, p->point};
     gui.status = "picked element " + std::to_string(d->model().shell_id(std::size_t(p->shell)));
   } else {
@@ -260,8 +265,8 @@ void viewport_pick(Workbench& wb, GuiState& gui, double x, double y, double aspe
 void viewport_select(Workbench& wb, GuiState& gui, std::span<const glm::dvec2> polygon, double aspect, bool add) {
   MeshDocument* d = wb.active_kind() == WorkspaceKind::fe ? first_mesh(wb) : nullptr;
   if (!d) return;
-  glm::dmat4 vp = wb.camera.proj(aspect) * wb.camera.view();
-  std::size_t n = d->select_in_polygon(polygon, vp, gui.select_elements, add, gui.select_visible_only);
+  glm::dmat4 vp = wb.camera().proj(aspect) * wb.camera().view();
+  std::size_t n = select_in_polygon(*d, polygon, vp, gui.select_elements, add, gui.select_visible_only);
   gui.status = "selected " + plural(n, gui.select_elements ? "element" : "node");
   wb.log.info(gui.status);
 }

@@ -52,9 +52,9 @@ void handle_mouse(Workbench& wb, GuiState& gui, const ViewMap& map) {
     gui.drag_distance_px += std::hypot(io.MouseDelta.x, io.MouseDelta.y);
     const double dx = io.MouseDelta.x / double(map.h), dy = io.MouseDelta.y / double(map.h);
     switch (gui.drag) {
-      case Drag::orbit: if (dx != 0 || dy != 0) wb.camera.orbit(dx, dy); break;
-      case Drag::pan: if (dx != 0 || dy != 0) wb.camera.pan(dx, dy); break;
-      case Drag::zoom: if (dy != 0) wb.camera.zoom(std::exp(-dy * 2.0)); break;
+      case Drag::orbit: if (dx != 0 || dy != 0) wb.camera().orbit(dx, dy); break;
+      case Drag::pan: if (dx != 0 || dy != 0) wb.camera().pan(dx, dy); break;
+      case Drag::zoom: if (dy != 0) wb.camera().zoom(std::exp(-dy * 2.0)); break;
       case Drag::box: gui.lasso.resize(1); gui.lasso.push_back(map.ndc(io.MousePos)); break;
       case Drag::lasso: {
         const ImVec2 last = map.px(gui.lasso.back());
@@ -77,7 +77,7 @@ void handle_mouse(Workbench& wb, GuiState& gui, const ViewMap& map) {
     gui.drag = Drag::none;
     gui.lasso.clear();
   }
-  if (ImGui::IsItemHovered() && io.MouseWheel != 0) wb.camera.zoom(std::pow(1.15, io.MouseWheel));
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0) wb.camera().zoom(std::pow(1.15, io.MouseWheel));
 }
 
 // The box or lasso as it is being drawn.
@@ -104,7 +104,7 @@ void draw_pick(Workbench& wb, GuiState& gui, const ViewMap& map, ImDrawList* dl)
   if (!d || !d->visible) return;
   const auto& m = d->model();
   if (gui.pick->shell < 0 || std::size_t(gui.pick->shell) >= m.shell_count()) return;
-  const glm::dmat4 vp = wb.camera.proj(map.aspect()) * wb.camera.view();
+  const glm::dmat4 vp = wb.camera().proj(map.aspect()) * wb.camera().view();
   auto project = [&](const glm::dvec3& w, ImVec2& out) {
     const glm::dvec4 c = vp * glm::dvec4(w, 1.0);
     if (c.w <= 0) return false;

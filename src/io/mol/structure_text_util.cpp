@@ -1,10 +1,14 @@
+#include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "structure_parsers.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/io/input_file.hpp"
 
 namespace tessera::io::detail {
 
@@ -36,7 +40,7 @@ double parse_real(std::string_view s, const std::string& file, int line, int col
   auto r = std::from_chars(t.data(), t.data() + t.size(), v);
   if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
     throw ParseError(SourceLocation{file, line, column},
-                     std::string("expected a real number for ") + what + ", got \"" + std::string(s) + "\"");
+                     std::string("expected a real number for ") + what + ", got \"" + shorten_for_message(s) + "\"");
   return v;
 }
 
@@ -47,8 +51,24 @@ long parse_integer(std::string_view s, const std::string& file, int line, int co
   auto r = std::from_chars(t.data(), t.data() + t.size(), v);
   if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
     throw ParseError(SourceLocation{file, line, column},
-                     std::string("expected an integer for ") + what + ", got \"" + std::string(s) + "\"");
+                     std::string("expected an integer for ") + what + ", got \"" + shorten_for_message(s) + "\"");
   return v;
+}
+
+bool NonfiniteAtoms::keep(const glm::vec3& p, const SourceLocation& where, const std::string& atom) {
+  if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) return true;
+  if (!drop) {
+    char v[96];
+    std::snprintf(v, sizeof v, "(%g, %g, %g)", double(p.x), double(p.y), double(p.z));
+    throw ParseError(where, atom + ": coordinate " + v + " is not finite; --drop-nonfinite leaves such atoms out");
+  }
+  if (dropped_count++ == 0) first = where.str() + ": " + atom;
+  return false;
+}
+
+std::size_t reserve_bound(long count, std::size_t min_entry_bytes, std::size_t bytes_left) {
+  if (count <= 0) return 0;
+  return std::min<std::size_t>(std::size_t(count), bytes_left / min_entry_bytes + 1);
 }
 
 }  // namespace tessera::io::detail

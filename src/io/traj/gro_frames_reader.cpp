@@ -15,7 +15,8 @@ class GroFramesReader final : public mol::TrajectoryReader {
   GroFramesReader(const std::filesystem::path& path, const TrajectoryOpenOptions& opt) : file_(path) {
     index_ = load_or_build_index(file_, opt, "gro", [this] { return scan(); });
     if (index_.frame_count() == 0)
-      throw ParseError(SourceLocation{path.string()}, index_.damage.damaged ? index_.damage.message : "no frames in GRO file");
+      throw ParseError(SourceLocation{path.string()}, index_.damage.damaged ? index_.damage.message
+                                             : "byte " + std::to_string(file_.size()) + ": no frame before the end of the file");
     damage_ = index_.damage;
   }
   std::size_t frame_count() const override { return index_.frame_count(); }
@@ -83,6 +84,8 @@ class GroFramesReader final : public mol::TrajectoryReader {
       throw_frame_error(file_, i, off + std::uint64_t(boxl.data() - text_.data()), "box line needs 3 or 9 numbers");
     out.box = mol::Box::from_vectors(glm::vec3(b[0], b[3], b[4]) * 10.0f, glm::vec3(b[5], b[1], b[6]) * 10.0f,
                                      glm::vec3(b[7], b[8], b[2]) * 10.0f);
+    check_finite_box(file_, i, off, out.box);
+    check_finite_positions(file_, i, off, out.positions);
   }
 
  private:

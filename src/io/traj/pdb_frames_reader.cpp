@@ -35,7 +35,8 @@ class PdbFramesReader final : public mol::TrajectoryReader {
   PdbFramesReader(const std::filesystem::path& path, const TrajectoryOpenOptions& opt) : file_(path) {
     index_ = load_or_build_index(file_, opt, "pdb", [this] { return scan(); });
     if (index_.frame_count() == 0)
-      throw ParseError(SourceLocation{path.string()}, index_.damage.damaged ? index_.damage.message : "no ATOM/HETATM records");
+      throw ParseError(SourceLocation{path.string()}, index_.damage.damaged ? index_.damage.message
+                                                              : "byte " + std::to_string(file_.size()) + ": no ATOM/HETATM records before the end of the file");
     damage_ = index_.damage;
     // The cell before the first frame applies to frames that carry none.
     if (index_.offsets[0] > 0) {
@@ -86,6 +87,8 @@ class PdbFramesReader final : public mol::TrajectoryReader {
       line_start += nl + 1;
     }
     if (a != atom_count()) throw_frame_error(file_, i, off, "fewer atoms than frame 0");
+    check_finite_box(file_, i, off, out.box);
+    check_finite_positions(file_, i, off, out.positions);
   }
 
  private:

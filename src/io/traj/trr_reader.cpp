@@ -60,7 +60,7 @@ class TrrReader final : public mol::TrajectoryReader {
   TrrReader(const std::filesystem::path& path, const TrajectoryOpenOptions& opt) : file_(path) {
     index_ = load_or_build_index(file_, opt, "trr", [this] { return scan(); });
     if (index_.frame_count() == 0)
-      throw ParseError(SourceLocation{path.string()}, index_.damage.damaged ? index_.damage.message : "no frames in TRR file");
+      throw ParseError(SourceLocation{path.string()}, index_.damage.damaged ? index_.damage.message : "byte 0: no frames (the file is empty)");
     damage_ = index_.damage;
   }
   std::size_t frame_count() const override { return index_.frame_count(); }
@@ -89,10 +89,14 @@ class TrrReader final : public mol::TrajectoryReader {
       out.box = mol::Box::from_vectors(v[0], v[1], v[2]);
     }
     p += std::size_t(t.box_size) + t.vir_size + t.pres_size;
-    out.positions.resize(atom_count());
+    // Before sizing anything by the atom count: only a position block (checked against the frame's
+    // bytes) vouches for it.
     if (!t.x_size) throw_frame_error(file_, i, off, "frame has no positions (velocities/forces only)");
+    out.positions.resize(atom_count());
     for (std::size_t a = 0; a < atom_count(); ++a)
       for (int c = 0; c < 3; ++c) out.positions[a][c] = real(p + w * (3 * a + c)) * 10.0f;
+    check_finite_box(file_, i, off, out.box);
+    check_finite_positions(file_, i, off, out.positions);
   }
 
  private:

@@ -8,6 +8,7 @@
 
 #include "gui_driver.hpp"
 #include "tessera/app/mesh_document.hpp"
+#include "tessera/app/picking/mesh_picking.hpp"
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/io/atomic_file.hpp"
 #include "test_paths.hpp"
@@ -34,7 +35,7 @@ ImVec2 viewport_center(const GuiDriver& g) { return g.center("viewport"); }
 /// camera's matrices and the viewport rectangle only).
 bool to_pixel(const Workbench& wb, const GuiState::ItemRect& r, const glm::dvec3& w, ImVec2& out) {
   const double aspect = double(wb.viewport_width) / double(wb.viewport_height);
-  const glm::dvec4 c = wb.camera.proj(aspect) * wb.camera.view() * glm::dvec4(w, 1.0);
+  const glm::dvec4 c = wb.camera().proj(aspect) * wb.camera().view() * glm::dvec4(w, 1.0);
   if (c.w <= 0) return false;
   const double nx = c.x / c.w, ny = c.y / c.w;
   out = ImVec2(r.x0 + float((nx + 1) * 0.5 * wb.viewport_width), r.y0 + float((1 - ny) * 0.5 * wb.viewport_height));
@@ -62,10 +63,10 @@ TEST(GuiInput, ViewportDragOrbitsTheCameraAndMovesNoWindow) {
   g.frames(3);
   std::vector<ImRect> before;
   for (auto* w : kWindows) before.push_back(window_rect(w));
-  const auto rot = wb.camera.rotation;
+  const auto rot = wb.camera().rotation;
   const ImVec2 c = viewport_center(g);
   g.drag(c, ImVec2(c.x + 120, c.y + 50));
-  const double angle = 2.0 * std::acos(std::min(1.0, std::abs(glm::dot(rot, wb.camera.rotation))));
+  const double angle = 2.0 * std::acos(std::min(1.0, std::abs(glm::dot(rot, wb.camera().rotation))));
   EXPECT_GT(angle, 0.2) << "a 130 px drag orbits the camera";
   for (std::size_t i = 0; i < std::size(kWindows); ++i) {
     const ImRect now = window_rect(kWindows[i]);
@@ -85,9 +86,9 @@ TEST(GuiInput, CtrlDragSelectsTheElementsWhoseCentroidsTheBoxEncloses) {
   g.frames(3);
   const ImVec2 c = viewport_center(g);
   const ImVec2 a(c.x - 90, c.y - 60), b(c.x + 70, c.y + 80);
-  const auto cam = wb.camera;
+  const auto cam = wb.camera();
   g.drag(a, b, 0, {.ctrl = true});
-  EXPECT_EQ(wb.camera.rotation, cam.rotation) << "a box drag does not orbit";
+  EXPECT_EQ(wb.camera().rotation, cam.rotation) << "a box drag does not orbit";
   std::size_t expected = 0;
   const auto& m = d.model();
   const auto r = g.rect("viewport");
@@ -197,13 +198,13 @@ TEST(GuiInput, TypingIntoASelectionFieldChangesNoViewSetting) {
   g.click(ImVec2(r.x0 + 30, (r.y0 + r.y1) / 2));  // into the text, not onto the label
   for (int i = 0; i < 4; ++i) g.key(GLFW_KEY_BACKSPACE);
   for (int i = 0; i < 4; ++i) g.key(GLFW_KEY_DELETE);
-  const auto cam = wb.camera;
+  const auto cam = wb.camera();
   g.type("protein or water");  // o toggles orthographic, f fits, when they reach the shortcuts
   g.key(GLFW_KEY_ENTER);
-  EXPECT_EQ(wb.camera.projection, cam.projection);
-  EXPECT_EQ(wb.camera.distance, cam.distance);
-  EXPECT_EQ(wb.camera.target, cam.target);
-  EXPECT_EQ(d.representations()[0].selection, "protein or water");
+  EXPECT_EQ(wb.camera().projection, cam.projection);
+  EXPECT_EQ(wb.camera().distance, cam.distance);
+  EXPECT_EQ(wb.camera().target, cam.target);
+  EXPECT_EQ(d.atom_layers()[0]->representation().selection, "protein or water");
 }
 
 TEST(GuiInput, SingleKeyShortcutsWorkWhenNoFieldHasTheKeyboard) {
@@ -212,9 +213,9 @@ TEST(GuiInput, SingleKeyShortcutsWorkWhenNoFieldHasTheKeyboard) {
   GuiDriver g(wb, gui);
   wb.open(test::shared_data("mol/pdb/1crn.pdb"));
   g.frames(3);
-  const auto p = wb.camera.projection;
+  const auto p = wb.camera().projection;
   g.key(GLFW_KEY_O);
-  EXPECT_NE(wb.camera.projection, p);
+  EXPECT_NE(wb.camera().projection, p);
 }
 
 TEST(GuiInput, SingleKeyShortcutsWaitWhileAWidgetHoldsTheKeyboard) {
@@ -225,12 +226,12 @@ TEST(GuiInput, SingleKeyShortcutsWaitWhileAWidgetHoldsTheKeyboard) {
   g.frames(3);
   g.click(g.center("rep0"));
   ASSERT_TRUE(g.has("rep0.radius"));
-  const auto p = wb.camera.projection;
+  const auto p = wb.camera().projection;
   g.move_to(g.center("rep0.radius"));
   g.button(0, true);  // dragging the slider: it holds mouse and keyboard
   g.key(GLFW_KEY_O);
   g.button(0, false);
-  EXPECT_EQ(wb.camera.projection, p) << "O reached the view while a slider was held";
+  EXPECT_EQ(wb.camera().projection, p) << "O reached the view while a slider was held";
 }
 
 // [SECTION] fields and representations (defects 9 and 11)
@@ -248,7 +249,7 @@ TEST(GuiInput, RepresentationStaysOpenAfterItsSelectionChanges) {
   for (int i = 0; i < 4; ++i) g.key(GLFW_KEY_BACKSPACE);
   g.type("protein");
   g.key(GLFW_KEY_ENTER);
-  ASSERT_EQ(d.representations()[0].selection, "protein");
+  ASSERT_EQ(d.atom_layers()[0]->representation().selection, "protein");
   g.frames(2);
   EXPECT_TRUE(g.has("rep0.selection")) << "the entry collapsed after its label changed";
 }
@@ -266,7 +267,7 @@ TEST(GuiInput, BadSelectionKeepsTheTextAndShowsWhereItIsWrong) {
   g.type("protein and resname");
   g.key(GLFW_KEY_ENTER);
   g.frames(2);
-  EXPECT_EQ(d.representations()[0].selection, "all") << "the document keeps its valid selection";
+  EXPECT_EQ(d.atom_layers()[0]->representation().selection, "all") << "the document keeps its valid selection";
   ASSERT_TRUE(gui.fields.count("rep0.selection"));
   const auto& f = gui.fields["rep0.selection"];
   EXPECT_EQ(f.text, "protein and resname") << "the typed text stays";
@@ -297,8 +298,8 @@ TEST(GuiInput, PickedElementIsOutlinedAndItsInspectorIsInView) {
     p = ImVec2(std::floor(p.x), std::floor(p.y));
     glm::dvec3 o, dir;
     const double aspect = double(wb.viewport_width) / wb.viewport_height;
-    wb.camera.ray(2.0 * (p.x - r.x0) / wb.viewport_width - 1.0, 1.0 - 2.0 * (p.y - r.y0) / wb.viewport_height, aspect, o, dir);
-    expected = d.pick(o, dir);
+    wb.camera().ray(2.0 * (p.x - r.x0) / wb.viewport_width - 1.0, 1.0 - 2.0 * (p.y - r.y0) / wb.viewport_height, aspect, o, dir);
+    expected = pick(d, o, dir);
   }
   ASSERT_TRUE(expected);
   g.click(p);
