@@ -107,12 +107,12 @@ TEST(Malformed, FuzzCorpusReplaysToKnownOutcomes) {
   };
   const auto dir = test::source_dir("tests/fuzz/corpus");
   std::size_t files = 0;
-  // The hand-kept deck inputs; the "fuzz-*" files and the mesh/session targets' folders are replayed
-  // with the generic assertion by CorpusReplay (corpus_replay_test.cpp).
-  for (const char* fmt : {"nastran", "lsdyna", "abaqus"})
-    for (const auto& e : std::filesystem::directory_iterator(dir / fmt))
+  // The hand-kept deck inputs of the deck formats' folders; the "fuzz-*" files kept from fuzz runs
+  // and the other readers' corpora are replayed by CorpusReplay (corpus_replay_test.cpp) and their own tests.
+  for (const char* sub : {"abaqus", "lsdyna", "nastran"})
+    for (const auto& e : std::filesystem::directory_iterator(dir / sub))
       if (!e.path().filename().string().starts_with("fuzz-")) ++files;
-  EXPECT_EQ(files, std::size(expected)) << "a corpus file without an expected outcome here";
+  EXPECT_EQ(files, std::size(expected)) << "a deck corpus file without an expected outcome here";
   for (const Expected& x : expected) {
     SCOPED_TRACE(x.file);
     const std::filesystem::path path = dir / x.file;
