@@ -4,9 +4,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
-# A short smoke run of every libFuzzer target (clang, ASan+UBSan; docs/reliability.md):
-# TESSERA_FUZZ_SECONDS per target (default 5), 0 skips it.
-secs=${TESSERA_FUZZ_SECONDS:-5}
-if [ "$secs" != 0 ]; then
-  bash scripts/fuzz.sh "$secs" build-fuzz
+# A short smoke run of every libFuzzer target (clang, ASan+UBSan; docs/reliability.md), reproducible:
+# TESSERA_FUZZ_RUNS inputs per target from a fixed seed (default 500), 0 skips it.
+runs=${TESSERA_FUZZ_RUNS:-500}
+if [ "$runs" != 0 ]; then
+  FUZZ_RUNS=$runs bash scripts/fuzz.sh 0 build-fuzz
 fi

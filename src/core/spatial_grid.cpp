@@ -15,7 +15,8 @@ SpatialGrid::SpatialGrid(std::span<const glm::vec3> points, float cell_size)
   // Cap the cell count near a few per point so a sparse cloud with a small cell stays bounded.
   const double max_cells = std::max<double>(64.0, 8.0 * double(finite_count));
   for (;;) {
-    glm::vec3 ext = (hi - lo) / cell_;
+    // Clamped before the int conversion: coordinates of 1e15 would overflow it (then the cell grows).
+    glm::vec3 ext = glm::min((hi - lo) / cell_, glm::vec3(1e9f));
     dims_ = glm::ivec3(glm::floor(ext)) + 1;
     if (double(dims_.x) * dims_.y * dims_.z <= max_cells) break;
     cell_ *= 1.5f;

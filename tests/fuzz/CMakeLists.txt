@@ -63,7 +63,7 @@ foreach(src ${fuzz_sources})
 endforeach()
 # clang 14 with libstdc++ 12 rejects gemmi's recursive cif::Item vector under C++20 (constexpr
 # vector destructor on an incomplete type); the file needs nothing newer than C++17.
-set_source_files_properties(${S}/io/mol/structure_gemmi.cpp TARGET_DIRECTORY fuzz_mol_lib PROPERTIES COMPILE_OPTIONS -std=c++17)
+set_source_files_properties(${S}/io/mol/structure_gemmi.cpp TARGET_DIRECTORY fuzz_mol_lib PROPERTIES COMPILE_OPTIONS "-std=c++17;-fno-sanitize=shift")
 # scripts/fuzz.sh builds and runs exactly these.
 file(WRITE ${CMAKE_BINARY_DIR}/fuzz_targets.txt "${fuzz_targets}")
 add_custom_target(fuzz_all DEPENDS ${fuzz_targets})

@@ -99,6 +99,10 @@ inline void read_ints(BitReader& br, unsigned nbits, const std::uint32_t s[3], i
   }
 }
 
+// Damaged headers can push sums past INT_MAX; wrap as the hardware does (same instruction, no UB):
+// such frames decode to garbage that the finite/box checks downstream may still catch.
+inline int wrap_add(int a, int b) { return int(unsigned(a) + unsigned(b)); }
+
 }  // namespace
 
 const char* decode_xtc_coords(const XtcCompressedHeader& h, const unsigned char* data, std::size_t size,
@@ -137,7 +141,7 @@ const char* decode_xtc_coords(const XtcCompressedHeader& h, const unsigned char*
       read_ints(br, bitsize, sizeint, cur);
     }
     ++i;
-    cur[0] += mx; cur[1] += my; cur[2] += mz;
+    cur[0] = wrap_add(cur[0], mx); cur[1] = wrap_add(cur[1], my); cur[2] = wrap_add(cur[2], mz);
     int prev[3] = {cur[0], cur[1], cur[2]};
 
     int is_smaller = 0;
@@ -154,9 +158,9 @@ const char* decode_xtc_coords(const XtcCompressedHeader& h, const unsigned char*
         int d[3];
         read_ints(br, unsigned(smallidx), sizesmall, d);
         ++i;
-        d[0] += prev[0] - smallnum;
-        d[1] += prev[1] - smallnum;
-        d[2] += prev[2] - smallnum;
+        d[0] = wrap_add(d[0], wrap_add(prev[0], -smallnum));
+        d[1] = wrap_add(d[1], wrap_add(prev[1], -smallnum));
+        d[2] = wrap_add(d[2], wrap_add(prev[2], -smallnum));
         if (k == 0) {
           // The first small atom was written before the large one: emit it first.
           o[0] = float(d[0]) * scale; o[1] = float(d[1]) * scale; o[2] = float(d[2]) * scale;
