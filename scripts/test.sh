@@ -5,8 +5,8 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
 # A short smoke run of every libFuzzer target (clang, ASan+UBSan; docs/reliability.md), reproducible:
-# TESSERA_FUZZ_RUNS inputs per target from a fixed seed (default 500), 0 skips it.
-runs=${TESSERA_FUZZ_RUNS:-500}
+# TESSERA_FUZZ_RUNS inputs per target from a fixed seed (default 2000), 0 skips it.
+runs=${TESSERA_FUZZ_RUNS:-2000}
 if [ "$runs" != 0 ]; then
   FUZZ_RUNS=$runs bash scripts/fuzz.sh 0 build-fuzz
 fi
