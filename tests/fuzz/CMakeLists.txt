@@ -23,7 +23,7 @@ function(fuzz_library name)
   target_link_libraries(${name} PUBLIC ${L_DEPS})
 endfunction()
 
-fuzz_library(fuzz_core GLOBS ${S}/core/status.cpp ${S}/core/params.cpp ${S}/core/progress.cpp ${S}/core/spatial_grid.cpp ${S}/core/palette.cpp
+fuzz_library(fuzz_core GLOBS ${S}/core/status.cpp ${S}/core/params.cpp ${S}/core/message.cpp ${S}/core/progress.cpp ${S}/core/spatial_grid.cpp ${S}/core/palette.cpp
   DEPS glm::glm Threads::Threads Eigen3::Eigen)
 fuzz_library(fuzz_fe_lib GLOBS ${S}/fe/model/*.cpp ${S}/io/fe/*.cpp ${S}/io/input_file.cpp ${S}/io/atomic_file.cpp
   DEPS fuzz_core nlohmann_json::nlohmann_json)

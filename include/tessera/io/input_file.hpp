@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include "tessera/core/message.hpp"
+
 namespace tessera::io {
 
 /// Largest text file read whole into memory (decks, meshes, structures), bytes.
@@ -33,9 +35,7 @@ std::uint64_t check_input_file(const std::filesystem::path& path);
 /// naming the size and the limit. Throws Error(io_error).
 std::string read_input_file(const std::filesystem::path& path, std::uint64_t max_bytes = max_text_input_bytes);
 
-/// A value quoted in an error message: at most `max_chars` characters (UTF-8 aware), with "..."
-/// and the full length when cut, control bytes shown as '?'.
-std::string shorten_for_message(std::string_view value, std::size_t max_chars = 40);
+using ::tessera::shorten_for_message;  // core/message.hpp
 
 /// What a text holds, from one pass: used to say why nothing was found in a file.
 struct TextShape {

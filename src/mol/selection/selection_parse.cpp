@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "selection_node.hpp"
+#include "tessera/core/message.hpp"
 #include "tessera/core/status.hpp"
 
 namespace tessera::mol::detail {
@@ -23,23 +24,6 @@ struct Token {
 
 [[noreturn]] void fail(int column, const std::string& what) {
   throw ParseError(SourceLocation{"selection", 1, column}, what);
-}
-
-// A token quoted in an error: at most 40 characters (UTF-8 aware), control bytes as '?'. The same
-// rule as io::shorten_for_message, which mol cannot reach (mol does not depend on io).
-std::string shorten(std::string_view v, std::size_t max_chars = 40) {
-  std::string out;
-  std::size_t chars = 0, i = 0;
-  for (; i < v.size() && chars < max_chars; ++chars) {
-    const unsigned char c = static_cast<unsigned char>(v[i]);
-    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 1;
-    if (i + len > v.size()) len = 1;
-    if (len == 1) out += (c < 0x20 || c == 0x7f || c >= 0x80) ? '?' : char(c);
-    else out.append(v.substr(i, len));
-    i += len;
-  }
-  if (i < v.size()) out += "... (" + std::to_string(v.size()) + " bytes)";
-  return out;
 }
 
 // 1-based column of byte i counted in characters: UTF-8 continuation bytes do not start one.
@@ -189,7 +173,7 @@ class Parser {
   static std::string describe(const Token& t) {
     if (t.kind == Tok::end) return "end of selection";
     std::string out = "\"";
-    out += shorten(t.text);
+    out += shorten_for_message(t.text);
     out += "\"";
     return out;
   }
@@ -299,7 +283,7 @@ class Parser {
       if (n->tests.empty()) fail(peek().column, "expected a number or comparison after \"" + w + "\", got " + describe(peek()));
       return n;
     }
-    fail(col, "unknown keyword or field \"" + shorten(w) + "\"");
+    fail(col, "unknown keyword or field \"" + shorten_for_message(w) + "\"");
   }
 
   static constexpr int kMaxDepth = 256;
