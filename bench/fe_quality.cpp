@@ -116,7 +116,7 @@ void BM_ReadAndQuality_1M(benchmark::State& state) {
     const fe::FeModel m = io::read_fe_model(path);
     const fe::QualityResult q = fe::compute_quality(m);
     shells = m.shell_count();
-    benchmark::DoNotOptimize(q.hard_failing_elements);
+    benchmark::DoNotOptimize(q.hard_failing_element_count);
   }
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(shells));
   state.counters["shells"] = double(shells);
@@ -133,7 +133,7 @@ BENCHMARK(BM_Read_1M)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_QualityOnly_1M(benchmark::State& state) {
   const fe::FeModel m = io::read_fe_model(tiled_deck());
-  for (auto _ : state) benchmark::DoNotOptimize(fe::compute_quality(m).hard_failing_elements);
+  for (auto _ : state) benchmark::DoNotOptimize(fe::compute_quality(m).hard_failing_element_count);
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(m.shell_count()));
 }
 BENCHMARK(BM_QualityOnly_1M)->Unit(benchmark::kMillisecond)->Iterations(5);

@@ -43,38 +43,38 @@ std::string limits_text(const fe::MetricLimits& l) {
 void print_text(const fe::FeModel& model, const fe::TopologyResult& topo, const fe::QualityReport& rep,
                 const CheckArgs& args) {
   std::printf("%s\n", args.deck.c_str());
-  std::printf("  nodes %zu, shells %d (%d quads, %d trias), parts %zu\n", model.node_count(), rep.shells, rep.quads,
-              rep.trias, model.part_count());
+  std::printf("  nodes %zu, shells %d (%d quads, %d trias), parts %zu\n", model.node_count(), rep.shell_count, rep.quad_count,
+              rep.tria_count, model.part_count());
   std::printf("  components %d, boundary loops %d, non-manifold edges %d, coincident nodes %d\n", topo.component_count,
               topo.boundary_loop_count, topo.nonmanifold_edge_count, topo.coincident_node_count);
   std::printf("  profile \"%s\": %d elements violate a hard limit, %d miss a target\n\n", rep.profile.name.c_str(),
-              rep.hard_failing_elements, rep.target_failing_elements);
+              rep.hard_failing_element_count, rep.target_failing_element_count);
   std::printf("  %-16s %9s %9s %12s %10s  %s\n", "criterion", "failing", "!target", "worst", "element", "limits");
   for (fe::Metric m : fe::all_metrics) {
     const fe::CriterionStats& s = rep.criteria[int(m)];
-    if (s.count == 0) {  // skew and taper of a triangle-only mesh
+    if (s.element_count == 0) {  // skew and taper of a triangle-only mesh
       std::printf("  %-16s %9s %9s %12s %10s  %s\n", fe::metric_name(m), "-", "-", "n/a", "-",
                   limits_text(rep.profile[m]).c_str());
       continue;
     }
     const long long id = (long long)model.shell_id(std::size_t(s.worst_shell));
-    std::printf("  %-16s %9d %9d %12.6g %10lld  %s\n", fe::metric_name(m), s.hard_failing, s.target_failing, s.worst,
+    std::printf("  %-16s %9d %9d %12.6g %10lld  %s\n", fe::metric_name(m), s.hard_failing_count, s.target_failing_count, s.worst,
                 id, limits_text(rep.profile[m]).c_str());
   }
   std::printf("\n  %-8s %-24s %7s %7s %9s %9s %9s %9s\n", "part", "name", "shells", "failing", "min_ang", "max_ang",
               "warp", "aspect");
   for (const fe::PartQuality& p : rep.parts) {
-    if (p.shells == 0) continue;
+    if (p.shell_count == 0) continue;
     auto w = [&](fe::Metric m) { return p.criteria[int(m)].worst; };
-    std::printf("  %-8lld %-24.24s %7d %7d %9.3f %9.3f %9.3f %9.4f\n", (long long)p.part_id, p.name.c_str(), p.shells,
-                p.hard_failing_elements, w(fe::Metric::min_angle), w(fe::Metric::max_angle), w(fe::Metric::warping),
+    std::printf("  %-8lld %-24.24s %7d %7d %9.3f %9.3f %9.3f %9.4f\n", (long long)p.part_id, p.name.c_str(), p.shell_count,
+                p.hard_failing_element_count, w(fe::Metric::min_angle), w(fe::Metric::max_angle), w(fe::Metric::warping),
                 w(fe::Metric::aspect));
   }
   if (!args.histograms) return;
   for (fe::Metric m : fe::all_metrics) {
     const fe::CriterionStats& s = rep.criteria[int(m)];
     const fe::Histogram& h = s.histogram;
-    std::printf("\n  %s histogram (%d elements, bins of %g %s):\n", fe::metric_name(m), s.count, h.bin_width(),
+    std::printf("\n  %s histogram (%d elements, bins of %g %s):\n", fe::metric_name(m), s.element_count, h.bin_width(),
                 fe::metric_unit(m));
     if (h.below) std::printf("    %10s < %-9g %8d\n", "", h.lo, h.below);
     for (std::size_t i = 0; i < h.counts.size(); ++i)

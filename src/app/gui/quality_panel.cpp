@@ -211,11 +211,11 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
 
     const auto& q = d->require_quality();
     const auto& crit = q.report.criteria[std::size_t(rep.metric)];
-    ImGui::TextWrapped("%s (%s, %s), %s beyond a hard limit", plural(std::size_t(q.report.shells), "shell").c_str(),
-                       plural(std::size_t(q.report.quads), "quad").c_str(), plural(std::size_t(q.report.trias), "tria").c_str(),
-                       plural(std::size_t(q.report.hard_failing_elements), "element").c_str());
-    ImGui::TextWrapped("%s: %d beyond hard limit, %d outside target, worst %.4g", fe::metric_name(rep.metric), crit.hard_failing,
-                       crit.target_failing, crit.worst);
+    ImGui::TextWrapped("%s (%s, %s), %s beyond a hard limit", plural(std::size_t(q.report.shell_count), "shell").c_str(),
+                       plural(std::size_t(q.report.quad_count), "quad").c_str(), plural(std::size_t(q.report.tria_count), "tria").c_str(),
+                       plural(std::size_t(q.report.hard_failing_element_count), "element").c_str());
+    ImGui::TextWrapped("%s: %d beyond hard limit, %d outside target, worst %.4g", fe::metric_name(rep.metric), crit.hard_failing_count,
+                       crit.target_failing_count, crit.worst);
     histogram(crit.histogram, p, d->quality_profile()[rep.metric], gui.histogram_log);
     ImGui::Checkbox("Log scale", &gui.histogram_log);
     if (ImGui::BeginTable("parts", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp,
@@ -232,9 +232,9 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
         ImGui::TableNextColumn();
         ImGui::TextWrapped("%lld %s", static_cast<long long>(part.part_id), part.name.c_str());  // whole names, wrapped
         ImGui::TableNextColumn();
-        ImGui::Text("%d", part.shells);
+        ImGui::Text("%d", part.shell_count);
         ImGui::TableNextColumn();
-        ImGui::Text("%d", c.hard_failing);
+        ImGui::Text("%d", c.hard_failing_count);
         ImGui::TableNextColumn();
         ImGui::Text("%.4g", c.worst);
       }

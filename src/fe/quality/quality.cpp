@@ -61,11 +61,11 @@ void flag_element(QualityResult& r, std::size_t s, const ElementQuality& q, cons
   }
   r.field.hard_fail[s] = hard;
   r.field.target_fail[s] = target;
-  if (hard) ++r.hard_failing_elements;
+  if (hard) ++r.hard_failing_element_count;
   if (hard | target)
     for (Metric m : all_metrics) {
-      r.hard_failing[int(m)] += (hard & metric_bit(m)) != 0;
-      r.target_failing[int(m)] += (target & metric_bit(m)) != 0;
+      r.hard_failing_counts[int(m)] += (hard & metric_bit(m)) != 0;
+      r.target_failing_counts[int(m)] += (target & metric_bit(m)) != 0;
     }
 }
 
@@ -88,7 +88,7 @@ QualityResult compute_quality(const FeModel& model, const QualityParams& params,
         progress.check();
       }
       const ElementQuality q = shell_quality(model, s);
-      (model.shell_corner_count(s) == 4 ? r.quads : r.trias)++;
+      (model.shell_corner_count(s) == 4 ? r.quad_count : r.tria_count)++;
       out[int(Metric::distortion)][s] = q.distortion;
       out[int(Metric::aspect)][s] = q.aspect;
       out[int(Metric::edge_ratio)][s] = q.edge_ratio;
@@ -108,9 +108,9 @@ QualityResult compute_quality(const FeModel& model, const QualityParams& params,
 
 void apply_profile(QualityResult& r, const QualityProfile& profile) {
   r.profile = profile;
-  r.hard_failing.fill(0);
-  r.target_failing.fill(0);
-  r.hard_failing_elements = 0;
+  r.hard_failing_counts.fill(0);
+  r.target_failing_counts.fill(0);
+  r.hard_failing_element_count = 0;
   const FlatLimits limits(profile);
   for (std::size_t s = 0; s < r.field.size(); ++s) flag_element(r, s, r.field.element(s), limits);
 }

@@ -39,10 +39,10 @@ struct Accumulator {
   }
   void add(double v, std::int32_t shell, bool hard, bool target) {
     CriterionStats& s = stats;
-    s.hard_failing += hard;  // before the NaN test: non-finite corners fail without a value
-    s.target_failing += target;
+    s.hard_failing_count += hard;  // before the NaN test: non-finite corners fail without a value
+    s.target_failing_count += target;
     if (std::isnan(v)) return;
-    if (s.count == 0) {
+    if (s.element_count == 0) {
       s.min = s.max = s.worst = v;
       s.worst_shell = shell;
     } else {
@@ -53,7 +53,7 @@ struct Accumulator {
         s.worst_shell = shell;
       }
     }
-    ++s.count;
+    ++s.element_count;
     sum += v;
     Histogram& h = s.histogram;
     if (v < h.lo) ++h.below;
@@ -65,7 +65,7 @@ struct Accumulator {
     }
   }
   CriterionStats finish() {
-    if (stats.count) stats.mean = sum / stats.count;
+    if (stats.element_count) stats.mean = sum / stats.element_count;
     return stats;
   }
 };
@@ -106,21 +106,21 @@ QualityReport build_quality_report(const FeModel& model, const QualityResult& qu
     const std::int32_t p = model.shell_part(s);
     if (p >= 0 && std::size_t(p) < parts.size()) parts[p].add(f, s, quad);
   }
-  r.shells = all.shells;
-  r.quads = all.quads;
-  r.trias = all.trias;
-  r.hard_failing_elements = all.hard;
-  r.target_failing_elements = all.target;
+  r.shell_count = all.shells;
+  r.quad_count = all.quads;
+  r.tria_count = all.trias;
+  r.hard_failing_element_count = all.hard;
+  r.target_failing_element_count = all.target;
   r.criteria = all.finish();
   for (std::size_t p = 0; p < parts.size(); ++p) {
     PartQuality pq;
     pq.part = std::int32_t(p);
     pq.part_id = model.part(p).id;
     pq.name = model.part(p).name;
-    pq.shells = parts[p].shells;
-    pq.quads = parts[p].quads;
-    pq.trias = parts[p].trias;
-    pq.hard_failing_elements = parts[p].hard;
+    pq.shell_count = parts[p].shells;
+    pq.quad_count = parts[p].quads;
+    pq.tria_count = parts[p].trias;
+    pq.hard_failing_element_count = parts[p].hard;
     pq.criteria = parts[p].finish();
     r.parts.push_back(std::move(pq));
   }

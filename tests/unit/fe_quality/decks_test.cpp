@@ -41,13 +41,13 @@ double quad_max(const FeModel& m, const QualityField& f, Metric k) {
 TEST(DeckQuality, WingboxQuadsAreRectangles) {
   const FeModel m = read(decks[0]);
   const QualityResult r = compute_quality(m);
-  EXPECT_EQ(r.quads, 2464);
+  EXPECT_EQ(r.quad_count, 2464);
   EXPECT_NEAR(quad_min(m, r.field, Metric::min_angle), 90.0, 1e-3);
   EXPECT_NEAR(quad_max(m, r.field, Metric::max_angle), 90.0, 1e-3);
   EXPECT_LT(quad_max(m, r.field, Metric::warping), 1e-3);
   EXPECT_LT(quad_max(m, r.field, Metric::skew), 1e-4);
-  EXPECT_EQ(r.hard_failing[int(Metric::warping)], 0);
-  EXPECT_EQ(r.hard_failing[int(Metric::min_angle)], 0);
+  EXPECT_EQ(r.hard_failing_counts[int(Metric::warping)], 0);
+  EXPECT_EQ(r.hard_failing_counts[int(Metric::min_angle)], 0);
 }
 
 // Holds only when the reader resolves the CORD2R systems of every GRID (CP); in local coordinates
@@ -55,8 +55,8 @@ TEST(DeckQuality, WingboxQuadsAreRectangles) {
 TEST(DeckQuality, ISatPanelsAreFlatOnceCoordinateSystemsAreResolved) {
   const FeModel m = read(decks[1]);
   const QualityResult r = compute_quality(m);
-  EXPECT_EQ(r.quads, 4580);
-  EXPECT_EQ(r.trias, 32);
+  EXPECT_EQ(r.quad_count, 4580);
+  EXPECT_EQ(r.tria_count, 32);
   EXPECT_LE(max_of(r.field[Metric::warping]), 2.3 + 0.05);
   EXPECT_GT(max_of(r.field[Metric::warping]), 2.0);
 }
@@ -64,19 +64,19 @@ TEST(DeckQuality, ISatPanelsAreFlatOnceCoordinateSystemsAreResolved) {
 TEST(DeckQuality, W1000BOstatMaxWarpAndMinAngleMatchReference) {
   const FeModel m = read(decks[2]);
   const QualityResult r = compute_quality(m);
-  EXPECT_EQ(r.quads, 5641);
-  EXPECT_EQ(r.trias, 99);
+  EXPECT_EQ(r.quad_count, 5641);
+  EXPECT_EQ(r.tria_count, 99);
   const QualityReport rep = build_quality_report(m, r);
   EXPECT_NEAR(rep.criteria[int(Metric::warping)].worst, 38.0, 0.5);
   // The README's 25 deg is over the quads; the triangles go down to 12 deg.
   EXPECT_NEAR(quad_min(m, r.field, Metric::min_angle), 25.0, 0.5);
   EXPECT_NEAR(quad_max(m, r.field, Metric::warping), 38.0, 0.5);
-  EXPECT_EQ(rep.criteria[int(Metric::warping)].hard_failing, 0);  // 38 deg < 45 deg
-  EXPECT_GT(rep.criteria[int(Metric::warping)].target_failing, 0);
+  EXPECT_EQ(rep.criteria[int(Metric::warping)].hard_failing_count, 0);  // 38 deg < 45 deg
+  EXPECT_GT(rep.criteria[int(Metric::warping)].target_failing_count, 0);
   EXPECT_EQ(rep.parts.size(), m.part_count());
   int sum = 0;
-  for (const PartQuality& p : rep.parts) sum += p.shells;
-  EXPECT_EQ(sum, rep.shells);
+  for (const PartQuality& p : rep.parts) sum += p.shell_count;
+  EXPECT_EQ(sum, rep.shell_count);
 }
 
 TEST(VtkOracle, EveryDeckMatchesVerdict) {

@@ -41,8 +41,8 @@ TEST(ModelQuality, ArraysMatchVtkAndHandValues) {
   const QualityResult r = compute_quality(m);
   ASSERT_TRUE(r.status.ok());
   ASSERT_EQ(r.field.size(), 3u);
-  EXPECT_EQ(r.quads, 2);
-  EXPECT_EQ(r.trias, 1);
+  EXPECT_EQ(r.quad_count, 2);
+  EXPECT_EQ(r.tria_count, 1);
   // VTK's vtkMeshQuality (and the oracle script's numpy diagonal/median ratios) on the same corners.
   auto at = [&](int n) { return m.node_position(std::size_t(n)); };
   std::vector<test::VtkQuad> vq;
@@ -83,32 +83,32 @@ TEST(ModelQuality, ArraysMatchVtkAndHandValues) {
   EXPECT_TRUE(r.field.hard_fail[1] & metric_bit(Metric::warping));
   EXPECT_TRUE(r.field.hard_fail[2] & metric_bit(Metric::min_angle));
   EXPECT_EQ(r.field.hard_fail[0], 0);
-  EXPECT_EQ(r.hard_failing[int(Metric::warping)], 1);
-  EXPECT_EQ(r.hard_failing_elements, 2);
+  EXPECT_EQ(r.hard_failing_counts[int(Metric::warping)], 1);
+  EXPECT_EQ(r.hard_failing_element_count, 2);
 }
 
 TEST(ModelQuality, ReportCountsWorstAndHistogramsPerPart) {
   const FeModel m = small_model(0.2);  // warping acos(1/1.04) = 15.9 deg: beyond target, within hard
   const QualityResult r = compute_quality(m);
   const QualityReport rep = build_quality_report(m, r);
-  EXPECT_EQ(rep.shells, 3);
+  EXPECT_EQ(rep.shell_count, 3);
   const CriterionStats& w = rep.criteria[int(Metric::warping)];
-  EXPECT_EQ(w.count, 3);
-  EXPECT_EQ(w.hard_failing, 0);
-  EXPECT_EQ(w.target_failing, 1);
+  EXPECT_EQ(w.element_count, 3);
+  EXPECT_EQ(w.hard_failing_count, 0);
+  EXPECT_EQ(w.target_failing_count, 1);
   EXPECT_NEAR(w.worst, std::acos(1 / 1.04) * 180 / M_PI, 1e-10);
   EXPECT_EQ(w.worst_shell, 1);
   EXPECT_EQ(w.histogram.counts[0], 2);  // 0 deg twice (flat quad, triangle) in [0, 5)
   EXPECT_EQ(w.histogram.counts[3], 1);  // 15.9 deg in [15, 20)
   int total = w.histogram.below + w.histogram.above;
   for (int c : w.histogram.counts) total += c;
-  EXPECT_EQ(total, w.count);
-  EXPECT_EQ(rep.criteria[int(Metric::skew)].count, 2);  // not applicable to the triangle
+  EXPECT_EQ(total, w.element_count);
+  EXPECT_EQ(rep.criteria[int(Metric::skew)].element_count, 2);  // not applicable to the triangle
   ASSERT_EQ(rep.parts.size(), 2u);
-  EXPECT_EQ(rep.parts[0].shells, 2);
-  EXPECT_EQ(rep.parts[1].trias, 1);
-  EXPECT_EQ(rep.parts[1].criteria[int(Metric::min_angle)].hard_failing, 1);
-  EXPECT_EQ(rep.parts[0].criteria[int(Metric::min_angle)].hard_failing, 0);
+  EXPECT_EQ(rep.parts[0].shell_count, 2);
+  EXPECT_EQ(rep.parts[1].tria_count, 1);
+  EXPECT_EQ(rep.parts[1].criteria[int(Metric::min_angle)].hard_failing_count, 1);
+  EXPECT_EQ(rep.parts[0].criteria[int(Metric::min_angle)].hard_failing_count, 0);
   EXPECT_EQ(rep.parts[0].criteria[int(Metric::min_angle)].worst, r.field[Metric::min_angle][1]);  // lifted quad
   EXPECT_LT(r.field[Metric::min_angle][1], 90.0);
   EXPECT_TRUE(rep.hard_violation());
@@ -121,9 +121,9 @@ TEST(ModelQuality, ApplyProfileRecountsWithoutRecomputing) {
   lax[Metric::warping].hard_max = 70.0;
   lax[Metric::min_angle].hard_min = 1.0;
   apply_profile(r, lax);
-  EXPECT_EQ(r.hard_failing_elements, 1);  // the sliver's aspect and distortion still fail
-  EXPECT_EQ(r.hard_failing[int(Metric::warping)], 0);
-  EXPECT_EQ(r.target_failing[int(Metric::warping)], 1);
+  EXPECT_EQ(r.hard_failing_element_count, 1);  // the sliver's aspect and distortion still fail
+  EXPECT_EQ(r.hard_failing_counts[int(Metric::warping)], 0);
+  EXPECT_EQ(r.target_failing_counts[int(Metric::warping)], 1);
   EXPECT_EQ(r.profile, lax);
 }
 
@@ -133,10 +133,10 @@ TEST(ModelQuality, NonFiniteCornersFailEveryCriterion) {
   m.push_shell(13, 0, {0, 1, bad, 3}, "CQUAD4");
   const QualityResult r = compute_quality(m);
   EXPECT_EQ(r.field.hard_fail[3], (1u << metric_count) - 1);
-  EXPECT_EQ(r.hard_failing_elements, 2);  // the sliver and the NaN quad
+  EXPECT_EQ(r.hard_failing_element_count, 2);  // the sliver and the NaN quad
   const QualityReport rep = build_quality_report(m, r);
-  EXPECT_EQ(rep.criteria[int(Metric::warping)].hard_failing, 1);
-  EXPECT_EQ(rep.criteria[int(Metric::warping)].count, 3);  // NaN values are not in the statistics
+  EXPECT_EQ(rep.criteria[int(Metric::warping)].hard_failing_count, 1);
+  EXPECT_EQ(rep.criteria[int(Metric::warping)].element_count, 3);  // NaN values are not in the statistics
 }
 
 TEST(ModelQuality, CancelledComputationReportsCancelled) {
@@ -279,13 +279,13 @@ TEST(QualityAnalysis, OneCallGivesArraysReportAndHighlightsConsistently) {
   const FeModel m = io::read_fe_model(test::shared_data("fe/pynastran__W1000BOstat.dat"));
   const QualityAnalysis a = analyze_quality(m);
   ASSERT_TRUE(a.status.ok());
-  EXPECT_EQ(a.report.shells, int(m.shell_count()));
+  EXPECT_EQ(a.report.shell_count, int(m.shell_count()));
   // Every quad over the 15 deg target is highlighted, and only those; red exactly above 45 deg.
   const auto w = a.quality.field[Metric::warping];
   std::size_t warped = 0;
   for (std::size_t s = 0; s < m.shell_count(); ++s) warped += w[s] > 15.0;
   ASSERT_EQ(a.warped.size(), warped);
-  EXPECT_EQ(int(warped), a.report.criteria[int(Metric::warping)].target_failing);
+  EXPECT_EQ(int(warped), a.report.criteria[int(Metric::warping)].target_failing_count);
   for (const WarpHighlight& h : a.warped) {
     EXPECT_DOUBLE_EQ(h.thick.warping_deg, w[std::size_t(h.shell)]);
     EXPECT_GE(h.thick.warping_deg, h.thin.warping_deg);

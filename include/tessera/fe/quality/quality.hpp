@@ -35,10 +35,10 @@ struct QualityParams {
 struct QualityResult {
   QualityField field;
   QualityProfile profile;                          // the profile the flags were computed with
-  std::array<int, metric_count> hard_failing{};    // elements violating each metric's hard limit
-  std::array<int, metric_count> target_failing{};  // elements outside each metric's target (hard included)
-  int hard_failing_elements = 0;                   // elements violating at least one hard limit
-  int quads = 0, trias = 0;
+  std::array<int, metric_count> hard_failing_counts{};    // elements violating each metric's hard limit
+  std::array<int, metric_count> target_failing_counts{};  // elements outside each metric's target (hard included)
+  int hard_failing_element_count = 0;              // elements violating at least one hard limit
+  int quad_count = 0, tria_count = 0;
   Status status;  // ok or cancelled (field then incomplete)
 };
 

@@ -27,9 +27,9 @@ bool higher_is_worse(Metric metric);
 
 struct CriterionStats {
   Metric metric = Metric::distortion;
-  int count = 0;             // elements the metric applies to
-  int hard_failing = 0;      // beyond the hard limit
-  int target_failing = 0;    // outside the target range (hard failures included)
+  int element_count = 0;     // elements the metric applies to
+  int hard_failing_count = 0;    // beyond the hard limit
+  int target_failing_count = 0;  // outside the target range (hard failures included)
   double worst = 0;          // worst value (NaN when count == 0)
   std::int32_t worst_shell = -1;  // shell index of the worst value
   double min = 0, max = 0, mean = 0;
@@ -40,19 +40,19 @@ struct PartQuality {
   std::int32_t part = -1;     // part index
   std::int64_t part_id = 0;   // file id (PID)
   std::string name;
-  int shells = 0, quads = 0, trias = 0;
-  int hard_failing_elements = 0;
+  int shell_count = 0, quad_count = 0, tria_count = 0;
+  int hard_failing_element_count = 0;
   std::array<CriterionStats, metric_count> criteria;
 };
 
 struct QualityReport {
   QualityProfile profile;
-  int shells = 0, quads = 0, trias = 0;
-  int hard_failing_elements = 0;    // elements violating at least one hard limit
-  int target_failing_elements = 0;  // elements outside at least one target
+  int shell_count = 0, quad_count = 0, tria_count = 0;
+  int hard_failing_element_count = 0;    // elements violating at least one hard limit
+  int target_failing_element_count = 0;  // elements outside at least one target
   std::array<CriterionStats, metric_count> criteria;
   std::vector<PartQuality> parts;  // one per model part, in part order (parts without shells too)
-  bool hard_violation() const { return hard_failing_elements > 0; }
+  bool hard_violation() const { return hard_failing_element_count > 0; }
 };
 
 /// Aggregates `quality` (computed for `model`) using its flags and profile.

@@ -102,7 +102,7 @@ inline nlohmann::json to_json(const Histogram& h) {
 
 inline nlohmann::json to_json(const CriterionStats& s) {
   using quality_json_detail::number;
-  return {{"count", s.count},     {"hard_failing", s.hard_failing}, {"target_failing", s.target_failing},
+  return {{"count", s.element_count},     {"hard_failing", s.hard_failing_count}, {"target_failing", s.target_failing_count},
           {"worst", number(s.worst)}, {"worst_shell", s.worst_shell}, {"min", number(s.min)},
           {"max", number(s.max)}, {"mean", number(s.mean)},     {"histogram", to_json(s.histogram)}};
 }
@@ -113,8 +113,8 @@ inline nlohmann::json to_json(const QualityReport& r) {
   nlohmann::json failing, below, worst, criteria;
   for (Metric m : all_metrics) {
     const CriterionStats& s = r.criteria[int(m)];
-    failing[metric_name(m)] = s.hard_failing;
-    below[metric_name(m)] = s.target_failing;
+    failing[metric_name(m)] = s.hard_failing_count;
+    below[metric_name(m)] = s.target_failing_count;
     worst[metric_name(m)] = quality_json_detail::number(s.worst);
     criteria[metric_name(m)] = to_json(s);
   }
@@ -122,19 +122,19 @@ inline nlohmann::json to_json(const QualityReport& r) {
   for (const PartQuality& p : r.parts) {
     nlohmann::json pf, pw, pc;
     for (Metric m : all_metrics) {
-      pf[metric_name(m)] = p.criteria[int(m)].hard_failing;
+      pf[metric_name(m)] = p.criteria[int(m)].hard_failing_count;
       pw[metric_name(m)] = quality_json_detail::number(p.criteria[int(m)].worst);
       pc[metric_name(m)] = to_json(p.criteria[int(m)]);
     }
-    parts.push_back({{"part", p.part}, {"id", p.part_id}, {"name", p.name}, {"shells", p.shells},
-                     {"quads", p.quads}, {"trias", p.trias}, {"hard_failing_elements", p.hard_failing_elements},
+    parts.push_back({{"part", p.part}, {"id", p.part_id}, {"name", p.name}, {"shells", p.shell_count},
+                     {"quads", p.quad_count}, {"trias", p.tria_count}, {"hard_failing_elements", p.hard_failing_element_count},
                      {"failing", pf}, {"worst", pw}, {"criteria", pc}});
   }
-  return {{"shells", r.shells},
-          {"quads", r.quads},
-          {"trias", r.trias},
-          {"hard_failing_elements", r.hard_failing_elements},
-          {"target_failing_elements", r.target_failing_elements},
+  return {{"shells", r.shell_count},
+          {"quads", r.quad_count},
+          {"trias", r.tria_count},
+          {"hard_failing_elements", r.hard_failing_element_count},
+          {"target_failing_elements", r.target_failing_element_count},
           {"failing", failing},
           {"below_target", below},
           {"worst", worst},

@@ -1,0 +1,16 @@
+#pragma once
+// The sections of the FE Repair panel (inspector column, beside Quality). Each repair tool draws
+// its own section from its own file; the panel (repair_panel.cpp) lays them out for the active
+// FE document. Sections are thin: they edit the tool's Params (param_widgets), run it as a job
+// with progress and cancel, apply its result through an undo command and show its report.
+#include "tessera/app/mesh_document.hpp"
+#include "tessera/app/panels.hpp"
+
+namespace tessera::app {
+
+void draw_features_section(GuiState& gui, Workbench& wb, MeshDocument& doc);   // repair_features.cpp
+void draw_unwarp_section(GuiState& gui, Workbench& wb, MeshDocument& doc);     // repair_unwarp.cpp
+void draw_relax_section(GuiState& gui, Workbench& wb, MeshDocument& doc);      // repair_relax.cpp
+void draw_deviation_section(GuiState& gui, Workbench& wb, MeshDocument& doc);  // repair_deviation.cpp
+
+}  // namespace tessera::app
