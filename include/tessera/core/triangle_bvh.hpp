@@ -22,6 +22,9 @@ struct ClosestPoint {
   double distance = 0;
 };
 
+/// Exact closest point to p on triangle abc, in double (the BVH itself stores floats).
+glm::dvec3 closest_point_on_triangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
+
 class TriangleBvh {
  public:
   /// `positions` relative to `origin` (like the render batches); `triangles` 3 indices each.

@@ -1,0 +1,77 @@
+#pragma once
+// Where a node may go while a repair tool moves it (thesis §2.3.2): nodes on smooth regions stay
+// on the original surface (the mesh as it was when the constraint was built), nodes on a feature
+// or boundary line move only along that original polyline, corners stay where they are.
+// Relaxation projects after every accepted step; remeshing and hole filling reuse it.
+//
+// The original surface is kept in an Embree BVH (core/triangle_bvh.hpp) to find the nearest
+// triangle; the projection itself is then computed in double on the original triangle or line
+// segment, so a node placed on its constraint lies on it to rounding error.
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "tessera/core/triangle_bvh.hpp"
+#include "tessera/fe/features/features.hpp"
+#include "tessera/fe/model/model.hpp"
+
+namespace tessera::fe {
+
+enum class ConstraintKind : std::uint8_t {
+  fixed,    // corner, or a feature node whose line is unknown: does not move
+  surface,  // free node: on the original surface
+  line,     // feature or boundary node: on its original feature polyline
+};
+const char* to_string(ConstraintKind kind);
+
+class SurfaceConstraint {
+ public:
+  /// Constrains `nodes` (model node indices) by their roles in `features` (computed on `model`).
+  /// The original surface is the triangulation of `surface_shells` (empty: every shell) whose
+  /// corners are finite and which have a non-zero area. \pre features.node_roles has one entry per node.
+  SurfaceConstraint(const FeModel& model, const FeatureResult& features, std::span<const std::int32_t> nodes,
+                    std::span<const std::int32_t> surface_shells = {});
+  ~SurfaceConstraint();
+  SurfaceConstraint(const SurfaceConstraint&) = delete;
+  SurfaceConstraint& operator=(const SurfaceConstraint&) = delete;
+
+  std::size_t size() const { return nodes_.size(); }
+  std::int32_t node(std::size_t i) const { return nodes_[i]; }
+  ConstraintKind kind(std::size_t i) const { return kinds_[i]; }
+  glm::dvec3 original_position(std::size_t i) const { return original_[i]; }
+
+  /// The admissible point nearest to `p` for the i-th node; when `velocity` is given, removes the
+  /// part of it that leaves the constraint (normal part on the surface, all but the line direction
+  /// on a line, all of it when fixed). Updates the node's search hint, so calls for different i may
+  /// run concurrently, calls for the same i may not. Deterministic for a given sequence of calls.
+  glm::dvec3 project(std::size_t i, const glm::dvec3& p, glm::dvec3* velocity = nullptr);
+
+  /// Distance from `p` to the original surface; infinity when it has no triangle.
+  double surface_distance(const glm::dvec3& p) const;
+  /// Distance from `p` to the original line of the i-th node (line nodes), else 0.
+  double line_distance(std::size_t i, const glm::dvec3& p) const;
+  std::size_t surface_triangle_count() const { return tri_.size() / 3; }
+
+ private:
+  struct Line {
+    std::vector<glm::dvec3> points;  // original positions along the walk
+    bool closed = false;
+  };
+  glm::dvec3 project_surface(std::size_t i, const glm::dvec3& p, glm::dvec3* velocity);
+  glm::dvec3 project_line(std::size_t i, const glm::dvec3& p, glm::dvec3* velocity);
+  glm::dvec3 closest_on_surface_triangle(std::uint32_t t, const glm::dvec3& p) const;
+
+  std::vector<std::int32_t> nodes_;
+  std::vector<ConstraintKind> kinds_;
+  std::vector<glm::dvec3> original_;
+  std::vector<std::int32_t> line_of_;  // line index per constrained node (-1 unless kind line)
+  std::vector<std::int32_t> hint_;     // last triangle (surface) or segment (line) per node
+  std::vector<Line> lines_;
+  std::vector<glm::dvec3> surface_points_;  // original positions of every model node (triangle corners)
+  std::vector<std::uint32_t> tri_;
+  std::unique_ptr<TriangleBvh> bvh_;
+};
+
+}  // namespace tessera::fe

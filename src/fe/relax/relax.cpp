@@ -1,0 +1,190 @@
+// ODE relaxation (thesis §2.3.2): eq. 2.7 forces, the system 2.9 from 2.10, RKF4(5) steps and the
+// constraints after each accepted step. The state is scaled to mean edge lengths around the
+// centre of the moving nodes, so tolerance and convergence do not depend on the model's units.
+#include "tessera/fe/relax/relax.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "relax_scope.hpp"
+#include "tessera/core/parallel.hpp"
+#include "tessera/core/rkf45.hpp"
+
+namespace tessera::fe {
+
+namespace {
+
+using relax_detail::Neighbours;
+using relax_detail::Scope;
+
+constexpr double kSqrt2 = 1.4142135623730951;
+// Nodes per thread below which a loop stays on the calling thread: starting threads costs more.
+constexpr std::size_t kMinChunk = 4096;
+
+class Relaxer {
+ public:
+  Relaxer(const FeModel& model, const Scope& scope, SurfaceConstraint& constraint, const RelaxParams& params)
+      : scope_(scope), constraint_(constraint), params_(params), nb_(relax_detail::build_neighbours(model, scope)) {
+    const auto pos = model.node_positions();
+    m_ = scope.movable.size();
+    scale_ = scope.mean_edge_length > 0 ? scope.mean_edge_length : 1.0;
+    for (std::int32_t v : scope.movable) centre_ += pos[v];
+    centre_ /= double(m_);
+    // Neighbour slots: a movable node reads the state, a fixed one its constant position.
+    std::vector<std::int32_t> fixed_slot(model.node_count(), -1);
+    slots_.resize(nb_.nodes.size());
+    for (std::size_t k = 0; k < nb_.nodes.size(); ++k) {
+      const std::int32_t v = nb_.nodes[k];
+      if (scope.index_of[v] >= 0) {
+        slots_[k] = scope.index_of[v];
+        continue;
+      }
+      if (fixed_slot[v] < 0) {
+        fixed_slot[v] = std::int32_t(fixed_.size());
+        fixed_.push_back(to_state(pos[v]));
+      }
+      slots_[k] = std::int32_t(m_) + fixed_slot[v];
+    }
+  }
+
+  Eigen::VectorXd initial_state(const FeModel& model) const {
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(Eigen::Index(6 * m_));  // eq. 2.10: xi0 = v, zeta0 = 0
+    for (std::size_t i = 0; i < m_; ++i) {
+      const glm::dvec3 p = to_state(model.node_position(std::size_t(scope_.movable[i])));
+      y[3 * i] = p.x, y[3 * i + 1] = p.y, y[3 * i + 2] = p.z;
+    }
+    return y;
+  }
+
+  // Eq. 2.9: xi' = zeta, zeta' = c1 F_s(xi) - gamma zeta, F_s of eq. 2.7.
+  void rhs(const Eigen::VectorXd& y, Eigen::VectorXd& d) const {
+    const double* xi = y.data();
+    const double* zeta = y.data() + 3 * m_;
+    double* dxi = d.data();
+    double* dzeta = d.data() + 3 * m_;
+    const double c1 = params_.spring_constant, gamma = params_.damping;
+    parallel_chunks(m_, kMinChunk, std::size_t(params_.threads), [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        const glm::dvec3 v(xi[3 * i], xi[3 * i + 1], xi[3 * i + 2]);
+        const glm::dvec3 f = c1 * spring_force(i, v, xi);
+        for (int c = 0; c < 3; ++c) {
+          dxi[3 * i + c] = zeta[3 * i + c];
+          dzeta[3 * i + c] = f[c] - gamma * zeta[3 * i + c];
+        }
+      }
+    });
+  }
+
+  // After an accepted step: positions onto their constraints, velocities tangent to them.
+  // Returns the largest speed (mean edge lengths per second).
+  double constrain(Eigen::VectorXd& y) {
+    speeds_.resize(m_);
+    double* xi = y.data();
+    double* zeta = y.data() + 3 * m_;
+    parallel_chunks(m_, kMinChunk, std::size_t(params_.threads), [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        glm::dvec3 vel(zeta[3 * i], zeta[3 * i + 1], zeta[3 * i + 2]);
+        const glm::dvec3 p = constraint_.project(std::size_t(scope_.slot[i]), to_model({xi[3 * i], xi[3 * i + 1], xi[3 * i + 2]}), &vel);
+        const glm::dvec3 s = to_state(p);
+        for (int c = 0; c < 3; ++c) xi[3 * i + c] = s[c], zeta[3 * i + c] = vel[c];
+        speeds_[i] = glm::length(vel);
+      }
+    });
+    return speeds_.empty() ? 0.0 : *std::max_element(speeds_.begin(), speeds_.end());
+  }
+
+  std::vector<glm::dvec3> positions(const Eigen::VectorXd& y) const {
+    std::vector<glm::dvec3> out(m_);
+    for (std::size_t i = 0; i < m_; ++i) out[i] = to_model({y[3 * i], y[3 * i + 1], y[3 * i + 2]});
+    return out;
+  }
+
+ private:
+  glm::dvec3 to_state(const glm::dvec3& p) const { return (p - centre_) / scale_; }
+  glm::dvec3 to_model(const glm::dvec3& s) const { return centre_ + s * scale_; }
+  glm::dvec3 at(std::int32_t slot, const double* xi) const {
+    if (std::size_t(slot) < m_) return {xi[3 * slot], xi[3 * slot + 1], xi[3 * slot + 2]};
+    return fixed_[std::size_t(slot) - m_];
+  }
+
+  // Eq. 2.7 with the rest length l0 of the node (edges, and diagonals divided by sqrt 2); a
+  // diagonal's rest length is sqrt(2) l0, the diagonal of a square with side l0.
+  glm::dvec3 spring_force(std::size_t i, const glm::dvec3& v, const double* xi) const {
+    const std::int32_t b = nb_.offsets[i], e = nb_.offsets[i + 1];
+    double sum = 0;
+    for (std::int32_t k = b; k < e; ++k) {
+      const double len = glm::length(at(slots_[k], xi) - v);
+      sum += nb_.diagonal[k] ? len / kSqrt2 : len;
+    }
+    if (e == b) return glm::dvec3(0);
+    const double l0 = sum / double(e - b);
+    glm::dvec3 f(0);
+    for (std::int32_t k = b; k < e; ++k) {
+      const glm::dvec3 d = at(slots_[k], xi) - v;
+      const double len = glm::length(d);
+      if (!(len > 0)) continue;  // coincident neighbour: no direction
+      const double rest = nb_.diagonal[k] ? kSqrt2 * l0 : l0;
+      f += d * ((len - rest) / len);
+    }
+    return f;
+  }
+
+  const Scope& scope_;
+  SurfaceConstraint& constraint_;
+  const RelaxParams& params_;
+  Neighbours nb_;
+  std::size_t m_ = 0;
+  double scale_ = 1;
+  glm::dvec3 centre_{0.0};
+  std::vector<std::int32_t> slots_;
+  std::vector<glm::dvec3> fixed_;
+  std::vector<double> speeds_;
+};
+
+}  // namespace
+
+RelaxResult relax(const FeModel& model, const FeatureResult& features, const RelaxParams& params, Progress& progress) {
+  RelaxResult result;
+  result.status = capture_status([&]() -> Status {
+    if (!(params.spring_constant > 0) || !(params.damping >= 0) || !(params.tolerance > 0) || !(params.max_time >= 0) ||
+        params.threads < 0)
+      return Status::error(StatusCode::invalid_input, "relax: need spring_constant > 0, damping >= 0, tolerance > 0, max_time >= 0");
+    Scope scope;
+    std::unique_ptr<SurfaceConstraint> constraint;
+    progress.set_stage("relax: set-up");
+    Status s = relax_detail::build_scope(model, features, params.only_nodes, params.only_shells, scope, constraint);
+    result.input = scope.input;
+    if (!s.ok()) return s;
+    Relaxer relaxer(model, scope, *constraint, params);
+    Eigen::VectorXd y = relaxer.initial_state(model);
+    Rkf45Params rk;
+    rk.tolerance = params.tolerance;
+    rk.initial_step = 0.1;
+    rk.max_step = 1.0;  // a step beyond one time unit skips the projection the thesis does per step
+    progress.set_stage("relax: integrating");
+    const Rkf45Result r = integrate_rkf45([&](double, const Eigen::VectorXd& yy, Eigen::VectorXd& d) { relaxer.rhs(yy, d); },
+                                          0.0, params.max_time, y, rk,
+                                          [&](double, Eigen::VectorXd& yy, double) {
+                                            const double speed = relaxer.constrain(yy);
+                                            result.converged = speed < params.convergence;
+                                            return !result.converged;
+                                          },
+                                          progress);
+    result.steps_accepted_count = r.accepted_count;
+    result.steps_rejected_count = r.rejected_count;
+    result.rhs_evaluation_count = r.rhs_evaluation_count;
+    result.simulated_time = r.t;
+    if (!r.status.ok()) return r.status;
+    progress.set_stage("relax: quality");
+    relax_detail::finish(model, scope, *constraint, relaxer.positions(y), params.keep_quality, params.profile, result);
+    return Status::success();
+  });
+  if (!result.status.ok()) {
+    result.nodes.clear();
+    result.positions.clear();
+    result.nodes_moved_count = 0;
+  }
+  return result;
+}
+
+}  // namespace tessera::fe
