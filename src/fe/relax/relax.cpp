@@ -111,17 +111,20 @@ class Relaxer {
   // diagonal's rest length is sqrt(2) l0, the diagonal of a square with side l0.
   glm::dvec3 spring_force(std::size_t i, const glm::dvec3& v, const double* xi) const {
     const std::int32_t b = nb_.offsets[i], e = nb_.offsets[i + 1];
+    if (e == b) return glm::dvec3(0);
+    constexpr int kMax = 32;  // lengths kept for the second pass; more neighbours are recomputed
+    double lens[kMax];
     double sum = 0;
     for (std::int32_t k = b; k < e; ++k) {
       const double len = glm::length(at(slots_[k], xi) - v);
+      if (k - b < kMax) lens[k - b] = len;
       sum += nb_.diagonal[k] ? len / kSqrt2 : len;
     }
-    if (e == b) return glm::dvec3(0);
     const double l0 = sum / double(e - b);
     glm::dvec3 f(0);
     for (std::int32_t k = b; k < e; ++k) {
       const glm::dvec3 d = at(slots_[k], xi) - v;
-      const double len = glm::length(d);
+      const double len = k - b < kMax ? lens[k - b] : glm::length(d);
       if (!(len > 0)) continue;  // coincident neighbour: no direction
       const double rest = nb_.diagonal[k] ? kSqrt2 * l0 : l0;
       f += d * ((len - rest) / len);

@@ -22,11 +22,14 @@ std::uint16_t hard_fail_bits(const FeModel& model, std::size_t s, const QualityP
   return bits;
 }
 
-// Undoes the moves of the corners of every element that would fail a hard limit it passed
-// before, until none does. A reverted node is back at its original position and never moves again,
-// so this ends after at most one round per movable node.
-int keep_quality(const FeModel& model, const Scope& scope, const QualityProfile& profile, std::vector<glm::dvec3>& positions) {
+// Pulls the nodes of every element that would fail a hard limit it passed before back towards
+// their original positions (half the move, a quarter, an eighth, then none), re-projected onto
+// their constraints, until no element newly fails. Each round lowers some node's share and a
+// share of 0 is the original position, so this ends.
+int keep_quality(const FeModel& model, const Scope& scope, SurfaceConstraint& constraint, const QualityProfile& profile,
+                 std::vector<glm::dvec3>& positions) {
   const auto pos = model.node_positions();
+  const std::vector<glm::dvec3> relaxed = positions;
   std::vector<std::int32_t> affected;  // shells (whole model) with a movable corner
   std::vector<std::vector<std::int32_t>> node_shells(scope.movable.size());
   for (std::size_t s = 0; s < model.shell_count(); ++s) {
@@ -45,34 +48,43 @@ int keep_quality(const FeModel& model, const Scope& scope, const QualityProfile&
   for (std::size_t a = 0; a < affected.size(); ++a) before[a] = hard_fail_bits(model, std::size_t(affected[a]), profile, original);
   std::vector<std::int32_t> queue(affected.size());
   for (std::size_t a = 0; a < queue.size(); ++a) queue[a] = std::int32_t(a);
-  int reverted = 0;
+  std::vector<std::uint8_t> level(scope.movable.size(), 0);  // share of the move = 2^-level, 4 = none
   while (!queue.empty()) {
-    std::vector<std::int32_t> next;
+    std::vector<std::int32_t> lower;
     for (std::int32_t a : queue) {
       const std::size_t s = std::size_t(affected[a]);
       if (!(hard_fail_bits(model, s, profile, moved) & ~before[a])) continue;
       const auto c = model.shell_corners(s);
       for (int k = 0; k < model.shell_corner_count(s); ++k) {
         const std::int32_t i = scope.index_of[c[k]];
-        if (i < 0 || positions[i] == pos[c[k]]) continue;
-        positions[i] = pos[c[k]];
-        ++reverted;
-        next.insert(next.end(), node_shells[i].begin(), node_shells[i].end());
+        if (i >= 0 && level[i] < 4) lower.push_back(i);
       }
+    }
+    std::sort(lower.begin(), lower.end());
+    lower.erase(std::unique(lower.begin(), lower.end()), lower.end());
+    std::vector<std::int32_t> next;
+    for (std::int32_t i : lower) {
+      const std::int32_t v = scope.movable[i];
+      ++level[i];
+      positions[i] = level[i] >= 4 ? pos[v]
+                                   : constraint.project(std::size_t(scope.slot[i]), pos[v] + (relaxed[i] - pos[v]) / double(1 << level[i]));
+      next.insert(next.end(), node_shells[i].begin(), node_shells[i].end());
     }
     std::sort(next.begin(), next.end());
     next.erase(std::unique(next.begin(), next.end()), next.end());
     queue = std::move(next);
   }
-  return reverted;
+  int reduced = 0;
+  for (auto l : level) reduced += l > 0;
+  return reduced;
 }
 
 }  // namespace
 
-void finish(const FeModel& model, const Scope& scope, const SurfaceConstraint& constraint, std::vector<glm::dvec3> positions,
+void finish(const FeModel& model, const Scope& scope, SurfaceConstraint& constraint, std::vector<glm::dvec3> positions,
             bool keep, const QualityProfile& profile, RelaxResult& result) {
   const auto pos = model.node_positions();
-  if (keep) result.reverted_node_count = keep_quality(model, scope, profile, positions);
+  if (keep) result.reverted_node_count = keep_quality(model, scope, constraint, profile, positions);
   result.mean_edge_length = scope.mean_edge_length;
   for (std::size_t i = 0; i < scope.movable.size(); ++i) {
     const std::int32_t v = scope.movable[i];

@@ -36,7 +36,7 @@ Neighbours build_neighbours(const FeModel& model, const Scope& scope);
 
 /// Sets result.nodes/positions/figures/quality from the new positions of scope.movable (in
 /// order); with keep_quality first reverts nodes whose elements would newly fail a hard limit.
-void finish(const FeModel& model, const Scope& scope, const SurfaceConstraint& constraint,
+void finish(const FeModel& model, const Scope& scope, SurfaceConstraint& constraint,
             std::vector<glm::dvec3> positions, bool keep_quality, const QualityProfile& profile, RelaxResult& result);
 
 }  // namespace tessera::fe::relax_detail

@@ -23,10 +23,10 @@ struct RelaxParams {
   double spring_constant = 1.0;   // c1 of eq. 2.9, 1/s^2 (lengths are in mean edge lengths, mass 1)
   double damping = 2.0;           // gamma of eq. 2.9, 1/s
   double tolerance = 1e-3;        // eps of eq. 1.43: RKF4(5) local error bound, fraction of the mean edge length
-  double max_time = 60.0;         // simulated time at which the integration stops if not converged, s
-  double convergence = 1e-3;      // converged when no node is faster than this, mean edge lengths per s
+  double max_time = 20.0;         // simulated time at which the integration stops if not converged, s
+  double convergence = 1e-2;      // converged when no node is faster than this, mean edge lengths per s
   double crease_angle = 15.0;     // feature detection (FeatureParams::crease_angle), deg
-  bool keep_quality = true;       // undo the moves of nodes whose elements would newly fail a hard limit
+  bool keep_quality = true;       // pull back nodes whose elements would newly fail a hard limit
   int threads = 0;                // worker threads for forces and projection, 0 = all cores (the result does not depend on it)
   std::span<const std::int32_t> only_nodes;   // node indices that may move (empty = all); not a table field
   std::span<const std::int32_t> only_shells;  // shells relaxed (empty = all), e.g. a part's; not a table field
@@ -67,7 +67,7 @@ struct RelaxResult {
   std::vector<std::int32_t> nodes;  // node indices that moved
   std::vector<glm::dvec3> positions;  // their new global positions (apply with FeModel::apply_node_moves)
   int nodes_moved_count = 0;
-  int reverted_node_count = 0;      // moves undone by keep_quality
+  int reverted_node_count = 0;      // nodes keep_quality pulled back (part of the way or all)
   double max_displacement = 0;      // model units
   double max_surface_distance = 0;  // of a moved node to the surface before relaxation, model units
   double max_line_distance = 0;     // of a moved line node to its original line, model units
