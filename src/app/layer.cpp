@@ -29,7 +29,7 @@ struct Layer::Gpu {
     }
     for (const auto& l : b.lines) {
       lines.push_back(std::make_unique<render::GpuLines>());
-      lines.back()->upload({.origin = l.origin, .positions = l.positions, .colors = l.colors, .widths_px = l.widths_px});
+      lines.back()->upload({.origin = l.origin, .positions = l.positions, .colors = l.colors, .widths_px = l.widths_px, .min_contrast = l.min_contrast});
     }
     for (const auto& s : b.spheres) {
       spheres.push_back(std::make_unique<render::GpuSpheres>());

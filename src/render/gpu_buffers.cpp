@@ -75,6 +75,7 @@ void GpuLines::upload(const LineBatch& l) {
   check_sizes(l.widths_px.empty() || l.widths_px.size() == segments, "one width per line segment expected");
   origin_ = l.origin;
   count_ = segments;
+  min_contrast_ = l.min_contrast;
   // The geometry shader sees vertices, so per-segment attributes are doubled here.
   std::vector<Rgba> cols(segments * 2);
   std::vector<float> wids(segments * 2, 1.0f);

@@ -50,6 +50,7 @@ FrameView Renderer::begin(const Framebuffer& target, const Camera& camera, Rgba 
   f.view = camera.view();
   f.proj = camera.proj(double(f.size.x) / double(f.size.y));
   f.orthographic = camera.projection == Projection::orthographic;
+  f.background = glm::vec3(c);
   return f;
 }
 
@@ -73,6 +74,8 @@ void Renderer::draw(const FrameView& f, const GpuLines& lines) const {
   lines_->use();
   set_camera(*lines_, f, lines.origin());
   lines_->set("u_viewport", glm::vec2(f.size));
+  lines_->set("u_background", f.background);
+  lines_->set("u_min_contrast", lines.min_contrast());
   lines.draw();
 }
 

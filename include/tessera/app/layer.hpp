@@ -30,6 +30,7 @@ struct LineData {
   std::vector<glm::vec3> positions;            // 2 per segment, relative to origin
   std::vector<Rgba> colors;                    // 1 per segment
   std::vector<float> widths_px;                // 1 per segment
+  float min_contrast = 1.0f;                   // render::LineBatch::min_contrast
   void add(const glm::vec3& a, const glm::vec3& b, Rgba color, float width_px);
   std::size_t segment_count() const { return colors.size(); }
 };

@@ -24,6 +24,8 @@ struct LineBatch {
   std::span<const glm::vec3> positions;        // 2 per segment, relative to origin
   std::span<const Rgba> colors;                // 1 per segment
   std::span<const float> widths_px;            // 1 per segment, or empty for 1 px
+  float min_contrast = 1.0f;                   // contrast ratio (WCAG, 1..21) each colour keeps against the
+                                               // background; lighter/darker where it would fall below; 1: as given
 };
 
 struct SphereBatch {

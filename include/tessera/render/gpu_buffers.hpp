@@ -61,9 +61,11 @@ class GpuLines : public GpuBatch {
   void upload(const LineBatch& batch);
   void draw() const { vao_.draw_arrays(Primitive::lines, 2 * count_); }
   std::size_t segment_count() const { return count_; }
+  float min_contrast() const { return min_contrast_; }
 
  private:
   Buffer positions_, colors_, widths_;
+  float min_contrast_ = 1.0f;
 };
 
 class GpuSpheres : public GpuBatch {

@@ -16,6 +16,7 @@ struct FrameView {
   glm::dmat4 view{1.0}, proj{1.0};
   glm::ivec2 size{1, 1};   // pixels
   bool orthographic = false;
+  glm::vec3 background{1.0f};  // clear colour (sRGB 0..1): line colours keep their contrast against it
 };
 
 class Renderer {

@@ -75,6 +75,7 @@ void AtomLayer::build(LayerBatches& out) {
   if (rep.style == AtomStyle::lines) {
     LineData& l = out.lines.emplace_back();  // each bond in two halves, one per atom colour
     l.origin = origin;
+    l.min_contrast = 3.0f;  // white hydrogens and grey carbons vanished on the white background
     for (const auto& bond : m.bonds) {
       if (!in[bond.a] || !in[bond.b]) continue;
       const glm::vec3 pa = rel(bond.a), pb = rel(bond.b), mid = 0.5f * (pa + pb);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <functional>
 #include <string>
 #include <vector>
@@ -135,8 +136,15 @@ inline void expect_content(const std::string& session, const Image& img) {
     // Water hidden: the protein and TEM-1's 7 Na+ ions (README) are all that is drawn, each ion
     // a separate sphere beside the protein.
     EXPECT_EQ(foreground_regions(img, 20), 8);
-  } else if (session == "tem1_water_lines") {  // 8,512 waters as lines: red oxygens dominate
-    EXPECT_GT(double(n(is_red)), 0.5 * fg * img.width * img.height);
+  } else if (session == "tem1_water_lines") {
+    // 8,512 waters as lines, each bond half red (oxygen) and half hydrogen. White hydrogens keep a
+    // 3:1 contrast against the white background: a flat mid grey (about 149) instead of vanishing
+    // (167 such pixels before that, 11,678 after). Together they are nearly all that is drawn.
+    const double area = fg * img.width * img.height;
+    const auto grey = n([](int r, int g, int b) { return std::abs(r - g) <= 1 && std::abs(g - b) <= 1 && r >= 140 && r <= 158; });
+    EXPECT_GT(double(n(is_red)), 0.3 * area);
+    EXPECT_GT(double(grey), 0.3 * area);
+    EXPECT_GT(double(n(is_red) + grey), 0.8 * area);
   } else if (session == "tem1_rmsf") {
     // RMSF on viridis: mostly the violet low end, the mobile loops at the green-yellow end, and no
     // red (the ramp has none, CPK oxygens would).
