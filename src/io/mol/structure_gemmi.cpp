@@ -148,6 +148,16 @@ mol::Molecule convert(const gemmi::Structure& st, const std::string& name, const
         rec.element = a.element.atomic_number();
         rec.b_factor = a.b_iso;
         rec.occupancy = a.occ;
+        if (!std::isfinite(rec.b_factor) || !std::isfinite(rec.occupancy)) {
+          // They colour and weight atoms: a NaN would poison every range it enters.
+          auto [line, column] = atom_line(text, a.serial, cif);
+          const bool occ = !std::isfinite(rec.occupancy);
+          if (!cif && line > 0) column = occ ? 55 : 61;
+          const std::string atom = "atom " + std::to_string(a.serial) + " " + shorten_for_message(a.name);
+          if (!nonfinite.keep_value(occ ? rec.occupancy : rec.b_factor, occ ? "occupancy" : "B-factor",
+                                    SourceLocation{name, line, column}, atom))
+            continue;
+        }
         rec.charge = float(a.charge);
         rec.hetatm = r.het_flag == 'H';
         recs.push_back(std::move(rec));

@@ -11,7 +11,7 @@
 
 namespace tessera::io::detail {
 
-/// What a reader does with an atom whose coordinate is NaN or infinite: an error naming the atom
+/// What a reader does with an atom whose coordinate (or B-factor, occupancy) is NaN or infinite: an error naming the atom
 /// and its place (the default), or, with drop, leave it out and count it.
 struct NonfiniteAtoms {
   bool drop = false;
@@ -20,6 +20,8 @@ struct NonfiniteAtoms {
   /// True when the atom is kept; throws ParseError at `where` when the position is not finite and
   /// atoms are not dropped. `atom` names it ("atom 17 CA ALA 3").
   bool keep(const glm::vec3& position, const SourceLocation& where, const std::string& atom);
+  /// The same for one per-atom number (B-factor, occupancy); `what` names it in the message.
+  bool keep_value(float value, const char* what, const SourceLocation& where, const std::string& atom);
 };
 
 mol::Molecule parse_pdb(std::string_view text, const std::string& name, NonfiniteAtoms& nonfinite);    // structure_gemmi.cpp

@@ -66,6 +66,13 @@ bool NonfiniteAtoms::keep(const glm::vec3& p, const SourceLocation& where, const
   return false;
 }
 
+bool NonfiniteAtoms::keep_value(float v, const char* what, const SourceLocation& where, const std::string& atom) {
+  if (std::isfinite(v)) return true;
+  if (!drop) throw ParseError(where, atom + ": " + what + " " + std::to_string(v) + " is not finite; --drop-nonfinite leaves such atoms out");
+  if (dropped_count++ == 0) first = where.str() + ": " + atom;
+  return false;
+}
+
 std::size_t reserve_bound(long count, std::size_t min_entry_bytes, std::size_t bytes_left) {
   if (count <= 0) return 0;
   return std::min<std::size_t>(std::size_t(count), bytes_left / min_entry_bytes + 1);

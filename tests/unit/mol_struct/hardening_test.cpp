@@ -94,6 +94,32 @@ TEST(StructureHardening, NonFiniteCoordinateIsAnErrorNamingTheAtomAndLine_OrDrop
   }
 }
 
+// B-factors and occupancies colour and weight atoms; a NaN in one would poison every range.
+TEST(StructureHardening, NonFiniteBFactorOrOccupancyIsAnErrorAtItsColumn_OrTheAtomIsDropped) {
+  for (const Case c : {Case{"nan_b.pdb", "mol/pdb/1crn.pdb", "ATOM", 61, 6, "   nan"},
+                       Case{"inf_occ.pdb", "mol/pdb/1crn.pdb", "ATOM", 55, 6, "   inf"}}) {
+    SCOPED_TRACE(c.name);
+    std::string text = slurp(test::shared_data(c.source));
+    const auto intact = io::read_structure(test::shared_data(c.source), {false, false});
+    const int line = edit_line(text, c.prefix, 10, c.col, c.len, c.value);
+    ASSERT_GT(line, 0);
+    const auto p = write_file(c.name, text);
+    try {
+      io::read_structure(p, {false, false});
+      FAIL() << "a non-finite B-factor or occupancy must not be read";
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.where().line, line) << e.what();
+      EXPECT_EQ(e.where().column, int(c.col)) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.col == 61 ? "B-factor" : "occupancy"), std::string::npos) << e.what();
+    }
+    const auto r = io::read_structure_checked(p, io::StructureReadParams{false, false, true});
+    EXPECT_EQ(r.dropped_nonfinite_count, 1u);
+    EXPECT_EQ(r.molecule.atom_count(), intact.atom_count() - 1);
+    for (std::size_t i = 0; i < r.molecule.atom_count(); ++i)
+      EXPECT_TRUE(std::isfinite(r.molecule.b_factor[i] + r.molecule.occupancy[i]));
+  }
+}
+
 TEST(StructureHardening, HeaderCountsBeyondTheFileAreLocatedErrorsNotAllocations) {
   // The count sizes no buffer beyond what the bytes after it can hold; the reader then fails
   // where the records run out, at that line (was std::bad_alloc for the PSF).
