@@ -87,6 +87,25 @@ TEST(ModelQuality, ArraysMatchVtkAndHandValues) {
   EXPECT_EQ(r.hard_failing_element_count, 2);
 }
 
+// A trapezoid: principal axes of different lengths (|X1| = 3, |X2| = 2) and |X12| = 1, so taper
+// 1/min = 0.5 tells min from max (1/3) and from the other axis; the squares above cannot.
+TEST(ModelQuality, TrapezoidTaperAgainstVtkAndHand) {
+  FeModel m;
+  const int p = m.push_part({.id = 1, .name = "trapezoid"});
+  const glm::dvec3 pts[] = {{0, 0, 0}, {2, 0, 0}, {1.5, 1, 0}, {0.5, 1, 0}};
+  for (int i = 0; i < 4; ++i) m.push_node(i + 1, pts[i]);
+  m.push_shell(1, p, {0, 1, 2, 3}, "CQUAD4");
+  const QualityResult r = compute_quality(m);
+  ASSERT_TRUE(r.status.ok());
+  EXPECT_NEAR(r.field[Metric::taper][0], 0.5, 1e-12);
+  EXPECT_NEAR(r.field[Metric::skew][0], 0.0, 1e-12);
+  std::vector<test::VtkQuad> vq;
+  std::vector<test::VtkTria> vt;
+  test::run_vtk_oracle({{pts[0], pts[1], pts[2], pts[3]}}, {}, "trapezoid_taper", vq, vt);
+  ASSERT_EQ(vq.size(), 1u);
+  EXPECT_NEAR(r.field[Metric::taper][0], vq[0].taper, 1e-12);
+}
+
 TEST(ModelQuality, ReportCountsWorstAndHistogramsPerPart) {
   const FeModel m = small_model(0.2);  // warping acos(1/1.04) = 15.9 deg: beyond target, within hard
   const QualityResult r = compute_quality(m);
