@@ -6,20 +6,12 @@
 #include <numeric>
 
 namespace tessera::fe {
-namespace {
-
-struct EdgeUse {
-  std::uint64_t key;  // (lo << 32) | hi node index
-  std::int32_t shell;
-  bool operator<(const EdgeUse& o) const { return key < o.key || (key == o.key && shell < o.shell); }
-};
 
 std::uint64_t edge_key(std::int32_t a, std::int32_t b) {
   if (a > b) std::swap(a, b);
   return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
 }
 
-/// Corners with consecutive repeats removed (a CQUAD4 with n3 == n4 is a triangle).
 int distinct_corners(const FeModel& m, std::int32_t s, std::array<std::int32_t, 4>& c) {
   const auto raw = m.shell_corners(s);
   const int n = m.shell_corner_count(s);
@@ -29,6 +21,25 @@ int distinct_corners(const FeModel& m, std::int32_t s, std::array<std::int32_t, 
   while (k > 1 && c[k - 1] == c[0]) --k;
   return k;
 }
+
+std::vector<EdgeUse> sorted_edge_uses(const FeModel& m, std::span<const std::int32_t> shells) {
+  std::vector<EdgeUse> uses;
+  const std::size_t n = shells.empty() ? m.shell_count() : shells.size();
+  uses.reserve(n * 4);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto s = shells.empty() ? std::int32_t(i) : shells[i];
+    std::array<std::int32_t, 4> c{};
+    const int k = distinct_corners(m, s, c);
+    for (int j = 0; j < k && k >= 2; ++j) {
+      const auto a = c[j], b = c[(j + 1) % k];
+      if (a != b && !(k == 2 && j == 1)) uses.push_back({edge_key(a, b), s});
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  return uses;
+}
+
+namespace {
 
 struct UnionFind {
   std::vector<std::int32_t> parent;
@@ -75,25 +86,19 @@ TopologyResult analyze(const FeModel& m, const TopologyParams& params, Progress&
   }
 
   // Edge uses, sorted by edge.
-  std::vector<EdgeUse> uses;
-  uses.reserve(shells.size() * 4);
+  std::vector<EdgeUse> uses = sorted_edge_uses(m, shells);
+  progress.report(0.25);
+  progress.check();
   std::vector<std::array<std::uint64_t, 4>> corner_sets;
   corner_sets.reserve(shells.size());
   for (auto s : shells) {
     std::array<std::int32_t, 4> c{};
     const int k = distinct_corners(m, s, c);
-    for (int i = 0; i < k && k >= 2; ++i) {
-      const auto a = c[i], b = c[(i + 1) % k];
-      if (a != b && !(k == 2 && i == 1)) uses.push_back({edge_key(a, b), s});
-    }
     std::array<std::uint64_t, 4> cs{~0ull, ~0ull, ~0ull, ~0ull};
     for (int i = 0; i < k; ++i) cs[i] = std::uint32_t(c[i]);
     std::sort(cs.begin(), cs.end());
     corner_sets.push_back(cs);
   }
-  progress.report(0.25);
-  progress.check();
-  std::sort(uses.begin(), uses.end());
   std::sort(corner_sets.begin(), corner_sets.end());
   progress.check();
   for (std::size_t i = 1; i < corner_sets.size(); ++i)

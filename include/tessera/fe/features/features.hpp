@@ -56,6 +56,9 @@ enum class NodeRole : std::uint8_t {
 };
 const char* to_string(NodeRole role);
 
+/// Degrees a path a -> v -> b turns at v (0 = straight on); NaN when a segment has no length.
+double turn_angle_deg(const glm::dvec3& a, const glm::dvec3& v, const glm::dvec3& b);
+
 struct FeatureResult {
   std::vector<std::array<std::int32_t, 2>> feature_edges;  // node index pairs, lower index first, sorted
   std::vector<std::uint8_t> feature_edge_kinds;            // FeatureEdgeKind bits of each feature edge
@@ -75,6 +78,10 @@ struct FeatureResult {
   Status status;
 };
 
+/// Detects the feature edges, corners and lines of the shells of `model` (params.only_shells, or
+/// all). Edges are classified over the whole-model edge use of fe/topology, so a part border or a
+/// T-joint is seen however the parts are ordered. Degenerate or non-finite shells make no crease.
+/// Never throws; a bad shell index in only_shells gives invalid_input in the Status.
 FeatureResult detect_features(const FeModel& model, const FeatureParams& params = {}, Progress& progress = Progress::none());
 
 }  // namespace tessera::fe

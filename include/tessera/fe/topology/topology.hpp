@@ -43,6 +43,22 @@ struct TopologyResult {
   Status status;                                                   // ok or cancelled
 };
 
+/// One use of an element edge by a shell; sorting groups the uses of each edge (then by shell).
+/// The whole-model edge use behind the topology counts, shared with feature detection.
+struct EdgeUse {
+  std::uint64_t key;    // (lower node index << 32) | higher node index
+  std::int32_t shell;
+  std::int32_t lo() const { return std::int32_t(key >> 32); }
+  std::int32_t hi() const { return std::int32_t(key & 0xffffffffu); }
+  bool operator<(const EdgeUse& o) const { return key < o.key || (key == o.key && shell < o.shell); }
+};
+std::uint64_t edge_key(std::int32_t a, std::int32_t b);
+/// Corners of shell `s` with consecutive repeats removed (a CQUAD4 with n3 == n4 is a triangle);
+/// returns how many remain.
+int distinct_corners(const FeModel& model, std::int32_t s, std::array<std::int32_t, 4>& corners);
+/// Every edge use of `shells` (all shells when empty), sorted.
+std::vector<EdgeUse> sorted_edge_uses(const FeModel& model, std::span<const std::int32_t> shells = {});
+
 TopologyResult analyze_topology(const FeModel& model, const TopologyParams& params = {}, Progress& progress = Progress::none());
 
 }  // namespace tessera::fe
