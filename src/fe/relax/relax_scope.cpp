@@ -94,20 +94,20 @@ Status build_scope(const FeModel& model, const FeatureResult& features, std::spa
     for (int i = 0; i < model.shell_corner_count(std::size_t(s)); ++i) used[c[i]] = 1;
   }
 
-  // Unmerged coincident nodes would slide apart along their twin boundaries: keep them.
+  // Unmerged coincident nodes (equal to rounding: coordinate systems resolved differently) would
+  // slide apart along their twin boundaries: keep them.
   std::vector<std::int32_t> order;
+  Bounds box;
   for (std::size_t v = 0; v < n; ++v)
-    if (used[v]) order.push_back(std::int32_t(v));
-  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
-    return std::tie(pos[a].x, pos[a].y, pos[a].z, a) < std::tie(pos[b].x, pos[b].y, pos[b].z, b);
-  });
-  for (std::size_t i = 0; i < order.size();) {
-    std::size_t j = i + 1;
-    while (j < order.size() && pos[order[j]] == pos[order[i]]) ++j;
-    if (j - i > 1)
-      for (std::size_t k = i; k < j; ++k) bad[order[k]] = 1, ++in.coincident_node_count;
-    i = j;
-  }
+    if (used[v]) order.push_back(std::int32_t(v)), box.add(pos[v]);
+  const double tol = 1e-9 * 2 * box.radius();
+  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) { return std::tie(pos[a].x, a) < std::tie(pos[b].x, b); });
+  std::vector<std::uint8_t> twin(n, 0);
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (std::size_t j = i + 1; j < order.size() && pos[order[j]].x - pos[order[i]].x <= tol; ++j)
+      if (glm::length(pos[order[j]] - pos[order[i]]) <= tol) twin[order[i]] = twin[order[j]] = 1;
+  for (std::size_t v = 0; v < n; ++v)
+    if (twin[v]) bad[v] = 1, ++in.coincident_node_count;
 
   std::vector<std::uint8_t> selected(n, only_nodes.empty() ? 1 : 0);
   for (std::int32_t v : only_nodes) selected[v] = 1;
