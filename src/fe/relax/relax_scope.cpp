@@ -51,15 +51,15 @@ Status build_scope(const FeModel& model, const FeatureResult& features, std::spa
   }
 
   // Bad nodes stay where they are: non-finite ones and the corners of unusable shells.
-  std::vector<std::uint8_t> bad(n, 0), used(n, 0);
+  std::vector<std::uint8_t> bad(n, 0), used(n, 0), nonfinite(n, 0);
   for (std::size_t v = 0; v < n; ++v)
-    if (!finite(pos[v])) bad[v] = 1, ++in.nonfinite_node_count;
+    if (!finite(pos[v])) bad[v] = nonfinite[v] = 1, ++in.nonfinite_node_count;
   std::vector<std::pair<std::array<std::int32_t, 4>, std::int32_t>> keys;
   for (std::int32_t s : candidates) {
     const auto c = model.shell_corners(std::size_t(s));
     const int k = model.shell_corner_count(std::size_t(s));
     bool ok = true;
-    for (int i = 0; i < k; ++i) ok = ok && !bad[c[i]];
+    for (int i = 0; i < k; ++i) ok = ok && !nonfinite[c[i]];
     const auto sc = sorted_corners(model, std::size_t(s));
     for (int i = 0; i + 1 < k; ++i) ok = ok && sc[i] != sc[i + 1];  // collapsed: a repeated corner
     if (ok) {
