@@ -20,6 +20,8 @@ using relax_detail::Scope;
 constexpr double kSqrt2 = 1.4142135623730951;
 // Nodes per thread below which a loop stays on the calling thread: starting threads costs more.
 constexpr std::size_t kMinChunk = 4096;
+// Simulated time before convergence is judged, s: long enough for forces to show as speed.
+constexpr double kSettleTime = 1.0;
 
 class Relaxer {
  public:
@@ -167,9 +169,10 @@ RelaxResult relax(const FeModel& model, const FeatureResult& features, const Rel
     progress.set_stage("relax: integrating");
     const Rkf45Result r = integrate_rkf45([&](double, const Eigen::VectorXd& yy, Eigen::VectorXd& d) { relaxer.rhs(yy, d); },
                                           0.0, params.max_time, y, rk,
-                                          [&](double, Eigen::VectorXd& yy, double) {
+                                          [&](double t, Eigen::VectorXd& yy, double) {
                                             const double speed = relaxer.constrain(yy);
-                                            result.converged = speed < params.convergence;
+                                            // Starting from rest every node is slow: judge only after a unit of time.
+                                            result.converged = t >= kSettleTime && speed < params.convergence;
                                             return !result.converged;
                                           },
                                           progress);
