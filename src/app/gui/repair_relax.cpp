@@ -1,0 +1,174 @@
+// The Relax section of the FE Repair panel: the relax / relax_local parameters from their field
+// tables, a run on the whole model, the part of the selection or the selected nodes as a job with
+// progress and Cancel, the result applied as one undoable move (app::move_nodes) and the quality
+// before -> after per criterion. Relax-local starts from the first selected node (the pick).
+#include <imgui.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "repair_sections.hpp"
+#include "param_widgets.hpp"
+#include "tessera/app/mesh_edits.hpp"
+#include "tessera/fe/relax/relax.hpp"
+#include "tessera/fe/relax/relax_local.hpp"
+
+namespace tessera::app {
+
+namespace {
+
+enum class Scope : int { model, part, selection };
+
+// One state per panel section (the panel is drawn for the active document only).
+struct RelaxSectionState {
+  fe::RelaxParams params;
+  fe::RelaxLocalParams local;
+  int scope = int(Scope::model);
+  int job = 0;
+  std::shared_ptr<fe::RelaxResult> last;  // the report of the last applied run
+  std::string last_what;
+};
+
+RelaxSectionState& state() {
+  static RelaxSectionState s;
+  return s;
+}
+
+bool job_running(Workbench& wb, int& job) {
+  if (job == 0) return false;
+  for (const auto& j : wb.jobs.jobs()) {
+    if (j.id != job) continue;
+    const float cancel_w = ImGui::CalcTextSize("Cancel").x + 2 * ImGui::GetStyle().FramePadding.x;
+    char overlay[96];
+    std::snprintf(overlay, sizeof overlay, "%s %.0f %%", j.running ? (j.stage.empty() ? "running" : j.stage.c_str()) : "queued",
+                  100 * j.fraction);
+    ImGui::ProgressBar(float(j.fraction), ImVec2(-cancel_w - ImGui::GetStyle().ItemSpacing.x, 0), overlay);
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel##relax")) wb.jobs.cancel(j.id);
+    return true;
+  }
+  job = 0;
+  return false;
+}
+
+// Shells and nodes of the chosen scope (empty = all).
+void scope_of(const MeshDocument& doc, Scope scope, std::vector<std::int32_t>& shells, std::vector<std::int32_t>& nodes) {
+  const fe::FeModel& m = doc.model();
+  const fe::EntitySet& sel = doc.selection();
+  if (scope == Scope::part) {
+    std::vector<std::int32_t> parts = sel.parts;
+    for (std::int32_t s : sel.shells) parts.push_back(m.shell_part(std::size_t(s)));
+    for (std::int32_t p : parts) {
+      const auto ps = m.part_shells(p);
+      shells.insert(shells.end(), ps.begin(), ps.end());
+    }
+  } else if (scope == Scope::selection) {
+    nodes = sel.nodes;
+    for (std::int32_t s : sel.shells)
+      for (int k = 0; k < m.shell_corner_count(std::size_t(s)); ++k) nodes.push_back(m.shell_corners(std::size_t(s))[k]);
+  }
+}
+
+// Runs `work` on a copy of the model off the UI thread and applies its positions when done.
+template <class Work>
+void start(Workbench& wb, MeshDocument& doc, std::string what, Work work) {
+  RelaxSectionState& st = state();
+  auto model = std::make_shared<fe::FeModel>(doc.model());
+  auto out = std::make_shared<fe::RelaxResult>();
+  const std::uint64_t revision = doc.model().revision();
+  st.job = wb.jobs.submit(
+      what, [model, out, work](Progress& p) { *out = work(*model, p); throw_if_failed(out->status); },
+      [&wb, &doc, out, revision, what](const Status& s) {
+        if (!s.ok()) {
+          if (s.code != StatusCode::cancelled) wb.log.error(what + ": " + s.message);
+          return;
+        }
+        if (doc.model().revision() != revision) {
+          wb.log.warning(what + ": the model changed while it ran; nothing applied");
+          return;
+        }
+        for (const auto& w : out->input.warnings) wb.log.warning(what + ": " + w);
+        if (!out->nodes.empty()) move_nodes(wb.undo, doc, out->nodes, out->positions, what + " (" + std::to_string(out->nodes_moved_count) + " nodes)");
+        wb.log.info(what + ": " + std::to_string(out->nodes_moved_count) + " nodes moved, failing " +
+                    std::to_string(out->quality_before.hard_failing_element_count) + " -> " +
+                    std::to_string(out->quality_after.hard_failing_element_count));
+        state().last = out;
+        state().last_what = what;
+      });
+}
+
+void draw_report(const fe::RelaxResult& r, const std::string& what) {
+  ImGui::Text("%s: %d nodes moved, max move %.3g, max off surface %.2g", what.c_str(), r.nodes_moved_count, r.max_displacement,
+              r.max_surface_distance);
+  if (r.steps_accepted_count) ImGui::Text("%d steps (%d rejected), t = %.3g s%s", r.steps_accepted_count, r.steps_rejected_count,
+                                          r.simulated_time, r.converged ? ", converged" : "");
+  if (ImGui::BeginTable("relax_quality", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp)) {
+    ImGui::TableSetupColumn("criterion");
+    ImGui::TableSetupColumn("failing before");
+    ImGui::TableSetupColumn("after");
+    ImGui::TableHeadersRow();
+    for (fe::Metric m : fe::all_metrics) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(fe::metric_name(m));
+      ImGui::TableNextColumn();
+      ImGui::Text("%d", r.quality_before.criteria[int(m)].hard_failing_count);
+      ImGui::TableNextColumn();
+      ImGui::Text("%d", r.quality_after.criteria[int(m)].hard_failing_count);
+    }
+    ImGui::EndTable();
+  }
+}
+
+}  // namespace
+
+void draw_relax_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
+  RelaxSectionState& st = state();
+  if (!ImGui::CollapsingHeader("Relax (spring-mass, thesis 2.3.2)")) return;
+  ImGui::PushID("relax");
+  ImGui::RadioButton("Whole model", &st.scope, int(Scope::model));
+  ImGui::SameLine();
+  ImGui::RadioButton("Part of selection", &st.scope, int(Scope::part));
+  ImGui::SameLine();
+  ImGui::RadioButton("Selected nodes", &st.scope, int(Scope::selection));
+  draw_fields(fe::relax_fields, st.params);
+  const bool busy = job_running(wb, st.job);
+  ImGui::BeginDisabled(busy);
+  if (ImGui::Button("Relax")) {
+    const fe::RelaxParams params = st.params;
+    std::vector<std::int32_t> shells, nodes;
+    scope_of(doc, Scope(st.scope), shells, nodes);
+    start(wb, doc, "Relax", [params, shells, nodes](const fe::FeModel& m, Progress& p) {
+      fe::RelaxParams q = params;
+      q.only_shells = shells;
+      q.only_nodes = nodes;
+      return fe::relax(m, q, p);
+    });
+  }
+  ImGui::EndDisabled();
+
+  ImGui::Separator();
+  ImGui::TextUnformatted("Relax locally from the picked node");
+  draw_fields(fe::relax_local_fields, st.local);
+  const auto& picked = doc.selection().nodes;
+  ImGui::BeginDisabled(busy || picked.empty());
+  if (ImGui::Button("Relax locally")) {
+    fe::RelaxLocalParams params = st.local;
+    params.start_node = picked.front();
+    std::vector<std::int32_t> shells, nodes;
+    if (st.scope != int(Scope::model)) scope_of(doc, Scope(st.scope), shells, nodes);
+    start(wb, doc, "Relax locally", [params, shells, nodes](const fe::FeModel& m, Progress& p) -> fe::RelaxResult {
+      fe::RelaxLocalParams q = params;
+      q.only_shells = shells;
+      q.only_nodes = nodes;
+      return fe::relax_local(m, q, p);
+    });
+  }
+  ImGui::EndDisabled();
+  if (picked.empty()) ImGui::TextDisabled("pick a node to start from");
+  if (st.last) draw_report(*st.last, st.last_what);
+  ImGui::PopID();
+}
+
+}  // namespace tessera::app
