@@ -6,9 +6,11 @@
 #include "tessera/app/layers/quality_layer.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/mesh_representation.hpp"
+#include "tessera/fe/features/features.hpp"
 #include "tessera/fe/quality/quality_profile.hpp"
 #include "tessera/fe/quality/quality_warp.hpp"
 #include "tessera/fe/topology/topology.hpp"
+#include "tessera/fe/unwarp/unwarp.hpp"
 #include "tessera/mol/analysis/rmsd.hpp"
 #include "tessera/mol/analysis/rmsf.hpp"
 #include "tessera/mol/structure/bonds.hpp"
@@ -17,10 +19,11 @@
 namespace tessera::app {
 
 std::span<const FieldList* const> all_param_tables() {
-  static const std::array<const FieldList*, 11> tables = {
+  static const std::array<const FieldList*, 13> tables = {
       &mol::rmsd_fields,          &mol::rmsf_fields,           &mol::bond_fields,          &mol::dssp_fields,
       &fe::topology_fields,       &fe::metric_limits_fields,   &fe::warp_highlight_fields, &atom_representation_fields,
-      &mesh_representation_fields, &quality_layer_fields,      &part_filter_fields};
+      &mesh_representation_fields, &quality_layer_fields,      &part_filter_fields,
+      &fe::feature_fields,        &fe::unwarp_fields};
   return tables;
 }
 

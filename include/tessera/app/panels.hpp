@@ -54,6 +54,8 @@ struct PanelTiles {
   PanelRect workspace, viewport, inspector, timeline, log, status;
 };
 
+struct RepairState;  // src/app/gui/repair_state.hpp
+
 struct GuiState {
   FileBrowser browser;
   std::vector<std::filesystem::path> pending_opens;  // drag-and-drop, command line, browser
@@ -109,6 +111,9 @@ struct GuiState {
   std::vector<float> rmsf_per_residue;               // Å, mean over each residue's atoms
   float rmsf_lo = 0, rmsf_hi = 0;                    // Å, the colour range of the RMSF-coloured atoms
   int rmsd_job = 0, rmsf_job = 0;                    // JobRunner ids while they run
+  // FE repair (features, unwarp, ...): the inspector column shows Repair instead of Quality
+  bool show_repair = false;
+  std::shared_ptr<RepairState> repair;               // the Repair panel's sections (repair_state())
 };
 
 /// True for files the browser lists: FE decks and meshes (by extension, or by content for
@@ -156,6 +161,9 @@ void draw_trajectory_analysis_panel(Workbench& wb, GuiState& gui);
 /// FE quality inspector: the picked element first, selection and Move, metric, colour range and
 /// legend, failing counts, histogram, per-part table, warp diagonals, boundary/T-joint edges.
 void draw_quality_panel(Workbench& wb, GuiState& gui);
+/// FE Repair inspector (beside Quality, same column): feature lines, warping removal, and the
+/// other repair tools' sections (repair_sections.hpp) for the active FE document.
+void draw_repair_panel(Workbench& wb, GuiState& gui);
 /// Every panel of one frame except the 3D viewport (which the main loop owns).
 void draw_panels(Workbench& wb, GuiState& gui);
 

@@ -151,6 +151,7 @@ void draw_main_menu(Workbench& wb, GuiState& gui) {
     bool ortho = wb.camera().projection == Projection::orthographic;
     if (ImGui::MenuItem("Orthographic", "O", &ortho)) wb.camera().projection = ortho ? Projection::orthographic : Projection::perspective;
     ImGui::MenuItem("Log", nullptr, &gui.show_log);
+    ImGui::MenuItem("Repair panel", nullptr, &gui.show_repair);
     ImGui::Separator();
     if (ImGui::MenuItem("Reset layout")) reset_layout(gui);
     ImGui::EndMenu();
@@ -575,7 +576,8 @@ void draw_panels(Workbench& wb, GuiState& gui) {
   draw_timeline_panel(wb, gui, ImGui::GetIO().DeltaTime);
   draw_trajectory_analysis_panel(wb, gui);
   draw_workspace_panel(wb, gui);
-  draw_quality_panel(wb, gui);
+  if (gui.show_repair) draw_repair_panel(wb, gui);
+  else draw_quality_panel(wb, gui);
   draw_log_panel(wb, gui);
   draw_file_browser(wb, gui);
   draw_status_bar(wb, gui);

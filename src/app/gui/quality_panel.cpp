@@ -169,6 +169,8 @@ void draw_quality_panel(Workbench& wb, GuiState& gui) {
   QualityLayer& ql = d->quality_colors();
   auto& rep = ql.params();
   begin_tiled(gui, "Quality", gui.tiles.inspector);
+  if (ImGui::SmallButton("Repair panel")) gui.show_repair = true;  // the repair tools share this column
+  note_item(gui, "quality.to_repair");
   const float label_w = ImGui::CalcTextSize("good end").x + ImGui::GetStyle().ItemInnerSpacing.x + 2;
   ImGui::PushItemWidth(-label_w);
   if (ImGui::CollapsingHeader("Picked element", ImGuiTreeNodeFlags_DefaultOpen)) pick_inspector(gui, *d, doc_index);

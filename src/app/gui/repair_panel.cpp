@@ -1,0 +1,43 @@
+// The FE Repair panel: the inspector column's second face (View > Repair panel, or the button in
+// its title row switches between Quality and Repair). It lays out the repair tools' sections for
+// the active FE document; each section lives in its own file (repair_sections.hpp).
+#include <imgui.h>
+
+#include "repair_sections.hpp"
+#include "repair_state.hpp"
+#include "tessera/app/mesh_document.hpp"
+#include "tessera/app/panels.hpp"
+
+namespace tessera::app {
+
+RepairState& repair_state(GuiState& gui) {
+  if (!gui.repair) gui.repair = std::make_shared<RepairState>();
+  return *gui.repair;
+}
+
+void draw_repair_panel(Workbench& wb, GuiState& gui) {
+  if (wb.active_kind() != WorkspaceKind::fe) return;
+  auto* d = wb.active_document_as<MeshDocument>();
+  if (!d) return;
+  begin_tiled(gui, "Repair", gui.tiles.inspector);
+  if (ImGui::SmallButton("Quality panel")) gui.show_repair = false;
+  note_item(gui, "repair.to_quality");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("show the Quality inspector in this column again");
+  ImGui::PushItemWidth(-ImGui::CalcTextSize("Corner angle [deg]").x - ImGui::GetStyle().ItemInnerSpacing.x - 2);
+  // Each section under its own ID: the tools' tables share keys (crease_angle) and so labels.
+  auto section = [&](const char* title, void (*draw)(GuiState&, Workbench&, MeshDocument&)) {
+    if (!ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::PushID(title);
+    draw(gui, wb, *d);
+    ImGui::PopID();
+  };
+  section("Feature lines", draw_features_section);
+  section("Warping removal", draw_unwarp_section);
+  // [MERGE] relaxation and deviation map sections go here:
+  //   section("Relaxation", draw_relax_section);
+  //   section("Deviation map", draw_deviation_section);
+  ImGui::PopItemWidth();
+  ImGui::End();
+}
+
+}  // namespace tessera::app
