@@ -22,20 +22,31 @@ int distinct_corners(const FeModel& m, std::int32_t s, std::array<std::int32_t, 
   return k;
 }
 
+// Bucketed by the lower node (counting sort), then each small bucket sorted: the same order as
+// one std::sort over all uses, in a fraction of the time on a million shells.
 std::vector<EdgeUse> sorted_edge_uses(const FeModel& m, std::span<const std::int32_t> shells) {
-  std::vector<EdgeUse> uses;
   const std::size_t n = shells.empty() ? m.shell_count() : shells.size();
-  uses.reserve(n * 4);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto s = shells.empty() ? std::int32_t(i) : shells[i];
-    std::array<std::int32_t, 4> c{};
-    const int k = distinct_corners(m, s, c);
-    for (int j = 0; j < k && k >= 2; ++j) {
-      const auto a = c[j], b = c[(j + 1) % k];
-      if (a != b && !(k == 2 && j == 1)) uses.push_back({edge_key(a, b), s});
+  auto for_each_use = [&](auto&& f) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto s = shells.empty() ? std::int32_t(i) : shells[i];
+      std::array<std::int32_t, 4> c{};
+      const int k = distinct_corners(m, s, c);
+      for (int j = 0; j < k && k >= 2; ++j) {
+        const auto a = c[j], b = c[(j + 1) % k];
+        if (a != b && !(k == 2 && j == 1)) f(EdgeUse{edge_key(a, b), s});
+      }
     }
+  };
+  std::vector<std::uint32_t> first(m.node_count() + 1, 0);
+  for_each_use([&](const EdgeUse& u) { ++first[std::size_t(u.lo()) + 1]; });
+  for (std::size_t i = 1; i < first.size(); ++i) first[i] += first[i - 1];
+  std::vector<EdgeUse> uses(first.back());
+  {
+    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+    for_each_use([&](const EdgeUse& u) { uses[fill[std::size_t(u.lo())]++] = u; });
   }
-  std::sort(uses.begin(), uses.end());
+  for (std::size_t v = 0; v + 1 < first.size(); ++v)
+    if (first[v + 1] - first[v] > 1) std::sort(uses.begin() + first[v], uses.begin() + first[v + 1]);
   return uses;
 }
 

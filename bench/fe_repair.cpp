@@ -1,0 +1,70 @@
+// FE repair throughput (docs/performance.md, "FE repair"): feature detection on W1000BOstat and on
+// ~1,000,000 shells (W1000 repeated 175 times side by side in memory, no deck written), and warping
+// removal of W1000 with the limit lowered to 10 deg (its worst quad is 38 deg).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "tessera/fe/features/features.hpp"
+#include "tessera/fe/unwarp/unwarp.hpp"
+#include "tessera/io/fe/fe_io.hpp"
+
+using namespace tessera;
+
+namespace {
+
+const fe::FeModel& w1000() {
+  static const fe::FeModel m = io::read_fe_model(std::string(TESSERA_SHARED_DATA_DIR) + "/fe/pynastran__W1000BOstat.dat");
+  return m;
+}
+
+/// `copies` disjoint copies of `m` on a row of squares (node and shell ids offset per copy).
+const fe::FeModel& repeated(int copies) {
+  static const fe::FeModel t = [&] {
+    const fe::FeModel& m = w1000();
+    fe::FeModel r;
+    for (std::size_t p = 0; p < m.part_count(); ++p) r.push_part(m.part(p));
+    const glm::dvec3 step = 1.1 * m.bounds().size();
+    const int side = int(std::ceil(std::sqrt(double(copies))));
+    r.reserve(m.node_count() * copies, m.shell_count() * copies);
+    for (int k = 0; k < copies; ++k) {
+      const auto base = std::int32_t(r.node_count());
+      const glm::dvec3 shift{step.x * (k % side), step.y * (k / side), 0.0};
+      for (std::size_t n = 0; n < m.node_count(); ++n) r.push_node(std::int64_t(r.node_count()) + 1, m.node_position(n) + shift);
+      for (std::size_t s = 0; s < m.shell_count(); ++s) {
+        auto c = m.shell_corners(s);
+        for (auto& i : c) i = i < 0 ? i : i + base;
+        r.push_shell(std::int64_t(r.shell_count()) + 1, m.shell_part(s), c, m.shell_type(s));
+      }
+    }
+    r.finish_read(nullptr);
+    return r;
+  }();
+  return t;
+}
+
+void BM_Features_W1000(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(fe::detect_features(w1000()).line_count);
+}
+BENCHMARK(BM_Features_W1000)->Unit(benchmark::kMillisecond);
+
+void BM_Features_1M(benchmark::State& state) {
+  const fe::FeModel& m = repeated(175);
+  state.counters["shells"] = double(m.shell_count());
+  for (auto _ : state) benchmark::DoNotOptimize(fe::detect_features(m).line_count);
+}
+BENCHMARK(BM_Features_1M)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_Unwarp_W1000_10deg(benchmark::State& state) {
+  for (auto _ : state) {
+    const auto r = fe::unwarp(w1000(), {.warping_limit = 10});
+    state.counters["moved"] = r.nodes_moved_count;
+    state.counters["iterations"] = r.iteration_count;
+    state.counters["left"] = r.warped_after_count;
+  }
+}
+BENCHMARK(BM_Unwarp_W1000_10deg)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
