@@ -7,6 +7,7 @@
 #include "fe_test_meshes.hpp"
 #include "gui_driver.hpp"
 #include "imgui_text.hpp"
+#include "tessera/app/layers/features_layer.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/fe/features/features.hpp"
 #include "tessera/fe/unwarp/unwarp.hpp"
@@ -108,10 +109,17 @@ TEST(RepairPanel, FeatureLayerTogglesAndSavesItsCreaseAngle) {
   EXPECT_FALSE(l->visible());
   g.click(g.center("repair.features.show"));
   EXPECT_TRUE(l->visible());
+  // What the layer draws: the 12 box edges (3 segments each, green: creases) and 8 corner spheres.
+  const LayerBatches& drawn = l->batches();
+  ASSERT_EQ(drawn.lines.size(), 1u);
+  EXPECT_EQ(drawn.lines[0].segment_count(), 36u);
+  for (auto c : drawn.lines[0].colors) EXPECT_EQ(c, feature_edge_color(fe::feature_crease));
+  ASSERT_EQ(drawn.spheres.size(), 1u);
+  EXPECT_EQ(drawn.spheres[0].colors.size(), 8u);
   // The crease angle is the layer's setting: a session round trip keeps it.
   l->apply_settings({{"crease_angle", 95.0}});
   g.frames(2);
   EXPECT_TRUE(test::shows(test::drawn_text("Repair"), "0 lines, 0 corners"));
   EXPECT_EQ(l->settings()["crease_angle"].get<double>(), 95.0);
-  EXPECT_GT(l->batches().lines.size(), 0u);
+  EXPECT_EQ(l->batches().lines[0].segment_count(), 0u);
 }

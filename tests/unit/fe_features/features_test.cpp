@@ -132,6 +132,26 @@ TEST(Features, BoxHasTwelveCreaseLinesAndEightCorners) {
   EXPECT_EQ(count_role(r, NodeRole::free), int(m.node_count()) - 8 - 12 * (n - 1));
 }
 
+TEST(Features, FlippedElementsMakeNoCreases) {
+  // Every other shell of the box written in reverse order: its normal points inwards, as between
+  // parts meshed separately. The features must not change.
+  const FeModel box = box_of_quads(4);
+  FeModel m;
+  m.push_part(box.part(0));
+  for (std::size_t n = 0; n < box.node_count(); ++n) m.push_node(box.node_id(n), box.node_position(n));
+  for (std::size_t s = 0; s < box.shell_count(); ++s) {
+    auto c = box.shell_corners(s);
+    if (s % 2) std::swap(c[1], c[3]);
+    m.push_shell(box.shell_id(s), 0, c, "CQUAD4");
+  }
+  m.finish_read(nullptr);
+  const FeatureResult r = detect_features(m);
+  expect_invariants(m, r);
+  EXPECT_EQ(r.line_count, 12);
+  EXPECT_EQ(r.corner_count, 8);
+  EXPECT_EQ(r.crease_edge_count, 12 * 4);
+}
+
 TEST(Features, FineCylinderHasNoCreasesOnlyItsTwoRims) {
   const FeModel m = open_cylinder(32, 4);  // 11.25 deg between neighbouring quads
   const FeatureResult r = detect_features(m);
