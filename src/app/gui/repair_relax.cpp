@@ -20,7 +20,8 @@ namespace {
 
 enum class Scope : int { model, part, selection };
 
-// One state per panel section (the panel is drawn for the active document only).
+// The section's state (the panel is drawn for the active document only); kept here rather than
+// in RepairState so this file alone owns it.
 struct RelaxSectionState {
   fe::RelaxParams params;
   fe::RelaxLocalParams local;
@@ -125,14 +126,16 @@ void draw_report(const fe::RelaxResult& r, const std::string& what) {
 
 void draw_relax_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   RelaxSectionState& st = state();
-  if (!ImGui::CollapsingHeader("Relax (spring-mass, thesis 2.3.2)")) return;
+  // The panel draws the header; both tables share keys (crease_angle), so each gets its own ID.
   ImGui::PushID("relax");
   ImGui::RadioButton("Whole model", &st.scope, int(Scope::model));
   ImGui::SameLine();
   ImGui::RadioButton("Part of selection", &st.scope, int(Scope::part));
   ImGui::SameLine();
   ImGui::RadioButton("Selected nodes", &st.scope, int(Scope::selection));
+  ImGui::PushID("ode");
   draw_fields(fe::relax_fields, st.params);
+  ImGui::PopID();
   const bool busy = job_running(wb, st.job);
   ImGui::BeginDisabled(busy);
   if (ImGui::Button("Relax")) {
@@ -150,7 +153,9 @@ void draw_relax_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
 
   ImGui::Separator();
   ImGui::TextUnformatted("Relax locally from the picked node");
+  ImGui::PushID("local");
   draw_fields(fe::relax_local_fields, st.local);
+  ImGui::PopID();
   const auto& picked = doc.selection().nodes;
   ImGui::BeginDisabled(busy || picked.empty());
   if (ImGui::Button("Relax locally")) {
