@@ -5,29 +5,20 @@
 #include <string>
 
 #include "io/traj/line_scanner.hpp"
-#include "io/traj/readers.hpp"
+#include "io/traj/indexed_reader.hpp"
 
 namespace tessera::io::traj {
 namespace {
 
-class GroFramesReader final : public mol::TrajectoryReader {
+class GroFramesReader final : public IndexedReader {
  public:
-  GroFramesReader(const std::filesystem::path& path, const TrajectoryOpenOptions& opt) : file_(path) {
-    index_ = load_or_build_index(file_, opt, "gro", [this] { return scan(); });
-    if (index_.frame_count() == 0)
-      throw ParseError(SourceLocation{path.string()}, index_.damage.damaged ? index_.damage.message
-                                             : "byte " + std::to_string(file_.size()) + ": no frame before the end of the file");
-    damage_ = index_.damage;
+  GroFramesReader(const std::filesystem::path& path, const TrajectoryOpenOptions& opt) : IndexedReader(path) {
+    open_index(opt, "gro", [this] { return scan(); }, "byte " + std::to_string(file_.size()) + ": no frame before the end of the file");
   }
-  std::size_t frame_count() const override { return index_.frame_count(); }
-  std::size_t atom_count() const override { return std::size_t(index_.atom_count); }
   const char* format() const override { return "GRO"; }
 
   void read_frame(std::size_t i, mol::Frame& out) override {
-    const std::uint64_t off = index_.offsets.at(i);
-    const std::size_t bytes = std::size_t(index_.offsets[i + 1] - off);
-    text_.resize(bytes);
-    if (file_.read_at(off, text_.data(), bytes) != bytes) throw_frame_error(file_, i, off, "file ends inside the frame");
+    const std::uint64_t off = read_frame_bytes(i, text_).offset;
     std::string_view rest(text_);
     auto next_line = [&]() {
       std::size_t nl = rest.find('\n');
@@ -84,8 +75,7 @@ class GroFramesReader final : public mol::TrajectoryReader {
       throw_frame_error(file_, i, off + std::uint64_t(boxl.data() - text_.data()), "box line needs 3 or 9 numbers");
     out.box = mol::Box::from_vectors(glm::vec3(b[0], b[3], b[4]) * 10.0f, glm::vec3(b[5], b[1], b[6]) * 10.0f,
                                      glm::vec3(b[7], b[8], b[2]) * 10.0f);
-    check_finite_box(file_, i, off, out.box);
-    check_finite_positions(file_, i, off, out.positions);
+    check_finite(i, off, out);
   }
 
  private:
@@ -125,8 +115,6 @@ class GroFramesReader final : public mol::TrajectoryReader {
     return index;
   }
 
-  BinaryFile file_;
-  FrameIndex index_;
   std::string text_;
 };
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "io/traj/line_scanner.hpp"
-#include "io/traj/readers.hpp"
+#include "io/traj/indexed_reader.hpp"
 
 namespace tessera::io::traj {
 namespace {
@@ -30,14 +30,11 @@ bool parse_cryst1(std::string_view l, mol::Box& box) {
   return true;
 }
 
-class PdbFramesReader final : public mol::TrajectoryReader {
+class PdbFramesReader final : public IndexedReader {
  public:
-  PdbFramesReader(const std::filesystem::path& path, const TrajectoryOpenOptions& opt) : file_(path) {
-    index_ = load_or_build_index(file_, opt, "pdb", [this] { return scan(); });
-    if (index_.frame_count() == 0)
-      throw ParseError(SourceLocation{path.string()}, index_.damage.damaged ? index_.damage.message
-                                                              : "byte " + std::to_string(file_.size()) + ": no ATOM/HETATM records before the end of the file");
-    damage_ = index_.damage;
+  PdbFramesReader(const std::filesystem::path& path, const TrajectoryOpenOptions& opt) : IndexedReader(path) {
+    open_index(opt, "pdb", [this] { return scan(); },
+               "byte " + std::to_string(file_.size()) + ": no ATOM/HETATM records before the end of the file");
     // The cell before the first frame applies to frames that carry none.
     if (index_.offsets[0] > 0) {
       LineScanner sc(file_);
@@ -49,15 +46,10 @@ class PdbFramesReader final : public mol::TrajectoryReader {
     read_frame(0, f0);
     if (!default_box_.present) default_box_ = f0.box;
   }
-  std::size_t frame_count() const override { return index_.frame_count(); }
-  std::size_t atom_count() const override { return std::size_t(index_.atom_count); }
   const char* format() const override { return "PDB"; }
 
   void read_frame(std::size_t i, mol::Frame& out) override {
-    const std::uint64_t off = index_.offsets.at(i);
-    const std::size_t bytes = std::size_t(index_.offsets[i + 1] - off);
-    text_.resize(bytes);
-    if (file_.read_at(off, text_.data(), bytes) != bytes) throw_frame_error(file_, i, off, "file ends inside the frame");
+    const std::uint64_t off = read_frame_bytes(i, text_).offset;
     out.index = i;
     out.step = std::int64_t(i);
     out.time_ps = double(i);  // no time in the file: frame index x 1 ps (MDAnalysis convention)
@@ -87,8 +79,7 @@ class PdbFramesReader final : public mol::TrajectoryReader {
       line_start += nl + 1;
     }
     if (a != atom_count()) throw_frame_error(file_, i, off, "fewer atoms than frame 0");
-    check_finite_box(file_, i, off, out.box);
-    check_finite_positions(file_, i, off, out.positions);
+    check_finite(i, off, out);
   }
 
  private:
@@ -132,8 +123,6 @@ class PdbFramesReader final : public mol::TrajectoryReader {
     return index;
   }
 
-  BinaryFile file_;
-  FrameIndex index_;
   mol::Box default_box_;
   std::string text_;
 };

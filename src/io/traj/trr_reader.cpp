@@ -4,7 +4,7 @@
 #include <cstring>
 #include <vector>
 
-#include "io/traj/readers.hpp"
+#include "io/traj/indexed_reader.hpp"
 
 namespace tessera::io::traj {
 namespace {
@@ -55,23 +55,15 @@ TrrHeader parse_header(const unsigned char* h, std::size_t have) {
   return t;
 }
 
-class TrrReader final : public mol::TrajectoryReader {
+class TrrReader final : public IndexedReader {
  public:
-  TrrReader(const std::filesystem::path& path, const TrajectoryOpenOptions& opt) : file_(path) {
-    index_ = load_or_build_index(file_, opt, "trr", [this] { return scan(); });
-    if (index_.frame_count() == 0)
-      throw ParseError(SourceLocation{path.string()}, index_.damage.damaged ? index_.damage.message : "byte 0: no frames (the file is empty)");
-    damage_ = index_.damage;
+  TrrReader(const std::filesystem::path& path, const TrajectoryOpenOptions& opt) : IndexedReader(path) {
+    open_index(opt, "trr", [this] { return scan(); }, "byte 0: no frames (the file is empty)");
   }
-  std::size_t frame_count() const override { return index_.frame_count(); }
-  std::size_t atom_count() const override { return std::size_t(index_.atom_count); }
   const char* format() const override { return "TRR"; }
 
   void read_frame(std::size_t i, mol::Frame& out) override {
-    const std::uint64_t off = index_.offsets.at(i);
-    const std::size_t bytes = std::size_t(index_.offsets[i + 1] - off);
-    buf_.resize(bytes);
-    if (file_.read_at(off, buf_.data(), bytes) != bytes) throw_frame_error(file_, i, off, "file ends inside the frame");
+    const auto [off, bytes] = read_frame_bytes(i, buf_);
     TrrHeader t = parse_header(buf_.data(), bytes);
     if (t.error) throw_frame_error(file_, i, off, t.error);
     if (std::size_t(t.natoms) != atom_count()) throw_frame_error(file_, i, off, "atom count differs from frame 0");
@@ -95,28 +87,17 @@ class TrrReader final : public mol::TrajectoryReader {
     out.positions.resize(atom_count());
     for (std::size_t a = 0; a < atom_count(); ++a)
       for (int c = 0; c < 3; ++c) out.positions[a][c] = real(p + w * (3 * a + c)) * 10.0f;
-    check_finite_box(file_, i, off, out.box);
-    check_finite_positions(file_, i, off, out.positions);
+    check_finite(i, off, out);
   }
 
  private:
   FrameIndex scan() const {
-    FrameIndex index;
-    std::uint64_t off = 0;
-    unsigned char h[256];
-    while (off < file_.size()) {
-      std::size_t have = file_.read_at(off, h, sizeof h);
-      TrrHeader t = parse_header(h, have);
-      if (!accept_scanned_frame(index, file_, off, std::uint64_t(t.natoms), t.frame_bytes, t.error)) break;
-      off += t.frame_bytes;
-    }
-    index.offsets.push_back(off);
-    if (index.offsets.size() == 1) index.offsets.clear();
-    return index;
+    return scan_frame_headers<256>(file_, [](const unsigned char* h, std::size_t have) {
+      const TrrHeader t = parse_header(h, have);
+      return FrameHeader{std::uint64_t(t.natoms), t.frame_bytes, t.error};
+    });
   }
 
-  BinaryFile file_;
-  FrameIndex index_;
   std::vector<unsigned char> buf_;
 };
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "io/traj/readers.hpp"
+#include "io/traj/indexed_reader.hpp"
 #include "io/traj/xdr_coords.hpp"
 
 namespace tessera::io::traj {
@@ -44,26 +44,16 @@ FrameLayout frame_layout(const unsigned char* h, std::size_t have, std::int32_t&
   return l;
 }
 
-class XtcReader final : public mol::TrajectoryReader {
+class XtcReader final : public IndexedReader {
  public:
-  XtcReader(const std::filesystem::path& path, const TrajectoryOpenOptions& opt) : file_(path) {
-    index_ = load_or_build_index(file_, opt, "xtc", [this] { return scan(); });
-    if (index_.frame_count() == 0)
-      throw ParseError(SourceLocation{path.string()},
-                       index_.damage.damaged ? index_.damage.message : "byte 0: no frames (the file is empty)");
-    damage_ = index_.damage;
+  XtcReader(const std::filesystem::path& path, const TrajectoryOpenOptions& opt) : IndexedReader(path) {
+    open_index(opt, "xtc", [this] { return scan(); }, "byte 0: no frames (the file is empty)");
   }
 
-  std::size_t frame_count() const override { return index_.frame_count(); }
-  std::size_t atom_count() const override { return std::size_t(index_.atom_count); }
   const char* format() const override { return "XTC"; }
 
   void read_frame(std::size_t i, mol::Frame& out) override {
-    const std::uint64_t off = index_.offsets.at(i);
-    const std::size_t bytes = std::size_t(index_.offsets[i + 1] - off);
-    buf_.resize(bytes + kXtcPadding);
-    std::memset(buf_.data() + bytes, 0, kXtcPadding);
-    if (file_.read_at(off, buf_.data(), bytes) != bytes) throw_frame_error(file_, i, off, "file ends inside the frame");
+    const auto [off, bytes] = read_frame_bytes(i, buf_, kXtcPadding);
     const unsigned char* h = buf_.data();
     std::int32_t natoms = 0;
     FrameLayout l = frame_layout(h, bytes, natoms);
@@ -111,23 +101,13 @@ class XtcReader final : public mol::TrajectoryReader {
 
  private:
   FrameIndex scan() const {
-    FrameIndex index;
-    std::uint64_t off = 0;
-    unsigned char h[96];
-    while (off < file_.size()) {
-      std::size_t have = file_.read_at(off, h, sizeof h);
+    return scan_frame_headers<96>(file_, [](const unsigned char* h, std::size_t have) {
       std::int32_t natoms = 0;
-      FrameLayout l = frame_layout(h, have, natoms);
-      if (!accept_scanned_frame(index, file_, off, std::uint64_t(natoms), l.bytes, l.error)) break;
-      off += l.bytes;
-    }
-    index.offsets.push_back(off);
-    if (index.offsets.size() == 1) index.offsets.clear();
-    return index;
+      const FrameLayout l = frame_layout(h, have, natoms);
+      return FrameHeader{std::uint64_t(natoms), l.bytes, l.error};
+    });
   }
 
-  BinaryFile file_;
-  FrameIndex index_;
   std::vector<unsigned char> buf_;
 };
 
