@@ -238,21 +238,8 @@ fe::FeModel read_abaqus(DeckText deck, ReadContext& ctx) {
     }
   }
 
-  {
-    std::vector<IdPlace> places(model.node_count());
-    for (std::size_t i = 0; i < places.size(); ++i) places[i] = {model.node_id(i), node_offsets[i], std::int32_t(i)};
-    handle_duplicates(deck, ctx, places, true, "node number", [](const IdPlace& p) { return "*NODE " + std::to_string(p.id); });
-    places.resize(shells.size());
-    for (std::size_t i = 0; i < shells.size(); ++i) places[i] = {shells[i].id, shells[i].offset, std::int32_t(i)};
-    handle_duplicates(deck, ctx, places, false, "element number", [](const IdPlace& p) { return "*ELEMENT " + std::to_string(p.id); });
-  }
-  std::vector<std::pair<std::int64_t, std::int32_t>> ids(model.node_count());
-  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = {model.node_id(i), std::int32_t(i)};
-  std::sort(ids.begin(), ids.end());
-  auto node_index = [&](std::int64_t id) {
-    auto it = std::lower_bound(ids.begin(), ids.end(), std::pair<std::int64_t, std::int32_t>{id, INT32_MIN});
-    return it != ids.end() && it->first == id ? it->second : -1;
-  };
+  handle_duplicate_nodes_and_shells(deck, ctx, model, node_offsets, shells, "node number", "element number", "*ELEMENT");
+  const NodeIndexById node_index(model);
   for (const auto& s : shells) {
     std::array<std::int32_t, 4> c{-1, -1, -1, -1}, mid{-1, -1, -1, -1};
     for (int k = 0; k < s.nc + s.nm; ++k) {
@@ -339,26 +326,18 @@ std::string write_abaqus(const fe::FeModel& m, std::vector<std::uint64_t>* recor
     return out;
   }
   const WritePlan plan = make_write_plan(m);
-  const std::string& t = src->text;
-  out.reserve(t.size() + 1024);
+  out.reserve(src->text.size() + 1024);
   const std::int64_t after = std::max(plan.last_node_record, plan.last_shell_record);
-  if (record_out) record_out->assign(src->records.size() + 1, 0);
-  for (std::size_t i = 0; i < src->records.size(); ++i) {
-    if (record_out) (*record_out)[i] = out.size();
-    const auto& r = src->records[i];
-    std::string_view raw(t.data() + r.begin, r.length);
-    if (r.kind == fe::RecordKind::verbatim) out.append(raw);
-    else if (r.kind == fe::RecordKind::node) {
-      if (!m.node_modified(r.entity)) out.append(raw);
-      else node_line(out, m, r.entity);
-    } else {
-      const auto s = std::size_t(r.entity) < plan.shell_now.size() ? plan.shell_now[r.entity] : -1;
-      if (s >= 0) out.append(raw);
-    }
-    if (std::int64_t(i) == after) emit_new(out, m);
-  }
-  if (after < 0) emit_new(out, m);
-  if (record_out) record_out->back() = out.size();
+  write_records(
+      m, plan, std::string::npos, out, record_out,
+      [&](const fe::SourceRecord& r, std::string_view) { node_line(out, m, r.entity); },
+      [&](std::int32_t, const fe::SourceRecord&, std::string_view raw) { out.append(raw); },
+      [&] { emit_new(out, m); },
+      [&](std::size_t i) {
+        if (std::int64_t(i) != after) return false;
+        emit_new(out, m);
+        return true;
+      });
   return out;
 }
 

@@ -1,7 +1,12 @@
 #pragma once
 // Per-format readers and writers behind io/fe.hpp.
+#include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "deck_text.hpp"
 #include "tessera/fe/model/model.hpp"
@@ -48,6 +53,36 @@ void handle_duplicates(const DeckText& deck, ReadContext& ctx, const std::vector
   }
 }
 
+/// The duplicate check of the readers that keep shell cards raw until the deck is read (Abaqus,
+/// LS-DYNA): node ids (defined at `node_offsets`) and shell ids, each repeat named as
+/// "*NODE <id>" / "<shell_card> <id>".
+template <class RawShell>
+void handle_duplicate_nodes_and_shells(const DeckText& deck, ReadContext& ctx, const fe::FeModel& model,
+                                       const std::vector<std::uint64_t>& node_offsets, const std::vector<RawShell>& shells,
+                                       const char* node_what, const char* shell_what, const char* shell_card) {
+  std::vector<IdPlace> places(model.node_count());
+  for (std::size_t i = 0; i < places.size(); ++i) places[i] = {model.node_id(i), node_offsets[i], std::int32_t(i)};
+  handle_duplicates(deck, ctx, places, true, node_what, [](const IdPlace& p) { return "*NODE " + std::to_string(p.id); });
+  places.resize(shells.size());
+  for (std::size_t i = 0; i < shells.size(); ++i) places[i] = {shells[i].id, shells[i].offset, std::int32_t(i)};
+  handle_duplicates(deck, ctx, places, false, shell_what,
+                    [&](const IdPlace& p) { return std::string(shell_card) + " " + std::to_string(p.id); });
+}
+
+/// Node file id -> node index (-1: not defined), the first definition where an id repeats; for
+/// the readers that resolve shell cards once every node is read (Abaqus, LS-DYNA).
+class NodeIndexById {
+ public:
+  explicit NodeIndexById(const fe::FeModel& model);
+  std::int32_t operator()(std::int64_t id) const {
+    auto it = std::lower_bound(ids_.begin(), ids_.end(), std::pair<std::int64_t, std::int32_t>{id, INT32_MIN});
+    return it != ids_.end() && it->first == id ? it->second : -1;
+  }
+
+ private:
+  std::vector<std::pair<std::int64_t, std::int32_t>> ids_;  // sorted
+};
+
 /// A coordinate field that is a number but not a finite one ("nan", "inf", "1e999"): an error
 /// naming the node, or (drop_nonfinite) NaN so the node is dropped later.
 double nonfinite_coordinate(const DeckText& deck, ReadContext& ctx, const char* at, const std::string& node, const char* axis,
@@ -88,6 +123,46 @@ struct WritePlan {
   }
 };
 WritePlan make_write_plan(const fe::FeModel& model);
+
+/// The walk over the source records that every deck writer makes, noting each record's output
+/// offset in `record_out` (see write_nastran). A record goes out as read, except a node that moved
+/// (`node(record, raw)` writes it) and a shell record: left out when its shell was removed, else
+/// `shell(s, record, raw)` writes it (s: the shell's current index). The model's new entities go
+/// in once, by `emit_new()`: at byte `insert_at` of the text when a verbatim record holds it
+/// (npos: nowhere); else `after(i)`, called after record i until it returns true, writes them
+/// (or some of them) there and returns true when none are left; else at the end.
+template <class Node, class Shell, class EmitNew, class After>
+void write_records(const fe::FeModel& m, const WritePlan& plan, std::size_t insert_at, std::string& out,
+                   std::vector<std::uint64_t>* record_out, Node&& node, Shell&& shell, EmitNew&& emit_new, After&& after) {
+  const fe::DeckSource& src = *m.source();
+  const std::string& t = src.text;
+  bool pending = true;
+  if (record_out) record_out->assign(src.records.size() + 1, 0);
+  for (std::size_t i = 0; i < src.records.size(); ++i) {
+    if (record_out) (*record_out)[i] = out.size();
+    const auto& r = src.records[i];
+    std::string_view raw(t.data() + r.begin, r.length);
+    if (r.kind == fe::RecordKind::verbatim) {
+      if (pending && insert_at != std::string::npos && r.begin <= insert_at && insert_at < r.begin + r.length) {
+        out.append(raw.substr(0, insert_at - r.begin));
+        emit_new();
+        pending = false;
+        out.append(raw.substr(insert_at - r.begin));
+      } else {
+        out.append(raw);
+      }
+    } else if (r.kind == fe::RecordKind::node) {
+      if (!m.node_modified(r.entity)) out.append(raw);
+      else node(r, raw);
+    } else {
+      const std::int32_t s = std::size_t(r.entity) < plan.shell_now.size() ? plan.shell_now[r.entity] : -1;
+      if (s >= 0) shell(s, r, raw);
+    }
+    if (pending && after(i)) pending = false;
+  }
+  if (pending) emit_new();
+  if (record_out) record_out->back() = out.size();
+}
 
 /// One file of a written deck: the main file (span -1) or an included one.
 struct DeckFile {

@@ -224,21 +224,8 @@ fe::FeModel read_lsdyna(DeckText deck, ReadContext& ctx) {
                            " (the deck may be cut short)");
   }
   // Resolve nodes and parts.
-  {
-    std::vector<IdPlace> places(model.node_count());
-    for (std::size_t i = 0; i < places.size(); ++i) places[i] = {model.node_id(i), node_offsets[i], std::int32_t(i)};
-    handle_duplicates(deck, ctx, places, true, "node id", [](const IdPlace& p) { return "*NODE " + std::to_string(p.id); });
-    places.resize(shells.size());
-    for (std::size_t i = 0; i < shells.size(); ++i) places[i] = {shells[i].id, shells[i].offset, std::int32_t(i)};
-    handle_duplicates(deck, ctx, places, false, "element id", [](const IdPlace& p) { return "*ELEMENT_SHELL " + std::to_string(p.id); });
-  }
-  std::vector<std::pair<std::int64_t, std::int32_t>> ids(model.node_count());
-  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = {model.node_id(i), std::int32_t(i)};
-  std::sort(ids.begin(), ids.end());
-  auto node_index = [&](std::int64_t id) {
-    auto it = std::lower_bound(ids.begin(), ids.end(), std::pair<std::int64_t, std::int32_t>{id, INT32_MIN});
-    return it != ids.end() && it->first == id ? it->second : -1;
-  };
+  handle_duplicate_nodes_and_shells(deck, ctx, model, node_offsets, shells, "node id", "element id", "*ELEMENT_SHELL");
+  const NodeIndexById node_index(model);
   for (const auto& s : shells) {
     auto it = part_of_pid.find(s.pid);
     if (it == part_of_pid.end()) {
@@ -351,40 +338,22 @@ std::string write_lsdyna(const fe::FeModel& m, std::vector<std::uint64_t>* recor
   out.reserve(t.size() + 1024);
   // Where new blocks go: after the last node/shell line, else before *END, else at the end.
   const std::int64_t after = std::max(plan.last_node_record, plan.last_shell_record);
-  bool pending = true;
   std::size_t end_kw = std::string::npos;
   if (after < 0)
     for (std::size_t i = t.find("*END"); i != std::string::npos; i = t.find("*END", i + 1))
       if ((i == 0 || t[i - 1] == '\n') && plan.in_main(i) && trim(std::string_view(t).substr(i, t.find('\n', i) - i)).size() == 4) { end_kw = i; break; }
-  if (record_out) record_out->assign(src->records.size() + 1, 0);
-  for (std::size_t i = 0; i < src->records.size(); ++i) {
-    if (record_out) (*record_out)[i] = out.size();
-    const auto& r = src->records[i];
-    std::string_view raw(t.data() + r.begin, r.length);
-    if (r.kind == fe::RecordKind::verbatim) {
-      if (pending && end_kw != std::string::npos && r.begin <= end_kw && end_kw < r.begin + r.length) {
-        out.append(raw.substr(0, end_kw - r.begin));
+  write_records(
+      m, plan, end_kw, out, record_out,
+      [&](const fe::SourceRecord& r, std::string_view raw) { node_line(out, m, r.entity, r.style, raw); },
+      // Connectivity is never edited in place (replace = remove + add).
+      [&](std::int32_t, const fe::SourceRecord&, std::string_view raw) { out.append(raw); },
+      [&] { emit_new(out, m, true, true, true); },
+      [&](std::size_t i) {
+        // A new keyword block may not split a multi-line record; records end at line ends.
+        if (std::int64_t(i) != after) return false;
         emit_new(out, m, true, true, true);
-        pending = false;
-        out.append(raw.substr(end_kw - r.begin));
-      } else {
-        out.append(raw);
-      }
-    } else if (r.kind == fe::RecordKind::node) {
-      if (!m.node_modified(r.entity)) out.append(raw);
-      else node_line(out, m, r.entity, r.style, raw);
-    } else {
-      const auto s = std::size_t(r.entity) < plan.shell_now.size() ? plan.shell_now[r.entity] : -1;
-      if (s >= 0) out.append(raw);  // connectivity is never edited in place (replace = remove + add)
-    }
-    if (pending && std::int64_t(i) == after) {
-      // A new keyword block may not split a multi-line record; records end at line ends.
-      emit_new(out, m, true, true, true);
-      pending = false;
-    }
-  }
-  if (pending) emit_new(out, m, true, true, true);
-  if (record_out) record_out->back() = out.size();
+        return true;
+      });
   return out;
 }
 

@@ -128,41 +128,25 @@ std::string write_nastran(const fe::FeModel& m, std::vector<std::uint64_t>* reco
   // Where new entities go when the deck had no GRID/shell cards: before ENDDATA.
   std::int64_t after = plan.last_shell_record >= 0 ? plan.last_shell_record : plan.last_node_record;
   std::size_t enddata = std::string::npos;
-  bool pending = after < 0;  // new entities still to place
   if (after < 0) {
     for (std::size_t i = text.find("ENDDATA"); i != std::string::npos; i = text.find("ENDDATA", i + 1))
       if ((i == 0 || text[i - 1] == '\n') && plan.in_main(i)) { enddata = i; break; }
   }
-  if (record_out) record_out->assign(src->records.size() + 1, 0);
-  for (std::size_t i = 0; i < src->records.size(); ++i) {
-    if (record_out) (*record_out)[i] = out.size();
-    const auto& r = src->records[i];
-    std::string_view raw(text.data() + r.begin, r.length);
-    if (r.kind == fe::RecordKind::verbatim) {
-      if (enddata != std::string::npos && r.begin <= enddata && enddata < r.begin + r.length) {
-        out.append(raw.substr(0, enddata - r.begin));
-        emit_new(out, m, true, true, true);
-        pending = false;
-        out.append(raw.substr(enddata - r.begin));
-        enddata = std::string::npos;
-      } else {
-        out.append(raw);
-      }
-    } else if (r.kind == fe::RecordKind::node) {
-      if (!m.node_modified(r.entity)) out.append(raw);
-      else emit_grid(out, m, r.entity, original_fields(m, r));
-    } else {
-      const auto s = std::size_t(r.entity) < plan.shell_now.size() ? plan.shell_now[r.entity] : -1;
-      if (s >= 0) {
+  write_records(
+      m, plan, enddata, out, record_out,
+      [&](const fe::SourceRecord& r, std::string_view) { emit_grid(out, m, r.entity, original_fields(m, r)); },
+      [&](std::int32_t s, const fe::SourceRecord& r, std::string_view raw) {
         if (!m.shell_modified(s)) out.append(raw);
         else emit_shell(out, m, s, original_fields(m, r));
-      }
-    }
-    if (std::int64_t(i) == plan.last_node_record) emit_new(out, m, true, plan.last_shell_record < 0, plan.last_shell_record < 0);
-    if (std::int64_t(i) == plan.last_shell_record) emit_new(out, m, plan.last_node_record < 0, true, true);
-  }
-  if (pending) emit_new(out, m, true, true, true);
-  if (record_out) record_out->back() = out.size();
+      },
+      [&] { emit_new(out, m, true, true, true); },
+      // Nodes after the last GRID, parts and shells after the last shell card (all after the one
+      // that is there when the other is not).
+      [&](std::size_t i) {
+        if (std::int64_t(i) == plan.last_node_record) emit_new(out, m, true, plan.last_shell_record < 0, plan.last_shell_record < 0);
+        if (std::int64_t(i) == plan.last_shell_record) emit_new(out, m, plan.last_node_record < 0, true, true);
+        return std::int64_t(i) == std::max(plan.last_node_record, plan.last_shell_record);
+      });
   return out;
 }
 

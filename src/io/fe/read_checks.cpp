@@ -8,6 +8,11 @@
 
 namespace tessera::io::fe_detail {
 
+NodeIndexById::NodeIndexById(const fe::FeModel& model) : ids_(model.node_count()) {
+  for (std::size_t i = 0; i < ids_.size(); ++i) ids_[i] = {model.node_id(i), std::int32_t(i)};
+  std::sort(ids_.begin(), ids_.end());
+}
+
 std::vector<std::pair<std::size_t, std::size_t>> find_duplicate_ids(const std::vector<IdPlace>& places) {
   std::vector<std::pair<std::size_t, std::size_t>> out;
   if (places.size() < 2) return out;
