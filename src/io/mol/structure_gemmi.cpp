@@ -36,6 +36,20 @@ namespace {
   throw ParseError(SourceLocation{name, line, 0}, msg);
 }
 
+// Calls f(line, line_no) for every line of `text` (numbered from 1; a '\r' before the '\n' stays
+// in the line, where the column checks below have always seen it) until f returns false.
+template <class F>
+void for_each_line(std::string_view text, F&& f) {
+  std::size_t start = 0;
+  int line_no = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    if (!f(text.substr(start, end - start), ++line_no)) return;
+    start = end + 1;
+  }
+}
+
 int read_int_field(std::string_view line, std::size_t col, std::size_t width, bool& ok) {
   ok = false;
   if (line.size() <= col) return 0;
@@ -54,15 +68,8 @@ void read_conect(std::string_view text, const std::string& name, mol::Molecule& 
   std::unordered_map<int, std::uint32_t> index_of;
   index_of.reserve(mol.atom_count());
   for (std::uint32_t i = 0; i < mol.atom_count(); ++i) index_of.emplace(mol.serial[i], i);
-  std::size_t start = 0;
-  int line_no = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(start, end - start);
-    start = end + 1;
-    ++line_no;
-    if (line.size() < 11 || line.substr(0, 6) != "CONECT") continue;
+  for_each_line(text, [&](std::string_view line, int line_no) {
+    if (line.size() < 11 || line.substr(0, 6) != "CONECT") return true;
     bool ok = false;
     const int from = read_int_field(line, 6, 5, ok);
     if (!ok) throw ParseError(SourceLocation{name, line_no, 7}, "CONECT: expected an atom serial number in columns 7-11");
@@ -74,7 +81,8 @@ void read_conect(std::string_view text, const std::string& name, mol::Molecule& 
       if (a == index_of.end() || b == index_of.end() || a->second == b->second) continue;  // other model / altloc
       mol.bonds.push_back({std::min(a->second, b->second), std::max(a->second, b->second)});
     }
-  }
+    return true;
+  });
   // CONECT lists each bond from both ends.
   auto& b = mol.bonds;
   std::sort(b.begin(), b.end(), [](const mol::Bond& x, const mol::Bond& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
@@ -84,29 +92,24 @@ void read_conect(std::string_view text, const std::string& name, mol::Molecule& 
 // Line (and column of the coordinates) of the ATOM/HETATM record with this serial, for errors
 // about an atom that gemmi has already parsed; {0, 0} when it cannot be found.
 std::pair<int, int> atom_line(std::string_view text, int serial, bool cif) {
-  std::size_t start = 0;
-  int line_no = 0;
   const std::string want = std::to_string(serial);
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(start, end - start);
-    start = end + 1;
-    ++line_no;
-    if (line.rfind("ATOM", 0) != 0 && line.rfind("HETATM", 0) != 0) continue;
+  std::pair<int, int> found{0, 0};
+  for_each_line(text, [&](std::string_view line, int line_no) {
+    if (line.rfind("ATOM", 0) != 0 && line.rfind("HETATM", 0) != 0) return true;
     if (!cif) {
       bool ok = false;
-      if (read_int_field(line, 6, 5, ok) == serial && ok) return {line_no, 31};
-      continue;
+      if (read_int_field(line, 6, 5, ok) == serial && ok) found = {line_no, 31};
+      return found.first == 0;
     }
     std::size_t a = line.find_first_of(" \t");
-    if (a == std::string_view::npos) continue;
+    if (a == std::string_view::npos) return true;
     a = line.find_first_not_of(" \t", a);
-    if (a == std::string_view::npos) continue;
+    if (a == std::string_view::npos) return true;
     std::size_t b = line.find_first_of(" \t", a);
-    if (line.substr(a, b == std::string_view::npos ? std::string_view::npos : b - a) == want) return {line_no, 1};
-  }
-  return {0, 0};
+    if (line.substr(a, b == std::string_view::npos ? std::string_view::npos : b - a) == want) found = {line_no, 1};
+    return found.first == 0;
+  });
+  return found;
 }
 
 mol::Molecule convert(const gemmi::Structure& st, const std::string& name, const std::vector<int>& file_serials,
@@ -220,16 +223,12 @@ mol::Molecule parse_pdb(std::string_view text, const std::string& name, Nonfinit
   // Serials of the first model in file order (empty when one is unreadable, e.g. hybrid-36).
   std::vector<int> serials;
   {
-    std::size_t start = 0;
     bool ok = true;
-    while (start < text.size() && ok) {
-      std::size_t end = text.find('\n', start);
-      if (end == std::string_view::npos) end = text.size();
-      std::string_view line = text.substr(start, end - start);
-      start = end + 1;
-      if (line.rfind("ENDMDL", 0) == 0 || (line.rfind("END", 0) == 0 && line.size() <= 6 && !serials.empty())) break;
+    for_each_line(text, [&](std::string_view line, int) {
+      if (line.rfind("ENDMDL", 0) == 0 || (line.rfind("END", 0) == 0 && line.size() <= 6 && !serials.empty())) return false;
       if (line.rfind("ATOM  ", 0) == 0 || line.rfind("HETATM", 0) == 0) serials.push_back(read_int_field(line, 6, 5, ok));
-    }
+      return ok;
+    });
     if (!ok) serials.clear();
   }
   mol::Molecule m = convert(st, name, serials, text, false, nonfinite);

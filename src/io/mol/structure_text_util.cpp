@@ -31,28 +31,28 @@ std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
   return s;
 }
+
+// A whole token (blanks and one leading '+' allowed) as a T, or the ParseError "expected
+// <expected> for <what>".
+template <class T>
+T parse_number(std::string_view s, const std::string& file, int line, int column, const char* what, const char* expected) {
+  std::string_view t = trim(s);
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  T v = 0;
+  auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
+    throw ParseError(SourceLocation{file, line, column},
+                     std::string("expected ") + expected + " for " + what + ", got \"" + shorten_for_message(s) + "\"");
+  return v;
+}
 }  // namespace
 
 double parse_real(std::string_view s, const std::string& file, int line, int column, const char* what) {
-  std::string_view t = trim(s);
-  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
-  double v = 0;
-  auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
-    throw ParseError(SourceLocation{file, line, column},
-                     std::string("expected a real number for ") + what + ", got \"" + shorten_for_message(s) + "\"");
-  return v;
+  return parse_number<double>(s, file, line, column, what, "a real number");
 }
 
 long parse_integer(std::string_view s, const std::string& file, int line, int column, const char* what) {
-  std::string_view t = trim(s);
-  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
-  long v = 0;
-  auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
-    throw ParseError(SourceLocation{file, line, column},
-                     std::string("expected an integer for ") + what + ", got \"" + shorten_for_message(s) + "\"");
-  return v;
+  return parse_number<long>(s, file, line, column, what, "an integer");
 }
 
 bool NonfiniteAtoms::keep(const glm::vec3& p, const SourceLocation& where, const std::string& atom) {
