@@ -11,6 +11,12 @@
 
 namespace tessera::app {
 
+void Document::draw(const render::Renderer& renderer, const render::FrameView& frame) {
+  if (visible) layers().draw(renderer, frame);
+}
+
+void Document::release_gpu() { layers().release_gpu(); }
+
 bool is_structure_file(const std::filesystem::path& p) {
   return io::structure_format_from_path(p) != io::StructureFormat::unknown;
 }

@@ -58,12 +58,6 @@ std::vector<Rgba> MeshDocument::element_colors() {
   return surface().element_colors();
 }
 
-void MeshDocument::draw(const render::Renderer& r, const render::FrameView& f) {
-  if (visible) layers_.draw(r, f);
-}
-
-void MeshDocument::release_gpu() { layers_.release_gpu(); }
-
 // [SECTION] view state
 
 void MeshDocument::set_parts(PartFilter parts) {

@@ -120,12 +120,6 @@ void MoleculeDocument::apply_rmsf(std::vector<float> values, const std::string& 
   rmsf_requested_ = true;
 }
 
-void MoleculeDocument::draw(const render::Renderer& r, const render::FrameView& f) {
-  if (visible) layers_.draw(r, f);
-}
-
-void MoleculeDocument::release_gpu() { layers_.release_gpu(); }
-
 // [SECTION] session
 
 json MoleculeDocument::settings() const {

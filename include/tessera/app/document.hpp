@@ -20,10 +20,11 @@ class Document {
   virtual Bounds bounds() const = 0;
   /// The layers, drawn in order.
   virtual LayerStack& layers() = 0;
-  /// Draws the visible layers with the current GL context (each rebuilds what went stale).
-  virtual void draw(const render::Renderer& renderer, const render::FrameView& frame) = 0;
-  /// Forgets GPU objects (the context is about to go away).
-  virtual void release_gpu() = 0;
+  /// Draws the visible layers with the current GL context (each rebuilds what went stale);
+  /// nothing when the document is hidden.
+  void draw(const render::Renderer& renderer, const render::FrameView& frame);
+  /// Forgets the layers' GPU objects (the context is about to go away).
+  void release_gpu();
   /// Representation settings as session JSON, and back (unknown keys preserved by the caller).
   virtual nlohmann::json settings() const = 0;
   virtual void apply_settings(const nlohmann::json& settings) = 0;

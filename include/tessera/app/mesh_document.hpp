@@ -42,8 +42,6 @@ class MeshDocument final : public Document {
   const char* kind() const override { return "mesh"; }
   /// Of the shown parts (Fit frames what is shown); the whole model when every part is hidden.
   Bounds bounds() const override;
-  void draw(const render::Renderer& renderer, const render::FrameView& frame) override;
-  void release_gpu() override;
   nlohmann::json settings() const override;
   void apply_settings(const nlohmann::json& s) override;
   std::string summary() const override;

@@ -29,8 +29,6 @@ class MoleculeDocument final : public Document {
   const char* kind() const override { return "molecule"; }
   /// Of the atoms the visible layers draw (fit ignores hidden water).
   Bounds bounds() const override;
-  void draw(const render::Renderer& renderer, const render::FrameView& frame) override;
-  void release_gpu() override;
   nlohmann::json settings() const override;
   void apply_settings(const nlohmann::json& s) override;
   std::string summary() const override;
