@@ -33,9 +33,7 @@ void draw_repair_panel(Workbench& wb, GuiState& gui) {
   };
   section("Feature lines", draw_features_section);
   section("Warping removal", draw_unwarp_section);
-  // [MERGE] relaxation and deviation map sections go here:
-  //   section("Relaxation", draw_relax_section);
-  //   section("Deviation map", draw_deviation_section);
+  section("Relaxation", draw_relax_section);
   ImGui::PopItemWidth();
   ImGui::End();
 }

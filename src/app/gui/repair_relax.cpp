@@ -9,6 +9,7 @@
 #include <string>
 
 #include "repair_sections.hpp"
+#include "repair_state.hpp"
 #include "param_widgets.hpp"
 #include "tessera/app/mesh_edits.hpp"
 #include "tessera/fe/relax/relax.hpp"
@@ -18,25 +19,7 @@ namespace tessera::app {
 
 namespace {
 
-enum class Scope : int { model, part, selection };
-
-// The section's state (the panel is drawn for the active document only); kept here rather than
-// in RepairState so this file alone owns it.
-struct RelaxSectionState {
-  fe::RelaxParams params;
-  fe::RelaxLocalParams local;
-  int scope = int(Scope::model);
-  int job = 0;
-  std::shared_ptr<fe::RelaxResult> last;  // the report of the last applied run
-  std::string last_what;
-};
-
-RelaxSectionState& state() {
-  static RelaxSectionState s;
-  return s;
-}
-
-bool job_running(Workbench& wb, int& job) {
+bool job_running(GuiState& gui, Workbench& wb, int& job) {
   if (job == 0) return false;
   for (const auto& j : wb.jobs.jobs()) {
     if (j.id != job) continue;
@@ -47,6 +30,7 @@ bool job_running(Workbench& wb, int& job) {
     ImGui::ProgressBar(float(j.fraction), ImVec2(-cancel_w - ImGui::GetStyle().ItemSpacing.x, 0), overlay);
     ImGui::SameLine();
     if (ImGui::Button("Cancel##relax")) wb.jobs.cancel(j.id);
+    note_item(gui, "repair.relax.cancel");
     return true;
   }
   job = 0;
@@ -54,17 +38,17 @@ bool job_running(Workbench& wb, int& job) {
 }
 
 // Shells and nodes of the chosen scope (empty = all).
-void scope_of(const MeshDocument& doc, Scope scope, std::vector<std::int32_t>& shells, std::vector<std::int32_t>& nodes) {
+void scope_of(const MeshDocument& doc, RepairScope scope, std::vector<std::int32_t>& shells, std::vector<std::int32_t>& nodes) {
   const fe::FeModel& m = doc.model();
   const fe::EntitySet& sel = doc.selection();
-  if (scope == Scope::part) {
+  if (scope == RepairScope::part) {
     std::vector<std::int32_t> parts = sel.parts;
     for (std::int32_t s : sel.shells) parts.push_back(m.shell_part(std::size_t(s)));
     for (std::int32_t p : parts) {
       const auto ps = m.part_shells(p);
       shells.insert(shells.end(), ps.begin(), ps.end());
     }
-  } else if (scope == Scope::selection) {
+  } else if (scope == RepairScope::selection) {
     nodes = sel.nodes;
     for (std::int32_t s : sel.shells)
       for (int k = 0; k < m.shell_corner_count(std::size_t(s)); ++k) nodes.push_back(m.shell_corners(std::size_t(s))[k]);
@@ -73,14 +57,16 @@ void scope_of(const MeshDocument& doc, Scope scope, std::vector<std::int32_t>& s
 
 // Runs `work` on a copy of the model off the UI thread and applies its positions when done.
 template <class Work>
-void start(Workbench& wb, MeshDocument& doc, std::string what, Work work) {
-  RelaxSectionState& st = state();
+void start(GuiState& gui, Workbench& wb, MeshDocument& doc, std::string what, Work work) {
+  repair_state(gui);
+  std::shared_ptr<RepairState> rs = gui.repair;  // outlives the frame; the callback runs later
+  RelaxSectionState& st = rs->relax;
   auto model = std::make_shared<fe::FeModel>(doc.model());
   auto out = std::make_shared<fe::RelaxResult>();
   const std::uint64_t revision = doc.model().revision();
   st.job = wb.jobs.submit(
       what, [model, out, work](Progress& p) { *out = work(*model, p); throw_if_failed(out->status); },
-      [&wb, &doc, out, revision, what](const Status& s) {
+      [&wb, &doc, rs, out, revision, what](const Status& s) {
         if (!s.ok()) {
           if (s.code != StatusCode::cancelled) wb.log.error(what + ": " + s.message);
           return;
@@ -94,8 +80,8 @@ void start(Workbench& wb, MeshDocument& doc, std::string what, Work work) {
         wb.log.info(what + ": " + std::to_string(out->nodes_moved_count) + " nodes moved, failing " +
                     std::to_string(out->quality_before.hard_failing_element_count) + " -> " +
                     std::to_string(out->quality_after.hard_failing_element_count));
-        state().last = out;
-        state().last_what = what;
+        rs->relax.last = out;
+        rs->relax.last_what = what;
       });
 }
 
@@ -125,24 +111,26 @@ void draw_report(const fe::RelaxResult& r, const std::string& what) {
 }  // namespace
 
 void draw_relax_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
-  RelaxSectionState& st = state();
+  RelaxSectionState& st = repair_state(gui).relax;
   // The panel draws the header; both tables share keys (crease_angle), so each gets its own ID.
   ImGui::PushID("relax");
-  ImGui::RadioButton("Whole model", &st.scope, int(Scope::model));
+  ImGui::RadioButton("Whole model", &st.scope, int(RepairScope::whole_model));
   ImGui::SameLine();
-  ImGui::RadioButton("Part of selection", &st.scope, int(Scope::part));
+  ImGui::RadioButton("Part of selection", &st.scope, int(RepairScope::part));
   ImGui::SameLine();
-  ImGui::RadioButton("Selected nodes", &st.scope, int(Scope::selection));
+  ImGui::RadioButton("Selected nodes", &st.scope, int(RepairScope::selection));
   ImGui::PushID("ode");
   draw_fields(fe::relax_fields, st.params);
   ImGui::PopID();
-  const bool busy = job_running(wb, st.job);
+  const bool busy = job_running(gui, wb, st.job);
   ImGui::BeginDisabled(busy);
-  if (ImGui::Button("Relax")) {
+  const bool run = ImGui::Button("Relax");
+  note_item(gui, "repair.relax.run");
+  if (run) {
     const fe::RelaxParams params = st.params;
     std::vector<std::int32_t> shells, nodes;
-    scope_of(doc, Scope(st.scope), shells, nodes);
-    start(wb, doc, "Relax", [params, shells, nodes](const fe::FeModel& m, Progress& p) {
+    scope_of(doc, RepairScope(st.scope), shells, nodes);
+    start(gui, wb, doc, "Relax", [params, shells, nodes](const fe::FeModel& m, Progress& p) {
       fe::RelaxParams q = params;
       q.only_shells = shells;
       q.only_nodes = nodes;
@@ -158,12 +146,14 @@ void draw_relax_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   ImGui::PopID();
   const auto& picked = doc.selection().nodes;
   ImGui::BeginDisabled(busy || picked.empty());
-  if (ImGui::Button("Relax locally")) {
+  const bool run_local = ImGui::Button("Relax locally");
+  note_item(gui, "repair.relax.local");
+  if (run_local) {
     fe::RelaxLocalParams params = st.local;
     params.start_node = picked.front();
     std::vector<std::int32_t> shells, nodes;
-    if (st.scope != int(Scope::model)) scope_of(doc, Scope(st.scope), shells, nodes);
-    start(wb, doc, "Relax locally", [params, shells, nodes](const fe::FeModel& m, Progress& p) -> fe::RelaxResult {
+    if (st.scope != int(RepairScope::whole_model)) scope_of(doc, RepairScope(st.scope), shells, nodes);
+    start(gui, wb, doc, "Relax locally", [params, shells, nodes](const fe::FeModel& m, Progress& p) -> fe::RelaxResult {
       fe::RelaxLocalParams q = params;
       q.only_shells = shells;
       q.only_nodes = nodes;

@@ -5,6 +5,8 @@
 #include <string>
 
 #include "tessera/app/panels.hpp"
+#include "tessera/fe/relax/relax.hpp"
+#include "tessera/fe/relax/relax_local.hpp"
 #include "tessera/fe/unwarp/unwarp.hpp"
 
 namespace tessera::app {
@@ -21,9 +23,18 @@ struct UnwarpSectionState {
   std::string message;                         // why the last run was not applied, if so
 };
 
+struct RelaxSectionState {
+  fe::RelaxParams params;
+  fe::RelaxLocalParams local;
+  int scope = int(RepairScope::whole_model);
+  int job = 0;
+  std::shared_ptr<fe::RelaxResult> last;  // the report of the last applied run
+  std::string last_what;
+};
+
 struct RepairState {
   UnwarpSectionState unwarp;
-  // [MERGE] the relax and deviation sections add their state here.
+  RelaxSectionState relax;
 };
 
 RepairState& repair_state(GuiState& gui);  // created on first use
