@@ -129,9 +129,10 @@ bool draw_field(const FieldInfo& f, void* object) {
   return true;
 }
 
-bool draw_fields(const FieldList& table, void* object) {
+bool draw_fields(const FieldList& table, void* object, std::span<const std::string_view> skip) {
   bool changed = false;
-  for (const FieldInfo& f : table.fields()) changed |= draw_field(f, object);
+  for (const FieldInfo& f : table.fields())
+    if (std::find(skip.begin(), skip.end(), std::string_view(f.key)) == skip.end()) changed |= draw_field(f, object);
   return changed;
 }
 

@@ -2,6 +2,7 @@
 // ImGui widgets drawn from a field table (core/params.hpp): the label is the key in words with
 // its unit, the help line is the tooltip, numbers are clamped to the field's range. A panel draws
 // one field where it needs a custom layout, or the whole table.
+#include <span>
 #include <string_view>
 
 #include "tessera/core/params.hpp"
@@ -13,8 +14,9 @@ std::string field_label(const FieldInfo& field);
 
 /// Draws one field of `object` (the table's struct); returns whether the user changed it.
 bool draw_field(const FieldInfo& field, void* object);
-/// Every field of the table, in table order; returns whether any changed.
-bool draw_fields(const FieldList& table, void* object);
+/// Every field of the table, in table order, but those whose key is in `skip` (set elsewhere in
+/// the panel); returns whether any changed.
+bool draw_fields(const FieldList& table, void* object, std::span<const std::string_view> skip = {});
 
 template <class S>
 bool draw_field(const FieldTable<S>& table, std::string_view key, S& object) {
@@ -22,8 +24,8 @@ bool draw_field(const FieldTable<S>& table, std::string_view key, S& object) {
   return f && draw_field(*f, &object);
 }
 template <class S>
-bool draw_fields(const FieldTable<S>& table, S& object) {
-  return draw_fields(static_cast<const FieldList&>(table), &object);
+bool draw_fields(const FieldTable<S>& table, S& object, std::span<const std::string_view> skip = {}) {
+  return draw_fields(static_cast<const FieldList&>(table), &object, skip);
 }
 
 }  // namespace tessera::app

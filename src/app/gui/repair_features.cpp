@@ -17,6 +17,8 @@ FeaturesLayer& features_layer(MeshDocument& doc) {
   return static_cast<FeaturesLayer&>(l);
 }
 
+const fe::FeatureParams& repair_feature_params(MeshDocument& doc) { return features_layer(doc).params(); }
+
 void draw_features_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   FeaturesLayer& layer = features_layer(doc);
   bool shown = layer.visible();

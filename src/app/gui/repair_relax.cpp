@@ -120,14 +120,15 @@ void draw_relax_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   ImGui::SameLine();
   ImGui::RadioButton("Selected nodes", &st.scope, int(RepairScope::selection));
   ImGui::PushID("ode");
-  draw_fields(fe::relax_fields, st.params);
+  draw_fields(fe::relax_fields, st.params, feature_keys);
   ImGui::PopID();
   const bool busy = job_running(gui, wb, st.job);
   ImGui::BeginDisabled(busy);
   const bool run = ImGui::Button("Relax");
   note_item(gui, "repair.relax.run");
   if (run) {
-    const fe::RelaxParams params = st.params;
+    fe::RelaxParams params = st.params;
+    params.crease_angle = repair_feature_params(doc).crease_angle;  // the features the panel shows
     std::vector<std::int32_t> shells, nodes;
     scope_of(doc, RepairScope(st.scope), shells, nodes);
     start(gui, wb, doc, "Relax", [params, shells, nodes](const fe::FeModel& m, Progress& p) {
@@ -142,7 +143,7 @@ void draw_relax_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   ImGui::Separator();
   ImGui::TextUnformatted("Relax locally from the picked node");
   ImGui::PushID("local");
-  draw_fields(fe::relax_local_fields, st.local);
+  draw_fields(fe::relax_local_fields, st.local, feature_keys);
   ImGui::PopID();
   const auto& picked = doc.selection().nodes;
   ImGui::BeginDisabled(busy || picked.empty());
@@ -151,6 +152,7 @@ void draw_relax_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   if (run_local) {
     fe::RelaxLocalParams params = st.local;
     params.start_node = picked.front();
+    params.crease_angle = repair_feature_params(doc).crease_angle;
     std::vector<std::int32_t> shells, nodes;
     if (st.scope != int(RepairScope::whole_model)) scope_of(doc, RepairScope(st.scope), shells, nodes);
     start(gui, wb, doc, "Relax locally", [params, shells, nodes](const fe::FeModel& m, Progress& p) -> fe::RelaxResult {

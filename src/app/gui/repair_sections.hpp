@@ -5,8 +5,16 @@
 // with progress and cancel, apply its result through an undo command and show its report.
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/panels.hpp"
+#include "tessera/fe/features/features.hpp"
+
+#include <string_view>
 
 namespace tessera::app {
+
+/// The feature detection settings of the Feature lines section (the document's features layer):
+/// every tool of the panel keeps the features shown there, so its own copies are not drawn.
+const fe::FeatureParams& repair_feature_params(MeshDocument& doc);  // repair_features.cpp
+inline constexpr std::string_view feature_keys[] = {"crease_angle", "in_line_angle", "corner_angle", "part_borders"};
 
 void draw_features_section(GuiState& gui, Workbench& wb, MeshDocument& doc);   // repair_features.cpp
 void draw_unwarp_section(GuiState& gui, Workbench& wb, MeshDocument& doc);     // repair_unwarp.cpp

@@ -68,7 +68,9 @@ void start_unwarp(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   auto out = std::make_shared<fe::UnwarpResult>();
   const std::uint64_t revision = doc.model().revision();
   std::weak_ptr<fe::FeModel> target = doc.model_ptr();
-  const fe::UnwarpParams params = st.params;
+  fe::UnwarpParams params = st.params;
+  params.crease_angle = repair_feature_params(doc).crease_angle;  // the features the panel shows
+  params.corner_angle = repair_feature_params(doc).corner_angle;
   st.message.clear();
   st.job = wb.jobs.submit(
       "Unwarp " + in->what,
@@ -196,7 +198,7 @@ void report_section(GuiState& gui, Workbench& wb, MeshDocument& doc, const fe::U
 
 void draw_unwarp_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   UnwarpSectionState& st = repair_state(gui).unwarp;
-  draw_fields(fe::unwarp_fields, st.params);
+  draw_fields(fe::unwarp_fields, st.params, feature_keys);
   int scope = int(st.scope);
   ImGui::RadioButton("Whole model", &scope, int(RepairScope::whole_model));
   ImGui::SameLine();

@@ -3,6 +3,7 @@
 # tests/e2e/gui/gui_xdotool_test.cpp. The workbench writes where its named widgets are to
 # $TESSERA_GUI_ITEMS; this script clicks them.
 #   fe  EXE DECK OUT W H: open DECK, orbit, pick, Ctrl+drag a box, type an offset, Move, Ctrl+Z, Save, quit
+#   repair EXE DECK OUT W H: open DECK, switch to the Repair panel, relax the whole model, Ctrl+Z, Save, quit
 #   mol EXE SESSION OUT W H: open a session with a trajectory, type an RMSD selection, compute RMSD,
 #       click the plot, quit
 # Every step is logged to OUT/steps.txt; the workbench's log goes to OUT/stderr.txt.
@@ -93,6 +94,26 @@ if [ "$mode" = fe ]; then
   wait_log "moved [1-9][0-9]* node"
   step "$(grep -o 'moved [0-9]* nodes*' "$out/stderr.txt" | tail -1)"
   screenshot "$out/fe_moved.png"
+  press ctrl z
+  step "undo"
+  wait_item mesh.save
+  read -r sx sy < <(item mesh.save)
+  click "$sx" "$sy"
+  wait_log "saved "
+  step "saved"
+elif [ "$mode" = repair ]; then
+  wait_log "opened "
+  wait_item quality.to_repair
+  read -r qx qy < <(item quality.to_repair)
+  click "$qx" "$qy"
+  wait_item repair.relax.run
+  step "repair panel"
+  read -r rx ry < <(item repair.relax.run)
+  click "$rx" "$ry"
+  wait_log "Relax: [1-9][0-9]* nodes moved"
+  step "$(grep -o 'Relax: [0-9]* nodes moved, failing [0-9]* -> [0-9]*' "$out/stderr.txt" | tail -1)"
+  sleep 0.5
+  screenshot "$out/fe_relaxed.png"
   press ctrl z
   step "undo"
   wait_item mesh.save

@@ -73,6 +73,29 @@ TEST(GuiXdotool, BoxSelectMoveUndoSaveGivesTheOriginalDeck) {
   }
 }
 
+// The Repair panel as a user meets it: Quality's button switches the column, Relax runs on the
+// whole bracket as a job, the failing count falls, Ctrl+Z takes it back and Save writes the
+// original bytes.
+TEST(GuiXdotool, RelaxFromTheRepairPanelThenUndoSaveGivesTheOriginalDeck) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  const auto out = out_dir("gui_xdotool/repair");
+  const auto deck = out / "W1000.dat";
+  std::filesystem::copy_file(shared_data("fe/pynastran__W1000BOstat.dat"), deck, std::filesystem::copy_options::overwrite_existing);
+  const std::string original = io::read_file(deck);
+  auto r = drive("repair", deck, out, 1200, 800);
+  const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
+  ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(steps, m, std::regex("Relax: ([0-9]+) nodes moved, failing ([0-9]+) -> ([0-9]+)"))) << steps;
+  EXPECT_GT(std::stoi(m[1]), 0);
+  EXPECT_LT(std::stoi(m[3]), std::stoi(m[2])) << "relaxation lowers the hard-failing element count of W1000";
+  EXPECT_NE(log.find("saved "), std::string::npos) << log;
+  EXPECT_TRUE(io::read_file(deck) == original) << "relax, undo, save wrote the original bytes";
+  const Image img = io::read_png(out / "fe_relaxed.png");
+  EXPECT_EQ(img.width, 1200);
+  update_docs(out / "fe_relaxed.png", "workbench_repair.png");
+}
+
 TEST(GuiXdotool, RmsdPlotAppearsAndAClickShowsThatFrame) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
   const auto out = out_dir("gui_xdotool/mol");

@@ -25,7 +25,7 @@ struct RelaxParams {
   double tolerance = 1e-3;        // eps of eq. 1.43: RKF4(5) local error bound, fraction of the mean edge length
   double max_time = 20.0;         // simulated time at which the integration stops if not converged, s
   double convergence = 1e-2;      // converged when no node is faster than this, mean edge lengths per s
-  double crease_angle = 15.0;     // feature detection (FeatureParams::crease_angle), deg
+  double crease_angle = FeatureParams{}.crease_angle;    // feature detection (FeatureParams::crease_angle), deg
   bool keep_quality = true;       // pull back nodes whose elements would newly fail a hard limit
   int threads = 0;                // worker threads for forces and projection, 0 = all cores (the result does not depend on it)
   std::span<const std::int32_t> only_nodes;   // node indices that may move (empty = all); not a table field

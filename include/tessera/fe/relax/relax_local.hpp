@@ -15,7 +15,7 @@ struct RelaxLocalParams {
   double threshold = 0.01;       // a node moving less than this settles, fraction of the mean edge length
   int max_iterations = 20;       // iterations over the moved nodes after the first sweep
   int max_rings = 0;             // rings around the start node, 0 = until the threshold stops it
-  double crease_angle = 15.0;    // feature detection (FeatureParams::crease_angle), deg
+  double crease_angle = FeatureParams{}.crease_angle;   // feature detection (FeatureParams::crease_angle), deg
   bool keep_quality = true;      // undo the moves of nodes whose elements would newly fail a hard limit
   std::span<const std::int32_t> only_nodes;   // node indices that may move (empty = all); not a table field
   std::span<const std::int32_t> only_shells;  // shells relaxed (empty = all); not a table field
