@@ -6,6 +6,7 @@
 #include "tessera/app/layers/quality_layer.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/mesh_representation.hpp"
+#include "tessera/fe/deviation/deviation.hpp"
 #include "tessera/fe/quality/quality_profile.hpp"
 #include "tessera/fe/quality/quality_warp.hpp"
 #include "tessera/fe/topology/topology.hpp"
@@ -17,10 +18,11 @@
 namespace tessera::app {
 
 std::span<const FieldList* const> all_param_tables() {
-  static const std::array<const FieldList*, 11> tables = {
+  static const std::array<const FieldList*, 12> tables = {
       &mol::rmsd_fields,          &mol::rmsf_fields,           &mol::bond_fields,          &mol::dssp_fields,
       &fe::topology_fields,       &fe::metric_limits_fields,   &fe::warp_highlight_fields, &atom_representation_fields,
-      &mesh_representation_fields, &quality_layer_fields,      &part_filter_fields};
+      &mesh_representation_fields, &quality_layer_fields,      &part_filter_fields,
+      &fe::deviation_fields};
   return tables;
 }
 

@@ -18,10 +18,7 @@ struct TriangleBvh::Impl {
   std::vector<std::uint32_t> tris;
 };
 
-namespace {
-
-// Exact closest point on a triangle (Ericson, Real-Time Collision Detection, 5.1.5).
-glm::dvec3 closest_on_triangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+glm::dvec3 closest_point_on_triangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   glm::dvec3 ab = b - a, ac = c - a, ap = p - a;
   double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
   if (d1 <= 0 && d2 <= 0) return a;
@@ -41,6 +38,8 @@ glm::dvec3 closest_on_triangle(const glm::dvec3& p, const glm::dvec3& a, const g
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
+namespace {
+
 struct QueryState {
   const TriangleBvh::Impl* impl;
   glm::dvec3 query;  // relative to shift
@@ -52,7 +51,7 @@ bool closest_callback(RTCPointQueryFunctionArguments* args) {
   auto* s = static_cast<QueryState*>(args->userPtr);
   const auto* t = &s->impl->tris[std::size_t(args->primID) * 3];
   glm::dvec3 a(s->impl->verts[t[0]]), b(s->impl->verts[t[1]]), c(s->impl->verts[t[2]]);
-  glm::dvec3 q = closest_on_triangle(s->query, a, b, c);
+  glm::dvec3 q = closest_point_on_triangle(s->query, a, b, c);
   double d = glm::length(q - s->query);
   if (d < args->query->radius) {
     args->query->radius = float(d);

@@ -22,6 +22,11 @@ struct ClosestPoint {
   double distance = 0;
 };
 
+/// Exact nearest point of triangle abc to p, in double (Ericson, Real-Time Collision Detection
+/// 5.1.5). The BVH ranks triangles in float; callers that need full precision re-measure the
+/// triangle it returns with this.
+glm::dvec3 closest_point_on_triangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
+
 class TriangleBvh {
  public:
   /// `positions` relative to `origin` (like the render batches); `triangles` 3 indices each.
