@@ -14,6 +14,7 @@ namespace tessera::cli {
 void register_fe_commands(CLI::App& fe, CommandContext& ctx) {
   register_fe_convert(fe, ctx);
   register_fe_check(fe, ctx);
+  register_fe_deviation(fe, ctx);
 }
 
 void register_mol_commands(CLI::App& mol, CommandContext& ctx) {

@@ -18,6 +18,7 @@ void register_params_command(CLI::App& app, CommandContext& ctx);   // params: t
 // Per-file hooks called by register_fe_commands / register_mol_commands.
 void register_fe_convert(CLI::App& fe, CommandContext& ctx);   // owner: FE model + I/O
 void register_fe_check(CLI::App& fe, CommandContext& ctx);     // owner: FE quality
+void register_fe_deviation(CLI::App& fe, CommandContext& ctx); // owner: FE deviation map
 void register_mol_structure(CLI::App& mol, CommandContext& ctx);  // owner: mol structure (info, select)
 void register_mol_trajectory(CLI::App& mol, CommandContext& ctx); // owner: mol trajectory (rmsd, rmsf)
 void register_bench_spheres(CLI::App& bench, CommandContext& ctx);  // impostors vs tessellation
