@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "tessera/core/parallel.hpp"
@@ -44,11 +45,17 @@ namespace {
 class SurfaceDistance {
  public:
   explicit SurfaceDistance(const TriangleSurface& s) : s_(s), bvh_(s.positions, s.triangles) {}
-  double operator()(const glm::dvec3& p) const {
-    auto hit = bvh_.closest_point(p);
+  /// `hint`: a point on the surface (the previous query's answer) or none; its distance bounds
+  /// the search, which prunes most of the tree for coherent queries. Set to this answer.
+  double operator()(const glm::dvec3& p, std::optional<glm::dvec3>& hint) const {
+    std::optional<ClosestPoint> hit;
+    if (hint) hit = bvh_.closest_point(p, glm::length(p - *hint) * (1 + 1e-5) + 1e-30);
+    if (!hit) hit = bvh_.closest_point(p);
     if (!hit) return std::numeric_limits<double>::quiet_NaN();  // cannot happen with triangles present
     const std::uint32_t* t = &s_.triangles[std::size_t(hit->triangle) * 3];
-    return glm::length(p - closest_point_on_triangle(p, s_.positions[t[0]], s_.positions[t[1]], s_.positions[t[2]]));
+    const glm::dvec3 q = closest_point_on_triangle(p, s_.positions[t[0]], s_.positions[t[1]], s_.positions[t[2]]);
+    hint = q;
+    return glm::length(p - q);
   }
 
  private:
@@ -73,15 +80,20 @@ class Measure {
  public:
   Measure(Progress& progress, std::size_t total) : progress_(progress), total_(total) {}
 
-  // f(i) for i in [0, n) on every core; stops early (and the caller checks) when cancelled.
+  // f(i, hint) for i in [0, n) on every core, in fixed blocks of `block` items run in order with
+  // one hint (so the hints, and the result, do not depend on the thread count); stops early (and
+  // the caller checks) when cancelled.
   template <class F>
   void each(std::size_t n, F&& f) {
-    parallel_chunks(n, 2048, [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; i += 512) {
+    constexpr std::size_t block = 256;
+    const std::size_t blocks = (n + block - 1) / block;
+    parallel_chunks(blocks, 4, [&](std::size_t b, std::size_t e) {
+      for (std::size_t k = b; k < e; ++k) {
         if (progress_.cancelled()) return;
-        const std::size_t end = std::min(e, i + 512);
-        for (std::size_t j = i; j < end; ++j) f(j);
-        progress_.report(double(done_.fetch_add(end - i) + (end - i)) / double(std::max<std::size_t>(1, total_)));
+        const std::size_t end = std::min(n, (k + 1) * block);
+        std::optional<glm::dvec3> hint;
+        for (std::size_t j = k * block; j < end; ++j) f(j, hint);
+        progress_.report(double(done_.fetch_add(end - k * block) + (end - k * block)) / double(std::max<std::size_t>(1, total_)));
       }
     });
     progress_.check();
@@ -115,19 +127,19 @@ DistanceStats one_way(const TriangleSurface& from, const SurfaceDistance& to, co
                       std::vector<double>* node_out) {
   const std::size_t n = from.positions.size(), tri = from.triangles.size() / 3;
   std::vector<double> nodes(n, std::numeric_limits<double>::quiet_NaN());
-  m.each(n, [&](std::size_t i) {
-    if (from.used[i]) nodes[i] = to(from.positions[i]);
+  m.each(n, [&](std::size_t i, std::optional<glm::dvec3>& hint) {
+    if (from.used[i]) nodes[i] = to(from.positions[i], hint);
   });
   std::vector<Partial> parts(n + (params.sample_elements ? tri : 0));
   for (std::size_t i = 0; i < n; ++i)
     if (from.used[i]) parts[i].add(nodes[i]);
   if (params.sample_elements)
-    m.each(tri, [&](std::size_t t) {
+    m.each(tri, [&](std::size_t t, std::optional<glm::dvec3>& hint) {
       thread_local std::vector<glm::dvec3> pts;
       pts.clear();
       const std::uint32_t* v = &from.triangles[t * 3];
       sample_triangle(from.positions[v[0]], from.positions[v[1]], from.positions[v[2]], params.samples, pts);
-      for (const auto& p : pts) parts[n + t].add(to(p));
+      for (const auto& p : pts) parts[n + t].add(to(p, hint));
     });
   if (node_out) *node_out = std::move(nodes);
   return reduce(parts);
@@ -145,24 +157,34 @@ void check_surface(const TriangleSurface& s, const char* what) {
 
 }  // namespace
 
-DeviationResult deviation(const TriangleSurface& current, const TriangleSurface& reference, const DeviationParams& params,
-                          Progress& progress) {
+struct DeviationSolver::Impl {
+  TriangleSurface reference;
+  SurfaceDistance to_reference;
+  explicit Impl(TriangleSurface s) : reference(std::move(s)), to_reference((check_surface(reference, "reference"), reference)) {}
+};
+
+DeviationSolver::DeviationSolver(TriangleSurface reference) : impl_(std::make_unique<Impl>(std::move(reference))) {}
+DeviationSolver::~DeviationSolver() = default;
+const TriangleSurface& DeviationSolver::reference() const { return impl_->reference; }
+
+DeviationResult DeviationSolver::measure(const TriangleSurface& current, const DeviationParams& params, Progress& progress) const {
   DeviationResult r;
   r.status = capture_status([&] {
     if (params.samples < 1) throw Error(StatusCode::invalid_input, "deviation: \"samples\" must be at least 1");
     if (params.lower && params.upper && *params.lower > *params.upper)
       throw Error(StatusCode::invalid_input, "deviation: \"lower\" is above \"upper\"");
     check_surface(current, "current mesh");
-    check_surface(reference, "reference");
-    const std::size_t k2 = params.sample_elements ? std::size_t(params.samples * params.samples) : 0;
-    Measure m(progress, current.positions.size() + reference.positions.size() +
-                            (current.triangles.size() + reference.triangles.size()) / 3 * (k2 ? 1 : 0));
+    const TriangleSurface& reference = impl_->reference;
+    const std::size_t per_tri = params.sample_elements ? 1 : 0;
+    Measure m(progress, current.positions.size() + current.triangles.size() / 3 * per_tri +
+                            (params.backward ? reference.positions.size() + reference.triangles.size() / 3 * per_tri : 0));
     progress.set_stage("deviation: current -> reference");
-    const SurfaceDistance to_reference(reference);
-    r.forward = one_way(current, to_reference, params, m, &r.node_distances);
-    progress.set_stage("deviation: reference -> current");
-    const SurfaceDistance to_current(current);
-    r.backward = one_way(reference, to_current, params, m, nullptr);
+    r.forward = one_way(current, impl_->to_reference, params, m, &r.node_distances);
+    if (params.backward) {
+      progress.set_stage("deviation: reference -> current");
+      const SurfaceDistance to_current(current);
+      r.backward = one_way(reference, to_current, params, m, nullptr);
+    }
 
     double sum = 0, sum_sq = 0;
     for (double d : r.node_distances)
@@ -181,6 +203,17 @@ DeviationResult deviation(const TriangleSurface& current, const TriangleSurface&
     r.hausdorff = std::max(r.hausdorff_forward, r.hausdorff_backward);
     r.lower = params.lower.value_or(0.0);
     r.upper = params.upper.value_or(std::max(r.max, r.lower));
+  });
+  return r;
+}
+
+DeviationResult deviation(const TriangleSurface& current, const TriangleSurface& reference, const DeviationParams& params,
+                          Progress& progress) {
+  DeviationResult r;
+  r.status = capture_status([&] {
+    check_surface(current, "current mesh");  // named before the reference, as the caller reads them
+    r = DeviationSolver(reference).measure(current, params, progress);
+    return r.status;
   });
   return r;
 }

@@ -6,6 +6,7 @@
 // and the Hausdorff distance in both directions. docs/deviation.md has the choices and limits.
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -22,6 +23,7 @@ struct DeviationParams {
   std::optional<double> upper;   // colour map: top of the ramp; none = the maximum node distance; model units
   bool sample_elements = true;   // also measure points inside the elements (Hausdorff in both directions)
   int samples = 2;               // k: centroids of the k x k sub-triangles, k^2 points per triangle, 2k^2 per quad
+  bool backward = true;          // also reference -> current (Hausdorff both ways); off: the map alone
 };
 
 inline const FieldTable<DeviationParams> deviation_fields{
@@ -30,6 +32,7 @@ inline const FieldTable<DeviationParams> deviation_fields{
     field<&DeviationParams::upper>("upper", at_least(0.0), "model units", "top of the colour ramp (none: the largest node distance)"),
     field<&DeviationParams::sample_elements>("sample_elements", "", "also measure points sampled inside the elements, both directions"),
     field<&DeviationParams::samples>("samples", range(1, 32), "per edge", "k: k^2 points per triangle, 2k^2 per quad (sub-triangle centroids)"),
+    field<&DeviationParams::backward>("backward", "", "also measure the reference against the current mesh (Hausdorff both ways)"),
 }};
 
 /// A triangle soup to measure against (or from): any loaded model or mesh can be one.
@@ -55,12 +58,29 @@ struct DeviationResult {
   std::size_t node_count = 0;          // nodes measured (used by a shell)
   double max = 0, mean = 0, rms = 0;   // over the measured nodes, model units
   DistanceStats forward;               // current -> reference (nodes and, when sampling, samples)
-  DistanceStats backward;              // reference -> current
+  DistanceStats backward;              // reference -> current (zeros when params.backward is off)
   double hausdorff_forward = 0;        // = forward.max
   double hausdorff_backward = 0;       // = backward.max
   double hausdorff = 0;                // symmetric: the larger of the two
   double lower = 0, upper = 0;         // colour limits in effect (params or automatic)
   Status status;
+};
+
+/// The reference prepared once (its BVH), measured against many times: the map of a mesh being
+/// edited against the mesh as loaded. Queries from any thread.
+class DeviationSolver {
+ public:
+  explicit DeviationSolver(TriangleSurface reference);  // throws Error(invalid_input) as deviation() reports
+  ~DeviationSolver();
+  DeviationSolver(const DeviationSolver&) = delete;
+  DeviationSolver& operator=(const DeviationSolver&) = delete;
+  DeviationResult measure(const TriangleSurface& current, const DeviationParams& params = {},
+                          Progress& progress = Progress::none()) const;
+  const TriangleSurface& reference() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Distance of `current` to `reference`. The result does not depend on the thread count.
