@@ -25,7 +25,7 @@ struct Layer::Gpu {
     for (const auto& m : b.meshes) {
       meshes.push_back(std::make_unique<render::GpuMesh>());
       meshes.back()->upload({.origin = m.origin, .positions = m.positions, .normals = m.normals, .triangles = m.triangles,
-                             .triangle_colors = m.triangle_colors});
+                             .vertex_colors = m.vertex_colors, .triangle_colors = m.triangle_colors});
     }
     for (const auto& l : b.lines) {
       lines.push_back(std::make_unique<render::GpuLines>());

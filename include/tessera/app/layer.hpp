@@ -22,6 +22,7 @@ struct MeshData {
   std::vector<glm::vec3> positions, normals;   // per vertex, relative to origin
   std::vector<std::uint32_t> triangles;        // 3 per triangle
   std::vector<Rgba> triangle_colors;           // per triangle
+  std::vector<Rgba> vertex_colors;             // per vertex (style.color_source = vertex), or empty
   render::MeshStyle style;
 };
 

@@ -3,6 +3,7 @@
 #include <functional>
 
 #include "tessera/app/layers/atom_layer.hpp"
+#include "tessera/app/layers/deviation_layer.hpp"
 #include "tessera/app/layers/quality_layer.hpp"
 #include "tessera/app/layers/surface_layer.hpp"
 #include "tessera/app/layers/topology_edges_layer.hpp"
@@ -27,6 +28,7 @@ const std::vector<Entry<MeshDocument>>& mesh_entries() {
       {{"boundary_edges", "boundary edges"}, [](MeshDocument& d) { return std::make_unique<TopologyEdgesLayer>(d, TopologyEdges::boundary); }},
       {{"nonmanifold_edges", "T-joint edges"}, [](MeshDocument& d) { return std::make_unique<TopologyEdgesLayer>(d, TopologyEdges::nonmanifold); }},
       {{"warp_diagonals", "warped quad diagonals (Fig. 2.11)"}, [](MeshDocument& d) { return std::make_unique<WarpDiagonalsLayer>(d); }},
+      {{"deviation", "deviation map (Fig. 2.18)"}, [](MeshDocument& d) { return std::make_unique<DeviationLayer>(d); }},
   };
   return e;
 }
