@@ -6,3 +6,11 @@ foreach(s ${bench_srcs})
   target_link_libraries(bench_${n} PRIVATE tessera_app benchmark::benchmark)
   target_compile_definitions(bench_${n} PRIVATE TESSERA_SHARED_DATA_DIR="${TESSERA_SHARED_DATA}")
 endforeach()
+
+# CGAL side by side (docs/performance.md): optional, off by default so CI time does not grow.
+option(TESSERA_BENCH_CGAL "Build bench_cgal_compare (CGAL tangential_relaxation / angle_and_area_smoothing)" OFF)
+if(TESSERA_BENCH_CGAL)
+  find_package(CGAL REQUIRED)
+  add_executable(bench_cgal_compare ${CMAKE_CURRENT_SOURCE_DIR}/cgal/cgal_compare.cpp)
+  target_link_libraries(bench_cgal_compare PRIVATE tessera_app CGAL::CGAL)
+endif()
