@@ -133,12 +133,9 @@ TEST(DeviationSection, RunsTheMapAsAJobOnTheNullBackend) {
   layer->params().sample_elements = false;
   frame();
   ASSERT_TRUE(gui.items.count("deviation.run"));
-  // The job as the Run button submits it (prepare() on the UI thread, measure on the worker).
-  auto work = layer->prepare();
-  auto out = std::make_shared<fe::DeviationResult>();
-  layer->job = wb.jobs.submit("deviation map", [work, out](Progress& p) { *out = work(p); },
-                              [layer, out](const Status&) { layer->set_result(*out); });
-  wb.jobs.wait_all();
+  click("deviation.run");
+  EXPECT_NE(layer->job, 0);  // submitted to the workbench's job runner
+  wb.jobs.wait_all();        // and its completion hands the result to the layer
   frame();
   EXPECT_EQ(layer->job, 0);  // the section noticed the job has gone
   ASSERT_TRUE(layer->result().has_value());
