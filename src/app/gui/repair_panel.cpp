@@ -34,6 +34,7 @@ void draw_repair_panel(Workbench& wb, GuiState& gui) {
   section("Feature lines", draw_features_section);
   section("Warping removal", draw_unwarp_section);
   section("Relaxation", draw_relax_section);
+  section("Deviation map", draw_deviation_section);
   ImGui::PopItemWidth();
   ImGui::End();
 }

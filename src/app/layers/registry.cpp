@@ -3,6 +3,7 @@
 #include <functional>
 
 #include "tessera/app/layers/atom_layer.hpp"
+#include "tessera/app/layers/deviation_layer.hpp"
 #include "tessera/app/layers/features_layer.hpp"
 #include "tessera/app/layers/quality_layer.hpp"
 #include "tessera/app/layers/surface_layer.hpp"
@@ -29,6 +30,7 @@ const std::vector<Entry<MeshDocument>>& mesh_entries() {
       {{"nonmanifold_edges", "T-joint edges"}, [](MeshDocument& d) { return std::make_unique<TopologyEdgesLayer>(d, TopologyEdges::nonmanifold); }},
       {{"warp_diagonals", "warped quad diagonals (Fig. 2.11)"}, [](MeshDocument& d) { return std::make_unique<WarpDiagonalsLayer>(d); }},
       {{"features", "feature lines and corners"}, [](MeshDocument& d) { return std::make_unique<FeaturesLayer>(d); }},
+      {{"deviation", "deviation map (Fig. 2.18)"}, [](MeshDocument& d) { return std::make_unique<DeviationLayer>(d); }},
   };
   return e;
 }
