@@ -207,5 +207,8 @@ void draw_viewport(Workbench& wb, GuiState& gui, const std::function<ImTextureID
 void handle_shortcuts(Workbench& wb, GuiState& gui);
 /// Records the last item's rectangle under `name` in gui.items.
 void note_item(GuiState& gui, const std::string& name);
+/// A job's progress bar (its stage and percent) and Cancel while it is queued or running, noted as
+/// `key`.progress and `key`.cancel; false (and job reset to 0) once it is gone.
+bool job_progress(Workbench& wb, GuiState& gui, int& job, const std::string& key);
 
 }  // namespace tessera::app

@@ -550,6 +550,26 @@ void note_item(GuiState& gui, const std::string& name) {
   gui.items[name] = {a.x, a.y, b.x, b.y};
 }
 
+// The job's progress bar and Cancel, while it is queued or running; false once it is gone.
+bool job_progress(Workbench& wb, GuiState& gui, int& job, const std::string& key) {
+  if (job == 0) return false;
+  for (const auto& j : wb.jobs.jobs()) {
+    if (j.id != job) continue;
+    const float cancel_w = ImGui::CalcTextSize("Cancel").x + 2 * ImGui::GetStyle().FramePadding.x;
+    char overlay[96];
+    std::snprintf(overlay, sizeof overlay, "%s %.0f %%", j.running ? (j.stage.empty() ? "running" : j.stage.c_str()) : "queued",
+                  100 * j.fraction);
+    ImGui::ProgressBar(float(j.fraction), ImVec2(-cancel_w - ImGui::GetStyle().ItemSpacing.x, 0), overlay);
+    note_item(gui, key + ".progress");
+    ImGui::SameLine();
+    if (ImGui::Button(("Cancel##" + key).c_str())) wb.jobs.cancel(j.id);
+    note_item(gui, key + ".cancel");
+    return true;
+  }
+  job = 0;
+  return false;
+}
+
 namespace {
 
 bool has_trajectory(Workbench& wb) {  // the timeline and trajectory analysis show for the current structure

@@ -19,23 +19,6 @@ namespace tessera::app {
 
 namespace {
 
-bool job_running(GuiState& gui, Workbench& wb, int& job) {
-  if (job == 0) return false;
-  for (const auto& j : wb.jobs.jobs()) {
-    if (j.id != job) continue;
-    const float cancel_w = ImGui::CalcTextSize("Cancel").x + 2 * ImGui::GetStyle().FramePadding.x;
-    char overlay[96];
-    std::snprintf(overlay, sizeof overlay, "%s %.0f %%", j.running ? (j.stage.empty() ? "running" : j.stage.c_str()) : "queued",
-                  100 * j.fraction);
-    ImGui::ProgressBar(float(j.fraction), ImVec2(-cancel_w - ImGui::GetStyle().ItemSpacing.x, 0), overlay);
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel##relax")) wb.jobs.cancel(j.id);
-    note_item(gui, "repair.relax.cancel");
-    return true;
-  }
-  job = 0;
-  return false;
-}
 
 // Shells and nodes of the chosen scope (empty = all).
 void scope_of(const MeshDocument& doc, RepairScope scope, std::vector<std::int32_t>& shells, std::vector<std::int32_t>& nodes) {
@@ -122,7 +105,7 @@ void draw_relax_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   ImGui::PushID("ode");
   draw_fields(fe::relax_fields, st.params, feature_keys);
   ImGui::PopID();
-  const bool busy = job_running(gui, wb, st.job);
+  const bool busy = job_progress(wb, gui, st.job, "repair.relax");
   ImGui::BeginDisabled(busy);
   const bool run = ImGui::Button("Relax");
   note_item(gui, "repair.relax.run");

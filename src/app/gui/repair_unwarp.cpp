@@ -100,23 +100,6 @@ void start_unwarp(GuiState& gui, Workbench& wb, MeshDocument& doc) {
       });
 }
 
-bool job_running(Workbench& wb, GuiState& gui, int& job) {
-  if (job == 0) return false;
-  for (const auto& j : wb.jobs.jobs()) {
-    if (j.id != job) continue;
-    const float cancel_w = ImGui::CalcTextSize("Cancel").x + 2 * ImGui::GetStyle().FramePadding.x;
-    char overlay[64];
-    std::snprintf(overlay, sizeof overlay, "%s %.0f %%", j.running ? "unwarping" : "queued", 100 * j.fraction);
-    ImGui::ProgressBar(float(j.fraction), ImVec2(-cancel_w - ImGui::GetStyle().ItemSpacing.x, 0), overlay);
-    note_item(gui, "repair.unwarp.progress");
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel##unwarp")) wb.jobs.cancel(j.id);
-    note_item(gui, "repair.unwarp.cancel");
-    return true;
-  }
-  job = 0;
-  return false;
-}
 
 /// Selects the shell and frames it with its neighbourhood (about five elements across).
 void focus_shell(GuiState& gui, Workbench& wb, MeshDocument& doc, std::int32_t shell) {
@@ -218,7 +201,7 @@ void draw_unwarp_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
       ImGui::EndCombo();
     }
   }
-  const bool busy = job_running(wb, gui, st.job);
+  const bool busy = job_progress(wb, gui, st.job, "repair.unwarp");
   if (!busy) {
     if (ImGui::Button("Unwarp")) start_unwarp(gui, wb, doc);
     note_item(gui, "repair.unwarp.run");

@@ -185,11 +185,7 @@ RelaxResult relax(const FeModel& model, const FeatureResult& features, const Rel
     relax_detail::finish(model, scope, *constraint, relaxer.positions(y), params.keep_quality, params.profile, result);
     return Status::success();
   });
-  if (!result.status.ok()) {
-    result.nodes.clear();
-    result.positions.clear();
-    result.nodes_moved_count = 0;
-  }
+  relax_detail::drop_positions_unless_ok(result);
   return result;
 }
 

@@ -106,11 +106,7 @@ RelaxLocalResult relax_local(const FeModel& model, const FeatureResult& features
     relax_detail::finish(model, scope, *constraint, std::move(cur), params.keep_quality, params.profile, result);
     return Status::success();
   });
-  if (!result.status.ok()) {
-    result.nodes.clear();
-    result.positions.clear();
-    result.nodes_moved_count = 0;
-  }
+  relax_detail::drop_positions_unless_ok(result);
   return result;
 }
 

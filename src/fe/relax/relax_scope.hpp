@@ -39,4 +39,12 @@ Neighbours build_neighbours(const FeModel& model, const Scope& scope);
 void finish(const FeModel& model, const Scope& scope, SurfaceConstraint& constraint,
             std::vector<glm::dvec3> positions, bool keep_quality, const QualityProfile& profile, RelaxResult& result);
 
+/// A failed or cancelled run hands back no positions: nothing half done can be applied.
+inline void drop_positions_unless_ok(RelaxResult& result) {
+  if (result.status.ok()) return;
+  result.nodes.clear();
+  result.positions.clear();
+  result.nodes_moved_count = 0;
+}
+
 }  // namespace tessera::fe::relax_detail
