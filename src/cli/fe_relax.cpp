@@ -110,9 +110,7 @@ void register_fe_relax(CLI::App& fe, CommandContext& ctx) {
       fe::RelaxParams p = args->params;
       std::vector<std::int32_t> shells, nodes;
       if (args->part_id) {
-        const std::int32_t part = model.find_part(args->part_id);
-        if (part < 0) throw Error(StatusCode::invalid_input, "part " + std::to_string(args->part_id) + " is not in the deck");
-        shells = model.part_shells(part);
+        shells = shells_of_parts(model, std::span(&args->part_id, 1), args->deck);
         p.only_shells = shells;
       }
       if (!args->nodes_file.empty()) {

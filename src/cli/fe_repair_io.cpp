@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "tessera/io/fe/quality_json.hpp"
+#include "tessera/core/status.hpp"
 #include "tessera/io/atomic_file.hpp"
 #include "tessera/io/input_file.hpp"
 
@@ -32,6 +33,18 @@ void write_deck(const fe::FeModel& model, const DeckOptions& opts) {
   const io::FeWriteResult written = io::write_fe_model(model, opts.output, format);
   for (const auto& p : written.inlined)
     std::cerr << "tessera: warning: " << p.string() << " is included by absolute path and was not overwritten; its text is inlined\n";
+}
+
+std::vector<std::int32_t> shells_of_parts(const fe::FeModel& model, std::span<const std::int64_t> pids, const DeckOptions& opts) {
+  std::vector<std::int32_t> shells;
+  for (const std::int64_t pid : pids) {
+    const std::int32_t p = model.find_part(pid);
+    if (p < 0) throw Error(StatusCode::invalid_input, opts.input + ": no part with PID " + std::to_string(pid));
+    const auto s = model.part_shells(p);
+    shells.insert(shells.end(), s.begin(), s.end());
+  }
+  if (!pids.empty() && shells.empty()) throw Error(StatusCode::invalid_input, opts.input + ": the parts given have no shells");
+  return shells;
 }
 
 nlohmann::json failing_counts_json(const fe::QualityReport& report) {

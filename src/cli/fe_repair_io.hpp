@@ -5,7 +5,9 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "tessera/fe/model/model.hpp"
 #include "tessera/fe/quality/quality_report.hpp"
@@ -26,6 +28,10 @@ io::FeReadResult read_deck(const DeckOptions& opts);
 /// Writes `model` to opts.output in its format (by extension, else the input's); refuses to write
 /// over a file the model was read from. Throws Error.
 void write_deck(const fe::FeModel& model, const DeckOptions& opts);
+
+/// The shells of the parts with these PIDs (--part); Error naming the deck for an unknown PID or
+/// parts without shells.
+std::vector<std::int32_t> shells_of_parts(const fe::FeModel& model, std::span<const std::int64_t> pids, const DeckOptions& opts);
 
 /// criterion name (as `fe check` names it) -> elements beyond the hard limit.
 nlohmann::json failing_counts_json(const fe::QualityReport& report);

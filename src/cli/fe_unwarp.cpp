@@ -63,16 +63,9 @@ void register_fe_unwarp(CLI::App& fe, CommandContext& ctx) {
     run_reporting_errors(args->deck, ctx.exit_code, [&] {
       io::FeReadResult read = read_deck(args->deck);
       fe::FeModel& model = read.model;
-      std::vector<std::int32_t> shells;
-      for (auto pid : args->parts) {
-        const auto p = model.find_part(pid);
-        if (p < 0) throw Error(StatusCode::invalid_input, args->deck.input + ": no part with PID " + std::to_string(pid));
-        const auto s = model.part_shells(p);
-        shells.insert(shells.end(), s.begin(), s.end());
-      }
+      const std::vector<std::int32_t> shells = shells_of_parts(model, args->parts, args->deck);
       fe::UnwarpParams params = args->params;
       params.only_shells = shells;
-      if (!args->parts.empty() && shells.empty()) throw Error(StatusCode::invalid_input, args->deck.input + ": the parts given have no shells");
       const auto t0 = std::chrono::steady_clock::now();
       const fe::UnwarpResult r = fe::unwarp(model, params);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -6,35 +6,32 @@ namespace tessera::fe {
 
 namespace {
 
-Status features_for(const FeModel& model, double crease_angle, std::span<const std::int32_t> only_shells, Progress& progress,
-                    FeatureResult& out) {
+// Detects the features of the shells `params` relaxes, then runs the entry that takes them;
+// a failed detection is the result's status.
+template <class Result, class Params, class Run>
+Result with_features(const FeModel& model, const Params& params, Progress& progress, Run run) {
   FeatureParams fp;
-  fp.crease_angle = crease_angle;
-  fp.only_shells = only_shells;
-  out = detect_features(model, fp, progress);
-  return out.status;
+  fp.crease_angle = params.crease_angle;
+  fp.only_shells = params.only_shells;
+  const FeatureResult features = detect_features(model, fp, progress);
+  if (!features.status.ok()) {
+    Result r;
+    r.status = features.status;
+    return r;
+  }
+  return run(features);
 }
 
 }  // namespace
 
 RelaxResult relax(const FeModel& model, const RelaxParams& params, Progress& progress) {
-  FeatureResult features;
-  if (Status s = features_for(model, params.crease_angle, params.only_shells, progress, features); !s.ok()) {
-    RelaxResult r;
-    r.status = s;
-    return r;
-  }
-  return relax(model, features, params, progress);
+  return with_features<RelaxResult>(model, params, progress,
+                                    [&](const FeatureResult& f) { return relax(model, f, params, progress); });
 }
 
 RelaxLocalResult relax_local(const FeModel& model, const RelaxLocalParams& params, Progress& progress) {
-  FeatureResult features;
-  if (Status s = features_for(model, params.crease_angle, params.only_shells, progress, features); !s.ok()) {
-    RelaxLocalResult r;
-    r.status = s;
-    return r;
-  }
-  return relax_local(model, features, params, progress);
+  return with_features<RelaxLocalResult>(model, params, progress,
+                                         [&](const FeatureResult& f) { return relax_local(model, f, params, progress); });
 }
 
 }  // namespace tessera::fe
