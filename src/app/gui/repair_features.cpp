@@ -35,7 +35,9 @@ void draw_features_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   note_item(gui, "repair.features.counts");
   ImGui::TextWrapped("edges: %d crease, %d boundary, %d part border, %d T-joint; %d isolated kinks dropped", f.crease_edge_count,
                      f.boundary_edge_count, f.part_border_edge_count, f.t_joint_edge_count, f.isolated_crease_count);
+  ImGui::PushTextWrapPos(0.0f);  // wraps at the column's edge (it was cut)
   ImGui::TextDisabled("green crease, orange boundary, blue part border, magenta T-joint; corners white");
+  ImGui::PopTextWrapPos();
 }
 
 }  // namespace tessera::app

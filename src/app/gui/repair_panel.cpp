@@ -3,12 +3,22 @@
 // the active FE document; each section lives in its own file (repair_sections.hpp).
 #include <imgui.h>
 
+#include <algorithm>
+
+#include "param_widgets.hpp"
 #include "repair_sections.hpp"
 #include "repair_state.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/panels.hpp"
+#include "tessera/fe/deviation/deviation.hpp"
 
 namespace tessera::app {
+
+MeshDocument* document_of(Workbench& wb, const std::shared_ptr<fe::FeModel>& model) {
+  for (auto& d : wb.workspace(WorkspaceKind::fe).documents)
+    if (auto* m = dynamic_cast<MeshDocument*>(d.get()); m && m->model_ptr() == model) return m;
+  return nullptr;
+}
 
 RepairState& repair_state(GuiState& gui) {
   if (!gui.repair) gui.repair = std::make_shared<RepairState>();
@@ -23,7 +33,15 @@ void draw_repair_panel(Workbench& wb, GuiState& gui) {
   if (ImGui::SmallButton("Quality panel")) gui.show_repair = false;
   note_item(gui, "repair.to_quality");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("show the Quality inspector in this column again");
-  ImGui::PushItemWidth(-ImGui::CalcTextSize("Corner angle [deg]").x - ImGui::GetStyle().ItemInnerSpacing.x - 2);
+  // Room for the longest label of the tools' tables ("Tolerance [mean edge lengths]" was cut),
+  // but the widgets keep at least 40 % of a narrow column.
+  float label_w = 0;
+  for (const FieldList* t : {static_cast<const FieldList*>(&fe::feature_fields), static_cast<const FieldList*>(&fe::unwarp_fields),
+                             static_cast<const FieldList*>(&fe::relax_fields), static_cast<const FieldList*>(&fe::relax_local_fields),
+                             static_cast<const FieldList*>(&fe::deviation_fields)})
+    for (const FieldInfo& f : t->fields()) label_w = std::max(label_w, ImGui::CalcTextSize(field_label(f).c_str()).x);
+  const float avail = ImGui::GetContentRegionAvail().x;
+  ImGui::PushItemWidth(std::max(0.4f * avail, avail - label_w - ImGui::GetStyle().ItemInnerSpacing.x - 2));
   // Each section under its own ID: the tools' tables share keys (crease_angle) and so labels.
   auto section = [&](const char* title, void (*draw)(GuiState&, Workbench&, MeshDocument&)) {
     if (!ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen)) return;

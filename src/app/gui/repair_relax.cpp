@@ -47,13 +47,17 @@ void start(GuiState& gui, Workbench& wb, MeshDocument& doc, std::string what, Wo
   auto model = std::make_shared<fe::FeModel>(doc.model());
   auto out = std::make_shared<fe::RelaxResult>();
   const std::uint64_t revision = doc.model().revision();
+  std::weak_ptr<fe::FeModel> target = doc.model_ptr();
   st.job = wb.jobs.submit(
       what, [model, out, work](Progress& p) { *out = work(*model, p); throw_if_failed(out->status); },
-      [&wb, &doc, rs, out, revision, what](const Status& s) {
+      [&wb, target, rs, out, revision, what](const Status& s) {
         if (!s.ok()) {
           if (s.code != StatusCode::cancelled) wb.log.error(what + ": " + s.message);
           return;
         }
+        MeshDocument* d = document_of(wb, target.lock());
+        if (!d) return;  // closed while it ran
+        MeshDocument& doc = *d;
         if (doc.model().revision() != revision) {
           wb.log.warning(what + ": the model changed while it ran; nothing applied");
           return;
@@ -99,9 +103,11 @@ void draw_relax_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   ImGui::PushID("relax");
   ImGui::RadioButton("Whole model", &st.scope, int(RepairScope::whole_model));
   ImGui::SameLine();
-  ImGui::RadioButton("Part of selection", &st.scope, int(RepairScope::part));
+  ImGui::RadioButton("Part", &st.scope, int(RepairScope::part));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the part of the selected element; its border slides along itself");
   ImGui::SameLine();
-  ImGui::RadioButton("Selected nodes", &st.scope, int(RepairScope::selection));
+  ImGui::RadioButton("Selection", &st.scope, int(RepairScope::selection));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("only the selected nodes (and the corners of selected elements) move");
   ImGui::PushID("ode");
   draw_fields(fe::relax_fields, st.params, feature_keys);
   ImGui::PopID();

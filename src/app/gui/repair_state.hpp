@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "tessera/app/mesh_document.hpp"
 #include "tessera/app/panels.hpp"
 #include "tessera/fe/relax/relax.hpp"
 #include "tessera/fe/relax/relax_local.hpp"
@@ -38,5 +39,8 @@ struct RepairState {
 };
 
 RepairState& repair_state(GuiState& gui);  // created on first use
+/// The open FE document of `model`, or nullptr once it is closed: a job's completion looks its
+/// document up again rather than holding a reference that closing would leave dangling.
+MeshDocument* document_of(Workbench& wb, const std::shared_ptr<fe::FeModel>& model);
 
 }  // namespace tessera::app

@@ -16,12 +16,6 @@ namespace tessera::app {
 
 namespace {
 
-MeshDocument* document_of(Workbench& wb, const std::shared_ptr<fe::FeModel>& model) {
-  for (auto& d : wb.workspace(WorkspaceKind::fe).documents)
-    if (auto* m = dynamic_cast<MeshDocument*>(d.get()); m && m->model_ptr() == model) return m;
-  return nullptr;
-}
-
 struct Scope {
   std::vector<std::int32_t> shells, nodes;
   std::string what;  // for the job name and the log
