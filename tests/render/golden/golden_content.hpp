@@ -127,6 +127,13 @@ inline void expect_content(const std::string& session, const Image& img) {
     EXPECT_EQ(n(is_red), 0u);
     EXPECT_GT(n(is_warp_yellow), 100u);
     EXPECT_GT(n(is_bluish), 1000u);
+  } else if (session == "w1000_min_angle") {
+    // Min angle on viridis 30 .. 90 deg: W1000 is mostly near-square quads (5,641 CQUAD4, README),
+    // so mostly the yellow end, some bluish lower half, and no red: no shell's smallest angle is
+    // below the 10 deg hard limit (RelaxGolden counts them from the corners).
+    EXPECT_EQ(n(is_red), 0u);
+    EXPECT_GT(n(is_bluish), 500u);
+    EXPECT_GT(double(n([](int r, int g, int b) { return r > 150 && g > 150 && b < 100; })), 0.5 * fg * img.width * img.height);
   } else if (session == "wingbox_topology") {  // 6 boundary loops (orange), 256 T-joint edges (magenta)
     EXPECT_GT(n(is_orange), 500u);
     EXPECT_GT(n(is_magenta), 100u);

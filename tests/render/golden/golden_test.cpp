@@ -45,6 +45,7 @@ static const GoldenCase kCases[] = {
     {"aon_chains", {}},       // 1AON (58,870 atoms) spacefill coloured by chain
     {"tem1_no_water", {}},    // TEM-1 trajectory frame 150 (streamed XTC), water hidden
     {"tem1_water_lines", {}}, // the same frame, protein ball-and-stick, water as lines
+    {"w1000_min_angle", {}},  // colour by min angle 30 .. 90 deg; its relaxed counterpart is relax_golden_test.cpp
     {"tem1_rmsf", {}},        // TEM-1 aligned on the backbone, coloured by RMSF over the 200 frames  // cylinder impostors for bonds, sphere impostors for atoms
 };
 
