@@ -185,7 +185,7 @@ void apply_camera(Camera& c, const json& j) {
 }
 
 // Document settings that hold file paths (written relative to the session file).
-constexpr const char* kPathKeys[] = {"trajectory"};
+constexpr const char* kPathKeys[] = {"trajectory", "reference"};
 
 std::string relative_path(const fs::path& p, const fs::path& base) {
   std::error_code ec;

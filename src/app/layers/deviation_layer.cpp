@@ -1,9 +1,12 @@
 #include "tessera/app/layers/deviation_layer.hpp"
 
 #include <cmath>
+#include <filesystem>
 
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/core/palette.hpp"
+#include "tessera/core/status.hpp"
+#include "tessera/io/fe/fe_io.hpp"
 #include "tessera/io/params_json.hpp"
 
 namespace tessera::app {
@@ -18,14 +21,36 @@ DeviationLayer::DeviationLayer(MeshDocument& doc) : Layer("deviation"), doc_(doc
 
 std::string DeviationLayer::label() const { return "deviation map: against " + reference_label_; }
 
-json DeviationLayer::settings() const { return io::write_fields(fe::deviation_fields, params_); }
+json DeviationLayer::settings() const {
+  json s = io::write_fields(fe::deviation_fields, params_);
+  if (!reference_path_.empty()) s["reference"] = reference_path_;  // made relative to the session on save
+  return s;
+}
 
 void DeviationLayer::apply_settings(const json& s) {
   if (!s.is_object()) return;
   fe::DeviationParams p = params_;
   io::read_fields(fe::deviation_fields, s, p, "session: deviation");
+  if (s.contains("reference") && !s["reference"].is_string())
+    throw Error(StatusCode::invalid_input, "session: deviation: \"reference\": expected the path of a deck, got " + s["reference"].dump());
   params_ = p;
+  if (s.contains("reference") && s["reference"].get<std::string>() != reference_path_) set_reference_file(s["reference"].get<std::string>());
+  else if (!reference_path_.empty()) set_result(compute());  // new limits or sampling: measure again
   touch();
+}
+
+void DeviationLayer::set_reference_file(const std::string& path) {
+  fe::FeModel reference;
+  try {
+    reference = io::read_fe_model(path);
+  } catch (const std::exception& e) {
+    throw Error(StatusCode::invalid_input, std::string("session: deviation: \"reference\": ") + e.what());
+  }
+  if (reference.shell_count() == 0)
+    throw Error(StatusCode::invalid_input, "session: deviation: \"reference\": " + path + ": no shell elements to measure against");
+  set_reference(fe::shell_surface(reference), std::filesystem::path(path).filename().string());
+  reference_path_ = path;
+  set_result(compute());
 }
 
 void DeviationLayer::set_reference(fe::TriangleSurface reference, std::string label) {

@@ -3,8 +3,9 @@
 // per-node colour from the distance to a reference surface, viridis between the lower and upper
 // limits, neutral grey at or below the lower one. The reference is the model as it was when the
 // layer was added (the mesh as loaded when that was before the first edit; the label says which)
-// or another loaded model. The distances come from a job (compute() off the UI thread, then
-// set_result()); until the first result the layer draws nothing.
+// or another loaded model, or a deck named by the session key "reference" (read and measured when
+// the session loads, so `tessera render` draws the map). The distances come from a job (compute()
+// off the UI thread, then set_result()); until the first result the layer draws nothing.
 #include <functional>
 #include <memory>
 #include <optional>
@@ -31,6 +32,10 @@ class DeviationLayer final : public Layer {
   /// Another surface as the reference (another loaded model); the BVH is built here, once.
   void set_reference(fe::TriangleSurface reference, std::string label);
   const std::string& reference_label() const { return reference_label_; }
+  /// Reads the deck at `path` as the reference and measures the map at once (the session key
+  /// "reference"); errors name the key and the file.
+  void set_reference_file(const std::string& path);
+  const std::string& reference_path() const { return reference_path_; }  // empty unless from a file
 
   /// The work of one map, for a job: the model's shells as they are now, the reference and the
   /// params, copied here on the UI thread, so the job reads nothing that an edit could change.
@@ -55,6 +60,7 @@ class DeviationLayer final : public Layer {
   fe::DeviationParams params_;
   std::shared_ptr<const fe::DeviationSolver> solver_;
   std::string reference_label_;
+  std::string reference_path_;
   std::optional<fe::DeviationResult> result_;
   std::uint64_t result_model_revision_ = 0;
 };
