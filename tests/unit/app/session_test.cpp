@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
+#include "tessera/app/layers/deviation_layer.hpp"
+#include "tessera/app/mesh_document.hpp"
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/app/workbench.hpp"
 #include "tessera/core/status.hpp"
@@ -57,4 +60,60 @@ TEST(Session, BadContentLeavesWorkbenchUntouched) {
   EXPECT_EQ(wb.workspace(WorkspaceKind::mol).documents.size(), 1u);
   std::ofstream(dir / "notsession.json") << R"({"hello": 1})";
   EXPECT_THROW(wb.load_session(dir / "notsession.json"), Error);
+}
+
+// The deviation layer's "reference": a deck relative to the session, read and measured on load,
+// written back relative to the new session file. The current mesh is the 4 x 4 plane y = 0 of
+// tests/sessions/data lifted to y = 0.5 (written here), so every node lies 0.5 from the reference.
+TEST(Session, DeviationReferenceRoundTrip) {
+  auto dir = test::case_dir("session");
+  std::ifstream in(test::source_dir("tests/sessions/data/plane.off"));
+  std::ostringstream lifted;
+  std::string line;
+  for (int i = 0; std::getline(in, line); ++i) {
+    double x, y, z;
+    if (i >= 2 && i < 27 && std::istringstream(line) >> x >> y >> z) lifted << x << ' ' << y + 0.5 << ' ' << z << '\n';
+    else lifted << line << '\n';
+  }
+  std::ofstream(dir / "lifted.off") << lifted.str();
+  fs::copy_file(test::source_dir("tests/sessions/data/plane.off"), dir / "plane.off", fs::copy_options::overwrite_existing);
+  auto session = [&](const json& reference) {
+    return json{{"format", "tessera-session"}, {"version", 1}, {"workspace", "fe"},
+                {"fe", {{"documents", {{{"path", "lifted.off"}, {"layers", {{{"type", "deviation"}}}}, {"reference", reference}}}}}}};
+  };
+  std::ofstream(dir / "in.json") << session("plane.off").dump();
+  Workbench wb;
+  wb.load_session(dir / "in.json");
+  auto& doc = dynamic_cast<MeshDocument&>(*wb.workspace(WorkspaceKind::fe).documents.at(0));
+  auto* layer = doc.layers().find_as<DeviationLayer>();
+  ASSERT_NE(layer, nullptr);
+  EXPECT_TRUE(fs::equivalent(layer->reference_path(), dir / "plane.off"));
+  ASSERT_TRUE(layer->result().has_value());
+  EXPECT_NEAR(layer->result()->max, 0.5, 1e-9);
+  EXPECT_NEAR(layer->result()->mean, 0.5, 1e-9);
+
+  fs::create_directories(dir / "sub");
+  wb.save_session(dir / "sub" / "out.json");
+  const json out = io::read_session_file(dir / "sub" / "out.json");
+  EXPECT_EQ(out["fe"]["documents"][0]["reference"], "../plane.off");
+  Workbench again;
+  again.load_session(dir / "sub" / "out.json");
+  auto* back = dynamic_cast<MeshDocument&>(*again.workspace(WorkspaceKind::fe).documents.at(0)).layers().find_as<DeviationLayer>();
+  ASSERT_NE(back, nullptr);
+  ASSERT_TRUE(back->result().has_value());
+  EXPECT_NEAR(back->result()->max, 0.5, 1e-9);
+
+  // Errors name the key (and the file); the open workbench keeps its document.
+  for (const auto& [bad, expect] : {std::pair{json(5), "\"reference\": expected the path of a deck, got 5"},
+                                    std::pair{json("missing.off"), "missing.off"}}) {
+    std::ofstream(dir / "bad.json") << session(bad).dump();
+    try {
+      wb.load_session(dir / "bad.json");
+      ADD_FAILURE() << "loaded a session with \"reference\": " << bad.dump();
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("session: deviation: \"reference\""), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(wb.workspace(WorkspaceKind::fe).documents.size(), 1u);
+  }
 }
