@@ -25,8 +25,13 @@ class IndexedReader : public mol::TrajectoryReader {
   void open_index(const TrajectoryOpenOptions& opt, const char* tag, const std::function<FrameIndex()>& scan,
                   const std::string& empty) {
     index_ = load_or_build_index(file_, opt, tag, scan);
-    if (index_.frame_count() == 0)
-      throw ParseError(SourceLocation{file_.path().string()}, index_.damage.damaged ? index_.damage.message : empty);
+    if (index_.frame_count() == 0) {
+      // The damage message names the file for callers that print it alone; the ParseError
+      // names it already (it read "flip.xtc: flip.xtc: frame 0 ...").
+      std::string what = index_.damage.damaged ? index_.damage.message : empty;
+      if (const std::string named = file_.name() + ": "; what.starts_with(named)) what.erase(0, named.size());
+      throw ParseError(SourceLocation{file_.path().string()}, what);
+    }
     damage_ = index_.damage;
   }
 

@@ -181,6 +181,21 @@ TEST(TrajDamage, AtomCountMismatchAndUnknownFormatAreErrors) {
   EXPECT_THROW(io::open_trajectory(p, 0, no_cache()), ParseError);
 }
 
+// A file whose first frame is already damaged: the error names the file once, then the frame.
+TEST(TrajDamage, FirstFrameDamageNamesTheFileOnce) {
+  std::string bytes = slurp(test::shared_data("mol/traj/md.xtc"));
+  bytes[4] = bytes[5] = bytes[6] = char(0xff);  // the atom count of frame 0 no longer matches its copy
+  const auto p = write_copy("first_frame_bad.xtc", bytes);
+  try {
+    io::open_trajectory(p, 0, no_cache());
+    FAIL() << "a file without one readable frame must not open";
+  } catch (const ParseError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.find("first_frame_bad.xtc"), m.rfind("first_frame_bad.xtc")) << m;
+    EXPECT_NE(m.find("frame 0 at byte 0"), std::string::npos) << m;
+  }
+}
+
 }  // namespace
 }  // namespace tessera
 
