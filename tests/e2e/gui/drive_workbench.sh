@@ -57,6 +57,14 @@ drag() {  # x0 y0 x1 y1, in 10 steps
   sleep 0.2; xdotool mouseup 1; sleep 0.4
 }
 screenshot() { rm -f tessera-screenshot.png; press F12; for _ in $(seq 50); do [ -s tessera-screenshot.png ] && break; sleep 0.1; done; mv tessera-screenshot.png "$1"; step "screenshot $1"; }
+click_item() { wait_item "$1"; read -r ix iy < <(item "$1"); click "$ix" "$iy"; }
+undo_and_save() {  # Ctrl+Z, then the document's Save button; the log must say it saved
+  press ctrl z
+  step "undo"
+  click_item mesh.save
+  wait_log "saved "
+  step "saved"
+}
 quit() {
   press ctrl q
   for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
@@ -94,33 +102,18 @@ if [ "$mode" = fe ]; then
   wait_log "moved [1-9][0-9]* node"
   step "$(grep -o 'moved [0-9]* nodes*' "$out/stderr.txt" | tail -1)"
   screenshot "$out/fe_moved.png"
-  press ctrl z
-  step "undo"
-  wait_item mesh.save
-  read -r sx sy < <(item mesh.save)
-  click "$sx" "$sy"
-  wait_log "saved "
-  step "saved"
+  undo_and_save
 elif [ "$mode" = repair ]; then
   wait_log "opened "
-  wait_item quality.to_repair
-  read -r qx qy < <(item quality.to_repair)
-  click "$qx" "$qy"
+  click_item quality.to_repair
   wait_item repair.relax.run
   step "repair panel"
-  read -r rx ry < <(item repair.relax.run)
-  click "$rx" "$ry"
+  click_item repair.relax.run
   wait_log "Relax: [1-9][0-9]* nodes moved"
   step "$(grep -o 'Relax: [0-9]* nodes moved, failing [0-9]* -> [0-9]*' "$out/stderr.txt" | tail -1)"
   sleep 0.5
   screenshot "$out/fe_relaxed.png"
-  press ctrl z
-  step "undo"
-  wait_item mesh.save
-  read -r sx sy < <(item mesh.save)
-  click "$sx" "$sy"
-  wait_log "saved "
-  step "saved"
+  undo_and_save
 else
   # Typing a selection reaches the field only: o and f are shortcuts outside it.
   wait_item analysis.rmsd_selection

@@ -63,6 +63,23 @@ struct Case {
   const char* value;
 };
 
+// A copy of c.source with c.value written over the 10th `prefix` line at c.col; line 0 when there
+// is no such line.
+struct Damaged {
+  std::filesystem::path path;
+  int line = 0;
+  std::size_t intact_atom_count = 0;
+};
+
+Damaged damage(const Case& c) {
+  std::string text = slurp(test::shared_data(c.source));
+  Damaged d;
+  d.intact_atom_count = io::read_structure(test::shared_data(c.source), {false, false}).atom_count();
+  d.line = edit_line(text, c.prefix, 10, c.col, c.len, c.value);
+  d.path = write_file(c.name, text);
+  return d;
+}
+
 // One coordinate of the 10th atom made "nan" (or a number too large for a float) in each format.
 TEST(StructureHardening, NonFiniteCoordinateIsAnErrorNamingTheAtomAndLine_OrDroppedAndCounted) {
   for (const Case c : {Case{"nan.pdb", "mol/pdb/1crn.pdb", "ATOM", 31, 8, "     nan"},
@@ -71,11 +88,10 @@ TEST(StructureHardening, NonFiniteCoordinateIsAnErrorNamingTheAtomAndLine_OrDrop
                        Case{"big.pqr", "mol/traj/adk_oplsaa.pqr", "ATOM", 0, 0, "1e300"},
                        Case{"nan.gro", "mol/traj/md.gro", "  3", 21, 8, "     nan"}}) {
     SCOPED_TRACE(c.name);
-    std::string text = slurp(test::shared_data(c.source));
-    const auto intact = io::read_structure(test::shared_data(c.source), {false, false});
-    const int line = edit_line(text, c.prefix, 10, c.col, c.len, c.value);
-    ASSERT_GT(line, 0);
-    const auto p = write_file(c.name, text);
+    const Damaged d = damage(c);
+    ASSERT_GT(d.line, 0);
+    const auto& p = d.path;
+    const int line = d.line;
     try {
       io::read_structure(p, {false, false});
       FAIL() << "a non-finite coordinate must not be read";
@@ -88,7 +104,7 @@ TEST(StructureHardening, NonFiniteCoordinateIsAnErrorNamingTheAtomAndLine_OrDrop
     io::StructureReadParams drop{false, false, true};
     const auto r = io::read_structure_checked(p, drop);
     EXPECT_EQ(r.dropped_nonfinite_count, 1u);
-    EXPECT_EQ(r.molecule.atom_count(), intact.atom_count() - 1);
+    EXPECT_EQ(r.molecule.atom_count(), d.intact_atom_count - 1);
     EXPECT_NE(r.first_dropped.find(std::to_string(line)), std::string::npos) << r.first_dropped;
     for (const auto& x : r.molecule.positions) EXPECT_TRUE(std::isfinite(x.x + x.y + x.z));
   }
@@ -99,11 +115,10 @@ TEST(StructureHardening, NonFiniteBFactorOrOccupancyIsAnErrorAtItsColumn_OrTheAt
   for (const Case c : {Case{"nan_b.pdb", "mol/pdb/1crn.pdb", "ATOM", 61, 6, "   nan"},
                        Case{"inf_occ.pdb", "mol/pdb/1crn.pdb", "ATOM", 55, 6, "   inf"}}) {
     SCOPED_TRACE(c.name);
-    std::string text = slurp(test::shared_data(c.source));
-    const auto intact = io::read_structure(test::shared_data(c.source), {false, false});
-    const int line = edit_line(text, c.prefix, 10, c.col, c.len, c.value);
-    ASSERT_GT(line, 0);
-    const auto p = write_file(c.name, text);
+    const Damaged d = damage(c);
+    ASSERT_GT(d.line, 0);
+    const auto& p = d.path;
+    const int line = d.line;
     try {
       io::read_structure(p, {false, false});
       FAIL() << "a non-finite B-factor or occupancy must not be read";
@@ -114,7 +129,7 @@ TEST(StructureHardening, NonFiniteBFactorOrOccupancyIsAnErrorAtItsColumn_OrTheAt
     }
     const auto r = io::read_structure_checked(p, io::StructureReadParams{false, false, true});
     EXPECT_EQ(r.dropped_nonfinite_count, 1u);
-    EXPECT_EQ(r.molecule.atom_count(), intact.atom_count() - 1);
+    EXPECT_EQ(r.molecule.atom_count(), d.intact_atom_count - 1);
     for (std::size_t i = 0; i < r.molecule.atom_count(); ++i)
       EXPECT_TRUE(std::isfinite(r.molecule.b_factor[i] + r.molecule.occupancy[i]));
   }
