@@ -71,6 +71,8 @@ void report(const RelaxArgs& args, const fe::RelaxResult& r, double seconds, con
     j["converged"] = r.converged;
     j["nodes_pulled_back"] = r.reverted_node_count;
     j["max_line_distance"] = r.max_line_distance;
+    j["max_element_deviation"] = r.max_element_deviation;
+    j["mean_edge_length"] = r.mean_edge_length;
     j["movable_nodes"] = r.input.movable_node_count;
     j["warnings"] = r.input.warnings;
     std::cout << j.dump(2) << "\n";
@@ -80,6 +82,8 @@ void report(const RelaxArgs& args, const fe::RelaxResult& r, double seconds, con
   std::printf("%s: %s %s in %.3f s\n", args.deck.input.c_str(), what, extra.c_str(), seconds);
   std::printf("  nodes moved %d of %d movable, max displacement %.6g, max distance to the original surface %.3g\n",
               r.nodes_moved_count, r.input.movable_node_count, r.max_displacement, r.max_surface_distance);
+  std::printf("  element interiors at most %.3g from it (mean edge %.4g), %d nodes pulled back by the guard\n",
+              r.max_element_deviation, r.mean_edge_length, r.reverted_node_count);
   std::printf("  elements violating a hard limit: %d -> %d\n", r.quality_before.hard_failing_element_count,
               r.quality_after.hard_failing_element_count);
   for (fe::Metric m : fe::all_metrics) {

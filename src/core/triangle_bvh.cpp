@@ -46,10 +46,13 @@ struct QueryState {
   glm::dvec3 query;  // relative to shift
   ClosestPoint best;
   bool found = false;
+  const std::int32_t* group = nullptr;  // with closest_point_in: only triangles of `wanted`
+  std::int32_t wanted = 0;
 };
 
 bool closest_callback(RTCPointQueryFunctionArguments* args) {
   auto* s = static_cast<QueryState*>(args->userPtr);
+  if (s->group && s->group[args->primID] != s->wanted) return false;
   const auto* t = &s->impl->tris[std::size_t(args->primID) * 3];
   glm::dvec3 a(s->impl->verts[t[0]]), b(s->impl->verts[t[1]]), c(s->impl->verts[t[2]]);
   glm::dvec3 q = closest_point_on_triangle(s->query, a, b, c);
@@ -114,7 +117,14 @@ std::optional<RayHit> TriangleBvh::intersect(const glm::dvec3& origin, const glm
 }
 
 std::optional<ClosestPoint> TriangleBvh::closest_point(const glm::dvec3& p, double max_distance) const {
-  QueryState state{impl_.get(), p - impl_->shift, {}, false};
+  return closest_point_in(p, {}, 0, max_distance);
+}
+
+std::optional<ClosestPoint> TriangleBvh::closest_point_in(const glm::dvec3& p, std::span<const std::int32_t> group,
+                                                          std::int32_t wanted, double max_distance) const {
+  if (!group.empty() && group.size() != impl_->tris.size() / 3)
+    throw Error(StatusCode::invalid_input, "bvh: one group per triangle expected");
+  QueryState state{impl_.get(), p - impl_->shift, {}, false, group.empty() ? nullptr : group.data(), wanted};
   RTCPointQuery q;
   q.x = float(state.query.x); q.y = float(state.query.y); q.z = float(state.query.z);
   q.radius = float(std::min(max_distance, 3.0e38));

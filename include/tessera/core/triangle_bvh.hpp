@@ -39,6 +39,9 @@ class TriangleBvh {
                                   double max_t = 1e300) const;
   /// Nearest point of the surface within `max_distance` (world units).
   std::optional<ClosestPoint> closest_point(const glm::dvec3& p, double max_distance = 1e300) const;
+  /// The same among the triangles t with group[t] == wanted (one entry per triangle).
+  std::optional<ClosestPoint> closest_point_in(const glm::dvec3& p, std::span<const std::int32_t> group, std::int32_t wanted,
+                                               double max_distance = 1e300) const;
   std::size_t triangle_count() const;
 
   struct Impl;  // Embree scene and the float copy of the geometry

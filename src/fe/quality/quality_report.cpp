@@ -31,11 +31,14 @@ namespace {
 struct Accumulator {
   CriterionStats stats;
   double sum = 0;
+  bool higher_worse = false;
+  double bins_per_unit = 0;  // histogram bins per metric unit
 
-  explicit Accumulator(Metric m) {
+  explicit Accumulator(Metric m) : higher_worse(higher_is_worse(m)) {
     stats.metric = m;
     stats.histogram = empty_histogram(m);
     stats.worst = stats.min = stats.max = stats.mean = std::numeric_limits<double>::quiet_NaN();
+    bins_per_unit = double(stats.histogram.counts.size()) / (stats.histogram.hi - stats.histogram.lo);
   }
   void add(double v, std::int32_t shell, bool hard, bool target) {
     CriterionStats& s = stats;
@@ -48,7 +51,7 @@ struct Accumulator {
     } else {
       s.min = std::min(s.min, v);
       s.max = std::max(s.max, v);
-      if (higher_is_worse(s.metric) ? v > s.worst : v < s.worst) {
+      if (higher_worse ? v > s.worst : v < s.worst) {
         s.worst = v;
         s.worst_shell = shell;
       }
@@ -60,7 +63,7 @@ struct Accumulator {
     else if (v > h.hi) ++h.above;
     else {
       const int n = int(h.counts.size());
-      int bin = int((v - h.lo) / (h.hi - h.lo) * n);
+      const int bin = int((v - h.lo) * bins_per_unit);
       ++h.counts[std::min(bin, n - 1)];
     }
   }

@@ -20,8 +20,10 @@ using relax_detail::Scope;
 constexpr double kSqrt2 = 1.4142135623730951;
 // Nodes per thread below which a loop stays on the calling thread: starting threads costs more.
 constexpr std::size_t kMinChunk = 4096;
-// Simulated time before convergence is judged, s: long enough for forces to show as speed.
-constexpr double kSettleTime = 1.0;
+// Convergence is judged on how far nodes got over this much simulated time, s, not on their
+// speed: a node chattering between two faces of a kink, or held at a bend, keeps a speed while
+// going nowhere. Long enough for forces to show as motion from rest.
+constexpr double kDriftWindow = 1.0;
 
 class Relaxer {
  public:
@@ -65,6 +67,11 @@ class Relaxer {
     double* dxi = d.data();
     double* dzeta = d.data() + 3 * m_;
     const double c1 = params_.spring_constant, gamma = params_.damping;
+    l0_.resize(m_);
+    lengths_.resize(slots_.size());
+    parallel_chunks(m_, kMinChunk, std::size_t(params_.threads), [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) l0_[i] = rest_length(i, {xi[3 * i], xi[3 * i + 1], xi[3 * i + 2]}, xi);
+    });
     parallel_chunks(m_, kMinChunk, std::size_t(params_.threads), [&](std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i) {
         const glm::dvec3 v(xi[3 * i], xi[3 * i + 1], xi[3 * i + 2]);
@@ -78,9 +85,7 @@ class Relaxer {
   }
 
   // After an accepted step: positions onto their constraints, velocities tangent to them.
-  // Returns the largest speed (mean edge lengths per second).
-  double constrain(Eigen::VectorXd& y) {
-    speeds_.resize(m_);
+  void constrain(Eigen::VectorXd& y) {
     double* xi = y.data();
     double* zeta = y.data() + 3 * m_;
     parallel_chunks(m_, kMinChunk, std::size_t(params_.threads), [&](std::size_t b, std::size_t e) {
@@ -89,10 +94,21 @@ class Relaxer {
         const glm::dvec3 p = constraint_.project(std::size_t(scope_.slot[i]), to_model({xi[3 * i], xi[3 * i + 1], xi[3 * i + 2]}), &vel);
         const glm::dvec3 s = to_state(p);
         for (int c = 0; c < 3; ++c) xi[3 * i + c] = s[c], zeta[3 * i + c] = vel[c];
-        speeds_[i] = glm::length(vel);
       }
     });
-    return speeds_.empty() ? 0.0 : *std::max_element(speeds_.begin(), speeds_.end());
+  }
+
+  // The largest distance a node covered since the last window closed, per second; NaN while
+  // the window is still open.
+  double drift(const Eigen::VectorXd& y, double t) {
+    if (window_start_.size() == 0) window_start_ = y.head(Eigen::Index(3 * m_)), window_t_ = 0;
+    if (t - window_t_ < kDriftWindow) return std::nan("");
+    double worst = 0;
+    for (std::size_t i = 0; i < m_; ++i)
+      worst = std::max(worst, (y.segment<3>(Eigen::Index(3 * i)) - window_start_.segment<3>(Eigen::Index(3 * i))).norm());
+    worst /= t - window_t_;
+    window_start_ = y.head(Eigen::Index(3 * m_)), window_t_ = t;
+    return worst;
   }
 
   std::vector<glm::dvec3> positions(const Eigen::VectorXd& y) const {
@@ -109,25 +125,33 @@ class Relaxer {
     return fixed_[std::size_t(slot) - m_];
   }
 
-  // Eq. 2.7 with the rest length l0 of the node (edges, and diagonals divided by sqrt 2); a
-  // diagonal's rest length is sqrt(2) l0, the diagonal of a square with side l0.
-  glm::dvec3 spring_force(std::size_t i, const glm::dvec3& v, const double* xi) const {
+  // The rest length l0 of the node (thesis, before eq. 2.7): the mean length of its springs, the
+  // diagonals divided by sqrt 2.
+  // Keeps the spring lengths for spring_force.
+  double rest_length(std::size_t i, const glm::dvec3& v, const double* xi) const {
     const std::int32_t b = nb_.offsets[i], e = nb_.offsets[i + 1];
-    if (e == b) return glm::dvec3(0);
-    constexpr int kMax = 32;  // lengths kept for the second pass; more neighbours are recomputed
-    double lens[kMax];
+    if (e == b) return 0;
     double sum = 0;
     for (std::int32_t k = b; k < e; ++k) {
-      const double len = glm::length(at(slots_[k], xi) - v);
-      if (k - b < kMax) lens[k - b] = len;
+      const double len = lengths_[std::size_t(k)] = glm::length(at(slots_[k], xi) - v);
       sum += nb_.diagonal[k] ? len / kSqrt2 : len;
     }
-    const double l0 = sum / double(e - b);
+    return sum / double(e - b);
+  }
+
+  // Eq. 2.7, with one rest length per spring: the mean of the l0 of its two ends (a fixed end
+  // has none, so the moving end's), times sqrt 2 for a diagonal (the diagonal of a square of
+  // side l0). Read literally, eq. 2.7 gives each end its own rest length; the two ends of a
+  // spring then feel forces that are not equal and opposite, the field is not conservative,
+  // and on a flat panel the mesh keeps flowing (W1000: nodes 250 mm from where they started
+  // after 100 s, never converging). With the shared rest length it settles (docs/relax.md).
+  glm::dvec3 spring_force(std::size_t i, const glm::dvec3& v, const double* xi) const {
     glm::dvec3 f(0);
-    for (std::int32_t k = b; k < e; ++k) {
+    for (std::int32_t k = nb_.offsets[i]; k < nb_.offsets[i + 1]; ++k) {
       const glm::dvec3 d = at(slots_[k], xi) - v;
-      const double len = k - b < kMax ? lens[k - b] : glm::length(d);
+      const double len = lengths_[std::size_t(k)];
       if (!(len > 0)) continue;  // coincident neighbour: no direction
+      const double l0 = std::size_t(slots_[k]) < m_ ? 0.5 * (l0_[i] + l0_[std::size_t(slots_[k])]) : l0_[i];
       const double rest = nb_.diagonal[k] ? kSqrt2 * l0 : l0;
       f += d * ((len - rest) / len);
     }
@@ -143,7 +167,10 @@ class Relaxer {
   glm::dvec3 centre_{0.0};
   std::vector<std::int32_t> slots_;
   std::vector<glm::dvec3> fixed_;
-  std::vector<double> speeds_;
+  mutable std::vector<double> l0_;       // per movable node, from the state of the current rhs call
+  mutable std::vector<double> lengths_;  // per neighbour slot, the same
+  Eigen::VectorXd window_start_;
+  double window_t_ = 0;
 };
 
 }  // namespace
@@ -170,9 +197,8 @@ RelaxResult relax(const FeModel& model, const FeatureResult& features, const Rel
     const Rkf45Result r = integrate_rkf45([&](double, const Eigen::VectorXd& yy, Eigen::VectorXd& d) { relaxer.rhs(yy, d); },
                                           0.0, params.max_time, y, rk,
                                           [&](double t, Eigen::VectorXd& yy, double) {
-                                            const double speed = relaxer.constrain(yy);
-                                            // Starting from rest every node is slow: judge only after a unit of time.
-                                            result.converged = t >= kSettleTime && speed < params.convergence;
+                                            relaxer.constrain(yy);
+                                            result.converged = relaxer.drift(yy, t) < params.convergence;  // NaN: not yet
                                             return !result.converged;
                                           },
                                           progress);
@@ -182,7 +208,7 @@ RelaxResult relax(const FeModel& model, const FeatureResult& features, const Rel
     result.simulated_time = r.t;
     if (!r.status.ok()) return r.status;
     progress.set_stage("relax: quality");
-    relax_detail::finish(model, scope, *constraint, relaxer.positions(y), params.keep_quality, params.profile, result);
+    relax_detail::finish(model, scope, *constraint, relaxer.positions(y), relax_detail::guard_of(params, scope), result);
     return Status::success();
   });
   relax_detail::drop_positions_unless_ok(result);

@@ -103,7 +103,7 @@ RelaxLocalResult relax_local(const FeModel& model, const FeatureResult& features
       if (sweep_max <= thr) break;
     }
     progress.set_stage("relax-local: quality");
-    relax_detail::finish(model, scope, *constraint, std::move(cur), params.keep_quality, params.profile, result);
+    relax_detail::finish(model, scope, *constraint, std::move(cur), relax_detail::guard_of(params, scope), result);
     return Status::success();
   });
   relax_detail::drop_positions_unless_ok(result);

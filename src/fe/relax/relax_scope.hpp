@@ -1,8 +1,11 @@
 #pragma once
 // What relax() and relax_local() share: which shells and nodes take part (input checks included),
 // the spring/neighbour lists, the quality guard and the final report.
+#include <cmath>
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -34,10 +37,44 @@ struct Neighbours {
 };
 Neighbours build_neighbours(const FeModel& model, const Scope& scope);
 
+/// What the end of a relaxation protects (relax_guard.cpp).
+struct Guard {
+  bool keep_quality = true;             // no element newly fails a hard limit or gets worse than the worst before
+  std::optional<double> max_deviation;  // element interiors within this of the original surface, model units; none = off
+  QualityProfile profile;
+  int threads = 0;
+};
+
+template <class P>
+Guard guard_of(const P& params, const Scope& scope) {
+  Guard g{params.keep_quality, std::nullopt, params.profile, 0};
+  if (params.max_deviation) g.max_deviation = *params.max_deviation * scope.mean_edge_length;
+  if constexpr (requires { params.threads; }) g.threads = params.threads;
+  return g;
+}
+
+struct GuardResult {
+  int pulled_back_count = 0;                  // nodes pulled back part of the way or all
+  double max_element_deviation = std::nan("");  // of the scope's moved elements; NaN unless max_deviation was set
+};
+
+/// Pulls nodes back towards their original positions (re-projected onto their constraints) until
+/// no element of the scope breaks the guard; `positions` are those of scope.movable.
+GuardResult pull_back(const FeModel& model, const Scope& scope, SurfaceConstraint& constraint, const Guard& guard,
+                      std::vector<glm::dvec3>& positions);
+
+/// The largest distance to the original surface of an element with these corners (3 or 4, split
+/// 0-2) over the points deviation() samples at k = 2; model units. Infinity as soon as one point
+/// is farther than `within`.
+/// `hints`: surface triangles near the element (its corners' SurfaceConstraint::surface_hint, -1
+/// for none); a point lying on one of them needs no search.
+double element_deviation(std::span<const glm::dvec3> corners, const SurfaceConstraint& constraint,
+                         double within = std::numeric_limits<double>::infinity(), std::span<const std::int32_t> hints = {});
+
 /// Sets result.nodes/positions/figures/quality from the new positions of scope.movable (in
-/// order); with keep_quality first reverts nodes whose elements would newly fail a hard limit.
-void finish(const FeModel& model, const Scope& scope, SurfaceConstraint& constraint,
-            std::vector<glm::dvec3> positions, bool keep_quality, const QualityProfile& profile, RelaxResult& result);
+/// order), after pull_back() with `guard`.
+void finish(const FeModel& model, const Scope& scope, SurfaceConstraint& constraint, std::vector<glm::dvec3> positions,
+            const Guard& guard, RelaxResult& result);
 
 /// A failed or cancelled run hands back no positions: nothing half done can be applied.
 inline void drop_positions_unless_ok(RelaxResult& result) {

@@ -6,6 +6,7 @@
 // boundary line, or fixed. Topology never changes. docs/relax.md explains the choices.
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -23,10 +24,11 @@ struct RelaxParams {
   double spring_constant = 1.0;   // c1 of eq. 2.9, 1/s^2 (lengths are in mean edge lengths, mass 1)
   double damping = 2.0;           // gamma of eq. 2.9, 1/s
   double tolerance = 1e-3;        // eps of eq. 1.43: RKF4(5) local error bound, fraction of the mean edge length
-  double max_time = 20.0;         // simulated time at which the integration stops if not converged, s
-  double convergence = 1e-2;      // converged when no node is faster than this, mean edge lengths per s
+  double max_time = 100.0;        // simulated time at which the integration stops if not converged, s
+  double convergence = 1e-2;      // converged when no node covered more than this per s over the last second, mean edge lengths per s
   double crease_angle = FeatureParams{}.crease_angle;    // feature detection (FeatureParams::crease_angle), deg
-  bool keep_quality = true;       // pull back nodes whose elements would newly fail a hard limit
+  bool keep_quality = true;       // pull back nodes whose elements would newly fail a hard limit or pass the worst before
+  std::optional<double> max_deviation = 0.01;  // element interiors stay this close to the original surface, mean edge lengths; none = off
   int threads = 0;                // worker threads for forces and projection, 0 = all cores (the result does not depend on it)
   std::span<const std::int32_t> only_nodes;   // node indices that may move (empty = all); not a table field
   std::span<const std::int32_t> only_shells;  // shells relaxed (empty = all), e.g. a part's; not a table field
@@ -38,9 +40,10 @@ inline const FieldTable<RelaxParams> relax_fields{"relax", "Spring-mass relaxati
     field<&RelaxParams::damping>("damping", range(0.0, 1e3), "1/s", "gamma of eq. 2.9"),
     field<&RelaxParams::tolerance>("tolerance", range(1e-9, 0.5), "mean edge", "RKF4(5) local error bound eps of eq. 1.43"),
     field<&RelaxParams::max_time>("max_time", range(0.0, 1e6), "s", "simulated time after which the integration stops"),
-    field<&RelaxParams::convergence>("convergence", range(0.0, 1.0), "mean edge/s", "converged when no node moves faster"),
+    field<&RelaxParams::convergence>("convergence", range(0.0, 1.0), "mean edge/s", "converged when no node covered more than this per second over the last second"),
     field<&RelaxParams::crease_angle>("crease_angle", range(0.0, 180.0), "deg", "feature detection: crease angle between element normals"),
-    field<&RelaxParams::keep_quality>("keep_quality", "", "undo moves that would make an element newly fail a hard limit"),
+    field<&RelaxParams::keep_quality>("keep_quality", "", "undo moves that make an element newly fail a hard limit or worse than the worst before"),
+    field<&RelaxParams::max_deviation>("max_deviation", range(0.0, 1.0), "mean edge", "undo moves that take element interiors farther than this from the original surface (none: off)"),
     field<&RelaxParams::threads>("threads", range(0, 256), "", "worker threads, 0 = all cores; the result does not depend on it"),
 }};
 
@@ -67,10 +70,11 @@ struct RelaxResult {
   std::vector<std::int32_t> nodes;  // node indices that moved
   std::vector<glm::dvec3> positions;  // their new global positions (apply with FeModel::apply_node_moves)
   int nodes_moved_count = 0;
-  int reverted_node_count = 0;      // nodes keep_quality pulled back (part of the way or all)
+  int reverted_node_count = 0;      // nodes keep_quality / max_deviation pulled back (part of the way or all)
   double max_displacement = 0;      // model units
   double max_surface_distance = 0;  // of a moved node to the surface before relaxation, model units
   double max_line_distance = 0;     // of a moved line node to its original line, model units
+  double max_element_deviation = 0; // of the sampled interior of a moved element to that surface, model units
   double mean_edge_length = 0;      // of the relaxed shells before relaxation, model units
   RelaxInputReport input;
   QualityReport quality_before, quality_after;  // whole model, per criterion and per part

@@ -16,7 +16,8 @@ struct RelaxLocalParams {
   int max_iterations = 20;       // iterations over the moved nodes after the first sweep
   int max_rings = 0;             // rings around the start node, 0 = until the threshold stops it
   double crease_angle = FeatureParams{}.crease_angle;   // feature detection (FeatureParams::crease_angle), deg
-  bool keep_quality = true;      // undo the moves of nodes whose elements would newly fail a hard limit
+  bool keep_quality = true;      // undo the moves of nodes whose elements would newly fail a hard limit or pass the worst before
+  std::optional<double> max_deviation = RelaxParams{}.max_deviation;  // as RelaxParams::max_deviation, mean edge lengths
   std::span<const std::int32_t> only_nodes;   // node indices that may move (empty = all); not a table field
   std::span<const std::int32_t> only_shells;  // shells relaxed (empty = all); not a table field
   QualityProfile profile = QualityProfile::thesis();  // not a table field
@@ -27,7 +28,8 @@ inline const FieldTable<RelaxLocalParams> relax_local_fields{"relax_local", "Hie
     field<&RelaxLocalParams::max_iterations>("max_iterations", range(0, 10000), "", "iterations over the moved nodes after the first sweep"),
     field<&RelaxLocalParams::max_rings>("max_rings", range(0, 1000000), "", "rings around the start node, 0 = until nothing moves"),
     field<&RelaxLocalParams::crease_angle>("crease_angle", range(0.0, 180.0), "deg", "feature detection: crease angle between element normals"),
-    field<&RelaxLocalParams::keep_quality>("keep_quality", "", "undo moves that would make an element newly fail a hard limit"),
+    field<&RelaxLocalParams::keep_quality>("keep_quality", "", "undo moves that make an element newly fail a hard limit or worse than the worst before"),
+    field<&RelaxLocalParams::max_deviation>("max_deviation", range(0.0, 1.0), "mean edge", "undo moves that take element interiors farther than this from the original surface (none: off)"),
 }};
 
 /// RelaxResult's figures (steps_* stay 0) and the sweep counts.

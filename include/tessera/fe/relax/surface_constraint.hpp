@@ -9,6 +9,7 @@
 // segment, so a node placed on its constraint lies on it to rounding error.
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -48,30 +49,50 @@ class SurfaceConstraint {
   /// run concurrently, calls for the same i may not. Deterministic for a given sequence of calls.
   glm::dvec3 project(std::size_t i, const glm::dvec3& p, glm::dvec3* velocity = nullptr);
 
-  /// Distance from `p` to the original surface; infinity when it has no triangle.
-  double surface_distance(const glm::dvec3& p) const;
+  /// Distance from `p` to the original surface; infinity when it has no triangle within `within`
+  /// (a small bound makes the query much cheaper).
+  double surface_distance(const glm::dvec3& p, double within = std::numeric_limits<double>::infinity()) const;
   /// Distance from `p` to the original line of the i-th node (line nodes), else 0.
   double line_distance(std::size_t i, const glm::dvec3& p) const;
   std::size_t surface_triangle_count() const { return tri_.size() / 3; }
+  /// The original-surface triangle the i-th node was last projected onto; -1 unless kind surface.
+  std::int32_t surface_hint(std::size_t i) const { return kinds_[i] == ConstraintKind::surface ? hint_[i] : -1; }
+  /// Distance from `p` to original-surface triangle t.
+  double triangle_distance(std::int32_t t, const glm::dvec3& p) const {
+    return glm::length(closest_on_surface_triangle(std::uint32_t(t), p) - p);
+  }
+
+  struct Line {
+    std::vector<std::int32_t> nodes;  // the feature line's walk (model node indices)
+    std::vector<glm::dvec3> points;   // their original positions
+    bool closed = false;              // first node == last node
+  };
+  /// The feature lines the line nodes slide along (FeatureResult::feature_lines, as they were).
+  const std::vector<Line>& lines() const { return lines_; }
 
  private:
-  struct Line {
-    std::vector<glm::dvec3> points;  // original positions along the walk
-    bool closed = false;
-  };
   glm::dvec3 project_surface(std::size_t i, const glm::dvec3& p, glm::dvec3* velocity);
   glm::dvec3 project_line(std::size_t i, const glm::dvec3& p, glm::dvec3* velocity);
   glm::dvec3 closest_on_surface_triangle(std::uint32_t t, const glm::dvec3& p) const;
+  bool strictly_inside(std::uint32_t t, const glm::dvec3& q) const;
+  void project_tangent(std::uint32_t t, const glm::dvec3& p, const glm::dvec3& best, glm::dvec3* velocity) const;
+  std::vector<std::int32_t> build_patches(const FeModel& model, const FeatureResult& features, std::span<const std::int32_t> shells,
+                                          std::span<const std::int32_t> tri_shell, std::span<const std::int32_t> surface_node);
 
   std::vector<std::int32_t> nodes_;
   std::vector<ConstraintKind> kinds_;
   std::vector<glm::dvec3> original_;
   std::vector<std::int32_t> line_of_;  // line index per constrained node (-1 unless kind line)
-  std::vector<std::int32_t> hint_;     // last triangle (surface) or segment (line) per node
+  std::vector<std::int32_t> line_vertex_;  // the node's own vertex in that line's walk
+  std::vector<std::int32_t> hint_;     // last triangle per surface node
+  std::vector<std::int32_t> patch_of_;  // smooth patch per constrained node (-1 unless kind surface)
+  std::vector<std::int32_t> tri_patch_;   // smooth patch of each surface triangle
+  std::vector<std::uint8_t> tri_border_;  // bit k: triangle edge k -> k+1 lies on a feature edge
   std::vector<Line> lines_;
   std::vector<glm::dvec3> surface_points_;  // original positions of every model node (triangle corners)
   std::vector<std::uint32_t> tri_;
   std::unique_ptr<TriangleBvh> bvh_;
+  double interior_reach_ = 0;  // off the last triangle by at most this (1% of a mean edge): no search
 };
 
 }  // namespace tessera::fe
