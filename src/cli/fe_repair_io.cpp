@@ -53,6 +53,25 @@ nlohmann::json failing_counts_json(const fe::QualityReport& report) {
   return j;
 }
 
+// Parts with a failing element before or after, each with its counts both ways.
+nlohmann::json per_part_json(const fe::QualityReport& before, const fe::QualityReport& after) {
+  nlohmann::json parts = nlohmann::json::array();
+  for (std::size_t p = 0; p < before.parts.size() && p < after.parts.size(); ++p) {
+    const fe::PartQuality &b = before.parts[p], &a = after.parts[p];
+    if (b.hard_failing_element_count == 0 && a.hard_failing_element_count == 0) continue;
+    nlohmann::json fb = nlohmann::json::object(), fa = nlohmann::json::object();
+    for (int m = 0; m < fe::metric_count; ++m) {
+      fb[fe::metric_name(fe::Metric(m))] = b.criteria[m].hard_failing_count;
+      fa[fe::metric_name(fe::Metric(m))] = a.criteria[m].hard_failing_count;
+    }
+    parts.push_back({{"id", b.part_id}, {"name", b.name}, {"shells", b.shell_count},
+                     {"hard_failing_elements_before", b.hard_failing_element_count},
+                     {"hard_failing_elements_after", a.hard_failing_element_count},
+                     {"failing_before", fb}, {"failing_after", fa}});
+  }
+  return parts;
+}
+
 nlohmann::json repair_json(const RepairFigures& f, const fe::QualityReport& before, const fe::QualityReport& after) {
   return {{"seconds", f.seconds},
           {"nodes_moved", f.nodes_moved},
@@ -61,7 +80,8 @@ nlohmann::json repair_json(const RepairFigures& f, const fe::QualityReport& befo
           {"failing_before", failing_counts_json(before)},
           {"failing_after", failing_counts_json(after)},
           {"hard_failing_elements_before", before.hard_failing_element_count},
-          {"hard_failing_elements_after", after.hard_failing_element_count}};
+          {"hard_failing_elements_after", after.hard_failing_element_count},
+          {"per_part", per_part_json(before, after)}};
 }
 
 void run_reporting_errors(const DeckOptions& opts, int& exit_code, const std::function<void()>& body) {

@@ -37,7 +37,8 @@ std::vector<std::int32_t> shells_of_parts(const fe::FeModel& model, std::span<co
 nlohmann::json failing_counts_json(const fe::QualityReport& report);
 
 /// The fields every repair report has: seconds, nodes_moved, max_displacement,
-/// max_surface_distance, failing_before, failing_after (criterion -> count).
+/// max_surface_distance, failing_before, failing_after (criterion -> count), and per_part (the
+/// parts failing before or after, with their counts).
 struct RepairFigures {
   double seconds = 0;
   long long nodes_moved = 0;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "tessera/core/status.hpp"
@@ -30,7 +31,8 @@ bool draw_real(const FieldInfo& f, const char* label, double& v) {
   return true;
 }
 
-bool draw_value(const FieldInfo& f, const char* label, FieldValue& value) {
+// `fallback`: the value an optional field takes when its "auto"/"off" box is cleared.
+bool draw_value(const FieldInfo& f, const char* label, FieldValue& value, double fallback) {
   switch (f.kind) {
     case FieldKind::flag: return ImGui::Checkbox(label, &std::get<bool>(value));
     case FieldKind::integer: {
@@ -72,9 +74,10 @@ bool draw_value(const FieldInfo& f, const char* label, FieldValue& value) {
       auto& o = std::get<std::optional<double>>(value);
       bool automatic = !o;
       ImGui::PushID(label);
-      bool changed = ImGui::Checkbox("auto", &automatic);
+      // "none" is automatic for most optional fields, "off" where the help says so.
+      bool changed = ImGui::Checkbox(std::strstr(f.help, "none: off") ? "off" : "auto", &automatic);
       ImGui::PopID();
-      if (changed) o = automatic ? std::optional<double>() : std::optional<double>(std::isfinite(f.range.lo) ? f.range.lo : 0.0);
+      if (changed) o = automatic ? std::optional<double>() : std::optional<double>(fallback);
       if (o) {
         ImGui::SameLine();
         double v = *o;
@@ -114,10 +117,13 @@ std::string field_label(const FieldInfo& f) {
   return s;
 }
 
-bool draw_field(const FieldInfo& f, void* object) {
+bool draw_field(const FieldInfo& f, void* object, const FieldList* table) {
   FieldValue value = f.get(object);
   const std::string label = field_label(f) + "##" + f.key;
-  const bool changed = draw_value(f, label.c_str(), value);
+  double fallback = std::isfinite(f.range.lo) ? f.range.lo : 0.0;
+  if (table && f.kind == FieldKind::optional_real)
+    if (const auto d = std::get<std::optional<double>>(table->default_value(f))) fallback = *d;
+  const bool changed = draw_value(f, label.c_str(), value, fallback);
   if (*f.help && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", f.help);
   if (!changed) return false;
   try {
@@ -132,7 +138,7 @@ bool draw_field(const FieldInfo& f, void* object) {
 bool draw_fields(const FieldList& table, void* object, std::span<const std::string_view> skip) {
   bool changed = false;
   for (const FieldInfo& f : table.fields())
-    if (std::find(skip.begin(), skip.end(), std::string_view(f.key)) == skip.end()) changed |= draw_field(f, object);
+    if (std::find(skip.begin(), skip.end(), std::string_view(f.key)) == skip.end()) changed |= draw_field(f, object, &table);
   return changed;
 }
 

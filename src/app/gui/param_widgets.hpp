@@ -13,7 +13,8 @@ namespace tessera::app {
 std::string field_label(const FieldInfo& field);
 
 /// Draws one field of `object` (the table's struct); returns whether the user changed it.
-bool draw_field(const FieldInfo& field, void* object);
+/// `table` (optional) gives the default an optional field returns to when "auto"/"off" is cleared.
+bool draw_field(const FieldInfo& field, void* object, const FieldList* table = nullptr);
 /// Every field of the table, in table order, but those whose key is in `skip` (set elsewhere in
 /// the panel); returns whether any changed.
 bool draw_fields(const FieldList& table, void* object, std::span<const std::string_view> skip = {});
@@ -21,7 +22,7 @@ bool draw_fields(const FieldList& table, void* object, std::span<const std::stri
 template <class S>
 bool draw_field(const FieldTable<S>& table, std::string_view key, S& object) {
   const FieldInfo* f = table.find(key);
-  return f && draw_field(*f, &object);
+  return f && draw_field(*f, &object, &table);
 }
 template <class S>
 bool draw_fields(const FieldTable<S>& table, S& object, std::span<const std::string_view> skip = {}) {

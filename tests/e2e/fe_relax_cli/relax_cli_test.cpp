@@ -36,6 +36,17 @@ TEST(RelaxCli, WritesOnlyTheMovedGridsAndReportsThem) {
   const long long moved = j["nodes_moved"];
   ASSERT_GT(moved, 100);
   EXPECT_LE(j["failing_after"]["aspect"].get<int>(), j["failing_before"]["aspect"].get<int>());
+  // Per part: every element is in one part, so the parts listed (those failing before or after)
+  // add up to the model's counts. (Neighbours of part 1 change too: its border nodes slide.)
+  ASSERT_TRUE(j["per_part"].is_array());
+  long long sum_before = 0, sum_after = 0;
+  for (const auto& part : j["per_part"]) {
+    sum_before += part["hard_failing_elements_before"].get<long long>();
+    sum_after += part["hard_failing_elements_after"].get<long long>();
+  }
+  EXPECT_EQ(sum_before, j["hard_failing_elements_before"].get<long long>());
+  EXPECT_EQ(sum_after, j["hard_failing_elements_after"].get<long long>());
+  EXPECT_LT(sum_after, sum_before);
 
   // In process, the same relaxation.
   const fe::FeModel before = io::read_fe_file(deck).model;
