@@ -34,7 +34,10 @@ double measure_deviation(const FeModel& model, const Scope& scope, const Surface
 void finish(const FeModel& model, const Scope& scope, SurfaceConstraint& constraint, std::vector<glm::dvec3> positions,
             const Guard& guard, RelaxResult& result) {
   const auto pos = model.node_positions();
-  const GuardResult g = pull_back(model, scope, constraint, guard, positions);
+  QualityParams qp;
+  qp.profile = guard.profile;
+  const QualityResult before = compute_quality(model, qp);
+  const GuardResult g = pull_back(model, scope, constraint, guard, positions, &before.field);
   result.reverted_node_count = g.pulled_back_count;
   result.mean_edge_length = scope.mean_edge_length;
   for (std::size_t i = 0; i < scope.movable.size(); ++i) {
@@ -50,10 +53,7 @@ void finish(const FeModel& model, const Scope& scope, SurfaceConstraint& constra
   result.nodes_moved_count = int(result.nodes.size());
   result.max_element_deviation = g.max_element_deviation;
   if (std::isnan(result.max_element_deviation)) result.max_element_deviation = measure_deviation(model, scope, constraint, positions);
-  QualityParams qp;
-  qp.profile = guard.profile;
   // After = before with the moved elements re-measured: no copy of the model, no second pass.
-  const QualityResult before = compute_quality(model, qp);
   QualityResult after = before;
   auto at = [&](std::int32_t v) { return scope.index_of[v] >= 0 ? positions[scope.index_of[v]] : pos[v]; };
   for (std::size_t s = 0; s < model.shell_count(); ++s) {

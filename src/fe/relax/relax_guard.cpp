@@ -10,6 +10,7 @@
 #include "relax_scope.hpp"
 #include "tessera/core/parallel.hpp"
 #include "tessera/fe/deviation/deviation.hpp"
+#include "tessera/fe/quality/quality.hpp"
 #include "tessera/fe/quality/quality_metrics.hpp"
 #include "tessera/fe/quality/quality_report.hpp"
 
@@ -117,7 +118,7 @@ struct Item {
 // item then keep half their move, a quarter, an eighth, then none, each re-projected onto its
 // constraint; a share of none is the original position, where nothing breaks, so this ends.
 GuardResult pull_back(const FeModel& model, const Scope& scope, SurfaceConstraint& constraint, const Guard& guard,
-                      std::vector<glm::dvec3>& positions) {
+                      std::vector<glm::dvec3>& positions, const QualityField* before_quality) {
   if (!guard.keep_quality && !guard.max_deviation) return {};
   const auto pos = model.node_positions();
   const std::vector<glm::dvec3> relaxed = positions;
@@ -167,7 +168,14 @@ GuardResult pull_back(const FeModel& model, const Scope& scope, SurfaceConstrain
   std::array<double, metric_count> worst_before;
   worst_before.fill(std::nan(""));
   for (std::size_t a = 0; a < items.size() && items[a].shell >= 0; ++a) {
-    before[a] = check(model, std::size_t(items[a].shell), guard.profile, original);
+    const std::size_t sh = std::size_t(items[a].shell);
+    if (before_quality) {  // the same numbers, already measured for the report
+      const ElementQuality q = before_quality->element(sh);
+      before[a].hard_bits = before_quality->hard_fail[sh];
+      for (Metric m : all_metrics) before[a].values[int(m)] = q.value(m);
+    } else {
+      before[a] = check(model, sh, guard.profile, original);
+    }
     for (Metric m : all_metrics) {
       const double v = before[a].values[int(m)];
       if (!std::isfinite(worst_before[int(m)]) || worse(m, v, worst_before[int(m)])) worst_before[int(m)] = v;

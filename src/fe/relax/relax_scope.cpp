@@ -168,9 +168,11 @@ Status build_scope(const FeModel& model, const FeatureResult& features, std::spa
 }
 
 Neighbours build_neighbours(const FeModel& model, const Scope& scope) {
-  std::vector<std::tuple<std::int32_t, std::int32_t, std::uint8_t>> pairs;  // (movable index, node, diagonal)
-  auto add = [&](std::int32_t a, std::int32_t b, std::uint8_t diag) {
-    if (scope.index_of[a] >= 0) pairs.emplace_back(scope.index_of[a], b, diag);
+  // (movable index, node, diagonal) packed in one word, so sorting is a plain integer sort; an
+  // edge (0) sorts before the same pair as a diagonal (1).
+  std::vector<std::uint64_t> pairs;
+  auto add = [&](std::int32_t a, std::int32_t b, std::uint64_t diag) {
+    if (scope.index_of[a] >= 0) pairs.push_back(std::uint64_t(scope.index_of[a]) << 33 | std::uint64_t(b) << 1 | diag);
   };
   for (std::int32_t s : scope.shells) {
     const auto c = model.shell_corners(std::size_t(s));
@@ -182,15 +184,14 @@ Neighbours build_neighbours(const FeModel& model, const Scope& scope) {
     if (k == 4)
       for (int i = 0; i < 4; ++i) add(c[i], c[(i + 2) % 4], 1);
   }
-  std::sort(pairs.begin(), pairs.end());  // an edge (0) sorts before the same pair as a diagonal (1)
+  std::sort(pairs.begin(), pairs.end());
   Neighbours nb;
   nb.offsets.assign(scope.movable.size() + 1, 0);
   for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const auto [a, b, d] = pairs[i];
-    if (i > 0 && std::get<0>(pairs[i - 1]) == a && std::get<1>(pairs[i - 1]) == b) continue;
-    nb.nodes.push_back(b);
-    nb.diagonal.push_back(d);
-    ++nb.offsets[std::size_t(a) + 1];
+    if (i > 0 && pairs[i - 1] >> 1 == pairs[i] >> 1) continue;  // the same pair again
+    nb.nodes.push_back(std::int32_t(pairs[i] >> 1 & 0xffffffffu));
+    nb.diagonal.push_back(std::uint8_t(pairs[i] & 1));
+    ++nb.offsets[std::size_t(pairs[i] >> 33) + 1];
   }
   for (std::size_t i = 1; i < nb.offsets.size(); ++i) nb.offsets[i] += nb.offsets[i - 1];
   return nb;

@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "tessera/fe/quality/quality.hpp"
 #include "tessera/fe/relax/relax.hpp"
 #include "tessera/fe/relax/surface_constraint.hpp"
 
@@ -60,8 +61,9 @@ struct GuardResult {
 
 /// Pulls nodes back towards their original positions (re-projected onto their constraints) until
 /// no element of the scope breaks the guard; `positions` are those of scope.movable.
+/// `before_quality`: the model's metrics as they are (compute_quality with guard.profile), if at hand.
 GuardResult pull_back(const FeModel& model, const Scope& scope, SurfaceConstraint& constraint, const Guard& guard,
-                      std::vector<glm::dvec3>& positions);
+                      std::vector<glm::dvec3>& positions, const QualityField* before_quality = nullptr);
 
 /// The largest distance to the original surface of an element with these corners (3 or 4, split
 /// 0-2) over the points deviation() samples at k = 2; model units. Infinity as soon as one point
