@@ -49,6 +49,10 @@ class Relaxer {
       }
       slots_[k] = std::int32_t(m_) + fixed_slot[v];
     }
+    // Each spring once, for the small-model path of rhs(): a movable pair from its lower end.
+    for (std::size_t i = 0; i < m_; ++i)
+      for (std::int32_t k = nb_.offsets[i]; k < nb_.offsets[i + 1]; ++k)
+        if (std::size_t(slots_[k]) > i) springs_.push_back({std::int32_t(i), slots_[k], nb_.diagonal[k] != 0});
   }
 
   Eigen::VectorXd initial_state(const FeModel& model) const {
@@ -67,6 +71,11 @@ class Relaxer {
     double* dxi = d.data();
     double* dzeta = d.data() + 3 * m_;
     const double c1 = params_.spring_constant, gamma = params_.damping;
+    if (m_ < 2 * kMinChunk) {  // one thread either way: each spring once, both ends at a time
+      spring_forces(xi);
+      for (std::size_t i = 0; i < 3 * m_; ++i) dxi[i] = zeta[i], dzeta[i] = c1 * force_[i] - gamma * zeta[i];
+      return;
+    }
     l0_.resize(m_);
     lengths_.resize(slots_.size());
     parallel_chunks(m_, kMinChunk, std::size_t(params_.threads), [&](std::size_t b, std::size_t e) {
@@ -139,6 +148,43 @@ class Relaxer {
     return sum / double(e - b);
   }
 
+  // The same forces as spring_force() for every node, spring by spring: lengths once per spring
+  // instead of once per end, the force added to one end and taken from the other (equal and
+  // opposite, as the shared rest length makes them). Summed in another order, so the bits may
+  // differ from the per-node loop; which one runs depends on the node count only, never on the
+  // thread count.
+  void spring_forces(const double* xi) const {
+    l0_.assign(m_, 0.0);
+    force_.assign(3 * m_, 0.0);
+    lengths_.resize(springs_.size());
+    for (std::size_t s = 0; s < springs_.size(); ++s) {
+      const Spring& sp = springs_[s];
+      const double len = lengths_[s] = glm::length(at(sp.b, xi) - at(sp.a, xi));
+      const double w = sp.diagonal ? len / kSqrt2 : len;
+      l0_[std::size_t(sp.a)] += w;
+      if (std::size_t(sp.b) < m_) l0_[std::size_t(sp.b)] += w;
+    }
+    for (std::size_t i = 0; i < m_; ++i) {
+      const std::int32_t n = nb_.offsets[i + 1] - nb_.offsets[i];
+      l0_[i] = n ? l0_[i] / double(n) : 0.0;
+    }
+    for (std::size_t s = 0; s < springs_.size(); ++s) {
+      const Spring& sp = springs_[s];
+      const double len = lengths_[s];
+      if (!(len > 0)) continue;  // coincident ends: no direction
+      const bool both = std::size_t(sp.b) < m_;
+      const double l0 = both ? 0.5 * (l0_[std::size_t(sp.a)] + l0_[std::size_t(sp.b)]) : l0_[std::size_t(sp.a)];
+      const double rest = sp.diagonal ? kSqrt2 * l0 : l0;
+      const glm::dvec3 f = (at(sp.b, xi) - at(sp.a, xi)) * ((len - rest) / len);
+      double* fa = &force_[3 * std::size_t(sp.a)];
+      fa[0] += f.x, fa[1] += f.y, fa[2] += f.z;
+      if (both) {
+        double* fb = &force_[3 * std::size_t(sp.b)];
+        fb[0] -= f.x, fb[1] -= f.y, fb[2] -= f.z;
+      }
+    }
+  }
+
   // Eq. 2.7, with one rest length per spring: the mean of the l0 of its two ends (a fixed end
   // has none, so the moving end's), times sqrt 2 for a diagonal (the diagonal of a square of
   // side l0). Read literally, eq. 2.7 gives each end its own rest length; the two ends of a
@@ -167,8 +213,14 @@ class Relaxer {
   glm::dvec3 centre_{0.0};
   std::vector<std::int32_t> slots_;
   std::vector<glm::dvec3> fixed_;
+  struct Spring {
+    std::int32_t a, b;  // slots: a movable, b movable (a < b) or fixed
+    bool diagonal;
+  };
+  std::vector<Spring> springs_;
+  mutable std::vector<double> force_;    // per movable node x, y, z (small-model path)
   mutable std::vector<double> l0_;       // per movable node, from the state of the current rhs call
-  mutable std::vector<double> lengths_;  // per neighbour slot, the same
+  mutable std::vector<double> lengths_;  // per neighbour slot (per spring on the small-model path), the same
   Eigen::VectorXd window_start_;
   double window_t_ = 0;
 };

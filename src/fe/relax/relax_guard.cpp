@@ -116,7 +116,8 @@ struct Item {
 // original surface by more than max_deviation and by more than it did before, or when its line
 // vertex lies farther than max_deviation from the relaxed line. The movable nodes of a breaking
 // item then keep half their move, a quarter, an eighth, then none, each re-projected onto its
-// constraint; a share of none is the original position, where nothing breaks, so this ends.
+// constraint (several steps at once where a distance is several times the bound); a share of
+// none is the original position, where nothing breaks, so this ends.
 GuardResult pull_back(const FeModel& model, const Scope& scope, SurfaceConstraint& constraint, const Guard& guard,
                       std::vector<glm::dvec3>& positions, const QualityField* before_quality) {
   if (!guard.keep_quality && !guard.max_deviation) return {};
@@ -181,20 +182,27 @@ GuardResult pull_back(const FeModel& model, const Scope& scope, SurfaceConstrain
       if (!std::isfinite(worst_before[int(m)]) || worse(m, v, worst_before[int(m)])) worst_before[int(m)] = v;
     }
   }
-  auto breaks = [&](std::size_t a) {
+  // Levels to pull back for a distance d over the bound: distances off the surface grow about
+  // linearly with the move, so halving the move log2(d / bound) times brings d under it in one
+  // round where halving once per round would take several.
+  auto levels_for = [&](double d) -> std::uint8_t {
+    return std::uint8_t(std::clamp(std::ceil(std::log2(d / *guard.max_deviation)), 1.0, double(kLevels)));
+  };
+  // 0: the item passes; else how many levels to pull its nodes back.
+  auto breaks = [&](std::size_t a) -> std::uint8_t {
     const Item& it = items[a];
     if (it.line >= 0) {
       const auto& line = lines[std::size_t(it.line)];
-      return polyline_distance(line.points[std::size_t(it.vertex)], line, it.vertex - kLineWindow, it.vertex + kLineWindow,
-                               moved) > *guard.max_deviation;
+      const double d = polyline_distance(line.points[std::size_t(it.vertex)], line, it.vertex - kLineWindow, it.vertex + kLineWindow, moved);
+      return d > *guard.max_deviation ? levels_for(d) : 0;
     }
     const std::size_t s = std::size_t(it.shell);
     if (guard.keep_quality) {
       const Check now = check(model, s, guard.profile, moved);
-      if (now.hard_bits & ~before[a].hard_bits) return true;
+      if (now.hard_bits & ~before[a].hard_bits) return 1;
       for (Metric m : kShapeMetrics)
         if (worse(m, now.values[int(m)], worst_before[int(m)]) && check_limits(guard.profile[m], now.values[int(m)]) != LimitCheck::ok)
-          return true;
+          return 1;
     }
     if (guard.max_deviation && in_scope[s]) {
       const int n = model.shell_corner_count(s);
@@ -215,26 +223,31 @@ GuardResult pull_back(const FeModel& model, const Scope& scope, SurfaceConstrain
           deviation_before[a] = element_deviation(w, constraint, *guard.max_deviation);
           if (deviation_before[a] > *guard.max_deviation) deviation_before[a] = element_deviation(w, constraint, diameter(was, n));
         }
-        if (deviation_before[a] <= *guard.max_deviation) return true;
-        d = element_deviation(c, constraint, diameter(now, n));
-        if (d > deviation_before[a]) return true;
+        const double exact = element_deviation(c, constraint, diameter(now, n));
+        if (deviation_before[a] <= *guard.max_deviation) return levels_for(exact);
+        d = exact;
+        if (d > deviation_before[a]) return 1;
       }
     }
-    return false;
+    return 0;
   };
   // The nodes a breaking item pulls back: an element's corners; a line vertex's own node and
   // its neighbours along the line.
-  auto pulled = [&](const Item& it, std::vector<std::int32_t>& out) {
+  // Pairs (levels << 32 | movable index), so the largest pull per node sorts last.
+  auto pulled = [&](const Item& it, std::uint8_t levels, std::vector<std::uint64_t>& out) {
+    auto add = [&](std::int32_t i) {
+      if (i >= 0) out.push_back(std::uint64_t(i) << 8 | levels);
+    };
     if (it.shell >= 0) {
       const auto c = model.shell_corners(std::size_t(it.shell));
-      for (int k = 0; k < model.shell_corner_count(std::size_t(it.shell)); ++k) out.push_back(movable(c[k]));
+      for (int k = 0; k < model.shell_corner_count(std::size_t(it.shell)); ++k) add(movable(c[k]));
       return;
     }
     const auto& line = lines[std::size_t(it.line)];
     const int n = int(line.nodes.size()), vertices = line.closed ? n - 1 : n;
     for (int w = it.vertex - 1; w <= it.vertex + 1; ++w) {
       const int j = line.closed ? ((w % vertices) + vertices) % vertices : w;
-      if (j >= 0 && j < n) out.push_back(movable(line.nodes[j]));
+      if (j >= 0 && j < n) add(movable(line.nodes[j]));
     }
   };
 
@@ -251,16 +264,16 @@ GuardResult pull_back(const FeModel& model, const Scope& scope, SurfaceConstrain
     parallel_chunks(queue.size(), kMinChunk, std::size_t(guard.threads), [&](std::size_t b, std::size_t e) {
       for (std::size_t q = b; q < e; ++q) bad[q] = breaks(std::size_t(queue[q]));
     });
-    std::vector<std::int32_t> lower;
+    std::vector<std::uint64_t> lower;
     for (std::size_t q = 0; q < queue.size(); ++q)
-      if (bad[q]) pulled(items[std::size_t(queue[q])], lower);
-    std::erase_if(lower, [&](std::int32_t i) { return i < 0 || level[i] >= kLevels; });
+      if (bad[q]) pulled(items[std::size_t(queue[q])], bad[q], lower);
     std::sort(lower.begin(), lower.end());
-    lower.erase(std::unique(lower.begin(), lower.end()), lower.end());
     std::vector<std::int32_t> next;
-    for (std::int32_t i : lower) {
+    for (std::size_t k = 0; k < lower.size(); ++k) {
+      const auto i = std::int32_t(lower[k] >> 8);
+      if ((k + 1 < lower.size() && lower[k + 1] >> 8 == lower[k] >> 8) || level[i] >= kLevels) continue;  // the largest pull only
       const std::int32_t v = scope.movable[i];
-      ++level[i];
+      level[i] = std::uint8_t(std::min<int>(kLevels, level[i] + int(lower[k] & 0xff)));
       positions[i] = level[i] >= kLevels
                          ? pos[v]
                          : constraint.project(std::size_t(scope.slot[i]), pos[v] + (relaxed[i] - pos[v]) / double(1 << level[i]));
