@@ -67,6 +67,29 @@ struct Accumulator {
       ++h.counts[std::min(bin, n - 1)];
     }
   }
+  // Adds another accumulator of the same metric (a part into the whole model).
+  void merge(const Accumulator& o) {
+    CriterionStats& s = stats;
+    const CriterionStats& t = o.stats;
+    s.hard_failing_count += t.hard_failing_count;
+    s.target_failing_count += t.target_failing_count;
+    if (t.element_count) {
+      if (s.element_count == 0) {
+        s.min = t.min, s.max = t.max, s.worst = t.worst, s.worst_shell = t.worst_shell;
+      } else {
+        s.min = std::min(s.min, t.min);
+        s.max = std::max(s.max, t.max);
+        // On a tie the lower shell index, as one pass over the shells in order would keep.
+        if ((higher_worse ? t.worst > s.worst : t.worst < s.worst) || (t.worst == s.worst && t.worst_shell < s.worst_shell))
+          s.worst = t.worst, s.worst_shell = t.worst_shell;
+      }
+    }
+    s.element_count += t.element_count;
+    sum += o.sum;
+    for (std::size_t b = 0; b < s.histogram.counts.size(); ++b) s.histogram.counts[b] += t.histogram.counts[b];
+    s.histogram.below += t.histogram.below;
+    s.histogram.above += t.histogram.above;
+  }
   CriterionStats finish() {
     if (stats.element_count) stats.mean = sum / stats.element_count;
     return stats;
@@ -88,6 +111,10 @@ struct Group {
       acc[int(m)].add(f.values[int(m)][s], std::int32_t(s), f.hard_fail[s] & metric_bit(m),
                       f.target_fail[s] & metric_bit(m));
   }
+  void merge(const Group& o) {
+    shells += o.shells, quads += o.quads, trias += o.trias, hard += o.hard, target += o.target;
+    for (int m = 0; m < metric_count; ++m) acc[m].merge(o.acc[m]);
+  }
   std::array<CriterionStats, metric_count> finish() {
     std::array<CriterionStats, metric_count> out;
     for (int m = 0; m < metric_count; ++m) out[m] = acc[m].finish();
@@ -103,12 +130,15 @@ QualityReport build_quality_report(const FeModel& model, const QualityResult& qu
   const QualityField& f = quality.field;
   Group all;
   std::vector<Group> parts(model.part_count());
+  Group no_part;  // shells whose part index is out of range count in the whole model only
   for (std::size_t s = 0; s < f.size(); ++s) {
     const bool quad = model.shell_corner_count(s) == 4;
-    all.add(f, s, quad);
     const std::int32_t p = model.shell_part(s);
-    if (p >= 0 && std::size_t(p) < parts.size()) parts[p].add(f, s, quad);
+    (p >= 0 && std::size_t(p) < parts.size() ? parts[std::size_t(p)] : no_part).add(f, s, quad);
   }
+  // The whole model is the sum of its parts: each shell is added once, not twice.
+  for (const Group& g : parts) all.merge(g);
+  all.merge(no_part);
   r.shell_count = all.shells;
   r.quad_count = all.quads;
   r.tria_count = all.trias;

@@ -73,12 +73,17 @@ double element_deviation(std::span<const glm::dvec3> c, const SurfaceConstraint&
   sample_triangle(c[0], c[1], c[2], 2, points);
   if (c.size() == 4) sample_triangle(c[0], c[2], c[3], 2, points);
   double worst = 0;
-  // A point on a hint triangle (to rounding) is at distance 0 without a search. (The hint cannot
-  // narrow the search radius: the BVH works in float.)
+  // A point on a hint triangle or one next to it (to rounding) is at distance 0 without a search:
+  // on flat panels most are. (The hint cannot narrow the search radius: the BVH works in float.)
   const double on = 1e-12 * (glm::length(c[0] - c[2]) + 1e-300);
   for (const auto& p : points) {
     bool hit = false;
     for (std::int32_t t : hints) hit = hit || (t >= 0 && constraint.triangle_distance(t, p) <= on);
+    for (std::size_t h = 0; h < hints.size() && !hit; ++h)  // then the triangles around them
+      for (int k = 0; k < 3 && !hit && hints[h] >= 0; ++k) {
+        const std::int32_t n = constraint.triangle_neighbour(hints[h], k);
+        hit = n >= 0 && constraint.triangle_distance(n, p) <= on;
+      }
     if (hit) continue;
     worst = std::max(worst, constraint.surface_distance(p, within));
     if (worst > within) break;

@@ -162,6 +162,29 @@ std::vector<std::int32_t> SurfaceConstraint::build_patches(const FeModel& model,
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
   const std::size_t tris = tri_shell.size();
+  // Neighbours across each triangle edge (two triangles on the edge, same patch), for the
+  // guard's cheap "on the surface" test.
+  std::vector<std::uint64_t> edge_uses;  // (lower point << 34 | higher point << 2 | k), per triangle t at index 3t + k
+  edge_uses.reserve(3 * tris);
+  for (std::size_t t = 0; t < tris; ++t)
+    for (std::uint64_t k = 0; k < 3; ++k) {
+      const std::uint64_t a = tri_[3 * t + k], b = tri_[3 * t + (k + 1) % 3];
+      edge_uses.push_back((std::min(a, b) << 32 | std::max(a, b)) << 2 | k);
+    }
+  std::vector<std::uint32_t> order(edge_uses.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
+    return edge_uses[x] >> 2 != edge_uses[y] >> 2 ? edge_uses[x] >> 2 < edge_uses[y] >> 2 : x < y;
+  });
+  tri_adjacent_.assign(3 * tris, -1);
+  for (std::size_t i = 0; i + 1 < order.size(); ++i) {
+    const std::uint32_t x = order[i], y = order[i + 1];
+    if (edge_uses[x] >> 2 != edge_uses[y] >> 2) continue;
+    if (i + 2 < order.size() && edge_uses[order[i + 2]] >> 2 == edge_uses[x] >> 2) continue;  // 3+: no single neighbour
+    if (i > 0 && edge_uses[order[i - 1]] >> 2 == edge_uses[x] >> 2) continue;
+    tri_adjacent_[x] = std::int32_t(y / 3);
+    tri_adjacent_[y] = std::int32_t(x / 3);
+  }
   tri_patch_.resize(tris);
   tri_border_.assign(tris, 0);
   std::vector<std::int32_t> node_patch(model.node_count(), -1);

@@ -61,6 +61,8 @@ class SurfaceConstraint {
   double triangle_distance(std::int32_t t, const glm::dvec3& p) const {
     return glm::length(closest_on_surface_triangle(std::uint32_t(t), p) - p);
   }
+  /// The triangle across edge k (corner k -> k+1) of triangle t, -1 at a border or a T-joint.
+  std::int32_t triangle_neighbour(std::int32_t t, int k) const { return tri_adjacent_[3 * std::size_t(t) + std::size_t(k)]; }
 
   struct Line {
     std::vector<std::int32_t> nodes;  // the feature line's walk (model node indices)
@@ -88,6 +90,7 @@ class SurfaceConstraint {
   std::vector<std::int32_t> patch_of_;  // smooth patch per constrained node (-1 unless kind surface)
   std::vector<std::int32_t> tri_patch_;   // smooth patch of each surface triangle
   std::vector<std::uint8_t> tri_border_;  // bit k: triangle edge k -> k+1 lies on a feature edge
+  std::vector<std::int32_t> tri_adjacent_;  // 3 per triangle: the triangle across each edge, or -1
   std::vector<Line> lines_;
   std::vector<glm::dvec3> surface_points_;  // original positions of every model node (triangle corners)
   std::vector<std::uint32_t> tri_;
