@@ -234,9 +234,11 @@ RelaxResult relax(const FeModel& model, const FeatureResult& features, const Rel
         params.threads < 0)
       return Status::error(StatusCode::invalid_input, "relax: need spring_constant > 0, damping >= 0, tolerance > 0, max_time >= 0");
     Scope scope;
+    std::future<relax_detail::QualityBefore> quality_before;
     std::unique_ptr<SurfaceConstraint> constraint;
     progress.set_stage("relax: set-up");
     Status s = relax_detail::build_scope(model, features, params.only_nodes, params.only_shells, scope, constraint);
+    if (s.ok()) quality_before = relax_detail::measure_quality_before(model, params.profile);
     result.input = scope.input;
     if (!s.ok()) return s;
     Relaxer relaxer(model, scope, *constraint, params);
@@ -260,7 +262,7 @@ RelaxResult relax(const FeModel& model, const FeatureResult& features, const Rel
     result.simulated_time = r.t;
     if (!r.status.ok()) return r.status;
     progress.set_stage("relax: quality");
-    relax_detail::finish(model, scope, *constraint, relaxer.positions(y), relax_detail::guard_of(params, scope), result);
+    relax_detail::finish(model, scope, *constraint, relaxer.positions(y), relax_detail::guard_of(params, scope), std::move(quality_before), result);
     return Status::success();
   });
   relax_detail::drop_positions_unless_ok(result);

@@ -31,12 +31,22 @@ double measure_deviation(const FeModel& model, const Scope& scope, const Surface
 
 }  // namespace
 
+std::future<QualityBefore> measure_quality_before(const FeModel& model, const QualityProfile& profile) {
+  return std::async(std::launch::async, [&model, profile] {
+    QualityParams qp;
+    qp.profile = profile;
+    QualityBefore b;
+    b.result = compute_quality(model, qp);
+    b.report = build_quality_report(model, b.result);
+    return b;
+  });
+}
+
 void finish(const FeModel& model, const Scope& scope, SurfaceConstraint& constraint, std::vector<glm::dvec3> positions,
-            const Guard& guard, RelaxResult& result) {
+            const Guard& guard, std::future<QualityBefore> before_future, RelaxResult& result) {
   const auto pos = model.node_positions();
-  QualityParams qp;
-  qp.profile = guard.profile;
-  const QualityResult before = compute_quality(model, qp);
+  QualityBefore qb = before_future.get();
+  const QualityResult& before = qb.result;
   const GuardResult g = pull_back(model, scope, constraint, guard, positions, &before.field);
   result.reverted_node_count = g.pulled_back_count;
   result.mean_edge_length = scope.mean_edge_length;
@@ -66,7 +76,7 @@ void finish(const FeModel& model, const Scope& scope, SurfaceConstraint& constra
     for (Metric m : all_metrics) after.field.values[int(m)][s] = q.value(m);
   }
   apply_profile(after, guard.profile);
-  result.quality_before = build_quality_report(model, before);
+  result.quality_before = std::move(qb.report);
   result.quality_after = build_quality_report(model, after);
 }
 

@@ -20,8 +20,10 @@ RelaxLocalResult relax_local(const FeModel& model, const FeatureResult& features
     if (!(params.threshold > 0) || params.max_iterations < 0 || params.max_rings < 0)
       return Status::error(StatusCode::invalid_input, "relax-local: need threshold > 0, max_iterations >= 0, max_rings >= 0");
     relax_detail::Scope scope;
+    std::future<relax_detail::QualityBefore> quality_before;
     std::unique_ptr<SurfaceConstraint> constraint;
     Status s = relax_detail::build_scope(model, features, params.only_nodes, params.only_shells, scope, constraint);
+    if (s.ok()) quality_before = relax_detail::measure_quality_before(model, params.profile);
     result.input = scope.input;
     if (!s.ok()) return s;
     const relax_detail::Neighbours nb = relax_detail::build_neighbours(model, scope);
@@ -103,7 +105,7 @@ RelaxLocalResult relax_local(const FeModel& model, const FeatureResult& features
       if (sweep_max <= thr) break;
     }
     progress.set_stage("relax-local: quality");
-    relax_detail::finish(model, scope, *constraint, std::move(cur), relax_detail::guard_of(params, scope), result);
+    relax_detail::finish(model, scope, *constraint, std::move(cur), relax_detail::guard_of(params, scope), std::move(quality_before), result);
     return Status::success();
   });
   relax_detail::drop_positions_unless_ok(result);

@@ -3,6 +3,7 @@
 // the spring/neighbour lists, the quality guard and the final report.
 #include <cmath>
 #include <cstdint>
+#include <future>
 #include <glm/glm.hpp>
 #include <limits>
 #include <optional>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "tessera/fe/quality/quality.hpp"
+#include "tessera/fe/quality/quality_report.hpp"
 #include "tessera/fe/relax/relax.hpp"
 #include "tessera/fe/relax/surface_constraint.hpp"
 
@@ -73,10 +75,18 @@ GuardResult pull_back(const FeModel& model, const Scope& scope, SurfaceConstrain
 double element_deviation(std::span<const glm::dvec3> corners, const SurfaceConstraint& constraint,
                          double within = std::numeric_limits<double>::infinity(), std::span<const std::int32_t> hints = {});
 
+/// The model's quality as it was, measured on another thread while the relaxation runs (it
+/// does not depend on it): on two cores the report then costs the relaxation nothing.
+struct QualityBefore {
+  QualityResult result;
+  QualityReport report;
+};
+std::future<QualityBefore> measure_quality_before(const FeModel& model, const QualityProfile& profile);
+
 /// Sets result.nodes/positions/figures/quality from the new positions of scope.movable (in
-/// order), after pull_back() with `guard`.
+/// order), after pull_back() with `guard`; `before` from measure_quality_before (same profile).
 void finish(const FeModel& model, const Scope& scope, SurfaceConstraint& constraint, std::vector<glm::dvec3> positions,
-            const Guard& guard, RelaxResult& result);
+            const Guard& guard, std::future<QualityBefore> before, RelaxResult& result);
 
 /// A failed or cancelled run hands back no positions: nothing half done can be applied.
 inline void drop_positions_unless_ok(RelaxResult& result) {
