@@ -19,6 +19,8 @@ for deck in pynastran__W1000BOstat.dat pynastran__wingbox_stitched_together-000.
   if "$build/tessera" fe --help 2>&1 | grep -qE "^ +relax( |$)"; then
     "$build/tessera" fe relax "$data/$deck" -o "$out/$name.relaxed.$ext" --json >"$out/$name.relax.json"
     "$build/tessera" fe deviation "$out/$name.relaxed.$ext" --reference "$data/$deck" --json | tee "$out/$name.relax_deviation.json"
+    # Minimum angle and angle histogram of the relaxed deck, triangulated as the CGAL rows are ("input").
+    "$build/bench/bench_cgal_compare" "$out/$name.relaxed.$ext" --iterations 1 --json >"$out/$name.relaxed.cgal.json" 2>/dev/null
   else
     echo "tessera fe relax: not in this build; the tessera column stays empty"
   fi
