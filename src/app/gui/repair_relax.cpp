@@ -72,38 +72,6 @@ void start(GuiState& gui, Workbench& wb, MeshDocument& doc, std::string what, Wo
       });
 }
 
-// Parts with a failing element before or after: the engineer repairs part by part.
-void draw_part_table(const fe::QualityReport& before, const fe::QualityReport& after) {
-  std::vector<std::size_t> rows;
-  for (std::size_t p = 0; p < before.parts.size() && p < after.parts.size(); ++p)
-    if (before.parts[p].hard_failing_element_count || after.parts[p].hard_failing_element_count) rows.push_back(p);
-  if (rows.empty() || !ImGui::TreeNode("relax_parts", "Per part (%zu with failing elements)", rows.size())) return;
-  const float height = std::min(float(rows.size() + 1), 10.0f) * ImGui::GetTextLineHeightWithSpacing();
-  if (ImGui::BeginTable("relax_part_quality", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY,
-                        ImVec2(0, height))) {
-    ImGui::TableSetupScrollFreeze(0, 1);
-    ImGui::TableSetupColumn("part");
-    ImGui::TableSetupColumn("failing before");
-    ImGui::TableSetupColumn("after");
-    ImGui::TableHeadersRow();
-    ImGuiListClipper clip;
-    clip.Begin(int(rows.size()));
-    while (clip.Step())
-      for (int i = clip.DisplayStart; i < clip.DisplayEnd; ++i) {
-        const fe::PartQuality &b = before.parts[rows[std::size_t(i)]], &a = after.parts[rows[std::size_t(i)]];
-        ImGui::TableNextRow();
-        ImGui::TableNextColumn();
-        ImGui::Text("%lld %s", static_cast<long long>(b.part_id), b.name.c_str());
-        ImGui::TableNextColumn();
-        ImGui::Text("%d", b.hard_failing_element_count);
-        ImGui::TableNextColumn();
-        ImGui::Text("%d", a.hard_failing_element_count);
-      }
-    ImGui::EndTable();
-  }
-  ImGui::TreePop();
-}
-
 void draw_report(const fe::RelaxResult& r, const std::string& what) {
   ImGui::Text("%s: %d nodes moved, max move %.3g, max off surface %.2g", what.c_str(), r.nodes_moved_count, r.max_displacement,
               r.max_surface_distance);
@@ -111,23 +79,7 @@ void draw_report(const fe::RelaxResult& r, const std::string& what) {
                                           r.simulated_time, r.converged ? ", converged" : "");
   ImGui::Text("guard: %d nodes pulled back; element interiors within %.2g of the surface (%.2g mean edges)", r.reverted_node_count,
               r.max_element_deviation, r.mean_edge_length > 0 ? r.max_element_deviation / r.mean_edge_length : 0.0);
-  if (ImGui::BeginTable("relax_quality", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp)) {
-    ImGui::TableSetupColumn("criterion");
-    ImGui::TableSetupColumn("failing before");
-    ImGui::TableSetupColumn("after");
-    ImGui::TableHeadersRow();
-    for (fe::Metric m : fe::all_metrics) {
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(fe::metric_name(m));
-      ImGui::TableNextColumn();
-      ImGui::Text("%d", r.quality_before.criteria[int(m)].hard_failing_count);
-      ImGui::TableNextColumn();
-      ImGui::Text("%d", r.quality_after.criteria[int(m)].hard_failing_count);
-    }
-    ImGui::EndTable();
-  }
-  draw_part_table(r.quality_before, r.quality_after);
+  draw_failing_tables("relax", r.quality_before, r.quality_after);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/panels.hpp"
 #include "tessera/fe/features/features.hpp"
+#include "tessera/fe/quality/quality_report.hpp"
 
 #include <string_view>
 
@@ -20,5 +21,9 @@ void draw_features_section(GuiState& gui, Workbench& wb, MeshDocument& doc);   /
 void draw_unwarp_section(GuiState& gui, Workbench& wb, MeshDocument& doc);     // repair_unwarp.cpp
 void draw_relax_section(GuiState& gui, Workbench& wb, MeshDocument& doc);      // repair_relax.cpp
 void draw_deviation_section(GuiState& gui, Workbench& wb, MeshDocument& doc);  // repair_deviation.cpp
+
+/// Failing elements before -> after per criterion, and per part for the parts that changed
+/// (repair_report.cpp); `id` keeps the ImGui IDs of two sections apart.
+void draw_failing_tables(const char* id, const fe::QualityReport& before, const fe::QualityReport& after);
 
 }  // namespace tessera::app

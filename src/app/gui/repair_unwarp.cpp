@@ -115,45 +115,8 @@ void report_section(GuiState& gui, Workbench& wb, MeshDocument& doc, const fe::U
                      r.max_surface_distance, r.corner_count);
   if (r.degenerate_count || r.duplicate_count)
     ImGui::TextWrapped("skipped: %d degenerate or non-finite, %d duplicate quads", r.degenerate_count, r.duplicate_count);
-  if (ImGui::BeginTable("unwarp_quality", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
-    ImGui::TableSetupColumn("criterion", ImGuiTableColumnFlags_WidthStretch, 3.0f);
-    ImGui::TableSetupColumn("before", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("before").x);
-    ImGui::TableSetupColumn("after", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("before").x);
-    ImGui::TableHeadersRow();
-    for (int k = 0; k < fe::metric_count; ++k) {
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(fe::metric_name(fe::Metric(k)));
-      ImGui::TableNextColumn();
-      ImGui::Text("%d", r.quality_before.criteria[std::size_t(k)].hard_failing_count);
-      ImGui::TableNextColumn();
-      ImGui::Text("%d", r.quality_after.criteria[std::size_t(k)].hard_failing_count);
-    }
-    ImGui::EndTable();
-  }
+  draw_failing_tables("unwarp", r.quality_before, r.quality_after);
   note_item(gui, "repair.unwarp.quality");
-  // Per part: elements beyond any hard limit, only the parts the run changed.
-  if (ImGui::BeginTable("unwarp_parts", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
-    ImGui::TableSetupColumn("part (failing elements)", ImGuiTableColumnFlags_WidthStretch, 3.0f);
-    ImGui::TableSetupColumn("before", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("before").x);
-    ImGui::TableSetupColumn("after", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("before").x);
-    ImGui::TableHeadersRow();
-    for (std::size_t p = 0; p < r.quality_before.parts.size() && p < r.quality_after.parts.size(); ++p) {
-      const auto &b = r.quality_before.parts[p], &a = r.quality_after.parts[p];
-      bool changed = b.hard_failing_element_count != a.hard_failing_element_count;
-      for (int k = 0; k < fe::metric_count && !changed; ++k)
-        changed = b.criteria[std::size_t(k)].worst != a.criteria[std::size_t(k)].worst && !std::isnan(b.criteria[std::size_t(k)].worst);
-      if (!changed) continue;
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::TextWrapped("%lld %s", static_cast<long long>(b.part_id), b.name.c_str());
-      ImGui::TableNextColumn();
-      ImGui::Text("%d", b.hard_failing_element_count);
-      ImGui::TableNextColumn();
-      ImGui::Text("%d", a.hard_failing_element_count);
-    }
-    ImGui::EndTable();
-  }
   if (r.remaining.empty()) return;
   ImGui::TextUnformatted("Still warped (click: select and frame):");
   if (ImGui::BeginChild("unwarp_remaining", ImVec2(0, 140), true)) {

@@ -96,14 +96,7 @@ TEST_P(RelaxDeck, QualityNeverWorseAndNodesKeepTheirPlace) {
   for (std::int32_t c : f.corner_nodes) EXPECT_EQ(out.node_position(std::size_t(c)), m.node_position(std::size_t(c)));
 }
 
-INSTANTIATE_TEST_SUITE_P(Decks, RelaxDeck, ::testing::ValuesIn(kDecks), [](const auto& info) {
-  std::string n = info.param;
-  n = n.substr(n.find("__") + 2);
-  n = n.substr(0, n.find('.'));
-  for (char& c : n)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return n;
-});
+INSTANTIATE_TEST_SUITE_P(Decks, RelaxDeck, ::testing::ValuesIn(kDecks), [](const auto& info) { return test::deck_test_name(info.param); });
 
 TEST(RelaxDeckPart, OnlyThePartsNodesMove) {
   const FeModel m = read_deck("pynastran__W1000BOstat.dat");

@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 
+#include "relax_support.hpp"
 #include "tessera/fe/deviation/deviation.hpp"
 #include "tessera/fe/quality/quality_report.hpp"
 #include "tessera/fe/relax/relax.hpp"
@@ -105,11 +106,4 @@ TEST_P(RelaxGuard, LineNodesKeepTheirOrderAndSpacing) {
   EXPECT_GT(checked, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Decks, RelaxGuard, ::testing::ValuesIn(kDecks), [](const auto& info) {
-  std::string n = info.param;
-  n = n.substr(n.find("__") + 2);
-  n = n.substr(0, n.find('.'));
-  for (char& c : n)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return n;
-});
+INSTANTIATE_TEST_SUITE_P(Decks, RelaxGuard, ::testing::ValuesIn(kDecks), [](const auto& info) { return test::deck_test_name(info.param); });

@@ -2,6 +2,8 @@
 // Helpers of the relaxation tests: small procedural meshes, and independent checks of where nodes
 // went (brute force over the original triangles and line segments, not the code under test).
 #include <algorithm>
+#include <cctype>
+#include <string>
 #include <cmath>
 #include <glm/glm.hpp>
 #include <limits>
@@ -12,6 +14,15 @@
 #include "tessera/fe/model/model.hpp"
 
 namespace tessera::test {
+
+/// gtest parameter name of a shared deck: "pynastran__W1000BOstat.dat" -> "W1000BOstat".
+inline std::string deck_test_name(const std::string& file) {
+  std::string n = file.substr(file.find("__") + 2);
+  n = n.substr(0, n.find('.'));
+  for (char& c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return n;
+}
 
 /// nx x ny quads on z = f(x, y) over [0, nx] x [0, ny], interior nodes jittered in x/y by up to
 /// `jitter` edge lengths (then lifted onto z = f again), one part.
