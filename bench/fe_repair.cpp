@@ -1,11 +1,13 @@
 // FE repair throughput (docs/performance.md, "FE repair"): feature detection on W1000BOstat and on
 // ~1,000,000 shells (W1000 repeated 175 times side by side in memory, no deck written), and warping
-// removal of W1000 with the limit lowered to 10 deg (its worst quad is 38 deg).
+// removal of W1000 with the limit lowered to 10 deg (its worst quad is 38 deg); hole detection and
+// classification on the same ~1,000,000 shells.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
 #include "tessera/fe/features/features.hpp"
+#include "tessera/fe/holes/holes.hpp"
 #include "tessera/fe/unwarp/unwarp.hpp"
 #include "tessera/io/fe/fe_io.hpp"
 
@@ -54,6 +56,17 @@ void BM_Features_1M(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(fe::detect_features(m).line_count);
 }
 BENCHMARK(BM_Features_1M)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_Holes_1M(benchmark::State& state) {
+  const fe::FeModel& m = repeated(175);
+  state.counters["shells"] = double(m.shell_count());
+  for (auto _ : state) {
+    const fe::HoleResult r = fe::detect_holes(m);
+    state.counters["loops"] = double(r.loops.size());
+    state.counters["holes"] = r.hole_count;
+  }
+}
+BENCHMARK(BM_Holes_1M)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_Unwarp_W1000_10deg(benchmark::State& state) {
   for (auto _ : state) {

@@ -141,7 +141,8 @@ TopologyResult analyze(const FeModel& m, const TopologyParams& params, Progress&
 
   // Boundary edges oriented as in their shell, and node -> boundary edges (CSR).
   const std::size_t nb = boundary_use.size();
-  std::vector<std::int32_t> be_shell(nb);
+  std::vector<std::int32_t>& be_shell = r.boundary_edge_shells;
+  be_shell.resize(nb);
   r.boundary_edges.resize(nb);
   for (std::size_t e = 0; e < nb; ++e) {
     const auto& u = uses[boundary_use[e]];

@@ -36,6 +36,7 @@ struct TopologyResult {
   int duplicate_shell_count = 0;   // shells with the same corner set as an earlier shell
   int unused_node_count = 0;       // nodes referenced by no shell
   std::vector<std::array<std::int32_t, 2>> boundary_edges;         // node index pairs, as oriented in their shell
+  std::vector<std::int32_t> boundary_edge_shells;                  // the one shell of each boundary edge
   std::vector<std::array<std::int32_t, 2>> nonmanifold_edges;      // node index pairs, lower index first
   std::vector<std::int32_t> boundary_edge_loops;                   // loop (0..boundary_loop_count-1) of each boundary edge
   std::vector<std::vector<std::int32_t>> boundary_loop_nodes;      // ordered walks (closed unless through a T-joint end), nodes not repeated; several per loop at pinch nodes
