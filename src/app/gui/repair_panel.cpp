@@ -11,6 +11,7 @@
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/panels.hpp"
 #include "tessera/fe/deviation/deviation.hpp"
+#include "tessera/fe/holes/holes.hpp"
 
 namespace tessera::app {
 
@@ -38,7 +39,7 @@ void draw_repair_panel(Workbench& wb, GuiState& gui) {
   float label_w = 0;
   for (const FieldList* t : {static_cast<const FieldList*>(&fe::feature_fields), static_cast<const FieldList*>(&fe::unwarp_fields),
                              static_cast<const FieldList*>(&fe::relax_fields), static_cast<const FieldList*>(&fe::relax_local_fields),
-                             static_cast<const FieldList*>(&fe::deviation_fields)})
+                             static_cast<const FieldList*>(&fe::deviation_fields), static_cast<const FieldList*>(&fe::hole_fields)})
     for (const FieldInfo& f : t->fields()) label_w = std::max(label_w, ImGui::CalcTextSize(field_label(f).c_str()).x);
   const float avail = ImGui::GetContentRegionAvail().x;
   ImGui::PushItemWidth(std::max(0.4f * avail, avail - label_w - ImGui::GetStyle().ItemInnerSpacing.x - 2));
@@ -53,6 +54,7 @@ void draw_repair_panel(Workbench& wb, GuiState& gui) {
   section("Warping removal", draw_unwarp_section);
   section("Relaxation", draw_relax_section);
   section("Deviation map", draw_deviation_section);
+  section("Holes", draw_holes_section);
   ImGui::PopItemWidth();
   ImGui::End();
 }

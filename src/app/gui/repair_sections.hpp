@@ -21,6 +21,7 @@ void draw_features_section(GuiState& gui, Workbench& wb, MeshDocument& doc);   /
 void draw_unwarp_section(GuiState& gui, Workbench& wb, MeshDocument& doc);     // repair_unwarp.cpp
 void draw_relax_section(GuiState& gui, Workbench& wb, MeshDocument& doc);      // repair_relax.cpp
 void draw_deviation_section(GuiState& gui, Workbench& wb, MeshDocument& doc);  // repair_deviation.cpp
+void draw_holes_section(GuiState& gui, Workbench& wb, MeshDocument& doc);      // repair_holes.cpp
 
 /// Failing elements before -> after per criterion, and per part for the parts that changed
 /// (repair_report.cpp); `id` keeps the ImGui IDs of two sections apart.

@@ -36,6 +36,7 @@ struct RelaxSectionState {
 struct RepairState {
   UnwarpSectionState unwarp;
   RelaxSectionState relax;
+  bool holes_only = true;  // the Holes section lists holes only, not every loop
 };
 
 RepairState& repair_state(GuiState& gui);  // created on first use

@@ -5,6 +5,7 @@
 #include "tessera/app/layers/atom_layer.hpp"
 #include "tessera/app/layers/deviation_layer.hpp"
 #include "tessera/app/layers/features_layer.hpp"
+#include "tessera/app/layers/holes_layer.hpp"
 #include "tessera/app/layers/quality_layer.hpp"
 #include "tessera/app/layers/surface_layer.hpp"
 #include "tessera/app/layers/topology_edges_layer.hpp"
@@ -31,6 +32,7 @@ const std::vector<Entry<MeshDocument>>& mesh_entries() {
       {{"warp_diagonals", "warped quad diagonals (Fig. 2.11)"}, [](MeshDocument& d) { return std::make_unique<WarpDiagonalsLayer>(d); }},
       {{"features", "feature lines and corners"}, [](MeshDocument& d) { return std::make_unique<FeaturesLayer>(d); }},
       {{"deviation", "deviation map (Fig. 2.18)"}, [](MeshDocument& d) { return std::make_unique<DeviationLayer>(d); }},
+      {{"holes", "boundary loops: holes and outer boundaries"}, [](MeshDocument& d) { return std::make_unique<HolesLayer>(d); }},
   };
   return e;
 }

@@ -158,6 +158,13 @@ inline void expect_content(const std::string& session, const Image& img) {
     EXPECT_EQ(n(is_red), 0u);
     EXPECT_GT(double(n(is_violet)), 0.3 * fg * img.width * img.height);
     EXPECT_GT(n(is_green), 5u);
+  } else if (session == "w1000_holes") {
+    // A grey surface: the only saturated red is the holes' loops (230, 30, 30), the only yellow
+    // the open chains (240, 200, 0), both drawn 4 px wide over the surface.
+    const auto hole_red = n([](int r, int g, int b) { return r > 180 && g < 90 && b < 90; });
+    const auto chain_yellow = n([](int r, int g, int b) { return r > 180 && g > 150 && b < 80; });
+    EXPECT_GT(hole_red, 300u);
+    EXPECT_GT(chain_yellow, 300u);
   } else {
     ADD_FAILURE() << "golden session " << session << " has no independent assertion";
   }

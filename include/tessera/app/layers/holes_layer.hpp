@@ -1,0 +1,46 @@
+#pragma once
+// Boundary loops (fe/holes, thesis §2.4.2) drawn along their edges, coloured by class: holes red,
+// outer boundaries grey-blue, open chains yellow, ignored holes (too small, too large, outside the
+// region) dark red; the hole picked in the Repair panel's list thicker and white. Its settings are
+// the detection parameters (fe::hole_fields), so they live in the session.
+#include <cstdint>
+#include <utility>
+
+#include "tessera/app/cached.hpp"
+#include "tessera/app/layer.hpp"
+#include "tessera/fe/holes/holes.hpp"
+
+namespace tessera::app {
+
+class MeshDocument;
+
+class HolesLayer final : public Layer {
+ public:
+  explicit HolesLayer(MeshDocument& doc) : Layer("holes"), doc_(doc) {}
+  std::string label() const override { return "boundary loops: holes and outer boundaries"; }
+  nlohmann::json settings() const override;
+  void apply_settings(const nlohmann::json& s) override;
+  /// Edit in place, then touch().
+  fe::HoleParams& params() { return params_; }
+  const fe::HoleParams& params() const { return params_; }
+  /// Detection over the whole model (cached by model revision and this layer's settings).
+  const fe::HoleResult& require_holes();
+  /// The loop drawn highlighted (-1: none); not a setting.
+  void set_highlight(int loop);
+  int highlight() const { return highlight_; }
+
+ protected:
+  std::uint64_t source_revision() const override;
+  void build(LayerBatches& out) override;
+
+ private:
+  MeshDocument& doc_;
+  fe::HoleParams params_;
+  int highlight_ = -1;
+  Cached<fe::HoleResult, std::pair<std::uint64_t, std::uint64_t>> holes_;
+};
+
+/// The colour a loop of this class is drawn in.
+Rgba loop_class_color(fe::LoopClass c);
+
+}  // namespace tessera::app

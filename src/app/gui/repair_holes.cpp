@@ -1,0 +1,94 @@
+// The Holes section of the Repair panel (thesis §2.4.2): the detection parameters (the holes
+// layer's settings, so in the session), the counts, and the list of loops with their class; a
+// click highlights a loop in the viewer and frames it, the tooltip says why it has its class.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "param_widgets.hpp"
+#include "repair_sections.hpp"
+#include "repair_state.hpp"
+#include "tessera/app/layers/holes_layer.hpp"
+#include "tessera/app/layers/registry.hpp"
+#include "tessera/app/workbench.hpp"
+
+namespace tessera::app {
+
+namespace {
+
+HolesLayer& holes_layer(MeshDocument& doc) {
+  if (auto* l = doc.layers().find_as<HolesLayer>()) return *l;
+  return static_cast<HolesLayer&>(doc.layers().add(make_mesh_layer("holes", doc)));
+}
+
+void frame_loop(Workbench& wb, MeshDocument& doc, const fe::BoundaryLoop& loop) {
+  Bounds b;
+  for (std::int32_t v : loop.nodes) b.add(doc.model().node_position(std::size_t(v)));
+  if (b.empty()) return;
+  const glm::dvec3 half = 1.5 * glm::dvec3(std::max(b.radius(), 1e-9));
+  wb.camera().fit(Bounds{b.center() - half, b.center() + half});
+}
+
+}  // namespace
+
+void draw_holes_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
+  HolesLayer& layer = holes_layer(doc);
+  bool shown = layer.visible();
+  if (ImGui::Checkbox("Show boundary loops", &shown)) layer.set_visible(shown);
+  note_item(gui, "repair.holes.show");
+  if (draw_fields(fe::hole_fields, layer.params())) layer.touch();
+  const fe::HoleResult& r = layer.require_holes();
+  if (!r.status.ok()) {
+    ImGui::TextWrapped("hole detection failed: %s", r.status.message.c_str());
+    return;
+  }
+  ImGui::TextWrapped("%zu loops: %d holes, %d outer boundaries, %d open chains, %d ignored", r.loops.size(), r.hole_count,
+                     r.outer_boundary_count, r.open_chain_count, r.ignored_count);
+  note_item(gui, "repair.holes.counts");
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextDisabled("red hole, grey-blue outer boundary, yellow open chain, dark red ignored");
+  ImGui::PopTextWrapPos();
+  bool& holes_only = repair_state(gui).holes_only;
+  ImGui::Checkbox("Holes only", &holes_only);
+  std::vector<int> rows;
+  for (std::size_t i = 0; i < r.loops.size(); ++i)
+    if (!holes_only || r.loops[i].kind == fe::LoopClass::hole) rows.push_back(int(i));
+  const float height = std::min(float(rows.size() + 1), 12.0f) * ImGui::GetTextLineHeightWithSpacing() + 4;
+  if (rows.empty() || !ImGui::BeginTable("holes", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
+                                                         ImGuiTableFlags_SizingStretchProp, ImVec2(0, height)))
+    return;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableSetupColumn("#");
+  ImGui::TableSetupColumn("class");
+  ImGui::TableSetupColumn("perimeter");
+  ImGui::TableSetupColumn("flat");
+  ImGui::TableHeadersRow();
+  ImGuiListClipper clip;
+  clip.Begin(int(rows.size()));
+  while (clip.Step())
+    for (int k = clip.DisplayStart; k < clip.DisplayEnd; ++k) {
+      const int i = rows[std::size_t(k)];
+      const fe::BoundaryLoop& loop = r.loops[std::size_t(i)];
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      char label[32];
+      std::snprintf(label, sizeof label, "%d##loop%d", i + 1, i);
+      if (ImGui::Selectable(label, layer.highlight() == i, ImGuiSelectableFlags_SpanAllColumns)) {
+        layer.set_highlight(i);
+        layer.set_visible(true);
+        frame_loop(wb, doc, loop);
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", loop.reason.c_str());
+      note_item(gui, "repair.holes.loop." + std::to_string(i));
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(fe::to_string(loop.kind));
+      ImGui::TableNextColumn();
+      ImGui::Text("%.4g", loop.perimeter);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(loop.flat ? "yes" : "no");
+    }
+  ImGui::EndTable();
+}
+
+}  // namespace tessera::app
