@@ -87,7 +87,8 @@ bool draw_value(const FieldInfo& f, const char* label, FieldValue& value, double
         }
       } else {
         ImGui::SameLine();
-        ImGui::TextUnformatted(label);
+        const char* end = std::strstr(label, "##");  // the ID part is not text
+        ImGui::TextUnformatted(label, end);
       }
       return changed;
     }

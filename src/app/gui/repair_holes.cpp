@@ -4,6 +4,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
+#include <glm/gtc/quaternion.hpp>
 #include <cstdio>
 
 #include "param_widgets.hpp"
@@ -22,10 +24,15 @@ HolesLayer& holes_layer(MeshDocument& doc) {
   return static_cast<HolesLayer&>(doc.layers().add(make_mesh_layer("holes", doc)));
 }
 
+// Frames the loop, looking at it along its plane's normal (a hole seen edge-on shows nothing).
 void frame_loop(Workbench& wb, MeshDocument& doc, const fe::BoundaryLoop& loop) {
   Bounds b;
   for (std::int32_t v : loop.nodes) b.add(doc.model().node_position(std::size_t(v)));
   if (b.empty()) return;
+  if (glm::length(loop.normal) > 0.5) {
+    const glm::dvec3 up = std::abs(loop.normal.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
+    wb.camera().rotation = glm::quatLookAt(-loop.normal, up);
+  }
   const glm::dvec3 half = 1.5 * glm::dvec3(std::max(b.radius(), 1e-9));
   wb.camera().fit(Bounds{b.center() - half, b.center() + half});
 }
@@ -78,6 +85,11 @@ void draw_holes_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
         layer.set_highlight(i);
         layer.set_visible(true);
         frame_loop(wb, doc, loop);
+        char line[320];
+        std::snprintf(line, sizeof line, "loop %d: %s, %zu nodes, perimeter %.4g, from node %lld: %s", i + 1, fe::to_string(loop.kind),
+                      loop.nodes.size(), loop.perimeter, static_cast<long long>(doc.model().node_id(std::size_t(loop.nodes.front()))),
+                      loop.reason.c_str());
+        wb.log.info(line);
       }
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", loop.reason.c_str());
       note_item(gui, "repair.holes.loop." + std::to_string(i));

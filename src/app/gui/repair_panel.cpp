@@ -45,7 +45,11 @@ void draw_repair_panel(Workbench& wb, GuiState& gui) {
   ImGui::PushItemWidth(std::max(0.4f * avail, avail - label_w - ImGui::GetStyle().ItemInnerSpacing.x - 2));
   // Each section under its own ID: the tools' tables share keys (crease_angle) and so labels.
   auto section = [&](const char* title, void (*draw)(GuiState&, Workbench&, MeshDocument&)) {
-    if (!ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const bool open = ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen);
+    std::string id = std::string("repair.section.") + title;
+    std::replace(id.begin(), id.end(), ' ', '_');  // the driver's items file is split on spaces
+    note_item(gui, id);
+    if (!open) return;
     ImGui::PushID(title);
     draw(gui, wb, *d);
     ImGui::PopID();

@@ -52,6 +52,16 @@ void HolesLayer::build(LayerBatches& out) {
       lines.add(g.positions[a], g.positions[b], color, lit ? 6.0f : 4.0f);
     }
   }
+  // The picked loop's nodes as white spheres: seen even where the surface hides its edges.
+  if (highlight_ < 0 || std::size_t(highlight_) >= r.loops.size()) return;
+  SphereData& marks = out.spheres.emplace_back();
+  marks.origin = doc_.origin();
+  const float radius = float(0.25 * (g.mean_edge_length > 0 ? g.mean_edge_length : 1.0));
+  for (std::int32_t v : r.loops[std::size_t(highlight_)].nodes)
+    if (std::size_t(v) < g.positions.size()) {
+      marks.center_radius.push_back(glm::vec4(g.positions[std::size_t(v)], radius));
+      marks.colors.push_back(pack_rgba(255, 255, 255));
+    }
 }
 
 }  // namespace tessera::app

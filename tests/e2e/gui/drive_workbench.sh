@@ -4,6 +4,7 @@
 # $TESSERA_GUI_ITEMS; this script clicks them.
 #   fe  EXE DECK OUT W H: open DECK, orbit, pick, Ctrl+drag a box, type an offset, Move, Ctrl+Z, Save, quit
 #   repair EXE DECK OUT W H: open DECK, switch to the Repair panel, relax the whole model, Ctrl+Z, Save, quit
+#   holes EXE DECK OUT W H: open DECK, Repair panel, fold the other sections, click the first hole of the list, quit
 #   mol EXE SESSION OUT W H: open a session with a trajectory, type an RMSD selection, compute RMSD,
 #       click the plot, quit
 # Every step is logged to OUT/steps.txt; the workbench's log goes to OUT/stderr.txt.
@@ -114,6 +115,22 @@ elif [ "$mode" = repair ]; then
   sleep 0.5
   screenshot "$out/fe_relaxed.png"
   undo_and_save
+elif [ "$mode" = holes ]; then
+  wait_log "opened "
+  click_item quality.to_repair
+  for s in Feature_lines Warping_removal Relaxation Deviation_map; do
+    click_item "repair.section.$s"
+    sleep 0.3
+  done
+  step "folded the other sections"
+  wait_item repair.holes.counts
+  first=$(awk '$1 ~ /^repair\.holes\.loop\./ { print $1; exit }' "$items")
+  [ -n "$first" ] || fail "no loop in the holes list"
+  click_item "$first"
+  wait_log "loop [0-9]*: hole"
+  step "$(grep -o 'loop [0-9]*: hole, [0-9]* nodes' "$out/stderr.txt" | tail -1)"
+  sleep 0.5
+  screenshot "$out/fe_holes.png"
 else
   # Typing a selection reaches the field only: o and f are shortcuts outside it.
   wait_item analysis.rmsd_selection

@@ -1,7 +1,8 @@
 #pragma once
 // Boundary loops (fe/holes, thesis §2.4.2) drawn along their edges, coloured by class: holes red,
 // outer boundaries grey-blue, open chains yellow, ignored holes (too small, too large, outside the
-// region) dark red; the hole picked in the Repair panel's list thicker and white. Its settings are
+// region) dark red; the loop picked in the Repair panel's list thicker and white, its nodes as
+// white spheres. Its settings are
 // the detection parameters (fe::hole_fields), so they live in the session.
 #include <cstdint>
 #include <utility>
