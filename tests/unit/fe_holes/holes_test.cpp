@@ -179,3 +179,19 @@ TEST(HolesDecks, CountsOnTheSharedDecks) {
     EXPECT_EQ(r.open_chain_count, w.open_chains) << w.deck;
   }
 }
+
+// The same deck as a triangle soup (every quad split, parts gone; STL also welds the 160
+// coincident nodes W1000 carries): still 18 holes and 9 outer boundaries, no hole invented at a
+// part border or a T-joint.
+TEST(HolesDecks, ATriangleSoupOfAMultiPartDeckInventsNoHoles) {
+  const FeModel m = io::read_fe_file(test::shared_data("fe/pynastran__W1000BOstat.dat")).model;
+  for (const char* ext : {".stl", ".off"}) {
+    const auto soup = test::out_dir("holes") / (std::string("w1000") + ext);
+    io::write_fe_model(m, soup);
+    const FeModel t = io::read_fe_file(soup).model;
+    const HoleResult r = detect_holes(t);
+    ASSERT_TRUE(r.status.ok()) << ext;
+    EXPECT_EQ(r.hole_count, 18) << ext;
+    EXPECT_EQ(r.outer_boundary_count, 9) << ext;
+  }
+}
