@@ -1,6 +1,8 @@
 // The Holes section of the Repair panel (thesis §2.4.2): the detection parameters (the holes
 // layer's settings, so in the session), the counts, and the list of loops with their class; a
-// click highlights a loop in the viewer and frames it, the tooltip says why it has its class.
+// click highlights a loop in the viewer and frames it, the tooltip says why it has its class, and
+// a hole can be rejected from the list (and restored): the thesis's "user can interactively
+// remove these falsely detected holes".
 #include <imgui.h>
 
 #include <algorithm>
@@ -60,9 +62,9 @@ void draw_holes_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   ImGui::Checkbox("Holes only", &holes_only);
   std::vector<int> rows;
   for (std::size_t i = 0; i < r.loops.size(); ++i)
-    if (!holes_only || r.loops[i].kind == fe::LoopClass::hole) rows.push_back(int(i));
+    if (!holes_only || r.loops[i].kind == fe::LoopClass::hole || r.loops[i].kind == fe::LoopClass::rejected) rows.push_back(int(i));
   const float height = std::min(float(rows.size() + 1), 12.0f) * ImGui::GetTextLineHeightWithSpacing() + 4;
-  if (rows.empty() || !ImGui::BeginTable("holes", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
+  if (rows.empty() || !ImGui::BeginTable("holes", 5, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
                                                          ImGuiTableFlags_SizingStretchProp, ImVec2(0, height)))
     return;
   ImGui::TableSetupScrollFreeze(0, 1);
@@ -70,7 +72,10 @@ void draw_holes_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   ImGui::TableSetupColumn("class");
   ImGui::TableSetupColumn("perimeter");
   ImGui::TableSetupColumn("flat");
+  ImGui::TableSetupColumn("");
   ImGui::TableHeadersRow();
+  const fe::BoundaryLoop* toggle = nullptr;  // applied after the table: it re-detects
+  bool reject = false;
   ImGuiListClipper clip;
   clip.Begin(int(rows.size()));
   while (clip.Step())
@@ -99,8 +104,22 @@ void draw_holes_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
       ImGui::Text("%.4g", loop.perimeter);
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(loop.flat ? "yes" : "no");
+      ImGui::TableNextColumn();
+      if (loop.kind == fe::LoopClass::hole || loop.kind == fe::LoopClass::rejected) {
+        const bool rejected = loop.kind == fe::LoopClass::rejected;
+        ImGui::PushID(i);
+        if (ImGui::SmallButton(rejected ? "restore" : "reject")) toggle = &loop, reject = !rejected;
+        note_item(gui, "repair.holes.toggle." + std::to_string(i));
+        ImGui::PopID();
+      }
     }
   ImGui::EndTable();
+  if (toggle) {
+    const fe::BoundaryLoop picked = *toggle;  // the result is rebuilt by the next require
+    layer.set_rejected(picked, reject);
+    wb.log.info(std::string(reject ? "rejected" : "restored") + " loop from node " +
+                std::to_string(doc.model().node_id(std::size_t(picked.nodes.front()))));
+  }
 }
 
 }  // namespace tessera::app

@@ -3,8 +3,10 @@
 // outer boundaries grey-blue, open chains yellow, ignored holes (too small, too large, outside the
 // region) dark red; the loop picked in the Repair panel's list thicker and white, its nodes as
 // white spheres. Its settings are
-// the detection parameters (fe::hole_fields), so they live in the session.
+// the detection parameters (fe::hole_fields) and the loops the user rejected, so they live in the
+// session. Rejected loops are drawn dark grey.
 #include <cstdint>
+#include <set>
 #include <utility>
 
 #include "tessera/app/cached.hpp"
@@ -29,6 +31,11 @@ class HolesLayer final : public Layer {
   /// The loop drawn highlighted (-1: none); not a setting.
   void set_highlight(int loop);
   int highlight() const { return highlight_; }
+  /// Removes a loop from the list of holes (LoopClass::rejected) or restores it. A loop is known
+  /// by the smallest id of its nodes, so the choice survives re-detection and is saved in the
+  /// session ("rejected_loops").
+  void set_rejected(const fe::BoundaryLoop& loop, bool rejected);
+  bool is_rejected(const fe::BoundaryLoop& loop) const;
 
  protected:
   std::uint64_t source_revision() const override;
@@ -38,6 +45,7 @@ class HolesLayer final : public Layer {
   MeshDocument& doc_;
   fe::HoleParams params_;
   int highlight_ = -1;
+  std::set<std::int64_t> rejected_;  // smallest node id of each rejected loop
   Cached<fe::HoleResult, std::pair<std::uint64_t, std::uint64_t>> holes_;
 };
 
