@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "tessera/fe/features/features.hpp"
+#include "tessera/fe/holes/fill_minimal.hpp"
 #include "tessera/fe/holes/holes.hpp"
 #include "tessera/fe/unwarp/unwarp.hpp"
 #include "tessera/io/fe/fe_io.hpp"
@@ -67,6 +68,30 @@ void BM_Holes_1M(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Holes_1M)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// A ring of quads around a 100-gon hole of radius 1: the minimal-surface fill of its loop.
+void BM_FillMinimal_100(benchmark::State& state) {
+  static const fe::FeModel m = [] {
+    fe::FeModel r;
+    const int part = r.push_part({.id = 1, .name = "ring"});
+    constexpr int n = 100;
+    for (int k = 0; k < 2; ++k)
+      for (int i = 0; i < n; ++i) r.push_node(k * n + i + 1, {(1.0 + k) * std::cos(2 * M_PI * i / n), (1.0 + k) * std::sin(2 * M_PI * i / n), 0.0});
+    for (int i = 0; i < n; ++i) r.push_shell(i + 1, part, {i, (i + 1) % n, n + (i + 1) % n, n + i}, "CQUAD4");
+    r.finish_read(nullptr);
+    return r;
+  }();
+  const fe::HoleResult h = fe::detect_holes(m);
+  const fe::BoundaryLoop* loop = nullptr;
+  for (const auto& l : h.loops)
+    if (l.kind == fe::LoopClass::hole) loop = &l;
+  for (auto _ : state) {
+    const fe::FillPatch f = fe::fill_minimal(m, *loop);
+    state.counters["triangles"] = double(f.triangles.size());
+    state.counters["min_angle"] = f.min_angle_deg;
+  }
+}
+BENCHMARK(BM_FillMinimal_100)->Unit(benchmark::kMillisecond);
 
 void BM_Unwarp_W1000_10deg(benchmark::State& state) {
   for (auto _ : state) {
