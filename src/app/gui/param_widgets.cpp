@@ -31,8 +31,9 @@ bool draw_real(const FieldInfo& f, const char* label, double& v) {
   return true;
 }
 
-// `fallback`: the value an optional field takes when its "auto"/"off" box is cleared.
-bool draw_value(const FieldInfo& f, const char* label, FieldValue& value, double fallback) {
+// `fallback`: the value an optional field takes when its box is cleared; `none_is_off`: the
+// field has a value by default, so none turns something off rather than choosing automatically.
+bool draw_value(const FieldInfo& f, const char* label, FieldValue& value, double fallback, bool none_is_off) {
   switch (f.kind) {
     case FieldKind::flag: return ImGui::Checkbox(label, &std::get<bool>(value));
     case FieldKind::integer: {
@@ -74,8 +75,7 @@ bool draw_value(const FieldInfo& f, const char* label, FieldValue& value, double
       auto& o = std::get<std::optional<double>>(value);
       bool automatic = !o;
       ImGui::PushID(label);
-      // "none" is automatic for most optional fields, "off" where the help says so.
-      bool changed = ImGui::Checkbox(std::strstr(f.help, "none: off") ? "off" : "auto", &automatic);
+      bool changed = ImGui::Checkbox(none_is_off ? "off" : "auto", &automatic);
       ImGui::PopID();
       if (changed) o = automatic ? std::optional<double>() : std::optional<double>(fallback);
       if (o) {
@@ -122,9 +122,10 @@ bool draw_field(const FieldInfo& f, void* object, const FieldList* table) {
   FieldValue value = f.get(object);
   const std::string label = field_label(f) + "##" + f.key;
   double fallback = std::isfinite(f.range.lo) ? f.range.lo : 0.0;
+  bool none_is_off = false;
   if (table && f.kind == FieldKind::optional_real)
-    if (const auto d = std::get<std::optional<double>>(table->default_value(f))) fallback = *d;
-  const bool changed = draw_value(f, label.c_str(), value, fallback);
+    if (const auto d = std::get<std::optional<double>>(table->default_value(f))) fallback = *d, none_is_off = true;
+  const bool changed = draw_value(f, label.c_str(), value, fallback, none_is_off);
   if (*f.help && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", f.help);
   if (!changed) return false;
   try {

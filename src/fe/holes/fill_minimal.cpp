@@ -4,9 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <unordered_map>
-
-#include "tessera/fe/topology/topology.hpp"
 
 namespace tessera::fe {
 
@@ -16,30 +13,6 @@ double angle_deg(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) 
   const glm::dvec3 u = a - p, v = b - p;
   const double c = glm::dot(u, v) / (glm::length(u) * glm::length(v));
   return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi;
-}
-
-// Whether most loop edges run in the walk's direction in the shells that have them: then the
-// patch runs against the walk. (An FE deck need not be oriented consistently; the majority of the
-// elements around the hole decides.) One pass over the shells.
-bool walk_runs_with_its_shells(const FeModel& m, const BoundaryLoop& loop) {
-  std::unordered_map<std::uint64_t, bool> forward;  // loop edge -> runs a -> b in walk order
-  const std::size_t n = loop.nodes.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::int32_t a = loop.nodes[k], b = loop.nodes[(k + 1) % n];
-    forward[edge_key(a, b)] = a < b;
-  }
-  int with = 0, against = 0;
-  for (std::size_t s = 0; s < m.shell_count(); ++s) {
-    const auto c = m.shell_corners(s);
-    const int k = m.shell_corner_count(s);
-    for (int i = 0; i < k; ++i) {
-      const std::int32_t a = c[i], b = c[(i + 1) % k];
-      const auto it = forward.find(edge_key(a, b));
-      if (it == forward.end()) continue;
-      ((a < b) == it->second ? with : against)++;
-    }
-  }
-  return with > against;
 }
 
 }  // namespace
@@ -83,7 +56,7 @@ FillPatch fill_minimal(const FeModel& model, const BoundaryLoop& loop, const Min
       W[std::size_t(i) * N + std::size_t(j)] = best;
       O[std::size_t(i) * N + std::size_t(j)] = arg;
     }
-  const bool flip = walk_runs_with_its_shells(model, loop);
+  const bool flip = loop.runs_with_shells;  // then the patch runs against the walk
   std::vector<std::array<int, 2>> stack{{0, n - 1}};
   out.min_angle_deg = 180;
   while (!stack.empty()) {

@@ -102,8 +102,8 @@ class Detector {
     // Boundary edges with their shell, sorted by key for lookup.
     boundary_.resize(topo.boundary_edges.size());
     for (std::size_t e = 0; e < boundary_.size(); ++e)
-      boundary_[e] = {edge_key(topo.boundary_edges[e][0], topo.boundary_edges[e][1]), topo.boundary_edge_shells[e]};
-    std::sort(boundary_.begin(), boundary_.end());
+      boundary_[e] = {edge_key(topo.boundary_edges[e][0], topo.boundary_edges[e][1]), topo.boundary_edge_shells[e], topo.boundary_edges[e][0]};
+    std::sort(boundary_.begin(), boundary_.end(), [](const BoundaryEdge& x, const BoundaryEdge& y) { return x.key < y.key; });
     for (std::size_t l = 0; l < topo.boundary_loop_nodes.size(); ++l) {
       progress_.check();
       progress_.report(0.5 + 0.5 * double(l) / double(topo.boundary_loop_nodes.size()));
@@ -120,17 +120,24 @@ class Detector {
   }
 
  private:
-  std::int32_t boundary_shell(std::int32_t a, std::int32_t b) const {
+  struct BoundaryEdge {
+    std::uint64_t key;
+    std::int32_t shell;
+    std::int32_t first;  // the node the edge starts from in its shell
+  };
+
+  // The boundary edge a-b (either way round), or nullptr.
+  const BoundaryEdge* boundary_edge(std::int32_t a, std::int32_t b) const {
     const std::uint64_t key = edge_key(a, b);
-    auto it = std::lower_bound(boundary_.begin(), boundary_.end(), key, [](const EdgeUse& u, std::uint64_t k) { return u.key < k; });
-    return it != boundary_.end() && it->key == key ? it->shell : -1;
+    auto it = std::lower_bound(boundary_.begin(), boundary_.end(), key, [](const BoundaryEdge& u, std::uint64_t k) { return u.key < k; });
+    return it != boundary_.end() && it->key == key ? &*it : nullptr;
   }
 
   BoundaryLoop measure(const std::vector<std::int32_t>& walk) {
     BoundaryLoop loop;
     loop.nodes = walk;
     const std::size_t n = walk.size();
-    loop.closed = n > 2 && boundary_shell(walk.back(), walk.front()) >= 0;
+    loop.closed = n > 2 && boundary_edge(walk.back(), walk.front());
     const std::size_t edges = loop.closed ? n : n - 1;
     std::vector<glm::dvec3> p(n);
     for (std::size_t i = 0; i < n; ++i) p[i] = m_.node_position(std::size_t(walk[i]));
@@ -154,9 +161,12 @@ class Detector {
     loop.flatness = loop.diameter > 0 ? off / loop.diameter : 0;
     // The vote: the loop runs counter-clockwise about the normal, so t x n points out of it.
     double vote = 0, weight = 0;
+    int with = 0, against = 0;  // edges running in the walk's direction in their element, or not
     for (std::size_t e = 0; e < edges; ++e) {
-      const std::int32_t s = boundary_shell(walk[e], walk[(e + 1) % n]);
-      if (s < 0) continue;
+      const BoundaryEdge* be = boundary_edge(walk[e], walk[(e + 1) % n]);
+      if (!be) continue;
+      const std::int32_t s = be->shell;
+      (be->first == walk[e] ? with : against)++;
       if (loop.component < 0 && std::size_t(s) < components_.size()) loop.component = components_[std::size_t(s)];
       loop.parts.push_back(m_.shell_part(std::size_t(s)));
       const glm::dvec3 a = p[e], b = p[(e + 1) % n];
@@ -169,6 +179,7 @@ class Detector {
       weight += len;
     }
     loop.outward = weight > 0 ? vote / weight : 0;
+    loop.runs_with_shells = with > against;
     if (loop.component >= 0 && std::size_t(loop.component) < extent_.size()) loop.extent = extent_[std::size_t(loop.component)];
     std::sort(loop.parts.begin(), loop.parts.end());
     loop.parts.erase(std::unique(loop.parts.begin(), loop.parts.end()), loop.parts.end());
@@ -228,7 +239,7 @@ class Detector {
   const HoleParams& p_;
   Progress& progress_;
   std::vector<std::int32_t> components_;
-  std::vector<EdgeUse> boundary_;
+  std::vector<BoundaryEdge> boundary_;
   std::vector<double> extent_;  // per component
   HoleResult r_;
 };

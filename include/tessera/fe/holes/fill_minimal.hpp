@@ -4,7 +4,7 @@
 // polygon (Liepa 2003, without refinement): cost = area + `edge_weight` x the squared lengths of
 // the triangle's edges, so among the equal-area triangulations of a flat hole the one without
 // long slivers wins. O(n^3) in the loop's node count. The patch adds no node; its triangles run
-// against the edges of the elements around the hole, so it connects with consistent orientation.
+// against the edges of most elements around the hole (BoundaryLoop::runs_with_shells).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -34,7 +34,8 @@ struct FillPatch {
   Status status;             // invalid_input: an open chain, too few or too many nodes, a node repeated
 };
 
-/// Fills one closed loop of detect_holes() (any class; the caller chooses which).
+/// Fills one closed loop of detect_holes() (any class; the caller chooses which). The model is
+/// only read for the loop's node positions.
 FillPatch fill_minimal(const FeModel& model, const BoundaryLoop& loop, const MinimalFillParams& params = {});
 
 }  // namespace tessera::fe

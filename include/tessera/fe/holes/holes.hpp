@@ -61,6 +61,7 @@ struct BoundaryLoop {
   double outward = 0;               // mean share (edge-length weighted) of the elements along it lying outside the loop, -1 .. 1
   double extent = 0;                // bounding-box diagonal of its component
   bool closed = true;               // the walk returns to its start (not at a T-joint end)
+  bool runs_with_shells = false;    // most of its edges run in the walk's direction in their elements (FE decks need not be consistent)
   bool flat = false;                // flatness <= flat_tolerance
   LoopClass kind = LoopClass::hole;
   std::string reason;               // one line: why this class
