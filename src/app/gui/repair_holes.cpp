@@ -21,9 +21,13 @@ namespace tessera::app {
 
 namespace {
 
+/// The document's holes layer, added hidden when it has none (like the features layer: opening
+/// the panel draws nothing over the model until asked).
 HolesLayer& holes_layer(MeshDocument& doc) {
   if (auto* l = doc.layers().find_as<HolesLayer>()) return *l;
-  return static_cast<HolesLayer&>(doc.layers().add(make_mesh_layer("holes", doc)));
+  Layer& l = doc.layers().add(make_mesh_layer("holes", doc));
+  l.set_visible(false);
+  return static_cast<HolesLayer&>(l);
 }
 
 // Frames the loop, looking at it along its plane's normal (a hole seen edge-on shows nothing).
@@ -86,7 +90,7 @@ void draw_holes_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
       ImGui::TableNextColumn();
       char label[32];
       std::snprintf(label, sizeof label, "%d##loop%d", i + 1, i);
-      if (ImGui::Selectable(label, layer.highlight() == i, ImGuiSelectableFlags_SpanAllColumns)) {
+      if (ImGui::Selectable(label, layer.highlight() == i, ImGuiSelectableFlags_SpanAllColumns | ImGuiSelectableFlags_AllowItemOverlap)) {
         layer.set_highlight(i);
         layer.set_visible(true);
         frame_loop(wb, doc, loop);
@@ -118,7 +122,8 @@ void draw_holes_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
     const fe::BoundaryLoop picked = *toggle;  // the result is rebuilt by the next require
     layer.set_rejected(picked, reject);
     wb.log.info(std::string(reject ? "rejected" : "restored") + " loop from node " +
-                std::to_string(doc.model().node_id(std::size_t(picked.nodes.front()))));
+                std::to_string(doc.model().node_id(std::size_t(picked.nodes.front()))) + ": " +
+                std::to_string(layer.require_holes().hole_count) + " holes left");
   }
 }
 

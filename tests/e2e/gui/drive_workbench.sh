@@ -4,7 +4,8 @@
 # $TESSERA_GUI_ITEMS; this script clicks them.
 #   fe  EXE DECK OUT W H: open DECK, orbit, pick, Ctrl+drag a box, type an offset, Move, Ctrl+Z, Save, quit
 #   repair EXE DECK OUT W H: open DECK, switch to the Repair panel, relax the whole model, Ctrl+Z, Save, quit
-#   holes EXE DECK OUT W H: open DECK, Repair panel, fold the other sections, click the first hole of the list, quit
+#   holes EXE DECK OUT W H: open DECK, Repair panel, fold the other sections, click the first hole of the list,
+#       reject it, restore it, quit
 #   mol EXE SESSION OUT W H: open a session with a trajectory, type an RMSD selection, compute RMSD,
 #       click the plot, quit
 # Every step is logged to OUT/steps.txt; the workbench's log goes to OUT/stderr.txt.
@@ -131,6 +132,15 @@ elif [ "$mode" = holes ]; then
   step "$(grep -o 'loop [0-9]*: hole, [0-9]* nodes' "$out/stderr.txt" | tail -1)"
   sleep 0.5
   screenshot "$out/fe_holes.png"
+  toggle=repair.holes.toggle.${first##*.}
+  click_item "$toggle"
+  wait_log "rejected loop from node"
+  step "$(grep -o 'rejected loop from node [0-9]*: [0-9]* holes left' "$out/stderr.txt" | tail -1)"
+  sleep 0.5
+  screenshot "$out/fe_hole_rejected.png"
+  click_item "$toggle"
+  wait_log "restored loop from node"
+  step "$(grep -o 'restored loop from node [0-9]*: [0-9]* holes left' "$out/stderr.txt" | tail -1)"
 else
   # Typing a selection reaches the field only: o and f are shortcuts outside it.
   wait_item analysis.rmsd_selection

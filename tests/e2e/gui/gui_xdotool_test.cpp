@@ -96,7 +96,7 @@ TEST(GuiXdotool, RelaxFromTheRepairPanelThenUndoSaveGivesTheOriginalDeck) {
   update_docs(out / "fe_relaxed.png", "workbench_repair.png");
 }
 
-TEST(GuiXdotool, TheHolesListFramesAHoleWhenClicked) {
+TEST(GuiXdotool, TheHolesListFramesAHoleWhenClickedAndRejectsIt) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
   const auto out = out_dir("gui_xdotool/holes");
   auto r = drive("holes", shared_data("fe/pynastran__W1000BOstat.dat"), out, 1200, 800);
@@ -105,6 +105,9 @@ TEST(GuiXdotool, TheHolesListFramesAHoleWhenClicked) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(steps, m, std::regex("loop ([0-9]+): hole, ([0-9]+) nodes"))) << steps;
   EXPECT_EQ(std::stoi(m[2]), 8) << "W1000's holes are 8-node loops (docs/holes.md)";
+  // Its reject button takes it off the 18 holes, a second click puts it back.
+  EXPECT_TRUE(std::regex_search(steps, std::regex("rejected loop from node [0-9]+: 17 holes left"))) << steps;
+  EXPECT_TRUE(std::regex_search(steps, std::regex("restored loop from node [0-9]+: 18 holes left"))) << steps;
   const Image img = io::read_png(out / "fe_holes.png");
   EXPECT_EQ(img.width, 1200);
   update_docs(out / "fe_holes.png", "workbench_holes.png");
