@@ -74,6 +74,40 @@ glm::dvec3 least_variance_normal(const std::vector<glm::dvec3>& p, const glm::dv
   return glm::dvec3(n.x(), n.y(), n.z());
 }
 
+}  // namespace
+
+BoundaryLoop measure_loop(const FeModel& m, std::vector<std::int32_t> nodes, bool closed) {
+  BoundaryLoop loop;
+  loop.nodes = std::move(nodes);
+  loop.closed = closed;
+  const std::size_t n = loop.nodes.size();
+  if (n == 0) return loop;
+  const std::size_t edges = closed ? n : n - 1;
+  std::vector<glm::dvec3> p(n);
+  for (std::size_t i = 0; i < n; ++i) p[i] = m.node_position(std::size_t(loop.nodes[i]));
+  // Centroid of the edges (length weighted), perimeter, vector area about it (Newell).
+  glm::dvec3 c(0.0);
+  for (std::size_t e = 0; e < edges; ++e) {
+    const glm::dvec3 a = p[e], b = p[(e + 1) % n];
+    const double len = glm::length(b - a);
+    loop.perimeter += len;
+    c += 0.5 * (a + b) * len;
+  }
+  c = loop.perimeter > 0 ? c / loop.perimeter : p[0];
+  glm::dvec3 area(0.0);
+  for (std::size_t e = 0; e < n; ++e) area += 0.5 * glm::cross(p[e] - c, p[(e + 1) % n] - c);
+  loop.area = glm::length(area);
+  loop.centroid = c;
+  loop.diameter = diameter_of(p);
+  loop.normal = loop.area > 1e-12 * loop.perimeter * loop.perimeter ? area / loop.area : least_variance_normal(p, c);
+  double off = 0;
+  for (const auto& q : p) off = std::max(off, std::abs(glm::dot(q - c, loop.normal)));
+  loop.flatness = loop.diameter > 0 ? off / loop.diameter : 0;
+  return loop;
+}
+
+namespace {
+
 class Detector {
  public:
   Detector(const FeModel& m, const HoleParams& p, Progress& progress) : m_(m), p_(p), progress_(progress) {}
@@ -134,31 +168,12 @@ class Detector {
   }
 
   BoundaryLoop measure(const std::vector<std::int32_t>& walk) {
-    BoundaryLoop loop;
-    loop.nodes = walk;
     const std::size_t n = walk.size();
-    loop.closed = n > 2 && boundary_edge(walk.back(), walk.front());
-    const std::size_t edges = loop.closed ? n : n - 1;
+    const bool closed = n > 2 && boundary_edge(walk.back(), walk.front());
+    BoundaryLoop loop = measure_loop(m_, walk, closed);
+    const std::size_t edges = closed ? n : n - 1;
     std::vector<glm::dvec3> p(n);
     for (std::size_t i = 0; i < n; ++i) p[i] = m_.node_position(std::size_t(walk[i]));
-    // Centroid of the edges (length weighted), perimeter, vector area about it (Newell).
-    glm::dvec3 c(0.0);
-    for (std::size_t e = 0; e < edges; ++e) {
-      const glm::dvec3 a = p[e], b = p[(e + 1) % n];
-      const double len = glm::length(b - a);
-      loop.perimeter += len;
-      c += 0.5 * (a + b) * len;
-    }
-    c = loop.perimeter > 0 ? c / loop.perimeter : p[0];
-    glm::dvec3 area(0.0);
-    for (std::size_t e = 0; e < n; ++e) area += 0.5 * glm::cross(p[e] - c, p[(e + 1) % n] - c);
-    loop.area = glm::length(area);
-    loop.centroid = c;
-    loop.diameter = diameter_of(p);
-    loop.normal = loop.area > 1e-12 * loop.perimeter * loop.perimeter ? area / loop.area : least_variance_normal(p, c);
-    double off = 0;
-    for (const auto& q : p) off = std::max(off, std::abs(glm::dot(q - c, loop.normal)));
-    loop.flatness = loop.diameter > 0 ? off / loop.diameter : 0;
     // The vote: the loop runs counter-clockwise about the normal, so t x n points out of it.
     double vote = 0, weight = 0;
     int with = 0, against = 0;  // edges running in the walk's direction in their element, or not

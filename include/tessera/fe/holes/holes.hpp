@@ -76,6 +76,11 @@ struct HoleResult {
   Status status;
 };
 
+/// The geometry of a node loop (a walk; `closed`: the last node joins the first): perimeter,
+/// centroid, vector area and fitted-plane normal, diameter, flatness. Class, vote and parts are
+/// left at their defaults (detect_holes and the semantic-hole tool fill those).
+BoundaryLoop measure_loop(const FeModel& model, std::vector<std::int32_t> nodes, bool closed);
+
 /// Loops of boundary edges of every shell, classified. Never throws; cancel gives Status cancelled.
 HoleResult detect_holes(const FeModel& model, const HoleParams& params = {}, Progress& progress = Progress::none());
 
