@@ -8,6 +8,7 @@
 #include "tessera/app/mesh_representation.hpp"
 #include "tessera/fe/deviation/deviation.hpp"
 #include "tessera/fe/features/features.hpp"
+#include "tessera/fe/holes/fill_holes.hpp"
 #include "tessera/fe/holes/fill_minimal.hpp"
 #include "tessera/fe/holes/holes.hpp"
 #include "tessera/fe/quality/quality_profile.hpp"
@@ -24,12 +25,13 @@
 namespace tessera::app {
 
 std::span<const FieldList* const> all_param_tables() {
-  static const std::array<const FieldList*, 18> tables = {
+  static const std::array<const FieldList*, 20> tables = {
       &mol::rmsd_fields,          &mol::rmsf_fields,           &mol::bond_fields,          &mol::dssp_fields,
       &fe::topology_fields,       &fe::metric_limits_fields,   &fe::warp_highlight_fields, &atom_representation_fields,
       &mesh_representation_fields, &quality_layer_fields,      &part_filter_fields,
       &fe::feature_fields,        &fe::unwarp_fields,          &fe::relax_fields,          &fe::relax_local_fields,
-      &fe::deviation_fields,      &fe::hole_fields,            &fe::minimal_fill_fields};
+      &fe::deviation_fields,      &fe::hole_fields,            &fe::minimal_fill_fields,
+      &fe::front_fill_fields,     &fe::fill_fields};
   return tables;
 }
 

@@ -17,6 +17,7 @@ void register_fe_commands(CLI::App& fe, CommandContext& ctx) {
   register_fe_relax(fe, ctx);
   register_fe_unwarp(fe, ctx);
   register_fe_holes(fe, ctx);
+  register_fe_fill(fe, ctx);
   register_fe_deviation(fe, ctx);
 }
 

@@ -20,7 +20,8 @@ void register_fe_convert(CLI::App& fe, CommandContext& ctx);   // owner: FE mode
 void register_fe_check(CLI::App& fe, CommandContext& ctx);     // owner: FE quality
 void register_fe_relax(CLI::App& fe, CommandContext& ctx);     // owner: FE relaxation (relax, relax-local)
 void register_fe_unwarp(CLI::App& fe, CommandContext& ctx);    // owner: FE repair (warping removal)
-void register_fe_holes(CLI::App& fe, CommandContext& ctx);     // owner: FE holes (detection, classification)
+void register_fe_holes(CLI::App& fe, CommandContext& ctx);
+void register_fe_fill(CLI::App& fe, CommandContext& ctx);      // owner: FE holes (filling)     // owner: FE holes (detection, classification)
 void register_fe_deviation(CLI::App& fe, CommandContext& ctx); // owner: FE deviation map
 void register_mol_structure(CLI::App& mol, CommandContext& ctx);  // owner: mol structure (info, select)
 void register_mol_trajectory(CLI::App& mol, CommandContext& ctx); // owner: mol trajectory (rmsd, rmsf)

@@ -66,6 +66,21 @@ bool closest_callback(RTCPointQueryFunctionArguments* args) {
   return false;
 }
 
+struct NearState {
+  const TriangleBvh::Impl* impl;
+  glm::dvec3 query;
+  double radius;
+  std::vector<std::uint32_t>* out;
+};
+
+bool near_callback(RTCPointQueryFunctionArguments* args) {
+  auto* s = static_cast<NearState*>(args->userPtr);
+  const auto* t = &s->impl->tris[std::size_t(args->primID) * 3];
+  const glm::dvec3 a(s->impl->verts[t[0]]), b(s->impl->verts[t[1]]), c(s->impl->verts[t[2]]);
+  if (glm::length(closest_point_on_triangle(s->query, a, b, c) - s->query) <= s->radius) s->out->push_back(args->primID);
+  return false;  // the radius stays: every triangle within it is wanted
+}
+
 }  // namespace
 
 TriangleBvh::TriangleBvh(std::span<const glm::dvec3> positions, std::span<const std::uint32_t> triangles)
@@ -96,6 +111,19 @@ TriangleBvh::TriangleBvh(std::span<const glm::dvec3> positions, std::span<const 
 TriangleBvh::~TriangleBvh() {
   if (impl_->scene) rtcReleaseScene(impl_->scene);
   if (impl_->device) rtcReleaseDevice(impl_->device);
+}
+
+std::vector<std::uint32_t> TriangleBvh::triangles_near(const glm::dvec3& p, double radius) const {
+  std::vector<std::uint32_t> out;
+  NearState state{impl_.get(), p - impl_->shift, radius, &out};
+  RTCPointQuery q;
+  q.x = float(state.query.x); q.y = float(state.query.y); q.z = float(state.query.z);
+  q.radius = float(std::min(radius, 3.0e38));
+  q.time = 0;
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  rtcPointQuery(impl_->scene, &q, &ctx, near_callback, &state);
+  return out;
 }
 
 std::size_t TriangleBvh::triangle_count() const { return impl_->tris.size() / 3; }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <vector>
 
 namespace tessera {
 
@@ -42,6 +43,9 @@ class TriangleBvh {
   /// The same among the triangles t with group[t] == wanted (one entry per triangle).
   std::optional<ClosestPoint> closest_point_in(const glm::dvec3& p, std::span<const std::int32_t> group, std::int32_t wanted,
                                                double max_distance = 1e300) const;
+  /// Every triangle with a point within `radius` of p (candidates for exact tests; measured in
+  /// float, so pad the radius by the precision the caller needs). Unordered.
+  std::vector<std::uint32_t> triangles_near(const glm::dvec3& p, double radius) const;
   std::size_t triangle_count() const;
 
   struct Impl;  // Embree scene and the float copy of the geometry

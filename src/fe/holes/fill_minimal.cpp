@@ -1,44 +1,44 @@
 #include "tessera/fe/holes/fill_minimal.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
-#include <numbers>
+
+#include "tessera/fe/quality/quality_metrics.hpp"
+#include "tessera/fe/quality/quality_profile.hpp"
 
 namespace tessera::fe {
 
-namespace {
-
-double angle_deg(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
-  const glm::dvec3 u = a - p, v = b - p;
-  const double c = glm::dot(u, v) / (glm::length(u) * glm::length(v));
-  return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+glm::dvec3 patch_position(const FeModel& model, const FillPatch& patch, std::int32_t index) {
+  return index >= patch.first_new_node ? patch.new_nodes[std::size_t(index - patch.first_new_node)] : model.node_position(std::size_t(index));
 }
 
-}  // namespace
-
-FillPatch fill_minimal(const FeModel& model, const BoundaryLoop& loop, const MinimalFillParams& params) {
-  FillPatch out;
-  const int n = int(loop.nodes.size());
-  if (!loop.closed) return out.status = Status::error(StatusCode::invalid_input, "minimal fill: the loop is an open chain"), out;
-  if (n < 3) return out.status = Status::error(StatusCode::invalid_input, "minimal fill: a loop of fewer than 3 nodes"), out;
-  if (n > params.max_nodes)
-    return out.status = Status::error(StatusCode::invalid_input, "minimal fill: " + std::to_string(n) + " nodes, more than max_nodes " +
-                                                                     std::to_string(params.max_nodes)),
-           out;
-  {
-    std::vector<std::int32_t> sorted = loop.nodes;
-    std::sort(sorted.begin(), sorted.end());
-    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-      return out.status = Status::error(StatusCode::invalid_input, "minimal fill: the loop passes a node twice (a figure eight)"), out;
+void measure_patch(const FeModel& model, FillPatch& patch) {
+  static const QualityProfile profile = QualityProfile::thesis();
+  patch.area = 0;
+  patch.min_angle_deg = patch.triangles.empty() ? 0 : 180;
+  patch.max_edge_ratio = 0;
+  int in_target = 0;
+  for (const auto& t : patch.triangles) {
+    const std::array<glm::dvec3, 3> p{patch_position(model, patch, t[0]), patch_position(model, patch, t[1]), patch_position(model, patch, t[2])};
+    patch.area += 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+    const ElementQuality q = tria_quality(p);
+    patch.min_angle_deg = std::min(patch.min_angle_deg, q.min_angle_deg);
+    patch.max_edge_ratio = std::max(patch.max_edge_ratio, q.edge_ratio);
+    in_target += check_limits(profile[Metric::min_angle], q.min_angle_deg) == LimitCheck::ok &&
+                 check_limits(profile[Metric::aspect], q.aspect) == LimitCheck::ok;
   }
-  std::vector<glm::dvec3> p(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) p[std::size_t(i)] = model.node_position(std::size_t(loop.nodes[std::size_t(i)]));
+  patch.in_target_share = patch.triangles.empty() ? 0 : double(in_target) / double(patch.triangles.size());
+}
+
+std::vector<std::array<std::int32_t, 3>> min_cost_triangulation(const std::vector<glm::dvec3>& p, double edge_weight) {
+  const int n = int(p.size());
+  std::vector<std::array<std::int32_t, 3>> out;
+  if (n < 3) return out;
   auto cost = [&](int i, int m, int j) {
     const glm::dvec3 a = p[std::size_t(i)], b = p[std::size_t(m)], c = p[std::size_t(j)];
     const double area = 0.5 * glm::length(glm::cross(b - a, c - a));
     const double l2 = glm::dot(b - a, b - a) + glm::dot(c - b, c - b) + glm::dot(a - c, a - c);
-    return area + params.edge_weight * l2;
+    return area + edge_weight * l2;
   };
   // W[i][j]: the cheapest triangulation of the polygon i, i+1, ..., j; O[i][j]: its apex.
   const std::size_t N = std::size_t(n);
@@ -56,26 +56,45 @@ FillPatch fill_minimal(const FeModel& model, const BoundaryLoop& loop, const Min
       W[std::size_t(i) * N + std::size_t(j)] = best;
       O[std::size_t(i) * N + std::size_t(j)] = arg;
     }
-  const bool flip = loop.runs_with_shells;  // then the patch runs against the walk
   std::vector<std::array<int, 2>> stack{{0, n - 1}};
-  out.min_angle_deg = 180;
   while (!stack.empty()) {
     const auto [i, j] = stack.back();
     stack.pop_back();
     if (j - i < 2) continue;
     const int m = O[std::size_t(i) * N + std::size_t(j)];
-    std::array<std::int32_t, 3> t{loop.nodes[std::size_t(i)], loop.nodes[std::size_t(m)], loop.nodes[std::size_t(j)]};
-    if (flip) std::swap(t[0], t[2]);
-    out.triangles.push_back(t);
-    const glm::dvec3 a = p[std::size_t(i)], b = p[std::size_t(m)], c = p[std::size_t(j)];
-    out.area += 0.5 * glm::length(glm::cross(b - a, c - a));
-    out.min_angle_deg = std::min({out.min_angle_deg, angle_deg(a, b, c), angle_deg(b, c, a), angle_deg(c, a, b)});
-    const double l0 = glm::length(b - a), l1 = glm::length(c - b), l2 = glm::length(a - c);
-    const double shortest = std::min({l0, l1, l2});
-    out.max_edge_ratio = std::max(out.max_edge_ratio, shortest > 0 ? std::max({l0, l1, l2}) / shortest : std::numeric_limits<double>::infinity());
+    out.push_back({i, m, j});
     stack.push_back({i, m});
     stack.push_back({m, j});
   }
+  return out;
+}
+
+FillPatch fill_minimal(const FeModel& model, const BoundaryLoop& loop, const MinimalFillParams& params) {
+  FillPatch out;
+  out.method = "minimal";
+  out.first_new_node = std::int32_t(model.node_count());
+  const int n = int(loop.nodes.size());
+  if (!loop.closed) return out.status = Status::error(StatusCode::invalid_input, "minimal fill: the loop is an open chain"), out;
+  if (n < 3) return out.status = Status::error(StatusCode::invalid_input, "minimal fill: a loop of fewer than 3 nodes"), out;
+  if (n > params.max_nodes)
+    return out.status = Status::error(StatusCode::invalid_input, "minimal fill: " + std::to_string(n) + " nodes, more than max_nodes " +
+                                                                     std::to_string(params.max_nodes)),
+           out;
+  {
+    std::vector<std::int32_t> sorted = loop.nodes;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      return out.status = Status::error(StatusCode::invalid_input, "minimal fill: the loop passes a node twice (a figure eight)"), out;
+  }
+  std::vector<glm::dvec3> p(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) p[std::size_t(i)] = model.node_position(std::size_t(loop.nodes[std::size_t(i)]));
+  const bool flip = loop.runs_with_shells;  // then the patch runs against the walk
+  for (auto t : min_cost_triangulation(p, params.edge_weight)) {
+    std::array<std::int32_t, 3> tri{loop.nodes[std::size_t(t[0])], loop.nodes[std::size_t(t[1])], loop.nodes[std::size_t(t[2])]};
+    if (flip) std::swap(tri[0], tri[2]);
+    out.triangles.push_back(tri);
+  }
+  measure_patch(model, out);
   out.status = Status::success();
   return out;
 }

@@ -2,7 +2,9 @@
 // process loop by loop, the region filter works from the command line, and a bad deck fails.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "run_command.hpp"
 #include "tessera/fe/holes/holes.hpp"
@@ -50,4 +52,63 @@ TEST(HolesCli, AMissingDeckFailsWithItsName) {
   const auto r = test::run_command(test::exe().string() + " fe holes /nonexistent/deck.bdf");
   EXPECT_NE(r.rc, 0);
   EXPECT_NE(r.err.find("deck.bdf"), std::string::npos) << r.err;
+}
+
+// tessera fe fill: the shark (a triangle mesh, every loop a hole) ends watertight; the output is
+// a mesh the reader takes, the report has the documented keys, and nothing crosses.
+TEST(FillCli, TheSharkEndsWithNoBoundaryLoop) {
+  const auto deck = test::shared_data("fe/cgal__mech-holes-shark.off");
+  const auto out = test::case_dir("fill") / "shark_filled.off";
+  const auto r = test::run_command(test::exe().string() + " fe fill " + deck.string() + " -o " + out.string() + " --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"loops", "holes", "filled", "failed", "new_shells", "min_angle", "max_aspect", "self_intersections",
+                          "boundary_loops_after", "seconds"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["holes"], 4);
+  EXPECT_EQ(j["filled"], 4);
+  EXPECT_TRUE(j["failed"].empty());
+  EXPECT_EQ(j["self_intersections"], 0);
+  EXPECT_EQ(j["boundary_loops_after"], 0);
+  EXPECT_GE(j["in_target_share"].get<double>(), 0.95);
+  const fe::FeModel before = io::read_fe_file(deck).model;
+  const fe::FeModel after = io::read_fe_file(out).model;
+  EXPECT_EQ(after.shell_count(), before.shell_count() + j["new_shells"].get<std::size_t>());
+  const fe::HoleResult h = fe::detect_holes(after);
+  EXPECT_TRUE(h.loops.empty());
+}
+
+// W1000: the new shells and their part come after the deck's own cards, every input line is
+// written back unchanged, and the two loops the front cannot close are listed with the reason.
+TEST(FillCli, ADeckKeepsEveryCardAndListsWhatFailed) {
+  const auto deck = test::shared_data("fe/pynastran__W1000BOstat.dat");
+  const auto out = test::case_dir("fill") / "w1000_filled.dat";
+  const auto r = test::run_command(test::exe().string() + " fe fill " + deck.string() + " -o " + out.string() + " --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["holes"], 18);
+  EXPECT_EQ(j["filled"], 16);
+  ASSERT_EQ(j["failed"].size(), 2u);
+  for (const auto& f : j["failed"]) EXPECT_NE(f["reason"].get<std::string>().find("cannot close"), std::string::npos);
+  EXPECT_EQ(j["boundary_loops_after"], 2);
+  std::ifstream a(deck), b(out);
+  std::string la, lb;
+  std::size_t kept = 0;
+  std::set<std::string> written;
+  while (std::getline(b, lb)) written.insert(lb);
+  while (std::getline(a, la)) kept += written.count(la) > 0;
+  std::ifstream a2(deck);
+  std::size_t lines = 0;
+  while (std::getline(a2, la)) ++lines;
+  EXPECT_EQ(kept, lines);
+  const fe::FeModel filled = io::read_fe_file(out).model;
+  const fe::FeModel original = io::read_fe_file(deck).model;
+  EXPECT_EQ(filled.part_count(), original.part_count() + 1);
+  EXPECT_GT(filled.find_shell(original.max_element_id() + 1), -1);
+}
+
+TEST(FillCli, AnUnknownMethodIsRefused) {
+  const auto deck = test::shared_data("fe/cgal__mech-holes-shark.off");
+  const auto r = test::run_command(test::exe().string() + " fe fill " + deck.string() + " -o /tmp/never.off --method sideways");
+  EXPECT_NE(r.rc, 0);
 }

@@ -43,7 +43,9 @@ void expect_closes(const FeModel& m, const BoundaryLoop& loop, const FillPatch& 
     const std::pair<std::int32_t, std::int32_t> against = shell_ab ? std::pair{b, a} : std::pair{a, b};
     const int both = uses[std::pair{a, b}] + uses[std::pair{b, a}];
     EXPECT_EQ(both, 1) << "loop edge " << a << "-" << b;
-    if (against_all) EXPECT_EQ(uses[against], 1) << "loop edge " << a << "-" << b << " runs with its shell";
+    if (against_all) {
+      EXPECT_EQ(uses[against], 1) << "loop edge " << a << "-" << b << " runs with its shell";
+    }
     (uses[against] == 1 ? runs_against : runs_with)++;
   }
   EXPECT_GE(runs_against, runs_with) << "the patch follows the orientation of most elements around the hole";
@@ -88,7 +90,9 @@ TEST(FillMinimal, TheLighteningHolesOfW1000) {
     const FillPatch f = fill_minimal(m, loop);
     ASSERT_TRUE(f.status.ok()) << f.status.message;
     EXPECT_EQ(f.triangles.size(), loop.nodes.size() - 2);
-    if (loop.flatness < 1e-6) EXPECT_NEAR(f.area, loop.area, 1e-6 * loop.area) << "from node " << m.node_id(std::size_t(loop.nodes[0]));
+    if (loop.flatness < 1e-6) {
+      EXPECT_NEAR(f.area, loop.area, 1e-6 * loop.area) << "from node " << m.node_id(std::size_t(loop.nodes[0]));
+    }
     expect_closes(m, loop, f, false);
     ++filled;
   }

@@ -6,8 +6,11 @@
 // long slivers wins. O(n^3) in the loop's node count. The patch adds no node; its triangles run
 // against the edges of most elements around the hole (BoundaryLoop::runs_with_shells).
 #include <array>
+#include <string>
 #include <cstdint>
 #include <vector>
+
+#include <glm/glm.hpp>
 
 #include "tessera/core/params.hpp"
 #include "tessera/core/status.hpp"
@@ -26,13 +29,31 @@ inline const FieldTable<MinimalFillParams> minimal_fill_fields{"minimal_fill", "
     field<&MinimalFillParams::max_nodes>("max_nodes", range(3, 5000), "", "loops with more nodes are refused"),
 }};
 
+/// A patch for one hole: triangles over the loop's nodes and the nodes the patch adds. An index
+/// i < first_new_node is a model node; i >= first_new_node is new_nodes[i - first_new_node].
 struct FillPatch {
-  std::vector<std::array<std::int32_t, 3>> triangles;  // model node indices, oriented with the elements around
-  double area = 0;           // model units^2
-  double min_angle_deg = 0;  // smallest triangle angle of the patch
-  double max_edge_ratio = 0; // largest longest/shortest edge of a patch triangle
-  Status status;             // invalid_input: an open chain, too few or too many nodes, a node repeated
+  std::vector<std::array<std::int32_t, 3>> triangles;  // oriented with the elements around
+  std::int32_t first_new_node = 0;                     // = the model's node count when filled
+  std::vector<glm::dvec3> new_nodes;                   // global positions
+  std::vector<std::array<std::int32_t, 2>> feature_edges;  // patch edges continuing a feature line
+  double area = 0;            // model units^2
+  double min_angle_deg = 0;   // smallest triangle angle of the patch
+  double max_edge_ratio = 0;  // largest longest/shortest edge of a patch triangle
+  double in_target_share = 0; // triangles with min angle and aspect inside the thesis profile's targets
+  const char* method = "";    // "minimal" or "front"
+  std::string note;           // why the front fell back to the minimal surface, or ""
+  Status status;              // invalid_input: an open chain, too few or too many nodes, a node repeated
 };
+
+/// Position of a patch index.
+glm::dvec3 patch_position(const FeModel& model, const FillPatch& patch, std::int32_t index);
+/// Recomputes area, min_angle_deg, max_edge_ratio and in_target_share from the triangles.
+void measure_patch(const FeModel& model, FillPatch& patch);
+
+/// The cheapest triangulation of the closed polygon p[0..n-1] (area + edge_weight x squared
+/// edge lengths per triangle) by dynamic programming; triangles (i, m, j) with i < m < j run
+/// with the polygon's order. n < 3 gives none.
+std::vector<std::array<std::int32_t, 3>> min_cost_triangulation(const std::vector<glm::dvec3>& p, double edge_weight);
 
 /// Fills one closed loop of detect_holes() (any class; the caller chooses which). The model is
 /// only read for the loop's node positions.

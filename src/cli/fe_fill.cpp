@@ -1,0 +1,129 @@
+// tessera fe fill DECK -o OUT [--method auto|minimal|front] [--max-perimeter L] [--json]: fills
+// every loop classified as a hole (thesis §2.4.4) and writes the deck back in its own format,
+// the patches as new CTRIA3 shells (IDs above the maximum) in a new part or in the part beside
+// each hole; everything else as read.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "fe_repair_io.hpp"
+#include "param_options.hpp"
+#include "tessera/core/status.hpp"
+#include "tessera/fe/holes/fill_holes.hpp"
+#include "tessera/fe/holes/hole_surface.hpp"
+#include "tessera/fe/holes/patch_check.hpp"
+
+namespace tessera::cli {
+
+namespace {
+
+struct FillArgs {
+  DeckOptions deck;
+  fe::HoleParams holes;
+  fe::FillParams fill;
+  fe::FrontFillParams front;
+  fe::MinimalFillParams minimal;
+};
+
+// Patch triangles of the filled model crossing anything: its new shells' triangles in the
+// model's own triangulation, tested against all others.
+int crossing_new_triangles(const fe::FeModel& model, const std::vector<std::int32_t>& new_shells) {
+  const fe::HoleSurface surface(model);
+  std::vector<std::uint32_t> first(model.shell_count() + 1, 0);
+  for (std::size_t s = 0; s < model.shell_count(); ++s) first[s + 1] = first[s] + (model.shell_corner_count(s) == 4 ? 2 : 1);
+  std::vector<std::uint32_t> which;
+  for (std::int32_t s : new_shells)
+    for (std::uint32_t t = first[std::size_t(s)]; t < first[std::size_t(s) + 1]; ++t) which.push_back(t);
+  return fe::count_crossing_triangles(surface.surface, *surface.bvh, which);
+}
+
+}  // namespace
+
+void register_fe_fill(CLI::App& fe, CommandContext& ctx) {
+  auto args = std::make_shared<FillArgs>();
+  auto* cmd = fe.add_subcommand("fill", "Fill every loop classified as a hole: advancing front or minimal surface (thesis 2.4.4)");
+  add_deck_options(*cmd, args->deck, true);
+  add_field_options(*cmd, fe::hole_fields, args->holes);
+  add_field_options(*cmd, fe::fill_fields, args->fill);
+  add_field_options(*cmd, fe::front_fill_fields, args->front);
+  add_field_options(*cmd, fe::minimal_fill_fields, args->minimal);
+  cmd->callback([args, &ctx] {
+    run_reporting_errors(args->deck, ctx.exit_code, [&] {
+      const auto t0 = std::chrono::steady_clock::now();
+      io::FeReadResult read = read_deck(args->deck);
+      fe::FeModel& model = read.model;
+      const fe::HoleResult detected = fe::detect_holes(model, args->holes);
+      throw_if_failed(detected.status);
+      std::vector<fe::BoundaryLoop> holes;
+      for (const auto& l : detected.loops)
+        if (l.kind == fe::LoopClass::hole) holes.push_back(l);
+      const fe::FillResult r = fe::fill_holes(model, holes, args->fill, args->front, args->minimal);
+      throw_if_failed(r.status);
+      const fe::AppliedFill applied = fe::apply_fill(model, r, holes, args->fill);
+      const int crossing = crossing_new_triangles(model, applied.shells);
+      const fe::HoleResult after = fe::detect_holes(model, args->holes);
+      throw_if_failed(after.status);
+      write_deck(model, args->deck);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (args->deck.json) {
+        nlohmann::json failed = nlohmann::json::array(), patches = nlohmann::json::array();
+        int minimal = 0;
+        for (const auto& h : r.holes) {
+          const auto& l = holes[h.loop];
+          nlohmann::json j{{"first_node", model.node_id(std::size_t(l.nodes.front()))}, {"nodes", l.nodes.size()}, {"perimeter", l.perimeter}};
+          if (!h.patch.status.ok()) {
+            j["reason"] = h.reason;
+            failed.push_back(j);
+            continue;
+          }
+          minimal += std::string(h.patch.method) == "minimal";
+          j["method"] = h.patch.method;
+          j["note"] = h.patch.note;
+          j["triangles"] = h.patch.triangles.size();
+          j["new_nodes"] = h.patch.new_nodes.size();
+          j["min_angle"] = h.patch.min_angle_deg;
+          j["max_aspect"] = h.patch.max_edge_ratio;
+          j["in_target_share"] = h.patch.in_target_share;
+          j["feature_edges"] = h.patch.feature_edges.size();
+          patches.push_back(j);
+        }
+        std::cout << nlohmann::json{{"file", args->deck.input},
+                                    {"output", args->deck.output},
+                                    {"loops", detected.loops.size()},
+                                    {"holes", holes.size()},
+                                    {"filled", r.filled},
+                                    {"filled_minimal", minimal},
+                                    {"failed", failed},
+                                    {"patches", patches},
+                                    {"new_shells", applied.shells.size()},
+                                    {"new_nodes", applied.nodes.size()},
+                                    {"new_part", applied.part >= 0 ? nlohmann::json(model.part(std::size_t(applied.part)).id) : nlohmann::json()},
+                                    {"min_angle", r.min_angle_deg},
+                                    {"max_aspect", r.max_edge_ratio},
+                                    {"in_target_share", r.in_target_share},
+                                    {"self_intersections", crossing},
+                                    {"boundary_loops_after", after.hole_count},
+                                    {"seconds", seconds}}
+                         .dump(2)
+                  << "\n";
+        return;
+      }
+      std::printf("%s: %zu loops, %zu holes: %d filled, %d failed; %zu new shells, %zu new nodes (%.3f s)\n", args->deck.input.c_str(),
+                  detected.loops.size(), holes.size(), r.filled, r.failed, applied.shells.size(), applied.nodes.size(), seconds);
+      std::printf("  smallest angle %.1f deg, largest edge ratio %.2f, %.1f%% of the new triangles within the thesis targets\n",
+                  r.min_angle_deg, r.max_edge_ratio, 100 * r.in_target_share);
+      std::printf("  %d new triangles cross something; %d holes left\n", crossing, after.hole_count);
+      for (const auto& h : r.holes) {
+        const auto& l = holes[h.loop];
+        const long long id = static_cast<long long>(model.node_id(std::size_t(l.nodes.front())));
+        if (!h.patch.status.ok()) std::printf("  hole from node %lld: not filled: %s\n", id, h.reason.c_str());
+        else if (!h.patch.note.empty()) std::printf("  hole from node %lld: %s\n", id, h.patch.note.c_str());
+      }
+      std::printf("  wrote %s\n", args->deck.output.c_str());
+    });
+  });
+}
+
+}  // namespace tessera::cli

@@ -1,0 +1,718 @@
+// The advancing front (thesis §2.4.4): set-up from the loop and the elements beside it, feature
+// lines continued across the hole, then makeConvex / addVertices steps at the narrowest corner,
+// each validated before it is committed.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "front.hpp"
+#include "tessera/fe/holes/patch_check.hpp"
+
+namespace tessera::fe {
+
+const char* to_string(FrontEdgeLength mode) {
+  switch (mode) {
+    case FrontEdgeLength::boundary: return "boundary";
+    case FrontEdgeLength::gradual: return "gradual";
+    case FrontEdgeLength::forced: return "forced";
+  }
+  return "?";
+}
+
+namespace front {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kWide = 135.0 * kPi / 180.0;  // corners wider than this grow on an edge, narrower ones on their bisector
+constexpr double kMinAngle = 12.0;            // deg: strict steps make no triangle with a smaller angle
+constexpr double kTooClose = 0.35;            // x edge length: a new node nearer a front edge than this is refused
+
+glm::dvec3 unit(const glm::dvec3& v, const glm::dvec3& fallback = glm::dvec3(0, 0, 1)) {
+  const double l = glm::length(v);
+  return l > 1e-300 && std::isfinite(l) ? v / l : fallback;
+}
+
+glm::dvec3 rotate(const glm::dvec3& v, const glm::dvec3& k, double a) {  // Rodrigues, k unit
+  return v * std::cos(a) + glm::cross(k, v) * std::sin(a) + k * glm::dot(k, v) * (1 - std::cos(a));
+}
+
+// Eq. 2.11: weight of the front edge i steps away.
+double support_weight(int i) { return std::exp(-0.5 * i) / std::sqrt(2 * kPi); }
+
+double min_angle_deg(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  auto ang = [](const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& r) {
+    const glm::dvec3 u = q - p, v = r - p;
+    const double d = glm::length(u) * glm::length(v);
+    return d > 0 ? std::acos(std::clamp(glm::dot(u, v) / d, -1.0, 1.0)) : 0.0;
+  };
+  return std::min({ang(a, b, c), ang(b, c, a), ang(c, a, b)}) * 180 / kPi;
+}
+
+double segment_distance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
+  const glm::dvec3 d = b - a;
+  const double l2 = glm::dot(d, d);
+  const double t = l2 > 0 ? std::clamp(glm::dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + t * d));
+}
+
+std::size_t prev_of(const Cycle& c, std::size_t k) { return (k + c.size() - 1) % c.size(); }
+std::size_t next_of(const Cycle& c, std::size_t k) { return (k + 1) % c.size(); }
+
+}  // namespace
+
+Front::Front(const FeModel& model, const BoundaryLoop& loop, const FrontFillParams& params, const HoleSurface& surface, Progress& progress)
+    : m_(model), loop_(loop), p_(params), s_(surface), progress_(progress) {}
+
+glm::dvec3 Front::edge_normal(int a, int b) const {
+  auto it = normal_.find(dkey(a, b));
+  return it != normal_.end() ? it->second : loop_.normal;
+}
+
+double Front::target_length(double around, int layer) const {
+  switch (p_.edge_length) {
+    case FrontEdgeLength::boundary: return around;
+    case FrontEdgeLength::gradual: return around * (layer > 0 ? p_.growth : 1.0);
+    case FrontEdgeLength::forced: return p_.forced_length * boundary_len_;
+  }
+  return around;
+}
+
+int Front::add_vertex(const glm::dvec3& p, double len, int layer) {
+  verts_.push_back({p, len, -1, false, layer});
+  return int(verts_.size()) - 1;
+}
+
+bool Front::setup() {
+  const std::size_t n = loop_.nodes.size();
+  for (std::size_t i = 0; i < n; ++i) verts_.push_back({m_.node_position(std::size_t(loop_.nodes[i])), 0, loop_.nodes[i], true, 0});
+  // The normal each loop edge grows from: the element beside it continued across the edge, so
+  // the hole lies left of the edge about it. Edges without an element (a gap of a semantic
+  // hole) take their neighbours'.
+  std::vector<glm::dvec3> nrm(n);
+  std::vector<char> known(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int a = int(i), b = int((i + 1) % n);
+    const glm::dvec3 t = P(b) - P(a);
+    boundary_len_ += glm::length(t);
+    edges_.insert(ukey(a, b));
+    constrained_.insert(ukey(a, b));
+    double best = -1e300;
+    for (std::int32_t s : s_.shells_with_edge(m_, loop_.nodes[std::size_t(a)], loop_.nodes[std::size_t(b)])) {
+      const auto c = m_.shell_corners(std::size_t(s));
+      const int cn = m_.shell_corner_count(std::size_t(s));
+      glm::dvec3 g(0.0);
+      for (int k = 0; k < cn; ++k) g += m_.node_position(std::size_t(c[k]));
+      g /= double(cn);
+      glm::dvec3 d = 0.5 * (P(a) + P(b)) - g;
+      d -= glm::dot(d, t) / glm::dot(t, t) * t;
+      // Of several elements (a loop over inner edges) the one outside the loop.
+      const double away = glm::length(g - loop_.centroid);
+      if (away > best && glm::length(d) > 0) best = away, nrm[i] = unit(glm::cross(t, d)), known[i] = 1;
+    }
+  }
+  boundary_len_ /= double(n);
+  if (std::none_of(known.begin(), known.end(), [](char k) { return k; }))
+    for (std::size_t i = 0; i < n; ++i) nrm[i] = loop_.normal, known[i] = 1;
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t i = 0; i < 2 * n; ++i) {
+      const std::size_t e = i % n, pe = (e + n - 1) % n;
+      if (!known[e] && known[pe]) nrm[e] = nrm[pe], known[e] = 2;
+    }
+  for (std::size_t i = 0; i < n; ++i) normal_[dkey(int(i), int((i + 1) % n))] = nrm[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    const double l0 = glm::length(P(int(i)) - P(int((i + n - 1) % n))), l1 = glm::length(P(int((i + 1) % n)) - P(int(i)));
+    verts_[i].len = 0.5 * (l0 + l1);
+  }
+  fence_ = p_.fence_height * boundary_len_;
+  Cycle c(n);
+  for (std::size_t i = 0; i < n; ++i) c[i] = int(i);
+  cycles_.push_back(std::move(c));
+  // Feature crossings need the real element normals on both sides.
+  std::vector<char> real(n);
+  for (std::size_t i = 0; i < n; ++i) real[i] = known[i] == 1;
+  std::vector<std::array<double, 4>> starts;  // vertex, direction x y z
+  const double cos_g = std::cos(p_.feature_angle * kPi / 180);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t pe = (i + n - 1) % n;
+    if (!real[i] || !real[pe]) continue;
+    const glm::dvec3 n1 = nrm[pe], n2 = nrm[i];
+    if (glm::dot(n1, n2) >= cos_g) continue;
+    glm::dvec3 t = unit(glm::cross(n1, n2), glm::dvec3(0.0));
+    const glm::dvec3 d1 = glm::cross(n1, P(int(i)) - P(int(pe))), d2 = glm::cross(n2, P(int((i + 1) % n)) - P(int(i)));
+    if (glm::dot(t, unit(d1) + unit(d2)) < 0) t = -t;
+    if (glm::length(t) > 0) starts.push_back({double(i), t.x, t.y, t.z});
+  }
+  feature_starts_ = std::move(starts);
+  return true;
+}
+
+// Pairs loop nodes whose feature directions point at each other and joins each pair by a line of
+// new nodes (a Hermite curve leaving and entering along the features), splitting the hole.
+void Front::continue_feature_lines() {
+  struct Pair {
+    double score;
+    int a, b;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t i = 0; i < feature_starts_.size(); ++i)
+    for (std::size_t j = i + 1; j < feature_starts_.size(); ++j) {
+      const int a = int(feature_starts_[i][0]), b = int(feature_starts_[j][0]);
+      const glm::dvec3 ta(feature_starts_[i][1], feature_starts_[i][2], feature_starts_[i][3]);
+      const glm::dvec3 tb(feature_starts_[j][1], feature_starts_[j][2], feature_starts_[j][3]);
+      const glm::dvec3 d = unit(P(b) - P(a));
+      const double ca = glm::dot(ta, d), cb = -glm::dot(tb, d);
+      if (ca > 0.75 && cb > 0.75) pairs.push_back({ca + cb, int(i), int(j)});
+    }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.score > y.score; });
+  std::vector<char> used(feature_starts_.size(), 0);
+  for (const Pair& pr : pairs) {
+    if (used[std::size_t(pr.a)] || used[std::size_t(pr.b)]) continue;
+    const int v = int(feature_starts_[std::size_t(pr.a)][0]), w = int(feature_starts_[std::size_t(pr.b)][0]);
+    // Both ends must lie on one cycle (an earlier line may have split them apart).
+    std::size_t ci = cycles_.size(), iv = 0, iw = 0;
+    for (std::size_t c = 0; c < cycles_.size() && ci == cycles_.size(); ++c) {
+      auto fv = std::find(cycles_[c].begin(), cycles_[c].end(), v), fw = std::find(cycles_[c].begin(), cycles_[c].end(), w);
+      if (fv != cycles_[c].end() && fw != cycles_[c].end()) ci = c, iv = std::size_t(fv - cycles_[c].begin()), iw = std::size_t(fw - cycles_[c].begin());
+    }
+    if (ci == cycles_.size()) continue;
+    const Cycle c = cycles_[ci];
+    const std::size_t nc = c.size();
+    if (next_of(c, iv) == iw || prev_of(c, iv) == iw) continue;  // neighbours: nothing to split
+    const glm::dvec3 ta(feature_starts_[std::size_t(pr.a)][1], feature_starts_[std::size_t(pr.a)][2], feature_starts_[std::size_t(pr.a)][3]);
+    const glm::dvec3 tb(feature_starts_[std::size_t(pr.b)][1], feature_starts_[std::size_t(pr.b)][2], feature_starts_[std::size_t(pr.b)][3]);
+    const double dist = glm::length(P(w) - P(v));
+    const double len = target_length(0.5 * (verts_[std::size_t(v)].len + verts_[std::size_t(w)].len), 1);
+    const int segments = std::max(1, int(std::lround(dist / len)));
+    std::vector<int> line{v};
+    for (int s = 1; s < segments; ++s) {
+      const double u = double(s) / segments, u2 = u * u, u3 = u2 * u;
+      const glm::dvec3 q = (2 * u3 - 3 * u2 + 1) * P(v) + (u3 - 2 * u2 + u) * dist * ta + (-2 * u3 + 3 * u2) * P(w) + (u3 - u2) * dist * (-tb);
+      const int x = add_vertex(q, dist / segments, 0);
+      verts_[std::size_t(x)].fixed = true;
+      line.push_back(x);
+    }
+    line.push_back(w);
+    // Side normals: A keeps the loop from w round to v (v's previous edge), B from v round to w.
+    const glm::dvec3 na_v = edge_normal(c[prev_of(c, iv)], v), na_w = edge_normal(w, c[next_of(c, iw)]);
+    const glm::dvec3 nb_v = edge_normal(v, c[next_of(c, iv)]), nb_w = edge_normal(c[prev_of(c, iw)], w);
+    Cycle a(line.begin(), line.end() - 1), b;
+    for (std::size_t k = iw; k != iv; k = next_of(c, k)) a.push_back(c[k]);
+    for (std::size_t k = line.size() - 1; k > 0; --k) b.push_back(line[k]);
+    for (std::size_t k = iv; k != iw; k = next_of(c, k)) b.push_back(c[k]);
+    for (std::size_t s = 0; s + 1 < line.size(); ++s) {
+      const double f = (double(s) + 0.5) / double(line.size() - 1);
+      normal_[dkey(line[s], line[s + 1])] = unit((1 - f) * na_v + f * na_w);
+      normal_[dkey(line[s + 1], line[s])] = unit((1 - f) * nb_v + f * nb_w);
+      edges_.insert(ukey(line[s], line[s + 1]));
+      constrained_.insert(ukey(line[s], line[s + 1]));
+      feature_edges_.push_back({line[s], line[s + 1]});
+    }
+    (void)nc;
+    cycles_[ci] = std::move(a);
+    cycles_.push_back(std::move(b));
+    used[std::size_t(pr.a)] = used[std::size_t(pr.b)] = 1;
+    has_features_ = true;
+  }
+}
+
+double Front::angle_at(const Cycle& c, std::size_t k, glm::dvec3* nv_out) const {
+  const int p = c[prev_of(c, k)], v = c[k], q = c[next_of(c, k)];
+  const glm::dvec3 nv = unit(edge_normal(p, v) + edge_normal(v, q), edge_normal(v, q));
+  glm::dvec3 u = P(p) - P(v), w = P(q) - P(v);
+  u -= glm::dot(u, nv) * nv;
+  w -= glm::dot(w, nv) * nv;
+  double a = std::atan2(glm::dot(nv, glm::cross(w, u)), glm::dot(w, u));
+  if (a < 0) a += 2 * kPi;
+  if (nv_out) *nv_out = nv;
+  return a;
+}
+
+// Inward direction of front edge c[a_pos] -> c[a_pos + 1] in the plane it grows from, averaged
+// with its neighbours' by eq. 2.11.
+glm::dvec3 Front::growth_direction(const Cycle& c, std::size_t a_pos) const {
+  const std::size_t n = c.size();
+  auto dir = [&](std::size_t e) {
+    const int a = c[e % n], b = c[(e + 1) % n];
+    return unit(glm::cross(edge_normal(a, b), P(b) - P(a)), glm::dvec3(0.0));
+  };
+  glm::dvec3 d = support_weight(0) * dir(a_pos);
+  const int reach = std::min(p_.support - 1, int(n / 2) - 1);
+  for (int i = 1; i <= reach; ++i) d += support_weight(i) * (dir(a_pos + std::size_t(i)) + dir(a_pos + n - std::size_t(i)));
+  const glm::dvec3 t = unit(P(c[(a_pos + 1) % n]) - P(c[a_pos]));
+  d -= glm::dot(d, t) * t;
+  return unit(d, dir(a_pos));
+}
+
+// The bending of a new node (Fig. 2.28): rotated about the axis through `origin` (perpendicular
+// to r_dir and n_plane) towards the elevation its front neighbours and the opposite front have
+// seen from that axis, by at most max_bend.
+glm::dvec3 Front::bend(const Cycle& c, std::size_t k, const glm::dvec3& pt, const glm::dvec3& origin, const glm::dvec3& r_dir,
+                       const glm::dvec3& n_plane, double len, int layer) const {
+  if (p_.max_bend <= 0) return pt;
+  const std::size_t n = c.size();
+  double sh = 0, sr = 0;
+  auto add = [&](const glm::dvec3& x, double w) {
+    const glm::dvec3 y = x - origin;
+    const double r = glm::dot(y, r_dir), h = glm::dot(y, n_plane);
+    if (r <= 0.1 * len) return;  // beside or behind the axis: says nothing about the bend
+    const double l = std::hypot(r, h);
+    sh += w * h / l, sr += w * r / l;
+  };
+  const int reach = std::min(p_.support, int(n / 2) - 1);
+  for (int i = 1; i <= reach; ++i) {
+    add(P(c[(k + std::size_t(i) + 1) % n]), support_weight(i - 1));
+    add(P(c[(k + n - std::size_t(i)) % n]), support_weight(i - 1));
+  }
+  // The opposite front: where the plane through the node across the axis cuts it.
+  const glm::dvec3 axis = unit(glm::cross(r_dir, n_plane));
+  double best = p_.opposite_cutoff * len;
+  glm::dvec3 hit(0.0);
+  bool found = false;
+  for (std::size_t e = 0; e < n; ++e) {
+    if (e == k || e == prev_of(c, k) || e == next_of(c, k)) continue;
+    const glm::dvec3 a = P(c[e]), b = P(c[(e + 1) % n]);
+    const double da = glm::dot(a - pt, axis), db = glm::dot(b - pt, axis);
+    if ((da > 0) == (db > 0) || da == db) continue;
+    const glm::dvec3 x = a + (b - a) * (da / (da - db));
+    if (glm::dot(x - origin, r_dir) <= 0) continue;  // behind the node (a concave front)
+    if (const double d = glm::length(x - pt); d < best) best = d, hit = x, found = true;
+  }
+  if (found) add(hit, p_.initial_max_bend && layer <= 1 ? 10.0 : len / std::max(best, 1e-12 * len));
+  if (sr <= 0) return pt;
+  const double limit = p_.max_bend * kPi / 180;
+  const double theta = std::clamp(std::atan2(sh, sr), -limit, limit);
+  return origin + rotate(pt - origin, axis, theta);
+}
+
+int Front::merge_candidate(const Cycle& c, const glm::dvec3& pt, double radius, std::initializer_list<int> skip) const {
+  int best = -1;
+  double bd = radius;
+  for (int v : c) {
+    if (std::find(skip.begin(), skip.end(), v) != skip.end()) continue;
+    if (const double d = glm::length(P(v) - pt); d < bd) bd = d, best = v;
+  }
+  return best;
+}
+
+bool Front::crosses_model(const std::array<glm::dvec3, 3>& t, const std::array<std::int64_t, 3>& ia) const {
+  const glm::dvec3 g = (t[0] + t[1] + t[2]) / 3.0;
+  const double r = std::max({glm::length(t[0] - g), glm::length(t[1] - g), glm::length(t[2] - g)});
+  for (std::uint32_t m : s_.bvh->triangles_near(g, r * (1 + 1e-5))) {
+    const std::uint32_t* s = &s_.surface.triangles[std::size_t(m) * 3];
+    const std::array<glm::dvec3, 3> b{s_.surface.positions[s[0]], s_.surface.positions[s[1]], s_.surface.positions[s[2]]};
+    if (triangles_intersect(t, ia, b, {std::int64_t(s[0]), std::int64_t(s[1]), std::int64_t(s[2])})) return true;
+  }
+  return false;
+}
+
+// Thesis "Vertex and Triangle Validation": a step is refused when a triangle is degenerate or
+// folds back against the front, a new edge passes through a fence of a front edge it does not
+// touch (or a front edge through a new triangle), a new node comes too close to the front, or a
+// triangle crosses the patch or the model.
+bool Front::valid(const Cycle& c, const std::vector<Tri>& tris, const std::vector<std::array<int, 2>>& new_edges, bool strict,
+                  const glm::dvec3* new_point) const {
+  const std::size_t n = c.size();
+  std::vector<std::array<glm::dvec3, 3>> pos(tris.size());
+  std::vector<int> touched;
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    const Tri& t = tris[i];
+    for (int k = 0; k < 3; ++k) pos[i][k] = t[k] >= 0 ? P(t[k]) : *new_point, touched.push_back(t[k]);
+    const glm::dvec3 tn = glm::cross(pos[i][1] - pos[i][0], pos[i][2] - pos[i][0]);
+    if (!(glm::length(tn) > 0)) return refuse(0);
+    // The front edge the triangle rests on sets the side it must face.
+    glm::dvec3 ref(0.0);
+    for (int k = 0; k < 3; ++k)
+      if (auto it = normal_.find(dkey(t[k], t[(k + 1) % 3])); it != normal_.end()) ref += it->second;
+    if (glm::length(ref) > 0 && glm::dot(unit(tn), unit(ref)) < (strict ? 0.2 : -0.3)) return refuse(1);
+    if (strict && min_angle_deg(pos[i][0], pos[i][1], pos[i][2]) < kMinAngle) return refuse(2);
+  }
+  auto is_touched = [&](int v) { return std::find(touched.begin(), touched.end(), v) != touched.end(); };
+  for (std::size_t e = 0; e < n; ++e) {
+    const int a = c[e], b = c[(e + 1) % n];
+    if (is_touched(a) || is_touched(b)) continue;
+    const glm::dvec3 h = fence_ * edge_normal(a, b);
+    const std::array<glm::dvec3, 3> f0{P(a) - h, P(b) - h, P(b) + h}, f1{P(a) - h, P(b) + h, P(a) + h};
+    for (const auto& ne : new_edges) {
+      const glm::dvec3 x = ne[0] >= 0 ? P(ne[0]) : *new_point, y = ne[1] >= 0 ? P(ne[1]) : *new_point;
+      if (segment_crosses_triangle(x, y, f0) || segment_crosses_triangle(x, y, f1)) return refuse(3);
+    }
+    for (const auto& t : pos)
+      if (segment_crosses_triangle(P(a), P(b), t)) return refuse(4);
+    if (new_point && segment_distance(*new_point, P(a), P(b)) < kTooClose * verts_[std::size_t(a)].len) return refuse(5);
+  }
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    const Tri& t = tris[i];
+    const std::array<std::int64_t, 3> ia{t[0] >= 0 ? id_of(t[0]) : -1, t[1] >= 0 ? id_of(t[1]) : -1, t[2] >= 0 ? id_of(t[2]) : -1};
+    const glm::dvec3 g = (pos[i][0] + pos[i][1] + pos[i][2]) / 3.0;
+    const double r = std::max({glm::length(pos[i][0] - g), glm::length(pos[i][1] - g), glm::length(pos[i][2] - g)});
+    for (const Tri& u : tris_) {
+      const std::array<glm::dvec3, 3> q{P(u[0]), P(u[1]), P(u[2])};
+      const glm::dvec3 gu = (q[0] + q[1] + q[2]) / 3.0;
+      if (glm::length(gu - g) > r + std::max({glm::length(q[0] - gu), glm::length(q[1] - gu), glm::length(q[2] - gu)})) continue;
+      if (triangles_intersect(pos[i], ia, q, {id_of(u[0]), id_of(u[1]), id_of(u[2])})) return refuse(6);
+    }
+    if (crosses_model(pos[i], ia)) return refuse(7);
+  }
+  // No edge twice: a new edge the patch or the model already has would be used three times.
+  for (const auto& ne : new_edges)
+    if (ne[0] >= 0 && ne[1] >= 0) {
+      if (edges_.count(ukey(ne[0], ne[1]))) return refuse(8);
+      const std::int32_t ma = verts_[std::size_t(ne[0])].node, mb = verts_[std::size_t(ne[1])].node;
+      if (ma >= 0 && mb >= 0 && !s_.shells_with_edge(m_, ma, mb).empty()) return refuse(9);
+    }
+  return true;
+}
+
+std::string Front::refusals() const {
+  static constexpr const char* names[kReasons] = {"degenerate",           "facing back",      "angle under 12 deg", "through a fence",
+                                                   "front through it",     "too near the front", "crossing the patch", "crossing the model",
+                                                   "edge already in the patch", "edge already in the model"};
+  std::string out;
+  for (int i = 0; i < kReasons; ++i)
+    if (refused_[std::size_t(i)]) out += (out.empty() ? "" : ", ") + std::string(names[i]) + " " + std::to_string(refused_[std::size_t(i)]);
+  return out;
+}
+
+void Front::commit(const Tri& t) {
+  tris_.push_back(t);
+  const glm::dvec3 tn = unit(glm::cross(P(t[1]) - P(t[0]), P(t[2]) - P(t[0])));
+  for (int k = 0; k < 3; ++k) {
+    const int a = t[k], b = t[(k + 1) % 3];
+    edges_.insert(ukey(a, b));
+    normal_.erase(dkey(a, b));     // a front edge the triangle closes
+    normal_.try_emplace(dkey(b, a), tn);  // the edge the other way round becomes front, unless it is already (the other side of a feature line)
+  }
+}
+
+// A vertex met twice splits its cycle in two; cycles of two vertices (an edge and its reverse)
+// are closed.
+void Front::split_cycles(std::size_t ci) {
+  std::vector<std::size_t> todo{ci};
+  while (!todo.empty()) {
+    const std::size_t i = todo.back();
+    todo.pop_back();
+    Cycle& c = cycles_[i];
+    std::unordered_map<int, std::size_t> seen;
+    std::size_t first = 0, second = 0;
+    bool dup = false;
+    for (std::size_t k = 0; k < c.size() && !dup; ++k) {
+      auto [it, fresh] = seen.try_emplace(c[k], k);
+      if (!fresh) first = it->second, second = k, dup = true;
+    }
+    if (!dup) continue;
+    Cycle a(c.begin() + std::ptrdiff_t(first), c.begin() + std::ptrdiff_t(second));
+    Cycle b(c.begin() + std::ptrdiff_t(second), c.end());
+    b.insert(b.end(), c.begin(), c.begin() + std::ptrdiff_t(first));
+    c = std::move(a);
+    cycles_.push_back(std::move(b));
+    todo.push_back(i);
+    todo.push_back(cycles_.size() - 1);
+  }
+  cycles_.erase(std::remove_if(cycles_.begin(), cycles_.end(),
+                               [&](const Cycle& c) {
+                                 if (c.size() == 2) normal_.erase(dkey(c[0], c[1])), normal_.erase(dkey(c[1], c[0]));
+                                 return c.size() < 3;
+                               }),
+                cycles_.end());
+}
+
+// Thesis "nodes that are not distant enough from each other to make a valid edge are merged":
+// the shortest front edge with a new node, when shorter than merge_distance x its target length,
+// collapses (the triangle behind it goes); refused where it would fold a triangle or join two
+// nodes that share more than that triangle.
+bool Front::merge_short_edge() {
+  std::size_t best_c = 0, best_k = 0;
+  double best = 1.0;
+  for (std::size_t ci = 0; ci < cycles_.size(); ++ci) {
+    const Cycle& c = cycles_[ci];
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      const Vertex &x = verts_[std::size_t(c[k])], &y = verts_[std::size_t(c[next_of(c, k)])];
+      if (x.fixed && y.fixed) continue;
+      const double r = glm::length(y.p - x.p) / (p_.merge_distance * std::min(x.len, y.len));
+      if (r < best) best = r, best_c = ci, best_k = k;
+    }
+  }
+  return best < 1.0 && merge(best_c, best_k);
+}
+
+bool Front::merge(std::size_t ci, std::size_t pos) {
+  Cycle& c = cycles_[ci];
+  if (c.size() <= 3) return false;
+  const int x = c[pos], y = c[next_of(c, pos)];
+  const bool keep_x = !verts_[std::size_t(y)].fixed ? true : false;
+  const int keep = keep_x ? x : y, gone = keep_x ? y : x;
+  const glm::dvec3 to = verts_[std::size_t(x)].fixed || verts_[std::size_t(y)].fixed ? P(keep) : 0.5 * (P(x) + P(y));
+  std::vector<std::size_t> behind, around;
+  std::vector<int> nk, ng;
+  for (std::size_t t = 0; t < tris_.size(); ++t) {
+    const Tri& tr = tris_[t];
+    const bool hk = std::find(tr.begin(), tr.end(), keep) != tr.end(), hg = std::find(tr.begin(), tr.end(), gone) != tr.end();
+    if (hk && hg) behind.push_back(t);
+    else if (hk || hg) around.push_back(t);
+    for (int v : tr) {
+      if (hk && v != keep) nk.push_back(v);
+      if (hg && v != gone) ng.push_back(v);
+    }
+  }
+  if (behind.size() != 1) return false;
+  std::sort(nk.begin(), nk.end()), std::sort(ng.begin(), ng.end());
+  nk.erase(std::unique(nk.begin(), nk.end()), nk.end()), ng.erase(std::unique(ng.begin(), ng.end()), ng.end());
+  std::vector<int> common;
+  std::set_intersection(nk.begin(), nk.end(), ng.begin(), ng.end(), std::back_inserter(common));
+  if (common.size() != 1 + 0 * std::size_t(0) || (common.size() == 1 && std::find(tris_[behind[0]].begin(), tris_[behind[0]].end(), common[0]) == tris_[behind[0]].end()))
+    return false;
+  // No triangle may fold over when its corner moves.
+  for (std::size_t t : around) {
+    std::array<glm::dvec3, 3> before, after;
+    for (int k = 0; k < 3; ++k) {
+      const int v = tris_[t][k];
+      before[k] = P(v);
+      after[k] = v == keep || v == gone ? to : P(v);
+    }
+    const glm::dvec3 nb = glm::cross(before[1] - before[0], before[2] - before[0]), na = glm::cross(after[1] - after[0], after[2] - after[0]);
+    if (!(glm::length(na) > 0) || glm::dot(unit(na), unit(nb)) < 0.3 || min_angle_deg(after[0], after[1], after[2]) < 3) return false;
+  }
+  const std::size_t gpos = keep_x ? next_of(c, pos) : pos;
+  const int before_x = c[prev_of(c, pos)], after_y = c[next_of(c, next_of(c, pos))];
+  const glm::dvec3 n_new = keep_x ? edge_normal(y, after_y) : edge_normal(before_x, x);
+  normal_.erase(dkey(before_x, x)), normal_.erase(dkey(x, y)), normal_.erase(dkey(y, after_y));
+  if (keep_x) normal_[dkey(x, after_y)] = n_new;
+  else normal_[dkey(before_x, y)] = n_new;
+  verts_[std::size_t(keep)].p = to;
+  tris_.erase(tris_.begin() + std::ptrdiff_t(behind[0]));
+  for (Tri& t : tris_)
+    for (int& v : t)
+      if (v == gone) v = keep;
+  c.erase(c.begin() + std::ptrdiff_t(gpos));
+  edges_.clear();
+  edges_.insert(constrained_.begin(), constrained_.end());
+  for (const Tri& t : tris_)
+    for (int k = 0; k < 3; ++k) edges_.insert(ukey(t[k], t[(k + 1) % 3]));
+  return true;
+}
+
+bool Front::try_close(std::size_t ci, std::size_t k, bool strict) {
+  const Cycle& c = cycles_[ci];
+  const int p = c[prev_of(c, k)], v = c[k], q = c[next_of(c, k)];
+  if (!valid(c, {{p, v, q}}, {{p, q}}, strict, nullptr)) return false;
+  commit({p, v, q});
+  cycles_[ci].erase(cycles_[ci].begin() + std::ptrdiff_t(k));
+  split_cycles(ci);
+  return true;
+}
+
+bool Front::try_bisector(std::size_t ci, std::size_t k, double alpha, const glm::dvec3& nv, bool strict) {
+  const Cycle& c = cycles_[ci];
+  const int p = c[prev_of(c, k)], v = c[k], q = c[next_of(c, k)];
+  glm::dvec3 w = P(q) - P(v);
+  w = unit(w - glm::dot(w, nv) * nv);
+  const glm::dvec3 dir = unit(rotate(w, nv, 0.5 * alpha));
+  const int layer = verts_[std::size_t(v)].layer + 1;
+  const double len = target_length(verts_[std::size_t(v)].len, layer);
+  glm::dvec3 pt = P(v) + len * dir;
+  pt = bend(c, k, pt, P(v), dir, nv, len, layer);
+  const int m = merge_candidate(c, pt, p_.merge_distance * len, {p, v, q});
+  if (m >= 0) {
+    if (!valid(c, {{p, v, m}, {v, q, m}}, {{p, m}, {v, m}, {m, q}}, strict, nullptr)) return false;
+    commit({p, v, m});
+    commit({v, q, m});
+    cycles_[ci][k] = m;
+  } else {
+    if (!valid(c, {{p, v, -1}, {v, q, -1}}, {{p, -1}, {v, -1}, {-1, q}}, strict, &pt)) return false;
+    const int x = add_vertex(pt, len, layer);
+    commit({p, v, x});
+    commit({v, q, x});
+    cycles_[ci][k] = x;
+  }
+  split_cycles(ci);
+  return true;
+}
+
+bool Front::try_perpendicular(std::size_t ci, std::size_t a_pos, bool strict) {
+  const Cycle& c = cycles_[ci];
+  const std::size_t b_pos = next_of(c, a_pos);
+  const int a = c[a_pos], b = c[b_pos];
+  const glm::dvec3 d = growth_direction(c, a_pos);
+  const double ab = glm::length(P(b) - P(a));
+  const int layer = std::max(verts_[std::size_t(a)].layer, verts_[std::size_t(b)].layer) + 1;
+  const double len = target_length(0.5 * (verts_[std::size_t(a)].len + verts_[std::size_t(b)].len), layer);
+  const double h = std::sqrt(0.75) * 0.5 * (len + ab);
+  const glm::dvec3 mid = 0.5 * (P(a) + P(b));
+  glm::dvec3 pt = mid + h * d;
+  pt = bend(c, a_pos, pt, mid, d, edge_normal(a, b), len, layer);
+  const int m = merge_candidate(c, pt, p_.merge_distance * len, {a, b});
+  if (m >= 0) {
+    if (!valid(c, {{a, b, m}}, {{a, m}, {m, b}}, strict, nullptr)) return false;
+    commit({a, b, m});
+    cycles_[ci].insert(cycles_[ci].begin() + std::ptrdiff_t(b_pos == 0 ? c.size() : b_pos), m);
+  } else {
+    if (!valid(c, {{a, b, -1}}, {{a, -1}, {-1, b}}, strict, &pt)) return false;
+    const int x = add_vertex(pt, len, layer);
+    commit({a, b, x});
+    cycles_[ci].insert(cycles_[ci].begin() + std::ptrdiff_t(b_pos == 0 ? c.size() : b_pos), x);
+  }
+  split_cycles(ci);
+  return true;
+}
+
+bool Front::try_vertex(std::size_t ci, std::size_t k, bool strict) {
+  glm::dvec3 nv;
+  const double alpha = angle_at(cycles_[ci], k, &nv);
+  const double phi = p_.threshold_angle * kPi / 180;
+  if (alpha < phi && try_close(ci, k, strict)) return true;
+  if (alpha >= phi && alpha <= kWide && try_bisector(ci, k, alpha, nv, strict)) return true;
+  if (alpha < phi * 0.5) return false;  // a sharp corner grows no node
+  const Cycle& c = cycles_[ci];
+  const std::size_t pk = prev_of(c, k);
+  const double lp = glm::length(P(c[k]) - P(c[pk])), lq = glm::length(P(c[next_of(c, k)]) - P(c[k]));
+  const std::size_t first = lq <= lp ? k : pk, second = lq <= lp ? pk : k;
+  return try_perpendicular(ci, first, strict) || try_perpendicular(ci, second, strict);
+}
+
+// Small cycles close with the cheapest triangulation of their own vertices.
+void Front::close_small(std::size_t ci) {
+  const Cycle c = cycles_[ci];
+  std::vector<glm::dvec3> pts;
+  for (int v : c) pts.push_back(P(v));
+  for (const auto& t : min_cost_triangulation(pts, 0.1)) commit({c[std::size_t(t[0])], c[std::size_t(t[1])], c[std::size_t(t[2])]});
+  cycles_.erase(cycles_.begin() + std::ptrdiff_t(ci));
+}
+
+// A small cycle (an octagonal cut-out, the last gap of the front) closes in one go when that
+// gives better triangles than advancing would: the cheapest triangulation of its own nodes, or a
+// fan around one new node at its centroid, whichever has the larger smallest angle.
+bool Front::try_star_or_table(std::size_t ci) {
+  constexpr double kGood = 30.0;    // deg: what a front step's triangles usually reach
+  constexpr double kTarget = 40.0;  // deg: the thesis profile's target minimum angle
+  const Cycle c = cycles_[ci];
+  std::vector<glm::dvec3> pts;
+  glm::dvec3 g(0.0);
+  double len = 0;
+  for (int v : c) pts.push_back(P(v)), g += P(v), len += verts_[std::size_t(v)].len;
+  g /= double(c.size()), len /= double(c.size());
+  std::vector<Tri> table, star;
+  std::vector<std::array<int, 2>> table_edges, star_edges;
+  double table_min = 180, star_min = 180;
+  for (const auto& t : min_cost_triangulation(pts, 0.1)) {
+    table.push_back({c[std::size_t(t[0])], c[std::size_t(t[1])], c[std::size_t(t[2])]});
+    table_min = std::min(table_min, min_angle_deg(pts[std::size_t(t[0])], pts[std::size_t(t[1])], pts[std::size_t(t[2])]));
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if ((b - a + int(c.size())) % int(c.size()) != 1 && (a - b + int(c.size())) % int(c.size()) != 1) table_edges.push_back({c[std::size_t(a)], c[std::size_t(b)]});
+    }
+  }
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    star.push_back({c[k], c[next_of(c, k)], -1});
+    star_edges.push_back({c[k], -1});
+    star_min = std::min(star_min, min_angle_deg(P(c[k]), P(c[next_of(c, k)]), g));
+  }
+  const bool star_first = star_min > table_min;
+  // A whole hole this small closes so only when every triangle is within the profile's target;
+  // otherwise the front usually does better.
+  const bool whole = tris_.empty();
+  for (int pass = 0; pass < 2; ++pass) {
+    const bool use_star = (pass == 0) == star_first;
+    const double quality = use_star ? star_min : table_min;
+    if (quality < (whole ? kTarget : kGood) && c.size() > 4) continue;
+    if (use_star ? !valid(c, star, star_edges, false, &g) : !valid(c, table, table_edges, false, nullptr)) continue;
+    if (use_star) {
+      const int x = add_vertex(g, len, 1);
+      for (Tri t : star) t[2] = x, commit(t);
+    } else {
+      for (const Tri& t : table) commit(t);
+    }
+    cycles_.erase(cycles_.begin() + std::ptrdiff_t(ci));
+    return true;
+  }
+  return false;
+}
+
+bool Front::advance(std::size_t ci) {
+  const Cycle& c = cycles_[ci];
+  if (c.size() <= 10 && try_star_or_table(ci)) return true;
+  if (c.size() <= 4) {
+    close_small(ci);
+    return true;
+  }
+  std::vector<std::pair<double, std::size_t>> order(c.size());
+  for (std::size_t k = 0; k < c.size(); ++k) order[k] = {angle_at(c, k, nullptr), k};
+  std::sort(order.begin(), order.end());
+  for (bool strict : {true, false})
+    for (const auto& [alpha, k] : order)
+      if (try_vertex(ci, k, strict)) {
+        while (merge_short_edge()) {
+        }
+        return true;
+      }
+  return false;
+}
+
+FillPatch Front::run() {
+  FillPatch out;
+  out.method = "front";
+  out.first_new_node = std::int32_t(m_.node_count());
+  setup();
+  continue_feature_lines();
+  std::size_t steps = 0;
+  const std::size_t limit = std::size_t(p_.max_triangles);
+  while (!cycles_.empty()) {
+    progress_.check();
+    if (tris_.size() > limit || ++steps > 4 * limit) {
+      out.status = Status::error(StatusCode::unsupported, "front fill: more than max_triangles " + std::to_string(p_.max_triangles));
+      return out;
+    }
+    const std::size_t ci = cycles_.size() - 1;
+
+    refused_.fill(0);
+    if (!advance(ci)) {
+      const glm::dvec3 at = P(cycles_[ci][0]);
+      char why[200];
+      std::snprintf(why, sizeof why, "front fill: the front cannot close (%zu front nodes left near %.6g %.6g %.6g; steps refused: ", cycles_[ci].size(),
+                    at.x, at.y, at.z);
+      out.status = Status::error(StatusCode::unsupported, why + refusals() + ")");
+      return out;
+    }
+  }
+  // The flips and smoothing only improve shapes; should they make the patch cross something,
+  // the patch as the front left it is used.
+  const auto verts = verts_;
+  const auto tris = tris_;
+  const auto edges = edges_;
+  flip_edges();
+  smooth();
+  if (p_.biquadratic && !has_features_) project_biquadratic();
+  FillPatch finished = output();
+  if (finished.status.ok()) return finished;
+  verts_ = verts, tris_ = tris, edges_ = edges;
+  FillPatch raw = output();
+  if (raw.status.ok()) raw.note = "front fill: smoothing left out (" + finished.status.message + ")";
+  return raw;
+}
+
+}  // namespace front
+
+FillPatch fill_front(const FeModel& model, const BoundaryLoop& loop, const FrontFillParams& params, const HoleSurface* surface,
+                     Progress& progress) {
+  FillPatch out;
+  out.method = "front";
+  out.first_new_node = std::int32_t(model.node_count());
+  if (!loop.closed) return out.status = Status::error(StatusCode::invalid_input, "front fill: the loop is an open chain"), out;
+  if (loop.nodes.size() < 3) return out.status = Status::error(StatusCode::invalid_input, "front fill: a loop of fewer than 3 nodes"), out;
+  {
+    std::vector<std::int32_t> sorted = loop.nodes;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      return out.status = Status::error(StatusCode::invalid_input, "front fill: the loop passes a node twice (a figure eight)"), out;
+  }
+  std::unique_ptr<HoleSurface> own;
+  if (!surface) own = std::make_unique<HoleSurface>(model), surface = own.get();
+  const Status s = capture_status([&]() -> Status {
+    out = front::Front(model, loop, params, *surface, progress).run();
+    return Status::success();
+  });
+  if (!s.ok()) out.status = s;
+  return out;
+}
+
+}  // namespace tessera::fe
