@@ -8,20 +8,12 @@
 #include <unordered_map>
 
 #include "front.hpp"
+#include "front_geometry.hpp"
 #include "tessera/fe/holes/patch_check.hpp"
 
 namespace tessera::fe::front {
 
 namespace {
-
-double min_angle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
-  auto ang = [](const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& r) {
-    const glm::dvec3 u = q - p, v = r - p;
-    const double d = glm::length(u) * glm::length(v);
-    return d > 0 ? std::acos(std::clamp(glm::dot(u, v) / d, -1.0, 1.0)) : 0.0;
-  };
-  return std::min({ang(a, b, c), ang(b, c, a), ang(c, a, b)});
-}
 
 glm::dvec3 normal_of(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   const glm::dvec3 n = glm::cross(b - a, c - a);
@@ -58,9 +50,9 @@ void Front::flip_edges() {
       if (c == d || edges_.count(ukey(c, d))) continue;
       const std::int32_t mc = verts_[std::size_t(c)].node, md = verts_[std::size_t(d)].node;
       if (mc >= 0 && md >= 0 && !s_.shells_with_edge(m_, mc, md).empty()) continue;
-      const double before = std::min(min_angle(P(a), P(b), P(c)), min_angle(P(b), P(a), P(d)));
-      const double after = std::min(min_angle(P(a), P(d), P(c)), min_angle(P(d), P(b), P(c)));
-      if (after <= before + 1e-3) continue;
+      const double before = std::min(min_angle_deg(P(a), P(b), P(c)), min_angle_deg(P(b), P(a), P(d)));
+      const double after = std::min(min_angle_deg(P(a), P(d), P(c)), min_angle_deg(P(d), P(b), P(c)));
+      if (after <= before + 0.05) continue;
       const glm::dvec3 n1 = normal_of(P(a), P(d), P(c)), n2 = normal_of(P(d), P(b), P(c));
       const glm::dvec3 old = normal_of(P(a), P(b), P(c)) + normal_of(P(b), P(a), P(d));
       if (glm::dot(n1, n2) < flat || glm::dot(n1, old) < flat || glm::dot(n2, old) < flat) continue;
