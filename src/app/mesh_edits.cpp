@@ -24,6 +24,20 @@ void move_nodes(UndoStack& undo, MeshDocument& doc, std::vector<std::int32_t> no
       }});
 }
 
+void replace_model(UndoStack& undo, MeshDocument& doc, std::shared_ptr<const fe::FeModel> after, std::string name) {
+  const std::shared_ptr<fe::FeModel> model = doc.model_ptr();
+  auto before = std::make_shared<const fe::FeModel>(*model);
+  std::weak_ptr<fe::FeModel> weak = model;
+  undo.push(UndoCommand{
+      std::move(name),
+      [weak, after] {
+        if (auto m = weak.lock()) m->restore(*after);
+      },
+      [weak, before] {
+        if (auto m = weak.lock()) m->restore(*before);
+      }});
+}
+
 std::size_t translate_selection(UndoStack& undo, MeshDocument& doc, const glm::dvec3& offset) {
   const auto& m = doc.model();
   const auto& sel = doc.selection();

@@ -3,6 +3,7 @@
 // its undo entries no-ops rather than dangling. The document notices the edit through the model's
 // revision and rebuilds what it draws, picks and measures.
 #include <glm/glm.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,10 @@ namespace tessera::app {
 /// original cards again. Throws std::out_of_range on a bad index (nothing is pushed).
 void move_nodes(UndoStack& undo, MeshDocument& doc, std::vector<std::int32_t> nodes, std::vector<glm::dvec3> positions,
                 std::string name);
+
+/// Replaces the document's model by `after` (the model with shells and nodes added, e.g. filled
+/// holes) as one command; undo restores the model as it was, exactly.
+void replace_model(UndoStack& undo, MeshDocument& doc, std::shared_ptr<const fe::FeModel> after, std::string name);
 
 /// Translates the selected nodes and the corners of the selected elements by `offset` (model
 /// units); returns how many nodes moved (0: nothing pushed).

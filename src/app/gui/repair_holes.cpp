@@ -78,6 +78,9 @@ void draw_holes_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   ImGui::TableSetupColumn("flat");
   ImGui::TableSetupColumn("");
   ImGui::TableHeadersRow();
+  std::vector<fe::BoundaryLoop> holes;  // what Fill fills: the holes of the list, rejected ones left out
+  for (const auto& l : r.loops)
+    if (l.kind == fe::LoopClass::hole) holes.push_back(l);
   const fe::BoundaryLoop* toggle = nullptr;  // applied after the table: it re-detects
   bool reject = false;
   ImGuiListClipper clip;
@@ -118,6 +121,7 @@ void draw_holes_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
       }
     }
   ImGui::EndTable();
+  draw_fill_section(gui, wb, doc, holes);
   if (toggle) {
     const fe::BoundaryLoop picked = *toggle;  // the result is rebuilt by the next require
     layer.set_rejected(picked, reject);

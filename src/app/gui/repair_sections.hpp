@@ -6,9 +6,11 @@
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/panels.hpp"
 #include "tessera/fe/features/features.hpp"
+#include "tessera/fe/holes/holes.hpp"
 #include "tessera/fe/quality/quality_report.hpp"
 
 #include <string_view>
+#include <vector>
 
 namespace tessera::app {
 
@@ -22,6 +24,9 @@ void draw_unwarp_section(GuiState& gui, Workbench& wb, MeshDocument& doc);     /
 void draw_relax_section(GuiState& gui, Workbench& wb, MeshDocument& doc);      // repair_relax.cpp
 void draw_deviation_section(GuiState& gui, Workbench& wb, MeshDocument& doc);  // repair_deviation.cpp
 void draw_holes_section(GuiState& gui, Workbench& wb, MeshDocument& doc);      // repair_holes.cpp
+/// The Fill part of the Holes section: fills the listed holes (rejected ones left out) as one
+/// undoable command; `holes` are the loops of kind hole the list shows.
+void draw_fill_section(GuiState& gui, Workbench& wb, MeshDocument& doc, const std::vector<fe::BoundaryLoop>& holes);  // repair_fill.cpp
 
 /// Failing elements before -> after per criterion, and per part for the parts that changed
 /// (repair_report.cpp); `id` keeps the ImGui IDs of two sections apart.

@@ -6,6 +6,7 @@
 
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/panels.hpp"
+#include "tessera/fe/holes/fill_holes.hpp"
 #include "tessera/fe/relax/relax.hpp"
 #include "tessera/fe/relax/relax_local.hpp"
 #include "tessera/fe/unwarp/unwarp.hpp"
@@ -33,9 +34,17 @@ struct RelaxSectionState {
   std::string last_what;
 };
 
+struct FillSectionState {
+  fe::FillParams params;
+  fe::FrontFillParams front;
+  int job = 0;
+  std::shared_ptr<const fe::FillResult> last;  // the report of the last applied fill
+};
+
 struct RepairState {
   UnwarpSectionState unwarp;
   RelaxSectionState relax;
+  FillSectionState fill;
   bool holes_only = true;  // the Holes section lists holes only, not every loop
 };
 

@@ -280,4 +280,10 @@ void FeModel::replace_part_shells(std::int32_t part, std::span<const NewShell> s
   }
 }
 
+void FeModel::restore(const FeModel& snapshot) {
+  const std::uint64_t next = std::max(revision_, snapshot.revision_) + 1;
+  *this = snapshot;
+  revision_ = next;
+}
+
 }  // namespace tessera::fe

@@ -123,6 +123,9 @@ class FeModel {
   };
   NodeState node_state(std::span<const std::int32_t> nodes) const;
   void restore_node_state(const NodeState& state);
+  /// Becomes `snapshot` (a copy taken earlier: undo of an edit that adds or removes shells) with
+  /// a revision newer than both, so no view built from either state takes it for current.
+  void restore(const FeModel& snapshot);
   /// Counts edits; views compare it with the revision they were built from.
   std::uint64_t revision() const { return revision_; }
 

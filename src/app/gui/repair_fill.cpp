@@ -1,0 +1,84 @@
+// The Fill part of the Holes section (thesis §2.4.4): method, placement and the advancing-front
+// parameters; Fill runs fe::fill_holes on a copy of the model off the UI thread (progress and
+// Cancel), applies the patches to the copy and swaps it in as one undo entry; the report says
+// how many were filled, how good the triangles are and why any hole was not filled.
+#include <imgui.h>
+
+#include <cstdio>
+
+#include "param_widgets.hpp"
+#include "repair_sections.hpp"
+#include "repair_state.hpp"
+#include "tessera/app/mesh_edits.hpp"
+#include "tessera/app/workbench.hpp"
+
+namespace tessera::app {
+
+void draw_fill_section(GuiState& gui, Workbench& wb, MeshDocument& doc, const std::vector<fe::BoundaryLoop>& holes) {
+  repair_state(gui);
+  std::shared_ptr<RepairState> rs = gui.repair;
+  FillSectionState& st = rs->fill;
+  ImGui::Separator();
+  ImGui::TextUnformatted("Fill");
+  ImGui::PushID("fill");
+  draw_fields(fe::fill_fields, st.params);
+  if (ImGui::TreeNode("Advancing front")) {
+    draw_fields(fe::front_fill_fields, st.front);
+    ImGui::TreePop();
+  }
+  const bool busy = job_progress(wb, gui, st.job, "repair.holes.fill");
+  ImGui::BeginDisabled(busy || holes.empty());
+  char label[48];
+  std::snprintf(label, sizeof label, "Fill %zu hole%s", holes.size(), holes.size() == 1 ? "" : "s");
+  const bool run = ImGui::Button(label);
+  note_item(gui, "repair.holes.fill.run");
+  ImGui::EndDisabled();
+  if (run) {
+    auto model = std::make_shared<fe::FeModel>(doc.model());
+    auto loops = std::make_shared<const std::vector<fe::BoundaryLoop>>(holes);
+    auto out = std::make_shared<fe::FillResult>();
+    const fe::FillParams params = st.params;
+    const fe::FrontFillParams front = st.front;
+    const std::uint64_t revision = doc.model().revision();
+    std::weak_ptr<fe::FeModel> target = doc.model_ptr();
+    st.job = wb.jobs.submit(
+        "Fill holes",
+        [model, loops, out, params, front](Progress& p) {
+          *out = fe::fill_holes(*model, *loops, params, front, {}, p);
+          throw_if_failed(out->status);
+          fe::apply_fill(*model, *out, *loops, params);
+        },
+        [&wb, target, rs, model, out, revision](const Status& s) {
+          if (!s.ok()) {
+            if (s.code != StatusCode::cancelled) wb.log.error("Fill holes: " + s.message);
+            else wb.log.info("Fill holes: cancelled, the model is unchanged");
+            return;
+          }
+          MeshDocument* d = document_of(wb, target.lock());
+          if (!d) return;
+          if (d->model().revision() != revision) {
+            wb.log.warning("Fill holes: the model changed while it ran; nothing applied");
+            return;
+          }
+          char line[200];
+          std::snprintf(line, sizeof line, "Fill holes: %d filled, %d not; %d triangles, smallest angle %.1f deg, %.0f%% within the targets",
+                        out->filled, out->failed, out->triangles, out->min_angle_deg, 100 * out->in_target_share);
+          if (out->filled) replace_model(wb.undo, *d, model, "Fill " + std::to_string(out->filled) + " holes");
+          wb.log.info(line);
+          for (const auto& h : out->holes)
+            if (!h.patch.status.ok()) wb.log.warning("Fill holes: not filled: " + h.reason);
+            else if (!h.patch.note.empty()) wb.log.info("Fill holes: " + h.patch.note);
+          rs->fill.last = out;
+        });
+  }
+  if (st.last) {
+    const fe::FillResult& r = *st.last;
+    ImGui::TextWrapped("last fill: %d filled, %d not; %d triangles, %d new nodes; smallest angle %.1f deg, largest edge ratio %.2f, "
+                       "%.0f%% within the thesis targets",
+                       r.filled, r.failed, r.triangles, r.new_nodes, r.min_angle_deg, r.max_edge_ratio, 100 * r.in_target_share);
+    note_item(gui, "repair.holes.fill.report");
+  }
+  ImGui::PopID();
+}
+
+}  // namespace tessera::app
