@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "tessera/fe/features/features.hpp"
+#include "tessera/fe/holes/fill_holes.hpp"
 #include "tessera/fe/holes/fill_minimal.hpp"
 #include "tessera/fe/holes/holes.hpp"
 #include "tessera/fe/unwarp/unwarp.hpp"
@@ -70,7 +71,8 @@ void BM_Holes_1M(benchmark::State& state) {
 BENCHMARK(BM_Holes_1M)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // A ring of quads around a 100-gon hole of radius 1: the minimal-surface fill of its loop.
-void BM_FillMinimal_100(benchmark::State& state) {
+// A ring of quads around a 100-gon hole of radius 1: the "100-edge hole".
+const fe::FeModel& ring100() {
   static const fe::FeModel m = [] {
     fe::FeModel r;
     const int part = r.push_part({.id = 1, .name = "ring"});
@@ -81,17 +83,51 @@ void BM_FillMinimal_100(benchmark::State& state) {
     r.finish_read(nullptr);
     return r;
   }();
-  const fe::HoleResult h = fe::detect_holes(m);
-  const fe::BoundaryLoop* loop = nullptr;
+  return m;
+}
+
+const fe::BoundaryLoop& ring100_hole() {
+  static const fe::HoleResult h = fe::detect_holes(ring100());
   for (const auto& l : h.loops)
-    if (l.kind == fe::LoopClass::hole) loop = &l;
+    if (l.kind == fe::LoopClass::hole) return l;
+  return h.loops.front();
+}
+
+void BM_FillMinimal_100(benchmark::State& state) {
   for (auto _ : state) {
-    const fe::FillPatch f = fe::fill_minimal(m, *loop);
+    const fe::FillPatch f = fe::fill_minimal(ring100(), ring100_hole());
     state.counters["triangles"] = double(f.triangles.size());
     state.counters["min_angle"] = f.min_angle_deg;
   }
 }
 BENCHMARK(BM_FillMinimal_100)->Unit(benchmark::kMillisecond);
+
+// The advancing front on the same hole, the model's BVH built once (as fill_holes does).
+void BM_FillFront_100(benchmark::State& state) {
+  static const fe::HoleSurface surface(ring100());
+  for (auto _ : state) {
+    const fe::FillPatch f = fe::fill_front(ring100(), ring100_hole(), {}, &surface);
+    state.counters["triangles"] = double(f.triangles.size());
+    state.counters["min_angle"] = f.min_angle_deg;
+    state.counters["in_target"] = f.in_target_share;
+  }
+}
+BENCHMARK(BM_FillFront_100)->Unit(benchmark::kMillisecond);
+
+// Every hole of W1000 (fill_holes: BVH, front, minimal fallback), as `tessera fe fill` runs it.
+void BM_FillHoles_W1000(benchmark::State& state) {
+  const fe::HoleResult h = fe::detect_holes(w1000());
+  std::vector<fe::BoundaryLoop> holes;
+  for (const auto& l : h.loops)
+    if (l.kind == fe::LoopClass::hole) holes.push_back(l);
+  for (auto _ : state) {
+    const fe::FillResult r = fe::fill_holes(w1000(), holes);
+    state.counters["filled"] = r.filled;
+    state.counters["triangles"] = r.triangles;
+  }
+}
+BENCHMARK(BM_FillHoles_W1000)->Unit(benchmark::kMillisecond);
+
 
 void BM_Unwarp_W1000_10deg(benchmark::State& state) {
   for (auto _ : state) {

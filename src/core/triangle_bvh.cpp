@@ -115,6 +115,12 @@ TriangleBvh::~TriangleBvh() {
 
 std::vector<std::uint32_t> TriangleBvh::triangles_near(const glm::dvec3& p, double radius) const {
   std::vector<std::uint32_t> out;
+  triangles_near(p, radius, out);
+  return out;
+}
+
+void TriangleBvh::triangles_near(const glm::dvec3& p, double radius, std::vector<std::uint32_t>& out) const {
+  out.clear();
   NearState state{impl_.get(), p - impl_->shift, radius, &out};
   RTCPointQuery q;
   q.x = float(state.query.x); q.y = float(state.query.y); q.z = float(state.query.z);
@@ -123,7 +129,6 @@ std::vector<std::uint32_t> TriangleBvh::triangles_near(const glm::dvec3& p, doub
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
   rtcPointQuery(impl_->scene, &q, &ctx, near_callback, &state);
-  return out;
 }
 
 std::size_t TriangleBvh::triangle_count() const { return impl_->tris.size() / 3; }

@@ -46,6 +46,8 @@ class TriangleBvh {
   /// Every triangle with a point within `radius` of p (candidates for exact tests; measured in
   /// float, so pad the radius by the precision the caller needs). Unordered.
   std::vector<std::uint32_t> triangles_near(const glm::dvec3& p, double radius) const;
+  /// The same into `out` (cleared first), for callers that query in a loop.
+  void triangles_near(const glm::dvec3& p, double radius, std::vector<std::uint32_t>& out) const;
   std::size_t triangle_count() const;
 
   struct Impl;  // Embree scene and the float copy of the geometry

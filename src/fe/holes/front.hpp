@@ -73,7 +73,28 @@ class Front {
   const HoleSurface& s_;
   Progress& progress_;
   std::vector<Vertex> verts_;
-  std::vector<Tri> tris_;
+  std::vector<Tri> tris_;  // {-1, -1, -1}: removed by a merge (compacted when the front has closed)
+  // Committed triangles by the grid cell of their centroid, for the crossing tests of valid().
+  std::unordered_map<std::uint64_t, std::vector<int>> grid_;
+  double cell_ = 1;
+  double max_tri_radius_ = 0;
+  // Corner angles by vertex, valid while its front neighbours are the same and it is not dirty
+  // (a triangle at it was committed or it moved).
+  struct CachedAngle {
+    int prev = -1, next = -1;
+    double alpha = 0;
+  };
+  mutable std::vector<CachedAngle> angles_;
+  // Scratch of valid() and crosses_model(), kept to spare an allocation per step.
+  mutable std::vector<std::array<glm::dvec3, 3>> pos_;
+  mutable std::vector<int> touched_;
+  mutable std::vector<std::uint32_t> near_;
+  double cached_angle(const Cycle& c, std::size_t k) const;
+  void dirty(int v) {
+    if (std::size_t(v) < angles_.size()) angles_[std::size_t(v)].prev = -1;
+  }
+  std::uint64_t cell_key(const glm::dvec3& p) const;
+  void grid_add(int t);
   std::vector<Cycle> cycles_;
   std::unordered_map<std::uint64_t, glm::dvec3> normal_;  // directed front edge -> normal it grows from
   std::unordered_set<std::uint64_t> edges_;               // undirected patch edges (and loop edges)

@@ -92,6 +92,8 @@ bool Front::setup() {
     verts_[i].len = 0.5 * (l0 + l1);
   }
   fence_ = p_.fence_height * boundary_len_;
+  cell_ = 2 * boundary_len_ * std::max(1.0, p_.edge_length == FrontEdgeLength::forced ? p_.forced_length : 1.0);
+  if (!(cell_ > 0)) cell_ = 1;
   Cycle c(n);
   for (std::size_t i = 0; i < n; ++i) c[i] = int(i);
   cycles_.push_back(std::move(c));
@@ -262,8 +264,23 @@ int Front::merge_candidate(const Cycle& c, const glm::dvec3& pt, double radius, 
   return best;
 }
 
+std::uint64_t Front::cell_key(const glm::dvec3& p) const {
+  const glm::dvec3 c = glm::floor(p / cell_);
+  auto q = [](double v) { return std::uint64_t(std::int64_t(v) & 0x1fffff); };
+  return q(c.x) | q(c.y) << 21 | q(c.z) << 42;
+}
+
+void Front::grid_add(int t) {
+  const Tri& tr = tris_[std::size_t(t)];
+  const glm::dvec3 g = (P(tr[0]) + P(tr[1]) + P(tr[2])) / 3.0;
+  for (int k = 0; k < 3; ++k) max_tri_radius_ = std::max(max_tri_radius_, glm::length(P(tr[k]) - g));
+  grid_[cell_key(g)].push_back(t);
+}
+
 void Front::commit(const Tri& t) {
+  for (int v : t) dirty(v);
   tris_.push_back(t);
+  grid_add(int(tris_.size()) - 1);
   const glm::dvec3 tn = unit(glm::cross(P(t[1]) - P(t[0]), P(t[2]) - P(t[0])));
   for (int k = 0; k < 3; ++k) {
     const int a = t[k], b = t[(k + 1) % 3];
@@ -448,17 +465,32 @@ bool Front::advance(std::size_t ci) {
     close_small(ci);
     return true;
   }
+  // The narrowest corner first; the full order only when it is refused.
+  std::size_t best = 0;
+  double best_alpha = 1e300;
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (const double a = cached_angle(c, k); a < best_alpha) best_alpha = a, best = k;
+  auto done = [&] {
+    while (merge_short_edge()) {
+    }
+    return true;
+  };
+  if (try_vertex(ci, best, true)) return done();
   std::vector<std::pair<double, std::size_t>> order(c.size());
-  for (std::size_t k = 0; k < c.size(); ++k) order[k] = {angle_at(c, k, nullptr), k};
+  for (std::size_t k = 0; k < c.size(); ++k) order[k] = {cached_angle(c, k), k};
   std::sort(order.begin(), order.end());
   for (bool strict : {true, false})
     for (const auto& [alpha, k] : order)
-      if (try_vertex(ci, k, strict)) {
-        while (merge_short_edge()) {
-        }
-        return true;
-      }
+      if ((!strict || k != best) && try_vertex(ci, k, strict)) return done();
   return false;
+}
+
+double Front::cached_angle(const Cycle& c, std::size_t k) const {
+  const int v = c[k], p = c[(k + c.size() - 1) % c.size()], q = c[(k + 1) % c.size()];
+  if (angles_.size() < verts_.size()) angles_.resize(verts_.size());
+  CachedAngle& a = angles_[std::size_t(v)];
+  if (a.prev != p || a.next != q) a = {p, q, angle_at(c, k, nullptr)};
+  return a.alpha;
 }
 
 FillPatch Front::run() {
@@ -489,6 +521,7 @@ FillPatch Front::run() {
   }
   // The flips and smoothing only improve shapes; should they make the patch cross something,
   // the patch as the front left it is used.
+  tris_.erase(std::remove_if(tris_.begin(), tris_.end(), [](const Tri& t) { return t[0] < 0; }), tris_.end());
   const auto verts = verts_;
   const auto tris = tris_;
   const auto edges = edges_;

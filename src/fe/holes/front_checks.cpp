@@ -20,7 +20,8 @@ constexpr double kTooClose = 0.35;  // x edge length: a new node nearer a front 
 bool Front::crosses_model(const std::array<glm::dvec3, 3>& t, const std::array<std::int64_t, 3>& ia) const {
   const glm::dvec3 g = (t[0] + t[1] + t[2]) / 3.0;
   const double r = std::max({glm::length(t[0] - g), glm::length(t[1] - g), glm::length(t[2] - g)});
-  for (std::uint32_t m : s_.bvh->triangles_near(g, r * (1 + 1e-5))) {
+  s_.bvh->triangles_near(g, r * (1 + 1e-5), near_);
+  for (std::uint32_t m : near_) {
     const std::uint32_t* s = &s_.surface.triangles[std::size_t(m) * 3];
     const std::array<glm::dvec3, 3> b{s_.surface.positions[s[0]], s_.surface.positions[s[1]], s_.surface.positions[s[2]]};
     if (triangles_intersect(t, ia, b, {std::int64_t(s[0]), std::int64_t(s[1]), std::int64_t(s[2])})) return true;
@@ -35,8 +36,10 @@ bool Front::crosses_model(const std::array<glm::dvec3, 3>& t, const std::array<s
 bool Front::valid(const Cycle& c, const std::vector<Tri>& tris, const std::vector<std::array<int, 2>>& new_edges, bool strict,
                   const glm::dvec3* new_point) const {
   const std::size_t n = c.size();
-  std::vector<std::array<glm::dvec3, 3>> pos(tris.size());
-  std::vector<int> touched;
+  auto& pos = pos_;
+  auto& touched = touched_;
+  pos.resize(tris.size());
+  touched.clear();
   for (std::size_t i = 0; i < tris.size(); ++i) {
     const Tri& t = tris[i];
     for (int k = 0; k < 3; ++k) pos[i][k] = t[k] >= 0 ? P(t[k]) : *new_point, touched.push_back(t[k]);
@@ -50,9 +53,19 @@ bool Front::valid(const Cycle& c, const std::vector<Tri>& tris, const std::vecto
     if (strict && min_angle_deg(pos[i][0], pos[i][1], pos[i][2]) < kMinAngle) return refuse(2);
   }
   auto is_touched = [&](int v) { return std::find(touched.begin(), touched.end(), v) != touched.end(); };
+  // The step's bounding sphere: front edges farther away than their half length plus a fence
+  // cannot meet it (nor come too close to its new node).
+  glm::dvec3 centre(0.0);
+  for (const auto& t : pos) centre += t[0] + t[1] + t[2];
+  centre /= double(3 * pos.size());
+  double radius = 0;
+  for (const auto& t : pos)
+    for (const auto& q : t) radius = std::max(radius, glm::length(q - centre));
   for (std::size_t e = 0; e < n; ++e) {
     const int a = c[e], b = c[(e + 1) % n];
     if (is_touched(a) || is_touched(b)) continue;
+    const double reach = 0.5 * glm::length(P(b) - P(a)) + std::max(fence_, kTooClose * verts_[std::size_t(a)].len) + radius;
+    if (glm::length(0.5 * (P(a) + P(b)) - centre) > reach) continue;
     const glm::dvec3 h = fence_ * edge_normal(a, b);
     const std::array<glm::dvec3, 3> f0{P(a) - h, P(b) - h, P(b) + h}, f1{P(a) - h, P(b) + h, P(a) + h};
     for (const auto& ne : new_edges) {
@@ -68,12 +81,23 @@ bool Front::valid(const Cycle& c, const std::vector<Tri>& tris, const std::vecto
     const std::array<std::int64_t, 3> ia{t[0] >= 0 ? id_of(t[0]) : -1, t[1] >= 0 ? id_of(t[1]) : -1, t[2] >= 0 ? id_of(t[2]) : -1};
     const glm::dvec3 g = (pos[i][0] + pos[i][1] + pos[i][2]) / 3.0;
     const double r = std::max({glm::length(pos[i][0] - g), glm::length(pos[i][1] - g), glm::length(pos[i][2] - g)});
-    for (const Tri& u : tris_) {
-      const std::array<glm::dvec3, 3> q{P(u[0]), P(u[1]), P(u[2])};
-      const glm::dvec3 gu = (q[0] + q[1] + q[2]) / 3.0;
-      if (glm::length(gu - g) > r + std::max({glm::length(q[0] - gu), glm::length(q[1] - gu), glm::length(q[2] - gu)})) continue;
-      if (triangles_intersect(pos[i], ia, q, {id_of(u[0]), id_of(u[1]), id_of(u[2])})) return refuse(6);
-    }
+    // Committed triangles near it: the grid cells within its radius plus the largest triangle's.
+    const double reach = r + max_tri_radius_;
+    const glm::ivec3 lo(glm::floor((g - reach) / cell_)), hi(glm::floor((g + reach) / cell_));
+    for (int z = lo.z; z <= hi.z; ++z)
+      for (int y = lo.y; y <= hi.y; ++y)
+        for (int x = lo.x; x <= hi.x; ++x) {
+          auto it = grid_.find(cell_key((glm::dvec3(x, y, z) + 0.5) * cell_));
+          if (it == grid_.end()) continue;
+          for (int ti : it->second) {
+            const Tri& u = tris_[std::size_t(ti)];
+            if (u[0] < 0) continue;
+            const std::array<glm::dvec3, 3> q{P(u[0]), P(u[1]), P(u[2])};
+            const glm::dvec3 gu = (q[0] + q[1] + q[2]) / 3.0;
+            if (glm::length(gu - g) > r + std::max({glm::length(q[0] - gu), glm::length(q[1] - gu), glm::length(q[2] - gu)})) continue;
+            if (triangles_intersect(pos[i], ia, q, {id_of(u[0]), id_of(u[1]), id_of(u[2])})) return refuse(6);
+          }
+        }
     if (crosses_model(pos[i], ia)) return refuse(7);
   }
   // No edge twice: a new edge the patch or the model already has would be used three times.
@@ -126,6 +150,7 @@ bool Front::merge(std::size_t ci, std::size_t pos) {
   std::vector<int> nk, ng;
   for (std::size_t t = 0; t < tris_.size(); ++t) {
     const Tri& tr = tris_[t];
+    if (tr[0] < 0) continue;
     const bool hk = std::find(tr.begin(), tr.end(), keep) != tr.end(), hg = std::find(tr.begin(), tr.end(), gone) != tr.end();
     if (hk && hg) behind.push_back(t);
     else if (hk || hg) around.push_back(t);
@@ -159,15 +184,23 @@ bool Front::merge(std::size_t ci, std::size_t pos) {
   if (keep_x) normal_[dkey(x, after_y)] = n_new;
   else normal_[dkey(before_x, y)] = n_new;
   verts_[std::size_t(keep)].p = to;
-  tris_.erase(tris_.begin() + std::ptrdiff_t(behind[0]));
-  for (Tri& t : tris_)
-    for (int& v : t)
-      if (v == gone) v = keep;
+  dirty(keep), dirty(before_x), dirty(after_y), dirty(x), dirty(y);
+  const Tri dead = tris_[behind[0]];
+  for (int k = 0; k < 3; ++k)
+    if (dead[k] != keep && dead[k] != gone) edges_.erase(ukey(gone, dead[k]));
+  edges_.erase(ukey(keep, gone));
+  tris_[behind[0]] = {-1, -1, -1};
+  for (std::size_t t : around) {
+    Tri& tr = tris_[t];
+    for (int k = 0; k < 3; ++k)
+      if (tr[k] == gone) {
+        edges_.erase(ukey(gone, tr[(k + 1) % 3])), edges_.erase(ukey(gone, tr[(k + 2) % 3]));
+        tr[k] = keep;
+        edges_.insert(ukey(keep, tr[(k + 1) % 3])), edges_.insert(ukey(keep, tr[(k + 2) % 3]));
+      }
+    grid_add(int(t));  // its centroid moved; a stale cell entry is only tested once more
+  }
   c.erase(c.begin() + std::ptrdiff_t(gpos));
-  edges_.clear();
-  edges_.insert(constrained_.begin(), constrained_.end());
-  for (const Tri& t : tris_)
-    for (int k = 0; k < 3; ++k) edges_.insert(ukey(t[k], t[(k + 1) % 3]));
   return true;
 }
 

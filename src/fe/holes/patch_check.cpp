@@ -122,15 +122,25 @@ PatchCheck check_patch(const TriangleSurface& surface, const TriangleBvh& bvh, c
     for (int k = 0; k < 3; ++k) radius[t] = std::max(radius[t], glm::length(tri[t][k] - centre[t]));
   }
   auto ids = [](const std::array<std::int32_t, 3>& t) { return std::array<std::int64_t, 3>{t[0], t[1], t[2]}; };
+  // The patch's own BVH (corners unshared: only candidates come from it; ids decide sharing).
+  std::vector<glm::dvec3> corners;
+  std::vector<std::uint32_t> index;
+  for (std::size_t t = 0; t < n; ++t)
+    for (int k = 0; k < 3; ++k) corners.push_back(tri[t][k]), index.push_back(std::uint32_t(index.size()));
+  const TriangleBvh own(corners, index);
+  std::vector<std::uint32_t> near;
   for (std::size_t t = 0; t < n; ++t) {
     bool self = false;
-    for (std::size_t u = 0; u < n && !self; ++u)
-      if (u != t && glm::length(centre[u] - centre[t]) <= radius[u] + radius[t] &&
-          triangles_intersect(tri[t], ids(patch.triangles[t]), tri[u], ids(patch.triangles[u])))
+    own.triangles_near(centre[t], radius[t] * (1 + 1e-6), near);
+    for (std::uint32_t u : near)
+      if (u != t && triangles_intersect(tri[t], ids(patch.triangles[t]), tri[u], ids(patch.triangles[u]))) {
         self = true;
+        break;
+      }
     out.self_intersections += self;
     bool model = false;
-    for (std::uint32_t m : bvh.triangles_near(centre[t], radius[t] * (1 + 1e-6))) {
+    bvh.triangles_near(centre[t], radius[t] * (1 + 1e-6), near);
+    for (std::uint32_t m : near) {
       const std::uint32_t* s = &surface.triangles[std::size_t(m) * 3];
       const std::array<glm::dvec3, 3> b{surface.positions[s[0]], surface.positions[s[1]], surface.positions[s[2]]};
       if (triangles_intersect(tri[t], ids(patch.triangles[t]), b, {std::int64_t(s[0]), std::int64_t(s[1]), std::int64_t(s[2])})) {
