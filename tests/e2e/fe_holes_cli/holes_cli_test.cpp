@@ -112,3 +112,21 @@ TEST(FillCli, AnUnknownMethodIsRefused) {
   const auto r = test::run_command(test::exe().string() + " fe fill " + deck.string() + " -o /tmp/never.off --method sideways");
   EXPECT_NE(r.rc, 0);
 }
+
+// The fold_hole_fill golden image shows data/fold_hole_filled.bdf: that file must be what
+// `fe fill` makes of data/fold_hole.bdf today (regenerate both together).
+TEST(FillCli, TheFoldGoldensDeckIsTodaysFill) {
+  const auto deck = test::source_dir("tests/sessions/data/fold_hole.bdf");
+  const auto out = test::case_dir("fill") / "fold_hole_filled.bdf";
+  const auto r = test::run_command(test::exe().string() + " fe fill " + deck.string() + " -o " + out.string() + " --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["boundary_loops_after"], 0);
+  EXPECT_EQ(j["patches"][0]["feature_edges"], 4);
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream f(p);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  EXPECT_EQ(slurp(out), slurp(test::source_dir("tests/sessions/data/fold_hole_filled.bdf")))
+      << "run: tessera fe fill tests/sessions/data/fold_hole.bdf -o tests/sessions/data/fold_hole_filled.bdf, then TESSERA_UPDATE_GOLDEN=1 for fold_hole_fill";
+}

@@ -165,6 +165,14 @@ inline void expect_content(const std::string& session, const Image& img) {
     const auto chain_yellow = n([](int r, int g, int b) { return r > 180 && g > 150 && b < 80; });
     EXPECT_GT(hole_red, 300u);
     EXPECT_GT(chain_yellow, 300u);
+  } else if (session == "fold_hole_fill") {
+    // Two parts in two categorical colours (the folded plate, the patch), the fold drawn as a
+    // feature line across the whole plate: through the patch as well as the plate around it.
+    EXPECT_GE(hues_with_at_least(img, 300), 2);
+    EXPECT_GT(fg, 0.1);
+    // The crease in feature green (0, 200, 60), 3 px wide over the plate's full height (about
+    // 230 px here): a line stopping at the patch would have some 90 px less.
+    EXPECT_GT(n([](int r, int g, int b) { return g > 150 && r < 80 && b < 120; }), 500u);
   } else {
     ADD_FAILURE() << "golden session " << session << " has no independent assertion";
   }

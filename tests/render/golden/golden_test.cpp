@@ -47,6 +47,7 @@ static const GoldenCase kCases[] = {
     {"tem1_water_lines", {}}, // the same frame, protein ball-and-stick, water as lines
     {"w1000_min_angle", {}},  // colour by min angle 30 .. 90 deg; its relaxed counterpart is relax_golden_test.cpp
     {"w1000_holes", {}},      // W1000 in grey, its boundary loops by class: 18 holes red, outer boundaries grey-blue, open chains yellow (docs/holes.md)
+    {"fold_hole_fill", {}},   // a 90-degree fold with a hole across it after `tessera fe fill` (data/fold_hole_filled.bdf): the patch in its own part's colour, the feature line drawn on through it
     {"tem1_rmsf", {}},        // TEM-1 aligned on the backbone, coloured by RMSF over the 200 frames  // cylinder impostors for bonds, sphere impostors for atoms
 };
 
