@@ -5,7 +5,7 @@
 #   fe  EXE DECK OUT W H: open DECK, orbit, pick, Ctrl+drag a box, type an offset, Move, Ctrl+Z, Save, quit
 #   repair EXE DECK OUT W H: open DECK, switch to the Repair panel, relax the whole model, Ctrl+Z, Save, quit
 #   holes EXE DECK OUT W H: open DECK, Repair panel, fold the other sections, click the first hole of the list,
-#       reject it, restore it, quit
+#       reject it, restore it, Fill the holes, Ctrl+Z, quit
 #   mol EXE SESSION OUT W H: open a session with a trajectory, type an RMSD selection, compute RMSD,
 #       click the plot, quit
 # Every step is logged to OUT/steps.txt; the workbench's log goes to OUT/stderr.txt.
@@ -141,6 +141,13 @@ elif [ "$mode" = holes ]; then
   click_item "$toggle"
   wait_log "restored loop from node"
   step "$(grep -o 'restored loop from node [0-9]*: [0-9]* holes left' "$out/stderr.txt" | tail -1)"
+  click_item repair.holes.fill.run
+  wait_log "Fill holes: [0-9]* filled"
+  step "$(grep -o 'Fill holes: [0-9]* filled, [0-9]* not; [0-9]* triangles' "$out/stderr.txt" | tail -1)"
+  sleep 0.5
+  screenshot "$out/fe_filled.png"
+  press ctrl z
+  step "undo"
 else
   # Typing a selection reaches the field only: o and f are shortcuts outside it.
   wait_item analysis.rmsd_selection

@@ -108,9 +108,13 @@ TEST(GuiXdotool, TheHolesListFramesAHoleWhenClickedAndRejectsIt) {
   // Its reject button takes it off the 18 holes, a second click puts it back.
   EXPECT_TRUE(std::regex_search(steps, std::regex("rejected loop from node [0-9]+: 17 holes left"))) << steps;
   EXPECT_TRUE(std::regex_search(steps, std::regex("restored loop from node [0-9]+: 18 holes left"))) << steps;
+  // Fill: the 16 lightening holes; the two large openings refused (docs/holes.md), then undone.
+  EXPECT_TRUE(std::regex_search(steps, std::regex("Fill holes: 16 filled, 2 not; [0-9]+ triangles"))) << steps;
+  EXPECT_NE(log.find("not filled: front fill: the front cannot close"), std::string::npos) << log;
   const Image img = io::read_png(out / "fe_holes.png");
   EXPECT_EQ(img.width, 1200);
   update_docs(out / "fe_holes.png", "workbench_holes.png");
+  update_docs(out / "fe_filled.png", "workbench_fill.png");
 }
 
 TEST(GuiXdotool, RmsdPlotAppearsAndAClickShowsThatFrame) {
