@@ -4,6 +4,7 @@
 // to the part beside each hole, and cancelling changes nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tessera/fe/holes/fill_holes.hpp"
@@ -147,4 +148,116 @@ TEST(FillHoles, MinimalMethodAddsNoNode) {
   EXPECT_EQ(r.filled, 2);
   EXPECT_EQ(r.new_nodes, 0);
   for (const auto& h : r.holes) EXPECT_STREQ(h.patch.method, "minimal");
+}
+
+namespace {
+
+// A plate of unit quads, n x n, with the cells listed left out.
+FeModel plate_without(int n, const std::vector<std::pair<int, int>>& out, double bump = 0.0, unsigned seed = 0) {
+  FeModel m;
+  const int part = m.push_part({.id = 1, .name = "plate"});
+  unsigned state = seed * 2654435761u + 1;
+  auto noise = [&] {
+    state = state * 1664525u + 1013904223u;
+    return (double(state >> 8) / double(1u << 24) - 0.5) * bump;
+  };
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.push_node(j * (n + 1) + i + 1, {i + noise(), j + noise(), noise()});
+  int id = 1;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (std::find(out.begin(), out.end(), std::pair{i, j}) != out.end()) continue;
+      const int a = j * (n + 1) + i;
+      m.push_shell(id++, part, {a, a + 1, a + n + 2, a + n + 1}, "CQUAD4");
+    }
+  m.finish_read(nullptr);
+  return m;
+}
+
+// Whatever fill_holes made of every loop it was given: filled without crossing anything in the
+// filled model, or refused with a reason.
+int expect_filled_or_refused(FeModel m, const std::vector<BoundaryLoop>& loops) {
+  const FillResult r = fill_holes(m, loops);
+  EXPECT_TRUE(r.status.ok()) << r.status.message;
+  for (const auto& h : r.holes)
+    if (!h.patch.status.ok()) EXPECT_FALSE(h.reason.empty());
+  const AppliedFill a = apply_fill(m, r, loops);
+  const HoleSurface s(m);
+  std::vector<std::uint32_t> which;
+  std::uint32_t t = 0;
+  for (std::size_t e = 0; e < m.shell_count(); ++e) {
+    const int n = m.shell_corner_count(e) == 4 ? 2 : 1;
+    if (m.shell_origin(e) < 0)
+      for (int k = 0; k < n; ++k) which.push_back(t + std::uint32_t(k));
+    t += std::uint32_t(n);
+  }
+  EXPECT_EQ(which.size(), a.shells.size());
+  EXPECT_EQ(count_crossing_triangles(s.surface, *s.bvh, which), 0);
+  return r.filled;
+}
+
+}  // namespace
+
+TEST(FillHoles, CutOutsTouchingAtANodeFillOrAreRefused) {
+  // Two cells meeting at one corner: the pinch node has four boundary edges.
+  const FeModel m = plate_without(8, {{3, 3}, {4, 4}});
+  const HoleResult h = detect_holes(m);
+  std::vector<BoundaryLoop> loops;
+  for (const auto& l : h.loops)
+    if (l.kind != LoopClass::outer_boundary) loops.push_back(l);
+  ASSERT_FALSE(loops.empty());
+  expect_filled_or_refused(m, loops);
+}
+
+TEST(FillHoles, DegenerateLoopsAreRefusedOrFilledWithoutCrossing) {
+  const FeModel m = plate_without(6, {{2, 2}});
+  const BoundaryLoop hole = holes_of(detect_holes(m)).front();
+  // Collinear nodes (no plane), two nodes, a node twice, a loop over inner edges of the plate.
+  std::vector<BoundaryLoop> bad;
+  bad.push_back(measure_loop(m, {0, 1, 2, 3}, true));
+  bad.push_back(measure_loop(m, {0, 1}, true));
+  BoundaryLoop twice = hole;
+  twice.nodes.push_back(twice.nodes.front());
+  bad.push_back(twice);
+  bad.push_back(measure_loop(m, {8, 9, 10, 17, 24, 23, 22, 15}, true));
+  const FillResult r = fill_holes(m, bad);
+  ASSERT_TRUE(r.status.ok());
+  EXPECT_EQ(r.holes.size(), bad.size());
+  EXPECT_FALSE(r.holes[1].patch.status.ok());
+  EXPECT_FALSE(r.holes[2].patch.status.ok());
+  for (const auto& h : r.holes) {
+    if (h.patch.status.ok()) {
+      const HoleSurface s(m);
+      const PatchCheck pc = check_patch(s.surface, *s.bvh, h.patch);
+      EXPECT_EQ(pc.self_intersections + pc.model_intersections, 0) << "loop " << h.loop;
+    } else {
+      EXPECT_FALSE(h.reason.empty());
+    }
+  }
+}
+
+TEST(FillHoles, RandomJaggedHolesInBumpyPlatesFillOrAreRefused) {
+  int filled = 0, holes = 0;
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    // A random blob of cells out of a 12 x 12 plate whose nodes are jittered by up to 0.3.
+    std::vector<std::pair<int, int>> out{{6, 6}};
+    unsigned state = seed;
+    for (int k = 0; k < 14; ++k) {
+      state = state * 1103515245u + 12345u;
+      const auto [i, j] = out[(state >> 16) % out.size()];
+      const int d = int((state >> 8) % 4);
+      const int ni = std::clamp(i + (d == 0) - (d == 1), 2, 9), nj = std::clamp(j + (d == 2) - (d == 3), 2, 9);
+      if (std::find(out.begin(), out.end(), std::pair{ni, nj}) == out.end()) out.push_back({ni, nj});
+    }
+    const FeModel m = plate_without(12, out, 0.3, seed);
+    const HoleResult h = detect_holes(m);
+    std::vector<BoundaryLoop> loops;
+    for (const auto& l : h.loops)
+      if (l.kind != LoopClass::outer_boundary && l.closed) loops.push_back(l);
+    holes += int(loops.size());
+    filled += expect_filled_or_refused(m, loops);
+  }
+  EXPECT_GE(holes, 30);
+  EXPECT_GE(filled, holes * 9 / 10) << filled << " of " << holes;
 }
