@@ -14,6 +14,7 @@
 #include "tessera/fe/holes/fill_holes.hpp"
 #include "tessera/fe/holes/hole_surface.hpp"
 #include "tessera/fe/holes/patch_check.hpp"
+#include "tessera/fe/holes/semantic_hole.hpp"
 
 namespace tessera::cli {
 
@@ -25,7 +26,34 @@ struct FillArgs {
   fe::FillParams fill;
   fe::FrontFillParams front;
   fe::MinimalFillParams minimal;
+  fe::SemanticHoleParams semantic_params;
+  std::vector<std::string> semantic;  // each: node ids "a,b,c,..." picked round one semantic hole
 };
+
+// The loop through the picked node ids (thesis 2.4.3); Error naming the option and the pick.
+fe::BoundaryLoop semantic_loop(const fe::FeModel& m, const std::string& ids, const fe::SemanticHoleParams& params) {
+  std::vector<std::int32_t> picks;
+  std::size_t at = 0;
+  while (at <= ids.size()) {
+    const std::size_t end = std::min(ids.find(',', at), ids.size());
+    const std::string word = ids.substr(at, end - at);
+    std::size_t used = 0;
+    long long id = 0;
+    try {
+      id = std::stoll(word, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (word.empty() || used != word.size()) throw Error(StatusCode::invalid_input, "--semantic: expected node ids separated by commas, got \"" + ids + "\"");
+    const std::int32_t v = m.find_node(id);
+    if (v < 0) throw Error(StatusCode::invalid_input, "--semantic: node " + std::to_string(id) + " is not in the deck");
+    picks.push_back(v);
+    at = end + 1;
+  }
+  fe::SemanticHoleResult r = fe::semantic_hole(m, picks, params);
+  if (!r.status.ok()) throw Error(r.status.code, "--semantic " + ids + ": " + r.status.message);
+  return std::move(r.loop);
+}
 
 // Patch triangles of the filled model crossing anything: its new shells' triangles in the
 // model's own triangulation, tested against all others.
@@ -49,6 +77,9 @@ void register_fe_fill(CLI::App& fe, CommandContext& ctx) {
   add_field_options(*cmd, fe::fill_fields, args->fill);
   add_field_options(*cmd, fe::front_fill_fields, args->front);
   add_field_options(*cmd, fe::minimal_fill_fields, args->minimal);
+  cmd->add_option("--semantic", args->semantic,
+                  "Fill the semantic hole through these node ids (comma separated, in order round it; thesis 2.4.3) instead of the "
+                  "detected holes; repeatable");
   cmd->callback([args, &ctx] {
     run_reporting_errors(args->deck, ctx.exit_code, [&] {
       const auto t0 = std::chrono::steady_clock::now();
@@ -58,7 +89,8 @@ void register_fe_fill(CLI::App& fe, CommandContext& ctx) {
       throw_if_failed(detected.status);
       std::vector<fe::BoundaryLoop> holes;
       for (const auto& l : detected.loops)
-        if (l.kind == fe::LoopClass::hole) holes.push_back(l);
+        if (l.kind == fe::LoopClass::hole && args->semantic.empty()) holes.push_back(l);
+      for (const auto& ids : args->semantic) holes.push_back(semantic_loop(model, ids, args->semantic_params));
       const fe::FillResult r = fe::fill_holes(model, holes, args->fill, args->front, args->minimal);
       throw_if_failed(r.status);
       const fe::AppliedFill applied = fe::apply_fill(model, r, holes, args->fill);

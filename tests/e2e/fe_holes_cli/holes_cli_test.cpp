@@ -130,3 +130,21 @@ TEST(FillCli, TheFoldGoldensDeckIsTodaysFill) {
   EXPECT_EQ(slurp(out), slurp(test::source_dir("tests/sessions/data/fold_hole_filled.bdf")))
       << "run: tessera fe fill tests/sessions/data/fold_hole.bdf -o tests/sessions/data/fold_hole_filled.bdf, then TESSERA_UPDATE_GOLDEN=1 for fold_hole_fill";
 }
+
+// --semantic: the opening across two plates meshed apart (no topological hole) filled from four
+// picked nodes; a pick not in the deck is refused naming it.
+TEST(FillCli, ASemanticHoleAcrossTwoPartsFromPickedNodes) {
+  const auto deck = test::source_dir("tests/sessions/data/notched_plates.bdf");
+  const auto out = test::case_dir("fill") / "notched_filled.bdf";
+  auto r = test::run_command(test::exe().string() + " fe fill " + deck.string() + " -o " + out.string() + " --semantic 52,1047,1080,85 --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["holes"], 1);
+  EXPECT_EQ(j["filled"], 1);
+  EXPECT_EQ(j["self_intersections"], 0);
+  const fe::FeModel filled = io::read_fe_file(out).model;
+  EXPECT_EQ(filled.part_count(), 3u);
+  r = test::run_command(test::exe().string() + " fe fill " + deck.string() + " -o " + out.string() + " --semantic 52,1047,99999,85");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("node 99999 is not in the deck"), std::string::npos) << r.err;
+}
