@@ -11,6 +11,7 @@
 #include "tessera/fe/holes/fill_holes.hpp"
 #include "tessera/fe/holes/fill_minimal.hpp"
 #include "tessera/fe/holes/semantic_hole.hpp"
+#include "tessera/fe/holes/weld.hpp"
 #include "tessera/fe/holes/holes.hpp"
 #include "tessera/fe/quality/quality_profile.hpp"
 #include "tessera/fe/quality/quality_warp.hpp"
@@ -26,14 +27,14 @@
 namespace tessera::app {
 
 std::span<const FieldList* const> all_param_tables() {
-  static const std::array<const FieldList*, 21> tables = {
+  static const std::array<const FieldList*, 22> tables = {
       &mol::rmsd_fields,          &mol::rmsf_fields,           &mol::bond_fields,          &mol::dssp_fields,
       &fe::topology_fields,       &fe::metric_limits_fields,   &fe::warp_highlight_fields, &atom_representation_fields,
       &mesh_representation_fields, &quality_layer_fields,      &part_filter_fields,
       &fe::feature_fields,        &fe::unwarp_fields,          &fe::relax_fields,          &fe::relax_local_fields,
       &fe::deviation_fields,      &fe::hole_fields,            &fe::minimal_fill_fields,
       &fe::front_fill_fields,     &fe::fill_fields,
-      &fe::semantic_hole_fields};
+      &fe::semantic_hole_fields,  &fe::weld_fields};
   return tables;
 }
 

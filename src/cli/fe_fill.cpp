@@ -15,6 +15,7 @@
 #include "tessera/fe/holes/hole_surface.hpp"
 #include "tessera/fe/holes/patch_check.hpp"
 #include "tessera/fe/holes/semantic_hole.hpp"
+#include "tessera/fe/holes/weld.hpp"
 
 namespace tessera::cli {
 
@@ -27,6 +28,7 @@ struct FillArgs {
   fe::FrontFillParams front;
   fe::MinimalFillParams minimal;
   fe::SemanticHoleParams semantic_params;
+  double weld = 0;                    // > 0: weld coincident nodes within this first
   std::vector<std::string> semantic;  // each: node ids "a,b,c,..." picked round one semantic hole
 };
 
@@ -80,11 +82,18 @@ void register_fe_fill(CLI::App& fe, CommandContext& ctx) {
   cmd->add_option("--semantic", args->semantic,
                   "Fill the semantic hole through these node ids (comma separated, in order round it; thesis 2.4.3) instead of the "
                   "detected holes; repeatable");
+  cmd->add_option("--weld", args->weld, "Weld nodes closer than this (model units) before detecting holes; the welded shells are written too")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([args, &ctx] {
     run_reporting_errors(args->deck, ctx.exit_code, [&] {
       const auto t0 = std::chrono::steady_clock::now();
       io::FeReadResult read = read_deck(args->deck);
       fe::FeModel& model = read.model;
+      fe::WeldResult welds;
+      if (args->weld > 0) {
+        welds = fe::find_welds(model, {.tolerance = args->weld});
+        fe::apply_weld(model, welds);
+      }
       const fe::HoleResult detected = fe::detect_holes(model, args->holes);
       throw_if_failed(detected.status);
       std::vector<fe::BoundaryLoop> holes;
@@ -124,6 +133,7 @@ void register_fe_fill(CLI::App& fe, CommandContext& ctx) {
         std::cout << nlohmann::json{{"file", args->deck.input},
                                     {"output", args->deck.output},
                                     {"loops", detected.loops.size()},
+                                    {"welded_nodes", welds.merged.size()},
                                     {"holes", holes.size()},
                                     {"filled", r.filled},
                                     {"filled_minimal", minimal},

@@ -10,6 +10,7 @@
 #include "param_options.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/fe/holes/holes.hpp"
+#include "tessera/fe/holes/weld.hpp"
 
 namespace tessera::cli {
 
@@ -19,6 +20,7 @@ struct HolesArgs {
   DeckOptions deck;
   fe::HoleParams params;
   std::vector<double> region;  // 6 numbers
+  double weld = 0;             // > 0: weld coincident nodes within this first
 };
 
 nlohmann::json loop_json(const fe::FeModel& m, const fe::BoundaryLoop& l) {
@@ -39,10 +41,17 @@ void register_fe_holes(CLI::App& fe, CommandContext& ctx) {
   add_deck_options(*cmd, args->deck, false);
   add_field_options(*cmd, fe::hole_fields, args->params);
   cmd->add_option("--region", args->region, "region of interest box: min x y z max x y z (holes outside it are ignored)")->expected(6);
+  cmd->add_option("--weld", args->weld, "Weld nodes closer than this (model units) before detecting (the deck is not written)")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([args, &ctx] {
     run_reporting_errors(args->deck, ctx.exit_code, [&] {
       io::FeReadResult read = read_deck(args->deck);
-      const fe::FeModel& model = read.model;
+      fe::FeModel& model = read.model;
+      fe::WeldResult welds;
+      if (args->weld > 0) {
+        welds = fe::find_welds(model, {.tolerance = args->weld});
+        fe::apply_weld(model, welds);
+      }
       fe::HoleParams params = args->params;
       if (args->region.size() == 6)
         params.region = std::array<double, 6>{args->region[0], args->region[1], args->region[2], args->region[3], args->region[4], args->region[5]};
@@ -53,7 +62,7 @@ void register_fe_holes(CLI::App& fe, CommandContext& ctx) {
       if (args->deck.json) {
         nlohmann::json loops = nlohmann::json::array();
         for (const auto& l : r.loops) loops.push_back(loop_json(model, l));
-        std::cout << nlohmann::json{{"file", args->deck.input}, {"loops", loops}, {"loop_count", r.loops.size()},
+        std::cout << nlohmann::json{{"file", args->deck.input}, {"loops", loops}, {"loop_count", r.loops.size()}, {"welded_nodes", welds.merged.size()},
                                     {"holes", r.hole_count}, {"outer_boundaries", r.outer_boundary_count}, {"open_chains", r.open_chain_count},
                                     {"ignored", r.ignored_count}, {"seconds", seconds}}
                          .dump(2)

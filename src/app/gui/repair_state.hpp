@@ -7,6 +7,7 @@
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/panels.hpp"
 #include "tessera/fe/holes/fill_holes.hpp"
+#include "tessera/fe/holes/weld.hpp"
 #include "tessera/fe/relax/relax.hpp"
 #include "tessera/fe/relax/relax_local.hpp"
 #include "tessera/fe/unwarp/unwarp.hpp"
@@ -35,6 +36,7 @@ struct RelaxSectionState {
 };
 
 struct FillSectionState {
+  fe::WeldParams weld;
   fe::FillParams params;
   fe::FrontFillParams front;
   int job = 0;

@@ -280,6 +280,17 @@ void FeModel::replace_part_shells(std::int32_t part, std::span<const NewShell> s
   }
 }
 
+void FeModel::set_shell_corners(std::size_t s, const std::array<std::int32_t, 4>& corners) {
+  if (s >= corners_.size()) throw std::out_of_range("set_shell_corners: no shell " + std::to_string(s));
+  for (int k = 0; k < shell_corner_count(s); ++k)
+    if (corners[std::size_t(k)] < 0 || std::size_t(corners[std::size_t(k)]) >= node_ids_.size())
+      throw std::out_of_range("set_shell_corners: no node " + std::to_string(corners[std::size_t(k)]));
+  if ((corners[3] < 0) != (corners_[s][3] < 0)) throw std::out_of_range("set_shell_corners: the corner count must stay");
+  ++revision_;
+  corners_[s] = corners;
+  shell_dirty_[s] = 1;
+}
+
 void FeModel::restore(const FeModel& snapshot) {
   const std::uint64_t next = std::max(revision_, snapshot.revision_) + 1;
   *this = snapshot;

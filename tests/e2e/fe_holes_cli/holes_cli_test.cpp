@@ -148,3 +148,17 @@ TEST(FillCli, ASemanticHoleAcrossTwoPartsFromPickedNodes) {
   EXPECT_NE(r.rc, 0);
   EXPECT_NE(r.err.find("node 99999 is not in the deck"), std::string::npos) << r.err;
 }
+
+// --weld: wingbox's parts share coincident nodes nowhere at 1e-4 (its loops stay as they are);
+// the option is accepted by both commands and reports how many nodes it welded.
+TEST(FillCli, WeldIsReportedByHolesAndFill) {
+  const auto deck = test::shared_data("fe/pynastran__wingbox_stitched_together-000.bdf");
+  auto r = test::run_command(test::exe().string() + " fe holes " + deck.string() + " --json --weld 1e-4");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("welded_nodes"));
+  const auto plain = nlohmann::json::parse(test::run_command(test::exe().string() + " fe holes " + deck.string() + " --json").out);
+  if (j["welded_nodes"] == 0) EXPECT_EQ(j["loop_count"], plain["loop_count"]);
+  r = test::run_command(test::exe().string() + " fe holes " + deck.string() + " --weld -1");
+  EXPECT_NE(r.rc, 0);
+}

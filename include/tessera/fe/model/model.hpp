@@ -112,6 +112,8 @@ class FeModel {
   /// Removes every shell of `part` and adds `shells` to it (remeshing, hole filling); old shell ids
   /// are reused in order where possible. Indices of other shells may change (stable order kept).
   void replace_part_shells(std::int32_t part, std::span<const NewShell> shells);
+  /// New corner nodes of shell s (same corner count; welding coincident nodes). Marks it modified.
+  void set_shell_corners(std::size_t s, const std::array<std::int32_t, 4>& corners);
   /// Removes shells (indices); keeps the relative order of the rest.
   void remove_shells(std::span<const std::int32_t> shells);
   /// What a batch of node moves replaced, so an undo restores the nodes exactly: positions and
