@@ -10,9 +10,57 @@
 #include "repair_sections.hpp"
 #include "repair_state.hpp"
 #include "tessera/app/mesh_edits.hpp"
+#include "tessera/fe/holes/semantic_hole.hpp"
 #include "tessera/app/workbench.hpp"
 
 namespace tessera::app {
+
+namespace {
+
+// Runs fe::fill_holes on a copy of the model off the UI thread and swaps the filled copy in as one
+// undo entry when it is done (unless the model changed meanwhile).
+void start_fill(Workbench& wb, MeshDocument& doc, const std::shared_ptr<RepairState>& rs, std::vector<fe::BoundaryLoop> holes,
+                const std::string& what) {
+  FillSectionState& st = rs->fill;
+  auto model = std::make_shared<fe::FeModel>(doc.model());
+  auto loops = std::make_shared<const std::vector<fe::BoundaryLoop>>(std::move(holes));
+  auto out = std::make_shared<fe::FillResult>();
+  const fe::FillParams params = st.params;
+  const fe::FrontFillParams front = st.front;
+  const std::uint64_t revision = doc.model().revision();
+  std::weak_ptr<fe::FeModel> target = doc.model_ptr();
+  st.job = wb.jobs.submit(
+      what,
+      [model, loops, out, params, front](Progress& p) {
+        *out = fe::fill_holes(*model, *loops, params, front, {}, p);
+        throw_if_failed(out->status);
+        fe::apply_fill(*model, *out, *loops, params);
+      },
+      [&wb, target, rs, model, out, revision, what](const Status& s) {
+        if (!s.ok()) {
+          if (s.code != StatusCode::cancelled) wb.log.error(what + ": " + s.message);
+          else wb.log.info(what + ": cancelled, the model is unchanged");
+          return;
+        }
+        MeshDocument* d = document_of(wb, target.lock());
+        if (!d) return;
+        if (d->model().revision() != revision) {
+          wb.log.warning(what + ": the model changed while it ran; nothing applied");
+          return;
+        }
+        char line[200];
+        std::snprintf(line, sizeof line, "%s: %d filled, %d not; %d triangles, smallest angle %.1f deg, %.0f%% within the targets",
+                      what.c_str(), out->filled, out->failed, out->triangles, out->min_angle_deg, 100 * out->in_target_share);
+        if (out->filled) replace_model(wb.undo, *d, model, "Fill " + std::to_string(out->filled) + " holes");
+        wb.log.info(line);
+        for (const auto& h : out->holes)
+          if (!h.patch.status.ok()) wb.log.warning(what + ": not filled: " + h.reason);
+          else if (!h.patch.note.empty()) wb.log.info(what + ": " + h.patch.note);
+        rs->fill.last = out;
+      });
+}
+
+}  // namespace
 
 void draw_fill_section(GuiState& gui, Workbench& wb, MeshDocument& doc, const std::vector<fe::BoundaryLoop>& holes) {
   repair_state(gui);
@@ -48,43 +96,27 @@ void draw_fill_section(GuiState& gui, Workbench& wb, MeshDocument& doc, const st
   const bool run = ImGui::Button(label);
   note_item(gui, "repair.holes.fill.run");
   ImGui::EndDisabled();
-  if (run) {
-    auto model = std::make_shared<fe::FeModel>(doc.model());
-    auto loops = std::make_shared<const std::vector<fe::BoundaryLoop>>(holes);
-    auto out = std::make_shared<fe::FillResult>();
-    const fe::FillParams params = st.params;
-    const fe::FrontFillParams front = st.front;
-    const std::uint64_t revision = doc.model().revision();
-    std::weak_ptr<fe::FeModel> target = doc.model_ptr();
-    st.job = wb.jobs.submit(
-        "Fill holes",
-        [model, loops, out, params, front](Progress& p) {
-          *out = fe::fill_holes(*model, *loops, params, front, {}, p);
-          throw_if_failed(out->status);
-          fe::apply_fill(*model, *out, *loops, params);
-        },
-        [&wb, target, rs, model, out, revision](const Status& s) {
-          if (!s.ok()) {
-            if (s.code != StatusCode::cancelled) wb.log.error("Fill holes: " + s.message);
-            else wb.log.info("Fill holes: cancelled, the model is unchanged");
-            return;
-          }
-          MeshDocument* d = document_of(wb, target.lock());
-          if (!d) return;
-          if (d->model().revision() != revision) {
-            wb.log.warning("Fill holes: the model changed while it ran; nothing applied");
-            return;
-          }
-          char line[200];
-          std::snprintf(line, sizeof line, "Fill holes: %d filled, %d not; %d triangles, smallest angle %.1f deg, %.0f%% within the targets",
-                        out->filled, out->failed, out->triangles, out->min_angle_deg, 100 * out->in_target_share);
-          if (out->filled) replace_model(wb.undo, *d, model, "Fill " + std::to_string(out->filled) + " holes");
-          wb.log.info(line);
-          for (const auto& h : out->holes)
-            if (!h.patch.status.ok()) wb.log.warning("Fill holes: not filled: " + h.reason);
-            else if (!h.patch.note.empty()) wb.log.info("Fill holes: " + h.patch.note);
-          rs->fill.last = out;
-        });
+  if (run) start_fill(wb, doc, rs, holes, "Fill holes");
+  // Semantic holes (thesis §2.4.3): the selected nodes, in order round their centre, joined along
+  // element edges (and across gaps between parts) into one loop, filled like a hole.
+  const auto& picked = doc.selection().nodes;
+  ImGui::BeginDisabled(busy || picked.size() < 3);
+  std::snprintf(label, sizeof label, "Fill semantic hole (%zu nodes)", picked.size());
+  const bool semantic = ImGui::Button(label);
+  note_item(gui, "repair.holes.fill.semantic");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("select 3 or more nodes round an opening (across parts too): the path between them runs along element edges");
+  ImGui::EndDisabled();
+  if (semantic) {
+    const std::vector<std::int32_t> picks = fe::order_picks_round(doc.model(), picked);
+    fe::SemanticHoleResult r = fe::semantic_hole(doc.model(), picks);
+    if (!r.status.ok()) {
+      wb.log.error("Semantic hole: " + r.status.message);
+    } else {
+      wb.log.info("Semantic hole: " + std::to_string(r.loop.nodes.size()) + " nodes, " + std::to_string(r.gap_edges.size()) +
+                  " gaps between parts, length " + std::to_string(r.length));
+      start_fill(wb, doc, rs, {r.loop}, "Fill semantic hole");
+    }
   }
   if (st.last) {
     const fe::FillResult& r = *st.last;

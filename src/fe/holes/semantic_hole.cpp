@@ -9,6 +9,7 @@
 // docs/holes_semantic.md explains each choice.
 #include "tessera/fe/holes/semantic_hole.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -473,6 +474,33 @@ SemanticHoleResult semantic_hole(const FeModel& model, std::span<const std::int3
   });
   if (!result.status.ok()) result.loop = {}, result.gap_edges.clear(), result.length = 0;
   return result;
+}
+
+std::vector<std::int32_t> order_picks_round(const FeModel& model, std::vector<std::int32_t> picks) {
+  std::sort(picks.begin(), picks.end());
+  picks.erase(std::unique(picks.begin(), picks.end()), picks.end());
+  picks.erase(std::remove_if(picks.begin(), picks.end(), [&](std::int32_t v) { return v < 0 || std::size_t(v) >= model.node_count(); }),
+              picks.end());
+  if (picks.size() < 3) return picks;
+  glm::dvec3 c(0.0);
+  for (std::int32_t v : picks) c += model.node_position(std::size_t(v));
+  c /= double(picks.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::int32_t v : picks) {
+    const glm::dvec3 d = model.node_position(std::size_t(v)) - c;
+    const Eigen::Vector3d e(d.x, d.y, d.z);
+    cov += e * e.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  const Eigen::Vector3d u = es.eigenvectors().col(2), w = es.eigenvectors().col(1);  // the plane's two axes
+  std::vector<std::pair<double, std::int32_t>> by_angle;
+  for (std::int32_t v : picks) {
+    const glm::dvec3 d = model.node_position(std::size_t(v)) - c;
+    by_angle.push_back({std::atan2(d.x * w.x() + d.y * w.y() + d.z * w.z(), d.x * u.x() + d.y * u.y() + d.z * u.z()), v});
+  }
+  std::sort(by_angle.begin(), by_angle.end());
+  for (std::size_t i = 0; i < picks.size(); ++i) picks[i] = by_angle[i].second;
+  return picks;
 }
 
 }  // namespace tessera::fe

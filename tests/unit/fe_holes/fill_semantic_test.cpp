@@ -70,3 +70,22 @@ TEST(FillSemantic, AnOpeningAcrossTwoPlatesMeshedApartFillsFromBothParts) {
   EXPECT_EQ(pc.self_intersections + pc.model_intersections, 0);
   EXPECT_GE(f.in_target_share, 0.9);
 }
+
+TEST(FillSemantic, UnorderedPicksAreOrderedRoundTheirCentre) {
+  FeModel m;
+  add_plate(m, 0.0, 1, 1, [](int, int) { return false; });
+  m.finish_read(nullptr);
+  auto id = [&](int i, int j) { return m.find_node(1 + j * 11 + i); };
+  // The corners of a rectangle, given sorted by index (as a selection set holds them).
+  const std::vector<std::int32_t> picks{id(2, 2), id(8, 2), id(2, 7), id(8, 7), id(8, 7)};
+  const std::vector<std::int32_t> ordered = order_picks_round(m, picks);
+  ASSERT_EQ(ordered.size(), 4u);
+  // Consecutive picks are neighbours on the rectangle: they share an x or a y.
+  for (std::size_t k = 0; k < 4; ++k) {
+    const glm::dvec3 a = m.node_position(std::size_t(ordered[k])), b = m.node_position(std::size_t(ordered[(k + 1) % 4]));
+    EXPECT_TRUE(a.x == b.x || a.y == b.y) << k;
+  }
+  const SemanticHoleResult s = semantic_hole(m, ordered);
+  ASSERT_TRUE(s.status.ok()) << s.status.message;
+  EXPECT_NEAR(s.loop.perimeter, 22.0, 1e-9);
+}

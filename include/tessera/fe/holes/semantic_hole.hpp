@@ -55,4 +55,9 @@ struct SemanticHoleResult {
 SemanticHoleResult semantic_hole(const FeModel& model, std::span<const std::int32_t> picked_nodes,
                                  const SemanticHoleParams& params = {}, Progress& progress = Progress::none());
 
+/// Picks that come without an order (a selection set) put in order round their centroid, by
+/// angle in their least-squares plane: right for the few nodes a user picks round an opening
+/// that is star-shaped about its centre. Duplicates removed.
+std::vector<std::int32_t> order_picks_round(const FeModel& model, std::vector<std::int32_t> picks);
+
 }  // namespace tessera::fe
