@@ -67,21 +67,6 @@ void draw_fill_section(GuiState& gui, Workbench& wb, MeshDocument& doc, const st
   std::shared_ptr<RepairState> rs = gui.repair;
   FillSectionState& st = rs->fill;
   ImGui::Separator();
-  ImGui::PushID("weld");
-  draw_fields(fe::weld_fields, st.weld);
-  if (ImGui::Button("Weld coincident nodes")) {
-    // Hashing the nodes is quick (a car body's in well under a second): done here, one undo entry.
-    auto model = std::make_shared<fe::FeModel>(doc.model());
-    fe::WeldResult w = fe::find_welds(*model, st.weld);
-    fe::apply_weld(*model, w);
-    if (w.shells_changed) replace_model(wb.undo, doc, model, "Weld " + std::to_string(w.merged.size()) + " nodes");
-    wb.log.info("welded " + std::to_string(w.merged.size()) + " coincident nodes: " + std::to_string(w.shells_changed) +
-                " shells changed" + (w.shells_kept ? ", " + std::to_string(w.shells_kept) + " kept (shorter than the tolerance)" : ""));
-  }
-  note_item(gui, "repair.holes.weld");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("nodes of independently meshed parts on top of each other become one node, so their border is no boundary");
-  ImGui::PopID();
-  ImGui::Separator();
   ImGui::TextUnformatted("Fill");
   ImGui::PushID("fill");
   draw_fields(fe::fill_fields, st.params);
@@ -125,6 +110,21 @@ void draw_fill_section(GuiState& gui, Workbench& wb, MeshDocument& doc, const st
                        r.filled, r.failed, r.triangles, r.new_nodes, r.min_angle_deg, r.max_edge_ratio, 100 * r.in_target_share);
     note_item(gui, "repair.holes.fill.report");
   }
+  ImGui::PopID();
+  ImGui::Separator();
+  ImGui::PushID("weld");
+  draw_fields(fe::weld_fields, st.weld);
+  if (ImGui::Button("Weld coincident nodes")) {
+    // Hashing the nodes is quick (a car body's in well under a second): done here, one undo entry.
+    auto model = std::make_shared<fe::FeModel>(doc.model());
+    fe::WeldResult w = fe::find_welds(*model, st.weld);
+    fe::apply_weld(*model, w);
+    if (w.shells_changed) replace_model(wb.undo, doc, model, "Weld " + std::to_string(w.merged.size()) + " nodes");
+    wb.log.info("welded " + std::to_string(w.merged.size()) + " coincident nodes: " + std::to_string(w.shells_changed) +
+                " shells changed" + (w.shells_kept ? ", " + std::to_string(w.shells_kept) + " kept (shorter than the tolerance)" : ""));
+  }
+  note_item(gui, "repair.holes.weld");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("nodes of independently meshed parts on top of each other become one node, so their border is no boundary");
   ImGui::PopID();
 }
 

@@ -67,17 +67,27 @@ void draw_holes_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   std::vector<int> rows;
   for (std::size_t i = 0; i < r.loops.size(); ++i)
     if (!holes_only || r.loops[i].kind == fe::LoopClass::hole || r.loops[i].kind == fe::LoopClass::rejected) rows.push_back(int(i));
-  const float height = std::min(float(rows.size() + 1), 12.0f) * ImGui::GetTextLineHeightWithSpacing() + 4;
+  const float height = std::min(float(rows.size() + 1), 9.0f) * ImGui::GetTextLineHeightWithSpacing() + 4;
   if (rows.empty() || !ImGui::BeginTable("holes", 5, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
-                                                         ImGuiTableFlags_SizingStretchProp, ImVec2(0, height)))
+                                                         ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_Sortable, ImVec2(0, height)))
     return;
   ImGui::TableSetupScrollFreeze(0, 1);
-  ImGui::TableSetupColumn("#");
+  ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_DefaultSort);
   ImGui::TableSetupColumn("class");
-  ImGui::TableSetupColumn("perimeter");
+  ImGui::TableSetupColumn("perimeter", ImGuiTableColumnFlags_PreferSortDescending);
   ImGui::TableSetupColumn("flat");
-  ImGui::TableSetupColumn("");
+  ImGui::TableSetupColumn("", ImGuiTableColumnFlags_NoSort);
   ImGui::TableHeadersRow();
+  // Sorted by the clicked header (the largest holes first, say); the list is short, so every frame.
+  if (const ImGuiTableSortSpecs* spec = ImGui::TableGetSortSpecs(); spec && spec->SpecsCount > 0) {
+    const int column = spec->Specs[0].ColumnIndex;
+    const bool down = spec->Specs[0].SortDirection == ImGuiSortDirection_Descending;
+    auto key = [&](int i) -> double {
+      const fe::BoundaryLoop& l = r.loops[std::size_t(i)];
+      return column == 1 ? double(l.kind) : column == 2 ? l.perimeter : column == 3 ? double(l.flatness) : double(i);
+    };
+    std::stable_sort(rows.begin(), rows.end(), [&](int a, int b) { return down ? key(a) > key(b) : key(a) < key(b); });
+  }
   std::vector<fe::BoundaryLoop> holes;  // what Fill fills: the holes of the list, rejected ones left out
   for (const auto& l : r.loops)
     if (l.kind == fe::LoopClass::hole) holes.push_back(l);

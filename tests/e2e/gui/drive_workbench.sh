@@ -125,7 +125,7 @@ elif [ "$mode" = holes ]; then
   done
   step "folded the other sections"
   wait_item repair.holes.counts
-  first=$(awk '$1 ~ /^repair\.holes\.loop\./ { print $1; exit }' "$items")
+  first=$(awk '$1 ~ /^repair\.holes\.loop\./ && (best == "" || $3 < y) { best = $1; y = $3 } END { print best }' "$items")  # the top row
   [ -n "$first" ] || fail "no loop in the holes list"
   click_item "$first"
   wait_log "loop [0-9]*: hole"
