@@ -12,7 +12,6 @@
 #include "param_options.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/fe/holes/fill_holes.hpp"
-#include "tessera/fe/holes/hole_surface.hpp"
 #include "tessera/fe/holes/patch_check.hpp"
 #include "tessera/fe/holes/semantic_hole.hpp"
 #include "tessera/fe/holes/weld.hpp"
@@ -57,18 +56,6 @@ fe::BoundaryLoop semantic_loop(const fe::FeModel& m, const std::string& ids, con
   return std::move(r.loop);
 }
 
-// Patch triangles of the filled model crossing anything: its new shells' triangles in the
-// model's own triangulation, tested against all others.
-int crossing_new_triangles(const fe::FeModel& model, const std::vector<std::int32_t>& new_shells) {
-  const fe::HoleSurface surface(model);
-  std::vector<std::uint32_t> first(model.shell_count() + 1, 0);
-  for (std::size_t s = 0; s < model.shell_count(); ++s) first[s + 1] = first[s] + (model.shell_corner_count(s) == 4 ? 2 : 1);
-  std::vector<std::uint32_t> which;
-  for (std::int32_t s : new_shells)
-    for (std::uint32_t t = first[std::size_t(s)]; t < first[std::size_t(s) + 1]; ++t) which.push_back(t);
-  return fe::count_crossing_triangles(surface.surface, *surface.bvh, which);
-}
-
 }  // namespace
 
 void register_fe_fill(CLI::App& fe, CommandContext& ctx) {
@@ -103,7 +90,7 @@ void register_fe_fill(CLI::App& fe, CommandContext& ctx) {
       const fe::FillResult r = fe::fill_holes(model, holes, args->fill, args->front, args->minimal);
       throw_if_failed(r.status);
       const fe::AppliedFill applied = fe::apply_fill(model, r, holes, args->fill);
-      const int crossing = crossing_new_triangles(model, applied.shells);
+      const int crossing = fe::count_crossing_shell_triangles(model, applied.shells);
       const fe::HoleResult after = fe::detect_holes(model, args->holes);
       throw_if_failed(after.status);
       write_deck(model, args->deck);

@@ -176,4 +176,15 @@ int count_crossing_triangles(const TriangleSurface& surface, const TriangleBvh& 
   return crossing;
 }
 
+int count_crossing_shell_triangles(const FeModel& model, std::span<const std::int32_t> shells) {
+  const TriangleSurface surface = shell_surface(model);
+  const TriangleBvh bvh(surface.positions, surface.triangles);
+  std::vector<std::uint32_t> first(model.shell_count() + 1, 0);
+  for (std::size_t s = 0; s < model.shell_count(); ++s) first[s + 1] = first[s] + (model.shell_corner_count(s) == 4 ? 2 : 1);
+  std::vector<std::uint32_t> which;
+  for (std::int32_t s : shells)
+    for (std::uint32_t t = first[std::size_t(s)]; t < first[std::size_t(s) + 1]; ++t) which.push_back(t);
+  return count_crossing_triangles(surface, bvh, which);
+}
+
 }  // namespace tessera::fe

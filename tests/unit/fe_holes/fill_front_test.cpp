@@ -13,6 +13,7 @@
 #include "tessera/fe/holes/fill_holes.hpp"
 #include "tessera/fe/holes/patch_check.hpp"
 #include "tessera/io/fe/fe_io.hpp"
+#include "hole_meshes.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;
@@ -62,19 +63,7 @@ FeModel plate_with_hole(int n, int h0, int h1) {
   return m;
 }
 
-// A ring of quads around an n-gon hole of radius 1 (outer radius 2), in the plane z = 0.
-FeModel ring(int n) {
-  FeModel m;
-  const int part = m.push_part({.id = 1, .name = "ring"});
-  for (int r = 0; r < 2; ++r)
-    for (int i = 0; i < n; ++i) {
-      const double a = 2 * M_PI * i / n;
-      m.push_node(r * n + i + 1, {(1.0 + r) * std::cos(a), (1.0 + r) * std::sin(a), 0.0});
-    }
-  for (int i = 0; i < n; ++i) m.push_shell(i + 1, part, {i, (i + 1) % n, n + (i + 1) % n, n + i}, "CQUAD4");
-  m.finish_read(nullptr);
-  return m;
-}
+using test_meshes::ring;
 
 // A plate folded by 90 degrees along u = 0: (u, v, 0) for u <= 0, (0, v, u) for u > 0; unit
 // quads, u in [-n, n], v in [0, n]; the quads with |u| < 3 and 3 <= v < 7 left out, so the

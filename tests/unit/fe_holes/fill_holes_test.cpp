@@ -83,17 +83,8 @@ TEST(FillHoles, APlateWithFiveRoundHolesEndsWithNone) {
   EXPECT_EQ(after.hole_count, 0);
   EXPECT_EQ(after.outer_boundary_count, 1);  // the plate's rim
   // Nothing crosses: the new shells against the whole filled plate.
-  const HoleSurface s(m);
-  std::vector<std::uint32_t> which;
-  std::uint32_t t = 0;
-  for (std::size_t e = 0; e < m.shell_count(); ++e) {
-    const int n = m.shell_corner_count(e) == 4 ? 2 : 1;
-    if (m.shell_origin(e) < 0)
-      for (int k = 0; k < n; ++k) which.push_back(t + std::uint32_t(k));
-    t += std::uint32_t(n);
-  }
-  EXPECT_EQ(which.size(), std::size_t(r.triangles));
-  EXPECT_EQ(count_crossing_triangles(s.surface, *s.bvh, which), 0);
+  EXPECT_EQ(a.shells.size(), std::size_t(r.triangles));
+  EXPECT_EQ(count_crossing_shell_triangles(m, a.shells), 0);
 }
 
 TEST(FillHoles, ConnectedPatchesGoToThePartBesideTheHole) {
@@ -182,17 +173,8 @@ int expect_filled_or_refused(FeModel m, const std::vector<BoundaryLoop>& loops) 
   for (const auto& h : r.holes)
     if (!h.patch.status.ok()) EXPECT_FALSE(h.reason.empty());
   const AppliedFill a = apply_fill(m, r, loops);
-  const HoleSurface s(m);
-  std::vector<std::uint32_t> which;
-  std::uint32_t t = 0;
-  for (std::size_t e = 0; e < m.shell_count(); ++e) {
-    const int n = m.shell_corner_count(e) == 4 ? 2 : 1;
-    if (m.shell_origin(e) < 0)
-      for (int k = 0; k < n; ++k) which.push_back(t + std::uint32_t(k));
-    t += std::uint32_t(n);
-  }
-  EXPECT_EQ(which.size(), a.shells.size());
-  EXPECT_EQ(count_crossing_triangles(s.surface, *s.bvh, which), 0);
+  EXPECT_EQ(a.shells.size(), std::size_t(r.triangles));
+  EXPECT_EQ(count_crossing_shell_triangles(m, a.shells), 0);
   return r.filled;
 }
 

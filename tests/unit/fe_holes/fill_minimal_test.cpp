@@ -10,6 +10,7 @@
 
 #include "tessera/fe/holes/fill_minimal.hpp"
 #include "tessera/io/fe/fe_io.hpp"
+#include "hole_meshes.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;
@@ -51,19 +52,7 @@ void expect_closes(const FeModel& m, const BoundaryLoop& loop, const FillPatch& 
   EXPECT_GE(runs_against, runs_with) << "the patch follows the orientation of most elements around the hole";
 }
 
-// A ring of quads around an n-gon hole of radius 1 (outer radius 2), in the plane z = 0.
-FeModel ring(int n) {
-  FeModel m;
-  const int part = m.push_part({.id = 1, .name = "ring"});
-  for (int r = 0; r < 2; ++r)
-    for (int i = 0; i < n; ++i) {
-      const double a = 2 * M_PI * i / n;
-      m.push_node(r * n + i + 1, {(1.0 + r) * std::cos(a), (1.0 + r) * std::sin(a), 0.0});
-    }
-  for (int i = 0; i < n; ++i) m.push_shell(i + 1, part, {i, (i + 1) % n, n + (i + 1) % n, n + i}, "CQUAD4");
-  m.finish_read(nullptr);
-  return m;
-}
+using test_meshes::ring;
 
 }  // namespace
 

@@ -11,6 +11,7 @@
 
 #include "tessera/core/triangle_bvh.hpp"
 #include "tessera/fe/deviation/deviation.hpp"
+#include "tessera/fe/model/model.hpp"
 
 namespace tessera::fe {
 
@@ -37,5 +38,9 @@ PatchCheck check_patch(const TriangleSurface& surface, const TriangleBvh& bvh, c
 /// Of the surface's triangles listed in `which`, how many cross another triangle of the surface
 /// (a filled model's new shells against everything, the other patches included).
 int count_crossing_triangles(const TriangleSurface& surface, const TriangleBvh& bvh, std::span<const std::uint32_t> which);
+
+/// The triangles of `shells` (the model's own triangulation, quads split along corners 0-2) that
+/// cross another triangle of the model: a filled model's new shells against everything.
+int count_crossing_shell_triangles(const FeModel& model, std::span<const std::int32_t> shells);
 
 }  // namespace tessera::fe
