@@ -21,6 +21,7 @@ struct HolesArgs {
   fe::HoleParams params;
   std::vector<double> region;  // 6 numbers
   double weld = 0;             // > 0: weld coincident nodes within this first
+  std::vector<std::int64_t> seed;  // two node ids: report only the loop through that edge
 };
 
 nlohmann::json loop_json(const fe::FeModel& m, const fe::BoundaryLoop& l) {
@@ -41,6 +42,7 @@ void register_fe_holes(CLI::App& fe, CommandContext& ctx) {
   add_deck_options(*cmd, args->deck, false);
   add_field_options(*cmd, fe::hole_fields, args->params);
   cmd->add_option("--region", args->region, "region of interest box: min x y z max x y z (holes outside it are ignored)")->expected(6);
+  cmd->add_option("--seed-edge", args->seed, "Only the loop through this boundary edge: two node ids")->expected(2)->delimiter(',');
   cmd->add_option("--weld", args->weld, "Weld nodes closer than this (model units) before detecting (the deck is not written)")
       ->check(CLI::NonNegativeNumber);
   cmd->callback([args, &ctx] {
@@ -56,9 +58,20 @@ void register_fe_holes(CLI::App& fe, CommandContext& ctx) {
       if (args->region.size() == 6)
         params.region = std::array<double, 6>{args->region[0], args->region[1], args->region[2], args->region[3], args->region[4], args->region[5]};
       const auto t0 = std::chrono::steady_clock::now();
-      const fe::HoleResult r = fe::detect_holes(model, params);
+      fe::HoleResult r = fe::detect_holes(model, params);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       throw_if_failed(r.status);
+      if (args->seed.size() == 2) {
+        const std::int32_t a = model.find_node(args->seed[0]), b = model.find_node(args->seed[1]);
+        for (std::int64_t id : args->seed)
+          if (model.find_node(id) < 0) throw Error(StatusCode::invalid_input, "--seed-edge: node " + std::to_string(id) + " is not in the deck");
+        const int l = fe::loop_through_edge(r, a, b);
+        if (l < 0)
+          throw Error(StatusCode::invalid_input, "--seed-edge: " + std::to_string(args->seed[0]) + "-" + std::to_string(args->seed[1]) +
+                                                     " is not a boundary edge (no loop runs along it)");
+        fe::BoundaryLoop only = r.loops[std::size_t(l)];
+        r.loops = {only};
+      }
       if (args->deck.json) {
         nlohmann::json loops = nlohmann::json::array();
         for (const auto& l : r.loops) loops.push_back(loop_json(model, l));

@@ -62,6 +62,21 @@ void draw_holes_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   ImGui::PushTextWrapPos(0.0f);
   ImGui::TextDisabled("red hole, grey-blue outer boundary, yellow open chain, dark red ignored");
   ImGui::PopTextWrapPos();
+  // Thesis: a hole "also from a user-picked seed edge": two selected nodes of a boundary edge.
+  if (const auto& sel = doc.selection().nodes; sel.size() == 2) {
+    if (ImGui::SmallButton("Loop through the selected edge")) {
+      const int l = fe::loop_through_edge(r, sel[0], sel[1]);
+      if (l < 0) {
+        wb.log.warning("the two selected nodes are no boundary edge: no loop runs along them");
+      } else {
+        layer.set_highlight(l);
+        layer.set_visible(true);
+        frame_loop(wb, doc, r.loops[std::size_t(l)]);
+        wb.log.info("loop " + std::to_string(l + 1) + " runs through the selected edge: " + fe::to_string(r.loops[std::size_t(l)].kind));
+      }
+    }
+    note_item(gui, "repair.holes.seed_edge");
+  }
   bool& holes_only = repair_state(gui).holes_only;
   ImGui::Checkbox("Holes only", &holes_only);
   std::vector<int> rows;

@@ -271,4 +271,16 @@ HoleResult detect_holes(const FeModel& model, const HoleParams& params, Progress
   return result;
 }
 
+int loop_through_edge(const HoleResult& result, std::int32_t a, std::int32_t b) {
+  for (std::size_t l = 0; l < result.loops.size(); ++l) {
+    const auto& n = result.loops[l].nodes;
+    const std::size_t edges = result.loops[l].closed ? n.size() : (n.empty() ? 0 : n.size() - 1);
+    for (std::size_t k = 0; k < edges; ++k) {
+      const std::int32_t x = n[k], y = n[(k + 1) % n.size()];
+      if ((x == a && y == b) || (x == b && y == a)) return int(l);
+    }
+  }
+  return -1;
+}
+
 }  // namespace tessera::fe

@@ -162,3 +162,31 @@ TEST(FillCli, WeldIsReportedByHolesAndFill) {
   r = test::run_command(test::exe().string() + " fe holes " + deck.string() + " --weld -1");
   EXPECT_NE(r.rc, 0);
 }
+
+// --seed-edge: the one loop through a picked boundary edge (thesis: "also from a user-picked
+// seed edge"); an inner edge is refused saying it is no boundary edge.
+TEST(HolesCli, ASeedEdgeGivesTheLoopThroughIt) {
+  const auto deck = test::shared_data("fe/cgal__mech-holes-shark.off");
+  const fe::FeModel m = io::read_fe_file(deck).model;
+  const fe::HoleResult h = fe::detect_holes(m);
+  ASSERT_GE(h.loops.size(), 3u);
+  const auto& loop = h.loops[2];
+  EXPECT_EQ(fe::loop_through_edge(h, loop.nodes[2], loop.nodes[1]), 2);
+  const auto a = m.node_id(std::size_t(loop.nodes[1])), b = m.node_id(std::size_t(loop.nodes[2]));
+  auto r = test::run_command(test::exe().string() + " fe holes " + deck.string() + " --json --seed-edge " + std::to_string(a) + "," +
+                             std::to_string(b));
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["loops"].size(), 1u);
+  EXPECT_EQ(j["loops"][0]["nodes"].get<std::size_t>(), loop.nodes.size());
+  EXPECT_EQ(j["loops"][0]["first_node"].get<std::int64_t>(), m.node_id(std::size_t(loop.nodes.front())));
+  // An edge of a triangle away from every hole: an inner edge.
+  std::size_t s = 0;
+  while (s < m.shell_count() && fe::loop_through_edge(h, m.shell_corners(s)[0], m.shell_corners(s)[1]) >= 0) ++s;
+  ASSERT_LT(s, m.shell_count());
+  const auto c = m.shell_corners(s);
+  r = test::run_command(test::exe().string() + " fe holes " + deck.string() + " --seed-edge " + std::to_string(m.node_id(std::size_t(c[0]))) +
+                        "," + std::to_string(m.node_id(std::size_t(c[1]))));
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("is not a boundary edge"), std::string::npos) << r.err;
+}

@@ -81,6 +81,10 @@ struct HoleResult {
 /// left at their defaults (detect_holes and the semantic-hole tool fill those).
 BoundaryLoop measure_loop(const FeModel& model, std::vector<std::int32_t> nodes, bool closed);
 
+/// The loop of `result` through the edge a-b (node indices, either direction): the thesis's hole
+/// "from a user-picked seed edge". -1 when a-b is on no loop (not a boundary edge).
+int loop_through_edge(const HoleResult& result, std::int32_t a, std::int32_t b);
+
 /// Loops of boundary edges of every shell, classified. Never throws; cancel gives Status cancelled.
 HoleResult detect_holes(const FeModel& model, const HoleParams& params = {}, Progress& progress = Progress::none());
 
