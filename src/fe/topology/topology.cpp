@@ -192,13 +192,23 @@ TopologyResult analyze(const FeModel& m, const TopologyParams& params, Progress&
 
   // Trace loops: leave node v through the fan of the incoming edge's shell.
   std::vector<bool> used(nb, false);
+  std::vector<std::int32_t> at(m.node_count(), -1);  // position of a node in the walk being traced
   for (std::size_t start = 0; start < nb; ++start) {
     if (used[start]) continue;
     used[start] = true;
     std::vector<std::int32_t> loop{r.boundary_edges[start][0]};
+    at[std::size_t(loop[0])] = 0;
     std::int32_t prev = r.boundary_edges[start][0], v = r.boundary_edges[start][1], s = be_shell[start];
     for (std::size_t guard = 0; guard <= nb; ++guard) {
       if (v == loop.front()) break;  // closed
+      if (const std::int32_t i = at[std::size_t(v)]; i > 0) {
+        // Back at a pinch node of this walk: the stretch since is a closed walk of its own.
+        std::vector<std::int32_t> sub(loop.begin() + i, loop.end());
+        for (std::int32_t x : sub) at[std::size_t(x)] = -1;
+        loop.resize(std::size_t(i));
+        if (params.collect_loops) r.boundary_loop_nodes.push_back(std::move(sub));
+      }
+      at[std::size_t(v)] = std::int32_t(loop.size());
       loop.push_back(v);
       std::int32_t next_edge = -1, cur_s = s, from = prev;
       for (int fan = 0; fan < 64; ++fan) {
@@ -220,6 +230,7 @@ TopologyResult analyze(const FeModel& m, const TopologyParams& params, Progress&
       v = e[0] == v ? e[1] : e[0];
       s = be_shell[next_edge];
     }
+    for (std::int32_t x : loop) at[std::size_t(x)] = -1;
     if (params.collect_loops) r.boundary_loop_nodes.push_back(std::move(loop));
   }
 

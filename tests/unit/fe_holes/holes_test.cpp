@@ -172,7 +172,7 @@ TEST(HolesDecks, CountsOnTheSharedDecks) {
   };
   for (const Want& w : {Want{"pynastran__a101x.dat", 0, 1, 0}, Want{"pydyna__beer_can_mesh.k", 0, 3, 0},
                         Want{"cgal__mech-holes-shark.off", 4, 0, 0}, Want{"pynastran__wingbox_stitched_together-000.bdf", 0, 10, 12},
-                        Want{"pynastran__ISat_Dploy_Sm.dat", 23, 14, 51}, Want{"pynastran__W1000BOstat.dat", 18, 9, 17}}) {
+                        Want{"pynastran__ISat_Dploy_Sm.dat", 23, 19, 51}, Want{"pynastran__W1000BOstat.dat", 18, 9, 17}}) {
     const HoleResult r = deck(w.deck);
     EXPECT_EQ(r.hole_count, w.holes) << w.deck;
     EXPECT_EQ(r.outer_boundary_count, w.outer) << w.deck;
@@ -193,5 +193,19 @@ TEST(HolesDecks, ATriangleSoupOfAMultiPartDeckInventsNoHoles) {
     ASSERT_TRUE(r.status.ok()) << ext;
     EXPECT_EQ(r.hole_count, 18) << ext;
     EXPECT_EQ(r.outer_boundary_count, 9) << ext;
+  }
+}
+
+// topology.hpp: a walk never passes a node twice (a pinch node ends one walk and starts another).
+TEST(HolesDecks, NoLoopPassesANodeTwice) {
+  for (const char* deck : {"pynastran__a101x.dat", "pydyna__beer_can_mesh.k", "cgal__mech-holes-shark.off",
+                           "pynastran__wingbox_stitched_together-000.bdf", "pynastran__ISat_Dploy_Sm.dat", "pynastran__W1000BOstat.dat"}) {
+    const FeModel m = io::read_fe_file(test::shared_data(std::string("fe/") + deck)).model;
+    const HoleResult h = detect_holes(m);
+    for (std::size_t l = 0; l < h.loops.size(); ++l) {
+      std::vector<std::int32_t> n = h.loops[l].nodes;
+      std::sort(n.begin(), n.end());
+      EXPECT_EQ(std::adjacent_find(n.begin(), n.end()), n.end()) << deck << " loop " << l + 1 << " (" << to_string(h.loops[l].kind) << ")";
+    }
   }
 }
