@@ -76,11 +76,7 @@ void register_fe_fill(CLI::App& fe, CommandContext& ctx) {
       const auto t0 = std::chrono::steady_clock::now();
       io::FeReadResult read = read_deck(args->deck);
       fe::FeModel& model = read.model;
-      fe::WeldResult welds;
-      if (args->weld > 0) {
-        welds = fe::find_welds(model, {.tolerance = args->weld});
-        fe::apply_weld(model, welds);
-      }
+      const fe::WeldResult welds = args->weld > 0 ? fe::weld_nodes(model, {.tolerance = args->weld}) : fe::WeldResult{};
       const fe::HoleResult detected = fe::detect_holes(model, args->holes);
       throw_if_failed(detected.status);
       std::vector<fe::BoundaryLoop> holes;

@@ -49,11 +49,7 @@ void register_fe_holes(CLI::App& fe, CommandContext& ctx) {
     run_reporting_errors(args->deck, ctx.exit_code, [&] {
       io::FeReadResult read = read_deck(args->deck);
       fe::FeModel& model = read.model;
-      fe::WeldResult welds;
-      if (args->weld > 0) {
-        welds = fe::find_welds(model, {.tolerance = args->weld});
-        fe::apply_weld(model, welds);
-      }
+      const fe::WeldResult welds = args->weld > 0 ? fe::weld_nodes(model, {.tolerance = args->weld}) : fe::WeldResult{};
       fe::HoleParams params = args->params;
       if (args->region.size() == 6)
         params.region = std::array<double, 6>{args->region[0], args->region[1], args->region[2], args->region[3], args->region[4], args->region[5]};

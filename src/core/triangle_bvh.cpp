@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -113,6 +114,21 @@ TriangleBvh::~TriangleBvh() {
   if (impl_->device) rtcReleaseDevice(impl_->device);
 }
 
+namespace {
+
+// One Embree point query about `rel` (relative to the shift) within `radius`.
+void point_query(RTCScene scene, const glm::dvec3& rel, double radius, RTCPointQueryFunction callback, void* state) {
+  RTCPointQuery q;
+  q.x = float(rel.x); q.y = float(rel.y); q.z = float(rel.z);
+  q.radius = float(std::min(radius, 3.0e38));
+  q.time = 0;
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  rtcPointQuery(scene, &q, &ctx, callback, state);
+}
+
+}  // namespace
+
 std::vector<std::uint32_t> TriangleBvh::triangles_near(const glm::dvec3& p, double radius) const {
   std::vector<std::uint32_t> out;
   triangles_near(p, radius, out);
@@ -122,13 +138,7 @@ std::vector<std::uint32_t> TriangleBvh::triangles_near(const glm::dvec3& p, doub
 void TriangleBvh::triangles_near(const glm::dvec3& p, double radius, std::vector<std::uint32_t>& out) const {
   out.clear();
   NearState state{impl_.get(), p - impl_->shift, radius, &out};
-  RTCPointQuery q;
-  q.x = float(state.query.x); q.y = float(state.query.y); q.z = float(state.query.z);
-  q.radius = float(std::min(radius, 3.0e38));
-  q.time = 0;
-  RTCPointQueryContext ctx;
-  rtcInitPointQueryContext(&ctx);
-  rtcPointQuery(impl_->scene, &q, &ctx, near_callback, &state);
+  point_query(impl_->scene, state.query, radius, near_callback, &state);
 }
 
 std::size_t TriangleBvh::triangle_count() const { return impl_->tris.size() / 3; }
@@ -158,13 +168,7 @@ std::optional<ClosestPoint> TriangleBvh::closest_point_in(const glm::dvec3& p, s
   if (!group.empty() && group.size() != impl_->tris.size() / 3)
     throw Error(StatusCode::invalid_input, "bvh: one group per triangle expected");
   QueryState state{impl_.get(), p - impl_->shift, {}, false, group.empty() ? nullptr : group.data(), wanted};
-  RTCPointQuery q;
-  q.x = float(state.query.x); q.y = float(state.query.y); q.z = float(state.query.z);
-  q.radius = float(std::min(max_distance, 3.0e38));
-  q.time = 0;
-  RTCPointQueryContext ctx;
-  rtcInitPointQueryContext(&ctx);
-  rtcPointQuery(impl_->scene, &q, &ctx, closest_callback, &state);
+  point_query(impl_->scene, state.query, max_distance, closest_callback, &state);
   if (!state.found) return std::nullopt;
   state.best.point += impl_->shift;
   return state.best;

@@ -117,8 +117,7 @@ void draw_fill_section(GuiState& gui, Workbench& wb, MeshDocument& doc, const st
   if (ImGui::Button("Weld coincident nodes")) {
     // Hashing the nodes is quick (a car body's in well under a second): done here, one undo entry.
     auto model = std::make_shared<fe::FeModel>(doc.model());
-    fe::WeldResult w = fe::find_welds(*model, st.weld);
-    fe::apply_weld(*model, w);
+    const fe::WeldResult w = fe::weld_nodes(*model, st.weld);
     if (w.shells_changed) replace_model(wb.undo, doc, model, "Weld " + std::to_string(w.merged.size()) + " nodes");
     wb.log.info("welded " + std::to_string(w.merged.size()) + " coincident nodes: " + std::to_string(w.shells_changed) +
                 " shells changed" + (w.shells_kept ? ", " + std::to_string(w.shells_kept) + " kept (shorter than the tolerance)" : ""));

@@ -146,7 +146,6 @@ void Front::continue_feature_lines() {
     }
     if (ci == cycles_.size()) continue;
     const Cycle c = cycles_[ci];
-    const std::size_t nc = c.size();
     if (next_of(c, iv) == iw || prev_of(c, iv) == iw) continue;  // neighbours: nothing to split
     const glm::dvec3 ta(feature_starts_[std::size_t(pr.a)][1], feature_starts_[std::size_t(pr.a)][2], feature_starts_[std::size_t(pr.a)][3]);
     const glm::dvec3 tb(feature_starts_[std::size_t(pr.b)][1], feature_starts_[std::size_t(pr.b)][2], feature_starts_[std::size_t(pr.b)][3]);
@@ -177,7 +176,6 @@ void Front::continue_feature_lines() {
       constrained_.insert(ukey(line[s], line[s + 1]));
       feature_edges_.push_back({line[s], line[s + 1]});
     }
-    (void)nc;
     cycles_[ci] = std::move(a);
     cycles_.push_back(std::move(b));
     used[std::size_t(pr.a)] = used[std::size_t(pr.b)] = 1;

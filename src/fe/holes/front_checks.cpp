@@ -143,7 +143,7 @@ bool Front::merge(std::size_t ci, std::size_t pos) {
   Cycle& c = cycles_[ci];
   if (c.size() <= 3) return false;
   const int x = c[pos], y = c[next_of(c, pos)];
-  const bool keep_x = !verts_[std::size_t(y)].fixed ? true : false;
+  const bool keep_x = !verts_[std::size_t(y)].fixed;
   const int keep = keep_x ? x : y, gone = keep_x ? y : x;
   const glm::dvec3 to = verts_[std::size_t(x)].fixed || verts_[std::size_t(y)].fixed ? P(keep) : 0.5 * (P(x) + P(y));
   std::vector<std::size_t> behind, around;
@@ -164,7 +164,7 @@ bool Front::merge(std::size_t ci, std::size_t pos) {
   nk.erase(std::unique(nk.begin(), nk.end()), nk.end()), ng.erase(std::unique(ng.begin(), ng.end()), ng.end());
   std::vector<int> common;
   std::set_intersection(nk.begin(), nk.end(), ng.begin(), ng.end(), std::back_inserter(common));
-  if (common.size() != 1 + 0 * std::size_t(0) || (common.size() == 1 && std::find(tris_[behind[0]].begin(), tris_[behind[0]].end(), common[0]) == tris_[behind[0]].end()))
+  if (common.size() != 1 || std::find(tris_[behind[0]].begin(), tris_[behind[0]].end(), common[0]) == tris_[behind[0]].end())
     return false;
   // No triangle may fold over when its corner moves.
   for (std::size_t t : around) {

@@ -75,4 +75,10 @@ void apply_weld(FeModel& model, WeldResult& welds) {
   }
 }
 
+WeldResult weld_nodes(FeModel& model, const WeldParams& params) {
+  WeldResult w = find_welds(model, params);
+  apply_weld(model, w);
+  return w;
+}
+
 }  // namespace tessera::fe

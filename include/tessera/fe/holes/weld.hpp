@@ -33,5 +33,7 @@ struct WeldResult {
 WeldResult find_welds(const FeModel& model, const WeldParams& params = {});
 /// Rewrites the shells' corners; fills shells_changed / shells_kept. The merged nodes stay, unused.
 void apply_weld(FeModel& model, WeldResult& welds);
+/// find_welds then apply_weld: what `--weld` and the Weld button do.
+WeldResult weld_nodes(FeModel& model, const WeldParams& params = {});
 
 }  // namespace tessera::fe
