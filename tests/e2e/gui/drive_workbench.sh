@@ -5,7 +5,7 @@
 #   fe  EXE DECK OUT W H: open DECK, orbit, pick, Ctrl+drag a box, type an offset, Move, Ctrl+Z, Save, quit
 #   repair EXE DECK OUT W H: open DECK, switch to the Repair panel, relax the whole model, Ctrl+Z, Save, quit
 #   holes EXE DECK OUT W H: open DECK, Repair panel, fold the other sections, click the first hole of the list,
-#       reject it, restore it, Fill the holes, Ctrl+Z, quit
+#       reject it, restore it, Fill the holes, Ctrl+Z, Weld coincident nodes, Ctrl+Z, quit
 #   mol EXE SESSION OUT W H: open a session with a trajectory, type an RMSD selection, compute RMSD,
 #       click the plot, quit
 # Every step is logged to OUT/steps.txt; the workbench's log goes to OUT/stderr.txt.
@@ -146,6 +146,16 @@ elif [ "$mode" = holes ]; then
   step "$(grep -o 'Fill holes: [0-9]* filled, [0-9]* not; [0-9]* triangles' "$out/stderr.txt" | tail -1)"
   sleep 0.5
   screenshot "$out/fe_filled.png"
+  press ctrl z
+  step "undo"
+  # The Weld button sits below the fold of the panel: scroll the panel (wheel over Fill's report).
+  read -r rx ry < <(item repair.holes.fill.report)
+  xdotool mousemove --window "$win" "$rx" "$ry"; sleep 0.2
+  for _ in 1 2 3 4 5; do xdotool click 5; sleep 0.1; done
+  sleep 0.5
+  click_item repair.holes.weld
+  wait_log "welded [0-9]* coincident nodes"
+  step "$(grep -o 'welded [0-9]* coincident nodes: [0-9]* shells changed' "$out/stderr.txt" | tail -1)"
   press ctrl z
   step "undo"
 else

@@ -111,6 +111,8 @@ TEST(GuiXdotool, TheHolesListFramesAHoleWhenClickedAndRejectsIt) {
   // Fill: the 16 lightening holes; the two large openings refused (docs/holes.md), then undone.
   EXPECT_TRUE(std::regex_search(steps, std::regex("Fill holes: 16 filled, 2 not; [0-9]+ triangles"))) << steps;
   EXPECT_NE(log.find("not filled: front fill: the front cannot close"), std::string::npos) << log;
+  // Weld at the default 1e-4: the 136 coincident nodes `tessera fe holes --weld 1e-4` finds too.
+  EXPECT_TRUE(std::regex_search(steps, std::regex("welded 136 coincident nodes: [1-9][0-9]* shells changed"))) << steps;
   const Image img = io::read_png(out / "fe_holes.png");
   EXPECT_EQ(img.width, 1200);
   update_docs(out / "fe_holes.png", "workbench_holes.png");
