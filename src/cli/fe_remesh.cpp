@@ -6,6 +6,8 @@
 #include <iostream>
 #include <memory>
 
+#include <sys/resource.h>
+
 #include "commands.hpp"
 #include "fe_repair_io.hpp"
 #include "param_options.hpp"
@@ -22,6 +24,13 @@ struct RemeshArgs {
   fe::RemeshParams params;
   std::int64_t part_id = 0;
 };
+
+// The process's peak resident memory (the issue asks for memory to be reported, the volume is only part of it).
+double peak_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;  // KiB on Linux
+}
 
 }  // namespace
 
@@ -66,9 +75,13 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"max_warping", r.max_warping_deg},
                                     {"hausdorff", {r.hausdorff_to_original, r.hausdorff_from_original}},
                                     {"boundary_distance", r.boundary_distance},
+                                    {"out_of_range", r.out_of_range},
+                                    {"angle_histogram", r.angle_histogram},
+                                    {"boundary_edges", r.boundary_edges},
                                     {"voxel_size", r.voxel_size},
                                     {"valid_voxels", r.valid_voxels},
                                     {"memory_mib", double(r.memory_bytes) / (1024.0 * 1024.0)},
+                                    {"peak_rss_mib", peak_rss_mib()},
                                     {"rhombi_removed", r.rhombi_removed},
                                     {"feature_nodes", r.feature_nodes},
                                     {"corner_nodes", r.corner_nodes},

@@ -2,50 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <limits>
 
-#include "tessera/fe/deviation/deviation.hpp"
-#include "tessera/fe/quality/quality_metrics.hpp"
 #include "tessera/fe/relax/relax.hpp"
 #include "tessera/fe/remesh/quad_adjust.hpp"
 
 namespace tessera::fe {
 
 namespace {
-
-TriangleSurface surface_of(const QuadMesh& mesh) {
-  TriangleSurface s;
-  s.positions = mesh.nodes;
-  s.used.assign(mesh.nodes.size(), 1);
-  for (const auto& f : mesh.faces) {
-    s.triangles.insert(s.triangles.end(), {std::uint32_t(f[0]), std::uint32_t(f[1]), std::uint32_t(f[2])});
-    if (f[3] >= 0) s.triangles.insert(s.triangles.end(), {std::uint32_t(f[0]), std::uint32_t(f[2]), std::uint32_t(f[3])});
-  }
-  return s;
-}
-
-TriangleSurface surface_of(const FeModel& model, std::span<const std::int32_t> shells) {
-  TriangleSurface s;
-  s.positions.resize(model.node_count());
-  s.used.assign(model.node_count(), 0);
-  for (std::size_t v = 0; v < model.node_count(); ++v) s.positions[v] = model.node_position(v);
-  for (std::int32_t sh : shells) {
-    const auto c = model.shell_corners(std::size_t(sh));
-    const int n = model.shell_corner_count(std::size_t(sh));
-    for (int k = 0; k < n; ++k) s.used[std::size_t(c[k])] = 1;
-    s.triangles.insert(s.triangles.end(), {std::uint32_t(c[0]), std::uint32_t(c[1]), std::uint32_t(c[2])});
-    if (n == 4) s.triangles.insert(s.triangles.end(), {std::uint32_t(c[0]), std::uint32_t(c[2]), std::uint32_t(c[3])});
-  }
-  return s;
-}
-
-double segment_distance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
-  const glm::dvec3 d = b - a;
-  const double l2 = glm::dot(d, d);
-  const double t = l2 > 0 ? std::clamp(glm::dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
-  return glm::length(p - (a + t * d));
-}
 
 // The new mesh as a one-part model, for the relaxation.
 FeModel model_of(const QuadMesh& mesh) {
@@ -90,34 +53,7 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
       for (std::size_t i = 0; i < relaxed.nodes.size(); ++i) dual.mesh.nodes[std::size_t(relaxed.nodes[i])] = relaxed.positions[i];
     }
     r.mesh = std::move(dual.mesh);
-    // Shapes of the new elements.
-    r.min_angle_deg = 180;
-    for (const auto& f : r.mesh.faces) {
-      ElementQuality q;
-      if (f[3] < 0) {
-        q = tria_quality({r.mesh.nodes[std::size_t(f[0])], r.mesh.nodes[std::size_t(f[1])], r.mesh.nodes[std::size_t(f[2])]});
-        ++r.trias;
-      } else {
-        q = quad_quality({r.mesh.nodes[std::size_t(f[0])], r.mesh.nodes[std::size_t(f[1])], r.mesh.nodes[std::size_t(f[2])],
-                          r.mesh.nodes[std::size_t(f[3])]});
-        ++r.quads;
-      }
-      r.min_angle_deg = std::min(r.min_angle_deg, q.min_angle_deg);
-      r.max_angle_deg = std::max(r.max_angle_deg, q.max_angle_deg);
-      r.max_warping_deg = std::max(r.max_warping_deg, q.warping_deg);
-    }
-    // Hausdorff both ways (nodes and element samples), and the new boundary against the old.
-    const DeviationResult dev = deviation(surface_of(r.mesh), surface_of(model, shells), {}, progress);
-    if (dev.status.ok()) r.hausdorff_to_original = dev.hausdorff_forward, r.hausdorff_from_original = dev.hausdorff_backward;
-    const auto& old_rim = vol.volume.boundary_segments;
-    for (const auto& e : boundary_edges(r.mesh)) {
-      const glm::dvec3 a = r.mesh.nodes[std::size_t(e[0])], b = r.mesh.nodes[std::size_t(e[1])];
-      for (const glm::dvec3& p : {a, 0.5 * (a + b), b}) {
-        double best = std::numeric_limits<double>::infinity();
-        for (const auto& s : old_rim) best = std::min(best, segment_distance(p, s[0], s[1]));
-        if (std::isfinite(best)) r.boundary_distance = std::max(r.boundary_distance, best);
-      }
-    }
+    static_cast<RemeshFigures&>(r) = measure_remesh(r.mesh, model, shells, progress);
     return Status::success();
   });
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -14,6 +14,7 @@
 #include "tessera/fe/model/model.hpp"
 #include "tessera/fe/remesh/distance_volume.hpp"
 #include "tessera/fe/remesh/dual_mesh.hpp"
+#include "tessera/fe/remesh/remesh_figures.hpp"
 
 namespace tessera::fe {
 
@@ -27,13 +28,9 @@ inline const FieldTable<RemeshParams> remesh_fields{"remesh", "Quad remeshing th
     field<&RemeshParams::relax>("relax", "", "spring-mass relaxation of the new mesh, features and boundary kept"),
 }};
 
-struct RemeshResult {
-  QuadMesh mesh;                   // the new part (global positions)
-  int quads = 0, trias = 0;
-  double min_angle_deg = 0, max_angle_deg = 0, max_warping_deg = 0;  // over the new elements
-  double hausdorff_to_original = 0;    // new surface -> original part, model units
-  double hausdorff_from_original = 0;  // original part -> new surface
-  double boundary_distance = 0;        // largest distance of the new boundary to the part's boundary
+// The figures (remesh_figures.hpp) of the new part against the original, and how it was made.
+struct RemeshResult : RemeshFigures {
+  QuadMesh mesh;  // the new part (global positions)
   double voxel_size = 0;
   std::size_t valid_voxels = 0, memory_bytes = 0;
   int rhombi_removed = 0;

@@ -1,0 +1,35 @@
+#pragma once
+// The figures of a remeshed part against the original (the bars and the side-by-side
+// comparison with other remeshers): element shapes with an angle histogram, Hausdorff distance
+// both ways, and how far the new boundary lies from the part's boundary. Any face mesh can be
+// measured, so other tools' output is judged by the same code.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "tessera/core/progress.hpp"
+#include "tessera/fe/model/model.hpp"
+#include "tessera/fe/remesh/dual_mesh.hpp"
+
+namespace tessera::fe {
+
+struct RemeshFigures {
+  int quads = 0, trias = 0;
+  double min_angle_deg = 0, max_angle_deg = 0, max_warping_deg = 0;  // over the new elements
+  std::array<int, 18> angle_histogram{};  // element corner angles in 10-degree bins, 0-10 ... 170-180
+  int out_of_range = 0;                   // elements with an angle below 30 or above 150 degrees
+  double hausdorff_to_original = 0;       // new surface -> original part, model units
+  double hausdorff_from_original = 0;     // original part -> new surface
+  double boundary_distance = 0;           // largest distance of the new boundary (nodes, edge midpoints) to the part's boundary
+  int boundary_edges = 0;                 // of the new mesh (0: closed)
+};
+
+/// The boundary edges of `shells` of `model` (used by one of them), as segments.
+std::vector<std::array<glm::dvec3, 2>> part_boundary_segments(const FeModel& model, std::span<const std::int32_t> shells);
+
+/// Measures `mesh` against `shells` of `model` (all shells when empty).
+RemeshFigures measure_remesh(const QuadMesh& mesh, const FeModel& model, std::span<const std::int32_t> shells,
+                             Progress& progress = Progress::none());
+
+}  // namespace tessera::fe

@@ -1,0 +1,110 @@
+#include "tessera/fe/remesh/remesh_figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "tessera/fe/deviation/deviation.hpp"
+#include "tessera/fe/quality/quality_metrics.hpp"
+
+namespace tessera::fe {
+
+namespace {
+
+TriangleSurface surface_of(const QuadMesh& mesh) {
+  TriangleSurface s;
+  s.positions = mesh.nodes;
+  s.used.assign(mesh.nodes.size(), 1);
+  for (const auto& f : mesh.faces) {
+    s.triangles.insert(s.triangles.end(), {std::uint32_t(f[0]), std::uint32_t(f[1]), std::uint32_t(f[2])});
+    if (f[3] >= 0) s.triangles.insert(s.triangles.end(), {std::uint32_t(f[0]), std::uint32_t(f[2]), std::uint32_t(f[3])});
+  }
+  return s;
+}
+
+TriangleSurface surface_of(const FeModel& model, std::span<const std::int32_t> shells) {
+  TriangleSurface s;
+  s.positions.resize(model.node_count());
+  s.used.assign(model.node_count(), 0);
+  for (std::size_t v = 0; v < model.node_count(); ++v) s.positions[v] = model.node_position(v);
+  for (std::int32_t sh : shells) {
+    const auto c = model.shell_corners(std::size_t(sh));
+    const int n = model.shell_corner_count(std::size_t(sh));
+    for (int k = 0; k < n; ++k) s.used[std::size_t(c[k])] = 1;
+    s.triangles.insert(s.triangles.end(), {std::uint32_t(c[0]), std::uint32_t(c[1]), std::uint32_t(c[2])});
+    if (n == 4) s.triangles.insert(s.triangles.end(), {std::uint32_t(c[0]), std::uint32_t(c[2]), std::uint32_t(c[3])});
+  }
+  return s;
+}
+
+double segment_distance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
+  const glm::dvec3 d = b - a;
+  const double l2 = glm::dot(d, d);
+  const double t = l2 > 0 ? std::clamp(glm::dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + t * d));
+}
+
+double corner_angle_deg(const glm::dvec3& prev, const glm::dvec3& at, const glm::dvec3& next) {
+  const glm::dvec3 a = prev - at, b = next - at;
+  const double la = glm::length(a), lb = glm::length(b);
+  if (la <= 0 || lb <= 0) return 0;
+  return glm::degrees(std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0, 1.0)));
+}
+
+}  // namespace
+
+std::vector<std::array<glm::dvec3, 2>> part_boundary_segments(const FeModel& model, std::span<const std::int32_t> shells) {
+  std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
+  for (std::int32_t sh : shells) {
+    const auto c = model.shell_corners(std::size_t(sh));
+    const int n = model.shell_corner_count(std::size_t(sh));
+    for (int k = 0; k < n; ++k) {
+      const std::int32_t a = c[k], b = c[(k + 1) % n];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  std::vector<std::array<glm::dvec3, 2>> out;
+  for (const auto& [e, n] : uses)
+    if (n == 1) out.push_back({model.node_position(std::size_t(e.first)), model.node_position(std::size_t(e.second))});
+  return out;
+}
+
+RemeshFigures measure_remesh(const QuadMesh& mesh, const FeModel& model, std::span<const std::int32_t> shells_in,
+                             Progress& progress) {
+  RemeshFigures r;
+  std::vector<std::int32_t> shells(shells_in.begin(), shells_in.end());
+  if (shells.empty())
+    for (std::size_t s = 0; s < model.shell_count(); ++s) shells.push_back(std::int32_t(s));
+  r.min_angle_deg = mesh.faces.empty() ? 0 : 180;
+  for (const auto& f : mesh.faces) {
+    const int n = f[3] < 0 ? 3 : 4;
+    std::array<glm::dvec3, 4> p{};
+    for (int k = 0; k < n; ++k) p[std::size_t(k)] = mesh.nodes[std::size_t(f[std::size_t(k)])];
+    const ElementQuality q = n == 3 ? tria_quality({p[0], p[1], p[2]}) : quad_quality({p[0], p[1], p[2], p[3]});
+    (n == 3 ? r.trias : r.quads) += 1;
+    r.min_angle_deg = std::min(r.min_angle_deg, q.min_angle_deg);
+    r.max_angle_deg = std::max(r.max_angle_deg, q.max_angle_deg);
+    r.max_warping_deg = std::max(r.max_warping_deg, q.warping_deg);
+    if (q.min_angle_deg < 30 || q.max_angle_deg > 150) ++r.out_of_range;
+    for (int k = 0; k < n; ++k) {
+      const double a = corner_angle_deg(p[std::size_t((k + n - 1) % n)], p[std::size_t(k)], p[std::size_t((k + 1) % n)]);
+      ++r.angle_histogram[std::size_t(std::clamp(int(a / 10), 0, 17))];
+    }
+  }
+  const DeviationResult dev = deviation(surface_of(mesh), surface_of(model, shells), {}, progress);
+  if (dev.status.ok()) r.hausdorff_to_original = dev.hausdorff_forward, r.hausdorff_from_original = dev.hausdorff_backward;
+  const auto old_rim = part_boundary_segments(model, shells);
+  for (const auto& e : boundary_edges(mesh)) {
+    ++r.boundary_edges;
+    const glm::dvec3 a = mesh.nodes[std::size_t(e[0])], b = mesh.nodes[std::size_t(e[1])];
+    for (const glm::dvec3& p : {a, 0.5 * (a + b), b}) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& s : old_rim) best = std::min(best, segment_distance(p, s[0], s[1]));
+      if (std::isfinite(best)) r.boundary_distance = std::max(r.boundary_distance, best);
+    }
+  }
+  return r;
+}
+
+}  // namespace tessera::fe
