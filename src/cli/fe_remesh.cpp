@@ -23,6 +23,7 @@ struct RemeshArgs {
   fe::VolumeParams volume;
   fe::RemeshParams params;
   std::int64_t part_id = 0;
+  std::string new_part;  // also write the new part alone here
 };
 
 // The process's peak resident memory (the issue asks for memory to be reported, the volume is only part of it).
@@ -41,8 +42,9 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
   cmd->add_option("--part", args->part_id, "The part (PID) to remesh; default: the whole model as one part");
   add_field_options(*cmd, fe::volume_fields, args->volume);
   add_field_options(*cmd, fe::remesh_fields, args->params);
-  cmd->add_option("--size", args->volume.voxel_size, "Voxel size = new element size (model units); default: the shortest element edge")
+  cmd->add_option("--size", args->volume.voxel_size, "Voxel size = new element size (model units); default: from --size-from (the median element edge)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--new-part", args->new_part, "Also write the new part alone here (format by extension), to inspect or compare it");
   cmd->callback([args, &ctx] {
     run_reporting_errors(args->deck, ctx.exit_code, [&] {
       const auto t0 = std::chrono::steady_clock::now();
@@ -59,6 +61,11 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
       }
       const fe::RemeshResult r = fe::remesh_part(model, shells, args->volume, args->params);
       throw_if_failed(r.status);
+      if (!args->new_part.empty()) {
+        DeckOptions alone;
+        alone.output = args->new_part;
+        write_deck(fe::quad_mesh_model(r.mesh), alone);
+      }
       const fe::AppliedRemesh applied = fe::apply_remesh(model, shells, part, r);
       write_deck(model, args->deck);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -79,6 +79,7 @@ struct BlockOut {
   std::array<float, kBlockVoxels> d;
   std::array<std::uint8_t, kBlockVoxels> valid;
   int boundary_rejected = 0;
+  int extended = 0;
 };
 
 class Builder {
@@ -113,6 +114,7 @@ class Builder {
     if (p_.voxel_size && !(*p_.voxel_size > 0 && std::isfinite(*p_.voxel_size))) bad("voxel_size must be positive");
     if (!(p_.cutoff > 0 && std::isfinite(p_.cutoff))) bad("cutoff must be positive");
     if (!(p_.boundary_angle >= 0 && p_.boundary_angle <= 90)) bad("boundary_angle must lie in [0, 90] degrees");
+    if (!(p_.rim_extension >= 0 && p_.rim_extension <= 4)) bad("rim_extension must lie in [0, 4] voxels");
     if (!(p_.feature_angle > 0 && p_.feature_angle < 180)) bad("feature_angle must lie in (0, 180) degrees");
     if (!(p_.max_megabytes > 0)) bad("max_megabytes must be positive");
   }
@@ -130,6 +132,7 @@ class Builder {
     cutoff_ = p_.cutoff * h * std::numbers::sqrt3;
     tol_ = 1e-6 * extent + 1e-9 * h;  // covers the BVH's float ranking
     cos_boundary_ = std::cos(p_.boundary_angle * std::numbers::pi / 180);
+    extension_ = p_.rim_extension > 0 ? p_.rim_extension * h : -1.0;
 
     // Blocks of edge b that a plane slab of thickness 2 cutoff meets, on average over its
     // placement: an estimate only (close sheets share blocks, an axis-aligned plate may fit one
@@ -261,8 +264,9 @@ class Builder {
       for (std::size_t k = 0; k < n; ++k) {
         const glm::ivec3 b = blocks[b0 + k];
         for (int i = 0; i < kBlockVoxels; ++i)
-          if (out[k].valid[i]) r_.volume.set(b + glm::ivec3(i % kB, i / kB % kB, i / (kB * kB)), out[k].d[i]);
+          if (out[k].valid[i]) r_.volume.set(b + glm::ivec3(i % kB, i / kB % kB, i / (kB * kB)), out[k].d[i], out[k].valid[i] == 2);
         r_.invalid_boundary += out[k].boundary_rejected;
+        r_.extended += out[k].extended;
       }
       progress_.report(0.1 + 0.85 * double(b0 + n) / double(blocks.size()));
     }
@@ -271,6 +275,7 @@ class Builder {
   void fill_block(const glm::ivec3& b, BlockOut& out, std::vector<std::uint32_t>& near) const {
     out.valid.fill(0);
     out.boundary_rejected = 0;
+    out.extended = 0;
     std::optional<glm::dvec3> hint;
     for (int i = 0; i < kBlockVoxels; ++i) {
       const glm::ivec3 v = b + glm::ivec3(i % kB, i / kB % kB, i / (kB * kB));
@@ -280,11 +285,19 @@ class Builder {
       if (!f || f->distance > cutoff_) continue;
       const glm::dvec3 dv = p - f->point;
       const double along = glm::dot(dv, f->normal);
-      // Thesis: nearest to the boundary, a voxel is invalid when its distance vector leaves the
-      // normal (either side) by more than boundary_angle: beyond the rim the distance would
-      // carry the surface on past the boundary. Above the element the foot is on the face.
+      // Thesis: nearest to the boundary, a voxel is beyond the rim when its distance vector
+      // leaves the normal (either side) by more than boundary_angle: there the distance would
+      // carry the surface on past the boundary. Within rim_extension of the rim the surface runs
+      // on in its tangent plane instead (the dual mesh is trimmed on the rim); farther, invalid.
       if (f->on_boundary && f->distance > 1e-9 * r_.volume.voxel_size() && std::abs(along) < cos_boundary_ * f->distance) {
-        ++out.boundary_rejected;
+        const double past = glm::length(dv - along * f->normal);
+        if (past > extension_) {
+          ++out.boundary_rejected;
+          continue;
+        }
+        ++out.extended;
+        out.valid[i] = 2;
+        out.d[i] = float(along);
         continue;
       }
       out.valid[i] = 1;
@@ -344,7 +357,7 @@ class Builder {
   DistanceVolumeResult& r_;
   volume_detail::PartSurface ps_;
   std::optional<TriangleBvh> bvh_;
-  double cutoff_ = 0, tol_ = 0, cos_boundary_ = 0;
+  double cutoff_ = 0, tol_ = 0, cos_boundary_ = 0, extension_ = -1;
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 // move a node onto the line or the corner in its cell.
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "fe/remesh/distance_volume_surface.hpp"
 #include "tessera/fe/features/features.hpp"
@@ -82,10 +83,15 @@ void mark_features(const FeModel& model, std::span<const std::int32_t> shells, c
     volume.feature_segments.push_back({a, b});
     for_each_cell_on_segment(cell_coords(a), cell_coords(b), cells, [&](const glm::ivec3& c) { volume.mark_feature(c, seg); });
   }
+  // Corners on the part's boundary are the rim trim's (dual_rim.cpp): on a jagged rim most are
+  // noise at the voxel's scale, and the trim keeps those where the rim really turns.
+  std::set<std::array<double, 3>> rim_points;
+  for (const auto& sg : volume.boundary_segments)
+    for (const glm::dvec3& p : sg) rim_points.insert({p.x, p.y, p.z});
   for (const auto n : fr.corner_nodes) {
     const glm::dvec3 p = model.node_position(n);
     const glm::ivec3 c(glm::floor(cell_coords(p)));
-    if (glm::all(glm::greaterThanEqual(c, glm::ivec3(0))) && glm::all(glm::lessThan(c, cells)))
+    if (!rim_points.count({p.x, p.y, p.z}) && glm::all(glm::greaterThanEqual(c, glm::ivec3(0))) && glm::all(glm::lessThan(c, cells)))
       volume.mark_corner(c, std::int32_t(volume.feature_corners.size()));
     volume.feature_corners.push_back(p);
   }

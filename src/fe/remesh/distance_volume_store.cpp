@@ -44,14 +44,21 @@ std::optional<float> DistanceVolume::distance(const glm::ivec3& v) const {
   return it->second.d[s];
 }
 
-void DistanceVolume::set(const glm::ivec3& v, float distance) {
+void DistanceVolume::set(const glm::ivec3& v, float distance, bool beyond_rim) {
   if (!inside(v)) return;
   const glm::ivec3 b = block_of(v);
   Block& blk = blocks_[key(b)];
   const std::size_t s = slot(v, b);
   valid_ += !blk.valid[s];
-  blk.valid[s] = 1;
+  blk.valid[s] = beyond_rim ? 2 : 1;
   blk.d[s] = distance;
+}
+
+bool DistanceVolume::beyond_rim(const glm::ivec3& v) const {
+  if (!inside(v)) return false;
+  const glm::ivec3 b = block_of(v);
+  const auto it = blocks_.find(key(b));
+  return it != blocks_.end() && it->second.valid[slot(v, b)] == 2;
 }
 
 void DistanceVolume::touch_block(const glm::ivec3& v) { blocks_.try_emplace(key(block_of(v))); }

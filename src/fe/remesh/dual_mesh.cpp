@@ -51,6 +51,12 @@ std::vector<std::array<std::int32_t, 2>> boundary_edges(const QuadMesh& mesh) {
 DualMeshResult extract_dual_mesh(const DistanceVolume& vol, Progress& progress) {
   DualMeshResult out;
   QuadMesh& mesh = out.mesh;
+  // A distance changes by at most the voxel size between neighbouring voxels, so a sign change
+  // with more than that between its values is no crossing of the surface: it is the seam where
+  // two pieces of the part that are oriented against each other (a deck's separate sheets) meet
+  // in the volume.
+  const double most = 1.1 * vol.voxel_size();
+  const auto seam = [most](double a, double b) { return std::abs(a) + std::abs(b) > most; };
   std::unordered_map<std::uint64_t, CubeNodes> cubes;
   std::vector<glm::ivec3> cube_of_node;
   // 1. A node per piece of each valid cube with a sign change.
@@ -75,6 +81,7 @@ DualMeshResult extract_dual_mesh(const DistanceVolume& vol, Progress& progress) 
       if (p < 0) continue;
       const int c0 = kCubeEdges[std::size_t(e)][0], c1 = kCubeEdges[std::size_t(e)][1];
       const double v0 = v[std::size_t(c0)], v1 = v[std::size_t(c1)];
+      if (seam(v0, v1)) continue;
       const double t = v0 / (v0 - v1);
       sum[std::size_t(p)] += glm::mix(vol.position(c + corner_offset(c0)), vol.position(c + corner_offset(c1)), t);
       ++count[std::size_t(p)];
@@ -102,7 +109,7 @@ DualMeshResult extract_dual_mesh(const DistanceVolume& vol, Progress& progress) 
       glm::ivec3 step(0);
       step[axis] = 1;
       const auto d1 = vol.distance(g + step);
-      if (!d1 || ((*d0 < 0) == (*d1 < 0))) continue;
+      if (!d1 || ((*d0 < 0) == (*d1 < 0)) || seam(*d0, *d1)) continue;
       // The other two axes u, w with (axis, u, w) right-handed; cubes at offsets (du, dw) in {-1, 0}^2.
       const int u = (axis + 1) % 3, w = (axis + 2) % 3;
       std::array<std::int32_t, 4> q{};
@@ -175,8 +182,8 @@ DualMeshResult extract_dual_mesh(const DistanceVolume& vol, Progress& progress) 
     mesh.nodes[n] = to;
     ++out.feature_nodes;
   }
-  // 4. Boundary repair (dual_rim.cpp).
-  repair_rim(vol, mesh, out, corner_used);
+  // 4. The rim (dual_rim.cpp).
+  trim_to_rim(vol, cube_of_node, mesh, out, corner_used);
   return out;
 }
 

@@ -2,147 +2,194 @@
 
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <unordered_map>
 
 namespace tessera::fe {
 
 namespace {
 
-constexpr double kMinRowAngle = 15.0;  // deg: an added rim element with a smaller angle is left out
+constexpr double kSnap = 0.5;         // voxels: a node nearer the rim than this (or beyond it) goes onto it
+constexpr double kMerge = 0.3;        // voxels: nodes whose rim points are nearer than this become one
+constexpr double kFlat = 160.0;       // deg: a rim node with a corner this flat in its only element leaves it
 constexpr double kCornerReach = 1.5;  // voxels: a rim corner takes a boundary node this close
-constexpr double kCornerTurn = 45.0;   // deg: a rim corner is one where the rim turns more over a voxel's length
+constexpr double kCornerTurn = 45.0;  // deg: a rim corner is one where the rim turns more over a voxel's length
 
-glm::dvec3 newell(const QuadMesh& m, const std::array<std::int32_t, 4>& f) {
-  const int n = f[3] < 0 ? 3 : 4;
+int corners_of(const std::array<std::int32_t, 4>& f) { return f[3] < 0 ? 3 : 4; }
+
+glm::dvec3 newell(const std::vector<glm::dvec3>& at, const std::array<std::int32_t, 4>& f) {
+  const int n = corners_of(f);
   glm::dvec3 s(0.0);
-  for (int k = 0; k < n; ++k) s += glm::cross(m.nodes[std::size_t(f[std::size_t(k)])], m.nodes[std::size_t(f[std::size_t((k + 1) % n)])]);
+  for (int k = 0; k < n; ++k) s += glm::cross(at[std::size_t(f[std::size_t(k)])], at[std::size_t(f[std::size_t((k + 1) % n)])]);
   return s;
 }
 
-double smallest_angle_deg(const QuadMesh& m, const std::array<std::int32_t, 4>& f) {
-  const int n = f[3] < 0 ? 3 : 4;
-  double out = 180;
-  for (int k = 0; k < n; ++k) {
-    const glm::dvec3 p = m.nodes[std::size_t(f[std::size_t(k)])];
-    const glm::dvec3 u = m.nodes[std::size_t(f[std::size_t((k + n - 1) % n)])] - p, w = m.nodes[std::size_t(f[std::size_t((k + 1) % n)])] - p;
-    const double l = glm::length(u) * glm::length(w);
-    out = std::min(out, l > 0 ? std::acos(std::clamp(glm::dot(u, w) / l, -1.0, 1.0)) * 180 / 3.14159265358979 : 0.0);
+double angle_deg(const glm::dvec3& u, const glm::dvec3& w) {
+  const double l = glm::length(u) * glm::length(w);
+  return l > 0 ? std::acos(std::clamp(glm::dot(u, w) / l, -1.0, 1.0)) * 180 / 3.14159265358979 : 0.0;
+}
+
+// The part's boundary segments by the cells (of edge `size`) their bounding boxes touch.
+class RimGrid {
+ public:
+  RimGrid(const DistanceVolume& vol, double size) : vol_(vol), size_(size) {
+    for (std::uint32_t i = 0; i < vol.boundary_segments.size(); ++i) {
+      const auto& sg = vol.boundary_segments[i];
+      const glm::ivec3 lo = cell(glm::min(sg[0], sg[1])), hi = cell(glm::max(sg[0], sg[1]));
+      for (int z = lo.z; z <= hi.z; ++z)
+        for (int y = lo.y; y <= hi.y; ++y)
+          for (int x = lo.x; x <= hi.x; ++x) grid_[cell_key({x, y, z})].push_back(i);
+    }
+  }
+
+  // The distance to the nearest rim point within `size`, and the point; nullopt: no rim near.
+  std::optional<double> nearest(const glm::dvec3& p, glm::dvec3& to) const {
+    const glm::ivec3 c = cell(p);
+    double best = size_;
+    for (int z = -1; z <= 1; ++z)
+      for (int y = -1; y <= 1; ++y)
+        for (int x = -1; x <= 1; ++x) {
+          const auto it = grid_.find(cell_key(c + glm::ivec3(x, y, z)));
+          if (it == grid_.end()) continue;
+          for (std::uint32_t i : it->second) {
+            const glm::dvec3 q = closest_on_segment(p, vol_.boundary_segments[i][0], vol_.boundary_segments[i][1]);
+            if (const double d = glm::length(q - p); d < best) best = d, to = q;
+          }
+        }
+    if (best >= size_) return std::nullopt;
+    return best;
+  }
+
+  private:
+  glm::ivec3 cell(const glm::dvec3& p) const { return glm::ivec3(glm::floor((p - vol_.origin()) / size_)); }
+  const DistanceVolume& vol_;
+  double size_;
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid_;
+};
+
+// How far a node lies in the voxels beyond the rim: the trilinear blend, over its cube, of 1 for
+// a voxel beyond the rim and 0 for one before it (the volume's own boundary test, at the node).
+double beyond_rim(const DistanceVolume& vol, const glm::ivec3& cube, const glm::dvec3& p) {
+  const glm::dvec3 t = glm::clamp((p - vol.position(cube)) / vol.voxel_size(), 0.0, 1.0);
+  double out = 0;
+  for (int k = 0; k < 8; ++k) {
+    const glm::ivec3 o{k & 1, (k >> 1) & 1, (k >> 2) & 1};
+    if (!vol.beyond_rim(cube + o)) continue;
+    out += (o.x ? t.x : 1 - t.x) * (o.y ? t.y : 1 - t.y) * (o.z ? t.z : 1 - t.z);
   }
   return out;
 }
 
 }  // namespace
 
-void repair_rim(const DistanceVolume& vol, QuadMesh& mesh, DualMeshResult& out, std::vector<char>& corner_used) {
+void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_of_node, QuadMesh& mesh, DualMeshResult& out,
+                 std::vector<char>& corner_used) {
   if (vol.boundary_segments.empty()) return;
   const double h = vol.voxel_size();
-  const double reach = 2.0 * h * std::sqrt(3.0);
-  // Boundary segments by the grid cells (of the reach) their bounding boxes touch.
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
-  auto cell = [&](const glm::dvec3& p) { return glm::ivec3(glm::floor((p - vol.origin()) / reach)); };
-  for (std::uint32_t i = 0; i < vol.boundary_segments.size(); ++i) {
-    const auto& sg = vol.boundary_segments[i];
-    const glm::ivec3 lo = cell(glm::min(sg[0], sg[1])), hi = cell(glm::max(sg[0], sg[1]));
-    for (int z = lo.z; z <= hi.z; ++z)
-      for (int y = lo.y; y <= hi.y; ++y)
-        for (int x = lo.x; x <= hi.x; ++x) grid[cell_key({x, y, z})].push_back(i);
+  // Beyond the rim the mesh reaches at most rim_extension (<= 4) voxels: every such node finds the rim.
+  const RimGrid rim(vol, 6.0 * h);
+  const std::size_t nodes = mesh.nodes.size();
+  // Nodes beyond the rim or near it go onto it (snap); one beyond it with no rim near has nowhere
+  // to go (its elements are dropped).
+  std::vector<char> snap(nodes, 0), lost(nodes, 0);
+  std::vector<glm::dvec3> onto(nodes);
+  for (std::size_t n = 0; n < nodes; ++n) {
+    const auto d = rim.nearest(mesh.nodes[n], onto[n]);
+    const bool beyond = beyond_rim(vol, cube_of_node[n], mesh.nodes[n]) > 0.5;
+    snap[n] = beyond || (d && *d < kSnap * h);
+    lost[n] = beyond && !d;
   }
-  auto closest = [&](const glm::dvec3& p, glm::dvec3& to) {
-    const glm::ivec3 c = cell(p);
-    double best = reach;
-    bool found = false;
-    for (int z = -1; z <= 1; ++z)
-      for (int y = -1; y <= 1; ++y)
-        for (int x = -1; x <= 1; ++x) {
-          const auto it = grid.find(cell_key(c + glm::ivec3(x, y, z)));
-          if (it == grid.end()) continue;
-          for (std::uint32_t i : it->second) {
-            const glm::dvec3 q = closest_on_segment(p, vol.boundary_segments[i][0], vol.boundary_segments[i][1]);
-            if (const double d = glm::length(q - p); d < best) best = d, to = q, found = true;
-          }
-        }
-    return found ? best : -1.0;
-  };
-  // Rim edges as their faces run them (a -> b), so the added row keeps the orientation.
-  std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
+  // Elements with a node left inside stay.
+  std::vector<std::array<std::int32_t, 4>> kept;
   for (const auto& f : mesh.faces) {
-    const int n = f[3] < 0 ? 3 : 4;
-    for (int k = 0; k < n; ++k) ++uses[{std::min(f[std::size_t(k)], f[std::size_t((k + 1) % n)]), std::max(f[std::size_t(k)], f[std::size_t((k + 1) % n)])}];
-  }
-  std::vector<std::array<std::int32_t, 2>> rim;
-  std::vector<glm::dvec3> rim_normal;  // of the face beside each rim edge
-  for (const auto& f : mesh.faces) {
-    const int n = f[3] < 0 ? 3 : 4;
-    for (int k = 0; k < n; ++k) {
-      const std::int32_t a = f[std::size_t(k)], b = f[std::size_t((k + 1) % n)];
-      if (uses[{std::min(a, b), std::max(a, b)}] == 1) rim.push_back({a, b}), rim_normal.push_back(newell(mesh, f));
+    bool inside = false, gone = false;
+    for (int k = 0; k < corners_of(f); ++k) {
+      inside |= !snap[std::size_t(f[std::size_t(k)])];
+      gone |= lost[std::size_t(f[std::size_t(k)])] != 0;
     }
+    if (inside && !gone) kept.push_back(f);
+    else ++out.rim_skipped;
   }
-  std::vector<char> on_rim(mesh.nodes.size(), 0);
-  for (const auto& e : rim) on_rim[std::size_t(e[0])] = on_rim[std::size_t(e[1])] = 1;
-  // Each rim node's image on the boundary: itself when it is close (it moves there), else a new
-  // node; images nearer than `apart` to one already made are that one.
-  const double apart = 0.35 * h;
-  std::unordered_map<std::uint64_t, std::vector<std::int32_t>> made;  // new nodes by spot
+  // Their rim nodes go onto the rim; those landing within kMerge of one already there are it.
+  const std::vector<glm::dvec3> before = mesh.nodes;
+  std::vector<std::int32_t> rep(nodes);
+  std::iota(rep.begin(), rep.end(), 0);
+  std::vector<char> used(nodes, 0);
+  for (const auto& f : kept)
+    for (int k = 0; k < corners_of(f); ++k) used[std::size_t(f[std::size_t(k)])] = 1;
+  const double apart = kMerge * h;
+  std::unordered_map<std::uint64_t, std::vector<std::int32_t>> placed;
   auto spot = [&](const glm::dvec3& p) { return glm::ivec3(glm::floor((p - vol.origin()) / apart)); };
-  auto find_made = [&](const glm::dvec3& p) -> std::int32_t {
-    const glm::ivec3 c = spot(p);
-    for (int z = -1; z <= 1; ++z)
-      for (int y = -1; y <= 1; ++y)
-        for (int x = -1; x <= 1; ++x) {
-          const auto it = made.find(cell_key(c + glm::ivec3(x, y, z)));
-          if (it == made.end()) continue;
-          for (std::int32_t v : it->second)
-            if (glm::length(mesh.nodes[std::size_t(v)] - p) < apart) return v;
-        }
-    return -1;
-  };
-  // Nodes already put on a feature corner (their cube held it) are images too: a rim node whose
-  // closest boundary point is that corner takes that node rather than a second one on top of it.
-  for (std::size_t ci = 0; ci < vol.feature_corners.size(); ++ci)
-    if (corner_used[ci])
-      for (std::size_t v = 0; v < mesh.nodes.size(); ++v)
-        if (mesh.nodes[v] == vol.feature_corners[ci]) made[cell_key(spot(mesh.nodes[v]))].push_back(std::int32_t(v));
-  std::vector<std::int32_t> image(mesh.nodes.size(), -1);
-  const std::size_t old_nodes = mesh.nodes.size();
-  for (std::size_t n = 0; n < old_nodes; ++n) {
-    if (!on_rim[n]) continue;
-    glm::dvec3 to;
-    const double d = closest(mesh.nodes[n], to);
-    if (d < 0) continue;  // no boundary near: an inner opening of the volume, left as it is
-    out.max_boundary_move = std::max(out.max_boundary_move, d);
-    if (std::int32_t v = find_made(to); v >= 0) {
-      image[n] = v;
-    } else if (d < 0.25 * h) {
-      mesh.nodes[n] = to;  // close already: moves, no sliver row
-      image[n] = std::int32_t(n);
-      made[cell_key(spot(to))].push_back(std::int32_t(n));
-    } else {
-      image[n] = std::int32_t(mesh.nodes.size());
-      mesh.nodes.push_back(to);
-      made[cell_key(spot(to))].push_back(image[n]);
+  for (std::size_t n = 0; n < nodes; ++n) {
+    if (!snap[n] || !used[n]) continue;
+    const glm::ivec3 c = spot(onto[n]);
+    std::int32_t same = -1;
+    for (int z = -1; z <= 1 && same < 0; ++z)
+      for (int y = -1; y <= 1 && same < 0; ++y)
+        for (int x = -1; x <= 1 && same < 0; ++x)
+          if (const auto it = placed.find(cell_key(c + glm::ivec3(x, y, z))); it != placed.end())
+            for (std::int32_t v : it->second)
+              if (glm::length(mesh.nodes[std::size_t(v)] - onto[n]) < apart) {
+                same = v;
+                break;
+              }
+    out.max_boundary_move = std::max(out.max_boundary_move, glm::length(onto[n] - mesh.nodes[n]));
+    if (same >= 0) {
+      rep[n] = same;
+      continue;
     }
+    mesh.nodes[n] = onto[n];
+    placed[cell_key(c)].push_back(std::int32_t(n));
     ++out.boundary_nodes;
   }
-  // The added row: for rim edge a -> b, the element b -> a -> a' -> b' (a quad, or a triangle where
-  // an image is the node itself or both images are one).
-  // An element that would fold against the face beside it (the images' order reversed along a
-  // tight rim) or be a sliver is left out: a notch in the new boundary rather than a bad element.
-  for (std::size_t r = 0; r < rim.size(); ++r) {
-    const auto [a, b] = rim[r];
-    const std::int32_t ia = image[std::size_t(a)], ib = image[std::size_t(b)];
-    if (ia < 0 || ib < 0) continue;
-    std::array<std::int32_t, 4> f{b, a, -1, -1};
-    int n = 2;
-    for (std::int32_t v : {ia, ib})
-      if (std::find(f.begin(), f.begin() + n, v) == f.begin() + n) f[std::size_t(n++)] = v;
-    if (n < 3) continue;
-    const glm::dvec3 nf = newell(mesh, f), nr = rim_normal[r];
-    if (glm::dot(nf, nr) < 0.5 * glm::length(nf) * glm::length(nr) || smallest_angle_deg(mesh, f) < kMinRowAngle) {
+  // Elements again: merged nodes once, fewer than three corners dropped.
+  mesh.faces.clear();
+  for (auto f : kept) {
+    std::array<std::int32_t, 4> g{-1, -1, -1, -1};
+    int m = 0;
+    for (int k = 0; k < corners_of(f); ++k) {
+      const std::int32_t v = rep[std::size_t(f[std::size_t(k)])];
+      if (std::find(g.begin(), g.begin() + m, v) == g.begin() + m) g[std::size_t(m++)] = v;
+    }
+    if (m < 3) {
       ++out.rim_skipped;
       continue;
     }
-    mesh.faces.push_back(f);
+    mesh.faces.push_back(g);
+  }
+  // A rim node in one element only, where its corner is flat, leaves it: the quad becomes a triangle.
+  std::vector<int> uses(nodes, 0);
+  for (const auto& f : mesh.faces)
+    for (int k = 0; k < corners_of(f); ++k) ++uses[std::size_t(f[std::size_t(k)])];
+  for (auto& f : mesh.faces) {
+    if (f[3] < 0) continue;
+    for (int k = 0; k < 4; ++k) {
+      const auto v = std::size_t(f[std::size_t(k)]);
+      if (!snap[v] || uses[v] != 1) continue;
+      const glm::dvec3 p = mesh.nodes[v];
+      if (angle_deg(mesh.nodes[std::size_t(f[std::size_t((k + 3) % 4)])] - p, mesh.nodes[std::size_t(f[std::size_t((k + 1) % 4)])] - p) < kFlat)
+        continue;
+      std::array<std::int32_t, 4> t{-1, -1, -1, -1};
+      for (int j = 1; j < 4; ++j) t[std::size_t(j - 1)] = f[std::size_t((k + j) % 4)];
+      f = t;
+      uses[v] = 0;
+      break;
+    }
+  }
+  // Folds: an element the snap turned over (its rim nodes' order reversed along a tight rim).
+  for (const auto& f : mesh.faces)
+    if (glm::dot(newell(mesh.nodes, f), newell(before, f)) <= 0) ++out.rim_folds;
+  // Nodes no element uses any more go.
+  {
+    std::vector<std::int32_t> index(nodes, -1);
+    std::vector<glm::dvec3> kept_nodes;
+    for (auto& f : mesh.faces)
+      for (int k = 0; k < corners_of(f); ++k) {
+        auto& v = f[std::size_t(k)];
+        if (index[std::size_t(v)] < 0) index[std::size_t(v)] = std::int32_t(kept_nodes.size()), kept_nodes.push_back(mesh.nodes[std::size_t(v)]);
+        v = index[std::size_t(v)];
+      }
+    mesh.nodes = std::move(kept_nodes);
   }
   // Rim corners of the part (feature corners on its boundary) take the nearest boundary node.
   std::vector<char> now_rim(mesh.nodes.size(), 0);

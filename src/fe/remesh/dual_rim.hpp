@@ -23,10 +23,15 @@ inline glm::dvec3 closest_on_segment(const glm::dvec3& p, const glm::dvec3& a, c
   return a + t * d;
 }
 
-/// Thesis §2.2.3: the dual mesh stops about a voxel short of the part's open boundary. Rim nodes
-/// within a quarter voxel of it move onto it; from the others a row of elements is added out to
-/// it (quads, a triangle where two neighbours reach the same boundary point), as the thesis adds
-/// polygons at the border. Rim corners of the part take the nearest rim node.
-void repair_rim(const DistanceVolume& vol, QuadMesh& mesh, DualMeshResult& out, std::vector<char>& corner_used);
+/// Thesis §2.2.3: cubes touching an invalid voxel give no polygon, so the dual mesh ends short of
+/// the part's open boundary. The volume runs the surface on past the rim (rim_extension), so the
+/// mesh overshoots it, and this trims it on the rim: nodes beyond the rim (by the volume's
+/// voxels beyond it, round the node: cube_of_node) or within half a voxel
+/// of it go onto their nearest rim point, elements with no node left inside are dropped, nodes
+/// that land on one spot merge and the flat corners this leaves on the rim go; then rim corners
+/// of the part take the nearest rim node. In place of the thesis's split and merge of the rim's
+/// polygons: the new boundary lies on the old one.
+void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_of_node, QuadMesh& mesh, DualMeshResult& out,
+                 std::vector<char>& corner_used);
 
 }  // namespace tessera::fe

@@ -8,10 +8,7 @@
 
 namespace tessera::fe {
 
-namespace {
-
-// The new mesh as a one-part model, for the relaxation.
-FeModel model_of(const QuadMesh& mesh) {
+FeModel quad_mesh_model(const QuadMesh& mesh) {
   FeModel m;
   const int part = m.push_part({.id = 1, .name = "remesh"});
   for (std::size_t v = 0; v < mesh.nodes.size(); ++v) m.push_node(std::int64_t(v + 1), mesh.nodes[v]);
@@ -20,8 +17,6 @@ FeModel model_of(const QuadMesh& mesh) {
   m.finish_read(nullptr);
   return m;
 }
-
-}  // namespace
 
 RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> shells_in, const VolumeParams& volume,
                          const RemeshParams& params, Progress& progress) {
@@ -45,7 +40,7 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
                                                           std::to_string(r.voxel_size) + "?)");
     if (params.remove_rhombi) r.rhombi_removed = remove_rhombi(dual.mesh);
     if (params.relax) {
-      const FeModel fresh = model_of(dual.mesh);
+      const FeModel fresh = quad_mesh_model(dual.mesh);
       RelaxParams rp;
       rp.crease_angle = volume.feature_angle;
       const RelaxResult relaxed = relax(fresh, rp, progress);

@@ -36,7 +36,8 @@ struct VolumeParams {
   std::optional<double> voxel_size;  // model units; none: from size_from (at least the part's extent / 2048)
   VoxelSizeFrom size_from = VoxelSizeFrom::median_edge;
   double cutoff = 2.0;               // x voxel diagonal: voxels farther from the surface are invalid
-  double boundary_angle = 20.0;      // deg: a voxel nearest to the boundary is invalid when its distance vector leaves the normal by more
+  double boundary_angle = 20.0;      // deg: a voxel nearest to the boundary is beyond the rim when its distance vector leaves the normal by more
+  double rim_extension = 2.0;        // voxels: beyond the rim the surface runs on in its tangent plane this far, then voxels are invalid
   double feature_angle = 30.0;       // deg: element normals differing more make an edge a feature line
   double max_megabytes = 2048;       // a volume needing more is refused, saying how much it would need
 };
@@ -47,7 +48,9 @@ inline const FieldTable<VolumeParams> volume_fields{"volume", "Signed distance v
                                            "without voxel_size: the part's median edge, or its shortest (thesis; fine meshes)"),
     field<&VolumeParams::cutoff>("cutoff", range(0.5, 10.0), "voxel diagonal", "voxels farther from the surface are invalid"),
     field<&VolumeParams::boundary_angle>("boundary_angle", range(0.0, 90.0), "deg",
-                                         "a voxel nearest to the part boundary is invalid when its distance vector leaves the normal by more"),
+                                         "a voxel nearest to the part boundary is beyond the rim when its distance vector leaves the normal by more"),
+    field<&VolumeParams::rim_extension>("rim_extension", range(0.0, 4.0), "voxels",
+                                        "beyond the rim the surface runs on in its tangent plane this far (the dual mesh is trimmed on the rim); 0: invalid at once (thesis)"),
     field<&VolumeParams::feature_angle>("feature_angle", range(1.0, 179.0), "deg", "element normals differing more make a feature line"),
     field<&VolumeParams::max_megabytes>("max_megabytes", range(1.0, 1e6), "MiB", "larger volumes are refused"),
 }};
@@ -71,8 +74,11 @@ class DistanceVolume {
 
   /// Signed distance at a valid voxel (model units); nullopt where invalid or not stored.
   std::optional<float> distance(const glm::ivec3& v) const;
-  /// Stores a valid voxel (allocates its block).
-  void set(const glm::ivec3& v, float distance);
+  /// Stores a valid voxel (allocates its block); beyond_rim: its closest point is on the part's
+  /// boundary, past which the distance is the tangent plane's (VolumeParams::rim_extension).
+  void set(const glm::ivec3& v, float distance, bool beyond_rim = false);
+  /// Whether v is a valid voxel beyond the rim.
+  bool beyond_rim(const glm::ivec3& v) const;
   /// Allocates the block holding v (all its voxels invalid until set).
   void touch_block(const glm::ivec3& v);
   /// Every stored block's voxel origin (multiples of kBlock), in a fixed order.
@@ -93,7 +99,7 @@ class DistanceVolume {
  private:
   struct Block {
     std::array<float, kBlock * kBlock * kBlock> d;
-    std::array<std::uint8_t, kBlock * kBlock * kBlock> valid{};
+    std::array<std::uint8_t, kBlock * kBlock * kBlock> valid{};  // 0 invalid, 1 valid, 2 valid beyond the rim
   };
   static std::uint64_t key(const glm::ivec3& b);  // block coordinates (v / kBlock)
   glm::dvec3 origin_{0.0};
@@ -109,7 +115,8 @@ struct DistanceVolumeResult {
   DistanceVolume volume;
   int shells = 0;               // the part's shells voxelized
   int flipped_shells = 0;       // shells turned to orient the part consistently (the sign needs it)
-  int invalid_boundary = 0;     // voxels within the cut-off made invalid by the boundary test
+  int invalid_boundary = 0;     // voxels within the cut-off beyond the rim and its extension (invalid)
+  int extended = 0;             // voxels beyond the rim within the extension (the tangent plane's distance)
   double seconds = 0;
   Status status;                // invalid_input: no shells, a non-orientable part; resource_exhausted-like: too large (message says how large)
 };

@@ -2,9 +2,9 @@
 // The quad mesh dual to the isosurface of a distance volume (thesis §2.2.3, "Quad Mesh
 // Generation", after Nielson's dual operator): one node per isosurface piece in each cube (the
 // mean of its edge points), one quad round every grid edge with a sign change whose four cubes
-// are all valid. Cubes touching an invalid voxel give nothing, so the mesh stops at the part's
-// open boundary, about a voxel short of it; the boundary repair moves the mesh's boundary nodes
-// onto the part's boundary. Nodes in cubes a feature line crosses move to its closest point, a
+// are all valid. Past the part's open boundary the volume runs the surface on in its tangent plane
+// for a few voxels (then voxels are invalid and cubes give nothing): the mesh overshoots the rim
+// and is trimmed on it, its new boundary nodes on the old boundary. Nodes in cubes a feature line crosses move to its closest point, a
 // cube holding a feature corner puts its node on the corner.
 #include <array>
 #include <cstdint>
@@ -27,8 +27,9 @@ struct DualMeshResult {
   int cubes = 0;             // cubes with a piece of the isosurface
   int feature_nodes = 0;     // nodes moved onto a feature line
   int corner_nodes = 0;      // nodes moved onto a feature corner
-  int boundary_nodes = 0;    // boundary nodes moved onto the part's boundary (or given an image there)
-  int rim_skipped = 0;       // rim elements not added: they would fold or be slivers
+  int boundary_nodes = 0;    // nodes put onto the part's boundary by the rim trim
+  int rim_skipped = 0;       // elements the trim dropped: beyond the rim, or collapsed onto it
+  int rim_folds = 0;         // elements the trim turned over (their rim nodes' order reversed)
   double max_boundary_move = 0;  // model units
 };
 

@@ -44,6 +44,9 @@ struct RemeshResult : RemeshFigures {
 RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& volume = {},
                          const RemeshParams& params = {}, Progress& progress = Progress::none());
 
+/// A face mesh as a one-part model (part 1, ids from 1), to relax, write or view it alone.
+FeModel quad_mesh_model(const QuadMesh& mesh);
+
 struct AppliedRemesh {
   std::vector<std::int32_t> removed;  // the old shells (indices before the change)
   std::vector<std::int32_t> shells;   // the new shells
