@@ -93,6 +93,9 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"feature_nodes", r.feature_nodes},
                                     {"corner_nodes", r.corner_nodes},
                                     {"boundary_nodes", r.boundary_nodes},
+                                    {"rim_folds", r.rim_folds},
+                                    {"rim_flat_corners", r.rim_flat_corners},
+                                    {"rim_gaps_filled", r.rim_gaps_filled},
                                     {"flipped_shells", r.flipped_shells},
                                     {"remesh_seconds", r.seconds},
                                     {"seconds", seconds}}

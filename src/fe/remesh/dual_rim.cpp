@@ -11,7 +11,8 @@ namespace {
 
 constexpr double kSnap = 0.5;         // voxels: a node nearer the rim than this (or beyond it) goes onto it
 constexpr double kMerge = 0.3;        // voxels: nodes whose rim points are nearer than this become one
-constexpr double kFlat = 160.0;       // deg: a rim node with a corner this flat in its only element leaves it
+constexpr double kFlat = 160.0;
+constexpr double kGap = 0.3;          // voxels: a rim edge farther than this from the rim between its nodes gets a node there       // deg: a rim node with a corner this flat in its only element leaves it
 constexpr double kCornerReach = 1.5;  // voxels: a rim corner takes a boundary node this close
 constexpr double kCornerTurn = 45.0;  // deg: a rim corner is one where the rim turns more over a voxel's length
 
@@ -43,7 +44,7 @@ class RimGrid {
   }
 
   // The distance to the nearest rim point within `size`, and the point; nullopt: no rim near.
-  std::optional<double> nearest(const glm::dvec3& p, glm::dvec3& to) const {
+  std::optional<double> nearest(const glm::dvec3& p, glm::dvec3& to, std::uint32_t* segment = nullptr) const {
     const glm::ivec3 c = cell(p);
     double best = size_;
     for (int z = -1; z <= 1; ++z)
@@ -53,7 +54,10 @@ class RimGrid {
           if (it == grid_.end()) continue;
           for (std::uint32_t i : it->second) {
             const glm::dvec3 q = closest_on_segment(p, vol_.boundary_segments[i][0], vol_.boundary_segments[i][1]);
-            if (const double d = glm::length(q - p); d < best) best = d, to = q;
+            if (const double d = glm::length(q - p); d < best) {
+              best = d, to = q;
+              if (segment) *segment = i;
+            }
           }
         }
     if (best >= size_) return std::nullopt;
@@ -78,6 +82,127 @@ double beyond_rim(const DistanceVolume& vol, const glm::ivec3& cube, const glm::
     out += (o.x ? t.x : 1 - t.x) * (o.y ? t.y : 1 - t.y) * (o.z ? t.z : 1 - t.z);
   }
   return out;
+}
+
+// The part's boundary as a graph of its segments' end points: how a rim turns over a voxel's
+// length (a jagged rim turns at every other node, which at the voxel's scale is noise), and the
+// stretch of rim between two points on it.
+class RimGraph {
+ public:
+  explicit RimGraph(const DistanceVolume& vol) : vol_(vol) {
+    for (std::uint32_t i = 0; i < vol.boundary_segments.size(); ++i)
+      for (const glm::dvec3& p : vol.boundary_segments[i]) at_point_[key(p)].push_back(i);
+  }
+
+  // The segments ending at p (a segment end point), or nullptr.
+  const std::vector<std::uint32_t>* at(const glm::dvec3& p) const {
+    const auto it = at_point_.find(key(p));
+    return it == at_point_.end() ? nullptr : &it->second;
+  }
+
+  // The segment continuing the rim from `seg` at its end point p; seg itself where the rim ends or branches.
+  std::uint32_t next(std::uint32_t seg, const glm::dvec3& p) const {
+    const auto* here = at(p);
+    if (!here || here->size() != 2) return seg;
+    return (*here)[0] == seg ? (*here)[1] : (*here)[0];
+  }
+
+  // The point `length` along the rim from `from` (an end point of seg) leaving by seg.
+  glm::dvec3 walk(const glm::dvec3& from, std::uint32_t seg, double length) const {
+    glm::dvec3 here = from;
+    double left = length;
+    for (int steps = 0; steps < 64; ++steps) {
+      const auto& sg = vol_.boundary_segments[seg];
+      const glm::dvec3 far = sg[0] == here ? sg[1] : sg[0];
+      const double l = glm::length(far - here);
+      if (l >= left) return here + (left / l) * (far - here);
+      left -= l;
+      const std::uint32_t on = next(seg, far);
+      if (on == seg) return far;  // the rim ends (or branches): as far as it goes
+      here = far, seg = on;
+    }
+    return here;
+  }
+
+  // The segment end points along the rim from a (on segment sa) to b (on sb), the shorter way
+  // within max_length; empty when b's segment is not reached (or is sa).
+  std::vector<glm::dvec3> between(const glm::dvec3& a, std::uint32_t sa, const glm::dvec3& b, std::uint32_t sb, double max_length) const {
+    std::vector<glm::dvec3> best;
+    double best_length = max_length;
+    if (sa == sb) return best;
+    for (int dir = 0; dir < 2; ++dir) {
+      std::vector<glm::dvec3> path;
+      std::uint32_t seg = sa;
+      glm::dvec3 end = vol_.boundary_segments[sa][std::size_t(dir)];
+      double length = glm::length(end - a);
+      for (int steps = 0; steps < 64 && length < best_length; ++steps) {
+        path.push_back(end);
+        const std::uint32_t on = next(seg, end);
+        if (on == seg) break;
+        if (on == sb) {
+          length += glm::length(b - end);
+          if (length < best_length) best_length = length, best = path;
+          break;
+        }
+        const auto& sg = vol_.boundary_segments[on];
+        const glm::dvec3 far = sg[0] == end ? sg[1] : sg[0];
+        length += glm::length(far - end);
+        seg = on, end = far;
+      }
+    }
+    return best;
+  }
+
+ private:
+  static std::array<double, 3> key(const glm::dvec3& p) { return {p.x, p.y, p.z}; }
+  const DistanceVolume& vol_;
+  std::map<std::array<double, 3>, std::vector<std::uint32_t>> at_point_;
+};
+
+// Rim edges that cut across the part's boundary (a bulge of it, a tight turn): where the rim
+// between the edge's two nodes runs farther than kGap voxels from the edge, a node at the
+// farthest point and a triangle on the edge fill the gap; twice, for deep bulges.
+void fill_rim_gaps(const DistanceVolume& vol, const RimGrid& rim, const RimGraph& graph, QuadMesh& mesh, DualMeshResult& out) {
+  const double h = vol.voxel_size();
+  for (int pass = 0; pass < 2; ++pass) {
+    // Boundary edges as their face runs them (a -> b), with the face.
+    std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
+    for (const auto& f : mesh.faces)
+      for (int k = 0; k < corners_of(f); ++k) {
+        const std::int32_t a = f[std::size_t(k)], b = f[std::size_t((k + 1) % corners_of(f))];
+        ++uses[{std::min(a, b), std::max(a, b)}];
+      }
+    const std::size_t faces = mesh.faces.size();
+    int added = 0;
+    for (std::size_t fi = 0; fi < faces; ++fi) {
+      const auto f = mesh.faces[fi];
+      for (int k = 0; k < corners_of(f); ++k) {
+        const std::int32_t a = f[std::size_t(k)], b = f[std::size_t((k + 1) % corners_of(f))];
+        if (uses[{std::min(a, b), std::max(a, b)}] != 1) continue;
+        const glm::dvec3 pa = mesh.nodes[std::size_t(a)], pb = mesh.nodes[std::size_t(b)];
+        glm::dvec3 qa(0.0), qb(0.0);
+        std::uint32_t sa = 0, sb = 0;
+        const auto da = rim.nearest(pa, qa, &sa), db = rim.nearest(pb, qb, &sb);
+        if (!da || !db || *da > 1e-6 * h || *db > 1e-6 * h) continue;  // not both on the rim
+        const auto path = graph.between(qa, sa, qb, sb, 4.0 * glm::length(pb - pa) + 2 * h);
+        double far = kGap * h;
+        const glm::dvec3* at = nullptr;
+        for (const glm::dvec3& p : path)
+          if (const double d = glm::length(p - closest_on_segment(p, pa, pb)); d > far) far = d, at = &p;
+        if (!at) continue;
+        const std::array<std::int32_t, 4> t{b, a, std::int32_t(mesh.nodes.size()), -1};
+        mesh.nodes.push_back(*at);
+        if (glm::dot(newell(mesh.nodes, t), newell(mesh.nodes, f)) <= 0) {
+          mesh.nodes.pop_back();
+          continue;
+        }
+        mesh.faces.push_back(t);
+        ++added;
+        ++out.rim_gaps_filled;
+      }
+    }
+    if (!added) break;
+  }
 }
 
 }  // namespace
@@ -157,8 +282,10 @@ void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_
     }
     mesh.faces.push_back(g);
   }
-  // A rim node in one element only, where its corner is flat, leaves it: the quad becomes a triangle.
-  std::vector<int> uses(nodes, 0);
+  // A rim node in one element only, where its corner is flat (the quad's outer corner where the
+  // rim runs across the grid: three of its nodes on the rim), leaves it: the quad becomes a
+  // triangle rather than keep a corner near 180 degrees no relaxation can open.
+  std::vector<int> uses(mesh.nodes.size(), 0);
   for (const auto& f : mesh.faces)
     for (int k = 0; k < corners_of(f); ++k) ++uses[std::size_t(f[std::size_t(k)])];
   for (auto& f : mesh.faces) {
@@ -173,6 +300,7 @@ void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_
       for (int j = 1; j < 4; ++j) t[std::size_t(j - 1)] = f[std::size_t((k + j) % 4)];
       f = t;
       uses[v] = 0;
+      ++out.rim_flat_corners;
       break;
     }
   }
@@ -181,7 +309,7 @@ void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_
     if (glm::dot(newell(mesh.nodes, f), newell(before, f)) <= 0) ++out.rim_folds;
   // Nodes no element uses any more go.
   {
-    std::vector<std::int32_t> index(nodes, -1);
+    std::vector<std::int32_t> index(mesh.nodes.size(), -1);
     std::vector<glm::dvec3> kept_nodes;
     for (auto& f : mesh.faces)
       for (int k = 0; k < corners_of(f); ++k) {
@@ -194,37 +322,18 @@ void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_
   // Rim corners of the part (feature corners on its boundary) take the nearest boundary node.
   std::vector<char> now_rim(mesh.nodes.size(), 0);
   for (const auto& e : boundary_edges(mesh)) now_rim[std::size_t(e[0])] = now_rim[std::size_t(e[1])] = 1;
-  // The boundary as a graph of its segments' end points, to see how a rim turns at a corner over
-  // a voxel's length: a jagged rim turns at every other node, which at the voxel's scale is noise.
-  std::map<std::array<double, 3>, std::vector<std::uint32_t>> at_point;
-  auto key3 = [](const glm::dvec3& p) { return std::array<double, 3>{p.x, p.y, p.z}; };
-  for (std::uint32_t i = 0; i < vol.boundary_segments.size(); ++i)
-    for (const glm::dvec3& p : vol.boundary_segments[i]) at_point[key3(p)].push_back(i);
-  auto walk = [&](const glm::dvec3& from, std::uint32_t seg) {  // h along the rim from `from` leaving by seg
-    glm::dvec3 here = from;
-    double left = h;
-    for (int steps = 0; steps < 64; ++steps) {
-      const auto& sg = vol.boundary_segments[seg];
-      const glm::dvec3 next = sg[0] == here ? sg[1] : sg[0];
-      const double l = glm::length(next - here);
-      if (l >= left) return here + (left / l) * (next - here);
-      left -= l;
-      const auto it = at_point.find(key3(next));
-      std::uint32_t on = seg;
-      if (it != at_point.end())
-        for (std::uint32_t t : it->second)
-          if (t != seg) on = t;
-      if (on == seg) return next;  // the rim ends (or branches): as far as it goes
-      here = next, seg = on;
-    }
-    return here;
-  };
+  const RimGraph graph(vol);
   for (std::size_t ci = 0; ci < vol.feature_corners.size(); ++ci) {
     if (corner_used[ci]) continue;
     const glm::dvec3& corner = vol.feature_corners[ci];
-    const auto it = at_point.find(key3(corner));
-    if (it == at_point.end() || it->second.size() != 2) continue;  // an inner corner: the cubes' business
-    const glm::dvec3 p1 = walk(corner, it->second[0]), p2 = walk(corner, it->second[1]);
+    const auto* at = graph.at(corner);
+    if (!at || at->size() != 2) continue;  // an inner corner: the cubes' business
+    // A node on it already (a feature line's node at the line's end on the rim) is its node.
+    if (std::any_of(mesh.nodes.begin(), mesh.nodes.end(), [&](const glm::dvec3& p) { return glm::length(p - corner) < 1e-9 * h; })) {
+      corner_used[ci] = 1;
+      continue;
+    }
+    const glm::dvec3 p1 = graph.walk(corner, (*at)[0], h), p2 = graph.walk(corner, (*at)[1], h);
     const glm::dvec3 u = corner - p1, w = p2 - corner;
     if (glm::dot(u, w) > std::cos(kCornerTurn * 3.14159265358979 / 180) * glm::length(u) * glm::length(w)) continue;
     double best = kCornerReach * h;
@@ -238,6 +347,7 @@ void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_
     mesh.nodes[std::size_t(arg)] = corner;
     ++out.corner_nodes;
   }
+  fill_rim_gaps(vol, rim, graph, mesh, out);
 }
 
 }  // namespace tessera::fe

@@ -35,6 +35,7 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
     r.flipped_shells = vol.flipped_shells;
     DualMeshResult dual = extract_dual_mesh(vol.volume, progress);
     r.feature_nodes = dual.feature_nodes, r.corner_nodes = dual.corner_nodes, r.boundary_nodes = dual.boundary_nodes;
+    r.rim_folds = dual.rim_folds, r.rim_flat_corners = dual.rim_flat_corners, r.rim_gaps_filled = dual.rim_gaps_filled;
     if (dual.mesh.faces.empty())
       return Status::error(StatusCode::invalid_input, "remesh: the volume gives no surface (a part thinner than or as small as a voxel of " +
                                                           std::to_string(r.voxel_size) + "?)");

@@ -67,12 +67,13 @@ void for_each_voxel(const DistanceVolume& vol, F&& f) {
 double cutoff_distance(const DistanceVolume& vol, const VolumeParams& p) { return p.cutoff * vol.voxel_size() * std::numbers::sqrt3; }
 
 // Every voxel of the grid against the plate [0, n]^2 x {0}: the foot point is the clamped
-// position; inside the plate the distance is `side` * z, on the rim the voxel is valid only within
-// boundary_angle of the normal, and nothing beyond the cut-off.
+// position; inside the plate the distance is `side` * z, on the rim the voxel is the true distance
+// within boundary_angle of the normal, beyond it the plane's distance out to rim_extension and
+// invalid farther, and nothing beyond the cut-off.
 void check_plate(const DistanceVolumeResult& r, int n, const VolumeParams& p, double side) {
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   const double cut = cutoff_distance(r.volume, p), cos_b = std::cos(p.boundary_angle * std::numbers::pi / 180);
-  int interior = 0, rim_valid = 0, rim_invalid = 0, above_near_rim = 0, beyond_rim_at_height = 0, ties = 0;
+  int interior = 0, rim_valid = 0, rim_invalid = 0, above_near_rim = 0, beyond_rim_at_height = 0, ties = 0, extended = 0, extended_either = 0;
   for_each_voxel(r.volume, [&](const glm::ivec3& v, const glm::dvec3& q, std::optional<float> d) {
     const glm::dvec3 foot(std::clamp(q.x, 0.0, double(n)), std::clamp(q.y, 0.0, double(n)), 0.0);
     const double dist = glm::length(q - foot);
@@ -92,10 +93,26 @@ void check_plate(const DistanceVolumeResult& r, int n, const VolumeParams& p, do
     const double c = std::abs(q.z) / dist;
     if (std::abs(c - cos_b) < 1e-9) {  // exactly at the angle (the grid is symmetric): either answer is right
       ties += !d;
+      extended_either += d && r.volume.beyond_rim(v);
       return;
     }
     if (c < cos_b) {
-      EXPECT_FALSE(d) << "beyond the rim at " << q.x << " " << q.y << " " << q.z;
+      // Beyond the rim: the tangent plane's distance within rim_extension of the rim (measured in
+      // the plane), invalid farther.
+      const double past = glm::length(glm::dvec2(q.x - foot.x, q.y - foot.y));
+      const double reach = p.rim_extension * r.volume.voxel_size();
+      if (std::abs(past - reach) < 1e-9) {  // on the extension's edge: either answer is right
+        extended_either += d.has_value();
+        return;
+      }
+      if (past < reach) {
+        ASSERT_TRUE(d) << "beyond the rim within the extension at " << q.x << " " << q.y << " " << q.z;
+        EXPECT_NEAR(*d, side * q.z, 1e-6 * std::max(1.0, std::abs(q.z)));
+        EXPECT_TRUE(r.volume.beyond_rim(v));
+        ++extended;
+        return;
+      }
+      EXPECT_FALSE(d) << "beyond the rim and its extension at " << q.x << " " << q.y << " " << q.z;
       ++rim_invalid;
       if (std::abs(q.z) < r.volume.voxel_size() && q.y > 0 && q.y < n) ++beyond_rim_at_height;
     } else {
@@ -108,7 +125,9 @@ void check_plate(const DistanceVolumeResult& r, int n, const VolumeParams& p, do
   EXPECT_GT(above_near_rim, 0);
   EXPECT_GT(rim_valid, 0);
   EXPECT_GT(beyond_rim_at_height, 0);
+  EXPECT_GT(extended, 0);
   EXPECT_EQ(r.invalid_boundary, rim_invalid + ties);
+  EXPECT_EQ(r.extended, extended + extended_either);
 }
 
 TEST(DistanceVolume, PlateDefaultVoxelIsItsEdge) {
@@ -340,11 +359,8 @@ TEST(DistanceVolume, FoldMarksTheCellsItCrosses) {
   ASSERT_EQ(vol.feature_corners.size(), features.corner_nodes.size());
   for (std::size_t i = 0; i < features.corner_nodes.size(); ++i)
     EXPECT_EQ(vol.feature_corners[i], m.node_position(features.corner_nodes[i]));
-  for (const glm::dvec3& end : {a, b}) {
-    const std::int32_t c = vol.corner_in_cell(cell_of(end));
-    ASSERT_GE(c, 0);
-    EXPECT_LT(glm::length(vol.feature_corners[c] - end), 1e-12);
-  }
+  // They lie on the rim, so they are the rim trim's (dual_rim.cpp), not marked in their cells.
+  for (const glm::dvec3& end : {a, b}) EXPECT_EQ(vol.corner_in_cell(cell_of(end)), -1);
   // The outer side of the fold keeps one sign, the inner the other.
   const glm::dvec3 outer = rotate({4.5, 3, -0.5}), inner = rotate({3.5, 3, 0.5});
   const auto voxel_at = [&](const glm::dvec3& q) { return glm::ivec3(glm::round((q - vol.origin()) / vol.voxel_size())); };
@@ -487,7 +503,7 @@ TEST(DistanceVolume, SharkDeck) {
     for (int i = 0; i < 512; i += 37) {
       const glm::ivec3 v = blocks[b] + glm::ivec3(i % 8, i / 8 % 8, i / 64);
       const auto d = vol.distance(v);
-      if (!d) continue;
+      if (!d || vol.beyond_rim(v)) continue;  // beyond the rim: the tangent plane's distance, not the surface's
       const glm::dvec3 q = vol.position(v);
       double best = 1e300;
       for (std::size_t s = 0; s < m.shell_count(); ++s) {

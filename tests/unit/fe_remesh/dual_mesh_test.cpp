@@ -46,24 +46,43 @@ TEST(DualMesh, APlaneGivesOneQuadPerInnerGridEdgeItCuts) {
   EXPECT_EQ(boundary_edges(r.mesh).size(), std::size_t(2 * (8 + 10)));
 }
 
-TEST(DualMesh, InvalidVoxelsStopTheMeshAndTheBoundaryGoesBackToTheRim) {
-  // A plate z = 1.3 over x in [0, 6.5]: voxels with x > 6.5 invalid (beyond the rim).
+TEST(DualMesh, TheMeshOvershootsTheRimAndIsTrimmedOnIt) {
+  // A plate z = 1.3 over x in [0, 6.2]: voxels x = 7, 8 beyond the rim (the tangent plane's
+  // distance, as rim_extension gives them), x = 9 invalid.
   DistanceVolume v(glm::dvec3(0.0), 1.0, {10, 8, 4});
   for (int z = 0; z < 4; ++z)
     for (int y = 0; y < 8; ++y)
-      for (int x = 0; x <= 6; ++x) v.set({x, y, z}, float(z - 1.3));
-  // The part's rim: x = 6.5, and where the test grid ends (the mesh's own ends at 0.5 and 6.5 in y, 0.5 in x).
-  v.boundary_segments.push_back({glm::dvec3(6.5, -1, 1.3), glm::dvec3(6.5, 9, 1.3)});
+      for (int x = 0; x <= 8; ++x) v.set({x, y, z}, float(z - 1.3), x >= 7);
+  // The part's rim: x = 6.2, and where the test grid ends (the mesh's own ends at 0.5 and 6.5 in y, 0.5 in x).
+  v.boundary_segments.push_back({glm::dvec3(6.2, -1, 1.3), glm::dvec3(6.2, 9, 1.3)});
   v.boundary_segments.push_back({glm::dvec3(0.5, -1, 1.3), glm::dvec3(0.5, 9, 1.3)});
   v.boundary_segments.push_back({glm::dvec3(-1, 0.5, 1.3), glm::dvec3(9, 0.5, 1.3)});
   v.boundary_segments.push_back({glm::dvec3(-1, 6.5, 1.3), glm::dvec3(9, 6.5, 1.3)});
   const DualMeshResult r = extract_dual_mesh(v);
-  ASSERT_FALSE(r.mesh.faces.empty());
-  double max_x = 0;
-  for (const auto& p : r.mesh.nodes) max_x = std::max(max_x, p.x);
-  EXPECT_NEAR(max_x, 6.5, 1e-9) << "the rim nodes moved onto the part's boundary";
-  EXPECT_GT(r.boundary_nodes, 0);
-  EXPECT_NEAR(r.max_boundary_move, 1.0, 1e-9) << "the last valid cube's centre is a voxel short of the rim";
+  // Before the trim the nodes run to x = 7.5 (the last cube with all corners valid). The column
+  // at 6.5 is within half a voxel of the rim and moves onto it; the one at 7.5 is beyond, so its
+  // row of quads (no node left inside) goes.
+  EXPECT_EQ(r.mesh.faces.size(), 6u * 6u);
+  double max_x = 0;  // away from the corners (without feature corners given, those stay on the y rims)
+  for (const auto& p : r.mesh.nodes)
+    if (p.y > 0.6 && p.y < 6.4) max_x = std::max(max_x, p.x);
+  EXPECT_NEAR(max_x, 6.2, 1e-6) << "the boundary on the part's rim";
+  EXPECT_EQ(r.boundary_nodes, 4 * 7 - 4 + 0);  // every boundary node is on the rim (moved or already there)
+  EXPECT_EQ(r.rim_skipped, 6);  // the row beyond the rim
+  EXPECT_NEAR(r.max_boundary_move, 0.3, 1e-6);
+  for (const auto& f : r.mesh.faces) {
+    ASSERT_GE(f[3], 0);
+    EXPECT_GT(face_normal(r.mesh, f).z, 0) << "no element turned over";
+  }
+}
+
+TEST(DualMesh, AnOrientationSeamGivesNoQuads) {
+  // Two sheets at z = 1.3 oriented against each other, meeting at x = 4.5: the signed distance
+  // jumps from +d to -d across x = 4.5 away from the sheets, which is no crossing of a surface.
+  const DistanceVolume v = analytic({10, 6, 6}, [](const glm::dvec3& p) { return (p.x < 4.5 ? 1.0 : -1.0) * (p.z - 1.3); });
+  const DualMeshResult r = extract_dual_mesh(v);
+  for (const auto& p : r.mesh.nodes) EXPECT_NEAR(p.z, 1.3, 0.51) << "no wall at the seam";
+  EXPECT_GE(r.mesh.faces.size(), 2u * 3u * 4u);  // each sheet's quads stay
 }
 
 TEST(DualMesh, NodesInFeatureCellsMoveOntoTheLine) {
@@ -123,8 +142,10 @@ TEST(QuadAdjust, ARhombusInAGridCollapsesToFourQuadsOfOneOrientation) {
   EXPECT_EQ(remove_rhombi(m), 1);
   EXPECT_EQ(m.faces.size(), 16u);
   degree = node_degrees(m, &rim);
-  for (std::size_t v = 0; v < m.nodes.size(); ++v)
-    if (!rim[v]) EXPECT_EQ(degree[v], 4) << "node at " << m.nodes[v].x << " " << m.nodes[v].y;
+  for (std::size_t v = 0; v < m.nodes.size(); ++v) {
+    if (rim[v]) continue;
+    EXPECT_EQ(degree[v], 4) << "node at " << m.nodes[v].x << " " << m.nodes[v].y;
+  }
   bool centre = false;
   for (const auto& p : m.nodes) centre = centre || glm::length(p - glm::dvec3(2, 2, 0)) < 1e-12;
   EXPECT_TRUE(centre) << "the contracted diagonal's midpoint";

@@ -125,12 +125,16 @@ TEST(Remesh, APlateKeepsItsRimAndCorners) {
   const FeModel m = plate(10, 6);
   const RemeshResult r = remesh_part(m, {}, at(0.5));
   ASSERT_TRUE(r.status.ok()) << r.status.message;
-  // Voxels at 0.27 + 0.5 k are valid from x = 0.27 to 9.77 (20) and y = 0.27 to 5.77 (12): 18 x 10
-  // inner quads, a row added along each side out to the rim (2 x 18 + 2 x 10), the four corner
-  // nodes pulled onto the plate's corners.
-  EXPECT_EQ(r.quads, 236);
+  // Voxels at 0.27 + 0.5 k, cube centres at 0.02 + 0.5 k: the mesh runs past the rim (to -0.48
+  // and 10.02 in x, 6.02 in y); the columns and rows at 0.02, 10.02 and 6.02 are within half a
+  // voxel of the rim and move onto it, those farther out go. 21 x 13 nodes, 20 x 12 quads, the
+  // four corner nodes on the plate's corners.
+  EXPECT_EQ(r.quads, 240);
   EXPECT_EQ(r.trias, 0);
-  EXPECT_EQ(r.corner_nodes, 4);
+  const double z = m.node_position(0).z;
+  for (const glm::dvec3 corner : {glm::dvec3(0, 0, z), glm::dvec3(10, 0, z), glm::dvec3(10, 6, z), glm::dvec3(0, 6, z)})
+    EXPECT_TRUE(std::any_of(r.mesh.nodes.begin(), r.mesh.nodes.end(), [&](const glm::dvec3& p) { return glm::length(p - corner) < 1e-6; }))
+        << "a node on the corner " << corner.x << " " << corner.y;
   EXPECT_LE(r.boundary_distance, 1e-9);
   EXPECT_LE(r.hausdorff_from_original, 1e-6) << "the plate covered to its corners";
   EXPECT_LE(r.max_warping_deg, 1e-3);

@@ -29,6 +29,8 @@ struct DualMeshResult {
   int corner_nodes = 0;      // nodes moved onto a feature corner
   int boundary_nodes = 0;    // nodes put onto the part's boundary by the rim trim
   int rim_skipped = 0;       // elements the trim dropped: beyond the rim, or collapsed onto it
+  int rim_flat_corners = 0;  // rim quads turned triangles: a corner on the rim flat (over 160 degrees)
+  int rim_gaps_filled = 0;   // triangles added where a rim edge cut across a bulge of the part's boundary
   int rim_folds = 0;         // elements the trim turned over (their rim nodes' order reversed)
   double max_boundary_move = 0;  // model units
 };

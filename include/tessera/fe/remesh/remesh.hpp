@@ -35,6 +35,7 @@ struct RemeshResult : RemeshFigures {
   std::size_t valid_voxels = 0, memory_bytes = 0;
   int rhombi_removed = 0;
   int feature_nodes = 0, corner_nodes = 0, boundary_nodes = 0;
+  int rim_folds = 0, rim_flat_corners = 0, rim_gaps_filled = 0;  // of the rim trim (DualMeshResult)
   int flipped_shells = 0;  // of the original part, to orient it for the sign
   double seconds = 0;
   Status status;
