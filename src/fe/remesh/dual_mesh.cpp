@@ -174,12 +174,25 @@ DualMeshResult extract_dual_mesh(const DistanceVolume& vol, Progress& progress) 
     feature_moves.push_back({n, to});
   }
   // A node whose line point is a corner another node took stays (two nodes on one corner fold).
+  // A line along a cell face marks the cells on both sides: of two neighbours that would land on
+  // one spot of the line the nearer moves, the other stays (their element would collapse).
+  std::vector<std::vector<std::int32_t>> neighbours(mesh.nodes.size());
+  for (const auto& f : mesh.faces)
+    for (int k = 0; k < 4; ++k) neighbours[std::size_t(f[std::size_t(k)])].push_back(f[std::size_t((k + 1) % 4)]),
+                                neighbours[std::size_t(f[std::size_t((k + 1) % 4)])].push_back(f[std::size_t(k)]);
+  std::stable_sort(feature_moves.begin(), feature_moves.end(), [&](const auto& a, const auto& b) {
+    return glm::length(a.second - mesh.nodes[a.first]) < glm::length(b.second - mesh.nodes[b.first]);
+  });
+  std::vector<char> moved(mesh.nodes.size(), 0);
+  const double apart = 0.5 * vol.voxel_size();
   for (const auto& [n, to] : feature_moves) {
     bool on_taken = false;
     for (std::size_t ci = 0; ci < vol.feature_corners.size() && !on_taken; ++ci)
       on_taken = corner_used[ci] && glm::length(vol.feature_corners[ci] - to) < 0.25 * vol.voxel_size();
+    for (std::int32_t v : neighbours[n]) on_taken = on_taken || (moved[std::size_t(v)] && glm::length(mesh.nodes[std::size_t(v)] - to) < apart);
     if (on_taken) continue;
     mesh.nodes[n] = to;
+    moved[n] = 1;
     ++out.feature_nodes;
   }
   // 4. The rim (dual_rim.cpp).

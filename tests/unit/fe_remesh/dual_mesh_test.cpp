@@ -98,6 +98,21 @@ TEST(DualMesh, NodesInFeatureCellsMoveOntoTheLine) {
   EXPECT_EQ(on_line, r.feature_nodes);
 }
 
+TEST(DualMesh, ALineAlongACellFaceTakesOneRowOfNodes) {
+  // A crease along x = 4 (a voxel plane): the cells on both sides are marked. Only the nearer
+  // node of each pair across the line moves onto it; the other stays, so no element collapses.
+  DistanceVolume v = analytic({9, 6, 8}, [](const glm::dvec3& p) { return (p.z - 3.3) - 0.25 * std::abs(p.x - 4.0); });
+  v.feature_segments.push_back({glm::dvec3(4.0, -1, 3.3), glm::dvec3(4.0, 7, 3.3)});
+  for (int y = 0; y < 6; ++y)
+    for (int z = 2; z <= 3; ++z)
+      for (int x = 3; x <= 4; ++x) v.mark_feature({x, y, z}, 0);
+  const DualMeshResult r = extract_dual_mesh(v);
+  EXPECT_EQ(r.feature_nodes, 5) << "one node per row of cubes along the line (y = 0.5 .. 4.5)";
+  for (std::size_t a = 0; a < r.mesh.nodes.size(); ++a)
+    for (std::size_t b = a + 1; b < r.mesh.nodes.size(); ++b) EXPECT_GT(glm::length(r.mesh.nodes[a] - r.mesh.nodes[b]), 0.4);
+  for (const auto& f : r.mesh.faces) EXPECT_GT(glm::length(face_normal(r.mesh, f)), 0.1) << "no collapsed element";
+}
+
 TEST(QuadAdjust, ARegularGridKeepsEveryQuad) {
   QuadMesh m;
   for (int j = 0; j <= 5; ++j)
