@@ -11,6 +11,7 @@ PKGS=(
   nlohmann-json3-dev libcli11-dev python3-glad
   libgtest-dev libgmock-dev libbenchmark-dev
   libcgal-dev  # bench_cgal_compare only (-DTESSERA_BENCH_CGAL=ON): the relaxation side by side
+  libopenvdb-dev  # bench_openvdb_remesh only (-DTESSERA_BENCH_OPENVDB=ON): the quad remeshing side by side
   glslang-tools xvfb xauth xdotool ccache
   python3 python3-numpy python3-mdanalysis python3-gemmi python3-vtk9
   dssp  # mkdssp: regenerates tests/unit/mol_struct/data/*.dssp.txt (not needed to run the tests)
