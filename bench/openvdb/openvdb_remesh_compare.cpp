@@ -118,6 +118,8 @@ double median_edge(const fe::FeModel& model, const std::vector<std::int32_t>& sh
 }
 
 // The part as OpenVDB's input, positions relative to `centre` (its points are single precision).
+// The centre is a multiple of the voxel size, so the grid sits on the model as it would with
+// world coordinates as they are (index = position / h): no sheet is put on voxels by the shift.
 struct VdbInput {
   glm::dvec3 centre{0.0};
   std::vector<openvdb::Vec3s> points;
@@ -125,7 +127,7 @@ struct VdbInput {
   std::vector<openvdb::Vec4I> quads;
 };
 
-VdbInput vdb_input(const fe::FeModel& model, const std::vector<std::int32_t>& shells) {
+VdbInput vdb_input(const fe::FeModel& model, const std::vector<std::int32_t>& shells, double h) {
   VdbInput in;
   std::vector<std::int32_t> index(model.node_count(), -1);
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi = -lo;
@@ -134,7 +136,7 @@ VdbInput vdb_input(const fe::FeModel& model, const std::vector<std::int32_t>& sh
       const glm::dvec3 p = model.node_position(std::size_t(model.shell_corners(std::size_t(s))[std::size_t(k)]));
       lo = glm::min(lo, p), hi = glm::max(hi, p);
     }
-  in.centre = 0.5 * (lo + hi);
+  in.centre = glm::round(0.5 * (lo + hi) / h) * h;
   const auto node = [&](std::int32_t n) {
     std::int32_t& i = index[std::size_t(n)];
     if (i < 0) {
@@ -219,7 +221,7 @@ int main(int argc, char** argv) {
 
     const double h = args.size ? *args.size : median_edge(model, shells);
     if (!(h > 0)) throw std::runtime_error(args.deck + ": every element edge has zero length; give --size");
-    const VdbInput in = vdb_input(model, shells);
+    const VdbInput in = vdb_input(model, shells, h);
     const openvdb::math::Transform::Ptr xform = openvdb::math::Transform::createLinearTransform(h);
 
     // Volume (best of 3): a narrow-band level set of 3 voxels either side, or an unsigned
@@ -252,7 +254,8 @@ int main(int argc, char** argv) {
     const Topology topo = topology(mesh);
     const double measure_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_measure).count();
     // Undefined where either side has no boundary (measure_remesh then says 0).
-    const bool boundary_defined = f.boundary_edges > 0 && !fe::part_boundary_segments(model, shells).empty();
+    const std::size_t input_boundary_edges = fe::part_boundary_segments(model, shells).size();
+    const bool boundary_defined = f.boundary_edges > 0 && input_boundary_edges > 0;
     if (!args.write.empty()) io::write_fe_model(fe::quad_mesh_model(mesh), args.write, io::fe_format_from_extension(args.write));
 
     // Active voxels on the inner side of the isovalue: none for a sheet whose level set came out all exterior.
@@ -270,6 +273,7 @@ int main(int argc, char** argv) {
                        {"part", args.part_id},
                        {"mode", mode},
                        {"input_shells", shells.size()},
+                       {"input_boundary_edges", input_boundary_edges},
                        {"quads", f.quads},
                        {"trias", f.trias},
                        {"quad_share", total ? double(f.quads) / total : 0.0},
@@ -289,6 +293,7 @@ int main(int argc, char** argv) {
                        {"valid_voxels", grid->activeVoxelCount()},
                        {"inside_voxels", inside_voxels},
                        {"memory_mib", grid_mib},
+                       {"leaf_nodes", grid->tree().leafCount()},  // 8^3 voxels each; the rest of memory_mib is the tree's upper nodes
                        {"peak_rss_mib", peak_rss_mib()},
                        {"threads", args.threads},
                        {"volume_seconds", volume_seconds},
@@ -299,8 +304,8 @@ int main(int argc, char** argv) {
       std::cout << j.dump(2) << "\n";
       return 0;
     }
-    std::printf("%s part %lld (%s, voxel %.4g): %zu shells -> %d quads, %d triangles (%.1f%% quads), %d pieces, %d boundary edges\n",
-                args.deck.c_str(), static_cast<long long>(args.part_id), mode, h, shells.size(), f.quads, f.trias,
+    std::printf("%s part %lld (%s, voxel %.4g): %zu shells (%zu boundary edges) -> %d quads, %d triangles (%.1f%% quads), %d pieces, %d boundary edges\n",
+                args.deck.c_str(), static_cast<long long>(args.part_id), mode, h, shells.size(), input_boundary_edges, f.quads, f.trias,
                 total ? 100.0 * f.quads / total : 0.0, topo.components, f.boundary_edges);
     std::printf("  volume %.3f s + mesh %.3f s (best of 3); %lld active voxels (%lld inside), grid %.1f MiB, peak RSS %.1f MiB\n",
                 volume_seconds, mesh_seconds, static_cast<long long>(grid->activeVoxelCount()), inside_voxels, grid_mib, peak_rss_mib());
