@@ -4,6 +4,7 @@
 
 #include "tessera/app/atom_representation.hpp"
 #include "tessera/app/layers/quality_layer.hpp"
+#include "tessera/app/layers/remesh_volume_layer.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/mesh_representation.hpp"
 #include "tessera/fe/deviation/deviation.hpp"
@@ -29,14 +30,15 @@
 namespace tessera::app {
 
 std::span<const FieldList* const> all_param_tables() {
-  static const std::array<const FieldList*, 24> tables = {
+  static const std::array<const FieldList*, 25> tables = {
       &mol::rmsd_fields,          &mol::rmsf_fields,           &mol::bond_fields,          &mol::dssp_fields,
       &fe::topology_fields,       &fe::metric_limits_fields,   &fe::warp_highlight_fields, &atom_representation_fields,
       &mesh_representation_fields, &quality_layer_fields,      &part_filter_fields,
       &fe::feature_fields,        &fe::unwarp_fields,          &fe::relax_fields,          &fe::relax_local_fields,
       &fe::deviation_fields,      &fe::hole_fields,            &fe::minimal_fill_fields,
       &fe::front_fill_fields,     &fe::fill_fields,
-      &fe::semantic_hole_fields,  &fe::weld_fields,            &fe::volume_fields,         &fe::remesh_fields};
+      &fe::semantic_hole_fields,  &fe::weld_fields,            &fe::volume_fields,         &fe::remesh_fields,
+      &remesh_volume_layer_fields};
   return tables;
 }
 
