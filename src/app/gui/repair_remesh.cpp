@@ -2,6 +2,8 @@
 // parameters, and *Remesh the part of the selected element*: fe::remesh_part on a copy of the
 // model off the UI thread (progress, Cancel), the part's shells replaced by the new quads in the
 // copy, swapped in as one undo entry; the report gives the figures of `tessera fe remesh`.
+// *Show volume* builds the same part's distance volume as a job and shows it as the document's
+// remesh_volume layer (what is drawn: its settings, here), for looking at the voxels near a rim.
 #include <imgui.h>
 
 #include <cstdio>
@@ -10,10 +12,66 @@
 #include "param_widgets.hpp"
 #include "repair_sections.hpp"
 #include "repair_state.hpp"
+#include "tessera/app/layers/remesh_volume_layer.hpp"
 #include "tessera/app/mesh_edits.hpp"
 #include "tessera/app/workbench.hpp"
 
 namespace tessera::app {
+
+namespace {
+
+RemeshVolumeLayer& volume_layer(MeshDocument& doc) {
+  if (auto* l = doc.layers().find_as<RemeshVolumeLayer>()) return *l;
+  return static_cast<RemeshVolumeLayer&>(doc.layers().add(std::make_unique<RemeshVolumeLayer>(doc)));
+}
+
+std::string volume_figures(const RemeshVolume& v) {
+  char line[240];
+  const VolumeDiagnosis& g = v.diagnosis;
+  std::snprintf(line, sizeof line, "Volume of part %lld: %zu valid voxels, %zu beyond the rim, %zu invalid at the edge; %.2f MiB, voxel %.3g, %.2f s",
+                static_cast<long long>(v.part_id), g.valid, g.beyond_rim_total, g.invalid_edge.size(), double(g.memory_bytes) / (1024.0 * 1024.0),
+                v.result.volume.voxel_size(), v.result.seconds);
+  return line;
+}
+
+// "Show volume": the part's volume with the section's parameters, off the UI thread.
+void draw_volume_row(GuiState& gui, Workbench& wb, MeshDocument& doc, RemeshSectionState& st, std::int32_t part) {
+  const bool busy = job_progress(wb, gui, st.volume_job, "repair.remesh.volume");
+  ImGui::BeginDisabled(busy || part < 0);
+  const bool show = ImGui::Button("Show volume");
+  note_item(gui, "repair.remesh.volume");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("the distance volume of the part that would be remeshed, as a layer: its voxels near the surface, beyond the rim, and the invalid ones where the mesh stops");
+  ImGui::EndDisabled();
+  if (show) {
+    const fe::FeModel& m = doc.model();
+    auto work = prepare_remesh_volume(m, part, st.volume);
+    auto out = std::make_shared<std::shared_ptr<const RemeshVolume>>();
+    const std::uint64_t revision = m.revision();
+    std::weak_ptr<fe::FeModel> target = doc.model_ptr();
+    const std::string what = "Volume of part " + std::to_string(m.part(std::size_t(part)).id);
+    st.volume_job = wb.jobs.submit(
+        what, [work, out](Progress& p) { *out = work(p); },
+        [&wb, target, out, revision, what](const Status& s) {
+          MeshDocument* d = finished_on(wb, s, target, revision, what);
+          if (!d) return;
+          RemeshVolumeLayer& layer = volume_layer(*d);
+          layer.set_volume(*out);
+          layer.set_visible(true);
+          wb.log.info(volume_figures(**out));
+        });
+  }
+  RemeshVolumeLayer* layer = doc.layers().find_as<RemeshVolumeLayer>();
+  if (!layer) return;
+  if (layer->volume()) {
+    ImGui::TextWrapped("%s", volume_figures(*layer->volume()).c_str());
+    note_item(gui, "repair.remesh.volume.figures");
+    if (layer->stale()) ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "the mesh changed since: show it again");
+  }
+  if (draw_fields(remesh_volume_layer_fields, layer->params())) layer->touch();
+}
+
+}  // namespace
 
 void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
   repair_state(gui);
@@ -72,6 +130,7 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
                        r.max_warping_deg, r.rhombi_removed, r.hausdorff_to_original, r.hausdorff_from_original, r.boundary_distance);
     note_item(gui, "repair.remesh.report");
   }
+  draw_volume_row(gui, wb, doc, st, part);
 }
 
 }  // namespace tessera::app
