@@ -9,7 +9,8 @@
 #       find the loop through them, two opposite ones and split the hole between them, Fill the holes,
 #       Ctrl+Z, Weld coincident nodes, Ctrl+Z, quit
 #   remesh EXE DECK OUT W H: open DECK, box-select elements at the centre of the view, Repair panel, fold the
-#       other sections, Remesh the part of the selection, Ctrl+Z, quit
+#       other sections, Remesh the part of the selection, Ctrl+Z, Show volume (the remesh_volume layer), pan,
+#       zoom and tilt onto the rim, quit
 #   mol EXE SESSION OUT W H: open a session with a trajectory, type an RMSD selection, compute RMSD,
 #       click the plot, quit
 # Every step is logged to OUT/steps.txt; the workbench's log goes to OUT/stderr.txt.
@@ -219,6 +220,18 @@ elif [ "$mode" = remesh ]; then
   screenshot "$out/fe_remeshed.png"
   press ctrl z
   step "undo"
+  click_until repair.remesh.volume "Volume of part [0-9]*: [0-9]* valid voxels"
+  step "$(grep -o 'Volume of part [0-9]*: [0-9]* valid voxels, [0-9]* beyond the rim, [0-9]* invalid at the edge' "$out/stderr.txt" | tail -1)"
+  # The plate's rim (left of the can's wall in this view) panned to the centre, closer and
+  # tilted: the picture of docs/remesh_volume_layer.md. Each gesture is one xdotool call (a few
+  # frames per move), not drag's ten: the test stays well under 30 s.
+  xdotool mousemove --window "$win" $((cx - 138)) "$cy" keydown shift sleep 0.15 mousedown 1 sleep 0.15 \
+    mousemove --window "$win" $((cx - 70)) "$cy" sleep 0.1 mousemove --window "$win" "$cx" "$cy" sleep 0.15 mouseup 1 keyup shift
+  xdotool click --repeat 7 --delay 40 4
+  xdotool mousedown 1 sleep 0.15 mousemove --window "$win" $((cx + 25)) $((cy - 35)) sleep 0.1 \
+    mousemove --window "$win" $((cx + 50)) $((cy - 70)) sleep 0.15 mouseup 1
+  sleep 0.3
+  screenshot "$out/fe_volume.png"
 else
   # Typing a selection reaches the field only: o and f are shortcuts outside it.
   wait_item analysis.rmsd_selection

@@ -125,7 +125,7 @@ TEST(GuiXdotool, TheHolesListFramesAHoleWhenClickedAndRejectsIt) {
 }
 
 // Remeshing in the window: the beer can's part under the view's centre, box-selected, replaced by
-// the dual quads of its distance volume (docs/remesh.md), then undone.
+// the dual quads of its distance volume (docs/remesh.md), then undone; then its volume shown.
 TEST(GuiXdotool, RemeshThePartOfTheSelectionThenUndo) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
   const auto out = out_dir("gui_xdotool/remesh");
@@ -139,6 +139,16 @@ TEST(GuiXdotool, RemeshThePartOfTheSelectionThenUndo) {
   EXPECT_GT(std::stoi(m[1]), 20 * std::stoi(m[2])) << "quad-dominant";
   EXPECT_NE(steps.find("undo"), std::string::npos);
   update_docs(out / "fe_remeshed.png", "workbench_remesh.png");
+  // Show volume: the same part's distance volume as a layer (docs/remesh_volume_layer.md), its
+  // figures in the log; the plate's open rim leaves voxels beyond it and invalid ones where the
+  // mesh stops.
+  ASSERT_TRUE(std::regex_search(steps, m, std::regex("Volume of part ([0-9]+): ([0-9]+) valid voxels, ([0-9]+) beyond the rim, ([0-9]+) invalid at the edge")))
+      << steps;
+  EXPECT_GT(std::stoi(m[2]), 0);
+  EXPECT_GT(std::stoi(m[3]), 0);
+  EXPECT_GT(std::stoi(m[4]), 0);
+  EXPECT_EQ(io::read_png(out / "fe_volume.png").width, 1200);
+  update_docs(out / "fe_volume.png", "workbench_remesh_volume.png");
 }
 
 TEST(GuiXdotool, RmsdPlotAppearsAndAClickShowsThatFrame) {
