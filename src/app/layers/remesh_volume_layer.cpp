@@ -136,8 +136,9 @@ namespace {
 // Thins `n` items to at most `budget`, evenly: take item i when floor((i+1) b / n) moves.
 struct Thinning {
   std::size_t n, budget;
-  std::size_t kept() const { return std::min(n, budget); }
   bool take(std::size_t i) const { return n <= budget || ((i + 1) * budget) / n != (i * budget) / n; }
+  /// How many of items [a, b) are taken, without walking them (the label asks every frame).
+  std::size_t kept_in(std::size_t a, std::size_t b) const { return n <= budget ? b - a : (b * budget) / n - (a * budget) / n; }
 };
 
 std::string with_commas(std::size_t v) {
@@ -183,12 +184,7 @@ VolumeDrawCounts RemeshVolumeLayer::draw_counts() const {
   c.invalid_edge = std::min(invalid, cap);
   // The rest share what is left, thinned alike (Thinning over them in one sequence).
   const Thinning rest{neg + pos + rim, cap - c.invalid_edge};
-  const auto kept_of = [&](std::size_t first, std::size_t count) {
-    std::size_t k = 0;
-    if (rest.n <= rest.budget) return count;
-    for (std::size_t i = first; i < first + count; ++i) k += rest.take(i);
-    return k;
-  };
+  const auto kept_of = [&](std::size_t first, std::size_t count) { return rest.kept_in(first, first + count); };
   c.beyond_rim = kept_of(0, rim);
   c.near_negative = kept_of(rim, neg);
   c.near_positive = kept_of(rim + neg, pos);

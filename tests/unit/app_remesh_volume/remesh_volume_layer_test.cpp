@@ -251,7 +251,12 @@ TEST(RemeshVolumeLayer, HiddenKindsProduceNothingAndTheCapThinsEvenly) {
   layer.touch();
   EXPECT_EQ(sphere_count(layer), g.invalid_edge.size() + 10);
   EXPECT_EQ(drawn(layer, doc, RemeshVolumeLayer::invalid_color, RemeshVolumeLayer::invalid_radius).size(), g.invalid_edge.size());
-  EXPECT_EQ(layer.draw_counts().spheres(), g.invalid_edge.size() + 10);
+  const VolumeDrawCounts counts = layer.draw_counts();  // what the label says, per kind, as drawn
+  EXPECT_EQ(counts.spheres(), g.invalid_edge.size() + 10);
+  EXPECT_EQ(counts.near_negative, drawn(layer, doc, RemeshVolumeLayer::negative_color, RemeshVolumeLayer::sphere_radius).size());
+  EXPECT_EQ(counts.near_positive, drawn(layer, doc, RemeshVolumeLayer::positive_color, RemeshVolumeLayer::sphere_radius).size());
+  EXPECT_EQ(counts.beyond_rim, drawn(layer, doc, RemeshVolumeLayer::beyond_rim_color, RemeshVolumeLayer::sphere_radius).size());
+  EXPECT_GT(counts.near_negative + counts.near_positive, 0u) << "thinned evenly, not cut after the first kind";
   EXPECT_NE(layer.label().find("capped: " + std::to_string(all) + " voxels"), std::string::npos) << layer.label();
   layer.params().max_spheres = 3;
   layer.touch();
