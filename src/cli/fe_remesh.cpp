@@ -90,6 +90,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"memory_mib", double(r.memory_bytes) / (1024.0 * 1024.0)},
                                     {"peak_rss_mib", peak_rss_mib()},
                                     {"rhombi_removed", r.rhombi_removed},
+                                    {"triangles_paired", r.triangles_paired},
                                     {"feature_nodes", r.feature_nodes},
                                     {"corner_nodes", r.corner_nodes},
                                     {"boundary_nodes", r.boundary_nodes},

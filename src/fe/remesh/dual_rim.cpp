@@ -205,6 +205,67 @@ void fill_rim_gaps(const DistanceVolume& vol, const RimGrid& rim, const RimGraph
   }
 }
 
+// A rim node in two elements, at least one a triangle, where the rim runs on straight (its two
+// rim neighbours over 160 degrees apart seen from it: the quad beside a flat corner split in two
+// by the trim) leaves them: the two become one element without it, a triangle and a quad a quad,
+// two triangles a triangle, where that element's angles lie within 30..150 degrees. The rim edge
+// through it becomes one.
+void merge_at_flat_rim_nodes(QuadMesh& mesh, const std::vector<char>& snap, DualMeshResult& out) {
+  std::vector<std::vector<std::size_t>> faces_at(mesh.nodes.size());
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    for (int k = 0; k < corners_of(mesh.faces[f]); ++k) faces_at[std::size_t(mesh.faces[f][std::size_t(k)])].push_back(f);
+  std::vector<char> gone(mesh.faces.size(), 0);
+  // The face's corners as a cycle starting at m.
+  const auto from = [&](std::size_t f, std::int32_t m) {
+    const auto& g = mesh.faces[f];
+    const int n = corners_of(g);
+    std::vector<std::int32_t> c;
+    int k = 0;
+    while (g[std::size_t(k)] != m) ++k;
+    for (int j = 0; j < n; ++j) c.push_back(g[std::size_t((k + j) % n)]);
+    return c;
+  };
+  for (std::size_t m = 0; m < mesh.nodes.size(); ++m) {
+    if (m >= snap.size() || !snap[m] || faces_at[m].size() != 2) continue;
+    const std::size_t f0 = faces_at[m][0], f1 = faces_at[m][1];
+    if (gone[f0] || gone[f1] || (corners_of(mesh.faces[f0]) == 4 && corners_of(mesh.faces[f1]) == 4)) continue;
+    auto P = from(f0, std::int32_t(m)), Q = from(f1, std::int32_t(m));
+    if (P[1] != Q.back()) std::swap(P, Q);  // P runs m -> d, Q ends d -> m
+    if (P[1] != Q.back()) continue;          // not sharing an edge at m
+    const std::int32_t a = P.back(), c = Q[1];
+    const glm::dvec3 pm = mesh.nodes[m];
+    if (angle_deg(mesh.nodes[std::size_t(a)] - pm, mesh.nodes[std::size_t(c)] - pm) < kFlat) continue;
+    std::vector<std::int32_t> merged(Q.begin() + 1, Q.end());
+    merged.insert(merged.end(), P.begin() + 2, P.end());
+    if (merged.size() != 3 && merged.size() != 4) continue;
+    std::array<std::int32_t, 4> g{-1, -1, -1, -1};
+    for (std::size_t k = 0; k < merged.size(); ++k) g[k] = merged[k];
+    if (glm::dot(newell(mesh.nodes, g), newell(mesh.nodes, mesh.faces[f0]) + newell(mesh.nodes, mesh.faces[f1])) <= 0) continue;
+    // Only into an element of FE shape (its angles within 30..150 degrees), the relaxation does not open them.
+    bool in_range = true;
+    for (std::size_t k = 0; k < merged.size(); ++k) {
+      const glm::dvec3 p = mesh.nodes[std::size_t(merged[k])];
+      const double at = angle_deg(mesh.nodes[std::size_t(merged[(k + merged.size() - 1) % merged.size()])] - p,
+                                  mesh.nodes[std::size_t(merged[(k + 1) % merged.size()])] - p);
+      in_range = in_range && at >= 30 && at <= 150;
+    }
+    if (!in_range) continue;
+    mesh.faces[f0] = g;
+    gone[f1] = 1;
+    for (std::int32_t v : merged) {  // f1's other nodes now see f0 in its place
+      auto& at = faces_at[std::size_t(v)];
+      at.erase(std::remove(at.begin(), at.end(), f1), at.end());
+      if (std::find(at.begin(), at.end(), f0) == at.end()) at.push_back(f0);
+    }
+    faces_at[m].clear();
+    ++out.rim_flat_corners;
+  }
+  std::size_t w = 0;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    if (!gone[f]) mesh.faces[w++] = mesh.faces[f];
+  mesh.faces.resize(w);
+}
+
 }  // namespace
 
 void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_of_node, QuadMesh& mesh, DualMeshResult& out,
@@ -304,6 +365,7 @@ void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_
       break;
     }
   }
+  merge_at_flat_rim_nodes(mesh, snap, out);
   // Folds: an element the snap turned over (its rim nodes' order reversed along a tight rim).
   for (const auto& f : mesh.faces)
     if (glm::dot(newell(mesh.nodes, f), newell(before, f)) <= 0) ++out.rim_folds;

@@ -1,7 +1,10 @@
 #include "tessera/fe/remesh/quad_adjust.hpp"
 
 #include <algorithm>
+#include <map>
 #include <utility>
+
+#include "tessera/fe/quality/quality_metrics.hpp"
 
 namespace tessera::fe {
 
@@ -91,6 +94,63 @@ int remove_rhombi(QuadMesh& mesh) {
     removed += this_pass;
   }
   return removed;
+}
+
+int pair_triangles(QuadMesh& mesh) {
+  // Each edge shared by two triangles, with the quad the pair would make (in the triangles' orientation).
+  std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::size_t>> at_edge;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    if (mesh.faces[f][3] >= 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t a = mesh.faces[f][std::size_t(k)], b = mesh.faces[f][std::size_t((k + 1) % 3)];
+      at_edge[{std::min(a, b), std::max(a, b)}].push_back(f);
+    }
+  }
+  struct Candidate {
+    double score;  // the quad's smallest angle
+    std::size_t t0, t1;
+    std::array<std::int32_t, 4> quad;
+  };
+  std::vector<Candidate> candidates;
+  for (const auto& [e, tris] : at_edge) {
+    if (tris.size() != 2) continue;
+    const auto& t0 = mesh.faces[tris[0]];
+    const auto& t1 = mesh.faces[tris[1]];
+    // t0 runs ... a -> b ..., t1 runs b -> a; the quad is t0's apex, a, t1's apex, b in t0's order.
+    int k0 = 0;
+    while (!((t0[std::size_t(k0)] == e.first || t0[std::size_t(k0)] == e.second) &&
+             (t0[std::size_t((k0 + 1) % 3)] == e.first || t0[std::size_t((k0 + 1) % 3)] == e.second)))
+      ++k0;
+    const std::int32_t a = t0[std::size_t(k0)], b = t0[std::size_t((k0 + 1) % 3)], c = t0[std::size_t((k0 + 2) % 3)];
+    std::int32_t d = -1;
+    bool opposed = false;
+    for (int k = 0; k < 3; ++k) {
+      if (t1[std::size_t(k)] != a && t1[std::size_t(k)] != b) d = t1[std::size_t(k)];
+      opposed |= t1[std::size_t(k)] == b && t1[std::size_t((k + 1) % 3)] == a;
+    }
+    if (!opposed || d < 0 || d == c) continue;
+    const std::array<std::int32_t, 4> q{a, d, b, c};
+    const ElementQuality eq = quad_quality({mesh.nodes[std::size_t(q[0])], mesh.nodes[std::size_t(q[1])], mesh.nodes[std::size_t(q[2])],
+                                            mesh.nodes[std::size_t(q[3])]});
+    if (eq.min_angle_deg < 30 || eq.max_angle_deg > 150 || eq.warping_deg > 20) continue;
+    candidates.push_back({eq.min_angle_deg, tris[0], tris[1], q});
+  }
+  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) { return x.score > y.score; });
+  std::vector<char> taken(mesh.faces.size(), 0);
+  std::vector<char> drop(mesh.faces.size(), 0);
+  int made = 0;
+  for (const Candidate& c : candidates) {
+    if (taken[c.t0] || taken[c.t1]) continue;
+    taken[c.t0] = taken[c.t1] = 1;
+    mesh.faces[c.t0] = c.quad;
+    drop[c.t1] = 1;
+    ++made;
+  }
+  std::size_t w = 0;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    if (!drop[f]) mesh.faces[w++] = mesh.faces[f];
+  mesh.faces.resize(w);
+  return made;
 }
 
 }  // namespace tessera::fe

@@ -166,3 +166,22 @@ TEST(QuadAdjust, ARhombusInAGridCollapsesToFourQuadsOfOneOrientation) {
   EXPECT_TRUE(centre) << "the contracted diagonal's midpoint";
   EXPECT_EQ(m.nodes.size(), 25u);
 }
+
+TEST(QuadAdjust, TrianglePairsBecomeQuadsOnlyOfFeShape) {
+  QuadMesh m;
+  m.nodes = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 0.05, 0}, {2, -0.05, 0}};
+  m.faces = {{0, 1, 2, -1}, {0, 2, 3, -1}};  // a unit square along its diagonal
+  EXPECT_EQ(pair_triangles(m), 1);
+  ASSERT_EQ(m.faces.size(), 1u);
+  EXPECT_GE(m.faces[0][3], 0);
+  const glm::dvec3 n = face_normal(m, m.faces[0]);
+  EXPECT_GT(n.z, 0) << "the quad keeps the triangles' orientation";
+  std::set<std::int32_t> corners(m.faces[0].begin(), m.faces[0].end());
+  EXPECT_EQ(corners, (std::set<std::int32_t>{0, 1, 2, 3}));
+  // A pair whose quad would have a corner near 180 degrees stays two triangles.
+  QuadMesh flat;
+  flat.nodes = {{0, 0, 0}, {1, 0.02, 0}, {2, 0, 0}, {1, 1, 0}};
+  flat.faces = {{0, 1, 3, -1}, {1, 2, 3, -1}};
+  EXPECT_EQ(pair_triangles(flat), 0);
+  EXPECT_EQ(flat.faces.size(), 2u);
+}

@@ -11,6 +11,11 @@ namespace tessera::fe {
 /// odd); repeated until none is left. Returns how many went. Nodes left unused are removed.
 int remove_rhombi(QuadMesh& mesh);
 
+/// Merges pairs of triangles sharing an edge into quads where the quad's angles lie within
+/// 30..150 degrees and it is no flatter than 20 degrees of warping (the rim trim leaves such pairs
+/// where the rim crosses the grid), best quads first. Returns how many quads were made.
+int pair_triangles(QuadMesh& mesh);
+
 /// Node degrees (edges at each node) and which nodes are on the boundary.
 std::vector<int> node_degrees(const QuadMesh& mesh, std::vector<char>* boundary = nullptr);
 
