@@ -61,6 +61,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
       }
       const fe::RemeshResult r = fe::remesh_part(model, shells, args->volume, args->params);
       throw_if_failed(r.status);
+      for (const auto& w : r.warnings) std::fprintf(stderr, "%s: warning: %s\n", args->deck.input.c_str(), w.c_str());
       if (!args->new_part.empty()) {
         DeckOptions alone;
         alone.output = args->new_part;
@@ -82,9 +83,11 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"max_warping", r.max_warping_deg},
                                     {"hausdorff", {r.hausdorff_to_original, r.hausdorff_from_original}},
                                     {"boundary_distance", r.boundary_distance},
+                                    {"boundary_distance_at", {r.boundary_distance_at.x, r.boundary_distance_at.y, r.boundary_distance_at.z}},
                                     {"out_of_range", r.out_of_range},
                                     {"angle_histogram", r.angle_histogram},
                                     {"boundary_edges", r.boundary_edges},
+                                    {"warnings", r.warnings},
                                     {"voxel_size", r.voxel_size},
                                     {"valid_voxels", r.valid_voxels},
                                     {"memory_mib", double(r.memory_bytes) / (1024.0 * 1024.0)},

@@ -119,6 +119,7 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
                         what.c_str(), out->quads, out->trias, out->min_angle_deg, out->max_angle_deg, out->hausdorff_to_original,
                         out->hausdorff_from_original, out->boundary_distance);
           wb.log.info(line);
+          for (const auto& w : out->warnings) wb.log.warning(what + ": " + w);
           rs->remesh.last = out;
         });
   }

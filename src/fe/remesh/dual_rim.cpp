@@ -281,7 +281,7 @@ void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_
   std::vector<glm::dvec3> onto(nodes);
   for (std::size_t n = 0; n < nodes; ++n) {
     const auto d = rim.nearest(mesh.nodes[n], onto[n]);
-    const bool beyond = beyond_rim(vol, cube_of_node[n], mesh.nodes[n]) > 0.5;
+    const bool beyond = beyond_rim(vol, cube_of_node[n], mesh.nodes[n]) > 0.5 - 1e-6;  // a cube half beyond: its centre is on the edge
     snap[n] = beyond || (d && *d < kSnap * h);
     lost[n] = beyond && !d;
   }

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 
+#include "tessera/core/triangle_bvh.hpp"
+#include "tessera/fe/quality/quality_metrics.hpp"
 #include "tessera/fe/relax/relax.hpp"
 #include "tessera/fe/remesh/quad_adjust.hpp"
 
@@ -17,6 +20,65 @@ FeModel quad_mesh_model(const QuadMesh& mesh) {
   m.finish_read(nullptr);
   return m;
 }
+
+namespace {
+
+std::string format_voxels(double voxels) {
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "parts of the original lie up to %.1f voxels from the new mesh (strips narrower than about a voxel are lost): "
+                "a smaller voxel size keeps them",
+                voxels);
+  return line;
+}
+
+// The element's angle range as (smallest, largest), degrees.
+std::pair<double, double> angle_range(const QuadMesh& mesh, const std::array<std::int32_t, 4>& f) {
+  const ElementQuality q = f[3] < 0 ? tria_quality({mesh.nodes[std::size_t(f[0])], mesh.nodes[std::size_t(f[1])], mesh.nodes[std::size_t(f[2])]})
+                                    : quad_quality({mesh.nodes[std::size_t(f[0])], mesh.nodes[std::size_t(f[1])], mesh.nodes[std::size_t(f[2])],
+                                                    mesh.nodes[std::size_t(f[3])]});
+  return {q.min_angle_deg, q.max_angle_deg};
+}
+
+// Puts the nodes of `mesh` on their closest points of the part (within `reach`): the dual mesh's
+// nodes are means of edge crossings and the relaxation keeps them on the dual mesh's own
+// surface, off a curved part by up to half a voxel. Nodes on the rim and on feature lines lie on
+// the part already. The nodes of an element the move would take out of 30..150 degrees (or
+// further out, by more than a degree) stay, so the projection does not cost shape.
+void project_onto_part(QuadMesh& mesh, const FeModel& model, std::span<const std::int32_t> shells, double reach) {
+  std::vector<glm::dvec3> positions;
+  std::vector<std::uint32_t> tris;
+  std::vector<std::int32_t> index(model.node_count(), -1);
+  const auto at = [&](std::int32_t v) {
+    if (index[std::size_t(v)] < 0) index[std::size_t(v)] = std::int32_t(positions.size()), positions.push_back(model.node_position(std::size_t(v)));
+    return std::uint32_t(index[std::size_t(v)]);
+  };
+  for (std::int32_t sh : shells) {
+    const auto c = model.shell_corners(std::size_t(sh));
+    const int n = model.shell_corner_count(std::size_t(sh));
+    for (int t = 0; t + 2 < n; ++t) tris.insert(tris.end(), {at(c[0]), at(c[t + 1]), at(c[t + 2])});
+  }
+  if (tris.empty()) return;
+  const TriangleBvh bvh(positions, tris);
+  std::vector<std::pair<double, double>> before(mesh.faces.size());
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) before[f] = angle_range(mesh, mesh.faces[f]);
+  const std::vector<glm::dvec3> was = mesh.nodes;
+  for (glm::dvec3& p : mesh.nodes) {
+    const auto hit = bvh.closest_point(p, reach);
+    if (!hit) continue;
+    const std::uint32_t* t = &tris[3 * std::size_t(hit->triangle)];
+    p = closest_point_on_triangle(p, positions[t[0]], positions[t[1]], positions[t[2]]);
+  }
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    const auto [lo, hi] = angle_range(mesh, mesh.faces[f]);
+    const bool worse = (lo < 30 && lo < before[f].first - 1) || (hi > 150 && hi > before[f].second + 1);
+    if (!worse) continue;
+    for (std::int32_t v : mesh.faces[f])
+      if (v >= 0) mesh.nodes[std::size_t(v)] = was[std::size_t(v)];
+  }
+}
+
+}  // namespace
 
 RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> shells_in, const VolumeParams& volume,
                          const RemeshParams& params, Progress& progress) {
@@ -49,8 +111,13 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
       if (relaxed.status.code == StatusCode::cancelled) return relaxed.status;
       for (std::size_t i = 0; i < relaxed.nodes.size(); ++i) dual.mesh.nodes[std::size_t(relaxed.nodes[i])] = relaxed.positions[i];
     }
+    project_onto_part(dual.mesh, model, shells, 2 * r.voxel_size);
     r.mesh = std::move(dual.mesh);
     static_cast<RemeshFigures&>(r) = measure_remesh(r.mesh, model, shells, progress);
+    // Strips narrower than about a voxel have no room for a row of quads between their rims and
+    // are trimmed away: say so rather than leave it to the Hausdorff figure.
+    if (r.hausdorff_from_original > r.voxel_size)
+      r.warnings.push_back(format_voxels(r.hausdorff_from_original / r.voxel_size));
     return Status::success();
   });
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

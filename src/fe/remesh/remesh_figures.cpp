@@ -101,7 +101,7 @@ RemeshFigures measure_remesh(const QuadMesh& mesh, const FeModel& model, std::sp
     for (const glm::dvec3& p : {a, 0.5 * (a + b), b}) {
       double best = std::numeric_limits<double>::infinity();
       for (const auto& s : old_rim) best = std::min(best, segment_distance(p, s[0], s[1]));
-      if (std::isfinite(best)) r.boundary_distance = std::max(r.boundary_distance, best);
+      if (std::isfinite(best) && best > r.boundary_distance) r.boundary_distance = best, r.boundary_distance_at = p;
     }
   }
   return r;

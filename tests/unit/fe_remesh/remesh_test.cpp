@@ -204,3 +204,27 @@ TEST(Remesh, TheShark) {
   // and the original's rim notches up to two voxels from the new surface.
   EXPECT_LE(r.hausdorff_from_original, 3.0 * 0.02);
 }
+
+TEST(Remesh, AStripNarrowerThanAVoxelIsNamedInAWarning) {
+  // A 6 x 6 plate of unit quads with an arm one element wide and 6 long (an L), remeshed at a
+  // voxel of 1.3: the plate stays, the arm has no room for a row of quads between its rims.
+  FeModel m;
+  const int part = m.push_part({.id = 1, .name = "L"});
+  for (int j = 0; j <= 6; ++j)
+    for (int i = 0; i <= 12; ++i) m.push_node(j * 13 + i + 1, {double(i), double(j), 0.37});
+  int id = 1;
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 12; ++i)
+      if (i < 6 || j == 0) m.push_shell(id++, part, {j * 13 + i, j * 13 + i + 1, (j + 1) * 13 + i + 1, (j + 1) * 13 + i}, "CQUAD4");
+  m.finish_read(nullptr);
+  const RemeshResult r = remesh_part(m, {}, at(1.3));
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_GT(r.hausdorff_from_original, r.voxel_size) << "the arm is lost";
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("smaller voxel size"), std::string::npos) << r.warnings[0];
+  // A strip alone is refused, saying why; the plate at its own element size gets no warning.
+  const RemeshResult strip = remesh_part(plate(10, 1), {}, at(1.3));
+  EXPECT_FALSE(strip.status.ok());
+  EXPECT_NE(strip.status.message.find("thinner"), std::string::npos) << strip.status.message;
+  EXPECT_TRUE(remesh_part(plate(10, 6), {}, at(0.5)).warnings.empty());
+}

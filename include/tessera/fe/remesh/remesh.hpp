@@ -6,6 +6,7 @@
 // kept (fe/relax). docs/remesh.md has the choices and the figures.
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "tessera/core/params.hpp"
@@ -41,6 +42,7 @@ struct RemeshResult : RemeshFigures {
   int rim_folds = 0, rim_flat_corners = 0, rim_gaps_filled = 0;  // of the rim trim (DualMeshResult)
   int flipped_shells = 0;  // of the original part, to orient it for the sign
   double seconds = 0;
+  std::vector<std::string> warnings;  // what the user should know of the result (parts of the original left uncovered, ...)
   Status status;
 };
 

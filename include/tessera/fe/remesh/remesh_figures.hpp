@@ -22,6 +22,7 @@ struct RemeshFigures {
   double hausdorff_to_original = 0;       // new surface -> original part, model units
   double hausdorff_from_original = 0;     // original part -> new surface
   double boundary_distance = 0;           // largest distance of the new boundary (nodes, edge midpoints) to the part's boundary
+  glm::dvec3 boundary_distance_at{0.0};   // where on the new boundary it is
   int boundary_edges = 0;                 // of the new mesh (0: closed)
 };
 
