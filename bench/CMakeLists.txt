@@ -4,7 +4,7 @@ foreach(s ${bench_srcs})
   get_filename_component(n ${s} NAME_WE)
   add_executable(bench_${n} ${s})
   target_link_libraries(bench_${n} PRIVATE tessera_app benchmark::benchmark)
-  target_compile_definitions(bench_${n} PRIVATE TESSERA_SHARED_DATA_DIR="${TESSERA_SHARED_DATA}")
+  target_compile_definitions(bench_${n} PRIVATE TESSERA_SHARED_DATA_DIR="${TESSERA_SHARED_DATA}" TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 
 # CGAL side by side (docs/performance.md): optional, off by default so CI time does not grow.
