@@ -11,8 +11,8 @@ namespace {
 
 constexpr double kSnap = 0.5;         // voxels: a node nearer the rim than this (or beyond it) goes onto it
 constexpr double kMerge = 0.3;        // voxels: nodes whose rim points are nearer than this become one
-constexpr double kFlat = 160.0;
-constexpr double kGap = 0.3;          // voxels: a rim edge farther than this from the rim between its nodes gets a node there       // deg: a rim node with a corner this flat in its only element leaves it
+constexpr double kFlat = 160.0;       // deg: a rim node with a corner this flat in its only element leaves it
+constexpr double kGap = 0.3;          // voxels: a rim edge farther than this from the rim between its nodes gets a node there
 constexpr double kCornerReach = 0.5;  // voxels: a rim corner takes a boundary node this close (farther moves fold rim quads)
 constexpr double kCornerTurn = 45.0;  // deg: a rim corner is one where the rim turns more over a voxel's length
 
