@@ -87,6 +87,8 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"out_of_range", r.out_of_range},
                                     {"angle_histogram", r.angle_histogram},
                                     {"boundary_edges", r.boundary_edges},
+                                    {"feature_edges", r.feature_edges},
+                                    {"feature_distance", r.feature_distance},
                                     {"warnings", r.warnings},
                                     {"voxel_size", r.voxel_size},
                                     {"valid_voxels", r.valid_voxels},

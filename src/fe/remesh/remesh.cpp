@@ -113,7 +113,7 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
     }
     project_onto_part(dual.mesh, model, shells, 2 * r.voxel_size);
     r.mesh = std::move(dual.mesh);
-    static_cast<RemeshFigures&>(r) = measure_remesh(r.mesh, model, shells, progress);
+    static_cast<RemeshFigures&>(r) = measure_remesh(r.mesh, model, shells, progress, volume.feature_angle);
     // Strips narrower than about a voxel have no room for a row of quads between their rims and
     // are trimmed away: say so rather than leave it to the Hausdorff figure.
     if (r.hausdorff_from_original > r.voxel_size)

@@ -6,7 +6,9 @@
 #include <map>
 
 #include "tessera/fe/deviation/deviation.hpp"
+#include "tessera/fe/features/features.hpp"
 #include "tessera/fe/quality/quality_metrics.hpp"
+#include "tessera/fe/remesh/remesh.hpp"
 
 namespace tessera::fe {
 
@@ -52,6 +54,37 @@ double corner_angle_deg(const glm::dvec3& prev, const glm::dvec3& at, const glm:
   return glm::degrees(std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0, 1.0)));
 }
 
+// Creases kept (the issue: every original feature edge within half a voxel of a new one): the
+// creases of the original part, sampled at their ends and middle, against the new mesh's.
+void measure_features(const QuadMesh& mesh, const FeModel& model, std::span<const std::int32_t> shells, double feature_angle,
+                      RemeshFigures& r) {
+  FeatureParams fp;
+  fp.crease_angle = feature_angle;
+  fp.only_shells = shells;
+  const FeatureResult old_f = detect_features(model, fp);
+  if (!old_f.status.ok()) return;
+  std::vector<std::array<glm::dvec3, 2>> old_creases, new_creases;
+  for (std::size_t e = 0; e < old_f.feature_edges.size(); ++e)
+    if (old_f.feature_edge_kinds[e] & feature_crease)
+      old_creases.push_back({model.node_position(std::size_t(old_f.feature_edges[e][0])), model.node_position(std::size_t(old_f.feature_edges[e][1]))});
+  r.feature_edges = int(old_creases.size());
+  if (old_creases.empty()) return;
+  const FeModel fresh = quad_mesh_model(mesh);
+  FeatureParams np;
+  np.crease_angle = feature_angle;
+  const FeatureResult new_f = detect_features(fresh, np);
+  for (std::size_t e = 0; e < new_f.feature_edges.size(); ++e)
+    if (new_f.feature_edge_kinds[e] & feature_crease)
+      new_creases.push_back({fresh.node_position(std::size_t(new_f.feature_edges[e][0])), fresh.node_position(std::size_t(new_f.feature_edges[e][1]))});
+  for (const auto& c : old_creases)
+    for (double t : {0.0, 0.5, 1.0}) {
+      const glm::dvec3 p = glm::mix(c[0], c[1], t);
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& s : new_creases) best = std::min(best, segment_distance(p, s[0], s[1]));
+      r.feature_distance = std::max(r.feature_distance, best);
+    }
+}
+
 }  // namespace
 
 std::vector<std::array<glm::dvec3, 2>> part_boundary_segments(const FeModel& model, std::span<const std::int32_t> shells) {
@@ -71,7 +104,7 @@ std::vector<std::array<glm::dvec3, 2>> part_boundary_segments(const FeModel& mod
 }
 
 RemeshFigures measure_remesh(const QuadMesh& mesh, const FeModel& model, std::span<const std::int32_t> shells_in,
-                             Progress& progress) {
+                             Progress& progress, double feature_angle) {
   RemeshFigures r;
   std::vector<std::int32_t> shells(shells_in.begin(), shells_in.end());
   if (shells.empty())
@@ -104,6 +137,7 @@ RemeshFigures measure_remesh(const QuadMesh& mesh, const FeModel& model, std::sp
       if (std::isfinite(best) && best > r.boundary_distance) r.boundary_distance = best, r.boundary_distance_at = p;
     }
   }
+  measure_features(mesh, model, shells, feature_angle, r);
   return r;
 }
 

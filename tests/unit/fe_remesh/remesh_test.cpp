@@ -95,6 +95,8 @@ TEST(Remesh, AnOpenBoxBecomesExactlyItsVoxelQuads) {
   EXPECT_LE(r.hausdorff_to_original, 0.5 * 0.5);
   EXPECT_LE(r.hausdorff_from_original, 0.5 * 0.5);
   EXPECT_LE(r.boundary_distance, 1e-9) << "the rim back on the box's open edge";
+  EXPECT_EQ(r.feature_edges, 32) << "8 creases of 4 elements";
+  EXPECT_LE(r.feature_distance, 1e-6) << "every crease point on a new crease (measure_remesh's own figure)";
   // Every crease of the box (4 round the bottom, 4 upright) within half a voxel of a crease of
   // the new mesh.
   FeModel fresh;

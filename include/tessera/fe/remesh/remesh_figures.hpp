@@ -24,13 +24,16 @@ struct RemeshFigures {
   double boundary_distance = 0;           // largest distance of the new boundary (nodes, edge midpoints) to the part's boundary
   glm::dvec3 boundary_distance_at{0.0};   // where on the new boundary it is
   int boundary_edges = 0;                 // of the new mesh (0: closed)
+  int feature_edges = 0;                  // creases of the original part (elements meeting at more than feature_angle)
+  double feature_distance = 0;            // largest distance of a point of those creases to the new mesh's creases (0: none)
 };
 
 /// The boundary edges of `shells` of `model` (used by one of them), as segments.
 std::vector<std::array<glm::dvec3, 2>> part_boundary_segments(const FeModel& model, std::span<const std::int32_t> shells);
 
-/// Measures `mesh` against `shells` of `model` (all shells when empty).
+/// Measures `mesh` against `shells` of `model` (all shells when empty); creases on both sides
+/// where element normals differ by more than `feature_angle` degrees.
 RemeshFigures measure_remesh(const QuadMesh& mesh, const FeModel& model, std::span<const std::int32_t> shells,
-                             Progress& progress = Progress::none());
+                             Progress& progress = Progress::none(), double feature_angle = 30.0);
 
 }  // namespace tessera::fe
