@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "param_widgets.hpp"
 #include "repair_sections.hpp"
@@ -130,6 +131,19 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
                        r.quads, r.trias, r.voxel_size, double(r.memory_bytes) / (1024.0 * 1024.0), r.seconds, r.min_angle_deg, r.max_angle_deg,
                        r.max_warping_deg, r.rhombi_removed, r.hausdorff_to_original, r.hausdorff_from_original, r.boundary_distance);
     note_item(gui, "repair.remesh.report");
+    if (r.out_of_range > 0 || !r.warnings.empty())
+      ImGui::TextWrapped("%d elements with an angle outside 30..150 deg%s", r.out_of_range, r.warnings.empty() ? "" : "; see the log");
+    // The corner angles in 10-degree bins, red outside 30..150 (the thesis's targets).
+    std::vector<float> x(r.angle_histogram.size()), y(r.angle_histogram.size());
+    for (std::size_t b = 0; b < y.size(); ++b) x[b] = float(10 * b + 5), y[b] = float(r.angle_histogram[b]);
+    PlotOptions o;
+    o.x_label = "corner angle [deg]";
+    o.y_label = "corners";
+    o.height = 110;
+    o.bars = true;
+    o.bar_color = [](std::size_t b) { return b < 3 || b >= 15 ? IM_COL32(230, 80, 70, 255) : IM_COL32(90, 190, 255, 255); };
+    o.readout = [&r](std::size_t b) { return std::to_string(10 * b) + ".." + std::to_string(10 * b + 10) + " deg: " + std::to_string(r.angle_histogram[b]); };
+    plot_series(gui, "repair.remesh.angles", x, y, o);
   }
   draw_volume_row(gui, wb, doc, st, part);
 }
