@@ -102,7 +102,7 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
       return Status::error(StatusCode::invalid_input, "remesh: the volume gives no surface (a part thinner than or as small as a voxel of " +
                                                           std::to_string(r.voxel_size) + "?)");
     if (params.remove_rhombi) r.rhombi_removed = remove_rhombi(dual.mesh);
-    if (params.pair_triangles) r.triangles_paired = pair_triangles(dual.mesh);
+    if (params.pair_triangles) r.triangles_paired = pair_triangles(dual.mesh) + pair_triangles_through_quads(dual.mesh);
     if (params.relax) {
       const FeModel fresh = quad_mesh_model(dual.mesh);
       RelaxParams rp;
