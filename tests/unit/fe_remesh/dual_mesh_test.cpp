@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 
+#include "tessera/fe/quality/quality_metrics.hpp"
 #include "tessera/fe/remesh/dual_mesh.hpp"
 #include "tessera/fe/remesh/quad_adjust.hpp"
 
@@ -184,4 +186,105 @@ TEST(QuadAdjust, TrianglePairsBecomeQuadsOnlyOfFeShape) {
   flat.faces = {{0, 1, 3, -1}, {1, 2, 3, -1}};
   EXPECT_EQ(pair_triangles(flat), 0);
   EXPECT_EQ(flat.faces.size(), 2u);
+}
+
+namespace {
+
+// What pair_triangles_through_quads must keep of a flat mesh in z = 0: its area (signed, so
+// orientation too), its boundary, every edge in at most two faces.
+struct FlatFigures {
+  double area = 0;
+  std::set<std::pair<std::int32_t, std::int32_t>> boundary;
+};
+FlatFigures flat_figures(const QuadMesh& m) {
+  FlatFigures out;
+  std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
+  for (const auto& f : m.faces) {
+    const int n = f[3] < 0 ? 3 : 4;
+    for (int k = 0; k < n; ++k) {
+      const glm::dvec3 a = m.nodes[std::size_t(f[std::size_t(k)])], b = m.nodes[std::size_t(f[std::size_t((k + 1) % n)])];
+      out.area += 0.5 * (a.x * b.y - b.x * a.y);
+      ++uses[{std::min(f[std::size_t(k)], f[std::size_t((k + 1) % n)]), std::max(f[std::size_t(k)], f[std::size_t((k + 1) % n)])}];
+    }
+  }
+  for (const auto& [e, n] : uses) {
+    EXPECT_LE(n, 2) << "edge " << e.first << "-" << e.second << " in " << n << " faces";
+    if (n == 1) out.boundary.insert(e);
+  }
+  return out;
+}
+
+// Every face a quad of FE shape turning as +z.
+void expect_quads_of_fe_shape(const QuadMesh& m) {
+  for (const auto& f : m.faces) {
+    ASSERT_GE(f[3], 0) << "a triangle is left";
+    const ElementQuality q = quad_quality({m.nodes[std::size_t(f[0])], m.nodes[std::size_t(f[1])], m.nodes[std::size_t(f[2])], m.nodes[std::size_t(f[3])]});
+    EXPECT_GE(q.min_angle_deg, 30);
+    EXPECT_LE(q.max_angle_deg, 150);
+    EXPECT_LE(q.warping_deg, 20);
+    for (int k = 0; k < 4; ++k) {
+      const glm::dvec3 p = m.nodes[std::size_t(f[std::size_t(k)])];
+      const glm::dvec3 c = glm::cross(p - m.nodes[std::size_t(f[std::size_t((k + 3) % 4)])], m.nodes[std::size_t(f[std::size_t((k + 1) % 4)])] - p);
+      EXPECT_GT(c.z, 0) << "every corner turns as the old elements";
+    }
+  }
+}
+
+}  // namespace
+
+// A rim row (the rim along y = 0) round rim node m: triangle, the inner quad at m, triangle. Their
+// hexagon splits at m into two quads, each with one rim edge; no node moves.
+TEST(QuadAdjust, TwoRimTrianglesAndTheQuadBetweenBecomeTwoQuads) {
+  QuadMesh m;
+  m.nodes = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0},   // a0 a1 m a3 a4 on the rim
+             {0, 1, 0}, {1.3, 1, 0}, {2, 1.3, 0}, {2.7, 1, 0}, {4, 1, 0}};  // x0 x y z z4
+  m.faces = {{0, 1, 6, 5}, {1, 2, 6, -1}, {2, 8, 7, 6}, {2, 3, 8, -1}, {3, 4, 9, 8}};
+  const FlatFigures before = flat_figures(m);
+  const std::vector<glm::dvec3> nodes = m.nodes;
+  EXPECT_EQ(pair_triangles(m), 0) << "the triangles share no edge";
+  EXPECT_EQ(pair_triangles_through_quads(m), 1);
+  EXPECT_EQ(m.faces.size(), 4u);
+  expect_quads_of_fe_shape(m);
+  const FlatFigures after = flat_figures(m);
+  EXPECT_NEAR(after.area, before.area, 1e-12);
+  EXPECT_EQ(after.boundary, before.boundary);
+  EXPECT_EQ(m.nodes, nodes) << "every node on the boundary stays";
+  // Along a straight rim, triangle, rim quad, triangle: any split puts two rim edges (a 180-degree
+  // corner) into one quad, so they stay.
+  QuadMesh row;
+  row.nodes = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {0.5, 1, 0}, {2.5, 1, 0}};
+  row.faces = {{0, 1, 4, -1}, {1, 2, 5, 4}, {2, 3, 5, -1}};
+  const auto faces = row.faces;
+  EXPECT_EQ(pair_triangles_through_quads(row), 0);
+  EXPECT_EQ(row.faces, faces);
+}
+
+// The staircase a rim crossing the grid diagonally leaves (the beer can's bottom): triangle T1,
+// rim quad R, the inner quad Q below it, triangle T2 (a unit grid inside, the rim from (0, 3) down
+// to (2, -1)). Their octagon has straight runs at inner nodes (0, 1), (0, 2) and (1, 0): it splits
+// into three quads, one rim edge each, once those nodes move off the runs (their other elements
+// checked as well).
+TEST(QuadAdjust, RimTrianglesTwoQuadsApartMeetThroughTheStaircase) {
+  QuadMesh m;
+  m.nodes = {{0, 3, 0}, {0.78, 1.92, 0}, {1.25, 1.2, 0}, {1.95, 0, 0}, {2, -1, 0},  // 0-4 the rim
+             {1, 0, 0}, {0, 0, 0}, {0, 1, 0}, {0, 2, 0},                              // 5-8 p5 p6 p7 p8
+             {-1, -1, 0}, {0, -1, 0}, {1, -1, 0}, {-1, 0, 0}, {-1, 1, 0}, {-1, 2, 0}, {-1, 3, 0}};  // 9-15
+  m.faces = {{8, 1, 0, -1},  {7, 2, 1, 8},    {6, 5, 2, 7},    {5, 3, 2, -1},               // T1 R Q T2
+             {12, 6, 7, 13}, {13, 7, 8, 14},  {14, 8, 0, 15},                               // the column left
+             {9, 10, 6, 12}, {10, 11, 5, 6},  {11, 4, 3, 5}};                               // the row below
+  const FlatFigures before = flat_figures(m);
+  const std::vector<glm::dvec3> nodes = m.nodes;
+  EXPECT_EQ(pair_triangles_through_quads(m), 1);
+  EXPECT_EQ(m.faces.size(), 9u);
+  expect_quads_of_fe_shape(m);
+  const FlatFigures after = flat_figures(m);
+  EXPECT_NEAR(after.area, before.area, 1e-12);
+  EXPECT_EQ(after.boundary, before.boundary);
+  for (std::size_t v = 0; v < nodes.size(); ++v) {
+    if (v < 5 || v > 8) {
+      EXPECT_EQ(m.nodes[v], nodes[v]) << "boundary node " << v << " stays";
+    }
+    EXPECT_EQ(m.nodes[v].z, 0) << "nodes move in the mesh's plane";
+  }
+  EXPECT_NE(m.nodes[8], nodes[8]) << "the straight run at (0, 2) bends (out of the quad now flat there)";
 }

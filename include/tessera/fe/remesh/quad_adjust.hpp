@@ -17,12 +17,15 @@ int remove_rhombi(QuadMesh& mesh);
 int pair_triangles(QuadMesh& mesh);
 
 /// Removes triangles in pairs through the quads between them: two triangles joined by a path of
-/// 1..`max_quads` quads (through shared edges) bound a polygon of 2k + 4 edges, which is split
-/// anew into k + 1 quads (the triangle moved through the quad strip until it meets the other)
-/// where every new quad's angles lie within 30..150 degrees, it warps at most 20 degrees and keeps
-/// the old elements' orientation. Where the rim runs across the grid the trim leaves one triangle
-/// per flat corner, rarely two side by side (pair_triangles' case). Shorter paths first, then the
-/// best quads; repeated until nothing changes. Returns how many pairs of triangles went.
+/// 1..`max_quads` quads (through shared edges) bound a polygon of 2k + 4 edges, split anew into
+/// k + 1 quads (the triangle moved through the quad strip until it meets the other). Where the rim
+/// runs across the grid the trim leaves one triangle per flat corner, rarely two side by side
+/// (pair_triangles' case), and the grid's straight runs inside the rim give the polygon flat
+/// corners: its nodes off the rim (where their elements lie flat) move in its plane to the best
+/// shape of the elements at them. Only where every new quad and every element at a moved node
+/// then lies within 30..150 degrees and 20 degrees of warping, orientation kept (one out of that
+/// already gets no worse). Shorter paths first, then the best shapes; repeated until nothing
+/// changes. Returns how many pairs of triangles went.
 int pair_triangles_through_quads(QuadMesh& mesh, int max_quads = 4);
 
 /// Node degrees (edges at each node) and which nodes are on the boundary.
