@@ -134,9 +134,7 @@ TEST(GuiXdotool, RemeshThePartOfTheSelectionThenUndo) {
   ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(steps, m, std::regex("Remesh part [0-9]+: ([0-9]+) quads, ([0-9]+) triangles"))) << steps;
-  // The bottom's circular rim crosses the grid at every angle: where it runs diagonally a rim
-  // quad would keep a flat corner and is a triangle instead (44 of 1165, docs/remesh.md).
-  EXPECT_GT(std::stoi(m[1]), 20 * std::stoi(m[2])) << "quad-dominant";
+  EXPECT_GT(std::stoi(m[1]), 50 * std::stoi(m[2])) << "at least 98% quads (the issue's bar)";
   EXPECT_NE(steps.find("undo"), std::string::npos);
   update_docs(out / "fe_remeshed.png", "workbench_remesh.png");
   // Show volume: the same part's distance volume as a layer (docs/remesh_volume_layer.md), its
