@@ -13,6 +13,7 @@
 #include "param_widgets.hpp"
 #include "repair_sections.hpp"
 #include "repair_state.hpp"
+#include "tessera/app/layers/remesh_before_layer.hpp"
 #include "tessera/app/layers/remesh_volume_layer.hpp"
 #include "tessera/app/mesh_edits.hpp"
 #include "tessera/app/workbench.hpp"
@@ -24,6 +25,11 @@ namespace {
 RemeshVolumeLayer& volume_layer(MeshDocument& doc) {
   if (auto* l = doc.layers().find_as<RemeshVolumeLayer>()) return *l;
   return static_cast<RemeshVolumeLayer&>(doc.layers().add(std::make_unique<RemeshVolumeLayer>(doc)));
+}
+
+RemeshBeforeLayer& before_layer(MeshDocument& doc) {
+  if (auto* l = doc.layers().find_as<RemeshBeforeLayer>()) return *l;
+  return static_cast<RemeshBeforeLayer&>(doc.layers().add(std::make_unique<RemeshBeforeLayer>(doc)));
 }
 
 std::string volume_figures(const RemeshVolume& v) {
@@ -111,9 +117,13 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
           throw_if_failed(out->status);
           fe::apply_remesh(*model, *shells, part, *out);
         },
-        [&wb, target, rs, model, out, revision, what](const Status& s) {
+        [&wb, target, rs, model, out, shells, part, revision, what](const Status& s) {
           MeshDocument* d = finished_on(wb, s, target, revision, what);
           if (!d) return;
+          // The old part as a wireframe layer (hidden: the layer tree shows it over the new mesh).
+          RemeshBeforeLayer& before = before_layer(*d);
+          before.set_part(d->model(), *shells, d->model().part(std::size_t(part)).id);
+          before.set_visible(false);
           replace_model(wb.undo, *d, model, what);
           char line[240];
           std::snprintf(line, sizeof line, "%s: %d quads, %d triangles; angles %.1f .. %.1f deg; Hausdorff %.3g / %.3g; boundary within %.3g",
@@ -121,6 +131,7 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
                         out->hausdorff_from_original, out->boundary_distance);
           wb.log.info(line);
           for (const auto& w : out->warnings) wb.log.warning(what + ": " + w);
+          wb.log.info("the old mesh is the layer '" + before_layer(*d).label() + "' (hidden: tick it in the layer tree to compare)");
           rs->remesh.last = out;
         });
   }

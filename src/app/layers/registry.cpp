@@ -7,6 +7,7 @@
 #include "tessera/app/layers/features_layer.hpp"
 #include "tessera/app/layers/holes_layer.hpp"
 #include "tessera/app/layers/quality_layer.hpp"
+#include "tessera/app/layers/remesh_before_layer.hpp"
 #include "tessera/app/layers/remesh_volume_layer.hpp"
 #include "tessera/app/layers/surface_layer.hpp"
 #include "tessera/app/layers/topology_edges_layer.hpp"
@@ -35,6 +36,7 @@ const std::vector<Entry<MeshDocument>>& mesh_entries() {
       {{"deviation", "deviation map (Fig. 2.18)"}, [](MeshDocument& d) { return std::make_unique<DeviationLayer>(d); }},
       {{"holes", "boundary loops: holes and outer boundaries"}, [](MeshDocument& d) { return std::make_unique<HolesLayer>(d); }},
       {{"remesh_volume", "remesh distance volume (Repair > Remeshing > Show volume)"}, [](MeshDocument& d) { return std::make_unique<RemeshVolumeLayer>(d); }},
+      {{"remesh_before", "the part before the last remesh (Repair > Remeshing)"}, [](MeshDocument& d) { return std::make_unique<RemeshBeforeLayer>(d); }},
   };
   return e;
 }

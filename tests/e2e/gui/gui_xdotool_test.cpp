@@ -135,6 +135,7 @@ TEST(GuiXdotool, RemeshThePartOfTheSelectionThenUndo) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(steps, m, std::regex("Remesh part [0-9]+: ([0-9]+) quads, ([0-9]+) triangles"))) << steps;
   EXPECT_GT(std::stoi(m[1]), 50 * std::stoi(m[2])) << "at least 98% quads (the issue's bar)";
+  EXPECT_TRUE(std::regex_search(log, std::regex("the old mesh is the layer 'part [0-9]+ before the remesh \\([0-9]+ edges\\)'"))) << log;
   EXPECT_NE(steps.find("undo"), std::string::npos);
   update_docs(out / "fe_remeshed.png", "workbench_remesh.png");
   // Show volume: the same part's distance volume as a layer (docs/remesh_volume_layer.md), its

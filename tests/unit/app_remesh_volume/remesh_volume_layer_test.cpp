@@ -13,6 +13,7 @@
 #include "../../../src/app/gui/repair_sections.hpp"  // private to the app library
 #include "null_imgui.hpp"
 #include "tessera/app/layers/registry.hpp"
+#include "tessera/app/layers/remesh_before_layer.hpp"
 #include "tessera/app/layers/remesh_volume_layer.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/workbench.hpp"
@@ -364,4 +365,32 @@ TEST(RemeshVolumeSection, ShowVolumeRunsAJobAndShowsTheLayer) {
   bool logged = false;
   for (const auto& l : wb.log.entries()) logged |= l.text.find("Volume of part 7: " + std::to_string(layer->volume()->diagnosis.valid) + " valid voxels") != std::string::npos;
   EXPECT_TRUE(logged);
+}
+
+// The part before a remesh as a wireframe layer: each element edge once, in the layer's colour,
+// registered for sessions, and empty (with a label that says so) until a remesh gives it a part.
+TEST(RemeshBeforeLayer, TheOldPartsEdgesEachOnce) {
+  const fe::FeModel old = plate(6, 4);
+  MeshDocument doc(std::make_shared<fe::FeModel>(old));
+  RemeshBeforeLayer layer(doc);
+  EXPECT_NE(layer.label().find("none yet"), std::string::npos);
+  EXPECT_TRUE(layer.batches().lines.empty());
+  std::vector<std::int32_t> shells(old.shell_count());
+  for (std::size_t s = 0; s < shells.size(); ++s) shells[s] = std::int32_t(s);
+  layer.set_part(old, shells, 7);
+  // A 6 x 4 grid of quads has 6 x 5 + 7 x 4 = 58 edges.
+  ASSERT_EQ(layer.batches().lines.size(), 1u);
+  const LineData& l = layer.batches().lines[0];
+  EXPECT_EQ(l.segment_count(), 58u);
+  EXPECT_EQ(layer.edge_count(), 58u);
+  for (std::size_t i = 0; i < l.segment_count(); ++i) {
+    EXPECT_EQ(l.colors[i], RemeshBeforeLayer::edge_color);
+    const glm::dvec3 a = l.origin + glm::dvec3(l.positions[2 * i]), b = l.origin + glm::dvec3(l.positions[2 * i + 1]);
+    EXPECT_NEAR(glm::length(b - a), 1.0, 1e-6) << "unit quads";
+    EXPECT_NEAR(a.z, 0.37, 1e-6);
+  }
+  EXPECT_NE(layer.label().find("part 7"), std::string::npos) << layer.label();
+  const auto& types = mesh_layer_types();
+  EXPECT_TRUE(std::any_of(types.begin(), types.end(), [](const LayerTypeInfo& t) { return std::string(t.type) == "remesh_before"; }))
+      << "a session can name it";
 }
