@@ -23,7 +23,8 @@ FeModel quad_mesh_model(const QuadMesh& mesh) {
 
 namespace {
 
-std::string format_voxels(double voxels) {
+// The warning for parts of the original the new mesh leaves uncovered, `voxels` away at most.
+std::string uncovered_warning(double voxels) {
   char line[200];
   std::snprintf(line, sizeof line,
                 "parts of the original lie up to %.1f voxels from the new mesh (strips narrower than about a voxel are lost): "
@@ -117,7 +118,7 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
     // Strips narrower than about a voxel have no room for a row of quads between their rims and
     // are trimmed away: say so rather than leave it to the Hausdorff figure.
     if (r.hausdorff_from_original > r.voxel_size)
-      r.warnings.push_back(format_voxels(r.hausdorff_from_original / r.voxel_size));
+      r.warnings.push_back(uncovered_warning(r.hausdorff_from_original / r.voxel_size));
     return Status::success();
   });
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
