@@ -1,6 +1,6 @@
 #pragma once
 // Small FE models built procedurally (PMP style) for the repair tests: a box of quads, an open
-// cylinder, a flat grid folded along one node column. Node ids are index + 1, shell ids too.
+// cylinder, a flat grid folded along one node column, a plate. Node ids are index + 1, shell ids too.
 #include <cmath>
 #include <functional>
 #include <map>
@@ -10,6 +10,22 @@
 #include "tessera/fe/model/model.hpp"
 
 namespace tessera::test {
+
+/// A plate [0, nx] x [0, ny] of unit quads at z = 0.37 (off any unit grid), one part `part_id`.
+inline fe::FeModel plate_of_quads(int nx, int ny, std::int64_t part_id = 1) {
+  fe::FeModel m;
+  const int part = m.push_part({.id = part_id, .name = "plate"});
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) m.push_node(j * (nx + 1) + i + 1, {double(i), double(j), 0.37});
+  int id = 1;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int a = j * (nx + 1) + i;
+      m.push_shell(id++, part, {a, a + 1, a + nx + 2, a + nx + 1}, "CQUAD4");
+    }
+  m.finish_read(nullptr);
+  return m;
+}
 
 /// Unit cube surface, n x n quads per face, outward normals, one part.
 inline fe::FeModel box_of_quads(int n) {

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "tessera/fe/remesh/quad_adjust.hpp"
+
 namespace tessera::fe {
 
 namespace {
@@ -369,18 +371,7 @@ void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_
   // Folds: an element the snap turned over (its rim nodes' order reversed along a tight rim).
   for (const auto& f : mesh.faces)
     if (glm::dot(newell(mesh.nodes, f), newell(before, f)) <= 0) ++out.rim_folds;
-  // Nodes no element uses any more go.
-  {
-    std::vector<std::int32_t> index(mesh.nodes.size(), -1);
-    std::vector<glm::dvec3> kept_nodes;
-    for (auto& f : mesh.faces)
-      for (int k = 0; k < corners_of(f); ++k) {
-        auto& v = f[std::size_t(k)];
-        if (index[std::size_t(v)] < 0) index[std::size_t(v)] = std::int32_t(kept_nodes.size()), kept_nodes.push_back(mesh.nodes[std::size_t(v)]);
-        v = index[std::size_t(v)];
-      }
-    mesh.nodes = std::move(kept_nodes);
-  }
+  drop_unused_nodes(mesh);
   // Rim corners of the part (feature corners on its boundary) take the nearest boundary node.
   std::vector<char> now_rim(mesh.nodes.size(), 0);
   for (const auto& e : boundary_edges(mesh)) now_rim[std::size_t(e[0])] = now_rim[std::size_t(e[1])] = 1;

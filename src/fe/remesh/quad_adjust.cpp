@@ -16,8 +16,9 @@ namespace {
 
 int corners(const std::array<std::int32_t, 4>& f) { return f[3] < 0 ? 3 : 4; }
 
-// Drops unused nodes, renumbering the faces.
-void compact(QuadMesh& mesh) {
+}  // namespace
+
+void drop_unused_nodes(QuadMesh& mesh) {
   std::vector<std::int32_t> index(mesh.nodes.size(), -1);
   std::vector<glm::dvec3> nodes;
   for (auto& f : mesh.faces)
@@ -28,8 +29,6 @@ void compact(QuadMesh& mesh) {
     }
   mesh.nodes = std::move(nodes);
 }
-
-}  // namespace
 
 std::vector<int> node_degrees(const QuadMesh& mesh, std::vector<char>* boundary) {
   std::vector<std::pair<std::int32_t, std::int32_t>> all;
@@ -94,7 +93,7 @@ int remove_rhombi(QuadMesh& mesh) {
       if (n >= 3) faces.push_back(g);
     }
     mesh.faces = std::move(faces);
-    compact(mesh);
+    drop_unused_nodes(mesh);
     removed += this_pass;
   }
   return removed;

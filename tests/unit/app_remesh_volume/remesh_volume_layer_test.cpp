@@ -29,21 +29,7 @@ using Voxel = std::tuple<int, int, int>;
 
 namespace {
 
-// A plate [0, nx] x [0, ny] of unit quads at z = 0.37 (off the grid), as tests/unit/fe_remesh.
-fe::FeModel plate(int nx, int ny) {
-  fe::FeModel m;
-  const int part = m.push_part({.id = 7, .name = "plate"});
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i) m.push_node(j * (nx + 1) + i + 1, {double(i), double(j), 0.37});
-  int id = 1;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const int a = j * (nx + 1) + i;
-      m.push_shell(id++, part, {a, a + 1, a + nx + 2, a + nx + 1}, "CQUAD4");
-    }
-  m.finish_read(nullptr);
-  return m;
-}
+fe::FeModel plate(int nx, int ny) { return test::plate_of_quads(nx, ny, 7); }
 
 fe::VolumeParams half_unit() {
   fe::VolumeParams p;

@@ -11,6 +11,7 @@
 #include "tessera/fe/features/features.hpp"
 #include "tessera/fe/remesh/remesh.hpp"
 #include "tessera/io/fe/fe_io.hpp"
+#include "fe_test_meshes.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;
@@ -43,21 +44,7 @@ FeModel open_box(int n) {
   return m;
 }
 
-// A plate [0, nx] x [0, ny] of unit quads at z = 0.37 (off the grid).
-FeModel plate(int nx, int ny) {
-  FeModel m;
-  const int part = m.push_part({.id = 1, .name = "plate"});
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i) m.push_node(j * (nx + 1) + i + 1, {double(i), double(j), 0.37});
-  int id = 1;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const int a = j * (nx + 1) + i;
-      m.push_shell(id++, part, {a, a + 1, a + nx + 2, a + nx + 1}, "CQUAD4");
-    }
-  m.finish_read(nullptr);
-  return m;
-}
+FeModel plate(int nx, int ny) { return test::plate_of_quads(nx, ny); }
 
 // A tube of radius r, length l, na x nl quads (coarse: 24 round).
 FeModel tube(double r, double l, int na, int nl) {

@@ -28,6 +28,9 @@ int pair_triangles(QuadMesh& mesh);
 /// changes. Returns how many pairs of triangles went.
 int pair_triangles_through_quads(QuadMesh& mesh, int max_quads = 4);
 
+/// Drops the nodes no face uses, renumbering the faces.
+void drop_unused_nodes(QuadMesh& mesh);
+
 /// Node degrees (edges at each node) and which nodes are on the boundary.
 std::vector<int> node_degrees(const QuadMesh& mesh, std::vector<char>* boundary = nullptr);
 
