@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "segment_grid.hpp"
 #include "tessera/fe/remesh/dual_mesh.hpp"
 
 namespace tessera::fe {
@@ -14,13 +15,6 @@ namespace tessera::fe {
 inline std::uint64_t cell_key(const glm::ivec3& c) {
   return (std::uint64_t(std::uint32_t(c.x) & 0x1fffff) << 42) | (std::uint64_t(std::uint32_t(c.y) & 0x1fffff) << 21) |
          std::uint64_t(std::uint32_t(c.z) & 0x1fffff);
-}
-
-inline glm::dvec3 closest_on_segment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
-  const glm::dvec3 d = b - a;
-  const double l2 = glm::dot(d, d);
-  const double t = l2 > 0 ? std::clamp(glm::dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
-  return a + t * d;
 }
 
 /// Thesis §2.2.3: cubes touching an invalid voxel give no polygon, so the dual mesh ends short of

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <unordered_map>
 
 #include "tessera/fe/deviation/deviation.hpp"
 #include "tessera/fe/features/features.hpp"
 #include "tessera/fe/quality/quality_metrics.hpp"
 #include "tessera/fe/remesh/remesh.hpp"
+#include "segment_grid.hpp"
 
 namespace tessera::fe {
 
@@ -41,64 +41,6 @@ TriangleSurface surface_of(const FeModel& model, std::span<const std::int32_t> s
   return s;
 }
 
-double segment_distance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
-  const glm::dvec3 d = b - a;
-  const double l2 = glm::dot(d, d);
-  const double t = l2 > 0 ? std::clamp(glm::dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
-  return glm::length(p - (a + t * d));
-}
-
-// Nearest-segment queries for the figures: segments bucketed in a hash grid of cells of about
-// their median length, searched ring by ring outwards, so measuring a fine remesh stays linear
-// rather than quadratic in the boundary and crease lengths.
-class SegmentGrid {
- public:
-  explicit SegmentGrid(const std::vector<std::array<glm::dvec3, 2>>& segments) : segs_(segments) {
-    if (segments.empty()) return;
-    std::vector<double> lengths;
-    for (const auto& sg : segments) lengths.push_back(glm::length(sg[1] - sg[0]));
-    std::nth_element(lengths.begin(), lengths.begin() + std::ptrdiff_t(lengths.size() / 2), lengths.end());
-    cell_ = std::max(lengths[lengths.size() / 2], 1e-12);
-    for (std::uint32_t i = 0; i < segments.size(); ++i) {
-      const glm::ivec3 lo = cell(glm::min(segments[i][0], segments[i][1])), hi = cell(glm::max(segments[i][0], segments[i][1]));
-      for (int z = lo.z; z <= hi.z; ++z)
-        for (int y = lo.y; y <= hi.y; ++y)
-          for (int x = lo.x; x <= hi.x; ++x) cells_[key({x, y, z})].push_back(i);
-    }
-  }
-
-  // Distance from p to the nearest segment (infinity when there is none).
-  double distance(const glm::dvec3& p) const {
-    double best = std::numeric_limits<double>::infinity();
-    if (segs_.empty()) return best;
-    const glm::ivec3 c = cell(p);
-    // Ring r holds every segment point within r cells; once best is within r cells, done.
-    for (int r = 0; r < 64; ++r) {
-      for (int z = -r; z <= r; ++z)
-        for (int y = -r; y <= r; ++y)
-          for (int x = -r; x <= r; ++x) {
-            if (std::max({std::abs(x), std::abs(y), std::abs(z)}) != r) continue;
-            const auto it = cells_.find(key(c + glm::ivec3(x, y, z)));
-            if (it == cells_.end()) continue;
-            for (std::uint32_t i : it->second) best = std::min(best, segment_distance(p, segs_[i][0], segs_[i][1]));
-          }
-      if (best <= r * cell_) return best;
-    }
-    for (const auto& sg : segs_) best = std::min(best, segment_distance(p, sg[0], sg[1]));  // far from all: every one
-    return best;
-  }
-
- private:
-  glm::ivec3 cell(const glm::dvec3& p) const { return glm::ivec3(glm::floor(p / cell_)); }
-  static std::uint64_t key(const glm::ivec3& c) {
-    return (std::uint64_t(std::uint32_t(c.x) & 0x1fffff) << 42) | (std::uint64_t(std::uint32_t(c.y) & 0x1fffff) << 21) |
-           std::uint64_t(std::uint32_t(c.z) & 0x1fffff);
-  }
-  const std::vector<std::array<glm::dvec3, 2>>& segs_;
-  double cell_ = 1;
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells_;
-};
-
 double corner_angle_deg(const glm::dvec3& prev, const glm::dvec3& at, const glm::dvec3& next) {
   const glm::dvec3 a = prev - at, b = next - at;
   const double la = glm::length(a), lb = glm::length(b);
@@ -128,7 +70,7 @@ void measure_features(const QuadMesh& mesh, const FeModel& model, std::span<cons
   for (std::size_t e = 0; e < new_f.feature_edges.size(); ++e)
     if (new_f.feature_edge_kinds[e] & feature_crease)
       new_creases.push_back({fresh.node_position(std::size_t(new_f.feature_edges[e][0])), fresh.node_position(std::size_t(new_f.feature_edges[e][1]))});
-  const SegmentGrid grid(new_creases);
+  const SegmentGrid grid(std::move(new_creases));
   for (const auto& c : old_creases)
     for (double t : {0.0, 0.5, 1.0}) {
       const double best = grid.distance(glm::mix(c[0], c[1], t));
@@ -178,8 +120,7 @@ RemeshFigures measure_remesh(const QuadMesh& mesh, const FeModel& model, std::sp
   }
   const DeviationResult dev = deviation(surface_of(mesh), surface_of(model, shells), {}, progress);
   if (dev.status.ok()) r.hausdorff_to_original = dev.hausdorff_forward, r.hausdorff_from_original = dev.hausdorff_backward;
-  const auto old_rim = part_boundary_segments(model, shells);
-  const SegmentGrid rim(old_rim);
+  const SegmentGrid rim(part_boundary_segments(model, shells));
   for (const auto& e : boundary_edges(mesh)) {
     ++r.boundary_edges;
     const glm::dvec3 a = mesh.nodes[std::size_t(e[0])], b = mesh.nodes[std::size_t(e[1])];
