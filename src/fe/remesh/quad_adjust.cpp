@@ -370,26 +370,37 @@ int pair_triangles_through_quads(QuadMesh& mesh, int max_quads) {
 
     std::vector<Patch> patches;
     std::vector<std::size_t> path;
-    // Walks from path.back() to the faces across its edges: quads extend the path, a triangle ends it.
-    const auto walk = [&](auto&& self) -> void {
+    // Walks from path.back() to the faces across its edges: quads extend the path up to `quads`, a
+    // triangle ends it. The paths from one triangle branch threefold at each quad, so they are
+    // walked one length at a time: every path up to kAllPaths quads, then only the shortest
+    // that reach a triangle, a bounded number of them.
+    constexpr int kAllPaths = 4, kTriesPerTriangle = 48, kStepsPerTriangle = 3000;  // longer paths: the shortest, a bounded number
+    int tries = 0, found = 0, steps = 0;
+    const auto walk = [&](auto&& self, int quads) -> void {
       const Face& f = mesh.faces[path.back()];
-      for (int k = 0; k < corners(f); ++k) {
+      for (int k = 0; k < corners(f) && (quads <= kAllPaths || (tries < kTriesPerTriangle && ++steps < kStepsPerTriangle)); ++k) {
         const auto& across = at_edge.find(edge_of(f[std::size_t(k)], f[std::size_t((k + 1) % corners(f))]))->second;
         if (across.size() != 2) continue;
         const std::size_t g = across[0] == path.back() ? across[1] : across[0];
         if (std::find(path.begin(), path.end(), g) != path.end()) continue;
         path.push_back(g);
         if (corners(mesh.faces[g]) == 3) {
-          if (path.size() > 2 && g > path.front())
-            if (Patch p = patch_of(path); !p.faces.empty()) patches.push_back(std::move(p));
-        } else if (int(path.size()) <= max_quads) {
-          self(self);
+          if (int(path.size()) == quads + 2 && quads > 0 && g > path.front()) {
+            ++tries;
+            if (Patch p = patch_of(path); !p.faces.empty()) patches.push_back(std::move(p)), ++found;
+          }
+        } else if (int(path.size()) <= quads + 1) {
+          self(self, quads);
         }
         path.pop_back();
       }
     };
-    for (std::size_t t = 0; t < mesh.faces.size(); ++t)
-      if (corners(mesh.faces[t]) == 3) path = {t}, walk(walk);
+    for (std::size_t t = 0; t < mesh.faces.size(); ++t) {
+      if (corners(mesh.faces[t]) != 3) continue;
+      tries = 0, found = 0, steps = 0;
+      for (int quads = 1; quads <= max_quads && !(quads > kAllPaths && (found > 0 || tries >= kTriesPerTriangle || steps >= kStepsPerTriangle)); ++quads)
+        path = {t}, walk(walk, quads);
+    }
     if (patches.empty()) break;
     // Shorter paths first (fewer elements changed), then the best shapes.
     std::stable_sort(patches.begin(), patches.end(), [](const Patch& x, const Patch& y) {

@@ -113,6 +113,18 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
       for (std::size_t i = 0; i < relaxed.nodes.size(); ++i) dual.mesh.nodes[std::size_t(relaxed.nodes[i])] = relaxed.positions[i];
     }
     project_onto_part(dual.mesh, model, shells, 2 * r.voxel_size);
+    if (params.repair_shapes) {
+      ShapeRepairParams sp;
+      sp.feature_angle = volume.feature_angle;
+      r.shape_repair = repair_shapes(dual.mesh, model, shells, r.voxel_size, sp);
+      // The moves and splits leave triangles that now pair into quads within the limits.
+      if (const int paired = params.pair_triangles ? pair_triangles(dual.mesh) + pair_triangles_through_quads(dual.mesh, 10) : 0) {
+        r.triangles_paired += paired;
+        const ShapeRepairResult again = repair_shapes(dual.mesh, model, shells, r.voxel_size, sp);
+        r.shape_repair.out_of_range_after = again.out_of_range_after;
+        r.shape_repair.nodes_moved += again.nodes_moved, r.shape_repair.pairs_resplit += again.pairs_resplit;
+      }
+    }
     r.mesh = std::move(dual.mesh);
     static_cast<RemeshFigures&>(r) = measure_remesh(r.mesh, model, shells, progress, volume.feature_angle);
     // Strips narrower than about a voxel have no room for a row of quads between their rims and

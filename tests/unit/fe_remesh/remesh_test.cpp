@@ -189,9 +189,12 @@ TEST(Remesh, TheShark) {
               r.seconds);
   EXPECT_GE(quads, 0.98);
   EXPECT_LE(r.hausdorff_to_original, 1.0 * 0.02);
-  // Not yet the issue's bars on the shark (docs/remesh.md, "Status"): rim elements below 30 deg
-  // and the original's rim notches up to two voxels from the new surface.
-  EXPECT_LE(r.hausdorff_from_original, 3.0 * 0.02);
+  EXPECT_LE(r.hausdorff_from_original, 1.0 * 0.02);
+  // At this finer voxel one rim node stays 0.55 voxel off the rim and a few elements out of
+  // 30..150 deg (docs/remesh.md, "Status"); at the median edge neither
+  // (ShapeRepair.TheSharkAtItsMedianEdgeMeetsTheIssuesBars).
+  EXPECT_LE(r.boundary_distance, 0.6 * 0.02);
+  EXPECT_LE(r.out_of_range, 5);
 }
 
 TEST(Remesh, AStripNarrowerThanAVoxelIsNamedInAWarning) {

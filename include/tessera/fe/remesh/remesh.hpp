@@ -16,6 +16,7 @@
 #include "tessera/fe/remesh/distance_volume.hpp"
 #include "tessera/fe/remesh/dual_mesh.hpp"
 #include "tessera/fe/remesh/remesh_figures.hpp"
+#include "tessera/fe/remesh/shape_repair.hpp"
 
 namespace tessera::fe {
 
@@ -23,12 +24,14 @@ struct RemeshParams {
   bool remove_rhombi = true;  // collapse rhombic quads (odd-degree nodes, thesis §2.2.4)
   bool pair_triangles = true; // merge neighbouring triangles (the rim trim's) into quads within 30..150 deg
   bool relax = true;          // spring-mass relaxation of the new mesh, features and boundary kept
+  bool repair_shapes = true;  // then mend elements outside 30..150 deg locally (shape_repair.hpp)
 };
 
 inline const FieldTable<RemeshParams> remesh_fields{"remesh", "Quad remeshing through a distance volume (thesis §2.2)", {
     field<&RemeshParams::remove_rhombi>("remove_rhombi", "", "collapse rhombic quads between odd-degree nodes (thesis §2.2.4)"),
     field<&RemeshParams::pair_triangles>("pair_triangles", "", "merge neighbouring triangles into quads whose angles lie within 30..150 deg"),
     field<&RemeshParams::relax>("relax", "", "spring-mass relaxation of the new mesh, features and boundary kept"),
+    field<&RemeshParams::repair_shapes>("repair_shapes", "", "then mend elements outside 30..150 deg: node moves on the part, pairs split anew"),
 }};
 
 // The figures (remesh_figures.hpp) of the new part against the original, and how it was made.
@@ -38,6 +41,7 @@ struct RemeshResult : RemeshFigures {
   std::size_t valid_voxels = 0, memory_bytes = 0;
   int rhombi_removed = 0;
   int triangles_paired = 0;  // quads made of two triangles
+  ShapeRepairResult shape_repair;  // of the elements still out of range after the relaxation
   int feature_nodes = 0, corner_nodes = 0, boundary_nodes = 0;
   int rim_folds = 0, rim_flat_corners = 0, rim_gaps_filled = 0;  // of the rim trim (DualMeshResult)
   int flipped_shells = 0;  // of the original part, to orient it for the sign

@@ -1,0 +1,135 @@
+// The remesh's last step (fe/remesh/shape_repair): elements outside 30..150 degrees mended by node
+// moves that keep free nodes on the part, boundary nodes on its boundary and corners fixed;
+// boundary elements over a notch of the part removed; boundary edges cutting across a
+// bulge given a node on the boundary (with the pairs split anew: the shark). Elements within the
+// limits are left alone.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tessera/fe/quality/quality_metrics.hpp"
+#include "tessera/fe/remesh/remesh.hpp"
+#include "tessera/fe/remesh/shape_repair.hpp"
+#include "tessera/io/fe/fe_io.hpp"
+#include "fe_test_meshes.hpp"
+#include "test_paths.hpp"
+
+using namespace tessera;
+using namespace tessera::fe;
+
+namespace {
+
+// The plate's own quads as a face mesh (nodes and faces in the model's order).
+QuadMesh mesh_of(const FeModel& m) {
+  QuadMesh q;
+  for (std::size_t v = 0; v < m.node_count(); ++v) q.nodes.push_back(m.node_position(v));
+  for (std::size_t s = 0; s < m.shell_count(); ++s) {
+    const auto c = m.shell_corners(s);
+    q.faces.push_back({c[0], c[1], c[2], m.shell_corner_count(s) == 4 ? c[3] : -1});
+  }
+  return q;
+}
+
+int out_of_range(const QuadMesh& q) {
+  int n = 0;
+  for (const auto& f : q.faces) {
+    const auto P = [&](int k) { return q.nodes[std::size_t(f[std::size_t(k)])]; };
+    const ElementQuality e = f[3] < 0 ? tria_quality({P(0), P(1), P(2)}) : quad_quality({P(0), P(1), P(2), P(3)});
+    n += e.min_angle_deg < 30 || e.max_angle_deg > 150;
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST(ShapeRepair, AnInteriorNodeMovesBackOnThePart) {
+  const FeModel plate = test::plate_of_quads(6, 6);
+  QuadMesh q = mesh_of(plate);
+  const std::size_t v = 3 * 7 + 3;  // the middle node
+  q.nodes[v] += glm::dvec3(0.75, 0.6, 0.0);
+  const int bad = out_of_range(q);
+  ASSERT_GE(bad, 2);
+  const std::vector<glm::dvec3> before = q.nodes;
+  const ShapeRepairResult r = repair_shapes(q, plate, {}, 1.0);
+  EXPECT_EQ(r.out_of_range_before, bad);
+  EXPECT_EQ(r.out_of_range_after, 0);
+  EXPECT_EQ(out_of_range(q), 0);
+  EXPECT_EQ(q.faces.size(), 36u) << "node moves only";
+  for (const glm::dvec3& p : q.nodes) EXPECT_NEAR(p.z, 0.37, 1e-9) << "on the part";
+  // The plate's rim and corners do not move; far from the bad elements nothing does.
+  for (std::size_t w = 0; w < q.nodes.size(); ++w) {
+    const int i = int(w % 7), j = int(w / 7);
+    if (i == 0 || i == 6 || j == 0 || j == 6 || std::max(std::abs(i - 3), std::abs(j - 3)) > 2) {
+      EXPECT_EQ(q.nodes[w], before[w]) << "node " << w;
+    }
+  }
+}
+
+TEST(ShapeRepair, BoundaryNodesSlideAlongTheBoundary) {
+  // A strip of six quads, both long sides rims: one quad sheared past 150 degrees by moving its
+  // nodes along the rims.
+  const FeModel strip = test::plate_of_quads(6, 1);
+  QuadMesh q = mesh_of(strip);  // nodes 0..6 at y = 0, 7..13 at y = 1
+  q.nodes[3].x = 3.95, q.nodes[10].x = 2.05;
+  ASSERT_GT(out_of_range(q), 0);
+  const ShapeRepairResult r = repair_shapes(q, strip, {}, 1.0);
+  EXPECT_EQ(r.out_of_range_after, 0);
+  EXPECT_EQ(out_of_range(q), 0);
+  EXPECT_DOUBLE_EQ(q.nodes[3].y, 0.0) << "still on its rim";
+  EXPECT_DOUBLE_EQ(q.nodes[10].y, 1.0) << "still on its rim";
+  for (const glm::dvec3& p : q.nodes) EXPECT_NEAR(p.z, 0.37, 1e-9);
+  for (int c : {0, 6, 7, 13}) EXPECT_EQ(q.nodes[std::size_t(c)], strip.node_position(std::size_t(c))) << "corner " << c;
+}
+
+TEST(ShapeRepair, AnElementOverANotchOfThePartGoes) {
+  // The part: a 6 x 4 plate with a notch of one element in its rim; the mesh covers the notch.
+  const FeModel full = test::plate_of_quads(6, 4);
+  FeModel notched;
+  notched.push_part({.id = 1, .name = "notched"});
+  for (std::size_t v = 0; v < full.node_count(); ++v) notched.push_node(std::int64_t(v + 1), full.node_position(v));
+  for (std::size_t s = 0; s < full.shell_count(); ++s)
+    if (s != 3) {  // the element at x 3..4 on the rim y = 0
+      const auto c = full.shell_corners(s);
+      notched.push_shell(std::int64_t(s + 1), 0, {c[0], c[1], c[2], c[3]}, "CQUAD4");
+    }
+  notched.finish_read(nullptr);
+  QuadMesh q = mesh_of(full);
+  const ShapeRepairResult r = repair_shapes(q, notched, {}, 1.0);
+  EXPECT_EQ(r.overhangs_removed, 1);
+  EXPECT_EQ(q.faces.size(), 23u);
+  EXPECT_EQ(out_of_range(q), 0);
+  const RemeshFigures f = measure_remesh(q, notched, {});
+  EXPECT_LT(f.boundary_distance, 1e-9) << "the new rim is the notched one";
+}
+
+TEST(ShapeRepair, ElementsWithinTheLimitsStayAsTheyAre) {
+  const FeModel plate = test::plate_of_quads(5, 5);
+  QuadMesh q = mesh_of(plate);
+  q.nodes[8] += glm::dvec3(0.2, -0.15, 0.0);  // within 30..150 still
+  const QuadMesh before = q;
+  const ShapeRepairResult r = repair_shapes(q, plate, {}, 1.0);
+  EXPECT_EQ(r.out_of_range_before, 0);
+  EXPECT_EQ(r.nodes_moved, 0);
+  EXPECT_EQ(q.nodes, before.nodes);
+  EXPECT_EQ(q.faces, before.faces);
+}
+
+TEST(ShapeRepair, TheSharkAtItsMedianEdgeMeetsTheIssuesBars) {
+  const FeModel m = io::read_fe_file(test::shared_data("fe/cgal__mech-holes-shark.off")).model;
+  const RemeshResult r = remesh_part(m, {});
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const double h = r.voxel_size, quads = double(r.quads) / double(r.quads + r.trias);
+  std::printf("shark at its median edge %.4f: %d quads, %d triangles (%.1f%%), %d out of range before the repair, %d after, "
+              "angles %.1f .. %.1f, Hausdorff %.2f / %.2f voxel, boundary %.2f voxel\n",
+              h, r.quads, r.trias, 100 * quads, r.shape_repair.out_of_range_before, r.out_of_range, r.min_angle_deg, r.max_angle_deg,
+              r.hausdorff_to_original / h, r.hausdorff_from_original / h, r.boundary_distance / h);
+  EXPECT_GE(quads, 0.98);
+  EXPECT_EQ(r.out_of_range, 0);
+  EXPECT_GE(r.min_angle_deg, 30.0);
+  EXPECT_LE(r.max_angle_deg, 150.0);
+  EXPECT_LE(r.boundary_distance, 0.5 * h);
+  EXPECT_LE(r.hausdorff_to_original, 1.0 * h);
+  EXPECT_LE(r.hausdorff_from_original, 1.0 * h);
+  EXPECT_GT(r.shape_repair.out_of_range_before, 0) << "the relaxation alone leaves some: the repair is tested here";
+}
