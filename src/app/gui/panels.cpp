@@ -181,11 +181,12 @@ void push_label_width(const char* longest) {
 
 void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d, std::size_t doc_index) {
   auto& rep = d.surface().representation();
+  const std::string doc_key = doc_index ? "doc" + std::to_string(doc_index) + "." : std::string();  // item names
   bool changed = false;
   // Save first: with many parts the list below runs past the fold.
   if (ImGui::SmallButton(d.modified() ? "Save *" : "Save")) save_mesh(wb, gui, d, d.path);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("write %s (untouched cards kept as they were)", d.path.filename().string().c_str());
-  note_item(gui, doc_index ? "doc" + std::to_string(doc_index) + ".mesh.save" : std::string("mesh.save"));
+  note_item(gui, doc_key + "mesh.save");
   ImGui::SameLine();
   if (ImGui::SmallButton("Save as...")) {
     const auto& docs = wb.workspace(WorkspaceKind::fe).documents;
@@ -209,10 +210,7 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d, std::size_t doc_in
     changed = true;
   }
   ImGui::PopItemWidth();
-  if (ImGui::TreeNodeEx("layers", ImGuiTreeNodeFlags_None, "%s", plural(d.layers().size(), "layer").c_str())) {
-    draw_layer_stack(d, [](Layer&) {});
-    ImGui::TreePop();
-  }
+  draw_layer_stack(gui, d, doc_key + "layers", [](Layer&) {});
   const auto& m = d.model();
   if (ImGui::TreeNodeEx("parts", ImGuiTreeNodeFlags_DefaultOpen, "%s", plural(m.part_count(), "part").c_str())) {
     PartFilter parts = d.parts();
@@ -248,7 +246,7 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d, std::size_t doc_in
       ImGui::PushTextWrapPos(0.0f);
       ImGui::TextUnformatted(label.c_str());
       ImGui::PopTextWrapPos();
-      note_item(gui, (doc_index ? "doc" + std::to_string(doc_index) + "." : std::string()) + "part" + std::to_string(p));
+      note_item(gui, doc_key + "part" + std::to_string(p));
       ImGui::PopID();
     }
     if (parts_changed) d.set_parts(std::move(parts));

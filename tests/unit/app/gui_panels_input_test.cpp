@@ -1,4 +1,5 @@
-// Analysis plots, the file browser and legibility, driven by input on ImGui's null backend.
+// Analysis plots, the file browser, legibility and the layer tree, driven by input on ImGui's null
+// backend.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -7,6 +8,7 @@
 
 #include "gui_driver.hpp"
 #include "tessera/app/layers/quality_layer.hpp"
+#include "tessera/app/layers/registry.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/molecule_document.hpp"
 #include "test_paths.hpp"
@@ -170,4 +172,35 @@ TEST(GuiLegibility, CountsUseTheSingularForOne) {
   const std::string s = d.summary();
   EXPECT_NE(s.find("1 chain,"), std::string::npos) << s;
   EXPECT_EQ(s.find("1 chains"), std::string::npos) << s;
+}
+
+// [SECTION] layer tree (scripted runs toggle layers by name)
+
+TEST(GuiLayerTree, EachLayersTickIsNamedByItsTypeAndAClickShowsAndHidesIt) {
+  Workbench wb;
+  GuiState gui;
+  GuiDriver g(wb, gui, ImVec2(1000, 700));
+  auto& d = dynamic_cast<MeshDocument&>(wb.open(test::shared_data("fe/pynastran__W1000BOstat.dat")));
+  g.frames(3);
+  ASSERT_TRUE(g.has("layers"));
+  EXPECT_FALSE(g.has("layers.surface.visible")) << "the layers node starts closed";
+  g.click(g.center("layers"));
+  for (std::size_t i = 0; i < d.layers().size(); ++i)
+    EXPECT_TRUE(g.has("layers." + d.layers()[i].type() + ".visible")) << d.layers()[i].type();
+  Layer* diagonals = d.layers().find("warp_diagonals");
+  ASSERT_TRUE(diagonals);
+  ASSERT_FALSE(diagonals->visible());
+  g.click(g.center("layers.warp_diagonals.visible"));
+  EXPECT_TRUE(diagonals->visible());
+  g.click(g.center("layers.warp_diagonals.visible"));
+  EXPECT_FALSE(diagonals->visible());
+  // A second layer of a type has an id of its own; moving a layer of another type changes neither.
+  Layer& second = d.layers().add(make_mesh_layer("warp_diagonals", d));
+  second.set_visible(false);
+  d.layers().move(0, d.layers().size() - 1);  // the surface to the top
+  g.frames(2);
+  ASSERT_TRUE(g.has("layers.warp_diagonals.2.visible"));
+  g.click(g.center("layers.warp_diagonals.2.visible"));
+  EXPECT_TRUE(second.visible());
+  EXPECT_FALSE(diagonals->visible()) << "the first warp_diagonals layer keeps its id";
 }
