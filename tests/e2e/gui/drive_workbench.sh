@@ -9,8 +9,9 @@
 #       find the loop through them, two opposite ones and split the hole between them, Fill the holes,
 #       Ctrl+Z, Weld coincident nodes, Ctrl+Z, quit
 #   remesh EXE DECK OUT W H: open DECK, box-select elements at the centre of the view, Repair panel, fold the
-#       other sections, Remesh the part of the selection, Ctrl+Z, Show volume (the remesh_volume layer), pan,
-#       zoom and tilt onto the rim, quit
+#       other sections, Remesh the part of the selection, open the layer tree, tick the remesh_before layer
+#       (the old part's wireframe over the new quads) and untick it, a screenshot each time, Ctrl+Z, Show
+#       volume (the remesh_volume layer), pan, zoom and tilt onto the rim, quit
 #   mol EXE SESSION OUT W H: open a session with a trajectory, type an RMSD selection, compute RMSD,
 #       click the plot, quit
 # Every step is logged to OUT/steps.txt; the workbench's log goes to OUT/stderr.txt.
@@ -38,6 +39,8 @@ done
 xdotool windowmove "$win" 0 0 windowsize "$win" "$width" "$height"
 step "window $win ${width}x${height}"
 
+# A named widget's rectangle: x0 y0 x1 y1 (window pixels).
+rect() { awk -v n="$1" '$1 == n { print $2, $3, $4, $5 }' "$items" 2>/dev/null; }
 # The centre of a named widget (window pixels), or of its left sixth with "left".
 item() { awk -v n="$1" -v part="${2:-}" '$1 == n { x = part == "left" ? $2 + ($4 - $2) / 6 : ($2 + $4) / 2; printf "%d %d\n", x, ($3 + $5) / 2 }' "$items" 2>/dev/null; }
 wait_item() {
@@ -218,6 +221,21 @@ elif [ "$mode" = remesh ]; then
   step "$(grep -o 'Remesh part [0-9]*: [0-9]* quads, [0-9]* triangles' "$out/stderr.txt" | tail -1)"
   sleep 0.5
   screenshot "$out/fe_remeshed.png"
+  # Before and after in one view: the remesh_before layer ticked in the tree, then unticked. The
+  # test compares the view in the three pictures (the one above has the button's tooltip over it).
+  step "viewport rect $(rect viewport)"
+  click_item layers
+  wait_item layers.remesh_before.visible
+  sleep 0.5
+  screenshot "$out/fe_remesh_layer_hidden.png"
+  click_item layers.remesh_before.visible
+  step "ticked remesh_before"
+  sleep 0.5
+  screenshot "$out/fe_remesh_layer_shown.png"
+  click_item layers.remesh_before.visible
+  step "unticked remesh_before"
+  sleep 0.5
+  screenshot "$out/fe_remesh_layer_hidden_again.png"
   press ctrl z
   step "undo"
   click_until repair.remesh.volume "Volume of part [0-9]*: [0-9]* valid voxels"

@@ -4,16 +4,20 @@
 // (TESSERA_UPDATE_DOCS=1 copies them there).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 
 #include "run_command.hpp"
+#include "tessera/app/layers/remesh_before_layer.hpp"
 #include "tessera/io/atomic_file.hpp"
 #include "tessera/io/png.hpp"
 
 using namespace tessera;
 using namespace tessera::test;
+using tessera::app::RemeshBeforeLayer;
 
 namespace {
 
@@ -38,6 +42,37 @@ CommandResult run_once(const std::string& mode, const std::filesystem::path& inp
   return run_command("xvfb-run -a -s '-screen 0 1920x1080x24' bash '" + source_dir("tests/e2e/gui/drive_workbench.sh").string() + "' " +
                      mode + " " + tessera_cmd() + " '" + input.string() + "' '" + out.string() + "' " + std::to_string(w) + " " +
                      std::to_string(h));
+}
+
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // window pixels, x1 and y1 excluded
+  int area() const { return (x1 - x0) * (y1 - y0); }
+};
+
+// The script's "viewport rect x0 y0 x1 y1" step: where the 3D view is in the screenshots.
+PixelRect viewport_rect(const std::string& steps) {
+  std::smatch m;
+  if (!std::regex_search(steps, m, std::regex("viewport rect ([0-9.]+) ([0-9.]+) ([0-9.]+) ([0-9.]+)"))) return {};
+  return {int(std::stof(m[1])), int(std::stof(m[2])), int(std::stof(m[3])), int(std::stof(m[4]))};
+}
+
+bool near(const std::uint8_t* p, int r, int g, int b) { return std::abs(p[0] - r) <= 8 && std::abs(p[1] - g) <= 8 && std::abs(p[2] - b) <= 8; }
+
+struct Change {
+  int pixels = 0;    // of the rectangle, where a channel differs by more than 8 (the golden tests' tolerance)
+  int in_color = 0;  // of those, the ones that are `color` in the second image
+};
+
+Change changed_pixels(const Image& a, const Image& b, const PixelRect& r, Rgba color) {
+  Change c;
+  for (int y = r.y0; y < r.y1; ++y)
+    for (int x = r.x0; x < r.x1; ++x) {
+      const std::uint8_t *p = a.pixel(x, y), *q = b.pixel(x, y);
+      if (near(p, q[0], q[1], q[2])) continue;
+      ++c.pixels;
+      c.in_color += near(q, red(color), green(color), blue(color));
+    }
+  return c;
 }
 
 void update_docs(const std::filesystem::path& png, const std::string& name) {
@@ -125,7 +160,8 @@ TEST(GuiXdotool, TheHolesListFramesAHoleWhenClickedAndRejectsIt) {
 }
 
 // Remeshing in the window: the beer can's part under the view's centre, box-selected, replaced by
-// the dual quads of its distance volume (docs/remesh.md), then undone; then its volume shown.
+// the dual quads of its distance volume (docs/remesh.md), the old part shown over it from the layer
+// tree and hidden again, then undone; then its volume shown.
 TEST(GuiXdotool, RemeshThePartOfTheSelectionThenUndo) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
   const auto out = out_dir("gui_xdotool/remesh");
@@ -135,9 +171,28 @@ TEST(GuiXdotool, RemeshThePartOfTheSelectionThenUndo) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(steps, m, std::regex("Remesh part [0-9]+: ([0-9]+) quads, ([0-9]+) triangles"))) << steps;
   EXPECT_GT(std::stoi(m[1]), 50 * std::stoi(m[2])) << "at least 98% quads (the issue's bar)";
-  EXPECT_TRUE(std::regex_search(log, std::regex("the old mesh is the layer 'part [0-9]+ before the remesh \\([0-9]+ edges\\)'"))) << log;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("the old mesh is the layer 'part [0-9]+ before the remesh \\(([0-9]+) edges\\)'"))) << log;
+  const int old_edges = std::stoi(m[1]);
   EXPECT_NE(steps.find("undo"), std::string::npos);
   update_docs(out / "fe_remeshed.png", "workbench_remesh.png");
+  // The remesh_before layer ticked in the layer tree draws the old part's edges over the new
+  // quads: the view changes, and only to the layer's edge colour (nothing else is drawn anew);
+  // unticked, the view is as it was.
+  EXPECT_NE(steps.find("ticked remesh_before"), std::string::npos) << steps;
+  const PixelRect view = viewport_rect(steps);
+  ASSERT_GT(view.area(), 0) << steps;
+  const Image hidden = io::read_png(out / "fe_remesh_layer_hidden.png"), shown = io::read_png(out / "fe_remesh_layer_shown.png"),
+              again = io::read_png(out / "fe_remesh_layer_hidden_again.png");
+  ASSERT_TRUE(hidden.width == 1200 && shown.width == 1200 && again.width == 1200 && hidden.height == 800);
+  const Change drawn = changed_pixels(hidden, shown, view, RemeshBeforeLayer::edge_color);
+  const Change left = changed_pixels(hidden, again, view, RemeshBeforeLayer::edge_color);
+  std::printf("remesh_before: %d of %d view pixels changed when shown (%d in its colour), %d after hiding it again\n", drawn.pixels,
+              view.area(), drawn.in_color, left.pixels);
+  // At least a pixel per old edge (this VM: 14334 pixels for 2120 edges, 1.5 px wide).
+  EXPECT_GT(drawn.pixels, old_edges) << "the old part's " << old_edges << " edges are drawn over the new mesh";
+  EXPECT_GE(drawn.in_color * 100, drawn.pixels * 99) << "what changed is the old edges, in the layer's colour";
+  EXPECT_LE(left.pixels, view.area() / 1000) << "unticked, the layer is gone from the view";
+  update_docs(out / "fe_remesh_layer_shown.png", "workbench_remesh_before.png");
   // Show volume: the same part's distance volume as a layer (docs/remesh_volume_layer.md), its
   // figures in the log; the plate's open rim leaves voxels beyond it and invalid ones where the
   // mesh stops.
