@@ -3,7 +3,8 @@
 // voxelized (distance_volume.hpp), the quad mesh dual to its zero isosurface (dual_mesh.hpp) with
 // feature lines and the boundary put back, rhombic quads removed by collapsing their short
 // diagonal (§2.2.4, quad_adjust.hpp), then the spring-mass relaxation with features and boundary
-// kept (fe/relax). docs/remesh.md has the choices and the figures.
+// kept (fe/relax), and the elements still outside 30..150 degrees mended locally (shape_repair.hpp).
+// docs/remesh.md has the choices and the figures.
 #include <cstdint>
 #include <span>
 #include <string>
