@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "tessera/core/triangle_bvh.hpp"
+#include "shape_mender.hpp"
 #include "tessera/fe/quality/quality_metrics.hpp"
 #include "tessera/fe/relax/relax.hpp"
 #include "tessera/fe/remesh/quad_adjust.hpp"
@@ -46,30 +46,13 @@ std::pair<double, double> angle_range(const QuadMesh& mesh, const std::array<std
 // surface, off a curved part by up to half a voxel. Nodes on the rim and on feature lines lie on
 // the part already. The nodes of an element the move would take out of 30..150 degrees (or
 // further out, by more than a degree) stay, so the projection does not cost shape.
-void project_onto_part(QuadMesh& mesh, const FeModel& model, std::span<const std::int32_t> shells, double reach) {
-  std::vector<glm::dvec3> positions;
-  std::vector<std::uint32_t> tris;
-  std::vector<std::int32_t> index(model.node_count(), -1);
-  const auto at = [&](std::int32_t v) {
-    if (index[std::size_t(v)] < 0) index[std::size_t(v)] = std::int32_t(positions.size()), positions.push_back(model.node_position(std::size_t(v)));
-    return std::uint32_t(index[std::size_t(v)]);
-  };
-  for (std::int32_t sh : shells) {
-    const auto c = model.shell_corners(std::size_t(sh));
-    const int n = model.shell_corner_count(std::size_t(sh));
-    for (int t = 0; t + 2 < n; ++t) tris.insert(tris.end(), {at(c[0]), at(c[t + 1]), at(c[t + 2])});
-  }
-  if (tris.empty()) return;
-  const TriangleBvh bvh(positions, tris);
+void project_onto_part(QuadMesh& mesh, const mend::PartGeometry& part, double reach) {
+  if (!part.has_surface()) return;
   std::vector<std::pair<double, double>> before(mesh.faces.size());
   for (std::size_t f = 0; f < mesh.faces.size(); ++f) before[f] = angle_range(mesh, mesh.faces[f]);
   const std::vector<glm::dvec3> was = mesh.nodes;
-  for (glm::dvec3& p : mesh.nodes) {
-    const auto hit = bvh.closest_point(p, reach);
-    if (!hit) continue;
-    const std::uint32_t* t = &tris[3 * std::size_t(hit->triangle)];
-    p = closest_point_on_triangle(p, positions[t[0]], positions[t[1]], positions[t[2]]);
-  }
+  for (glm::dvec3& p : mesh.nodes)
+    if (const auto on = part.on_surface(p, reach)) p = *on;
   for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
     const auto [lo, hi] = angle_range(mesh, mesh.faces[f]);
     const bool worse = (lo < 30 && lo < before[f].first - 1) || (hi > 150 && hi > before[f].second + 1);
@@ -112,15 +95,16 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
       if (relaxed.status.code == StatusCode::cancelled) return relaxed.status;
       for (std::size_t i = 0; i < relaxed.nodes.size(); ++i) dual.mesh.nodes[std::size_t(relaxed.nodes[i])] = relaxed.positions[i];
     }
-    project_onto_part(dual.mesh, model, shells, 2 * r.voxel_size);
+    ShapeRepairParams sp;
+    sp.feature_angle = volume.feature_angle;
+    const mend::PartGeometry part(model, shells, sp.feature_angle);  // the surface, boundary and creases the nodes go onto
+    project_onto_part(dual.mesh, part, 2 * r.voxel_size);
     if (params.repair_shapes) {
-      ShapeRepairParams sp;
-      sp.feature_angle = volume.feature_angle;
-      r.shape_repair = repair_shapes(dual.mesh, model, shells, r.voxel_size, sp);
+      r.shape_repair = mend::repair_shapes(dual.mesh, part, r.voxel_size, sp);
       // The moves and splits leave triangles that now pair into quads within the limits.
       if (const int paired = params.pair_triangles ? pair_triangles(dual.mesh) + pair_triangles_through_quads(dual.mesh, 10) : 0) {
         r.triangles_paired += paired;
-        const ShapeRepairResult again = repair_shapes(dual.mesh, model, shells, r.voxel_size, sp);
+        const ShapeRepairResult again = mend::repair_shapes(dual.mesh, part, r.voxel_size, sp);
         r.shape_repair.out_of_range_after = again.out_of_range_after;
         r.shape_repair.nodes_moved += again.nodes_moved, r.shape_repair.pairs_resplit += again.pairs_resplit;
       }

@@ -44,6 +44,9 @@ class PartGeometry {
   SegmentGrid rim_, creases_;
 };
 
+/// repair_shapes (shape_repair.hpp) against a part whose geometry is built already.
+ShapeRepairResult repair_shapes(QuadMesh& mesh, const PartGeometry& part, double size, const ShapeRepairParams& params);
+
 // The mending itself: element scores, the node moves and the element changes.
 class Mender {
  public:

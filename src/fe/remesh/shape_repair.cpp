@@ -43,15 +43,20 @@ int merge_coincident_corners(QuadMesh& mesh, double tolerance) {
 
 ShapeRepairResult repair_shapes(QuadMesh& mesh, const FeModel& model, std::span<const std::int32_t> shells, double size,
                                 const ShapeRepairParams& params) {
-  ShapeRepairResult r;
-  if (mesh.faces.empty() || !(size > 0)) return r;
   std::vector<std::int32_t> all;
   if (shells.empty())
     for (std::size_t s = 0; s < model.shell_count(); ++s) all.push_back(std::int32_t(s));
   const mend::PartGeometry part(model, shells.empty() ? std::span<const std::int32_t>(all) : shells, params.feature_angle);
-  if (!part.has_surface()) return r;
+  return mend::repair_shapes(mesh, part, size, params);
+}
+
+namespace mend {
+
+ShapeRepairResult repair_shapes(QuadMesh& mesh, const PartGeometry& part, double size, const ShapeRepairParams& params) {
+  ShapeRepairResult r;
+  if (mesh.faces.empty() || !(size > 0) || !part.has_surface()) return r;
   r.coincident_merged = merge_coincident_corners(mesh, 1e-6 * size);
-  mend::Mender mender(mesh, part, params, size);
+  Mender mender(mesh, part, params, size);
   r.out_of_range_before = mender.out_of_range();
   r.overhangs_removed = mender.trim_overhangs(params.rim_reach * size);
   r.rim_nodes_added = mender.refine_rim(params.rim_reach * size);
@@ -71,5 +76,7 @@ ShapeRepairResult repair_shapes(QuadMesh& mesh, const FeModel& model, std::span<
   if (std::find(used.begin(), used.end(), 0) != used.end()) drop_unused_nodes(mesh);
   return r;
 }
+
+}  // namespace mend
 
 }  // namespace tessera::fe
