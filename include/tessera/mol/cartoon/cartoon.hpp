@@ -16,6 +16,7 @@
 #include "tessera/core/params.hpp"
 #include "tessera/core/progress.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/mol/cartoon/cartoon_topology.hpp"
 #include "tessera/mol/structure/molecule.hpp"
 
 namespace tessera::mol {
@@ -32,6 +33,11 @@ struct CartoonParams {
   float nucleic_radius = 0.8f;    // Å, the phosphate-trace tube
   float break_distance = 4.2f;    // Å: successive Cα (or P) farther apart end the piece
   bool flip_correction = true;    // turn an orientation over π/2 from the previous one back
+  // Added by the library (docs/cartoon.md):
+  float nucleic_break_distance = 8.0f;  // Å: successive P farther apart end a nucleic piece (P–P is 5.5–7.5 Å)
+  bool interpolate = false;             // false: Cα are the control points (thesis, the curve approximates);
+                                        // true: control points solved so the curve passes through every Cα
+  int max_threads = 0;                  // chains built in parallel on up to this many threads; 0 = all cores
 };
 
 inline const FieldTable<CartoonParams> cartoon_fields{"cartoon", "Cartoon: B-spline backbone, ribbons, arrows, tubes (thesis §3.3.2)", {
@@ -46,6 +52,9 @@ inline const FieldTable<CartoonParams> cartoon_fields{"cartoon", "Cartoon: B-spl
     field<&CartoonParams::nucleic_radius>("nucleic_radius", range(0.01, 5.0), "Å", "phosphate-trace tube radius of nucleic acids"),
     field<&CartoonParams::break_distance>("break_distance", range(1.0, 20.0), "Å", "successive C-alpha (or P) farther apart end the cartoon piece"),
     field<&CartoonParams::flip_correction>("flip_correction", "", "turn a ribbon orientation more than 90 deg from the previous one back"),
+    field<&CartoonParams::nucleic_break_distance>("nucleic_break_distance", range(1.0, 30.0), "Å", "successive phosphates farther apart end the nucleic piece"),
+    field<&CartoonParams::interpolate>("interpolate", "", "the curve passes through every C-alpha (else C-alpha are the control points, as the thesis)"),
+    field<&CartoonParams::max_threads>("max_threads", range(0, 64), "", "threads building chains in parallel; 0 = all cores (the result is the same)"),
 }};
 
 /// Plain triangles: one vertex stream, three indices per triangle.
@@ -70,6 +79,12 @@ struct CartoonResult {
 /// frame otherwise; empty = mol.positions), coloured later by vertex_residue. Secondary structure
 /// from `ss` (one per residue; empty = mol.residues[].ss). Never throws.
 CartoonResult build_cartoon(const Molecule& mol, std::span<const glm::vec3> positions = {},
+                            std::span<const SecondaryStructure> ss = {}, const CartoonParams& params = {},
+                            Progress& progress = Progress::none());
+
+/// The same over a topology built once for `mol` (build_cartoon_topology): what a trajectory layer
+/// calls per frame. invalid_input when `topology` was built for a molecule of another size.
+CartoonResult build_cartoon(const Molecule& mol, const CartoonTopology& topology, std::span<const glm::vec3> positions = {},
                             std::span<const SecondaryStructure> ss = {}, const CartoonParams& params = {},
                             Progress& progress = Progress::none());
 
