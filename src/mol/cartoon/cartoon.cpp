@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "cartoon_profile.hpp"
+#include "fresh_storage.hpp"
 #include "tessera/core/parallel.hpp"
 #include "tessera/mol/cartoon/bspline.hpp"
 
@@ -23,6 +24,7 @@ namespace {
 using cartoon_detail::make_profile;
 using cartoon_detail::Profile;
 using cartoon_detail::ProfileKind;
+using cartoon_detail::resize_for_overwrite;
 
 constexpr int kind_count = 5;
 constexpr float tiny = 1e-6f;
@@ -182,10 +184,25 @@ class CartoonBuilder {
       }
       pp.vertex_count = vertices - start;
     }
-    g.positions.resize(vertices);
-    g.normals.resize(vertices);
-    g.vertex_residue.resize(vertices);
-    g.triangles.resize(indices);
+    // Fresh storage is faulted in page by page, which can cost more than filling it
+    // (fresh_storage.hpp): the four arrays are sized on two threads (independent vectors), and
+    // build_cartoon_into keeps them from frame to frame so a trajectory pays it once.
+    auto size_a = [&] { resize_for_overwrite(g.positions, vertices), resize_for_overwrite(g.vertex_residue, vertices); };
+    auto size_b = [&] { resize_for_overwrite(g.normals, vertices), resize_for_overwrite(g.triangles, indices); };
+    if (vertices < big_geometry || threads() < 2) {
+      size_a();
+      size_b();
+    } else {
+      std::thread other(size_b);
+      size_a();
+      other.join();
+    }
+  }
+
+  // Geometry below this many vertices is built on the calling thread: threads cost more than they save.
+  static constexpr std::size_t big_geometry = 60000;
+  std::size_t threads() const {
+    return params_.max_threads > 0 ? std::size_t(params_.max_threads) : std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 16);
   }
 
   // --- emission ---------------------------------------------------------------------------------
@@ -194,9 +211,7 @@ class CartoonBuilder {
     // Split the pieces among threads by their vertex counts; each piece writes its own ranges, so
     // the result does not depend on how many threads ran.
     const std::size_t total = result.geometry.positions.size();
-    const std::size_t hw = params_.max_threads > 0 ? std::size_t(params_.max_threads)
-                                                   : std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 16);
-    const std::size_t parts = total < 60000 ? 1 : std::min(hw, pieces_.size());
+    const std::size_t parts = total < big_geometry ? 1 : std::max<std::size_t>(1, std::min(threads(), pieces_.size()));
     std::vector<std::size_t> bounds(parts + 1, pieces_.size());
     bounds[0] = 0;
     for (std::size_t p = 0, part = 1, done = 0; p < pieces_.size() && part < parts; ++p) {
@@ -370,15 +385,24 @@ class CartoonBuilder {
 
 }  // namespace
 
-CartoonResult build_cartoon(const Molecule& mol, const CartoonTopology& topology, std::span<const glm::vec3> positions,
-                            std::span<const SecondaryStructure> ss, const CartoonParams& params, Progress& progress) {
-  CartoonResult result;
+void build_cartoon_into(CartoonResult& result, const Molecule& mol, const CartoonTopology& topology,
+                       std::span<const glm::vec3> positions, std::span<const SecondaryStructure> ss, const CartoonParams& params,
+                       Progress& progress) {
+  CartoonGeometry storage = std::move(result.geometry);
+  result = CartoonResult{};
+  result.geometry = std::move(storage);
   result.status = capture_status([&] { CartoonBuilder(mol, topology, positions, ss, params, progress).run(result); });
   if (!result.status.ok()) {
     const Status status = result.status;
     result = CartoonResult{};  // no half-built geometry beside a failed status
     result.status = status;
   }
+}
+
+CartoonResult build_cartoon(const Molecule& mol, const CartoonTopology& topology, std::span<const glm::vec3> positions,
+                            std::span<const SecondaryStructure> ss, const CartoonParams& params, Progress& progress) {
+  CartoonResult result;
+  build_cartoon_into(result, mol, topology, positions, ss, params, progress);
   return result;
 }
 

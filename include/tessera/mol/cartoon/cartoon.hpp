@@ -88,4 +88,11 @@ CartoonResult build_cartoon(const Molecule& mol, const CartoonTopology& topology
                             std::span<const SecondaryStructure> ss = {}, const CartoonParams& params = {},
                             Progress& progress = Progress::none());
 
+/// The same into `result`, keeping the storage of its geometry: a trajectory layer calling this per
+/// frame with the same result allocates nothing once the sizes settle (fresh storage costs more
+/// than the geometry itself). Every field of `result` is overwritten.
+void build_cartoon_into(CartoonResult& result, const Molecule& mol, const CartoonTopology& topology,
+                        std::span<const glm::vec3> positions = {}, std::span<const SecondaryStructure> ss = {},
+                        const CartoonParams& params = {}, Progress& progress = Progress::none());
+
 }  // namespace tessera::mol
