@@ -105,7 +105,12 @@ void run_info(const InfoArgs& a, CommandContext& ctx) {
     j["classes"] = cls;
     nlohmann::json ss;
     for (int s = 0; s < 4; ++s) ss[mol::to_string(mol::SecondaryStructure(s))] = by_ss[s];
+    ss["sheet"] = by_ss[std::size_t(mol::SecondaryStructure::strand)];  // the cartoon's word for strand
     j["secondary_structure"] = ss;
+    // Residue counts as the cartoon draws them ([MOL-CARTOON]): helix, sheet (strand), coil (coil and turn).
+    j["helix"] = by_ss[std::size_t(mol::SecondaryStructure::helix)];
+    j["sheet"] = by_ss[std::size_t(mol::SecondaryStructure::strand)];
+    j["coil"] = by_ss[std::size_t(mol::SecondaryStructure::coil)] + by_ss[std::size_t(mol::SecondaryStructure::turn)];
     j["secondary_source"] = ss_source;
     j["file_charges"] = m.has_file_charges;
     j["file_radii"] = m.has_file_radii;
