@@ -23,6 +23,7 @@
 #include "tessera/fe/topology/topology.hpp"
 #include "tessera/fe/unwarp/unwarp.hpp"
 #include "tessera/mol/analysis/rmsd.hpp"
+#include "tessera/mol/cartoon/cartoon.hpp"
 #include "tessera/mol/analysis/rmsf.hpp"
 #include "tessera/mol/structure/bonds.hpp"
 #include "tessera/mol/structure/secondary_structure.hpp"
@@ -30,8 +31,8 @@
 namespace tessera::app {
 
 std::span<const FieldList* const> all_param_tables() {
-  static const std::array<const FieldList*, 25> tables = {
-      &mol::rmsd_fields,          &mol::rmsf_fields,           &mol::bond_fields,          &mol::dssp_fields,
+  static const std::array<const FieldList*, 26> tables = {
+      &mol::rmsd_fields,          &mol::rmsf_fields,           &mol::bond_fields,          &mol::dssp_fields,          &mol::cartoon_fields,
       &fe::topology_fields,       &fe::metric_limits_fields,   &fe::warp_highlight_fields, &atom_representation_fields,
       &mesh_representation_fields, &quality_layer_fields,      &part_filter_fields,
       &fe::feature_fields,        &fe::unwarp_fields,          &fe::relax_fields,          &fe::relax_local_fields,

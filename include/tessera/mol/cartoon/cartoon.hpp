@@ -31,7 +31,7 @@ struct CartoonParams {
   float sheet_thickness = 0.5f;   // Å
   float arrow_width = 3.2f;       // Å, the arrow head's base on a strand's last section
   float nucleic_radius = 0.8f;    // Å, the phosphate-trace tube
-  float break_distance = 4.2f;    // Å: successive Cα (or P) farther apart end the piece
+  float break_distance = 4.2f;    // Å: successive Cα farther apart end the piece (P: nucleic_break_distance)
   bool flip_correction = true;    // turn an orientation over π/2 from the previous one back
   // Added by the library (docs/cartoon.md):
   float nucleic_break_distance = 8.0f;  // Å: successive P farther apart end a nucleic piece (P–P is 5.5–7.5 Å)
@@ -50,7 +50,7 @@ inline const FieldTable<CartoonParams> cartoon_fields{"cartoon", "Cartoon: B-spl
     field<&CartoonParams::sheet_thickness>("sheet_thickness", range(0.01, 5.0), "Å", "strand thickness"),
     field<&CartoonParams::arrow_width>("arrow_width", range(0.1, 15.0), "Å", "arrow head base width on a strand's last section"),
     field<&CartoonParams::nucleic_radius>("nucleic_radius", range(0.01, 5.0), "Å", "phosphate-trace tube radius of nucleic acids"),
-    field<&CartoonParams::break_distance>("break_distance", range(1.0, 20.0), "Å", "successive C-alpha (or P) farther apart end the cartoon piece"),
+    field<&CartoonParams::break_distance>("break_distance", range(1.0, 20.0), "Å", "successive C-alpha farther apart end the cartoon piece (phosphates: nucleic_break_distance)"),
     field<&CartoonParams::flip_correction>("flip_correction", "", "turn a ribbon orientation more than 90 deg from the previous one back"),
     field<&CartoonParams::nucleic_break_distance>("nucleic_break_distance", range(1.0, 30.0), "Å", "successive phosphates farther apart end the nucleic piece"),
     field<&CartoonParams::interpolate>("interpolate", "", "the curve passes through every C-alpha (else C-alpha are the control points, as the thesis)"),
