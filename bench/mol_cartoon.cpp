@@ -75,3 +75,5 @@ static void BM_Cartoon_tem1_frame(benchmark::State& s) {
   s.counters["frames"] = double(frames.size());
 }
 BENCHMARK(BM_Cartoon_tem1_frame)->Name("BM_Cartoon/tem1_frame")->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
