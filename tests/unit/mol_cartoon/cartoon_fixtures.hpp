@@ -30,15 +30,9 @@ inline mol::Molecule make_chain(const std::vector<SyntheticResidue>& residues) {
   int serial = 1, resid = 1;
   for (const auto& r : residues) {
     auto add = [&](const char* name, glm::vec3 p, int element) {
-      mol::AtomRecord a;
-      a.position = p;
-      a.name = name;
-      a.resname = r.resname;
-      a.chain = r.chain;
-      a.resid = resid;
-      a.serial = serial++;
-      a.element = element;
-      b.add_atom(a);
+      // Built in one aggregate initialisation: GCC 12 warns (falsely, -Wrestrict) on assigning
+      // short strings into a default-constructed record.
+      b.add_atom({.position = p, .name = name, .resname = r.resname, .chain = r.chain, .resid = resid, .serial = serial++, .element = element});
     };
     add("N", r.ca + glm::vec3(-0.5f, -0.9f, 0.3f), 7);
     add(r.has_ca ? "CA" : "CX", r.ca, 6);
@@ -56,15 +50,7 @@ inline mol::Molecule make_chain(const std::vector<SyntheticResidue>& residues) {
 inline mol::Molecule make_ca_only(const std::vector<glm::vec3>& cas, const std::string& resname = "ALA") {
   mol::MoleculeBuilder b;
   for (std::size_t i = 0; i < cas.size(); ++i) {
-    mol::AtomRecord a;
-    a.position = cas[i];
-    a.name = "CA";
-    a.resname = resname;
-    a.chain = "A";
-    a.resid = int(i) + 1;
-    a.serial = int(i) + 1;
-    a.element = 6;
-    b.add_atom(a);
+    b.add_atom({.position = cas[i], .name = "CA", .resname = resname, .chain = "A", .resid = int(i) + 1, .serial = int(i) + 1, .element = 6});
   }
   return b.finish();
 }

@@ -284,14 +284,8 @@ TEST(CartoonBadInput, NucleicAcid_PhosphateTube) {
   for (int i = 0; i < 8; ++i) {
     const float a = float(i) * 36.0f * std::numbers::pi_v<float> / 180.0f;  // B-DNA: 36° and 3.4 Å per step, P at 8.9 Å
     for (const char* nm : {"P", "C4'", "N1"}) {
-      mol::AtomRecord r;
-      r.name = nm;
-      r.resname = "DA";
-      r.chain = "B";
-      r.resid = i + 1;
       const float rad = nm[0] == 'P' ? 8.9f : 5.0f;
-      r.position = {rad * std::cos(a), rad * std::sin(a), 3.4f * float(i)};
-      b.add_atom(r);
+      b.add_atom({.position = {rad * std::cos(a), rad * std::sin(a), 3.4f * float(i)}, .name = nm, .resname = "DA", .chain = "B", .resid = i + 1});
     }
   }
   const auto m = b.finish();
