@@ -6,7 +6,10 @@
 #include <array>
 #include <cmath>
 
+#include <string>
+
 #include "tessera/core/spatial_grid.hpp"
+#include "tessera/core/status.hpp"
 #include "tessera/mol/structure/secondary_structure.hpp"
 
 namespace tessera::mol {
@@ -39,7 +42,17 @@ void keep_best(std::array<HBond, 2>& best, int partner, float e) {
 }  // namespace
 
 DsspResult compute_dssp(const Molecule& mol, const DsspParams& params, Progress& progress) {
+  return compute_dssp(mol, mol.positions, params, progress);
+}
+
+DsspResult compute_dssp(const Molecule& mol, std::span<const glm::vec3> positions, const DsspParams& params, Progress& progress) {
+  if (positions.empty()) positions = mol.positions;
   DsspResult result;
+  if (positions.size() != mol.atom_count()) {
+    result.status = Status::error(StatusCode::invalid_input, "DSSP: " + std::to_string(positions.size()) + " positions for " +
+                                                                 std::to_string(mol.atom_count()) + " atoms");
+    return result;
+  }
   const std::size_t nres = mol.residues.size();
   result.per_residue.assign(nres, SecondaryStructure::coil);
   result.dssp_code.assign(nres, ' ');
@@ -54,7 +67,7 @@ DsspResult compute_dssp(const Molecule& mol, const DsspParams& params, Progress&
     b.residue = r;
     for (std::uint32_t a = res.first_atom; a < res.first_atom + res.atom_count; ++a) {
       const std::string& nm = mol.name[a];
-      const glm::vec3& p = mol.positions[a];
+      const glm::vec3& p = positions[a];
       if (nm == "N" && !(found & 1)) { b.n = p; found |= 1; }
       else if (nm == "CA" && !(found & 2)) { b.ca = p; found |= 2; }
       else if (nm == "C" && !(found & 4)) { b.c = p; found |= 4; }

@@ -42,3 +42,22 @@ TEST(Dssp, NoProtein_AllCoil) {
   for (auto s : r.per_residue) EXPECT_EQ(s, mol::SecondaryStructure::coil);
   EXPECT_EQ(r.hbonds, 0u);
 }
+
+// A trajectory frame is other positions of the same atoms: DSSP reads those, not mol.positions.
+// A rigid motion keeps every H-bond (same codes); stretching the backbone apart breaks them all.
+TEST(Dssp, FramePositions_AreTheOnesRead) {
+  auto m = io::read_structure(test::shared_data("mol/pdb/1crn.pdb"));
+  const auto base = mol::compute_dssp(m);
+  std::vector<glm::vec3> moved(m.positions);
+  for (auto& p : moved) p = glm::vec3(-p.y, p.x, p.z) + glm::vec3(40.0f, -7.0f, 3.0f);  // 90 deg about z, shifted
+  const auto rigid = mol::compute_dssp(m, moved);
+  EXPECT_TRUE(rigid.status.ok());
+  EXPECT_EQ(rigid.dssp_code, base.dssp_code);
+  EXPECT_EQ(rigid.hbonds, base.hbonds);
+  std::vector<glm::vec3> stretched(m.positions);
+  for (auto& p : stretched) p *= 3.0f;
+  const auto apart = mol::compute_dssp(m, stretched);
+  EXPECT_EQ(apart.hbonds, 0u);
+  for (auto s : apart.per_residue) EXPECT_EQ(s, mol::SecondaryStructure::coil);
+  EXPECT_EQ(mol::compute_dssp(m, std::span<const glm::vec3>(moved).first(10)).status.code, StatusCode::invalid_input);
+}

@@ -1,7 +1,10 @@
 #pragma once
 // Secondary structure by the DSSP hydrogen-bond energy method (Kabsch & Sander 1983), collapsed
 // to helix / strand / turn / coil per residue.
+#include <span>
 #include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "tessera/core/params.hpp"
 #include "tessera/core/progress.hpp"
@@ -31,6 +34,10 @@ struct DsspResult {
 
 /// Compute DSSP on the protein residues of mol (others are coil); does not modify mol.
 DsspResult compute_dssp(const Molecule& mol, const DsspParams& params = {},
+                        Progress& progress = Progress::none());
+/// The same on other positions of mol's atoms (a trajectory frame; one per atom, empty =
+/// mol.positions); positions of the wrong length give status invalid_input and no residues.
+DsspResult compute_dssp(const Molecule& mol, std::span<const glm::vec3> positions, const DsspParams& params = {},
                         Progress& progress = Progress::none());
 
 /// Compute and store into mol.residues[].ss, setting ss_source = dssp.
