@@ -16,6 +16,7 @@
 #include "tessera/core/params.hpp"
 #include "tessera/core/progress.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/mol/cartoon/cartoon_topology.hpp"
 #include "tessera/mol/structure/molecule.hpp"
 
 namespace tessera::mol {
@@ -30,8 +31,13 @@ struct CartoonParams {
   float sheet_thickness = 0.5f;   // Å
   float arrow_width = 3.2f;       // Å, the arrow head's base on a strand's last section
   float nucleic_radius = 0.8f;    // Å, the phosphate-trace tube
-  float break_distance = 4.2f;    // Å: successive Cα (or P) farther apart end the piece
+  float break_distance = 4.2f;    // Å: successive Cα farther apart end the piece (P: nucleic_break_distance)
   bool flip_correction = true;    // turn an orientation over π/2 from the previous one back
+  // Added by the library (docs/cartoon.md):
+  float nucleic_break_distance = 8.0f;  // Å: successive P farther apart end a nucleic piece (P–P is 5.5–7.5 Å)
+  bool interpolate = false;             // false: Cα are the control points (thesis, the curve approximates);
+                                        // true: control points solved so the curve passes through every Cα
+  int max_threads = 0;                  // chains built in parallel on up to this many threads; 0 = all cores
 };
 
 inline const FieldTable<CartoonParams> cartoon_fields{"cartoon", "Cartoon: B-spline backbone, ribbons, arrows, tubes (thesis §3.3.2)", {
@@ -44,8 +50,11 @@ inline const FieldTable<CartoonParams> cartoon_fields{"cartoon", "Cartoon: B-spl
     field<&CartoonParams::sheet_thickness>("sheet_thickness", range(0.01, 5.0), "Å", "strand thickness"),
     field<&CartoonParams::arrow_width>("arrow_width", range(0.1, 15.0), "Å", "arrow head base width on a strand's last section"),
     field<&CartoonParams::nucleic_radius>("nucleic_radius", range(0.01, 5.0), "Å", "phosphate-trace tube radius of nucleic acids"),
-    field<&CartoonParams::break_distance>("break_distance", range(1.0, 20.0), "Å", "successive C-alpha (or P) farther apart end the cartoon piece"),
+    field<&CartoonParams::break_distance>("break_distance", range(1.0, 20.0), "Å", "successive C-alpha farther apart end the cartoon piece (phosphates: nucleic_break_distance)"),
     field<&CartoonParams::flip_correction>("flip_correction", "", "turn a ribbon orientation more than 90 deg from the previous one back"),
+    field<&CartoonParams::nucleic_break_distance>("nucleic_break_distance", range(1.0, 30.0), "Å", "successive phosphates farther apart end the nucleic piece"),
+    field<&CartoonParams::interpolate>("interpolate", "", "the curve passes through every C-alpha (else C-alpha are the control points, as the thesis)"),
+    field<&CartoonParams::max_threads>("max_threads", range(0, 64), "", "threads building chains in parallel; 0 = all cores (the result is the same)"),
 }};
 
 /// Plain triangles: one vertex stream, three indices per triangle.
@@ -72,5 +81,18 @@ struct CartoonResult {
 CartoonResult build_cartoon(const Molecule& mol, std::span<const glm::vec3> positions = {},
                             std::span<const SecondaryStructure> ss = {}, const CartoonParams& params = {},
                             Progress& progress = Progress::none());
+
+/// The same over a topology built once for `mol` (build_cartoon_topology): what a trajectory layer
+/// calls per frame. invalid_input when `topology` was built for a molecule of another size.
+CartoonResult build_cartoon(const Molecule& mol, const CartoonTopology& topology, std::span<const glm::vec3> positions = {},
+                            std::span<const SecondaryStructure> ss = {}, const CartoonParams& params = {},
+                            Progress& progress = Progress::none());
+
+/// The same into `result`, keeping the storage of its geometry: a trajectory layer calling this per
+/// frame with the same result allocates nothing once the sizes settle (fresh storage costs more
+/// than the geometry itself). Every field of `result` is overwritten.
+void build_cartoon_into(CartoonResult& result, const Molecule& mol, const CartoonTopology& topology,
+                        std::span<const glm::vec3> positions = {}, std::span<const SecondaryStructure> ss = {},
+                        const CartoonParams& params = {}, Progress& progress = Progress::none());
 
 }  // namespace tessera::mol
