@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "tessera/app/layers/cartoon_layer.hpp"
 #include "tessera/app/layers/registry.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/io/traj/open_trajectory.hpp"
@@ -63,6 +64,11 @@ Bounds MoleculeDocument::bounds() const {
         any = true;
       } catch (const Error&) {
       }
+    }
+    for (const CartoonLayer* l : layers_.all_of<CartoonLayer>()) {
+      if (!l->visible()) continue;
+      for (auto i : l->atoms()) shown[i] = 1;
+      any = true;
     }
     for (std::size_t i = 0; i < m.atom_count(); ++i) {
       if (any && !shown[i]) continue;

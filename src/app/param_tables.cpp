@@ -3,6 +3,7 @@
 #include <array>
 
 #include "tessera/app/atom_representation.hpp"
+#include "tessera/app/cartoon_representation.hpp"
 #include "tessera/app/layers/quality_layer.hpp"
 #include "tessera/app/layers/remesh_volume_layer.hpp"
 #include "tessera/app/mesh_document.hpp"
@@ -31,8 +32,9 @@
 namespace tessera::app {
 
 std::span<const FieldList* const> all_param_tables() {
-  static const std::array<const FieldList*, 26> tables = {
+  static const std::array<const FieldList*, 27> tables = {
       &mol::rmsd_fields,          &mol::rmsf_fields,           &mol::bond_fields,          &mol::dssp_fields,          &mol::cartoon_fields,
+      &cartoon_representation_fields,
       &fe::topology_fields,       &fe::metric_limits_fields,   &fe::warp_highlight_fields, &atom_representation_fields,
       &mesh_representation_fields, &quality_layer_fields,      &part_filter_fields,
       &fe::feature_fields,        &fe::unwarp_fields,          &fe::relax_fields,          &fe::relax_local_fields,

@@ -1,5 +1,5 @@
 #pragma once
-// A structure and its layers (one per atom representation, later SES, cartoon, pathlines), with
+// A structure and its layers (atom representations, the cartoon; later SES, pathlines), with
 // an optional trajectory played by a TrajectoryPlayer. Selections are compiled and evaluated once
 // per text, again per frame only when they depend on positions.
 #include <map>

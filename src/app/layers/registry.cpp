@@ -3,6 +3,7 @@
 #include <functional>
 
 #include "tessera/app/layers/atom_layer.hpp"
+#include "tessera/app/layers/cartoon_layer.hpp"
 #include "tessera/app/layers/deviation_layer.hpp"
 #include "tessera/app/layers/features_layer.hpp"
 #include "tessera/app/layers/holes_layer.hpp"
@@ -48,6 +49,7 @@ const std::vector<Entry<MoleculeDocument>>& molecule_entries() {
       const AtomStyle s = AtomStyle(i);
       v.push_back({{to_string(s), to_string(s)}, [s](MoleculeDocument& d) { return std::make_unique<AtomLayer>(d, s); }});
     }
+    v.push_back({{"cartoon", "cartoon (ribbons, arrows, tubes)"}, [](MoleculeDocument& d) { return std::make_unique<CartoonLayer>(d); }});
     return v;
   }();
   return e;
