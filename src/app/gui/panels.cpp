@@ -9,6 +9,8 @@
 #include <cctype>
 #include <cstdio>
 
+#include "molecule_tree.hpp"
+#include "param_widgets.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/core/status.hpp"
@@ -174,11 +176,6 @@ void save_mesh(Workbench& wb, GuiState& gui, MeshDocument& d, const fs::path& ta
   }
 }
 
-// Widgets leave room for their label: "Selectic" and "Radius s" were cut by the panel edge.
-void push_label_width(const char* longest) {
-  ImGui::PushItemWidth(-(ImGui::CalcTextSize(longest).x + ImGui::GetStyle().ItemInnerSpacing.x + 2));
-}
-
 void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d, std::size_t doc_index) {
   auto& rep = d.surface().representation();
   const std::string doc_key = doc_index ? "doc" + std::to_string(doc_index) + "." : std::string();  // item names
@@ -255,61 +252,6 @@ void mesh_tree(Workbench& wb, GuiState& gui, MeshDocument& d, std::size_t doc_in
   if (changed) d.surface().touch();
 }
 
-void molecule_tree(Workbench& wb, GuiState& gui, MoleculeDocument& d, std::size_t doc_index) {
-  (void)wb;
-  const auto layers = d.atom_layers();
-  const std::string prefix = doc_index ? "doc" + std::to_string(doc_index) + "." : std::string();
-  std::optional<std::size_t> up, remove;
-  for (std::size_t i = 0; i < layers.size(); ++i) {
-    AtomLayer& layer = *layers[i];
-    auto& r = layer.representation();
-    bool changed = false;
-    ImGui::PushID(int(i));
-    const std::string key = prefix + "rep" + std::to_string(i);
-    // A fixed ID: the label shows style and selection, and changes when they do; the entry stays open.
-    const bool open = ImGui::TreeNodeEx("rep", ImGuiTreeNodeFlags_None, "%s: %s", to_string(r.style), r.selection.c_str());
-    note_item(gui, key);
-    ImGui::SameLine();
-    if (ImGui::SmallButton("^") && i > 0) up = i;  // layers are drawn in this order
-    ImGui::SameLine();
-    if (ImGui::SmallButton("x")) remove = i;
-    if (open) {
-      push_label_width("Radius scale");
-      bool visible = layer.visible();
-      if (ImGui::Checkbox("Visible", &visible)) layer.set_visible(visible);
-      int style = int(r.style);
-      const char* styles[] = {"spacefill", "sas", "stick", "ball_and_stick", "lines"};
-      if (ImGui::Combo("Style", &style, styles, 5)) {
-        r.style = AtomStyle(style);
-        changed = true;
-      }
-      changed |= validated_input(gui, key + ".selection", "Selection", r.selection, [&](const std::string& text) {
-        (void)d.require_selection(text);  // throws ParseError with the column
-        r.selection = text;
-      });
-      const char* schemes[] = {"element", "chain", "residue_type", "secondary_structure", "b_factor", "charge", "index", "uniform", "per_atom (RMSF)"};
-      int cs = int(r.color);  // mol::ColorScheme order
-      if (ImGui::Combo("Colour", &cs, schemes, 9)) { r.color = mol::ColorScheme(cs); changed = true; }
-      changed |= ImGui::SliderFloat("Radius scale", &r.radius_scale, 0.1f, 2.0f);
-      note_item(gui, key + ".radius");
-      if (r.style == AtomStyle::sas) changed |= ImGui::SliderFloat("Probe [\xc3\x85]", &r.probe_radius, 0.5f, 3.0f);
-      ImGui::PopItemWidth();
-      ImGui::TreePop();
-    }
-    if (changed) layer.touch();
-    ImGui::PopID();
-  }
-  auto index_of = [&](std::size_t i) {  // position of the i-th atom layer in the whole stack
-    for (std::size_t k = 0; k < d.layers().size(); ++k)
-      if (&d.layers()[k] == layers[i]) return k;
-    return std::size_t(0);
-  };
-  if (up) d.layers().move(index_of(*up), index_of(*up - 1));
-  if (remove) d.layers().remove(index_of(*remove));
-  if (ImGui::SmallButton("+ representation")) d.layers().add(make_molecule_layer("spacefill", d));
-  if (auto* p = d.player()) ImGui::TextWrapped("trajectory %s: %zu frames", p->path().filename().string().c_str(), p->frame_count());
-}
-
 }  // namespace
 
 void draw_workspace_panel(Workbench& wb, GuiState& gui) {
@@ -337,7 +279,7 @@ void draw_workspace_panel(Workbench& wb, GuiState& gui) {
     if (open) {
       ImGui::TextWrapped("%s", d.summary().c_str());
       if (auto* m = dynamic_cast<MeshDocument*>(&d)) mesh_tree(wb, gui, *m, i);
-      if (auto* m = dynamic_cast<MoleculeDocument*>(&d)) molecule_tree(wb, gui, *m, i);
+      if (auto* m = dynamic_cast<MoleculeDocument*>(&d)) draw_molecule_tree(gui, *m, i);
       if (ImGui::SmallButton("Close")) close = i;
       ImGui::TreePop();
     }

@@ -110,6 +110,10 @@ bool draw_value(const FieldInfo& f, const char* label, FieldValue& value, double
 
 }  // namespace
 
+void push_label_width(const char* longest) {
+  ImGui::PushItemWidth(-(ImGui::CalcTextSize(longest).x + ImGui::GetStyle().ItemInnerSpacing.x + 2));
+}
+
 std::string field_label(const FieldInfo& f) {
   std::string s = f.key;
   std::replace(s.begin(), s.end(), '_', ' ');

@@ -9,6 +9,10 @@
 
 namespace tessera::app {
 
+/// PushItemWidth that leaves room for the longest label beside it (pop with ImGui::PopItemWidth):
+/// "Selectic" and "Radius s" were cut by the panel edge.
+void push_label_width(const char* longest);
+
 /// "radius_scale" -> "Radius scale", "probe_radius" with unit "Å" -> "Probe radius [Å]".
 std::string field_label(const FieldInfo& field);
 

@@ -1,0 +1,83 @@
+#include "molecule_tree.hpp"
+
+#include <imgui.h>
+
+#include <optional>
+
+#include "param_widgets.hpp"
+#include "tessera/app/layers/atom_layer.hpp"
+#include "tessera/app/layers/cartoon_layer.hpp"
+#include "tessera/app/layers/registry.hpp"
+#include "tessera/app/molecule_document.hpp"
+
+namespace tessera::app {
+
+namespace {
+
+// Returns whether the representation changed.
+bool atom_settings(GuiState& gui, MoleculeDocument& d, AtomLayer& layer, const std::string& key) {
+  auto& r = layer.representation();
+  bool changed = false;
+  push_label_width("Radius scale");
+  bool visible = layer.visible();
+  if (ImGui::Checkbox("Visible", &visible)) layer.set_visible(visible);
+  int style = int(r.style);
+  const char* styles[] = {"spacefill", "sas", "stick", "ball_and_stick", "lines"};
+  if (ImGui::Combo("Style", &style, styles, 5)) {
+    r.style = AtomStyle(style);
+    changed = true;
+  }
+  changed |= validated_input(gui, key + ".selection", "Selection", r.selection, [&](const std::string& text) {
+    (void)d.require_selection(text);  // throws ParseError with the column
+    r.selection = text;
+  });
+  const char* schemes[] = {"element", "chain", "residue_type", "secondary_structure", "b_factor", "charge", "index", "uniform", "per_atom (RMSF)"};
+  int cs = int(r.color);  // mol::ColorScheme order
+  if (ImGui::Combo("Colour", &cs, schemes, 9)) { r.color = mol::ColorScheme(cs); changed = true; }
+  changed |= ImGui::SliderFloat("Radius scale", &r.radius_scale, 0.1f, 2.0f);
+  note_item(gui, key + ".radius");
+  if (r.style == AtomStyle::sas) changed |= ImGui::SliderFloat("Probe [\xc3\x85]", &r.probe_radius, 0.5f, 3.0f);
+  ImGui::PopItemWidth();
+  return changed;
+}
+
+}  // namespace
+
+void draw_molecule_tree(GuiState& gui, MoleculeDocument& d, std::size_t doc_index) {
+  LayerStack& layers = d.layers();
+  const std::string prefix = doc_index ? "doc" + std::to_string(doc_index) + "." : std::string();
+  std::optional<std::size_t> up, remove;
+  std::size_t atom_index = 0, cartoon_index = 0;  // item names count each kind on its own
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    Layer& layer = layers[i];
+    auto* atoms = dynamic_cast<AtomLayer*>(&layer);
+    auto* cartoon = dynamic_cast<CartoonLayer*>(&layer);
+    if (!atoms && !cartoon) continue;
+    ImGui::PushID(int(i));
+    const std::string key = prefix + (atoms ? "rep" + std::to_string(atom_index++) : "cartoon" + std::to_string(cartoon_index++));
+    // A fixed ID: the label shows style and selection, and changes when they do; the entry stays open.
+    const bool open = atoms ? ImGui::TreeNodeEx("rep", ImGuiTreeNodeFlags_None, "%s: %s", to_string(atoms->representation().style),
+                                                atoms->representation().selection.c_str())
+                            : ImGui::TreeNodeEx("rep", ImGuiTreeNodeFlags_None, "%s", cartoon->label().c_str());
+    note_item(gui, key);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("^") && i > 0) up = i;  // layers are drawn in this order
+    ImGui::SameLine();
+    if (ImGui::SmallButton("x")) remove = i;
+    if (open) {
+      if (atoms && atom_settings(gui, d, *atoms, key)) atoms->touch();
+      if (cartoon) draw_cartoon_settings(gui, *cartoon, key);
+      ImGui::TreePop();
+    }
+    ImGui::PopID();
+  }
+  if (up) layers.move(*up, *up - 1);
+  if (remove) layers.remove(*remove);
+  if (ImGui::SmallButton("+ representation")) layers.add(make_molecule_layer("spacefill", d));
+  ImGui::SameLine();
+  if (ImGui::SmallButton("+ cartoon")) layers.add(make_molecule_layer("cartoon", d));
+  note_item(gui, prefix + "add_cartoon");
+  if (auto* p = d.player()) ImGui::TextWrapped("trajectory %s: %zu frames", p->path().filename().string().c_str(), p->frame_count());
+}
+
+}  // namespace tessera::app
