@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "tessera/app/molecule_document.hpp"
 #include "tessera/app/workbench.hpp"
 #include "tessera/render/gl.hpp"
 #include "tessera/render/renderer.hpp"
@@ -21,7 +22,18 @@ Image render_session(const std::filesystem::path& session, const HeadlessOptions
   return img;
 }
 
-BenchResult bench_render(Workbench& wb, int width, int height, int frames, std::optional<render::Backend> backend) {
+namespace {
+
+// Every molecule with a trajectory to its next frame (wrapping), as playback at one frame per draw.
+void step_trajectories(Workbench& wb) {
+  for (auto& d : wb.workspace(WorkspaceKind::mol).documents)
+    if (auto* m = dynamic_cast<MoleculeDocument*>(d.get()); m && m->player())
+      m->player()->set_frame((m->player()->frame() + 1) % m->player()->frame_count());
+}
+
+}  // namespace
+
+BenchResult bench_render(Workbench& wb, int width, int height, int frames, std::optional<render::Backend> backend, bool play) {
   using clock = std::chrono::steady_clock;
   auto ctx = render::create_headless_context(backend);
   render::Renderer renderer;
@@ -35,6 +47,7 @@ BenchResult bench_render(Workbench& wb, int width, int height, int frames, std::
   auto t1 = clock::now();
   for (int i = 0; i < frames; ++i) {
     wb.camera().orbit(0.002, 0.0);
+    if (play) step_trajectories(wb);
     wb.render(renderer, fb);
     glFinish();
   }

@@ -158,7 +158,7 @@ void register_render_commands(CLI::App& app, CommandContext& ctx) {
     });
   });
 
-  struct BenchArgs { std::string target, size = "1920x1080", gl; int frames = 30; bool json = false; };
+  struct BenchArgs { std::string target, size = "1920x1080", gl; int frames = 30; bool json = false, play = false; };
   auto bargs = std::make_shared<BenchArgs>();
   auto* bench = app.add_subcommand("bench", "Benchmarks");
   bench->require_subcommand(1);
@@ -169,6 +169,7 @@ void register_render_commands(CLI::App& app, CommandContext& ctx) {
   brender->add_option("--frames", bargs->frames, "Frames to time after the first")->capture_default_str();
   brender->add_option("--gl", bargs->gl, "egl (default) or osmesa");
   brender->add_flag("--json", bargs->json, "One JSON object on stdout");
+  brender->add_flag("--play", bargs->play, "Step every trajectory one frame per timed frame (layers rebuild as in playback)");
   brender->callback([bargs, &ctx] {
     int w = 0, h = 0;
     parse_size(bargs->size, w, h);
@@ -182,10 +183,10 @@ void register_render_commands(CLI::App& app, CommandContext& ctx) {
         wb.camera().set_view(StandardView::front);
         wb.fit_view();
       }
-      auto r = app::bench_render(wb, w, h, bargs->frames, backend);
+      auto r = app::bench_render(wb, w, h, bargs->frames, backend, bargs->play);
       if (bargs->json) {
         std::cout << nlohmann::json{{"target", bargs->target}, {"width", w}, {"height", h}, {"frames", r.frames},
-                                    {"first_frame_ms", r.first_frame_ms}, {"ms_per_frame", r.ms_per_frame}, {"device", r.device}}.dump(2) << "\n";
+                                    {"first_frame_ms", r.first_frame_ms}, {"ms_per_frame", r.ms_per_frame}, {"play", bargs->play}, {"device", r.device}}.dump(2) << "\n";
       } else {
         std::printf("%s %dx%d: first frame %.1f ms, %.2f ms/frame over %d frames (%s)\n", bargs->target.c_str(), w, h,
                     r.first_frame_ms, r.ms_per_frame, r.frames, r.device.c_str());

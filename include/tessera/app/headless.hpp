@@ -26,7 +26,8 @@ struct BenchResult {
   std::string device;
 };
 
-/// Renders `frames` frames of a loaded workbench, rotating the camera a little each frame.
-BenchResult bench_render(Workbench& wb, int width, int height, int frames, std::optional<render::Backend> backend);
+/// Renders `frames` frames of a loaded workbench, rotating the camera a little each frame; with
+/// `play`, each molecule's trajectory also steps to its next frame (layers rebuild as in playback).
+BenchResult bench_render(Workbench& wb, int width, int height, int frames, std::optional<render::Backend> backend, bool play = false);
 
 }  // namespace tessera::app
