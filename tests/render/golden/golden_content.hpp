@@ -188,6 +188,18 @@ inline void expect_content(const std::string& session, const Image& img) {
       EXPECT_GT(yellow, 0.12);
       EXPECT_LT(purple, 0.03);
     }
+  } else if (session == "crn_cartoon_ss" || session == "tem1_cartoon_frame100") {
+    // By secondary structure: helices red (220, 40, 40), strands blue (40, 90, 230); 1CRN has two
+    // helices and a two-stranded sheet (HELIX/SHEET records), TEM-1 a class A beta-lactamase's
+    // helices and five-stranded sheet. A cartoon covers far less than spacefill (crn_spacefill > 9 %).
+    EXPECT_GT(n(is_red), 300u);
+    EXPECT_GT(n(is_blue), 100u);
+    EXPECT_LT(fg, 0.4);
+    if (session == "tem1_cartoon_frame100") {
+      EXPECT_EQ(foreground_regions(img, 200), 1) << "one chain, no water, no ions";
+    }
+  } else if (session == "aon_cartoon_chain") {  // 21 chains by chain colour, as aon_chains
+    EXPECT_GE(hues_with_at_least(img, 100), 5);
   } else {
     ADD_FAILURE() << "golden session " << session << " has no independent assertion";
   }

@@ -50,6 +50,9 @@ static const GoldenCase kCases[] = {
     {"fold_hole_fill", {}},   // a 90-degree fold with a hole across it after `tessera fe fill` (data/fold_hole_filled.bdf): the patch in its own part's colour, the feature line drawn on through it
     {"shark_min_angle", {}},  // the CGAL shark (10,192 triangles) by min angle 10 .. 90 deg: many slivers, red below the 10 deg hard limit
     {"shark_remeshed_min_angle", {}},  // the same after `tessera fe remesh` (data/shark_remeshed.off, docs/remesh.md): quads near 90 deg
+    {"crn_cartoon_ss", {}},         // 1CRN cartoon by secondary structure: two helices as red ribbons, the small sheet as blue arrows
+    {"aon_cartoon_chain", {}},      // 1AON (8,029 residues, 21 chains) cartoon by chain
+    {"tem1_cartoon_frame100", {}},  // TEM-1 trajectory frame 100, DSSP of that frame (recompute_per_frame), protein only
     {"tem1_rmsf", {}},        // TEM-1 aligned on the backbone, coloured by RMSF over the 200 frames  // cylinder impostors for bonds, sphere impostors for atoms
 };
 
