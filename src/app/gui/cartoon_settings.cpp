@@ -37,7 +37,8 @@ void draw_cartoon_settings(GuiState& gui, CartoonLayer& layer, const std::string
   ImGui::PopItemWidth();
   const CartoonStats& s = layer.stats();
   if (!s.status.ok()) ImGui::TextColored(ImVec4(1, 0.35f, 0.3f, 1), "%s", s.status.message.c_str());
-  ImGui::Text("%d pieces, %d chain breaks, %d flips corrected", s.pieces, s.chain_breaks, s.flips_corrected);
+  ImGui::Text("%d pieces, %d chain breaks", s.pieces, s.chain_breaks);  // one line was cut by the panel edge
+  ImGui::Text("%d flips corrected", s.flips_corrected);
   ImGui::Text("%d residues drawn, %d skipped", s.residues_drawn, s.residues_skipped);
   ImGui::Text("%zu triangles, built in %.1f ms", s.triangle_count, s.build_ms);
   note_item(gui, key + ".counts");
