@@ -1,7 +1,8 @@
 // The Remeshing section of the Repair panel (thesis §2.2): the volume's and the remesher's
 // parameters, and *Remesh the part of the selected element*: fe::remesh_part on a copy of the
 // model off the UI thread (progress, Cancel), the part's shells replaced by the new quads in the
-// copy, swapped in as one undo entry; the report gives the figures of `tessera fe remesh`.
+// copy, swapped in as one undo entry (with the remesh_before layer: the part as it was); the
+// report gives the figures of `tessera fe remesh`.
 // *Show volume* builds the same part's distance volume as a job and shows it as the document's
 // remesh_volume layer (what is drawn: its settings, here), for looking at the voxels near a rim.
 #include <imgui.h>
@@ -25,11 +26,6 @@ namespace {
 RemeshVolumeLayer& volume_layer(MeshDocument& doc) {
   if (auto* l = doc.layers().find_as<RemeshVolumeLayer>()) return *l;
   return static_cast<RemeshVolumeLayer&>(doc.layers().add(std::make_unique<RemeshVolumeLayer>(doc)));
-}
-
-RemeshBeforeLayer& before_layer(MeshDocument& doc) {
-  if (auto* l = doc.layers().find_as<RemeshBeforeLayer>()) return *l;
-  return static_cast<RemeshBeforeLayer&>(doc.layers().add(std::make_unique<RemeshBeforeLayer>(doc)));
 }
 
 std::string volume_figures(const RemeshVolume& v) {
@@ -120,18 +116,15 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
         [&wb, target, rs, model, out, shells, part, revision, what](const Status& s) {
           MeshDocument* d = finished_on(wb, s, target, revision, what);
           if (!d) return;
-          // The old part as a wireframe layer (hidden: the layer tree shows it over the new mesh).
-          RemeshBeforeLayer& before = before_layer(*d);
-          before.set_part(d->model(), *shells, d->model().part(std::size_t(part)).id);
-          before.set_visible(false);
-          replace_model(wb.undo, *d, model, what);
+          // The old part as a wireframe layer, hidden; it follows the undo entry.
+          RemeshBeforeLayer& before = replace_part_by_remesh(wb.undo, *d, model, *shells, part, what);
           char line[240];
           std::snprintf(line, sizeof line, "%s: %d quads, %d triangles; angles %.1f .. %.1f deg; Hausdorff %.3g / %.3g; boundary within %.3g",
                         what.c_str(), out->quads, out->trias, out->min_angle_deg, out->max_angle_deg, out->hausdorff_to_original,
                         out->hausdorff_from_original, out->boundary_distance);
           wb.log.info(line);
           for (const auto& w : out->warnings) wb.log.warning(what + ": " + w);
-          wb.log.info("the old mesh is the layer '" + before_layer(*d).label() + "' (hidden: tick it in the layer tree to compare)");
+          wb.log.info("the old mesh is the layer '" + before.label() + "' (hidden: tick it in the layer tree to compare)");
           rs->remesh.last = out;
         });
   }

@@ -10,8 +10,9 @@
 #       Ctrl+Z, Weld coincident nodes, Ctrl+Z, quit
 #   remesh EXE DECK OUT W H: open DECK, box-select elements at the centre of the view, Repair panel, fold the
 #       other sections, Remesh the part of the selection, open the layer tree, tick the remesh_before layer
-#       (the old part's wireframe over the new quads) and untick it, a screenshot each time, Ctrl+Z, Show
-#       volume (the remesh_volume layer), pan, zoom and tilt onto the rim, quit
+#       (the old part's wireframe over the new quads) and untick it, a screenshot each time, Ctrl+Z, tick
+#       and untick the layer again (a screenshot before and after the tick), Show volume (the
+#       remesh_volume layer), pan, zoom and tilt onto the rim, quit
 #   mol EXE SESSION OUT W H: open a session with a trajectory, type an RMSD selection, compute RMSD,
 #       click the plot, quit
 # Every step is logged to OUT/steps.txt; the workbench's log goes to OUT/stderr.txt.
@@ -238,6 +239,14 @@ elif [ "$mode" = remesh ]; then
   screenshot "$out/fe_remesh_layer_hidden_again.png"
   press ctrl z
   step "undo"
+  # Undone, the layer has nothing to draw: ticked again, the view stays as it is.
+  sleep 0.5
+  screenshot "$out/fe_remesh_undone_hidden.png"
+  click_item layers.remesh_before.visible
+  step "ticked remesh_before after the undo"
+  sleep 0.5
+  screenshot "$out/fe_remesh_undone_shown.png"
+  click_item layers.remesh_before.visible
   click_until repair.remesh.volume "Volume of part [0-9]*: [0-9]* valid voxels"
   step "$(grep -o 'Volume of part [0-9]*: [0-9]* valid voxels, [0-9]* beyond the rim, [0-9]* invalid at the edge' "$out/stderr.txt" | tail -1)"
   # The plate's rim (left of the can's wall in this view) panned to the centre, closer and

@@ -161,7 +161,7 @@ TEST(GuiXdotool, TheHolesListFramesAHoleWhenClickedAndRejectsIt) {
 
 // Remeshing in the window: the beer can's part under the view's centre, box-selected, replaced by
 // the dual quads of its distance volume (docs/remesh.md), the old part shown over it from the layer
-// tree and hidden again, then undone; then its volume shown.
+// tree and hidden again, then undone (the layer then shows nothing); then its volume shown.
 TEST(GuiXdotool, RemeshThePartOfTheSelectionThenUndo) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
   const auto out = out_dir("gui_xdotool/remesh");
@@ -193,6 +193,13 @@ TEST(GuiXdotool, RemeshThePartOfTheSelectionThenUndo) {
   EXPECT_GE(drawn.in_color * 100, drawn.pixels * 99) << "what changed is the old edges, in the layer's colour";
   EXPECT_LE(left.pixels, view.area() / 1000) << "unticked, the layer is gone from the view";
   update_docs(out / "fe_remesh_layer_shown.png", "workbench_remesh_before.png");
+  // After Ctrl+Z the layer follows the model: ticked, it draws nothing (it drew the old edges over
+  // the same old mesh before).
+  EXPECT_NE(steps.find("ticked remesh_before after the undo"), std::string::npos) << steps;
+  const Change undone = changed_pixels(io::read_png(out / "fe_remesh_undone_hidden.png"), io::read_png(out / "fe_remesh_undone_shown.png"), view,
+                                       RemeshBeforeLayer::edge_color);
+  std::printf("remesh_before after the undo: %d view pixels changed when ticked (%d in its colour)\n", undone.pixels, undone.in_color);
+  EXPECT_LE(undone.pixels, view.area() / 1000) << "the undone remesh's old part is still drawn";
   // Show volume: the same part's distance volume as a layer (docs/remesh_volume_layer.md), its
   // figures in the log; the plate's open rim leaves voxels beyond it and invalid ones where the
   // mesh stops.
