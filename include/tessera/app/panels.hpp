@@ -128,7 +128,8 @@ void open_async(Workbench& wb, GuiState& gui, const std::filesystem::path& path,
 std::optional<std::size_t> molecule_row_at(const GuiState& gui, glm::vec2 screen);
 /// A document's layers in the tree, under a node "N layers" (noted as `key`): shown/hidden,
 /// reordered, removed, added from the registry; `details` draws one layer's own settings when its
-/// node is open. Each tick is noted as `key`.<type>.visible (a second layer of a type: <type>.2).
+/// node is open. Each tick is noted as `key`.<type>.visible (a second layer of a type: <type>.2),
+/// its buttons as `key`.<type>.up, .down and .remove; a label is cut to leave them in the panel.
 void draw_layer_stack(GuiState& gui, Document& doc, const std::string& key, const std::function<void(Layer&)>& details);
 
 // [SECTION] layout

@@ -6,7 +6,9 @@
 #include <fstream>
 #include <thread>
 
+#include "fe_test_meshes.hpp"
 #include "gui_driver.hpp"
+#include "imgui_text.hpp"
 #include "tessera/app/layers/quality_layer.hpp"
 #include "tessera/app/layers/registry.hpp"
 #include "tessera/app/mesh_document.hpp"
@@ -32,6 +34,19 @@ bool tooltip_shown() {
   ImGuiWindow* w = ImGui::FindWindowByName("##Tooltip_00");
   return w && w->WasActive;
 }
+
+// A layer named far wider than any panel.
+class LongLabelLayer final : public Layer {
+ public:
+  LongLabelLayer() : Layer("long_label") {}
+  std::string label() const override { return "a layer whose label runs far past the right edge of the Workspace panel " + std::string(40, 'w'); }
+  nlohmann::json settings() const override { return nlohmann::json::object(); }
+  void apply_settings(const nlohmann::json&) override {}
+
+ protected:
+  std::uint64_t source_revision() const override { return 0; }
+  void build(LayerBatches&) override {}
+};
 
 }  // namespace
 
@@ -203,4 +218,44 @@ TEST(GuiLayerTree, EachLayersTickIsNamedByItsTypeAndAClickShowsAndHidesIt) {
   g.click(g.center("layers.warp_diagonals.2.visible"));
   EXPECT_TRUE(second.visible());
   EXPECT_FALSE(diagonals->visible()) << "the first warp_diagonals layer keeps its id";
+}
+
+TEST(GuiLayerTree, ALongLabelIsCutBeforeItsRowsButtonsWhichStayInThePanel) {
+  Workbench wb;
+  GuiState gui;
+  GuiDriver g(wb, gui, ImVec2(1400, 800));  // a Workspace panel of 308 px
+  auto& d = dynamic_cast<MeshDocument&>(wb.add_document(std::make_unique<MeshDocument>(std::make_shared<fe::FeModel>(test::plate_of_quads(6, 4, 7)))));
+  d.layers().add(std::make_unique<LongLabelLayer>());
+  g.frames(3);
+  g.click(g.center("layers"));
+  ImGuiWindow* w = ImGui::FindWindowByName("Workspace");
+  ASSERT_TRUE(w);
+  EXPECT_LE(w->ContentSize.x, w->InnerClipRect.GetWidth() + 0.5f) << "nothing in the tree runs past the panel's edge";
+  for (std::size_t i = 0; i < d.layers().size(); ++i) {
+    const std::string row = "layers." + d.layers()[i].type();
+    ASSERT_TRUE(g.has(row + ".visible")) << row;
+    float left = g.rect(row + ".visible").x1;
+    for (const char* b : {".up", ".down", ".remove"}) {
+      ASSERT_TRUE(g.has(row + b)) << row << b;
+      EXPECT_LE(g.rect(row + b).x1, w->InnerClipRect.Max.x + 0.5f) << row << b << " is past the panel's edge";
+      EXPECT_GE(g.rect(row + b).x0, left) << row << b << " overlaps what is left of it";
+      left = g.rect(row + b).x1;
+    }
+  }
+  // The buttons of every row in one column at the right, whatever the label's length.
+  EXPECT_EQ(g.rect("layers.long_label.remove").x1, g.rect("layers.surface.remove").x1);
+  // The cut label says so and gives the whole label on hover.
+  const std::string label = d.layers()[d.layers().size() - 1].label();
+  const std::string tree = test::drawn_text("Workspace");
+  EXPECT_FALSE(test::shows(tree, label)) << tree;
+  EXPECT_TRUE(test::shows(tree, "a layer whose")) << tree;
+  EXPECT_TRUE(test::shows(tree, "...")) << tree;
+  const auto tick = g.rect("layers.long_label.visible"), up = g.rect("layers.long_label.up");
+  g.move_to(ImVec2((tick.x1 + up.x0) / 2, (tick.y0 + tick.y1) / 2));
+  g.frames(2);
+  EXPECT_TRUE(tooltip_shown());
+  EXPECT_TRUE(test::shows(test::drawn_text("##Tooltip"), label));
+  // Its x is the one clicked, not the label under a long text.
+  g.click(g.center("layers.long_label.remove"));
+  EXPECT_EQ(d.layers().find("long_label"), nullptr);
 }
