@@ -32,8 +32,17 @@ inline CommandResult run_command(const std::string& cmd) {
   return r;
 }
 
+/// `text` in single quotes for the shell. Appended, not `"'" + std::string&&`: GCC 12 at -O3 takes
+/// that insert for an overlapping memcpy (a -Wrestrict false positive).
+inline std::string shell_quoted(const std::string& text) {
+  std::string q;
+  q.reserve(text.size() + 2);
+  q.append(1, '\'').append(text).append(1, '\'');
+  return q;
+}
+
 /// The `tessera` binary, quoted for the shell.
-inline std::string tessera_cmd() { return "'" + exe().string() + "'"; }
+inline std::string tessera_cmd() { return shell_quoted(exe().string()); }
 
 inline int line_count(const std::string& s) {
   int n = 0;

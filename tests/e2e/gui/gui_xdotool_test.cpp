@@ -39,9 +39,12 @@ CommandResult drive(const std::string& mode, const std::filesystem::path& input,
 }
 
 CommandResult run_once(const std::string& mode, const std::filesystem::path& input, const std::filesystem::path& out, int w, int h) {
-  return run_command("xvfb-run -a -s '-screen 0 1920x1080x24' bash '" + source_dir("tests/e2e/gui/drive_workbench.sh").string() + "' " +
-                     mode + " " + tessera_cmd() + " '" + input.string() + "' '" + out.string() + "' " + std::to_string(w) + " " +
-                     std::to_string(h));
+  // Appended word by word (a chain of operator+ trips GCC 12's -Wrestrict, see shell_quoted).
+  std::string cmd = "xvfb-run -a -s '-screen 0 1920x1080x24' bash";
+  for (const std::string& word : {shell_quoted(source_dir("tests/e2e/gui/drive_workbench.sh").string()), mode, tessera_cmd(),
+                                  shell_quoted(input.string()), shell_quoted(out.string()), std::to_string(w), std::to_string(h)})
+    cmd.append(1, ' ').append(word);
+  return run_command(cmd);
 }
 
 struct PixelRect {
