@@ -203,7 +203,9 @@ TEST(FillCli, WeldIsReportedByHolesAndFill) {
   auto j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j.contains("welded_nodes"));
   const auto plain = nlohmann::json::parse(test::run_command(test::exe().string() + " fe holes " + deck.string() + " --json").out);
-  if (j["welded_nodes"] == 0) EXPECT_EQ(j["loop_count"], plain["loop_count"]);
+  if (j["welded_nodes"] == 0) {
+    EXPECT_EQ(j["loop_count"], plain["loop_count"]);
+  }
   r = test::run_command(test::exe().string() + " fe holes " + deck.string() + " --weld -1");
   EXPECT_NE(r.rc, 0);
 }

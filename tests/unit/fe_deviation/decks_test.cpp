@@ -109,7 +109,9 @@ void recover_known_displacements(const std::string& deck) {
   // part's triangle passes through the node (T-joints, unmerged twins) and Embree, which ranks
   // triangles in single precision relative to the model centre, finds that one.
   for (std::size_t n = 0; n < amount.size(); ++n)
-    if (amount[n] == 0 && !std::isnan(r.node_distances[n])) ASSERT_LE(r.node_distances[n], 1e-7 * size) << moved.node_id(n);
+    if (amount[n] == 0 && !std::isnan(r.node_distances[n])) {
+      ASSERT_LE(r.node_distances[n], 1e-7 * size) << moved.node_id(n);
+    }
 }
 
 }  // namespace

@@ -51,7 +51,9 @@ TEST(Weld, TheSeamOfTwoPartsClosesAndTheHoleAcrossItAppears) {
   EXPECT_EQ(after.hole_count, 1);
   EXPECT_EQ(after.outer_boundary_count, 1);
   for (std::size_t s = 0; s < m.shell_count(); ++s)
-    if (m.shell_modified(s)) EXPECT_GE(m.shell_id(s), 1000);  // only the second part's seam elements changed
+    if (m.shell_modified(s)) {
+      EXPECT_GE(m.shell_id(s), 1000);  // only the second part's seam elements changed
+    }
 }
 
 TEST(Weld, NodesFartherThanTheToleranceStayApart) {

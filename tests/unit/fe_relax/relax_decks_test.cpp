@@ -89,7 +89,9 @@ TEST_P(RelaxDeck, QualityNeverWorseAndNodesKeepTheirPlace) {
     failing_before += before.hard_failing_counts[int(metric)];
     failing_after += after.hard_failing_counts[int(metric)];
   }
-  if (failing_before > 0) EXPECT_LT(failing_after, failing_before);
+  if (failing_before > 0) {
+    EXPECT_LT(failing_after, failing_before);
+  }
   expect_nodes_kept_in_place(m, f, r);
   // Corners: exactly where they were (they are not in the moved list, checked above, and the
   // applied model agrees).

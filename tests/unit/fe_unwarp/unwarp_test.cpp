@@ -48,7 +48,9 @@ void expect_unwarped(const FeModel& before, const UnwarpResult& r, double limit)
   std::set<std::int32_t> listed;
   for (const auto& q : r.remaining) listed.insert(q.shell);
   for (std::size_t s = 0; s < after.shell_count(); ++s)
-    if (after.shell_corner_count(s) == 4 && quad_warp(after, s) > limit + 1e-9) EXPECT_TRUE(listed.count(std::int32_t(s))) << "shell " << s;
+    if (after.shell_corner_count(s) == 4 && quad_warp(after, s) > limit + 1e-9) {
+      EXPECT_TRUE(listed.count(std::int32_t(s))) << "shell " << s;
+    }
   for (const auto& p : r.positions) EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
   const FeatureResult f = detect_features(before);
   for (auto c : f.corner_nodes) EXPECT_EQ(after.node_position(c), before.node_position(c)) << "corner " << c << " moved";

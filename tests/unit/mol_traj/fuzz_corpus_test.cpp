@@ -36,7 +36,9 @@ TEST(FuzzCorpus, TrajectoryInputsReadOrFailWithFrameAndByte) {
       try {
         auto r = io::open_trajectory(p, 0, opt);
         const auto check = io::check_frames(*r);
-        if (check.damaged()) EXPECT_TRUE(names_place(check.first_damage())) << check.first_damage();
+        if (check.damaged()) {
+          EXPECT_TRUE(names_place(check.first_damage())) << check.first_damage();
+        }
         mol::Frame f;
         for (std::size_t i : check.readable_frames()) {
           r->read_frame(i, f);

@@ -185,7 +185,9 @@ TEST(TrajMutation, CommandsExitOneWithTheLocationOrPrintTheIntactResult) {
           o = test::library_text(r.err)                ? test::Outcome::crash
               : test::located(r.err, pr.traj_name) ? test::Outcome::located_error
                                                    : test::Outcome::unlocated_error;
-          if (k > 0) EXPECT_EQ(r.out, "") << commands[k] << " " << m.kind;  // no partial answer
+          if (k > 0) {
+            EXPECT_EQ(r.out, "") << commands[k] << " " << m.kind;  // no partial answer
+          }
         } else {
           o = test::Outcome::crash;
         }
