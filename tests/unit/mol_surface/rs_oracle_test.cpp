@@ -1,7 +1,7 @@
 // The brute-force reduced surface of tests/support/rs_oracle.hpp is itself checked, so the RS and
 // SES tests that compare against it stand on something: on crambin (1crn.xyzr, probe 1.4 Å) every
-// edge has two faces, each face's three edges name it, each component is closed (Euler 2 for the
-// outer one), and the counts are NanoShaper's (221 vertices, 671 atom pairs, 460 faces).
+// edge has two faces, each face's three edges name it, each component is closed (even Euler characteristic; the
+// outer one has five handles), and the counts are NanoShaper's (221 vertices, 671 atom pairs, 460 faces).
 #include <gtest/gtest.h>
 
 #include <set>
