@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "tessera/app/layers/cartoon_layer.hpp"
+#include "tessera/app/layers/ses_layer.hpp"
 #include "tessera/app/layers/registry.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/io/traj/open_trajectory.hpp"
@@ -69,6 +70,14 @@ Bounds MoleculeDocument::bounds() const {
       if (!l->visible()) continue;
       for (auto i : l->atoms()) shown[i] = 1;
       any = true;
+    }
+    for (const SesLayer* l : layers_.all_of<SesLayer>()) {
+      if (!l->visible()) continue;
+      try {
+        for (auto i : l->atoms()) shown[i] = 1;
+        any = true;
+      } catch (const Error&) {
+      }
     }
     for (std::size_t i = 0; i < m.atom_count(); ++i) {
       if (any && !shown[i]) continue;

@@ -25,6 +25,7 @@ void register_fe_commands(CLI::App& fe, CommandContext& ctx) {
 void register_mol_commands(CLI::App& mol, CommandContext& ctx) {
   register_mol_structure(mol, ctx);
   register_mol_trajectory(mol, ctx);
+  register_mol_ses(mol, ctx);
 }
 
 namespace {

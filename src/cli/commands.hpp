@@ -26,6 +26,7 @@ void register_fe_deviation(CLI::App& fe, CommandContext& ctx); // owner: FE devi
 void register_fe_remesh(CLI::App& fe, CommandContext& ctx);    // owner: FE remeshing
 void register_mol_structure(CLI::App& mol, CommandContext& ctx);  // owner: mol structure (info, select)
 void register_mol_trajectory(CLI::App& mol, CommandContext& ctx); // owner: mol trajectory (rmsd, rmsf)
+void register_mol_ses(CLI::App& mol, CommandContext& ctx);        // owner: mol surface (ses)
 void register_bench_spheres(CLI::App& bench, CommandContext& ctx);  // impostors vs tessellation
 
 }  // namespace tessera::cli

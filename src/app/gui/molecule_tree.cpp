@@ -8,6 +8,7 @@
 #include "tessera/app/layers/atom_layer.hpp"
 #include "tessera/app/layers/cartoon_layer.hpp"
 #include "tessera/app/layers/registry.hpp"
+#include "tessera/app/layers/ses_layer.hpp"
 #include "tessera/app/molecule_document.hpp"
 
 namespace tessera::app {
@@ -47,18 +48,21 @@ void draw_molecule_tree(GuiState& gui, MoleculeDocument& d, std::size_t doc_inde
   LayerStack& layers = d.layers();
   const std::string prefix = doc_index ? "doc" + std::to_string(doc_index) + "." : std::string();
   std::optional<std::size_t> up, remove;
-  std::size_t atom_index = 0, cartoon_index = 0;  // item names count each kind on its own
+  std::size_t atom_index = 0, cartoon_index = 0, ses_index = 0;  // item names count each kind on its own
   for (std::size_t i = 0; i < layers.size(); ++i) {
     Layer& layer = layers[i];
     auto* atoms = dynamic_cast<AtomLayer*>(&layer);
     auto* cartoon = dynamic_cast<CartoonLayer*>(&layer);
-    if (!atoms && !cartoon) continue;
+    auto* ses = dynamic_cast<SesLayer*>(&layer);
+    if (!atoms && !cartoon && !ses) continue;
     ImGui::PushID(int(i));
-    const std::string key = prefix + (atoms ? "rep" + std::to_string(atom_index++) : "cartoon" + std::to_string(cartoon_index++));
+    const std::string key = prefix + (atoms     ? "rep" + std::to_string(atom_index++)
+                                      : cartoon ? "cartoon" + std::to_string(cartoon_index++)
+                                                : "ses" + std::to_string(ses_index++));
     // A fixed ID: the label shows style and selection, and changes when they do; the entry stays open.
     const bool open = atoms ? ImGui::TreeNodeEx("rep", ImGuiTreeNodeFlags_None, "%s: %s", to_string(atoms->representation().style),
                                                 atoms->representation().selection.c_str())
-                            : ImGui::TreeNodeEx("rep", ImGuiTreeNodeFlags_None, "%s", cartoon->label().c_str());
+                            : ImGui::TreeNodeEx("rep", ImGuiTreeNodeFlags_None, "%s", layer.label().c_str());
     note_item(gui, key);
     ImGui::SameLine();
     if (ImGui::SmallButton("^") && i > 0) up = i;  // layers are drawn in this order
@@ -67,6 +71,7 @@ void draw_molecule_tree(GuiState& gui, MoleculeDocument& d, std::size_t doc_inde
     if (open) {
       if (atoms && atom_settings(gui, d, *atoms, key)) atoms->touch();
       if (cartoon) draw_cartoon_settings(gui, *cartoon, key);
+      if (ses) draw_ses_settings(gui, d, *ses, key);
       ImGui::TreePop();
     }
     ImGui::PopID();
@@ -77,6 +82,9 @@ void draw_molecule_tree(GuiState& gui, MoleculeDocument& d, std::size_t doc_inde
   ImGui::SameLine();
   if (ImGui::SmallButton("+ cartoon")) layers.add(make_molecule_layer("cartoon", d));
   note_item(gui, prefix + "add_cartoon");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("+ SES")) layers.add(make_molecule_layer("ses", d));
+  note_item(gui, prefix + "add_ses");
   if (auto* p = d.player()) ImGui::TextWrapped("trajectory %s: %zu frames", p->path().filename().string().c_str(), p->frame_count());
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // A molecule's entries in the workspace tree (private to the GUI): its representations, each
-// atom layer or the cartoon, in drawing order, with "+ representation" and "+ cartoon".
+// atom layer, the cartoon or the SES, in drawing order, with "+ representation", "+ cartoon", "+ SES".
 #include <string>
 
 #include "tessera/app/panels.hpp"
@@ -9,10 +9,13 @@ namespace tessera::app {
 
 class MoleculeDocument;
 class CartoonLayer;
+class SesLayer;
 
 void draw_molecule_tree(GuiState& gui, MoleculeDocument& doc, std::size_t doc_index);
 /// The cartoon layer's settings under its open tree node (`key` names its items) and what the
 /// last build made; edits touch the layer, which rebuilds on the next draw.
 void draw_cartoon_settings(GuiState& gui, CartoonLayer& layer, const std::string& key);
+/// The SES layer's settings and what its last surface build measured.
+void draw_ses_settings(GuiState& gui, MoleculeDocument& doc, SesLayer& layer, const std::string& key);
 
 }  // namespace tessera::app

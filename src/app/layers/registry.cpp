@@ -10,6 +10,7 @@
 #include "tessera/app/layers/quality_layer.hpp"
 #include "tessera/app/layers/remesh_before_layer.hpp"
 #include "tessera/app/layers/remesh_volume_layer.hpp"
+#include "tessera/app/layers/ses_layer.hpp"
 #include "tessera/app/layers/surface_layer.hpp"
 #include "tessera/app/layers/topology_edges_layer.hpp"
 #include "tessera/app/layers/warp_diagonals_layer.hpp"
@@ -50,6 +51,7 @@ const std::vector<Entry<MoleculeDocument>>& molecule_entries() {
       v.push_back({{to_string(s), to_string(s)}, [s](MoleculeDocument& d) { return std::make_unique<AtomLayer>(d, s); }});
     }
     v.push_back({{"cartoon", "cartoon (ribbons, arrows, tubes)"}, [](MoleculeDocument& d) { return std::make_unique<CartoonLayer>(d); }});
+    v.push_back({{"ses", "solvent excluded surface (reduced surface, ray cast)"}, [](MoleculeDocument& d) { return std::make_unique<SesLayer>(d); }});
     return v;
   }();
   return e;
