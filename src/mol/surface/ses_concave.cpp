@@ -1,0 +1,99 @@
+// Concave patches: the spherical triangle of a face's probe between its three contact points
+// (sides on great circles), less what other free probes' balls cover. docs/ses.md "Concave patches".
+#include <algorithm>
+#include <cmath>
+
+#include <glm/glm.hpp>
+
+#include "mol/surface/ses_patches.hpp"
+
+namespace tessera::mol::ses_detail {
+
+ProbeGrid::ProbeGrid(const ReducedSurface& rs) : rs_(rs), cell_(std::max(1e-6, 2 * rs.probe_radius)) {
+  if (rs.faces.empty()) return;
+  glm::dvec3 hi = rs.faces[0].probe;
+  lo_ = hi;
+  for (const auto& f : rs.faces) lo_ = glm::min(lo_, f.probe), hi = glm::max(hi, f.probe);
+  for (int k = 0; k < 3; ++k) dims_[k] = std::int64_t((hi[k] - lo_[k]) / cell_) + 1;
+  sorted_.reserve(rs.faces.size());
+  for (std::uint32_t f = 0; f < rs.faces.size(); ++f) {
+    const glm::dvec3 c = (rs.faces[f].probe - lo_) / cell_;
+    const std::int64_t ix = std::int64_t(c.x), iy = std::int64_t(c.y), iz = std::int64_t(c.z);
+    sorted_.push_back({(ix * dims_[1] + iy) * dims_[2] + iz, f});
+  }
+  std::sort(sorted_.begin(), sorted_.end());
+}
+
+void ProbeGrid::near(const glm::dvec3& p, double radius, std::vector<std::uint32_t>& out) const {
+  out.clear();
+  const glm::dvec3 c = (p - lo_) / cell_;
+  const std::int64_t i0 = std::int64_t(std::floor(c.x)), j0 = std::int64_t(std::floor(c.y)), k0 = std::int64_t(std::floor(c.z));
+  for (std::int64_t i = std::max<std::int64_t>(0, i0 - 1); i <= std::min(dims_[0] - 1, i0 + 1); ++i)
+    for (std::int64_t j = std::max<std::int64_t>(0, j0 - 1); j <= std::min(dims_[1] - 1, j0 + 1); ++j)
+      for (std::int64_t k = std::max<std::int64_t>(0, k0 - 1); k <= std::min(dims_[2] - 1, k0 + 1); ++k) {
+        const std::int64_t key = (i * dims_[1] + j) * dims_[2] + k;
+        auto it = std::lower_bound(sorted_.begin(), sorted_.end(), std::pair<std::int64_t, std::uint32_t>{key, 0});
+        for (; it != sorted_.end() && it->first == key; ++it)
+          if (glm::distance(rs_.faces[it->second].probe, p) < radius) out.push_back(it->second);
+      }
+  std::sort(out.begin(), out.end());
+}
+
+ConcaveWork concave_patch(const ReducedSurface& rs, std::uint32_t f, const ProbeGrid& grid, const glm::dvec3& origin) {
+  const RsFace& face = rs.faces[f];
+  const double rp = rs.probe_radius;
+  ConcaveWork out;
+  SesConcavePatch& patch = out.patch;
+  patch.face = f;
+  patch.atoms = face.atoms;
+  patch.component = face.component;
+  patch.probe = face.probe;
+  std::array<glm::dvec3, 3> u;
+  for (int k = 0; k < 3; ++k) {
+    u[k] = glm::normalize(glm::dvec3(rs.atoms[face.atoms[k]]) - face.probe);
+    patch.vertices[k] = face.probe + rp * u[k];
+  }
+  // Seen from outside the probe sphere the atoms run clockwise (they are counter-clockwise seen
+  // from the probe): swap two so the triangle is on the left of its sides.
+  std::array<int, 3> order{0, 1, 2};
+  if (glm::dot(u[0], glm::cross(u[1], u[2])) < 0) order = {0, 2, 1};
+  const std::array<glm::dvec3, 3> tri{u[order[0]], u[order[1]], u[order[2]]};
+
+  // Every other free probe's ball that reaches into the triangle takes its part away (probes at
+  // the same position are the other halves of one triangulated degenerate face).
+  std::vector<std::uint32_t> near;
+  grid.near(face.probe, 2 * rp, near);
+  std::vector<Cap> caps;
+  for (std::uint32_t g : near) {
+    const glm::dvec3 q = rs.faces[g].probe;
+    const double dist = glm::distance(q, face.probe);
+    if (g == f || dist < 1e-9 * (1 + rp)) continue;
+    bool seen = false;
+    for (const auto& c : out.cutting) seen = seen || glm::distance(glm::dvec3(c), q) < 1e-9 * (1 + rp);
+    if (seen) continue;
+    const Cap cap{(q - face.probe) / dist, dist / (2 * rp)};
+    if (!cap_cuts_triangle(tri, cap)) continue;
+    caps.push_back(cap);
+    out.cutting.push_back(glm::dvec4(q, rp));
+  }
+  patch.singular = !caps.empty();
+
+  std::array<double, 3> angles{};
+  RegionMeasure m;
+  m.area = triangle_excess(tri, &angles);
+  if (caps.empty()) {
+    for (int k = 0; k < 3; ++k) m.vector_area += arc_vector_area(great_arc(tri[k], tri[(k + 1) % 3]));
+  } else {
+    const std::vector<CircleArc> boundary = cut_triangle_boundary(tri, caps);
+    m = region_measure(boundary, -glm::normalize(tri[0] + tri[1] + tri[2]));  // the far side of the probe: never in the triangle
+  }
+  patch.area = rp * rp * m.area;
+  // ν = −n (the solvent is inside the probe): ∫ (x − o)·ν dA = −((p − o)·∫ n dA + r A).
+  out.flux = -(glm::dot(face.probe - origin, rp * rp * m.vector_area) + rp * patch.area);
+  // Atoms share the patch as the triangle's corner angles (docs/ses.md "Per-atom area").
+  const double angle_sum = angles[0] + angles[1] + angles[2];
+  for (int k = 0; k < 3; ++k) out.atom_area[order[k]] = angle_sum > 0 ? patch.area * angles[k] / angle_sum : patch.area / 3;
+  return out;
+}
+
+}  // namespace tessera::mol::ses_detail
