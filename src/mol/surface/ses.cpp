@@ -126,6 +126,17 @@ Status build(const ReducedSurface& rs, const SesParams& params, Progress& progre
     for (int k = 0; k < 3; ++k) out.atom_area[w.patch.atoms[k]] += w.atom_area[k];
     out.singular += w.patch.singular;
   }
+  std::set<std::array<std::uint32_t, 3>> triples, twice;
+  for (const auto& f : rs.faces) {
+    auto a = f.atoms;
+    std::sort(a.begin(), a.end());
+    if (!triples.insert(a).second) twice.insert(a);
+  }
+  for (const auto& f : rs.faces) {
+    auto a = f.atoms;
+    std::sort(a.begin(), a.end());
+    out.double_sided += int(twice.count(a));
+  }
   // Divergence theorem, ν out of the molecule: a cavity's surface encloses negative volume.
   for (std::size_t c = 0; c < n_comp; ++c) {
     const double v = flux[c] / 3;

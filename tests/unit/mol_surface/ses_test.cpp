@@ -176,7 +176,8 @@ TEST(Ses, SpindleTorusKeepsOnlyTheOutsideOfTheSpindle) {
   const Revolution ref = two_atom_revolution(ra, ra, L, rp);
   EXPECT_LT(relative(ses.area, ref.area), 1e-10) << ses.area << " vs " << ref.area;
   EXPECT_LT(relative(ses.volume, ref.volume), 1e-10) << ses.volume << " vs " << ref.volume;
-  EXPECT_LT(relative(ses.volume, grid_volume(atoms, rp, 0.04)), 3e-3);
+  const double grid = grid_volume(atoms, rp, 0.04);
+  EXPECT_LT(relative(ses.volume, grid), 3e-3) << ses.volume << " vs grid " << grid;
 }
 
 TEST(Ses, ThreeAtomsTouchedFromBothSides) {
@@ -189,7 +190,8 @@ TEST(Ses, ThreeAtomsTouchedFromBothSides) {
   ASSERT_EQ(ses.convex.size(), 3u);
   EXPECT_EQ(ses.singular, 0);
   EXPECT_LT(relative(ses.area, three_atom_area(ra, rho0, rp)), 1e-8) << ses.area << " vs " << three_atom_area(ra, rho0, rp);
-  EXPECT_LT(relative(ses.volume, grid_volume(atoms, rp, 0.04)), 3e-3);
+  const double grid = grid_volume(atoms, rp, 0.04);
+  EXPECT_LT(relative(ses.volume, grid), 3e-3) << ses.volume << " vs grid " << grid;
 }
 
 TEST(Ses, ThreeAtomsWhoseTwoProbesCutEachOther) {
@@ -209,7 +211,27 @@ TEST(Ses, ThreeAtomsWhoseTwoProbesCutEachOther) {
   }
   const double expected = three_atom_area(ra, rho0, rp) - 2 * 2 * M_PI * rp * rp * (1 - h / rp);
   EXPECT_LT(relative(ses.area, expected), 1e-8) << ses.area << " vs " << expected;
-  EXPECT_LT(relative(ses.volume, grid_volume(atoms, rp, 0.04)), 3e-3);
+  const double grid = grid_volume(atoms, rp, 0.04);
+  EXPECT_LT(relative(ses.volume, grid), 3e-3) << ses.volume << " vs grid " << grid;
+}
+
+TEST(Ses, FacesAcrossASpindleEdgeCutEachOther) {
+  // Atoms 0 and 1 far apart (spindle torus, R ≈ 1.28 < r_p), atom 2 between: the two faces' probes
+  // overlap across the spindle and each takes a part of the other's triangle (not all of a cap).
+  const double rp = 1.4;
+  const std::vector<glm::dvec4> atoms{{-2.6, 0, 0, 1.5}, {2.6, 0, 0, 1.5}, {0, 2.0, 0, 1.5}};
+  const mol::SesResult ses = ses_of(atoms, rp);
+  ASSERT_TRUE(ses.status.ok()) << ses.status.message;
+  ASSERT_EQ(ses.concave.size(), 2u);
+  int spindles = 0;
+  for (const auto& t : ses.tori) spindles += t.spindle;
+  EXPECT_EQ(spindles, 1);
+  EXPECT_EQ(ses.singular, 2);
+  const double grid = grid_volume(atoms, rp, 0.04);
+  EXPECT_LT(relative(ses.volume, grid), 3e-3) << ses.volume << " vs grid " << grid;
+  double sum = 0;
+  for (double a : ses.atom_area) sum += a;
+  EXPECT_NEAR(sum, ses.area, 1e-10 * ses.area);
 }
 
 TEST(Ses, IsolatedAtomIsItsSphere) {
@@ -257,6 +279,27 @@ TEST_F(SesCrambin, MatchesNanoShaper) {
   EXPECT_EQ(convex_atoms.size(), 221u);
   EXPECT_EQ(ses_.toroidal_pairs, 671);
   EXPECT_EQ(ses_.concave.size(), 460u);
+  // NanoShaper's 16 are the faces of the 8 triples touched from both sides; of those only one pair
+  // (faces 137, 138) reach into each other's triangle. The 19 faces cut are the two faces of each
+  // of the 11 spindle RS-edges (they overlap across the spindle), 137/138 among them.
+  EXPECT_EQ(ses_.double_sided, 16);
+  EXPECT_EQ(ses_.singular, 19);
+  EXPECT_EQ(ses_.convex.size(), 224u);  // 3 atoms line both the outside and the cavity
+}
+
+TEST_F(SesCrambin, CutTrianglesAreTheFacesOfSpindleEdges) {
+  std::set<std::uint32_t> of_spindle;
+  for (const auto& t : ses_.tori)
+    if (t.spindle && rs_.edges[t.edge].faces[0] != mol::rs_none)
+      for (auto f : rs_.edges[t.edge].faces) of_spindle.insert(f);
+  std::set<std::uint32_t> cut;
+  for (const auto& c : ses_.concave) {
+    if (c.singular) cut.insert(c.face);
+    EXPECT_EQ(c.singular, c.cutting_count > 0);
+    for (std::uint32_t k = 0; k < c.cutting_count; ++k)
+      EXPECT_LT(glm::distance(glm::dvec3(ses_.cutting_probes[c.cutting_begin + k]), c.probe), 2 * rs_.probe_radius);
+  }
+  EXPECT_EQ(cut, of_spindle);
 }
 
 TEST_F(SesCrambin, AtomAreasSumToTheArea) {

@@ -38,7 +38,7 @@ struct SesTorusPatch {
   glm::dvec3 axis{0.0, 0.0, 1.0};          // unit, from atoms[0] to atoms[1]
   double major_radius = 0;                 // R: torus centre to the probe-centre circle
   double minor_radius = 0;                 // r: the probe radius
-  glm::dvec3 visibility_center{0.0};       // eq. 3.4: the patch lies inside this sphere
+  glm::dvec3 visibility_center{0.0};       // eq. 3.4, world coordinates (the thesis gives it relative to center): the patch lies inside this sphere
   double visibility_radius = 0;
   glm::dvec3 start_dir{1.0, 0.0, 0.0};     // unit, perpendicular to axis: centre towards faces[0]'s probe
   glm::dvec3 end_dir{1.0, 0.0, 0.0};       // the same towards faces[1]'s probe; the probe turns right-handed about axis from start to end
@@ -77,6 +77,7 @@ struct SesResult {
   double outer_volume = 0;  // enclosed by the outer components (cavities filled)
   int toroidal_pairs = 0;   // distinct atom pairs with a torus patch (NanoShaper's "toroidal" count)
   int singular = 0;         // concave patches cut by another probe
+  int double_sided = 0;     // concave patches whose three atoms another face touches from the other side (NanoShaper's "singular")
   Status status;
 };
 
