@@ -42,7 +42,7 @@ struct SesTorusPatch {
   double visibility_radius = 0;
   glm::dvec3 start_dir{1.0, 0.0, 0.0};     // unit, perpendicular to axis: centre towards faces[0]'s probe
   glm::dvec3 end_dir{1.0, 0.0, 0.0};       // the same towards faces[1]'s probe; the probe turns right-handed about axis from start to end
-  double sweep = 0;                        // the angle from start to end, (0, 2π]; 2π: a free torus
+  double sweep = 0;                        // the angle from start to end, (0, 2π]; 2π: a free torus; 0: both faces at one probe position (degenerate input), no surface
   bool spindle = false;                    // R < r: the part inside the spindle sphere (radius sqrt(r² − R²)) is cut away
   double area = 0;                         // Å²
 };
