@@ -1,0 +1,107 @@
+// The full reduced surface (Sanner; thesis §3.3.3): an initial face at the leftmost atom (eq. 3.1),
+// then RS-edges treated in waves (eq. 3.2) until every edge has its two faces; then a restart from
+// every atom no component has touched, which finds the other molecules and the internal cavities.
+// A wave's pairs are treated in parallel and merged in order, so the thread count changes nothing.
+#include <algorithm>
+
+#include "rs_internal.hpp"
+#include "tessera/core/parallel.hpp"
+
+namespace tessera::mol::rs {
+namespace {
+
+bool mark(const AtomTable& t, std::vector<std::uint8_t>& treated, std::uint32_t a, std::uint32_t b) {
+  const std::size_t s = t.slot(std::min(a, b), std::max(a, b));
+  if (s == ~std::size_t(0) || treated[s]) return false;
+  treated[s] = 1;
+  return true;
+}
+
+}  // namespace
+
+void grow(const AtomTable& table, SurfaceState& state, std::vector<std::uint8_t>& treated, std::vector<std::uint8_t>& touched,
+          std::vector<std::uint64_t> frontier, Progress& progress) {
+  std::vector<std::uint64_t> next;
+  auto add_face = [&](const FaceRec& f) {
+    if (!state.faces.emplace(f.key, f.probe).second) return;
+    const auto& a = f.key.atoms;
+    for (int k = 0; k < 3; ++k) {
+      touched[a[k]] = 1;
+      if (mark(table, treated, a[k], a[(k + 1) % 3])) next.push_back(pair_code(a[k], a[(k + 1) % 3]));
+    }
+  };
+  while (!frontier.empty()) {
+    progress.check();
+    WaveOut out;
+    treat_pairs(table, frontier, out);
+    next.clear();
+    for (Degenerate& d : out.degenerate) {
+      if (!state.degenerate_seen.insert(d.atoms).second) continue;
+      for (const FaceRec& f : d.faces) add_face(f);
+      state.edges.insert(state.edges.end(), d.diagonals.begin(), d.diagonals.end());
+    }
+    for (const FaceRec& f : out.faces) add_face(f);
+    for (const EdgeRec& e : out.edges) {
+      touched[e.i] = touched[e.j] = 1;
+      state.edges.push_back(e);
+    }
+    frontier.swap(next);
+  }
+}
+
+}  // namespace tessera::mol::rs
+
+namespace tessera::mol {
+
+ReducedSurface build_reduced_surface(std::span<const glm::dvec4> atoms, const ReducedSurfaceParams& params, Progress& progress) {
+  using namespace rs;
+  ReducedSurface out;
+  out.probe_radius = params.probe_radius;
+  if (!(params.probe_radius >= 0) || !std::isfinite(params.probe_radius)) {
+    out.atoms.assign(atoms.begin(), atoms.end());
+    out.status = Status::error(StatusCode::invalid_input, "reduced surface: probe radius must be >= 0 and finite");
+    return out;
+  }
+  Status status = capture_status([&] {
+    const AtomTable table = make_atom_table(atoms, params.probe_radius, params.max_threads);
+    const std::uint32_t n = std::uint32_t(atoms.size());
+    SurfaceState state;
+    std::vector<std::uint8_t> treated(table.nb.size(), 0), touched(n, 0);
+    auto pairs_of = [&](std::uint32_t i, std::vector<std::uint64_t>& into) {
+      for (std::uint32_t j : table.neighbours(i))
+        if (mark(table, treated, i, j)) into.push_back(pair_code(i, j));
+    };
+    // The initial face: the leftmost point of all grown atoms is free, so its atom is on the
+    // outside (smallest x − r rather than x, which a bigger neighbour could cover).
+    std::uint32_t left = n;
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (table.state[i] == AtomState::usable && !table.neighbours(i).empty() &&
+          (left == n || table.spheres[i].c.x - table.spheres[i].s < table.spheres[left].c.x - table.spheres[left].s))
+        left = i;
+    if (left < n) {
+      std::vector<std::uint64_t> frontier;
+      pairs_of(left, frontier);
+      grow(table, state, treated, touched, std::move(frontier), progress);
+      progress.report(0.5);
+    }
+    // Restart from every untouched atom at once: its untreated pairs either are buried or seed
+    // another component (a separate molecule, a cavity).
+    std::vector<std::uint64_t> frontier;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      if (table.state[i] != AtomState::usable || touched[i]) continue;
+      if (table.neighbours(i).empty()) state.isolated.push_back(i);
+      pairs_of(i, frontier);
+    }
+    grow(table, state, treated, touched, std::move(frontier), progress);
+    out = finalize(table, atoms, params.probe_radius, state, params.cavities);
+  });
+  if (!status.ok()) {
+    out = ReducedSurface{};
+    out.probe_radius = params.probe_radius;
+    out.atoms.assign(atoms.begin(), atoms.end());
+    out.status = std::move(status);
+  }
+  return out;
+}
+
+}  // namespace tessera::mol

@@ -1,0 +1,115 @@
+#pragma once
+// The reduced-surface machinery shared by rs_*.cpp (private to src/mol/surface):
+//   AtomTable     the atoms grown by the probe, their neighbours within reach (uniform grid)
+//   treat_pairs   the treatment of RS-edges: every free arc of an atom pair (rs_pair.cpp)
+//   triangulate   four or more atoms on one probe sphere (rs_degenerate.cpp)
+//   SurfaceState  faces by key, edges, isolated atoms, as the build and the update grow them
+//   finalize      canonical order, edge links, components (rs_components.cpp)
+#include <cstdint>
+#include <set>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "rs_geometry.hpp"
+#include "tessera/mol/surface/reduced_surface.hpp"
+
+namespace tessera::mol::rs {
+
+enum class AtomState : std::uint8_t { usable, ignored, inside };  // inside: within another grown atom, or its duplicate
+
+struct AtomTable {
+  std::vector<Sphere> spheres;
+  std::vector<AtomState> state;
+  std::vector<std::uint32_t> nb_start, nb;  // CSR: usable neighbours within reach (|d| < s_i + s_j), ascending
+  double tol = 0;                           // length tolerance, relative to the coordinates' scale
+  double cell = 1;                          // grid cell: 2 r_max + 2 r_p
+  int threads = 1;
+  // The uniform grid (3×3×3 cells cover everything within reach).
+  glm::dvec3 origin{0.0};
+  glm::ivec3 dims{0};
+  std::vector<std::uint32_t> cell_start, cell_atoms;
+
+  std::span<const std::uint32_t> neighbours(std::uint32_t i) const { return {nb.data() + nb_start[i], nb.data() + nb_start[i + 1]}; }
+  /// The slot of j in i's neighbour list, or ~0 when j is not within reach.
+  std::size_t slot(std::uint32_t i, std::uint32_t j) const;
+  /// Calls f(j) for every usable atom j with |c_j − p| < s_j + extra (extra <= s_max).
+  template <class F>
+  void for_each_reaching(const glm::dvec3& p, double extra, F&& f) const;
+};
+
+/// Grows the atoms by rp, drops invalid and enclosed ones, finds neighbours on the grid.
+AtomTable make_atom_table(std::span<const glm::dvec4> atoms, double rp, int threads);
+
+/// An RS-edge as the treatment finds it: faces by key (free: no faces).
+struct EdgeRec {
+  std::uint32_t i = 0, j = 0;  // i < j
+  FaceKey f0, f1;              // the probe turns right-handed about c_j − c_i from f0 to f1
+  bool free = false;
+};
+
+struct FaceRec {
+  FaceKey key;
+  glm::dvec3 probe{0.0};
+};
+
+/// Four or more atoms on one probe sphere: a fan from the lowest atom over their cyclic order.
+struct Degenerate {
+  std::vector<std::uint32_t> atoms;  // sorted: the vertex's name
+  std::vector<std::uint32_t> ring;   // cyclic order seen along the contacts, starting at the lowest atom
+  std::vector<FaceRec> faces;        // faces[t]: ring[0], ring[t+1], ring[t+2]
+  std::vector<EdgeRec> diagonals;    // between two faces at the same probe (sweep 0)
+  /// The face holding side {a, b} of the ring; nullptr when a and b are not neighbours in it.
+  const FaceRec* side_face(std::uint32_t a, std::uint32_t b) const;
+};
+Degenerate triangulate(const AtomTable& table, std::vector<std::uint32_t> atoms, const glm::dvec3& probe);
+
+struct WaveOut {
+  std::vector<EdgeRec> edges;  // free ones too
+  std::vector<FaceRec> faces;  // the faces the edges name (repeats allowed)
+  std::vector<Degenerate> degenerate;
+};
+
+/// Treats each pair (pair_code) independently, on up to table.threads threads; the output is in
+/// the pairs' order whatever the thread count.
+void treat_pairs(const AtomTable& table, std::span<const std::uint64_t> pairs, WaveOut& out);
+
+struct SurfaceState {
+  std::unordered_map<FaceKey, glm::dvec3, FaceKeyHash> faces;
+  std::vector<EdgeRec> edges;
+  std::vector<std::uint32_t> isolated;           // atoms alone (no neighbour within reach)
+  std::set<std::vector<std::uint32_t>> degenerate_seen;
+};
+
+/// The ReducedSurface of a state: faces sorted by (atoms, probe), edges by (atoms, faces), links,
+/// components with Euler counts and outer flags. A face side without exactly one edge, or an edge
+/// naming a missing face, is reported in status (internal).
+ReducedSurface finalize(const AtomTable& table, std::span<const glm::dvec4> atoms, double rp, const SurfaceState& state,
+                        bool keep_cavities);
+
+/// Grows `state` from the pairs in `frontier` until no untreated pair is left; `treated` has one
+/// flag per slot of table.nb (pairs stored at the lower atom). Marks RS-vertices in `touched`.
+void grow(const AtomTable& table, SurfaceState& state, std::vector<std::uint8_t>& treated, std::vector<std::uint8_t>& touched,
+          std::vector<std::uint64_t> frontier, Progress& progress);
+
+template <class F>
+void AtomTable::for_each_reaching(const glm::dvec3& p, double extra, F&& f) const {
+  if (cell_atoms.empty()) return;
+  const glm::ivec3 c = glm::clamp(glm::ivec3(glm::floor((p - origin) / cell)), glm::ivec3(-1), dims);
+  for (int z = std::max(c.z - 1, 0); z <= std::min(c.z + 1, dims.z - 1); ++z)
+    for (int y = std::max(c.y - 1, 0); y <= std::min(c.y + 1, dims.y - 1); ++y) {
+      const std::size_t row = (std::size_t(z) * dims.y + y) * dims.x;
+      const int x0 = std::max(c.x - 1, 0), x1 = std::min(c.x + 1, dims.x - 1);
+      if (x0 > x1) continue;
+      for (std::uint32_t k = cell_start[row + x0]; k < cell_start[row + x1 + 1]; ++k) {
+        const std::uint32_t j = cell_atoms[k];
+        const glm::dvec3 d = spheres[j].c - p;
+        const double r = spheres[j].s + extra;
+        if (glm::dot(d, d) < r * r) f(j);
+      }
+    }
+}
+
+}  // namespace tessera::mol::rs

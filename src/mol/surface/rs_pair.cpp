@@ -1,0 +1,149 @@
+// The treatment of RS-edges (eq. 3.2, Sanner's "treatment of an RS-edge"): the probe rolls about
+// two atoms on their circle; every atom of the edge's vicinity blocks an arc of it. Rotating the
+// probe from a face to the smallest angle where it meets another atom is walking the circle from
+// the end of one blocked arc to the start of the next: the pair's free arcs are its RS-edges, their
+// ends its faces. One pair is treated whole, so the result does not depend on where the walk began.
+#include <algorithm>
+
+#include "rs_internal.hpp"
+#include "tessera/core/parallel.hpp"
+
+namespace tessera::mol::rs {
+namespace {
+
+struct Interval {
+  double from = 0, to = 0;  // pseudo angles, from in [0, 4), to in (from, from + 4)
+  std::uint32_t from_atom = 0, to_atom = 0;
+  glm::dvec2 from_dir{0.0}, to_dir{0.0};
+};
+
+class PairTreatment {
+ public:
+  PairTreatment(const AtomTable& table, WaveOut& out) : t_(table), out_(out) {}
+
+  void treat(std::uint32_t i, std::uint32_t j) {
+    i_ = i, j_ = j;
+    if (!pair_circle(t_.spheres[i], t_.spheres[j], 10 * t_.tol, c_)) return;
+    arcs_.clear();
+    for (std::uint32_t k : t_.neighbours(i)) {
+      if (k == j) continue;
+      const BlockedArc b = blocked_arc(c_, t_.spheres[k], t_.tol);
+      if (b.kind == BlockedArc::none) continue;
+      if (b.kind == BlockedArc::all) return;  // a buried pair
+      Interval iv{pseudo_angle(b.from.x, b.from.y), pseudo_angle(b.to.x, b.to.y), k, k, b.from, b.to};
+      if (iv.to <= iv.from) iv.to += pseudo_turn;
+      arcs_.push_back(iv);
+    }
+    if (arcs_.empty()) {  // the probe rolls all the way round: a free edge
+      out_.edges.push_back({i, j, {}, {}, true});
+      return;
+    }
+    candidates_ = arcs_;
+    merge_arcs();
+    if (arcs_.empty()) return;
+    for (std::size_t m = 0; m < arcs_.size(); ++m) {
+      const Interval& a = arcs_[m];
+      const Interval& b = arcs_[(m + 1) % arcs_.size()];
+      EdgeRec e{i, j};
+      e.f0 = face_at(a.to_atom, a.to_dir, true);
+      e.f1 = face_at(b.from_atom, b.from_dir, false);
+      out_.edges.push_back(e);
+    }
+  }
+
+ private:
+  /// The union of the blocked arcs, in order round the circle; empty when they cover it. Gaps
+  /// shorter than the tolerance close: the diagonal of four atoms on one probe sphere has none.
+  void merge_arcs() {
+    const double gap = std::min(1e-3, t_.tol / c_.radius);
+    std::sort(arcs_.begin(), arcs_.end(), [](const Interval& a, const Interval& b) {
+      return a.from != b.from ? a.from < b.from : a.from_atom < b.from_atom;
+    });
+    std::size_t w = 0;
+    for (std::size_t r = 1; r < arcs_.size(); ++r) {
+      Interval& cur = arcs_[w];
+      if (arcs_[r].from <= cur.to + gap) {
+        if (arcs_[r].to > cur.to) cur.to = arcs_[r].to, cur.to_atom = arcs_[r].to_atom, cur.to_dir = arcs_[r].to_dir;
+      } else {
+        arcs_[++w] = arcs_[r];
+      }
+    }
+    arcs_.resize(w + 1);
+    // The last arc may run past a full turn over the first ones.
+    std::size_t first = 0;
+    Interval& last = arcs_.back();
+    while (arcs_.size() - first > 1 && last.to >= arcs_[first].from + pseudo_turn - gap) {
+      if (arcs_[first].to + pseudo_turn > last.to)
+        last.to = arcs_[first].to + pseudo_turn, last.to_atom = arcs_[first].to_atom, last.to_dir = arcs_[first].to_dir;
+      ++first;
+    }
+    arcs_.erase(arcs_.begin(), arcs_.begin() + std::ptrdiff_t(first));
+    if (arcs_.size() == 1 && arcs_[0].to >= arcs_[0].from + pseudo_turn - gap) arcs_.clear();
+  }
+
+  /// The face at one end of a free arc: where the probe leaves atom k's blocked arc (start) or
+  /// meets it (end). More atoms on that probe sphere make it a degenerate vertex.
+  FaceKey face_at(std::uint32_t k, const glm::dvec2& dir, bool start) {
+    const glm::dvec3 p = c_.center + c_.radius * (dir.x * c_.u + dir.y * c_.v);
+    touching_.clear();
+    for (const Interval& iv : candidates_) {
+      if (iv.from_atom == k) continue;
+      const Sphere& s = t_.spheres[iv.from_atom];
+      const glm::dvec3 d = p - s.c;
+      if (std::abs(glm::dot(d, d) - s.s * s.s) < 8 * s.s * t_.tol) touching_.push_back(iv.from_atom);
+    }
+    if (!touching_.empty()) {
+      touching_.insert(touching_.end(), {i_, j_, k});
+      std::sort(touching_.begin(), touching_.end());
+      touching_.erase(std::unique(touching_.begin(), touching_.end()), touching_.end());
+      Degenerate d = triangulate(t_, touching_, p);
+      if (const FaceRec* f = d.side_face(i_, j_)) {
+        const FaceKey key = f->key;
+        out_.degenerate.push_back(std::move(d));
+        return key;
+      }
+      // Not a side of the ring (an atom inside it): fall back to the triple; the closure check reports a gap.
+    }
+    // Leaving k (start), the probe is on the side of (c_j − c_i) × (c_k − c_i); meeting it, on the other.
+    const FaceKey key = start ? oriented_key(i_, j_, k) : oriented_key(j_, i_, k);
+    glm::dvec3 up, down;
+    const auto& a = key.atoms;
+    if (!triple_probes(t_.spheres[a[0]], t_.spheres[a[1]], t_.spheres[a[2]], up, down)) up = down = p;
+    out_.faces.push_back({key, key.side ? down : up});
+    return key;
+  }
+
+  const AtomTable& t_;
+  WaveOut& out_;
+  std::uint32_t i_ = 0, j_ = 0;
+  Circle c_;
+  std::vector<Interval> arcs_, candidates_;
+  std::vector<std::uint32_t> touching_;
+};
+
+}  // namespace
+
+void treat_pairs(const AtomTable& table, std::span<const std::uint64_t> pairs, WaveOut& out) {
+  const std::size_t n = pairs.size(), min_chunk = 128;
+  const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(std::size_t(table.threads) * 8, n / min_chunk));
+  if (chunks == 1) {
+    PairTreatment pt(table, out);
+    for (auto p : pairs) pt.treat(std::uint32_t(p >> 32), std::uint32_t(p));
+    return;
+  }
+  std::vector<WaveOut> part(chunks);
+  const std::size_t step = (n + chunks - 1) / chunks;
+  parallel_chunks(chunks, 1, std::size_t(table.threads), [&](std::size_t cb, std::size_t ce) {
+    for (std::size_t c = cb; c < ce; ++c) {
+      PairTreatment pt(table, part[c]);
+      for (std::size_t q = c * step; q < std::min(n, (c + 1) * step); ++q) pt.treat(std::uint32_t(pairs[q] >> 32), std::uint32_t(pairs[q]));
+    }
+  });
+  for (auto& p : part) {
+    out.edges.insert(out.edges.end(), p.edges.begin(), p.edges.end());
+    out.faces.insert(out.faces.end(), p.faces.begin(), p.faces.end());
+    for (auto& d : p.degenerate) out.degenerate.push_back(std::move(d));
+  }
+}
+
+}  // namespace tessera::mol::rs
