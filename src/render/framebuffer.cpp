@@ -58,4 +58,15 @@ Image Framebuffer::read() const {
   return img;
 }
 
+std::vector<float> Framebuffer::read_depth() const {
+  std::vector<float> depth(std::size_t(width_) * height_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+  for (int y = 0; y < height_ / 2; ++y)  // bottom-left origin to top row first
+    std::swap_ranges(depth.begin() + std::ptrdiff_t(y) * width_, depth.begin() + std::ptrdiff_t(y + 1) * width_,
+                     depth.begin() + std::ptrdiff_t(height_ - 1 - y) * width_);
+  return depth;
+}
+
 }  // namespace tessera::render

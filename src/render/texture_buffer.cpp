@@ -4,12 +4,25 @@
 
 namespace tessera::render {
 
-void TextureBuffer::assign(std::span<const Rgba> values) {
-  buffer_.assign(values, BufferUsage::dynamic_draw);
-  glBindTexture(GL_TEXTURE_BUFFER, texture_.id());
-  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA8, buffer_.id());
+namespace {
+
+void attach(unsigned texture, unsigned buffer, GLenum format) {
+  glBindTexture(GL_TEXTURE_BUFFER, texture);
+  glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
   glBindTexture(GL_TEXTURE_BUFFER, 0);
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
+}
+
+}  // namespace
+
+void TextureBuffer::assign(std::span<const Rgba> values) {
+  buffer_.assign(values, BufferUsage::dynamic_draw);
+  attach(texture_.id(), buffer_.id(), GL_RGBA8);
+}
+
+void TextureBuffer::assign(std::span<const glm::vec4> values) {
+  buffer_.assign(values, BufferUsage::dynamic_draw);
+  attach(texture_.id(), buffer_.id(), GL_RGBA32F);
 }
 
 void TextureBuffer::bind(int unit) const {

@@ -20,9 +20,13 @@ void VertexArray::attribute(const Buffer& source, const Attribute& a) {
   glBindVertexArray(name_.id());
   glBindBuffer(GL_ARRAY_BUFFER, source.id());
   glEnableVertexAttribArray(a.location);
+  const auto* offset = reinterpret_cast<const void*>(a.offset_bytes);
   const bool bytes = a.type == AttributeType::unorm8;
-  glVertexAttribPointer(a.location, a.components, bytes ? GL_UNSIGNED_BYTE : GL_FLOAT, bytes ? GL_TRUE : GL_FALSE,
-                        a.stride_bytes, reinterpret_cast<const void*>(a.offset_bytes));
+  if (a.type == AttributeType::u32)
+    glVertexAttribIPointer(a.location, a.components, GL_UNSIGNED_INT, a.stride_bytes, offset);
+  else
+    glVertexAttribPointer(a.location, a.components, bytes ? GL_UNSIGNED_BYTE : GL_FLOAT, bytes ? GL_TRUE : GL_FALSE,
+                          a.stride_bytes, offset);
   if (a.per_instance) glVertexAttribDivisor(a.location, 1);
   glBindVertexArray(0);
 }

@@ -1,5 +1,7 @@
 #pragma once
 // Offscreen render target: RGBA8 colour texture + 24-bit depth, read back to an Image.
+#include <vector>
+
 #include "tessera/core/image.hpp"
 #include "tessera/render/gl_object.hpp"
 
@@ -12,6 +14,7 @@ class Framebuffer {
   void resize(int width, int height);  // no-op when unchanged; the texture keeps its name
   void bind() const;                   // binds and sets the viewport
   Image read() const;                  // top row first
+  std::vector<float> read_depth() const;  // window depth 0..1 per pixel, top row first
   int width() const { return width_; }
   int height() const { return height_; }
   unsigned color_texture() const { return color_.id(); }

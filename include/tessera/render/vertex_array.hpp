@@ -13,6 +13,7 @@ namespace tessera::render {
 enum class AttributeType {
   f32,     // float components
   unorm8,  // bytes read as 0..1 (packed Rgba colours)
+  u32,     // unsigned integers read as uint/uvecN (indices, ranges)
 };
 
 /// One shader input, `layout(location = location) in vecN`, read from a buffer.
