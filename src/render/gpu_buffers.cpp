@@ -138,4 +138,80 @@ void GpuCylinders::upload(const CylinderBatch& c) {
   colors_.assign(c.colors);
 }
 
+// [SECTION] GpuTori
+
+GpuTori::GpuTori() {
+  vao_.attribute(center_major_, {.location = 0, .components = 4, .per_instance = true});
+  vao_.attribute(axis_minor_, {.location = 1, .components = 4, .per_instance = true});
+  vao_.attribute(visibility_, {.location = 2, .components = 4, .per_instance = true});
+  vao_.attribute(wedge_start_full_, {.location = 3, .components = 4, .per_instance = true});
+  vao_.attribute(wedge_end_, {.location = 4, .components = 3, .per_instance = true});
+  Attribute side0{.location = 5, .components = 4, .type = AttributeType::unorm8, .per_instance = true,
+                  .stride_bytes = 2 * int(sizeof(Rgba))};
+  Attribute side1 = side0;
+  side1.location = 6;
+  side1.offset_bytes = sizeof(Rgba);
+  vao_.attribute(colors_, side0);
+  vao_.attribute(colors_, side1);
+}
+
+void GpuTori::upload(const TorusBatch& t) {
+  const std::size_t n = t.center_major.size();
+  check_sizes(t.axis_minor.size() == n, "one axis per torus expected");
+  check_sizes(t.visibility.size() == n, "one visibility sphere per torus expected");
+  check_sizes(t.wedge_start.size() == n && t.wedge_end.size() == n, "one wedge (start, end) per torus expected");
+  check_sizes(t.full_revolution.empty() || t.full_revolution.size() == n, "one full-revolution flag per torus expected");
+  check_sizes(t.colors.size() == 2 * n, "two colours per torus expected");
+  origin_ = t.origin;
+  count_ = n;
+  // The flag rides in the start direction's w, which saves an attribute.
+  std::vector<glm::vec4> start(n);
+  for (std::size_t i = 0; i < n; ++i)
+    start[i] = glm::vec4(t.wedge_start[i], !t.full_revolution.empty() && t.full_revolution[i] ? 1.0f : 0.0f);
+  center_major_.assign(t.center_major);
+  axis_minor_.assign(t.axis_minor);
+  visibility_.assign(t.visibility);
+  wedge_start_full_.assign(std::span<const glm::vec4>(start));
+  wedge_end_.assign(t.wedge_end);
+  colors_.assign(t.colors);
+}
+
+// [SECTION] GpuSphericalTriangles
+
+GpuSphericalTriangles::GpuSphericalTriangles() {
+  vao_.attribute(probe_, {.location = 0, .components = 4, .per_instance = true});
+  for (unsigned k = 0; k < 3; ++k) {
+    vao_.attribute(vertices_, {.location = 1 + k, .components = 3, .per_instance = true,
+                               .stride_bytes = 3 * int(sizeof(glm::vec3)), .offset_bytes = k * sizeof(glm::vec3)});
+    vao_.attribute(colors_, {.location = 4 + k, .components = 4, .type = AttributeType::unorm8, .per_instance = true,
+                             .stride_bytes = 3 * int(sizeof(Rgba)), .offset_bytes = k * sizeof(Rgba)});
+  }
+  vao_.attribute(cutting_range_, {.location = 7, .components = 2, .type = AttributeType::u32, .per_instance = true});
+}
+
+void GpuSphericalTriangles::upload(const SphericalTriangleBatch& b) {
+  const std::size_t n = b.probe.size();
+  check_sizes(b.vertices.size() == 3 * n, "three vertices per spherical triangle expected");
+  check_sizes(b.colors.size() == 3 * n, "three colours per spherical triangle expected");
+  check_sizes(b.cutting_range.empty() || b.cutting_range.size() == n, "one cutting range per spherical triangle expected");
+  for (const glm::uvec2& r : b.cutting_range)
+    check_sizes(std::size_t(r.x) + r.y <= b.cutting_probes.size(), "cutting range beyond the cutting probes");
+  origin_ = b.origin;
+  count_ = n;
+  probe_.assign(b.probe);
+  vertices_.assign(b.vertices);
+  colors_.assign(b.colors);
+  std::vector<glm::uvec2> none;
+  if (b.cutting_range.empty()) none.assign(n, glm::uvec2(0));
+  cutting_range_.assign(b.cutting_range.empty() ? std::span<const glm::uvec2>(none) : b.cutting_range);
+  // A buffer texture over an empty store is incomplete on some drivers: keep one unused record.
+  const glm::vec4 unused(0.0f);
+  cutting_probes_.assign(b.cutting_probes.empty() ? std::span<const glm::vec4>(&unused, 1) : b.cutting_probes);
+}
+
+void GpuSphericalTriangles::draw() const {
+  cutting_probes_.bind(0);
+  vao_.draw_instanced(Primitive::triangle_strip, 4, count_);
+}
+
 }  // namespace tessera::render

@@ -31,7 +31,9 @@ Renderer::Renderer()
     : mesh_(std::make_unique<Program>("mesh/surface")),
       lines_(std::make_unique<Program>("mesh/lines")),
       spheres_(std::make_unique<Program>("mol/sphere")),
-      cylinders_(std::make_unique<Program>("mol/cylinder")) {}
+      cylinders_(std::make_unique<Program>("mol/cylinder")),
+      tori_(std::make_unique<Program>("mol/torus")),
+      spherical_triangles_(std::make_unique<Program>("mol/spherical_triangle")) {}
 
 Renderer::~Renderer() = default;
 
@@ -89,6 +91,19 @@ void Renderer::draw(const FrameView& f, const GpuCylinders& c, const SphereStyle
   cylinders_->use();
   set_impostor(*cylinders_, f, c.origin(), s);
   c.draw();
+}
+
+void Renderer::draw(const FrameView& f, const GpuTori& t, const SphereStyle& s) const {
+  tori_->use();
+  set_impostor(*tori_, f, t.origin(), s);
+  t.draw();
+}
+
+void Renderer::draw(const FrameView& f, const GpuSphericalTriangles& t, const SphereStyle& s) const {
+  spherical_triangles_->use();
+  set_impostor(*spherical_triangles_, f, t.origin(), s);
+  spherical_triangles_->set("u_cutting_probes", 0);
+  t.draw();
 }
 
 }  // namespace tessera::render

@@ -41,6 +41,34 @@ struct CylinderBatch {
   std::span<const Rgba> colors;                // 2 per cylinder: first half, second half
 };
 
+/// Toroidal (saddle) patches of the solvent excluded surface (thesis 3.3.3, Figs. 3.18-3.19): the
+/// inner part of each torus (facing its axis), inside its visibility sphere (eq. 3.4) and its wedge.
+/// A spindle torus (R < r) loses its spindle: hits inside the sphere of radius sqrt(r^2 - R^2)
+/// about the centre are skipped for the next root behind.
+struct TorusBatch {
+  glm::dvec3 origin{0.0};
+  std::span<const glm::vec4> center_major;       // xyz torus centre relative to origin, w major radius R (to the probe-centre circle)
+  std::span<const glm::vec4> axis_minor;         // xyz unit axis from atom 0's side to atom 1's, w minor radius r (the probe radius)
+  std::span<const glm::vec4> visibility;         // xyz visibility sphere centre relative to origin, w its radius
+  std::span<const glm::vec3> wedge_start;        // unit, perpendicular to the axis: centre towards the first end probe position
+  std::span<const glm::vec3> wedge_end;          // the same towards the second; the probe turns right-handed about the
+                                                 // axis from start to end (the wedge may exceed 180 deg)
+  std::span<const std::uint8_t> full_revolution; // 1 per torus, non-zero: the whole ring, wedge ignored; empty: all wedges
+  std::span<const Rgba> colors;                  // 2 per torus: atom 0 side (-axis contact circle), atom 1 side (+axis)
+};
+
+/// Concave spherical triangles of the solvent excluded surface (thesis 3.3.3): the inside of a probe
+/// sphere (its far hit) within the three planes through the probe centre and each pair of vertices,
+/// less the parts inside its cutting probes (the singularity texture, Fig. 3.18d).
+struct SphericalTriangleBatch {
+  glm::dvec3 origin{0.0};
+  std::span<const glm::vec4> probe;              // xyz probe centre relative to origin, w probe radius
+  std::span<const glm::vec3> vertices;           // 3 per triangle: the contact points with its atoms, relative to origin, any order
+  std::span<const Rgba> colors;                  // 3 per triangle, one per vertex, blended across the patch
+  std::span<const glm::uvec2> cutting_range;     // 1 per triangle: first index and count into cutting_probes; empty: none cut
+  std::span<const glm::vec4> cutting_probes;     // shared by all triangles: xyz centre relative to origin, w radius
+};
+
 enum class ColorSource { uniform, vertex, triangle };
 
 struct MeshStyle {

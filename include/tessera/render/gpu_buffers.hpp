@@ -94,4 +94,38 @@ class GpuCylinders : public GpuBatch {
   Buffer start_radius_, end_, colors_;
 };
 
+/// Saddle patches of the SES (shaders/mol/torus.*).
+class GpuTori : public GpuBatch {
+ public:
+  GpuTori();
+  void upload(const TorusBatch& batch);
+  /// One 4-vertex strip per torus: the square around its visibility sphere.
+  void draw() const { vao_.draw_instanced(Primitive::triangle_strip, 4, count_); }
+  std::size_t count() const { return count_; }
+  /// GPU memory per torus: four vec4 (centre and R, axis and r, visibility sphere, wedge start
+  /// with the full-revolution flag in w), the wedge end and two colours.
+  static constexpr std::size_t bytes_per_instance = 4 * 16 + 12 + 2 * 4;
+
+ private:
+  Buffer center_major_, axis_minor_, visibility_, wedge_start_full_, wedge_end_, colors_;
+};
+
+/// Concave spherical triangles of the SES (shaders/mol/spherical_triangle.*).
+class GpuSphericalTriangles : public GpuBatch {
+ public:
+  GpuSphericalTriangles();
+  void upload(const SphericalTriangleBatch& batch);
+  /// One 4-vertex strip per triangle: the square around the patch's bounding sphere. Binds the
+  /// cutting probes to texture unit 0.
+  void draw() const;
+  std::size_t count() const { return count_; }
+  /// GPU memory per triangle: probe, three vertices, three colours, the cutting range; each
+  /// cutting probe adds 16 bytes to the shared texture buffer.
+  static constexpr std::size_t bytes_per_instance = 16 + 3 * 12 + 3 * 4 + 8;
+
+ private:
+  Buffer probe_, vertices_, colors_, cutting_range_;
+  TextureBuffer cutting_probes_;
+};
+
 }  // namespace tessera::render

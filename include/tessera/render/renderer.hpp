@@ -30,9 +30,12 @@ class Renderer {
   void draw(const FrameView& f, const GpuLines& lines) const;
   void draw(const FrameView& f, const GpuSpheres& spheres, const SphereStyle& style) const;
   void draw(const FrameView& f, const GpuCylinders& cylinders, const SphereStyle& style) const;
+  /// SES saddles and concave triangles; style.radius_scale does not apply (the probe fixes the radii).
+  void draw(const FrameView& f, const GpuTori& tori, const SphereStyle& style) const;
+  void draw(const FrameView& f, const GpuSphericalTriangles& triangles, const SphereStyle& style) const;
 
  private:
-  std::unique_ptr<Program> mesh_, lines_, spheres_, cylinders_;
+  std::unique_ptr<Program> mesh_, lines_, spheres_, cylinders_, tori_, spherical_triangles_;
 };
 
 }  // namespace tessera::render

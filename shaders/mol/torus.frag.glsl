@@ -1,0 +1,72 @@
+// SES saddle patch: the view ray against the torus in its local frame (quartic of eq. 3.3, the
+// stabilised Ferrari solver of common/quartic.glsl); the nearest root on the patch wins: inside
+// the visibility sphere (the inner part facing the axis, the thesis' second root), outside the
+// spindle sphere of a spindle torus (else the root behind it, the fourth), inside the wedge.
+#include "common/impostor.glsl"
+#include "common/quartic.glsl"
+
+flat in vec3 v_center;
+flat in mat3 v_to_local;
+flat in vec4 v_radii;
+flat in vec4 v_visibility;
+flat in vec3 v_patch;
+flat in vec4 v_color0;
+flat in vec4 v_color1;
+
+const float kTwoPi = 6.28318530718;
+
+bool on_patch(vec3 p) {
+  vec3 e = p - v_visibility.xyz;
+  if (dot(e, e) > v_visibility.w * v_visibility.w) return false;
+  if (dot(p, p) < v_radii.z) return false;  // on the spindle
+  float phi = atan(p.y, p.x);
+  return (phi < 0.0 ? phi + kTwoPi : phi) <= v_patch.x;
+}
+
+void main() {
+  Ray ray = impostor_ray();
+  vec3 o = v_to_local * (ray.origin - v_center);
+  vec3 d = v_to_local * ray.dir;
+  // The patch lies inside the visibility sphere: a miss there is a miss, and its near hit is the
+  // base of the ray for the quartic, so the coefficients carry no eye distance (precision).
+  vec3 oc = v_visibility.xyz - o;
+  float b = dot(oc, d);
+  vec3 q = oc - b * d;
+  float h = v_visibility.w * v_visibility.w - dot(q, q);
+  if (h < 0.0) discard;
+  float t0 = max(b - sqrt(h), 0.0);
+  float s = v_radii.w;  // lengths in units of R + r: coefficients of order one
+  vec3 os = (o + t0 * d) / s;
+  float R = v_radii.x / s, r = v_radii.y / s;
+  // (|p|^2 + R^2 - r^2)^2 = 4 R^2 (px^2 + py^2) along p = os + u d, |d| = 1.
+  float k = dot(os, os) + R * R - r * r;
+  float bo = dot(os, d);
+  float R4 = 4.0 * R * R;
+  vec4 u;
+  int n = quartic_roots(4.0 * bo, 4.0 * bo * bo + 2.0 * k - R4 * (1.0 - d.z * d.z),
+                        4.0 * bo * k - 2.0 * R4 * dot(os.xy, d.xy), k * k - R4 * dot(os.xy, os.xy), u);
+  if (n == 0) discard;
+  if (n == 2) u.zw = vec2(1e30);
+  // Sorting network: roots front to back.
+  u.xy = vec2(min(u.x, u.y), max(u.x, u.y));
+  u.zw = vec2(min(u.z, u.w), max(u.z, u.w));
+  u.xz = vec2(min(u.x, u.z), max(u.x, u.z));
+  u.yw = vec2(min(u.y, u.w), max(u.y, u.w));
+  u.yz = vec2(min(u.y, u.z), max(u.y, u.z));
+  float t = -1.0;
+  vec3 p;
+  for (int i = 0; i < 4; ++i) {
+    if (i >= n) break;
+    p = (os + u[i] * d) * s;
+    if (u[i] >= -1e-4 && on_patch(p)) {
+      t = t0 + u[i] * s;
+      break;
+    }
+  }
+  if (t < 0.0) discard;
+  float rho = length(p.xy);
+  vec3 tube = vec3(p.xy * (v_radii.x / max(rho, 1e-20)), 0.0);  // the probe centre of this hit
+  vec3 n_local = (tube - p) / v_radii.y;
+  float side = clamp((p.z - v_patch.y) / max(v_patch.z - v_patch.y, 1e-20), 0.0, 1.0);
+  impostor_write(ray, ray.origin + t * ray.dir, n_local * v_to_local, mix(v_color0, v_color1, side));
+}
