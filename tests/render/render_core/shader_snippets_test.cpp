@@ -131,7 +131,7 @@ TEST(Shaders, PassesTakeCameraAndImpostorSetUpFromTheSnippets) {
       EXPECT_NE(shader_source(f).find("uniform mat4 u_model_view;"), std::string::npos) << f << " lacks common/camera.glsl";
     }
   }
-  for (const char* pass : {"mol/sphere", "mol/cylinder"}) {
+  for (const char* pass : {"mol/sphere", "mol/cylinder", "mol/torus", "mol/spherical_triangle"}) {
     const std::string p(pass);
     EXPECT_NE(shader_source(p + ".vert.glsl").find("void impostor_emit("), std::string::npos) << p;
     EXPECT_NE(shader_source(p + ".frag.glsl").find("void impostor_write("), std::string::npos) << p;
