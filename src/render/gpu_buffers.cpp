@@ -159,20 +159,24 @@ void GpuTori::upload(const TorusBatch& t) {
   const std::size_t n = t.center_major.size();
   check_sizes(t.axis_minor.size() == n, "one axis per torus expected");
   check_sizes(t.visibility.size() == n, "one visibility sphere per torus expected");
-  check_sizes(t.wedge_start.size() == n && t.wedge_end.size() == n, "one wedge (start, end) per torus expected");
+  const bool rings = t.wedge_start.empty() && t.wedge_end.empty();
+  check_sizes(rings || (t.wedge_start.size() == n && t.wedge_end.size() == n), "one wedge (start, end) per torus expected");
   check_sizes(t.full_revolution.empty() || t.full_revolution.size() == n, "one full-revolution flag per torus expected");
   check_sizes(t.colors.size() == 2 * n, "two colours per torus expected");
   origin_ = t.origin;
   count_ = n;
   // The flag rides in the start direction's w, which saves an attribute.
-  std::vector<glm::vec4> start(n);
-  for (std::size_t i = 0; i < n; ++i)
-    start[i] = glm::vec4(t.wedge_start[i], !t.full_revolution.empty() && t.full_revolution[i] ? 1.0f : 0.0f);
+  std::vector<glm::vec4> start(n, glm::vec4(0, 0, 0, 1));
+  std::vector<glm::vec3> end_none;
+  if (rings) end_none.assign(n, glm::vec3(0.0f));
+  else
+    for (std::size_t i = 0; i < n; ++i)
+      start[i] = glm::vec4(t.wedge_start[i], !t.full_revolution.empty() && t.full_revolution[i] ? 1.0f : 0.0f);
   center_major_.assign(t.center_major);
   axis_minor_.assign(t.axis_minor);
   visibility_.assign(t.visibility);
   wedge_start_full_.assign(std::span<const glm::vec4>(start));
-  wedge_end_.assign(t.wedge_end);
+  wedge_end_.assign(rings ? std::span<const glm::vec3>(end_none) : t.wedge_end);
   colors_.assign(t.colors);
 }
 

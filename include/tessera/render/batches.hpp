@@ -50,7 +50,8 @@ struct TorusBatch {
   std::span<const glm::vec4> center_major;       // xyz torus centre relative to origin, w major radius R (to the probe-centre circle)
   std::span<const glm::vec4> axis_minor;         // xyz unit axis from atom 0's side to atom 1's, w minor radius r (the probe radius)
   std::span<const glm::vec4> visibility;         // xyz visibility sphere centre relative to origin, w its radius
-  std::span<const glm::vec3> wedge_start;        // unit, perpendicular to the axis: centre towards the first end probe position
+  std::span<const glm::vec3> wedge_start;        // unit, perpendicular to the axis: centre towards the first end probe
+                                                 // position; empty (with wedge_end): every torus is a full ring
   std::span<const glm::vec3> wedge_end;          // the same towards the second; the probe turns right-handed about the
                                                  // axis from start to end (the wedge may exceed 180 deg)
   std::span<const std::uint8_t> full_revolution; // 1 per torus, non-zero: the whole ring, wedge ignored; empty: all wedges

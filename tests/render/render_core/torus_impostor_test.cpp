@@ -243,5 +243,45 @@ TEST_P(TorusImpostor, WedgeOver180DegreesKeepsOnlyTheSweptPart) {
   EXPECT_GT(o.wedge_cut, 2000) << "the wedge does not cut the view";
 }
 
+// Without wedge directions every torus is a full ring: what the flag draws.
+TEST_P(TorusImpostor, EmptyWedgesDrawFullRings) {
+  const dvec3 axis = glm::normalize(dvec3(1.0, 0.4, -0.3));
+  const Saddle s = make_saddle(-1.6 * axis, 1.5, 1.7 * axis, 1.7, 1.0, 360.0, dvec3(0, 0, 1));
+  const glm::vec4 cm(glm::vec3(s.center), float(s.R)), am(glm::vec3(s.axis), float(s.r)),
+      vis(glm::vec3(s.vis_center), float(s.vis_radius));
+  const glm::vec3 start(s.x), end(s.y);
+  const std::uint8_t full = 1;
+  const Rgba colors[2] = {kSide0, kSide1};
+  GpuTori flagged, bare;
+  flagged.upload({.center_major = std::span(&cm, 1), .axis_minor = std::span(&am, 1), .visibility = std::span(&vis, 1),
+                  .wedge_start = std::span(&start, 1), .wedge_end = std::span(&end, 1),
+                  .full_revolution = std::span(&full, 1), .colors = colors});
+  bare.upload({.center_major = std::span(&cm, 1), .axis_minor = std::span(&am, 1), .visibility = std::span(&vis, 1),
+               .colors = colors});
+  Camera cam;
+  cam.set_view(StandardView::iso);
+  cam.projection = GetParam() ? Projection::orthographic : Projection::perspective;
+  Bounds b;
+  b.add(s.vis_center - dvec3(s.vis_radius));
+  b.add(s.vis_center + dvec3(s.vis_radius));
+  cam.fit(b);
+  Renderer renderer;
+  Framebuffer fb(96, 96);
+  renderer.draw(renderer.begin(fb, cam, pack_rgba(0, 0, 0, 255)), flagged, {});
+  const std::vector<float> expected = fb.read_depth();
+  renderer.draw(renderer.begin(fb, cam, pack_rgba(0, 0, 0, 255)), bare, {});
+  const std::vector<float> actual = fb.read_depth();
+  EXPECT_GT(std::count_if(expected.begin(), expected.end(), [](float d) { return d < 1.0f; }), 1000);
+  // The ring's frame starts elsewhere about the axis, so roots round differently in the last bits.
+  int coverage_differs = 0;
+  double depth_differs = 0;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    coverage_differs += (actual[i] < 1.0f) != (expected[i] < 1.0f);
+    if (actual[i] < 1.0f && expected[i] < 1.0f) depth_differs = std::max(depth_differs, double(std::abs(actual[i] - expected[i])));
+  }
+  EXPECT_LE(coverage_differs, 2);
+  EXPECT_LT(depth_differs, 1e-5);
+}
+
 INSTANTIATE_TEST_SUITE_P(Egl, TorusImpostor, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "orthographic" : "perspective"; });
