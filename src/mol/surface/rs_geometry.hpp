@@ -60,15 +60,16 @@ struct BlockedArc {
 
 inline BlockedArc blocked_arc(const Circle& c, const Sphere& k, double tol) {
   const glm::dvec3 q = k.c - c.center;
-  const double qa = glm::dot(q, c.axis), qu = glm::dot(q, c.u), qv = glm::dot(q, c.v);
-  const double rho2 = qu * qu + qv * qv, rho = std::sqrt(rho2);
-  const double s = k.s - tol;
-  if (s <= 0) return {};
-  const double s2 = s * s, near = rho - c.radius, far = rho + c.radius;
-  if (qa * qa + near * near >= s2) return {};
-  if (qa * qa + far * far < s2) return {BlockedArc::all};
+  const double qa = glm::dot(q, c.axis), s = k.s - tol;
+  // Without a square root first: (ρ ∓ R)² < h² with h² = s² − qa², ρ² = |q|² − qa².
+  const double h2 = s * s - qa * qa;
+  if (h2 <= 0 || s <= 0) return {};
+  const double rho2 = std::max(0.0, glm::dot(q, q) - qa * qa), r2 = c.radius * c.radius, a = rho2 + r2 - h2;
+  if (a >= 0 && a * a >= 4 * r2 * rho2) return {};   // nearest circle point outside
+  if (a < 0 && a * a > 4 * r2 * rho2) return {BlockedArc::all};  // farthest circle point inside
+  const double qu = glm::dot(q, c.u), qv = glm::dot(q, c.v), rho = std::sqrt(qu * qu + qv * qv), s2 = s * s;
   // |P(θ) − k|² = |q|² + R² − 2Rρ cos(θ − φ) < s².
-  const double cos_a = (qa * qa + rho2 + c.radius * c.radius - s2) / (2 * c.radius * rho);
+  const double cos_a = (qa * qa + rho * rho + r2 - s2) / (2 * c.radius * rho);
   const double sin_a = std::sqrt(std::max(0.0, 1 - cos_a * cos_a));
   const double ex = qu / rho, ey = qv / rho;
   return {BlockedArc::arc, {ex * cos_a + ey * sin_a, ey * cos_a - ex * sin_a}, {ex * cos_a - ey * sin_a, ey * cos_a + ex * sin_a}};

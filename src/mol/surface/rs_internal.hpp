@@ -66,6 +66,10 @@ struct Degenerate {
 };
 Degenerate triangulate(const AtomTable& table, std::vector<std::uint32_t> atoms, const glm::dvec3& probe);
 
+/// Atoms proven buried (every patch of the grown sphere inside one neighbour); `skip`ped atoms
+/// and those not proven are 0 (rs_burial.cpp).
+std::vector<std::uint8_t> proven_buried(const AtomTable& table, std::span<const std::uint8_t> skip);
+
 struct WaveOut {
   std::vector<EdgeRec> edges;  // free ones too
   std::vector<FaceRec> faces;  // the faces the edges name (repeats allowed)

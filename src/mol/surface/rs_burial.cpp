@@ -1,0 +1,90 @@
+// A cheap proof that an atom is buried (no probe can touch it), so the restart that looks for
+// cavities need not treat its pairs. The grown sphere is cut into patches round fixed directions;
+// a patch is covered when one neighbour's cap holds all of it (the patch's angular radius is
+// added to the angle test). Every patch covered proves burial; anything else proves nothing and
+// the pairs are treated exactly.
+#include <algorithm>
+#include <cmath>
+
+#include "rs_internal.hpp"
+#include "tessera/core/parallel.hpp"
+
+namespace tessera::mol::rs {
+namespace {
+
+struct Cap {
+  glm::dvec3 axis{0.0};
+  double angle = 0, cos_a = 1, sin_a = 0;  // angular radius on the grown sphere, shrunk by the tolerance
+};
+
+constexpr int max_depth = 7;  // octant triangles down to ~1° across
+
+class Coverage {
+ public:
+  explicit Coverage(const std::vector<Cap>& caps) : caps_(caps) {}
+
+  /// True when caps strictly hold every point of the spherical triangle (a, b, c).
+  bool covered(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, int depth) {
+    const glm::dvec3 m = glm::normalize(a + b + c);
+    const double r = std::acos(std::min({1.0, glm::dot(m, a), glm::dot(m, b), glm::dot(m, c)}));
+    const double cr = std::cos(r), sr = std::sin(r);
+    bool centre_inside = false;
+    for (std::size_t q = 0; q < caps_.size(); ++q) {
+      const std::size_t k = (last_ + q) % caps_.size();
+      const Cap& cap = caps_[k];
+      const double d = glm::dot(m, cap.axis);
+      // Holds the whole patch: angle(m, axis) + r < angle, i.e. d > cos(angle − r).
+      if (cap.angle > r && d > cap.cos_a * cr + cap.sin_a * sr) {
+        last_ = k;
+        return true;
+      }
+      centre_inside = centre_inside || d > cap.cos_a;
+    }
+    if (!centre_inside || depth == max_depth) return false;  // a free point, or too fine to say
+    const glm::dvec3 ab = glm::normalize(a + b), bc = glm::normalize(b + c), ca = glm::normalize(c + a);
+    return covered(a, ab, ca, depth + 1) && covered(ab, b, bc, depth + 1) && covered(ca, bc, c, depth + 1) &&
+           covered(ab, bc, ca, depth + 1);
+  }
+
+ private:
+  const std::vector<Cap>& caps_;
+  std::size_t last_ = 0;
+};
+
+}  // namespace
+
+std::vector<std::uint8_t> proven_buried(const AtomTable& t, std::span<const std::uint8_t> skip) {
+  const std::size_t n = t.spheres.size();
+  std::vector<std::uint8_t> buried(n, 0);
+  parallel_chunks(n, 512, std::size_t(t.threads), [&](std::size_t b, std::size_t e) {
+    std::vector<Cap> caps;
+    for (std::size_t i = b; i < e; ++i) {
+      if (t.state[i] != AtomState::usable || skip[i] || t.neighbours(std::uint32_t(i)).empty()) continue;
+      const Sphere si = t.spheres[i];
+      caps.clear();
+      for (std::uint32_t k : t.neighbours(std::uint32_t(i))) {
+        const Sphere& sk = t.spheres[k];
+        const glm::dvec3 d = sk.c - si.c;
+        const double dist = glm::length(d), sk_in = sk.s - 4 * t.tol;
+        // Cap of k on sphere i: cos θ = (s_i² + |d|² − s_k²) / (2 s_i |d|), a touching neighbour covers nothing.
+        const double c = (si.s * si.s + dist * dist - sk_in * sk_in) / (2 * si.s * dist);
+        if (c >= 1) continue;
+        const double angle = std::acos(std::max(-1.0, c));
+        caps.push_back({d / dist, angle, std::cos(angle), std::sin(angle)});
+      }
+      // Biggest caps first: they hold the most patches.
+      std::sort(caps.begin(), caps.end(), [](const Cap& x, const Cap& y) { return x.angle > y.angle; });
+      Coverage cov(caps);
+      bool all = !caps.empty();
+      const glm::dvec3 axes[6] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
+      for (int o = 0; o < 8 && all; ++o) {
+        const glm::dvec3 &x = axes[o & 1 ? 3 : 0], &y = axes[o & 2 ? 4 : 1], &z = axes[o & 4 ? 5 : 2];
+        all = cov.covered(x, y, z, 0);
+      }
+      buried[i] = all;
+    }
+  });
+  return buried;
+}
+
+}  // namespace tessera::mol::rs
