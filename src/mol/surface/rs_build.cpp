@@ -3,9 +3,6 @@
 // every atom no component has touched, which finds the other molecules and the internal cavities.
 // A wave's pairs are treated in parallel and merged in order, so the thread count changes nothing.
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 
 #include "rs_internal.hpp"
 #include "tessera/core/parallel.hpp"
@@ -66,10 +63,7 @@ ReducedSurface build_reduced_surface(std::span<const glm::dvec4> atoms, const Re
     return out;
   }
   Status status = capture_status([&] {
-    auto tt = std::chrono::steady_clock::now();
-    auto lap = [&](const char* what) { if (std::getenv("RS_STATS")) std::fprintf(stderr, "%s %.1f ms\n", what, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tt).count()); tt = std::chrono::steady_clock::now(); };
     const AtomTable table = make_atom_table(atoms, params.probe_radius, params.max_threads);
-    lap("table");
     const std::uint32_t n = std::uint32_t(atoms.size());
     SurfaceState state;
     std::vector<std::uint8_t> treated(table.nb.size(), 0), touched(n, 0);
@@ -87,33 +81,30 @@ ReducedSurface build_reduced_surface(std::span<const glm::dvec4> atoms, const Re
     if (left < n) {
       std::vector<std::uint64_t> frontier;
       pairs_of(left, frontier);
-      if (std::getenv("RS_STATS")) std::fprintf(stderr, "nb %zu usable %u\n", table.nb.size(), n);
-      auto t0 = std::chrono::steady_clock::now();
       grow(table, state, treated, touched, std::move(frontier), progress);
-      if (std::getenv("RS_STATS")) std::fprintf(stderr, "phase A %.1f ms faces %zu\n", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(), state.faces.size());
       progress.report(0.5);
     }
     // Restart from every untouched atom at once: its untreated pairs either are buried or seed
-    // another component (a separate molecule, a cavity).
+    // another component (a separate molecule, a cavity). Not found: a cavity lined only by atoms
+    // that are vertices of another component too, and reached by none of their treated pairs.
     // A pair with a free arc has two accessible atoms: pairs with a proven buried atom are skipped.
-    lap("A");
     const std::vector<std::uint8_t> buried = proven_buried(table, touched);
-    lap("proof");
     std::vector<std::uint64_t> frontier;
-    if (std::getenv("RS_STATS")) std::fprintf(stderr, "touched %d buried %d\n", int(std::count(touched.begin(), touched.end(), 1)), int(std::count(buried.begin(), buried.end(), 1)));
     for (std::uint32_t i = 0; i < n; ++i) {
-      if (table.state[i] != AtomState::usable || touched[i] || buried[i]) continue;
-      if (table.neighbours(i).empty()) state.isolated.push_back(i);
+      if (table.state[i] != AtomState::usable || buried[i]) continue;
+      if (table.neighbours(i).empty() && !touched[i]) state.isolated.push_back(i);
       for (std::uint32_t j : table.neighbours(i))
-        if (!buried[j] && mark(table, treated, i, j)) frontier.push_back(pair_code(i, j));
+        if (!buried[j] && (!touched[i] || !touched[j]) && mark(table, treated, i, j)) frontier.push_back(pair_code(i, j));
     }
-    auto t1 = std::chrono::steady_clock::now();
-    if (std::getenv("RS_STATS")) std::fprintf(stderr, "phase B pairs %zu\n", frontier.size());
+    // Two outer vertices whose pair no face named may still roll the probe all the way round.
+    std::vector<std::uint64_t> both_touched;
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (touched[i])
+        for (std::uint32_t j : table.neighbours(i))
+          if (j > i && touched[j] && !treated[table.slot(i, j)]) both_touched.push_back(pair_code(i, j));
+    for (std::uint64_t p : free_tori(table, both_touched)) state.edges.push_back({std::uint32_t(p >> 32), std::uint32_t(p), {}, {}, true});
     grow(table, state, treated, touched, std::move(frontier), progress);
-    if (std::getenv("RS_STATS")) std::fprintf(stderr, "phase B %.1f ms faces %zu\n", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count(), state.faces.size());
-    lap("B");
     out = finalize(table, atoms, params.probe_radius, state, params.cavities);
-    lap("finalize");
   });
   if (!status.ok()) {
     out = ReducedSurface{};

@@ -51,8 +51,8 @@ inline double pseudo_angle(double x, double y) {
 }
 inline constexpr double pseudo_turn = 4.0;
 
-/// The part of a circle inside a sphere (strictly, by more than `tol`): nothing, all of it, or the
-/// open arc from `from` to `to` (unit vectors in the circle's (u, v) plane).
+/// The part of a circle inside a sphere (by more than `tol` somewhere): nothing, all of it, or the
+/// open arc from `from` to `to` (unit vectors in the circle's (u, v) plane, exact radius).
 struct BlockedArc {
   enum Kind : std::uint8_t { none, all, arc } kind = none;
   glm::dvec2 from{0.0}, to{0.0};
@@ -67,7 +67,8 @@ inline BlockedArc blocked_arc(const Circle& c, const Sphere& k, double tol) {
   const double rho2 = std::max(0.0, glm::dot(q, q) - qa * qa), r2 = c.radius * c.radius, a = rho2 + r2 - h2;
   if (a >= 0 && a * a >= 4 * r2 * rho2) return {};   // nearest circle point outside
   if (a < 0 && a * a > 4 * r2 * rho2) return {BlockedArc::all};  // farthest circle point inside
-  const double qu = glm::dot(q, c.u), qv = glm::dot(q, c.v), rho = std::sqrt(qu * qu + qv * qv), s2 = s * s;
+  // The ends with the exact radius: at four atoms on one probe sphere the arcs meet, no gap.
+  const double qu = glm::dot(q, c.u), qv = glm::dot(q, c.v), rho = std::sqrt(qu * qu + qv * qv), s2 = k.s * k.s;
   // |P(θ) − k|² = |q|² + R² − 2Rρ cos(θ − φ) < s².
   const double cos_a = (qa * qa + rho * rho + r2 - s2) / (2 * c.radius * rho);
   const double sin_a = std::sqrt(std::max(0.0, 1 - cos_a * cos_a));

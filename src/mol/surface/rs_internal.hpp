@@ -80,6 +80,9 @@ struct WaveOut {
 /// the pairs' order whatever the thread count.
 void treat_pairs(const AtomTable& table, std::span<const std::uint64_t> pairs, WaveOut& out);
 
+/// The pairs among `pairs` whose circle no atom blocks (free edges), in order.
+std::vector<std::uint64_t> free_tori(const AtomTable& table, std::span<const std::uint64_t> pairs);
+
 struct SurfaceState {
   std::unordered_map<FaceKey, glm::dvec3, FaceKeyHash> faces;
   std::vector<EdgeRec> edges;

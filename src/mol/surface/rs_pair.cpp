@@ -40,6 +40,7 @@ class PairTreatment {
     }
     candidates_ = arcs_;
     merge_arcs();
+
     if (arcs_.empty()) return;
     for (std::size_t m = 0; m < arcs_.size(); ++m) {
       const Interval& a = arcs_[m];
@@ -55,7 +56,9 @@ class PairTreatment {
   /// The union of the blocked arcs, in order round the circle; empty when they cover it. Gaps
   /// shorter than the tolerance close: the diagonal of four atoms on one probe sphere has none.
   void merge_arcs() {
-    const double gap = std::min(1e-3, t_.tol / c_.radius);
+    // As wide as the touching test of face_at (|d − s| < ~4 tol): a gap a fourth atom leaves at a
+    // nearly degenerate vertex closes whenever that vertex is fanned.
+    const double gap = std::min(1e-3, 8 * t_.tol / c_.radius);
     std::sort(arcs_.begin(), arcs_.end(), [](const Interval& a, const Interval& b) {
       return a.from != b.from ? a.from < b.from : a.from_atom < b.from_atom;
     });
@@ -144,6 +147,28 @@ void treat_pairs(const AtomTable& table, std::span<const std::uint64_t> pairs, W
     out.faces.insert(out.faces.end(), p.faces.begin(), p.faces.end());
     for (auto& d : p.degenerate) out.degenerate.push_back(std::move(d));
   }
+}
+
+std::vector<std::uint64_t> free_tori(const AtomTable& table, std::span<const std::uint64_t> pairs) {
+  std::vector<std::uint8_t> free(pairs.size(), 0);
+  parallel_chunks(pairs.size(), 1024, std::size_t(table.threads), [&](std::size_t b, std::size_t e) {
+    for (std::size_t q = b; q < e; ++q) {
+      const std::uint32_t i = std::uint32_t(pairs[q] >> 32), j = std::uint32_t(pairs[q]);
+      Circle c;
+      if (!pair_circle(table.spheres[i], table.spheres[j], 10 * table.tol, c)) continue;
+      bool blocked = false;
+      for (std::uint32_t k : table.neighbours(i))
+        if (k != j && blocked_arc(c, table.spheres[k], table.tol).kind != BlockedArc::none) {
+          blocked = true;
+          break;
+        }
+      free[q] = !blocked;
+    }
+  });
+  std::vector<std::uint64_t> out;
+  for (std::size_t q = 0; q < pairs.size(); ++q)
+    if (free[q]) out.push_back(pairs[q]);
+  return out;
 }
 
 }  // namespace tessera::mol::rs

@@ -19,7 +19,10 @@
 // - Several edges may join the same two atoms (their torus has several free arcs), and two faces
 //   may touch the same three atoms (from both sides of a thin layer).
 // - Degenerate input (four or more atoms on one probe sphere) is triangulated so that the faces
-//   at one probe position do not overlap; each component still closes.
+//   at one probe position do not overlap; each component still closes. The triangulation's
+//   diagonals are RS-edges whose two faces have the same probe (sweep 0: no torus patch).
+// - Faces are sorted by (sorted atoms, probe), edges by (atoms, faces): two builds of the same
+//   input compare equal whatever max_threads.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -53,12 +56,14 @@ struct RsFace {
   glm::dvec3 probe{0.0};                                           // probe centre touching the three
   std::array<std::uint32_t, 3> edges{rs_none, rs_none, rs_none};  // edges[k]: atoms[k]–atoms[(k+1)%3]
   std::uint32_t component = rs_none;
+  bool operator==(const RsFace&) const = default;
 };
 
 struct RsEdge {
   std::array<std::uint32_t, 2> atoms{rs_none, rs_none};  // atoms[0] < atoms[1]
   std::array<std::uint32_t, 2> faces{rs_none, rs_none};  // both rs_none: a free edge (full revolution)
   std::uint32_t component = rs_none;
+  bool operator==(const RsEdge&) const = default;
 };
 
 /// One closed piece of the RS: the outer surface of a molecule, an internal cavity, a free pair
@@ -67,6 +72,7 @@ struct RsComponent {
   bool outer = true;           // false: encloses an internal cavity (its probes lie inside another component)
   int vertices = 0, edges = 0, faces = 0;
   int euler() const { return vertices - edges + faces; }  // 2 for a sphere-like piece, 2 - 2g with g handles
+  bool operator==(const RsComponent&) const = default;
 };
 
 struct ReducedSurface {
