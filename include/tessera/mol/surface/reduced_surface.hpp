@@ -110,6 +110,8 @@ struct RsUpdateResult {
 /// faces whose probe a moved atom now intersects, then treats the open edges again. With
 /// motion_threshold 0 the result is the same surface as build_reduced_surface(atoms) (faces may be
 /// listed in another order). Atoms under the threshold keep their old position in rs.atoms.
+/// A full build instead when more than rebuild_fraction of the atoms moved, when rs reports a
+/// defect or another probe radius, and with params.cavities false.
 RsUpdateResult update_reduced_surface(ReducedSurface& rs, std::span<const glm::dvec4> atoms,
                                       const ReducedSurfaceParams& params = {}, const RsUpdateParams& update = {},
                                       Progress& progress = Progress::none());
