@@ -85,13 +85,24 @@ ReducedSurface build_reduced_surface(std::span<const glm::dvec4> atoms, const Re
       progress.report(0.5);
     }
     // Restart from every untouched atom at once: its untreated pairs either are buried or seed
-    // another component (a separate molecule, a cavity).
+    // another component (a separate molecule, a cavity). Not found: a cavity lined only by atoms
+    // that are vertices of another component too, and reached by none of their treated pairs.
+    // A pair with a free arc has two accessible atoms: pairs with a proven buried atom are skipped.
+    const std::vector<std::uint8_t> buried = proven_buried(table, touched);
     std::vector<std::uint64_t> frontier;
     for (std::uint32_t i = 0; i < n; ++i) {
-      if (table.state[i] != AtomState::usable || touched[i]) continue;
-      if (table.neighbours(i).empty()) state.isolated.push_back(i);
-      pairs_of(i, frontier);
+      if (table.state[i] != AtomState::usable || buried[i]) continue;
+      if (table.neighbours(i).empty() && !touched[i]) state.isolated.push_back(i);
+      for (std::uint32_t j : table.neighbours(i))
+        if (!buried[j] && (!touched[i] || !touched[j]) && mark(table, treated, i, j)) frontier.push_back(pair_code(i, j));
     }
+    // Two outer vertices whose pair no face named may still roll the probe all the way round.
+    std::vector<std::uint64_t> both_touched;
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (touched[i])
+        for (std::uint32_t j : table.neighbours(i))
+          if (j > i && touched[j] && !treated[table.slot(i, j)]) both_touched.push_back(pair_code(i, j));
+    for (std::uint64_t p : free_tori(table, both_touched)) state.edges.push_back({std::uint32_t(p >> 32), std::uint32_t(p), {}, {}, true});
     grow(table, state, treated, touched, std::move(frontier), progress);
     out = finalize(table, atoms, params.probe_radius, state, params.cavities);
   });
