@@ -19,6 +19,8 @@ struct Layer::Gpu {
   std::vector<std::unique_ptr<render::GpuLines>> lines;
   std::vector<std::unique_ptr<render::GpuSpheres>> spheres;
   std::vector<std::unique_ptr<render::GpuCylinders>> cylinders;
+  std::vector<std::unique_ptr<render::GpuTori>> tori;
+  std::vector<std::unique_ptr<render::GpuSphericalTriangles>> triangles;
 
   void upload(const LayerBatches& b) {
     *this = {};
@@ -39,6 +41,16 @@ struct Layer::Gpu {
       cylinders.push_back(std::make_unique<render::GpuCylinders>());
       cylinders.back()->upload({.origin = c.origin, .start_radius = c.start_radius, .end = c.end, .colors = c.colors});
     }
+    for (const auto& t : b.tori) {
+      tori.push_back(std::make_unique<render::GpuTori>());
+      tori.back()->upload({.origin = t.origin, .center_major = t.center_major, .axis_minor = t.axis_minor, .visibility = t.visibility,
+                           .wedge_start = t.wedge_start, .wedge_end = t.wedge_end, .full_revolution = t.full_revolution, .colors = t.colors});
+    }
+    for (const auto& t : b.triangles) {
+      triangles.push_back(std::make_unique<render::GpuSphericalTriangles>());
+      triangles.back()->upload({.origin = t.origin, .probe = t.probe, .vertices = t.vertices, .colors = t.colors,
+                                .cutting_range = t.cutting_range, .cutting_probes = t.cutting_probes});
+    }
   }
 
   void draw(const render::Renderer& r, const render::FrameView& f, const LayerBatches& b) const {
@@ -50,6 +62,10 @@ struct Layer::Gpu {
       if (spheres[i]->count()) r.draw(f, *spheres[i], b.spheres[i].style);
     for (std::size_t i = 0; i < cylinders.size(); ++i)
       if (cylinders[i]->count()) r.draw(f, *cylinders[i], b.cylinders[i].style);
+    for (std::size_t i = 0; i < tori.size(); ++i)
+      if (tori[i]->count()) r.draw(f, *tori[i], b.tori[i].style);
+    for (std::size_t i = 0; i < triangles.size(); ++i)
+      if (triangles[i]->count()) r.draw(f, *triangles[i], b.triangles[i].style);
   }
 };
 

@@ -73,11 +73,18 @@ nlohmann::json measures(const Input& in, const mol::ReducedSurface& rs, const mo
   j["outer_volume"] = s.outer_volume;
   j["components"] = s.components.size();
   j["cavities"] = cavities;
-  j["convex"] = s.convex.size();
+  // The counts as NanoShaper reports them (an atom lining two components is one convex patch
+  // there, a torus is an atom pair, "singular" a face whose atoms are touched from both sides),
+  // then ours where they differ (docs/ses.md).
+  std::vector<std::uint8_t> convex_atom(rs.atoms.size(), 0);
+  for (const auto& c : s.convex) convex_atom[c.atom] = 1;
+  j["convex"] = std::count(convex_atom.begin(), convex_atom.end(), 1);
   j["toroidal"] = s.toroidal_pairs;
-  j["torus_patches"] = s.tori.size();
   j["concave"] = s.concave.size();
-  j["singular"] = s.singular;
+  j["singular"] = s.double_sided;
+  j["convex_patches"] = s.convex.size();
+  j["torus_patches"] = s.tori.size();
+  j["cut_concave"] = s.singular;
   j["buried_atoms"] = rs.buried_atoms;
   j["ignored_atoms"] = rs.ignored_atoms;
   j["seconds"] = seconds;
@@ -137,9 +144,11 @@ void run_ses(const SesArgs& a, CommandContext& ctx) {
     const auto t0 = Clock::now();
     mol::ReducedSurface rs = mol::build_reduced_surface(in.spheres, rp);
     fail_unless_ok(rs.status);
+    const double rs_seconds = since(t0);
     mol::SesResult s = mol::build_ses(rs, sp);
     fail_unless_ok(s.status);
     nlohmann::json j = measures(in, rs, s, since(t0), a);
+    j["rs_seconds"] = rs_seconds;
     j["file"] = a.file;
     j["probe_radius"] = a.probe;
     if (a.json) std::cout << j.dump(2) << "\n";

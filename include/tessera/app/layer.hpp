@@ -57,8 +57,9 @@ struct TorusData {
   std::vector<glm::vec4> center_major;         // xyz centre relative to origin, w = major radius R
   std::vector<glm::vec4> axis_minor;           // xyz unit axis (atom 0 to atom 1), w = minor radius r
   std::vector<glm::vec4> visibility;           // xyz centre relative to origin, w = radius (eq. 3.4)
-  std::vector<glm::vec4> start_sweep;          // xyz unit direction to the first probe, w = sweep angle (2π: full)
-  std::vector<glm::vec3> end_dir;              // unit direction to the last probe
+  std::vector<glm::vec3> wedge_start;          // unit, centre towards the first end probe (perpendicular to the axis)
+  std::vector<glm::vec3> wedge_end;            // the same towards the second; right-handed about the axis
+  std::vector<std::uint8_t> full_revolution;   // 1 per torus: a free torus, no wedge
   std::vector<Rgba> colors;                    // 2 per torus: atom 0 side, atom 1 side
   render::SphereStyle style;
   std::size_t count() const { return center_major.size(); }
@@ -70,7 +71,7 @@ struct SphericalTriangleData {
   std::vector<glm::vec4> probe;                // xyz centre relative to origin, w = probe radius
   std::vector<glm::vec3> vertices;             // 3 per triangle: the contact points, relative to origin
   std::vector<Rgba> colors;                    // 3 per triangle, one per vertex
-  std::vector<glm::uvec2> cutting;             // per triangle: first, count in cutting_probes
+  std::vector<glm::uvec2> cutting_range;       // per triangle: first, count in cutting_probes
   std::vector<glm::vec4> cutting_probes;       // xyz relative to origin, w = radius
   render::SphereStyle style;
   std::size_t count() const { return probe.size(); }

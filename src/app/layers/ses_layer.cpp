@@ -117,7 +117,7 @@ void SesLayer::build(LayerBatches& out) {
     s.center_radius.push_back(glm::vec4(rel(glm::dvec3(rs_.atoms[c.atom])), float(rs_.atoms[c.atom].w)));
     s.colors.push_back(color_of(c.atom));
   }
-  stats_.gpu_bytes += s.center_radius.size() * (sizeof(glm::vec4) + sizeof(Rgba));
+  stats_.gpu_bytes += s.center_radius.size() * (sizeof(glm::vec4) + sizeof(Rgba));  // GpuSpheres: centre and radius, colour
 
   TorusData& t = out.tori.emplace_back();
   t.origin = origin;
@@ -126,12 +126,13 @@ void SesLayer::build(LayerBatches& out) {
     t.center_major.push_back(glm::vec4(rel(p.center), float(p.major_radius)));
     t.axis_minor.push_back(glm::vec4(glm::vec3(p.axis), float(p.minor_radius)));
     t.visibility.push_back(glm::vec4(rel(p.visibility_center), float(p.visibility_radius)));
-    t.start_sweep.push_back(glm::vec4(glm::vec3(p.start_dir), float(p.sweep)));
-    t.end_dir.push_back(glm::vec3(p.end_dir));
+    t.wedge_start.push_back(glm::vec3(p.start_dir));
+    t.wedge_end.push_back(glm::vec3(p.end_dir));
+    t.full_revolution.push_back(p.sweep >= 2 * M_PI * (1 - 1e-12));
     t.colors.push_back(color_of(p.atoms[0]));
     t.colors.push_back(color_of(p.atoms[1]));
   }
-  stats_.gpu_bytes += t.count() * (4 * sizeof(glm::vec4) + sizeof(glm::vec3) + 2 * sizeof(Rgba));
+  stats_.gpu_bytes += t.count() * render::GpuTori::bytes_per_instance;
 
   SphericalTriangleData& tri = out.triangles.emplace_back();
   tri.origin = origin;
@@ -142,14 +143,13 @@ void SesLayer::build(LayerBatches& out) {
       tri.vertices.push_back(rel(c.vertices[k]));
       tri.colors.push_back(color_of(c.atoms[k]));
     }
-    tri.cutting.push_back(glm::uvec2(std::uint32_t(tri.cutting_probes.size()), c.cutting_count));
+    tri.cutting_range.push_back(glm::uvec2(std::uint32_t(tri.cutting_probes.size()), c.cutting_count));
     for (std::uint32_t q = 0; q < c.cutting_count; ++q) {
       const glm::dvec4& probe = ses_.cutting_probes[c.cutting_begin + q];
       tri.cutting_probes.push_back(glm::vec4(rel(glm::dvec3(probe)), float(probe.w)));
     }
   }
-  stats_.gpu_bytes += tri.count() * (sizeof(glm::vec4) + 3 * sizeof(glm::vec3) + 3 * sizeof(Rgba) + sizeof(glm::uvec2)) +
-                      tri.cutting_probes.size() * sizeof(glm::vec4);
+  stats_.gpu_bytes += tri.count() * render::GpuSphericalTriangles::bytes_per_instance + tri.cutting_probes.size() * sizeof(glm::vec4);
 }
 
 }  // namespace tessera::app
