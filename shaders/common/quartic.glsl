@@ -30,7 +30,11 @@ float quartic_resolvent_root(float p, float q, float r) {
 // Roots of x^2 + b x + c = 0 into x; returns 2 or 0. The larger root first, the other from the
 // product c, so neither suffers cancellation.
 int quartic_quadratic(float b, float c, out vec2 x) {
+  // A double root (the ray grazing the torus behind the patch) rounds either way: a slightly
+  // negative discriminant is taken as zero, or the factor's other root, the visible one, is lost
+  // too and a crack appears along the hidden part's silhouette.
   float dis = b * b - 4.0 * c;
+  if (dis < 0.0 && dis > -1e-4 * (b * b + 4.0 * abs(c))) dis = 0.0;
   if (dis < 0.0) {
     x = vec2(0.0);
     return 0;
@@ -49,7 +53,8 @@ int quartic_roots(float a, float b, float c, float d, out vec4 x) {
   float fsq = 0.25 * y * y - d;
   // Each is a difference of terms that may cancel to rounding noise: a pair of roots that is real
   // but whose factor is nearly a square would be lost to a tiny negative value.
-  if (esq < -1e-5 * (0.25 * a * a + abs(b) + abs(y)) || fsq < -1e-5 * (0.25 * y * y + abs(d))) return 0;
+  // 1e-5 lost whole curves of pixels on crambin's tori (every root gone); 1e-3 loses none there.
+  if (esq < -1e-3 * (0.25 * a * a + abs(b) + abs(y)) || fsq < -1e-3 * (0.25 * y * y + abs(d))) return 0;
   esq = max(esq, 0.0);
   fsq = max(fsq, 0.0);
   float ef = -(0.25 * a * y + 0.5 * c);

@@ -14,13 +14,17 @@ flat in vec4 v_color0;
 flat in vec4 v_color1;
 
 const float kTwoPi = 6.28318530718;
+// The wedge reaches this far (radians) past its end planes, which it shares with the concave
+// triangles beside it: single-precision tests on both sides of one plane leave pinholes along
+// the seam otherwise. Overlap there is harmless: both patches meet the same surface.
+const float kSeam = 2e-3;
 
 bool on_patch(vec3 p) {
   vec3 e = p - v_visibility.xyz;
-  if (dot(e, e) > v_visibility.w * v_visibility.w) return false;
+  if (dot(e, e) > v_visibility.w * v_visibility.w * (1.0 + kSeam)) return false;
   if (dot(p, p) < v_radii.z) return false;  // on the spindle
   float phi = atan(p.y, p.x);
-  return (phi < 0.0 ? phi + kTwoPi : phi) <= v_patch.x;
+  return (phi < -kSeam ? phi + kTwoPi : phi) <= v_patch.x + kSeam;
 }
 
 void main() {
@@ -43,8 +47,22 @@ void main() {
   float bo = dot(os, d);
   float R4 = 4.0 * R * R;
   vec4 u;
-  int n = quartic_roots(4.0 * bo, 4.0 * bo * bo + 2.0 * k - R4 * (1.0 - d.z * d.z),
-                        4.0 * bo * k - 2.0 * R4 * dot(os.xy, d.xy), k * k - R4 * dot(os.xy, os.xy), u);
+  float qa = 4.0 * bo, qb = 4.0 * bo * bo + 2.0 * k - R4 * (1.0 - d.z * d.z);
+  float qc = 4.0 * bo * k - 2.0 * R4 * dot(os.xy, d.xy), qd = k * k - R4 * dot(os.xy, os.xy);
+  int n = quartic_roots(qa, qb, qc, qd, u);
+  // Newton steps on the quartic: the factored roots carry single-precision error that put hits
+  // just off the patch (pixel-wide cracks on crambin); a step is kept only when it improves.
+  for (int i = 0; i < 4; ++i) {
+    for (int it = 0; it < 2; ++it) {
+      float x = u[i];
+      float f = (((x + qa) * x + qb) * x + qc) * x + qd;
+      float df = ((4.0 * x + 3.0 * qa) * x + 2.0 * qb) * x + qc;
+      if (df == 0.0) break;
+      float y = x - f / df;
+      if (abs((((y + qa) * y + qb) * y + qc) * y + qd) >= abs(f)) break;
+      u[i] = y;
+    }
+  }
   if (n == 0) discard;
   if (n == 2) u.zw = vec2(1e30);
   // Sorting network: roots front to back.
