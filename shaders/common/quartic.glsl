@@ -30,11 +30,7 @@ float quartic_resolvent_root(float p, float q, float r) {
 // Roots of x^2 + b x + c = 0 into x; returns 2 or 0. The larger root first, the other from the
 // product c, so neither suffers cancellation.
 int quartic_quadratic(float b, float c, out vec2 x) {
-  // A double root (the ray grazing the torus behind the patch) rounds either way: a slightly
-  // negative discriminant is taken as zero, or the factor's other root, the visible one, is lost
-  // too and a crack appears along the hidden part's silhouette.
   float dis = b * b - 4.0 * c;
-  if (dis < 0.0 && dis > -1e-4 * (b * b + 4.0 * abs(c))) dis = 0.0;
   if (dis < 0.0) {
     x = vec2(0.0);
     return 0;

@@ -21,8 +21,7 @@ void main() {
   if (h < 0.0) discard;
   vec3 hit = ray.origin + (b + sqrt(h)) * ray.dir;
   vec3 w = v_weights * (hit - v_probe.xyz);
-  // A little past the great-circle planes, which the tori beside share: no pinholes on the seam.
-  if (min(w.x, min(w.y, w.z)) < -2e-3 * (w.x + w.y + w.z)) discard;
+  if (min(w.x, min(w.y, w.z)) < 0.0) discard;
   // Cutting probes are in batch coordinates: one transform of the hit instead of one per probe.
   vec3 hit_batch = (hit - u_model_view[3].xyz) * mat3(u_model_view);
   for (uint i = 0u; i < v_cutting.y; ++i) {

@@ -14,17 +14,13 @@ flat in vec4 v_color0;
 flat in vec4 v_color1;
 
 const float kTwoPi = 6.28318530718;
-// The wedge reaches this far (radians) past its end planes, which it shares with the concave
-// triangles beside it: single-precision tests on both sides of one plane leave pinholes along
-// the seam otherwise. Overlap there is harmless: both patches meet the same surface.
-const float kSeam = 2e-3;
 
 bool on_patch(vec3 p) {
   vec3 e = p - v_visibility.xyz;
-  if (dot(e, e) > v_visibility.w * v_visibility.w * (1.0 + kSeam)) return false;
+  if (dot(e, e) > v_visibility.w * v_visibility.w) return false;
   if (dot(p, p) < v_radii.z) return false;  // on the spindle
   float phi = atan(p.y, p.x);
-  return (phi < -kSeam ? phi + kTwoPi : phi) <= v_patch.x + kSeam;
+  return (phi < 0.0 ? phi + kTwoPi : phi) <= v_patch.x;
 }
 
 void main() {

@@ -74,7 +74,11 @@ TEST(SesLayer, BatchesHoldThePatchesOfTheDrawnComponents) {
   EXPECT_EQ(b.tori[0].count(), outer_edges);
   EXPECT_EQ(b.triangles[0].count(), outer_faces);
   EXPECT_LT(outer_faces, rs.faces.size()) << "crambin has a cavity, hidden by default";
-  EXPECT_NEAR(l.stats().area, 2371.0, 0.005 * 2371.0);
+  // Bondi radii of the PDB, not the .xyzr's (2371 Å² there): the layer's surface is the library's.
+  std::vector<glm::dvec4> spheres;
+  for (auto i : l.atoms()) spheres.push_back(glm::dvec4(glm::dvec3(d.molecule().positions[i]), d.molecule().radius[i]));
+  EXPECT_DOUBLE_EQ(l.stats().area, mol::build_ses(mol::build_reduced_surface(spheres)).area);
+  EXPECT_NEAR(l.stats().area, 2319.1, 0.5);
   // Every triangle vertex lies on the probe sphere and on its atom's sphere.
   const auto& t = b.triangles[0];
   for (std::size_t k = 0; k < t.count(); ++k)
