@@ -96,6 +96,22 @@ inline int foreground_regions(const Image& img, std::size_t min_pixels) {
   return regions;
 }
 
+/// Pixels one pixel wide that are lighter or darker than both neighbours across them (by over 40
+/// grey levels): the cracks a ray-cast surface shows where a patch loses its hit. A lit smooth
+/// surface has next to none; silhouettes are steps, not ridges.
+inline int one_pixel_ridges(const Image& img) {
+  auto lum = [&](int x, int y) { const auto* p = img.pixel(x, y); return (299 * p[0] + 587 * p[1] + 114 * p[2]) / 1000; };
+  int n = 0;
+  for (int y = 1; y + 1 < img.height; ++y)
+    for (int x = 1; x + 1 < img.width; ++x) {
+      const int c = lum(x, y);
+      const int d[4] = {c - lum(x - 1, y), c - lum(x + 1, y), c - lum(x, y - 1), c - lum(x, y + 1)};
+      auto ridge = [](int a, int b) { return std::abs(a) > 40 && std::abs(b) > 40 && (a > 0) == (b > 0); };
+      n += ridge(d[0], d[1]) || ridge(d[2], d[3]);
+    }
+  return n;
+}
+
 /// The independent assertions for one golden session (every session in golden_test.cpp has some).
 inline void expect_content(const std::string& session, const Image& img) {
   SCOPED_TRACE("content of " + session);
@@ -200,6 +216,31 @@ inline void expect_content(const std::string& session, const Image& img) {
     }
   } else if (session == "aon_cartoon_chain") {  // 21 chains by chain colour, as aon_chains
     EXPECT_GE(hues_with_at_least(img, 100), 5);
+  } else if (session == "crn_ses_closeup") {
+    // A close-up of crambin's SES filling the view, CPK colours blended across tori and concave
+    // triangles: no background, O red and C grey both large, and no pixel-wide cracks (the torus
+    // pass once lost its roots along curves: 24 such pixels; a clean surface has 4).
+    EXPECT_GT(fg, 0.9);
+    EXPECT_GT(double(n(is_red)), 0.1 * img.width * img.height);
+    EXPECT_GT(double(n([](int r, int g, int b) { return std::abs(r - g) < 12 && std::abs(g - b) < 12 && r > 60 && r < 200; })),
+              0.2 * img.width * img.height);
+    EXPECT_LE(one_pixel_ridges(img), 8);
+  } else if (session == "ses_spindle") {
+    // Two carbons 5.6 Å apart, probe 1.4 Å: a spindle torus. Its spindle is cut away, so the SES is
+    // two spheres, each with a cusp pointing at the other, not joined (two regions), coloured by
+    // index (first blue, last red).
+    EXPECT_EQ(foreground_regions(img, 100), 2);
+    EXPECT_GT(n(is_red), 2000u);
+    EXPECT_GT(n(is_blue), 2000u);
+  } else if (session == "aon_ses_chain") {  // 21 chains by chain colour, as aon_chains
+    EXPECT_GE(hues_with_at_least(img, 100), 5);
+    EXPECT_EQ(foreground_regions(img, 200), 1);
+  } else if (session == "tem1_ses_frame100") {
+    // TEM-1's protein SES on trajectory frame 100 by residue type: one closed surface (no water,
+    // no ions), the four residue-type colours.
+    EXPECT_EQ(foreground_regions(img, 200), 1);
+    EXPECT_GE(hues_with_at_least(img, 200), 3);
+    EXPECT_GT(fg, 0.08);
   } else {
     ADD_FAILURE() << "golden session " << session << " has no independent assertion";
   }

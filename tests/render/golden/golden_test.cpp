@@ -53,6 +53,10 @@ static const GoldenCase kCases[] = {
     {"crn_cartoon_ss", {}},         // 1CRN cartoon by secondary structure: two helices as red ribbons, the small sheet as blue arrows
     {"aon_cartoon_chain", {}},      // 1AON (8,029 residues, 21 chains) cartoon by chain
     {"tem1_cartoon_frame100", {}},  // TEM-1 trajectory frame 100, DSSP of that frame (recompute_per_frame), protein only
+    {"crn_ses_closeup", {}},    // 1CRN SES close-up (thesis Fig. 3.20): spheres, tori and concave triangles meeting without cracks
+    {"ses_spindle", {}},        // two atoms with a spindle torus (Fig. 3.18b): the spindle cut away, two cusps
+    {"aon_ses_chain", {}},      // 1AON SES by chain: 58,870 atoms, 250k patches
+    {"tem1_ses_frame100", {}},  // the SES of TEM-1's protein on trajectory frame 100, by residue type
     {"tem1_rmsf", {}},        // TEM-1 aligned on the backbone, coloured by RMSF over the 200 frames  // cylinder impostors for bonds, sphere impostors for atoms
 };
 
