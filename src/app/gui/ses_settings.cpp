@@ -35,14 +35,16 @@ void draw_ses_settings(GuiState& gui, MoleculeDocument& doc, SesLayer& layer, co
   ImGui::PopItemWidth();
   const SesStats& s = layer.stats();
   if (!s.status.ok()) ImGui::TextColored(ImVec4(1, 0.35f, 0.3f, 1), "%s", s.status.message.c_str());
-  ImGui::Text("area %.1f \xc3\x85\xc2\xb2, volume %.1f \xc3\x85\xc2\xb3", s.area, s.volume);
-  if (s.cavities) ImGui::Text("%d cavities; outer %.1f \xc3\x85\xc2\xb2, %.1f \xc3\x85\xc2\xb3", s.cavities, s.outer_area, s.outer_volume);
-  ImGui::Text("%zu convex, %zu tori, %zu concave (%d singular)", s.convex, s.tori, s.concave, s.singular);
-  ImGui::Text("%zu atoms, built in %.1f ms, %.2f MB to the GPU", s.atoms, s.build_ms, double(s.gpu_bytes) / 1e6);
+  // Wrapped: the tree is narrow and these lines are long.
+  ImGui::TextWrapped("area %.1f \xc3\x85\xc2\xb2, volume %.1f \xc3\x85\xc2\xb3", s.area, s.volume);
+  if (s.cavities)
+    ImGui::TextWrapped("%d cavities; outer surface %.1f \xc3\x85\xc2\xb2, %.1f \xc3\x85\xc2\xb3", s.cavities, s.outer_area, s.outer_volume);
+  ImGui::TextWrapped("%zu convex, %zu tori, %zu concave (%d cut by other probes)", s.convex, s.tori, s.concave, s.singular);
+  ImGui::TextWrapped("%zu atoms, built in %.1f ms, %.2f MB to the GPU", s.atoms, s.build_ms, double(s.gpu_bytes) / 1e6);
   note_item(gui, key + ".counts");
   if (doc.has_trajectory())
-    ImGui::TextDisabled("%zu piecewise updates, %zu rebuilds; last frame %d atoms moved", s.piecewise_updates, s.rebuilds,
-                        s.moved_atoms);
+    ImGui::TextWrapped("%zu piecewise updates, %zu rebuilds; last frame %d atoms moved", s.piecewise_updates, s.rebuilds,
+                       s.moved_atoms);
   if (changed) layer.touch();
 }
 

@@ -27,6 +27,7 @@ void draw_timeline_panel(Workbench& wb, GuiState& gui, double dt_s) {
   if (ImGui::Button(clock.playing ? "Pause" : "Play")) clock.playing = !clock.playing;
   ImGui::SameLine();
   if (ImGui::Button(">")) p->set_frame(p->frame() + 1, +1);
+  note_item(gui, "timeline.next");
   ImGui::SameLine();
   if (ImGui::Button(">|")) p->set_frame(std::size_t(std::max(last, 0)), -1);
   ImGui::SameLine();

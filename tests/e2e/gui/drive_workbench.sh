@@ -15,6 +15,9 @@
 #       remesh_volume layer), pan, zoom and tilt onto the rim, quit
 #   mol EXE SESSION OUT W H: open a session with a trajectory, type an RMSD selection, compute RMSD,
 #       click the plot, quit
+#   ses EXE SESSION OUT W H: open a session with an SES layer on a trajectory, open its entry in the
+#       layer tree (what it measured), a screenshot, three frames on with the timeline's ">", a
+#       screenshot, quit
 # Every step is logged to OUT/steps.txt; the workbench's log goes to OUT/stderr.txt.
 set -u
 mode=$1 exe=$2 input=$3 out=$4 width=$5 height=$6
@@ -259,6 +262,17 @@ elif [ "$mode" = remesh ]; then
     mousemove --window "$win" $((cx + 50)) $((cy - 70)) sleep 0.15 mouseup 1
   sleep 0.3
   screenshot "$out/fe_volume.png"
+elif [ "$mode" = ses ]; then
+  step "viewport rect $(rect viewport)"
+  click_item ses0
+  wait_item ses0.counts
+  step "SES entry open"
+  sleep 0.5
+  screenshot "$out/ses_a.png"
+  for _ in 1 2 3; do click_item timeline.next; done
+  step "three frames on"
+  sleep 1
+  screenshot "$out/ses_b.png"
 else
   # Typing a selection reaches the field only: o and f are shortcuts outside it.
   wait_item analysis.rmsd_selection

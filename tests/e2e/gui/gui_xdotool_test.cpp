@@ -227,3 +227,25 @@ TEST(GuiXdotool, RmsdPlotAppearsAndAClickShowsThatFrame) {
   EXPECT_EQ(img.width, 1000);
   update_docs(out / "mol_rmsd.png", "workbench_mol.png");
 }
+
+// The SES layer in the window: its entry in the layer tree opens on what it measured, the surface
+// is drawn in residue-type colours, and it follows the trajectory (three frames on, the picture moves).
+TEST(GuiXdotool, SesLayerShowsItsMeasuresAndFollowsTheTrajectory) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  const auto out = out_dir("gui_xdotool/ses");
+  auto r = drive("ses", source_dir("tests/sessions/tem1_ses_frame100.json"), out, 1000, 700);
+  const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
+  ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
+  const Image a = io::read_png(out / "ses_a.png"), b = io::read_png(out / "ses_b.png");
+  const PixelRect view = viewport_rect(steps);
+  ASSERT_GT(view.area(), 0) << steps;
+  int green = 0;  // residue type: polar residues green
+  for (int y = view.y0; y < view.y1; ++y)
+    for (int x = view.x0; x < view.x1; ++x) {
+      const std::uint8_t* p = a.pixel(x, y);
+      green += p[1] > p[0] + 40 && p[1] > p[2] + 40;
+    }
+  EXPECT_GT(green, 2000) << "the SES in residue-type colours";
+  EXPECT_GT(changed_pixels(a, b, view, pack_rgba(0, 0, 0)).pixels, 500) << "the surface follows the frames";
+  update_docs(out / "ses_a.png", "workbench_ses.png");
+}
