@@ -19,31 +19,34 @@ ProbeGrid::ProbeGrid(const ReducedSurface& rs) : rs_(rs), cell_(std::max(1e-6, 2
   for (std::uint32_t f = 0; f < rs.faces.size(); ++f) {
     const glm::dvec3 c = (rs.faces[f].probe - lo_) / cell_;
     const std::int64_t ix = std::int64_t(c.x), iy = std::int64_t(c.y), iz = std::int64_t(c.z);
-    sorted_.push_back({(ix * dims_[1] + iy) * dims_[2] + iz, f});
+    sorted_.push_back({(ix * dims_[1] + iy) * dims_[2] + iz, f, rs.faces[f].probe});
   }
-  std::sort(sorted_.begin(), sorted_.end());
+  std::sort(sorted_.begin(), sorted_.end(), [](const Entry& a, const Entry& b) { return a.key != b.key ? a.key < b.key : a.face < b.face; });
 }
 
 void ProbeGrid::near(const glm::dvec3& p, double radius, std::vector<std::uint32_t>& out) const {
   out.clear();
   const glm::dvec3 c = (p - lo_) / cell_;
   const std::int64_t i0 = std::int64_t(std::floor(c.x)), j0 = std::int64_t(std::floor(c.y)), k0 = std::int64_t(std::floor(c.z));
+  const std::int64_t k_lo = std::max<std::int64_t>(0, k0 - 1), k_hi = std::min(dims_[2] - 1, k0 + 1);
+  if (k_lo > k_hi) return;
+  // The cells k_lo..k_hi of one (i, j) column are consecutive keys: one search per column.
   for (std::int64_t i = std::max<std::int64_t>(0, i0 - 1); i <= std::min(dims_[0] - 1, i0 + 1); ++i)
-    for (std::int64_t j = std::max<std::int64_t>(0, j0 - 1); j <= std::min(dims_[1] - 1, j0 + 1); ++j)
-      for (std::int64_t k = std::max<std::int64_t>(0, k0 - 1); k <= std::min(dims_[2] - 1, k0 + 1); ++k) {
-        const std::int64_t key = (i * dims_[1] + j) * dims_[2] + k;
-        auto it = std::lower_bound(sorted_.begin(), sorted_.end(), std::pair<std::int64_t, std::uint32_t>{key, 0});
-        for (; it != sorted_.end() && it->first == key; ++it)
-          if (glm::distance(rs_.faces[it->second].probe, p) < radius) out.push_back(it->second);
-      }
+    for (std::int64_t j = std::max<std::int64_t>(0, j0 - 1); j <= std::min(dims_[1] - 1, j0 + 1); ++j) {
+      const std::int64_t first = (i * dims_[1] + j) * dims_[2] + k_lo, last = first + (k_hi - k_lo);
+      auto it = std::lower_bound(sorted_.begin(), sorted_.end(), first, [](const Entry& e, std::int64_t key) { return e.key < key; });
+      for (; it != sorted_.end() && it->key <= last; ++it)
+        if (glm::distance(it->probe, p) < radius) out.push_back(it->face);
+    }
   std::sort(out.begin(), out.end());
 }
 
-ConcaveWork concave_patch(const ReducedSurface& rs, std::uint32_t f, const ProbeGrid& grid, const glm::dvec3& origin) {
+ConcaveWork concave_patch(const ReducedSurface& rs, std::uint32_t f, const ProbeGrid& grid, const glm::dvec3& origin,
+                          SesConcavePatch& patch) {
   const RsFace& face = rs.faces[f];
   const double rp = rs.probe_radius;
   ConcaveWork out;
-  SesConcavePatch& patch = out.patch;
+  patch = SesConcavePatch{};
   patch.face = f;
   patch.atoms = face.atoms;
   patch.component = face.component;
@@ -61,9 +64,17 @@ ConcaveWork concave_patch(const ReducedSurface& rs, std::uint32_t f, const Probe
 
   // Every other free probe's ball that reaches into the triangle takes its part away (probes at
   // the same position are the other halves of one triangulated degenerate face).
-  std::vector<std::uint32_t> near;
+  // Per-thread scratch: one patch after another, no allocation once warm.
+  thread_local std::vector<std::uint32_t> near;
+  thread_local std::vector<Cap> caps;
+  caps.clear();
   grid.near(face.probe, 2 * rp, near);
-  std::vector<Cap> caps;
+  // A cap that misses the triangle's bounding cap (centre mid, angular radius acos cos_r) cannot
+  // cut it: skip cap_cuts_triangle, which would say no, with a margin far above its rounding.
+  const glm::dvec3 mid = glm::normalize(tri[0] + tri[1] + tri[2]);
+  const double cos_r = std::min({glm::dot(mid, tri[0]), glm::dot(mid, tri[1]), glm::dot(mid, tri[2])});
+  const double sin_r = std::sqrt(std::max(0.0, 1 - cos_r * cos_r));
+  const TriangleSides sides = triangle_sides(tri);
   for (std::uint32_t g : near) {
     const glm::dvec3 q = rs.faces[g].probe;
     const double dist = glm::distance(q, face.probe);
@@ -72,7 +83,12 @@ ConcaveWork concave_patch(const ReducedSurface& rs, std::uint32_t f, const Probe
     for (const auto& c : out.cutting) seen = seen || glm::distance(glm::dvec3(c), q) < 1e-9 * (1 + rp);
     if (seen) continue;
     const Cap cap{(q - face.probe) / dist, dist / (2 * rp)};
-    if (!cap_cuts_triangle(tri, cap)) continue;
+    if (cos_r > 0 && cap.h > 0) {
+      // Disjoint when the angle from mid to the cap axis exceeds r + acos h (both below π/2).
+      const double sin_h = std::sqrt(std::max(0.0, 1 - cap.h * cap.h));
+      if (glm::dot(mid, cap.axis) < cos_r * cap.h - sin_r * sin_h - 1e-9) continue;
+    }
+    if (!cap_cuts_triangle(sides, tri, cap)) continue;
     caps.push_back(cap);
     out.cutting.push_back(glm::dvec4(q, rp));
   }

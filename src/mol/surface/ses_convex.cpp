@@ -8,8 +8,8 @@
 
 namespace tessera::mol::ses_detail {
 
-ConvexWork convex_patch(const ReducedSurface& rs, std::uint32_t atom, std::uint32_t component,
-                        std::span<const CircleArc> arcs, const glm::dvec3& pole, const glm::dvec3& origin) {
+double convex_patch(const ReducedSurface& rs, std::uint32_t atom, std::uint32_t component,
+                    std::span<const CircleArc> arcs, const glm::dvec3& pole, const glm::dvec3& origin, SesConvexPatch& patch) {
   const glm::dvec4 a = rs.atoms[atom];
   const double r2 = a.w * a.w;
   RegionMeasure m;
@@ -17,13 +17,11 @@ ConvexWork convex_patch(const ReducedSurface& rs, std::uint32_t atom, std::uint3
     m.area = 4 * M_PI;  // an isolated atom: the whole sphere, vector area 0
   else
     m = region_measure(arcs, pole);
-  ConvexWork out;
-  out.patch.atom = atom;
-  out.patch.component = component;
-  out.patch.area = r2 * m.area;
+  patch.atom = atom;
+  patch.component = component;
+  patch.area = r2 * m.area;
   // ν = n on the atom sphere: ∫ (x − o)·n dA = (c − o)·∫ n dA + r A.
-  out.flux = glm::dot(glm::dvec3(a) - origin, r2 * m.vector_area) + a.w * out.patch.area;
-  return out;
+  return glm::dot(glm::dvec3(a) - origin, r2 * m.vector_area) + a.w * patch.area;
 }
 
 }  // namespace tessera::mol::ses_detail

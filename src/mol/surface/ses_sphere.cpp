@@ -12,25 +12,9 @@ namespace {
 
 constexpr double two_pi = 2 * M_PI;
 
-// 8-point Gauss–Legendre on [-1, 1].
-constexpr std::array<double, 4> gl_x{0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
-constexpr std::array<double, 4> gl_w{0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
-
-template <class F>
-double gauss(const F& f, double a, double b) {
-  const double m = 0.5 * (a + b), r = 0.5 * (b - a);
-  double s = 0;
-  for (int k = 0; k < 4; ++k) s += gl_w[k] * (f(m - r * gl_x[k]) + f(m + r * gl_x[k]));
-  return s * r;
-}
-
-// Bisect until the two halves agree with the whole: the integrand is analytic on the arc but
-// steep where the arc passes close to the pole.
-template <class F>
-double adaptive(const F& f, double a, double b, double whole, int depth) {
-  const double m = 0.5 * (a + b), left = gauss(f, a, m), right = gauss(f, m, b);
-  if (depth == 0 || std::abs(left + right - whole) < 1e-14 * (1 + std::abs(whole))) return left + right;
-  return adaptive(f, a, m, left, depth - 1) + adaptive(f, m, b, right, depth - 1);
+void sincos_of(double x, double& s, double& c) {
+  s = std::sin(x);  // GCC fuses the pair into one sincos call
+  c = std::cos(x);
 }
 
 glm::dvec3 any_perpendicular(const glm::dvec3& a) {
@@ -52,19 +36,22 @@ CircleArc sub_arc(const CircleArc& arc, double s0, double s1) {
   return a;
 }
 
-// Splits `arc` at its crossings with every circle in `others` (its own excluded by the caller).
-std::vector<double> split_points(const CircleArc& arc, std::span<const CircleArc> others) {
-  std::vector<double> s{0.0, std::abs(arc.dt)};
+// Splits `arc` at its crossings with every circle in `others` (its own excluded by the caller),
+// into `buf` (2 + 2 per other circle), sorted.
+std::span<double> split_points(const CircleArc& arc, std::span<const CircleArc> others, std::span<double> buf) {
+  std::size_t n_s = 0;
+  buf[n_s++] = 0.0;
+  buf[n_s++] = std::abs(arc.dt);
   glm::dvec3 pts[2];
   for (const auto& o : others) {
     const int n = circle_intersections(arc.axis, arc.h, o.axis, o.h, pts);
     for (int k = 0; k < n; ++k) {
       const double sk = along(arc, arc.param(pts[k]));
-      if (sk > 1e-12 && sk < std::abs(arc.dt) - 1e-12) s.push_back(sk);
+      if (sk > 1e-12 && sk < std::abs(arc.dt) - 1e-12) buf[n_s++] = sk;
     }
   }
-  std::sort(s.begin(), s.end());
-  return s;
+  std::sort(buf.begin(), buf.begin() + n_s);
+  return buf.first(n_s);
 }
 
 }  // namespace
@@ -113,22 +100,26 @@ RegionMeasure region_measure(std::span<const CircleArc> arcs, const glm::dvec3& 
   const glm::dvec3 north = -pole;
   for (const auto& arc : arcs) {
     m.vector_area += arc_vector_area(arc);
-    const double hr = arc.h * arc.rho, rr = arc.rho * arc.rho;
+    // With y × y' = rho² axis − h rho c(t) and rho² + h² = 1 the integrand (y × y')·N / (1 + y·N)
+    // is −h + B / (D + kappa cos(t − delta)), B = h + axis·N, D = 1 + h axis·N, kappa = rho |c·N|;
+    // D² − kappa² = B², so its primitive is −h t + 2 G(t), G = atan2(B sin x, A cos x) unwrapped,
+    // x = (t − delta)/2, A = D + kappa (docs/ses.md "Sphere patches"). No quadrature, no sampling.
     const double an = glm::dot(arc.axis, north), e1n = glm::dot(arc.e1, north), e2n = glm::dot(arc.e2, north);
-    const glm::dvec3 ax1 = glm::cross(arc.axis, arc.e1), ax2 = glm::cross(arc.axis, arc.e2);
-    const double ax1n = glm::dot(ax1, north), ax2n = glm::dot(ax2, north);
-    // (1 − cos θ) dφ = (y × y')·N / (1 + y·N) dt about N = −pole.
-    auto f = [&](double t) {
-      const double ct = std::cos(t), st = std::sin(t);
-      const double num = rr * an + hr * (-st * ax1n + ct * ax2n);
-      const double den = 1 + arc.h * an + arc.rho * (ct * e1n + st * e2n);
-      return num / den;
-    };
-    const int pieces = std::max(1, int(std::ceil(std::abs(arc.dt) / (M_PI / 4))));
+    const double kappa = arc.rho * std::sqrt(e1n * e1n + e2n * e2n);
+    const double delta = std::atan2(e2n, e1n);  // any value when kappa = 0: then G = ±x/2 for every delta
+    const double A = 1 + arc.h * an + kappa, B = arc.h + an;
+    // ΔG is the angle between (A cos x, B sin x) at both ends; G gains less than π over half a
+    // turn of t, so pieces of at most π keep atan2 on its principal branch.
+    const int pieces = std::abs(arc.dt) > M_PI ? 2 : 1;
     const double step = arc.dt / pieces;
+    double s0, c0;
+    sincos_of(0.5 * (arc.t0 - delta), s0, c0);
     for (int k = 0; k < pieces; ++k) {
-      const double a = arc.t0 + k * step, b = a + step;
-      m.area += adaptive(f, a, b, gauss(f, a, b), 20);
+      double s1, c1;
+      sincos_of(0.5 * (arc.t0 + (k + 1) * step - delta), s1, c1);
+      const double dG = std::atan2(A * B * (c0 * s1 - s0 * c1), A * A * c0 * c1 + B * B * s0 * s1);
+      m.area += -arc.h * step + 2 * dG;
+      s0 = s1, c0 = c1;
     }
   }
   return m;
@@ -167,11 +158,13 @@ std::vector<CircleArc> cut_triangle_boundary(const std::array<glm::dvec3, 3>& u,
   };
   std::vector<CircleArc> out;
   std::vector<CircleArc> others;
+  std::vector<double> split_buf;
   for (std::size_t i = 0; i < circles.size(); ++i) {
     others.clear();
     for (std::size_t j = 0; j < circles.size(); ++j)
       if (j != i && !(i < 3 && j < 3)) others.push_back(circles[j]);  // sides meet only at corners
-    const std::vector<double> s = split_points(circles[i], others);
+    split_buf.resize(2 + 2 * others.size());
+    const std::span<const double> s = split_points(circles[i], others, split_buf);
     for (std::size_t k = 0; k + 1 < s.size(); ++k) {
       if (s[k + 1] - s[k] < 1e-13) continue;
       const CircleArc piece = sub_arc(circles[i], s[k], s[k + 1]);
@@ -183,11 +176,18 @@ std::vector<CircleArc> cut_triangle_boundary(const std::array<glm::dvec3, 3>& u,
   return out;
 }
 
-bool cap_cuts_triangle(const std::array<glm::dvec3, 3>& u, const Cap& cap) {
-  std::array<CircleArc, 3> sides;
+TriangleSides triangle_sides(const std::array<glm::dvec3, 3>& u) {
+  TriangleSides sides;
   for (int k = 0; k < 3; ++k) sides[k] = great_arc(u[k], u[(k + 1) % 3]);
+  return sides;
+}
+
+bool cap_cuts_triangle(const std::array<glm::dvec3, 3>& u, const Cap& cap) { return cap_cuts_triangle(triangle_sides(u), u, cap); }
+
+bool cap_cuts_triangle(const TriangleSides& sides, const std::array<glm::dvec3, 3>& u, const Cap& cap) {
   const CircleArc circle = full_circle(cap.axis, cap.h);
-  const std::vector<double> s = split_points(circle, sides);
+  std::array<double, 8> buf;  // the ends and at most two crossings per side
+  const std::span<const double> s = split_points(circle, sides, buf);
   for (std::size_t k = 0; k + 1 < s.size(); ++k) {
     const glm::dvec3 mid = circle.at(0.5 * (s[k] + s[k + 1]));
     bool inside = true;

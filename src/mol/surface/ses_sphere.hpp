@@ -35,8 +35,8 @@ glm::dvec3 arc_vector_area(const CircleArc& arc);
 
 /// The region left of `arcs` (seen from outside the sphere), which must be its whole oriented
 /// boundary. `pole` is any point not in the region: the area is ∮ (1 − cos θ) dφ about −pole
-/// (Stokes; the 1-form is smooth away from `pole`), so no loop topology is needed. Adaptive
-/// Gauss–Legendre per arc: ~1e-14 sr.
+/// (Stokes; the 1-form is smooth away from `pole`), so no loop topology is needed. Closed form
+/// per arc (a few ulp of 4π); ill-conditioned only for arcs passing close to −pole.
 RegionMeasure region_measure(std::span<const CircleArc> arcs, const glm::dvec3& pole);
 
 /// The points of both circles y·m1 = h1 and y·m2 = h2 on the unit sphere; returns 0 or 2.
@@ -52,8 +52,13 @@ struct Cap {
 /// hemisphere) minus the union of `caps`: the boundary arcs of what is left.
 std::vector<CircleArc> cut_triangle_boundary(const std::array<glm::dvec3, 3>& u, std::span<const Cap> caps);
 
+/// The great-circle sides u[k] → u[k+1] of a triangle, computed once for many caps.
+using TriangleSides = std::array<CircleArc, 3>;
+TriangleSides triangle_sides(const std::array<glm::dvec3, 3>& u);
+
 /// Whether the cap takes away a part of positive area from the triangle.
 bool cap_cuts_triangle(const std::array<glm::dvec3, 3>& u, const Cap& cap);
+bool cap_cuts_triangle(const TriangleSides& sides, const std::array<glm::dvec3, 3>& u, const Cap& cap);
 
 /// Spherical excess of the triangle (Girard), sr; the corner angles in `angles`.
 double triangle_excess(const std::array<glm::dvec3, 3>& u, std::array<double, 3>* angles = nullptr);

@@ -31,7 +31,7 @@ glm::dvec3 perpendicular_unit(const glm::dvec3& x, const glm::dvec3& w) {
 
 }  // namespace
 
-TorusWork torus_patch(const ReducedSurface& rs, std::uint32_t e, const glm::dvec3& origin) {
+TorusWork torus_patch(const ReducedSurface& rs, std::uint32_t e, const glm::dvec3& origin, SesTorusPatch& p) {
   const RsEdge& edge = rs.edges[e];
   const double rp = rs.probe_radius;
   const glm::dvec4 A = rs.atoms[edge.atoms[0]], B = rs.atoms[edge.atoms[1]];
@@ -43,7 +43,7 @@ TorusWork torus_patch(const ReducedSurface& rs, std::uint32_t e, const glm::dvec
   const double R = std::sqrt(std::max(0.0, si * si - ti * ti));
 
   TorusWork out;
-  SesTorusPatch& p = out.patch;
+  p = SesTorusPatch{};
   p.edge = e;
   p.atoms = edge.atoms;
   p.component = edge.component;
@@ -104,15 +104,20 @@ TorusWork torus_patch(const ReducedSurface& rs, std::uint32_t e, const glm::dvec
   const glm::dvec3 to = t - origin, e_int = std::sin(phi) * u + (1 - std::cos(phi)) * v;
   out.flux = rp * (glm::dot(to, e_int) * s_cos - phi * glm::dot(to, w) * s_sin + phi * s_rad);
 
-  // Contact circles: on a_i's sphere y·w = ti/si, run backwards so the convex patch (away from
-  // a_j) is on the left; on a_j's sphere y·w = −zj/sj, run forwards.
-  CircleArc ci;
-  ci.axis = w, ci.e1 = u, ci.e2 = v, ci.h = ti / si, ci.rho = R / si, ci.t0 = phi, ci.dt = -phi;
-  CircleArc cj = ci;
-  cj.h = -zj / sj, cj.rho = R / sj, cj.t0 = 0, cj.dt = phi;
-  out.contact = {ci, cj};
   out.cap_h = {ti / si, zj / sj};
+  out.rho = {R / si, R / sj};
   return out;
+}
+
+CircleArc TorusWork::contact(const SesTorusPatch& p, int side) const {
+  // On a_i's sphere y·w = ti/si, run backwards so the convex patch (away from a_j) is on the
+  // left; on a_j's sphere y·w = −zj/sj, run forwards. The frame is the patch's: u, w × u.
+  CircleArc c;
+  c.axis = p.axis, c.e1 = p.start_dir, c.e2 = glm::cross(p.axis, p.start_dir);
+  c.rho = rho[side];
+  if (side == 0) c.h = cap_h[0], c.t0 = p.sweep, c.dt = -p.sweep;
+  else c.h = -cap_h[1], c.t0 = 0, c.dt = p.sweep;
+  return c;
 }
 
 }  // namespace tessera::mol::ses_detail
