@@ -22,6 +22,13 @@ ProbeGrid::ProbeGrid(const ReducedSurface& rs) : rs_(rs), cell_(std::max(1e-6, 2
     sorted_.push_back({(ix * dims_[1] + iy) * dims_[2] + iz, f, rs.faces[f].probe});
   }
   std::sort(sorted_.begin(), sorted_.end(), [](const Entry& a, const Entry& b) { return a.key != b.key ? a.key < b.key : a.face < b.face; });
+  // A dense cell table spares a binary search per query column; sparse inputs (far apart
+  // pieces) keep the searches rather than a table mostly empty.
+  const std::int64_t n_cells = dims_[0] * dims_[1] * dims_[2];
+  if (n_cells > 8 * std::int64_t(sorted_.size()) + 4096) return;
+  cell_begin_.assign(std::size_t(n_cells) + 1, 0);
+  for (const auto& e : sorted_) ++cell_begin_[std::size_t(e.key) + 1];
+  for (std::size_t c = 0; c < std::size_t(n_cells); ++c) cell_begin_[c + 1] += cell_begin_[c];
 }
 
 void ProbeGrid::near(const glm::dvec3& p, double radius, std::vector<std::uint32_t>& out) const {
@@ -34,8 +41,11 @@ void ProbeGrid::near(const glm::dvec3& p, double radius, std::vector<std::uint32
   for (std::int64_t i = std::max<std::int64_t>(0, i0 - 1); i <= std::min(dims_[0] - 1, i0 + 1); ++i)
     for (std::int64_t j = std::max<std::int64_t>(0, j0 - 1); j <= std::min(dims_[1] - 1, j0 + 1); ++j) {
       const std::int64_t first = (i * dims_[1] + j) * dims_[2] + k_lo, last = first + (k_hi - k_lo);
-      auto it = std::lower_bound(sorted_.begin(), sorted_.end(), first, [](const Entry& e, std::int64_t key) { return e.key < key; });
-      for (; it != sorted_.end() && it->key <= last; ++it)
+      auto it = cell_begin_.empty()
+                    ? std::lower_bound(sorted_.begin(), sorted_.end(), first, [](const Entry& e, std::int64_t key) { return e.key < key; })
+                    : sorted_.begin() + cell_begin_[std::size_t(first)];
+      const auto end = cell_begin_.empty() ? sorted_.end() : sorted_.begin() + cell_begin_[std::size_t(last) + 1];
+      for (; it != end && it->key <= last; ++it)
         if (glm::distance(it->probe, p) < radius) out.push_back(it->face);
     }
   std::sort(out.begin(), out.end());
@@ -69,11 +79,6 @@ ConcaveWork concave_patch(const ReducedSurface& rs, std::uint32_t f, const Probe
   thread_local std::vector<Cap> caps;
   caps.clear();
   grid.near(face.probe, 2 * rp, near);
-  // A cap that misses the triangle's bounding cap (centre mid, angular radius acos cos_r) cannot
-  // cut it: skip cap_cuts_triangle, which would say no, with a margin far above its rounding.
-  const glm::dvec3 mid = glm::normalize(tri[0] + tri[1] + tri[2]);
-  const double cos_r = std::min({glm::dot(mid, tri[0]), glm::dot(mid, tri[1]), glm::dot(mid, tri[2])});
-  const double sin_r = std::sqrt(std::max(0.0, 1 - cos_r * cos_r));
   const TriangleSides sides = triangle_sides(tri);
   for (std::uint32_t g : near) {
     const glm::dvec3 q = rs.faces[g].probe;
@@ -83,12 +88,11 @@ ConcaveWork concave_patch(const ReducedSurface& rs, std::uint32_t f, const Probe
     for (const auto& c : out.cutting) seen = seen || glm::distance(glm::dvec3(c), q) < 1e-9 * (1 + rp);
     if (seen) continue;
     const Cap cap{(q - face.probe) / dist, dist / (2 * rp)};
-    if (cos_r > 0 && cap.h > 0) {
-      // Disjoint when the angle from mid to the cap axis exceeds r + acos h (both below π/2).
-      const double sin_h = std::sqrt(std::max(0.0, 1 - cap.h * cap.h));
-      if (glm::dot(mid, cap.axis) < cos_r * cap.h - sin_r * sin_h - 1e-9) continue;
-    }
-    if (!cap_cuts_triangle(sides, tri, cap)) continue;
+    // Most caps are decided by the triangle's nearest point to the cap axis; only near-tangent
+    // ones (within 1e-9, far above the rounding of either test) need the arc splitting.
+    const double reach = triangle_max_dot(sides, tri, cap.axis);
+    if (reach < cap.h - 1e-9) continue;
+    if (reach <= cap.h + 1e-9 && !cap_cuts_triangle(sides, tri, cap)) continue;
     caps.push_back(cap);
     out.cutting.push_back(glm::dvec4(q, rp));
   }
@@ -98,7 +102,7 @@ ConcaveWork concave_patch(const ReducedSurface& rs, std::uint32_t f, const Probe
   RegionMeasure m;
   m.area = triangle_excess(tri, &angles);
   if (caps.empty()) {
-    for (int k = 0; k < 3; ++k) m.vector_area += arc_vector_area(great_arc(tri[k], tri[(k + 1) % 3]));
+    for (int k = 0; k < 3; ++k) m.vector_area += arc_vector_area(sides[k]);
   } else {
     const std::vector<CircleArc> boundary = cut_triangle_boundary(tri, caps);
     m = region_measure(boundary, -glm::normalize(tri[0] + tri[1] + tri[2]));  // the far side of the probe: never in the triangle

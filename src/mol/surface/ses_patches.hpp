@@ -49,6 +49,7 @@ class ProbeGrid {
     glm::dvec3 probe;  // copied: the query reads it without touching rs.faces
   };
   std::vector<Entry> sorted_;  // by (key, face)
+  std::vector<std::uint32_t> cell_begin_;  // sorted_ range of each cell (dims_ product + 1); empty when too many cells
 };
 
 struct ConcaveWork {

@@ -90,6 +90,7 @@ CircleArc great_arc(const glm::dvec3& a, const glm::dvec3& b) {
 
 glm::dvec3 arc_vector_area(const CircleArc& arc) {
   // y × y' = h rho (axis × c'(t)) + rho² axis, with c(t) = cos t e1 + sin t e2.
+  if (arc.h == 0) return 0.5 * (arc.rho * arc.rho * arc.dt * arc.axis);  // a great circle: no trig needed
   auto c = [&](double t) { return std::cos(t) * arc.e1 + std::sin(t) * arc.e2; };
   return 0.5 * (arc.rho * arc.rho * arc.dt * arc.axis +
                 arc.h * arc.rho * glm::cross(arc.axis, c(arc.t0 + arc.dt) - c(arc.t0)));
@@ -195,6 +196,20 @@ bool cap_cuts_triangle(const TriangleSides& sides, const std::array<glm::dvec3, 
     if (inside) return true;
   }
   return glm::dot(u[0], cap.axis) > cap.h;  // the circle stays out of the triangle: inside it or not at all
+}
+
+double triangle_max_dot(const TriangleSides& sides, const std::array<glm::dvec3, 3>& u, const glm::dvec3& q) {
+  // Inside (left of every side): q itself. Else the nearest point is on a side: the foot of q on
+  // its great circle when that lies between the side's ends, else a corner.
+  const std::array<double, 3> d{glm::dot(q, sides[0].axis), glm::dot(q, sides[1].axis), glm::dot(q, sides[2].axis)};
+  if (d[0] > 0 && d[1] > 0 && d[2] > 0) return 1;
+  double best = std::max({glm::dot(q, u[0]), glm::dot(q, u[1]), glm::dot(q, u[2])});
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec3& n = sides[k].axis;
+    const glm::dvec3 foot = q - d[k] * n;
+    if (glm::dot(glm::cross(u[k], foot), n) > 0 && glm::dot(glm::cross(foot, u[(k + 1) % 3]), n) > 0) best = std::max(best, glm::length(foot));
+  }
+  return best;
 }
 
 double triangle_excess(const std::array<glm::dvec3, 3>& u, std::array<double, 3>* angles) {

@@ -60,6 +60,10 @@ TriangleSides triangle_sides(const std::array<glm::dvec3, 3>& u);
 bool cap_cuts_triangle(const std::array<glm::dvec3, 3>& u, const Cap& cap);
 bool cap_cuts_triangle(const TriangleSides& sides, const std::array<glm::dvec3, 3>& u, const Cap& cap);
 
+/// max y·q over the triangle (its sides from triangle_sides(u)): the cap {y·q > h} takes away a
+/// part of positive area exactly when this exceeds h.
+double triangle_max_dot(const TriangleSides& sides, const std::array<glm::dvec3, 3>& u, const glm::dvec3& q);
+
 /// Spherical excess of the triangle (Girard), sr; the corner angles in `angles`.
 double triangle_excess(const std::array<glm::dvec3, 3>& u, std::array<double, 3>* angles = nullptr);
 

@@ -11,14 +11,20 @@
 namespace tessera::mol::ses_detail {
 namespace {
 
+// An angle with the sines the primitives need, each computed once (the same calls as before).
+struct Angle {
+  double a, sin_a, cos_a, sin_2a;
+  explicit Angle(double x) : a(x), sin_a(std::sin(x)), cos_a(std::cos(x)), sin_2a(std::sin(2 * x)) {}
+};
+
 // Primitives in α of the meridian integrands, with ρ(α) = R − r cos α the distance from the axis.
 struct Meridian {
   double R, r;
-  double rho(double a) const { return R * a - r * std::sin(a); }                               // ∫ ρ
-  double cos_rho(double a) const { return R * std::sin(a) - r * (a / 2 + std::sin(2 * a) / 4); }  // ∫ cos α ρ
-  double sin_rho(double a) const { return -R * std::cos(a) - r * std::sin(a) * std::sin(a) / 2; }  // ∫ sin α ρ
-  double radial(double a) const {                                                              // ∫ (R cos α − r) ρ
-    return (R * R + r * r) * std::sin(a) - R * r * (a / 2 + std::sin(2 * a) / 4) - r * R * a;
+  double rho(const Angle& a) const { return R * a.a - r * a.sin_a; }                               // ∫ ρ
+  double cos_rho(const Angle& a) const { return R * a.sin_a - r * (a.a / 2 + a.sin_2a / 4); }       // ∫ cos α ρ
+  double sin_rho(const Angle& a) const { return -R * a.cos_a - r * a.sin_a * a.sin_a / 2; }         // ∫ sin α ρ
+  double radial(const Angle& a) const {                                                            // ∫ (R cos α − r) ρ
+    return (R * R + r * r) * a.sin_a - R * r * (a.a / 2 + a.sin_2a / 4) - r * R * a.a;
   }
 };
 
@@ -90,9 +96,12 @@ TorusWork torus_patch(const ReducedSurface& rs, std::uint32_t e, const glm::dvec
   const Meridian m{R, rp};
   double s_rho = 0, s_rho_i = 0, s_cos = 0, s_sin = 0, s_rad = 0;
   for (int k = 0; k < n_kept; ++k) {
-    const auto [lo, hi] = kept[k];
-    s_rho += m.rho(hi) - m.rho(lo);
-    s_rho_i += std::max(0.0, m.rho(std::min(hi, alpha_split)) - m.rho(lo)) * (lo < alpha_split);
+    const Angle lo(kept[k][0]), hi(kept[k][1]);
+    const double rho_lo = m.rho(lo), rho_hi = m.rho(hi);
+    s_rho += rho_hi - rho_lo;
+    // ρ's primitive needs only sin: no Angle for the split point.
+    const double cut = std::min(hi.a, alpha_split);
+    s_rho_i += std::max(0.0, (cut == hi.a ? rho_hi : R * cut - rp * std::sin(cut)) - rho_lo) * (lo.a < alpha_split);
     s_cos += m.cos_rho(hi) - m.cos_rho(lo);
     s_sin += m.sin_rho(hi) - m.sin_rho(lo);
     s_rad += m.radial(hi) - m.radial(lo);
