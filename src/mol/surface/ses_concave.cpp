@@ -31,12 +31,13 @@ ProbeGrid::ProbeGrid(const ReducedSurface& rs) : rs_(rs), cell_(std::max(1e-6, 2
   for (std::size_t c = 0; c < std::size_t(n_cells); ++c) cell_begin_[c + 1] += cell_begin_[c];
 }
 
-void ProbeGrid::near(const glm::dvec3& p, double radius, std::vector<std::uint32_t>& out) const {
+void ProbeGrid::near(const glm::dvec3& p, double radius, std::vector<Hit>& out) const {
   out.clear();
   const glm::dvec3 c = (p - lo_) / cell_;
   const std::int64_t i0 = std::int64_t(std::floor(c.x)), j0 = std::int64_t(std::floor(c.y)), k0 = std::int64_t(std::floor(c.z));
   const std::int64_t k_lo = std::max<std::int64_t>(0, k0 - 1), k_hi = std::min(dims_[2] - 1, k0 + 1);
   if (k_lo > k_hi) return;
+  const double r2 = radius * radius;  // squared: a probe at the rim has a cap of zero area anyway
   // The cells k_lo..k_hi of one (i, j) column are consecutive keys: one search per column.
   for (std::int64_t i = std::max<std::int64_t>(0, i0 - 1); i <= std::min(dims_[0] - 1, i0 + 1); ++i)
     for (std::int64_t j = std::max<std::int64_t>(0, j0 - 1); j <= std::min(dims_[1] - 1, j0 + 1); ++j) {
@@ -45,10 +46,12 @@ void ProbeGrid::near(const glm::dvec3& p, double radius, std::vector<std::uint32
                     ? std::lower_bound(sorted_.begin(), sorted_.end(), first, [](const Entry& e, std::int64_t key) { return e.key < key; })
                     : sorted_.begin() + cell_begin_[std::size_t(first)];
       const auto end = cell_begin_.empty() ? sorted_.end() : sorted_.begin() + cell_begin_[std::size_t(last) + 1];
-      for (; it != end && it->key <= last; ++it)
-        if (glm::distance(it->probe, p) < radius) out.push_back(it->face);
+      for (; it != end && it->key <= last; ++it) {
+        const glm::dvec3 d = it->probe - p;
+        if (glm::dot(d, d) < r2) out.push_back({it->face, it->probe});
+      }
     }
-  std::sort(out.begin(), out.end());
+  std::sort(out.begin(), out.end(), [](const Hit& a, const Hit& b) { return a.face < b.face; });
 }
 
 ConcaveWork concave_patch(const ReducedSurface& rs, std::uint32_t f, const ProbeGrid& grid, const glm::dvec3& origin,
@@ -56,7 +59,6 @@ ConcaveWork concave_patch(const ReducedSurface& rs, std::uint32_t f, const Probe
   const RsFace& face = rs.faces[f];
   const double rp = rs.probe_radius;
   ConcaveWork out;
-  patch = SesConcavePatch{};
   patch.face = f;
   patch.atoms = face.atoms;
   patch.component = face.component;
@@ -75,19 +77,28 @@ ConcaveWork concave_patch(const ReducedSurface& rs, std::uint32_t f, const Probe
   // Every other free probe's ball that reaches into the triangle takes its part away (probes at
   // the same position are the other halves of one triangulated degenerate face).
   // Per-thread scratch: one patch after another, no allocation once warm.
-  thread_local std::vector<std::uint32_t> near;
+  thread_local std::vector<ProbeGrid::Hit> near;
   thread_local std::vector<Cap> caps;
   caps.clear();
   grid.near(face.probe, 2 * rp, near);
   const TriangleSides sides = triangle_sides(tri);
-  for (std::uint32_t g : near) {
-    const glm::dvec3 q = rs.faces[g].probe;
+  // Bounding cap of the triangle (centre mid, cos of its angular radius cos_r): a cheap first
+  // rejection of caps clearly apart from it (most of the ~10 neighbours).
+  const glm::dvec3 mid = glm::normalize(tri[0] + tri[1] + tri[2]);
+  const double cos_r = std::min({glm::dot(mid, tri[0]), glm::dot(mid, tri[1]), glm::dot(mid, tri[2])});
+  const double sin_r = std::sqrt(std::max(0.0, 1 - cos_r * cos_r));
+  for (const auto& [g, q] : near) {
     const double dist = glm::distance(q, face.probe);
     if (g == f || dist < 1e-9 * (1 + rp)) continue;
     bool seen = false;
     for (const auto& c : out.cutting) seen = seen || glm::distance(glm::dvec3(c), q) < 1e-9 * (1 + rp);
     if (seen) continue;
     const Cap cap{(q - face.probe) / dist, dist / (2 * rp)};
+    if (cos_r > 0) {
+      // Apart when the angle from mid to the cap axis exceeds r + acos h (each below π/2).
+      const double sin_h = std::sqrt(std::max(0.0, 1 - cap.h * cap.h));
+      if (glm::dot(mid, cap.axis) < cos_r * cap.h - sin_r * sin_h - 1e-9) continue;
+    }
     // Most caps are decided by the triangle's nearest point to the cap axis; only near-tangent
     // ones (within 1e-9, far above the rounding of either test) need the arc splitting.
     const double reach = triangle_max_dot(sides, tri, cap.axis);

@@ -35,8 +35,12 @@ double convex_patch(const ReducedSurface& rs, std::uint32_t atom, std::uint32_t 
 class ProbeGrid {
  public:
   explicit ProbeGrid(const ReducedSurface& rs);
+  struct Hit {
+    std::uint32_t face;
+    glm::dvec3 probe;
+  };
   /// The faces whose probe lies within `radius` (<= 2 r_p) of p, ascending.
-  void near(const glm::dvec3& p, double radius, std::vector<std::uint32_t>& out) const;
+  void near(const glm::dvec3& p, double radius, std::vector<Hit>& out) const;
 
  private:
   const ReducedSurface& rs_;

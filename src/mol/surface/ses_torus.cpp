@@ -49,7 +49,6 @@ TorusWork torus_patch(const ReducedSurface& rs, std::uint32_t e, const glm::dvec
   const double R = std::sqrt(std::max(0.0, si * si - ti * ti));
 
   TorusWork out;
-  p = SesTorusPatch{};
   p.edge = e;
   p.atoms = edge.atoms;
   p.component = edge.component;
