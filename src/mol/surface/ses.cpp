@@ -129,14 +129,14 @@ Status build(const ReducedSurface& rs, const SesParams& params, Progress& progre
     flux[p.component] += convex_flux[k];
     out.atom_area[p.atom] += p.area;
   }
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  std::vector<std::uint64_t> pairs;  // atom pairs as one key: a plain integer sort
   pairs.reserve(tori.size());
   for (std::size_t e = 0; e < tori.size(); ++e) {
     const SesTorusPatch& p = out.tori[e];
     out.components[p.component].area += p.area;
     flux[p.component] += tori[e].flux;
     for (int k = 0; k < 2; ++k) out.atom_area[p.atoms[k]] += tori[e].atom_area[k];
-    pairs.push_back({p.atoms[0], p.atoms[1]});
+    pairs.push_back(std::uint64_t(p.atoms[0]) << 32 | p.atoms[1]);
   }
   std::sort(pairs.begin(), pairs.end());
   out.toroidal_pairs = int(std::unique(pairs.begin(), pairs.end()) - pairs.begin());

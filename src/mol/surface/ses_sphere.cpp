@@ -106,18 +106,28 @@ RegionMeasure region_measure(std::span<const CircleArc> arcs, const glm::dvec3& 
     // D² − kappa² = B², so its primitive is −h t + 2 G(t), G = atan2(B sin x, A cos x) unwrapped,
     // x = (t − delta)/2, A = D + kappa (docs/ses.md "Sphere patches"). No quadrature, no sampling.
     const double an = glm::dot(arc.axis, north), e1n = glm::dot(arc.e1, north), e2n = glm::dot(arc.e2, north);
-    const double kappa = arc.rho * std::sqrt(e1n * e1n + e2n * e2n);
-    const double delta = std::atan2(e2n, e1n);  // any value when kappa = 0: then G = ±x/2 for every delta
+    const double K = std::sqrt(e1n * e1n + e2n * e2n), kappa = arc.rho * K;
+    // (cos δ/2, sin δ/2) up to a common sign (which negates both end vectors, not the angle
+    // between them), from (e1n, e2n) = K (cos δ, sin δ) without atan2: K (1 + cos δ, sin δ) or
+    // K (sin δ, 1 − cos δ), whichever does not cancel. Any δ when kappa = 0 (then G = ±x/2).
+    glm::dvec2 half(1, 0);
+    if (K > 0) half = glm::normalize(e1n >= 0 ? glm::dvec2(K + e1n, e2n) : glm::dvec2(e2n, K - e1n));
     const double A = 1 + arc.h * an + kappa, B = arc.h + an;
     // ΔG is the angle between (A cos x, B sin x) at both ends; G gains less than π over half a
     // turn of t, so pieces of at most π keep atan2 on its principal branch.
     const int pieces = std::abs(arc.dt) > M_PI ? 2 : 1;
     const double step = arc.dt / pieces;
+    auto end = [&](double t, double& s, double& c) {  // sin x, cos x with x = (t − δ)/2
+      double st, ct;
+      sincos_of(0.5 * t, st, ct);
+      c = ct * half.x + st * half.y;
+      s = st * half.x - ct * half.y;
+    };
     double s0, c0;
-    sincos_of(0.5 * (arc.t0 - delta), s0, c0);
+    end(arc.t0, s0, c0);
     for (int k = 0; k < pieces; ++k) {
       double s1, c1;
-      sincos_of(0.5 * (arc.t0 + (k + 1) * step - delta), s1, c1);
+      end(arc.t0 + (k + 1) * step, s1, c1);
       const double dG = std::atan2(A * B * (c0 * s1 - s0 * c1), A * A * c0 * c1 + B * B * s0 * s1);
       m.area += -arc.h * step + 2 * dG;
       s0 = s1, c0 = c1;
