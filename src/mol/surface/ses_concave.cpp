@@ -9,7 +9,7 @@
 
 namespace tessera::mol::ses_detail {
 
-ProbeGrid::ProbeGrid(const ReducedSurface& rs) : rs_(rs), cell_(std::max(1e-6, 2 * rs.probe_radius)) {
+ProbeGrid::ProbeGrid(const ReducedSurface& rs) : cell_(std::max(1e-6, 2 * rs.probe_radius)) {
   if (rs.faces.empty()) return;
   glm::dvec3 hi = rs.faces[0].probe;
   lo_ = hi;
@@ -116,7 +116,7 @@ ConcaveWork concave_patch(const ReducedSurface& rs, std::uint32_t f, const Probe
     for (int k = 0; k < 3; ++k) m.vector_area += arc_vector_area(sides[k]);
   } else {
     const std::vector<CircleArc> boundary = cut_triangle_boundary(tri, caps);
-    m = region_measure(boundary, -glm::normalize(tri[0] + tri[1] + tri[2]));  // the far side of the probe: never in the triangle
+    m = region_measure(boundary, -mid);  // the far side of the probe: never in the triangle
   }
   patch.area = rp * rp * m.area;
   // ν = −n (the solvent is inside the probe): ∫ (x − o)·ν dA = −((p − o)·∫ n dA + r A).

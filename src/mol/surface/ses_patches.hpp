@@ -43,7 +43,6 @@ class ProbeGrid {
   void near(const glm::dvec3& p, double radius, std::vector<Hit>& out) const;
 
  private:
-  const ReducedSurface& rs_;
   glm::dvec3 lo_{0.0};
   double cell_ = 1;
   std::array<std::int64_t, 3> dims_{1, 1, 1};
