@@ -11,14 +11,20 @@
 namespace tessera::mol::ses_detail {
 namespace {
 
+// An angle with the sines the primitives need, each computed once (the same calls as before).
+struct Angle {
+  double a, sin_a, cos_a, sin_2a;
+  explicit Angle(double x) : a(x), sin_a(std::sin(x)), cos_a(std::cos(x)), sin_2a(std::sin(2 * x)) {}
+};
+
 // Primitives in α of the meridian integrands, with ρ(α) = R − r cos α the distance from the axis.
 struct Meridian {
   double R, r;
-  double rho(double a) const { return R * a - r * std::sin(a); }                               // ∫ ρ
-  double cos_rho(double a) const { return R * std::sin(a) - r * (a / 2 + std::sin(2 * a) / 4); }  // ∫ cos α ρ
-  double sin_rho(double a) const { return -R * std::cos(a) - r * std::sin(a) * std::sin(a) / 2; }  // ∫ sin α ρ
-  double radial(double a) const {                                                              // ∫ (R cos α − r) ρ
-    return (R * R + r * r) * std::sin(a) - R * r * (a / 2 + std::sin(2 * a) / 4) - r * R * a;
+  double rho(const Angle& a) const { return R * a.a - r * a.sin_a; }                               // ∫ ρ
+  double cos_rho(const Angle& a) const { return R * a.sin_a - r * (a.a / 2 + a.sin_2a / 4); }       // ∫ cos α ρ
+  double sin_rho(const Angle& a) const { return -R * a.cos_a - r * a.sin_a * a.sin_a / 2; }         // ∫ sin α ρ
+  double radial(const Angle& a) const {                                                            // ∫ (R cos α − r) ρ
+    return (R * R + r * r) * a.sin_a - R * r * (a.a / 2 + a.sin_2a / 4) - r * R * a.a;
   }
 };
 
@@ -31,7 +37,7 @@ glm::dvec3 perpendicular_unit(const glm::dvec3& x, const glm::dvec3& w) {
 
 }  // namespace
 
-TorusWork torus_patch(const ReducedSurface& rs, std::uint32_t e, const glm::dvec3& origin) {
+TorusWork torus_patch(const ReducedSurface& rs, std::uint32_t e, const glm::dvec3& origin, SesTorusPatch& p) {
   const RsEdge& edge = rs.edges[e];
   const double rp = rs.probe_radius;
   const glm::dvec4 A = rs.atoms[edge.atoms[0]], B = rs.atoms[edge.atoms[1]];
@@ -43,7 +49,6 @@ TorusWork torus_patch(const ReducedSurface& rs, std::uint32_t e, const glm::dvec
   const double R = std::sqrt(std::max(0.0, si * si - ti * ti));
 
   TorusWork out;
-  SesTorusPatch& p = out.patch;
   p.edge = e;
   p.atoms = edge.atoms;
   p.component = edge.component;
@@ -90,9 +95,12 @@ TorusWork torus_patch(const ReducedSurface& rs, std::uint32_t e, const glm::dvec
   const Meridian m{R, rp};
   double s_rho = 0, s_rho_i = 0, s_cos = 0, s_sin = 0, s_rad = 0;
   for (int k = 0; k < n_kept; ++k) {
-    const auto [lo, hi] = kept[k];
-    s_rho += m.rho(hi) - m.rho(lo);
-    s_rho_i += std::max(0.0, m.rho(std::min(hi, alpha_split)) - m.rho(lo)) * (lo < alpha_split);
+    const Angle lo(kept[k][0]), hi(kept[k][1]);
+    const double rho_lo = m.rho(lo), rho_hi = m.rho(hi);
+    s_rho += rho_hi - rho_lo;
+    // ρ's primitive needs only sin: no Angle for the split point.
+    const double cut = std::min(hi.a, alpha_split);
+    s_rho_i += std::max(0.0, (cut == hi.a ? rho_hi : R * cut - rp * std::sin(cut)) - rho_lo) * (lo.a < alpha_split);
     s_cos += m.cos_rho(hi) - m.cos_rho(lo);
     s_sin += m.sin_rho(hi) - m.sin_rho(lo);
     s_rad += m.radial(hi) - m.radial(lo);
@@ -104,15 +112,20 @@ TorusWork torus_patch(const ReducedSurface& rs, std::uint32_t e, const glm::dvec
   const glm::dvec3 to = t - origin, e_int = std::sin(phi) * u + (1 - std::cos(phi)) * v;
   out.flux = rp * (glm::dot(to, e_int) * s_cos - phi * glm::dot(to, w) * s_sin + phi * s_rad);
 
-  // Contact circles: on a_i's sphere y·w = ti/si, run backwards so the convex patch (away from
-  // a_j) is on the left; on a_j's sphere y·w = −zj/sj, run forwards.
-  CircleArc ci;
-  ci.axis = w, ci.e1 = u, ci.e2 = v, ci.h = ti / si, ci.rho = R / si, ci.t0 = phi, ci.dt = -phi;
-  CircleArc cj = ci;
-  cj.h = -zj / sj, cj.rho = R / sj, cj.t0 = 0, cj.dt = phi;
-  out.contact = {ci, cj};
   out.cap_h = {ti / si, zj / sj};
+  out.rho = {R / si, R / sj};
   return out;
+}
+
+CircleArc TorusWork::contact(const SesTorusPatch& p, int side) const {
+  // On a_i's sphere y·w = ti/si, run backwards so the convex patch (away from a_j) is on the
+  // left; on a_j's sphere y·w = −zj/sj, run forwards. The frame is the patch's: u, w × u.
+  CircleArc c;
+  c.axis = p.axis, c.e1 = p.start_dir, c.e2 = glm::cross(p.axis, p.start_dir);
+  c.rho = rho[side];
+  if (side == 0) c.h = cap_h[0], c.t0 = p.sweep, c.dt = -p.sweep;
+  else c.h = -cap_h[1], c.t0 = 0, c.dt = p.sweep;
+  return c;
 }
 
 }  // namespace tessera::mol::ses_detail
