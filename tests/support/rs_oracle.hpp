@@ -137,7 +137,7 @@ inline mol::ReducedSurface oracle_reduced_surface(std::span<const glm::dvec4> at
         has_edge[i] = has_edge[j] = 1;
       }
     }
-  // Components: union of faces across edges, free edges alone, isolated atoms alone.
+  // Components: union of faces across edges; free edges with their atoms' surface; isolated atoms alone.
   std::vector<std::uint32_t> parent(rs.faces.size());
   std::iota(parent.begin(), parent.end(), 0u);
   auto find = [&](std::uint32_t x) {
@@ -157,7 +157,37 @@ inline mol::ReducedSurface oracle_reduced_surface(std::span<const glm::dvec4> at
     if (!comp_of_root.count(r)) comp_of_root[r] = new_component();
     f.component = comp_of_root[r];
   }
-  for (auto& e : rs.edges) e.component = e.faces[0] != rs_none ? rs.faces[e.faces[0]].component : new_component();
+  // A free edge belongs to the surface its atoms are vertices of (a side chain's tip the probe rolls
+  // all the way round is part of the protein's surface); free edges whose atoms have no face are
+  // joined where they share an atom (a chain of free tori), else each is a free pair.
+  std::vector<std::vector<std::uint32_t>> face_components(n);
+  for (auto& f : rs.faces)
+    for (auto a : f.atoms)
+      if (std::find(face_components[a].begin(), face_components[a].end(), f.component) == face_components[a].end())
+        face_components[a].push_back(f.component);
+  std::vector<std::uint32_t> free_parent(n);
+  std::iota(free_parent.begin(), free_parent.end(), 0u);
+  auto free_find = [&](std::uint32_t x) {
+    while (free_parent[x] != x) x = free_parent[x] = free_parent[free_parent[x]];
+    return x;
+  };
+  for (auto& e : rs.edges)
+    if (e.faces[0] == rs_none && face_components[e.atoms[0]].empty() && face_components[e.atoms[1]].empty())
+      free_parent[free_find(e.atoms[0])] = free_find(e.atoms[1]);
+  std::map<std::uint32_t, std::uint32_t> free_component;
+  for (auto& e : rs.edges) {
+    if (e.faces[0] != rs_none) {
+      e.component = rs.faces[e.faces[0]].component;
+    } else if (!face_components[e.atoms[0]].empty() || !face_components[e.atoms[1]].empty()) {
+      // An atom lining two surfaces (outside and a cavity) is ambiguous; generic input has none here.
+      const auto& fc = !face_components[e.atoms[0]].empty() ? face_components[e.atoms[0]] : face_components[e.atoms[1]];
+      e.component = *std::min_element(fc.begin(), fc.end());
+    } else {
+      const auto root = free_find(e.atoms[0]);
+      if (!free_component.count(root)) free_component[root] = new_component();
+      e.component = free_component[root];
+    }
+  }
   for (auto& f : rs.faces)
     for (auto a : f.atoms) rs.component_vertices[f.component].push_back(a);
   for (auto& e : rs.edges)

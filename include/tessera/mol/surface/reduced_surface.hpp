@@ -67,7 +67,9 @@ struct RsEdge {
 };
 
 /// One closed piece of the RS: the outer surface of a molecule, an internal cavity, a free pair
-/// (a free edge alone) or an isolated atom (a vertex alone).
+/// or chain (free edges whose atoms have no face) or an isolated atom (a vertex alone). A free edge
+/// whose atom is a vertex of faces belongs to that component (a side chain's tip the probe rolls
+/// all the way round is part of the protein's surface).
 struct RsComponent {
   bool outer = true;           // false: encloses an internal cavity (its probes lie inside another component)
   int vertices = 0, edges = 0, faces = 0;
