@@ -19,6 +19,7 @@
 #include "tessera/mol/selection/selection.hpp"
 #include "tessera/mol/surface/reduced_surface.hpp"
 #include "tessera/mol/surface/ses.hpp"
+#include "tessera/render/gpu_buffers.hpp"
 
 namespace tessera::cli {
 namespace {
@@ -85,6 +86,15 @@ nlohmann::json measures(const Input& in, const mol::ReducedSurface& rs, const mo
   j["convex_patches"] = s.convex.size();
   j["torus_patches"] = s.tori.size();
   j["cut_concave"] = s.singular;
+  // What the ses layer sends to the GPU for the outer surfaces (cavities hidden, its default).
+  std::size_t gpu = 0;
+  std::vector<std::uint8_t> drawn_atom(rs.atoms.size(), 0);
+  for (const auto& c : s.convex)
+    if (s.components[c.component].outer && !drawn_atom[c.atom]) drawn_atom[c.atom] = 1, gpu += sizeof(glm::vec4) + sizeof(Rgba);
+  for (const auto& t : s.tori) gpu += s.components[t.component].outer ? render::GpuTori::bytes_per_instance : 0;
+  for (const auto& c : s.concave)
+    if (s.components[c.component].outer) gpu += render::GpuSphericalTriangles::bytes_per_instance + c.cutting_count * sizeof(glm::vec4);
+  j["gpu_bytes"] = gpu;
   j["buried_atoms"] = rs.buried_atoms;
   j["ignored_atoms"] = rs.ignored_atoms;
   j["seconds"] = seconds;
