@@ -8,6 +8,7 @@
 #include "tessera/app/layers/remesh_volume_layer.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/mesh_representation.hpp"
+#include "tessera/app/ses_representation.hpp"
 #include "tessera/fe/deviation/deviation.hpp"
 #include "tessera/fe/features/features.hpp"
 #include "tessera/fe/holes/fill_holes.hpp"
@@ -28,13 +29,14 @@
 #include "tessera/mol/analysis/rmsf.hpp"
 #include "tessera/mol/structure/bonds.hpp"
 #include "tessera/mol/structure/secondary_structure.hpp"
+#include "tessera/mol/surface/reduced_surface.hpp"
 
 namespace tessera::app {
 
 std::span<const FieldList* const> all_param_tables() {
-  static const std::array<const FieldList*, 27> tables = {
+  static const std::array<const FieldList*, 29> tables = {
       &mol::rmsd_fields,          &mol::rmsf_fields,           &mol::bond_fields,          &mol::dssp_fields,          &mol::cartoon_fields,
-      &cartoon_representation_fields,
+      &cartoon_representation_fields, &mol::reduced_surface_fields, &ses_representation_fields,
       &fe::topology_fields,       &fe::metric_limits_fields,   &fe::warp_highlight_fields, &atom_representation_fields,
       &mesh_representation_fields, &quality_layer_fields,      &part_filter_fields,
       &fe::feature_fields,        &fe::unwarp_fields,          &fe::relax_fields,          &fe::relax_local_fields,
