@@ -10,6 +10,8 @@ flat in mat3 v_to_local;
 flat in vec4 v_radii;
 flat in vec4 v_visibility;
 flat in vec3 v_patch;
+flat in vec4 v_clip;
+flat in vec2 v_clip_z;
 flat in vec4 v_color0;
 flat in vec4 v_color1;
 
@@ -21,6 +23,36 @@ bool on_patch(vec3 p) {
   if (dot(p, p) < v_radii.z) return false;  // on the spindle
   float phi = atan(p.y, p.x);
   return (phi < 0.0 ? phi + kTwoPi : phi) <= v_patch.x;
+}
+
+// Clips the ray interval [span.x, span.y] to the half-space n . p <= limit (p = o + t d).
+vec2 clip_half_space(vec2 span, vec3 o, vec3 d, vec3 n, float limit) {
+  float dn = dot(n, d), excess = dot(n, o) - limit;
+  if (abs(dn) < 1e-20) return excess > 0.0 ? vec2(1.0, 0.0) : span;
+  float t = -excess / dn;
+  return dn > 0.0 ? vec2(span.x, min(span.y, t)) : vec2(max(span.x, t), span.y);
+}
+
+// Early reject, before the quartic: the part of the ray inside the visibility sphere misses the
+// slab between the contact circles (widened), the cylinder of the box radius, or, for a wedge of
+// at most 180 deg, the wedge (the intersection of two half-spaces, widened by the margin).
+bool misses_box(vec3 o, vec3 d, vec2 span) {
+  float m = v_clip.w;
+  span += vec2(-m, m);
+  span = clip_half_space(span, o, d, vec3(0.0, 0.0, 1.0), v_clip_z.y);
+  span = clip_half_space(span, o, d, vec3(0.0, 0.0, -1.0), -v_clip_z.x);
+  if (v_clip.xy != vec2(0.0)) {
+    span = clip_half_space(span, o, d, vec3(0.0, -1.0, 0.0), m);                   // y >= 0
+    span = clip_half_space(span, o, d, vec3(-v_clip.y, v_clip.x, 0.0), m);         // end x p <= 0
+  }
+  if (span.x > span.y) return true;
+  // rho <= box radius on the remaining interval: a quadratic in the xy plane.
+  float a = dot(d.xy, d.xy), b = dot(o.xy, d.xy), c = dot(o.xy, o.xy) - v_clip.z * v_clip.z;
+  if (a < 1e-20) return c > 0.0;
+  float h = b * b - a * c;
+  if (h < 0.0) return true;
+  float sq = sqrt(h);
+  return max(span.x, (-b - sq) / a) > min(span.y, (-b + sq) / a);
 }
 
 void main() {
@@ -35,6 +67,7 @@ void main() {
   float h = v_visibility.w * v_visibility.w - dot(q, q);
   if (h < 0.0) discard;
   float t0 = max(b - sqrt(h), 0.0);
+  if (misses_box(o, d, vec2(t0, b + sqrt(h)))) discard;
   float s = v_radii.w;  // lengths in units of R + r: coefficients of order one
   vec3 os = (o + t0 * d) / s;
   float R = v_radii.x / s, r = v_radii.y / s;

@@ -96,7 +96,13 @@ void Renderer::draw(const FrameView& f, const GpuCylinders& c, const SphereStyle
 void Renderer::draw(const FrameView& f, const GpuTori& t, const SphereStyle& s) const {
   tori_->use();
   set_impostor(*tori_, f, t.origin(), s);
+  // The proxy is a box: only its front faces bound the patch on the eye's side (depth_greater),
+  // and culling the back faces halves the fragments. The square fallback faces the eye.
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
   t.draw();
+  glDisable(GL_CULL_FACE);
 }
 
 void Renderer::draw(const FrameView& f, const GpuSphericalTriangles& t, const SphereStyle& s) const {

@@ -99,8 +99,10 @@ class GpuTori : public GpuBatch {
  public:
   GpuTori();
   void upload(const TorusBatch& batch);
-  /// One 4-vertex strip per torus: the square around its visibility sphere.
-  void draw() const { vao_.draw_instanced(Primitive::triangle_strip, 4, count_); }
+  /// One 14-vertex strip per torus: the box of its patch in the torus frame, to be drawn with back
+  /// faces culled (Renderer::draw does); where the box cannot be drawn the square around the
+  /// visibility sphere (4 corners, the rest degenerate).
+  void draw() const { vao_.draw_instanced(Primitive::triangle_strip, 14, count_); }
   std::size_t count() const { return count_; }
   /// GPU memory per torus: four vec4 (centre and R, axis and r, visibility sphere, wedge start
   /// with the full-revolution flag in w), the wedge end and two colours.
