@@ -6,11 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <unistd.h>
 
 #include "ray_reference.hpp"
 #include "tessera/render/context.hpp"
 #include "tessera/render/gl.hpp"
+#include "test_paths.hpp"
 
 using namespace tessera;
 using namespace tessera::render;
@@ -124,8 +128,8 @@ glm::dvec3 shade(glm::dvec3 base, dvec3 n, dvec3 dir, const SphereStyle& style) 
 // Unlit (ambient 1, no specular): a pixel shows the blend of the two side colours exactly.
 const SphereStyle kUnlit{.ambient = 1.0f, .specular = 0.0f};
 
-Outcome render_and_compare(const Scene& scene, bool orthographic, const SphereStyle& style = kUnlit) {
-  const Saddle& s = scene.saddle;
+// One saddle as a batch at kOrigin.
+GpuTori upload_saddle(const Saddle& s) {
   const glm::vec4 center_major(glm::vec3(s.center), float(s.R)), axis_minor(glm::vec3(s.axis), float(s.r)),
       visibility(glm::vec3(s.vis_center), float(s.vis_radius));
   const glm::vec3 start(s.x), end(std::cos(s.wedge_rad) * s.x + std::sin(s.wedge_rad) * s.y);
@@ -135,14 +139,27 @@ Outcome render_and_compare(const Scene& scene, bool orthographic, const SphereSt
   gpu.upload({.origin = kOrigin, .center_major = std::span(&center_major, 1), .axis_minor = std::span(&axis_minor, 1),
               .visibility = std::span(&visibility, 1), .wedge_start = std::span(&start, 1),
               .wedge_end = std::span(&end, 1), .full_revolution = std::span(&full, 1), .colors = colors});
+  return gpu;
+}
+
+// The scene's view: the cube whose bounding sphere is the visibility sphere fills it.
+Camera scene_camera(const Scene& scene, bool orthographic) {
+  const Saddle& s = scene.saddle;
   Camera cam;
   cam.set_view(scene.view);
   cam.orbit(scene.orbit_x, scene.orbit_y);
   cam.projection = orthographic ? Projection::orthographic : Projection::perspective;
-  Bounds b;  // the cube whose bounding sphere is the visibility sphere: the patch fills the view
+  Bounds b;
   b.add(kOrigin + s.vis_center - dvec3(s.vis_radius / std::sqrt(3.0)));
   b.add(kOrigin + s.vis_center + dvec3(s.vis_radius / std::sqrt(3.0)));
   cam.fit(b);
+  return cam;
+}
+
+Outcome render_and_compare(const Scene& scene, bool orthographic, const SphereStyle& style = kUnlit) {
+  const Saddle& s = scene.saddle;
+  const GpuTori gpu = upload_saddle(s);
+  const Camera cam = scene_camera(scene, orthographic);
   Renderer renderer;
   Framebuffer fb(160, 160);
   const FrameView f = renderer.begin(fb, cam, pack_rgba(0, 0, 0, 255));
@@ -196,6 +213,31 @@ void expect_matches(const Outcome& o, const Saddle& s, int min_covered) {
   EXPECT_LT(c.max_depth_error, kDepthTolerance * s.r) << "view-space depth error, world units";
   EXPECT_GT(o.colour_checked, min_covered / 2);
   EXPECT_EQ(o.colour_wrong, 0) << "colour off the blend of the sides along the axis, or off the analytic normal's lighting";
+}
+
+// What the proxy of a saddle covers: the torus pass with its fragment stage replaced by one that
+// keeps every proxy fragment (through TESSERA_SHADER_DIR, a copy of shaders/ per process).
+std::vector<bool> proxy_coverage(const Scene& scene, bool orthographic, FrameView& f) {
+  namespace fs = std::filesystem;
+  const fs::path dir = test::out_dir("torus_proxy_shaders") / std::to_string(::getpid());
+  fs::remove_all(dir);
+  fs::copy(TESSERA_SHADER_SOURCE_DIR, dir, fs::copy_options::recursive);
+  std::ofstream(dir / "mol/torus.frag.glsl") << "#include \"common/impostor.glsl\"\n"
+                                                "void main() { gl_FragDepth = gl_FragCoord.z; frag_color = vec4(1.0); }\n";
+  setenv("TESSERA_SHADER_DIR", dir.c_str(), 1);
+  std::vector<bool> covered;
+  {
+    const GpuTori gpu = upload_saddle(scene.saddle);
+    Renderer renderer;
+    Framebuffer fb(160, 160);
+    f = renderer.begin(fb, scene_camera(scene, orthographic), pack_rgba(0, 0, 0, 255));
+    renderer.draw(f, gpu, kUnlit);
+    for (float d : fb.read_depth()) covered.push_back(d < 1.0f);
+  }
+  unsetenv("TESSERA_SHADER_DIR");
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  return covered;
 }
 
 }  // namespace
@@ -281,6 +323,38 @@ TEST_P(TorusImpostor, EmptyWedgesDrawFullRings) {
   }
   EXPECT_LE(coverage_differs, 2);
   EXPECT_LT(depth_differs, 1e-5);
+}
+
+// The proxy is the box of the patch, not the square around the visibility sphere: a 30 deg wedge's
+// proxy covers a fraction of the sphere's silhouette (so the quartic runs on far fewer fragments)
+// and still every pixel the reference finds on the patch; what it draws matches the reference.
+TEST_P(TorusImpostor, NarrowWedgeProxyCoversThePatchAndLittleElse) {
+  const dvec3 axis = glm::normalize(dvec3(1.0, 0.4, -0.3)), base(0.3, -0.2, 0.1);
+  Scene scene{make_saddle(base - 1.6 * axis, 1.5, base + 1.7 * axis, 1.7, 1.0, 30.0, dvec3(0.2, 1, 0.4)),
+              StandardView::iso, 0.05, 0.1};
+  const Saddle& s = scene.saddle;
+  expect_matches(render_and_compare(scene, GetParam()), s, 300);
+  FrameView f;
+  const std::vector<bool> proxy = proxy_coverage(scene, GetParam(), f);
+  int proxy_pixels = 0, sphere_pixels = 0, patch_pixels = 0, patch_outside_proxy = 0;
+  for (int y = 0; y < f.size.y; ++y)
+    for (int x = 0; x < f.size.x; ++x) {
+      // read_depth() rows run top first, as pixel_ray's.
+      const bool in_proxy = proxy[std::size_t(y) * f.size.x + x];
+      const test::PixelRay ray = test::pixel_ray(f, kOrigin, x, y);
+      const bool on_patch = intersect(s, ray).found;
+      proxy_pixels += in_proxy;
+      sphere_pixels += test::ray_sphere(ray, s.vis_center, s.vis_radius).has_value();
+      patch_pixels += on_patch;
+      patch_outside_proxy += on_patch && !in_proxy;
+    }
+  EXPECT_GT(patch_pixels, 300);
+  EXPECT_EQ(patch_outside_proxy, 0) << "of " << patch_pixels << " patch pixels";
+  EXPECT_LT(proxy_pixels, sphere_pixels / 3) << "the proxy is not much smaller than the visibility sphere's silhouette";
+  EXPECT_LT(proxy_pixels, 4 * patch_pixels) << "the proxy is loose about the patch";
+  RecordProperty("proxy_pixels", proxy_pixels);
+  RecordProperty("sphere_pixels", sphere_pixels);
+  RecordProperty("patch_pixels", patch_pixels);
 }
 
 INSTANTIATE_TEST_SUITE_P(Egl, TorusImpostor, ::testing::Values(false, true),
