@@ -5,6 +5,7 @@
 //   triangulate   four or more atoms on one probe sphere (rs_degenerate.cpp)
 //   SurfaceState  faces by key, edges, isolated atoms, as the build and the update grow them
 //   finalize      canonical order, edge links, components (rs_components.cpp)
+#include <array>
 #include <cstdint>
 #include <set>
 #include <span>
@@ -64,6 +65,10 @@ struct Degenerate {
   /// The face holding side {a, b} of the ring; nullptr when a and b are not neighbours in it.
   const FaceRec* side_face(std::uint32_t a, std::uint32_t b) const;
 };
+/// Whether four atoms (sorted) touch one probe sphere, the one near p: some triple's probe (the
+/// one nearer p) lies within ~4 tol of the fourth atom's sphere. A function of the quadruple
+/// alone (its triples in a fixed order), so whichever triple a pair found, the answer is the same.
+bool four_on_probe_sphere(const AtomTable& table, const std::array<std::uint32_t, 4>& sorted, const glm::dvec3& p);
 Degenerate triangulate(const AtomTable& table, std::vector<std::uint32_t> atoms, const glm::dvec3& probe);
 
 /// Atoms proven buried (every patch of the grown sphere inside one neighbour); `skip`ped atoms

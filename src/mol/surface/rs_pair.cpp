@@ -4,6 +4,7 @@
 // the end of one blocked arc to the start of the next: the pair's free arcs are its RS-edges, their
 // ends its faces. One pair is treated whole, so the result does not depend on where the walk began.
 #include <algorithm>
+#include <array>
 
 #include "rs_internal.hpp"
 #include "tessera/core/parallel.hpp"
@@ -45,27 +46,33 @@ class PairTreatment {
     for (std::size_t m = 0; m < arcs_.size(); ++m) {
       const Interval& a = arcs_[m];
       const Interval& b = arcs_[(m + 1) % arcs_.size()];
+      const glm::dvec3 p0 = point(a.to_dir), p1 = point(b.from_dir);
+      touching_at(p0, a.to_atom, touch0_);
+      touching_at(p1, b.from_atom, touch1_);
+      // Both ends at one degenerate vertex: the arc lies inside the vertex (the diagonal of a
+      // fan, or rounding between two blocked arcs that meet there), no RS-edge.
+      if (!touch0_.empty() && touch0_ == touch1_) continue;
       EdgeRec e{i, j};
-      e.f0 = face_at(a.to_atom, a.to_dir, true);
-      e.f1 = face_at(b.from_atom, b.from_dir, false);
+      e.f0 = face_at(a.to_atom, p0, touch0_, true);
+      e.f1 = face_at(b.from_atom, p1, touch1_, false);
       out_.edges.push_back(e);
     }
   }
 
  private:
-  /// The union of the blocked arcs, in order round the circle; empty when they cover it. Gaps
-  /// shorter than the tolerance close: the diagonal of four atoms on one probe sphere has none.
+  glm::dvec3 point(const glm::dvec2& dir) const { return c_.center + c_.radius * (dir.x * c_.u + dir.y * c_.v); }
+
+  /// The union of the blocked arcs, in order round the circle; empty when they cover it. Arcs
+  /// that overlap or meet merge; a gap between them, however small, is a free arc (its ends
+  /// decide whether it lies inside a degenerate vertex, see treat()).
   void merge_arcs() {
-    // As wide as the touching test of face_at (|d − s| < ~4 tol): a gap a fourth atom leaves at a
-    // nearly degenerate vertex closes whenever that vertex is fanned.
-    const double gap = std::min(1e-3, 8 * t_.tol / c_.radius);
     std::sort(arcs_.begin(), arcs_.end(), [](const Interval& a, const Interval& b) {
       return a.from != b.from ? a.from < b.from : a.from_atom < b.from_atom;
     });
     std::size_t w = 0;
     for (std::size_t r = 1; r < arcs_.size(); ++r) {
       Interval& cur = arcs_[w];
-      if (arcs_[r].from <= cur.to + gap) {
+      if (arcs_[r].from <= cur.to) {
         if (arcs_[r].to > cur.to) cur.to = arcs_[r].to, cur.to_atom = arcs_[r].to_atom, cur.to_dir = arcs_[r].to_dir;
       } else {
         arcs_[++w] = arcs_[r];
@@ -75,31 +82,43 @@ class PairTreatment {
     // The last arc may run past a full turn over the first ones.
     std::size_t first = 0;
     Interval& last = arcs_.back();
-    while (arcs_.size() - first > 1 && last.to >= arcs_[first].from + pseudo_turn - gap) {
+    while (arcs_.size() - first > 1 && last.to >= arcs_[first].from + pseudo_turn) {
       if (arcs_[first].to + pseudo_turn > last.to)
         last.to = arcs_[first].to + pseudo_turn, last.to_atom = arcs_[first].to_atom, last.to_dir = arcs_[first].to_dir;
       ++first;
     }
     arcs_.erase(arcs_.begin(), arcs_.begin() + std::ptrdiff_t(first));
-    if (arcs_.size() == 1 && arcs_[0].to >= arcs_[0].from + pseudo_turn - gap) arcs_.clear();
+    if (arcs_.size() == 1 && arcs_[0].to >= arcs_[0].from + pseudo_turn) arcs_.clear();
+  }
+
+  /// The atoms on the probe sphere at p, an end of a free arc where the probe meets atom k: empty
+  /// when only i, j, k touch it, else all of them, sorted (a degenerate vertex). An atom x near p
+  /// joins when the quadruple {i, j, k, x} is degenerate (four_on_probe_sphere): decided from the
+  /// sorted quadruple alone, so every pair that reaches this vertex, from whichever of its
+  /// triples, decides the same.
+  void touching_at(const glm::dvec3& p, std::uint32_t k, std::vector<std::uint32_t>& out) const {
+    out.clear();
+    for (const Interval& iv : candidates_) {
+      const std::uint32_t x = iv.from_atom;
+      if (x == k) continue;
+      const Sphere& s = t_.spheres[x];
+      const glm::dvec3 d = p - s.c;
+      if (std::abs(glm::dot(d, d) - s.s * s.s) >= 2 * s.s * near_vertex_) continue;
+      std::array<std::uint32_t, 4> q{i_, j_, k, x};
+      std::sort(q.begin(), q.end());
+      if (four_on_probe_sphere(t_, q, p)) out.push_back(x);
+    }
+    if (out.empty()) return;
+    out.insert(out.end(), {i_, j_, k});
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
   }
 
   /// The face at one end of a free arc: where the probe leaves atom k's blocked arc (start) or
-  /// meets it (end). More atoms on that probe sphere make it a degenerate vertex.
-  FaceKey face_at(std::uint32_t k, const glm::dvec2& dir, bool start) {
-    const glm::dvec3 p = c_.center + c_.radius * (dir.x * c_.u + dir.y * c_.v);
-    touching_.clear();
-    for (const Interval& iv : candidates_) {
-      if (iv.from_atom == k) continue;
-      const Sphere& s = t_.spheres[iv.from_atom];
-      const glm::dvec3 d = p - s.c;
-      if (std::abs(glm::dot(d, d) - s.s * s.s) < 8 * s.s * t_.tol) touching_.push_back(iv.from_atom);
-    }
-    if (!touching_.empty()) {
-      touching_.insert(touching_.end(), {i_, j_, k});
-      std::sort(touching_.begin(), touching_.end());
-      touching_.erase(std::unique(touching_.begin(), touching_.end()), touching_.end());
-      Degenerate d = triangulate(t_, touching_, p);
+  /// meets it (end); `touching` from touching_at (a degenerate vertex when not empty).
+  FaceKey face_at(std::uint32_t k, const glm::dvec3& p, const std::vector<std::uint32_t>& touching, bool start) {
+    if (!touching.empty()) {
+      Degenerate d = triangulate(t_, touching, p);
       if (const FaceRec* f = d.side_face(i_, j_)) {
         const FaceKey key = f->key;
         out_.degenerate.push_back(std::move(d));
@@ -121,7 +140,10 @@ class PairTreatment {
   std::uint32_t i_ = 0, j_ = 0;
   Circle c_;
   std::vector<Interval> arcs_, candidates_;
-  std::vector<std::uint32_t> touching_;
+  std::vector<std::uint32_t> touch0_, touch1_;
+  // Atoms this close to a face's probe (Å) are tested as a fourth atom of its vertex: far wider
+  // than the degenerate tolerance, so the triple that looks is never what decides.
+  static constexpr double near_vertex_ = 1e-3;
 };
 
 }  // namespace

@@ -432,8 +432,9 @@ TEST(ReducedSurfaceUpdate, Threshold_OnlyAtomsOverItMove) {
   EXPECT_TRUE(rs2.faces == rs.faces);
 }
 
-// Known to fail (frame 28, maybe others): four atoms 2e-6 Å from one probe sphere, beyond the
-// degenerate-vertex tolerance, leave a tiny free arc whose faces do not close.
+// Frame 28 holds four atoms on one probe sphere to within 1e-7..2e-6 Å (how far depends on which
+// triple's probe one measures from), one of them inside the triangle of the other three seen from
+// the probe: every pair must take the same decision there.
 TEST(ReducedSurface, AdkTrajectory_EveryFrameCloses) {
   std::size_t frames = 0;
   adk_frame(0, &frames);
@@ -443,4 +444,47 @@ TEST(ReducedSurface, AdkTrajectory_EveryFrameCloses) {
     if (!rs.status.ok()) bad.push_back(i), std::printf("frame %zu: %s\n", i, rs.status.message.c_str());
   }
   EXPECT_TRUE(bad.empty()) << bad.size() << " of " << frames << " frames do not close";
+  const auto rs = mol::build_reduced_surface(adk_frame(28));
+  expect_sound(rs);
+}
+
+TEST(ReducedSurface, Tem1ProteinEveryTenthFrame_Closes) {
+  io::StructureReadParams p;
+  p.detect_bonds = false;
+  p.compute_secondary = false;
+  const auto m = io::read_structure(test::shared_data("mol/traj/tem1/tem1_water.pqr"), p);
+  auto reader = io::open_trajectory(test::shared_data("mol/traj/tem1/tem1_water_40ps.xtc"), m.atom_count(), {.use_index_cache = false});
+  ASSERT_EQ(reader->frame_count(), 200u);
+  mol::Frame f;
+  for (std::size_t frame = 0; frame < reader->frame_count(); frame += 10) {
+    reader->read_frame(frame, f);
+    std::vector<glm::dvec4> atoms;
+    for (std::size_t i = 0; i < m.atom_count(); ++i)
+      if (m.classification[i] == mol::AtomClass::protein) atoms.emplace_back(glm::dvec3(f.positions[i]), m.radius[i]);
+    const auto rs = mol::build_reduced_surface(atoms);
+    EXPECT_TRUE(rs.status.ok()) << "frame " << frame << ": " << rs.status.message;
+  }
+}
+
+TEST(ReducedSurface, FourthAtomInsideTheTriangle_ClosesAtEveryDistance) {
+  // Three atoms round the z axis, their upper probe on it; a fourth below the probe, inside the
+  // triangle seen from it, `gap` Å outside (> 0) or inside (< 0) the probe sphere. Near the
+  // sphere (the tent's probes may lie far closer to the opposite atom than `gap`) it is taken as
+  // just outside (one face) or resolved exactly; far off, exactly (three faces when inside).
+  for (double gap : {0.0, 1e-9, -1e-9, 1e-7, -1e-7, 2e-6, -2e-6, 1e-3, -1e-3}) {
+    std::vector<glm::dvec4> a;
+    for (int k = 0; k < 3; ++k) a.emplace_back(2.5 * std::cos(2 * M_PI * k / 3 + 0.1), 2.5 * std::sin(2 * M_PI * k / 3 + 0.1), 0.0, 1.6);
+    const double h = std::sqrt(3.0 * 3.0 - 2.5 * 2.5);
+    a.emplace_back(0.01, -0.02, h - (1.0 + 1.4) - gap, 1.0);
+    const auto rs = mol::build_reduced_surface(a);
+    expect_sound(rs);
+    int upper = 0;
+    for (auto& f : rs.faces) upper += f.probe.z > 0.5 * h;
+    if (std::abs(gap) < 1e-4) {
+      EXPECT_TRUE(upper == 1 || upper == 3) << "gap " << gap << ": " << upper << " faces";
+    } else {
+      EXPECT_EQ(upper, gap > 0 ? 1 : 3) << "gap " << gap;
+      expect_same_surface(rs, test::oracle_reduced_surface(a, 1.4));
+    }
+  }
 }
