@@ -14,7 +14,7 @@ namespace {
 
 struct Cap {
   glm::dvec3 axis{0.0};
-  double angle = 0, cos_a = 1, sin_a = 0;  // angular radius on the grown sphere, shrunk by the tolerance
+  double cos_a = 1, sin_a = 0;  // cos, sin of the angular radius on the grown sphere, shrunk by the tolerance
 };
 
 constexpr int max_depth = 7;  // octant triangles down to ~1° across
@@ -26,15 +26,15 @@ class Coverage {
   /// True when caps strictly hold every point of the spherical triangle (a, b, c).
   bool covered(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, int depth) {
     const glm::dvec3 m = glm::normalize(a + b + c);
-    const double r = std::acos(std::min({1.0, glm::dot(m, a), glm::dot(m, b), glm::dot(m, c)}));
-    const double cr = std::cos(r), sr = std::sin(r);
+    // The patch's angular radius r (no trigonometry: its cosine and sine).
+    const double cr = std::min({1.0, glm::dot(m, a), glm::dot(m, b), glm::dot(m, c)}), sr = std::sqrt(std::max(0.0, 1 - cr * cr));
     bool centre_inside = false;
     for (std::size_t q = 0; q < caps_.size(); ++q) {
       const std::size_t k = (last_ + q) % caps_.size();
       const Cap& cap = caps_[k];
       const double d = glm::dot(m, cap.axis);
       // Holds the whole patch: angle(m, axis) + r < angle, i.e. d > cos(angle − r).
-      if (cap.angle > r && d > cap.cos_a * cr + cap.sin_a * sr) {
+      if (cap.cos_a < cr && d > cap.cos_a * cr + cap.sin_a * sr) {
         last_ = k;
         return true;
       }
@@ -69,11 +69,11 @@ std::vector<std::uint8_t> proven_buried(const AtomTable& t, std::span<const std:
         // Cap of k on sphere i: cos θ = (s_i² + |d|² − s_k²) / (2 s_i |d|), a touching neighbour covers nothing.
         const double c = (si.s * si.s + dist * dist - sk_in * sk_in) / (2 * si.s * dist);
         if (c >= 1) continue;
-        const double angle = std::acos(std::max(-1.0, c));
-        caps.push_back({d / dist, angle, std::cos(angle), std::sin(angle)});
+        const double cos_a = std::max(-1.0, c);
+        caps.push_back({d / dist, cos_a, std::sqrt(std::max(0.0, 1 - cos_a * cos_a))});
       }
       // Biggest caps first: they hold the most patches.
-      std::sort(caps.begin(), caps.end(), [](const Cap& x, const Cap& y) { return x.angle > y.angle; });
+      std::sort(caps.begin(), caps.end(), [](const Cap& x, const Cap& y) { return x.cos_a < y.cos_a; });
       Coverage cov(caps);
       bool all = !caps.empty();
       const glm::dvec3 axes[6] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};

@@ -34,7 +34,7 @@ ReducedSurface finalize(const AtomTable& table, std::span<const glm::dvec4> atom
     return std::tie(a.key.atoms, a.probe.x, a.probe.y, a.probe.z, a.key.side) <
            std::tie(b.key.atoms, b.probe.x, b.probe.y, b.probe.z, b.key.side);
   });
-  std::unordered_map<FaceKey, std::uint32_t, FaceKeyHash> index;
+  FaceMap<std::uint32_t> index;
   index.reserve(faces.size());
   rs.faces.resize(faces.size());
   for (std::uint32_t f = 0; f < faces.size(); ++f) {
@@ -52,12 +52,12 @@ ReducedSurface finalize(const AtomTable& table, std::span<const glm::dvec4> atom
   for (const EdgeRec& e : state.edges) {
     RsEdge out{{e.i, e.j}, {rs_none, rs_none}, rs_none};
     if (!e.free) {
-      const auto a = index.find(e.f0), b = index.find(e.f1);
-      if (a == index.end() || b == index.end()) {
-        problem("edge " + std::to_string(e.i) + "-" + std::to_string(e.j) + " names a missing face " + name(a == index.end() ? e.f0 : e.f1));
+      const std::uint32_t *a = index.find(e.f0), *b = index.find(e.f1);
+      if (!a || !b) {
+        problem("edge " + std::to_string(e.i) + "-" + std::to_string(e.j) + " names a missing face " + name(!a ? e.f0 : e.f1));
         continue;
       }
-      out.faces = {a->second, b->second};
+      out.faces = {*a, *b};
     }
     rs.edges.push_back(out);
   }
@@ -142,8 +142,7 @@ ReducedSurface finalize(const AtomTable& table, std::span<const glm::dvec4> atom
   if (!keep_cavities && std::any_of(rs.components.begin(), rs.components.end(), [](const RsComponent& c) { return !c.outer; })) {
     SurfaceState kept;
     for (const auto& [key, probe] : state.faces) {
-      const auto it = index.find(key);
-      if (rs.components[rs.faces[it->second].component].outer) kept.faces.emplace(key, probe);
+      if (rs.components[rs.faces[*index.find(key)].component].outer) kept.faces.emplace(key, probe);
     }
     for (const EdgeRec& e : state.edges)
       if (e.free || kept.faces.count(e.f0)) kept.edges.push_back(e);

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <set>
 #include <span>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -88,8 +88,63 @@ void treat_pairs(const AtomTable& table, std::span<const std::uint64_t> pairs, W
 /// The pairs among `pairs` whose circle no atom blocks (free edges), in order.
 std::vector<std::uint64_t> free_tori(const AtomTable& table, std::span<const std::uint64_t> pairs);
 
+/// FaceKey → V, open addressing over a dense array of entries (kept in insertion order):
+/// iterating, inserting and finding without a node per face.
+template <class V>
+class FaceMap {
+ public:
+  using Entry = std::pair<FaceKey, V>;
+  std::size_t size() const { return entries_.size(); }
+  void reserve(std::size_t n) {
+    entries_.reserve(n);
+    if (2 * n > slots_.size()) rehash(n);
+  }
+  /// The entry of `key` and whether it is new (an existing one keeps its value).
+  std::pair<const Entry*, bool> emplace(const FaceKey& key, const V& value) {
+    if (2 * (entries_.size() + 1) > slots_.size()) rehash(entries_.size() + 1);
+    std::size_t h = FaceKeyHash{}(key) & mask_;
+    for (;; h = (h + 1) & mask_) {
+      const std::uint32_t e = slots_[h];
+      if (e == empty) break;
+      if (entries_[e].first == key) return {&entries_[e], false};
+    }
+    slots_[h] = std::uint32_t(entries_.size());
+    entries_.emplace_back(key, value);
+    return {&entries_.back(), true};
+  }
+  const V* find(const FaceKey& key) const {
+    if (slots_.empty()) return nullptr;
+    for (std::size_t h = FaceKeyHash{}(key) & mask_;; h = (h + 1) & mask_) {
+      const std::uint32_t e = slots_[h];
+      if (e == empty) return nullptr;
+      if (entries_[e].first == key) return &entries_[e].second;
+    }
+  }
+  std::size_t count(const FaceKey& key) const { return find(key) != nullptr; }
+  auto begin() const { return entries_.begin(); }
+  auto end() const { return entries_.end(); }
+
+ private:
+  static constexpr std::uint32_t empty = ~0u;
+  void rehash(std::size_t n) {
+    std::size_t cap = 16;
+    while (cap < 2 * n) cap *= 2;
+    cap *= 2;
+    slots_.assign(cap, empty);
+    mask_ = cap - 1;
+    for (std::uint32_t e = 0; e < entries_.size(); ++e) {
+      std::size_t h = FaceKeyHash{}(entries_[e].first) & mask_;
+      while (slots_[h] != empty) h = (h + 1) & mask_;
+      slots_[h] = e;
+    }
+  }
+  std::vector<Entry> entries_;
+  std::vector<std::uint32_t> slots_;
+  std::size_t mask_ = 0;
+};
+
 struct SurfaceState {
-  std::unordered_map<FaceKey, glm::dvec3, FaceKeyHash> faces;
+  FaceMap<glm::dvec3> faces;
   std::vector<EdgeRec> edges;
   std::vector<std::uint32_t> isolated;           // atoms alone (no neighbour within reach)
   std::set<std::vector<std::uint32_t>> degenerate_seen;
