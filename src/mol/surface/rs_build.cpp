@@ -22,6 +22,7 @@ bool mark(const AtomTable& t, std::vector<std::uint8_t>& treated, std::uint32_t 
 void grow(const AtomTable& table, SurfaceState& state, std::vector<std::uint8_t>& treated, std::vector<std::uint8_t>& touched,
           std::vector<std::uint64_t> frontier, Progress& progress) {
   std::vector<std::uint64_t> next;
+  std::vector<WaveOut> parts;
   auto add_face = [&](const FaceRec& f) {
     if (!state.faces.emplace(f.key, f.probe).second) return;
     const auto& a = f.key.atoms;
@@ -32,19 +33,21 @@ void grow(const AtomTable& table, SurfaceState& state, std::vector<std::uint8_t>
   };
   while (!frontier.empty()) {
     progress.check();
-    WaveOut out;
-    treat_pairs(table, frontier, out);
+    treat_pairs(table, frontier, parts);
     next.clear();
-    for (Degenerate& d : out.degenerate) {
-      if (!state.degenerate_seen.insert(d.atoms).second) continue;
-      for (const FaceRec& f : d.faces) add_face(f);
-      state.edges.insert(state.edges.end(), d.diagonals.begin(), d.diagonals.end());
-    }
-    for (const FaceRec& f : out.faces) add_face(f);
-    for (const EdgeRec& e : out.edges) {
-      touched[e.i] = touched[e.j] = 1;
-      state.edges.push_back(e);
-    }
+    for (WaveOut& out : parts)
+      for (Degenerate& d : out.degenerate) {
+        if (!state.degenerate_seen.insert(d.atoms).second) continue;
+        for (const FaceRec& f : d.faces) add_face(f);
+        state.edges.insert(state.edges.end(), d.diagonals.begin(), d.diagonals.end());
+      }
+    for (const WaveOut& out : parts)
+      for (const FaceRec& f : out.faces) add_face(f);
+    for (const WaveOut& out : parts)
+      for (const EdgeRec& e : out.edges) {
+        touched[e.i] = touched[e.j] = 1;
+        state.edges.push_back(e);
+      }
     frontier.swap(next);
   }
 }
@@ -66,6 +69,8 @@ ReducedSurface build_reduced_surface(std::span<const glm::dvec4> atoms, const Re
     const AtomTable table = make_atom_table(atoms, params.probe_radius, params.max_threads);
     const std::uint32_t n = std::uint32_t(atoms.size());
     SurfaceState state;
+    state.faces.reserve(2 * std::size_t(n));  // about 1.5 faces per atom in proteins
+    state.edges.reserve(3 * std::size_t(n));
     std::vector<std::uint8_t> treated(table.nb.size(), 0), touched(n, 0);
     auto pairs_of = [&](std::uint32_t i, std::vector<std::uint64_t>& into) {
       for (std::uint32_t j : table.neighbours(i))
@@ -93,15 +98,19 @@ ReducedSurface build_reduced_surface(std::span<const glm::dvec4> atoms, const Re
     for (std::uint32_t i = 0; i < n; ++i) {
       if (table.state[i] != AtomState::usable || buried[i]) continue;
       if (table.neighbours(i).empty() && !touched[i]) state.isolated.push_back(i);
-      for (std::uint32_t j : table.neighbours(i))
-        if (!buried[j] && (!touched[i] || !touched[j]) && mark(table, treated, i, j)) frontier.push_back(pair_code(i, j));
+      // Each pair from its lower atom (the test is symmetric), its slot at hand.
+      for (std::size_t q = table.nb_start[i]; q < table.nb_start[i + 1]; ++q)
+        if (const std::uint32_t j = table.nb[q]; j > i && !buried[j] && (!touched[i] || !touched[j]) && !treated[q]) {
+          treated[q] = 1;
+          frontier.push_back(pair_code(i, j));
+        }
     }
     // Two outer vertices whose pair no face named may still roll the probe all the way round.
     std::vector<std::uint64_t> both_touched;
     for (std::uint32_t i = 0; i < n; ++i)
       if (touched[i])
-        for (std::uint32_t j : table.neighbours(i))
-          if (j > i && touched[j] && !treated[table.slot(i, j)]) both_touched.push_back(pair_code(i, j));
+        for (std::size_t q = table.nb_start[i]; q < table.nb_start[i + 1]; ++q)
+          if (const std::uint32_t j = table.nb[q]; j > i && touched[j] && !treated[q]) both_touched.push_back(pair_code(i, j));
     for (std::uint64_t p : free_tori(table, both_touched)) state.edges.push_back({std::uint32_t(p >> 32), std::uint32_t(p), {}, {}, true});
     grow(table, state, treated, touched, std::move(frontier), progress);
     out = finalize(table, atoms, params.probe_radius, state, params.cavities);

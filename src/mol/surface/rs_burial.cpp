@@ -4,6 +4,7 @@
 // added to the angle test). Every patch covered proves burial; anything else proves nothing and
 // the pairs are treated exactly.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "rs_internal.hpp"
@@ -21,17 +22,32 @@ constexpr int max_depth = 7;  // octant triangles down to ~1° across
 
 class Coverage {
  public:
-  explicit Coverage(const std::vector<Cap>& caps) : caps_(caps) {}
+  /// Starts on one atom's caps (kept by reference).
+  void reset(const std::vector<Cap>& caps) {
+    caps_ = &caps;
+    last_ = ~std::size_t(0);
+    active_[0].clear();
+    for (std::uint32_t k = 0; k < caps.size(); ++k) active_[0].push_back(k);
+  }
 
-  /// True when caps strictly hold every point of the spherical triangle (a, b, c).
+  /// True when caps strictly hold every point of the spherical triangle (a, b, c). Only the caps
+  /// that reach the parent patch are looked at; a child sees those that reach it (dropping one
+  /// too many only proves less).
   bool covered(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, int depth) {
     const glm::dvec3 m = glm::normalize(a + b + c);
     // The patch's angular radius r (no trigonometry: its cosine and sine).
     const double cr = std::min({1.0, glm::dot(m, a), glm::dot(m, b), glm::dot(m, c)}), sr = std::sqrt(std::max(0.0, 1 - cr * cr));
+    // The cap that held the last patch likely holds its neighbour too.
+    if (last_ < caps_->size()) {
+      const Cap& cap = (*caps_)[last_];
+      if (cap.cos_a < cr && glm::dot(m, cap.axis) > cap.cos_a * cr + cap.sin_a * sr) return true;
+    }
     bool centre_inside = false;
-    for (std::size_t q = 0; q < caps_.size(); ++q) {
-      const std::size_t k = (last_ + q) % caps_.size();
-      const Cap& cap = caps_[k];
+    const std::vector<std::uint32_t>& in = active_[std::size_t(depth)];
+    std::vector<std::uint32_t>& out = active_[std::size_t(depth) + 1];
+    out.clear();
+    for (std::uint32_t k : in) {
+      const Cap& cap = (*caps_)[k];
       const double d = glm::dot(m, cap.axis);
       // Holds the whole patch: angle(m, axis) + r < angle, i.e. d > cos(angle − r).
       if (cap.cos_a < cr && d > cap.cos_a * cr + cap.sin_a * sr) {
@@ -39,16 +55,20 @@ class Coverage {
         return true;
       }
       centre_inside = centre_inside || d > cap.cos_a;
+      // Reaches the patch: angle(m, axis) < angle + r (always when angle + r > π).
+      if (cap.cos_a < -cr || d > cap.cos_a * cr - cap.sin_a * sr - 1e-12) out.push_back(k);
     }
     if (!centre_inside || depth == max_depth) return false;  // a free point, or too fine to say
     const glm::dvec3 ab = glm::normalize(a + b), bc = glm::normalize(b + c), ca = glm::normalize(c + a);
+    // The children read active_[depth + 1] and write only deeper levels.
     return covered(a, ab, ca, depth + 1) && covered(ab, b, bc, depth + 1) && covered(ca, bc, c, depth + 1) &&
            covered(ab, bc, ca, depth + 1);
   }
 
  private:
-  const std::vector<Cap>& caps_;
-  std::size_t last_ = 0;
+  const std::vector<Cap>* caps_ = nullptr;
+  std::size_t last_ = ~std::size_t(0);
+  std::array<std::vector<std::uint32_t>, max_depth + 2> active_;
 };
 
 }  // namespace
@@ -56,8 +76,9 @@ class Coverage {
 std::vector<std::uint8_t> proven_buried(const AtomTable& t, std::span<const std::uint8_t> skip) {
   const std::size_t n = t.spheres.size();
   std::vector<std::uint8_t> buried(n, 0);
-  parallel_chunks(n, 512, std::size_t(t.threads), [&](std::size_t b, std::size_t e) {
+  dynamic_chunks(n, 512, t.threads, [&](std::size_t b, std::size_t e) {
     std::vector<Cap> caps;
+    Coverage cov;
     for (std::size_t i = b; i < e; ++i) {
       if (t.state[i] != AtomState::usable || skip[i] || t.neighbours(std::uint32_t(i)).empty()) continue;
       const Sphere si = t.spheres[i];
@@ -72,9 +93,10 @@ std::vector<std::uint8_t> proven_buried(const AtomTable& t, std::span<const std:
         const double cos_a = std::max(-1.0, c);
         caps.push_back({d / dist, cos_a, std::sqrt(std::max(0.0, 1 - cos_a * cos_a))});
       }
-      // Biggest caps first: they hold the most patches.
-      std::sort(caps.begin(), caps.end(), [](const Cap& x, const Cap& y) { return x.cos_a < y.cos_a; });
-      Coverage cov(caps);
+      // Big caps (over ~70°) first: they hold the most patches (a partition, not a sort: the
+      // answer does not depend on the order, only the time to find a holding cap).
+      std::partition(caps.begin(), caps.end(), [](const Cap& x) { return x.cos_a < 0.35; });
+      cov.reset(caps);
       bool all = !caps.empty();
       const glm::dvec3 axes[6] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
       for (int o = 0; o < 8 && all; ++o) {

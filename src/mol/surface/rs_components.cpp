@@ -112,16 +112,29 @@ ReducedSurface finalize(const AtomTable& table, std::span<const glm::dvec4> atom
   std::vector<std::uint32_t> isolated = state.isolated;
   std::sort(isolated.begin(), isolated.end());
   isolated.erase(std::unique(isolated.begin(), isolated.end()), isolated.end());
-  for (const RsFace& f : rs.faces)
-    for (auto a : f.atoms) rs.component_vertices[f.component].push_back(a);
-  for (const RsEdge& e : rs.edges)
-    for (auto a : e.atoms) rs.component_vertices[e.component].push_back(a);
-  for (auto a : isolated) rs.component_vertices[new_component()].push_back(a);
+  {
+    // (component, atom) pairs; an atom's repeats in the component it was last seen in are
+    // skipped at once (most atoms are in one component), the rest go by sort and unique.
+    std::vector<std::uint64_t> member;
+    member.reserve(n);
+    std::vector<std::uint32_t> last(n, rs_none);
+    auto add = [&](std::uint32_t c, std::uint32_t a) {
+      if (last[a] == c) return;
+      last[a] = c;
+      member.push_back(std::uint64_t(c) << 32 | a);
+    };
+    for (const RsFace& f : rs.faces)
+      for (auto a : f.atoms) add(f.component, a);
+    for (const RsEdge& e : rs.edges)
+      for (auto a : e.atoms) add(e.component, a);
+    for (auto a : isolated) add(new_component(), a);
+    std::sort(member.begin(), member.end());
+    member.erase(std::unique(member.begin(), member.end()), member.end());
+    for (std::uint64_t m : member) rs.component_vertices[m >> 32].push_back(std::uint32_t(m));
+  }
   std::vector<std::uint8_t> vertex(n, 0);
   for (std::size_t c = 0; c < rs.components.size(); ++c) {
     auto& cv = rs.component_vertices[c];
-    std::sort(cv.begin(), cv.end());
-    cv.erase(std::unique(cv.begin(), cv.end()), cv.end());
     for (auto a : cv) vertex[a] = 1;
     rs.components[c].vertices = int(cv.size());
   }

@@ -76,6 +76,16 @@ inline BlockedArc blocked_arc(const Circle& c, const Sphere& k, double tol) {
   return {BlockedArc::arc, {ex * cos_a + ey * sin_a, ey * cos_a - ex * sin_a}, {ex * cos_a - ey * sin_a, ey * cos_a + ex * sin_a}};
 }
 
+/// Whether blocked_arc(c, k, tol) is not `none`, without its square roots.
+inline bool blocks_some(const Circle& c, const Sphere& k, double tol) {
+  const glm::dvec3 q = k.c - c.center;
+  const double qa = glm::dot(q, c.axis), s = k.s - tol;
+  const double h2 = s * s - qa * qa;
+  if (h2 <= 0 || s <= 0) return false;
+  const double rho2 = std::max(0.0, glm::dot(q, q) - qa * qa), r2 = c.radius * c.radius, a = rho2 + r2 - h2;
+  return !(a >= 0 && a * a >= 4 * r2 * rho2);
+}
+
 /// The two probe centres touching three spheres: `up` on the side of (c1 − c0) × (c2 − c0).
 /// False for (near) collinear centres or when the three spheres have no common point.
 inline bool triple_probes(const Sphere& a0, const Sphere& a1, const Sphere& a2, glm::dvec3& up, glm::dvec3& down) {

@@ -55,52 +55,83 @@ AtomTable make_atom_table(std::span<const glm::dvec4> atoms, double rp, int thre
     for (std::uint32_t i = 0; i < n; ++i)
       if (t.state[i] == AtomState::usable) t.cell_atoms[fill[cell_of[i]]++] = i;
   }
-  // An atom whose grown sphere lies inside another's can never touch a free probe; of two equal
-  // spheres the lower index stays. Dropping them takes coincident and internally tangent atoms out
-  // of every later degeneracy.
-  std::vector<AtomState> state = t.state;
+  // Cell by cell: the atoms of the 27 cells round it, ascending, in flat arrays (one pass over
+  // them per atom of the cell, no per-atom sort); the neighbours within reach and whether the
+  // atom lies inside another. An atom whose grown sphere lies inside another's can never touch a
+  // free probe; of two equal spheres the lower index stays. Dropping them takes coincident and
+  // internally tangent atoms out of every later degeneracy.
   const double tol = t.tol;
-  parallel_chunks(n, 256, std::size_t(t.threads), [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) {
-      if (t.state[i] != AtomState::usable) continue;
-      const Sphere si = t.spheres[i];
-      bool inside = false;
-      t.for_each_reaching(si.c, 0.0, [&](std::uint32_t j) {
-        if (inside || j == i || t.spheres[j].s < si.s - tol) return;
-        const double d = glm::distance(si.c, t.spheres[j].c);
-        if (d + si.s <= t.spheres[j].s + tol && (si.s < t.spheres[j].s - tol || j < i)) inside = true;
-      });
-      if (inside) state[i] = AtomState::inside;
-    }
-  });
-  t.state = std::move(state);
-  // Neighbours within reach, per chunk, joined in atom order.
-  const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(std::size_t(t.threads) * 4, n / 512 + 1));
-  std::vector<std::vector<std::uint32_t>> part_nb(chunks), part_count(chunks);
-  const std::size_t step = (n + chunks - 1) / chunks;
-  parallel_chunks(chunks, 1, std::size_t(t.threads), [&](std::size_t cb, std::size_t ce) {
-    for (std::size_t c = cb; c < ce; ++c) {
-      auto& out = part_nb[c];
-      auto& count = part_count[c];
-      for (std::size_t i = c * step; i < std::min(n, (c + 1) * step); ++i) {
-        const std::size_t before = out.size();
-        if (t.state[i] == AtomState::usable) {
-          const Sphere si = t.spheres[i];
-          t.for_each_reaching(si.c, si.s, [&](std::uint32_t j) {
-            if (j != i && t.state[j] == AtomState::usable) out.push_back(j);
-          });
-          std::sort(out.begin() + std::ptrdiff_t(before), out.end());
+  const std::size_t runs = std::max<std::size_t>(1, std::min<std::size_t>(std::size_t(t.threads) * 16, cells / 64 + 1));
+  const std::size_t run_cells = (cells + runs - 1) / runs;
+  std::vector<std::vector<std::uint32_t>> part_nb(runs);
+  std::vector<std::uint32_t> count(n, 0), first(n, 0);  // per atom: its list in its run's part
+  std::vector<std::uint8_t> inside(n, 0);
+  dynamic_chunks(runs, 1, t.threads, [&](std::size_t rb, std::size_t re) {
+    std::vector<std::uint32_t> cand;
+    std::vector<double> cx, cy, cz, cs;
+    for (std::size_t r = rb; r < re; ++r) {
+      auto& out = part_nb[r];
+      for (std::size_t cell = r * run_cells; cell < std::min(cells, (r + 1) * run_cells); ++cell) {
+        if (t.cell_start[cell] == t.cell_start[cell + 1]) continue;
+        const int x = int(cell % std::size_t(t.dims.x)), y = int(cell / std::size_t(t.dims.x) % std::size_t(t.dims.y)),
+                  z = int(cell / (std::size_t(t.dims.x) * std::size_t(t.dims.y)));
+        cand.clear();
+        for (int zz = std::max(z - 1, 0); zz <= std::min(z + 1, t.dims.z - 1); ++zz)
+          for (int yy = std::max(y - 1, 0); yy <= std::min(y + 1, t.dims.y - 1); ++yy) {
+            const std::size_t row = (std::size_t(zz) * t.dims.y + yy) * t.dims.x;
+            const int x0 = std::max(x - 1, 0), x1 = std::min(x + 1, t.dims.x - 1);
+            cand.insert(cand.end(), t.cell_atoms.begin() + t.cell_start[row + x0], t.cell_atoms.begin() + t.cell_start[row + x1 + 1]);
+          }
+        std::sort(cand.begin(), cand.end());
+        const std::size_t m = cand.size();
+        cx.resize(m), cy.resize(m), cz.resize(m), cs.resize(m);
+        for (std::size_t q = 0; q < m; ++q) {
+          const Sphere& sq = t.spheres[cand[q]];
+          cx[q] = sq.c.x, cy[q] = sq.c.y, cz[q] = sq.c.z, cs[q] = sq.s;
         }
-        count.push_back(std::uint32_t(out.size() - before));
+        for (std::uint32_t k = t.cell_start[cell]; k < t.cell_start[cell + 1]; ++k) {
+          const std::uint32_t i = t.cell_atoms[k];
+          const Sphere si = t.spheres[i];
+          first[i] = std::uint32_t(out.size());
+          bool in = false;
+          for (std::size_t q = 0; q < m; ++q) {
+            const double dx = cx[q] - si.c.x, dy = cy[q] - si.c.y, dz = cz[q] - si.c.z, d2 = dx * dx + dy * dy + dz * dz, reach = si.s + cs[q];
+            if (!(d2 < reach * reach) || cand[q] == i) continue;
+            out.push_back(cand[q]);
+            if (!in && cs[q] >= si.s - tol && d2 < cs[q] * cs[q]) {
+              const double d = std::sqrt(d2);
+              in = d + si.s <= cs[q] + tol && (si.s < cs[q] - tol || cand[q] < i);
+            }
+          }
+          count[i] = std::uint32_t(out.size()) - first[i];
+          inside[i] = in;
+        }
       }
     }
   });
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (inside[i]) t.state[i] = AtomState::inside;
+  // The lists without the atoms found inside (in place), then joined in atom order.
+  dynamic_chunks(n, 1024, t.threads, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      if (t.state[i] != AtomState::usable) {
+        count[i] = 0;
+        continue;
+      }
+      std::uint32_t* l = part_nb[cell_of[i] / run_cells].data() + first[i];
+      std::uint32_t w = 0;
+      for (std::uint32_t q = 0; q < count[i]; ++q)
+        if (t.state[l[q]] == AtomState::usable) l[w++] = l[q];
+      count[i] = w;
+    }
+  });
   t.nb_start.assign(n + 1, 0);
-  std::size_t i = 0;
-  for (auto& count : part_count)
-    for (auto c : count) t.nb_start[i + 1] = t.nb_start[i] + c, ++i;
-  t.nb.reserve(t.nb_start[n]);
-  for (auto& p : part_nb) t.nb.insert(t.nb.end(), p.begin(), p.end());
+  for (std::size_t i = 0; i < n; ++i) t.nb_start[i + 1] = t.nb_start[i] + count[i];
+  t.nb.resize(t.nb_start[n]);
+  dynamic_chunks(n, 1024, t.threads, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i)
+      if (count[i]) std::copy_n(part_nb[cell_of[i] / run_cells].data() + first[i], count[i], t.nb.data() + t.nb_start[i]);
+  });
   return t;
 }
 

@@ -5,7 +5,10 @@
 //   triangulate   four or more atoms on one probe sphere (rs_degenerate.cpp)
 //   SurfaceState  faces by key, edges, isolated atoms, as the build and the update grow them
 //   finalize      canonical order, edge links, components (rs_components.cpp)
+#include <algorithm>
 #include <array>
+#include <atomic>
+#include <thread>
 #include <cstdint>
 #include <set>
 #include <span>
@@ -81,9 +84,10 @@ struct WaveOut {
   std::vector<Degenerate> degenerate;
 };
 
-/// Treats each pair (pair_code) independently, on up to table.threads threads; the output is in
-/// the pairs' order whatever the thread count.
-void treat_pairs(const AtomTable& table, std::span<const std::uint64_t> pairs, WaveOut& out);
+/// Treats each pair (pair_code) independently, on up to table.threads threads, into consecutive
+/// runs of the pairs: parts[0], parts[1], ... (cleared first; more parts than needed stay empty),
+/// read in that order the output is in the pairs' order whatever the thread count.
+void treat_pairs(const AtomTable& table, std::span<const std::uint64_t> pairs, std::vector<WaveOut>& parts);
 
 /// The pairs among `pairs` whose circle no atom blocks (free edges), in order.
 std::vector<std::uint64_t> free_tori(const AtomTable& table, std::span<const std::uint64_t> pairs);
@@ -160,6 +164,25 @@ ReducedSurface finalize(const AtomTable& table, std::span<const glm::dvec4> atom
 /// flag per slot of table.nb (pairs stored at the lower atom). Marks RS-vertices in `touched`.
 void grow(const AtomTable& table, SurfaceState& state, std::vector<std::uint8_t>& treated, std::vector<std::uint8_t>& touched,
           std::vector<std::uint64_t> frontier, Progress& progress);
+
+/// f(begin, end) over [0, n) in runs of `chunk`, taken in turn from a counter by up to `threads`
+/// threads: a core busy with other work takes fewer runs. f must be safe to run concurrently.
+template <class F>
+void dynamic_chunks(std::size_t n, std::size_t chunk, int threads, F&& f) {
+  const std::size_t runs = (n + chunk - 1) / chunk, t = std::min<std::size_t>(std::size_t(std::max(threads, 1)), runs);
+  if (t <= 1) {
+    if (n) f(std::size_t(0), n);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t r; (r = next.fetch_add(1)) < runs;) f(r * chunk, std::min(n, (r + 1) * chunk));
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t k = 1; k < t; ++k) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+}
 
 template <class F>
 void AtomTable::for_each_reaching(const glm::dvec3& p, double extra, F&& f) const {

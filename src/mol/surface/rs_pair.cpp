@@ -4,6 +4,8 @@
 // the end of one blocked arc to the start of the next: the pair's free arcs are its RS-edges, their
 // ends its faces. One pair is treated whole, so the result does not depend on where the walk began.
 #include <algorithm>
+#include <atomic>
+#include <thread>
 #include <array>
 
 #include "rs_internal.hpp"
@@ -39,7 +41,8 @@ class PairTreatment {
       out_.edges.push_back({i, j, {}, {}, true});
       return;
     }
-    candidates_ = arcs_;
+    candidates_.clear();
+    for (const Interval& iv : arcs_) candidates_.push_back(iv.from_atom);
     merge_arcs();
 
     if (arcs_.empty()) return;
@@ -98,8 +101,7 @@ class PairTreatment {
   /// triples, decides the same.
   void touching_at(const glm::dvec3& p, std::uint32_t k, std::vector<std::uint32_t>& out) const {
     out.clear();
-    for (const Interval& iv : candidates_) {
-      const std::uint32_t x = iv.from_atom;
+    for (const std::uint32_t x : candidates_) {
       if (x == k) continue;
       const Sphere& s = t_.spheres[x];
       const glm::dvec3 d = p - s.c;
@@ -139,7 +141,8 @@ class PairTreatment {
   WaveOut& out_;
   std::uint32_t i_ = 0, j_ = 0;
   Circle c_;
-  std::vector<Interval> arcs_, candidates_;
+  std::vector<Interval> arcs_;
+  std::vector<std::uint32_t> candidates_;  // the atoms that block an arc
   std::vector<std::uint32_t> touch0_, touch1_;
   // Atoms this close to a face's probe (Å) are tested as a fourth atom of its vertex: far wider
   // than the degenerate tolerance, so the triple that looks is never what decides.
@@ -148,39 +151,37 @@ class PairTreatment {
 
 }  // namespace
 
-void treat_pairs(const AtomTable& table, std::span<const std::uint64_t> pairs, WaveOut& out) {
+void treat_pairs(const AtomTable& table, std::span<const std::uint64_t> pairs, std::vector<WaveOut>& parts) {
   const std::size_t n = pairs.size(), min_chunk = 128;
   const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(std::size_t(table.threads) * 8, n / min_chunk));
-  if (chunks == 1) {
-    PairTreatment pt(table, out);
-    for (auto p : pairs) pt.treat(std::uint32_t(p >> 32), std::uint32_t(p));
-    return;
-  }
-  std::vector<WaveOut> part(chunks);
+  if (parts.size() < chunks) parts.resize(chunks);
+  for (auto& p : parts) p.edges.clear(), p.faces.clear(), p.degenerate.clear();
   const std::size_t step = (n + chunks - 1) / chunks;
-  parallel_chunks(chunks, 1, std::size_t(table.threads), [&](std::size_t cb, std::size_t ce) {
-    for (std::size_t c = cb; c < ce; ++c) {
-      PairTreatment pt(table, part[c]);
+  // Chunks taken in turn from a counter (a core busy elsewhere takes fewer), written to their own slot.
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t c; (c = next.fetch_add(1)) < chunks;) {
+      PairTreatment pt(table, parts[c]);
       for (std::size_t q = c * step; q < std::min(n, (c + 1) * step); ++q) pt.treat(std::uint32_t(pairs[q] >> 32), std::uint32_t(pairs[q]));
     }
-  });
-  for (auto& p : part) {
-    out.edges.insert(out.edges.end(), p.edges.begin(), p.edges.end());
-    out.faces.insert(out.faces.end(), p.faces.begin(), p.faces.end());
-    for (auto& d : p.degenerate) out.degenerate.push_back(std::move(d));
-  }
+  };
+  const std::size_t threads = std::min<std::size_t>(std::size_t(table.threads), chunks);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
 }
 
 std::vector<std::uint64_t> free_tori(const AtomTable& table, std::span<const std::uint64_t> pairs) {
   std::vector<std::uint8_t> free(pairs.size(), 0);
-  parallel_chunks(pairs.size(), 1024, std::size_t(table.threads), [&](std::size_t b, std::size_t e) {
+  dynamic_chunks(pairs.size(), 1024, table.threads, [&](std::size_t b, std::size_t e) {
     for (std::size_t q = b; q < e; ++q) {
       const std::uint32_t i = std::uint32_t(pairs[q] >> 32), j = std::uint32_t(pairs[q]);
       Circle c;
       if (!pair_circle(table.spheres[i], table.spheres[j], 10 * table.tol, c)) continue;
       bool blocked = false;
       for (std::uint32_t k : table.neighbours(i))
-        if (k != j && blocked_arc(c, table.spheres[k], table.tol).kind != BlockedArc::none) {
+        if (k != j && blocks_some(c, table.spheres[k], table.tol)) {
           blocked = true;
           break;
         }
