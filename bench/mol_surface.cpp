@@ -61,7 +61,7 @@ Trajectory load(const char* topology, const char* traj, bool protein_only, std::
   return t;
 }
 
-void update_frames(benchmark::State& s, const Trajectory& t, double threshold, int threads) {
+void update_frames(benchmark::State& s, const Trajectory& t, double threshold, int threads, double rebuild_fraction = 0.3) {
   const mol::ReducedSurfaceParams params{.max_threads = threads};
   std::size_t frames = 0;
   int rebuilt = 0, moved = 0;
@@ -70,7 +70,7 @@ void update_frames(benchmark::State& s, const Trajectory& t, double threshold, i
     mol::ReducedSurface rs = mol::build_reduced_surface(t.frames[0], params);
     s.ResumeTiming();
     for (std::size_t i = 1; i < t.frames.size(); ++i) {
-      auto r = mol::update_reduced_surface(rs, t.frames[i], params, {.motion_threshold = threshold});
+      auto r = mol::update_reduced_surface(rs, t.frames[i], params, {.motion_threshold = threshold, .rebuild_fraction = rebuild_fraction});
       rebuilt += r.rebuilt;
       moved += r.moved_atoms;
       ++frames;
@@ -111,9 +111,23 @@ static void BM_RsUpdateAdk(benchmark::State& s) {
 // Threshold 0 (exact: every atom moves, so each frame is a rebuild) and 0.5 Å.
 BENCHMARK(BM_RsUpdateAdk)->Arg(0)->Arg(50)->Unit(benchmark::kMillisecond);
 
+// The piecewise path forced (rebuild_fraction 1): at 0.5 Å about half of adk's atoms move per
+// frame (the DIMS frames are far apart), past the default 0.3, so the update above rebuilds.
+static void BM_RsUpdatePiecewiseAdk(benchmark::State& s) {
+  static const Trajectory t = load("mol/traj/adk.psf", "mol/traj/adk_dims.dcd", false, 98);
+  update_frames(s, t, s.range(0) / 100.0, 2, 1.0);
+}
+BENCHMARK(BM_RsUpdatePiecewiseAdk)->Arg(0)->Arg(50)->Unit(benchmark::kMillisecond);
+
 static void BM_RsUpdateTem1(benchmark::State& s) {
   static const Trajectory t = load("mol/traj/tem1/tem1_water.pqr", "mol/traj/tem1/tem1_water_40ps.xtc", true, 40);
   update_frames(s, t, s.range(0) / 100.0, 2);
 }
 BENCHMARK(BM_RsUpdateTem1)->Arg(0)->Arg(50)->Unit(benchmark::kMillisecond);
+
+static void BM_RsUpdatePiecewiseTem1(benchmark::State& s) {
+  static const Trajectory t = load("mol/traj/tem1/tem1_water.pqr", "mol/traj/tem1/tem1_water_40ps.xtc", true, 40);
+  update_frames(s, t, s.range(0) / 100.0, 2, 1.0);
+}
+BENCHMARK(BM_RsUpdatePiecewiseTem1)->Arg(50)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

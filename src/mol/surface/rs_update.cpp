@@ -82,14 +82,19 @@ RsUpdateResult update_reduced_surface(ReducedSurface& rs, std::span<const glm::d
     for (std::size_t c = 0; c < rs.components.size(); ++c)
       if (rs.components[c].vertices == 1 && rs.components[c].edges == 0 && !dirty[rs.component_vertices[c][0]])
         state.isolated.push_back(rs.component_vertices[c][0]);
-    // Every pair of a dirty atom is treated again; the others stay as they were.
+    // Every pair of a dirty atom is treated again, but for those with an atom proven buried (no
+    // free arc, nothing to find); the others stay as they were.
+    std::vector<std::uint8_t> clean(n);
+    for (std::uint32_t x = 0; x < n; ++x) clean[x] = !dirty[x];
+    const std::vector<std::uint8_t> buried = proven_buried(table, clean);
     std::vector<std::uint8_t> treated(table.nb.size(), 1), touched(n, 0);
     std::vector<std::uint64_t> frontier;
     for (std::uint32_t x = 0; x < n; ++x) {
       if (!dirty[x] || table.state[x] != AtomState::usable) continue;
       if (table.neighbours(x).empty()) state.isolated.push_back(x);
+      if (buried[x]) continue;
       for (std::uint32_t y : table.neighbours(x))
-        if (!dirty[y] || x < y) frontier.push_back(pair_code(x, y));
+        if ((!dirty[y] || x < y) && !buried[y]) frontier.push_back(pair_code(x, y));
     }
     grow(table, state, treated, touched, std::move(frontier), progress);
     ReducedSurface fresh = finalize(table, next, params.probe_radius, state, true);
