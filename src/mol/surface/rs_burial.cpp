@@ -8,7 +8,6 @@
 #include <cmath>
 
 #include "rs_internal.hpp"
-#include "tessera/core/parallel.hpp"
 
 namespace tessera::mol::rs {
 namespace {
@@ -18,7 +17,26 @@ struct Cap {
   double cos_a = 1, sin_a = 0;  // cos, sin of the angular radius on the grown sphere, shrunk by the tolerance
 };
 
-constexpr int max_depth = 7;  // octant triangles down to ~1° across
+constexpr int max_depth = 6;  // icosahedron triangles (63° edges) down to ~1° across
+
+/// The icosahedron: 20 triangles cover the sphere; the biggest caps (bonded neighbours, 60–80°)
+/// hold its 37° patches at once, where octants (55°) need one more level for all.
+struct Icosahedron {
+  glm::dvec3 v[12];
+  int f[20][3];
+  Icosahedron() {
+    const double g = (1 + std::sqrt(5.0)) / 2;
+    const double c[12][3] = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
+                             {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+    for (int k = 0; k < 12; ++k) v[k] = glm::normalize(glm::dvec3(c[k][0], c[k][1], c[k][2]));
+    const int t[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                          {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                          {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+    for (int k = 0; k < 20; ++k)
+      for (int a = 0; a < 3; ++a) f[k][a] = t[k][a];
+  }
+};
+const Icosahedron ico;
 
 class Coverage {
  public:
@@ -98,11 +116,7 @@ std::vector<std::uint8_t> proven_buried(const AtomTable& t, std::span<const std:
       std::partition(caps.begin(), caps.end(), [](const Cap& x) { return x.cos_a < 0.35; });
       cov.reset(caps);
       bool all = !caps.empty();
-      const glm::dvec3 axes[6] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
-      for (int o = 0; o < 8 && all; ++o) {
-        const glm::dvec3 &x = axes[o & 1 ? 3 : 0], &y = axes[o & 2 ? 4 : 1], &z = axes[o & 4 ? 5 : 2];
-        all = cov.covered(x, y, z, 0);
-      }
+      for (int f = 0; f < 20 && all; ++f) all = cov.covered(ico.v[ico.f[f][0]], ico.v[ico.f[f][1]], ico.v[ico.f[f][2]], 0);
       buried[i] = all;
     }
   });

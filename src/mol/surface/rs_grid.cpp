@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "rs_internal.hpp"
-#include "tessera/core/parallel.hpp"
 
 namespace tessera::mol::rs {
 

@@ -4,12 +4,9 @@
 // the end of one blocked arc to the start of the next: the pair's free arcs are its RS-edges, their
 // ends its faces. One pair is treated whole, so the result does not depend on where the walk began.
 #include <algorithm>
-#include <atomic>
-#include <thread>
 #include <array>
 
 #include "rs_internal.hpp"
-#include "tessera/core/parallel.hpp"
 
 namespace tessera::mol::rs {
 namespace {
@@ -157,19 +154,13 @@ void treat_pairs(const AtomTable& table, std::span<const std::uint64_t> pairs, s
   if (parts.size() < chunks) parts.resize(chunks);
   for (auto& p : parts) p.edges.clear(), p.faces.clear(), p.degenerate.clear();
   const std::size_t step = (n + chunks - 1) / chunks;
-  // Chunks taken in turn from a counter (a core busy elsewhere takes fewer), written to their own slot.
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t c; (c = next.fetch_add(1)) < chunks;) {
+  // Chunks taken in turn (a core busy elsewhere takes fewer), each written to its own part.
+  dynamic_chunks(chunks, 1, table.threads, [&](std::size_t cb, std::size_t ce) {
+    for (std::size_t c = cb; c < ce; ++c) {
       PairTreatment pt(table, parts[c]);
       for (std::size_t q = c * step; q < std::min(n, (c + 1) * step); ++q) pt.treat(std::uint32_t(pairs[q] >> 32), std::uint32_t(pairs[q]));
     }
-  };
-  const std::size_t threads = std::min<std::size_t>(std::size_t(table.threads), chunks);
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  });
 }
 
 std::vector<std::uint64_t> free_tori(const AtomTable& table, std::span<const std::uint64_t> pairs) {
