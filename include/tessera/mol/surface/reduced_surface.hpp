@@ -21,6 +21,10 @@
 // - Degenerate input (four or more atoms on one probe sphere) is triangulated so that the faces
 //   at one probe position do not overlap; each component still closes. The triangulation's
 //   diagonals are RS-edges whose two faces have the same probe (sweep 0: no torus patch).
+//   Four atoms count as on one probe sphere when some triple's probe lies within ~4e-9 of the
+//   coordinates' scale of the fourth atom's sphere (decided per quadruple, the same for every pair
+//   that meets it); the polygon is the hull of their contacts seen from the probe, an atom inside
+//   it is taken as just off the sphere (no vertex of those faces).
 // - Faces are sorted by (sorted atoms, probe), edges by (atoms, faces): two builds of the same
 //   input compare equal whatever max_threads.
 #include <array>
