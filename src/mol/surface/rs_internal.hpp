@@ -5,10 +5,14 @@
 //   triangulate   four or more atoms on one probe sphere (rs_degenerate.cpp)
 //   SurfaceState  faces by key, edges, isolated atoms, as the build and the update grow them
 //   finalize      canonical order, edge links, components (rs_components.cpp)
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <thread>
 #include <cstdint>
 #include <set>
 #include <span>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -64,6 +68,10 @@ struct Degenerate {
   /// The face holding side {a, b} of the ring; nullptr when a and b are not neighbours in it.
   const FaceRec* side_face(std::uint32_t a, std::uint32_t b) const;
 };
+/// Whether four atoms (sorted) touch one probe sphere, the one near p: some triple's probe (the
+/// one nearer p) lies within ~4 tol of the fourth atom's sphere. A function of the quadruple
+/// alone (its triples in a fixed order), so whichever triple a pair found, the answer is the same.
+bool four_on_probe_sphere(const AtomTable& table, const std::array<std::uint32_t, 4>& sorted, const glm::dvec3& p);
 Degenerate triangulate(const AtomTable& table, std::vector<std::uint32_t> atoms, const glm::dvec3& probe);
 
 /// Atoms proven buried (every patch of the grown sphere inside one neighbour); `skip`ped atoms
@@ -76,15 +84,71 @@ struct WaveOut {
   std::vector<Degenerate> degenerate;
 };
 
-/// Treats each pair (pair_code) independently, on up to table.threads threads; the output is in
-/// the pairs' order whatever the thread count.
-void treat_pairs(const AtomTable& table, std::span<const std::uint64_t> pairs, WaveOut& out);
+/// Treats each pair (pair_code) independently, on up to table.threads threads, into consecutive
+/// runs of the pairs: parts[0], parts[1], ... (cleared first; more parts than needed stay empty),
+/// read in that order the output is in the pairs' order whatever the thread count.
+void treat_pairs(const AtomTable& table, std::span<const std::uint64_t> pairs, std::vector<WaveOut>& parts);
 
 /// The pairs among `pairs` whose circle no atom blocks (free edges), in order.
 std::vector<std::uint64_t> free_tori(const AtomTable& table, std::span<const std::uint64_t> pairs);
 
+/// FaceKey → V, open addressing over a dense array of entries (kept in insertion order):
+/// iterating, inserting and finding without a node per face.
+template <class V>
+class FaceMap {
+ public:
+  using Entry = std::pair<FaceKey, V>;
+  std::size_t size() const { return entries_.size(); }
+  void reserve(std::size_t n) {
+    entries_.reserve(n);
+    if (2 * n > slots_.size()) rehash(n);
+  }
+  /// The entry of `key` and whether it is new (an existing one keeps its value).
+  std::pair<const Entry*, bool> emplace(const FaceKey& key, const V& value) {
+    if (2 * (entries_.size() + 1) > slots_.size()) rehash(entries_.size() + 1);
+    std::size_t h = FaceKeyHash{}(key) & mask_;
+    for (;; h = (h + 1) & mask_) {
+      const std::uint32_t e = slots_[h];
+      if (e == empty) break;
+      if (entries_[e].first == key) return {&entries_[e], false};
+    }
+    slots_[h] = std::uint32_t(entries_.size());
+    entries_.emplace_back(key, value);
+    return {&entries_.back(), true};
+  }
+  const V* find(const FaceKey& key) const {
+    if (slots_.empty()) return nullptr;
+    for (std::size_t h = FaceKeyHash{}(key) & mask_;; h = (h + 1) & mask_) {
+      const std::uint32_t e = slots_[h];
+      if (e == empty) return nullptr;
+      if (entries_[e].first == key) return &entries_[e].second;
+    }
+  }
+  std::size_t count(const FaceKey& key) const { return find(key) != nullptr; }
+  auto begin() const { return entries_.begin(); }
+  auto end() const { return entries_.end(); }
+
+ private:
+  static constexpr std::uint32_t empty = ~0u;
+  void rehash(std::size_t n) {
+    std::size_t cap = 16;
+    while (cap < 2 * n) cap *= 2;
+    cap *= 2;
+    slots_.assign(cap, empty);
+    mask_ = cap - 1;
+    for (std::uint32_t e = 0; e < entries_.size(); ++e) {
+      std::size_t h = FaceKeyHash{}(entries_[e].first) & mask_;
+      while (slots_[h] != empty) h = (h + 1) & mask_;
+      slots_[h] = e;
+    }
+  }
+  std::vector<Entry> entries_;
+  std::vector<std::uint32_t> slots_;
+  std::size_t mask_ = 0;
+};
+
 struct SurfaceState {
-  std::unordered_map<FaceKey, glm::dvec3, FaceKeyHash> faces;
+  FaceMap<glm::dvec3> faces;
   std::vector<EdgeRec> edges;
   std::vector<std::uint32_t> isolated;           // atoms alone (no neighbour within reach)
   std::set<std::vector<std::uint32_t>> degenerate_seen;
@@ -100,6 +164,25 @@ ReducedSurface finalize(const AtomTable& table, std::span<const glm::dvec4> atom
 /// flag per slot of table.nb (pairs stored at the lower atom). Marks RS-vertices in `touched`.
 void grow(const AtomTable& table, SurfaceState& state, std::vector<std::uint8_t>& treated, std::vector<std::uint8_t>& touched,
           std::vector<std::uint64_t> frontier, Progress& progress);
+
+/// f(begin, end) over [0, n) in runs of `chunk`, taken in turn from a counter by up to `threads`
+/// threads: a core busy with other work takes fewer runs. f must be safe to run concurrently.
+template <class F>
+void dynamic_chunks(std::size_t n, std::size_t chunk, int threads, F&& f) {
+  const std::size_t runs = (n + chunk - 1) / chunk, t = std::min<std::size_t>(std::size_t(std::max(threads, 1)), runs);
+  if (t <= 1) {
+    if (n) f(std::size_t(0), n);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t r; (r = next.fetch_add(1)) < runs;) f(r * chunk, std::min(n, (r + 1) * chunk));
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t k = 1; k < t; ++k) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+}
 
 template <class F>
 void AtomTable::for_each_reaching(const glm::dvec3& p, double extra, F&& f) const {
