@@ -1,7 +1,7 @@
 // From the grown state to the ReducedSurface consumers read: a canonical order (faces by sorted
 // atoms then probe, edges by atoms then faces), so two builds compare with == whatever the thread
 // count or the order of discovery; the face-edge links with a closure check; the components
-// (faces joined across edges, free edges and isolated atoms alone), their Euler counts, and
+// (faces joined across edges, free edges with their atoms' faces, isolated atoms alone), their Euler counts, and
 // outer vs cavity by the sign of the RS polyhedron's volume (faces wound towards the probe).
 #include <algorithm>
 #include <numeric>
@@ -108,7 +108,35 @@ ReducedSurface finalize(const AtomTable& table, std::span<const glm::dvec4> atom
     if (comp_of_root[r] == rs_none) comp_of_root[r] = new_component();
     rs.faces[f].component = comp_of_root[r];
   }
-  for (RsEdge& e : rs.edges) e.component = e.faces[0] != rs_none ? rs.faces[e.faces[0]].component : new_component();
+  // A free edge belongs to the surface its atoms are vertices of (a side chain's tip the probe
+  // rolls all the way round is part of the protein's surface: measured apart, its atoms' convex
+  // patches would count twice); free edges of atoms without faces join where they share an atom.
+  std::vector<std::uint32_t> face_component(n, rs_none);  // the lowest, as the oracle decides
+  for (const RsFace& f : rs.faces)
+    for (auto a : f.atoms) face_component[a] = std::min(face_component[a], f.component);
+  std::vector<std::uint32_t> chain(n);
+  std::iota(chain.begin(), chain.end(), 0u);
+  auto chain_root = [&](std::uint32_t x) {
+    while (chain[x] != x) x = chain[x] = chain[chain[x]];
+    return x;
+  };
+  for (const RsEdge& e : rs.edges)
+    if (e.faces[0] == rs_none && face_component[e.atoms[0]] == rs_none && face_component[e.atoms[1]] == rs_none) {
+      const std::uint32_t a = chain_root(e.atoms[0]), b = chain_root(e.atoms[1]);
+      if (a != b) chain[std::max(a, b)] = std::min(a, b);
+    }
+  std::vector<std::uint32_t> chain_component(n, rs_none);
+  for (RsEdge& e : rs.edges) {
+    if (e.faces[0] != rs_none) {
+      e.component = rs.faces[e.faces[0]].component;
+    } else if (face_component[e.atoms[0]] != rs_none || face_component[e.atoms[1]] != rs_none) {
+      e.component = face_component[e.atoms[0]] != rs_none ? face_component[e.atoms[0]] : face_component[e.atoms[1]];
+    } else {
+      std::uint32_t& c = chain_component[chain_root(e.atoms[0])];
+      if (c == rs_none) c = new_component();
+      e.component = c;
+    }
+  }
   std::vector<std::uint32_t> isolated = state.isolated;
   std::sort(isolated.begin(), isolated.end());
   isolated.erase(std::unique(isolated.begin(), isolated.end()), isolated.end());

@@ -92,18 +92,20 @@ void expect_sound(const mol::ReducedSurface& rs) {
       for (auto atom : face.atoms) EXPECT_NEAR(glm::distance(face.probe, glm::dvec3(rs.atoms[atom])), rs.atoms[atom].w + rs.probe_radius, 1e-6);
     }
   }
-  std::vector<int> e(rs.components.size()), fc(rs.components.size());
+  // Free edges count in their component's edges but close nothing: 3F = 2E over the edges with faces.
+  std::vector<int> e(rs.components.size()), sided(rs.components.size()), fc(rs.components.size());
   for (auto& edge : rs.edges) {
     EXPECT_LT(edge.atoms[0], edge.atoms[1]);
     EXPECT_EQ(edge.faces[0] == rs_none, edge.faces[1] == rs_none);
     ++e[edge.component];
+    sided[edge.component] += edge.faces[0] != rs_none;
   }
   for (auto& f : rs.faces) ++fc[f.component];
   for (std::size_t c = 0; c < rs.components.size(); ++c) {
     EXPECT_EQ(rs.components[c].edges, e[c]);
     EXPECT_EQ(rs.components[c].faces, fc[c]);
     EXPECT_EQ(rs.components[c].vertices, int(rs.component_vertices[c].size()));
-    if (fc[c]) EXPECT_EQ(3 * fc[c], 2 * e[c]) << "component " << c << " does not close";
+    if (fc[c]) EXPECT_EQ(3 * fc[c], 2 * sided[c]) << "component " << c << " does not close";
   }
 }
 
@@ -253,7 +255,7 @@ TEST(ReducedSurface, CollinearAtoms_FreeEdgesAndAClosedCap) {
   expect_sound(rs);
   ASSERT_EQ(rs.edges.size(), 2u);
   EXPECT_EQ(rs.edges[0].faces[0], rs_none);
-  EXPECT_EQ(rs.components.size(), 2u);
+  EXPECT_EQ(rs.components.size(), 1u) << "the two free tori share the middle atom: one surface";
   EXPECT_EQ(rs.faces.size(), 0u);
   // With a fourth atom beside the middle one, the collinear triple makes no face and the rest closes.
   chain.push_back({2, 2.5, 0, 1.5});
