@@ -79,10 +79,17 @@ void draw_molecule_tree(GuiState& gui, MoleculeDocument& d, std::size_t doc_inde
   if (up) layers.move(*up, *up - 1);
   if (remove) layers.remove(*remove);
   if (ImGui::SmallButton("+ representation")) layers.add(make_molecule_layer("spacefill", d));
-  ImGui::SameLine();
+  // Each further button on the row only where it fits: the tree is narrow (a cut "+ cartoon" was
+  // all that showed of the row before).
+  auto same_line_if_fits = [](const char* label) {
+    const float w = ImGui::CalcTextSize(label).x + 2 * ImGui::GetStyle().FramePadding.x;
+    const float right = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + w;
+    if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
+  };
+  same_line_if_fits("+ cartoon");
   if (ImGui::SmallButton("+ cartoon")) layers.add(make_molecule_layer("cartoon", d));
   note_item(gui, prefix + "add_cartoon");
-  ImGui::SameLine();
+  same_line_if_fits("+ SES");
   if (ImGui::SmallButton("+ SES")) layers.add(make_molecule_layer("ses", d));
   note_item(gui, prefix + "add_ses");
   if (auto* p = d.player()) ImGui::TextWrapped("trajectory %s: %zu frames", p->path().filename().string().c_str(), p->frame_count());
