@@ -27,7 +27,7 @@ fuzz_library(fuzz_core GLOBS ${S}/core/status.cpp ${S}/core/params.cpp ${S}/core
   DEPS glm::glm Threads::Threads Eigen3::Eigen)
 fuzz_library(fuzz_fe_lib GLOBS ${S}/fe/model/*.cpp ${S}/io/fe/*.cpp ${S}/io/input_file.cpp ${S}/io/atomic_file.cpp
   DEPS fuzz_core nlohmann_json::nlohmann_json)
-fuzz_library(fuzz_molcore_lib GLOBS ${S}/mol/structure/*.cpp ${S}/mol/selection/*.cpp ${S}/mol/traj/*.cpp DEPS fuzz_core)
+fuzz_library(fuzz_molcore_lib GLOBS ${S}/mol/structure/*.cpp ${S}/mol/selection/*.cpp ${S}/mol/traj/*.cpp ${S}/mol/surface/*.cpp DEPS fuzz_core)
 fuzz_library(fuzz_mol_lib GLOBS ${S}/mol/analysis/*.cpp ${S}/io/mol/*.cpp ${S}/io/traj/*.cpp ${S}/io/input_file.cpp
   ${S}/io/atomic_file.cpp DEPS fuzz_molcore_lib nlohmann_json::nlohmann_json ZLIB::ZLIB)
 fuzz_library(fuzz_session_lib GLOBS ${S}/io/session_file.cpp ${S}/io/input_file.cpp ${S}/io/atomic_file.cpp

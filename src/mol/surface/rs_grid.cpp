@@ -35,7 +35,15 @@ AtomTable make_atom_table(std::span<const glm::dvec4> atoms, double rp, int thre
   t.cell = 2 * r_max + 2 * rp;
   // Doubles carry ~16 digits; 1e-9 of the scale leaves room for the squares in the geometry.
   t.tol = 1e-9 * (scale + t.cell);
-  if (!(t.cell > 0)) return t;
+  if (!(t.cell > 0) || !(hi.x >= lo.x)) return t;  // no usable atom
+  // Atoms spread far apart (two molecules kilometres apart, or garbage) would ask for more cells
+  // than atoms: larger cells keep the 3×3×3 neighbourhoods correct and the grid small.
+  const double max_cells = 8.0 * double(n) + 64.0;
+  auto cells_for = [&](double cell) {
+    const glm::dvec3 d = glm::floor((hi - lo) / cell) + 1.0;
+    return d.x * d.y * d.z;
+  };
+  while (cells_for(t.cell) > max_cells) t.cell *= 2;
   t.origin = lo;
   t.dims = glm::ivec3(glm::floor((hi - lo) / t.cell)) + 1;
   const std::size_t cells = std::size_t(t.dims.x) * t.dims.y * t.dims.z;
