@@ -9,6 +9,11 @@
 #include <cstdio>
 #include <map>
 
+#include <filesystem>
+#include <unistd.h>
+
+#include "tessera/io/atomic_file.hpp"
+#include "tessera/io/mol/ses_mesh_io.hpp"
 #include "tessera/io/mol/xyzr.hpp"
 #include "tessera/mol/surface/ses.hpp"
 #include "tessera/mol/surface/ses_mesh.hpp"
@@ -109,4 +114,25 @@ TEST(SesMesh, RefusesHugeGridsAndBadInput) {
   m = mol::build_ses_mesh(rs, {.resolution = 0});
   EXPECT_EQ(m.status.code, StatusCode::invalid_input);
   EXPECT_TRUE(mol::build_ses_mesh(mol::ReducedSurface{}).triangles.empty());
+}
+
+TEST(SesMesh, WritesObjAndBinaryPly) {
+  const std::vector<glm::dvec4> atoms{{0, 0, 0, 1.6}};
+  const auto m = mol::build_ses_mesh(mol::build_reduced_surface(atoms), {.resolution = 2});
+  ASSERT_TRUE(m.status.ok());
+  const auto dir = std::filesystem::temp_directory_path() / ("tessera-ses-mesh-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  io::write_triangle_mesh(dir / "s.obj", m.vertices, m.triangles);
+  io::write_triangle_mesh(dir / "s.PLY", m.vertices, m.triangles);
+  const std::string obj = io::read_file(dir / "s.obj"), ply = io::read_file(dir / "s.PLY");
+  std::size_t v = 0, f = 0;
+  for (std::size_t at = 0; at < obj.size(); at = obj.find('\n', at) + 1) v += obj.compare(at, 2, "v ") == 0, f += obj.compare(at, 2, "f ") == 0;
+  EXPECT_EQ(v, m.vertices.size());
+  EXPECT_EQ(f, m.triangles.size());
+  const std::string head = "element vertex " + std::to_string(m.vertices.size()) + "\n";
+  EXPECT_NE(ply.find(head), std::string::npos);
+  const std::size_t body = ply.find("end_header\n") + 11;
+  EXPECT_EQ(ply.size() - body, m.vertices.size() * 12 + m.triangles.size() * 13);
+  EXPECT_THROW(io::write_triangle_mesh(dir / "s.stl", m.vertices, m.triangles), Error);
+  std::filesystem::remove_all(dir);
 }
