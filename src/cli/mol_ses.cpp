@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -13,20 +14,23 @@
 #include "commands.hpp"
 #include "mol_frames.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/io/atomic_file.hpp"
+#include "tessera/io/mol/ses_mesh_io.hpp"
 #include "tessera/io/mol/structure.hpp"
 #include "tessera/io/mol/xyzr.hpp"
 #include "tessera/io/traj/open_trajectory.hpp"
 #include "tessera/mol/selection/selection.hpp"
 #include "tessera/mol/surface/reduced_surface.hpp"
 #include "tessera/mol/surface/ses.hpp"
+#include "tessera/mol/surface/ses_mesh.hpp"
 #include "tessera/render/gpu_buffers.hpp"
 
 namespace tessera::cli {
 namespace {
 
 struct SesArgs {
-  std::string file, traj, sel = "all";
-  double probe = 1.4, threshold = 0.0;
+  std::string file, traj, sel = "all", mesh;
+  double probe = 1.4, threshold = 0.0, resolution = 2.0;
   int threads = 0;
   bool json = false, cavities = false, per_atom = false, no_cavities = false;
   bool skip_bad_frames = false;
@@ -147,6 +151,12 @@ void fail_unless_ok(const Status& s) {
 }
 
 void run_ses(const SesArgs& a, CommandContext& ctx) {
+  if (!a.mesh.empty()) {
+    if (!a.traj.empty()) throw Error(StatusCode::invalid_input, "--mesh writes one surface: not with a trajectory");
+    io::mesh_format_of(a.mesh);  // refuse a bad extension before the work
+    const std::filesystem::path inputs[] = {a.file};
+    io::refuse_overwriting_input(a.mesh, inputs);
+  }
   Input in = load(a);
   mol::ReducedSurfaceParams rp{.probe_radius = a.probe, .cavities = !a.no_cavities, .max_threads = a.threads};
   mol::SesParams sp{.max_threads = a.threads};
@@ -159,6 +169,20 @@ void run_ses(const SesArgs& a, CommandContext& ctx) {
     fail_unless_ok(s.status);
     nlohmann::json j = measures(in, rs, s, since(t0), a);
     j["rs_seconds"] = rs_seconds;
+    if (!a.mesh.empty()) {
+      const auto t1 = Clock::now();
+      const mol::SesMeshResult m = mol::build_ses_mesh(rs, {.resolution = a.resolution, .max_threads = a.threads});
+      fail_unless_ok(m.status);
+      io::write_triangle_mesh(a.mesh, m.vertices, m.triangles);
+      j["mesh"] = a.mesh;
+      j["mesh_triangles"] = m.triangles.size();
+      j["mesh_area"] = m.area;
+      j["mesh_volume"] = m.volume;
+      j["mesh_seconds"] = since(t1);
+      if (!a.json)
+        std::fprintf(stderr, "tessera: wrote %s: %zu triangles, area %.2f Å², volume %.2f Å³ (%.3f s)\n", a.mesh.c_str(),
+                     m.triangles.size(), m.area, m.volume, since(t1));
+    }
     j["file"] = a.file;
     j["probe_radius"] = a.probe;
     if (a.json) std::cout << j.dump(2) << "\n";
@@ -223,6 +247,8 @@ void register_mol_ses(CLI::App& mol, CommandContext& ctx) {
   cmd->add_flag("--no-cavities", a->no_cavities, "Only the outer surfaces (skip internal cavities)");
   cmd->add_flag("--cavities", a->cavities, "List each cavity with its area, volume and lining residues");
   cmd->add_flag("--per-atom", a->per_atom, "Per-atom SES area (Å²; 0 for buried atoms)");
+  cmd->add_option("--mesh", a->mesh, "Write a closed triangle mesh of the SES (.obj or binary .ply); not with a trajectory");
+  cmd->add_option("--resolution", a->resolution, "--mesh: grid points per Å (spacing 1/N Å)")->default_val(2.0)->check(CLI::Range(0.1, 20.0));
   cmd->add_flag("--json", a->json, "Print JSON (an array of objects, one per frame, with a trajectory)");
   cmd->add_flag("--skip-bad-frames", a->skip_bad_frames, "Leave out damaged frames with a warning (default: error)");
   cmd->callback([a, &ctx] { run_guarded(a->file, [&] { run_ses(*a, ctx); }); });
