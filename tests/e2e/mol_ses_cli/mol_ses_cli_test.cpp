@@ -3,6 +3,8 @@
 // refused with a message and a non-zero exit.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
@@ -70,4 +72,22 @@ TEST(MolSesCli, BadInputIsRefusedWithAReason) {
   EXPECT_NE(r.err.find("no atoms"), std::string::npos) << r.err;
   r = test::run_command(tessera_cmd("mol ses " + test::shared_data("mol/pdb/1crn.pdb").string() + " --probe -1"));
   EXPECT_NE(r.rc, 0);
+}
+
+TEST(MolSesCli, MeshIsWrittenAndReported) {
+  const auto dir = test::case_dir("mol_ses_mesh");
+  const auto out = dir / "1crn.ply";
+  auto r = test::run_command(tessera_cmd("mol ses " + test::shared_data("mol/pdb/1crn.xyzr").string() + " --json --mesh " + out.string()));
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_GT(j["mesh_triangles"].get<int>(), 10000);
+  EXPECT_NEAR(j["mesh_area"].get<double>(), j["area"].get<double>(), 0.015 * j["area"].get<double>());
+  EXPECT_TRUE(std::filesystem::exists(out));
+  r = test::run_command(tessera_cmd("mol ses " + test::shared_data("mol/pdb/1crn.xyzr").string() + " --mesh " + (dir / "x.stl").string()));
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find(".obj or .ply"), std::string::npos) << r.err;
+  r = test::run_command(tessera_cmd("mol ses " + test::shared_data("mol/traj/adk.psf").string() + " " +
+                                    test::shared_data("mol/traj/adk_dims.dcd").string() + " --mesh " + (dir / "t.obj").string()));
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("trajectory"), std::string::npos) << r.err;
 }

@@ -7,9 +7,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 
-#include <filesystem>
 #include <unistd.h>
 
 #include "tessera/io/atomic_file.hpp"
