@@ -105,7 +105,7 @@ void expect_sound(const mol::ReducedSurface& rs) {
     EXPECT_EQ(rs.components[c].edges, e[c]);
     EXPECT_EQ(rs.components[c].faces, fc[c]);
     EXPECT_EQ(rs.components[c].vertices, int(rs.component_vertices[c].size()));
-    if (fc[c]) EXPECT_EQ(3 * fc[c], 2 * sided[c]) << "component " << c << " does not close";
+    if (fc[c]) { EXPECT_EQ(3 * fc[c], 2 * sided[c]) << "component " << c << " does not close"; }
   }
 }
 
@@ -240,7 +240,7 @@ TEST(ReducedSurface, HexagonRings_SixAtomsOnOneProbeSphere) {
   const auto rs = mol::build_reduced_surface(a, {.probe_radius = 1.4});
   expect_sound(rs);
   for (auto& c : rs.components)
-    if (c.faces) EXPECT_EQ(c.euler() % 2, 0);
+    if (c.faces) { EXPECT_EQ(c.euler() % 2, 0); }
   expect_no_overlap_at_shared_probes(rs);
   int six = 0;
   std::map<std::array<long long, 3>, int> at;
@@ -289,7 +289,7 @@ TEST(ReducedSurface, CoincidentAndBuriedAtoms_LeaveTheSurfaceAsItWas) {
   EXPECT_TRUE(edges_of(same) == edges_of(base));
   EXPECT_EQ(same.buried_atoms, base.buried_atoms + 2);
   for (auto& c : rs.components)
-    if (c.faces) EXPECT_EQ(c.euler() % 2, 0);
+    if (c.faces) { EXPECT_EQ(c.euler() % 2, 0); }
 }
 
 TEST(ReducedSurface, FarApartAtoms_IsolatedAtomsAndFreePairs) {
@@ -351,7 +351,7 @@ TEST(ReducedSurface, AdkFrame0_MatchesOracle) {
   expect_sound(rs);
   expect_same_surface(rs, test::oracle_reduced_surface(atoms, 1.4));
   for (auto& c : rs.components)
-    if (c.faces) EXPECT_LE(c.euler(), 2);  // a cavity pinched at one atom has V 21 E 60 F 40: odd, as in the oracle
+    if (c.faces) { EXPECT_LE(c.euler(), 2); }  // a cavity pinched at one atom has V 21 E 60 F 40: odd, as in the oracle
 }
 
 TEST(ReducedSurface, Tem1ProteinFrames_MatchOracle) {

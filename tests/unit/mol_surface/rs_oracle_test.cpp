@@ -43,7 +43,7 @@ TEST(RsOracle, CrambinIsClosedWithNanoShapersCounts) {
   int outer = 0;
   for (std::size_t c = 0; c < rs.components.size(); ++c) {
     const auto& comp = rs.components[c];
-    if (comp.faces) EXPECT_EQ(comp.euler() % 2, 0) << "component " << c;
+    if (comp.faces) { EXPECT_EQ(comp.euler() % 2, 0) << "component " << c; }
     outer += comp.outer && comp.faces;
   }
   EXPECT_GE(outer, 1);
