@@ -3,6 +3,8 @@
 // the 3×3×3 cells around it.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "rs_internal.hpp"
 
@@ -31,6 +33,14 @@ AtomTable make_atom_table(std::span<const glm::dvec4> atoms, double rp, int thre
     lo = glm::min(lo, glm::dvec3(a));
     hi = glm::max(hi, glm::dvec3(a));
     scale = std::max({scale, std::abs(a.x), std::abs(a.y), std::abs(a.z)});
+  }
+  // The tolerances scale with the coordinates: far beyond a molecule's size they would swallow
+  // its geometry (one atom at 1e300 Å made crambin a single sphere, silently).
+  if (scale > rs_max_coordinate) {
+    char what[160];
+    std::snprintf(what, sizeof what, "reduced surface: an atom lies %.3g Å from the origin, beyond the %.0g Å accepted", scale,
+                  rs_max_coordinate);
+    throw Error(StatusCode::invalid_input, what);
   }
   t.cell = 2 * r_max + 2 * rp;
   // Doubles carry ~16 digits; 1e-9 of the scale leaves room for the squares in the geometry.

@@ -490,3 +490,16 @@ TEST(ReducedSurface, FourthAtomInsideTheTriangle_ClosesAtEveryDistance) {
     }
   }
 }
+
+TEST(ReducedSurface, FarOffAtom_IsRefusedNotSwallowed) {
+  // One atom 1e300 Å away once made the relative tolerances swallow crambin: a two-atom "surface".
+  auto atoms = crambin();
+  atoms[10] = {1e300, 0, 0, 1.5};
+  const auto rs = mol::build_reduced_surface(atoms);
+  EXPECT_EQ(rs.status.code, StatusCode::invalid_input);
+  EXPECT_NE(rs.status.message.find("from the origin"), std::string::npos) << rs.status.message;
+  atoms[10] = {mol::rs_max_coordinate / 2, 0, 0, 1.5};  // far but accepted: crambin keeps its surface
+  const auto ok = mol::build_reduced_surface(atoms);
+  ASSERT_TRUE(ok.status.ok()) << ok.status.message;
+  EXPECT_GT(ok.faces.size(), 400u);
+}

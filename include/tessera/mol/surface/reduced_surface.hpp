@@ -42,6 +42,10 @@
 namespace tessera::mol {
 
 inline constexpr std::uint32_t rs_none = ~0u;
+/// Largest coordinate accepted, Å (PDB files stop at 9999.999; crambin still closes with an atom at
+/// 1e5, not at 2e5, where the relative tolerances get too coarse); beyond it the
+/// build returns invalid_input rather than a surface its relative tolerances cannot resolve.
+inline constexpr double rs_max_coordinate = 1e5;
 
 struct ReducedSurfaceParams {
   double probe_radius = 1.4;  // Å (water)
