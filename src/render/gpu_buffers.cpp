@@ -14,6 +14,14 @@ void check_sizes(bool ok, const char* what) {
 
 constexpr auto kDynamic = BufferUsage::dynamic_draw;
 
+// `count` RGBA8 colours per instance interleaved in one buffer, at locations first .. first+count-1
+// (a cylinder's two halves, a torus' two sides, a triangle's three corners).
+void instance_colors(VertexArray& vao, Buffer& colors, unsigned first, unsigned count) {
+  for (unsigned k = 0; k < count; ++k)
+    vao.attribute(colors, {.location = first + k, .components = 4, .type = AttributeType::unorm8, .per_instance = true,
+                           .stride_bytes = int(count * sizeof(Rgba)), .offset_bytes = k * sizeof(Rgba)});
+}
+
 }  // namespace
 
 // [SECTION] GpuMesh
@@ -118,14 +126,7 @@ void GpuSpheres::update_colors(std::span<const Rgba> colors) {
 GpuCylinders::GpuCylinders() {
   vao_.attribute(start_radius_, {.location = 0, .components = 4, .per_instance = true});
   vao_.attribute(end_, {.location = 1, .components = 3, .per_instance = true});
-  // Two colours per cylinder in one buffer: the first half's and the second half's.
-  Attribute first_half{.location = 2, .components = 4, .type = AttributeType::unorm8, .per_instance = true,
-                       .stride_bytes = 2 * int(sizeof(Rgba))};
-  Attribute second_half = first_half;
-  second_half.location = 3;
-  second_half.offset_bytes = sizeof(Rgba);
-  vao_.attribute(colors_, first_half);
-  vao_.attribute(colors_, second_half);
+  instance_colors(vao_, colors_, 2, 2);  // the first half's and the second half's
 }
 
 void GpuCylinders::upload(const CylinderBatch& c) {
@@ -146,13 +147,7 @@ GpuTori::GpuTori() {
   vao_.attribute(visibility_, {.location = 2, .components = 4, .per_instance = true});
   vao_.attribute(wedge_start_full_, {.location = 3, .components = 4, .per_instance = true});
   vao_.attribute(wedge_end_, {.location = 4, .components = 3, .per_instance = true});
-  Attribute side0{.location = 5, .components = 4, .type = AttributeType::unorm8, .per_instance = true,
-                  .stride_bytes = 2 * int(sizeof(Rgba))};
-  Attribute side1 = side0;
-  side1.location = 6;
-  side1.offset_bytes = sizeof(Rgba);
-  vao_.attribute(colors_, side0);
-  vao_.attribute(colors_, side1);
+  instance_colors(vao_, colors_, 5, 2);  // atom 0's side and atom 1's
 }
 
 void GpuTori::upload(const TorusBatch& t) {
@@ -187,9 +182,8 @@ GpuSphericalTriangles::GpuSphericalTriangles() {
   for (unsigned k = 0; k < 3; ++k) {
     vao_.attribute(vertices_, {.location = 1 + k, .components = 3, .per_instance = true,
                                .stride_bytes = 3 * int(sizeof(glm::vec3)), .offset_bytes = k * sizeof(glm::vec3)});
-    vao_.attribute(colors_, {.location = 4 + k, .components = 4, .type = AttributeType::unorm8, .per_instance = true,
-                             .stride_bytes = 3 * int(sizeof(Rgba)), .offset_bytes = k * sizeof(Rgba)});
   }
+  instance_colors(vao_, colors_, 4, 3);
   vao_.attribute(cutting_range_, {.location = 7, .components = 2, .type = AttributeType::u32, .per_instance = true});
 }
 
