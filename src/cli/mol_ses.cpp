@@ -23,7 +23,7 @@
 #include "tessera/mol/surface/reduced_surface.hpp"
 #include "tessera/mol/surface/ses.hpp"
 #include "tessera/mol/surface/ses_mesh.hpp"
-#include "tessera/render/gpu_buffers.hpp"
+#include "tessera/app/layers/ses_layer.hpp"
 
 namespace tessera::cli {
 namespace {
@@ -90,15 +90,7 @@ nlohmann::json measures(const Input& in, const mol::ReducedSurface& rs, const mo
   j["convex_patches"] = s.convex.size();
   j["torus_patches"] = s.tori.size();
   j["cut_concave"] = s.singular;
-  // What the ses layer sends to the GPU for the outer surfaces (cavities hidden, its default).
-  std::size_t gpu = 0;
-  std::vector<std::uint8_t> drawn_atom(rs.atoms.size(), 0);
-  for (const auto& c : s.convex)
-    if (s.components[c.component].outer && !drawn_atom[c.atom]) drawn_atom[c.atom] = 1, gpu += sizeof(glm::vec4) + sizeof(Rgba);
-  for (const auto& t : s.tori) gpu += s.components[t.component].outer ? render::GpuTori::bytes_per_instance : 0;
-  for (const auto& c : s.concave)
-    if (s.components[c.component].outer) gpu += render::GpuSphericalTriangles::bytes_per_instance + c.cutting_count * sizeof(glm::vec4);
-  j["gpu_bytes"] = gpu;
+  j["gpu_bytes"] = app::ses_gpu_bytes(s, false);  // what the ses layer sends, cavities hidden (its default)
   j["buried_atoms"] = rs.buried_atoms;
   j["ignored_atoms"] = rs.ignored_atoms;
   j["seconds"] = seconds;

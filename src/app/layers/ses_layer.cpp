@@ -12,6 +12,20 @@ namespace tessera::app {
 
 using nlohmann::json;
 
+std::size_t ses_gpu_bytes(const mol::SesResult& s, bool cavities) {
+  auto drawn = [&](std::uint32_t c) { return c < s.components.size() && (cavities || s.components[c].outer); };
+  std::size_t bytes = 0;
+  std::vector<std::uint8_t> sphere;
+  for (const auto& c : s.convex) {
+    if (c.atom >= sphere.size()) sphere.resize(c.atom + 1, 0);
+    if (drawn(c.component) && !sphere[c.atom]) sphere[c.atom] = 1, bytes += sizeof(glm::vec4) + sizeof(Rgba);  // GpuSpheres
+  }
+  for (const auto& t : s.tori) bytes += drawn(t.component) ? render::GpuTori::bytes_per_instance : 0;
+  for (const auto& c : s.concave)
+    if (drawn(c.component)) bytes += render::GpuSphericalTriangles::bytes_per_instance + c.cutting_count * sizeof(glm::vec4);
+  return bytes;
+}
+
 SesLayer::SesLayer(MoleculeDocument& doc) : Layer("ses"), doc_(doc) {}
 
 std::string SesLayer::label() const { return "ses: " + rep_.selection; }
@@ -106,7 +120,6 @@ void SesLayer::build(LayerBatches& out) {
   };
   const glm::dvec3 origin = doc_.origin();
   auto rel = [&](const glm::dvec3& p) { return glm::vec3(p - origin); };
-  stats_.gpu_bytes = 0;
 
   SphereData& s = out.spheres.emplace_back();
   s.origin = origin;
@@ -117,7 +130,6 @@ void SesLayer::build(LayerBatches& out) {
     s.center_radius.push_back(glm::vec4(rel(glm::dvec3(rs_.atoms[c.atom])), float(rs_.atoms[c.atom].w)));
     s.colors.push_back(color_of(c.atom));
   }
-  stats_.gpu_bytes += s.center_radius.size() * (sizeof(glm::vec4) + sizeof(Rgba));  // GpuSpheres: centre and radius, colour
 
   TorusData& t = out.tori.emplace_back();
   t.origin = origin;
@@ -132,7 +144,6 @@ void SesLayer::build(LayerBatches& out) {
     t.colors.push_back(color_of(p.atoms[0]));
     t.colors.push_back(color_of(p.atoms[1]));
   }
-  stats_.gpu_bytes += t.count() * render::GpuTori::bytes_per_instance;
 
   SphericalTriangleData& tri = out.triangles.emplace_back();
   tri.origin = origin;
@@ -149,7 +160,7 @@ void SesLayer::build(LayerBatches& out) {
       tri.cutting_probes.push_back(glm::vec4(rel(glm::dvec3(probe)), float(probe.w)));
     }
   }
-  stats_.gpu_bytes += tri.count() * render::GpuSphericalTriangles::bytes_per_instance + tri.cutting_probes.size() * sizeof(glm::vec4);
+  stats_.gpu_bytes = ses_gpu_bytes(ses_, rep_.show_cavities);
 }
 
 }  // namespace tessera::app

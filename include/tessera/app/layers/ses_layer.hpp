@@ -33,6 +33,10 @@ struct SesStats {
   Status status;
 };
 
+/// Bytes of per-instance data the layer sends to the GPU for `ses` (spheres of the convex atoms,
+/// tori, spherical triangles and their cutting probes), outer components only unless cavities.
+std::size_t ses_gpu_bytes(const mol::SesResult& ses, bool cavities);
+
 class SesLayer final : public Layer {
  public:
   explicit SesLayer(MoleculeDocument& doc);
