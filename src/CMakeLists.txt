@@ -1,4 +1,5 @@
-# Dependency rules (enforced by tests/layering): core <- fe, mol <- io; core <- render; app, cli use all.
+# Dependency rules (enforced by tests/layering): core <- fe, mol <- io; mol <- haptics; core <- render;
+# app, cli use all.
 # core, io, fe and mol never include GL, EGL, GLFW or ImGui headers.
 tessera_module(core DEPS glm::glm Threads::Threads embree Eigen3::Eigen)
 target_compile_definitions(tessera_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL
@@ -8,6 +9,9 @@ tessera_module(fe DEPS tessera_core OpenMeshCore Eigen3::Eigen)
 target_compile_definitions(tessera_fe PUBLIC _USE_MATH_DEFINES)
 
 tessera_module(mol DEPS tessera_core)
+
+# haptics: the device layer (hidapi, virtual device) and the 1 kHz servo loop; force laws live in mol.
+tessera_module(haptics DEPS tessera_core tessera_mol PRIVATE_DEPS PkgConfig::HIDAPI)
 
 tessera_module(io DEPS tessera_core tessera_fe tessera_mol nlohmann_json::nlohmann_json
   PRIVATE_DEPS OpenMeshCore ZLIB::ZLIB PkgConfig::STB)
@@ -37,7 +41,7 @@ target_compile_options(tessera_imgui_gl PRIVATE -include glad/gl.h -w)
 target_include_directories(tessera_imgui_gl PUBLIC /usr/include/imgui/backends)
 target_link_libraries(tessera_imgui_gl PUBLIC tessera_glad PkgConfig::IMGUI)
 
-tessera_module(app DEPS tessera_core tessera_io tessera_fe tessera_mol tessera_render tessera_imgui_gl
+tessera_module(app DEPS tessera_core tessera_io tessera_fe tessera_mol tessera_haptics tessera_render tessera_imgui_gl
   PkgConfig::IMGUI glfw)
 tessera_module(cli DEPS tessera_app CLI11::CLI11)
 
