@@ -31,6 +31,7 @@ struct DeviceCaps {
   glm::dvec3 workspace_max_mm{80.0, 60.0, 60.0};
   double max_force_n = 0.0;           // continuous force the device may be asked for
   double max_stiffness_n_per_mm = 0.0;  // stiffest coupling it renders without buzzing
+  double effective_mass_kg = 0.0;       // moving mass the servo may feed forward (0 = unknown)
 };
 
 struct DeviceInfo {
