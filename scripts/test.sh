@@ -9,4 +9,6 @@ ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
 runs=${TESSERA_FUZZ_RUNS:-2000}
 if [ "$runs" != 0 ]; then
   FUZZ_RUNS=$runs bash scripts/fuzz.sh 0 build-fuzz
+  # The same clang build dir runs the threaded hand-over tests under ThreadSanitizer.
+  bash scripts/tsan.sh build-fuzz
 fi

@@ -28,5 +28,6 @@ void register_mol_structure(CLI::App& mol, CommandContext& ctx);  // owner: mol 
 void register_mol_trajectory(CLI::App& mol, CommandContext& ctx); // owner: mol trajectory (rmsd, rmsf)
 void register_mol_ses(CLI::App& mol, CommandContext& ctx);        // owner: mol surface (ses)
 void register_bench_spheres(CLI::App& bench, CommandContext& ctx);  // impostors vs tessellation
+void register_haptics_track(CLI::App& haptics, CommandContext& ctx);  // owner: haptics servo loop (track)
 
 }  // namespace tessera::cli

@@ -23,12 +23,12 @@ struct VirtualHandParams {
 };
 
 inline const FieldTable<VirtualHandParams> virtual_hand_fields{"virtual_hand", "Virtual haptic device (hand model)", {
-    field<&VirtualHandParams::mass_kg>("mass_kg", range(0.001, 10.0), "kg", "stylus plus hand effective mass"),
+    field<&VirtualHandParams::mass_kg>("hand_mass", range(0.001, 10.0), "kg", "stylus plus hand effective mass"),
     field<&VirtualHandParams::hand_stiffness_n_per_mm>("hand_stiffness", range(0.0, 10.0), "N/mm", "grip toward the hand position"),
     field<&VirtualHandParams::hand_damping_n_s_per_mm>("hand_damping", range(0.0, 1.0), "N·s/mm", "the arm's own damping"),
     field<&VirtualHandParams::follow_time_s>("follow_time", range(0.0, 10.0), "s", "a relaxed hand follows the stylus with this lag; 0 = it stays put"),
-    field<&VirtualHandParams::max_force_n>("max_force", range(0.1, 100.0), "N", "device force limit"),
-    field<&VirtualHandParams::max_stiffness_n_per_mm>("max_stiffness", range(0.01, 100.0), "N/mm", "stiffest coupling offered"),
+    field<&VirtualHandParams::max_force_n>("device_max_force", range(0.1, 100.0), "N", "device force limit"),
+    field<&VirtualHandParams::max_stiffness_n_per_mm>("device_max_stiffness", range(0.01, 100.0), "N/mm", "stiffest coupling offered"),
 }};
 
 class VirtualDevice final : public Device {
