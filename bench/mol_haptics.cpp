@@ -1,0 +1,112 @@
+// Haptic surface contact (mol/haptics/proxy_contact.hpp): cost of one servo step of the
+// god-object proxy on the vdW and SES surfaces of crambin (327 atoms) and TEM-1's protein
+// (~4,000 atoms), the device stroking the surface: pressed 0.3 Å in and moved 0.02 Å per step
+// (20 mm/s at a 1 Å : 1 mm mapping) along a fixed direction projected onto the tangent plane.
+// Target: well under 100 µs per step (the 1 kHz servo thread).
+//   ninja -C build bench_mol_haptics && ./build/bench/bench_mol_haptics
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "tessera/io/mol/structure.hpp"
+#include "tessera/mol/haptics/proxy_contact.hpp"
+#include "tessera/mol/haptics/ses_surface.hpp"
+#include "tessera/mol/haptics/sphere_union_surface.hpp"
+
+using namespace tessera;
+using namespace tessera::mol::haptics;
+
+namespace {
+std::string data(const char* rel) { return std::string(TESSERA_SHARED_DATA_DIR) + "/" + rel; }
+
+struct Protein {
+  std::vector<glm::dvec4> atoms;
+  std::vector<std::uint8_t> elements;
+};
+
+Protein load(const char* rel) {
+  io::StructureReadParams p;
+  p.detect_bonds = false;
+  p.compute_secondary = false;
+  const auto m = io::read_structure(data(rel), p);
+  Protein out;
+  for (std::size_t i = 0; i < m.atom_count(); ++i)
+    if (m.classification[i] == mol::AtomClass::protein) {
+      out.atoms.emplace_back(glm::dvec3(m.positions[i]), double(m.radius[i]));
+      out.elements.push_back(m.element[i]);
+    }
+  return out;
+}
+
+const Protein& crambin() {
+  static const Protein p = load("mol/pdb/1crn.pdb");
+  return p;
+}
+const Protein& tem1() {
+  static const Protein p = load("mol/traj/tem1/tem1_water.pqr");
+  return p;
+}
+
+void stroke(benchmark::State& state, const Protein& protein, bool ses) {
+  std::unique_ptr<ContactSurface> surface;
+  if (ses) surface = std::make_unique<SesSurface>(protein.atoms, 1.4);
+  else surface = std::make_unique<SphereUnionSurface>(protein.atoms);
+  ProxyContact contact(*surface);
+  contact.set_atom_elements(protein.elements);
+  glm::dvec3 centre(0.0);
+  for (const auto& a : protein.atoms) centre += glm::dvec3(a);
+  centre /= double(protein.atoms.size());
+  // Approach from +x until the surface holds the proxy (not timed).
+  glm::dvec3 device = centre + glm::dvec3(60, 0, 0);
+  contact.reset(device);
+  ContactSample s;
+  for (int i = 0; i < 2000 && !s.in_contact; ++i) s = contact.step(device -= glm::dvec3(0.05, 0, 0));
+  const glm::dvec3 along = glm::normalize(glm::dvec3(0, 1, 0.3));
+  std::size_t steps = 0, touching = 0;
+  for (auto _ : state) {
+    const glm::dvec3 t = along - glm::dot(along, s.normal) * s.normal;
+    const double tl = glm::length(t);
+    device = s.proxy - 0.3 * s.normal + (tl > 1e-9 ? 0.02 / tl : 0.0) * t;
+    s = contact.step(device);
+    benchmark::DoNotOptimize(s.force);
+    ++steps;
+    touching += s.in_contact;
+  }
+  state.counters["atoms"] = double(protein.atoms.size());
+  state.counters["in_contact"] = double(touching) / double(std::max<std::size_t>(1, steps));
+}
+}  // namespace
+
+static void BM_HapticVdwCrambin(benchmark::State& s) { stroke(s, crambin(), false); }
+static void BM_HapticSesCrambin(benchmark::State& s) { stroke(s, crambin(), true); }
+static void BM_HapticVdwTem1(benchmark::State& s) { stroke(s, tem1(), false); }
+static void BM_HapticSesTem1(benchmark::State& s) { stroke(s, tem1(), true); }
+BENCHMARK(BM_HapticVdwCrambin);
+BENCHMARK(BM_HapticSesCrambin);
+BENCHMARK(BM_HapticVdwTem1);
+BENCHMARK(BM_HapticSesTem1);
+
+
+// One SES distance query at points along the stroke (the proxy's own queries hit the hint; these
+// are spread 0.2 Å apart, so they mostly do too).
+static void BM_SesQueryTem1(benchmark::State& state) {
+  const SesSurface ses(tem1().atoms, 1.4);
+  glm::dvec3 centre(0.0);
+  for (const auto& a : tem1().atoms) centre += glm::dvec3(a);
+  centre /= double(tem1().atoms.size());
+  std::vector<glm::dvec3> points;
+  SurfacePoint p;
+  for (int i = 0; i < 64; ++i) {
+    const double t = 0.05 * i;
+    glm::dvec3 x = centre + glm::dvec3(std::cos(t), std::sin(t), 0.2) * 40.0;
+    // walk in until within 0.5 Å of the SES
+    while (!ses.closest(x, 0.5, p)) x += glm::normalize(centre - x) * 0.25;
+    points.push_back(x);
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ses.closest(points[k++ % points.size()], 1.0 + state.range(0) * 0.0, p));
+  }
+}
+BENCHMARK(BM_SesQueryTem1)->Arg(0);
+BENCHMARK_MAIN();
