@@ -33,6 +33,7 @@ void ProxyContact::set_atom_charges(std::span<const double> charges) { charges_.
 void ProxyContact::reset(const glm::dvec3& position) {
   proxy_ = position;
   was_in_contact_ = false;
+  sliding_ = false;
 }
 
 glm::dvec3 ProxyContact::move(const glm::dvec3& from, const glm::dvec3& goal) const {
@@ -153,7 +154,11 @@ ContactSample ProxyContact::step(const glm::dvec3& device) {
     const FrictionPair f = friction_at(s.atom, q_product < 0.0);
     const double depth = glm::length(frictionless - device);
     const double lag = glm::length(proxy_ - frictionless);
-    if (lag <= f.static_mu * depth) {
+    // Once sliding, the proxy keeps to the dynamic cone until it falls inside it (the device slows
+    // or stops); only a sticking proxy needs the static cone broken. Otherwise every step of a
+    // steady slide would re-stick, the proxy lagging at mu_d being inside the mu_s cone.
+    const double cone = sliding_ ? f.dynamic_mu : f.static_mu;
+    if (lag <= cone * depth * (1.0 + 1e-12)) {
       x = proxy_;
       s.sticking = true;
     } else {
@@ -178,6 +183,7 @@ ContactSample ProxyContact::step(const glm::dvec3& device) {
     }
   }
 
+  sliding_ = s.in_contact && !s.sticking && was_in_contact_ && contact_.friction;
   s.proxy = x;
   s.depth = s.in_contact ? glm::length(frictionless - device) : 0.0;
   s.force = k * (x - device) + extra;

@@ -32,7 +32,7 @@ struct ContactSample {
   std::uint32_t atom = no_atom;      // atom under the proxy (its vdW sphere is nearest the contact)
   double depth = 0.0;      // Å: |proxy − device| while in contact, else 0
   bool in_contact = false; // the surface holds the proxy back from the device
-  bool sticking = false;   // static friction holds the proxy in place this step
+  bool sticking = false;   // friction holds the proxy in place this step
 };
 
 class ProxyContact {
@@ -73,6 +73,7 @@ class ProxyContact {
   std::vector<PropertyForceLaw> laws_;
   glm::dvec3 proxy_{0.0};
   bool was_in_contact_ = false;
+  bool sliding_ = false;  // last step slid: the dynamic cone holds until the proxy falls inside it
 };
 
 }  // namespace tessera::mol::haptics
