@@ -1,12 +1,16 @@
 // Haptic surface contact (mol/haptics/proxy_contact.hpp): cost of one servo step of the
 // god-object proxy on the vdW and SES surfaces of crambin (327 atoms) and TEM-1's protein
-// (~4,000 atoms), the device stroking the surface: pressed 0.3 Å in and moved 0.02 Å per step
-// (20 mm/s at a 1 Å : 1 mm mapping) along a fixed direction projected onto the tangent plane.
+// (~4,000 atoms), the device stroking the surface along a great circle 0.3 Å inside the vdW
+// surface, ~0.03-0.06 Å per step (30-60 mm/s at a 1 Å : 1 mm mapping), friction by element on.
 // Target: well under 100 µs per step (the 1 kHz servo thread).
 //   ninja -C build bench_mol_haptics && ./build/bench/bench_mol_haptics
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <memory>
+#include <vector>
 
 #include "tessera/io/mol/structure.hpp"
 #include "tessera/mol/haptics/proxy_contact.hpp"
@@ -47,6 +51,24 @@ const Protein& tem1() {
   return p;
 }
 
+// The hand's path: a great circle round the centroid, 0.3 Å inside the vdW surface (so inside the
+// SES too), one point per 0.002 rad (~0.03 Å at crambin's radius; TEM-1 is about twice as wide);
+// found by marching in along each ray, not timed.
+std::vector<glm::dvec3> great_circle(const Protein& protein, const glm::dvec3& centre) {
+  const SphereUnionSurface vdw(protein.atoms);
+  std::vector<glm::dvec3> path;
+  for (int i = 0; i < 3142; ++i) {
+    const double t = 0.002 * i;
+    const glm::dvec3 u(std::cos(t), std::sin(t) * 0.8, std::sin(t) * 0.6);
+    glm::dvec3 x = centre + 80.0 * u;
+    SurfacePoint p;
+    for (int k = 0; k < 800 && vdw.closest(x, 200.0, p) && p.distance > 1e-3; ++k) x -= std::max(p.distance, 1e-3) * u;
+    path.push_back(x - 0.3 * u);
+  }
+  for (int i = int(path.size()) - 1; i >= 0; --i) path.push_back(path[i]);  // and back: no jump at the wrap
+  return path;
+}
+
 void stroke(benchmark::State& state, const Protein& protein, bool ses) {
   std::unique_ptr<ContactSurface> surface;
   if (ses) surface = std::make_unique<SesSurface>(protein.atoms, 1.4);
@@ -56,24 +78,27 @@ void stroke(benchmark::State& state, const Protein& protein, bool ses) {
   glm::dvec3 centre(0.0);
   for (const auto& a : protein.atoms) centre += glm::dvec3(a);
   centre /= double(protein.atoms.size());
-  // Approach from +x until the surface holds the proxy (not timed).
-  glm::dvec3 device = centre + glm::dvec3(60, 0, 0);
-  contact.reset(device);
-  ContactSample s;
-  for (int i = 0; i < 2000 && !s.in_contact; ++i) s = contact.step(device -= glm::dvec3(0.05, 0, 0));
-  const glm::dvec3 along = glm::normalize(glm::dvec3(0, 1, 0.3));
-  std::size_t steps = 0, touching = 0;
+  const std::vector<glm::dvec3> path = great_circle(protein, centre);
+  contact.reset(path[0] + 5.0 * glm::normalize(path[0] - centre));
+  ContactSample s = contact.step(path[0]);
+  std::size_t steps = 0, touching = 0, sticking = 0;
+  double travelled = 0.0, worst = 0.0;  // worst: the slowest step, µs (the servo's real budget)
   for (auto _ : state) {
-    const glm::dvec3 t = along - glm::dot(along, s.normal) * s.normal;
-    const double tl = glm::length(t);
-    device = s.proxy - 0.3 * s.normal + (tl > 1e-9 ? 0.02 / tl : 0.0) * t;
-    s = contact.step(device);
+    const glm::dvec3 before = s.proxy;
+    const auto t0 = std::chrono::steady_clock::now();
+    s = contact.step(path[steps % path.size()]);
+    worst = std::max(worst, std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
     benchmark::DoNotOptimize(s.force);
     ++steps;
     touching += s.in_contact;
+    sticking += s.sticking;
+    travelled += glm::length(s.proxy - before);
   }
   state.counters["atoms"] = double(protein.atoms.size());
+  state.counters["max_us"] = worst;
   state.counters["in_contact"] = double(touching) / double(std::max<std::size_t>(1, steps));
+  state.counters["sticking"] = double(sticking) / double(std::max<std::size_t>(1, steps));
+  state.counters["A_per_step"] = travelled / double(std::max<std::size_t>(1, steps));
 }
 }  // namespace
 

@@ -20,6 +20,7 @@ constexpr double still = 1e-9;         // Å: a move shorter than this ends the 
 // remainder is far below what a hand feels and the next servo step continues from there.
 constexpr double settle = 1e-6;  // Å
 constexpr std::size_t max_constraints = 16;
+constexpr int max_free_moves = 64;  // sphere-tracing advances per move on the SES
 }  // namespace
 
 ProxyContact::ProxyContact(const ContactSurface& surface, const HapticContactParams& contact, const HapticChargeParams& charge)
@@ -71,16 +72,19 @@ glm::dvec3 ProxyContact::move_general(const glm::dvec3& from, const glm::dvec3& 
   glm::dvec3 x = from;
   SurfacePoint c;
   bool have_c = false;  // c is already the nearest point to x (from the last re-projection)
-  for (int it = 0; it < std::max(1, contact_.iterations); ++it) {
+  // The search is capped: the SES query cost grows with the atoms in reach. Nothing within the cap
+  // means the proxy may advance by it, and the cap doubles, so a jump across free space costs a
+  // few queries; free advances have their own budget, iterations count the sliding moves.
+  double cap = 2.0 * max_step;
+  for (int it = 0, free_moves = 0; it < std::max(1, contact_.iterations) && free_moves < max_free_moves;) {
     const double to_goal = glm::length(goal - x);
     if (to_goal < still) return goal;
     if (!have_c) {
-      // The search is capped: the SES query cost grows with the atoms in reach, and nothing
-      // within the cap means the proxy may advance by the cap anyway.
-      const double search = std::min(to_goal, 2.0 * max_step) + r + reach_margin;
+      const double search = std::min(to_goal, cap) + r + reach_margin;
       if (!surface_->closest(x, search, c)) {
         if (to_goal + r + reach_margin <= search) return goal;  // nothing in reach
         x += (goal - x) * ((search - r) / to_goal);
+        cap *= 2.0, ++free_moves;
         continue;
       }
     }
@@ -89,17 +93,23 @@ glm::dvec3 ProxyContact::move_general(const glm::dvec3& from, const glm::dvec3& 
     if (clearance >= to_goal) return goal;
     if (clearance > contact_band) {
       x += (goal - x) * (clearance / to_goal);
+      ++free_moves;
       continue;
     }
+    ++it;
     const Plane plane{c.normal, glm::dot(c.normal, c.point) + r};
     glm::dvec3 y = closest_feasible(x, goal, std::span<const Plane>(&plane, 1));
     const double len = glm::length(y - x);
     if (len > max_step) y = x + (y - x) * (max_step / len);
     // y is within max_step of a proxy near the surface, so the search finds the surface unless
     // y is clear of it; the nearest point then is on the patch the proxy slid along.
+    // When the plane held it, the proxy belongs on the surface: put it back from either side
+    // (in from a lift-off over a convex patch, out of a concave one); when the goal lay clear of
+    // the plane the proxy is leaving and only a penetration is undone.
+    const bool held = glm::dot(plane.n, y) - plane.b < 1e-12;
     if (surface_->closest(y, max_step + r + contact_band + reach_margin, c)) {
       have_c = true;
-      if (c.distance < r) {
+      if (c.distance < r || (held && c.distance - r < contact_band)) {
         // Along the normal the nearest point stays the same (exact inside the solid).
         y = c.point + r * c.normal;
         c.distance = r;
@@ -134,12 +144,21 @@ ContactSample ProxyContact::step(const glm::dvec3& device) {
   const double r = contact_.proxy_radius;
   const glm::dvec3 frictionless = move(proxy_, device);
   s.in_contact = glm::length(frictionless - device) > still;
+  bool catching_up = false;
 
   SurfacePoint c;
   bool have_surface = false;
   if (s.in_contact) {
-    have_surface = surface_->closest(frictionless, r + reach_margin, c);
-  } else if (charge_.cursor_charge != 0.0) {
+    have_surface = surface_->closest(frictionless, r + contact_band + reach_margin, c);
+    if (!have_surface || c.distance - r > contact_band) {
+      // Still crossing free space towards a far jump of the device (the move's budget ran out):
+      // no surface holds the proxy, so no spring force; the next steps catch up.
+      s.in_contact = false;
+      catching_up = true;
+      have_surface = false;
+    }
+  }
+  if (!s.in_contact && charge_.cursor_charge != 0.0) {
     // Free: the charge law still acts within its range of the surface.
     have_surface = surface_->closest(device, r + std::max(0.0, charge_.range), c);
   }
@@ -168,6 +187,18 @@ ContactSample ProxyContact::step(const glm::dvec3& device) {
     }
   }
 
+  if (s.in_contact) {
+    // The friction move trails along a chord, and the convex iterations end a hair off curved
+    // atoms: put the held proxy on the surface. Moving by the (lower-bound) distance along the
+    // normal stays inside a ball free of the solid, so this cannot cross anything.
+    SurfacePoint on;
+    const double reach = std::max(contact_band, 2.0 * contact_.max_step);
+    if (surface_->closest(x, r + reach, on) && std::abs(on.distance - r) < reach) {
+      x = on.point + r * on.normal;
+      s.normal = on.normal, s.atom = on.atom;
+    }
+  }
+
   double k = std::max(0.0, contact_.stiffness);
   glm::dvec3 extra(0.0);
   for (const auto& law : laws_) {
@@ -186,7 +217,7 @@ ContactSample ProxyContact::step(const glm::dvec3& device) {
   sliding_ = s.in_contact && !s.sticking && was_in_contact_ && contact_.friction;
   s.proxy = x;
   s.depth = s.in_contact ? glm::length(frictionless - device) : 0.0;
-  s.force = k * (x - device) + extra;
+  s.force = (catching_up ? glm::dvec3(0.0) : k * (x - device)) + extra;
   proxy_ = x;
   was_in_contact_ = s.in_contact;
   return s;
