@@ -60,6 +60,41 @@ glm::dvec3 HapticController::coupling_force(const HapticInput& in, const glm::dv
   return f;
 }
 
+glm::dvec3 HapticController::contact_force(const HapticInput& in, const DeviceState& s, HapticOutput& out, double dt_s) {
+  if (in.contact != contact_) {
+    // A new surface (a new frame, other settings): the proxy carries over from where it was.
+    const glm::dvec3 from = contact_ ? contact_->proxy() : out.cursor_a;
+    contact_ = in.contact;
+    if (contact_) contact_->reset(from);
+  }
+  if (!contact_) return glm::dvec3(0.0);
+  if (!was_touching_) contact_->reset(out.cursor_a);  // back from a grab: start from the stylus
+  const mol::haptics::ContactSample cs = contact_->step(out.cursor_a);
+  out.proxy_a = cs.proxy;
+  out.normal = cs.normal;
+  out.in_contact = cs.in_contact;
+  out.sticking = cs.sticking;
+  out.contact_atom = contact_atom_ = cs.atom;
+  // The contact spring as the hand feels it: N/Å of scene over mm per Å gives N/mm.
+  const double k = contact_->params().stiffness / in.map.mm_per_a * 1e3;  // N/m
+  const glm::dvec3 proxy_mm = in.map.to_device(cs.proxy);
+  const glm::dvec3 d = (proxy_mm - s.position_mm) * 1e-3;
+  if (!was_touching_) {
+    passivity_.reset(0.5 * k * glm::dot(d, d));
+    last_force_n_ = glm::dvec3(0.0);
+  }
+  glm::dvec3 f = cs.force;
+  if (in.coupling.passivity) {
+    passivity_.observe(last_force_n_, s.position_mm * 1e-3, proxy_mm * 1e-3, 0.5 * k * glm::dot(d, d));
+    f = passivity_.correct(f, s.velocity_mm_s * 1e-3, dt_s, in.coupling.max_passivity_damping_n_s_per_mm * 1e3);
+  }
+  const double fmax = std::min(in.coupling.max_force_n, device_->info().caps.max_force_n);
+  const double m = glm::length(f);
+  if (m > fmax && m > 0.0) f *= fmax / m;
+  if (!std::isfinite(f.x + f.y + f.z)) f = glm::dvec3(0.0);
+  return f;
+}
+
 void HapticController::tick(double now_s, double dt_s) {
   input_.update();
   const HapticInput& in = input_.read();
@@ -70,11 +105,16 @@ void HapticController::tick(double now_s, double dt_s) {
   out.force_n = glm::dvec3(0.0);
   out.grabbed = false;
   out.tracking_error_a = 0.0;
+  out.proxy_a = out.cursor_a;
+  out.in_contact = out.sticking = false;
+  out.contact_atom = mol::haptics::no_atom;
+  bool touching = false;
 
   const bool pressed = s.connected && s.fault.empty() && (s.buttons & 1u);
   if (pressed && !was_pressed_) {
     ++press_;
     press_point_a_ = out.cursor_a;
+    press_atom_ = contact_atom_;  // feel: the atom touched is the one grabbed
     latched_fault_ = false;  // a new press is a new attempt
   }
   if (!s.connected || !s.fault.empty()) {
@@ -114,7 +154,12 @@ void HapticController::tick(double now_s, double dt_s) {
       out.tracking_error_a = glm::length(out.cursor_a - target_a);
       if (tracking) max_error_a_ = std::max(max_error_a_, out.tracking_error_a);
     }
+  } else if (!pressed && in.coupling.mode == HapticMode::feel) {
+    out.force_n = contact_force(in, s, out, dt_s);
+    touching = true;
   }
+  if (!touching) contact_atom_ = mol::haptics::no_atom;
+  was_touching_ = touching;
   was_grabbing_ = out.grabbed;
   was_pressed_ = pressed;
   device_->set_force(out.force_n);
@@ -124,6 +169,7 @@ void HapticController::tick(double now_s, double dt_s) {
   out.press = press_;
   out.pressed = pressed;
   out.press_point_a = press_point_a_;
+  out.press_atom = press_atom_;
   out.passivity_energy_j = passivity_.energy_j();
   out.faults = faults_;
   std::memcpy(out.fault, fault_text_, sizeof out.fault);

@@ -17,6 +17,7 @@
 #include "tessera/haptics/device.hpp"
 #include "tessera/haptics/passivity.hpp"
 #include "tessera/haptics/triple_buffer.hpp"
+#include "tessera/mol/haptics/proxy_contact.hpp"
 #include "tessera/mol/haptics/tracking_target.hpp"
 
 namespace tessera::haptics {
@@ -76,12 +77,20 @@ struct HapticInput {
   PlayClock clock;
   std::shared_ptr<const mol::TrackingTarget> target;  // the grab for press `target_press`
   std::uint64_t target_press = 0;
+  /// feel: the proxy solver over the surface as shown now. Once published the servo thread owns
+  /// it (the UI builds a new one when the surface changes and never touches a published one).
+  std::shared_ptr<mol::haptics::ProxyContact> contact;
 };
 
 struct HapticOutput {
   glm::dvec3 cursor_a{0.0};       // device position in the scene
   glm::dvec3 target_a{0.0};       // where the coupling pulls (grabbed)
   glm::dvec3 press_point_a{0.0};  // cursor at the last press
+  glm::dvec3 proxy_a{0.0};        // feel: the god-object on the surface (= cursor when free)
+  glm::dvec3 normal{0.0, 0.0, 1.0};
+  std::uint32_t contact_atom = mol::haptics::no_atom;  // atom under the proxy (also the one a press grabs)
+  std::uint32_t press_atom = mol::haptics::no_atom;    // contact_atom at the last press
+  bool in_contact = false, sticking = false;
   glm::dvec3 force_n{0.0};        // sent this tick
   double tracking_error_a = 0.0;  // |cursor - target| while grabbed, Å in the magnified space
   double frame = 0.0;             // trajectory frame the target was taken at
@@ -115,6 +124,7 @@ class HapticController {
 
  private:
   void fault(HapticOutput& out, const char* why);
+  glm::dvec3 contact_force(const HapticInput& in, const DeviceState& s, HapticOutput& out, double dt_s);
   glm::dvec3 coupling_force(const HapticInput& in, const glm::dvec3& target_mm, const glm::dvec3& target_v_mm_s,
                             const glm::dvec3& target_a_mm_s2, const DeviceState& s, double dt_s);
 
@@ -125,6 +135,9 @@ class HapticController {
   PassivityController passivity_;
   glm::dvec3 last_force_n_{0.0};
   glm::dvec3 press_point_a_{0.0};
+  std::shared_ptr<mol::haptics::ProxyContact> contact_;  // the one in use (servo-owned)
+  std::uint32_t contact_atom_ = mol::haptics::no_atom, press_atom_ = mol::haptics::no_atom;
+  bool was_touching_ = false;
   std::uint64_t press_ = 0, faults_ = 0;
   bool was_pressed_ = false, was_grabbing_ = false, latched_fault_ = false;
   double max_force_n_ = 0.0, max_error_a_ = 0.0;

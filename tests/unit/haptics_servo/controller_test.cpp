@@ -8,6 +8,7 @@
 #include "tessera/haptics/haptic_controller.hpp"
 #include "tessera/haptics/virtual_device.hpp"
 #include "tessera/io/traj/open_trajectory.hpp"
+#include "tessera/mol/haptics/analytic_surface.hpp"
 #include "tessera/mol/haptics/atom_path.hpp"
 #include "test_paths.hpp"
 
@@ -209,6 +210,39 @@ TEST(HapticController, VirtualDeviceFollowsATem1AtomWithinATenthOfAnAngstrom) {
     RecordProperty(std::string("max_error_") + to_string(interp), std::to_string(max_error));
     std::printf("%s: max tracking error %.4f Å over a %.2f Å excursion\n", to_string(interp), max_error, span);
   }
+}
+
+}  // namespace
+}  // namespace tessera::haptics
+
+namespace tessera::haptics {
+namespace {
+
+// feel mode through the servo tick: the hand pushes 2 mm into a plane; the device settles where
+// the contact spring balances the hand's grip, pushed back along the normal, and stays passive.
+TEST(HapticController, FeelModePushesBackAlongThePlaneNormal) {
+  const VirtualHandParams hand{.hand_stiffness_n_per_mm = 0.2, .follow_time_s = 0.0};
+  Rig r(hand, glm::dvec3(0.0, 0.0, 3.0));
+  mol::haptics::PlaneSurface plane(glm::dvec3(0.0), glm::dvec3(0.0, 0.0, 1.0));
+  HapticInput in;
+  in.coupling.mode = HapticMode::feel;
+  in.map = {.scene_center_a = glm::dvec3(0.0), .mm_per_a = 2.0, .device_center_mm = glm::dvec3(0.0)};
+  in.contact = std::make_shared<mol::haptics::ProxyContact>(plane, mol::haptics::HapticContactParams{.stiffness = 1.0, .friction = false});
+  r.publish(in);
+  r.dev->set_hand(glm::dvec3(0.0, 0.0, -2.0));  // 2 mm below the plane (z = 0 in both spaces)
+  HapticOutput out;
+  for (int i = 0; i < 5000; ++i) out = r.step();
+  ASSERT_TRUE(out.in_contact);
+  // Contact stiffness 1 N/Å at 2 mm/Å = 0.5 N/mm against the grip 0.2 N/mm pulling to -2 mm:
+  // equilibrium z = -2 * 0.2 / (0.5 + 0.2) mm.
+  const double z = -2.0 * 0.2 / 0.7;
+  EXPECT_NEAR(out.cursor_a.z * 2.0, z, 1e-3);
+  EXPECT_NEAR(out.force_n.z, -0.5 * z, 1e-3);
+  EXPECT_NEAR(out.force_n.x, 0.0, 1e-9);
+  EXPECT_NEAR(out.proxy_a.z, 0.0, 1e-9);  // the proxy stays on the plane
+  // Hitting an undamped sampled wall creates a little energy; the controller takes it back.
+  EXPECT_GE(r.ctl->passivity().energy_j(), -1e-9);
+  EXPECT_GT(r.ctl->passivity().min_energy_j(), -1e-4);
 }
 
 }  // namespace
