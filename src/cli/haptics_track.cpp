@@ -131,7 +131,7 @@ void run_track(const TrackArgs& a, CommandContext& ctx) {
       {"realtime", st.realtime},
       {"max_force", controller.max_force_n()},
       {"max_tracking_error", controller.max_tracking_error_a()},
-      {"energy_drift", std::max(0.0, -controller.passivity().min_energy_j())},
+      {"energy_drift", std::max(0.0, -controller.passivity().min_deficit_j())},
       {"interpolation", mol::to_string(a.tracking.interpolation)},
       {"motion_scale", a.tracking.motion_scale},
       {"mm_per_angstrom", in.map.mm_per_a},
@@ -145,7 +145,7 @@ void run_track(const TrackArgs& a, CommandContext& ctx) {
     std::printf("%s %s %d: %.0f Hz, jitter p99 %.0f µs (max %.0f), max force %.2f N, max tracking error %.3f Å, energy drift %.3g J\n",
                 mol.residues[res].name.c_str(), mol.name[atom].c_str(), mol.residues[res].resid, st.rate_hz, st.jitter_p99_us,
                 st.jitter_max_us, controller.max_force_n(), controller.max_tracking_error_a(),
-                std::max(0.0, -controller.passivity().min_energy_j()));
+                std::max(0.0, -controller.passivity().min_deficit_j()));
   }
   ctx.exit_code = out.faults ? 1 : 0;
 }

@@ -46,18 +46,21 @@ glm::dvec3 HapticController::coupling_force(const HapticInput& in, const glm::dv
   const double fmax = std::min(c.max_force_n, device_->info().caps.max_force_n);
   const glm::dvec3 d = (target_mm - s.position_mm) * 1e-3;
   const glm::dvec3 dv = (target_v_mm_s - s.velocity_mm_s) * 1e-3;
-  glm::dvec3 f = k * d + b * dv;
-  if (c.feedforward) f += device_->info().caps.effective_mass_kg * target_a_mm_s2 * 1e-3;
+  const glm::dvec3 ff = c.feedforward ? device_->info().caps.effective_mass_kg * target_a_mm_s2 * 1e-3 : glm::dvec3(0.0);
+  glm::dvec3 f = k * d + b * dv + ff;
   if (c.passivity) {
     // Stored energy of the clamped spring (quadratic, then linear beyond the force limit).
     const double dl = glm::length(d), d0 = k > 0.0 ? fmax / k : 0.0;
     const double stored = dl <= d0 ? 0.5 * k * dl * dl : fmax * (dl - 0.5 * d0);
-    passivity_.observe(last_force_n_, s.position_mm * 1e-3, target_mm * 1e-3, stored);
+    // The feed-forward push is the trajectory's input, like the target's motion: not booked as
+    // energy the rendering created.
+    passivity_.observe(last_force_n_ - last_feedforward_n_, s.position_mm * 1e-3, target_mm * 1e-3, stored);
     f = passivity_.correct(f, s.velocity_mm_s * 1e-3, dt_s, c.max_passivity_damping_n_s_per_mm * 1e3);
   }
   const double m = glm::length(f);
-  if (m > fmax && m > 0.0) f *= fmax / m;
-  return f;
+  const double scale = (m > fmax && m > 0.0) ? fmax / m : 1.0;
+  last_feedforward_n_ = ff * scale;
+  return f * scale;
 }
 
 glm::dvec3 HapticController::contact_force(const HapticInput& in, const DeviceState& s, HapticOutput& out, double dt_s) {
@@ -80,9 +83,10 @@ glm::dvec3 HapticController::contact_force(const HapticInput& in, const DeviceSt
   const glm::dvec3 proxy_mm = in.map.to_device(cs.proxy);
   const glm::dvec3 d = (proxy_mm - s.position_mm) * 1e-3;
   if (!was_touching_) {
-    passivity_.reset(0.5 * k * glm::dot(d, d));
+    passivity_.reset();
     last_force_n_ = glm::dvec3(0.0);
   }
+  last_feedforward_n_ = glm::dvec3(0.0);
   glm::dvec3 f = cs.force;
   if (in.coupling.passivity) {
     passivity_.observe(last_force_n_, s.position_mm * 1e-3, proxy_mm * 1e-3, 0.5 * k * glm::dot(d, d));
@@ -132,23 +136,33 @@ void HapticController::tick(double now_s, double dt_s) {
         target_acc_a_s2 = in.target->second_derivative(out.frame) * (in.clock.fps * in.clock.fps);
       }
     }
-    const glm::dvec3 target_mm = in.map.to_device(target_a);
+    const glm::dvec3 goal_mm = in.map.to_device(target_a);
     const DeviceCaps& caps = device_->info().caps;
     const glm::dvec3 slack = 0.25 * (caps.workspace_max_mm - caps.workspace_min_mm);
-    const bool inside = glm::all(glm::greaterThanEqual(target_mm, caps.workspace_min_mm - slack)) &&
-                        glm::all(glm::lessThanEqual(target_mm, caps.workspace_max_mm + slack)) &&
-                        std::isfinite(target_mm.x + target_mm.y + target_mm.z);
+    const bool inside = glm::all(glm::greaterThanEqual(goal_mm, caps.workspace_min_mm - slack)) &&
+                        glm::all(glm::lessThanEqual(goal_mm, caps.workspace_max_mm + slack)) &&
+                        std::isfinite(goal_mm.x + goal_mm.y + goal_mm.z);
     if (!inside) {
       fault(out, "the grabbed atom's path leaves the device workspace: grab released (press again to re-grab)");
     } else {
+      glm::dvec3 target_v_mm_s = in.map.mm_per_a * target_v_a_s, target_acc_mm_s2 = in.map.mm_per_a * target_acc_a_s2;
       if (!was_grabbing_) {
-        // The spring stores what the jump to the target puts in it; that much may come back.
-        const double k = in.coupling.stiffness_n_per_mm * 1e3;
-        const glm::dvec3 d = (target_mm - s.position_mm) * 1e-3;
-        passivity_.reset(0.5 * k * glm::dot(d, d));
+        passivity_.reset();  // a new grab: its spring's energy is booked from the next tick
         last_force_n_ = glm::dvec3(0.0);
+        slewed_target_mm_ = goal_mm;
+      } else {
+        // A jump of the target (the player looping back) is caught up at a bounded speed.
+        const glm::dvec3 gap = goal_mm - slewed_target_mm_;
+        const double len = glm::length(gap), step = in.coupling.max_target_speed_mm_s * std::max(dt_s, 0.0);
+        if (len > step && len > 0.0) {
+          slewed_target_mm_ += gap * (step / len);
+          target_v_mm_s = gap * (in.coupling.max_target_speed_mm_s / len);
+          target_acc_mm_s2 = glm::dvec3(0.0);
+        } else {
+          slewed_target_mm_ = goal_mm;
+        }
       }
-      out.force_n = coupling_force(in, target_mm, in.map.mm_per_a * target_v_a_s, in.map.mm_per_a * target_acc_a_s2, s, dt_s);
+      out.force_n = coupling_force(in, slewed_target_mm_, target_v_mm_s, target_acc_mm_s2, s, dt_s);
       out.target_a = target_a;
       out.grabbed = true;
       out.tracking_error_a = glm::length(out.cursor_a - target_a);

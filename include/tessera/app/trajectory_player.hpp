@@ -42,6 +42,9 @@ class TrajectoryPlayer {
   const std::filesystem::path& path() const { return path_; }  // absolute
   std::size_t frame_count() const;
   std::size_t frame() const { return frame_; }
+  /// The frame as a real number: the shown frame plus the time played towards the next one (the
+  /// haptic servo interpolates the grabbed atom from it at 1 kHz).
+  double fractional_frame() const { return double(frame_) + (clock_.playing ? accumulator_s_ * clock_.fps : 0.0); }
   double time_ps() const { return current_ ? current_->time_ps : 0.0; }
   /// Positions of the frame shown now (transformed, interpolated when asked).
   std::span<const glm::vec3> positions() const { return current_->positions; }

@@ -37,6 +37,7 @@ struct CouplingParams {
   bool feedforward = true;              // add m a of the target (cubic paths; the device's mass)
   bool passivity = true;                // passivity observer + controller on
   double max_passivity_damping_n_s_per_mm = 0.05;  // the most damping it may add
+  double max_target_speed_mm_s = 500.0;  // the target catches up no faster (a looped trajectory's jump back)
 };
 
 inline const FieldTable<CouplingParams> haptic_coupling_fields{"haptic_coupling", "Haptic coupling (servo loop)", {
@@ -49,6 +50,8 @@ inline const FieldTable<CouplingParams> haptic_coupling_fields{"haptic_coupling"
     field<&CouplingParams::passivity>("passivity", "", "passivity observer and controller (never hand the user energy the scene did not put in)"),
     field<&CouplingParams::max_passivity_damping_n_s_per_mm>("max_passivity_damping", range(0.0, 1.0), "N·s/mm",
                                                               "most damping the passivity controller may add"),
+    field<&CouplingParams::max_target_speed_mm_s>("max_target_speed", range(1.0, 10000.0), "mm/s",
+                                                  "the target moves no faster: a jump (the trajectory looping) is caught up smoothly"),
 }};
 
 /// Scene (Å) to device (mm): a uniform scale about two centres.
@@ -134,6 +137,8 @@ class HapticController {
   SampleRing<HapticSample, 4096> samples_;
   PassivityController passivity_;
   glm::dvec3 last_force_n_{0.0};
+  glm::dvec3 last_feedforward_n_{0.0};  // the part of last_force_n_ the trajectory drives (input, not rendering)
+  glm::dvec3 slewed_target_mm_{0.0};
   glm::dvec3 press_point_a_{0.0};
   std::shared_ptr<mol::haptics::ProxyContact> contact_;  // the one in use (servo-owned)
   std::uint32_t contact_atom_ = mol::haptics::no_atom, press_atom_ = mol::haptics::no_atom;
