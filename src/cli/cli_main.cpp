@@ -63,6 +63,9 @@ int run(int argc, char** argv) {
   auto* mol = app.add_subcommand("mol", "Molecules and trajectories: info, select, rmsd, rmsf");
   mol->require_subcommand(1);
   register_mol_commands(*mol, ctx);
+  auto* haptics = app.add_subcommand("haptics", "Haptic and 3D input devices: devices, replay");
+  haptics->require_subcommand(1);
+  register_haptics_commands(*haptics, ctx);
 
   try {
     app.parse(argc, argv);

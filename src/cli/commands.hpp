@@ -14,6 +14,7 @@ void register_render_commands(CLI::App& app, CommandContext& ctx);  // render, i
 void register_fe_commands(CLI::App& fe, CommandContext& ctx);       // fe_*.cpp: convert, check
 void register_mol_commands(CLI::App& mol, CommandContext& ctx);     // mol_*.cpp: info, select, rmsd, rmsf
 void register_params_command(CLI::App& app, CommandContext& ctx);   // params: the field tables
+void register_haptics_commands(CLI::App& haptics, CommandContext& ctx);  // haptics_devices.cpp: devices, replay
 
 // Per-file hooks called by register_fe_commands / register_mol_commands.
 void register_fe_convert(CLI::App& fe, CommandContext& ctx);   // owner: FE model + I/O
@@ -27,6 +28,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx);    // owner: FE reme
 void register_mol_structure(CLI::App& mol, CommandContext& ctx);  // owner: mol structure (info, select)
 void register_mol_trajectory(CLI::App& mol, CommandContext& ctx); // owner: mol trajectory (rmsd, rmsf)
 void register_mol_ses(CLI::App& mol, CommandContext& ctx);        // owner: mol surface (ses)
+void register_haptics_track(CLI::App& haptics, CommandContext& ctx);  // owner: haptics servo loop (track)
 void register_bench_spheres(CLI::App& bench, CommandContext& ctx);  // impostors vs tessellation
 
 }  // namespace tessera::cli

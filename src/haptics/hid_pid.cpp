@@ -118,15 +118,15 @@ std::vector<std::uint8_t> PidReports::set_effect(const SetEffect& e) const {
   return buf;
 }
 
-std::vector<std::uint8_t> PidReports::set_constant_force(std::uint8_t block_index, double magnitude) const {
+std::vector<std::uint8_t> PidReports::set_constant_force(std::uint8_t block_index, double fraction) const {
   using K = HidReportKind;
   const auto& l = *layout_;
   auto buf = make_report(l, K::output, constant_force_id_);
   const std::uint32_t c = P(set_constant_force_report);
   put_var(buf, l, K::output, constant_force_id_, P(effect_block_index), c, block_index);
-  const HidField* m = l.find_variable(K::output, P(magnitude), c);
-  const double v = std::clamp(std::isfinite(magnitude) ? magnitude : 0.0, -1.0, 1.0);
-  write_field(buf, *m, std::llround(v * m->logical_max));
+  const HidField& m = need_var(l, K::output, P(magnitude), c, nullptr, "Magnitude");
+  const double v = std::clamp(std::isfinite(fraction) ? fraction : 0.0, -1.0, 1.0);
+  write_field(buf, m, std::llround(v * m.logical_max));
   return buf;
 }
 
@@ -145,8 +145,8 @@ std::vector<std::uint8_t> PidReports::device_gain(double g) const {
   using K = HidReportKind;
   const auto& l = *layout_;
   auto buf = make_report(l, K::output, gain_id_);
-  const HidField* f = l.find_variable(K::output, P(pid::device_gain), P(device_gain_report));
-  write_field(buf, *f, scaled(f, g));
+  const HidField& f = need_var(l, K::output, P(pid::device_gain), P(device_gain_report), nullptr, "Device Gain");
+  write_field(buf, f, scaled(&f, g));
   return buf;
 }
 
@@ -175,7 +175,7 @@ BlockLoad PidReports::parse_block_load(std::span<const std::uint8_t> report) con
                                           " bytes, expected " + std::to_string(need) + " with ID " + std::to_string(block_load_id_));
   const std::uint32_t c = P(block_load_report);
   BlockLoad b;
-  b.block_index = std::uint8_t(read_field(report, *l.find_variable(K::feature, P(effect_block_index), c)));
+  b.block_index = std::uint8_t(read_field(report, need_var(l, K::feature, P(effect_block_index), c, nullptr, "Effect Block Index")));
   if (const HidField* s = l.find_array(K::feature, P(block_load_success), c)) {
     const std::int64_t i = std::int64_t(read_field(report, *s)) - s->logical_min;
     if (i >= 0 && i < std::int64_t(s->usages.size())) b.status = std::uint16_t(s->usages[std::size_t(i)] & 0xFFFF);
