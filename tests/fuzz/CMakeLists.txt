@@ -6,6 +6,7 @@
 #   fuzz_fe, fuzz_mesh*          FE model + FE I/O
 #   fuzz_session*                session reader + the selection language
 #   fuzz_mol*, fuzz_traj*, fuzz_sel*   molecules + structure and trajectory I/O
+#   fuzz_hid*                    haptics: report streams, HID descriptors, SpaceMouse decoder (no hidapi)
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "TESSERA_FUZZ needs clang (CC=clang CXX=clang++)")
 endif()
@@ -14,8 +15,11 @@ set(fuzz_lflags -fsanitize=fuzzer,address,undefined)
 set(S ${CMAKE_SOURCE_DIR}/src)
 
 function(fuzz_library name)
-  cmake_parse_arguments(L "" "" "GLOBS;DEPS" ${ARGN})
+  cmake_parse_arguments(L "" "" "GLOBS;DEPS;EXCLUDE" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${L_GLOBS})
+  foreach(x ${L_EXCLUDE})
+    list(FILTER srcs EXCLUDE REGEX "${x}")
+  endforeach()
   add_library(${name} STATIC EXCLUDE_FROM_ALL ${srcs})
   target_compile_definitions(${name} PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL _USE_MATH_DEFINES TESSERA_VERSION="fuzz")
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${S} ${S}/io/fe)
@@ -32,6 +36,9 @@ fuzz_library(fuzz_mol_lib GLOBS ${S}/mol/analysis/*.cpp ${S}/io/mol/*.cpp ${S}/i
   ${S}/io/atomic_file.cpp DEPS fuzz_molcore_lib nlohmann_json::nlohmann_json ZLIB::ZLIB)
 fuzz_library(fuzz_session_lib GLOBS ${S}/io/session_file.cpp ${S}/io/input_file.cpp ${S}/io/atomic_file.cpp
   DEPS fuzz_molcore_lib nlohmann_json::nlohmann_json)
+# The files that call hidapi stay out: the fuzzer drives the parsers and decoders only.
+fuzz_library(fuzz_haptics_lib GLOBS ${S}/haptics/*.cpp EXCLUDE "/hidapi_transport\\.cpp$" "/hid_enumerate\\.cpp$"
+  DEPS fuzz_core)
 
 file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 set(fuzz_targets "")
@@ -47,6 +54,8 @@ foreach(src ${fuzz_sources})
     set(lib fuzz_fe_lib)
   elseif(name MATCHES "^fuzz_session")
     set(lib fuzz_session_lib)
+  elseif(name MATCHES "^fuzz_hid")
+    set(lib fuzz_haptics_lib)
   else()
     set(lib fuzz_mol_lib)
   endif()
