@@ -187,7 +187,7 @@ struct Parser {
         if (!usage_min) fail("expected Usage Minimum before Usage Maximum");
         const std::uint32_t hi = extend(u, size);
         if (hi < *usage_min || hi - *usage_min >= max_usages) fail("expected a Usage Maximum at or above the minimum, within 4096 of it");
-        for (std::uint32_t v = *usage_min; v <= hi; ++v) add_usage(v);
+        for (std::uint32_t k = 0; k <= hi - *usage_min; ++k) add_usage(*usage_min + k);
         usage_min.reset();
         break;
       }

@@ -34,6 +34,10 @@ HidPidDevice::HidPidDevice(std::unique_ptr<HidTransport> transport, DeviceInfo i
     if (f.kind == HidReportKind::input && !f.is_array && !f.is_constant && f.usage_page == usage_page_button) buttons += int(f.count);
   info_.caps.button_count = std::min(buttons, 32);
   state_.position_mm = 0.5 * (info_.caps.workspace_min_mm + info_.caps.workspace_max_mm);
+  std::uint32_t input_bytes = 64;  // sized once: the servo thread does not allocate to read
+  for (const auto& r : layout_.reports)
+    if (r.kind == HidReportKind::input) input_bytes = std::max(input_bytes, r.bytes);
+  input_buffer_.assign(input_bytes, 0);
 
   auto must = [&](bool ok, const char* what) {
     if (!ok) throw Error(StatusCode::io_error, std::string("HID PID: ") + what + " failed: " + transport_->last_error());
@@ -142,11 +146,9 @@ void HidPidDevice::decode_input(std::span<const std::uint8_t> report) {
 
 DeviceState HidPidDevice::poll(double dt_s) {
   if (!state_.connected) return state_;
+  if (!std::isfinite(dt_s) || dt_s < 0.0) dt_s = 0.0;
   if (!released_) state_.fault.clear();
-  std::uint32_t size = 64;
-  for (const auto& r : layout_.reports)
-    if (r.kind == HidReportKind::input) size = std::max(size, r.bytes);
-  std::vector<std::uint8_t> buf(size);
+  auto& buf = input_buffer_;
   const glm::dvec3 before = state_.position_mm;
   for (int k = 0; k < params_.max_reports_per_poll; ++k) {
     const int n = transport_->read(buf, 0);

@@ -42,6 +42,7 @@ void SpaceMouseDevice::apply(const SpaceMouseReport& r) {
 
 DeviceState SpaceMouseDevice::poll(double dt_s) {
   if (!state_.connected) return state_;
+  if (!std::isfinite(dt_s) || dt_s < 0.0) dt_s = 0.0;  // a bad clock must not put NaN in the cursor
   state_.fault.clear();
   std::array<std::uint8_t, 64> buf{};
   for (int k = 0; k < params_.max_reports_per_poll; ++k) {

@@ -1,12 +1,15 @@
 // libFuzzer target: the haptics byte parsers. Every input is read as a report stream (text), a HID
 // report descriptor and a SpaceMouse report of both layouts. A descriptor that parses must lay
 // every field inside its report; when it holds PID reports, all of them must pack.
+#include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <string_view>
 
 #include "tessera/core/status.hpp"
 #include "tessera/haptics/hid_descriptor.hpp"
 #include "tessera/haptics/hid_pid.hpp"
+#include "tessera/haptics/hid_pid_device.hpp"
 #include "tessera/haptics/report_stream.hpp"
 #include "tessera/haptics/spacemouse.hpp"
 
@@ -46,6 +49,35 @@ void check_layout(const HidReportLayout& l) {
   }
 }
 
+/// A PID descriptor drives a whole HidPidDevice: the device accepts the block, then gets the
+/// input bytes as a report and two forces; nothing may throw out of poll or set_force.
+void drive_pid_device(std::span<const std::uint8_t> descriptor, const HidReportLayout& l, std::span<const std::uint8_t> input) {
+  std::vector<std::uint8_t> load;
+  try {
+    const pid::PidReports r = pid::PidReports::locate(l);
+    load = make_report(l, HidReportKind::feature, r.block_load_report_id());
+    const HidField* index = l.find_variable(HidReportKind::feature, hid_usage(0x0F, pid::effect_block_index), hid_usage(0x0F, pid::block_load_report));
+    write_field(load, *index, 1);
+    if (const HidField* st = l.find_array(HidReportKind::feature, hid_usage(0x0F, pid::block_load_success), hid_usage(0x0F, pid::block_load_report))) {
+      const auto& u = st->usages;
+      write_field(load, *st, st->logical_min + (std::find(u.begin(), u.end(), hid_usage(0x0F, pid::block_load_success)) - u.begin()));
+    }
+  } catch (const Error&) {
+    return;
+  }
+  auto t = std::make_unique<ReplayTransport>(ReportStream{{{0, {input.begin(), input.end()}}}},
+                                             std::vector<std::uint8_t>(descriptor.begin(), descriptor.end()));
+  t->set_feature_response(load.empty() ? 0 : load[0], load);
+  try {
+    HidPidDevice d(std::move(t), {});
+    d.poll(0.001);
+    d.set_force({1.0, 2.0, 0.0});
+    d.set_force({-30.0, 0.5, 9.0});
+    d.poll(0.001);
+  } catch (const Error&) {
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -55,7 +87,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const ParseError&) {
   }
   try {
-    check_layout(parse_hid_descriptor(bytes));
+    const HidReportLayout l = parse_hid_descriptor(bytes);
+    check_layout(l);
+    drive_pid_device(bytes, l, bytes);
   } catch (const ParseError&) {
   }
   for (auto layout : {SpaceMouseLayout::split7, SpaceMouseLayout::combined13}) {

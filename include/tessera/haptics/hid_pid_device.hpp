@@ -26,6 +26,7 @@ struct HidPidParams {
 class HidPidDevice : public Device {
  public:
   /// Parses the transport's descriptor, resets the device, creates the effect and starts it.
+  /// info.caps gets has_force, max_force_n and the button count; the workspace stays the caller's.
   /// Throws tessera::Error when the descriptor lacks PID reports or the device refuses the block.
   HidPidDevice(std::unique_ptr<HidTransport> transport, DeviceInfo info, HidPidParams params = {});
   ~HidPidDevice() override;  // zero force, Stop All Effects
@@ -54,6 +55,7 @@ class HidPidDevice : public Device {
   std::uint8_t block_ = 0;
   DeviceState state_;
   glm::dvec2 last_force_{0.0};
+  std::vector<std::uint8_t> input_buffer_;
   std::vector<std::uint8_t> last_constant_force_;  // last report sent, to skip repeats
   double last_direction_deg_ = 0.0;
   bool released_ = false;

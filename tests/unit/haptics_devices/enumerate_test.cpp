@@ -6,7 +6,7 @@
 
 using namespace tessera::haptics;
 
-TEST(Classify, ThreeDconnexionFamiliesAndPid) {
+TEST(HidClassify, ThreeDconnexionFamiliesAndPid) {
   EXPECT_EQ(classify(0x046d, 0xc626, 0x01, 0x08), DeviceFamily::spacemouse);
   EXPECT_EQ(classify(0x046d, 0xc603, 0, 0), DeviceFamily::spacemouse);
   EXPECT_EQ(classify(0x256f, 0xc652, 0x01, 0x08), DeviceFamily::spacemouse);
