@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "tessera/core/status.hpp"
+#include "tessera/haptics/hid_open.hpp"
 #include "tessera/haptics/hid_transport.hpp"
 
 namespace tessera::haptics {
@@ -63,5 +64,9 @@ std::vector<std::uint8_t> HidapiTransport::report_descriptor() {
 }
 
 std::string HidapiTransport::last_error() const { return narrow(hid_error(handle_->dev)); }
+
+std::unique_ptr<Device> open_hid_device(const HidDeviceInfo& d, const HidOpenParams& params) {
+  return open_hid_device(d, std::make_unique<HidapiTransport>(d.path), params);
+}
 
 }  // namespace tessera::haptics

@@ -1,8 +1,11 @@
-// classify() over the 3Dconnexion table and the PID page, and DeviceWatcher's hot-plug diff.
+// classify() over the 3Dconnexion table and the PID page, DeviceWatcher's hot-plug diff, and
+// open_hid_device picking the backend.
 #include <gtest/gtest.h>
 
 #include "tessera/haptics/device_watcher.hpp"
 #include "tessera/haptics/hid_enumerate.hpp"
+#include "tessera/haptics/hid_open.hpp"
+#include "tessera/core/status.hpp"
 
 using namespace tessera::haptics;
 
@@ -43,4 +46,34 @@ TEST(DeviceWatcher, ReportsAddedAndRemovedByPath) {
   ch = w.poll();
   EXPECT_EQ(ch.removed.size(), 2u);
   EXPECT_TRUE(w.devices().empty());
+}
+
+TEST(HidOpen, PicksTheBackendByFamily) {
+  const HidDeviceInfo nav{.path = "/dev/hidraw3", .vendor_id = 0x046d, .product_id = 0xc626, .usage_page = 1, .usage = 8,
+                          .product = "SpaceNavigator", .family = DeviceFamily::spacemouse};
+  auto d = open_hid_device(nav, std::make_unique<ReplayTransport>(parse_report_stream("0 01 af 00 00 00 00 00\n")),
+                           {.spacemouse = {.control = SpaceMouseControl::position}});
+  EXPECT_EQ(d->info().name, "SpaceNavigator");
+  EXPECT_EQ(d->info().path, "/dev/hidraw3");
+  EXPECT_EQ(d->info().family, DeviceFamily::spacemouse);
+  EXPECT_FALSE(d->info().caps.has_force);
+  EXPECT_NEAR(d->poll(0.001).position_mm.x, 40.0, 1e-12);  // 175 counts x 80/350 mm
+
+  HidDeviceInfo wireless = nav;
+  wireless.vendor_id = 0x256f;
+  wireless.product_id = 0xc652;
+  d = open_hid_device(wireless, std::make_unique<ReplayTransport>(parse_report_stream("0 01 af 00 00 00 00 00 00 00 00 00 00 00\n")),
+                      {.spacemouse = {.control = SpaceMouseControl::position}});
+  const DeviceState s = d->poll(0.001);
+  EXPECT_TRUE(s.fault.empty()) << "13-byte layout chosen by PID: " << s.fault;
+  EXPECT_NEAR(s.position_mm.x, 40.0, 1e-12);
+
+  const HidDeviceInfo mouse{.path = "/dev/hidraw0", .vendor_id = 0x046d, .product_id = 0xc077, .product = "USB Optical Mouse"};
+  try {
+    open_hid_device(mouse, std::make_unique<ReplayTransport>());
+    FAIL() << "a mouse has no backend";
+  } catch (const tessera::Error& e) {
+    EXPECT_EQ(e.code(), tessera::StatusCode::unsupported);
+    EXPECT_NE(std::string(e.what()).find("046d:c077"), std::string::npos) << e.what();
+  }
 }
