@@ -42,6 +42,10 @@ TEST(HapticsCli, ReplayDecodesTheCapture) {
   EXPECT_EQ(j[2]["values"], json::array({1}));
   EXPECT_EQ(j[3]["values"], json::array({350, -350, 16}));
   EXPECT_EQ(j[5]["values"], json::array({0}));
+  const auto text = test::run_command(tessera_cmd("haptics replay " + test::source_dir("data/hid/spacenavigator_reports.txt").string()));
+  ASSERT_EQ(text.rc, 0) << text.err;
+  EXPECT_NE(text.out.find("8000  rotation  0  -30  0\n"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("24000  translation  350  -350  16\n"), std::string::npos) << text.out;
 }
 
 TEST(HapticsCli, ReplayWithTheWrongLayoutGivesFaultEvents) {
