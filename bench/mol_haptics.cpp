@@ -69,11 +69,13 @@ std::vector<glm::dvec3> great_circle(const Protein& protein, const glm::dvec3& c
   return path;
 }
 
-void stroke(benchmark::State& state, const Protein& protein, bool ses) {
+void stroke(benchmark::State& state, const Protein& protein, bool ses, int iterations = HapticContactParams{}.iterations) {
   std::unique_ptr<ContactSurface> surface;
   if (ses) surface = std::make_unique<SesSurface>(protein.atoms, 1.4);
   else surface = std::make_unique<SphereUnionSurface>(protein.atoms);
-  ProxyContact contact(*surface);
+  HapticContactParams params;
+  params.iterations = iterations;
+  ProxyContact contact(*surface, params);
   contact.set_atom_elements(protein.elements);
   glm::dvec3 centre(0.0);
   for (const auto& a : protein.atoms) centre += glm::dvec3(a);
@@ -82,12 +84,17 @@ void stroke(benchmark::State& state, const Protein& protein, bool ses) {
   contact.reset(path[0] + 5.0 * glm::normalize(path[0] - centre));
   ContactSample s = contact.step(path[0]);
   std::size_t steps = 0, touching = 0, sticking = 0;
-  double travelled = 0.0, worst = 0.0;  // worst: the slowest step, µs (the servo's real budget)
+  double travelled = 0.0;
+  // Per-step times for the tail (the servo's real budget is its slowest step). On a shared machine
+  // the maximum is the scheduler's; p99.9 is the code's.
+  std::vector<double> times;
+  times.reserve(1 << 20);
   for (auto _ : state) {
     const glm::dvec3 before = s.proxy;
     const auto t0 = std::chrono::steady_clock::now();
     s = contact.step(path[steps % path.size()]);
-    worst = std::max(worst, std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    if (times.size() < times.capacity()) times.push_back(us);
     benchmark::DoNotOptimize(s.force);
     ++steps;
     touching += s.in_contact;
@@ -95,7 +102,12 @@ void stroke(benchmark::State& state, const Protein& protein, bool ses) {
     travelled += glm::length(s.proxy - before);
   }
   state.counters["atoms"] = double(protein.atoms.size());
-  state.counters["max_us"] = worst;
+  std::sort(times.begin(), times.end());
+  if (!times.empty()) {
+    state.counters["p99_us"] = times[std::size_t(0.99 * double(times.size() - 1))];
+    state.counters["p999_us"] = times[std::size_t(0.999 * double(times.size() - 1))];
+    state.counters["max_us"] = times.back();
+  }
   state.counters["in_contact"] = double(touching) / double(std::max<std::size_t>(1, steps));
   state.counters["sticking"] = double(sticking) / double(std::max<std::size_t>(1, steps));
   state.counters["A_per_step"] = travelled / double(std::max<std::size_t>(1, steps));
@@ -110,6 +122,9 @@ BENCHMARK(BM_HapticVdwCrambin);
 BENCHMARK(BM_HapticSesCrambin);
 BENCHMARK(BM_HapticVdwTem1);
 BENCHMARK(BM_HapticSesTem1);
+// The same with fewer / more sliding iterations per step (default 6).
+static void BM_HapticSesTem1Iterations(benchmark::State& s) { stroke(s, tem1(), true, int(s.range(0))); }
+BENCHMARK(BM_HapticSesTem1Iterations)->Arg(2)->Arg(4)->Arg(12);
 
 
 // One SES distance query at points along the stroke (the proxy's own queries hit the hint; these
