@@ -81,7 +81,7 @@ glm::dvec3 ProxyContact::move_general(const glm::dvec3& from, const glm::dvec3& 
     if (to_goal < still) return goal;
     if (!have_c) {
       const double search = std::min(to_goal, cap) + r + reach_margin;
-      if (!surface_->closest(x, search, c)) {
+      if (!closest(x, search, c)) {
         if (to_goal + r + reach_margin <= search) return goal;  // nothing in reach
         x += (goal - x) * ((search - r) / to_goal);
         cap *= 2.0, ++free_moves;
@@ -107,7 +107,7 @@ glm::dvec3 ProxyContact::move_general(const glm::dvec3& from, const glm::dvec3& 
     // (in from a lift-off over a convex patch, out of a concave one); when the goal lay clear of
     // the plane the proxy is leaving and only a penetration is undone.
     const bool held = glm::dot(plane.n, y) - plane.b < 1e-12;
-    if (surface_->closest(y, max_step + r + contact_band + reach_margin, c)) {
+    if (closest(y, max_step + r + contact_band + reach_margin, c)) {
       have_c = true;
       if (c.distance < r || (held && c.distance - r < contact_band)) {
         // Along the normal the nearest point stays the same (exact inside the solid).
@@ -119,6 +119,23 @@ glm::dvec3 ProxyContact::move_general(const glm::dvec3& from, const glm::dvec3& 
     x = y;
   }
   return x;
+}
+
+bool ProxyContact::closest(const glm::dvec3& x, double search_radius, SurfacePoint& out) const {
+  // The servo asks the same point twice in a row often (the proxy put on the surface at the end
+  // of one step is where the next step's move starts; without friction the contact point is the
+  // held proxy): one remembered answer saves an SES query each time.
+  if (cache_valid_ && x == cache_x_) {
+    if (cache_found_ && std::abs(cache_point_.distance) <= search_radius) {
+      out = cache_point_;
+      return true;
+    }
+    if (!cache_found_ && search_radius <= cache_radius_) return false;
+  }
+  cache_found_ = surface_->closest(x, search_radius, cache_point_);
+  cache_x_ = x, cache_radius_ = search_radius, cache_valid_ = true;
+  if (cache_found_) out = cache_point_;
+  return cache_found_;
 }
 
 FrictionPair ProxyContact::friction_at(std::uint32_t atom, bool opposite_charge) const {
@@ -149,7 +166,7 @@ ContactSample ProxyContact::step(const glm::dvec3& device) {
   SurfacePoint c;
   bool have_surface = false;
   if (s.in_contact) {
-    have_surface = surface_->closest(frictionless, r + contact_band + reach_margin, c);
+    have_surface = closest(frictionless, r + contact_band + reach_margin, c);
     if (!have_surface || c.distance - r > contact_band) {
       // Still crossing free space towards a far jump of the device (the move's budget ran out):
       // no surface holds the proxy, so no spring force; the next steps catch up.
@@ -160,7 +177,7 @@ ContactSample ProxyContact::step(const glm::dvec3& device) {
   }
   if (!s.in_contact && charge_.cursor_charge != 0.0) {
     // Free: the charge law still acts within its range of the surface.
-    have_surface = surface_->closest(device, r + std::max(0.0, charge_.range), c);
+    have_surface = closest(device, r + std::max(0.0, charge_.range), c);
   }
   if (have_surface) s.normal = c.normal, s.atom = c.atom;
   const double q_atom = s.atom < charges_.size() ? charges_[s.atom] : 0.0;
@@ -193,7 +210,7 @@ ContactSample ProxyContact::step(const glm::dvec3& device) {
     // normal stays inside a ball free of the solid, so this cannot cross anything.
     SurfacePoint on;
     const double reach = std::max(contact_band, 2.0 * contact_.max_step);
-    if (surface_->closest(x, r + reach, on) && std::abs(on.distance - r) < reach) {
+    if (closest(x, r + reach, on) && std::abs(on.distance - r) < reach) {
       x = on.point + r * on.normal;
       s.normal = on.normal, s.atom = on.atom;
     }

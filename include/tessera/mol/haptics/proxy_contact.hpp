@@ -64,6 +64,8 @@ class ProxyContact {
   glm::dvec3 move_convex(const glm::dvec3& from, const glm::dvec3& goal) const;
   glm::dvec3 move_general(const glm::dvec3& from, const glm::dvec3& goal) const;
   FrictionPair friction_at(std::uint32_t atom, bool opposite_charge) const;
+  /// surface_->closest with a one-entry memory of the last point asked.
+  bool closest(const glm::dvec3& x, double search_radius, SurfacePoint& out) const;
 
   const ContactSurface* surface_;
   HapticContactParams contact_;
@@ -74,6 +76,10 @@ class ProxyContact {
   glm::dvec3 proxy_{0.0};
   bool was_in_contact_ = false;
   bool sliding_ = false;  // last step slid: the dynamic cone holds until the proxy falls inside it
+  mutable glm::dvec3 cache_x_{0.0};
+  mutable SurfacePoint cache_point_;
+  mutable double cache_radius_ = 0.0;
+  mutable bool cache_valid_ = false, cache_found_ = false;
 };
 
 }  // namespace tessera::mol::haptics
