@@ -149,4 +149,9 @@ static void BM_SesQueryTem1(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SesQueryTem1)->Arg(0);
+// Building the SES contact surface (its reduced surface and grids), once per structure or frame.
+static void BM_SesBuildTem1(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(SesSurface(tem1().atoms, 1.4).candidates());
+}
+BENCHMARK(BM_SesBuildTem1)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
