@@ -31,6 +31,23 @@ TEST(HapticSes, OneAtomIsItsVdwSphere) {
     }
 }
 
+TEST(HapticSes, ProxyRadiusInflatesTheSes) {
+  const std::vector<glm::dvec4> atom{{0, 0, 0, 1.7}};
+  const SesSurface ses(atom, 1.4);
+  HapticContactParams p;
+  p.friction = false;
+  p.proxy_radius = 0.5;
+  p.stiffness = 1.0;
+  ProxyContact contact(ses, p);
+  contact.reset({0, 0, 6});
+  ContactSample s;
+  const glm::dvec3 device(0.3, 0.0, 1.0);
+  for (int i = 0; i < 10; ++i) s = contact.step(device);
+  const glm::dvec3 n = glm::normalize(device);
+  EXPECT_LT(glm::length(s.proxy - 2.2 * n), 1e-6);
+  EXPECT_NEAR(glm::dot(s.force, n), 2.2 - glm::length(device), 1e-6);
+}
+
 TEST(HapticSes, SaddleBetweenTwoAtomsSitsWhereTheTorusSays) {
   // Two atoms R at distance D < 2 (R + r_p): on the mid-plane the SES is the torus's inner
   // equator, at sqrt((R + r_p)² − (D/2)²) − r_p from the axis.
@@ -115,7 +132,9 @@ TEST(HapticSes, CrambinAgreesWithBruteForceAndTouchesFreeProbes) {
     ASSERT_LT(glm::length(pf.point - pb.point), 1e-6) << i;
     expect_touches_free_probe(atoms, pf, 1.4, 1e-9);
     // The SES solid holds the vdW solid: its signed distance is never larger.
-    if (vdw.closest(x, 10.0, pv)) ASSERT_LE(pf.distance, pv.distance + 1e-9) << i;
+    if (vdw.closest(x, 10.0, pv)) {
+      ASSERT_LE(pf.distance, pv.distance + 1e-9) << i;
+    }
   }
   EXPECT_GT(compared, 300);
   EXPECT_GT(inside, 50);
