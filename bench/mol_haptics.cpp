@@ -87,14 +87,20 @@ void stroke(benchmark::State& state, const Protein& protein, bool ses, int itera
   double travelled = 0.0;
   // Per-step times for the tail (the servo's real budget is its slowest step). On a shared machine
   // the maximum is the scheduler's; p99.9 is the code's.
-  std::vector<double> times;
+  std::vector<double> times, smooth;
   times.reserve(1 << 20);
+  smooth.reserve(1 << 20);
   for (auto _ : state) {
     const glm::dvec3 before = s.proxy;
     const auto t0 = std::chrono::steady_clock::now();
     s = contact.step(path[steps % path.size()]);
     const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
     if (times.size() < times.capacity()) times.push_back(us);
+    // Where the radial ray crosses a crevice the path jumps several Å in one tick (a hand at
+    // metres per second): those steps move the proxy far; the rest is the stroke proper.
+    if (steps > 0 && smooth.size() < smooth.capacity() &&
+        glm::length(path[steps % path.size()] - path[(steps - 1) % path.size()]) < 0.5)
+      smooth.push_back(us);
     benchmark::DoNotOptimize(s.force);
     ++steps;
     touching += s.in_contact;
@@ -108,6 +114,8 @@ void stroke(benchmark::State& state, const Protein& protein, bool ses, int itera
     state.counters["p999_us"] = times[std::size_t(0.999 * double(times.size() - 1))];
     state.counters["max_us"] = times.back();
   }
+  std::sort(smooth.begin(), smooth.end());
+  if (!smooth.empty()) state.counters["smooth_p999_us"] = smooth[std::size_t(0.999 * double(smooth.size() - 1))];
   state.counters["in_contact"] = double(touching) / double(std::max<std::size_t>(1, steps));
   state.counters["sticking"] = double(sticking) / double(std::max<std::size_t>(1, steps));
   state.counters["A_per_step"] = travelled / double(std::max<std::size_t>(1, steps));
