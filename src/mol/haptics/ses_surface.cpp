@@ -38,7 +38,7 @@ SesSurface::SesSurface(std::span<const glm::dvec4> atoms, double probe_radius, S
   ReducedSurfaceParams rp;
   rp.probe_radius = probe_;
   rp.cavities = true;  // a probe in a cavity is free too
-  rp.max_threads = 1;
+  rp.max_threads = 0;  // all cores (the result does not depend on it); this is not the servo thread
   const ReducedSurface rs = build_reduced_surface(atoms_, rp);
   if (!rs.status.ok() || rs.atoms.size() != atoms_.size()) {
     candidates_ = SesCandidates::brute_force;
