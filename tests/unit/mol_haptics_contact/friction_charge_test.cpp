@@ -142,6 +142,27 @@ TEST(HapticCharge, OppositeSignIsSticky) {
   EXPECT_FALSE(press_and_pull(vdw, p, 6, q, positive).sticking);
 }
 
+TEST(HapticCharge, OppositeSignAttractsWithinRangeWhenAsked) {
+  const SphereUnionSurface vdw(big_atom);
+  HapticContactParams p;
+  p.friction = false;
+  HapticChargeParams q;
+  q.cursor_charge = 1.0, q.attraction_gain = 0.6, q.range = 1.0;
+  const std::vector<double> negative{-0.5};
+  ProxyContact contact(vdw, p, q);
+  contact.set_atom_charges(negative);
+  contact.reset({0, 0, 3});
+  const ContactSample near = contact.step({0, 0, 0.7});
+  EXPECT_FALSE(near.in_contact);
+  EXPECT_NEAR(near.force.z, -0.6 * 0.5, 1e-9);  // towards the surface
+  EXPECT_NEAR(glm::length(contact.step({0, 0, 1.2}).force), 0.0, 1e-12);  // beyond range
+  q.attraction_gain = 0.0;  // the default: off
+  ProxyContact off(vdw, p, q);
+  off.set_atom_charges(negative);
+  off.reset({0, 0, 3});
+  EXPECT_NEAR(glm::length(off.step({0, 0, 0.7}).force), 0.0, 1e-12);
+}
+
 TEST(HapticPropertyLaw, MapsTheValueWindowOntoTheChosenChannel) {
   const SphereUnionSurface vdw(big_atom);
   HapticContactParams p;
@@ -169,6 +190,14 @@ TEST(HapticPropertyLaw, MapsTheValueWindowOntoTheChosenChannel) {
   contact.reset({0, 0, 1});
   contact.step({0, 0, -1});
   EXPECT_TRUE(contact.step({0.5, 0, -1}).sticking);
+  // Stickiness channel: carbon's 0.30 × (1 + 2 × 0.5) = 0.60 holds the same pull.
+  ProxyContact sticky(vdw, f);
+  sticky.set_atom_elements(carbon);
+  sticky.add_property_law(PropertyForceLaw(b_factor, 0.0, 50.0, PropertyChannel::stickiness, 2.0));
+  sticky.reset({0, 0, 1});
+  sticky.step({0, 0, -1});
+  EXPECT_TRUE(sticky.step({0.55, 0, -1}).sticking);
+  EXPECT_FALSE(sticky.step({0.75, 0, -1}).sticking);
   EXPECT_EQ(PropertyForceLaw(b_factor, 50.0, 0.0, PropertyChannel::friction, 1.0).amount(0), 0.5);  // inverted window
   EXPECT_EQ(PropertyForceLaw(b_factor, 0.0, 50.0, PropertyChannel::friction, 1.0).amount(7), 0.0);   // no such atom
 }
