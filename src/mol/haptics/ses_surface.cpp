@@ -207,21 +207,24 @@ void SesSurface::rs_candidates(const glm::dvec3& x, double& best, bool& found, F
 }
 
 bool SesSurface::free_centre(const glm::dvec3& x, double max_distance, FreeCentre& out) const {
-  gather(x, max_distance);
   out = {};
-  for (const auto& n : near_)
-    if (glm::length(x - n.centre) < n.rho) out.inside_u = true;
-  if (!out.inside_u) {
-    out.centre = x;
-    return true;
-  }
   double best = max_distance;
   bool found = false;
   // The previous answer is a point of the boundary of U (the atoms do not move), so its distance
-  // bounds this one from above; near the last query that prunes almost every candidate.
+  // bounds this one from above; near the last query that prunes almost every candidate, and it
+  // narrows the gather: a candidate nearer than best can only be buried by a ball within best.
   if (has_hint_ && glm::length(hint_ - x) < best) {
     best = glm::length(hint_ - x), found = true;
     out.centre = hint_, out.fallback_normal = hint_normal_;
+  }
+  gather(x, best + grid_slack);
+  for (const auto& n : near_)
+    if (glm::length(x - n.centre) < n.rho) out.inside_u = true;  // any reach sees every ball holding x
+  if (!out.inside_u) {
+    if (best < max_distance) gather(x, max_distance);  // closest() wants the nearest atom
+    out = {};
+    out.centre = x;
+    return true;
   }
   if (candidates_ == SesCandidates::reduced_surface) rs_candidates(x, best, found, out);
   else brute_candidates(x, best, found, out);
