@@ -37,7 +37,7 @@ enum class SesCandidates : std::uint8_t { reduced_surface, brute_force };
 class SesSurface final : public ContactSurface {
  public:
   /// Atoms (centre, vdW radius; Å) with radius <= 0 or a non-finite coordinate are left out.
-  /// The reduced surface is built here (TEM-1: ~0.1 s, BM_SesBuildTem1); should it fail, the
+  /// The reduced surface is built here (TEM-1: ~45 ms on 2 cores, BM_SesBuildTem1); should it fail, the
   /// surface falls back to brute_force.
   explicit SesSurface(std::span<const glm::dvec4> atoms, double probe_radius = 1.4,
                       SesCandidates candidates = SesCandidates::reduced_surface);
