@@ -21,6 +21,7 @@ constexpr double still = 1e-9;         // Å: a move shorter than this ends the 
 constexpr double settle = 1e-6;  // Å
 constexpr std::size_t max_constraints = 16;
 constexpr int max_free_moves = 64;  // sphere-tracing advances per move on the SES
+constexpr double reset_search = 4.0;  // Å: how deep a reset() proxy is looked for the way out
 }  // namespace
 
 ProxyContact::ProxyContact(const ContactSurface& surface, const HapticContactParams& contact, const HapticChargeParams& charge)
@@ -33,6 +34,7 @@ void ProxyContact::set_atom_charges(std::span<const double> charges) { charges_.
 
 void ProxyContact::reset(const glm::dvec3& position) {
   proxy_ = position;
+  check_outside_ = true;
   was_in_contact_ = false;
   sliding_ = false;
 }
@@ -158,7 +160,20 @@ FrictionPair ProxyContact::friction_at(std::uint32_t atom, bool opposite_charge)
 ContactSample ProxyContact::step(const glm::dvec3& device) {
   ContactSample s;
   s.device = device;
+  if (!std::isfinite(device.x) || !std::isfinite(device.y) || !std::isfinite(device.z)) {
+    // A bad sample (a glitching driver) must not poison the proxy: hold it, push nothing.
+    s.proxy = proxy_;
+    s.force = glm::dvec3(0.0);
+    return s;
+  }
   const double r = contact_.proxy_radius;
+  if (check_outside_) {
+    // Only reset() can put the proxy inside (a move never enters): push it out along the normal,
+    // a few times for overlapping atoms. Deeper than the search, it is left where it is.
+    check_outside_ = false;
+    SurfacePoint p;
+    for (int i = 0; i < 8 && closest(proxy_, r + reset_search, p) && p.distance < r; ++i) proxy_ = p.point + r * p.normal;
+  }
   const glm::dvec3 frictionless = move(proxy_, device);
   s.in_contact = glm::length(frictionless - device) > still;
   bool catching_up = false;

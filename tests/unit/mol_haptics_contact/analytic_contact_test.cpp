@@ -176,3 +176,33 @@ TEST(HapticTunnel, FastPushThroughAThinSheetOfAtomsIsStopped) {
     }
   }
 }
+
+TEST(HapticRobustness, ANonFiniteDeviceSampleHoldsTheProxy) {
+  const PlaneSurface plane({0, 0, 0}, {0, 0, 1});
+  ProxyContact contact(plane, frictionless(1.0));
+  contact.reset({0, 0, 1});
+  contact.step({0.2, 0, -0.5});
+  const ContactSample bad = contact.step({std::nan(""), 0, 0});
+  EXPECT_EQ(bad.force, glm::dvec3(0.0));
+  EXPECT_EQ(bad.proxy, glm::dvec3(0.2, 0, 0));
+  const ContactSample good = contact.step({0.3, 0, -0.5});
+  EXPECT_NEAR(good.proxy.x, 0.3, 1e-12);
+  EXPECT_NEAR(good.force.z, 0.5, 1e-12);
+}
+
+TEST(HapticRobustness, AProxyPlacedInsideIsPushedOut) {
+  const std::vector<glm::dvec4> atoms{{0, 0, 0, 2.0}, {2.5, 0, 0, 2.0}};
+  const SphereUnionSurface vdw(atoms);
+  const SesSurface ses(atoms, 1.4);
+  for (const ContactSurface* surface : {static_cast<const ContactSurface*>(&vdw), static_cast<const ContactSurface*>(&ses)}) {
+    ProxyContact contact(*surface, frictionless(1.0));
+    contact.reset({-0.5, 0.3, 1.0});  // inside the first atom
+    ContactSample s;
+    for (int i = 0; i < 5; ++i) s = contact.step({-0.5, 0.3, 1.0});
+    SurfacePoint p;
+    ASSERT_TRUE(surface->closest(s.proxy, 3.0, p));
+    EXPECT_NEAR(p.distance, 0.0, 1e-6);
+    EXPECT_TRUE(s.in_contact);
+    EXPECT_GT(glm::dot(s.force, p.normal), 0.5);
+  }
+}

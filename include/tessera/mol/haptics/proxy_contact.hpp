@@ -52,7 +52,8 @@ class ProxyContact {
   void clear_property_laws() { laws_.clear(); }
 
   /// Places the proxy (and forgets stiction), e.g. on the device position when haptics start.
-  /// It should be outside the surface; if not, the first steps push it out along the normal.
+  /// It should be outside the surface; if it is inside (up to 4 Å deep), the next step first
+  /// pushes it out along the normal.
   void reset(const glm::dvec3& position);
   ContactSample step(const glm::dvec3& device);
 
@@ -76,6 +77,7 @@ class ProxyContact {
   glm::dvec3 proxy_{0.0};
   bool was_in_contact_ = false;
   bool sliding_ = false;  // last step slid: the dynamic cone holds until the proxy falls inside it
+  bool check_outside_ = true;  // reset() was called: the proxy may be inside
   mutable glm::dvec3 cache_x_{0.0};
   mutable SurfacePoint cache_point_;
   mutable double cache_radius_ = 0.0;
