@@ -52,7 +52,8 @@ class ProxyContact {
   void clear_property_laws() { laws_.clear(); }
 
   /// Places the proxy (and forgets stiction), e.g. on the device position when haptics start.
-  /// It should be outside the surface; if not, the first steps push it out along the normal.
+  /// It should be outside the surface; if it is inside (up to 4 Å deep), the next step first
+  /// pushes it out along the normal.
   void reset(const glm::dvec3& position);
   ContactSample step(const glm::dvec3& device);
 
@@ -64,6 +65,8 @@ class ProxyContact {
   glm::dvec3 move_convex(const glm::dvec3& from, const glm::dvec3& goal) const;
   glm::dvec3 move_general(const glm::dvec3& from, const glm::dvec3& goal) const;
   FrictionPair friction_at(std::uint32_t atom, bool opposite_charge) const;
+  /// surface_->closest with a one-entry memory of the last point asked.
+  bool closest(const glm::dvec3& x, double search_radius, SurfacePoint& out) const;
 
   const ContactSurface* surface_;
   HapticContactParams contact_;
@@ -74,6 +77,11 @@ class ProxyContact {
   glm::dvec3 proxy_{0.0};
   bool was_in_contact_ = false;
   bool sliding_ = false;  // last step slid: the dynamic cone holds until the proxy falls inside it
+  bool check_outside_ = true;  // reset() was called: the proxy may be inside
+  mutable glm::dvec3 cache_x_{0.0};
+  mutable SurfacePoint cache_point_;
+  mutable double cache_radius_ = 0.0;
+  mutable bool cache_valid_ = false, cache_found_ = false;
 };
 
 }  // namespace tessera::mol::haptics
