@@ -4,6 +4,12 @@
 
 #include "tessera/app/atom_representation.hpp"
 #include "tessera/app/cartoon_representation.hpp"
+#include "tessera/app/haptics_representation.hpp"
+#include "tessera/haptics/haptic_controller.hpp"
+#include "tessera/haptics/servo_loop.hpp"
+#include "tessera/haptics/virtual_device.hpp"
+#include "tessera/mol/haptics/contact_params.hpp"
+#include "tessera/mol/haptics/tracking_target.hpp"
 #include "tessera/app/layers/quality_layer.hpp"
 #include "tessera/app/layers/remesh_volume_layer.hpp"
 #include "tessera/app/mesh_document.hpp"
@@ -34,7 +40,7 @@
 namespace tessera::app {
 
 std::span<const FieldList* const> all_param_tables() {
-  static const std::array<const FieldList*, 29> tables = {
+  static const std::array<const FieldList*, 36> tables = {
       &mol::rmsd_fields,          &mol::rmsf_fields,           &mol::bond_fields,          &mol::dssp_fields,          &mol::cartoon_fields,
       &cartoon_representation_fields, &mol::reduced_surface_fields, &ses_representation_fields,
       &fe::topology_fields,       &fe::metric_limits_fields,   &fe::warp_highlight_fields, &atom_representation_fields,
@@ -43,7 +49,10 @@ std::span<const FieldList* const> all_param_tables() {
       &fe::deviation_fields,      &fe::hole_fields,            &fe::minimal_fill_fields,
       &fe::front_fill_fields,     &fe::fill_fields,
       &fe::semantic_hole_fields,  &fe::weld_fields,            &fe::volume_fields,         &fe::remesh_fields,
-      &remesh_volume_layer_fields};
+      &remesh_volume_layer_fields,
+      &haptics_representation_fields, &haptics::haptic_coupling_fields, &mol::haptic_tracking_fields,
+      &mol::haptics::haptic_contact_fields, &mol::haptics::haptic_charge_fields, &haptics::virtual_hand_fields,
+      &haptics::servo_fields};
   return tables;
 }
 

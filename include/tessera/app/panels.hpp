@@ -207,6 +207,8 @@ void draw_viewport(Workbench& wb, GuiState& gui, const std::function<ImTextureID
 /// Keyboard shortcuts (Ctrl+O/S/Z/Y/Q, F, O, F12; GLFW key codes), on the key press only, never
 /// while a text field has the keyboard; single keys only while no widget wants it.
 void handle_shortcuts(Workbench& wb, GuiState& gui);
+/// Once per frame: every haptics layer hands the servo what it needs and takes back what it did.
+void update_haptics(Workbench& wb);
 /// Records the last item's rectangle under `name` in gui.items.
 void note_item(GuiState& gui, const std::string& name);
 /// A job's progress bar (its stage and percent) and Cancel while it is queued or running, noted as

@@ -9,6 +9,8 @@
 #include <functional>
 #include <thread>
 
+#include "tessera/core/params.hpp"
+
 namespace tessera::haptics {
 
 /// Seconds on the steady clock: the one time base of the UI (play clock) and the servo thread.
@@ -19,6 +21,12 @@ struct ServoParams {
   double spin_us = 150.0;      // busy-wait before each deadline (sleep wake-up is late by tens of µs)
   bool realtime = true;        // ask for SCHED_FIFO
 };
+
+inline const FieldTable<ServoParams> servo_fields{"haptic_servo", "Haptic servo thread", {
+    field<&ServoParams::rate_hz>("rate_hz", range(100.0, 10000.0), "Hz", "ticks per second"),
+    field<&ServoParams::spin_us>("spin_us", range(0.0, 2000.0), "µs", "busy-wait before each deadline"),
+    field<&ServoParams::realtime>("realtime", "", "ask for SCHED_FIFO (root or CAP_SYS_NICE)"),
+}};
 
 /// Period statistics since start(); read from any thread (relaxed counters, a snapshot).
 struct ServoStats {

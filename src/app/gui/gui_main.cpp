@@ -130,6 +130,7 @@ int run_gui(const GuiOptions& o) {
       ImGui::NewFrame();
       handle_shortcuts(wb, gui);
       draw_panels(wb, gui);
+      update_haptics(wb);
       // The GUI frame and `tessera render` share Workbench::render exactly.
       draw_viewport(wb, gui, [&](int w, int h) {
         fb.resize(w, h);

@@ -10,6 +10,7 @@ namespace tessera::app {
 class MoleculeDocument;
 class CartoonLayer;
 class SesLayer;
+class HapticsLayer;
 
 void draw_molecule_tree(GuiState& gui, MoleculeDocument& doc, std::size_t doc_index);
 /// The cartoon layer's settings under its open tree node (`key` names its items) and what the
@@ -17,5 +18,7 @@ void draw_molecule_tree(GuiState& gui, MoleculeDocument& doc, std::size_t doc_in
 void draw_cartoon_settings(GuiState& gui, CartoonLayer& layer, const std::string& key);
 /// The SES layer's settings and what its last surface build measured.
 void draw_ses_settings(GuiState& gui, MoleculeDocument& doc, SesLayer& layer, const std::string& key);
+/// The haptics layer: device, Start/Stop, mode and parameters, what the servo measures, live plots.
+void draw_haptics_settings(GuiState& gui, MoleculeDocument& doc, HapticsLayer& layer, const std::string& key);
 
 }  // namespace tessera::app

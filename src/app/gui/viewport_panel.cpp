@@ -1,14 +1,18 @@
 // The Viewport window: the 3D view as an ImGui image, and the mouse over it. An invisible button
 // covers the image, so a press there makes the view the active item: ImGui then never starts a
 // window move from it, and the drag is the camera's or the selection's.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 
+#include "tessera/app/layers/haptics_layer.hpp"
 #include "tessera/app/layers/holes_layer.hpp"
 #include "tessera/app/mesh_document.hpp"
+#include "tessera/app/molecule_document.hpp"
 #include "tessera/app/panels.hpp"
 
 namespace tessera::app {
@@ -36,7 +40,7 @@ void note_rect(GuiState& gui, const std::string& name, ImVec2 a, ImVec2 b) {
 
 // The mouse on the view. Modifiers are read at the press: releasing Ctrl before the button still
 // finishes the box. Shift held at the release adds to the selection.
-void handle_mouse(Workbench& wb, GuiState& gui, const ViewMap& map) {
+void handle_mouse(Workbench& wb, GuiState& gui, const ViewMap& map, bool wheel_is_taken) {
   ImGuiIO& io = ImGui::GetIO();
   if (ImGui::IsItemActivated()) {
     gui.drag_distance_px = 0;
@@ -78,7 +82,34 @@ void handle_mouse(Workbench& wb, GuiState& gui, const ViewMap& map) {
     gui.drag = Drag::none;
     gui.lasso.clear();
   }
-  if (ImGui::IsItemHovered() && io.MouseWheel != 0) wb.camera().zoom(std::pow(1.15, io.MouseWheel));
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0 && !wheel_is_taken) wb.camera().zoom(std::pow(1.15, io.MouseWheel));
+}
+
+// The virtual haptic device driven by the mouse (docs/haptics.md): the hand follows the mouse in
+// the plane through the stylus facing the view, the wheel moves it in depth, G held is its button.
+HapticsLayer* mouse_driven_stylus(Workbench& wb) {
+  auto* doc = wb.active_document_as<MoleculeDocument>();
+  if (!doc) return nullptr;
+  for (auto* h : doc->layers().all_of<HapticsLayer>())
+    if (h->running() && h->virtual_device() && h->representation().mouse_drives_stylus) return h;
+  return nullptr;
+}
+
+void drive_stylus(Workbench& wb, HapticsLayer& h, const ViewMap& map) {
+  ImGuiIO& io = ImGui::GetIO();
+  h.set_button(ImGui::IsKeyDown(GLFW_KEY_G) && !io.WantTextInput);  // ImGui 1.86 indexes keys by GLFW code
+  if (!ImGui::IsItemHovered() || ImGui::IsItemActive()) return;  // a drag is the camera's
+  const glm::dvec2 p = map.ndc(io.MousePos);
+  glm::dvec3 o, d, co, view;
+  wb.camera().ray(p.x, p.y, map.aspect(), o, d);
+  wb.camera().ray(0.0, 0.0, map.aspect(), co, view);
+  glm::dvec3 stylus = h.stylus();
+  // Depth: a wheel notch moves the hand a twentieth of the view distance.
+  if (io.MouseWheel != 0) stylus += view * (-double(io.MouseWheel) * 0.05 * wb.camera().distance);
+  const double denom = glm::dot(d, view);
+  if (std::abs(denom) < 1e-9) return;
+  const double t = glm::dot(stylus - o, view) / denom;
+  if (t > 0.0) h.set_stylus(o + t * d);
 }
 
 // The box or lasso as it is being drawn.
@@ -184,7 +215,9 @@ void draw_viewport(Workbench& wb, GuiState& gui, const std::function<ImTextureID
   ImGui::InvisibleButton("##view", ImVec2(float(map.w), float(map.h)),
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
   note_item(gui, "viewport");
-  handle_mouse(wb, gui, map);
+  HapticsLayer* stylus = mouse_driven_stylus(wb);
+  handle_mouse(wb, gui, map, stylus != nullptr);
+  if (stylus) drive_stylus(wb, *stylus, map);
   dl->PushClipRect(map.lo, hi, true);
   draw_pick(wb, gui, map, dl);
   note_loop_nodes(wb, gui, map);

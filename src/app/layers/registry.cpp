@@ -6,10 +6,12 @@
 #include "tessera/app/layers/cartoon_layer.hpp"
 #include "tessera/app/layers/deviation_layer.hpp"
 #include "tessera/app/layers/features_layer.hpp"
+#include "tessera/app/layers/haptics_layer.hpp"
 #include "tessera/app/layers/holes_layer.hpp"
 #include "tessera/app/layers/quality_layer.hpp"
 #include "tessera/app/layers/remesh_before_layer.hpp"
 #include "tessera/app/layers/remesh_volume_layer.hpp"
+#include "tessera/app/layers/haptics_layer.hpp"
 #include "tessera/app/layers/ses_layer.hpp"
 #include "tessera/app/layers/surface_layer.hpp"
 #include "tessera/app/layers/topology_edges_layer.hpp"
@@ -52,6 +54,7 @@ const std::vector<Entry<MoleculeDocument>>& molecule_entries() {
     }
     v.push_back({{"cartoon", "cartoon (ribbons, arrows, tubes)"}, [](MoleculeDocument& d) { return std::make_unique<CartoonLayer>(d); }});
     v.push_back({{"ses", "solvent excluded surface (reduced surface, ray cast)"}, [](MoleculeDocument& d) { return std::make_unique<SesLayer>(d); }});
+    v.push_back({{"haptics", "haptic stylus: atom tracking and surface feel"}, [](MoleculeDocument& d) { return std::make_unique<HapticsLayer>(d); }});
     return v;
   }();
   return e;
