@@ -124,7 +124,10 @@ std::shared_ptr<mol::haptics::ProxyContact> HapticsLayer::make_contact(std::vect
   const std::vector<glm::dvec4> atoms = touch_atoms(index);
   if (rep_.surface == HapticSurface::ses) b->surface = std::make_unique<mol::haptics::SesSurface>(atoms, rep_.probe_radius);
   else b->surface = std::make_unique<mol::haptics::SphereUnionSurface>(atoms);
-  b->contact.emplace(*b->surface, contact_, charge_);
+  // The proxy is the centre of the drawn stylus sphere, so the sphere rests on the surface.
+  mol::haptics::HapticContactParams contact = contact_;
+  contact.proxy_radius = rep_.stylus_radius;
+  b->contact.emplace(*b->surface, contact, charge_);
   const auto& m = doc_.molecule();
   std::vector<std::uint8_t> elements(index.size());
   std::vector<double> charges(index.size()), values(index.size(), 0.0);
@@ -167,10 +170,12 @@ void HapticsLayer::headless_contact() {
   const int steps = 400;
   for (int i = 1; i <= steps + 50; ++i) cs = solver->step(start + (stylus_ - start) * std::min(1.0, double(i) / steps));
   headless_proxy_ = cs.proxy;
+  headless_normal_ = cs.normal;
   headless_contact_ = cs.in_contact;
   status_.contact_atom = cs.atom < index.size() ? index[cs.atom] : mol::haptics::no_atom;
   status_.in_contact = cs.in_contact;
   status_.proxy = cs.proxy;
+  status_.normal = cs.normal;
   status_.stylus = stylus_;
 }
 
@@ -197,12 +202,16 @@ void HapticsLayer::build(LayerBatches& out) {
   if (!running() && !stylus_set_) return;  // nothing placed yet
   SphereData s;
   s.origin = o;
-  s.center_radius.push_back(glm::vec4(glm::vec3(stylus - o), float(rep_.stylus_radius)));
-  s.colors.push_back(rep_.stylus_color);
+  // In contact the stylus is drawn where the surface holds it (the proxy: a sphere resting on the
+  // surface), with the contact point where it touches; the device itself is inside, out of view.
   const bool contact = running() ? status_.in_contact : headless_contact_;
   const glm::dvec3 proxy = running() ? status_.proxy : headless_proxy_;
+  const glm::dvec3 normal = running() ? status_.normal : headless_normal_;
+  s.center_radius.push_back(glm::vec4(glm::vec3((contact ? proxy : stylus) - o), float(rep_.stylus_radius)));
+  s.colors.push_back(rep_.stylus_color);
   if (contact) {
-    s.center_radius.push_back(glm::vec4(glm::vec3(proxy - o), float(0.45 * rep_.stylus_radius)));
+    const glm::dvec3 touch = proxy - normal * rep_.stylus_radius;
+    s.center_radius.push_back(glm::vec4(glm::vec3(touch - o), float(0.75 * rep_.stylus_radius)));
     s.colors.push_back(rep_.contact_color);
   }
   if (running() && status_.grabbed) {

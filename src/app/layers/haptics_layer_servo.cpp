@@ -151,6 +151,7 @@ void HapticsLayer::frame(double now_s) {
   status_.servo = loop_.stats();
   status_.stylus = out.cursor_a;
   status_.proxy = out.proxy_a;
+  status_.normal = out.normal;
   status_.target = out.target_a;
   status_.in_contact = out.in_contact;
   status_.grabbed = out.grabbed;

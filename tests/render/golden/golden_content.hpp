@@ -241,6 +241,30 @@ inline void expect_content(const std::string& session, const Image& img) {
     EXPECT_EQ(foreground_regions(img, 200), 1);
     EXPECT_GE(hues_with_at_least(img, 200), 3);
     EXPECT_GT(fg, 0.08);
+  } else if (session == "crn_haptics_contact") {
+    // The stylus pressed 0.7 Å into crambin's grey SES is drawn where the surface holds it: an
+    // orange sphere outside the surface, the crimson contact point between the two, touching both.
+    EXPECT_GT(n(is_orange), 400u);
+    const std::size_t crimson = n(is_red);
+    EXPECT_GT(crimson, 15u);
+    EXPECT_LT(crimson, n(is_orange));
+    // Orange by hue, shaded or lit (the stylus's rim is darker than is_orange allows).
+    auto stylus = [](int r, int g, int b) { return r > 120 && g > 0.4 * r && g < 0.75 * r && b < 30; };
+    int touching = 0;  // crimson pixels with a stylus one within 2 px
+    for (int y = 2; y + 2 < img.height; ++y)
+      for (int x = 2; x + 2 < img.width; ++x) {
+        const auto* p = img.pixel(x, y);
+        if (!is_red(p[0], p[1], p[2])) continue;
+        bool near = false;
+        for (int dy = -2; dy <= 2 && !near; ++dy)
+          for (int dx = -2; dx <= 2 && !near; ++dx) {
+            const auto* q = img.pixel(x + dx, y + dy);
+            near = stylus(q[0], q[1], q[2]);
+          }
+        touching += near;
+      }
+    EXPECT_GT(touching, 5);
+    EXPECT_GT(fg, 0.4);
   } else {
     ADD_FAILURE() << "golden session " << session << " has no independent assertion";
   }

@@ -88,18 +88,24 @@ TEST(HapticsLayer, StylusPressedIntoCrambinTouchesTheSesAtItsContactPoint) {
   const HapticsStatus& st = h.status();
   ASSERT_TRUE(st.in_contact);
   EXPECT_EQ(st.contact_atom, atom);
-  // The contact point lies on the SES (independently: the exact surface's signed distance) and
-  // outside every van der Waals sphere; it is where the stylus went in, within the pushed depth.
+  // The stylus sphere rests on the SES: its centre (the proxy) is one stylus radius out
+  // (independently: the exact surface's signed distance), the contact point on it, and neither is
+  // inside a van der Waals sphere; it is where the stylus went in, within the pushed depth.
   std::vector<glm::dvec4> atoms;
   for (std::size_t i = 0; i < d.molecule().atom_count(); ++i)
     atoms.push_back(glm::dvec4(glm::dvec3(d.molecule().positions[i]), d.molecule().radius[i]));
   const mol::haptics::SesSurface ses(atoms, 1.4, mol::haptics::SesCandidates::brute_force);
   mol::haptics::SurfacePoint sp;
+  const double r = h.representation().stylus_radius;
   ASSERT_TRUE(ses.closest(st.proxy, 3.0, sp));
+  EXPECT_NEAR(sp.distance, r, 1e-4);
+  const glm::dvec3 touch = st.proxy - st.normal * r;
+  ASSERT_TRUE(ses.closest(touch, 3.0, sp));
   EXPECT_NEAR(sp.distance, 0.0, 1e-4);
-  for (const auto& a : atoms) EXPECT_GE(glm::length(st.proxy - glm::dvec3(a)) - a.w, -1e-4);
-  EXPECT_LT(glm::length(st.proxy - p), 1.0);  // friction and the SES's bulges keep it near
-  EXPECT_GT(st.proxy.x, p.x + 0.5);  // held out on the surface, not at the stylus
+  for (const auto& a : atoms) EXPECT_GE(glm::length(touch - glm::dvec3(a)) - a.w, -1e-4);
+  EXPECT_LT(glm::length(touch - p), 1.0);  // friction and the SES's bulges keep it near
+  EXPECT_GT(touch.x, p.x + 0.5);  // held out on the surface, not at the stylus
+  EXPECT_EQ(b.spheres[0].center_radius[1], glm::vec4(glm::vec3(touch - d.origin()), float(0.75 * r)));
   // Track mode shows the stylus alone.
   s["coupling"]["mode"] = "track";
   h.apply_settings(s);

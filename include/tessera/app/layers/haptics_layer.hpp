@@ -33,7 +33,8 @@ struct HapticsStatus {
   bool running = false;
   std::string device;                 // name of the device driven
   haptics::ServoStats servo;          // rate, jitter
-  glm::dvec3 stylus{0.0}, proxy{0.0}, target{0.0};  // scene, Å
+  glm::dvec3 stylus{0.0}, proxy{0.0}, target{0.0};  // scene, Å (proxy: the stylus sphere's centre on the surface)
+  glm::dvec3 normal{0.0, 0.0, 1.0};                  // surface normal at the contact
   bool in_contact = false, grabbed = false, pressed = false, path_loading = false;
   std::uint32_t contact_atom = mol::haptics::no_atom, grabbed_atom = mol::haptics::no_atom;
   double force_n = 0.0, tracking_error_a = 0.0;
@@ -122,7 +123,7 @@ class HapticsLayer final : public Layer {
   std::vector<std::uint32_t> touch_index_;  // surface atom -> document atom
 
   // Not running: the stylus's contact, found synchronously.
-  glm::dvec3 headless_proxy_{0.0};
+  glm::dvec3 headless_proxy_{0.0}, headless_normal_{0.0, 0.0, 1.0};
   bool headless_contact_ = false;
   std::uint64_t headless_key_ = ~0ull;
 
