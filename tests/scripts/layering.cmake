@@ -2,7 +2,7 @@
 # module present, and each rule's planted-violation twin, which must fail with that rule's message.
 set(layering_check ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layering.cmake)
 add_test(NAME layering_dependency_table
-         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} "-DREQUIRE=core,fe,mol,io,render" -P ${layering_check})
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} "-DREQUIRE=core,fe,mol,io,render,haptics" -P ${layering_check})
 set_tests_properties(layering_dependency_table PROPERTIES LABELS unit)
 
 set(twins ${CMAKE_CURRENT_SOURCE_DIR}/scripts/layering_twins)

@@ -46,13 +46,16 @@ void update_haptics(Workbench& wb) {
   const double now = haptics::steady_seconds();
   for (auto& d : wb.workspace(WorkspaceKind::mol).documents)
     if (auto* m = dynamic_cast<MoleculeDocument*>(d.get()))
-      for (auto* h : m->layers().all_of<HapticsLayer>()) h->frame(now);
+      for (auto* h : m->layers().all_of<HapticsLayer>()) {
+        h->frame(now);
+        for (auto& line : h->take_log()) wb.log.info(line);
+      }
 }
 
 void draw_haptics_settings(GuiState& gui, MoleculeDocument& doc, HapticsLayer& layer, const std::string& key) {
   auto& rep = layer.representation();
   bool changed = false;
-  push_label_width("Max target speed [mm/s]");
+  push_label_width("Stiffness [N/mm]");
   bool visible = layer.visible();
   if (ImGui::Checkbox("Visible", &visible)) layer.set_visible(visible);
 
@@ -82,7 +85,7 @@ void draw_haptics_settings(GuiState& gui, MoleculeDocument& doc, HapticsLayer& l
       }
     }
   } else if (ImGui::Button("Stop")) {
-    layer.stop();
+    layer.stop();  // its log line goes out with the next update_haptics
   }
   note_item(gui, key + ".start");
 

@@ -25,6 +25,7 @@ void draw_timeline_panel(Workbench& wb, GuiState& gui, double dt_s) {
   if (ImGui::Button("<")) p->set_frame(p->frame() > 0 ? p->frame() - 1 : 0, -1);
   ImGui::SameLine();
   if (ImGui::Button(clock.playing ? "Pause" : "Play")) clock.playing = !clock.playing;
+  note_item(gui, "timeline.play");
   ImGui::SameLine();
   if (ImGui::Button(">")) p->set_frame(p->frame() + 1, +1);
   note_item(gui, "timeline.next");

@@ -41,11 +41,21 @@ void HapticsLayer::start(std::unique_ptr<haptics::Device> device) {
   haptics::HapticController* c = controller_.get();
   loop_.start([c](double now, double dt) { c->tick(now, dt); });
   status_.running = true;
+  logged_faults_ = 0;
+  note("started on " + status_.device + (virtual_ ? " (the mouse over the view moves it; G is its button)" : ""));
   touch();
 }
 
 void HapticsLayer::stop() {
+  const bool was = controller_ != nullptr;
   loop_.stop();  // the last tick has returned: the controller (and its device) can go
+  if (was) {
+    const haptics::ServoStats st = loop_.stats();
+    char b[160];
+    std::snprintf(b, sizeof b, "stopped after %llu ticks: %.0f Hz, jitter p99 %.0f µs%s", static_cast<unsigned long long>(st.ticks),
+                  st.rate_hz, st.jitter_p99_us, st.realtime ? " (real-time)" : "");
+    note(b);
+  }
   if (path_job_.valid()) path_job_.wait();
   path_job_ = {};
   controller_.reset();
@@ -91,6 +101,7 @@ void HapticsLayer::answer_press(const haptics::HapticOutput& out) {
   }
   if (atom == mol::haptics::no_atom) {
     status_.message = "nothing to grab within 3 Å: the stylus is held where it was pressed";
+    note(status_.message);
     return;
   }
   const auto& m = doc_.molecule();
@@ -99,6 +110,7 @@ void HapticsLayer::answer_press(const haptics::HapticOutput& out) {
   std::snprintf(what, sizeof what, "grabbed %s %d %s", res.name.c_str(), res.resid, m.name[atom].c_str());
   status_.message = what;
   status_.grabbed_atom = atom;
+  note(what);
   const TrajectoryPlayer* p = doc_.player();
   if (!p) {
     // A static structure: the thesis' lock in place.
@@ -161,6 +173,12 @@ void HapticsLayer::frame(double now_s) {
   status_.tracking_error_a = out.tracking_error_a;
   status_.faults = out.faults;
   status_.fault = out.fault;
+  if (out.faults > logged_faults_) {
+    logged_faults_ = out.faults;
+    note(std::string("fault: ") + out.fault);
+  }
+  if (logged_grab_ && !out.pressed) note("released");
+  logged_grab_ = out.pressed;
   // The plot keeps one point per 10 ms of the last seconds.
   controller_->samples().drain([&](const haptics::HapticSample& s) {
     if (!plot_.t_s.empty() && s.t_s - plot_.t_s.back() < 0.01f) return;

@@ -18,6 +18,9 @@
 #   ses EXE SESSION OUT W H: open a session with an SES layer on a trajectory, open its entry in the
 #       layer tree (what it measured), a screenshot, three frames on with the timeline's ">", a
 #       screenshot, quit
+#   haptics EXE SESSION OUT W H: open a session with a haptics layer near TEM-1's Ser70, open its entry,
+#       Start (the virtual device), hold G (the device's button: grab the nearest atom), Play, a
+#       screenshot while the trajectory drags the stylus, release G, a screenshot, Stop, quit
 # Every step is logged to OUT/steps.txt; the workbench's log goes to OUT/stderr.txt.
 set -u
 mode=$1 exe=$2 input=$3 out=$4 width=$5 height=$6
@@ -273,6 +276,29 @@ elif [ "$mode" = ses ]; then
   step "three frames on"
   sleep 1
   screenshot "$out/ses_b.png"
+elif [ "$mode" = haptics ]; then
+  step "viewport rect $(rect viewport)"
+  click_item haptics0
+  wait_item haptics0.start
+  click_until haptics0.start "haptics: started on virtual"
+  step "servo started"
+  # The mouse stays off the view (over it, it would move the virtual hand); G is the button.
+  xdotool keydown g
+  wait_log "haptics: grabbed "
+  step "$(grep -o 'haptics: grabbed .*' "$out/stderr.txt" | tail -1)"
+  click_item timeline.play
+  step "playing"
+  sleep 2.5
+  wait_item haptics0.force_plot.data
+  screenshot "$out/haptics_a.png"
+  xdotool keyup g
+  wait_log "haptics: released"
+  step "released"
+  click_item timeline.play
+  sleep 0.5
+  screenshot "$out/haptics_b.png"
+  click_until haptics0.start "haptics: stopped after"
+  step "$(grep -o 'haptics: stopped after .*' "$out/stderr.txt" | tail -1)"
 else
   # Typing a selection reaches the field only: o and f are shortcuts outside it.
   wait_item analysis.rmsd_selection

@@ -249,3 +249,31 @@ TEST(GuiXdotool, SesLayerShowsItsMeasuresAndFollowsTheTrajectory) {
   EXPECT_GT(changed_pixels(a, b, view, pack_rgba(0, 0, 0)).pixels, 500) << "the surface follows the frames";
   update_docs(out / "ses_a.png", "workbench_ses.png");
 }
+
+// The haptics layer in the window (docs/haptics.md): Start runs the servo on the virtual device,
+// holding its button (G) grabs the atom under the stylus, playing the trajectory drags it along
+// (the force plot fills), releasing lets go, Stop reports the servo's rate.
+TEST(GuiXdotool, HapticsGrabsAnAtomAndFeelsTheTrajectory) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  const auto out = out_dir("gui_xdotool/haptics");
+  auto r = drive("haptics", source_dir("tests/sessions/tem1_haptics.json"), out, 1100, 760);
+  const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
+  ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
+  EXPECT_NE(steps.find("haptics: grabbed SER 45 OG"), std::string::npos) << steps;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("stopped after ([0-9]+) ticks: ([0-9]+) Hz"))) << log;
+  EXPECT_GT(std::stoi(m[1]), 2000) << "the servo ran the whole time";
+  EXPECT_GT(std::stoi(m[2]), 900) << "about 1 kHz (a loaded machine may lose some; docs/performance.md has the figures)";
+  const Image a = io::read_png(out / "haptics_a.png"), b = io::read_png(out / "haptics_b.png");
+  const PixelRect view = viewport_rect(steps);
+  ASSERT_GT(view.area(), 0) << steps;
+  int orange = 0;  // the stylus
+  for (int y = view.y0; y < view.y1; ++y)
+    for (int x = view.x0; x < view.x1; ++x) {
+      const std::uint8_t* p = a.pixel(x, y);
+      orange += p[0] > 180 && p[1] > 0.4 * p[0] && p[1] < 0.75 * p[0] && p[2] < 40;
+    }
+  EXPECT_GT(orange, 30) << "the stylus is drawn";
+  EXPECT_GT(changed_pixels(a, b, view, pack_rgba(0, 0, 0)).pixels, 200) << "the trajectory moved on";
+  update_docs(out / "haptics_a.png", "workbench_haptics.png");
+}

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tessera/app/haptics_representation.hpp"
@@ -72,6 +73,8 @@ class HapticsLayer final : public Layer {
   /// UI thread, once per frame (and once before a headless render).
   void frame(double now_s);
   const HapticsStatus& status() const { return status_; }
+  /// Lines for the workbench log since the last call (start, grab, release, faults, stop).
+  std::vector<std::string> take_log() { return std::exchange(log_, {}); }
   const HapticsPlot& plot() const { return plot_; }
 
   /// The stylus, scene Å: moves the virtual hand while running, else the drawn stylus.
@@ -127,6 +130,10 @@ class HapticsLayer final : public Layer {
   bool headless_contact_ = false;
   std::uint64_t headless_key_ = ~0ull;
 
+  void note(std::string line) { log_.push_back("haptics: " + std::move(line)); }
+  std::vector<std::string> log_;
+  std::uint64_t logged_faults_ = 0;
+  bool logged_grab_ = false;
   HapticsStatus status_;
   HapticsPlot plot_;
   std::uint64_t revision_ = 0;

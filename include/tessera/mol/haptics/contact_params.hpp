@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the haptic surface feel (docs/haptics_surface.md), declared once as field tables.
+// Parameters of the haptic surface feel (docs/haptics.md "Surface feel"), declared once as field tables.
 // Force units: the proxy couples to the device through a spring, force = stiffness × (proxy −
 // device), with the displacement in scene Å and the stiffness in N per scene Å; the servo loop maps
 // device mm to Å and clamps to the device's own limits outside this code.

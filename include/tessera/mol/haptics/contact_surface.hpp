@@ -1,5 +1,5 @@
 #pragma once
-// What the haptic proxy touches (docs/haptics_surface.md "Surface feel"): a surface that answers,
+// What the haptic proxy touches (docs/haptics.md "Surface feel"): a surface that answers,
 // for a query point, the nearest surface point, its outward normal and signed distance, and the
 // local constraints (tangent planes) the god-object solver (proxy_contact.hpp) moves against.
 // Scene space, Å. Queries run on the 1 kHz servo thread: implementations never allocate or throw

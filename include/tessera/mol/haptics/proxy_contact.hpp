@@ -2,7 +2,7 @@
 // God-object / virtual-proxy contact (Zilles & Salisbury 1995; Ruspini et al. 1997; for implicit
 // surfaces Salisbury & Tarr 1997), with the friction cone of Salisbury et al. 1995 and the
 // surface-property laws of thesis §3.5.2 (friction by atom type, charge sticky / repel, any
-// per-atom value). docs/haptics_surface.md.
+// per-atom value). docs/haptics.md "Surface feel".
 //
 // The proxy is a point (or a sphere of proxy_radius) that the device drags but the surface stops:
 // each step it moves from where it was towards the device, constrained to stay on or outside the

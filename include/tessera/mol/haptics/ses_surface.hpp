@@ -13,7 +13,7 @@
 // n = (c* − x)/|x − c*| points from the contact towards the free probe centre. On and inside the
 // SES s is the exact signed distance; outside it, within U, it is a lower bound (the probe ball
 // B(c*, r_p) is free, a second probe may reach farther), which is what a proxy needs.
-// docs/haptics_surface.md. Only atoms with ||x − a_i| − (R_i + r_p)| < r_p + search matter; a grid
+// docs/haptics.md "Surface feel". Only atoms with ||x − a_i| − (R_i + r_p)| < r_p + search matter; a grid
 // over the centres finds them. Per-query scratch is reserved up front: one querying thread.
 //
 // Candidates: the exposed parts of the boundary of U are exactly what the reduced surface lists
