@@ -37,6 +37,7 @@ struct TrackArgs {
   mol::TrackingParams tracking;
   haptics::CouplingParams coupling;
   haptics::VirtualHandParams hand;
+  haptics::ServoParams servo;
 };
 
 void run_track(const TrackArgs& a, CommandContext& ctx) {
@@ -74,7 +75,9 @@ void run_track(const TrackArgs& a, CommandContext& ctx) {
   controller.input().publish(in);
 
   haptics::ServoLoop loop;
-  loop.start([&](double now, double dt) { controller.tick(now, dt); }, {.realtime = !a.no_realtime});
+  haptics::ServoParams servo = a.servo;
+  if (a.no_realtime) servo.realtime = false;
+  loop.start([&](double now, double dt) { controller.tick(now, dt); }, servo);
   // The script: press, then answer the press with the grab, as the workspace does.
   hand->set_buttons(1);
   std::uint64_t press = 0;
@@ -129,6 +132,7 @@ void run_track(const TrackArgs& a, CommandContext& ctx) {
       {"jitter_max_us", st.jitter_max_us},
       {"overruns", st.overruns},
       {"realtime", st.realtime},
+      {"spin_us", st.spin_us},
       {"max_force", controller.max_force_n()},
       {"max_tracking_error", controller.max_tracking_error_a()},
       {"energy_drift", std::max(0.0, -controller.passivity().min_deficit_j())},
@@ -168,6 +172,7 @@ void register_haptics_track(CLI::App& haptics, CommandContext& ctx) {
   add_field_options(*cmd, mol::haptic_tracking_fields, a->tracking);
   add_field_options(*cmd, haptics::haptic_coupling_fields, a->coupling);
   add_field_options(*cmd, haptics::virtual_hand_fields, a->hand);
+  add_field_options(*cmd, haptics::servo_fields, a->servo);
   cmd->callback([a, &ctx] { run_guarded(a->top, [&] { run_track(*a, ctx); }); });
 }
 

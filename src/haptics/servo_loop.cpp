@@ -4,6 +4,7 @@
 #include <sched.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 namespace tessera::haptics {
@@ -39,7 +40,13 @@ void ServoLoop::run() {
   }
   const double nominal_s = 1.0 / params_.rate_hz;
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(nominal_s));
-  const auto spin = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::micro>(params_.spin_us));
+  auto micros = [](double us) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::micro>(us)); };
+  // The spin follows the jitter itself: every 256 ticks, when the 99th percentile of the period
+  // error is above 100 µs the spin grows (a virtual machine may take 300 µs to wake an idle vCPU,
+  // and a busy one is descheduled less), when it is below 30 µs it shrinks back towards spin_us.
+  double spin_us = params_.spin_us;
+  std::array<float, 256> window{};
+  std::size_t n_window = 0;
   const Clock::time_point t0 = Clock::now();
   Clock::time_point next = t0, last = t0;
   bool first = true;
@@ -52,6 +59,15 @@ void ServoLoop::run() {
       histogram_[bin].fetch_add(1, std::memory_order_relaxed);
       if (jitter_us > max_jitter_us_.load(std::memory_order_relaxed)) max_jitter_us_.store(jitter_us, std::memory_order_relaxed);
       if (dt > 2.0 * nominal_s) overruns_.fetch_add(1, std::memory_order_relaxed);
+      window[n_window++ % window.size()] = float(jitter_us);
+      if (n_window % window.size() == 0) {
+        std::nth_element(window.begin(), window.begin() + 253, window.end());  // 99th percentile of 256
+        const double p99 = window[253];
+        const double top = std::max(params_.spin_us, params_.max_spin_us);
+        if (p99 > 100.0) spin_us = std::min(top, spin_us + 100.0);
+        else if (p99 < 30.0) spin_us = std::max(params_.spin_us, spin_us - 10.0);
+        spin_now_us_.store(spin_us, std::memory_order_relaxed);
+      }
     }
     last = now;
     tick_(std::chrono::duration<double>(now.time_since_epoch()).count(), dt);
@@ -61,6 +77,7 @@ void ServoLoop::run() {
     next += period;
     const Clock::time_point after = Clock::now();
     if (after > next + period) next = after;  // fell behind: resynchronise rather than burst
+    const Clock::duration spin = micros(spin_us);
     if (next - after > spin) std::this_thread::sleep_until(next - spin);
     while (Clock::now() < next) {
     }
@@ -75,6 +92,7 @@ ServoStats ServoLoop::stats() const {
   s.overruns = overruns_.load(std::memory_order_relaxed);
   s.jitter_max_us = max_jitter_us_.load(std::memory_order_relaxed);
   s.realtime = realtime_.load(std::memory_order_relaxed);
+  s.spin_us = spin_now_us_.load(std::memory_order_relaxed);
   std::uint64_t total = 0;
   for (const auto& b : histogram_) total += b.load(std::memory_order_relaxed);
   if (total > 0) {

@@ -1,6 +1,7 @@
 #include "tessera/haptics/virtual_device.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tessera::haptics {
 
@@ -40,7 +41,9 @@ DeviceState VirtualDevice::poll(double dt_s) {
     return s;
   }
   if (hand_in_.update()) hand_mm_ = hand_in_.read();
-  const double dt = std::clamp(dt_s, 0.0, 0.01);  // a stalled thread must not launch the stylus
+  // A stalled servo thread (a descheduled VM, a debugger) does not stop a real stylus: the held
+  // force acts for the whole gap. Beyond 0.1 s it is a pause, not a period.
+  const double dt = std::clamp(dt_s, 0.0, 0.1);
   if (dt > 0.0) {
     // The hand is a physical system under a zero-order-held force, as a real device is: integrated
     // finely (RK4, 8 substeps) so that the model itself neither adds nor removes energy and a
@@ -51,7 +54,7 @@ DeviceState VirtualDevice::poll(double dt_s) {
     const glm::dvec3 h = hand_mm_ * 1e-3, f = force_n_;
     glm::dvec3 x = x_mm_ * 1e-3, v = v_mm_s_ * 1e-3;
     auto accel = [&](const glm::dvec3& xx, const glm::dvec3& vv) { return (f + k * (h - xx) - b * vv) / m; };
-    constexpr int kSub = 8;
+    const int kSub = std::max(8, static_cast<int>(std::ceil(dt / 1.25e-4)));  // RK4 steps of at most 125 µs
     const double hs = dt / kSub;
     for (int i = 0; i < kSub; ++i) {
       const glm::dvec3 a1 = accel(x, v), v1 = v;

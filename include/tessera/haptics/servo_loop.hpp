@@ -2,7 +2,8 @@
 // The servo thread: calls tick() at a fixed rate (1 kHz), independent of rendering. It asks for
 // real-time scheduling (SCHED_FIFO; granted to root or CAP_SYS_NICE, silently declined otherwise),
 // sleeps to just before each deadline and spins the rest, so a loaded desktop costs it little
-// jitter. Periods are counted in a histogram the UI and `tessera haptics track` read.
+// jitter. The spin adapts: it grows to cover how late the sleeps wake (a virtual machine's idle
+// vCPU can take 300 µs), and decays back when they wake on time. Periods are counted in a histogram the UI and `tessera haptics track` read.
 #include <array>
 #include <atomic>
 #include <cstdint>
@@ -18,13 +19,15 @@ double steady_seconds();
 
 struct ServoParams {
   double rate_hz = 1000.0;     // ticks per second
-  double spin_us = 150.0;      // busy-wait before each deadline (sleep wake-up is late by tens of µs)
+  double spin_us = 150.0;      // least busy-wait before each deadline (sleep wake-up is late by tens of µs)
+  double max_spin_us = 900.0;  // the adaptive spin's ceiling
   bool realtime = true;        // ask for SCHED_FIFO
 };
 
 inline const FieldTable<ServoParams> servo_fields{"haptic_servo", "Haptic servo thread", {
     field<&ServoParams::rate_hz>("rate_hz", range(100.0, 10000.0), "Hz", "ticks per second"),
-    field<&ServoParams::spin_us>("spin_us", range(0.0, 2000.0), "µs", "busy-wait before each deadline"),
+    field<&ServoParams::spin_us>("spin_us", range(0.0, 2000.0), "µs", "least busy-wait before each deadline"),
+    field<&ServoParams::max_spin_us>("max_spin_us", range(0.0, 5000.0), "µs", "the spin grows to cover late wake-ups up to this"),
     field<&ServoParams::realtime>("realtime", "", "ask for SCHED_FIFO (root or CAP_SYS_NICE)"),
 }};
 
@@ -37,6 +40,7 @@ struct ServoStats {
   double jitter_max_us = 0.0;
   std::uint64_t overruns = 0;    // periods longer than twice nominal
   bool realtime = false;         // SCHED_FIFO granted
+  double spin_us = 0.0;          // the adaptive spin now
 };
 
 class ServoLoop {
@@ -64,7 +68,7 @@ class ServoLoop {
   std::atomic<bool> stop_{false};
   std::atomic<bool> realtime_{false};
   std::atomic<std::uint64_t> ticks_{0}, overruns_{0};
-  std::atomic<double> seconds_{0.0}, max_jitter_us_{0.0};
+  std::atomic<double> seconds_{0.0}, max_jitter_us_{0.0}, spin_now_us_{0.0};
   std::array<std::atomic<std::uint32_t>, kBins> histogram_{};
 };
 
