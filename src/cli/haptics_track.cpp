@@ -47,7 +47,12 @@ void run_track(const TrackArgs& a, CommandContext& ctx) {
   io::StructureReadParams rp;
   rp.compute_secondary = false;
   const mol::Molecule mol = read_topology(a.top, rp, false);
-  const std::vector<std::uint32_t> picked = mol::select(mol, a.atom);
+  std::vector<std::uint32_t> picked;
+  try {
+    picked = mol::select(mol, a.atom);
+  } catch (const ParseError& e) {
+    throw Error(StatusCode::invalid_input, "--atom \"" + a.atom + "\": " + e.what());
+  }
   if (picked.empty()) throw Error(StatusCode::invalid_input, "--atom \"" + a.atom + "\" selects no atom of " + a.top);
   if (picked.size() > 1)
     std::fprintf(stderr, "tessera: warning: --atom selects %zu atoms; tracking the first (index %u)\n", picked.size(), picked[0]);

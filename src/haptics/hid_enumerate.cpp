@@ -1,20 +1,10 @@
 // hid_enumerate -> plain structs (one of the two files that call hidapi).
 #include <hidapi/hidapi.h>
 
+#include "hid_text.hpp"
 #include "tessera/haptics/hid_enumerate.hpp"
 
 namespace tessera::haptics {
-namespace {
-
-std::string narrow(const wchar_t* w) {
-  std::string s;
-  if (w)
-    for (; *w; ++w) s += *w < 128 ? char(*w) : '?';
-  return s;
-}
-
-}  // namespace
-
 std::vector<HidDeviceInfo> enumerate_hid_devices() {
   std::vector<HidDeviceInfo> out;
   if (hid_init() != 0) return out;

@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "tessera/core/status.hpp"
+#include "hid_text.hpp"
 #include "tessera/haptics/hid_open.hpp"
 #include "tessera/haptics/hid_transport.hpp"
 
@@ -14,17 +15,6 @@ namespace tessera::haptics {
 struct HidapiTransport::Handle {
   hid_device* dev = nullptr;
 };
-
-namespace {
-
-std::string narrow(const wchar_t* w) {
-  std::string s;
-  if (w)
-    for (; *w; ++w) s += *w < 128 ? char(*w) : '?';
-  return s;
-}
-
-}  // namespace
 
 HidapiTransport::HidapiTransport(const std::string& path) : handle_(std::make_unique<Handle>()), path_(path) {
   if (hid_init() != 0) throw Error(StatusCode::io_error, "hidapi failed to initialise");

@@ -116,12 +116,12 @@ bool SesSurface::circle_point(std::uint32_t i, std::uint32_t j, const glm::dvec3
   return true;
 }
 
-// Spheres first: near_ is sorted by gap, which bounds every candidate's distance from below (a
-// point of a circle or a triple point lies on each of its spheres), so the loops stop at the first
-// sphere whose gap is already >= the best found.
-void SesSurface::brute_candidates(const glm::dvec3& x, double& best, bool& found, FreeCentre& out) const {
+// Radial projections of x onto the inflated spheres near it (nearest first, stopping once a gap
+// exceeds the best found); rs_only: only atoms the reduced surface lists as exposed.
+void SesSurface::radial_candidates(const glm::dvec3& x, bool rs_only, double& best, bool& found, FreeCentre& out) const {
   const auto count = std::uint32_t(near_.size());
   for (std::uint32_t i = 0; i < count && near_[i].gap < best; ++i) {
+    if (rs_only && !rs_vertex_[near_[i].atom]) continue;
     const glm::dvec3 v = x - near_[i].centre;
     const double r = glm::length(v);
     const glm::dvec3 u = r > 0.0 ? v / r : glm::dvec3(0, 0, 1);
@@ -130,6 +130,14 @@ void SesSurface::brute_candidates(const glm::dvec3& x, double& best, bool& found
     best = near_[i].gap, found = true;
     out.centre = p, out.fallback_normal = u;
   }
+}
+
+// Spheres first: near_ is sorted by gap, which bounds every candidate's distance from below (a
+// point of a circle or a triple point lies on each of its spheres), so the loops stop at the first
+// sphere whose gap is already >= the best found.
+void SesSurface::brute_candidates(const glm::dvec3& x, double& best, bool& found, FreeCentre& out) const {
+  radial_candidates(x, false, best, found, out);
+  const auto count = std::uint32_t(near_.size());
   for (std::uint32_t i = 0; i < count && near_[i].gap < best; ++i)
     for (std::uint32_t j = i + 1; j < count && near_[j].gap < best; ++j) {
       glm::dvec3 p;
@@ -179,17 +187,8 @@ void SesSurface::rs_candidates(const glm::dvec3& x, double& best, bool& found, F
     best = dist, found = true;
     out.centre = triple_points_[f], out.fallback_normal = triple_normals_[f];
   });
+  radial_candidates(x, true, best, found, out);
   const auto count = std::uint32_t(near_.size());
-  for (std::uint32_t i = 0; i < count && near_[i].gap < best; ++i) {
-    if (!rs_vertex_[near_[i].atom]) continue;
-    const glm::dvec3 v = x - near_[i].centre;
-    const double r = glm::length(v);
-    const glm::dvec3 u = r > 0.0 ? v / r : glm::dvec3(0, 0, 1);
-    const glm::dvec3 p = near_[i].centre + near_[i].rho * u;
-    if (!exposed(p, near_[i].atom, none, none)) continue;
-    best = near_[i].gap, found = true;
-    out.centre = p, out.fallback_normal = u;
-  }
   // Each pair is listed under its lower atom; both its gaps must be below best for it to matter,
   // so visiting it from that atom alone loses nothing.
   for (std::uint32_t i = 0; i < count && near_[i].gap < best; ++i) {

@@ -68,6 +68,7 @@ class SesSurface final : public ContactSurface {
   void gather(const glm::dvec3& x, double reach) const;
   /// No inflated ball in near_ other than those of atoms a, b, c holds p.
   bool exposed(const glm::dvec3& p, std::uint32_t a, std::uint32_t b, std::uint32_t c) const;
+  void radial_candidates(const glm::dvec3& x, bool rs_only, double& best, bool& found, FreeCentre& out) const;
   void brute_candidates(const glm::dvec3& x, double& best, bool& found, FreeCentre& out) const;
   void rs_candidates(const glm::dvec3& x, double& best, bool& found, FreeCentre& out) const;
   std::uint32_t nearest_vdw(const glm::dvec3& q) const;
