@@ -6,7 +6,7 @@ set(S ${CMAKE_SOURCE_DIR}/src)
 file(GLOB tsan_sources CONFIGURE_DEPENDS
   ${S}/core/status.cpp ${S}/core/params.cpp ${S}/core/progress.cpp ${S}/core/color.cpp ${S}/core/palette.cpp
   ${S}/haptics/servo_loop.cpp ${S}/haptics/virtual_device.cpp ${S}/haptics/haptic_controller.cpp ${S}/haptics/device.cpp
-  ${S}/mol/haptics/tracking_target.cpp ${S}/mol/haptics/atom_path.cpp ${S}/mol/traj/frame.cpp)
+  ${S}/mol/haptics/*.cpp ${S}/mol/surface/rs_*.cpp ${S}/mol/traj/frame.cpp ${S}/core/spatial_grid.cpp ${S}/core/parallel.cpp)
 add_executable(tsan_haptics EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/tests/unit/haptics_servo/handover_test.cpp ${tsan_sources})
 target_compile_definitions(tsan_haptics PRIVATE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL TESSERA_VERSION="tsan")
 target_include_directories(tsan_haptics PRIVATE ${CMAKE_SOURCE_DIR}/include ${S})
