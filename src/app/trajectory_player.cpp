@@ -121,14 +121,15 @@ void TrajectoryPlayer::update_transform() {
     aligner.emplace(first->positions, atoms);
   }
   if (!make_whole_ && !aligner) {
-    source_->set_transform({});
+    transform_ = {};
   } else {
-    // Runs on the prefetch thread: everything captured by value.
-    source_->set_transform([groups, aligner, whole = make_whole_](mol::Frame& f) {
+    // Runs on the prefetch thread (and a haptic grab's path job): everything captured by value.
+    transform_ = [groups, aligner, whole = make_whole_](mol::Frame& f) {
       if (whole) mol::make_whole(f, groups);
       if (aligner) (*aligner)(f);
-    });
+    };
   }
+  source_->set_transform(transform_);
   show(source_->request(frame_), frame_);
 }
 

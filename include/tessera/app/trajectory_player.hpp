@@ -3,6 +3,7 @@
 // alignment / make-whole transform applied to every frame, and the clock. The timeline panel only
 // calls it; analyses open readers of their own through open_trajectory_reader().
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -70,6 +71,9 @@ class TrajectoryPlayer {
 
   /// Moves whenever the shown positions change (frame, interpolation, transform).
   std::uint64_t revision() const { return revision_; }
+  /// What is done to every frame before it is shown (make-whole, alignment); empty when nothing.
+  /// Captured by value, so a job on another thread may call it.
+  const std::function<void(mol::Frame&)>& frame_transform() const { return transform_; }
   /// A reader of its own on the same file (for an analysis job).
   std::unique_ptr<mol::TrajectoryReader> open_reader() const;
 
@@ -85,6 +89,7 @@ class TrajectoryPlayer {
   bool make_whole_ = false;
   PlaybackClock clock_;
   double accumulator_s_ = 0.0;  // time towards the next frame
+  std::function<void(mol::Frame&)> transform_;
   std::uint64_t revision_ = 0;
 };
 

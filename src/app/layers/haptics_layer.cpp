@@ -27,7 +27,11 @@ const char* to_string(HapticProperty p) {
 }
 
 HapticsLayer::HapticsLayer(MoleculeDocument& doc) : Layer("haptics"), doc_(doc) {
-  hand_.follow_time_s = 0.0;  // the mouse holds the virtual stylus firmly where it points
+  // The mouse holds the virtual stylus firmly where it points: a stiffer, damped grip that does not
+  // drift after the stylus (haptics track models a relaxed hand instead).
+  hand_.follow_time_s = 0.0;
+  hand_.hand_stiffness_n_per_mm = 0.2;
+  hand_.hand_damping_n_s_per_mm = 0.004;
 }
 
 HapticsLayer::~HapticsLayer() { stop(); }
@@ -115,38 +119,47 @@ std::uint64_t HapticsLayer::surface_key() const {
   return combine_revisions(combine_revisions(doc_.revision(), settings_revision()), bits[0] ^ bits[1]);
 }
 
-std::shared_ptr<mol::haptics::ProxyContact> HapticsLayer::make_contact(std::vector<std::uint32_t>& index) const {
+HapticsLayer::ContactInputs HapticsLayer::contact_inputs() const {
+  ContactInputs in;
+  in.atoms = touch_atoms(in.index);
+  in.ses = rep_.surface == HapticSurface::ses;
+  in.probe_radius = rep_.probe_radius;
+  in.contact = contact_;
+  in.contact.proxy_radius = rep_.stylus_radius;  // the proxy is the stylus sphere's centre: it rests on the surface
+  in.charge = charge_;
+  const auto& m = doc_.molecule();
+  const std::size_t n = in.index.size();
+  in.elements.resize(n);
+  in.charges.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    in.elements[k] = m.element[in.index[k]];
+    in.charges[k] = m.charge[in.index[k]];
+  }
+  if (rep_.property != HapticProperty::none) {
+    std::vector<double> values(n, 0.0);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t i = in.index[k];
+      if (rep_.property == HapticProperty::charge) values[k] = m.charge[i];
+      else if (rep_.property == HapticProperty::b_factor) values[k] = m.b_factor[i];
+      else values[k] = i < doc_.per_atom_values().size() ? doc_.per_atom_values()[i] : 0.0;
+    }
+    in.law = mol::haptics::PropertyForceLaw(values, rep_.property_lo, rep_.property_hi, rep_.channel, rep_.property_gain);
+  }
+  return in;
+}
+
+std::shared_ptr<mol::haptics::ProxyContact> HapticsLayer::build_contact(const ContactInputs& in) {
   struct Bundle {
     std::unique_ptr<mol::haptics::ContactSurface> surface;
     std::optional<mol::haptics::ProxyContact> contact;
   };
   auto b = std::make_shared<Bundle>();
-  const std::vector<glm::dvec4> atoms = touch_atoms(index);
-  if (rep_.surface == HapticSurface::ses) b->surface = std::make_unique<mol::haptics::SesSurface>(atoms, rep_.probe_radius);
-  else b->surface = std::make_unique<mol::haptics::SphereUnionSurface>(atoms);
-  // The proxy is the centre of the drawn stylus sphere, so the sphere rests on the surface.
-  mol::haptics::HapticContactParams contact = contact_;
-  contact.proxy_radius = rep_.stylus_radius;
-  b->contact.emplace(*b->surface, contact, charge_);
-  const auto& m = doc_.molecule();
-  std::vector<std::uint8_t> elements(index.size());
-  std::vector<double> charges(index.size()), values(index.size(), 0.0);
-  for (std::size_t k = 0; k < index.size(); ++k) {
-    elements[k] = m.element[index[k]];
-    charges[k] = m.charge[index[k]];
-    switch (rep_.property) {
-      case HapticProperty::charge: values[k] = m.charge[index[k]]; break;
-      case HapticProperty::b_factor: values[k] = m.b_factor[index[k]]; break;
-      case HapticProperty::per_atom:
-        values[k] = index[k] < doc_.per_atom_values().size() ? doc_.per_atom_values()[index[k]] : 0.0;
-        break;
-      case HapticProperty::none: break;
-    }
-  }
-  b->contact->set_atom_elements(elements);
-  b->contact->set_atom_charges(charges);
-  if (rep_.property != HapticProperty::none)
-    b->contact->add_property_law(mol::haptics::PropertyForceLaw(values, rep_.property_lo, rep_.property_hi, rep_.channel, rep_.property_gain));
+  if (in.ses) b->surface = std::make_unique<mol::haptics::SesSurface>(in.atoms, in.probe_radius);
+  else b->surface = std::make_unique<mol::haptics::SphereUnionSurface>(in.atoms);
+  b->contact.emplace(*b->surface, in.contact, in.charge);
+  b->contact->set_atom_elements(in.elements);
+  b->contact->set_atom_charges(in.charges);
+  if (in.law) b->contact->add_property_law(*in.law);
   return std::shared_ptr<mol::haptics::ProxyContact>(b, &*b->contact);
 }
 
@@ -157,8 +170,9 @@ void HapticsLayer::headless_contact() {
   headless_contact_ = false;
   headless_proxy_ = stylus_;
   if (!stylus_set_ || coupling_.mode != haptics::HapticMode::feel) return;
-  std::vector<std::uint32_t> index;
-  auto solver = make_contact(index);
+  const ContactInputs inputs = contact_inputs();
+  const std::vector<std::uint32_t>& index = inputs.index;
+  auto solver = build_contact(inputs);
   // Bring the proxy in from outside along the line from the molecule's centre, as a hand would
   // approach: the solver moves from where it was, so it stops on the near side.
   const Bounds b = doc_.bounds();

@@ -49,6 +49,8 @@ void HapticsLayer::start(std::unique_ptr<haptics::Device> device) {
 void HapticsLayer::stop() {
   const bool was = controller_ != nullptr;
   loop_.stop();  // the last tick has returned: the controller (and its device) can go
+  if (contact_job_.valid()) contact_job_.wait();
+  contact_job_ = {};
   if (was) {
     const haptics::ServoStats st = loop_.stats();
     char b[160];
@@ -119,14 +121,14 @@ void HapticsLayer::answer_press(const haptics::HapticOutput& out) {
     target_press_ = out.press;
     return;
   }
-  if (!p->alignment().empty()) status_.message += " (the path is read unaligned: alignment applies to the view only)";
   path_press_ = out.press;
   path_grab_frame_ = p->fractional_frame();
   path_grab_point_ = out.press_point_a;
   status_.path_loading = true;
   // The path is read off the UI thread, on a reader of its own; the device holds still meanwhile.
-  path_job_ = std::async(std::launch::async, [reader = std::shared_ptr<mol::TrajectoryReader>(p->open_reader()), atom] {
-    return mol::extract_atom_path(*reader, atom);
+  path_job_ = std::async(std::launch::async, [reader = std::shared_ptr<mol::TrajectoryReader>(p->open_reader()), atom,
+                                                transform = p->frame_transform()] {
+    return mol::extract_atom_path(*reader, atom, transform);  // through the view's alignment
   });
 }
 
@@ -140,10 +142,21 @@ void HapticsLayer::frame(double now_s) {
     return;
   }
   if (coupling_.mode == haptics::HapticMode::feel) {
+    // A new frame or new settings: the next surface is built on a thread of its own (the servo
+    // keeps touching the last one meanwhile) and handed over when it is ready.
+    if (contact_job_.valid() && contact_job_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+      BuiltContact built = contact_job_.get();
+      contact_solver_ = std::move(built.solver);
+      touch_index_ = std::move(built.index);
+      surface_key_ = contact_job_key_;
+    }
     const std::uint64_t key = surface_key();
-    if (key != surface_key_ || !contact_solver_) {
-      surface_key_ = key;
-      contact_solver_ = make_contact(touch_index_);
+    if (key != surface_key_ && !contact_job_.valid()) {
+      contact_job_key_ = key;
+      contact_job_ = std::async(std::launch::async, [inputs = contact_inputs()]() mutable {
+        BuiltContact b{build_contact(inputs), std::move(inputs.index)};
+        return b;
+      });
     }
   }
   if (path_job_.valid() && path_job_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {

@@ -26,7 +26,7 @@ glm::dvec3 minimum_image_step(glm::dvec3 d, const Box& box, bool& jumped) {
 
 }  // namespace
 
-AtomPath extract_atom_path(TrajectoryReader& reader, std::size_t atom, Progress& progress) {
+AtomPath extract_atom_path(TrajectoryReader& reader, std::size_t atom, const FrameTransform& transform, Progress& progress) {
   AtomPath path;
   path.atom = atom;
   if (atom >= reader.atom_count()) {
@@ -38,26 +38,29 @@ AtomPath extract_atom_path(TrajectoryReader& reader, std::size_t atom, Progress&
   path.positions.reserve(n);
   Frame frame;
   double first_time = 0.0;
-  glm::dvec3 previous_raw(0.0);  // steps are taken between raw positions, then accumulated
+  glm::dvec3 previous_raw(0.0), unwrapped_prev(0.0);  // steps are taken between the positions read, then accumulated
   path.status = capture_status([&] {
     for (std::size_t i = 0; i < n; ++i) {
       progress.check();
       reader.read_frame(i, frame);
+      if (transform) transform(frame);  // the view's frame: the felt path is the drawn one
       if (frame.positions.size() <= atom)
         throw Error(StatusCode::parse_error, "frame " + std::to_string(i) + " has " + std::to_string(frame.positions.size()) +
                                                  " atoms, fewer than the atom grabbed");
       const glm::dvec3 p(frame.positions[atom]);
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
         throw Error(StatusCode::parse_error, "frame " + std::to_string(i) + ": the atom's position is not finite");
+      glm::dvec3 u = p;
       if (path.positions.empty()) {
-        path.positions.push_back(p);
         first_time = frame.time_ps;
       } else {
         bool jumped = false;
-        path.positions.push_back(path.positions.back() + minimum_image_step(p - previous_raw, frame.box, jumped));
+        u = unwrapped_prev + minimum_image_step(p - previous_raw, frame.box, jumped);
         path.unwrapped_jumps += jumped;
       }
       previous_raw = p;
+      unwrapped_prev = u;
+      path.positions.push_back(u);
       if (i == 1) path.frame_dt_ps = frame.time_ps - first_time;
       progress.report(static_cast<long long>(i + 1), static_cast<long long>(n));
     }

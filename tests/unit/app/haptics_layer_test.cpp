@@ -153,3 +153,59 @@ TEST(HapticsLayer, VirtualDeviceGrabsTheNearestAtomAndLetsGo) {
   h.stop();
   EXPECT_FALSE(h.running());
 }
+
+// The felt path is the drawn one: with the player's alignment on, the grabbed atom's path goes
+// through the same per-frame fit as the view (the player's own frames are the reference).
+TEST(HapticsLayer, GrabbedPathFollowsTheViewsAlignment) {
+  Workbench wb;
+  auto& d = dynamic_cast<MoleculeDocument&>(wb.open(test::shared_data("mol/traj/tem1/tem1_water.pqr")));
+  d.attach_trajectory(test::shared_data("mol/traj/tem1/tem1_water_40ps.xtc"));
+  TrajectoryPlayer& p = *d.player();
+  p.set_alignment("backbone");
+  const std::size_t og = 716;  // Ser70 OG
+  auto reader = p.open_reader();
+  const mol::AtomPath aligned = mol::extract_atom_path(*reader, og, p.frame_transform());
+  ASSERT_TRUE(aligned.status.ok()) << aligned.status.message;
+  auto raw_reader = p.open_reader();
+  const mol::AtomPath raw = mol::extract_atom_path(*raw_reader, og);
+  double moved = 0.0;
+  for (std::size_t f : {0u, 60u, 199u}) {
+    p.set_frame(f);
+    const glm::dvec3 shown(p.positions()[og]);
+    EXPECT_NEAR(glm::length(aligned.positions[f] - shown), 0.0, 1e-3) << "frame " << f;
+    moved = std::max(moved, glm::length(raw.positions[f] - shown));
+  }
+  EXPECT_GT(moved, 0.1) << "the alignment must matter for this check to mean anything";
+}
+
+// feel mode while running: the surface is built off the UI thread and handed to the servo; the
+// virtual hand pushed into crambin meets it and is pushed back.
+TEST(HapticsLayer, RunningFeelModeTouchesTheSurface) {
+  Workbench wb;
+  auto& d = dynamic_cast<MoleculeDocument&>(wb.open(test::shared_data("mol/pdb/1crn.pdb")));
+  auto& h = add_haptics(d);
+  json s = h.settings();
+  s["selection"] = "all";
+  s["coupling"]["mode"] = "feel";
+  std::uint32_t atom = 0;
+  const glm::dvec3 outside = pressed_point(d, -3.0, &atom);  // 3 Å out along +x
+  s["stylus"] = {outside.x, outside.y, outside.z};
+  h.apply_settings(s);
+  h.start();
+  auto run_for = [&](double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+      h.frame(haptics::steady_seconds());
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  };
+  run_for(0.2);
+  EXPECT_FALSE(h.status().in_contact);
+  h.set_stylus(pressed_point(d, 1.0));  // the hand 1 Å inside the surface
+  run_for(1.0);
+  EXPECT_TRUE(h.status().in_contact);
+  EXPECT_EQ(h.status().contact_atom, atom);
+  EXPECT_GT(h.status().force_n, 0.05);
+  EXPECT_GT(h.status().proxy.x, h.status().stylus.x) << "the proxy is held outside, toward +x";
+  h.stop();
+}

@@ -92,9 +92,26 @@ class HapticsLayer final : public Layer {
 
  private:
   std::vector<glm::dvec4> touch_atoms(std::vector<std::uint32_t>& index) const;
-  /// A proxy solver on the surface as shown now; it shares ownership of its surface, so whichever
-  /// thread drops the last reference frees both.
-  std::shared_ptr<mol::haptics::ProxyContact> make_contact(std::vector<std::uint32_t>& index) const;
+  /// What a contact solver is built from, copied on the UI thread (the surface as shown now).
+  struct ContactInputs {
+    std::vector<glm::dvec4> atoms;       // touchable atoms: centre, vdW radius (Å)
+    std::vector<std::uint32_t> index;    // surface atom -> document atom
+    std::vector<std::uint8_t> elements;
+    std::vector<double> charges;
+    std::optional<mol::haptics::PropertyForceLaw> law;
+    bool ses = true;
+    double probe_radius = 1.4;
+    mol::haptics::HapticContactParams contact;
+    mol::haptics::HapticChargeParams charge;
+  };
+  ContactInputs contact_inputs() const;
+  /// The solver over those inputs, on any thread (TEM-1's SES: ~45 ms, so a job while running). It
+  /// shares ownership of its surface, so whichever thread drops the last reference frees both.
+  static std::shared_ptr<mol::haptics::ProxyContact> build_contact(const ContactInputs& inputs);
+  struct BuiltContact {
+    std::shared_ptr<mol::haptics::ProxyContact> solver;
+    std::vector<std::uint32_t> index;
+  };
   std::uint64_t surface_key() const;
   void publish(double now_s);
   void answer_press(const haptics::HapticOutput& out);
@@ -123,7 +140,9 @@ class HapticsLayer final : public Layer {
   std::uint64_t path_press_ = 0;
   double path_grab_frame_ = 0.0;
   glm::dvec3 path_grab_point_{0.0};
-  std::vector<std::uint32_t> touch_index_;  // surface atom -> document atom
+  std::vector<std::uint32_t> touch_index_;  // surface atom -> document atom, of contact_solver_
+  std::future<BuiltContact> contact_job_;   // the next surface, built off the UI thread
+  std::uint64_t contact_job_key_ = ~0ull;
 
   // Not running: the stylus's contact, found synchronously.
   glm::dvec3 headless_proxy_{0.0}, headless_normal_{0.0, 0.0, 1.0};

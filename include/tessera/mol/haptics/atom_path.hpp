@@ -5,6 +5,7 @@
 // optionally smoothed (VMD's trajectory smoothing, which the thesis uses to feel slow correlated
 // motion instead of fast uncorrelated jitter).
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -24,9 +25,16 @@ struct AtomPath {
   Status status;                      // ok; parse_error stops the path at the last good frame
 };
 
+/// What the view does to every frame (the player's make-whole and alignment), so the felt path is
+/// the drawn one. Must be callable from another thread (it is, captured by value).
+using FrameTransform = std::function<void(Frame&)>;
+
 /// Reads atom `atom` from every frame of `reader`. A frame that fails to decode ends the path there
-/// (status says which); an atom index out of range is invalid_input.
-AtomPath extract_atom_path(TrajectoryReader& reader, std::size_t atom, Progress& progress = Progress::none());
+/// (status says which); an atom index out of range is invalid_input. With a transform the path is
+/// the atom as the view shows it, unwrapped there; under an alignment that is exact while the
+/// atom does not cross the cell (a rotated cell jump is not a cell vector of the file's box).
+AtomPath extract_atom_path(TrajectoryReader& reader, std::size_t atom, const FrameTransform& transform = {},
+                           Progress& progress = Progress::none());
 
 /// Centred moving average over 2 * half_width + 1 frames (shrinking at the ends, so the first and
 /// last frames keep their place in time); half_width 0 returns the input.
