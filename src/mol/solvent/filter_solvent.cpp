@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -51,7 +52,13 @@ namespace {
 
 Status bad(std::string message) { return Status::error(StatusCode::invalid_input, "solvent filter: " + std::move(message)); }
 
-std::string interval_text(const FilterInterval& i) { return "[" + std::to_string(i.lo) + ", " + std::to_string(i.hi) + "]"; }
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+std::string interval_text(const FilterInterval& i) { return "[" + num(i.lo) + ", " + num(i.hi) + "]"; }
 
 Status check_interval(const char* what, const char* unit, const std::optional<FilterInterval>& i) {
   if (!i) return Status::success();
@@ -82,7 +89,7 @@ Status validate(const SolventFilterParams& p, const Molecule& mol) {
   if (Status s = check_interval("charge", "e", p.charge); !s.ok()) return s;
   if (Status s = check_interval("speed", "Å/ps", p.speed); !s.ok()) return s;
   if (p.distance && !(std::isfinite(*p.distance) && *p.distance >= 0.0))
-    return bad("distance " + std::to_string(*p.distance) + " Å must be finite and >= 0");
+    return bad("distance " + num(*p.distance) + " Å must be finite and >= 0");
   if (p.colour_by != FilterCriterion::none && !active(p, p.colour_by))
     return bad(std::string("colour_by ") + to_string(p.colour_by) + " is not an active criterion");
   if (solvent_molecules(mol, p.include_ions).empty())
@@ -120,8 +127,8 @@ SolventFilterResult evaluate(const Molecule& mol, std::span<const glm::vec3> pos
   if (p.distance && periodic) {
     const double reach = *p.distance + detail::protein_max_radius(mol);
     if (!(reach < 0.5 * cell.min_width)) {
-      r.status = bad("distance " + std::to_string(*p.distance) + " Å plus the largest protein radius exceeds half the cell's "
-                     "smallest width (" + std::to_string(cell.min_width) + " Å)");
+      r.status = bad("distance " + num(*p.distance) + " Å plus the largest protein radius (" + num(reach) +
+                     " Å) is not below half the cell's smallest width (" + num(0.5 * cell.min_width) + " Å)");
       return r;
     }
   }
