@@ -26,6 +26,7 @@ void register_mol_commands(CLI::App& mol, CommandContext& ctx) {
   register_mol_structure(mol, ctx);
   register_mol_trajectory(mol, ctx);
   register_mol_ses(mol, ctx);
+  register_mol_pathlines(mol, ctx);
 }
 
 namespace {

@@ -28,6 +28,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx);    // owner: FE reme
 void register_mol_structure(CLI::App& mol, CommandContext& ctx);  // owner: mol structure (info, select)
 void register_mol_trajectory(CLI::App& mol, CommandContext& ctx); // owner: mol trajectory (rmsd, rmsf)
 void register_mol_ses(CLI::App& mol, CommandContext& ctx);        // owner: mol surface (ses)
+void register_mol_pathlines(CLI::App& mol, CommandContext& ctx);  // owner: mol solvent (pathlines)
 void register_haptics_track(CLI::App& haptics, CommandContext& ctx);  // owner: haptics servo loop (track)
 void register_bench_spheres(CLI::App& bench, CommandContext& ctx);  // impostors vs tessellation
 
