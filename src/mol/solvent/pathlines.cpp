@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <unordered_map>
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -90,8 +89,11 @@ PathlineResult extract_pathlines(const Molecule& mol, TrajectoryReader& reader, 
   const double ext_length = params.extend_angstrom > 0.0 ? params.extend_angstrom : std::numeric_limits<double>::infinity();
   std::vector<glm::vec3> ring(ext_limit * nmol);  // ring[(frame % ext_limit) * nmol + m]: unwrapped first atom
   std::vector<glm::dvec3> raw(nmol), unwrapped(nmol);
-  std::vector<std::uint8_t> inside(nmol, 0);
-  std::unordered_map<std::uint32_t, Track> tracks;   // molecules that entered at least once
+  std::vector<std::uint8_t> inside(roi.geometric() ? 0 : nmol, 0);  // selection ROI: per frame
+  const bool unwrap_all = ext_limit > 0;
+  std::vector<Track> tracks;                          // molecules that entered at least once
+  std::vector<std::uint32_t> track_mol;               // their molecule indices
+  std::vector<std::int32_t> track_of(nmol, -1);       // molecule -> index into tracks
   std::map<std::uint32_t, SolventPath> kept;          // by solvent molecule index
 
   auto finish = [&](std::uint32_t m, Track& t) {
@@ -124,24 +126,39 @@ PathlineResult extract_pathlines(const Molecule& mol, TrajectoryReader& reader, 
       } else if (f == 1) {
         result.frame_dt_ps = frame.time_ps - time0;
       }
-      for (std::size_t m = 0; m < nmol; ++m) {
-        const glm::dvec3 p(frame.positions[first_atom[m]]);
-        unwrapped[m] = f == 0 ? p : unwrapped[m] + minimum_image(p - raw[m], frame.box);
-        raw[m] = p;
-      }
-      if (roi.geometric()) {
-        for (std::size_t m = 0; m < nmol; ++m) inside[m] = roi.contains(raw[m], frame.box);
-      } else {
+      const PeriodicCell cell(frame.box);
+      // With an extension every molecule is unwrapped each frame (the look-back ring needs them);
+      // without, only the molecules on a path are (a path's unwrapping starts where it enters).
+      if (unwrap_all)
+        for (std::size_t m = 0; m < nmol; ++m) {
+          const glm::dvec3 p(frame.positions[first_atom[m]]);
+          unwrapped[m] = f == 0 ? p : unwrapped[m] + cell.minimum_image(p - raw[m]);
+          raw[m] = p;
+        }
+      if (!roi.geometric()) {
         std::fill(inside.begin(), inside.end(), 0);
         for (std::uint32_t a : roi.compiled()->evaluate(mol, frame.positions, frame.box.present ? &frame.box : nullptr))
           if (mol_of_atom[a] >= 0) inside[std::size_t(mol_of_atom[a])] = 1;
       }
       for (std::size_t mi = 0; mi < nmol; ++mi) {
         const auto m = std::uint32_t(mi);
-        if (inside[mi]) {
-          Track& t = tracks[m];
+        const glm::vec3& pf = frame.positions[first_atom[mi]];
+        const bool in = roi.geometric() ? roi.contains(glm::dvec3(pf), cell) : inside[mi] != 0;
+        if (!unwrap_all && track_of[mi] >= 0 && tracks[std::size_t(track_of[mi])].in_visit) {
+          const glm::dvec3 p(pf);
+          unwrapped[mi] += cell.minimum_image(p - raw[mi]);
+          raw[mi] = p;
+        }
+        if (in) {
+          if (track_of[mi] < 0) {
+            track_of[mi] = std::int32_t(tracks.size());
+            tracks.emplace_back();
+            track_mol.push_back(m);
+          }
+          Track& t = tracks[std::size_t(track_of[mi])];
           if (!t.in_visit) {
             if (t.extending) finish(m, t);
+            if (!unwrap_all) unwrapped[mi] = raw[mi] = glm::dvec3(pf);
             // Before-extension from the ring, not back into the previous visit, not before frame 0.
             std::vector<glm::vec3> before;
             double len = 0.0;
@@ -162,8 +179,8 @@ PathlineResult extract_pathlines(const Molecule& mol, TrajectoryReader& reader, 
           }
           t.path.last_frame = f;
           t.path.positions.push_back(glm::vec3(unwrapped[mi]));
-        } else if (auto it = tracks.find(m); it != tracks.end()) {
-          Track& t = it->second;
+        } else if (track_of[mi] >= 0) {
+          Track& t = tracks[std::size_t(track_of[mi])];
           if (t.in_visit) {
             t.in_visit = false;
             t.extending = ext_limit > 0;
@@ -186,8 +203,8 @@ PathlineResult extract_pathlines(const Molecule& mol, TrajectoryReader& reader, 
     return Status::success();
   });
   result.frames = f;
-  for (auto& [m, t] : tracks)
-    if (t.in_visit || t.extending) finish(m, t);
+  for (std::size_t k = 0; k < tracks.size(); ++k)
+    if (tracks[k].in_visit || tracks[k].extending) finish(track_mol[k], tracks[k]);
 
   double dt = result.frame_dt_ps, total_frames = 0.0;
   for (auto& [m, sp] : kept) {

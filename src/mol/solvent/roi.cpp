@@ -24,32 +24,12 @@ const char* to_string(RoiKind k) {
   return "?";
 }
 
-glm::dvec3 minimum_image(glm::dvec3 d, const Box& cell) {
-  if (!cell.present) return d;
-  const glm::dmat3 m(cell.matrix());
-  for (int c = 2; c >= 0; --c) {
-    const double len = m[c][c];
-    if (len > 0.0) d -= std::round(d[c] / len) * m[c];
-  }
-  const bool orthogonal = cell.angles_deg[0] == 90.0f && cell.angles_deg[1] == 90.0f && cell.angles_deg[2] == 90.0f;
-  if (orthogonal) return d;
-  glm::dvec3 best = d;
-  double best2 = glm::dot(d, d);
-  for (int i = -1; i <= 1; ++i)
-    for (int j = -1; j <= 1; ++j)
-      for (int k = -1; k <= 1; ++k) {
-        const glm::dvec3 e = d + double(i) * m[0] + double(j) * m[1] + double(k) * m[2];
-        const double e2 = glm::dot(e, e);
-        if (e2 < best2) best2 = e2, best = e;
-      }
-  return best;
-}
-
 Roi Roi::sphere(glm::dvec3 centre, double radius) {
   Roi r;
   r.kind_ = RoiKind::sphere;
   r.a_ = centre;
   r.radius_ = radius;
+  r.reach_ = radius;
   return r;
 }
 
@@ -58,6 +38,7 @@ Roi Roi::box(glm::dvec3 lo, glm::dvec3 hi) {
   r.kind_ = RoiKind::box;
   r.a_ = glm::min(lo, hi);
   r.b_ = glm::max(lo, hi);
+  r.reach_ = 0.5 * glm::length(r.b_ - r.a_);
   return r;
 }
 
@@ -67,6 +48,7 @@ Roi Roi::cylinder(glm::dvec3 a, glm::dvec3 b, double radius) {
   r.a_ = a;
   r.b_ = b;
   r.radius_ = radius;
+  r.reach_ = std::sqrt(0.25 * glm::dot(b - a, b - a) + radius * radius);
   return r;
 }
 
@@ -75,6 +57,7 @@ Roi Roi::points(std::vector<glm::dvec3> points, double radius) {
   r.kind_ = RoiKind::points;
   r.points_ = std::move(points);
   r.radius_ = radius;
+  r.reach_ = radius;
   return r;
 }
 
@@ -106,18 +89,34 @@ bool Roi::inside_plain(const glm::dvec3& p) const {
   }
 }
 
-bool Roi::contains(const glm::dvec3& p, const Box& cell) const {
+// d = p - centre. When the region reaches less than half the cell's narrowest width from its
+// centre, an image inside is the unique minimum image, which the reduction finds; otherwise every
+// neighbouring image of the reduced displacement is tried.
+bool Roi::inside_images(const glm::dvec3& centre, const glm::dvec3& d, const PeriodicCell& cell) const {
+  if (!cell.present()) return inside_plain(centre + d);
+  const glm::dvec3 e = cell.reduce(d);
+  if (reach_ < cell.half_width()) return inside_plain(centre + e);
+  const glm::dmat3& m = cell.vectors();
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j)
+      for (int k = -1; k <= 1; ++k)
+        if (inside_plain(centre + e + double(i) * m[0] + double(j) * m[1] + double(k) * m[2])) return true;
+  return false;
+}
+
+bool Roi::contains(const glm::dvec3& p, const PeriodicCell& cell) const {
   if (kind_ == RoiKind::points) {
     const double r2 = radius_ * radius_;
     for (const glm::dvec3& q : points_) {
-      const glm::dvec3 d = minimum_image(p - q, cell);
+      glm::dvec3 d = cell.reduce(p - q);
+      if (cell.present() && reach_ >= cell.half_width()) d = cell.minimum_image(d);
       if (glm::dot(d, d) <= r2) return true;
     }
     return false;
   }
   if (kind_ == RoiKind::selection) return false;
   const glm::dvec3 centre = kind_ == RoiKind::sphere ? a_ : 0.5 * (a_ + b_);
-  return inside_plain(centre + minimum_image(p - centre, cell));
+  return inside_images(centre, p - centre, cell);
 }
 
 bool Roi::bounds(glm::dvec3& lo, glm::dvec3& hi) const {

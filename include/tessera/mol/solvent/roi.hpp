@@ -14,6 +14,7 @@
 #include <glm/vec3.hpp>
 
 #include "tessera/mol/selection/selection.hpp"
+#include "tessera/mol/solvent/periodic_cell.hpp"
 #include "tessera/mol/traj/frame.hpp"
 
 namespace tessera::mol {
@@ -31,8 +32,9 @@ class Roi {
 
   RoiKind kind() const { return kind_; }
   bool geometric() const { return kind_ != RoiKind::selection; }
-  /// Geometric regions: is p inside (minimum image against `cell` when it is present)?
-  bool contains(const glm::dvec3& p, const Box& cell) const;
+  /// Geometric regions: is p, or one of its periodic images in `cell`, inside?
+  bool contains(const glm::dvec3& p, const PeriodicCell& cell) const;
+  bool contains(const glm::dvec3& p, const Box& cell) const { return contains(p, PeriodicCell(cell)); }
   /// The compiled selection (selection regions only, else nullptr).
   const Selection* compiled() const { return selection_.get(); }
   /// Axis-aligned bounds of a geometric region (Å); false for a selection.
@@ -45,12 +47,14 @@ class Roi {
   double radius_ = 0.0;                  // Å
   std::vector<glm::dvec3> points_;
   std::shared_ptr<const Selection> selection_;
+  double reach_ = 0.0;                   // Å: distance from the centre to the farthest point inside
   bool inside_plain(const glm::dvec3& p) const;  // no periodicity
+  bool inside_images(const glm::dvec3& centre, const glm::dvec3& d, const PeriodicCell& cell) const;
 };
 
 /// Minimum-image form of the displacement d in `cell` (unchanged without a cell): whole cell
 /// vectors removed, then the shortest of the 27 neighbouring images for a triclinic cell.
-glm::dvec3 minimum_image(glm::dvec3 d, const Box& cell);
+inline glm::dvec3 minimum_image(const glm::dvec3& d, const Box& cell) { return PeriodicCell(cell).minimum_image(d); }
 
 /// Parses the CLI region spec: "sphere x y z r", "box x0 y0 z0 x1 y1 z1",
 /// "cylinder x0 y0 z0 x1 y1 z1 r", "points FILE r" (FILE: one "x y z" per line, '#' comments);
