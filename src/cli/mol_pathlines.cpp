@@ -46,11 +46,14 @@ void run_pathlines(const PathlineArgs& a, CommandContext& ctx) {
   const mol::Molecule m = read_topology(a.top, sp, a.drop_nonfinite);
   auto reader = io::open_trajectory(a.traj, m.atom_count());
   UsedFrames used;
+  const auto t_pass = std::chrono::steady_clock::now();
   mol::PathlineResult r = analyse_frames(reader, a.skip_bad_frames, 0, used, [&](mol::TrajectoryReader& t, std::size_t) {
     return mol::extract_pathlines(m, t, roi, p, Progress::none());
   });
   if (!r.status.ok()) throw Error(r.status.code, r.status.message);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto t1 = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(t1 - t0).count();  // topology + trajectory
+  const double pass_seconds = std::chrono::duration<double>(t1 - t_pass).count();  // the streaming pass
   for (const std::string& w : r.warnings) std::fprintf(stderr, "tessera: warning: %s\n", w.c_str());
 
   if (!a.csv.empty()) {
@@ -66,7 +69,7 @@ void run_pathlines(const PathlineArgs& a, CommandContext& ctx) {
     nlohmann::json j = {{"topology", a.top}, {"trajectory", a.traj}, {"roi", roi.describe()}, {"persist", p.persist},
                         {"frames", r.frames}, {"frame_dt_ps", r.frame_dt_ps}, {"solvent_molecules", r.solvent_molecules},
                         {"molecule_count", r.molecule_count}, {"path_count", r.path_count}, {"entries", r.entries},
-                        {"exits", r.exits}, {"mean_residence_ps", r.mean_residence_ps}, {"seconds", seconds},
+                        {"exits", r.exits}, {"mean_residence_ps", r.mean_residence_ps}, {"seconds", seconds}, {"pass_seconds", pass_seconds},
                         {"warnings", r.warnings}};
     nlohmann::json mols = nlohmann::json::array();
     for (const auto& s : r.molecules) {

@@ -90,8 +90,9 @@ def main():
                 print("  resid %d: tessera %s MDAnalysis %s" % (k, got[k], want[k]))
         print("r=%g A: %d frames, %d molecules, %d visits, entries %d exits %d, mean residence %.3f ps: %s"
               % (r, j["frames"], len(want), nvisits, j["entries"], j["exits"], j["mean_residence_ps"], "equal" if ok else "DIFFERENT"))
-        print("  timing: tessera %.3f s (whole command, %.3f s inside), MDAnalysis per-frame distance loop %.3f s, ratio %.1fx"
-              % (t_tessera, j["seconds"], t_mda, t_mda / t_tessera))
+        print("  timing: MDAnalysis per-frame loop (read + distance_array) %.3f s; tessera whole command %.3f s (%.1fx), "
+              "in-process %.3f s, streaming pass (read + track) %.3f s (%.1fx)"
+              % (t_mda, t_tessera, t_mda / t_tessera, j["seconds"], j["pass_seconds"], t_mda / max(j["pass_seconds"], 1e-9)))
     return 1 if failures else 0
 
 
