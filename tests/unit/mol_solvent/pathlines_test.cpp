@@ -122,6 +122,21 @@ TEST(Pathlines, PeriodicCrossingIsOneVisitWithAContinuousPath) {
   EXPECT_NEAR(b->path_length_angstrom, 5.0, 1e-5);
 }
 
+TEST(Pathlines, ExtendedPathStaysUnwrappedAcrossTheWall) {
+  const Molecule mol = make_molecule();
+  SyntheticReader r;
+  // With an extension every molecule is unwrapped each frame (the look-back ring).
+  const PathlineResult res = extract_pathlines(mol, r, Roi::sphere({19.5, 3, 3}, 2.6), {.extend_frames = 2});
+  ASSERT_TRUE(res.status.ok()) << res.status.message;
+  const Pathline& v = find(res, 3)->visits.at(0);
+  EXPECT_EQ(v.first_frame, 2u);
+  EXPECT_EQ(v.last_frame, 7u);
+  EXPECT_EQ(v.path_first_frame, 0u);
+  ASSERT_EQ(v.positions.size(), 10u);  // frames 0-9: x = 15 ... 24
+  for (std::size_t k = 0; k < v.positions.size(); ++k) EXPECT_NEAR(v.positions[k].x, 15.0 + double(k), 1e-5) << k;
+  EXPECT_NEAR(v.length_angstrom, 9.0, 1e-4);
+}
+
 TEST(Pathlines, ReEntryGivesTwoVisitsAndPersistDropsTheShortOne) {
   const Molecule mol = make_molecule();
   SyntheticReader r;
