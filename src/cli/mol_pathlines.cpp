@@ -32,7 +32,7 @@ void run_pathlines(const PathlineArgs& a, CommandContext& ctx) {
   if (a.persist < 1) throw Error(StatusCode::invalid_input, "--persist must be at least 1 frame (got " + std::to_string(a.persist) + ")");
   if (a.extend_frames < 0) throw Error(StatusCode::invalid_input, "--extend-frames must be ≥ 0");
   if (!(a.extend >= 0.0)) throw Error(StatusCode::invalid_input, "--extend must be ≥ 0 Å");
-  const mol::Roi roi = mol::parse_roi(a.roi);  // bad specs fail before any file is read
+  const mol::Roi roi = mol::parse_roi(a.roi, [](const std::string& path) { return io::read_file(path); });  // bad specs fail before the trajectory is read
   mol::PathlineParams p;
   p.persist = std::size_t(a.persist);
   p.extend_frames = std::size_t(a.extend_frames);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -205,7 +204,7 @@ std::vector<glm::dvec3> parse_points_text(const std::string& text, const std::st
   return pts;
 }
 
-Roi parse_roi(const std::string& spec) {
+Roi parse_roi(const std::string& spec, const std::function<std::string(const std::string& path)>& read_file) {
   const auto w = words(spec);
   if (w.empty()) throw Error(StatusCode::invalid_input, "ROI spec is empty; expected sphere, box, cylinder, points or a selection");
   auto vec = [&](std::size_t i, const char* e) {
@@ -234,12 +233,15 @@ Roi parse_roi(const std::string& spec) {
   if (w[0] == "points") {
     const char* e = "\"points FILE r\" (FILE: one \"x y z\" per line, Å)";
     need(w, 3, spec, e);
-    std::ifstream f(w[1], std::ios::binary);
-    if (!f) throw Error(StatusCode::io_error, "ROI \"" + spec + "\": cannot open points file " + w[1]);
-    std::ostringstream text;
-    text << f.rdbuf();
     const double r = radius(w[2], spec, e);
-    return Roi::points(parse_points_text(text.str(), w[1]), r);
+    if (!read_file) throw Error(StatusCode::unsupported, "ROI \"" + spec + "\": no way to read a points file here");
+    std::string text;
+    try {
+      text = read_file(w[1]);
+    } catch (const Error& err) {
+      throw Error(StatusCode::io_error, "ROI \"" + spec + "\": cannot open points file " + w[1] + " (" + err.what() + ")");
+    }
+    return Roi::points(parse_points_text(text, w[1]), r);
   }
   try {
     return Roi::selection(spec);

@@ -2,6 +2,8 @@
 // periodic unwrapping, persistence, extension, every ROI kind, damaged and inconsistent input.
 #include <gtest/gtest.h>
 
+#include "tessera/io/atomic_file.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -265,9 +267,11 @@ TEST(RoiSpec, ParsesEveryKindAndSaysWhatWasExpected) {
   EXPECT_EQ(parse_roi("box 0 0 0 1 1 1").kind(), RoiKind::box);
   EXPECT_EQ(parse_roi("cylinder 0 0 0 0 0 5 2").kind(), RoiKind::cylinder);
   EXPECT_EQ(parse_roi("water and within 3 of resid 45").kind(), RoiKind::selection);
-  auto message = [](const std::string& spec) {
+  // mol reads no files: the caller hands parse_roi its io (here tessera's own reader).
+  const auto read_text = [](const std::string& path) { return io::read_file(path); };
+  auto message = [&](const std::string& spec) {
     try {
-      parse_roi(spec);
+      parse_roi(spec, read_text);
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), spec.rfind("points", 0) == 0 && spec.find("nosuch") != std::string::npos ? StatusCode::io_error
                                                                                                      : StatusCode::invalid_input);
@@ -281,6 +285,7 @@ TEST(RoiSpec, ParsesEveryKindAndSaysWhatWasExpected) {
   EXPECT_NE(message("box 1 2 3 1 5 6").find("flat"), std::string::npos);
   EXPECT_NE(message("cylinder 1 1 1 1 1 1 2").find("coincide"), std::string::npos);
   EXPECT_NE(message("points /nosuch/file 2").find("cannot open points file"), std::string::npos);
+  EXPECT_THROW(parse_roi("points /nosuch/file 2"), Error) << "without a reader a points spec is refused";
   EXPECT_NE(message("within of (").find("neither sphere/box/cylinder/points nor a valid selection"), std::string::npos);
   EXPECT_NE(message("").find("empty"), std::string::npos);
 
@@ -288,12 +293,13 @@ TEST(RoiSpec, ParsesEveryKindAndSaysWhatWasExpected) {
   std::filesystem::create_directories(dir);
   const auto file = (dir / "pts.txt").string();
   std::ofstream(file) << "# cavity\n1 2 3\n\n4 5 6  # second\n";
-  const Roi pts = parse_roi("points " + file + " 1.5");
+  // Appended, not chained with operator+ (GCC 12's -Wrestrict false positive).
+  const Roi pts = parse_roi(std::string("points ").append(file).append(" 1.5"), read_text);
   EXPECT_EQ(pts.kind(), RoiKind::points);
   EXPECT_TRUE(pts.contains({4, 5, 7}, Box{}));
   EXPECT_FALSE(pts.contains({4, 5, 8}, Box{}));
   std::ofstream(file) << "1 2\n";
-  EXPECT_NE(message("points " + file + " 1").find(":1: expected \"x y z\""), std::string::npos);
+  EXPECT_NE(message(std::string("points ").append(file).append(" 1")).find(":1: expected \"x y z\""), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

@@ -106,7 +106,9 @@ TEST(SolventFilter, DistanceMatchesBruteForceOnARandomCloud) {
         if (b.mol.classification[q] == AtomClass::protein)
           best = std::min(best, double(glm::length(b.mol.positions[a] - b.mol.positions[q])) - b.mol.radius[q]);
     EXPECT_EQ(r.passed[m], best <= 2.5) << "molecule " << m << " at " << best;
-    if (best <= 2.5) EXPECT_NEAR(r.distance[m], best, 1e-4);
+    if (best <= 2.5) {
+      EXPECT_NEAR(r.distance[m], best, 1e-4);
+    }
     expect_passed += best <= 2.5;
   }
   EXPECT_EQ(r.passed_count, expect_passed);

@@ -61,8 +61,12 @@ TEST(SolventFilterTem1, BracketedByPeriodicWithinAndFast) {
     std::size_t strictly_between = 0;
     for (std::size_t k = 0; k < r.molecules.size(); ++k) {
       const std::uint32_t res = r.molecules[k];
-      if (in[res]) EXPECT_TRUE(r.passed[k]) << "frame " << f << " resid " << m.residues[res].resid;
-      if (r.passed[k]) EXPECT_TRUE(out[res]) << "frame " << f << " resid " << m.residues[res].resid;
+      if (in[res]) {
+        EXPECT_TRUE(r.passed[k]) << "frame " << f << " resid " << m.residues[res].resid;
+      }
+      if (r.passed[k]) {
+        EXPECT_TRUE(out[res]) << "frame " << f << " resid " << m.residues[res].resid;
+      }
       strictly_between += r.passed[k] && !in[res];
     }
     EXPECT_GT(strictly_between, 0u) << "the radii must matter";

@@ -8,6 +8,7 @@
 // selection picks any of its atoms.
 #include <memory>
 #include <optional>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -59,7 +60,9 @@ inline glm::dvec3 minimum_image(const glm::dvec3& d, const Box& cell) { return P
 /// Parses the CLI region spec: "sphere x y z r", "box x0 y0 z0 x1 y1 z1",
 /// "cylinder x0 y0 z0 x1 y1 z1 r", "points FILE r" (FILE: one "x y z" per line, '#' comments);
 /// anything else is a selection. Bad specs throw Error(invalid_input) saying what was expected.
-Roi parse_roi(const std::string& spec);
+/// `read_file` reads a points file (the caller's io: mol reads no files itself); without one a
+/// points spec is refused.
+Roi parse_roi(const std::string& spec, const std::function<std::string(const std::string& path)>& read_file = {});
 /// The points of a points file's text; `where` names it in errors.
 std::vector<glm::dvec3> parse_points_text(const std::string& text, const std::string& where);
 
