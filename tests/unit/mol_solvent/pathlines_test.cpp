@@ -32,16 +32,12 @@ glm::vec3 oxygen(int water, std::size_t f) {
 
 Molecule make_molecule(bool with_water = true) {
   MoleculeBuilder b;
-  AtomRecord ca;
-  ca.name = "CA", ca.resname = "ALA", ca.resid = 1, ca.chain = "A", ca.position = {10, 10, 13};
-  b.add_atom(ca);
+  // Records built in one aggregate initialisation (GCC 12 warns falsely, -Wrestrict, on assigning
+  // short strings into a default-constructed one).
+  b.add_atom({.position = {10, 10, 13}, .name = "CA", .resname = "ALA", .chain = "A", .resid = 1});
   if (with_water)
     for (int w = 0; w < 3; ++w)
-      for (const char* n : {"OW", "HW1", "HW2"}) {
-        AtomRecord a;
-        a.name = n, a.resname = "HOH", a.resid = 2 + w, a.chain = "W", a.position = oxygen(w, 0);
-        b.add_atom(a);
-      }
+      for (const char* n : {"OW", "HW1", "HW2"}) b.add_atom({.position = oxygen(w, 0), .name = n, .resname = "HOH", .chain = "W", .resid = 2 + w});
   return b.finish();
 }
 
@@ -52,7 +48,7 @@ class SyntheticReader final : public TrajectoryReader {
   std::size_t atom_count() const override { return atoms_; }
   const char* format() const override { return "test"; }
   void read_frame(std::size_t i, Frame& out) override {
-    if (i == broken_) throw Error(StatusCode::parse_error, "synthetic: frame " + std::to_string(i) + " at byte 999: truncated");
+    if (i == broken_) throw Error(StatusCode::parse_error, std::string("synthetic: frame ").append(std::to_string(i)).append(" at byte 999: truncated"));
     out.index = i;
     out.time_ps = 0.5 * double(i);
     out.box.present = true;
@@ -289,7 +285,7 @@ TEST(RoiSpec, ParsesEveryKindAndSaysWhatWasExpected) {
   EXPECT_NE(message("within of (").find("neither sphere/box/cylinder/points nor a valid selection"), std::string::npos);
   EXPECT_NE(message("").find("empty"), std::string::npos);
 
-  const auto dir = std::filesystem::temp_directory_path() / ("tessera_roi_" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() / std::string("tessera_roi_").append(std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto file = (dir / "pts.txt").string();
   std::ofstream(file) << "# cavity\n1 2 3\n\n4 5 6  # second\n";
