@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "filter_periodic.hpp"
+#include "tessera/mol/solvent/periodic_cell.hpp"
 #include "tessera/core/parallel.hpp"
 #include "tessera/core/spatial_grid.hpp"
 
@@ -32,7 +32,7 @@ std::vector<float> surface_distance(const Molecule& mol, std::span<const glm::ve
   std::vector<float> out(molecules.size(), inf);
   const double reach = max_distance + protein_max_radius(mol);
   const bool periodic = box && box->present;
-  const FilterCell cell = periodic ? FilterCell(*box) : FilterCell(Box{});
+  const PeriodicCell cell = periodic ? PeriodicCell(*box) : PeriodicCell();
 
   // Protein atoms (their images near the cell when periodic) and the atom each point came from.
   std::vector<glm::vec3> points;
@@ -48,8 +48,8 @@ std::vector<float> surface_distance(const Molecule& mol, std::span<const glm::ve
     for (int a = -1; a <= 1; ++a)
       for (int b = -1; b <= 1; ++b)
         for (int c = -1; c <= 1; ++c) {
-          const glm::dvec3 q = w + cell.cell * glm::dvec3(a, b, c);
-          if (glm::all(glm::greaterThanEqual(q, cell.lo - reach)) && glm::all(glm::lessThanEqual(q, cell.hi + reach))) {
+          const glm::dvec3 q = w + cell.vectors() * glm::dvec3(a, b, c);
+          if (glm::all(glm::greaterThanEqual(q, cell.lo() - reach)) && glm::all(glm::lessThanEqual(q, cell.hi() + reach))) {
             points.push_back(glm::vec3(q));
             radii.push_back(mol.radius[i]);
           }

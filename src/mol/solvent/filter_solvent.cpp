@@ -6,7 +6,7 @@
 #include <string>
 
 #include "filter_distance.hpp"
-#include "filter_periodic.hpp"
+#include "tessera/mol/solvent/periodic_cell.hpp"
 #include "tessera/mol/selection/selection.hpp"
 #include "tessera/mol/solvent/filters.hpp"
 
@@ -58,7 +58,11 @@ std::string num(double v) {
   return buf;
 }
 
-std::string interval_text(const FilterInterval& i) { return "[" + num(i.lo) + ", " + num(i.hi) + "]"; }
+std::string interval_text(const FilterInterval& i) {
+  char buf[72];
+  std::snprintf(buf, sizeof buf, "[%g, %g]", i.lo, i.hi);  // not "[" + ...: GCC 12 warns falsely (-Wrestrict)
+  return buf;
+}
 
 Status check_interval(const char* what, const char* unit, const std::optional<FilterInterval>& i) {
   if (!i) return Status::success();
@@ -123,12 +127,12 @@ SolventFilterResult evaluate(const Molecule& mol, std::span<const glm::vec3> pos
   r.status = validate(p, mol);
   if (!r.status.ok()) return r;
   const bool periodic = box && box->present;
-  const detail::FilterCell cell = periodic ? detail::FilterCell(*box) : detail::FilterCell(Box{});
+  const PeriodicCell cell = periodic ? PeriodicCell(*box) : PeriodicCell();
   if (p.distance && periodic) {
     const double reach = *p.distance + detail::protein_max_radius(mol);
-    if (!(reach < 0.5 * cell.min_width)) {
+    if (!(reach < 0.5 * cell.min_width())) {
       r.status = bad("distance " + num(*p.distance) + " Å plus the largest protein radius (" + num(reach) +
-                     " Å) is not below half the cell's smallest width (" + num(0.5 * cell.min_width) + " Å)");
+                     " Å) is not below half the cell's smallest width (" + num(0.5 * cell.min_width()) + " Å)");
       return r;
     }
   }

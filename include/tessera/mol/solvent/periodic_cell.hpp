@@ -16,6 +16,11 @@ class PeriodicCell {
 
   bool present() const { return present_; }
   double half_width() const { return half_width_; }  // Å; 0 without a cell
+  double min_width() const { return 2.0 * half_width_; }  // smallest distance between opposite faces, Å
+  const glm::dvec3& lo() const { return lo_; }        // bounding box of the cell at the origin, Å
+  const glm::dvec3& hi() const { return hi_; }
+  /// p moved by whole cell vectors into the cell at the origin (fractional coordinates in [0, 1)).
+  glm::dvec3 wrap(const glm::dvec3& p) const;
   const glm::dmat3& vectors() const { return m_; }    // columns a, b, c, Å
   /// Whole cell vectors removed column by column (c, b, a: exact fractional rounding for the
   /// lower-triangular GROMACS/MDAnalysis cell matrix).
@@ -32,7 +37,8 @@ class PeriodicCell {
 
  private:
   bool present_ = false;
-  glm::dmat3 m_{1.0};
+  glm::dmat3 m_{1.0}, inverse_{1.0};
+  glm::dvec3 lo_{0.0}, hi_{0.0};
   double half_width_ = 0.0;
   glm::dvec3 inv_diag_{0.0};  // 1 / m_[c][c]
   // Round half away from zero without a libm call (hot: once per molecule per frame).
