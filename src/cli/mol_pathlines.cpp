@@ -1,6 +1,7 @@
 // tessera mol pathlines TOP TRAJ --roi SPEC: solvent molecules entering a region of interest, their
 // visits and unwrapped paths (thesis §3.6.2), streamed in one pass over the trajectory.
 #include <chrono>
+#include <thread>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "tessera/io/atomic_file.hpp"
 #include "tessera/io/mol/structure.hpp"
 #include "tessera/io/traj/open_trajectory.hpp"
+#include "tessera/mol/traj/read_ahead.hpp"
 #include "tessera/mol/solvent/pathlines.hpp"
 #include "tessera/mol/solvent/roi.hpp"
 
@@ -26,6 +28,7 @@ struct PathlineArgs {
   long long persist = 1, extend_frames = 0;
   double extend = 0.0;
   bool json = false, skip_bad_frames = false, drop_nonfinite = false;
+  int threads = 0;  // decoding threads; 0 = all cores
 };
 
 void run_pathlines(const PathlineArgs& a, CommandContext& ctx) {
@@ -45,6 +48,15 @@ void run_pathlines(const PathlineArgs& a, CommandContext& ctx) {
   sp.compute_secondary = false;
   const mol::Molecule m = read_topology(a.top, sp, a.drop_nonfinite);
   auto reader = io::open_trajectory(a.traj, m.atom_count());
+  // Decoding is most of the pass: readers of their own decode ahead on every core (an intact
+  // file only; a damaged one goes through analyse_frames' frame check on one reader).
+  const unsigned threads = a.threads > 0 ? unsigned(a.threads) : std::max(1u, std::thread::hardware_concurrency());
+  if (threads > 1 && !reader->damage().damaged && reader->frame_count() > 1) {
+    std::vector<std::unique_ptr<mol::TrajectoryReader>> readers;
+    readers.push_back(std::move(reader));
+    for (unsigned k = 1; k < threads; ++k) readers.push_back(io::open_trajectory(a.traj, m.atom_count()));
+    reader = std::make_unique<mol::ReadAheadReader>(std::move(readers), 4 * threads);
+  }
   UsedFrames used;
   const auto t_pass = std::chrono::steady_clock::now();
   mol::PathlineResult r = analyse_frames(reader, a.skip_bad_frames, 0, used, [&](mol::TrajectoryReader& t, std::size_t) {
@@ -111,6 +123,8 @@ void register_mol_pathlines(CLI::App& mol, CommandContext& ctx) {
   cmd->add_option("--extend-frames", a->extend_frames, "Extend each path before entry / after exit by N frames")->default_val(0);
   cmd->add_option("--solvent", a->solvent, "Solvent atoms (one molecule per residue)")->default_val("water");
   cmd->add_option("--csv", a->csv, "Write one row per visit to this CSV file");
+  cmd->add_option("--threads", a->threads, "Decoding threads (each with a reader of its own); 0 = all cores")
+      ->default_val(0)->check(CLI::Range(0, 64));
   cmd->add_flag("--json", a->json, "Print JSON");
   cmd->add_flag("--skip-bad-frames", a->skip_bad_frames,
                 "Analyse the readable frames of a damaged trajectory and say which were left out (default: error)");
