@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the threaded hand-over tests under ThreadSanitizer (tests/tsan/) in the clang build dir of
+# Builds the threaded tests (haptic hand-over, read-ahead reader) under ThreadSanitizer (tests/tsan/) in the clang build dir of
 # the fuzzers and runs them; any data race reported fails. Usage: scripts/tsan.sh [build dir].
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

@@ -1,12 +1,11 @@
-// ReadAheadReader: the same frames as one reader, in order or not, errors where they happen,
-// on synthetic readers and on the real TEM-1 XTC with two decoding threads.
+// ReadAheadReader: the same frames as one reader, in order or not, errors where they happen
+// (synthetic readers; read_ahead_xtc_test.cpp has the real XTC). Also built under
+// ThreadSanitizer (scripts/tsan.sh).
 #include <gtest/gtest.h>
 
 #include <memory>
 
-#include "tessera/io/traj/open_trajectory.hpp"
 #include "tessera/mol/traj/read_ahead.hpp"
-#include "test_paths.hpp"
 
 namespace tessera::mol {
 namespace {
@@ -78,24 +77,6 @@ TEST(ReadAhead, StoppingMidStreamJoinsTheWorkers) {
     Frame f;
     r->read_frame(0, f);
   }  // destructors must not hang with decodes in flight
-}
-
-TEST(ReadAhead, RealXtcFramesAreBitIdenticalWithTwoThreads) {
-  const auto xtc = test::shared_data("mol/traj/tem1/tem1_water_40ps.xtc");
-  auto direct = io::open_trajectory(xtc);
-  std::vector<std::unique_ptr<TrajectoryReader>> rs;
-  rs.push_back(io::open_trajectory(xtc));
-  rs.push_back(io::open_trajectory(xtc));
-  ReadAheadReader ahead(std::move(rs), 6);
-  ASSERT_EQ(ahead.frame_count(), direct->frame_count());
-  Frame a, b;
-  for (std::size_t i = 0; i < direct->frame_count(); i += 1) {
-    direct->read_frame(i, a);
-    ahead.read_frame(i, b);
-    ASSERT_EQ(a.positions, b.positions) << "frame " << i;
-    ASSERT_EQ(a.time_ps, b.time_ps);
-    ASSERT_EQ(a.box.lengths, b.box.lengths);
-  }
 }
 
 }  // namespace
