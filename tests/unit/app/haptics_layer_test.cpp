@@ -33,6 +33,15 @@ glm::dvec3 pressed_point(const MoleculeDocument& d, double inside, std::uint32_t
   return glm::dvec3(m.positions[best]) + glm::dvec3(m.radius[best] - inside, 0.0, 0.0);
 }
 
+// The window's frames for `seconds`: the layer hands the servo its input and takes its output.
+void run_frames(HapticsLayer& h, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    h.frame(haptics::steady_seconds());
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
 }  // namespace
 
 TEST(HapticsLayer, SettingsRoundTripThroughTheSession) {
@@ -125,13 +134,7 @@ TEST(HapticsLayer, VirtualDeviceGrabsTheNearestAtomAndLetsGo) {
   h.start();
   ASSERT_TRUE(h.running());
   ASSERT_NE(h.virtual_device(), nullptr);
-  auto run_for = [&](double seconds) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (std::chrono::steady_clock::now() < end) {
-      h.frame(haptics::steady_seconds());
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-  };
+  auto run_for = [&](double seconds) { run_frames(h, seconds); };
   run_for(0.15);
   EXPECT_NEAR(glm::length(h.status().stylus - p), 0.0, 0.05) << "the stylus starts where the session put it";
   h.set_button(true);
@@ -192,13 +195,7 @@ TEST(HapticsLayer, RunningFeelModeTouchesTheSurface) {
   s["stylus"] = {outside.x, outside.y, outside.z};
   h.apply_settings(s);
   h.start();
-  auto run_for = [&](double seconds) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (std::chrono::steady_clock::now() < end) {
-      h.frame(haptics::steady_seconds());
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-  };
+  auto run_for = [&](double seconds) { run_frames(h, seconds); };
   run_for(0.2);
   EXPECT_FALSE(h.status().in_contact);
   h.set_stylus(pressed_point(d, 1.0));  // the hand 1 Å inside the surface
