@@ -19,7 +19,7 @@
 #       layer tree (what it measured), a screenshot, three frames on with the timeline's ">", a
 #       screenshot, quit
 #   haptics EXE SESSION OUT W H: open a session with a haptics layer near TEM-1's Ser70, open its entry,
-#       Start (the virtual device), hold G (the device's button: grab the nearest atom), Play, a
+#       Start (the virtual device), a screenshot, hold G (the device's button: grab the nearest atom), Play, a
 #       screenshot while the trajectory drags the stylus, release G, a screenshot, Stop, quit
 # Every step is logged to OUT/steps.txt; the workbench's log goes to OUT/stderr.txt.
 set -u
@@ -282,6 +282,8 @@ elif [ "$mode" = haptics ]; then
   wait_item haptics0.start
   click_until haptics0.start "haptics: started on virtual"
   step "servo started"
+  sleep 0.5
+  screenshot "$out/haptics_start.png"
   # The mouse stays off the view (over it, it would move the virtual hand); G is the button.
   xdotool keydown g
   wait_log "haptics: grabbed "

@@ -264,13 +264,14 @@ TEST(GuiXdotool, HapticsGrabsAnAtomAndFeelsTheTrajectory) {
   ASSERT_TRUE(std::regex_search(log, m, std::regex("stopped after ([0-9]+) ticks: ([0-9]+) Hz"))) << log;
   EXPECT_GT(std::stoi(m[1]), 2000) << "the servo ran the whole time";
   EXPECT_GT(std::stoi(m[2]), 900) << "about 1 kHz (a loaded machine may lose some; docs/performance.md has the figures)";
-  const Image a = io::read_png(out / "haptics_a.png"), b = io::read_png(out / "haptics_b.png");
+  const Image start = io::read_png(out / "haptics_start.png"), a = io::read_png(out / "haptics_a.png"),
+              b = io::read_png(out / "haptics_b.png");
   const PixelRect view = viewport_rect(steps);
   ASSERT_GT(view.area(), 0) << steps;
-  int orange = 0;  // the stylus
+  int orange = 0;  // the stylus at the session's place, in front of Ser70 (later frames may hide it behind a helix)
   for (int y = view.y0; y < view.y1; ++y)
     for (int x = view.x0; x < view.x1; ++x) {
-      const std::uint8_t* p = a.pixel(x, y);
+      const std::uint8_t* p = start.pixel(x, y);
       orange += p[0] > 180 && p[1] > 0.4 * p[0] && p[1] < 0.75 * p[0] && p[2] < 40;
     }
   EXPECT_GT(orange, 30) << "the stylus is drawn";
