@@ -36,7 +36,7 @@ ReadAheadReader::~ReadAheadReader() {
 void ReadAheadReader::restart(std::size_t first) {
   ++generation_;
   next_ = first;
-  for (auto& s : slots_) s.frame = ~std::size_t(0), s.ready = false, s.error = nullptr;
+  for (auto& s : slots_) s.frame = ~std::size_t(0), s.ready = false, s.error = Status::success();
   // Worker k takes the frames j >= first with j ≡ first + k (mod N).
   for (std::size_t k = 0; k < claimed_.size(); ++k) claimed_[k] = first + k;
   work_.notify_all();
@@ -62,12 +62,7 @@ void ReadAheadReader::worker(std::size_t k) {
     slot.ready = false;
     std::swap(scratch, slot.data);  // reuse the storage of the frame consumed from this slot
     lock.unlock();
-    std::exception_ptr error;
-    try {
-      readers_[k]->read_frame(j, scratch);
-    } catch (...) {
-      error = std::current_exception();
-    }
+    const Status error = capture_status([&] { readers_[k]->read_frame(j, scratch); });
     lock.lock();
     if (gen != generation_) continue;  // restarted meanwhile: this frame is not wanted
     std::swap(scratch, slot.data);
@@ -85,10 +80,11 @@ void ReadAheadReader::read_frame(std::size_t i, Frame& out) {
   Slot& s = slots_[i % window_];
   done_.wait(lock, [&] { return s.frame == i && s.ready; });
   std::swap(out, s.data);  // the caller's old storage goes back into the slot for reuse
-  const std::exception_ptr error = s.error;
+  const Status error = s.error;
   next_ = i + 1;
+  lock.unlock();
   work_.notify_all();
-  if (error) std::rethrow_exception(error);
+  throw_if_failed(error);
 }
 
 }  // namespace tessera::mol

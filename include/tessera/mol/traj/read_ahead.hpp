@@ -7,12 +7,12 @@
 // Not thread-safe itself: one consumer, as every reader.
 #include <condition_variable>
 #include <cstddef>
-#include <exception>
 #include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
 
+#include "tessera/core/status.hpp"
 #include "tessera/mol/traj/trajectory.hpp"
 
 namespace tessera::mol {
@@ -33,7 +33,9 @@ class ReadAheadReader final : public TrajectoryReader {
     std::size_t frame = ~std::size_t(0);  // which frame this slot holds or is decoding
     bool ready = false;
     Frame data;
-    std::exception_ptr error;
+    // What decoding threw, as a Status: the consumer throws a fresh Error on its own thread
+    // (exception objects are not handed between threads).
+    Status error;
   };
   void worker(std::size_t k);
   void restart(std::size_t first);  // callers hold mutex_
