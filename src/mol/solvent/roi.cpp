@@ -158,7 +158,8 @@ std::vector<std::string> words(const std::string& s) {
   return w;
 }
 
-double number(const std::string& word, const std::string& spec, const char* expected) {
+// `where` opens the message: "ROI \"spec\"" for a spec, "file:line" for a points file.
+double number(const std::string& word, const std::string& where, const char* expected) {
   std::size_t used = 0;
   double v = 0.0;
   try {
@@ -167,7 +168,7 @@ double number(const std::string& word, const std::string& spec, const char* expe
     used = 0;
   }
   if (used != word.size() || !std::isfinite(v))
-    throw Error(StatusCode::invalid_input, "ROI \"" + spec + "\": \"" + word + "\" is not a number; expected " + expected);
+    throw Error(StatusCode::invalid_input, where + ": \"" + word + "\" is not a number; expected " + expected);
   return v;
 }
 
@@ -178,7 +179,7 @@ void need(const std::vector<std::string>& w, std::size_t n, const std::string& s
 }
 
 double radius(const std::string& word, const std::string& spec, const char* expected) {
-  const double r = number(word, spec, expected);
+  const double r = number(word, "ROI \"" + spec + "\"", expected);
   if (r <= 0.0) throw Error(StatusCode::invalid_input, "ROI \"" + spec + "\": the radius must be > 0 Å (got " + word + ")");
   return r;
 }
@@ -208,7 +209,8 @@ Roi parse_roi(const std::string& spec, const std::function<std::string(const std
   const auto w = words(spec);
   if (w.empty()) throw Error(StatusCode::invalid_input, "ROI spec is empty; expected sphere, box, cylinder, points or a selection");
   auto vec = [&](std::size_t i, const char* e) {
-    return glm::dvec3(number(w[i], spec, e), number(w[i + 1], spec, e), number(w[i + 2], spec, e));
+    const std::string where = "ROI \"" + spec + "\"";
+    return glm::dvec3(number(w[i], where, e), number(w[i + 1], where, e), number(w[i + 2], where, e));
   };
   if (w[0] == "sphere") {
     const char* e = "\"sphere x y z r\" (Å)";
