@@ -17,6 +17,7 @@
 #include <vector>
 
 #include <glm/vec3.hpp>
+#include <glm/ext/vector_double3.hpp>
 
 #include "tessera/core/params.hpp"
 #include "tessera/core/progress.hpp"
@@ -72,6 +73,7 @@ struct PathlineClusterResult {
   std::vector<std::vector<std::int32_t>> vertex_cluster;  // per path per vertex: cluster or -1
   std::size_t slow_vertices = 0;           // vertices below slow_speed
   std::size_t dropped_edges = 0;           // weight-1 edges removed
+  std::size_t segment_count = 0;           // path segments between two distinct clusters (before removal)
   Status status;
 };
 
@@ -79,6 +81,12 @@ struct PathlineClusterResult {
 PathlineClusterResult cluster_pathlines(std::span<const PathlineInput> paths, double dt_ps,
                                         const PathlineClusterParams& params = {},
                                         Progress& progress = Progress::none());
+
+/// The cubic Bézier from p0 to p3 whose inner control points fit the points of `segments` in the
+/// least-squares sense (chord-length parameters, refined towards the nearest curve points); with
+/// fewer than two inner points to fit, the straight line (thirds).
+std::array<glm::dvec3, 4> fit_bezier(const glm::dvec3& p0, const glm::dvec3& p3,
+                                     std::span<const std::span<const glm::dvec3>> segments);
 
 /// A point on the cubic Bézier curve `b` at t in [0, 1].
 glm::dvec3 bezier_point(const std::array<glm::dvec3, 4>& b, double t);

@@ -1,0 +1,340 @@
+// Pathline clustering (thesis §3.6.2, Figs. 3.30–3.32) on synthetic paths with known answers:
+// slow runs become clusters, path ends helpers, segments between clusters weighted edges with
+// Bézier curves that fit the paths and are pushed apart.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <glm/geometric.hpp>
+
+#include "tessera/mol/solvent/pathline_clusters.hpp"
+
+namespace tessera::mol {
+namespace {
+
+using Path = std::vector<glm::vec3>;
+
+/// `n` vertices resting at `at`, jittering 0, -j, 0, +j, ... along `axis`: with n = 4m + 1 the
+/// first and last vertex lie at `at` and so does the mean of the jitter.
+void rest(Path& p, glm::vec3 at, int n, glm::vec3 axis = {0, 0, 1}, float j = 0.2f) {
+  constexpr float c[4] = {0.0f, -1.0f, 0.0f, 1.0f};
+  for (int k = 0; k < n; ++k) p.push_back(at + c[k % 4] * j * axis);
+}
+/// `n` vertices moving from the last vertex towards `to` in equal steps (the last one at `to`).
+void move(Path& p, glm::vec3 to, int n) {
+  const glm::vec3 from = p.back();
+  for (int k = 1; k <= n; ++k) p.push_back(from + (to - from) * (float(k) / float(n)));
+}
+
+std::vector<PathlineInput> inputs(const std::vector<Path>& paths) {
+  std::vector<PathlineInput> in;
+  for (const Path& p : paths) in.push_back({.positions = p});
+  return in;
+}
+
+PathlineClusterParams raw_params() {
+  PathlineClusterParams p;
+  p.smooth_half_width = 0;  // exact positions: the expected centres hold to rounding
+  p.separation = 0.0;
+  return p;
+}
+
+const PathEdge* find_edge(const PathlineClusterResult& r, std::uint32_t from, std::uint32_t to) {
+  for (const PathEdge& e : r.edges)
+    if (e.from == from && e.to == to) return &e;
+  return nullptr;
+}
+
+TEST(PathlineClusters, TwoPathsRestingTogetherThenLeavingApartGiveOneClusterTwoHelpersTwoEdges) {
+  Path a, b;
+  rest(a, {0, 0, 0}, 9, {1, 0, 0});
+  move(a, {24, 0, 0}, 8);  // 3 Å per ps: fast
+  rest(b, {0, 0, 0}, 9, {0, 1, 0});
+  move(b, {0, 24, 0}, 8);
+  for (int smooth : {0, 2}) {
+    PathlineClusterParams p = raw_params();
+    p.smooth_half_width = smooth;
+    const auto r = cluster_pathlines(inputs({a, b}), 1.0, p);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    ASSERT_EQ(r.clusters.size(), 3u) << "smooth " << smooth;
+    EXPECT_FALSE(r.clusters[0].helper);
+    EXPECT_NEAR(glm::length(r.clusters[0].centre), 0.0, smooth ? 0.6 : 1e-6);
+    EXPECT_EQ(r.clusters[0].path_count, 2u);
+    EXPECT_TRUE(r.clusters[1].helper);
+    EXPECT_TRUE(r.clusters[2].helper);
+    EXPECT_NEAR(glm::length(r.clusters[1].centre - glm::dvec3(24, 0, 0)), 0.0, 1e-5);
+    EXPECT_NEAR(glm::length(r.clusters[2].centre - glm::dvec3(0, 24, 0)), 0.0, 1e-5);
+    ASSERT_EQ(r.edges.size(), 2u);
+    const PathEdge* ea = find_edge(r, 0, 1);
+    const PathEdge* eb = find_edge(r, 0, 2);
+    ASSERT_TRUE(ea && eb);
+    EXPECT_EQ(ea->weight, 1u);
+    EXPECT_EQ(eb->weight, 1u);
+    EXPECT_EQ(ea->bezier[0], r.clusters[0].centre);
+    EXPECT_EQ(ea->bezier[3], r.clusters[1].centre);
+    EXPECT_EQ(r.segment_count, 2u);
+    ASSERT_EQ(r.vertex_cluster.size(), 2u);
+    if (smooth == 0) {
+      EXPECT_EQ(r.vertex_cluster[0].front(), 0);
+    }
+    EXPECT_EQ(r.vertex_cluster[0].back(), 1);
+    EXPECT_EQ(r.vertex_cluster[1].back(), 2);
+    ASSERT_EQ(r.smoothed.size(), 2u);
+    EXPECT_EQ(r.smoothed[0].size(), a.size());
+  }
+}
+
+TEST(PathlineClusters, PathEndsCloserThanTheMergeDistanceShareOneHelper) {
+  std::vector<Path> paths(3);
+  for (int k = 0; k < 3; ++k) {
+    rest(paths[std::size_t(k)], {0, 0, 0}, 9);
+    move(paths[std::size_t(k)], {20, 0.5f * float(k), 0}, 8);  // ends 0.5 Å apart
+  }
+  PathlineClusterParams p = raw_params();
+  const auto r = cluster_pathlines(inputs(paths), 1.0, p);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  ASSERT_EQ(r.clusters.size(), 2u);
+  EXPECT_TRUE(r.clusters[1].helper);
+  EXPECT_EQ(r.clusters[1].path_count, 3u);
+  ASSERT_EQ(r.edges.size(), 1u);
+  EXPECT_EQ(r.edges[0].weight, 3u);
+
+  p.helper_merge_distance = 0.4;  // below the spacing of the ends: three helpers, three edges
+  const auto apart = cluster_pathlines(inputs(paths), 1.0, p);
+  EXPECT_EQ(apart.clusters.size(), 4u);
+  EXPECT_EQ(apart.edges.size(), 3u);
+}
+
+/// N paths resting at A, crossing to B along a bow, resting at B; one path going back B -> A
+/// along the same bow.
+std::vector<Path> parallel_paths(int n) {
+  std::vector<Path> paths;
+  auto cross = [](Path& p, glm::vec3 from, glm::vec3 to, float side) {
+    for (int k = 1; k <= 10; ++k) {
+      const float t = float(k) / 11.0f;
+      p.push_back(from + (to - from) * t + glm::vec3(0, side * 4.0f * std::sin(float(M_PI) * t), 0));
+    }
+  };
+  for (int k = 0; k < n; ++k) {
+    const glm::vec3 o(0, 0.1f * float(k), 0);
+    Path p;
+    rest(p, glm::vec3(0, 0, 0) + o, 9, {0, 0, 1}, 0.5f);
+    cross(p, p.back(), glm::vec3(22, 0, 0) + o, 1.0f);
+    rest(p, glm::vec3(22, 0, 0) + o, 9, {0, 0, 1}, 0.5f);
+    paths.push_back(p);
+  }
+  Path back;
+  rest(back, {22, 0, 0}, 9, {0, 0, 1}, 0.5f);
+  cross(back, back.back(), {0, 0, 0}, 1.0f);
+  rest(back, {0, 0, 0}, 9, {0, 0, 1}, 0.5f);
+  paths.push_back(back);
+  return paths;
+}
+
+TEST(PathlineClusters, ParallelPathsGiveOneEdgeOfWeightNAndTheReverseASeparateEdge) {
+  const auto paths = parallel_paths(5);
+  const auto r = cluster_pathlines(inputs(paths), 0.5, raw_params());
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  ASSERT_EQ(r.clusters.size(), 2u) << "both rest spots; every path end lies in one: no helpers";
+  EXPECT_FALSE(r.clusters[0].helper);
+  EXPECT_FALSE(r.clusters[1].helper);
+  EXPECT_EQ(r.clusters[0].path_count, 6u);
+  const std::uint32_t a = r.clusters[0].centre.x < 11 ? 0 : 1, b = 1 - a;
+  const PathEdge* ab = find_edge(r, a, b);
+  const PathEdge* ba = find_edge(r, b, a);
+  ASSERT_TRUE(ab && ba);
+  EXPECT_EQ(ab->weight, 5u);
+  EXPECT_EQ(ba->weight, 1u);
+  EXPECT_EQ(r.edges.size(), 2u);
+  // The fitted curve follows the bow: its middle lies near y = 4 (the paths' middle), not on the chord.
+  EXPECT_NEAR(bezier_point(ab->bezier, 0.5).y, 4.2, 0.5);
+
+  PathlineClusterParams sep = raw_params();
+  sep.separation = 1.0;
+  const auto s = cluster_pathlines(inputs(paths), 0.5, sep);
+  ASSERT_TRUE(s.status.ok());
+  const PathEdge* sab = find_edge(s, a, b);
+  const PathEdge* sba = find_edge(s, b, a);
+  ASSERT_TRUE(sab && sba);
+  auto inner_gap = [](const PathEdge& x, const PathEdge& y) {
+    return glm::length((x.bezier[1] + x.bezier[2]) - (y.bezier[1] + y.bezier[2])) / 2.0;
+  };
+  EXPECT_GT(inner_gap(*sab, *sba), inner_gap(*ab, *ba) + 0.5) << "opposite curves pushed apart";
+  EXPECT_EQ(sab->bezier[0], ab->bezier[0]) << "end points stay at the cluster centres";
+  EXPECT_EQ(sab->bezier[3], ab->bezier[3]);
+  // The light edge is pushed more by the heavy one than the heavy one by the light one.
+  EXPECT_GT(glm::length(sba->bezier[1] - ba->bezier[1]), glm::length(sab->bezier[1] - ab->bezier[1]));
+}
+
+TEST(PathlineClusters, DropSingleEdgesRemovesWeightOneEdges) {
+  PathlineClusterParams p = raw_params();
+  p.drop_single_edges = true;
+  const auto r = cluster_pathlines(inputs(parallel_paths(4)), 0.5, p);
+  ASSERT_TRUE(r.status.ok());
+  ASSERT_EQ(r.edges.size(), 1u);
+  EXPECT_EQ(r.edges[0].weight, 4u);
+  EXPECT_EQ(r.dropped_edges, 1u);
+  EXPECT_EQ(r.segment_count, 5u);
+}
+
+TEST(PathlineClusters, BaseRadiusCoversCeilCoverageOfTheRunsVertices) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-0.6f, 0.6f);
+  for (std::size_t n : {10u, 15u, 20u, 37u}) {
+    for (double coverage : {0.9, 0.5, 1.0}) {
+      Path path;
+      for (std::size_t k = 0; k < n; ++k) path.push_back({u(rng), u(rng), u(rng)});  // all slow: one run
+      PathlineClusterParams p = raw_params();
+      p.coverage = coverage;
+      p.slow_speed = 100.0;
+      const auto r = cluster_pathlines(inputs({path}), 1.0, p);
+      ASSERT_TRUE(r.status.ok());
+      ASSERT_GE(r.clusters.size(), 1u);
+      ASSERT_FALSE(r.clusters[0].helper);
+      glm::dvec3 mean(0.0);
+      for (const auto& q : path) mean += glm::dvec3(q);
+      mean /= double(n);
+      EXPECT_NEAR(glm::length(r.clusters[0].centre - mean), 0.0, 1e-9);
+      std::size_t covered = 0;
+      for (const auto& q : path) covered += glm::length(glm::dvec3(q) - r.clusters[0].centre) <= r.clusters[0].radius;
+      EXPECT_EQ(covered, std::size_t(std::ceil(coverage * double(n) - 1e-9))) << "n " << n << " coverage " << coverage;
+    }
+  }
+}
+
+TEST(PathlineClusters, ShortSlowRunsFormNoCluster) {
+  Path p{glm::vec3(0, 0, 0)};
+  move(p, {60, 0, 0}, 10);  // 6 Å/ps
+  rest(p, p.back(), 3);     // a slow run of two: the last rest vertex moves on fast
+  move(p, {60, 60, 0}, 10);
+  PathlineClusterParams params = raw_params();
+  params.min_run = 3;
+  const auto r = cluster_pathlines(inputs({p}), 1.0, params);
+  ASSERT_TRUE(r.status.ok());
+  for (const auto& c : r.clusters) EXPECT_TRUE(c.helper);
+  EXPECT_GT(r.slow_vertices, 0u);
+  params.min_run = 2;
+  const auto r2 = cluster_pathlines(inputs({p}), 1.0, params);
+  EXPECT_FALSE(r2.clusters.at(0).helper);
+}
+
+TEST(PathlineClusters, RandomWalksClusterDeterministically) {
+  std::mt19937 rng(3);
+  std::normal_distribution<float> step(0.0f, 0.8f);
+  std::vector<Path> paths(60);
+  for (auto& p : paths) {
+    p.push_back({step(rng) * 5, step(rng) * 5, step(rng) * 5});
+    for (int k = 0; k < 40; ++k) p.push_back(p.back() + glm::vec3(step(rng), step(rng), step(rng)));
+  }
+  PathlineClusterParams params;
+  params.slow_speed = 0.6;
+  const auto r1 = cluster_pathlines(inputs(paths), 0.2 * 5, params);
+  const auto r2 = cluster_pathlines(inputs(paths), 0.2 * 5, params);
+  ASSERT_TRUE(r1.status.ok());
+  ASSERT_GT(r1.edges.size(), 3u);
+  ASSERT_EQ(r1.clusters.size(), r2.clusters.size());
+  for (std::size_t c = 0; c < r1.clusters.size(); ++c) {
+    EXPECT_EQ(r1.clusters[c].centre, r2.clusters[c].centre);
+    EXPECT_EQ(r1.clusters[c].radius, r2.clusters[c].radius);
+  }
+  ASSERT_EQ(r1.edges.size(), r2.edges.size());
+  std::size_t weights = 0;
+  for (std::size_t e = 0; e < r1.edges.size(); ++e) {
+    EXPECT_EQ(r1.edges[e].bezier, r2.edges[e].bezier);
+    EXPECT_NE(r1.edges[e].from, r1.edges[e].to);
+    weights += r1.edges[e].weight;
+  }
+  EXPECT_EQ(weights, r1.segment_count);
+  EXPECT_EQ(r1.vertex_cluster, r2.vertex_cluster);
+  // Every vertex's cluster contains it, and the counts add up.
+  std::vector<std::size_t> count(r1.clusters.size());
+  for (std::size_t i = 0; i < paths.size(); ++i)
+    for (std::size_t v = 0; v < paths[i].size(); ++v)
+      if (const int c = r1.vertex_cluster[i][v]; c >= 0) {
+        ++count[std::size_t(c)];
+        const bool end = v == 0 || v + 1 == paths[i].size();
+        if (!end || !r1.clusters[std::size_t(c)].helper) {
+          EXPECT_LE(glm::length(glm::dvec3(r1.smoothed[i][v]) - r1.clusters[std::size_t(c)].centre), r1.clusters[std::size_t(c)].radius + 1e-4);
+        }
+      }
+  for (std::size_t c = 0; c < count.size(); ++c) EXPECT_EQ(count[c], r1.clusters[c].vertex_count);
+}
+
+TEST(PathlineClusters, BezierFitReproducesAPathThatIsACubic) {
+  const std::array<glm::dvec3, 4> cubic{glm::dvec3(0, 0, 0), glm::dvec3(4, 9, -2), glm::dvec3(14, -5, 3), glm::dvec3(20, 1, 0)};
+  std::vector<glm::dvec3> q;
+  for (int k = 0; k <= 24; ++k) q.push_back(bezier_point(cubic, std::pow(double(k) / 24.0, 1.3)));  // uneven spacing
+  const std::span<const glm::dvec3> segs[1] = {q};
+  const auto fit = fit_bezier(cubic[0], cubic[3], segs);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(glm::length(fit[std::size_t(i)] - cubic[std::size_t(i)]), 0.0, 1e-6) << i;
+  // Every point of the path lies on the fitted curve, and the curve's points on the path's cubic.
+  auto gap = [](const std::array<glm::dvec3, 4>& b, const glm::dvec3& x) {
+    double best = 1e300;
+    for (int k = 0; k <= 4000; ++k) best = std::min(best, glm::length(bezier_point(b, k / 4000.0) - x));
+    return best;
+  };
+  for (const auto& x : q) EXPECT_LT(gap(fit, x), 0.01);
+  for (int k = 0; k <= 20; ++k) EXPECT_LT(gap(cubic, bezier_point(fit, k / 20.0)), 0.01) << k;
+  // A curve a little off is told apart by the gap measure.
+  const std::array<glm::dvec3, 4> wrong{cubic[0], cubic[1] + glm::dvec3(0.5, 0, 0), cubic[2], cubic[3]};
+  EXPECT_GT(gap(wrong, q[12]) + gap(wrong, q[6]) + gap(wrong, q[18]), 0.05);
+
+  // The same through the clustering: rest exactly at both ends, cross along the cubic.
+  Path p;
+  for (int k = 0; k < 6; ++k) p.push_back(glm::vec3(cubic[0]));
+  for (int k = 1; k < 24; ++k) p.push_back(glm::vec3(q[std::size_t(k)]));
+  for (int k = 0; k < 6; ++k) p.push_back(glm::vec3(cubic[3]));
+  PathlineClusterParams params = raw_params();
+  params.slow_speed = 0.3;  // the crossing moves about 1 Å per ps
+  const auto r = cluster_pathlines(inputs({p}), 1.0, params);
+  ASSERT_TRUE(r.status.ok());
+  ASSERT_EQ(r.edges.size(), 1u);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(glm::length(r.edges[0].bezier[std::size_t(i)] - cubic[std::size_t(i)]), 0.0, 1e-3) << i;  // float input
+  for (const auto& x : q) EXPECT_LT(gap(r.edges[0].bezier, x), 0.01);
+
+  // Two points only: nothing to fit, the straight line in thirds.
+  const std::vector<glm::dvec3> two{cubic[0], cubic[3]};
+  const std::span<const glm::dvec3> s2[1] = {two};
+  const auto line = fit_bezier(cubic[0], cubic[3], s2);
+  EXPECT_NEAR(glm::length(line[1] - (cubic[0] + (cubic[3] - cubic[0]) / 3.0)), 0.0, 1e-12);
+}
+
+TEST(PathlineClusters, BadInputGivesAStatusNotACrash) {
+  Path ok;
+  rest(ok, {0, 0, 0}, 5);
+  Path nan = ok;
+  nan[2].y = std::nanf("");
+  const Path empty;
+  auto code = [](const PathlineClusterResult& r) { return r.status.code; };
+  EXPECT_EQ(code(cluster_pathlines(inputs({ok}), 0.0)), StatusCode::invalid_input);
+  EXPECT_EQ(code(cluster_pathlines(inputs({ok}), -1.0)), StatusCode::invalid_input);
+  EXPECT_EQ(code(cluster_pathlines(inputs({ok}), std::nan(""))), StatusCode::invalid_input);
+  const auto rn = cluster_pathlines(inputs({ok, nan}), 1.0);
+  EXPECT_EQ(code(rn), StatusCode::invalid_input);
+  EXPECT_NE(rn.status.message.find("path 1 vertex 2"), std::string::npos) << rn.status.message;
+  EXPECT_TRUE(rn.clusters.empty());
+  const auto re = cluster_pathlines(inputs({ok, empty}), 1.0);
+  EXPECT_EQ(code(re), StatusCode::invalid_input);
+  EXPECT_NE(re.status.message.find("path 1 has no positions"), std::string::npos) << re.status.message;
+  PathlineClusterParams p;
+  p.coverage = 0.0;
+  EXPECT_EQ(code(cluster_pathlines(inputs({ok}), 1.0, p)), StatusCode::invalid_input);
+  // No paths at all is not an error: nothing to cluster.
+  const auto none = cluster_pathlines({}, 1.0);
+  EXPECT_TRUE(none.status.ok());
+  EXPECT_TRUE(none.clusters.empty());
+  // One-vertex paths: one helper each, no edges.
+  const auto single = cluster_pathlines(inputs({Path{glm::vec3(1, 2, 3)}}), 1.0);
+  ASSERT_TRUE(single.status.ok());
+  EXPECT_EQ(single.clusters.size(), 1u);
+  EXPECT_TRUE(single.edges.empty());
+
+  Progress cancel;
+  cancel.cancel();
+  EXPECT_EQ(code(cluster_pathlines(inputs({ok}), 1.0, {}, cancel)), StatusCode::cancelled);
+}
+
+}  // namespace
+}  // namespace tessera::mol
