@@ -14,6 +14,7 @@ PKGS=(
   libopenvdb-dev  # bench_openvdb_remesh only (-DTESSERA_BENCH_OPENVDB=ON): the quad remeshing side by side
   glslang-tools xvfb xauth xdotool ccache
   python3 python3-numpy python3-mdanalysis python3-gemmi python3-vtk9
+  python3-pymol  # tests: the PyMOL pathline export is run in PyMOL (tests/scripts/pymol_cgo_count.py)
   dssp  # mkdssp: regenerates tests/unit/mol_struct/data/*.dssp.txt (not needed to run the tests)
   clang libclang-rt-14-dev
 )

@@ -5,13 +5,12 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "mol_frames.hpp"
+#include "mol_pathlines_output.hpp"
+#include "param_options.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/io/atomic_file.hpp"
 #include "tessera/io/mol/structure.hpp"
@@ -29,6 +28,7 @@ struct PathlineArgs {
   double extend = 0.0;
   bool json = false, skip_bad_frames = false, drop_nonfinite = false;
   int threads = 0;  // decoding threads; 0 = all cores
+  PathlineOutputOptions out;  // clustering, openings and the output files
 };
 
 void run_pathlines(const PathlineArgs& a, CommandContext& ctx) {
@@ -68,43 +68,16 @@ void run_pathlines(const PathlineArgs& a, CommandContext& ctx) {
   const double pass_seconds = std::chrono::duration<double>(t1 - t_pass).count();  // the streaming pass
   for (const std::string& w : r.warnings) std::fprintf(stderr, "tessera: warning: %s\n", w.c_str());
 
-  if (!a.csv.empty()) {
-    std::ostringstream csv;
-    csv << "resid,resname,first_frame,last_frame,residence_ps,path_length\n";
-    for (const auto& s : r.molecules)
-      for (const auto& v : s.visits)
-        csv << s.resid << "," << s.resname << "," << used.file_frame(v.first_frame) << "," << used.file_frame(v.last_frame)
-            << "," << double(v.frames()) * r.frame_dt_ps << "," << v.length_angstrom << "\n";
-    io::write_file_atomic(a.csv, csv.str());
-  }
-  if (a.json) {
-    nlohmann::json j = {{"topology", a.top}, {"trajectory", a.traj}, {"roi", roi.describe()}, {"persist", p.persist},
-                        {"frames", r.frames}, {"frame_dt_ps", r.frame_dt_ps}, {"solvent_molecules", r.solvent_molecules},
-                        {"molecule_count", r.molecule_count}, {"path_count", r.path_count}, {"entries", r.entries},
-                        {"exits", r.exits}, {"mean_residence_ps", r.mean_residence_ps}, {"seconds", seconds}, {"pass_seconds", pass_seconds},
-                        {"warnings", r.warnings}};
-    nlohmann::json mols = nlohmann::json::array();
-    for (const auto& s : r.molecules) {
-      nlohmann::json visits = nlohmann::json::array();
-      for (const auto& v : s.visits) visits.push_back({used.file_frame(v.first_frame), used.file_frame(v.last_frame)});
-      mols.push_back({{"resid", s.resid}, {"resname", s.resname}, {"visits", visits}, {"residence_ps", s.residence_ps},
-                      {"path_length_angstrom", s.path_length_angstrom}});
-    }
-    j["molecules"] = mols;
-    if (!used.skipped.empty() || !used.damage.empty()) {
-      j["skipped_frames"] = used.skipped;
-      j["damage"] = used.damage;
-    }
-    std::cout << j.dump(2) << "\n";
-  } else {
-    std::printf("# %zu frames, ROI %s: %zu molecules, %zu paths, %zu entries, %zu exits, mean residence %.3f ps (%.3f s)\n",
-                r.frames, roi.describe().c_str(), r.molecule_count, r.path_count, r.entries, r.exits, r.mean_residence_ps, seconds);
-    std::printf("# resid resname first_frame last_frame residence_ps path_length_A\n");
-    for (const auto& s : r.molecules)
-      for (const auto& v : s.visits)
-        std::printf("%d %s %zu %zu %.3f %.3f\n", s.resid, s.resname.c_str(), used.file_frame(v.first_frame),
-                    used.file_frame(v.last_frame), double(v.frames()) * r.frame_dt_ps, v.length_angstrom);
-  }
+  PathlineOutputOptions out = a.out;
+  out.top = a.top;
+  out.traj = a.traj;
+  out.roi = roi.describe();
+  out.persist = p.persist;
+  out.csv = a.csv;
+  out.json = a.json;
+  out.seconds = seconds;
+  out.pass_seconds = pass_seconds;
+  write_pathline_outputs(r, used, out);
   ctx.exit_code = 0;
 }
 
@@ -129,7 +102,16 @@ void register_mol_pathlines(CLI::App& mol, CommandContext& ctx) {
   cmd->add_flag("--skip-bad-frames", a->skip_bad_frames,
                 "Analyse the readable frames of a damaged trajectory and say which were left out (default: error)");
   cmd->add_flag("--drop-nonfinite", a->drop_nonfinite, "Leave out topology atoms with a NaN/inf coordinate (default: error)");
-  cmd->callback([a, &ctx] { run_guarded(a->traj, [&] { run_pathlines(*a, ctx); }); });
+  cmd->add_flag("--cluster", a->out.run_clustering, "Cluster the paths into slow clusters and weighted edges (thesis §3.6.2; options below)");
+  add_field_options(*cmd, mol::pathline_cluster_fields, a->out.cluster);
+  add_field_options(*cmd, mol::pathline_opening_fields, a->out.openings);
+  cmd->add_option("--paths", a->out.paths_json, "Write the paths with their positions to this JSON file");
+  cmd->add_option("--pymol", a->out.pymol, "Write a PyMOL script (CGO pathlines, clusters, edges, openings): pymol -cq OUT.py");
+  cmd->callback([a, cmd, &ctx] {
+    // --smooth H also smooths the written paths; without it they are written as recorded.
+    a->out.smooth_paths = cmd->count("--smooth-half-width") > 0;
+    run_guarded(a->traj, [&] { run_pathlines(*a, ctx); });
+  });
 }
 
 }  // namespace tessera::cli

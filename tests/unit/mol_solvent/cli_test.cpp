@@ -43,7 +43,7 @@ TEST(PathlineCli, JsonAndCsvOnTem1) {
   std::ifstream in(csv);
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, "resid,resname,first_frame,last_frame,residence_ps,path_length");
+  EXPECT_EQ(line, "resid,resname,first_frame,last_frame,residence_ps,path_length,entry_opening,exit_opening");
   int rows = 0;
   while (std::getline(in, line)) rows += !line.empty();
   EXPECT_EQ(rows, 114);
