@@ -44,7 +44,7 @@ def main():
             continue
         floats = []
         for state in entry[5][2]:
-            if state:
+            if state and state[0]:  # an empty CGO has no data
                 floats.extend(state[0][1])
         objects[entry[0]] = count(floats)
     extent = {n: cmd.get_extent(n) for n in objects if objects[n]["CYLINDER"] + objects[n]["SPHERE"] > 0}

@@ -132,16 +132,22 @@ TEST(MolPathlinesCli, SmoothAndDropSingleEdgesChangeTheOutput) {
   const json a = read_json(dir / "raw.json"), b = read_json(dir / "smooth.json");
   EXPECT_EQ(b["smooth_half_width"], 3);
   ASSERT_EQ(a["paths"].size(), b["paths"].size());
-  int moved = 0;
+  int moved = 0, smoothable = 0;
   for (std::size_t k = 0; k < a["paths"].size(); ++k) {
     const auto& pa = a["paths"][k]["positions"];
     const auto& pb = b["paths"][k]["positions"];
     ASSERT_EQ(pa.size(), pb.size());
     EXPECT_EQ(pa.front(), pb.front()) << "smoothing keeps the ends";
     EXPECT_EQ(pa.back(), pb.back());
+    if (pa.size() < 3) {
+      EXPECT_EQ(pa, pb) << "two points have no inner point to smooth";
+      continue;
+    }
+    ++smoothable;
     moved += pa != pb;
   }
-  EXPECT_GT(moved, 100);
+  EXPECT_GT(smoothable, 50);
+  EXPECT_EQ(moved, smoothable);
 }
 
 TEST(MolPathlinesCli, BadClusterOptionsAreRefusedWithAMessage) {

@@ -21,7 +21,7 @@
 namespace tessera::mol {
 
 struct PathlineOpeningParams {
-  double merge_distance = 3.5;  // Å: entry / exit points linked by steps this short form one opening
+  double merge_distance = 2.5;  // Å: entry / exit points linked by steps this short form one opening
 };
 
 inline const FieldTable<PathlineOpeningParams> pathline_opening_fields{
