@@ -466,18 +466,57 @@ std::array<glm::dvec3, 4> fit_bezier(const glm::dvec3& p0, const glm::dvec3& p3,
       r2 += b2 * rhs;
     }
   }
-  const double det = a11 * a22 - a12 * a12;
-  if (!(std::abs(det) > 1e-12 * std::max(1.0, a11 * a22))) return b;  // too few inner points: the straight line
-  b[1] = (a22 * r1 - a12 * r2) / det;
-  b[2] = (a11 * r2 - a12 * r1) / det;
+  // Few or bunched parameters make the normal equations nearly singular and the inner points
+  // run off by kilometres (seen on TEM-1): the fit must keep its control points within reach of
+  // the data (the points' bounding sphere, twice its radius + 1 Å), else it is pulled towards
+  // the straight thirds (Tikhonov, growing weight) and at worst is the straight line.
+  glm::dvec3 lo = glm::min(p0, p3), hi = glm::max(p0, p3);
+  std::size_t count = 0;
+  for (const auto& q : segments)
+    for (const auto& x : q) {
+      lo = glm::min(lo, x);
+      hi = glm::max(hi, x);
+      ++count;
+    }
+  const glm::dvec3 mid = 0.5 * (lo + hi);
+  const double reach = glm::length(hi - lo) + 1.0;
+  auto within = [&](const std::array<glm::dvec3, 4>& c) {
+    return glm::length(c[1] - mid) <= reach && glm::length(c[2] - mid) <= reach && std::isfinite(c[1].x + c[1].y + c[1].z + c[2].x + c[2].y + c[2].z);
+  };
+  const std::array<glm::dvec3, 4> line = b;
+  bool solved = false;
+  for (double lambda : {0.0, 1e-3, 1e-2, 1e-1, 1.0, 10.0}) {
+    const double l = lambda * double(count);
+    const double m11 = a11 + l, m22 = a22 + l, det = m11 * m22 - a12 * a12;
+    if (!(std::abs(det) > 1e-12 * std::max(1.0, m11 * m22))) continue;  // too few inner points
+    const glm::dvec3 s1 = r1 + l * line[1], s2 = r2 + l * line[2];
+    std::array<glm::dvec3, 4> c = line;
+    c[1] = (m22 * s1 - a12 * s2) / det;
+    c[2] = (m11 * s2 - a12 * s1) / det;
+    if (!within(c)) continue;
+    b = c;
+    solved = lambda == 0.0;
+    break;
+  }
+  if (!solved) return b;  // regularised or straight: no refinement towards an ill-posed optimum
+  auto cost = [&](const std::array<glm::dvec3, 4>& c, std::vector<std::vector<double>>& t) {
+    double e = 0.0;
+    for (std::size_t s = 0; s < segments.size(); ++s)
+      for (std::size_t j = 0; j < segments[s].size(); ++j) {
+        t[s][j] = foot_point(c, segments[s][j], t[s][j]);
+        const glm::dvec3 r = bezier_point(c, t[s][j]) - segments[s][j];
+        e += glm::dot(r, r);
+      }
+    return e;
+  };
+  double best = cost(b, ts);
   const double scale = std::max(1.0, glm::length(p3 - p0));
   for (int iter = 0; iter < 8; ++iter) {
     Eigen::Matrix<double, 6, 6> h = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
     for (std::size_t s = 0; s < segments.size(); ++s)
       for (std::size_t j = 0; j < segments[s].size(); ++j) {
-        double& t = ts[s][j];
-        t = foot_point(b, segments[s][j], t);
+        const double t = ts[s][j];
         const double u = 1.0 - t;
         const double c1 = 3 * t * u * u, c2 = 3 * t * t * u;
         const glm::dvec3 r = bezier_point(b, t) - segments[s][j];
@@ -497,8 +536,15 @@ std::array<glm::dvec3, 4> fit_bezier(const glm::dvec3& p0, const glm::dvec3& p3,
     h.diagonal().array() += 1e-9 * (h.trace() / 6.0 + 1e-12);  // keeps a flat direction from blowing up
     const Eigen::Matrix<double, 6, 1> step = h.ldlt().solve(-g);
     if (!step.allFinite()) break;
-    b[1] += glm::dvec3(step[0], step[1], step[2]);
-    b[2] += glm::dvec3(step[3], step[4], step[5]);
+    std::array<glm::dvec3, 4> next = b;
+    next[1] += glm::dvec3(step[0], step[1], step[2]);
+    next[2] += glm::dvec3(step[3], step[4], step[5]);
+    std::vector<std::vector<double>> next_ts = ts;
+    const double e = cost(next, next_ts);
+    if (!(e <= best) || !within(next)) break;  // a step that does not help is not taken
+    b = next;
+    ts = std::move(next_ts);
+    best = e;
     if (step.norm() < 1e-9 * scale) break;
   }
   return b;

@@ -3,6 +3,7 @@
 // and bad options are refused with a message.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -34,7 +35,7 @@ TEST(MolPathlinesCli, ClusterOpeningsPathsAndPymolAgreeOnTem1) {
   if (!std::filesystem::exists(kTraj)) GTEST_SKIP() << "no TEM-1 trajectory";
   const auto dir = test::case_dir("mol_pathlines_cli");
   const auto paths_file = dir / "paths.json", pymol_file = dir / "paths.py";
-  const auto r = pathlines("--cluster --json --paths " + test::shell_quoted(paths_file.string()) + " --pymol " +
+  const auto r = pathlines("--cluster --slow-speed 1.5 --json --paths " + test::shell_quoted(paths_file.string()) + " --pymol " +
                            test::shell_quoted(pymol_file.string()));
   ASSERT_EQ(r.rc, 0) << r.err;
   const json j = json::parse(r.out);
@@ -59,6 +60,11 @@ TEST(MolPathlinesCli, ClusterOpeningsPathsAndPymolAgreeOnTem1) {
     EXPECT_GE(e["weight"].get<std::size_t>(), 1u);
     weights += e["weight"].get<std::size_t>();
     EXPECT_EQ(e["bezier"][0], j["clusters"][e["from"].get<std::size_t>()]["centre"]) << "curves start at the cluster centre";
+    for (int k = 1; k < 3; ++k) {  // inner control points near the 8 Å ROI (one ran off to 1,500 Å once)
+      const auto& q = e["bezier"][k];
+      const double dx = q[0].get<double>() - 61.06, dy = q[1].get<double>() - 61.14, dz = q[2].get<double>() - 32.25;
+      EXPECT_LT(std::sqrt(dx * dx + dy * dy + dz * dz), 24.0) << e.dump();
+    }
   }
   EXPECT_GT(j["edges"].size(), 0u);
   EXPECT_LE(weights, j["segment_count"].get<std::size_t>());

@@ -294,6 +294,13 @@ TEST(PathlineClusters, BezierFitReproducesAPathThatIsACubic) {
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(glm::length(r.edges[0].bezier[std::size_t(i)] - cubic[std::size_t(i)]), 0.0, 1e-3) << i;  // float input
   for (const auto& x : q) EXPECT_LT(gap(r.edges[0].bezier, x), 0.01);
 
+  // Bunched, jagged points (the normal equations nearly singular): the control points stay
+  // near the data instead of running off (TEM-1 had one at 1,500 Å before this was guarded).
+  const std::vector<glm::dvec3> bunched{{0, 0, 0}, {0.01, 0.3, 0}, {0.02, -0.3, 0.1}, {5.0, 0.2, 0}, {5.01, -0.2, 0}, {5, 0, 0}};
+  const std::span<const glm::dvec3> sb[1] = {bunched};
+  const auto tame = fit_bezier(bunched.front(), bunched.back(), sb);
+  for (int i = 1; i < 3; ++i) EXPECT_LT(glm::length(tame[std::size_t(i)] - glm::dvec3(2.5, 0, 0)), 7.0) << i;
+
   // Two points only: nothing to fit, the straight line in thirds.
   const std::vector<glm::dvec3> two{cubic[0], cubic[3]};
   const std::span<const glm::dvec3> s2[1] = {two};
