@@ -244,7 +244,10 @@ class Clusterer {
     for (std::size_t e = 0; e < ends.size(); ++e) members[group[e]].push_back(ends[e]);
     for (const auto& m : members) {
       const glm::dvec3 c = mean_of(m);
-      out_.clusters.push_back({.centre = c, .radius = covering_radius(c, m, p_.coverage), .helper = true});
+      // Single linkage chains ends far apart; capped at the merge distance, a helper's sphere
+      // stays a path end and does not swallow the inner vertices of paths passing by.
+      const double r = std::min(covering_radius(c, m, p_.coverage), p_.helper_merge_distance);
+      out_.clusters.push_back({.centre = c, .radius = r, .helper = true});
     }
     forced_.assign(pts_.size(), {-1, -1});
     for (std::size_t e = 0; e < ends.size(); ++e) {
