@@ -101,6 +101,20 @@ TEST(PathlineClusters, PathEndsCloserThanTheMergeDistanceShareOneHelper) {
   ASSERT_EQ(r.edges.size(), 1u);
   EXPECT_EQ(r.edges[0].weight, 3u);
 
+  // Ends chained 2.5 Å apart over 10 Å: one helper by single linkage, its sphere capped at the
+  // merge distance rather than covering 90 % of the chain.
+  std::vector<Path> chain(5);
+  for (int k = 0; k < 5; ++k) {
+    rest(chain[std::size_t(k)], {0, 0, 0}, 9);
+    move(chain[std::size_t(k)], {20, 2.5f * float(k), 0}, 8);
+  }
+  const auto rc = cluster_pathlines(inputs(chain), 1.0, p);
+  ASSERT_EQ(rc.clusters.size(), 2u);
+  EXPECT_TRUE(rc.clusters[1].helper);
+  EXPECT_NEAR(rc.clusters[1].centre.y, 5.0, 1e-5);
+  EXPECT_DOUBLE_EQ(rc.clusters[1].radius, p.helper_merge_distance);
+  EXPECT_EQ(rc.edges.at(0).weight, 5u);
+
   p.helper_merge_distance = 0.4;  // below the spacing of the ends: three helpers, three edges
   const auto apart = cluster_pathlines(inputs(paths), 1.0, p);
   EXPECT_EQ(apart.clusters.size(), 4u);
