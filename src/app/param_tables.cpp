@@ -14,6 +14,7 @@
 #include "tessera/app/layers/remesh_volume_layer.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/mesh_representation.hpp"
+#include "tessera/app/pathlines_representation.hpp"
 #include "tessera/app/ses_representation.hpp"
 #include "tessera/fe/deviation/deviation.hpp"
 #include "tessera/fe/features/features.hpp"
@@ -35,12 +36,14 @@
 #include "tessera/mol/analysis/rmsf.hpp"
 #include "tessera/mol/structure/bonds.hpp"
 #include "tessera/mol/structure/secondary_structure.hpp"
+#include "tessera/mol/solvent/pathline_clusters.hpp"
+#include "tessera/mol/solvent/pathlines.hpp"
 #include "tessera/mol/surface/reduced_surface.hpp"
 
 namespace tessera::app {
 
 std::span<const FieldList* const> all_param_tables() {
-  static const std::array<const FieldList*, 36> tables = {
+  static const std::array<const FieldList*, 39> tables = {
       &mol::rmsd_fields,          &mol::rmsf_fields,           &mol::bond_fields,          &mol::dssp_fields,          &mol::cartoon_fields,
       &cartoon_representation_fields, &mol::reduced_surface_fields, &ses_representation_fields,
       &fe::topology_fields,       &fe::metric_limits_fields,   &fe::warp_highlight_fields, &atom_representation_fields,
@@ -52,7 +55,8 @@ std::span<const FieldList* const> all_param_tables() {
       &remesh_volume_layer_fields,
       &haptics_representation_fields, &haptics::haptic_coupling_fields, &mol::haptic_tracking_fields,
       &mol::haptics::haptic_contact_fields, &mol::haptics::haptic_charge_fields, &haptics::virtual_hand_fields,
-      &haptics::servo_fields};
+      &haptics::servo_fields,
+      &pathlines_representation_fields, &mol::pathline_fields, &mol::pathline_cluster_fields};
   return tables;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// A structure and its layers (atom representations, the cartoon; later SES, pathlines), with
+// A structure and its layers (atom representations, cartoon, SES, haptics, pathlines), with
 // an optional trajectory played by a TrajectoryPlayer. Selections are compiled and evaluated once
 // per text, again per frame only when they depend on positions.
 #include <map>
@@ -34,6 +34,8 @@ class MoleculeDocument final : public Document {
   std::string summary() const override;
 
   const mol::Molecule& molecule() const { return *molecule_; }
+  /// The structure shared with a job that outlives this call (pathline extraction).
+  std::shared_ptr<const mol::Molecule> shared_molecule() const { return molecule_; }
   LayerStack& layers() override { return layers_; }
   const LayerStack& layers() const { return layers_; }
   std::vector<AtomLayer*> atom_layers() const { return layers_.all_of<AtomLayer>(); }

@@ -11,7 +11,7 @@
 #include "tessera/app/layers/quality_layer.hpp"
 #include "tessera/app/layers/remesh_before_layer.hpp"
 #include "tessera/app/layers/remesh_volume_layer.hpp"
-#include "tessera/app/layers/haptics_layer.hpp"
+#include "tessera/app/layers/pathlines_layer.hpp"
 #include "tessera/app/layers/ses_layer.hpp"
 #include "tessera/app/layers/surface_layer.hpp"
 #include "tessera/app/layers/topology_edges_layer.hpp"
@@ -55,6 +55,7 @@ const std::vector<Entry<MoleculeDocument>>& molecule_entries() {
     v.push_back({{"cartoon", "cartoon (ribbons, arrows, tubes)"}, [](MoleculeDocument& d) { return std::make_unique<CartoonLayer>(d); }});
     v.push_back({{"ses", "solvent excluded surface (reduced surface, ray cast)"}, [](MoleculeDocument& d) { return std::make_unique<SesLayer>(d); }});
     v.push_back({{"haptics", "haptic stylus: atom tracking and surface feel"}, [](MoleculeDocument& d) { return std::make_unique<HapticsLayer>(d); }});
+    v.push_back({{"pathlines", "solvent pathlines through a region (direct or clustered)"}, [](MoleculeDocument& d) { return std::make_unique<PathlinesLayer>(d); }});
     return v;
   }();
   return e;
