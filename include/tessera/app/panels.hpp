@@ -209,6 +209,9 @@ void draw_viewport(Workbench& wb, GuiState& gui, const std::function<ImTextureID
 void handle_shortcuts(Workbench& wb, GuiState& gui);
 /// Once per frame: every haptics layer hands the servo what it needs and takes back what it did.
 void update_haptics(Workbench& wb);
+/// Once per frame: every pathlines layer takes a finished extraction, starts a requested one as a
+/// job (cancelling one that runs first) and moves its direction ramp on.
+void update_pathlines(Workbench& wb);
 /// Records the last item's rectangle under `name` in gui.items.
 void note_item(GuiState& gui, const std::string& name);
 /// A job's progress bar (its stage and percent) and Cancel while it is queued or running, noted as

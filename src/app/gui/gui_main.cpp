@@ -131,6 +131,7 @@ int run_gui(const GuiOptions& o) {
       handle_shortcuts(wb, gui);
       draw_panels(wb, gui);
       update_haptics(wb);
+      update_pathlines(wb);
       // The GUI frame and `tessera render` share Workbench::render exactly.
       draw_viewport(wb, gui, [&](int w, int h) {
         fb.resize(w, h);

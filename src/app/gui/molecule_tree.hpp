@@ -1,6 +1,7 @@
 #pragma once
 // A molecule's entries in the workspace tree (private to the GUI): its representations, each
-// atom layer, the cartoon or the SES, in drawing order, with "+ representation", "+ cartoon", "+ SES".
+// atom layer, the cartoon, the SES, haptics or pathlines, in drawing order, with "+ representation", "+ cartoon",
+// "+ SES", "+ haptics", "+ pathlines".
 #include <string>
 
 #include "tessera/app/panels.hpp"
@@ -11,6 +12,7 @@ class MoleculeDocument;
 class CartoonLayer;
 class SesLayer;
 class HapticsLayer;
+class PathlinesLayer;
 
 void draw_molecule_tree(GuiState& gui, MoleculeDocument& doc, std::size_t doc_index);
 /// The cartoon layer's settings under its open tree node (`key` names its items) and what the
@@ -20,5 +22,7 @@ void draw_cartoon_settings(GuiState& gui, CartoonLayer& layer, const std::string
 void draw_ses_settings(GuiState& gui, MoleculeDocument& doc, SesLayer& layer, const std::string& key);
 /// The haptics layer: device, Start/Stop, mode and parameters, what the servo measures, live plots.
 void draw_haptics_settings(GuiState& gui, MoleculeDocument& doc, HapticsLayer& layer, const std::string& key);
+/// The pathlines layer: ROI, extraction (a job), mode, smoothing and clustering, encodings, statistics.
+void draw_pathlines_settings(GuiState& gui, MoleculeDocument& doc, PathlinesLayer& layer, const std::string& key);
 
 }  // namespace tessera::app
