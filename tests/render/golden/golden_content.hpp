@@ -265,6 +265,22 @@ inline void expect_content(const std::string& session, const Image& img) {
       }
     EXPECT_GT(touching, 5);
     EXPECT_GT(fg, 0.4);
+  } else if (session == "tem1_pathlines_direct" || session == "tem1_pathlines_clustered") {
+    // Over a grey cartoon (no hue of its own), docs/pathlines.md's colour maps: in direct mode the
+    // time map's four stops, red (hue bin 0-30 deg), yellow (30-90), cyan (180-210) and blue
+    // (210-270), and little green (only where the map passes between yellow and cyan); clustered,
+    // the slow clusters' green (40, 170, 70: hue 138 deg) and the edges' yellow-to-blue.
+    const auto bins = hue_bins(img);
+    const std::size_t red = bins[0] + bins[11], yellow = bins[1] + bins[2], green = bins[4], cyan = bins[6], blue = bins[7] + bins[8];
+    EXPECT_GT(yellow, 1000u);
+    EXPECT_GT(blue, 1000u);
+    if (session == "tem1_pathlines_direct") {
+      EXPECT_GT(red, 1000u);
+      EXPECT_GT(cyan, 1000u);
+      EXPECT_LT(green, 600u);
+    } else {
+      EXPECT_GT(green, 2000u);
+    }
   } else {
     ADD_FAILURE() << "golden session " << session << " has no independent assertion";
   }

@@ -58,6 +58,8 @@ static const GoldenCase kCases[] = {
     {"aon_ses_chain", {}},      // 1AON SES by chain: 58,870 atoms, 250k patches
     {"tem1_ses_frame100", {}},  // the SES of TEM-1's protein on trajectory frame 100, by residue type
     {"crn_haptics_contact", {}},  // the haptic stylus (orange) pressed into 1CRN's SES, resting on it, its contact point crimson
+    {"tem1_pathlines_direct", {}},     // TEM-1's waters through 8 Å around Ser70 OG (persist 5, extended 5 frames), every path a tube coloured by time, speed and direction (Fig. 3.28)
+    {"tem1_pathlines_clustered", {}},  // the same paths clustered (Figs. 3.30-3.32): green slow clusters, grey helpers, yellow-to-blue Bézier edges over the thin smoothed paths
     {"tem1_rmsf", {}},        // TEM-1 aligned on the backbone, coloured by RMSF over the 200 frames  // cylinder impostors for bonds, sphere impostors for atoms
 };
 
