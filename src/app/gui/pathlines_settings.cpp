@@ -55,7 +55,8 @@ void draw_pathlines_settings(GuiState& gui, MoleculeDocument& doc, PathlinesLaye
   auto& ex = layer.extraction_params();
   auto& cp = layer.cluster_params();
   bool changed = false;
-  push_label_width("Helper merge [\xc3\x85]");
+  // The tree is narrow and these labels long: fields take a bit under half of the row.
+  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.42f);
   bool visible = layer.visible();
   if (ImGui::Checkbox("Visible", &visible)) layer.set_visible(visible);
   if (!doc.has_trajectory()) {
@@ -112,8 +113,10 @@ void draw_pathlines_settings(GuiState& gui, MoleculeDocument& doc, PathlinesLaye
     note_item(gui, key + ".slow_speed");
     int run = int(cp.min_run);
     if (ImGui::SliderInt("Min run", &run, 1, 50)) cp.min_run = std::size_t(run), changed = true;
+    note_item(gui, key + ".min_run");
     if (ImGui::SliderFloat("Coverage", &cover, 0.1f, 1.0f, "%.2f")) cp.coverage = cover, changed = true;
     if (ImGui::SliderFloat("Helper merge [\xc3\x85]", &merge, 0.0f, 20.0f, "%.1f")) cp.helper_merge_distance = merge, changed = true;
+    note_item(gui, key + ".helper_merge");
     if (ImGui::SliderFloat("Separation [\xc3\x85]", &sep, 0.0f, 10.0f, "%.1f")) cp.separation = sep, changed = true;
     changed |= draw_field(mol::pathline_cluster_fields, "drop_single_edges", cp);
     changed |= draw_field(pathlines_representation_fields, "edge_radius", rep);

@@ -21,6 +21,10 @@
 #   haptics EXE SESSION OUT W H: open a session with a haptics layer near TEM-1's Ser70, open its entry,
 #       Start (the virtual device), a screenshot, hold G (the device's button: grab the nearest atom), Play, a
 #       screenshot while the trajectory drags the stylus, release G, a screenshot, Stop, quit
+#   pathlines EXE SESSION OUT W H: open a session of TEM-1 with its trajectory, "+ pathlines", open the layer's
+#       entry, type a bad ROI (refused in red), then a sphere around Ser70 OG, Enter (the extraction job), a
+#       screenshot of direct mode, Clustered, a screenshot, slow speed, min run and helper merge typed into their
+#       sliders (re-clustered at once), a screenshot, quit
 # Every step is logged to OUT/steps.txt; the workbench's log goes to OUT/stderr.txt.
 set -u
 mode=$1 exe=$2 input=$3 out=$4 width=$5 height=$6
@@ -301,6 +305,53 @@ elif [ "$mode" = haptics ]; then
   screenshot "$out/haptics_b.png"
   click_until haptics0.start "haptics: stopped after"
   step "$(grep -o 'haptics: stopped after .*' "$out/stderr.txt" | tail -1)"
+elif [ "$mode" = pathlines ]; then
+  step "viewport rect $(rect viewport)"
+  wait_item add_pathlines
+  sleep 0.5
+  screenshot "$out/pathlines_before.png"
+  click_item add_pathlines
+  wait_item pathlines0
+  click_item pathlines0
+  wait_item pathlines0.roi
+  type_roi() {
+    read -r fx fy < <(item pathlines0.roi left)
+    click "$fx" "$fy"
+    press ctrl a
+    xdotool type --delay 60 "$1"
+    press Return
+  }
+  type_roi "sphere 61.06 61.14 32.25"
+  wait_item pathlines0.roi.error
+  step "bad ROI refused"
+  type_roi "sphere 61.06 61.14 32.25 8"
+  wait_log "pathlines: [0-9]* paths of"
+  step "$(grep -o 'pathlines: [0-9]* paths of [0-9]* molecules over [0-9]* frames' "$out/stderr.txt" | tail -1)"
+  sleep 1
+  screenshot "$out/pathlines_direct.png"
+  click_item pathlines0.clustered
+  step "clustered"
+  sleep 1
+  screenshot "$out/pathlines_clustered_defaults.png"
+  # Ctrl+click turns an ImGui slider into a text field: the golden's clustering (40 ps are short,
+  # most motion near the protein is under the 2 Å/ps default).
+  type_slider() {
+    wait_item "$1"
+    read -r sx sy < <(item "$1" left)  # the rectangle holds the label too: the frame is on its left
+    xdotool mousemove --window "$win" "$sx" "$sy"; sleep 0.2
+    xdotool keydown ctrl; sleep 0.1; xdotool mousedown 1; sleep 0.15; xdotool mouseup 1; sleep 0.1; xdotool keyup ctrl; sleep 0.3
+    press ctrl a
+    xdotool type --delay 60 "$2"
+    press Return
+    step "typed $2 into $1"
+  }
+  type_slider pathlines0.slow_speed 1.2
+  type_slider pathlines0.min_run 15
+  type_slider pathlines0.helper_merge 1.5
+  sleep 1
+  screenshot "$out/pathlines_clustered.png"
+  wait_item pathlines0.timing
+  step "timing shown"
 else
   # Typing a selection reaches the field only: o and f are shortcuts outside it.
   wait_item analysis.rmsd_selection

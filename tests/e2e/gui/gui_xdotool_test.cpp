@@ -278,3 +278,46 @@ TEST(GuiXdotool, HapticsGrabsAnAtomAndFeelsTheTrajectory) {
   EXPECT_GT(changed_pixels(a, b, view, pack_rgba(0, 0, 0)).pixels, 200) << "the trajectory moved on";
   update_docs(out / "haptics_a.png", "workbench_haptics.png");
 }
+
+// The pathlines layer in the window (docs/pathlines.md, "In the workbench"): "+ pathlines" on TEM-1,
+// a ROI missing its radius is refused in red, a sphere of 8 Å around Ser70 OG runs the extraction
+// job (the MDAnalysis oracle's 147 visits of 36 waters), direct mode draws the time map's red,
+// yellow, cyan and blue over the grey cartoon, Clustered changes the picture to the green
+// clusters and yellow-to-blue edges, and clustering values typed into the sliders change it again.
+TEST(GuiXdotool, PathlinesLayerExtractsAndClustersTheWatersOfTem1) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  const auto out = out_dir("gui_xdotool/pathlines");
+  auto r = drive("pathlines", source_dir("tests/sessions/tem1_cartoon_roi.json"), out, 1000, 700);
+  const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
+  ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
+  EXPECT_NE(steps.find("bad ROI refused"), std::string::npos) << steps;
+  EXPECT_NE(steps.find("pathlines: 147 paths of 36 molecules over 200 frames"), std::string::npos) << steps;
+  const Image before = io::read_png(out / "pathlines_before.png"), direct = io::read_png(out / "pathlines_direct.png"),
+              defaults = io::read_png(out / "pathlines_clustered_defaults.png"), clustered = io::read_png(out / "pathlines_clustered.png");
+  const PixelRect view = viewport_rect(steps);
+  ASSERT_GT(view.area(), 0) << steps;
+  // Pixels of a hue (max - min channel > 80), by the time map's stops: red, yellow, cyan, blue.
+  auto hue_count = [&](const Image& img, auto pred) {
+    int n = 0;
+    for (int y = view.y0; y < view.y1; ++y)
+      for (int x = view.x0; x < view.x1; ++x) {
+        const std::uint8_t* p = img.pixel(x, y);
+        const int r = p[0], g = p[1], b = p[2];
+        n += std::max({r, g, b}) - std::min({r, g, b}) > 80 && pred(r, g, b);
+      }
+    return n;
+  };
+  auto reddish = [](int r, int g, int b) { return r > g + 60 && r > b + 60; };
+  auto yellowish = [](int r, int g, int b) { return r > b + 60 && g > b + 60 && std::abs(r - g) < 50; };
+  auto cyanish = [](int r, int g, int b) { return g > r + 60 && b > r + 60 && std::abs(g - b) < 50; };
+  auto blueish = [](int r, int g, int b) { return b > r + 60 && b > g + 60; };
+  EXPECT_EQ(hue_count(before, reddish) + hue_count(before, blueish), 0) << "a grey cartoon before";
+  for (auto* pred : {+reddish, +yellowish, +cyanish, +blueish}) EXPECT_GT(hue_count(direct, pred), 30);
+  auto greenish = [](int r, int g, int b) { return g > r + 60 && g > b + 40; };
+  EXPECT_GT(changed_pixels(direct, clustered, view, pack_rgba(0, 0, 0)).pixels, 500) << "clustered draws something else";
+  EXPECT_GT(hue_count(clustered, greenish), hue_count(direct, greenish) + 100) << "the green slow clusters";
+  EXPECT_NE(steps.find("typed 1.5 into pathlines0.helper_merge"), std::string::npos) << steps;
+  EXPECT_GT(changed_pixels(defaults, clustered, view, pack_rgba(0, 0, 0)).pixels, 500) << "the sliders clustered again";
+  EXPECT_GT(hue_count(clustered, yellowish), 30) << "edges leave their cluster yellow";
+  update_docs(out / "pathlines_clustered.png", "workbench_pathlines.png");
+}
