@@ -42,6 +42,7 @@ class GuiDriver {
     imgui_.frame([&] {
       app::handle_shortcuts(wb_, gui_);
       app::draw_panels(wb_, gui_);
+      app::update_pathlines(wb_);
       app::draw_viewport(wb_, gui_, [](int, int) { return ImTextureID(nullptr); });
     });
     wb_.jobs.poll();
