@@ -262,3 +262,13 @@ TEST(PathlinesLayer, ACancelledJobKeepsThePathsThereWere) {
   EXPECT_FALSE(l.extraction_stale());
   for (const auto* p : l.paths()) EXPECT_GE(p->frames(), 10u);
 }
+
+// The guard on fitted edges (analytic cases): a straight cubic and a bent one within a few chords
+// pass; a non-finite control point or one 100 chords away is refused (drawn straight).
+TEST(PathlinesLayer, DivergedBezierEdgesAreRefused) {
+  const glm::dvec3 a(0.0), b(3.0, 0.0, 0.0);
+  EXPECT_TRUE(plausible_bezier({a, glm::dvec3(1, 0, 0), glm::dvec3(2, 0, 0), b}));
+  EXPECT_TRUE(plausible_bezier({a, glm::dvec3(1, 5, 0), glm::dvec3(2, 5, 0), b}));
+  EXPECT_FALSE(plausible_bezier({a, glm::dvec3(1, 300, 0), glm::dvec3(2, 0, 0), b}));
+  EXPECT_FALSE(plausible_bezier({a, glm::dvec3(1, 0, 0), glm::dvec3(2, 0, 0), glm::dvec3(std::nan(""), 0, 0)}));
+}
