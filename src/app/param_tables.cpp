@@ -15,6 +15,7 @@
 #include "tessera/app/mesh_document.hpp"
 #include "tessera/app/mesh_representation.hpp"
 #include "tessera/app/ses_representation.hpp"
+#include "tessera/app/solvent_filter_representation.hpp"
 #include "tessera/fe/deviation/deviation.hpp"
 #include "tessera/fe/features/features.hpp"
 #include "tessera/fe/holes/fill_holes.hpp"
@@ -40,7 +41,7 @@
 namespace tessera::app {
 
 std::span<const FieldList* const> all_param_tables() {
-  static const std::array<const FieldList*, 36> tables = {
+  static const std::array<const FieldList*, 37> tables = {
       &mol::rmsd_fields,          &mol::rmsf_fields,           &mol::bond_fields,          &mol::dssp_fields,          &mol::cartoon_fields,
       &cartoon_representation_fields, &mol::reduced_surface_fields, &ses_representation_fields,
       &fe::topology_fields,       &fe::metric_limits_fields,   &fe::warp_highlight_fields, &atom_representation_fields,
@@ -52,7 +53,7 @@ std::span<const FieldList* const> all_param_tables() {
       &remesh_volume_layer_fields,
       &haptics_representation_fields, &haptics::haptic_coupling_fields, &mol::haptic_tracking_fields,
       &mol::haptics::haptic_contact_fields, &mol::haptics::haptic_charge_fields, &haptics::virtual_hand_fields,
-      &haptics::servo_fields};
+      &haptics::servo_fields,     &solvent_filter_representation_fields};
   return tables;
 }
 

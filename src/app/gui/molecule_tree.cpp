@@ -9,6 +9,7 @@
 #include "tessera/app/layers/cartoon_layer.hpp"
 #include "tessera/app/layers/registry.hpp"
 #include "tessera/app/layers/haptics_layer.hpp"
+#include "tessera/app/layers/solvent_filter_layer.hpp"
 #include "tessera/app/layers/ses_layer.hpp"
 #include "tessera/app/molecule_document.hpp"
 
@@ -49,18 +50,20 @@ void draw_molecule_tree(GuiState& gui, MoleculeDocument& d, std::size_t doc_inde
   LayerStack& layers = d.layers();
   const std::string prefix = doc_index ? "doc" + std::to_string(doc_index) + "." : std::string();
   std::optional<std::size_t> up, remove;
-  std::size_t atom_index = 0, cartoon_index = 0, ses_index = 0, haptics_index = 0;  // item names count each kind on its own
+  std::size_t atom_index = 0, cartoon_index = 0, ses_index = 0, haptics_index = 0, filter_index = 0;  // item names count each kind on its own
   for (std::size_t i = 0; i < layers.size(); ++i) {
     Layer& layer = layers[i];
     auto* atoms = dynamic_cast<AtomLayer*>(&layer);
     auto* cartoon = dynamic_cast<CartoonLayer*>(&layer);
     auto* ses = dynamic_cast<SesLayer*>(&layer);
     auto* haptic = dynamic_cast<HapticsLayer*>(&layer);
-    if (!atoms && !cartoon && !ses && !haptic) continue;
+    auto* filter = dynamic_cast<SolventFilterLayer*>(&layer);
+    if (!atoms && !cartoon && !ses && !haptic && !filter) continue;
     ImGui::PushID(int(i));
     const std::string key = prefix + (atoms     ? "rep" + std::to_string(atom_index++)
                                       : cartoon ? "cartoon" + std::to_string(cartoon_index++)
                                       : ses     ? "ses" + std::to_string(ses_index++)
+                                      : filter  ? "filter" + std::to_string(filter_index++)
                                                 : "haptics" + std::to_string(haptics_index++));
     // A fixed ID: the label shows style and selection, and changes when they do; the entry stays open.
     const bool open = atoms ? ImGui::TreeNodeEx("rep", ImGuiTreeNodeFlags_None, "%s: %s", to_string(atoms->representation().style),
@@ -76,6 +79,7 @@ void draw_molecule_tree(GuiState& gui, MoleculeDocument& d, std::size_t doc_inde
       if (cartoon) draw_cartoon_settings(gui, *cartoon, key);
       if (ses) draw_ses_settings(gui, d, *ses, key);
       if (haptic) draw_haptics_settings(gui, d, *haptic, key);
+      if (filter) draw_solvent_filter_settings(gui, d, *filter, key);
       ImGui::TreePop();
     }
     ImGui::PopID();
@@ -99,6 +103,9 @@ void draw_molecule_tree(GuiState& gui, MoleculeDocument& d, std::size_t doc_inde
   same_line_if_fits("+ haptics");
   if (ImGui::SmallButton("+ haptics")) layers.add(make_molecule_layer("haptics", d));
   note_item(gui, prefix + "add_haptics");
+  same_line_if_fits("+ solvent filter");
+  if (ImGui::SmallButton("+ solvent filter")) layers.add(make_molecule_layer("solvent_filter", d));
+  note_item(gui, prefix + "add_solvent_filter");
   if (auto* p = d.player()) ImGui::TextWrapped("trajectory %s: %zu frames", p->path().filename().string().c_str(), p->frame_count());
 }
 

@@ -11,6 +11,7 @@ class MoleculeDocument;
 class CartoonLayer;
 class SesLayer;
 class HapticsLayer;
+class SolventFilterLayer;
 
 void draw_molecule_tree(GuiState& gui, MoleculeDocument& doc, std::size_t doc_index);
 /// The cartoon layer's settings under its open tree node (`key` names its items) and what the
@@ -19,6 +20,8 @@ void draw_cartoon_settings(GuiState& gui, CartoonLayer& layer, const std::string
 /// The SES layer's settings and what its last surface build measured.
 void draw_ses_settings(GuiState& gui, MoleculeDocument& doc, SesLayer& layer, const std::string& key);
 /// The haptics layer: device, Start/Stop, mode and parameters, what the servo measures, live plots.
+/// The solvent filter layer: criteria, colouring, the passing count and a histogram of the value.
+void draw_solvent_filter_settings(GuiState& gui, MoleculeDocument& doc, SolventFilterLayer& layer, const std::string& key);
 void draw_haptics_settings(GuiState& gui, MoleculeDocument& doc, HapticsLayer& layer, const std::string& key);
 
 }  // namespace tessera::app

@@ -13,6 +13,7 @@
 #include "tessera/app/layers/remesh_volume_layer.hpp"
 #include "tessera/app/layers/haptics_layer.hpp"
 #include "tessera/app/layers/ses_layer.hpp"
+#include "tessera/app/layers/solvent_filter_layer.hpp"
 #include "tessera/app/layers/surface_layer.hpp"
 #include "tessera/app/layers/topology_edges_layer.hpp"
 #include "tessera/app/layers/warp_diagonals_layer.hpp"
@@ -54,6 +55,8 @@ const std::vector<Entry<MoleculeDocument>>& molecule_entries() {
     }
     v.push_back({{"cartoon", "cartoon (ribbons, arrows, tubes)"}, [](MoleculeDocument& d) { return std::make_unique<CartoonLayer>(d); }});
     v.push_back({{"ses", "solvent excluded surface (reduced surface, ray cast)"}, [](MoleculeDocument& d) { return std::make_unique<SesLayer>(d); }});
+    v.push_back({{"solvent_filter", "solvent filter: radius, charge, distance, speed (thesis §3.6.1)"},
+                 [](MoleculeDocument& d) { return std::make_unique<SolventFilterLayer>(d); }});
     v.push_back({{"haptics", "haptic stylus: atom tracking and surface feel"}, [](MoleculeDocument& d) { return std::make_unique<HapticsLayer>(d); }});
     return v;
   }();

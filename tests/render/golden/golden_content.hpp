@@ -168,6 +168,14 @@ inline void expect_content(const std::string& session, const Image& img) {
     EXPECT_GT(double(n(is_red)), 0.3 * area);
     EXPECT_GT(double(grey), 0.3 * area);
     EXPECT_GT(double(n(is_red) + grey), 0.8 * area);
+  } else if (session == "tem1_solvent_filter") {
+    // The first hydration shell only: waters within 3 Å hug the grey protein lines, coloured by
+    // distance on blue-white-red, so both ends show; the bulk water (8,500 molecules) is gone,
+    // which leaves more than half of the picture background.
+    EXPECT_GT(n([](int r, int g, int b) { return b > r + 60 && b > g + 20; }), 300u);
+    EXPECT_GT(n([](int r, int g, int b) { return r > b + 60 && r > g + 40; }), 300u);
+    EXPECT_LT(fg, 0.5);
+    EXPECT_GT(fg, 0.1);
   } else if (session == "tem1_rmsf") {
     // RMSF on viridis: mostly the violet low end, the mobile loops at the green-yellow end, and no
     // red (the ramp has none, CPK oxygens would).

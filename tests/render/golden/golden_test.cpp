@@ -58,6 +58,7 @@ static const GoldenCase kCases[] = {
     {"aon_ses_chain", {}},      // 1AON SES by chain: 58,870 atoms, 250k patches
     {"tem1_ses_frame100", {}},  // the SES of TEM-1's protein on trajectory frame 100, by residue type
     {"crn_haptics_contact", {}},  // the haptic stylus (orange) pressed into 1CRN's SES, resting on it, its contact point crimson
+    {"tem1_solvent_filter", {}},  // TEM-1 frame 150: the waters within 3 Å of the protein's vdW surface (thesis §3.6.1), blue near to red far
     {"tem1_rmsf", {}},        // TEM-1 aligned on the backbone, coloured by RMSF over the 200 frames  // cylinder impostors for bonds, sphere impostors for atoms
 };
 
