@@ -60,6 +60,7 @@ static const GoldenCase kCases[] = {
     {"crn_haptics_contact", {}},  // the haptic stylus (orange) pressed into 1CRN's SES, resting on it, its contact point crimson
     {"tem1_pathlines_direct", {}},     // TEM-1's waters through 8 Å around Ser70 OG (persist 5, extended 5 frames), every path a tube coloured by time, speed and direction (Fig. 3.28)
     {"tem1_pathlines_clustered", {}},  // the same paths clustered (Figs. 3.30-3.32): green slow clusters, grey helpers, yellow-to-blue Bézier edges over the thin smoothed paths
+    {"tem1_solvent_filter", {}},  // TEM-1 frame 150: the waters within 3 Å of the protein's vdW surface (thesis §3.6.1), blue near to red far
     {"tem1_rmsf", {}},        // TEM-1 aligned on the backbone, coloured by RMSF over the 200 frames  // cylinder impostors for bonds, sphere impostors for atoms
 };
 
