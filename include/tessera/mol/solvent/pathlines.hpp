@@ -2,8 +2,9 @@
 // Solvent pathlines by streaming ROI tracking (thesis §3.6.2, [BGB+08]): which solvent molecules
 // enter a region of interest, when (visits), and the path they take while inside (optionally
 // extended before entry and after exit), unwrapped across periodic boundaries. ONE pass over the
-// frames; memory O(solvent molecules) for the unwrapping state plus O(extend_frames × solvent
-// molecules) for the look-back ring plus the paths recorded. Smoothing (cos²) and clustering of
+// frames (pathline_blocks.hpp: one frame block over the whole trajectory; several blocks on
+// several processes give the same result); memory O(solvent molecules) for the unwrapping state
+// plus O(extend_frames × solvent molecules) for the look-back ring plus the paths recorded. Smoothing (cos²) and clustering of
 // the paths come later (docs/pathlines.md).
 #include <cstddef>
 #include <string>
