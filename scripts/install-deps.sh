@@ -16,6 +16,7 @@ PKGS=(
   python3 python3-numpy python3-mdanalysis python3-gemmi python3-vtk9
   dssp  # mkdssp: regenerates tests/unit/mol_struct/data/*.dssp.txt (not needed to run the tests)
   clang libclang-rt-14-dev
+  libopenmpi-dev openmpi-bin  # mpirun -n N tessera mol pathlines (frame blocks per rank) and its test
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -49,3 +49,15 @@ add_executable(tessera main.cpp)
 target_link_libraries(tessera PRIVATE tessera_cli)
 set_target_properties(tessera PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_definitions(tessera_app PRIVATE TESSERA_SOURCE_ROOT="${CMAKE_SOURCE_DIR}")
+
+# MPI (Debian's OpenMPI) for `mpirun -n N tessera mol pathlines`: linked to the executable only,
+# never to a library; without it the tessera binary simply runs as one process.
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+  target_sources(tessera PRIVATE mpi/mpi_process_group.cpp)
+  target_include_directories(tessera PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(tessera PRIVATE TESSERA_WITH_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  target_link_libraries(tessera PRIVATE MPI::MPI_C)
+else()
+  message(STATUS "MPI not found: tessera runs as one process only (mol pathlines under mpirun needs libopenmpi-dev)")
+endif()
