@@ -49,29 +49,26 @@ void run_pathlines(const PathlineArgs& a, CommandContext& ctx) {
   sp.detect_bonds = false;
   sp.compute_secondary = false;
   const mol::Molecule m = read_topology(a.top, sp, a.drop_nonfinite);
-  UsedFrames used;
-  auto t_pass = std::chrono::steady_clock::now();
-  auto one_process = [&] {
-    auto reader = io::open_trajectory(a.traj, m.atom_count());
-    // Decoding is most of the pass: readers of their own decode ahead on every core (an intact
-    // file only; a damaged one goes through analyse_frames' frame check on one reader).
-    const unsigned threads = a.threads > 0 ? unsigned(a.threads) : std::max(1u, std::thread::hardware_concurrency());
-    if (threads > 1 && !reader->damage().damaged && reader->frame_count() > 1) {
-      std::vector<std::unique_ptr<mol::TrajectoryReader>> readers;
-      readers.push_back(std::move(reader));
-      for (unsigned k = 1; k < threads; ++k) readers.push_back(io::open_trajectory(a.traj, m.atom_count()));
-      reader = std::make_unique<mol::ReadAheadReader>(std::move(readers), 4 * threads);
-    }
-    t_pass = std::chrono::steady_clock::now();
-    return analyse_frames(reader, a.skip_bad_frames, 0, used, [&](mol::TrajectoryReader& t, std::size_t) {
-      return mol::extract_pathlines(m, t, roi, p, Progress::none());
-    });
-  };
-  // Under mpirun the ranks track frame blocks and rank 0 stitches and writes (docs/pathlines_mpi.md).
+  // Under mpirun the ranks track frame blocks on readers of their own; rank 0 stitches and writes (docs/pathlines_mpi.md).
   ProcessGroup* ranks = process_group();
-  mol::PathlineResult r = ranks && ranks->size() > 1 ? pathlines_on_ranks(*ranks, m, a.traj, roi, p, a.threads, a.skip_bad_frames)
-                                                     : one_process();
-  if (ranks && ranks->rank() != 0) return;
+  const bool on_ranks = ranks && ranks->size() > 1;
+  std::unique_ptr<mol::TrajectoryReader> reader = on_ranks ? nullptr : io::open_trajectory(a.traj, m.atom_count());
+  // Decoding is most of the pass: readers of their own decode ahead on every core (an intact
+  // file only; a damaged one goes through analyse_frames' frame check on one reader).
+  const unsigned threads = a.threads > 0 ? unsigned(a.threads) : std::max(1u, std::thread::hardware_concurrency());
+  if (!on_ranks && threads > 1 && !reader->damage().damaged && reader->frame_count() > 1) {
+    std::vector<std::unique_ptr<mol::TrajectoryReader>> readers;
+    readers.push_back(std::move(reader));
+    for (unsigned k = 1; k < threads; ++k) readers.push_back(io::open_trajectory(a.traj, m.atom_count()));
+    reader = std::make_unique<mol::ReadAheadReader>(std::move(readers), 4 * threads);
+  }
+  UsedFrames used;
+  const auto t_pass = std::chrono::steady_clock::now();
+  mol::PathlineResult r = on_ranks ? pathlines_on_ranks(*ranks, m, a.traj, roi, p, a.threads, a.skip_bad_frames)
+                                    : analyse_frames(reader, a.skip_bad_frames, 0, used, [&](mol::TrajectoryReader& t, std::size_t) {
+    return mol::extract_pathlines(m, t, roi, p, Progress::none());
+  });
+  if (on_ranks && ranks->rank() != 0) return;
   if (!r.status.ok()) throw Error(r.status.code, r.status.message);
   const auto t1 = std::chrono::steady_clock::now();
   const double seconds = std::chrono::duration<double>(t1 - t0).count();  // topology + trajectory

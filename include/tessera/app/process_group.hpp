@@ -48,11 +48,11 @@ void run_on_ranks(int& exit_code, Body body) {
   if (!g || g->size() <= 1) return body();
   std::exception_ptr error;
   Status mine;
+  bool elsewhere = false;
   try {
     body();
   } catch (const FailedElsewhere&) {
-    exit_code = 1;
-    return;
+    elsewhere = true;
   } catch (...) {
     error = std::current_exception();
     mine = current_exception_status();
@@ -64,7 +64,8 @@ void run_on_ranks(int& exit_code, Body body) {
     exit_code = 1;
     return;
   }
-  if (!g->agreement_failed() && g->all_ok(!error)) return;  // after a good agreement only rank 0 went on
+  // After a good agreement only rank 0 went on (stitch, outputs): every rank learns how it ended.
+  if (!g->agreement_failed() && g->all_ok(!error && !elsewhere)) return;
   if (error) std::rethrow_exception(error);
   exit_code = 1;
 }
