@@ -43,7 +43,7 @@ class BlockTracker {
   BlockTracker(const Molecule& mol, const Roi& roi, const PathlineParams& params, const detail::SolventMolecules& solvent,
                FrameBlock block, FrameBlock reads, PathlineBlock& out)
       : mol_(mol), roi_(roi), solvent_(solvent), block_(block), reads_(reads), out_(out), nmol_(solvent.size()),
-        limit_(extension_limit(params)),
+        persist_(params.persist), limit_(extension_limit(params)),
         length_(params.extend_angstrom > 0.0 ? params.extend_angstrom : std::numeric_limits<double>::infinity()),
         unwrap_all_(limit_ > 0), ring_(limit_ * nmol_), raw_(nmol_), unwrapped_(nmol_), last_inside_(nmol_, kNone),
         inside_(roi.geometric() ? 0 : nmol_, 0), track_of_(nmol_, -1) {
@@ -170,11 +170,14 @@ class BlockTracker {
     if (++t.after_frames >= limit_ || t.after_length >= length_) close(t);
   }
 
+  // A visit begun and ended in this block is final: one shorter than persist is dropped here, so
+  // memory holds the kept paths (and the open parts, whose length only the stitch knows).
   void close(Track& t) {
     extending_count_ -= t.extending;
     t.extending = false;
     t.in_visit = false;
-    if (begun_) out_.visits.push_back(std::move(t.path));
+    const bool whole = !t.path.open_start && !t.path.open_end;
+    if (begun_ && !(whole && t.path.last_frame - t.path.first_frame + 1 < persist_)) out_.visits.push_back(std::move(t.path));
     t.path = PartialVisit{};
   }
 
@@ -232,7 +235,7 @@ class BlockTracker {
   const detail::SolventMolecules& solvent_;
   FrameBlock block_, reads_;
   PathlineBlock& out_;
-  std::size_t nmol_, limit_;
+  std::size_t nmol_, persist_, limit_;
   double length_;                       // Å budget of an extension (infinite: frames only)
   bool unwrap_all_;
   std::vector<glm::dvec3> ring_;        // ring_[(frame % limit_) * nmol_ + m]: unwrapped first atom

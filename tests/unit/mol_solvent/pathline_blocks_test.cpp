@@ -247,6 +247,26 @@ TEST(PathlineBlocks, Tem1SplitAtEveryBorderAndIntoThreeToFiveBlocksEqualsOnePass
   expect_same(one, in_blocks(mol, r, sphere, all, split_frames(200, 3), true), "all waters, 3 blocks");
 }
 
+TEST(PathlineBlocks, ABlockDropsItsWholeShortVisitsAndKeepsOpenParts) {
+  const Molecule mol = make_molecule();
+  Synthetic r;
+  // Whole trajectory, persist 3: W1's 22-23 and W2's 2-3, 14-15, 19 are gone before the stitch.
+  const PathlineBlock all = track_pathline_block(mol, r, roi(), {.persist = 3}, {0, kFrames});
+  EXPECT_EQ(all.visits.size(), 4u);
+  // Persist 30 is longer than anything: only the parts open at a border remain (their length is
+  // the stitch's to judge) in [10, 20): W0 (8-12) and W2 (6-10) at its start, W2 (19) at its end,
+  // W3 at both; W2's whole 14-15 is dropped.
+  const PathlineBlock mid = track_pathline_block(mol, r, roi(), {.persist = 30}, {10, 20});
+  ASSERT_EQ(mid.visits.size(), 4u);
+  std::size_t starts = 0, ends = 0;
+  for (const PartialVisit& v : mid.visits) {
+    EXPECT_TRUE(v.open_start || v.open_end) << v.molecule << " " << v.first_frame;
+    starts += v.open_start, ends += v.open_end;
+  }
+  EXPECT_EQ(starts, 3u);
+  EXPECT_EQ(ends, 2u);
+}
+
 TEST(PathlineBlocks, SplitFramesCoversTheTrajectoryEvenly) {
   EXPECT_EQ(split_frames(10, 3), (std::vector<FrameBlock>{{0, 4}, {4, 7}, {7, 10}}));
   EXPECT_EQ(split_frames(2, 3), (std::vector<FrameBlock>{{0, 1}, {1, 2}, {2, 2}}));

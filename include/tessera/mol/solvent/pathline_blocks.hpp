@@ -62,7 +62,7 @@ struct PathlineBlock {
   std::size_t frames_end = 0;        // frames up to here were read (< block_reads().end after a failed read)
   double time0_ps = std::numeric_limits<double>::quiet_NaN();  // time of frame 0, when this block read it
   double time1_ps = std::numeric_limits<double>::quiet_NaN();  // time of frame 1, when this block read it
-  std::vector<PartialVisit> visits;  // every visit seen, persist not yet applied
+  std::vector<PartialVisit> visits;  // open parts, and the block's whole visits at least persist frames long
   // With an extension every molecule is unwrapped from the block's first read frame: the next
   // block starts its own unwrapping at next_start, and handoff[m] is this block's unwrapped
   // position of molecule m there minus the raw one (the lattice shift the next block inherits).
