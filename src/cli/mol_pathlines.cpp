@@ -130,7 +130,7 @@ void register_mol_pathlines(CLI::App& mol, CommandContext& ctx) {
   cmd->add_option("--extend-frames", a->extend_frames, "Extend each path before entry / after exit by N frames")->default_val(0);
   cmd->add_option("--solvent", a->solvent, "Solvent atoms (one molecule per residue)")->default_val("water");
   cmd->add_option("--csv", a->csv, "Write one row per visit to this CSV file");
-  cmd->add_option("--threads", a->threads, "Decoding threads (each with a reader of its own); 0 = all cores")
+  cmd->add_option("--threads", a->threads, "Decoding threads (each with a reader of its own); 0 = all cores (under mpirun: shared by the ranks on a machine)")
       ->default_val(0)->check(CLI::Range(0, 64));
   cmd->add_flag("--json", a->json, "Print JSON");
   cmd->add_flag("--skip-bad-frames", a->skip_bad_frames,
