@@ -136,7 +136,7 @@ void register_mol_pathlines(CLI::App& mol, CommandContext& ctx) {
   cmd->add_flag("--skip-bad-frames", a->skip_bad_frames,
                 "Analyse the readable frames of a damaged trajectory and say which were left out (default: error)");
   cmd->add_flag("--drop-nonfinite", a->drop_nonfinite, "Leave out topology atoms with a NaN/inf coordinate (default: error)");
-  cmd->callback([a, &ctx] { run_on_ranks(ctx.exit_code, [&] { run_guarded(a->traj, [&] { run_pathlines(*a, ctx); }); }); });
+  cmd->callback([a, &ctx] { run_on_ranks(process_group(), ctx.exit_code, [&] { run_guarded(a->traj, [&] { run_pathlines(*a, ctx); }); }); });
 }
 
 }  // namespace tessera::cli

@@ -39,12 +39,13 @@ void set_process_group(ProcessGroup* group);
 /// Thrown on ranks other than 0 when another rank failed: rank 0 says why, this one exits 1 quietly.
 struct FailedElsewhere {};
 
-/// Runs a command body on every rank of the group (or just runs it without one) so that an error
-/// on any rank gives one message, on rank 0, and a non-zero exit on every rank, never a hang: a
-/// rank that fails before the ranks agree joins the agreement from here.
+/// Runs a command body on every rank of group g (or just runs it when g is null) so that an error
+/// on any rank gives one message, on rank 0, and a non-zero exit on every rank, never a hang:
+/// every path through here makes the same collective calls (agree; then, after a good agreement,
+/// the body's gather and one all_ok), and a rank that fails before the ranks agree joins the
+/// agreement from here.
 template <class Body>
-void run_on_ranks(int& exit_code, Body body) {
-  ProcessGroup* g = process_group();
+void run_on_ranks(ProcessGroup* g, int& exit_code, Body body) {
   if (!g || g->size() <= 1) return body();
   std::exception_ptr error;
   Status mine;
