@@ -17,6 +17,7 @@ PKGS=(
   python3-pymol  # tests: the PyMOL pathline export is run in PyMOL (tests/scripts/pymol_cgo_count.py)
   dssp  # mkdssp: regenerates tests/unit/mol_struct/data/*.dssp.txt (not needed to run the tests)
   clang libclang-rt-14-dev
+  libopenmpi-dev openmpi-bin  # mpirun -n N tessera mol pathlines (frame blocks per rank) and its test
 )
 missing=()
 for p in "${PKGS[@]}"; do

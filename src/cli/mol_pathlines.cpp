@@ -10,7 +10,9 @@
 #include "commands.hpp"
 #include "mol_frames.hpp"
 #include "mol_pathlines_output.hpp"
+#include "mol_pathlines_ranks.hpp"
 #include "param_options.hpp"
+#include "tessera/app/process_group.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/io/atomic_file.hpp"
 #include "tessera/io/mol/structure.hpp"
@@ -47,11 +49,14 @@ void run_pathlines(const PathlineArgs& a, CommandContext& ctx) {
   sp.detect_bonds = false;
   sp.compute_secondary = false;
   const mol::Molecule m = read_topology(a.top, sp, a.drop_nonfinite);
-  auto reader = io::open_trajectory(a.traj, m.atom_count());
+  // Under mpirun the ranks track frame blocks on readers of their own; rank 0 stitches and writes (docs/pathlines_mpi.md).
+  ProcessGroup* ranks = process_group();
+  const bool on_ranks = ranks && ranks->size() > 1;
+  std::unique_ptr<mol::TrajectoryReader> reader = on_ranks ? nullptr : io::open_trajectory(a.traj, m.atom_count());
   // Decoding is most of the pass: readers of their own decode ahead on every core (an intact
   // file only; a damaged one goes through analyse_frames' frame check on one reader).
   const unsigned threads = a.threads > 0 ? unsigned(a.threads) : std::max(1u, std::thread::hardware_concurrency());
-  if (threads > 1 && !reader->damage().damaged && reader->frame_count() > 1) {
+  if (!on_ranks && threads > 1 && !reader->damage().damaged && reader->frame_count() > 1) {
     std::vector<std::unique_ptr<mol::TrajectoryReader>> readers;
     readers.push_back(std::move(reader));
     for (unsigned k = 1; k < threads; ++k) readers.push_back(io::open_trajectory(a.traj, m.atom_count()));
@@ -59,9 +64,11 @@ void run_pathlines(const PathlineArgs& a, CommandContext& ctx) {
   }
   UsedFrames used;
   const auto t_pass = std::chrono::steady_clock::now();
-  mol::PathlineResult r = analyse_frames(reader, a.skip_bad_frames, 0, used, [&](mol::TrajectoryReader& t, std::size_t) {
+  mol::PathlineResult r = on_ranks ? pathlines_on_ranks(*ranks, m, a.traj, roi, p, a.threads, a.skip_bad_frames)
+                                    : analyse_frames(reader, a.skip_bad_frames, 0, used, [&](mol::TrajectoryReader& t, std::size_t) {
     return mol::extract_pathlines(m, t, roi, p, Progress::none());
   });
+  if (on_ranks && ranks->rank() != 0) return;
   if (!r.status.ok()) throw Error(r.status.code, r.status.message);
   const auto t1 = std::chrono::steady_clock::now();
   const double seconds = std::chrono::duration<double>(t1 - t0).count();  // topology + trajectory
@@ -96,7 +103,7 @@ void register_mol_pathlines(CLI::App& mol, CommandContext& ctx) {
   cmd->add_option("--extend-frames", a->extend_frames, "Extend each path before entry / after exit by N frames")->default_val(0);
   cmd->add_option("--solvent", a->solvent, "Solvent atoms (one molecule per residue)")->default_val("water");
   cmd->add_option("--csv", a->csv, "Write one row per visit to this CSV file");
-  cmd->add_option("--threads", a->threads, "Decoding threads (each with a reader of its own); 0 = all cores")
+  cmd->add_option("--threads", a->threads, "Decoding threads (each with a reader of its own); 0 = all cores (under mpirun: shared by the ranks on a machine)")
       ->default_val(0)->check(CLI::Range(0, 64));
   cmd->add_flag("--json", a->json, "Print JSON");
   cmd->add_flag("--skip-bad-frames", a->skip_bad_frames,
@@ -110,7 +117,7 @@ void register_mol_pathlines(CLI::App& mol, CommandContext& ctx) {
   cmd->callback([a, cmd, &ctx] {
     // --smooth H also smooths the written paths; without it they are written as recorded.
     a->out.smooth_paths = cmd->count("--smooth-half-width") > 0;
-    run_guarded(a->traj, [&] { run_pathlines(*a, ctx); });
+    run_on_ranks(process_group(), ctx.exit_code, [&] { run_guarded(a->traj, [&] { run_pathlines(*a, ctx); }); });
   });
 }
 
