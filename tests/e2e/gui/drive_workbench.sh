@@ -97,6 +97,17 @@ undo_and_save() {  # Ctrl+Z, then the document's Save button; the log must say i
   wait_log "saved "
   step "saved"
 }
+# Ctrl+click turns an ImGui slider into a text field, where a value is typed.
+type_slider() {
+  wait_item "$1"
+  read -r sx sy < <(item "$1" left)  # the rectangle holds the label too: the frame is on its left
+  xdotool mousemove --window "$win" "$sx" "$sy"; sleep 0.2
+  xdotool keydown ctrl; sleep 0.1; xdotool mousedown 1; sleep 0.15; xdotool mouseup 1; sleep 0.1; xdotool keyup ctrl; sleep 0.3
+  press ctrl a
+  xdotool type --delay 60 "$2"
+  press Return
+  step "typed $2 into $1"
+}
 quit() {
   press ctrl q
   for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
@@ -333,18 +344,6 @@ elif [ "$mode" = pathlines ]; then
   step "clustered"
   sleep 1
   screenshot "$out/pathlines_clustered_defaults.png"
-  # Ctrl+click turns an ImGui slider into a text field: the golden's clustering (40 ps are short,
-  # most motion near the protein is under the 2 Å/ps default).
-  type_slider() {
-    wait_item "$1"
-    read -r sx sy < <(item "$1" left)  # the rectangle holds the label too: the frame is on its left
-    xdotool mousemove --window "$win" "$sx" "$sy"; sleep 0.2
-    xdotool keydown ctrl; sleep 0.1; xdotool mousedown 1; sleep 0.15; xdotool mouseup 1; sleep 0.1; xdotool keyup ctrl; sleep 0.3
-    press ctrl a
-    xdotool type --delay 60 "$2"
-    press Return
-    step "typed $2 into $1"
-  }
   type_slider pathlines0.slow_speed 1.2
   type_slider pathlines0.min_run 15
   type_slider pathlines0.helper_merge 1.5
@@ -352,6 +351,23 @@ elif [ "$mode" = pathlines ]; then
   screenshot "$out/pathlines_clustered.png"
   wait_item pathlines0.timing
   step "timing shown"
+elif [ "$mode" = filter ]; then
+  step "viewport rect $(rect viewport)"
+  wait_item add_solvent_filter
+  click_item add_solvent_filter
+  wait_item filter0
+  click_item filter0
+  wait_item filter0.counts
+  step "filter entry open"
+  sleep 1
+  screenshot "$out/filter_a.png"
+  for _ in 1 2 3; do click_item timeline.next; done
+  step "three frames on"
+  sleep 1
+  screenshot "$out/filter_b.png"
+  type_slider filter0.distance 1.5
+  sleep 1
+  screenshot "$out/filter_c.png"
 else
   # Typing a selection reaches the field only: o and f are shortcuts outside it.
   wait_item analysis.rmsd_selection

@@ -321,3 +321,35 @@ TEST(GuiXdotool, PathlinesLayerExtractsAndClustersTheWatersOfTem1) {
   EXPECT_GT(hue_count(clustered, yellowish), 30) << "edges leave their cluster yellow";
   update_docs(out / "pathlines_clustered.png", "workbench_pathlines.png");
 }
+
+// The solvent filter layer in the window (docs/solvent_filters.md, "In the workbench"): "+ solvent
+// filter" on TEM-1 draws the first hydration shell (3 Å) coloured blue to red by the distance over
+// the grey cartoon, three frames on the shell has moved, and 1.5 Å typed into the distance slider
+// leaves fewer waters (less colour).
+TEST(GuiXdotool, SolventFilterShowsTheHydrationShellAndFollowsTheFrames) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  const auto out = out_dir("gui_xdotool/filter");
+  auto r = drive("filter", source_dir("tests/sessions/tem1_cartoon_roi.json"), out, 1000, 700);
+  const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
+  ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
+  EXPECT_NE(steps.find("typed 1.5 into filter0.distance"), std::string::npos) << steps;
+  const Image a = io::read_png(out / "filter_a.png"), b = io::read_png(out / "filter_b.png"), c = io::read_png(out / "filter_c.png");
+  const PixelRect view = viewport_rect(steps);
+  ASSERT_GT(view.area(), 0) << steps;
+  auto count = [&](const Image& img, auto pred) {
+    int n = 0;
+    for (int y = view.y0; y < view.y1; ++y)
+      for (int x = view.x0; x < view.x1; ++x) {
+        const std::uint8_t* p = img.pixel(x, y);
+        n += pred(int(p[0]), int(p[1]), int(p[2]));
+      }
+    return n;
+  };
+  auto blueish = [](int r, int g, int b) { return b > r + 50 && b > g + 20; };
+  auto reddish = [](int r, int g, int b) { return r > b + 50 && r > g + 40; };
+  EXPECT_GT(count(a, blueish), 500) << "waters touching the protein are blue";
+  EXPECT_GT(count(a, reddish), 500) << "waters 3 Å out are red";
+  EXPECT_GT(changed_pixels(a, b, view, pack_rgba(0, 0, 0)).pixels, 500) << "the shell follows the frames";
+  EXPECT_LT(count(c, blueish) + count(c, reddish), 0.8 * (count(b, blueish) + count(b, reddish))) << "a smaller distance keeps fewer waters";
+  update_docs(out / "filter_b.png", "workbench_solvent_filter.png");
+}
