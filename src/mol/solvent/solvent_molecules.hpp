@@ -21,9 +21,17 @@ struct SolventMolecules {
 
 inline SolventMolecules solvent_molecules(const Molecule& mol, const std::string& solvent) {
   SolventMolecules s;
+  std::size_t polymer = 0, first_polymer = 0;
   s.status = capture_status([&] {
     const Selection selection(solvent);
     for (std::uint32_t a : selection.evaluate(mol)) {
+      // Protein and nucleic acids are not solvent: tracking their residues as molecules through an
+      // ROI is a mistaken selection (`--solvent protein`), not a result. Ligands may be co-solvent.
+      const AtomClass c = mol.classification[a];
+      if (c == AtomClass::protein || c == AtomClass::nucleic) {
+        if (polymer++ == 0) first_polymer = a;
+        continue;
+      }
       const std::uint32_t r = mol.residue[a];
       if (s.residue.empty() || s.residue.back() != r) {
         s.residue.push_back(r);
@@ -31,6 +39,17 @@ inline SolventMolecules solvent_molecules(const Molecule& mol, const std::string
       }
     }
   });
+  if (s.status.ok() && polymer > 0) {
+    const Residue& r = mol.residues[mol.residue[first_polymer]];
+    s.status = Status::error(StatusCode::invalid_input,
+                             std::string("pathlines: the solvent selection \"").append(solvent).append("\" picks ")
+                                 .append(std::to_string(polymer)).append(" protein or nucleic-acid atoms (the first in ")
+                                 .append(r.name).append(" ").append(std::to_string(r.resid))
+                                 .append("); solvent is water, ions or small molecules, e.g. \"water\" or \"resname SOL\""));
+    s.residue.clear();
+    s.first_atom.clear();
+    return s;
+  }
   if (s.status.ok() && s.residue.empty())
     s.status = Status::error(StatusCode::invalid_input,
                              std::string("pathlines: the solvent selection \"").append(solvent).append("\" matches no atoms in the structure"));

@@ -329,7 +329,7 @@ TEST(GuiXdotool, PathlinesLayerExtractsAndClustersTheWatersOfTem1) {
 TEST(GuiXdotool, SolventFilterShowsTheHydrationShellAndFollowsTheFrames) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
   const auto out = out_dir("gui_xdotool/filter");
-  auto r = drive("filter", source_dir("tests/sessions/tem1_cartoon_roi.json"), out, 1000, 700);
+  auto r = drive("filter", source_dir("tests/sessions/tem1_cartoon_fit.json"), out, 1000, 700);
   const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
   ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
   EXPECT_NE(steps.find("typed 1.5 into filter0.distance"), std::string::npos) << steps;
@@ -350,6 +350,9 @@ TEST(GuiXdotool, SolventFilterShowsTheHydrationShellAndFollowsTheFrames) {
   EXPECT_GT(count(a, blueish), 500) << "waters touching the protein are blue";
   EXPECT_GT(count(a, reddish), 500) << "waters 3 Å out are red";
   EXPECT_GT(changed_pixels(a, b, view, pack_rgba(0, 0, 0)).pixels, 500) << "the shell follows the frames";
-  EXPECT_LT(count(c, blueish) + count(c, reddish), 0.8 * (count(b, blueish) + count(b, reddish))) << "a smaller distance keeps fewer waters";
+  // Colour (not the grey cartoon, the white background or the ramp's white middle) shrinks with
+  // the shell: 3 Å keeps about 1,100 waters, 1.5 Å about 580.
+  auto coloured = [](int r, int g, int b) { return std::max({r, g, b}) - std::min({r, g, b}) > 40; };
+  EXPECT_LT(count(c, coloured), 0.8 * count(b, coloured)) << "a smaller distance keeps fewer waters";
   update_docs(out / "filter_b.png", "workbench_solvent_filter.png");
 }

@@ -71,6 +71,10 @@ TEST(PathlineCli, BadInputExitsOneWithTheReason) {
   EXPECT_EQ(persist.rc, 1);
   EXPECT_NE(persist.err.find("--persist must be at least 1"), std::string::npos) << persist.err;
 
+  const auto protein = pathlines(kTop, kTraj, "--roi " + test::shell_quoted(kSphere6) + " --solvent protein");
+  EXPECT_EQ(protein.rc, 1);
+  EXPECT_NE(protein.err.find("protein or nucleic-acid atoms"), std::string::npos) << protein.err;
+
   const auto points = pathlines(kTop, kTraj, "--roi 'points /nonexistent/pts.txt 2'");
   EXPECT_EQ(points.rc, 1);
   EXPECT_NE(points.err.find("cannot open points file"), std::string::npos) << points.err;

@@ -250,6 +250,15 @@ TEST(Pathlines, BadInputIsRefusedClearly) {
   SyntheticReader r;
   EXPECT_EQ(extract_pathlines(mol, r, roi, {.persist = 0}).status.code, StatusCode::invalid_input);
 
+  // A solvent selection that picks the protein is a mistake, refused with what it picked.
+  SyntheticReader p;
+  PathlineParams protein;
+  protein.solvent = "all";
+  const PathlineResult pr = extract_pathlines(mol, p, roi, protein);
+  EXPECT_EQ(pr.status.code, StatusCode::invalid_input);
+  EXPECT_NE(pr.status.message.find("picks 1 protein or nucleic-acid atoms (the first in ALA 1)"), std::string::npos) << pr.status.message;
+  EXPECT_EQ(pr.path_count, 0u);
+
   SyntheticReader far;
   const PathlineResult o = extract_pathlines(mol, far, Roi::sphere({100, 100, 100}, 2));
   EXPECT_TRUE(o.status.ok());
