@@ -272,3 +272,30 @@ TEST(PathlinesLayer, DivergedBezierEdgesAreRefused) {
   EXPECT_FALSE(plausible_bezier({a, glm::dvec3(1, 300, 0), glm::dvec3(2, 0, 0), b}));
   EXPECT_FALSE(plausible_bezier({a, glm::dvec3(1, 0, 0), glm::dvec3(2, 0, 0), glm::dvec3(std::nan(""), 0, 0)}));
 }
+
+// TEM-1 as the sessions draw it (persist 5, extended 5 frames; the session's clustering and the
+// defaults): every fitted edge passes the guard, so none is drawn straight. Before fit_bezier had
+// step control, 3 of 16 edges were (control points 1e6–1e8 Å away).
+TEST(PathlinesLayer, NoEdgeOfTem1IsStraightenedByTheGuard) {
+  Workbench wb;
+  auto& d = open_tem1(wb);
+  PathlinesLayer& l = add_pathlines(d);
+  l.extraction_params().persist = 5;
+  l.extraction_params().extend_frames = 5;
+  l.representation().mode = PathlineMode::clustered;
+  l.touch();
+  (void)l.batches();
+  ASSERT_TRUE(l.stats().status.ok()) << l.stats().status.message;
+  for (bool session : {false, true}) {
+    if (session) {
+      l.cluster_params().slow_speed = 1.2;
+      l.cluster_params().min_run = 15;
+      l.cluster_params().helper_merge_distance = 1.5;
+    }
+    const mol::PathlineClusterResult& c = l.require_clusters();
+    ASSERT_TRUE(c.status.ok()) << c.status.message;
+    ASSERT_GE(c.edges.size(), 5u) << (session ? "session" : "defaults");
+    EXPECT_EQ(l.stats().straightened_edges, 0u) << (session ? "session" : "defaults");
+    for (const auto& e : c.edges) EXPECT_TRUE(plausible_bezier(e.bezier)) << e.from << "->" << e.to;
+  }
+}

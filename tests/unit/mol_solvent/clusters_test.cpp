@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "tessera/mol/solvent/pathline_clusters.hpp"
@@ -38,6 +40,8 @@ PathlineClusterParams raw_params() {
   PathlineClusterParams p;
   p.smooth_half_width = 0;  // exact positions: the expected centres hold to rounding
   p.separation = 0.0;
+  p.slow_speed = 2.0;  // the synthetic paths rest a few vertices at a time (the defaults are TEM-1's)
+  p.min_run = 3;
   return p;
 }
 
@@ -320,6 +324,83 @@ TEST(PathlineClusters, BezierFitReproducesAPathThatIsACubic) {
   const std::span<const glm::dvec3> s2[1] = {two};
   const auto line = fit_bezier(cubic[0], cubic[3], s2);
   EXPECT_NEAR(glm::length(line[1] - (cubic[0] + (cubic[3] - cubic[0]) / 3.0)), 0.0, 1e-12);
+}
+
+/// Sum over `q` of the squared distance to the curve (dense sampling: no foot-point solver).
+double squared_gap_sum(const std::array<glm::dvec3, 4>& b, const std::vector<glm::dvec3>& q) {
+  double sum = 0.0;
+  for (const auto& x : q) {
+    double best = 1e300;
+    for (int k = 0; k <= 4000; ++k) best = std::min(best, glm::length(bezier_point(b, k / 4000.0) - x));
+    sum += best * best;
+  }
+  return sum;
+}
+
+/// The inner control points lie in the box of the points and the ends, grown by the chord.
+void expect_within_grown_box(const std::array<glm::dvec3, 4>& b, const std::vector<glm::dvec3>& q, const std::string& what) {
+  glm::dvec3 lo = glm::min(b[0], b[3]), hi = glm::max(b[0], b[3]);
+  for (const auto& x : q) {
+    lo = glm::min(lo, x);
+    hi = glm::max(hi, x);
+  }
+  const double chord = glm::distance(b[0], b[3]);
+  for (int k = 1; k < 3; ++k)
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_GE(b[std::size_t(k)][a], lo[a] - chord - 1e-9) << what << ": P" << k << " axis " << a;
+      EXPECT_LE(b[std::size_t(k)][a], hi[a] + chord + 1e-9) << what << ": P" << k << " axis " << a;
+    }
+}
+
+// Three weight-1 edges of TEM-1 (8 Å at Ser70 OG, persist 5, extended 5 frames, slow 1.2 Å/ps,
+// min run 15, helper merge 1.5 Å: the workbench session), their end clusters' centres and the
+// smoothed vertices of their one segment. Short, looping segments whose chord is under 1.5 Å:
+// the fit before Levenberg–Marquardt put inner control points 0.25–0.9 Å beyond the box grown by
+// the chord (and, before that guard, up to 1e8 Å away). The fit must stay in the box and still
+// fit the points better than the straight line does.
+TEST(PathlineClusters, BezierFitOfTem1LoopsKeepsControlPointsWithinTheGrownBox) {
+  struct Case {
+    glm::dvec3 p0, p3;
+    std::vector<glm::dvec3> q;
+  };
+  const std::vector<Case> cases{
+    {{61.780504, 62.768978, 33.803291}, {60.739041, 63.794009, 33.604585},
+     {{60.986671, 63.049171, 33.505836}, {60.968338, 63.068336, 33.475002}, {60.906670, 63.065002, 33.567501},
+      {60.815002, 63.196671, 33.706669}, {60.769173, 63.524170, 33.705833}}},
+    {{64.390617, 61.095354, 32.008379}, {64.793781, 61.417170, 32.505668},
+     {{64.138336, 61.225838, 32.018333}, {64.085838, 61.472504, 32.111668}, {63.984169, 61.791672, 32.399166},
+      {63.908337, 61.976669, 32.709999}, {63.933334, 61.887505, 32.874168}, {64.041672, 61.665005, 32.890003},
+      {64.190002, 61.489170, 32.830833}, {64.358337, 61.444168, 32.744167}, {64.538338, 61.450005, 32.650002},
+      {64.664169, 61.429169, 32.588337}}},
+    {{64.290001, 65.460007, 32.480003}, {64.378288, 65.357700, 33.822257},
+     {{64.290001, 65.460007, 32.480003}, {64.077003, 65.445000, 32.526001}, {63.832500, 65.473335, 32.815002},
+      {63.651669, 65.473335, 33.133335}, {63.473335, 65.445007, 33.374168}, {63.286671, 65.408340, 33.487503},
+      {63.146667, 65.307503, 33.529167}, {63.109169, 65.175003, 33.555000}, {63.138336, 65.186668, 33.581669},
+      {63.154167, 65.430008, 33.540001}, {63.110836, 65.717506, 33.409168}, {62.997501, 65.810005, 33.320835},
+      {62.885838, 65.700005, 33.393333}, {62.906670, 65.573341, 33.645832}, {63.157501, 65.540009, 33.912502},
+      {63.563335, 65.545006, 34.043335}, {63.963337, 65.519173, 33.974171}, {64.280838, 65.541672, 33.650837}}},
+  };
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const Case& k = cases[c];
+    const std::span<const glm::dvec3> segs[1] = {k.q};
+    const auto fit = fit_bezier(k.p0, k.p3, segs);
+    EXPECT_EQ(fit[0], k.p0);
+    EXPECT_EQ(fit[3], k.p3);
+    expect_within_grown_box(fit, k.q, "TEM-1 edge " + std::to_string(c));
+    const std::array<glm::dvec3, 4> line{k.p0, k.p0 + (k.p3 - k.p0) / 3.0, k.p0 + 2.0 * (k.p3 - k.p0) / 3.0, k.p3};
+    EXPECT_LT(squared_gap_sum(fit, k.q), 0.9 * squared_gap_sum(line, k.q)) << "edge " << c << ": the fit still bends towards the points";
+  }
+
+  // Nearly collinear, evenly spread points: moving a control point along the line changes the
+  // distances hardly at all (the direction a projected residual does not see). It stays put.
+  std::vector<glm::dvec3> flat;
+  for (int j = 0; j <= 20; ++j) flat.push_back({0.5 * j, j % 2 ? 0.01 : -0.01, 0.0});
+  const std::span<const glm::dvec3> sf[1] = {flat};
+  const auto f = fit_bezier(flat.front(), flat.back(), sf);
+  expect_within_grown_box(f, flat, "collinear");
+  EXPECT_NEAR(f[1].x, 10.0 / 3.0, 0.5);
+  EXPECT_NEAR(f[2].x, 20.0 / 3.0, 0.5);
+  EXPECT_LT(std::abs(f[1].y) + std::abs(f[2].y), 0.05);
 }
 
 TEST(PathlineClusters, BadInputGivesAStatusNotACrash) {

@@ -82,9 +82,12 @@ PathlineClusterResult cluster_pathlines(std::span<const PathlineInput> paths, do
                                         const PathlineClusterParams& params = {},
                                         Progress& progress = Progress::none());
 
-/// The cubic Bézier from p0 to p3 whose inner control points fit the points of `segments` in the
-/// least-squares sense (chord-length parameters, refined towards the nearest curve points); with
-/// fewer than two inner points to fit, the straight line (thirds).
+/// The cubic Bézier from p0 to p3 whose inner control points fit the points of `segments`:
+/// linear least squares with chord-length parameters, then Levenberg–Marquardt on the distances
+/// to the curve (parameters re-projected onto it each step; a step only when it lowers them).
+/// The inner control points always lie in the bounding box of the segments' points and p0, p3,
+/// grown by the chord |p3 − p0| on every side; with nothing to fit (every point at an end), or
+/// when no fit stays in that box, the straight line (thirds).
 std::array<glm::dvec3, 4> fit_bezier(const glm::dvec3& p0, const glm::dvec3& p3,
                                      std::span<const std::span<const glm::dvec3>> segments);
 
