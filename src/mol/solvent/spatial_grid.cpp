@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
+
+#include "tessera/core/spatial_grid.hpp"
 
 namespace tessera::mol::detail {
 
@@ -30,25 +34,24 @@ std::uint64_t cell_key(std::int64_t i, std::int64_t j, std::int64_t k) {
 }
 
 std::vector<std::uint32_t> single_linkage(std::span<const glm::dvec3> points, double distance) {
-  const double h = distance > 0.0 ? distance : 1.0;
-  auto cell = [h](double x) { return std::int64_t(std::floor(x / h)); };
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
-  grid.reserve(points.size());
-  for (std::uint32_t i = 0; i < points.size(); ++i)
-    grid[cell_key(cell(points[i].x), cell(points[i].y), cell(points[i].z))].push_back(i);
-  UnionFind uf(points.size());
-  for (std::uint32_t i = 0; i < points.size(); ++i) {
-    const glm::dvec3& p = points[i];
-    const std::int64_t ci = cell(p.x), cj = cell(p.y), ck = cell(p.z);
-    for (std::int64_t di = -1; di <= 1; ++di)
-      for (std::int64_t dj = -1; dj <= 1; ++dj)
-        for (std::int64_t dk = -1; dk <= 1; ++dk) {
-          const auto it = grid.find(cell_key(ci + di, cj + dj, ck + dk));
-          if (it == grid.end()) continue;
-          for (std::uint32_t j : it->second)
-            if (j > i && glm::length(points[j] - p) <= distance) uf.unite(i, j);
-        }
+  // core's grid is single precision: points relative to their box's centre, pairs searched a
+  // little wider than `distance`, and each pair decided on the double distance, so the grouping is
+  // the one of the double rule.
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  for (const auto& p : points) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
   }
+  const glm::dvec3 mid = points.empty() ? glm::dvec3(0.0) : 0.5 * (lo + hi);
+  std::vector<glm::vec3> local(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) local[i] = glm::vec3(points[i] - mid);
+  const double extent = points.empty() ? 0.0 : glm::length(hi - lo);
+  const double slack = 1e-5 * (distance + extent) + 1e-6;
+  const SpatialGrid grid(local, float(std::max(distance, 1e-3)));
+  UnionFind uf(points.size());
+  grid.for_each_pair(float(distance + slack), [&](std::uint32_t i, std::uint32_t j, float) {
+    if (glm::length(points[j] - points[i]) <= distance) uf.unite(i, j);
+  });
   std::vector<std::uint32_t> label(points.size());
   std::vector<std::int64_t> id(points.size(), -1);
   std::uint32_t next = 0;

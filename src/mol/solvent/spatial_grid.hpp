@@ -1,6 +1,6 @@
 #pragma once
 // Private to the pathline clustering and openings: union-find, single-linkage grouping of points
-// over a uniform grid, and a grid of spheres for "which spheres contain this point".
+// (over core's SpatialGrid), and a grid of spheres for "which spheres contain this point".
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -26,8 +26,8 @@ class UnionFind {
 };
 
 /// Groups of `points` linked by chains of distances ≤ `distance` (single linkage), numbered
-/// 0.. in the order of each group's first point. Grid of cell size `distance`: O(n) for spread
-/// points, not O(n²).
+/// 0.. in the order of each group's first point. Pairs come from core's SpatialGrid (cell size
+/// `distance`): O(n) for spread points, not O(n²). Non-finite points stay alone.
 std::vector<std::uint32_t> single_linkage(std::span<const glm::dvec3> points, double distance);
 
 /// Spheres clusters[begin, end) binned into a uniform grid: visit(q, f) calls f(index) for
