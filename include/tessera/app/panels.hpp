@@ -27,6 +27,10 @@ struct FileBrowser {
   std::filesystem::path dir = std::filesystem::current_path();  // remembered between runs (imgui.ini)
   std::string filename;              // typed name in save mode
   std::optional<std::filesystem::path> chosen;
+  // Save mode for a layer's export: the title, the extension listed, and what Save does.
+  std::string save_title;
+  std::string save_extension;  // e.g. ".py"; the listing shows folders and these
+  std::function<void(Workbench&, const std::filesystem::path&)> save_action;
   std::filesystem::path probed;      // trajectory whose fit `probe` holds
   TrajectoryFit probe;
   struct Entry {

@@ -51,7 +51,9 @@ void list_folder(FileBrowser& b) {
     if (name.starts_with(".")) continue;
     std::error_code ec2;
     const bool dir = e.is_directory(ec2);
-    if (dir || (b.save_mode && !b.save_document ? e.path().extension() == ".json" : is_openable(e.path())))
+    const bool listed = b.save_action ? e.path().extension() == b.save_extension
+                        : b.save_mode && !b.save_document ? e.path().extension() == ".json" : is_openable(e.path());
+    if (dir || listed)
       b.listing.push_back({e.path(), dir});
   }
   std::sort(b.listing.begin(), b.listing.end(), [](auto& x, auto& y) {
@@ -73,7 +75,8 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x / 2, vp->Pos.y + vp->Size.y / 2), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowSize(ImVec2(std::min(620.0f, vp->Size.x - 40), std::min(460.0f, vp->Size.y - 80)), ImGuiCond_Appearing);
   if (b.listed_dir.empty()) ImGui::SetNextWindowFocus();  // just opened
-  if (!ImGui::Begin(!b.save_mode ? "Open" : b.save_document ? "Save deck as" : "Save session", &b.open, ImGuiWindowFlags_NoCollapse)) {
+  const char* title = !b.save_mode ? "Open" : b.save_action ? b.save_title.c_str() : b.save_document ? "Save deck as" : "Save session";
+  if (!ImGui::Begin(title, &b.open, ImGuiWindowFlags_NoCollapse)) {
     ImGui::End();
     return;
   }
@@ -109,9 +112,13 @@ void draw_file_browser(Workbench& wb, GuiState& gui) {
   ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Cancel Open").x - 4 * ImGui::GetStyle().FramePadding.x - 2 * ImGui::GetStyle().ItemSpacing.x);
   if (ImGui::InputText("##name", buf, sizeof buf)) b.filename = buf;
   ImGui::SameLine();
-  if (ImGui::Button(b.save_mode ? "Save" : "Open") && !b.filename.empty()) {
+  const bool pressed = ImGui::Button(b.save_mode ? "Save" : "Open");
+  note_item(gui, "browser.confirm");
+  if (pressed && !b.filename.empty()) {
     fs::path p = b.dir / b.filename;
-    if (b.save_mode && b.save_document) {
+    if (b.save_mode && b.save_action) {
+      b.save_action(wb, p);
+    } else if (b.save_mode && b.save_document) {
       auto& docs = wb.workspace(WorkspaceKind::fe).documents;
       auto* d = *b.save_document < docs.size() ? dynamic_cast<MeshDocument*>(docs[*b.save_document].get()) : nullptr;
       if (d) save_mesh(wb, gui, *d, p);

@@ -7,14 +7,55 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <string>
 
 #include "molecule_tree.hpp"
 #include "param_widgets.hpp"
+#include "tessera/app/layers/pathlines_export.hpp"
 #include "tessera/app/layers/pathlines_layer.hpp"
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/app/workbench.hpp"
 
 namespace tessera::app {
+
+namespace {
+
+bool layer_is_open(Workbench& wb, const MoleculeDocument* doc, const PathlinesLayer* layer) {
+  for (auto& d : wb.workspace(WorkspaceKind::mol).documents)
+    if (d.get() == doc)
+      for (auto* l : dynamic_cast<MoleculeDocument&>(*d).layers().all_of<PathlinesLayer>())
+        if (l == layer) return true;
+  return false;
+}
+
+/// Opens the save dialog for one of the layer's exports; Save writes (atomically) and logs.
+void ask_export(GuiState& gui, MoleculeDocument& doc, PathlinesLayer& layer, bool pymol) {
+  const std::filesystem::path dir = doc.path.parent_path().empty() ? gui.browser.dir : doc.path.parent_path();
+  auto action = [doc_ptr = &doc, layer_ptr = &layer, pymol](Workbench& wb, const std::filesystem::path& p) {
+    if (!layer_is_open(wb, doc_ptr, layer_ptr)) {  // removed while the dialog was open
+      wb.log.error("pathlines: the layer to export was removed");
+      return;
+    }
+    try {
+      const PathlinesExportCounts n = pymol ? export_pathlines_pymol(*layer_ptr, p) : export_pathlines_json(*layer_ptr, p);
+      char b[160];
+      std::snprintf(b, sizeof b, ": %zu paths, %zu clusters, %zu edges", n.paths, n.clusters, n.edges);
+      std::string m = "pathlines: wrote ";
+      m.append(p.string()).append(b);
+      wb.log.info(m);
+    } catch (const std::exception& e) {
+      std::string m = "pathlines: export to ";
+      m.append(p.string()).append(" failed: ").append(e.what());
+      wb.log.error(m);
+    }
+  };
+  gui.browser = {.open = true, .save_mode = true, .dir = dir, .filename = pymol ? "pathlines.py" : "pathlines.json",
+                 .save_title = pymol ? "Export pathlines as a PyMOL script" : "Export pathlines as JSON",
+                 .save_extension = pymol ? ".py" : ".json", .save_action = std::move(action)};
+}
+
+}  // namespace
 
 void update_pathlines(Workbench& wb) {
   const double dt = double(ImGui::GetIO().DeltaTime);
@@ -142,6 +183,12 @@ void draw_pathlines_settings(GuiState& gui, MoleculeDocument& doc, PathlinesLaye
     if (rep.mode == PathlineMode::clustered && s.straightened_edges)
       ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "%zu edges drawn straight: their fitted curve diverged", s.straightened_edges);
     note_item(gui, key + ".timing");
+    if (ImGui::SmallButton("Export PyMOL...")) ask_export(gui, doc, layer, true);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("a Python script for PyMOL (pymol -cq FILE.py) with what is drawn here");
+    note_item(gui, key + ".export_pymol");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Export JSON...")) ask_export(gui, doc, layer, false);
+    note_item(gui, key + ".export_json");
   } else if (!layer.extracting()) {
     ImGui::TextWrapped("Type a region and press Enter (or Extract): e.g. sphere x y z r around an active site.");
   }
