@@ -59,7 +59,7 @@ void BM_Recluster(benchmark::State& state) {
   PathlinesLayer& l = *scene(int(state.range(0))).layer;
   int i = 0;
   for (auto _ : state) {
-    l.cluster_params().slow_speed = (++i & 1) ? 1.5 : 2.0;
+    l.cluster_params().slow_speed = (++i & 1) ? 1.3 : 1.2;  // the default and a step above it
     benchmark::DoNotOptimize(l.require_clusters().edges.size());
   }
   counters(state, l);
@@ -71,7 +71,7 @@ void BM_ReclusterAndBuild(benchmark::State& state) {
   PathlinesLayer& l = *scene(int(state.range(0))).layer;
   int i = 0;
   for (auto _ : state) {
-    l.cluster_params().slow_speed = (++i & 1) ? 1.5 : 2.0;
+    l.cluster_params().slow_speed = (++i & 1) ? 1.3 : 1.2;  // the default and a step above it
     l.touch();
     benchmark::DoNotOptimize(l.batches().spheres.size());
   }

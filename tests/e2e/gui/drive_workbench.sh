@@ -333,8 +333,8 @@ elif [ "$mode" = pathlines ]; then
   step "clustered"
   sleep 1
   screenshot "$out/pathlines_clustered_defaults.png"
-  # Ctrl+click turns an ImGui slider into a text field: the golden's clustering (40 ps are short,
-  # most motion near the protein is under the 2 Å/ps default).
+  # Ctrl+click turns an ImGui slider into a text field: the golden's clustering (slow speed and
+  # min run as the defaults, typed all the same; helper merge 1.5 Å instead of 3).
   type_slider() {
     wait_item "$1"
     read -r sx sy < <(item "$1" left)  # the rectangle holds the label too: the frame is on its left

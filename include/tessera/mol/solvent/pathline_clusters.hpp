@@ -27,8 +27,8 @@ namespace tessera::mol {
 
 struct PathlineClusterParams {
   int smooth_half_width = 2;         // points: cos² smoothing before clustering (0 = raw paths)
-  double slow_speed = 2.0;           // Å/ps: vertices slower than this form cluster bases
-  std::size_t min_run = 3;           // vertices: shorter slow runs form no cluster base
+  double slow_speed = 1.2;           // Å/ps: vertices slower than this form cluster bases (docs/pathlines.md: TEM-1)
+  std::size_t min_run = 15;          // vertices: shorter slow runs form no cluster base (3 ps at 0.2 ps frames)
   double coverage = 0.9;             // fraction of a run's vertices its sphere covers (thesis: 90 %)
   double helper_merge_distance = 3.0;  // Å: helper clusters at path ends closer than this merge
   bool drop_single_edges = false;    // remove edges of weight 1 (thesis: optional)
