@@ -27,8 +27,8 @@ namespace tessera::mol {
 
 struct PathlineClusterParams {
   int smooth_half_width = 2;         // points: cos² smoothing before clustering (0 = raw paths)
-  double slow_speed = 2.0;           // Å/ps: vertices slower than this form cluster bases
-  std::size_t min_run = 3;           // vertices: shorter slow runs form no cluster base
+  double slow_speed = 1.2;           // Å/ps: vertices slower than this form cluster bases (docs/pathlines.md: TEM-1)
+  std::size_t min_run = 15;          // vertices: shorter slow runs form no cluster base (3 ps at 0.2 ps frames)
   double coverage = 0.9;             // fraction of a run's vertices its sphere covers (thesis: 90 %)
   double helper_merge_distance = 3.0;  // Å: helper clusters at path ends closer than this merge
   bool drop_single_edges = false;    // remove edges of weight 1 (thesis: optional)
@@ -82,9 +82,12 @@ PathlineClusterResult cluster_pathlines(std::span<const PathlineInput> paths, do
                                         const PathlineClusterParams& params = {},
                                         Progress& progress = Progress::none());
 
-/// The cubic Bézier from p0 to p3 whose inner control points fit the points of `segments` in the
-/// least-squares sense (chord-length parameters, refined towards the nearest curve points); with
-/// fewer than two inner points to fit, the straight line (thirds).
+/// The cubic Bézier from p0 to p3 whose inner control points fit the points of `segments`:
+/// linear least squares with chord-length parameters, then Levenberg–Marquardt on the distances
+/// to the curve (parameters re-projected onto it each step; a step only when it lowers them).
+/// The inner control points always lie in the bounding box of the segments' points and p0, p3,
+/// grown by the chord |p3 − p0| on every side; with nothing to fit (every point at an end), or
+/// when no fit stays in that box, the straight line (thirds).
 std::array<glm::dvec3, 4> fit_bezier(const glm::dvec3& p0, const glm::dvec3& p3,
                                      std::span<const std::span<const glm::dvec3>> segments);
 
