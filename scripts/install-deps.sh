@@ -17,6 +17,8 @@ PKGS=(
   python3-pymol  # tests: the PyMOL pathline export is run in PyMOL (tests/scripts/pymol_cgo_count.py)
   dssp  # mkdssp: regenerates tests/unit/mol_struct/data/*.dssp.txt (not needed to run the tests)
   clang libclang-rt-14-dev
+  libnifti2-dev libteem-dev libzip-dev  # dti: NIfTI (nifticlib), NRRD (teem), TRX track archives (libzip)
+  python3-dipy python3-nibabel  # tests: dipy is the oracle for tensor fits and deterministic tracking
   libopenmpi-dev openmpi-bin  # mpirun -n N tessera mol pathlines (frame blocks per rank) and its test
 )
 missing=()

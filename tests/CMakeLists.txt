@@ -21,6 +21,10 @@ foreach(kind unit render e2e)
       if(srcs)
         add_executable(test_${n} ${srcs})
         target_link_libraries(test_${n} PRIVATE tessera_test_support)
+        # A cold build (CI) is dominated by parsing gtest and the std headers once per test file:
+        # unity batches parse them once per batch, and test code needs no -O3.
+        set_target_properties(test_${n} PROPERTIES UNITY_BUILD ${TESSERA_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 6)
+        target_compile_options(test_${n} PRIVATE -O1)
         add_dependencies(test_${n} tessera)
         gtest_discover_tests(test_${n} DISCOVERY_MODE PRE_TEST
           PROPERTIES LABELS ${kind} ENVIRONMENT "TESSERA_TEST_OUT=${CMAKE_BINARY_DIR}/test-out")
