@@ -20,7 +20,7 @@ option(TESSERA_TESTS "Build the test suite" ON)
 option(TESSERA_BENCH "Build the Google Benchmark binaries" ON)
 option(TESSERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TESSERA_FUZZ "Build libFuzzer targets (needs clang)" OFF)
-option(TESSERA_UNITY_TESTS "Compile each test binary in unity batches (faster cold builds)" OFF)
+option(TESSERA_UNITY_TESTS "Compile each test binary in unity batches (faster cold builds)" ON)
 
 if(TESSERA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -55,7 +55,7 @@ rect() { awk -v n="$1" '$1 == n { print $2, $3, $4, $5 }' "$items" 2>/dev/null; 
 # The centre of a named widget (window pixels), or of its left sixth with "left".
 item() { awk -v n="$1" -v part="${2:-}" '$1 == n { x = part == "left" ? $2 + ($4 - $2) / 6 : ($2 + $4) / 2; printf "%d %d\n", x, ($3 + $5) / 2 }' "$items" 2>/dev/null; }
 wait_item() {
-  for _ in $(seq 200); do [ -n "$(item "$1")" ] && return 0; sleep 0.1; done
+  for _ in $(seq 400); do [ -n "$(item "$1")" ] && return 0; sleep 0.1; done
   fail "no item $1"
 }
 wait_log() {  # a line of the workbench's log (stderr) matching $1

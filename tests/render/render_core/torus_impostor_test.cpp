@@ -108,10 +108,10 @@ struct Scene {
   double orbit_x = 0, orbit_y = 0;  // turned from the standard view, in viewport units
 };
 
-const dvec3 kOrigin(120.0, -45.0, 30.0);  // batch origin far off, as a protein's coordinates are
+const dvec3 kTorusOrigin(120.0, -45.0, 30.0);  // batch origin far off, as a protein's coordinates are
 const Rgba kSide0 = pack_rgba(230, 40, 20), kSide1 = pack_rgba(20, 60, 230);
 
-struct Outcome {
+struct TorusOutcome {
   test::Comparison cmp;
   int behind_spindle = 0, wedge_cut = 0, colour_checked = 0, colour_wrong = 0;
 };
@@ -128,7 +128,7 @@ glm::dvec3 shade(glm::dvec3 base, dvec3 n, dvec3 dir, const SphereStyle& style) 
 // Unlit (ambient 1, no specular): a pixel shows the blend of the two side colours exactly.
 const SphereStyle kUnlit{.ambient = 1.0f, .specular = 0.0f};
 
-// One saddle as a batch at kOrigin.
+// One saddle as a batch at kTorusOrigin.
 GpuTori upload_saddle(const Saddle& s) {
   const glm::vec4 center_major(glm::vec3(s.center), float(s.R)), axis_minor(glm::vec3(s.axis), float(s.r)),
       visibility(glm::vec3(s.vis_center), float(s.vis_radius));
@@ -136,7 +136,7 @@ GpuTori upload_saddle(const Saddle& s) {
   const std::uint8_t full = s.full;
   const Rgba colors[2] = {kSide0, kSide1};
   GpuTori gpu;
-  gpu.upload({.origin = kOrigin, .center_major = std::span(&center_major, 1), .axis_minor = std::span(&axis_minor, 1),
+  gpu.upload({.origin = kTorusOrigin, .center_major = std::span(&center_major, 1), .axis_minor = std::span(&axis_minor, 1),
               .visibility = std::span(&visibility, 1), .wedge_start = std::span(&start, 1),
               .wedge_end = std::span(&end, 1), .full_revolution = std::span(&full, 1), .colors = colors});
   return gpu;
@@ -150,13 +150,13 @@ Camera scene_camera(const Scene& scene, bool orthographic) {
   cam.orbit(scene.orbit_x, scene.orbit_y);
   cam.projection = orthographic ? Projection::orthographic : Projection::perspective;
   Bounds b;
-  b.add(kOrigin + s.vis_center - dvec3(s.vis_radius / std::sqrt(3.0)));
-  b.add(kOrigin + s.vis_center + dvec3(s.vis_radius / std::sqrt(3.0)));
+  b.add(kTorusOrigin + s.vis_center - dvec3(s.vis_radius / std::sqrt(3.0)));
+  b.add(kTorusOrigin + s.vis_center + dvec3(s.vis_radius / std::sqrt(3.0)));
   cam.fit(b);
   return cam;
 }
 
-Outcome render_and_compare(const Scene& scene, bool orthographic, const SphereStyle& style = kUnlit) {
+TorusOutcome render_and_compare(const Scene& scene, bool orthographic, const SphereStyle& style = kUnlit) {
   const Saddle& s = scene.saddle;
   const GpuTori gpu = upload_saddle(s);
   const Camera cam = scene_camera(scene, orthographic);
@@ -168,14 +168,14 @@ Outcome render_and_compare(const Scene& scene, bool orthographic, const SphereSt
   const Image img = fb.read();
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 
-  Outcome out;
+  TorusOutcome out;
   std::vector<TorusHit> hits(std::size_t(f.size.x) * f.size.y);
   out.cmp = test::compare_with_reference(f, depth, [&](int x, int y) {
-    const test::PixelRay ray = test::pixel_ray(f, kOrigin, x, y);
+    const test::PixelRay ray = test::pixel_ray(f, kTorusOrigin, x, y);
     auto& h = hits[std::size_t(y) * f.size.x + x] = intersect(s, ray);
     if (!h.found) return test::ReferencePixel{};
     const dvec3 p = ray.origin + h.t * ray.dir;
-    return test::ReferencePixel{true, test::view_z(f, kOrigin, p), p};
+    return test::ReferencePixel{true, test::view_z(f, kTorusOrigin, p), p};
   }, 0.2 * s.r);
   for (int y = 0; y < f.size.y; ++y)
     for (int x = 0; x < f.size.x; ++x) {
@@ -191,7 +191,7 @@ Outcome render_and_compare(const Scene& scene, bool orthographic, const SphereSt
       const dvec3 n_local = (tube - h.local) / s.r;
       const glm::dmat3 view_rot(f.view);
       const dvec3 n = view_rot * (n_local.x * s.x + n_local.y * s.y + n_local.z * s.axis);
-      const dvec3 dir = view_rot * test::pixel_ray(f, kOrigin, x, y).dir;
+      const dvec3 dir = view_rot * test::pixel_ray(f, kTorusOrigin, x, y).dir;
       const glm::dvec3 want = shade(base, n, dir, style);
       const auto* px = img.pixel(x, y);
       ++out.colour_checked;
@@ -202,15 +202,15 @@ Outcome render_and_compare(const Scene& scene, bool orthographic, const SphereSt
 
 // Depth error allowed, in units of the probe radius: float quartic roots near the eye-facing
 // patch, far from the origin (the batch origin is folded in double, the patch is not).
-constexpr double kDepthTolerance = 1e-3;
+constexpr double kTorusDepthTolerance = 1e-3;
 
-void expect_matches(const Outcome& o, const Saddle& s, int min_covered) {
+void expect_matches(const TorusOutcome& o, const Saddle& s, int min_covered) {
   const test::Comparison& c = o.cmp;
   EXPECT_GT(c.covered, min_covered);
   EXPECT_EQ(c.wrong_interior, 0) << "of " << c.covered << " covered pixels";
   EXPECT_LE(c.wrong_silhouette, std::max(4, c.silhouette / 50)) << "of " << c.silhouette << " silhouette pixels";
   EXPECT_GT(c.compared_depths, min_covered / 2);
-  EXPECT_LT(c.max_depth_error, kDepthTolerance * s.r) << "view-space depth error, world units";
+  EXPECT_LT(c.max_depth_error, kTorusDepthTolerance * s.r) << "view-space depth error, world units";
   EXPECT_GT(o.colour_checked, min_covered / 2);
   EXPECT_EQ(o.colour_wrong, 0) << "colour off the blend of the sides along the axis, or off the analytic normal's lighting";
 }
@@ -254,7 +254,7 @@ TEST_P(TorusImpostor, RingSaddleMatchesCpuReference) {
   Scene scene{make_saddle(base - 1.6 * axis, 1.5, base + 1.7 * axis, 1.7, 1.0, 360.0, dvec3(0, 0, 1)),
               StandardView::iso, 0.05, 0.1};
   ASSERT_GT(scene.saddle.R, scene.saddle.r);
-  const Outcome o = render_and_compare(scene, GetParam());
+  const TorusOutcome o = render_and_compare(scene, GetParam());
   expect_matches(o, scene.saddle, 10000);
   EXPECT_EQ(o.behind_spindle, 0);
   // Lit: every pixel is the headlight shading of the analytic normal, towards the probe centre.
@@ -268,7 +268,7 @@ TEST_P(TorusImpostor, SpindleSaddleHidesTheSpindleAndDrawsThePartBehind) {
   Scene scene{make_saddle(base - 3.2 * axis, 1.5, base + 3.2 * axis, 1.6, 2.0, 360.0, dvec3(0, 1, 0)),
               StandardView::front, 0.03, 0.02};
   ASSERT_LT(scene.saddle.R, scene.saddle.r);
-  const Outcome o = render_and_compare(scene, GetParam());
+  const TorusOutcome o = render_and_compare(scene, GetParam());
   expect_matches(o, scene.saddle, 3000);
   EXPECT_GT(o.behind_spindle, 200) << "the view does not look through the spindle at the patch behind";
 }
@@ -280,7 +280,7 @@ TEST_P(TorusImpostor, WedgeOver180DegreesKeepsOnlyTheSweptPart) {
   Scene scene{make_saddle(base - 1.7 * axis, 1.6, base + 1.6 * axis, 1.5, 1.2, 250.0, dvec3(1, 0, 0)),
               StandardView::top, 0.1, 0.08};
   ASSERT_GT(scene.saddle.R, scene.saddle.r);
-  const Outcome o = render_and_compare(scene, GetParam());
+  const TorusOutcome o = render_and_compare(scene, GetParam());
   expect_matches(o, scene.saddle, 8000);
   EXPECT_GT(o.wedge_cut, 2000) << "the wedge does not cut the view";
 }
@@ -341,7 +341,7 @@ TEST_P(TorusImpostor, NarrowWedgeProxyCoversThePatchAndLittleElse) {
     for (int x = 0; x < f.size.x; ++x) {
       // read_depth() rows run top first, as pixel_ray's.
       const bool in_proxy = proxy[std::size_t(y) * f.size.x + x];
-      const test::PixelRay ray = test::pixel_ray(f, kOrigin, x, y);
+      const test::PixelRay ray = test::pixel_ray(f, kTorusOrigin, x, y);
       const bool on_patch = intersect(s, ray).found;
       proxy_pixels += in_proxy;
       sphere_pixels += test::ray_sphere(ray, s.vis_center, s.vis_radius).has_value();

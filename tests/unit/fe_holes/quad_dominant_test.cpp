@@ -21,7 +21,7 @@ using namespace tessera::fe;
 
 namespace {
 
-const BoundaryLoop& the_hole(const HoleResult& h) {
+const BoundaryLoop& quad_hole(const HoleResult& h) {
   return *std::find_if(h.loops.begin(), h.loops.end(), [](const auto& l) { return l.kind == LoopClass::hole; });
 }
 
@@ -56,7 +56,7 @@ int crossings(const FeModel& m, const FillPatch& f) {
 
 TEST(QuadDominant, ASquareHoleBecomesMostlyQuadsInTarget) {
   const FeModel m = test_meshes::plate_with_hole(12, 3, 9);
-  const BoundaryLoop loop = the_hole(detect_holes(m));
+  const BoundaryLoop loop = quad_hole(detect_holes(m));
   FillPatch f = fill_front(m, loop);
   ASSERT_TRUE(f.status.ok()) << f.status.message;
   const std::size_t triangles = f.triangles.size();
@@ -81,7 +81,7 @@ TEST(QuadDominant, ASquareHoleBecomesMostlyQuadsInTarget) {
 
 TEST(QuadDominant, TheContinuedFeatureLineStaysAnEdge) {
   const FeModel m = test_meshes::folded_plate_with_hole(10);
-  const BoundaryLoop loop = the_hole(detect_holes(m));
+  const BoundaryLoop loop = quad_hole(detect_holes(m));
   FillPatch f = fill_front(m, loop);
   ASSERT_TRUE(f.status.ok()) << f.status.message;
   ASSERT_EQ(f.feature_edges.size(), 4u);

@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
+fs::path include_dir(const std::string& name) {
   const auto d = test::out_dir("fe_include") / name;
   fs::remove_all(d);
   fs::create_directories(d);
@@ -35,14 +35,14 @@ bool contains(const std::vector<fs::path>& v, const fs::path& p) {
 const char* kMain =
     "SOL 101\nCEND\nBEGIN BULK\n$ nodes live elsewhere\nINCLUDE 'grids.bdf'\n"
     "CQUAD4  1       1       1       2       3       4\nPSHELL  1       1       .5\nENDDATA\n";
-const char* kGrids =
+const char* kIncludedGrids =
     "GRID    1               0.      0.      0.\nGRID    2               1.      0.      0.\n"
     "INCLUDE 'sub/more.bdf'\n";
 const char* kMore = "GRID    3               1.      1.      0.\nGRID    4               0.      1.      0.";
 
 void write_nastran_set(const fs::path& d) {
   io::write_file_atomic(d / "main.bdf", kMain);
-  io::write_file_atomic(d / "grids.bdf", kGrids);
+  io::write_file_atomic(d / "grids.bdf", kIncludedGrids);
   fs::create_directories(d / "sub");
   io::write_file_atomic(d / "sub" / "more.bdf", kMore);
 }
@@ -50,13 +50,13 @@ void write_nastran_set(const fs::path& d) {
 }  // namespace
 
 TEST(DeckIncludes, UnchangedDeckIsWrittenBackAsTheSameFiles) {
-  const auto src = fresh_dir("same_src"), dst = fresh_dir("same_dst");
+  const auto src = include_dir("same_src"), dst = include_dir("same_dst");
   write_nastran_set(src);
   const auto m = io::read_fe_model(src / "main.bdf");
   ASSERT_EQ(m.node_count(), 4u);
   const auto r = io::write_fe_model(m, dst / "main.bdf");
   EXPECT_EQ(io::read_file(dst / "main.bdf"), kMain);
-  EXPECT_EQ(io::read_file(dst / "grids.bdf"), kGrids);
+  EXPECT_EQ(io::read_file(dst / "grids.bdf"), kIncludedGrids);
   EXPECT_EQ(io::read_file(dst / "sub" / "more.bdf"), kMore);
   EXPECT_EQ(r.written.size(), 3u);
   EXPECT_TRUE(r.inlined.empty());
@@ -67,7 +67,7 @@ TEST(DeckIncludes, UnchangedDeckIsWrittenBackAsTheSameFiles) {
 }
 
 TEST(DeckIncludes, AnEditLandsInTheFileThatHeldTheCard) {
-  const auto d = fresh_dir("edit");
+  const auto d = include_dir("edit");
   write_nastran_set(d);
   fe::FeModel m = io::read_fe_model(d / "main.bdf");
   const std::int32_t n2 = node_of(m, 2);
@@ -97,7 +97,7 @@ TEST(DeckIncludes, AnEditLandsInTheFileThatHeldTheCard) {
 }
 
 TEST(DeckIncludes, AbsoluteIncludeIsInlinedRatherThanOverwrittenOnSaveAs) {
-  const auto lib = fresh_dir("abs_lib"), src = fresh_dir("abs_src"), dst = fresh_dir("abs_dst");
+  const auto lib = include_dir("abs_lib"), src = include_dir("abs_src"), dst = include_dir("abs_dst");
   const std::string grids = "GRID    1               0.      0.      0.\nGRID    2               1.      0.      0.\nGRID    3               1.      1.      0.\n";
   io::write_file_atomic(lib / "grids.bdf", grids);
   const std::string main = "BEGIN BULK\nINCLUDE '" + fs::absolute(lib / "grids.bdf").string() + "'\nCTRIA3  1       1       1       2       3\nENDDATA\n";
@@ -122,7 +122,7 @@ TEST(DeckIncludes, AbsoluteIncludeIsInlinedRatherThanOverwrittenOnSaveAs) {
 
 TEST(DeckIncludes, LsDynaAndAbaqusIncludesRoundTrip) {
   {
-    const auto src = fresh_dir("k_src"), dst = fresh_dir("k_dst");
+    const auto src = include_dir("k_src"), dst = include_dir("k_dst");
     const std::string main = "*KEYWORD\n*INCLUDE\nnodes.k\n*PART\nskin\n         1         1         1\n*ELEMENT_SHELL\n"
                              "       1       1       1       2       3       3\n*END\n";
     const std::string nodes = "*NODE\n       1             0.0             0.0             0.0\n       2             1.0             0.0             0.0\n"
@@ -144,7 +144,7 @@ TEST(DeckIncludes, LsDynaAndAbaqusIncludesRoundTrip) {
   }
   {
     // Abaqus puts data lines of the parent's *NODE block in the included file.
-    const auto src = fresh_dir("inp_src"), dst = fresh_dir("inp_dst");
+    const auto src = include_dir("inp_src"), dst = include_dir("inp_dst");
     const std::string main = "*HEADING\nplate\n*NODE\n*INCLUDE, INPUT=nodes.inp\n*ELEMENT, TYPE=S4R, ELSET=PLATE\n1, 1, 2, 3, 4\n";
     const std::string nodes = "1, 0., 0., 0.\n2, 1., 0., 0.\n3, 1., 1., 0.\n4, 0., 1., 0.\n";
     io::write_file_atomic(src / "plate.inp", main);

@@ -21,7 +21,7 @@ using namespace tessera::fe;
 
 namespace {
 
-const char* kDecks[] = {"pynastran__W1000BOstat.dat", "pynastran__ISat_Dploy_Sm.dat", "pynastran__wingbox_stitched_together-000.bdf",
+const char* kGuardDecks[] = {"pynastran__W1000BOstat.dat", "pynastran__ISat_Dploy_Sm.dat", "pynastran__wingbox_stitched_together-000.bdf",
                         "pydyna__beer_can_mesh.k", "pynastran__a101x.dat"};
 
 struct Relaxed {
@@ -106,4 +106,4 @@ TEST_P(RelaxGuard, LineNodesKeepTheirOrderAndSpacing) {
   EXPECT_GT(checked, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Decks, RelaxGuard, ::testing::ValuesIn(kDecks), [](const auto& info) { return test::deck_test_name(info.param); });
+INSTANTIATE_TEST_SUITE_P(Decks, RelaxGuard, ::testing::ValuesIn(kGuardDecks), [](const auto& info) { return test::deck_test_name(info.param); });

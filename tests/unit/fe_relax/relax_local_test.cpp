@@ -12,8 +12,8 @@ using namespace tessera::fe;
 
 namespace {
 
-double flat(double, double) { return 0.0; }
-double bump(double x, double y) { return 2.0 * std::sin(x * 0.3) * std::cos(y * 0.25); }
+double local_flat(double, double) { return 0.0; }
+double local_bump(double x, double y) { return 2.0 * std::sin(x * 0.3) * std::cos(y * 0.25); }
 
 // A regular 20 x 20 grid with one node pushed far off its place.
 FeModel dented_grid() {
@@ -46,7 +46,7 @@ TEST(RelaxLocal, PulledNodeGoesBackAndFarNodesAreNotTouched) {
 }
 
 TEST(RelaxLocal, LaterSweepsVisitOnlyNodesThatMoved) {
-  const FeModel m = test::grid_model(30, 30, 0.3, flat, 13);
+  const FeModel m = test::grid_model(30, 30, 0.3, local_flat, 13);
   RelaxLocalParams p;
   p.start_node = 15 * 31 + 15;
   p.threshold = 1e-3;
@@ -64,7 +64,7 @@ TEST(RelaxLocal, LaterSweepsVisitOnlyNodesThatMoved) {
 }
 
 TEST(RelaxLocal, KeepsNodesOnTheSurfaceAndTheBoundary) {
-  const FeModel m = test::grid_model(12, 12, 0.35, bump, 11);
+  const FeModel m = test::grid_model(12, 12, 0.35, local_bump, 11);
   const FeatureResult f = test::boundary_features(m, 30.0);
   RelaxLocalParams p;
   p.start_node = 6 * 13 + 6;

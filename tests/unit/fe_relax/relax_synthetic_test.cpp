@@ -13,8 +13,8 @@ using namespace tessera::fe;
 
 namespace {
 
-double flat(double, double) { return 0.0; }
-double bump(double x, double y) { return 2.0 * std::sin(x * 0.3) * std::cos(y * 0.25); }
+double synthetic_flat(double, double) { return 0.0; }
+double synthetic_bump(double x, double y) { return 2.0 * std::sin(x * 0.3) * std::cos(y * 0.25); }
 
 double min_angle_worst(const FeModel& m) {
   const QualityResult q = compute_quality(m);
@@ -53,7 +53,7 @@ TEST(Relax, JitteredFlatGridGoesBackTowardsSquares) {
 }
 
 TEST(Relax, NeverMovesCornersAndKeepsBoundaryOnItsLine) {
-  const FeModel m = test::grid_model(8, 8, 0.35, bump, 3);
+  const FeModel m = test::grid_model(8, 8, 0.35, synthetic_bump, 3);
   const FeatureResult f = test::boundary_features(m, 30.0);
   const RelaxResult r = relax(m, f);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
@@ -69,7 +69,7 @@ TEST(Relax, NeverMovesCornersAndKeepsBoundaryOnItsLine) {
 }
 
 TEST(Relax, FreeNodesStayOnTheCurvedOriginalSurface) {
-  const FeModel m = test::grid_model(10, 10, 0.35, bump, 5);
+  const FeModel m = test::grid_model(10, 10, 0.35, synthetic_bump, 5);
   const FeatureResult f = test::boundary_features(m, 30.0);
   const RelaxResult r = relax(m, f);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
@@ -84,7 +84,7 @@ TEST(Relax, FreeNodesStayOnTheCurvedOriginalSurface) {
 }
 
 TEST(Relax, UnselectedNodesStayExactlyFixed) {
-  const FeModel m = test::grid_model(10, 10, 0.3, flat, 7);
+  const FeModel m = test::grid_model(10, 10, 0.3, synthetic_flat, 7);
   const FeatureResult f = test::boundary_features(m);
   std::vector<std::int32_t> only;
   for (std::size_t v = 0; v < m.node_count(); ++v)
@@ -99,7 +99,7 @@ TEST(Relax, UnselectedNodesStayExactlyFixed) {
 }
 
 TEST(Relax, ResultDoesNotDependOnTheThreadCount) {
-  const FeModel m = test::grid_model(70, 70, 0.3, bump, 9);  // > 4096 movable nodes: several chunks
+  const FeModel m = test::grid_model(70, 70, 0.3, synthetic_bump, 9);  // > 4096 movable nodes: several chunks
   const FeatureResult f = test::boundary_features(m, 30.0);
   RelaxParams p;
   p.max_time = 5;

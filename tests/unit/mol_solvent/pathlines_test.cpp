@@ -18,7 +18,7 @@ namespace {
 // resid 1: one protein atom at (10,10,13). resid 2 (A): walks x = f along y = z = 10.
 // resid 3 (B): x = (15 + f) mod 20 at y = z = 3, crossing the wall of the 20 Å cell at frame 5.
 // resid 4 (C): at (10,15,15) in frames 2-3 and 6-10, else at (14,15,15).
-glm::vec3 oxygen(int water, std::size_t f) {
+glm::vec3 path_oxygen(int water, std::size_t f) {
   const float t = float(f);
   switch (water) {
     case 0: return {t, 10, 10};
@@ -30,14 +30,14 @@ glm::vec3 oxygen(int water, std::size_t f) {
   }
 }
 
-Molecule make_molecule(bool with_water = true) {
+Molecule make_path_molecule(bool with_water = true) {
   MoleculeBuilder b;
   // Records built in one aggregate initialisation (GCC 12 warns falsely, -Wrestrict, on assigning
   // short strings into a default-constructed one).
   b.add_atom({.position = {10, 10, 13}, .name = "CA", .resname = "ALA", .chain = "A", .resid = 1});
   if (with_water)
     for (int w = 0; w < 3; ++w)
-      for (const char* n : {"OW", "HW1", "HW2"}) b.add_atom({.position = oxygen(w, 0), .name = n, .resname = "HOH", .chain = "W", .resid = 2 + w});
+      for (const char* n : {"OW", "HW1", "HW2"}) b.add_atom({.position = path_oxygen(w, 0), .name = n, .resname = "HOH", .chain = "W", .resid = 2 + w});
   return b.finish();
 }
 
@@ -55,7 +55,7 @@ class SyntheticReader final : public TrajectoryReader {
     out.box.lengths = {20.f, 20.f, 20.f};
     out.positions.assign(1, glm::vec3(10, 10, 13));
     for (int w = 0; w < 3 && out.positions.size() < atoms_; ++w) {
-      const glm::vec3 o = oxygen(w, i);
+      const glm::vec3 o = path_oxygen(w, i);
       out.positions.push_back(o);
       out.positions.push_back(o + glm::vec3(0.8f, 0, 0));
       out.positions.push_back(o + glm::vec3(0, 0.6f, 0.6f));
@@ -82,7 +82,7 @@ Visits visits(const SolventPath* m) {
 }
 
 TEST(Pathlines, WaterPassingThroughASphereHasExactEntryAndExit) {
-  const Molecule mol = make_molecule();
+  const Molecule mol = make_path_molecule();
   SyntheticReader r;
   const PathlineResult res = extract_pathlines(mol, r, Roi::sphere({10, 10, 10}, 2.6));
   ASSERT_TRUE(res.status.ok()) << res.status.message;
@@ -106,7 +106,7 @@ TEST(Pathlines, WaterPassingThroughASphereHasExactEntryAndExit) {
 }
 
 TEST(Pathlines, PeriodicCrossingIsOneVisitWithAContinuousPath) {
-  const Molecule mol = make_molecule();
+  const Molecule mol = make_path_molecule();
   SyntheticReader r;
   // Centre at x = 19.5: B is inside for x = 17, 18, 19 and (through the wall) 0, 1, 2.
   const PathlineResult res = extract_pathlines(mol, r, Roi::sphere({19.5, 3, 3}, 2.6));
@@ -121,7 +121,7 @@ TEST(Pathlines, PeriodicCrossingIsOneVisitWithAContinuousPath) {
 }
 
 TEST(Pathlines, ExtendedPathStaysUnwrappedAcrossTheWall) {
-  const Molecule mol = make_molecule();
+  const Molecule mol = make_path_molecule();
   SyntheticReader r;
   // With an extension every molecule is unwrapped each frame (the look-back ring).
   const PathlineResult res = extract_pathlines(mol, r, Roi::sphere({19.5, 3, 3}, 2.6), {.extend_frames = 2});
@@ -136,7 +136,7 @@ TEST(Pathlines, ExtendedPathStaysUnwrappedAcrossTheWall) {
 }
 
 TEST(Pathlines, ReEntryGivesTwoVisitsAndPersistDropsTheShortOne) {
-  const Molecule mol = make_molecule();
+  const Molecule mol = make_path_molecule();
   SyntheticReader r;
   const Roi roi = Roi::sphere({10, 15, 15}, 1.0);
   const PathlineResult all = extract_pathlines(mol, r, roi);
@@ -159,7 +159,7 @@ TEST(Pathlines, ReEntryGivesTwoVisitsAndPersistDropsTheShortOne) {
 }
 
 TEST(Pathlines, ExtensionByFramesAndByLength) {
-  const Molecule mol = make_molecule();
+  const Molecule mol = make_path_molecule();
   const Roi roi = Roi::sphere({10, 10, 10}, 2.6);
   for (const PathlineParams& p : {PathlineParams{.extend_frames = 2}, PathlineParams{.extend_angstrom = 1.5}}) {
     SyntheticReader r;
@@ -183,7 +183,7 @@ TEST(Pathlines, ExtensionByFramesAndByLength) {
 }
 
 TEST(Pathlines, BoxAndCylinderRegions) {
-  const Molecule mol = make_molecule();
+  const Molecule mol = make_path_molecule();
   SyntheticReader r1, r2, r3;
   EXPECT_EQ(visits(find(extract_pathlines(mol, r1, Roi::box({7.5, 9, 9}, {12.5, 11, 11})), 2)), (Visits{{8, 12}}));
   // Across the axis: |x - 10| ≤ 2.6.  Along the axis: the end caps at 8.5 and 11.5.
@@ -194,7 +194,7 @@ TEST(Pathlines, BoxAndCylinderRegions) {
 }
 
 TEST(Pathlines, PointsRegion) {
-  const Molecule mol = make_molecule();
+  const Molecule mol = make_path_molecule();
   SyntheticReader r;
   const PathlineResult res = extract_pathlines(mol, r, Roi::points({{10, 10, 10}, {16, 10, 10}}, 0.5));
   EXPECT_EQ(visits(find(res, 2)), (Visits{{10, 10}, {16, 16}}));
@@ -202,7 +202,7 @@ TEST(Pathlines, PointsRegion) {
 }
 
 TEST(Pathlines, SelectionRegionCountsAnyAtomOfTheMolecule) {
-  const Molecule mol = make_molecule();
+  const Molecule mol = make_path_molecule();
   SyntheticReader r;
   // Only A's HW2 (offset 0, .6, .6) comes within 3 Å of resid 1, at x = 9, 10, 11.
   const PathlineResult res = extract_pathlines(mol, r, Roi::selection("within 3 of resid 1"));
@@ -217,7 +217,7 @@ TEST(Pathlines, SelectionRegionCountsAnyAtomOfTheMolecule) {
 }
 
 TEST(Pathlines, TruncatedTrajectoryKeepsPathsUpToTheLastGoodFrame) {
-  const Molecule mol = make_molecule();
+  const Molecule mol = make_path_molecule();
   SyntheticReader r;
   r.broken_ = 10;
   const PathlineResult res = extract_pathlines(mol, r, Roi::sphere({10, 10, 10}, 2.6));
@@ -230,7 +230,7 @@ TEST(Pathlines, TruncatedTrajectoryKeepsPathsUpToTheLastGoodFrame) {
 }
 
 TEST(Pathlines, BadInputIsRefusedClearly) {
-  const Molecule mol = make_molecule();
+  const Molecule mol = make_path_molecule();
   const Roi roi = Roi::sphere({10, 10, 10}, 2.6);
   SyntheticReader changing;
   changing.short_frame_ = 5;
@@ -241,7 +241,7 @@ TEST(Pathlines, BadInputIsRefusedClearly) {
   SyntheticReader wrong(7);
   EXPECT_EQ(extract_pathlines(mol, wrong, roi).status.code, StatusCode::invalid_input);
 
-  const Molecule dry = make_molecule(false);
+  const Molecule dry = make_path_molecule(false);
   SyntheticReader one(1);
   const PathlineResult d = extract_pathlines(dry, one, roi);
   EXPECT_EQ(d.status.code, StatusCode::invalid_input);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include "file_text.hpp"
 
 #include "tessera/core/status.hpp"
 #include "tessera/io/mol/structure.hpp"
@@ -18,10 +19,7 @@ using namespace tessera;
 
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream is(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(is), {}};
-}
+using tessera::test::slurp;
 
 std::filesystem::path write_file(const std::string& name, const std::string& bytes) {
   auto p = test::case_dir("mol_struct_hardening") / name;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include "file_text.hpp"
 
 #include "mutations.hpp"
 #include "tessera/core/status.hpp"
@@ -19,10 +20,7 @@ using namespace tessera;
 
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream is(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(is), {}};
-}
+using tessera::test::slurp;
 
 // The first `atoms` atom lines of a real file (whole records), to keep the campaign fast.
 std::string head_lines(const std::string& text, std::size_t lines) {

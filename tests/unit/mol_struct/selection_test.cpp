@@ -15,11 +15,11 @@ using namespace tessera;
 using mol::Selection;
 
 namespace {
-const mol::Molecule& crambin() {
+const mol::Molecule& selection_crambin() {
   static mol::Molecule m = io::read_structure(test::shared_data("mol/pdb/1crn.pdb"));
   return m;
 }
-std::size_t count(const std::string& s) { return Selection(s).evaluate(crambin()).size(); }
+std::size_t selected(const std::string& s) { return Selection(s).evaluate(selection_crambin()).size(); }
 int error_column(const std::string& s) {
   try {
     Selection sel(s);
@@ -31,38 +31,38 @@ int error_column(const std::string& s) {
 }  // namespace
 
 TEST(Selection, KeywordsFieldsAndBooleans) {
-  EXPECT_EQ(count("all"), 327u);
-  EXPECT_EQ(count("none"), 0u);
-  EXPECT_EQ(count("protein"), 327u);
-  EXPECT_EQ(count("name CA"), 46u);
-  EXPECT_EQ(count("backbone"), 4u * 46u);
-  EXPECT_EQ(count("not backbone"), 327u - 184u);
-  EXPECT_EQ(count("resname CYS and name SG"), 6u);
-  EXPECT_EQ(count("resid 1 to 4 and name CA"), 4u);
-  EXPECT_EQ(count("resid 1 3 5 and name CA"), 3u);
-  EXPECT_EQ(count("name C*"), count("element C"));
-  EXPECT_EQ(count("name CA or name CB"), count("name CA CB"));
-  EXPECT_EQ(count("not (name CA or name CB)"), 327u - count("name CA CB"));
-  EXPECT_EQ(count("index 0 to 9"), 10u);
-  EXPECT_EQ(count("serial 1 to 10"), 10u);
-  EXPECT_EQ(count("chain A"), 327u);
-  EXPECT_EQ(count("chain B"), 0u);
-  EXPECT_EQ(count("water or ion"), 0u);
-  EXPECT_EQ(count("hydrogen"), 0u);
-  EXPECT_EQ(count("same residue as name SG"), count("resname CYS"));
-  EXPECT_EQ(count("sidechain and resname GLY"), 0u);
+  EXPECT_EQ(selected("all"), 327u);
+  EXPECT_EQ(selected("none"), 0u);
+  EXPECT_EQ(selected("protein"), 327u);
+  EXPECT_EQ(selected("name CA"), 46u);
+  EXPECT_EQ(selected("backbone"), 4u * 46u);
+  EXPECT_EQ(selected("not backbone"), 327u - 184u);
+  EXPECT_EQ(selected("resname CYS and name SG"), 6u);
+  EXPECT_EQ(selected("resid 1 to 4 and name CA"), 4u);
+  EXPECT_EQ(selected("resid 1 3 5 and name CA"), 3u);
+  EXPECT_EQ(selected("name C*"), selected("element C"));
+  EXPECT_EQ(selected("name CA or name CB"), selected("name CA CB"));
+  EXPECT_EQ(selected("not (name CA or name CB)"), 327u - selected("name CA CB"));
+  EXPECT_EQ(selected("index 0 to 9"), 10u);
+  EXPECT_EQ(selected("serial 1 to 10"), 10u);
+  EXPECT_EQ(selected("chain A"), 327u);
+  EXPECT_EQ(selected("chain B"), 0u);
+  EXPECT_EQ(selected("water or ion"), 0u);
+  EXPECT_EQ(selected("hydrogen"), 0u);
+  EXPECT_EQ(selected("same residue as name SG"), selected("resname CYS"));
+  EXPECT_EQ(selected("sidechain and resname GLY"), 0u);
 }
 
 TEST(Selection, ComparisonsAndWithinFollowPositions) {
-  const auto& m = crambin();
+  const auto& m = selection_crambin();
   std::size_t below = 0, hot = 0;
   for (std::size_t i = 0; i < m.atom_count(); ++i) {
     below += m.positions[i].x < 10.0f;
     hot += m.b_factor[i] > 10.0f;
   }
-  EXPECT_EQ(count("x < 10"), below);
-  EXPECT_EQ(count("beta > 10"), hot);
-  EXPECT_EQ(count("x >= 10") + count("x < 10"), 327u);
+  EXPECT_EQ(selected("x < 10"), below);
+  EXPECT_EQ(selected("beta > 10"), hot);
+  EXPECT_EQ(selected("x >= 10") + selected("x < 10"), 327u);
 
   Selection near("within 3 of index 0");
   EXPECT_TRUE(near.depends_on_positions());
@@ -119,14 +119,14 @@ TEST(Selection, HostileInput_ThrowsParseErrorNeverCrashes) {
   // Long but shallow expressions are fine (and/or chains are loops, not recursion).
   std::string chain = "index 0";
   for (int i = 1; i < 50000; ++i) chain += " or index " + std::to_string(i % 327);
-  EXPECT_EQ(Selection(chain).evaluate(crambin()).size(), 327u);
+  EXPECT_EQ(Selection(chain).evaluate(selection_crambin()).size(), 327u);
   std::mt19937 rng(3);
   const char alphabet[] = "abcdehinorstwxyz0123456789 ()<>=!.*?\"'-";
   for (int t = 0; t < 2000; ++t) {
     std::string s;
     for (int k = std::uniform_int_distribution<int>(0, 30)(rng); k > 0; --k) s += alphabet[rng() % (sizeof alphabet - 1)];
     try {
-      Selection(s).evaluate(crambin());
+      Selection(s).evaluate(selection_crambin());
     } catch (const ParseError& e) {
       EXPECT_GE(e.where().column, 1) << s;
       EXPECT_LE(e.where().column, int(s.size()) + 1) << s;

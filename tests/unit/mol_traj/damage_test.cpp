@@ -4,6 +4,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include "file_text.hpp"
 
 #include "test_paths.hpp"
 #include "tessera/io/traj/open_trajectory.hpp"
@@ -17,10 +18,7 @@ io::TrajectoryOpenOptions no_cache() {
   return o;
 }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream is(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(is), {}};
-}
+using tessera::test::slurp;
 
 std::filesystem::path write_copy(const std::string& name, const std::string& bytes) {
   auto p = test::case_dir("mol_traj_damage") / name;

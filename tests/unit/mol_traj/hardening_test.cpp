@@ -9,6 +9,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include "file_text.hpp"
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
@@ -20,16 +21,13 @@
 namespace tessera {
 namespace {
 
-io::TrajectoryOpenOptions no_cache() {
+io::TrajectoryOpenOptions uncached() {
   io::TrajectoryOpenOptions o;
   o.use_index_cache = false;
   return o;
 }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream is(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(is), {}};
-}
+using tessera::test::slurp;
 
 std::filesystem::path write_file(const std::string& name, const std::string& bytes) {
   auto p = test::case_dir("mol_traj_hardening") / name;
@@ -73,7 +71,7 @@ std::filesystem::path xtc_with_bad_frames(std::size_t& frame3_offset) {
 TEST(TrajHardening, Dcd_TwoCopiesConcatenatedReadAsOneTrajectory) {
   const std::string one = slurp(test::shared_data("mol/traj/adk_dims.dcd"));
   auto p = write_file("twice.dcd", one + one);
-  auto r = io::open_trajectory(p, 0, no_cache());
+  auto r = io::open_trajectory(p, 0, uncached());
   EXPECT_EQ(r->frame_count(), 196u);  // 98 + 98 (data README)
   EXPECT_FALSE(r->damage().damaged) << r->damage().message;
   mol::Frame a, b;
@@ -87,7 +85,7 @@ TEST(TrajHardening, Dcd_TwoCopiesConcatenatedReadAsOneTrajectory) {
 TEST(TrajHardening, Dcd_ConcatenatedWithOtherAtomCountIsDamageAtTheSecondHeader) {
   const std::string adk = slurp(test::shared_data("mol/traj/adk_dims.dcd"));
   auto p = write_file("mixed.dcd", adk + slurp(test::shared_data("mol/dcd-cases/nopbc.dcd")));
-  auto r = io::open_trajectory(p, 0, no_cache());
+  auto r = io::open_trajectory(p, 0, uncached());
   EXPECT_EQ(r->frame_count(), 98u);
   ASSERT_TRUE(r->damage().damaged);
   EXPECT_EQ(r->damage().first_bad_frame, 98u);
@@ -101,7 +99,7 @@ TEST(TrajHardening, Dcd_CorruptRecordMarkerErrorQuotesAnOffsetInsideThatFrame) {
   const std::size_t frame_bytes = 3 * (4 * 3341 + 8), first = d.size() - 98 * frame_bytes;
   const std::size_t frame10 = first + 10 * frame_bytes, y_marker = frame10 + 4 * 3341 + 8;
   d[y_marker] ^= 0x40;
-  auto r = io::open_trajectory(write_file("marker.dcd", d), 0, no_cache());
+  auto r = io::open_trajectory(write_file("marker.dcd", d), 0, uncached());
   mol::Frame f;
   try {
     r->read_frame(10, f);
@@ -118,7 +116,7 @@ TEST(TrajHardening, Dcd_OneCorruptFrameIsSkippedNotTheRestOfTheFile) {
   const std::size_t frame10 = first + 10 * frame_bytes;
   d[frame10 + 1] ^= 0x10;  // the leading marker of frame 10
   auto p = write_file("one_bad.dcd", d);
-  auto r = io::open_trajectory(p, 0, no_cache());
+  auto r = io::open_trajectory(p, 0, uncached());
   EXPECT_EQ(r->frame_count(), 98u);  // was 10, with the 88 frames after it lost
   const auto check = io::check_frames(*r);
   EXPECT_EQ(check.bad_frames, std::vector<std::size_t>{10});
@@ -133,7 +131,7 @@ TEST(TrajHardening, Dcd_OneCorruptFrameIsSkippedNotTheRestOfTheFile) {
 TEST(TrajHardening, Xtc_UndecodableFramesAreErrorsNamingFrameAndByte) {
   std::size_t off3 = 0;
   auto p = xtc_with_bad_frames(off3);
-  auto r = io::open_trajectory(p, 0, no_cache());
+  auto r = io::open_trajectory(p, 0, uncached());
   mol::Frame f;
   try {
     r->read_frame(3, f);
@@ -149,7 +147,7 @@ TEST(TrajHardening, Xtc_UndecodableFramesAreErrorsNamingFrameAndByte) {
 
 TEST(TrajHardening, PlaybackOfAnUndecodableFrameGivesTheLocatedError) {
   std::size_t off3 = 0;
-  mol::FrameSource source(io::open_trajectory(xtc_with_bad_frames(off3), 0, no_cache()));
+  mol::FrameSource source(io::open_trajectory(xtc_with_bad_frames(off3), 0, uncached()));
   EXPECT_EQ(source.request(2)->positions.size(), 17411u);
   try {
     source.request(3);
@@ -176,7 +174,7 @@ TEST(TrajHardening, NonFinitePositionIsAFrameErrorInEveryFormat) {
   std::memcpy(&dcd[first + 4 * frame_bytes + 4], &inf, 4);
   for (auto [name, bytes, frame, atom] : {std::tuple{"nan.pdb", pdb, 2, 3}, std::tuple{"inf.dcd", dcd, 4, 1}}) {
     SCOPED_TRACE(name);
-    auto r = io::open_trajectory(write_file(name, bytes), 0, no_cache());
+    auto r = io::open_trajectory(write_file(name, bytes), 0, uncached());
     mol::Frame f;
     r->read_frame(frame - 1, f);
     try {
@@ -196,14 +194,14 @@ TEST(TrajHardening, FifoAndDirectoryAreRefusedWithoutBlocking) {
   std::filesystem::remove(fifo);
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   try {
-    io::open_trajectory(fifo, 0, no_cache());
+    io::open_trajectory(fifo, 0, uncached());
     FAIL() << "a FIFO must be refused";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("FIFO"), std::string::npos) << e.what();
   }
   std::filesystem::create_directories(dir / "folder.dcd");
   try {
-    io::open_trajectory(dir / "folder.dcd", 0, no_cache());
+    io::open_trajectory(dir / "folder.dcd", 0, uncached());
     FAIL() << "a directory must be refused";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("directory"), std::string::npos) << e.what();

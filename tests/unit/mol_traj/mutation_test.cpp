@@ -10,6 +10,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include "file_text.hpp"
 
 #include "../mol_struct/mutations.hpp"
 #include "run_command.hpp"
@@ -20,12 +21,9 @@
 namespace tessera {
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream is(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(is), {}};
-}
+using tessera::test::slurp;
 
-std::filesystem::path write_file(const std::string& name, const std::string& bytes) {
+std::filesystem::path write_mutant(const std::string& name, const std::string& bytes) {
   auto p = test::case_dir("mol_traj_mutation") / name;
   std::ofstream(p, std::ios::binary | std::ios::trunc).write(bytes.data(), std::streamsize(bytes.size()));
   return p;
@@ -109,10 +107,10 @@ TEST(TrajMutation, EveryDamagedCopyReadsTheSameFramesOrSaysWhereItBroke) {
   std::uint32_t seed = 100;
   for (const Source& s : sources) {
     std::string damage;
-    const Frames intact = read_all(write_file(s.name, s.bytes), damage);
+    const Frames intact = read_all(write_mutant(s.name, s.bytes), damage);
     ASSERT_TRUE(damage.empty()) << damage;
     for (const test::Mutation& m : test::mutations(s.bytes, s.text, 10, seed++)) {
-      const auto p = write_file(s.name, m.bytes);
+      const auto p = write_mutant(s.name, m.bytes);
       test::Outcome o;
       std::string why;
       try {
@@ -163,7 +161,7 @@ TEST(TrajMutation, CommandsExitOneWithTheLocationOrPrintTheIntactResult) {
         "mol info " + top + " '" + path.string() + "'",
         "mol rmsd " + top + " '" + path.string() + "' --sel '" + pr.sel + "'",
         "mol rmsf " + top + " '" + path.string() + "' --sel '" + pr.sel + "'"};
-    write_file(pr.traj_name, pr.traj);
+    write_mutant(pr.traj_name, pr.traj);
     std::vector<std::string> intact;
     for (const auto& c : commands) {
       auto r = test::run_command(test::tessera_cmd() + " " + c);
@@ -173,7 +171,7 @@ TEST(TrajMutation, CommandsExitOneWithTheLocationOrPrintTheIntactResult) {
     // One case of each kind: a process start costs ~0.1 s of CPU here, the readers' own campaign
     // above covers the many.
     for (const test::Mutation& m : test::mutations(pr.traj, false, 1, seed++)) {
-      write_file(pr.traj_name, m.bytes);
+      write_mutant(pr.traj_name, m.bytes);
       for (std::size_t k = 0; k < commands.size(); ++k) {
         auto r = test::run_command(test::tessera_cmd() + " " + commands[k]);
         test::Outcome o;
