@@ -47,6 +47,8 @@ target_link_libraries(tessera_imgui_gl PUBLIC tessera_glad PkgConfig::IMGUI)
 tessera_module(app DEPS tessera_core tessera_io tessera_fe tessera_mol tessera_dti tessera_haptics tessera_render tessera_imgui_gl
   PkgConfig::IMGUI glfw)
 tessera_module(cli DEPS tessera_app CLI11::CLI11)
+# Every subcommand parses CLI11, json and the app headers: batches halve a cold build of them.
+set_target_properties(tessera_cli PROPERTIES UNITY_BUILD ${TESSERA_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 6)
 
 add_executable(tessera main.cpp)
 target_link_libraries(tessera PRIVATE tessera_cli)

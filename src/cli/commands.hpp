@@ -4,6 +4,8 @@
 // (reported as one line on stderr, exit 1).
 #include <CLI/CLI.hpp>
 
+#include "tessera/core/status.hpp"
+
 namespace tessera::cli {
 
 struct CommandContext {
@@ -32,5 +34,10 @@ void register_mol_filter(CLI::App& mol, CommandContext& ctx);     // owner: mol 
 void register_mol_pathlines(CLI::App& mol, CommandContext& ctx);  // owner: mol solvent (pathlines)
 void register_haptics_track(CLI::App& haptics, CommandContext& ctx);  // owner: haptics servo loop (track)
 void register_bench_spheres(CLI::App& bench, CommandContext& ctx);  // impostors vs tessellation
+
+/// A failed Status as the exception the command runner turns into a message and exit code.
+inline void fail_unless_ok(const Status& s) {
+  if (!s.ok()) throw Error(s.code == StatusCode::ok ? StatusCode::internal : s.code, s.message);
+}
 
 }  // namespace tessera::cli

@@ -55,10 +55,6 @@ mol::SolventFilterParams params_of(const FilterArgs& a) {
   return p;
 }
 
-void fail_unless_ok(const Status& s) {
-  if (!s.ok()) throw Error(s.code == StatusCode::ok ? StatusCode::internal : s.code, s.message);
-}
-
 nlohmann::json frame_json(const mol::Molecule& m, const mol::SolventFilterResult& r, const FilterArgs& a) {
   nlohmann::json j;
   j["molecules"] = r.molecules.size();

@@ -138,10 +138,6 @@ void print_text(const nlohmann::json& j, long frame) {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-void fail_unless_ok(const Status& s) {
-  if (!s.ok()) throw Error(s.code == StatusCode::ok ? StatusCode::internal : s.code, s.message);
-}
-
 void run_ses(const SesArgs& a, CommandContext& ctx) {
   if (!a.mesh.empty()) {
     if (!a.traj.empty()) throw Error(StatusCode::invalid_input, "--mesh writes one surface: not with a trajectory");

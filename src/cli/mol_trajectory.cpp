@@ -58,10 +58,6 @@ std::vector<std::uint32_t> select_or_fail(const mol::Molecule& m, const std::str
 }
 
 // Nothing is printed unless the whole analysis succeeded: an error leaves stdout empty.
-void fail_unless_ok(const Status& s) {
-  if (!s.ok()) throw Error(s.code, s.message);
-}
-
 void put_frames(nlohmann::json& j, const UsedFrames& used) {
   if (used.skipped.empty() && used.damage.empty()) return;
   j["skipped_frames"] = used.skipped;
