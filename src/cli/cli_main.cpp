@@ -68,6 +68,9 @@ int run(int argc, char** argv) {
   auto* haptics = app.add_subcommand("haptics", "Haptic and 3D input devices: devices, replay, track");
   haptics->require_subcommand(1);
   register_haptics_commands(*haptics, ctx);
+  auto* dti = app.add_subcommand("dti", "Diffusion tensor volumes: info, fit, track");
+  dti->require_subcommand(1);
+  register_dti_commands(*dti, ctx);
 
   try {
     app.parse(argc, argv);

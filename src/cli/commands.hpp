@@ -17,6 +17,7 @@ void register_fe_commands(CLI::App& fe, CommandContext& ctx);       // fe_*.cpp:
 void register_mol_commands(CLI::App& mol, CommandContext& ctx);     // mol_*.cpp: info, select, rmsd, rmsf
 void register_params_command(CLI::App& app, CommandContext& ctx);   // params: the field tables
 void register_haptics_commands(CLI::App& haptics, CommandContext& ctx);  // haptics_devices.cpp: devices, replay
+void register_dti_commands(CLI::App& dti, CommandContext& ctx);  // dti.cpp: info, fit, track
 
 // Per-file hooks called by register_fe_commands / register_mol_commands.
 void register_fe_convert(CLI::App& fe, CommandContext& ctx);   // owner: FE model + I/O
