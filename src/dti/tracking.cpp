@@ -1,0 +1,376 @@
+#include "tessera/dti/tracking.hpp"
+
+#include <Eigen/Dense>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+
+#include "tessera/core/parallel.hpp"
+#include "tessera/core/rkf45.hpp"
+#include "tessera/dti/tensor_math.hpp"
+
+namespace tessera::dti {
+
+const char* to_string(StopReason reason) {
+  switch (reason) {
+    case StopReason::none: return "none";
+    case StopReason::fa: return "fa";
+    case StopReason::angle: return "angle";
+    case StopReason::mask: return "mask";
+    case StopReason::outside: return "outside";
+    case StopReason::length: return "length";
+    case StopReason::no_direction: return "no_direction";
+  }
+  return "?";
+}
+
+TrackingParams dipy_compatible_params(double step_mm, double fa_threshold, double max_angle_deg) {
+  TrackingParams p;
+  p.step_mm = step_mm;
+  p.integrator = Integrator::euler;
+  p.interpolation = TensorInterpolation::nearest;  // only the initial direction (nearest voxel's e1)
+  p.direction = DirectionMode::eudx_vector;
+  p.fa_stop = FaStopMode::trilinear_fa_map;
+  p.fa_threshold = fa_threshold;
+  p.max_angle_deg = max_angle_deg;
+  p.max_length_mm = 500 * step_mm;  // LocalTracking maxlen = 500 points per half
+  p.keep_stopping_point = true;
+  return p;
+}
+
+namespace {
+
+struct Probe {
+  bool ok = false;          // direction found
+  StopReason why = StopReason::none;  // when not ok
+  Eigen::Vector3d dir{0, 0, 0};
+  double fa = 0;            // FA at the point (for the stop test)
+};
+
+/// Shared, read-only state of one tracking run; every method is safe to call concurrently.
+class Tracker {
+ public:
+  Tracker(const TensorVolume& volume, const TrackingParams& params)
+      : volume_(volume), params_(params), field_(volume, params.interpolation) {
+    cos_max_ = std::cos(params.max_angle_deg * M_PI / 180.0);
+    const std::size_t n = volume.grid.voxel_count();
+    fa_.assign(n, 0.0f);
+    e1_.assign(n, Eigen::Vector3d::Zero());
+    for (std::size_t v = 0; v < n; ++v) {
+      if (!volume.mask[v]) continue;
+      const Eigensystem e = eigensystem(volume.tensors[v]);
+      fa_[v] = float(fractional_anisotropy(e.values));
+      e1_[v] = e.vectors.col(0);
+    }
+  }
+
+  const TensorField& field() const { return field_; }
+
+  /// Direction (sign agreeing with `prev`, none when prev is zero) and FA at world point x.
+  Probe probe(const Eigen::Vector3d& x, const Eigen::Vector3d& prev) const {
+    Probe p;
+    const Eigen::Vector3d ijk = field_.to_voxel(x);
+    if (!volume_.grid.contains_voxel(ijk)) return fail(p, StopReason::outside);
+    if (!field_.masked_in(ijk)) return fail(p, StopReason::mask);
+    if (params_.direction == DirectionMode::tensor_e1) {
+      Eigen::Matrix3d t;
+      if (!field_.sample_voxel(ijk, t)) return fail(p, StopReason::mask);
+      const Eigensystem e = eigensystem(t);
+      p.dir = e.vectors.col(0);
+      p.fa = params_.fa_stop == FaStopMode::trilinear_fa_map ? fa_trilinear(ijk) : fractional_anisotropy(e.values);
+    } else {
+      p.fa = params_.fa_stop == FaStopMode::trilinear_fa_map ? fa_trilinear(ijk) : fa_nearest(ijk);
+      if (prev.squaredNorm() == 0) {
+        p.dir = e1_[nearest(ijk)];
+      } else if (!eudx_direction(ijk, prev, p.dir, p.why)) {
+        p.ok = false;
+        return p;
+      }
+    }
+    if (!p.dir.allFinite() || !std::isfinite(p.fa)) return fail(p, StopReason::no_direction);
+    if (prev.dot(p.dir) < 0) p.dir = -p.dir;
+    p.ok = true;
+    return p;
+  }
+
+  /// One half track from `seed` along `dir0`; points exclude the seed.
+  StopReason half(const Eigen::Vector3d& seed, const Eigen::Vector3d& dir0, std::vector<Eigen::Vector3f>& points) const {
+    if (params_.integrator == Integrator::rkf45) return half_rkf45(seed, dir0, points);
+    const double h = params_.step_mm;
+    Eigen::Vector3d x = seed, dir = dir0;
+    double length = 0;
+    // The direction at the seed takes the sign of dir0 (dipy: the getter starts from the initial direction).
+    Probe here = probe(x, dir);
+    while (true) {
+      if (!here.ok) return here.why;
+      if (length + h > params_.max_length_mm * (1 + 1e-12)) return StopReason::length;
+      Eigen::Vector3d d = here.dir;
+      if (params_.integrator == Integrator::rk4) {
+        const Probe k2 = probe(x + 0.5 * h * here.dir, here.dir);
+        if (!k2.ok) return k2.why;
+        const Probe k3 = probe(x + 0.5 * h * k2.dir, k2.dir);
+        if (!k3.ok) return k3.why;
+        const Probe k4 = probe(x + h * k3.dir, k3.dir);
+        if (!k4.ok) return k4.why;
+        d = (here.dir + 2 * k2.dir + 2 * k3.dir + k4.dir) / 6.0;
+      }
+      const double dn = d.norm();
+      if (!(dn > 0)) return StopReason::no_direction;
+      if (params_.direction == DirectionMode::tensor_e1 && d.dot(dir) < cos_max_ * dn * dir.norm()) return StopReason::angle;
+      const Eigen::Vector3d next = x + h * d;
+      dir = d / dn;
+      const StopReason stop = stop_at(next, dir, here);
+      if (stop != StopReason::none) {
+        if (params_.keep_stopping_point) points.push_back(next.cast<float>());
+        return stop;
+      }
+      x = next;
+      length += h;
+      points.push_back(x.cast<float>());
+    }
+  }
+
+ private:
+  static Probe fail(Probe& p, StopReason why) {
+    p.ok = false;
+    p.why = why;
+    return p;
+  }
+
+  /// Stop test at a new point: outside, mask, FA. Leaves the probe there in `here`; a probe that
+  /// only lacks a direction (eudx) does not stop here but at the next step, as in dipy.
+  StopReason stop_at(const Eigen::Vector3d& x, const Eigen::Vector3d& dir, Probe& here) const {
+    here = probe(x, dir);
+    if (!here.ok && (here.why == StopReason::outside || here.why == StopReason::mask)) return here.why;
+    if (here.ok || params_.direction == DirectionMode::eudx_vector) {
+      const double fa = here.ok ? here.fa : fa_for_stop(x);
+      if (!(fa > params_.fa_threshold)) return StopReason::fa;
+    }
+    return StopReason::none;
+  }
+
+  double fa_for_stop(const Eigen::Vector3d& x) const {
+    const Eigen::Vector3d ijk = field_.to_voxel(x);
+    return params_.fa_stop == FaStopMode::trilinear_fa_map ? fa_trilinear(ijk) : fa_nearest(ijk);
+  }
+
+  std::size_t nearest(const Eigen::Vector3d& ijk) const {
+    const VolumeGrid& g = volume_.grid;
+    return g.index(std::clamp(int(std::lround(ijk.x())), 0, g.dims[0] - 1),
+                   std::clamp(int(std::lround(ijk.y())), 0, g.dims[1] - 1),
+                   std::clamp(int(std::lround(ijk.z())), 0, g.dims[2] - 1));
+  }
+  double fa_nearest(const Eigen::Vector3d& ijk) const { return fa_[nearest(ijk)]; }
+
+  // dipy's trilinear interpolation: inside [-0.5, dims - 0.5), edge voxels repeated.
+  double fa_trilinear(const Eigen::Vector3d& p) const {
+    const VolumeGrid& g = volume_.grid;
+    int idx[3][2];
+    double w[3][2];
+    for (int a = 0; a < 3; ++a) {
+      if (p[a] < -0.5 || p[a] >= g.dims[a] - 0.5) return 0.0;
+      const double f = std::floor(p[a]);
+      const int fi = int(f);
+      idx[a][0] = fi + (fi == -1);
+      idx[a][1] = fi + (fi != g.dims[a] - 1);
+      w[a][0] = 1 - (p[a] - f);
+      w[a][1] = p[a] - f;
+    }
+    double s = 0;
+    for (int c = 0; c < 8; ++c)
+      s += w[0][c & 1] * w[1][(c >> 1) & 1] * w[2][(c >> 2) & 1] * fa_[g.index(idx[0][c & 1], idx[1][(c >> 1) & 1], idx[2][(c >> 2) & 1])];
+    return s;
+  }
+
+  // dipy propspeed _propagation_direction with one peak per voxel (e1, qa 1 where masked in).
+  bool eudx_direction(const Eigen::Vector3d& p, const Eigen::Vector3d& prev, Eigen::Vector3d& dir, StopReason& why) const {
+    const VolumeGrid& g = volume_.grid;
+    const int i0 = int(std::floor(p.x())), j0 = int(std::floor(p.y())), k0 = int(std::floor(p.z()));
+    if (i0 < 0 || j0 < 0 || k0 < 0 || i0 + 1 >= g.dims[0] || j0 + 1 >= g.dims[1] || k0 + 1 >= g.dims[2]) {
+      why = StopReason::outside;
+      return false;
+    }
+    const double fx = p.x() - i0, fy = p.y() - j0, fz = p.z() - k0;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double total = 0;
+    bool angle_dropped = false;
+    for (int c = 0; c < 8; ++c) {
+      const std::size_t v = g.index(i0 + (c & 1), j0 + ((c >> 1) & 1), k0 + ((c >> 2) & 1));
+      if (!volume_.mask[v]) continue;
+      Eigen::Vector3d e = e1_[v];
+      const double dot = prev.dot(e);
+      if (std::abs(dot) < cos_max_) {
+        angle_dropped = true;
+        continue;
+      }
+      if (dot < 0) e = -e;
+      const double w = ((c & 1) ? fx : 1 - fx) * (((c >> 1) & 1) ? fy : 1 - fy) * (((c >> 2) & 1) ? fz : 1 - fz);
+      sum += w * e;
+      total += w;
+    }
+    if (total < 0.5 || !(sum.squaredNorm() > 0)) {
+      why = angle_dropped ? StopReason::angle : StopReason::mask;
+      return false;
+    }
+    dir = sum.normalized();
+    return true;
+  }
+
+  StopReason half_rkf45(const Eigen::Vector3d& seed, const Eigen::Vector3d& dir0, std::vector<Eigen::Vector3f>& points) const {
+    Eigen::Vector3d last_dir = dir0, last_x = seed;
+    StopReason stop = StopReason::none;
+    Probe here = probe(seed, dir0);
+    if (!here.ok) return here.why;
+    last_dir = here.dir;
+    const Rkf45Rhs rhs = [&](double, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) {
+      const Probe p = probe(y, last_dir);
+      dydt = p.ok ? p.dir : last_dir;  // off the field: keep going straight, the step is tested after
+    };
+    const Rkf45AfterStep after = [&](double, Eigen::VectorXd& y, double h) {
+      const Eigen::Vector3d x = y;
+      const Eigen::Vector3d chord = (x - last_x) / std::max(h, 1e-300);
+      if (chord.dot(last_dir) < cos_max_ * chord.norm()) {
+        stop = StopReason::angle;
+        return false;
+      }
+      stop = stop_at(x, chord.normalized(), here);
+      if (stop == StopReason::none && !here.ok) stop = here.why;
+      if (stop != StopReason::none) {
+        if (params_.keep_stopping_point) points.push_back(x.cast<float>());
+        return false;
+      }
+      points.push_back(x.cast<float>());
+      last_x = x;
+      last_dir = here.dir;
+      return true;
+    };
+    Rkf45Params rp;
+    rp.tolerance = params_.rkf45_tolerance_mm;
+    rp.initial_step = params_.step_mm;
+    rp.max_step = params_.step_mm;
+    rp.min_step = 1e-9 * params_.step_mm;
+    Eigen::VectorXd y = seed;
+    const Rkf45Result r = integrate_rkf45(rhs, 0.0, params_.max_length_mm, y, rp, after);
+    if (stop != StopReason::none) return stop;
+    if (!r.status.ok()) return StopReason::no_direction;
+    return StopReason::length;
+  }
+
+  const TensorVolume& volume_;
+  const TrackingParams& params_;
+  TensorField field_;
+  double cos_max_ = 0;
+  std::vector<float> fa_;
+  std::vector<Eigen::Vector3d> e1_;
+};
+
+struct SeedTrack {
+  std::vector<Eigen::Vector3f> points;
+  TrackStops stops;
+  bool outside = false;
+  bool tracked = false;
+};
+
+double track_length(const std::vector<Eigen::Vector3f>& p) {
+  double l = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
+  return l;
+}
+
+void count(TrackingStats& s, StopReason r) {
+  switch (r) {
+    case StopReason::fa: ++s.stopped_by_fa; break;
+    case StopReason::angle: ++s.stopped_by_angle; break;
+    case StopReason::mask: ++s.stopped_by_mask; break;
+    case StopReason::outside: ++s.stopped_by_outside; break;
+    case StopReason::length: ++s.stopped_by_length; break;
+    case StopReason::no_direction: ++s.stopped_by_no_direction; break;
+    case StopReason::none: break;
+  }
+}
+
+}  // namespace
+
+TrackingResult track_streamlines(const TensorVolume& volume, const SeedSpec& seeds, const TrackingParams& params,
+                                 Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TrackingResult result;
+  result.tracks.grid = volume.grid;
+  if (volume.tensors.size() != volume.grid.voxel_count() || volume.mask.size() != volume.grid.voxel_count()) {
+    result.status = Status::error(StatusCode::invalid_input, "tensor volume: tensors or mask do not match the grid size");
+    return result;
+  }
+  if (!(params.step_mm > 0) || !(params.max_length_mm > 0)) {
+    result.status = Status::error(StatusCode::invalid_input, "step_mm and max_length_mm must be > 0");
+    return result;
+  }
+  result.status = make_seeds(volume, seeds, params.seeds_per_voxel, result.seeds);
+  if (!result.status.ok()) return result;
+  if (params.max_seeds && result.seeds.size() > params.max_seeds) result.seeds.resize(params.max_seeds);
+
+  const Tracker tracker(volume, params);
+  const std::size_t n = result.seeds.size();
+  std::vector<SeedTrack> out(n);
+  std::atomic<bool> cancelled{false};
+  std::atomic<std::size_t> done{0};
+  parallel_chunks(n, 16, params.threads, [&](std::size_t begin, std::size_t end) {
+    std::vector<Eigen::Vector3f> back;
+    for (std::size_t s = begin; s < end; ++s) {
+      if (cancelled.load(std::memory_order_relaxed)) return;
+      SeedTrack& st = out[s];
+      const Eigen::Vector3d seed = result.seeds[s];
+      if (!volume.grid.contains_voxel(tracker.field().to_voxel(seed))) {
+        st.outside = true;
+        continue;
+      }
+      st.tracked = true;
+      const Probe p0 = tracker.probe(seed, Eigen::Vector3d::Zero());
+      if (!p0.ok) {
+        st.stops = {params.both_directions ? p0.why : StopReason::none, p0.why};
+        continue;
+      }
+      back.clear();
+      if (params.both_directions) st.stops.backward = tracker.half(seed, -p0.dir, back);
+      st.points.assign(back.rbegin(), back.rend());
+      st.points.push_back(seed.cast<float>());
+      st.stops.forward = tracker.half(seed, p0.dir, st.points);
+      if (((done.fetch_add(1) + 1) & 255) == 0) {
+        progress.report(double(done.load()) / double(n));
+        if (progress.cancelled()) cancelled = true;
+      }
+    }
+  });
+  if (cancelled || progress.cancelled()) {
+    result.status = Status::cancelled();
+    return result;
+  }
+
+  TrackingStats& stats = result.stats;
+  stats.seeds_tried = n;
+  for (std::size_t s = 0; s < n; ++s) {
+    const SeedTrack& st = out[s];
+    if (st.outside) {
+      ++stats.seeds_outside;
+      continue;
+    }
+    count(stats, st.stops.backward);
+    count(stats, st.stops.forward);
+    if (st.points.size() < 2 || track_length(st.points) < params.min_length_mm) {
+      ++stats.rejected_short;
+      continue;
+    }
+    if (params.max_tracks && stats.accepted >= params.max_tracks) {
+      ++stats.dropped_max_tracks;
+      continue;
+    }
+    ++stats.accepted;
+    result.tracks.add(st.points);
+    result.stops.push_back(st.stops);
+    result.seed_of.push_back(s);
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  progress.report(1.0);
+  return result;
+}
+
+}  // namespace tessera::dti
