@@ -60,10 +60,18 @@ TensorFitResult fit_tensors(const DwiVolume& dwi, const TensorFitParams& params,
   Eigen::MatrixXd x(m, 7);
   for (int v = 0; v < m; ++v) {
     const double b = dwi.bvals[v];
-    const Eigen::Vector3d& g = dwi.bvecs[v];
+    // FSL tables may carry NaN for a b = 0 volume; b g g^T is zero there whatever g is.
+    const Eigen::Vector3d g = (b == 0 && !dwi.bvecs[v].allFinite()) ? Eigen::Vector3d::Zero() : dwi.bvecs[v];
+    if (!std::isfinite(b) || !g.allFinite()) {
+      std::string msg = "gradient ";
+      msg.append(std::to_string(v)).append(": b or direction is not finite");
+      result.status = Status::error(StatusCode::invalid_input, std::move(msg));
+      return result;
+    }
     x.row(v) << -b * g.x() * g.x(), -2 * b * g.x() * g.y(), -2 * b * g.x() * g.z(), -b * g.y() * g.y(),
         -2 * b * g.y() * g.z(), -b * g.z() * g.z(), 1.0;
   }
+  const double min_diffusivity = 1e-6 / std::max(1.0, (-x.leftCols<6>()).maxCoeff());
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> ols(x);
   if (ols.rank() < 7) {
     std::string m = "the gradient table does not determine a tensor (design matrix rank ";
@@ -80,7 +88,7 @@ TensorFitResult fit_tensors(const DwiVolume& dwi, const TensorFitParams& params,
   out.source = dwi.source;
   out.tensors.assign(n, Tensor6{});
   out.mask.assign(n, 0);
-  std::vector<std::uint8_t> selected(n, 0);
+  std::vector<std::uint8_t> selected(n, 0), bad_signal(n, 0), clamped(n, 0);
   const Eigen::Matrix3d rot = dwi.grid.rotation();
   std::atomic<std::size_t> done{0};
   std::atomic<bool> stop{false};
@@ -90,9 +98,10 @@ TensorFitResult fit_tensors(const DwiVolume& dwi, const TensorFitParams& params,
     Eigen::MatrixXd xw(m, 7);
     for (std::size_t vox = begin; vox < end && !stop.load(std::memory_order_relaxed); ++vox) {
       const float* s = dwi.signal.data() + vox * std::size_t(m);
-      bool finite = true;
+      bool finite = true, zero = false;
       double b0_sum = 0;
       for (int v = 0; v < m; ++v) finite = finite && std::isfinite(s[v]);
+      for (int v = 0; v < m; ++v) zero = zero || !(s[v] > 0);
       for (int v : b0) b0_sum += s[v];
       if (params.mask.empty()) {
         // Default mask: b0 > 0 (no b0 volume: any signal > 0); NaN voxels count as selected so they are reported.
@@ -103,7 +112,10 @@ TensorFitResult fit_tensors(const DwiVolume& dwi, const TensorFitParams& params,
         continue;
       }
       selected[vox] = 1;
-      if (!finite || !(b0.empty() || b0_sum > 0)) continue;  // NaN or zero signal: rejected
+      if (!finite || !(b0.empty() || b0_sum > 0) || (zero && params.reject_zero_signal)) {
+        bad_signal[vox] = 1;
+        continue;
+      }
       for (int v = 0; v < m; ++v) log_s[v] = std::log(std::max(double(s[v]), params.min_signal));
       const Eigen::VectorXd beta_ols = ols.solve(log_s);
       w = (x * beta_ols).array().exp();  // predicted signal; its square is the WLS weight
@@ -111,7 +123,14 @@ TensorFitResult fit_tensors(const DwiVolume& dwi, const TensorFitParams& params,
       const Eigen::VectorXd beta = xw.colPivHouseholderQr().solve(w.cwiseProduct(log_s).eval());
       Eigen::Matrix3d d;
       d << beta[0], beta[1], beta[2], beta[1], beta[3], beta[4], beta[2], beta[4], beta[5];
-      if (!d.allFinite() || !positive_definite(eigensystem(d).values, params.pd_tolerance)) continue;
+      if (!d.allFinite()) continue;
+      const Eigensystem e = eigensystem(d);
+      if (!positive_definite(e.values, params.pd_tolerance)) {
+        if (!params.clamp_eigenvalues) continue;
+        const Eigen::Vector3d l = e.values.cwiseMax(min_diffusivity);
+        d = e.vectors * l.asDiagonal() * e.vectors.transpose();
+        clamped[vox] = 1;
+      }
       out.tensors[vox] = Tensor6::from_matrix(rot * d * rot.transpose());
       out.mask[vox] = 1;
       if (((done.fetch_add(1) + 1) & 1023) == 0) {
@@ -127,6 +146,8 @@ TensorFitResult fit_tensors(const DwiVolume& dwi, const TensorFitParams& params,
   for (std::size_t v = 0; v < n; ++v) {
     result.masked_in_voxels += selected[v];
     result.fitted_voxels += out.mask[v];
+    result.rejected_signal += bad_signal[v];
+    result.clamped_voxels += clamped[v];
   }
   result.rejected_voxels = result.masked_in_voxels - result.fitted_voxels;
   out.rejected_voxels = result.rejected_voxels;

@@ -69,7 +69,7 @@ class Tracker {
   /// Direction (sign agreeing with `prev`, none when prev is zero) and FA at world point x.
   Probe probe(const Eigen::Vector3d& x, const Eigen::Vector3d& prev) const {
     Probe p;
-    const Eigen::Vector3d ijk = field_.to_voxel(x);
+    const Eigen::Vector3d ijk = snapped(field_.to_voxel(x));
     if (!volume_.grid.contains_voxel(ijk)) return fail(p, StopReason::outside);
     if (!field_.masked_in(ijk)) return fail(p, StopReason::mask);
     if (params_.direction == DirectionMode::tensor_e1) {
@@ -149,8 +149,19 @@ class Tracker {
     return StopReason::none;
   }
 
+  // Seeds sit on voxel centres; the world-to-voxel round trip leaves them 1e-15 either side of
+  // the integer, which flips floor() at the grid's faces. Snapping makes the side deterministic:
+  // the integer itself.
+  static Eigen::Vector3d snapped(Eigen::Vector3d ijk) {
+    for (int a = 0; a < 3; ++a) {
+      const double r = std::round(ijk[a]);
+      if (std::abs(ijk[a] - r) < 1e-10) ijk[a] = r;
+    }
+    return ijk;
+  }
+
   double fa_for_stop(const Eigen::Vector3d& x) const {
-    const Eigen::Vector3d ijk = field_.to_voxel(x);
+    const Eigen::Vector3d ijk = snapped(field_.to_voxel(x));
     return params_.fa_stop == FaStopMode::trilinear_fa_map ? fa_trilinear(ijk) : fa_nearest(ijk);
   }
 
