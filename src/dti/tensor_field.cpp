@@ -31,13 +31,17 @@ TensorField::TensorField(const TensorVolume& volume, TensorInterpolation interpo
   }
 }
 
+namespace {
+// Nearest voxel index on one axis; inside the grid box, so floor(x + 0.5) is in [0, dims] and
+// the clamp only handles the box's outer half voxel.
+inline int nearest_index(double x, int dim) { return std::clamp(int(std::floor(x + 0.5)), 0, dim - 1); }
+}  // namespace
+
 bool TensorField::masked_in(const Eigen::Vector3d& ijk) const {
   const VolumeGrid& g = volume_->grid;
   if (!g.contains_voxel(ijk)) return false;
-  const int i = std::clamp(int(std::lround(ijk.x())), 0, g.dims[0] - 1);
-  const int j = std::clamp(int(std::lround(ijk.y())), 0, g.dims[1] - 1);
-  const int k = std::clamp(int(std::lround(ijk.z())), 0, g.dims[2] - 1);
-  return volume_->mask[g.index(i, j, k)] != 0;
+  return volume_->mask[g.index(nearest_index(ijk.x(), g.dims[0]), nearest_index(ijk.y(), g.dims[1]),
+                               nearest_index(ijk.z(), g.dims[2]))] != 0;
 }
 
 bool TensorField::sample_voxel(const Eigen::Vector3d& ijk, Eigen::Matrix3d& tensor) const {
@@ -45,10 +49,8 @@ bool TensorField::sample_voxel(const Eigen::Vector3d& ijk, Eigen::Matrix3d& tens
   if (!g.contains_voxel(ijk)) return false;
   if (interpolation_ == TensorInterpolation::nearest) {
     if (!masked_in(ijk)) return false;
-    const int i = std::clamp(int(std::lround(ijk.x())), 0, g.dims[0] - 1);
-    const int j = std::clamp(int(std::lround(ijk.y())), 0, g.dims[1] - 1);
-    const int k = std::clamp(int(std::lround(ijk.z())), 0, g.dims[2] - 1);
-    tensor = volume_->tensors[g.index(i, j, k)].matrix();
+    tensor = volume_->tensors[g.index(nearest_index(ijk.x(), g.dims[0]), nearest_index(ijk.y(), g.dims[1]),
+                                      nearest_index(ijk.z(), g.dims[2]))].matrix();
     return true;
   }
   const int i0 = int(std::floor(ijk.x())), j0 = int(std::floor(ijk.y())), k0 = int(std::floor(ijk.z()));
@@ -56,16 +58,30 @@ bool TensorField::sample_voxel(const Eigen::Vector3d& ijk, Eigen::Matrix3d& tens
   const std::vector<Tensor6>& src = interpolation_ == TensorInterpolation::log_euclidean ? logs_ : volume_->tensors;
   double sum[6] = {0, 0, 0, 0, 0, 0};
   double total = 0;
-  for (int c = 0; c < 8; ++c) {
-    const int i = i0 + (c & 1), j = j0 + ((c >> 1) & 1), k = k0 + ((c >> 2) & 1);
-    if (!g.contains_index(i, j, k)) continue;
-    const std::size_t v = g.index(i, j, k);
-    if (!volume_->mask[v]) continue;
-    const double w = ((c & 1) ? fx : 1 - fx) * (((c >> 1) & 1) ? fy : 1 - fy) * (((c >> 2) & 1) ? fz : 1 - fz);
-    if (w <= 0) continue;
-    const Tensor6& t = src[v];
-    sum[0] += w * t.xx, sum[1] += w * t.xy, sum[2] += w * t.xz, sum[3] += w * t.yy, sum[4] += w * t.yz, sum[5] += w * t.zz;
-    total += w;
+  const double wx[2] = {1 - fx, fx}, wy[2] = {1 - fy, fy}, wz[2] = {1 - fz, fz};
+  if (i0 >= 0 && j0 >= 0 && k0 >= 0 && i0 + 1 < g.dims[0] && j0 + 1 < g.dims[1] && k0 + 1 < g.dims[2]) {
+    // Interior: the 8 corners exist; only the mask can drop one.
+    const std::size_t base = g.index(i0, j0, k0), sy = std::size_t(g.dims[0]), sz = sy * std::size_t(g.dims[1]);
+    for (int c = 0; c < 8; ++c) {
+      const std::size_t v = base + std::size_t(c & 1) + ((c >> 1) & 1) * sy + ((c >> 2) & 1) * sz;
+      if (!volume_->mask[v]) continue;
+      const double w = wx[c & 1] * wy[(c >> 1) & 1] * wz[(c >> 2) & 1];
+      const Tensor6& t = src[v];
+      sum[0] += w * t.xx, sum[1] += w * t.xy, sum[2] += w * t.xz, sum[3] += w * t.yy, sum[4] += w * t.yz, sum[5] += w * t.zz;
+      total += w;
+    }
+  } else {
+    for (int c = 0; c < 8; ++c) {
+      const int i = i0 + (c & 1), j = j0 + ((c >> 1) & 1), k = k0 + ((c >> 2) & 1);
+      if (!g.contains_index(i, j, k)) continue;
+      const std::size_t v = g.index(i, j, k);
+      if (!volume_->mask[v]) continue;
+      const double w = ((c & 1) ? fx : 1 - fx) * (((c >> 1) & 1) ? fy : 1 - fy) * (((c >> 2) & 1) ? fz : 1 - fz);
+      if (w <= 0) continue;
+      const Tensor6& t = src[v];
+      sum[0] += w * t.xx, sum[1] += w * t.xy, sum[2] += w * t.xz, sum[3] += w * t.yy, sum[4] += w * t.yz, sum[5] += w * t.zz;
+      total += w;
+    }
   }
   if (!(total > 0)) return false;
   const double s = 1.0 / total;

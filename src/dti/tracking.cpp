@@ -47,6 +47,36 @@ struct Probe {
   double fa = 0;            // FA at the point (for the stop test)
 };
 
+/// FA from the invariants, sqrt(3/2) |D - MD I| / |D| (Frobenius): the same value as from the
+/// eigenvalues without solving for them.
+double fa_invariant(const Eigen::Matrix3d& t) {
+  const double den = t.squaredNorm();
+  if (!(den > 0)) return 0.0;
+  const Eigen::Matrix3d dev = t - (t.trace() / 3.0) * Eigen::Matrix3d::Identity();
+  return std::sqrt(1.5 * dev.squaredNorm() / den);
+}
+
+/// e1 in closed form, the tracker's hot path: l1 from the trigonometric solution of the
+/// characteristic cubic, e1 the longest cross product of two rows of T - l1 I (Eigen's
+/// computeDirect does the same for all three vectors). Nearly isotropic tensors, where that
+/// product vanishes, fall back to the full eigensystem.
+Eigen::Vector3d principal_direction(const Eigen::Matrix3d& t) {
+  const double m = t.trace() / 3.0;
+  const Eigen::Matrix3d k = t - m * Eigen::Matrix3d::Identity();
+  const double p = std::sqrt(k.squaredNorm() / 6.0);
+  if (p > 1e-12 * std::abs(m)) {
+    const double r = std::clamp((k / p).determinant() / 2.0, -1.0, 1.0);
+    const double l1 = m + 2.0 * p * std::cos(std::acos(r) / 3.0);
+    const Eigen::Matrix3d a = t - l1 * Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d c0 = a.row(0).cross(a.row(1)), c1 = a.row(0).cross(a.row(2)), c2 = a.row(1).cross(a.row(2));
+    const double n0 = c0.squaredNorm(), n1 = c1.squaredNorm(), n2 = c2.squaredNorm();
+    const Eigen::Vector3d& c = n0 >= n1 && n0 >= n2 ? c0 : (n1 >= n2 ? c1 : c2);
+    const double n = std::max(n0, std::max(n1, n2));
+    if (n > 1e-20 * std::pow(a.squaredNorm(), 2)) return c / std::sqrt(n);
+  }
+  return eigensystem(t).vectors.col(0);
+}
+
 /// Shared, read-only state of one tracking run; every method is safe to call concurrently.
 class Tracker {
  public:
@@ -75,9 +105,8 @@ class Tracker {
     if (params_.direction == DirectionMode::tensor_e1) {
       Eigen::Matrix3d t;
       if (!field_.sample_voxel(ijk, t)) return fail(p, StopReason::mask);
-      const Eigensystem e = eigensystem(t);
-      p.dir = e.vectors.col(0);
-      p.fa = params_.fa_stop == FaStopMode::trilinear_fa_map ? fa_trilinear(ijk) : fractional_anisotropy(e.values);
+      p.dir = principal_direction(t);
+      p.fa = params_.fa_stop == FaStopMode::trilinear_fa_map ? fa_trilinear(ijk) : fa_invariant(t);
     } else {
       p.fa = params_.fa_stop == FaStopMode::trilinear_fa_map ? fa_trilinear(ijk) : fa_nearest(ijk);
       if (prev.squaredNorm() == 0) {
@@ -154,7 +183,7 @@ class Tracker {
   // the integer itself.
   static Eigen::Vector3d snapped(Eigen::Vector3d ijk) {
     for (int a = 0; a < 3; ++a) {
-      const double r = std::round(ijk[a]);
+      const double r = std::floor(ijk[a] + 0.5);
       if (std::abs(ijk[a] - r) < 1e-10) ijk[a] = r;
     }
     return ijk;
