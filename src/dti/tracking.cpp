@@ -97,7 +97,8 @@ class Tracker {
   const TensorField& field() const { return field_; }
 
   /// Direction (sign agreeing with `prev`, none when prev is zero) and FA at world point x.
-  Probe probe(const Eigen::Vector3d& x, const Eigen::Vector3d& prev) const {
+  /// `with_fa` false skips FA (inner RK4 / RKF45 stages, which only need the direction).
+  Probe probe(const Eigen::Vector3d& x, const Eigen::Vector3d& prev, bool with_fa = true) const {
     Probe p;
     const Eigen::Vector3d ijk = snapped(field_.to_voxel(x));
     if (!volume_.grid.contains_voxel(ijk)) return fail(p, StopReason::outside);
@@ -106,7 +107,7 @@ class Tracker {
       Eigen::Matrix3d t;
       if (!field_.sample_voxel(ijk, t)) return fail(p, StopReason::mask);
       p.dir = principal_direction(t);
-      p.fa = params_.fa_stop == FaStopMode::trilinear_fa_map ? fa_trilinear(ijk) : fa_invariant(t);
+      if (with_fa) p.fa = params_.fa_stop == FaStopMode::trilinear_fa_map ? fa_trilinear(ijk) : fa_invariant(t);
     } else {
       p.fa = params_.fa_stop == FaStopMode::trilinear_fa_map ? fa_trilinear(ijk) : fa_nearest(ijk);
       if (prev.squaredNorm() == 0) {
@@ -135,11 +136,11 @@ class Tracker {
       if (length + h > params_.max_length_mm * (1 + 1e-12)) return StopReason::length;
       Eigen::Vector3d d = here.dir;
       if (params_.integrator == Integrator::rk4) {
-        const Probe k2 = probe(x + 0.5 * h * here.dir, here.dir);
+        const Probe k2 = probe(x + 0.5 * h * here.dir, here.dir, false);
         if (!k2.ok) return k2.why;
-        const Probe k3 = probe(x + 0.5 * h * k2.dir, k2.dir);
+        const Probe k3 = probe(x + 0.5 * h * k2.dir, k2.dir, false);
         if (!k3.ok) return k3.why;
-        const Probe k4 = probe(x + h * k3.dir, k3.dir);
+        const Probe k4 = probe(x + h * k3.dir, k3.dir, false);
         if (!k4.ok) return k4.why;
         d = (here.dir + 2 * k2.dir + 2 * k3.dir + k4.dir) / 6.0;
       }
@@ -263,7 +264,7 @@ class Tracker {
     if (!here.ok) return here.why;
     last_dir = here.dir;
     const Rkf45Rhs rhs = [&](double, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) {
-      const Probe p = probe(y, last_dir);
+      const Probe p = probe(y, last_dir, false);
       dydt = p.ok ? p.dir : last_dir;  // off the field: keep going straight, the step is tested after
     };
     const Rkf45AfterStep after = [&](double, Eigen::VectorXd& y, double h) {
@@ -370,6 +371,7 @@ TrackingResult track_streamlines(const TensorVolume& volume, const SeedSpec& see
         continue;
       }
       back.clear();
+      st.points.reserve(64);
       if (params.both_directions) st.stops.backward = tracker.half(seed, -p0.dir, back);
       st.points.assign(back.rbegin(), back.rend());
       st.points.push_back(seed.cast<float>());
@@ -387,6 +389,9 @@ TrackingResult track_streamlines(const TensorVolume& volume, const SeedSpec& see
 
   TrackingStats& stats = result.stats;
   stats.seeds_tried = n;
+  std::size_t total_points = 0;
+  for (const SeedTrack& st : out) total_points += st.points.size();
+  result.tracks.points.reserve(total_points);
   for (std::size_t s = 0; s < n; ++s) {
     const SeedTrack& st = out[s];
     if (st.outside) {
@@ -405,6 +410,7 @@ TrackingResult track_streamlines(const TensorVolume& volume, const SeedSpec& see
     }
     ++stats.accepted;
     result.tracks.add(st.points);
+    std::vector<Eigen::Vector3f>().swap(out[s].points);  // hand the memory back as it is copied
     result.stops.push_back(st.stops);
     result.seed_of.push_back(s);
   }
