@@ -1,0 +1,191 @@
+#include "io/dti/nrrd_file.hpp"
+
+#include <teem/nrrd.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <cstdlib>
+#include <mutex>
+
+#include "io/dti/dti_common.hpp"
+#include "tessera/io/input_file.hpp"
+
+namespace tessera::io::dti_detail {
+namespace {
+
+Nrrd* nr(void* p) { return static_cast<Nrrd*>(p); }
+
+// teem keeps its messages in biff; take them (one line) and free them.
+std::string teem_message() {
+  char* err = biffGetDone(NRRD);
+  std::string s = err ? err : "";
+  std::free(err);
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  for (char& c : s)
+    if (c == '\n') c = ';';
+  return shorten_for_message(s);
+}
+
+void quiet_teem() {
+  static std::once_flag once;
+  std::call_once(once, [] { nrrdStateVerboseIO = 0; });
+}
+
+struct IoState {
+  NrrdIoState* nio = nrrdIoStateNew();
+  ~IoState() { nrrdIoStateNix(nio); }
+};
+
+const Eigen::Matrix3d lps_to_ras = Eigen::Vector3d(-1, -1, 1).asDiagonal();
+
+}  // namespace
+
+NrrdFile::NrrdFile(const std::filesystem::path& path) : path_(path) {
+  quiet_teem();
+  check_input_file(path);
+  const std::string suffix = format_suffix(path);
+  if (suffix != ".nrrd" && suffix != ".nhdr") fail(path, "expected a NRRD file (.nrrd or .nhdr)", StatusCode::unsupported);
+  nrrd_ = nrrdNew();
+  IoState io;
+  nrrdIoStateSet(io.nio, nrrdIoStateSkipData, AIR_TRUE);
+  if (nrrdLoad(nr(nrrd_), path.c_str(), io.nio) != 0) {
+    std::string msg = "not a readable NRRD header: ";
+    msg.append(teem_message());
+    fail(path, msg, StatusCode::parse_error);
+  }
+  const Nrrd* n = nr(nrrd_);
+  if (n->space == nrrdSpaceLeftPosteriorSuperior) lps_ = true;
+  std::vector<std::uint64_t> factors;
+  for (unsigned a = 0; a < n->dim; ++a) {
+    NrrdAxis ax;
+    ax.size = n->axis[a].size;
+    ax.kind = n->axis[a].kind;
+    if (n->spaceDim == 3 && std::isfinite(n->axis[a].spaceDirection[0])) {
+      ax.has_direction = true;
+      ax.direction = Eigen::Vector3d(n->axis[a].spaceDirection[0], n->axis[a].spaceDirection[1], n->axis[a].spaceDirection[2]);
+      if (lps_) ax.direction = lps_to_ras * ax.direction;
+    }
+    if (ax.size < 1) fail(path, "an axis has size 0", StatusCode::parse_error);
+    factors.push_back(ax.size);
+    axes_.push_back(ax);
+  }
+  factors.push_back(nrrdTypeSize[n->type]);
+  checked_bytes(path, factors, "the data");
+  elements_ = 1;
+  for (const NrrdAxis& ax : axes_) elements_ *= ax.size;
+}
+
+NrrdFile::~NrrdFile() {
+  if (nrrd_) nrrdNuke(nr(nrrd_));
+}
+
+std::vector<int> NrrdFile::space_axes() const {
+  std::vector<int> s;
+  for (std::size_t a = 0; a < axes_.size(); ++a)
+    if (axes_[a].has_direction) s.push_back(int(a));
+  return s;
+}
+
+Eigen::Matrix4d NrrdFile::voxel_to_world() const {
+  const Nrrd* n = nr(nrrd_);
+  if (n->spaceDim != 3)
+    fail(path_, "no 3D space (expected \"space: right-anterior-superior\" or \"left-posterior-superior\" with space directions)",
+         StatusCode::unsupported);
+  if (n->space != nrrdSpaceRightAnteriorSuperior && n->space != nrrdSpaceLeftPosteriorSuperior)
+    fail(path_, "space is not right-anterior-superior or left-posterior-superior; cannot place it in RAS world",
+         StatusCode::unsupported);
+  const std::vector<int> s = space_axes();
+  if (s.size() != 3) fail(path_, "expected exactly three axes with space directions", StatusCode::unsupported);
+  Eigen::Matrix4d a = Eigen::Matrix4d::Identity();
+  for (int c = 0; c < 3; ++c) a.block<3, 1>(0, c) = axes_[s[c]].direction;
+  Eigen::Vector3d origin(n->spaceOrigin[0], n->spaceOrigin[1], n->spaceOrigin[2]);
+  if (!origin.allFinite()) origin.setZero();  // teem leaves NaN when the header has no origin
+  a.block<3, 1>(0, 3) = lps_ ? Eigen::Vector3d(lps_to_ras * origin) : origin;
+  check_affine(path_, a);
+  return a;
+}
+
+Eigen::Matrix3d NrrdFile::measurement_to_world() const {
+  const Nrrd* n = nr(nrrd_);
+  Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
+  if (n->spaceDim == 3 && std::isfinite(n->measurementFrame[0][0])) {
+    for (int col = 0; col < 3; ++col)
+      for (int row = 0; row < 3; ++row) m(row, col) = n->measurementFrame[col][row];  // teem: [column][row]
+    if (!m.allFinite() || std::abs(m.determinant()) < 1e-6) fail(path_, "the measurement frame is singular or not finite");
+  }
+  return lps_ ? Eigen::Matrix3d(lps_to_ras * m) : m;
+}
+
+void NrrdFile::load() {
+  IoState io;
+  nrrdNuke(nr(nrrd_));
+  nrrd_ = nrrdNew();
+  if (nrrdLoad(nr(nrrd_), path_.c_str(), io.nio) != 0) {
+    std::string msg = "cannot read the data: ";
+    msg.append(teem_message());
+    fail(path_, msg, StatusCode::parse_error);
+  }
+  // The header was read again with the data: it must still say what the checks above accepted.
+  std::uint64_t count = nrrdElementNumber(nr(nrrd_));
+  if (count != elements_ || nr(nrrd_)->dim != axes_.size()) fail(path_, "the file changed while it was read", StatusCode::io_error);
+}
+
+double NrrdFile::value(std::size_t index) const { return nrrdDLookup[nr(nrrd_)->type](nr(nrrd_)->data, index); }
+
+bool looks_like_nrrd(const std::filesystem::path& path, bool* tensor) {
+  try {
+    NrrdFile f(path);
+    if (tensor) {
+      *tensor = false;
+      for (const NrrdAxis& a : f.axes())
+        if (a.kind == nrrdKind3DSymMatrix || a.kind == nrrdKind3DMaskedSymMatrix) *tensor = true;
+    }
+    return true;
+  } catch (...) {
+    return false;
+  }
+}
+
+void write_nrrd_float(const std::filesystem::path& path, const std::vector<std::uint64_t>& sizes,
+                      const std::vector<int>& kinds, const std::vector<float>& data, const Eigen::Matrix4d& affine,
+                      bool measurement_frame) {
+  quiet_teem();
+  const std::string suffix = format_suffix(path);
+  if (suffix != ".nrrd" && suffix != ".nhdr") fail(path, "NRRD output must end in .nrrd or .nhdr", StatusCode::unsupported);
+  check_affine(path, affine);
+  StagedOutput stage(path);
+  const std::filesystem::path staged = stage.staged(path.filename().string());
+  Nrrd* n = nrrdNew();
+  struct Nix { Nrrd* p; ~Nix() { nrrdNix(p); } } guard{n};  // nrrdNix leaves our data alone
+  std::vector<size_t> sz(sizes.begin(), sizes.end());
+  if (nrrdWrap_nva(n, const_cast<float*>(data.data()), nrrdTypeFloat, unsigned(sizes.size()), sz.data()) != 0 ||
+      nrrdSpaceSet(n, nrrdSpaceRightAnteriorSuperior) != 0) {
+    std::string msg = "teem refused the volume: ";
+    msg.append(teem_message());
+    fail(path, msg, StatusCode::internal);
+  }
+  int space = 0;
+  for (std::size_t a = 0; a < sizes.size(); ++a) {
+    n->axis[a].kind = kinds[a];
+    if (kinds[a] == nrrdKindSpace) {
+      for (int r = 0; r < 3; ++r) n->axis[a].spaceDirection[r] = affine(r, space);
+      ++space;
+    } else {
+      for (int r = 0; r < 3; ++r) n->axis[a].spaceDirection[r] = AIR_NAN;
+    }
+  }
+  double origin[3] = {affine(0, 3), affine(1, 3), affine(2, 3)};
+  nrrdSpaceOriginSet(n, origin);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) n->measurementFrame[c][r] = measurement_frame ? (r == c ? 1.0 : 0.0) : AIR_NAN;
+  IoState io;
+  if (nrrdSave(staged.c_str(), n, io.nio) != 0) {
+    std::string msg = "cannot write: ";
+    msg.append(teem_message());
+    fail(path, msg, StatusCode::io_error);
+  }
+  stage.commit();
+}
+
+}  // namespace tessera::io::dti_detail

@@ -1,0 +1,148 @@
+// The shared tensor files (one WLS fit of dipy's small_64D written as NRRD in the world frame and
+// as NIfTI in the voxel frame) read to the same grid and the same world tensors; FA from them
+// matches the shared FA map; NRRD and NIfTI round trips; LPS, measurement frames and a tensor
+// axis given last are converted.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "dti_io_test_support.hpp"
+#include "tessera/dti/tensor_math.hpp"
+#include "tessera/io/dti/scalar_reader.hpp"
+#include "tessera/io/dti/tensor_reader.hpp"
+
+namespace tessera::test::dti_io {
+namespace {
+
+using tessera::dti::Tensor6;
+using tessera::dti::TensorVolume;
+namespace io = tessera::io::dti;
+
+double max_abs(const Tensor6& t) { return t.matrix().cwiseAbs().maxCoeff(); }
+double diff(const Tensor6& a, const Tensor6& b) { return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff(); }
+
+TEST(DtiTensorRead, NrrdGridAndMask) {
+  const TensorVolume v = io::read_tensor_volume(tensor_nrrd());
+  EXPECT_EQ(v.grid.dims, (std::array<int, 3>{10, 10, 10}));
+  Eigen::Matrix4d expected;
+  expected << 0, -2, 0, 20, -1.939744, 0, -0.48723051, 25.1705437, -0.487230003, 0, 1.93974388, 12.3204947, 0, 0, 0, 1;
+  EXPECT_LT((v.grid.voxel_to_world - expected).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_EQ(v.tensors.size(), 1000u);
+  std::size_t inside = 0;
+  for (auto m : v.mask) inside += m;
+  EXPECT_GT(inside, 900u);  // README: the fit covers 996 voxels
+  EXPECT_LE(inside, 1000u);
+}
+
+TEST(DtiTensorRead, NrrdAndNiftiGiveTheSameWorldPositionsAndTensors) {
+  const TensorVolume a = io::read_tensor_volume(tensor_nrrd());
+  const TensorVolume b = io::read_tensor_volume(tensor_nifti());
+  ASSERT_EQ(a.grid.dims, b.grid.dims);
+  for (int k = 0; k < 10; k += 3)
+    for (int j = 0; j < 10; j += 3)
+      for (int i = 0; i < 10; i += 3)
+        EXPECT_LT((a.grid.to_world({double(i), double(j), double(k)}) - b.grid.to_world({double(i), double(j), double(k)})).norm(), 1e-4);
+  std::size_t compared = 0, mask_differs = 0;
+  double worst = 0;
+  for (std::size_t v = 0; v < a.tensors.size(); ++v) {
+    if (a.mask[v] != b.mask[v]) ++mask_differs;
+    if (!a.mask[v] || !b.mask[v]) continue;
+    worst = std::max(worst, diff(a.tensors[v], b.tensors[v]) / max_abs(a.tensors[v]));
+    ++compared;
+  }
+  EXPECT_GT(compared, 900u);
+  EXPECT_EQ(mask_differs, 0u);
+  EXPECT_LT(worst, 1e-5) << "largest relative difference over " << compared << " voxels";
+}
+
+TEST(DtiTensorRead, FaFromTheTensorsMatchesTheSharedFaMap) {
+  const TensorVolume t = io::read_tensor_volume(tensor_nrrd());
+  const tessera::dti::ScalarVolume fa = io::read_scalar_volume(fa_nifti());
+  ASSERT_EQ(fa.grid.dims, t.grid.dims);
+  EXPECT_LT((fa.grid.voxel_to_world - t.grid.voxel_to_world).cwiseAbs().maxCoeff(), 1e-5);
+  double worst = 0;
+  std::size_t n = 0;
+  for (std::size_t v = 0; v < t.tensors.size(); ++v) {
+    if (!t.mask[v]) continue;
+    const double f = tessera::dti::fractional_anisotropy(tessera::dti::eigensystem(t.tensors[v]).values);
+    worst = std::max(worst, std::abs(f - fa.values[v]));
+    ++n;
+  }
+  EXPECT_GT(n, 900u);
+  EXPECT_LT(worst, 1e-4);
+}
+
+class DtiTensorRoundTrip : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(DtiTensorRoundTrip, WriteThenReadGivesTheSameVolume) {
+  const TensorVolume a = io::read_tensor_volume(tensor_nrrd());
+  const auto out = case_dir("dti_io") / (std::string("tensors") + GetParam());
+  io::write_tensor_volume(out, a);
+  const TensorVolume b = io::read_tensor_volume(out);
+  ASSERT_EQ(b.grid.dims, a.grid.dims);
+  EXPECT_LT((a.grid.voxel_to_world - b.grid.voxel_to_world).cwiseAbs().maxCoeff(), 1e-5);
+  EXPECT_EQ(a.mask, b.mask);
+  double worst = 0;
+  for (std::size_t v = 0; v < a.tensors.size(); ++v)
+    if (a.mask[v]) worst = std::max(worst, diff(a.tensors[v], b.tensors[v]) / max_abs(a.tensors[v]));
+  EXPECT_LT(worst, 1e-5);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, DtiTensorRoundTrip, ::testing::Values(".nrrd", ".nhdr", ".nii", ".nii.gz"));
+
+TEST(DtiTensorRead, WritingKeepsTheOriginalWhenItFails) {
+  const TensorVolume a = io::read_tensor_volume(tensor_nrrd());
+  const auto dir = case_dir("dti_io");
+  const auto out = dir / "keep.nrrd";
+  spit(out, "original");
+  TensorVolume broken = a;
+  broken.tensors.pop_back();
+  EXPECT_THROW(io::write_tensor_nrrd(out, broken), tessera::Error);
+  EXPECT_EQ(slurp(out), "original");
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1u) << "no staging folder left behind";
+}
+
+// A one-voxel-per-axis synthetic NRRD in LPS with a rotated measurement frame and the tensor axis
+// last: the reader must give D_world = F M D M^T F with F = diag(-1, -1, 1).
+TEST(DtiTensorRead, LpsMeasurementFrameAndTensorAxisLast) {
+  const auto dir = case_dir("dti_io");
+  const Eigen::Matrix3d d = (Eigen::Matrix3d() << 3, 0.5, 0.2, 0.5, 2, 0.1, 0.2, 0.1, 1).finished() * 1e-3;
+  std::vector<float> data;
+  const int n = 2 * 2 * 2;
+  const float comps[6] = {float(d(0, 0)), float(d(0, 1)), float(d(0, 2)), float(d(1, 1)), float(d(1, 2)), float(d(2, 2))};
+  for (int c = 0; c < 6; ++c)
+    for (int v = 0; v < n; ++v) data.push_back(comps[c]);
+  spit(dir / "lps.raw", std::string(reinterpret_cast<const char*>(data.data()), data.size() * 4));
+  spit(dir / "lps.nhdr",
+       "NRRD0004\ntype: float\ndimension: 4\nspace: left-posterior-superior\nsizes: 2 2 2 6\n"
+       "space directions: (2,0,0) (0,2,0) (0,0,3) none\nkinds: space space space 3D-symmetric-matrix\n"
+       "endian: little\nencoding: raw\nspace origin: (10,20,30)\n"
+       "measurement frame: (0,1,0) (-1,0,0) (0,0,1)\ndata file: lps.raw\n");
+  const TensorVolume v = io::read_tensor_volume(dir / "lps.nhdr");
+  Eigen::Matrix3d m;
+  m.col(0) = Eigen::Vector3d(0, 1, 0);
+  m.col(1) = Eigen::Vector3d(-1, 0, 0);
+  m.col(2) = Eigen::Vector3d(0, 0, 1);
+  const Eigen::Matrix3d f = Eigen::Vector3d(-1, -1, 1).asDiagonal();
+  const Eigen::Matrix3d expected = f * m * d * m.transpose() * f;
+  EXPECT_LT((v.tensors[5].matrix() - expected).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((v.grid.to_world({1, 1, 1}) - Eigen::Vector3d(-12, -22, 33)).norm(), 1e-9);
+  EXPECT_EQ(v.rejected_voxels, 0u);
+}
+
+TEST(DtiScalarIo, RoundTripNiftiAndNrrd) {
+  const tessera::dti::ScalarVolume fa = io::read_scalar_volume(fa_nifti());
+  for (const char* ext : {".nii.gz", ".nrrd"}) {
+    const auto out = case_dir("dti_io") / (std::string("fa") + ext);
+    io::write_scalar_volume(out, fa);
+    const tessera::dti::ScalarVolume b = io::read_scalar_volume(out);
+    EXPECT_EQ(b.values, fa.values) << ext;
+    EXPECT_LT((b.grid.voxel_to_world - fa.grid.voxel_to_world).cwiseAbs().maxCoeff(), 1e-5) << ext;
+  }
+}
+
+}  // namespace
+}  // namespace tessera::test::dti_io
