@@ -3,6 +3,8 @@
 // an expectation that a call throws tessera::Error whose message names the file.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -33,6 +35,7 @@ std::string expect_error(F&& f, const std::filesystem::path& file, const std::st
     f();
   } catch (const tessera::Error& e) {
     const std::string msg = e.what();
+    if (std::getenv("TESSERA_SHOW_ERRORS")) std::printf("  error: %s\n", msg.c_str());  // to review the wording
     EXPECT_NE(msg.find(file.filename().string()), std::string::npos) << msg;
     if (!fragment.empty()) {
       EXPECT_NE(msg.find(fragment), std::string::npos) << msg;
