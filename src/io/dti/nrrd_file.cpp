@@ -16,15 +16,36 @@ namespace {
 
 Nrrd* nr(void* p) { return static_cast<Nrrd*>(p); }
 
-// teem keeps its messages in biff; take them (one line) and free them.
+// teem keeps its messages in biff, outermost call first: "[nrrd] nrrdLoad: trouble reading
+// FILE", ..., "[nrrd] _nrrdFieldCheck_kinds: axis 0 kind ... requires size 7, but have 6". The
+// reader keeps the lines that say something (the innermost few), without teem's function names.
 std::string teem_message() {
   char* err = biffGetDone(NRRD);
-  std::string s = err ? err : "";
+  const std::string all = err ? err : "";
   std::free(err);
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-  for (char& c : s)
-    if (c == '\n') c = ';';
-  return shorten_for_message(s);
+  std::vector<std::string> useful;
+  std::size_t pos = 0;
+  while (pos < all.size()) {
+    std::size_t end = all.find('\n', pos);
+    if (end == std::string::npos) end = all.size();
+    std::string line = all.substr(pos, end - pos);
+    pos = end + 1;
+    if (line.rfind("[nrrd] ", 0) == 0) line.erase(0, 7);
+    const std::size_t colon = line.find(": ");
+    if (colon != std::string::npos && line.find(' ') > colon) line.erase(0, colon + 2);  // "function: "
+    else if (!line.empty() && line.back() == ':' && line.find(' ') == std::string::npos) continue;  // "function:" alone
+    if (line.empty() || line == "trouble" || line.rfind("trouble reading", 0) == 0 || line.rfind("problem with nrrd", 0) == 0 ||
+        line.rfind("trouble with ", 0) == 0)
+      continue;
+    useful.push_back(line);
+  }
+  if (useful.empty()) return "teem gave no reason";
+  std::string s;
+  for (std::size_t i = useful.size() > 3 ? useful.size() - 3 : 0; i < useful.size(); ++i) {
+    if (!s.empty()) s.append("; ");
+    s.append(useful[i]);
+  }
+  return shorten_for_message(s, 300);
 }
 
 void quiet_teem() {

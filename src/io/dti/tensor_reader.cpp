@@ -32,6 +32,8 @@ TensorVolume read_nrrd_tensors(const std::filesystem::path& path) {
   int taxis = -1;
   if (is_tensor_kind(axes[0].kind)) taxis = 0;
   else if (is_tensor_kind(axes[3].kind)) taxis = 3;
+  else if (is_tensor_kind(axes[1].kind) || is_tensor_kind(axes[2].kind))
+    fail(path, "the tensor axis must be the first or the last axis (found it between the space axes)", StatusCode::unsupported);
   else
     fail(path, "no axis of kind 3D-symmetric-matrix or 3D-masked-symmetric-matrix on the first or last axis",
          StatusCode::unsupported);

@@ -148,7 +148,8 @@ tessera::dti::Tracks read_trk(const std::filesystem::path& path) {
     const std::uint64_t bytes = std::uint64_t(n < 0 ? 0 : n) * per_point + 4 * std::uint64_t(np);
     if (n < 0 || bytes > file.size() - off) {
       char msg[200];
-      std::snprintf(msg, sizeof msg, "byte %llu: track %lld claims %d points, more than the rest of the file holds",
+      std::snprintf(msg, sizeof msg, n < 0 ? "byte %llu: track %lld has a negative point count (%d)"
+                                           : "byte %llu: track %lld claims %d points, more than the rest of the file holds",
                     static_cast<unsigned long long>(off - 4), static_cast<long long>(t + 1), n);
       fail(path, msg, StatusCode::parse_error);
     }

@@ -129,7 +129,7 @@ TEST(DtiTrk, DamagedFilesAreRefused) {
   f = with("huge.trk", put32(good, 1000, 0x7fffffff));  // first track claims 2^31 points
   expect_error([&] { io::read_trk(f); }, f, "more than the rest of the file");
   f = with("neg.trk", put32(good, 1000, -5));
-  expect_error([&] { io::read_trk(f); }, f);
+  expect_error([&] { io::read_trk(f); }, f, "negative point count");
   f = with("count.trk", put32(good, 988, 59));
   expect_error([&] { io::read_trk(f); }, f, "n_count");
   std::string zero = good;
