@@ -6,6 +6,8 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 
 #include "dti_io_test_support.hpp"
 #include "tessera/dti/tensor_math.hpp"
@@ -31,8 +33,12 @@ TEST(DtiTensorRead, NrrdGridAndMask) {
   EXPECT_EQ(v.tensors.size(), 1000u);
   std::size_t inside = 0;
   for (auto m : v.mask) inside += m;
-  EXPECT_GT(inside, 900u);  // README: the fit covers 996 voxels
+  // The file's mask holds 996 voxels (README); 28 of their WLS tensors have a non-positive
+  // eigenvalue (numpy's eigvalsh agrees) and are masked out and counted.
+  EXPECT_EQ(inside, 968u);
+  EXPECT_EQ(v.rejected_voxels, 28u);
   EXPECT_LE(inside, 1000u);
+  std::printf("  NRRD: %zu voxels in the mask, %zu rejected by the reader\n", inside, v.rejected_voxels);
 }
 
 TEST(DtiTensorRead, NrrdAndNiftiGiveTheSameWorldPositionsAndTensors) {
@@ -54,6 +60,7 @@ TEST(DtiTensorRead, NrrdAndNiftiGiveTheSameWorldPositionsAndTensors) {
   EXPECT_GT(compared, 900u);
   EXPECT_EQ(mask_differs, 0u);
   EXPECT_LT(worst, 1e-5) << "largest relative difference over " << compared << " voxels";
+  std::printf("  NRRD vs NIfTI: %zu voxels in both masks, largest relative difference %.3g\n", compared, worst);
 }
 
 TEST(DtiTensorRead, FaFromTheTensorsMatchesTheSharedFaMap) {
@@ -71,6 +78,7 @@ TEST(DtiTensorRead, FaFromTheTensorsMatchesTheSharedFaMap) {
   }
   EXPECT_GT(n, 900u);
   EXPECT_LT(worst, 1e-4);
+  std::printf("  FA from the NRRD tensors vs small_64D_fa.nii: %zu voxels, largest difference %.3g\n", n, worst);
 }
 
 class DtiTensorRoundTrip : public ::testing::TestWithParam<const char*> {};
@@ -131,6 +139,17 @@ TEST(DtiTensorRead, LpsMeasurementFrameAndTensorAxisLast) {
   EXPECT_LT((v.tensors[5].matrix() - expected).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((v.grid.to_world({1, 1, 1}) - Eigen::Vector3d(-12, -22, 33)).norm(), 1e-9);
   EXPECT_EQ(v.rejected_voxels, 0u);
+}
+
+TEST(DtiScalarIo, SclSlopeAndInterceptAreApplied) {
+  std::string bytes = slurp(fa_nifti());
+  const float slope = 2.0f, inter = 0.5f;
+  std::memcpy(&bytes[112], &slope, 4);  // scl_slope, scl_inter (nifti1.h)
+  std::memcpy(&bytes[116], &inter, 4);
+  const auto f = case_dir("dti_io") / "scaled.nii";
+  spit(f, bytes);
+  const auto a = io::read_scalar_volume(fa_nifti()), b = io::read_scalar_volume(f);
+  for (std::size_t v = 0; v < a.values.size(); ++v) ASSERT_FLOAT_EQ(b.values[v], 2.0f * a.values[v] + 0.5f) << v;
 }
 
 TEST(DtiScalarIo, RoundTripNiftiAndNrrd) {

@@ -61,6 +61,15 @@ TEST(DtiVolumeDamage, NiftiTruncatedAndAbsurdDims) {
   gzwrite(gz, mid.data(), unsigned(mid.size()));
   gzclose(gz);
   expect_error([&] { io::read_tensor_volume(f); }, f, "more data than this compressed file can hold");
+  // A .nii.gz cut in the middle of its deflate stream.
+  f = dir / "whole.nii.gz";
+  gz = gzopen(f.c_str(), "wb");
+  gzwrite(gz, good.data(), unsigned(good.size()));
+  gzclose(gz);
+  const std::string packed = slurp(f);
+  f = dir / "cut.nii.gz";
+  spit(f, packed.substr(0, packed.size() / 2));
+  expect_error([&] { io::read_tensor_volume(f); }, f, "cannot read the image data");
   f = dir / "garbage.nii";
   spit(f, std::string(400, 'x'));
   expect_error([&] { io::read_tensor_volume(f); }, f, "NIfTI");
