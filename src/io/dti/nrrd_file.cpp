@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <mutex>
 
 #include "io/dti/dti_common.hpp"
@@ -58,6 +59,62 @@ struct IoState {
   ~IoState() { nrrdIoStateNix(nio); }
 };
 
+// teem opens the (first) detached data file even when asked for the header alone, so a header
+// naming a FIFO or a device would block inside teem. The data file names are checked here first,
+// through the input policy (regular files only), from the header text itself.
+void check_data_files(const std::filesystem::path& path) {
+  constexpr std::size_t kMaxHeader = 1u << 20;
+  std::ifstream in(path, std::ios::binary);
+  std::string text(kMaxHeader, '\0');
+  in.read(text.data(), std::streamsize(text.size()));
+  text.resize(std::size_t(in.gcount()));
+  std::vector<std::string> lines;
+  std::size_t pos = 0;
+  bool ended = false;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) break;
+    std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) { ended = true; break; }  // attached data follows
+    lines.push_back(line);
+  }
+  if (!ended && text.size() == kMaxHeader) fail(path, "no end of the NRRD header within its first 1 MiB", StatusCode::parse_error);
+  const std::filesystem::path dir = path.parent_path();
+  auto check = [&](std::string name) {
+    while (!name.empty() && name.front() == ' ') name.erase(0, 1);
+    while (!name.empty() && name.back() == ' ') name.pop_back();
+    if (name.empty()) fail(path, "\"data file:\" names no file", StatusCode::parse_error);
+    std::filesystem::path p(name);
+    if (p.is_relative()) p = dir / p;
+    try {
+      check_input_file(p);
+    } catch (const Error& e) {  // "P: no such file" / "P: is a FIFO (named pipe) ..."
+      std::string msg = "data file ";
+      msg.append(e.what());
+      fail(path, msg, e.code());
+    }
+  };
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string& l = lines[i];
+    std::size_t colon;
+    if (l.rfind("data file:", 0) == 0) colon = 10;
+    else if (l.rfind("datafile:", 0) == 0) colon = 9;
+    else continue;
+    std::string value = l.substr(colon);
+    while (!value.empty() && value.front() == ' ') value.erase(0, 1);
+    if (value.rfind("LIST", 0) == 0) {
+      for (std::size_t j = i + 1; j < lines.size(); ++j) check(lines[j]);
+      // LIST runs to the end of the header, so no other field can follow it.
+      return;
+    }
+    if (value.find('%') != std::string::npos)
+      fail(path, "numbered detached data files (\"data file: FORMAT min max step\") are not supported", StatusCode::unsupported);
+    check(value);
+  }
+}
+
 const Eigen::Matrix3d lps_to_ras = Eigen::Vector3d(-1, -1, 1).asDiagonal();
 
 }  // namespace
@@ -67,6 +124,7 @@ NrrdFile::NrrdFile(const std::filesystem::path& path) : path_(path) {
   check_input_file(path);
   const std::string suffix = format_suffix(path);
   if (suffix != ".nrrd" && suffix != ".nhdr") fail(path, "expected a NRRD file (.nrrd or .nhdr)", StatusCode::unsupported);
+  check_data_files(path);
   nrrd_ = nrrdNew();
   IoState io;
   nrrdIoStateSet(io.nio, nrrdIoStateSkipData, AIR_TRUE);

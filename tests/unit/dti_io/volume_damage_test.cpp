@@ -6,6 +6,7 @@
 #include <zlib.h>
 
 #include <cstring>
+#include <sys/stat.h>
 #include <limits>
 
 #include "dti_io_test_support.hpp"
@@ -99,6 +100,10 @@ TEST(DtiVolumeDamage, NrrdHeadersThatCannotBeInterpreted) {
         "singular");
   check("text.nhdr", nrrd_header("sizes: 7 10 ten 10\n" + kRas + kDirs + kKinds, raw), "NRRD");
   check("missing.nhdr", nrrd_header("sizes: 7 10 10 10\n" + kRas + kDirs + kKinds, (dir / "nothere.raw").string()), "");
+  std::filesystem::remove(dir / "fifo.raw");  // left by an earlier run
+  ASSERT_EQ(::mkfifo((dir / "fifo.raw").c_str(), 0600), 0);
+  check("fifo.nhdr", nrrd_header("sizes: 7 10 10 10\n" + kRas + kDirs + kKinds, "fifo.raw"), "FIFO");
+  check("numbered.nhdr", nrrd_header("sizes: 7 10 10 10\n" + kRas + kDirs + kKinds, "part%03d.raw 1 10 1 2"), "numbered");
   spit(dir / "short.raw", slurp(raw).substr(0, 1000));
   check("shortraw.nhdr", nrrd_header("sizes: 7 10 10 10\n" + kRas + kDirs + kKinds, "short.raw"), "cannot read the data");
   check("notnrrd.nrrd", "hello\n", "NRRD");
