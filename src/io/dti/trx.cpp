@@ -77,7 +77,7 @@ std::uint64_t json_count(const std::filesystem::path& path, const nlohmann::json
 }  // namespace
 
 tessera::dti::Tracks read_trx(const std::filesystem::path& path) {
-  check_input_file(path);
+  const std::uint64_t file_size = check_input_file(path);
   Archive a;
   int err = 0;
   a.z = zip_open(path.c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &err);
@@ -108,6 +108,11 @@ tessera::dti::Tracks read_trx(const std::filesystem::path& path) {
     zip_stat_init(&st);
     if (zip_stat_index(a.z, zip_uint64_t(i), 0, &st) != 0 || !(st.valid & ZIP_STAT_SIZE))
       fail(path, "cannot read the archive's directory", StatusCode::parse_error);
+    // A directory entry can claim any size: bound it by what its compressed bytes (deflate
+    // expands at most ~1032:1) and the file can hold before allocating for it.
+    if ((st.valid & ZIP_STAT_COMP_SIZE) &&
+        (st.comp_size > file_size || st.size / 1032 > st.comp_size + 64))
+      fail(path, "an archive entry claims more data than the archive can hold", StatusCode::parse_error);
     return std::uint64_t(st.size);
   };
   const std::uint64_t header_size = entry_size(header_i);
