@@ -171,7 +171,9 @@ Eigen::Matrix4d NrrdFile::voxel_to_world() const {
   if (n->spaceDim != 3)
     fail(path_, "no 3D space (expected \"space: right-anterior-superior\" or \"left-posterior-superior\" with space directions)",
          StatusCode::unsupported);
-  if (n->space != nrrdSpaceRightAnteriorSuperior && n->space != nrrdSpaceLeftPosteriorSuperior)
+  // scanner-xyz is the scanner's frame: LPS only for a patient lying head first, face up
+  // (nrrdEnums.h), which the file does not say; refused rather than guessed.
+  if (n->space != nrrdSpaceRightAnteriorSuperior && !lps_)
     fail(path_, "space is not right-anterior-superior or left-posterior-superior; cannot place it in RAS world",
          StatusCode::unsupported);
   const std::vector<int> s = space_axes();

@@ -95,6 +95,8 @@ TEST(DtiVolumeDamage, NrrdHeadersThatCannotBeInterpreted) {
         "must be the first or the last axis");
   check("count.nhdr", nrrd_header("sizes: 6 10 10 10\n" + kRas + kDirs + kKinds, raw), "requires size 7, but have 6");
   check("space.nhdr", nrrd_header("sizes: 7 10 10 10\nspace dimension: 3\n" + kDirs + kKinds, raw), "right-anterior-superior");
+  check("handed.nhdr", nrrd_header("sizes: 7 10 10 10\nspace: 3D-right-handed\n" + kDirs + kKinds, raw), "cannot place it in RAS");
+  check("scanner.nhdr", nrrd_header("sizes: 7 10 10 10\nspace: scanner-xyz\n" + kDirs + kKinds, raw), "cannot place it in RAS");
   check("nodirs.nhdr", nrrd_header("sizes: 7 10 10 10\n" + kKinds, raw), "space");
   check("singular.nhdr", nrrd_header("sizes: 7 10 10 10\n" + kRas + "space directions: none (2,0,0) (2,0,0) (0,0,2)\n" + kKinds, raw),
         "singular");
