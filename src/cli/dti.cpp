@@ -60,8 +60,8 @@ struct LoadedVolume {
 /// A tensor file as it is, or a DWI with its gradient table fitted by weighted least squares.
 LoadedVolume load_tensors(const VolumeArgs& a) {
   LoadedVolume out;
-  if (io::is_tensor_file(a.file)) {
-    out.volume = io::read_tensor_volume(a.file);
+  if (io::dti::is_tensor_file(a.file)) {
+    out.volume = io::dti::read_tensor_volume(a.file);
     return out;
   }
   const std::string bval = a.bval.empty() ? sibling(a.file, ".bval") : a.bval;
@@ -69,10 +69,10 @@ LoadedVolume load_tensors(const VolumeArgs& a) {
   if (bval.empty() || bvec.empty())
     throw Error(StatusCode::invalid_input, a.file + ": not a tensor volume (NRRD or NIfTI with 6 tensor components); a DWI needs "
                                                "--bval and --bvec (or FILE.bval and FILE.bvec beside it)");
-  const dti::DwiVolume dwi = io::read_dwi(a.file, bval, bvec);
+  const dti::DwiVolume dwi = io::dti::read_dwi(a.file, bval, bvec);
   dti::TensorFitParams fp;
   if (!a.mask.empty()) {
-    const dti::ScalarVolume m = io::read_scalar_volume(a.mask);
+    const dti::ScalarVolume m = io::dti::read_scalar_volume(a.mask);
     if (m.grid.dims != dwi.grid.dims)
       throw Error(StatusCode::invalid_input, a.mask + ": mask of " + std::to_string(m.grid.dims[0]) + "x" + std::to_string(m.grid.dims[1]) + "x" +
                                                  std::to_string(m.grid.dims[2]) + " voxels for a DWI of " + std::to_string(dwi.grid.dims[0]) + "x" +
@@ -114,7 +114,7 @@ nlohmann::json tracks_json(const dti::Tracks& t) {
 }
 
 void info_tracks(const std::string& file, bool json) {
-  const dti::Tracks t = has_suffix(file, ".trx") ? io::read_trx(file) : io::read_trk(file);
+  const dti::Tracks t = has_suffix(file, ".trx") ? io::dti::read_trx(file) : io::dti::read_trk(file);
   nlohmann::json j = tracks_json(t);
   j["file"] = file;
   j["kind"] = "tracks";
@@ -128,7 +128,7 @@ void info_tracks(const std::string& file, bool json) {
 }
 
 void run_info(const VolumeArgs& a, bool json) {
-  if (io::is_track_file(a.file)) return info_tracks(a.file, json);
+  if (io::dti::is_track_file(a.file)) return info_tracks(a.file, json);
   const LoadedVolume lv = load_tensors(a);
   const dti::TensorVolume& v = lv.volume;
   std::size_t inside = 0;
@@ -197,7 +197,7 @@ dti::SeedSpec parse_seeds(const std::string& spec, dti::ScalarVolume& mask_stora
     std::string file;
     std::getline(in >> std::ws, file);
     if (file.empty()) throw Error(StatusCode::invalid_input, "--seeds \"" + spec + "\": expected mask FILE");
-    mask_storage = io::read_scalar_volume(file);
+    mask_storage = io::dti::read_scalar_volume(file);
     s.kind = dti::SeedSpec::Kind::mask;
     s.mask_volume = &mask_storage;
   } else {
@@ -239,9 +239,9 @@ void run_track(TrackArgs& a) {
   fail_unless_ok(r.status);
   if (!a.out.empty()) {
     if (has_suffix(a.out, ".trx"))
-      io::write_trx(a.out, r.tracks);
+      io::dti::write_trx(a.out, r.tracks);
     else
-      io::write_trk(a.out, r.tracks);
+      io::dti::write_trk(a.out, r.tracks);
   }
   nlohmann::json j = tracks_json(r.tracks);
   j["seconds"] = r.seconds;
@@ -297,7 +297,7 @@ void register_dti_commands(CLI::App& dti, CommandContext& ctx) {
     io::refuse_overwriting_input(fit_out, std::vector<fs::path>{fit_args.file});
     const LoadedVolume lv = load_tensors(fit_args);
     if (!lv.fitted) throw Error(StatusCode::invalid_input, fit_args.file + " already holds tensors; nothing to fit");
-    io::write_tensor_volume(fit_out, lv.volume);
+    io::dti::write_tensor_volume(fit_out, lv.volume);
     nlohmann::json j = {{"file", fit_args.file}, {"output", fit_out}, {"masked_in_voxels", lv.fit.masked_in_voxels},
                         {"fitted_voxels", lv.fit.fitted_voxels}, {"rejected_voxels", lv.fit.rejected_voxels}};
     if (fit_json)
