@@ -2,7 +2,11 @@
 
 #include <nifti2_io.h>
 
+#include <zlib.h>
+
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <cstring>
 #include <mutex>
 
@@ -20,6 +24,13 @@ void quiet_nifticlib() {
   std::call_once(once, [] { nifti_set_debug_level(0); });
 }
 
+// nifticlib keeps its options (debug level, extension handling) in process globals; calls into it
+// are serialised like teem's.
+std::mutex& nifti_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 bool supported_type(int dt) {
   switch (dt) {
     case DT_UINT8: case DT_INT8: case DT_INT16: case DT_UINT16: case DT_INT32: case DT_UINT32:
@@ -32,6 +43,70 @@ bool supported_type(int dt) {
 
 bool gzipped(const std::filesystem::path& p) { return format_suffix(p) == ".nii.gz"; }
 
+template <class T>
+T load(const unsigned char* p, bool swap) {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  if (swap) {
+    unsigned char b[sizeof v];
+    std::memcpy(b, &v, sizeof v);
+    std::reverse(b, b + sizeof v);
+    std::memcpy(&v, b, sizeof v);
+  }
+  return v;
+}
+
+// nifticlib prints some refusals to stderr whatever the debug level ("** ERROR:
+// nifti_convert_n1hdr2nim: bad dim[0]") and leaks the half-made image on that path (found by
+// fuzz_dti_nifti). So the raw header's fields that it judges are checked here first, and only
+// a header that passes reaches nifticlib.
+void check_raw_header(const std::filesystem::path& path) {
+  unsigned char h[544] = {};
+  std::size_t got = 0;
+  if (gzipped(path)) {
+    gzFile gz = gzopen(path.c_str(), "rb");
+    if (!gz) fail(path, "cannot open", StatusCode::io_error);
+    const int n = gzread(gz, h, sizeof h);
+    gzclose(gz);
+    if (n < 0) fail(path, "not a readable gzip stream", StatusCode::parse_error);
+    got = std::size_t(n);
+  } else {
+    std::ifstream in(path, std::ios::binary);
+    in.read(reinterpret_cast<char*>(h), sizeof h);
+    got = std::size_t(in.gcount());
+  }
+  if (got < 348) fail(path, "too short for a NIfTI header (348 bytes)", StatusCode::parse_error);
+  const std::int32_t size = load<std::int32_t>(h, false);
+  const bool swap = size != 348 && size != 540;
+  const std::int32_t hsize = load<std::int32_t>(h, swap);
+  if (hsize != 348 && hsize != 540) fail(path, "not a NIfTI file (sizeof_hdr is neither 348 nor 540)", StatusCode::parse_error);
+  std::int64_t dim[8];
+  int datatype = 0;
+  double vox_offset = 0;
+  if (hsize == 348) {
+    if (std::memcmp(h + 344, "n+1", 4) != 0)
+      fail(path, "not a single-file NIfTI-1 image (magic is not \"n+1\")", StatusCode::parse_error);
+    for (int i = 0; i < 8; ++i) dim[i] = load<std::int16_t>(h + 40 + 2 * i, swap);
+    datatype = load<std::int16_t>(h + 70, swap);
+    vox_offset = load<float>(h + 108, swap);
+  } else {
+    if (got < 540) fail(path, "too short for a NIfTI-2 header (540 bytes)", StatusCode::parse_error);
+    if (std::memcmp(h + 4, "n+2", 4) != 0)
+      fail(path, "not a single-file NIfTI-2 image (magic is not \"n+2\")", StatusCode::parse_error);
+    datatype = load<std::int16_t>(h + 12, swap);
+    for (int i = 0; i < 8; ++i) dim[i] = load<std::int64_t>(h + 16 + 8 * i, swap);
+    vox_offset = double(load<std::int64_t>(h + 168, swap));
+  }
+  if (dim[0] < 1 || dim[0] > 7) fail(path, "header dim[0] is not between 1 and 7", StatusCode::parse_error);
+  for (int i = 1; i <= dim[0]; ++i)
+    if (dim[i] < 1) fail(path, "header has a dimension below 1", StatusCode::parse_error);
+  if (!supported_type(datatype))
+    fail(path, "data type is not one of uint8, int8, int16, uint16, int32, uint32, float32, float64",
+         StatusCode::unsupported);
+  if (!std::isfinite(vox_offset) || vox_offset < 0 || vox_offset > double(max_volume_bytes))
+    fail(path, "vox_offset is negative, not finite or absurd", StatusCode::parse_error);
+}
+
 }  // namespace
 
 NiftiFile::NiftiFile(const std::filesystem::path& path) : path_(path) {
@@ -41,9 +116,12 @@ NiftiFile::NiftiFile(const std::filesystem::path& path) : path_(path) {
   if (suffix != ".nii" && suffix != ".nii.gz")
     fail(path, "expected a single-file NIfTI image (.nii or .nii.gz)", StatusCode::unsupported);
   if (!gzipped(path) && file_size < 348) fail(path, "too short for a NIfTI header (348 bytes)", StatusCode::parse_error);
+  check_raw_header(path);
+  std::unique_lock<std::mutex> lock(nifti_mutex());
   nifti_image* nim = nifti_image_read(path.c_str(), 0);
+  lock.unlock();
   if (!nim) fail(path, "not a readable NIfTI-1/NIfTI-2 header (nifticlib refused it)", StatusCode::parse_error);
-  image_ = nim;
+  image_.p = nim;
   const std::int64_t ndim = nim->dim[0];
   if (ndim < 1 || ndim > 7) fail(path, "header dim[0] is not between 1 and 7", StatusCode::parse_error);
   std::vector<std::uint64_t> factors;
@@ -73,22 +151,24 @@ NiftiFile::NiftiFile(const std::filesystem::path& path) : path_(path) {
   }
 }
 
-NiftiFile::~NiftiFile() {
-  if (image_) nifti_image_free(img(image_));
+NiftiFile::~NiftiFile() = default;
+
+NiftiFile::Handle::~Handle() {
+  if (p) nifti_image_free(img(p));
 }
 
 std::array<std::int64_t, 8> NiftiFile::dims() const {
   std::array<std::int64_t, 8> d{};
-  for (int i = 0; i < 8; ++i) d[i] = (i == 0 || i <= img(image_)->dim[0]) ? img(image_)->dim[i] : 1;
+  for (int i = 0; i < 8; ++i) d[i] = (i == 0 || i <= img(image_.p)->dim[0]) ? img(image_.p)->dim[i] : 1;
   return d;
 }
 
-int NiftiFile::intent_code() const { return img(image_)->intent_code; }
-int NiftiFile::datatype() const { return img(image_)->datatype; }
-std::uint64_t NiftiFile::element_count() const { return std::uint64_t(img(image_)->nvox); }
+int NiftiFile::intent_code() const { return img(image_.p)->intent_code; }
+int NiftiFile::datatype() const { return img(image_.p)->datatype; }
+std::uint64_t NiftiFile::element_count() const { return std::uint64_t(img(image_.p)->nvox); }
 
 Eigen::Matrix4d NiftiFile::voxel_to_world() const {
-  const nifti_image* nim = img(image_);
+  const nifti_image* nim = img(image_.p);
   Eigen::Matrix4d a = Eigen::Matrix4d::Identity();
   const nifti_dmat44* m = nim->sform_code > 0 ? &nim->sto_xyz : nim->qform_code > 0 ? &nim->qto_xyz : nullptr;
   if (m) {
@@ -105,14 +185,15 @@ Eigen::Matrix4d NiftiFile::voxel_to_world() const {
 }
 
 void NiftiFile::load() {
-  if (nifti_image_load(img(image_)) != 0 || !img(image_)->data)
+  std::lock_guard<std::mutex> lock(nifti_mutex());
+  if (nifti_image_load(img(image_.p)) != 0 || !img(image_.p)->data)
     fail(path_, "cannot read the image data (truncated or corrupt)", StatusCode::parse_error);
 }
 
 double NiftiFile::value(std::size_t i) const {
-  const void* d = img(image_)->data;
+  const void* d = img(image_.p)->data;
   double v = 0;
-  switch (img(image_)->datatype) {
+  switch (img(image_.p)->datatype) {
     case DT_UINT8: v = static_cast<const std::uint8_t*>(d)[i]; break;
     case DT_INT8: v = static_cast<const std::int8_t*>(d)[i]; break;
     case DT_INT16: v = static_cast<const std::int16_t*>(d)[i]; break;
@@ -172,7 +253,10 @@ void write_nifti_float(const std::filesystem::path& path, const std::vector<std:
   nim->scl_slope = 1;
   nim->scl_inter = 0;
   if (nifti_set_filenames(nim, staged.c_str(), 0, 1) != 0) fail(path, "nifticlib refused the file name", StatusCode::io_error);
-  nifti_image_write(nim);
+  {
+    std::lock_guard<std::mutex> lock(nifti_mutex());
+    nifti_image_write(nim);
+  }
   std::error_code ec;
   if (!std::filesystem::exists(staged, ec) || std::filesystem::file_size(staged, ec) < 348)
     fail(path, "nifticlib could not write the file", StatusCode::io_error);

@@ -33,7 +33,15 @@ class NiftiFile {
 
  private:
   std::filesystem::path path_;
-  void* image_ = nullptr;  // nifti_image*, kept out of this header
+  // nifti_image*, kept out of this header; owned by a member with its own destructor, so a
+  // constructor that throws frees it too.
+  struct Handle {
+    void* p = nullptr;
+    Handle() = default;
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+    ~Handle();
+  } image_;
   double slope_ = 1, inter_ = 0;
 };
 

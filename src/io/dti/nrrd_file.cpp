@@ -49,6 +49,13 @@ std::string teem_message() {
   return shorten_for_message(s, 300);
 }
 
+// teem keeps its error messages (biff) and verbosity in process globals: calls into it are
+// serialised so two volumes loading in background jobs cannot mix their messages.
+std::mutex& teem_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 void quiet_teem() {
   static std::once_flag once;
   std::call_once(once, [] { nrrdStateVerboseIO = 0; });
@@ -125,15 +132,16 @@ NrrdFile::NrrdFile(const std::filesystem::path& path) : path_(path) {
   const std::string suffix = format_suffix(path);
   if (suffix != ".nrrd" && suffix != ".nhdr") fail(path, "expected a NRRD file (.nrrd or .nhdr)", StatusCode::unsupported);
   check_data_files(path);
-  nrrd_ = nrrdNew();
+  std::lock_guard<std::mutex> lock(teem_mutex());
+  nrrd_.p = nrrdNew();
   IoState io;
   nrrdIoStateSet(io.nio, nrrdIoStateSkipData, AIR_TRUE);
-  if (nrrdLoad(nr(nrrd_), path.c_str(), io.nio) != 0) {
+  if (nrrdLoad(nr(nrrd_.p), path.c_str(), io.nio) != 0) {
     std::string msg = "not a readable NRRD header: ";
     msg.append(teem_message());
     fail(path, msg, StatusCode::parse_error);
   }
-  const Nrrd* n = nr(nrrd_);
+  const Nrrd* n = nr(nrrd_.p);
   if (n->space == nrrdSpaceLeftPosteriorSuperior) lps_ = true;
   std::vector<std::uint64_t> factors;
   for (unsigned a = 0; a < n->dim; ++a) {
@@ -155,8 +163,10 @@ NrrdFile::NrrdFile(const std::filesystem::path& path) : path_(path) {
   for (const NrrdAxis& ax : axes_) elements_ *= ax.size;
 }
 
-NrrdFile::~NrrdFile() {
-  if (nrrd_) nrrdNuke(nr(nrrd_));
+NrrdFile::~NrrdFile() = default;
+
+NrrdFile::Handle::~Handle() {
+  if (p) nrrdNuke(nr(p));
 }
 
 std::vector<int> NrrdFile::space_axes() const {
@@ -167,7 +177,7 @@ std::vector<int> NrrdFile::space_axes() const {
 }
 
 Eigen::Matrix4d NrrdFile::voxel_to_world() const {
-  const Nrrd* n = nr(nrrd_);
+  const Nrrd* n = nr(nrrd_.p);
   if (n->spaceDim != 3)
     fail(path_, "no 3D space (expected \"space: right-anterior-superior\" or \"left-posterior-superior\" with space directions)",
          StatusCode::unsupported);
@@ -188,7 +198,7 @@ Eigen::Matrix4d NrrdFile::voxel_to_world() const {
 }
 
 Eigen::Matrix3d NrrdFile::measurement_to_world() const {
-  const Nrrd* n = nr(nrrd_);
+  const Nrrd* n = nr(nrrd_.p);
   Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
   if (n->spaceDim == 3 && std::isfinite(n->measurementFrame[0][0])) {
     for (int col = 0; col < 3; ++col)
@@ -199,20 +209,21 @@ Eigen::Matrix3d NrrdFile::measurement_to_world() const {
 }
 
 void NrrdFile::load() {
+  std::lock_guard<std::mutex> lock(teem_mutex());
   IoState io;
-  nrrdNuke(nr(nrrd_));
-  nrrd_ = nrrdNew();
-  if (nrrdLoad(nr(nrrd_), path_.c_str(), io.nio) != 0) {
+  nrrdNuke(nr(nrrd_.p));
+  nrrd_.p = nrrdNew();
+  if (nrrdLoad(nr(nrrd_.p), path_.c_str(), io.nio) != 0) {
     std::string msg = "cannot read the data: ";
     msg.append(teem_message());
     fail(path_, msg, StatusCode::parse_error);
   }
   // The header was read again with the data: it must still say what the checks above accepted.
-  std::uint64_t count = nrrdElementNumber(nr(nrrd_));
-  if (count != elements_ || nr(nrrd_)->dim != axes_.size()) fail(path_, "the file changed while it was read", StatusCode::io_error);
+  std::uint64_t count = nrrdElementNumber(nr(nrrd_.p));
+  if (count != elements_ || nr(nrrd_.p)->dim != axes_.size()) fail(path_, "the file changed while it was read", StatusCode::io_error);
 }
 
-double NrrdFile::value(std::size_t index) const { return nrrdDLookup[nr(nrrd_)->type](nr(nrrd_)->data, index); }
+double NrrdFile::value(std::size_t index) const { return nrrdDLookup[nr(nrrd_.p)->type](nr(nrrd_.p)->data, index); }
 
 bool looks_like_nrrd(const std::filesystem::path& path, bool* tensor) {
   try {
@@ -237,6 +248,7 @@ void write_nrrd_float(const std::filesystem::path& path, const std::vector<std::
   check_affine(path, affine);
   StagedOutput stage(path);
   const std::filesystem::path staged = stage.staged(path.filename().string());
+  std::unique_lock<std::mutex> lock(teem_mutex());
   Nrrd* n = nrrdNew();
   struct Nix { Nrrd* p; ~Nix() { nrrdNix(p); } } guard{n};  // nrrdNix leaves our data alone
   std::vector<size_t> sz(sizes.begin(), sizes.end());
@@ -266,6 +278,7 @@ void write_nrrd_float(const std::filesystem::path& path, const std::vector<std::
     msg.append(teem_message());
     fail(path, msg, StatusCode::io_error);
   }
+  lock.unlock();
   stage.commit();
 }
 

@@ -42,7 +42,14 @@ class NrrdFile {
 
  private:
   std::filesystem::path path_;
-  void* nrrd_ = nullptr;  // Nrrd*
+  // Nrrd*, owned: a member with its own destructor, so a constructor that throws frees it too.
+  struct Handle {
+    void* p = nullptr;
+    Handle() = default;
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+    ~Handle();
+  } nrrd_;
   std::vector<NrrdAxis> axes_;
   std::uint64_t elements_ = 0;
   bool lps_ = false;

@@ -165,7 +165,14 @@ tessera::dti::Tracks read_trk(const std::filesystem::path& path) {
         std::snprintf(msg, sizeof msg, "track %lld point %d is not finite", static_cast<long long>(t + 1), i + 1);
         fail(path, msg, StatusCode::parse_error);
       }
-      tracks.points.push_back((to_world * p).head<3>().cast<float>());
+      const Eigen::Vector3f w = (to_world * p).head<3>().cast<float>();
+      if (!w.allFinite()) {  // a finite voxmm point can overflow float through a huge vox_to_ras
+        char msg[120];
+        std::snprintf(msg, sizeof msg, "track %lld point %d is outside the float range in world coordinates",
+                      static_cast<long long>(t + 1), i + 1);
+        fail(path, msg, StatusCode::parse_error);
+      }
+      tracks.points.push_back(w);
     }
     tracks.offsets.push_back(tracks.points.size());
   }
@@ -219,6 +226,8 @@ void write_trk(const std::filesystem::path& path, const tessera::dti::Tracks& tr
       for (std::uint64_t i = tracks.offsets[t]; i < tracks.offsets[t + 1]; ++i) {
         const Eigen::Vector4d p = to_voxmm * tracks.points[i].cast<double>().homogeneous();
         buf.insert(buf.end(), {float(p[0]), float(p[1]), float(p[2])});
+        if (!std::isfinite(buf.back()) || !std::isfinite(buf[buf.size() - 2]) || !std::isfinite(buf[buf.size() - 3]))
+          fail(path, "a track point is not finite in TrackVis voxmm coordinates", StatusCode::invalid_input);
       }
       out.write(reinterpret_cast<const char*>(buf.data()), std::streamsize(buf.size() * 4));
     }
