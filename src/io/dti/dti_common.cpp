@@ -28,7 +28,7 @@ std::uint64_t checked_bytes(const std::filesystem::path& path, const std::vector
   for (std::uint64_t f : factors) {
     if (f != 0 && total > max_volume_bytes / f) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, " needs more than %llu bytes (the limit for one volume); refused",
+      std::snprintf(buf, sizeof buf, " needs more than %llu bytes (the readers' limit for one array); refused",
                     static_cast<unsigned long long>(max_volume_bytes));
       std::string msg(what);
       msg.append(buf);
