@@ -75,6 +75,11 @@ void check_data_files(const std::filesystem::path& path) {
   std::string text(kMaxHeader, '\0');
   in.read(text.data(), std::streamsize(text.size()));
   text.resize(std::size_t(in.gcount()));
+  // teem falls back to its other formats (plain-text matrices, PNM, PNG, VTK) when the magic is
+  // missing, which would read a stray file as numbers; its text reader also leaks on a bad line
+  // (fuzz_dti_nrrd). Only real NRRD headers go on.
+  if (text.size() < 8 || text.compare(0, 7, "NRRD000") != 0 || text[7] < '1' || text[7] > '9')
+    fail(path, "not a NRRD file (expected the magic NRRD0001 ... NRRD0005 at byte 0)", StatusCode::parse_error);
   std::vector<std::string> lines;
   std::size_t pos = 0;
   bool ended = false;
