@@ -4,6 +4,8 @@
 // axis given last are converted.
 #include <gtest/gtest.h>
 
+#include <zlib.h>
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
@@ -139,6 +141,22 @@ TEST(DtiTensorRead, LpsMeasurementFrameAndTensorAxisLast) {
   EXPECT_LT((v.tensors[5].matrix() - expected).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((v.grid.to_world({1, 1, 1}) - Eigen::Vector3d(-12, -22, 33)).norm(), 1e-9);
   EXPECT_EQ(v.rejected_voxels, 0u);
+}
+
+// The shared header with its data gzip-compressed (encoding: gzip, data file: .raw.gz).
+TEST(DtiTensorRead, DetachedGzipData) {
+  const auto dir = case_dir("dti_io");
+  const std::string raw = slurp(dti_data("small_64D_tensor/small_64D_dti.raw"));
+  gzFile gz = gzopen((dir / "t.raw.gz").c_str(), "wb");
+  gzwrite(gz, raw.data(), unsigned(raw.size()));
+  gzclose(gz);
+  std::string h = slurp(tensor_nrrd());
+  h.replace(h.find("encoding: raw"), 13, "encoding: gzip");
+  h.replace(h.find("data file: small_64D_dti.raw"), 28, "data file: t.raw.gz");
+  spit(dir / "t.nhdr", h);
+  const TensorVolume a = io::read_tensor_volume(tensor_nrrd()), b = io::read_tensor_volume(dir / "t.nhdr");
+  EXPECT_EQ(a.mask, b.mask);
+  for (std::size_t v = 0; v < a.tensors.size(); ++v) ASSERT_EQ(diff(a.tensors[v], b.tensors[v]), 0.0) << v;
 }
 
 TEST(DtiScalarIo, SclSlopeAndInterceptAreApplied) {

@@ -58,7 +58,8 @@ TEST(DtiTrk, MatchesNibabel) {
   ASSERT_EQ(ref.track_count(), 60u);
   EXPECT_EQ(t.offsets, ref.offsets);
   EXPECT_EQ(t.points.size(), 228u);
-  EXPECT_LT(max_point_diff(t, ref), 1e-4);
+  EXPECT_LT(max_point_diff(t, ref), 1e-5);  // 0 here: same float32 results as nibabel's
+  std::printf("  .trk vs nibabel: %zu points, largest coordinate difference %.3g mm\n", t.points.size(), max_point_diff(t, ref));
   EXPECT_EQ(t.grid.dims, (std::array<int, 3>{1, 1, 1}));
 }
 

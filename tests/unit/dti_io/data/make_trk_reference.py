@@ -14,4 +14,4 @@ print(f"streamlines {len(trk.streamlines)}")
 for s in trk.streamlines:
     print(f"n {len(s)}")
     for p in s:
-        print(f"{p[0]:.7g} {p[1]:.7g} {p[2]:.7g}")
+        print(f"{p[0]:.9g} {p[1]:.9g} {p[2]:.9g}")
