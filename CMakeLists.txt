@@ -45,6 +45,15 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
+# io/dti: nifticlib (NIfTI-1/2, .nii.gz through znzlib), teem's nrrd (NRRD), libzip (TRX).
+# nifticlib and teem ship no pkg-config file on Debian, so they are found by name; found here so
+# that src/ and tests/fuzz/ both see them.
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+find_library(NIFTI2_LIBRARY nifti2 REQUIRED)
+find_library(ZNZ_LIBRARY znz REQUIRED)
+find_library(TEEM_LIBRARY teem PATHS /usr/lib REQUIRED)
+find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
+find_path(TEEM_INCLUDE_DIR nrrd.h PATH_SUFFIXES teem REQUIRED)
 
 # Designated initialisers that leave members at their defaults are the house style for Params.
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)

@@ -16,15 +16,7 @@ tessera_module(dti DEPS tessera_core Eigen3::Eigen)
 # haptics: the device layer (hidapi, virtual device) and the 1 kHz servo loop; force laws live in mol.
 tessera_module(haptics DEPS tessera_core tessera_mol PRIVATE_DEPS PkgConfig::HIDAPI)
 
-# io/dti: nifticlib (NIfTI-1/2, .nii.gz through znzlib), teem's nrrd (NRRD) and libzip (TRX).
-# nifticlib and teem ship no pkg-config file on Debian, so they are found by name.
-find_library(NIFTI2_LIBRARY nifti2 REQUIRED)
-find_library(ZNZ_LIBRARY znz REQUIRED)
-find_library(TEEM_LIBRARY teem PATHS /usr/lib REQUIRED)
-find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
-find_path(TEEM_INCLUDE_DIR nrrd.h PATH_SUFFIXES teem REQUIRED)
-pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
-
+# io/dti reads through nifticlib, teem and libzip (found in the top-level CMakeLists.txt).
 tessera_module(io DEPS tessera_core tessera_fe tessera_mol tessera_dti nlohmann_json::nlohmann_json
   PRIVATE_DEPS OpenMeshCore ZLIB::ZLIB PkgConfig::STB ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} ${TEEM_LIBRARY}
   PkgConfig::LIBZIP m)

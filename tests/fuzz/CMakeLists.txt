@@ -7,6 +7,7 @@
 #   fuzz_session*                session reader + the selection language
 #   fuzz_mol*, fuzz_traj*, fuzz_sel*   molecules + structure and trajectory I/O
 #   fuzz_hid*                    haptics: report streams, HID descriptors, SpaceMouse decoder (no hidapi)
+#   fuzz_dti*                    dti volumes and tracks: NRRD (teem), NIfTI (nifticlib), TrackVis .trk
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "TESSERA_FUZZ needs clang (CC=clang CXX=clang++)")
 endif()
@@ -40,6 +41,13 @@ fuzz_library(fuzz_session_lib GLOBS ${S}/io/session_file.cpp ${S}/io/input_file.
 fuzz_library(fuzz_haptics_lib GLOBS ${S}/haptics/*.cpp EXCLUDE "/hidapi_transport\\.cpp$" "/hid_enumerate\\.cpp$"
   DEPS fuzz_core)
 
+# io/dti with the libraries it reads through (teem, nifticlib, libzip: not instrumented, their
+# allocations still go through ASan).
+fuzz_library(fuzz_dti_lib GLOBS ${S}/dti/*.cpp ${S}/io/dti/*.cpp ${S}/io/traj/binary_file.cpp ${S}/io/input_file.cpp
+  ${S}/io/atomic_file.cpp DEPS fuzz_core nlohmann_json::nlohmann_json ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} ${TEEM_LIBRARY}
+  PkgConfig::LIBZIP ZLIB::ZLIB m)
+target_include_directories(fuzz_dti_lib SYSTEM PRIVATE ${NIFTI_INCLUDE_DIR} ${TEEM_INCLUDE_DIR})
+
 file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 set(fuzz_targets "")
 foreach(src ${fuzz_sources})
@@ -56,6 +64,8 @@ foreach(src ${fuzz_sources})
     set(lib fuzz_session_lib)
   elseif(name MATCHES "^fuzz_hid")
     set(lib fuzz_haptics_lib)
+  elseif(name MATCHES "^fuzz_dti")
+    set(lib fuzz_dti_lib)
   else()
     set(lib fuzz_mol_lib)
   endif()
