@@ -69,6 +69,7 @@ tessera::dti::DwiVolume read_dwi(const std::filesystem::path& nifti, const std::
   const auto d = f.dims();
   if (d[0] != 4 || d[4] < 1) fail(nifti, "expected a 4D NIfTI (X x Y x Z x volumes)", StatusCode::unsupported);
   const std::size_t nvol = std::size_t(d[4]);
+  if (d[4] > INT_MAX) fail(nifti, "more than 2^31 - 1 volumes", StatusCode::unsupported);
   for (int i = 1; i <= 3; ++i)
     if (d[i] > INT_MAX) fail(nifti, "a grid dimension is over 2^31 - 1", StatusCode::unsupported);
   // Gradient tables first: they are small, and a mismatch should not cost reading the image.
