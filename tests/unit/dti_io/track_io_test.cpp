@@ -96,6 +96,34 @@ TEST(DtiTrk, RoundTrip) {
   }
 }
 
+// Our writer with an oblique grid (the shared small_64D affine, voxel order PLS) read back by
+// nibabel: the same world points.
+TEST(DtiTrk, NibabelReadsOurObliqueFile) {
+  if (run_command("/usr/bin/python3 -c 'import nibabel'").rc != 0) GTEST_SKIP() << "nibabel not installed";
+  const auto dir = case_dir("dti_io");
+  const Tracks a = oblique_tracks();
+  io::write_trk(dir / "oblique.trk", a);
+  const auto ref = dir / "oblique_nibabel.txt";
+  const auto r = run_command("/usr/bin/python3 " + shell_quoted(source_dir("tests/unit/dti_io/data/make_trk_reference.py").string()) +
+                             " " + shell_quoted((dir / "oblique.trk").string()) + " > " + shell_quoted(ref.string()));
+  ASSERT_EQ(r.rc, 0) << r.err;
+  std::ifstream in(ref);
+  std::string line;
+  std::size_t i = 0;
+  double worst = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'n' || line[0] == 's') continue;
+    std::istringstream ls(line);
+    Eigen::Vector3f p;
+    ls >> p.x() >> p.y() >> p.z();
+    ASSERT_LT(i, a.points.size());
+    worst = std::max(worst, double((p - a.points[i++]).cwiseAbs().maxCoeff()));
+  }
+  EXPECT_EQ(i, a.points.size());
+  EXPECT_LT(worst, 1e-5);
+  std::printf("  our oblique .trk read by nibabel: %zu points, largest difference %.3g mm\n", i, worst);
+}
+
 TEST(DtiTrk, FlippedVoxelOrderIsApplied) {
   // vox_to_ras identity but voxel_order "LAS": nibabel flips x about the grid, x' = (dim-1) - x.
   std::string bytes = slurp(kTrk);
@@ -109,6 +137,26 @@ TEST(DtiTrk, FlippedVoxelOrderIsApplied) {
   // world = voxmm - 0.5 in the original; flipped: 10 - (voxmm - 0.5).
   EXPECT_NEAR(b.points[0].x(), 10.0f - a.points[0].x(), 1e-4);
   EXPECT_NEAR(b.points[0].y(), a.points[0].y(), 1e-6);
+  // And every point as nibabel reads the flipped file, when it is installed.
+  if (run_command("/usr/bin/python3 -c 'import nibabel'").rc != 0) return;
+  const auto ref = dir / "las_nibabel.txt";
+  const auto r = run_command("/usr/bin/python3 " + shell_quoted(source_dir("tests/unit/dti_io/data/make_trk_reference.py").string()) +
+                             " " + shell_quoted((dir / "las.trk").string()) + " > " + shell_quoted(ref.string()));
+  ASSERT_EQ(r.rc, 0) << r.err;
+  std::ifstream in(ref);
+  std::string line;
+  std::size_t i = 0;
+  double worst = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'n' || line[0] == 's') continue;
+    std::istringstream ls(line);
+    Eigen::Vector3f p;
+    ls >> p.x() >> p.y() >> p.z();
+    ASSERT_LT(i, b.points.size());
+    worst = std::max(worst, double((p - b.points[i++]).cwiseAbs().maxCoeff()));
+  }
+  EXPECT_EQ(i, b.points.size());
+  EXPECT_LT(worst, 1e-5);
 }
 
 TEST(DtiTrk, DamagedFilesAreRefused) {
