@@ -10,8 +10,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <sstream>
 
 #include "dti_io_test_support.hpp"
+#include "run_command.hpp"
 #include "tessera/dti/tensor_math.hpp"
 #include "tessera/io/dti/scalar_reader.hpp"
 #include "tessera/io/dti/tensor_reader.hpp"
@@ -100,6 +102,37 @@ TEST_P(DtiTensorRoundTrip, WriteThenReadGivesTheSameVolume) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, DtiTensorRoundTrip, ::testing::Values(".nrrd", ".nhdr", ".nii", ".nii.gz"));
+
+// The NRRD's world-frame tensors written as NIfTI (rotated back into the voxel frame) and read by
+// nibabel equal the shared NIfTI of the same fit: the lower-triangular order and the frame match
+// what dipy wrote, not only what our own reader expects.
+TEST(DtiTensorRead, NibabelReadsOurNiftiAsTheSharedOne) {
+  if (run_command("/usr/bin/python3 -c 'import nibabel'").rc != 0) GTEST_SKIP() << "nibabel not installed";
+  const auto out = case_dir("dti_io") / "from_nrrd.nii";
+  io::write_tensor_nifti(out, io::read_tensor_volume(tensor_nrrd()));
+  const std::string py =
+      "import sys, nibabel as nib, numpy as np\n"
+      "a = nib.load(sys.argv[1]); b = nib.load(sys.argv[2])\n"
+      "A = a.get_fdata(); B = b.get_fdata(); m = np.abs(B).max(axis=(3, 4)) > 0\n"
+      "print(b.shape == a.shape, int(b.header['intent_code']), np.abs(a.affine - b.affine).max(), int(m.sum()),"
+      " np.abs(A - B)[m].max() / np.abs(A).max())\n";
+  const auto script = case_dir("dti_io") / "compare.py";
+  spit(script, py);
+  const auto r = run_command("/usr/bin/python3 " + shell_quoted(script.string()) + " " + shell_quoted(tensor_nifti().string()) + " " +
+                             shell_quoted(out.string()));
+  ASSERT_EQ(r.rc, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string same_shape;
+  int intent = 0, voxels = 0;
+  double affine_diff = 1, rel = 1;
+  in >> same_shape >> intent >> affine_diff >> voxels >> rel;
+  EXPECT_EQ(same_shape, "True");
+  EXPECT_EQ(intent, 1005);
+  EXPECT_LT(affine_diff, 1e-6);
+  EXPECT_EQ(voxels, 968);
+  EXPECT_LT(rel, 1e-5) << r.out;
+  std::printf("  our NIfTI vs the shared one, read by nibabel: %d voxels, largest relative difference %.3g\n", voxels, rel);
+}
 
 TEST(DtiTensorRead, WritingKeepsTheOriginalWhenItFails) {
   const TensorVolume a = io::read_tensor_volume(tensor_nrrd());
