@@ -63,6 +63,9 @@ TEST(DtiTensorRead, NrrdAndNiftiGiveTheSameWorldPositionsAndTensors) {
   }
   EXPECT_GT(compared, 900u);
   EXPECT_EQ(mask_differs, 0u);
+  // NIfTI has no mask: the 4 zero voxels outside the fit count as rejected too, with the 28
+  // non-positive-definite ones.
+  EXPECT_EQ(b.rejected_voxels, 32u);
   EXPECT_LT(worst, 1e-5) << "largest relative difference over " << compared << " voxels";
   std::printf("  NRRD vs NIfTI: %zu voxels in both masks, largest relative difference %.3g\n", compared, worst);
 }
