@@ -4,12 +4,16 @@
 // axis given last are converted.
 #include <gtest/gtest.h>
 
+#include <zlib.h>
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <sstream>
 
 #include "dti_io_test_support.hpp"
+#include "run_command.hpp"
 #include "tessera/dti/tensor_math.hpp"
 #include "tessera/io/dti/scalar_reader.hpp"
 #include "tessera/io/dti/tensor_reader.hpp"
@@ -59,6 +63,9 @@ TEST(DtiTensorRead, NrrdAndNiftiGiveTheSameWorldPositionsAndTensors) {
   }
   EXPECT_GT(compared, 900u);
   EXPECT_EQ(mask_differs, 0u);
+  // NIfTI has no mask: the 4 zero voxels outside the fit count as rejected too, with the 28
+  // non-positive-definite ones.
+  EXPECT_EQ(b.rejected_voxels, 32u);
   EXPECT_LT(worst, 1e-5) << "largest relative difference over " << compared << " voxels";
   std::printf("  NRRD vs NIfTI: %zu voxels in both masks, largest relative difference %.3g\n", compared, worst);
 }
@@ -98,6 +105,37 @@ TEST_P(DtiTensorRoundTrip, WriteThenReadGivesTheSameVolume) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, DtiTensorRoundTrip, ::testing::Values(".nrrd", ".nhdr", ".nii", ".nii.gz"));
+
+// The NRRD's world-frame tensors written as NIfTI (rotated back into the voxel frame) and read by
+// nibabel equal the shared NIfTI of the same fit: the lower-triangular order and the frame match
+// what dipy wrote, not only what our own reader expects.
+TEST(DtiTensorRead, NibabelReadsOurNiftiAsTheSharedOne) {
+  if (run_command("/usr/bin/python3 -c 'import nibabel'").rc != 0) GTEST_SKIP() << "nibabel not installed";
+  const auto out = case_dir("dti_io") / "from_nrrd.nii";
+  io::write_tensor_nifti(out, io::read_tensor_volume(tensor_nrrd()));
+  const std::string py =
+      "import sys, nibabel as nib, numpy as np\n"
+      "a = nib.load(sys.argv[1]); b = nib.load(sys.argv[2])\n"
+      "A = a.get_fdata(); B = b.get_fdata(); m = np.abs(B).max(axis=(3, 4)) > 0\n"
+      "print(b.shape == a.shape, int(b.header['intent_code']), np.abs(a.affine - b.affine).max(), int(m.sum()),"
+      " np.abs(A - B)[m].max() / np.abs(A).max())\n";
+  const auto script = case_dir("dti_io") / "compare.py";
+  spit(script, py);
+  const auto r = run_command("/usr/bin/python3 " + shell_quoted(script.string()) + " " + shell_quoted(tensor_nifti().string()) + " " +
+                             shell_quoted(out.string()));
+  ASSERT_EQ(r.rc, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string same_shape;
+  int intent = 0, voxels = 0;
+  double affine_diff = 1, rel = 1;
+  in >> same_shape >> intent >> affine_diff >> voxels >> rel;
+  EXPECT_EQ(same_shape, "True");
+  EXPECT_EQ(intent, 1005);
+  EXPECT_LT(affine_diff, 1e-6);
+  EXPECT_EQ(voxels, 968);
+  EXPECT_LT(rel, 1e-5) << r.out;
+  std::printf("  our NIfTI vs the shared one, read by nibabel: %d voxels, largest relative difference %.3g\n", voxels, rel);
+}
 
 TEST(DtiTensorRead, WritingKeepsTheOriginalWhenItFails) {
   const TensorVolume a = io::read_tensor_volume(tensor_nrrd());
@@ -139,6 +177,22 @@ TEST(DtiTensorRead, LpsMeasurementFrameAndTensorAxisLast) {
   EXPECT_LT((v.tensors[5].matrix() - expected).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((v.grid.to_world({1, 1, 1}) - Eigen::Vector3d(-12, -22, 33)).norm(), 1e-9);
   EXPECT_EQ(v.rejected_voxels, 0u);
+}
+
+// The shared header with its data gzip-compressed (encoding: gzip, data file: .raw.gz).
+TEST(DtiTensorRead, DetachedGzipData) {
+  const auto dir = case_dir("dti_io");
+  const std::string raw = slurp(dti_data("small_64D_tensor/small_64D_dti.raw"));
+  gzFile gz = gzopen((dir / "t.raw.gz").c_str(), "wb");
+  gzwrite(gz, raw.data(), unsigned(raw.size()));
+  gzclose(gz);
+  std::string h = slurp(tensor_nrrd());
+  h.replace(h.find("encoding: raw"), 13, "encoding: gzip");
+  h.replace(h.find("data file: small_64D_dti.raw"), 28, "data file: t.raw.gz");
+  spit(dir / "t.nhdr", h);
+  const TensorVolume a = io::read_tensor_volume(tensor_nrrd()), b = io::read_tensor_volume(dir / "t.nhdr");
+  EXPECT_EQ(a.mask, b.mask);
+  for (std::size_t v = 0; v < a.tensors.size(); ++v) ASSERT_EQ(diff(a.tensors[v], b.tensors[v]), 0.0) << v;
 }
 
 TEST(DtiScalarIo, SclSlopeAndInterceptAreApplied) {
