@@ -23,10 +23,11 @@ Document& Workbench::open(const fs::path& path, std::optional<WorkspaceKind> int
 }
 
 Document& Workbench::add_document(std::unique_ptr<Document> doc, std::optional<WorkspaceKind> into) {
-  const bool molecule = std::string(doc->kind()) == "molecule";
+  // DTI volumes share the molecular viewer (docs/dti.md: world mm, impostor passes).
+  const bool molecule = std::string(doc->kind()) == "molecule" || std::string(doc->kind()) == "dti";
   WorkspaceKind ws = into ? *into : (molecule ? WorkspaceKind::mol : WorkspaceKind::fe);
   if (ws == WorkspaceKind::fe && molecule)
-    throw Error(StatusCode::invalid_input, doc->path.string() + ": structures open in the molecular workspace");
+    throw Error(StatusCode::invalid_input, doc->path.string() + ": structures and tensor volumes open in the molecular workspace");
   auto& w = workspace(ws);
   w.documents.push_back(std::move(doc));
   w.current = w.documents.size() - 1;
@@ -185,7 +186,7 @@ void apply_camera(Camera& c, const json& j) {
 }
 
 // Document settings that hold file paths (written relative to the session file).
-constexpr const char* kPathKeys[] = {"trajectory", "reference"};
+constexpr const char* kPathKeys[] = {"trajectory", "reference", "tracks"};
 
 std::string relative_path(const fs::path& p, const fs::path& base) {
   std::error_code ec;

@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "param_options.hpp"
+#include "tessera/app/dti_loading.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/dti/tensor_field.hpp"
 #include "tessera/dti/tensor_fit.hpp"
@@ -39,52 +40,7 @@ bool has_suffix(const std::string& s, const char* suffix) {
   return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
 }
 
-/// FILE.nii(.gz) -> FILE.bval / FILE.bvec beside it (dipy's and FSL's naming).
-std::string sibling(const std::string& file, const char* ext) {
-  std::string stem = file;
-  for (const char* s : {".nii.gz", ".nii"})
-    if (has_suffix(stem, s)) {
-      stem.resize(stem.size() - std::string(s).size());
-      break;
-    }
-  stem += ext;
-  return fs::exists(stem) ? stem : std::string();
-}
-
-struct LoadedVolume {
-  dti::TensorVolume volume;
-  bool fitted = false;
-  dti::TensorFitResult fit;  // when fitted from a DWI
-};
-
-/// A tensor file as it is, or a DWI with its gradient table fitted by weighted least squares.
-LoadedVolume load_tensors(const VolumeArgs& a) {
-  LoadedVolume out;
-  if (io::dti::is_tensor_file(a.file)) {
-    out.volume = io::dti::read_tensor_volume(a.file);
-    return out;
-  }
-  const std::string bval = a.bval.empty() ? sibling(a.file, ".bval") : a.bval;
-  const std::string bvec = a.bvec.empty() ? sibling(a.file, ".bvec") : a.bvec;
-  if (bval.empty() || bvec.empty())
-    throw Error(StatusCode::invalid_input, a.file + ": not a tensor volume (NRRD or NIfTI with 6 tensor components); a DWI needs "
-                                               "--bval and --bvec (or FILE.bval and FILE.bvec beside it)");
-  const dti::DwiVolume dwi = io::dti::read_dwi(a.file, bval, bvec);
-  dti::TensorFitParams fp;
-  if (!a.mask.empty()) {
-    const dti::ScalarVolume m = io::dti::read_scalar_volume(a.mask);
-    if (m.grid.dims != dwi.grid.dims)
-      throw Error(StatusCode::invalid_input, a.mask + ": mask of " + std::to_string(m.grid.dims[0]) + "x" + std::to_string(m.grid.dims[1]) + "x" +
-                                                 std::to_string(m.grid.dims[2]) + " voxels for a DWI of " + std::to_string(dwi.grid.dims[0]) + "x" +
-                                                 std::to_string(dwi.grid.dims[1]) + "x" + std::to_string(dwi.grid.dims[2]));
-    fp.mask = dti::mask_from_scalar(m);
-  }
-  out.fit = dti::fit_tensors(dwi, fp);
-  fail_unless_ok(out.fit.status);
-  out.volume = std::move(out.fit.volume);
-  out.fitted = true;
-  return out;
-}
+app::LoadedTensors load_tensors(const VolumeArgs& a) { return app::load_tensors(a.file, a.bval, a.bvec, a.mask); }
 
 nlohmann::json grid_json(const dti::VolumeGrid& g) {
   nlohmann::json j;
@@ -129,7 +85,7 @@ void info_tracks(const std::string& file, bool json) {
 
 void run_info(const VolumeArgs& a, bool json) {
   if (io::dti::is_track_file(a.file)) return info_tracks(a.file, json);
-  const LoadedVolume lv = load_tensors(a);
+  const app::LoadedTensors lv = load_tensors(a);
   const dti::TensorVolume& v = lv.volume;
   std::size_t inside = 0;
   for (std::uint8_t m : v.mask) inside += m != 0;
@@ -163,49 +119,6 @@ void run_info(const VolumeArgs& a, bool json) {
               v.rejected_voxels, fa_lo, fa_hi);
 }
 
-/// "sphere x y z r", "box x0 y0 z0 x1 y1 z1", "mask FILE", "fa T" (world mm, as regions elsewhere).
-dti::SeedSpec parse_seeds(const std::string& spec, dti::ScalarVolume& mask_storage) {
-  std::istringstream in(spec);
-  std::string kind;
-  in >> kind;
-  dti::SeedSpec s;
-  auto numbers = [&](std::size_t n, const char* form) {
-    std::vector<double> v(n);
-    for (double& x : v)
-      if (!(in >> x) || !std::isfinite(x)) throw Error(StatusCode::invalid_input, "--seeds \"" + spec + "\": expected " + form);
-    std::string rest;
-    if (in >> rest) throw Error(StatusCode::invalid_input, "--seeds \"" + spec + "\": expected " + form + ", then nothing");
-    return v;
-  };
-  if (kind == "sphere") {
-    const auto v = numbers(4, "sphere X Y Z R (mm)");
-    if (!(v[3] > 0)) throw Error(StatusCode::invalid_input, "--seeds \"" + spec + "\": the radius must be positive");
-    s.kind = dti::SeedSpec::Kind::sphere;
-    s.centre = {v[0], v[1], v[2]};
-    s.radius_mm = v[3];
-  } else if (kind == "box") {
-    const auto v = numbers(6, "box X0 Y0 Z0 X1 Y1 Z1 (mm)");
-    s.kind = dti::SeedSpec::Kind::box;
-    s.corner_a = {v[0], v[1], v[2]};
-    s.corner_b = {v[3], v[4], v[5]};
-  } else if (kind == "fa") {
-    const auto v = numbers(1, "fa T (0..1)");
-    if (!(v[0] >= 0 && v[0] <= 1)) throw Error(StatusCode::invalid_input, "--seeds \"" + spec + "\": FA threshold outside 0..1");
-    s.kind = dti::SeedSpec::Kind::fa_threshold;
-    s.fa_threshold = v[0];
-  } else if (kind == "mask") {
-    std::string file;
-    std::getline(in >> std::ws, file);
-    if (file.empty()) throw Error(StatusCode::invalid_input, "--seeds \"" + spec + "\": expected mask FILE");
-    mask_storage = io::dti::read_scalar_volume(file);
-    s.kind = dti::SeedSpec::Kind::mask;
-    s.mask_volume = &mask_storage;
-  } else {
-    throw Error(StatusCode::invalid_input, "--seeds \"" + spec + "\": expected sphere X Y Z R, box X0 Y0 Z0 X1 Y1 Z1, mask FILE or fa T");
-  }
-  return s;
-}
-
 nlohmann::json stats_json(const dti::TrackingStats& s) {
   return {{"seeds_tried", s.seeds_tried},           {"seeds_outside", s.seeds_outside},
           {"accepted", s.accepted},                 {"rejected_short", s.rejected_short},
@@ -226,9 +139,9 @@ void run_track(TrackArgs& a) {
   if (!a.out.empty() && !has_suffix(a.out, ".trk") && !has_suffix(a.out, ".trx"))
     throw Error(StatusCode::invalid_input, "-o " + a.out + ": expected a .trk or .trx file");
   if (!a.out.empty()) io::refuse_overwriting_input(a.out, std::vector<fs::path>{a.volume.file});
-  const LoadedVolume lv = load_tensors(a.volume);
+  const app::LoadedTensors lv = load_tensors(a.volume);
   dti::ScalarVolume mask_storage;
-  const dti::SeedSpec seeds = parse_seeds(a.seeds, mask_storage);
+  const dti::SeedSpec seeds = app::parse_seed_spec(a.seeds, mask_storage);
   dti::TrackingParams p = a.params;
   if (a.dipy) {
     const dti::TrackingParams d = dti::dipy_compatible_params(p.step_mm, p.fa_threshold, p.max_angle_deg);
@@ -295,7 +208,7 @@ void register_dti_commands(CLI::App& dti, CommandContext& ctx) {
   fit->add_flag("--json", fit_json, "JSON output");
   fit->callback([&ctx] {
     io::refuse_overwriting_input(fit_out, std::vector<fs::path>{fit_args.file});
-    const LoadedVolume lv = load_tensors(fit_args);
+    const app::LoadedTensors lv = load_tensors(fit_args);
     if (!lv.fitted) throw Error(StatusCode::invalid_input, fit_args.file + " already holds tensors; nothing to fit");
     io::dti::write_tensor_volume(fit_out, lv.volume);
     nlohmann::json j = {{"file", fit_args.file}, {"output", fit_out}, {"masked_in_voxels", lv.fit.masked_in_voxels},

@@ -5,7 +5,10 @@
 #include "tessera/app/layers/atom_layer.hpp"
 #include "tessera/app/layers/cartoon_layer.hpp"
 #include "tessera/app/layers/deviation_layer.hpp"
+#include "tessera/app/dti_document.hpp"
+#include "tessera/app/layers/fa_slice_layer.hpp"
 #include "tessera/app/layers/features_layer.hpp"
+#include "tessera/app/layers/fibres_layer.hpp"
 #include "tessera/app/layers/haptics_layer.hpp"
 #include "tessera/app/layers/holes_layer.hpp"
 #include "tessera/app/layers/quality_layer.hpp"
@@ -64,6 +67,14 @@ const std::vector<Entry<MoleculeDocument>>& molecule_entries() {
   return e;
 }
 
+const std::vector<Entry<DtiDocument>>& dti_entries() {
+  static const std::vector<Entry<DtiDocument>> e = {
+      {{"fa_slice", "FA slice (axis-aligned, under the fibres)"}, [](DtiDocument& d) { return std::make_unique<FaSliceLayer>(d); }},
+      {{"fibres", "fibre tracks: hyperstreamlines or streamlines"}, [](DtiDocument& d) { return std::make_unique<FibresLayer>(d); }},
+  };
+  return e;
+}
+
 template <class Doc>
 std::unique_ptr<Layer> make(const std::vector<Entry<Doc>>& entries, const std::string& type, Doc& doc, const char* what) {
   for (const auto& e : entries)
@@ -91,6 +102,13 @@ const std::vector<LayerTypeInfo>& molecule_layer_types() {
   static const auto v = infos(molecule_entries());
   return v;
 }
+
+const std::vector<LayerTypeInfo>& dti_layer_types() {
+  static const auto v = infos(dti_entries());
+  return v;
+}
+
+std::unique_ptr<Layer> make_dti_layer(const std::string& type, DtiDocument& doc) { return make(dti_entries(), type, doc, "DTI layer"); }
 
 std::unique_ptr<Layer> make_mesh_layer(const std::string& type, MeshDocument& doc) {
   return make(mesh_entries(), type, doc, "mesh layer");

@@ -11,6 +11,7 @@ namespace tessera::app {
 
 class MeshDocument;
 class MoleculeDocument;
+class DtiDocument;
 
 struct LayerTypeInfo {
   const char* type;   // session name
@@ -20,9 +21,11 @@ struct LayerTypeInfo {
 /// The types a document of this kind can hold, in menu order.
 const std::vector<LayerTypeInfo>& mesh_layer_types();
 const std::vector<LayerTypeInfo>& molecule_layer_types();
+const std::vector<LayerTypeInfo>& dti_layer_types();
 
 /// A new layer with default settings. Throws Error(invalid_input) naming an unknown type.
 std::unique_ptr<Layer> make_mesh_layer(const std::string& type, MeshDocument& doc);
 std::unique_ptr<Layer> make_molecule_layer(const std::string& type, MoleculeDocument& doc);
+std::unique_ptr<Layer> make_dti_layer(const std::string& type, DtiDocument& doc);
 
 }  // namespace tessera::app
