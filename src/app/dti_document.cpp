@@ -40,7 +40,11 @@ glm::dvec3 DtiDocument::origin() const { return bounds().center(); }
 
 json DtiDocument::settings() const {
   json layers = json::array();
-  for (std::size_t i = 0; i < layers_.size(); ++i) layers.push_back(layers_[i].save());
+  for (std::size_t i = 0; i < layers_.size(); ++i) {
+    json e = layers_[i].save();
+    e["type"] = layers_[i].type();
+    layers.push_back(e);
+  }
   json s = {{"layers", layers}};
   json t = io::write_fields(dti::tracking_fields, tracking);
   t["seeds"] = seeds;

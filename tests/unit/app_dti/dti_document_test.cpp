@@ -1,0 +1,159 @@
+// DTI documents in the workbench on the shared small_64D tensors: they open into the molecular
+// workspace, the FA slice draws one quad per voxel in its FA grey, the fibres layer draws one
+// segment per track step in the documented colours, the session keeps tracking settings and
+// tracks again on load, and bad settings are refused without touching the document.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "tessera/app/dti_document.hpp"
+#include "tessera/app/dti_loading.hpp"
+#include "tessera/app/layers/fa_slice_layer.hpp"
+#include "tessera/app/layers/fibres_layer.hpp"
+#include "tessera/app/workbench.hpp"
+#include "tessera/core/status.hpp"
+#include "tessera/dti/tensor_field.hpp"
+#include "tessera/dti/tensor_math.hpp"
+#include "tessera/io/dti/trk.hpp"
+#include "test_paths.hpp"
+
+using namespace tessera;
+using namespace tessera::app;
+using nlohmann::json;
+
+namespace {
+
+const char* kNrrd = "dti/small_64D_tensor/small_64D_dti.nhdr";
+
+DtiDocument& open_small64d(Workbench& wb) { return dynamic_cast<DtiDocument&>(wb.open(test::shared_data(kNrrd))); }
+
+std::size_t step_count(const dti::Tracks& t) { return t.points.size() - t.track_count(); }
+
+}  // namespace
+
+TEST(DtiDocument, OpensIntoTheMolecularWorkspaceWithSliceAndFibres) {
+  Workbench wb;
+  DtiDocument& d = open_small64d(wb);
+  EXPECT_EQ(std::string(d.kind()), "dti");
+  EXPECT_EQ(wb.active_kind(), WorkspaceKind::mol);
+  ASSERT_EQ(d.layers().size(), 2u);
+  EXPECT_EQ(d.layers()[0].type(), "fa_slice");
+  EXPECT_EQ(d.layers()[1].type(), "fibres");
+  // 10 voxels of 2 mm: the box spans 20 mm along each index axis.
+  const Bounds b = d.bounds();
+  EXPECT_GT(b.size().x, 19.0);
+  EXPECT_EQ(d.tracks(), nullptr);
+  EXPECT_NE(d.summary().find("10x10x10"), std::string::npos) << d.summary();
+}
+
+TEST(DtiDocument, FaSliceIsOneQuadPerVoxelInItsFaGrey) {
+  Workbench wb;
+  DtiDocument& d = open_small64d(wb);
+  auto& slice = dynamic_cast<FaSliceLayer&>(d.layers()[0]);
+  slice.edit().axis = 2;
+  slice.edit().index = 4;
+  const LayerBatches& b = slice.batches();
+  ASSERT_EQ(b.meshes.size(), 1u);
+  const MeshData& m = b.meshes[0];
+  ASSERT_EQ(m.triangles.size(), 100u * 6);
+  ASSERT_EQ(m.triangle_colors.size(), 200u);
+  // Voxel (i, j) of slice k = 4 is quad i + 10 j; its grey is round(255 FA) (black when masked out).
+  const auto& v = d.volume();
+  int checked = 0;
+  for (int j = 0; j < 10; ++j)
+    for (int i = 0; i < 10; ++i) {
+      const std::size_t vox = v.grid.index(i, j, 4);
+      const int grey = v.mask[vox] ? int(std::lround(std::clamp(double(d.fa().values[vox]), 0.0, 1.0) * 255)) : 0;
+      const Rgba c = m.triangle_colors[2 * std::size_t(i + 10 * j)];
+      EXPECT_EQ(int(c & 0xff), grey) << i << "," << j;
+      checked += grey > 0;
+    }
+  EXPECT_GT(checked, 50);
+}
+
+TEST(DtiDocument, TrackingDrawsOneSegmentPerStepColouredByDirectionOrWestin) {
+  Workbench wb;
+  DtiDocument& d = open_small64d(wb);
+  d.tracking.min_length_mm = 4;
+  d.set_tracks(d.run_tracking(Progress::none()));
+  ASSERT_NE(d.tracks(), nullptr);
+  const dti::Tracks& t = *d.tracks();
+  ASSERT_GT(t.track_count(), 100u);
+  auto& fibres = dynamic_cast<FibresLayer&>(d.layers()[1]);
+  const LayerBatches& b = fibres.batches();
+  ASSERT_EQ(b.lines.size(), 1u);
+  EXPECT_EQ(b.lines[0].segment_count(), step_count(t));
+  // The first segment's colour is its direction's |x|, |y|, |z|.
+  const Eigen::Vector3f dir = (t.points[1] - t.points[0]).normalized();
+  EXPECT_EQ(b.lines[0].colors[0], direction_color(dir.x(), dir.y(), dir.z()));
+  EXPECT_EQ(direction_color(1, 0, 0), pack_rgba(255, 0, 0));
+  EXPECT_EQ(direction_color(0, -2, 0), pack_rgba(0, 255, 0));
+  fibres.edit().coloring = FibreColoring::westin;
+  const LayerBatches& w = fibres.batches();
+  ASSERT_EQ(w.lines.size(), 1u);
+  EXPECT_EQ(westin_color(1, 0, 0), pack_rgba(0, 255, 0));     // linear: green
+  EXPECT_EQ(westin_color(0, 1, 0), pack_rgba(255, 255, 0));   // planar: yellow
+  EXPECT_EQ(westin_color(0, 0, 1), pack_rgba(255, 0, 0));     // spherical: red
+  // The first segment's Westin colour is that of the tensor at its midpoint.
+  const dti::TensorField field(d.volume());
+  Eigen::Matrix3d tensor;
+  ASSERT_TRUE(field.sample_world((0.5 * (t.points[0] + t.points[1])).cast<double>(), tensor));
+  const dti::Westin ws = dti::westin(dti::eigensystem(tensor).values);
+  EXPECT_EQ(w.lines[0].colors[0], westin_color(ws.linear, ws.planar, ws.spherical));
+}
+
+TEST(DtiDocument, SessionKeepsTrackingAndTracksAgainOnLoad) {
+  const auto dir = test::out_dir("dti_document");
+  {
+    Workbench wb;
+    DtiDocument& d = open_small64d(wb);
+    d.tracking.fa_threshold = 0.25;
+    d.tracking.max_angle_deg = 30;
+    d.seeds = "sphere 0 20 10 8";
+    d.set_tracks(d.run_tracking(Progress::none()));
+    dynamic_cast<FaSliceLayer&>(d.layers()[0]).edit().index = 3;
+    wb.save_session(dir / "s.json");
+  }
+  Workbench wb;
+  wb.load_session(dir / "s.json");
+  auto* d = dynamic_cast<DtiDocument*>(wb.workspace(WorkspaceKind::mol).documents.at(0).get());
+  ASSERT_NE(d, nullptr);
+  EXPECT_DOUBLE_EQ(d->tracking.fa_threshold, 0.25);
+  EXPECT_DOUBLE_EQ(d->tracking.max_angle_deg, 30);
+  EXPECT_EQ(d->seeds, "sphere 0 20 10 8");
+  ASSERT_NE(d->tracks(), nullptr);
+  DtiDocument fresh(d->shared_volume());
+  fresh.tracking = d->tracking;
+  fresh.seeds = d->seeds;
+  fresh.set_tracks(fresh.run_tracking(Progress::none()));
+  EXPECT_EQ(d->tracks()->points.size(), fresh.tracks()->points.size());
+  EXPECT_EQ(dynamic_cast<FaSliceLayer&>(d->layers()[0]).slice_index(), 3);
+}
+
+TEST(DtiDocument, AttachedTracksComeFromTheFileAndAreSavedByName) {
+  Workbench wb;
+  DtiDocument& d = open_small64d(wb);
+  d.set_tracks(d.run_tracking(Progress::none()));
+  const auto trk = test::out_dir("dti_document") / "tracks.trk";
+  io::dti::write_trk(trk, *d.tracks());
+  const std::size_t points = d.tracks()->points.size();
+  DtiDocument other(d.shared_volume());
+  other.attach_tracks(trk);
+  ASSERT_NE(other.tracks(), nullptr);
+  EXPECT_EQ(other.tracks()->points.size(), points);
+  EXPECT_EQ(other.settings()["tracks"], std::filesystem::absolute(trk).string());
+  EXPECT_THROW(other.attach_tracks(test::out_dir("dti_document") / "missing.trk"), Error);
+  EXPECT_EQ(other.tracks()->points.size(), points);  // unchanged
+}
+
+TEST(DtiDocument, BadSettingsAreRefusedAndLeaveTheDocumentAsItWas) {
+  Workbench wb;
+  DtiDocument& d = open_small64d(wb);
+  EXPECT_THROW(d.apply_settings(json{{"tracking", {{"seeds", "cube 1 2 3"}}}}), Error);
+  EXPECT_THROW(d.apply_settings(json{{"tracking", {{"fa_threshold", 3.0}}}}), Error);
+  EXPECT_THROW(d.apply_settings(json{{"layers", json::array({json{{"type", "cartoon"}}})}}), Error);
+  EXPECT_EQ(d.seeds, "fa 0.2");
+  EXPECT_DOUBLE_EQ(d.tracking.fa_threshold, 0.2);
+  EXPECT_EQ(d.layers().size(), 2u);
+}
