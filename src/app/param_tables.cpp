@@ -41,11 +41,14 @@
 #include "tessera/mol/solvent/pathline_clusters.hpp"
 #include "tessera/mol/solvent/pathline_openings.hpp"
 #include "tessera/mol/solvent/pathlines.hpp"
+#include "tessera/dti/tracking_fields.hpp"
+#include "tessera/app/layers/fa_slice_layer.hpp"
+#include "tessera/app/layers/fibres_layer.hpp"
 
 namespace tessera::app {
 
 std::span<const FieldList* const> all_param_tables() {
-  static const std::array<const FieldList*, 41> tables = {
+  static const std::array<const FieldList*, 44> tables = {
       &mol::rmsd_fields,          &mol::rmsf_fields,           &mol::bond_fields,          &mol::dssp_fields,          &mol::cartoon_fields,
       &cartoon_representation_fields, &mol::reduced_surface_fields, &ses_representation_fields,
       &fe::topology_fields,       &fe::metric_limits_fields,   &fe::warp_highlight_fields, &atom_representation_fields,
@@ -59,7 +62,8 @@ std::span<const FieldList* const> all_param_tables() {
       &mol::haptics::haptic_contact_fields, &mol::haptics::haptic_charge_fields, &haptics::virtual_hand_fields,
       &haptics::servo_fields,
       &mol::pathline_fields,      &mol::pathline_cluster_fields, &mol::pathline_opening_fields,
-      &pathlines_representation_fields, &solvent_filter_representation_fields};
+      &pathlines_representation_fields, &solvent_filter_representation_fields,
+      &dti::tracking_fields,      &fa_slice_fields,            &fibres_fields};
   return tables;
 }
 

@@ -118,6 +118,7 @@ struct GuiState {
   // FE repair (features, unwarp, ...): the inspector column shows Repair instead of Quality
   bool show_repair = false;
   std::shared_ptr<RepairState> repair;               // the Repair panel's sections (repair_state())
+  std::map<const void*, int> dti_jobs;  // tracking job per DTI document (0: none)
 };
 
 /// True for files the browser lists: FE decks and meshes (by extension, or by content for

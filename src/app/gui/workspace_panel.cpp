@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "file_actions.hpp"
+#include "dti_tree.hpp"
 #include "molecule_tree.hpp"
 #include "param_widgets.hpp"
 #include "tessera/app/layers/atom_layer.hpp"
@@ -13,6 +14,7 @@
 #include "tessera/app/layers/registry.hpp"
 #include "tessera/app/layers/surface_layer.hpp"
 #include "tessera/app/mesh_document.hpp"
+#include "tessera/app/dti_document.hpp"
 #include "tessera/app/molecule_document.hpp"
 
 namespace tessera::app {
@@ -132,6 +134,7 @@ void draw_workspace_panel(Workbench& wb, GuiState& gui) {
       ImGui::TextWrapped("%s", d.summary().c_str());
       if (auto* m = dynamic_cast<MeshDocument*>(&d)) mesh_tree(wb, gui, *m, i);
       if (auto* m = dynamic_cast<MoleculeDocument*>(&d)) draw_molecule_tree(gui, *m, i);
+      if (auto* t = dynamic_cast<DtiDocument*>(&d)) draw_dti_tree(wb, gui, *t, i);
       if (ImGui::SmallButton("Close")) close = i;
       ImGui::TreePop();
     }
