@@ -368,6 +368,22 @@ elif [ "$mode" = filter ]; then
   type_slider filter0.distance 1.5
   sleep 1
   screenshot "$out/filter_c.png"
+elif [ "$mode" = dti ]; then
+  step "viewport rect $(rect viewport)"
+  wait_log "opened "
+  wait_item dti.track
+  sleep 1
+  screenshot "$out/dti_before.png"
+  type_slider dti.max_angle 40
+  click_until dti.track "tracking: [0-9]* tracks"
+  step "$(grep -o 'tracking: [0-9]* tracks' "$out/stderr.txt" | tail -1)"
+  wait_item dti.stats
+  sleep 1
+  screenshot "$out/dti_tracks.png"
+  click_item layers.fibres.visible
+  step "fibres hidden"
+  sleep 1
+  screenshot "$out/dti_hidden.png"
 else
   # Typing a selection reaches the field only: o and f are shortcuts outside it.
   wait_item analysis.rmsd_selection

@@ -356,3 +356,24 @@ TEST(GuiXdotool, SolventFilterShowsTheHydrationShellAndFollowsTheFrames) {
   EXPECT_LT(count(c, coloured), 0.8 * count(b, coloured)) << "a smaller distance keeps fewer waters";
   update_docs(out / "filter_b.png", "workbench_solvent_filter.png");
 }
+
+// A DTI volume in the window (docs/dti.md, "In the workbench"): small_64D's tensors open into the
+// molecular viewer over their FA slice, a typed turning angle and Track (a job) draw the fibres
+// coloured by direction, and unticking the fibres layer leaves the slice as it was.
+TEST(GuiXdotool, DtiTracksFibresOverTheFaSliceAndHidesThem) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  const auto out = out_dir("gui_xdotool/dti");
+  auto r = drive("dti", shared_data("dti/small_64D_tensor/small_64D_dti.nhdr"), out, 1000, 700);
+  const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
+  ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
+  EXPECT_NE(steps.find("typed 40 into dti.max_angle"), std::string::npos) << steps;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(steps, m, std::regex("tracking: ([0-9]+) tracks"))) << steps;
+  EXPECT_GT(std::stoi(m[1]), 300) << "small_64D seeded at FA 0.2 gives several hundred tracks (docs/dti.md)";
+  const Image a = io::read_png(out / "dti_before.png"), b = io::read_png(out / "dti_tracks.png"), c = io::read_png(out / "dti_hidden.png");
+  const PixelRect view = viewport_rect(steps);
+  ASSERT_GT(view.area(), 0) << steps;
+  EXPECT_GT(changed_pixels(a, b, view, pack_rgba(0, 0, 0)).pixels, 3000) << "the fibres are drawn";
+  EXPECT_LT(changed_pixels(a, c, view, pack_rgba(0, 0, 0)).pixels, 50) << "hidden fibres leave the slice as it was";
+  update_docs(out / "dti_tracks.png", "workbench_dti.png");
+}
