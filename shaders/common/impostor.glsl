@@ -1,6 +1,6 @@
 // Ray-cast impostors (thesis 1.1): a pass draws a proxy around its surface and computes the true
 // surface per pixel. This snippet holds what every impostor shares, so a pass (sphere, cylinder,
-// torus, spherical triangle; tubelet next) writes only its own proxy corners and intersection:
+// torus, spherical triangle, tubelet) writes only its own proxy corners and intersection:
 //   vertex:   impostor_emit(corner)        clip position and view ray of one proxy corner
 //             impostor_cull()              draws nothing for this instance
 //   fragment: Ray ray = impostor_ray();    the view ray through this pixel (dir unit length)

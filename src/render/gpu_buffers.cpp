@@ -212,4 +212,39 @@ void GpuSphericalTriangles::draw() const {
   vao_.draw_instanced(Primitive::triangle_strip, 4, count_);
 }
 
+// [SECTION] GpuTubelets
+
+GpuTubelets::GpuTubelets() {
+  vao_.attribute(center_length_, {.location = 0, .components = 4, .per_instance = true});
+  vao_.attribute(orientation_, {.location = 1, .components = 4, .per_instance = true});
+  vao_.attribute(radii_, {.location = 2, .components = 4, .per_instance = true});
+  vao_.attribute(plane_left_, {.location = 3, .components = 4, .per_instance = true});
+  vao_.attribute(plane_right_, {.location = 4, .components = 4, .per_instance = true});
+  vao_.attribute(rho_right_, {.location = 5, .components = 1, .per_instance = true});
+  instance_colors(vao_, colors_, 6, 2);  // left end, right end
+}
+
+void GpuTubelets::upload(const TubeletBatch& t) {
+  const std::size_t n = t.center_length.size();
+  check_sizes(t.orientation.size() == n, "one orientation per tubelet expected");
+  check_sizes(t.radii.size() == n, "one radii vec4 per tubelet expected");
+  check_sizes(t.plane_left.size() == n && t.plane_right.size() == n, "two cutting planes per tubelet expected");
+  check_sizes(t.rho_right.size() == n, "one rho_right per tubelet expected");
+  check_sizes(t.colors.size() == 2 * n, "two colours per tubelet expected");
+  origin_ = t.origin;
+  count_ = n;
+  center_length_.assign(t.center_length);
+  orientation_.assign(t.orientation);
+  radii_.assign(t.radii);
+  plane_left_.assign(t.plane_left);
+  plane_right_.assign(t.plane_right);
+  rho_right_.assign(t.rho_right);
+  colors_.assign(t.colors, kDynamic);
+}
+
+void GpuTubelets::update_colors(std::span<const Rgba> colors) {
+  check_sizes(colors.size() == 2 * count_, "two colours per tubelet expected");
+  colors_.assign(colors, kDynamic);
+}
+
 }  // namespace tessera::render

@@ -1,5 +1,7 @@
 #include "tessera/render/renderer.hpp"
 
+#include <algorithm>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "tessera/render/gl.hpp"
@@ -33,7 +35,8 @@ Renderer::Renderer()
       spheres_(std::make_unique<Program>("mol/sphere")),
       cylinders_(std::make_unique<Program>("mol/cylinder")),
       tori_(std::make_unique<Program>("mol/torus")),
-      spherical_triangles_(std::make_unique<Program>("mol/spherical_triangle")) {}
+      spherical_triangles_(std::make_unique<Program>("mol/spherical_triangle")),
+      tubelets_(std::make_unique<Program>("dti/tubelet")) {}
 
 Renderer::~Renderer() = default;
 
@@ -110,6 +113,21 @@ void Renderer::draw(const FrameView& f, const GpuSphericalTriangles& t, const Sp
   set_impostor(*spherical_triangles_, f, t.origin(), s);
   spherical_triangles_->set("u_cutting_probes", 0);
   t.draw();
+}
+
+void Renderer::draw(const FrameView& f, const GpuTubelets& t, const TubeletStyle& s) const {
+  tubelets_->use();
+  set_camera(*tubelets_, f, t.origin());
+  tubelets_->set("u_material", glm::vec3(s.ambient, s.specular, s.shininess));
+  tubelets_->set("u_max_steps", s.max_steps);
+  tubelets_->set("u_hit_tolerance", s.hit_tolerance);
+  tubelets_->set("u_max_step_scale", std::max(s.max_step_scale, 1.0f));
+  // As the tori: the box's front faces bound the tube on the eye's side, back faces are culled.
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  t.draw();
+  glDisable(GL_CULL_FACE);
 }
 
 }  // namespace tessera::render

@@ -70,6 +70,22 @@ struct SphericalTriangleBatch {
   std::span<const glm::vec4> cutting_probes;     // shared by all triangles: xyz centre relative to origin, w radius
 };
 
+/// Hyperstreamline tubelets (thesis 3.7.3-3.7.4, docs/tubelets.md): tubes between two elliptical
+/// cross-sections, sphere traced per pixel in each tubelet's local frame (x along the tube, the
+/// ellipse centres at x = -/+ length/2, the left ellipse's semi-axis r1 along y). Cross-sections
+/// are interpolated linearly in x between -length/2 + dl_left and length/2 - dl_right, constant
+/// beyond, and the tube is cut by the planes E_l, E_r through the ellipse centres.
+struct TubeletBatch {
+  glm::dvec3 origin{0.0};
+  std::span<const glm::vec4> center_length;    // xyz centre relative to origin, w = length between the ellipse centres
+  std::span<const glm::vec4> orientation;      // unit quaternion (x, y, z, w): local frame to batch frame
+  std::span<const glm::vec4> radii;            // r1 left, r2 left, r1 right, r2 right (world units)
+  std::span<const glm::vec4> plane_left;       // xyz unit outward normal of E_l in the local frame, w = dl_left >= 0
+  std::span<const glm::vec4> plane_right;      // the same for E_r, w = dl_right
+  std::span<const float> rho_right;            // rad: the right ellipse turned about x (the left one is not)
+  std::span<const Rgba> colors;                // 2 per tubelet: left end, right end, blended along x
+};
+
 enum class ColorSource { uniform, vertex, triangle };
 
 struct MeshStyle {
@@ -83,6 +99,15 @@ struct MeshStyle {
 struct SphereStyle {
   float radius_scale = 1.0f;
   float ambient = 0.25f, specular = 0.35f, shininess = 40.0f;
+};
+
+/// The sphere tracing of the tubelet pass (shaders/dti/tubelet.frag.glsl); the defaults converge
+/// on llvmpipe and GPUs alike for tubes seen from any side (docs/tubelets.md "Step rule").
+struct TubeletStyle {
+  float ambient = 0.25f, specular = 0.35f, shininess = 40.0f;
+  int max_steps = 24;             // iterations per ray before the pixel is given up (discarded)
+  float hit_tolerance = 1e-3f;    // omega, as a fraction of the tubelet's largest radius
+  float max_step_scale = 8.0f;    // cap of the adaptive step d_tmp / (approach rate), >= 1
 };
 
 }  // namespace tessera::render

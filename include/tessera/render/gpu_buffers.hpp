@@ -130,4 +130,22 @@ class GpuSphericalTriangles : public GpuBatch {
   TextureBuffer cutting_probes_;
 };
 
+/// Hyperstreamline tubelets (shaders/dti/tubelet.*).
+class GpuTubelets : public GpuBatch {
+ public:
+  GpuTubelets();
+  void upload(const TubeletBatch& batch);
+  void update_colors(std::span<const Rgba> colors);  // 2 per tubelet (recolouring by another measure)
+  /// One 14-vertex strip per tubelet: the box of its worst-case cylinder in the local frame, drawn
+  /// with back faces culled (Renderer::draw does).
+  void draw() const { vao_.draw_instanced(Primitive::triangle_strip, 14, count_); }
+  std::size_t count() const { return count_; }
+  /// GPU memory per tubelet: five vec4 (centre and length, quaternion, radii, two planes with
+  /// their dl), rho_right and two colours; the thesis uploads 644 bytes.
+  static constexpr std::size_t bytes_per_instance = 5 * 16 + 4 + 2 * 4;
+
+ private:
+  Buffer center_length_, orientation_, radii_, plane_left_, plane_right_, rho_right_, colors_;
+};
+
 }  // namespace tessera::render

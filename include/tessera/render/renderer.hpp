@@ -33,9 +33,11 @@ class Renderer {
   /// SES saddles and concave triangles; style.radius_scale does not apply (the probe fixes the radii).
   void draw(const FrameView& f, const GpuTori& tori, const SphereStyle& style) const;
   void draw(const FrameView& f, const GpuSphericalTriangles& triangles, const SphereStyle& style) const;
+  /// Hyperstreamline tubelets, sphere traced (docs/tubelets.md).
+  void draw(const FrameView& f, const GpuTubelets& tubelets, const TubeletStyle& style) const;
 
  private:
-  std::unique_ptr<Program> mesh_, lines_, spheres_, cylinders_, tori_, spherical_triangles_;
+  std::unique_ptr<Program> mesh_, lines_, spheres_, cylinders_, tori_, spherical_triangles_, tubelets_;
 };
 
 }  // namespace tessera::render
