@@ -1,7 +1,8 @@
 // Tubelet sphere tracing (thesis 3.7.4): the view ray in the tubelet's local frame starts where it
 // enters the worst-case cylinder and steps by the radial distance of eq. 3.9, d_tmp =
-// |p_yz| - r(x, phi), until |d_tmp| < omega; outside E_l / E_r it discards (the neighbour draws
-// that part), the normal is eq. 3.11, depth and light come from common/impostor.glsl.
+// |p_yz| - r(x, phi), until |d_tmp| < omega, within the part of the ray between E_l and E_r (the
+// neighbour draws the rest); the normal is eq. 3.11, depth and light come from
+// common/impostor.glsl.
 // Adaptive step: d_tmp shrinks along the ray at the rate the ray approaches the axis, so each step
 // is d_tmp over that rate (the factor capped at u_max_step_scale), a Newton step on |p_yz|. The
 // thesis' factor (1 - cos) + 1 for rays nearly along x is the same idea in two levels; see
@@ -75,15 +76,21 @@ void main() {
   vec3 o = v_to_local * (ray.origin - v_center);
   vec3 d = v_to_local * ray.dir;
   float rmax = v_shape.z;
-  // Start: where the ray enters the worst-case cylinder within the box's x range.
+  // Start: where the ray enters the worst-case cylinder between the cutting planes. Clipping to
+  // the planes first (rather than discarding a hit beyond them) draws the union of neighbours:
+  // a ray that grazes the part of this tube beyond E_r still finds the part before it.
   float t0 = 0.0, t1 = 1e30;
-  float x0 = -v_shape.x - v_plane_left.w, x1 = v_shape.x + v_plane_right.w;
-  if (abs(d.x) > 1e-8) {
-    float ta = (x0 - o.x) / d.x, tb = (x1 - o.x) / d.x;
-    t0 = max(t0, min(ta, tb));
-    t1 = min(t1, max(ta, tb));
-  } else if (o.x < x0 || o.x > x1) {
-    discard;
+  vec3 ends[2] = vec3[2](vec3(-v_shape.x, 0.0, 0.0), vec3(v_shape.x, 0.0, 0.0));
+  vec3 normals[2] = vec3[2](v_plane_left.xyz, v_plane_right.xyz);
+  for (int k = 0; k < 2; ++k) {
+    float side = dot(normals[k], o - ends[k]), speed = dot(normals[k], d);  // inside: side <= 0
+    if (abs(speed) < 1e-8) {
+      if (side > 0.0) discard;
+    } else if (speed > 0.0) {
+      t1 = min(t1, -side / speed);
+    } else {
+      t0 = max(t0, -side / speed);
+    }
   }
   float A = dot(d.yz, d.yz), B = dot(o.yz, d.yz), C = dot(o.yz, o.yz) - rmax * rmax;
   if (A < 1e-12) {
@@ -119,7 +126,7 @@ void main() {
       f_out = f;
       side = 1;
     } else {
-      if (i == 0) break;  // entered through an open end: inside the tube, its inner wall is not drawn
+      if (i == 0) break;  // enters through a cut already inside the tube: hidden, or an open end
       if (side == -1) f_out *= 0.5;
       t_in = t;
       f_in = f;
@@ -132,8 +139,14 @@ void main() {
       // How fast the ray nears the axis. Leaving it, the ray may still meet the far side of a
       // turned ellipse: then the plain d_tmp step of the thesis, until it leaves the cylinder.
       float rate = len > 0.0 ? -dot(d.yz, p.yz) / len : 1.0;
-      t += rate > 0.0 ? f / max(rate, rate_floor) : f;
-      if (t > t1 + omega) break;  // out of the worst-case cylinder: missed
+      float next = t + (rate > 0.0 ? f / max(rate, rate_floor) : f);
+      // A step past the interval's end stops on it first: a hit just before a cutting plane is
+      // this tubelet's (the neighbour starts inside there and draws nothing: no crack).
+      if (next > t1) {
+        if (t >= t1) break;  // still outside at the end: missed
+        next = t1;
+      }
+      t = next;
     }
   }
   if (!hit) discard;
