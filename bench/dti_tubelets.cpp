@@ -2,6 +2,7 @@
 // helices of 100 segments on a 10 x 10 grid, iso view) at 1920x1080 on the headless context
 // (llvmpipe here), against the same tracks as 1 px streamlines; and the CPU geometry.
 //   ninja -C build bench_dti_tubelets && ./build/bench/bench_dti_tubelets
+// Frames are timed in wall time (the GPU, or llvmpipe threads, do the work, not this thread).
 #include <benchmark/benchmark.h>
 
 #include "tessera/dti/synthetic_tracks.hpp"
@@ -43,6 +44,29 @@ std::size_t covered(const render::Framebuffer& fb) {
   return n;
 }
 
+// Fragment-bound: one thick helix (48 tubelets, the golden's) filling a good part of the frame.
+void BM_TubeletCloseup1080p(benchmark::State& state) {
+  dti::SyntheticTracks s;
+  dti::add_helix(s, {.radius = 10.0, .pitch = 9.0, .turns = 1.5, .points_per_turn = 32, .twist_turns = 1.0});
+  auto ctx = render::create_headless_context(render::Backend::egl);
+  const auto tubelets = dti::build_tubelets(s.tracks, s.tensors,
+                                            {.radius_scale = 2.5, .normalisation = dti::RadiusNormalisation::per_track});
+  const dti::TubeletArrays a = dti::to_arrays(tubelets);
+  render::GpuTubelets gpu;
+  gpu.upload({.origin = a.origin, .center_length = a.center_length, .orientation = a.orientation, .radii = a.radii,
+              .plane_left = a.plane_left, .plane_right = a.plane_right, .rho_right = a.rho_right, .colors = a.colors});
+  render::Renderer renderer;
+  render::Framebuffer fb(1920, 1080);
+  const Camera cam = camera_for(s);
+  for (auto _ : state) {
+    renderer.draw(renderer.begin(fb, cam, pack_rgba(255, 255, 255)), gpu, render::TubeletStyle{});
+    glFinish();
+  }
+  state.counters["tubelets"] = double(a.size());
+  state.counters["covered_px"] = double(covered(fb));
+}
+BENCHMARK(BM_TubeletCloseup1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+
 void BM_TubeletGeometry(benchmark::State& state) {
   const auto& s = helices();
   std::size_t n = 0;
@@ -75,7 +99,7 @@ void BM_TubeletFrame1080p(benchmark::State& state) {
   state.counters["covered_px"] = double(covered(fb));
   state.SetLabel(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
 }
-BENCHMARK(BM_TubeletFrame1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_TubeletFrame1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
 // The same segments as the analytic cylinder impostor (circular, the tubelets' mean radius): what
 // the sphere tracing costs over one quadratic per pixel.
@@ -107,7 +131,7 @@ void BM_CylinderFrame1080p(benchmark::State& state) {
   state.counters["cylinders"] = double(start.size());
   state.counters["covered_px"] = double(covered(fb));
 }
-BENCHMARK(BM_CylinderFrame1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_CylinderFrame1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
 void BM_StreamlineFrame1080p(benchmark::State& state) {
   const auto& s = helices();
@@ -124,7 +148,7 @@ void BM_StreamlineFrame1080p(benchmark::State& state) {
   }
   state.counters["segments"] = double(l.colors.size());
 }
-BENCHMARK(BM_StreamlineFrame1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_StreamlineFrame1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
 }  // namespace
 
