@@ -65,16 +65,31 @@ TEST_P(TubeletGolden, HelixMatchesReference) {
   }
   // What the picture must show whatever the reference says.
   EXPECT_GT(test::foreground(img), 15000u);  // a tube 2-5 px thick would be far less
-  // No cracks at the joints: no background pixel with tube 2 px to both sides (or above and below).
+  // No cracks at the joints: no light pixel (the background, or the far side seen through a gap)
+  // with tube within 3 px in at least 6 of the 8 directions. A crack line has tube in all but
+  // the two directions along it; a pixel beside the silhouette's staircase or the kink of a
+  // joint has it in at most 5. Lit tubes stay coloured (blue < 100 in these colours).
   std::size_t cracks = 0;
-  const auto tube = [&](int x, int y) {
+  const auto light = [&](int x, int y) {
     const auto* p = img.pixel(std::clamp(x, 0, img.width - 1), std::clamp(y, 0, img.height - 1));
-    return !test::is_background(p[0], p[1], p[2]);
+    return std::min({p[0], p[1], p[2]}) > 180;
   };
   for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x)
-      cracks += !tube(x, y) && ((tube(x - 2, y) && tube(x + 2, y)) || (tube(x, y - 2) && tube(x, y + 2)));
-  EXPECT_LE(cracks, 10u);
+    for (int x = 0; x < img.width; ++x) {
+      if (!light(x, y)) continue;
+      int sides = 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (dx == 0 && dy == 0) continue;
+          bool tube = false;
+          for (int k = 1; k <= 3 && !tube; ++k) tube = !light(x + k * dx, y + k * dy);
+          sides += tube;
+        }
+      cracks += sides >= 6;
+    }
+  // 20 (direction) and 18 (Westin) such pixels in the references, in notches of the silhouette;
+  // the hairline cracks of docs/tubelets.md "Step rule" gave 273 and 169.
+  EXPECT_LE(cracks, 40u) << c.name << " on " << render::to_string(backend);
   if (c.coloring == dti::TubeletColoring::direction) {
     // The tangent sweeps the xy plane: x-running parts red, y-running parts green; z (blue) is
     // only the small rise.

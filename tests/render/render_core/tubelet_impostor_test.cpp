@@ -142,6 +142,47 @@ TEST_P(TubeletImpostor, RhoTurnsTheSectionAlongTheTube) {
   EXPECT_NEAR(mid, 2 * std::sqrt((0.36 + 0.09) / 2) * 64, 2);
 }
 
+// shaders/common/lighting.glsl for a white surface seen along -z (orthographic: v = +z).
+int expected_shade(glm::dvec3 n) {
+  const TubeletStyle style;
+  const glm::dvec3 l = glm::normalize(glm::dvec3(0.25, 0.35, 1.0)), v(0, 0, 1);
+  n = glm::normalize(n);
+  const double diffuse = std::max(glm::dot(n, l), 0.0);
+  const double spec = std::pow(std::max(glm::dot(n, glm::normalize(l + v)), 0.0), style.shininess) * style.specular;
+  return int(std::lround(std::min(255.0 * (style.ambient + (1.0 - style.ambient) * diffuse + spec), 255.0)));
+}
+
+// The normal of eq. 3.11, against the gradients of the implicit surfaces: an elliptic cylinder
+// (r1 = 0.6, r2 = 0.3: n ~ (0, y / r1^2, z / r2^2), where r_phi matters) and a circular cone
+// (r from 0.3 to 0.7 over the length 2.4: n ~ (-dr/dx, y / r, z / r), where r_x matters).
+TEST_P(TubeletImpostor, NormalsAreTheImplicitSurfaceGradients) {
+  auto ctx = create_headless_context(GetParam());
+  for (const glm::vec4 radii : {glm::vec4(0.6f, 0.3f, 0.6f, 0.3f), glm::vec4(0.3f, 0.3f, 0.7f, 0.7f)}) {
+    OneTubelet one;
+    one.radii = radii;
+    GpuTubelets tubelets;
+    tubelets.upload(one.batch());
+    const Frame top = render_frame(test::top_view(), 256, 256, [&](const Renderer& r, const FrameView& f) { r.draw(f, tubelets, {}); });
+    int checked = 0, wrong = 0;
+    for (int py = 0; py < 256; py += 3)
+      for (int px = 20; px < 236; px += 7) {
+        const glm::dvec2 p = test::top_view_pixel(px, py, 256, 256);
+        if (std::abs(p.x) > 1.1) continue;
+        const double s = (p.x + 1.2) / 2.4;
+        const double a = radii.x + s * (radii.z - radii.x), b = radii.y + s * (radii.w - radii.y);
+        if (std::abs(p.y) > 0.85 * a) continue;  // near the silhouette the pixel footprint spans many normals
+        const double z = b * std::sqrt(1.0 - p.y * p.y / (a * a));
+        const double slope = (radii.z - radii.x) / 2.4;  // circular cone only (a == b there)
+        const glm::dvec3 n = radii.x == radii.y ? glm::dvec3(-slope, p.y / a, z / a) : glm::dvec3(0, p.y / (a * a), z / (b * b));
+        const int got = top.color.pixel(px, py)[0];
+        ++checked;
+        wrong += std::abs(got - expected_shade(n)) > 3;
+      }
+    EXPECT_GT(checked, 300);
+    EXPECT_EQ(wrong, 0) << "of " << checked << " pixels, radii " << radii.x << " " << radii.y << " " << radii.z << " " << radii.w;
+  }
+}
+
 // A sloped cutting plane removes what lies beyond it: E_r tilted by 30 deg about z.
 TEST_P(TubeletImpostor, SlopedPlaneCutsTheTube) {
   auto ctx = create_headless_context(GetParam());
