@@ -18,9 +18,9 @@ flat in vec3 v_shape;
 flat in vec4 v_color0;
 flat in vec4 v_color1;
 
-uniform int u_max_steps;          // 24: iterations before the pixel is given up
+uniform int u_max_steps;          // 32: iterations before the pixel is given up
 uniform float u_hit_tolerance;    // omega as a fraction of the largest radius (1e-3)
-uniform float u_max_step_scale;   // cap of the adaptive step factor (8)
+uniform float u_max_step_scale;   // cap of the adaptive step factor (2)
 
 // Interpolation range [q_l, q_r] along x and the parameter s in [0, 1] at x.
 vec2 tubelet_range() { return vec2(-v_shape.x + v_plane_left.w, v_shape.x - v_plane_right.w); }

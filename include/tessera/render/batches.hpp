@@ -105,9 +105,10 @@ struct SphereStyle {
 /// on llvmpipe and GPUs alike for tubes seen from any side (docs/tubelets.md "Step rule").
 struct TubeletStyle {
   float ambient = 0.25f, specular = 0.35f, shininess = 40.0f;
-  int max_steps = 24;             // iterations per ray before the pixel is given up (discarded)
+  int max_steps = 32;             // iterations per ray before the pixel is given up (discarded)
   float hit_tolerance = 1e-3f;    // omega, as a fraction of the tubelet's largest radius
-  float max_step_scale = 8.0f;    // cap of the adaptive step d_tmp / (approach rate), >= 1
+  float max_step_scale = 2.0f;    // cap of the adaptive step d_tmp / (approach rate), >= 1; larger
+                                  // caps skip grazing silhouette pixels (docs/tubelets.md "Step rule")
 };
 
 }  // namespace tessera::render

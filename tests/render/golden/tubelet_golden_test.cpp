@@ -87,8 +87,8 @@ TEST_P(TubeletGolden, HelixMatchesReference) {
         }
       cracks += sides >= 6;
     }
-  // 20 (direction) and 18 (Westin) such pixels in the references, in notches of the silhouette;
-  // the hairline cracks of docs/tubelets.md "Step rule" gave 273 and 169.
+  // 14 (direction) and 10 (Westin) such pixels in the references, in notches of the silhouette;
+  // the hairline cracks of docs/tubelets.md "Step rule" gave 273 and 169 (step cap 8, 24 steps).
   EXPECT_LE(cracks, 40u) << c.name << " on " << render::to_string(backend);
   if (c.coloring == dti::TubeletColoring::direction) {
     // The tangent sweeps the xy plane: x-running parts red, y-running parts green; z (blue) is
