@@ -121,6 +121,24 @@ dti::TrackingResult DtiDocument::run_tracking(Progress& progress) const {
   return dti::track_streamlines(*volume_, spec, tracking, progress);
 }
 
+const std::vector<dti::Tensor6>& DtiDocument::point_tensors() const {
+  if (point_tensors_revision_ == revision_) return point_tensors_;
+  point_tensors_.clear();
+  if (tracks_) {
+    const dti::TensorField trilinear(*volume_, dti::TensorInterpolation::trilinear);
+    const dti::TensorField nearest(*volume_, dti::TensorInterpolation::nearest);
+    point_tensors_.reserve(tracks_->points.size());
+    for (const Eigen::Vector3f& p : tracks_->points) {
+      Eigen::Matrix3d t = Eigen::Matrix3d::Zero();
+      const Eigen::Vector3d w = p.cast<double>();
+      if (!trilinear.sample_world(w, t)) (void)nearest.sample_world(w, t);  // a track end just past the mask
+      point_tensors_.push_back(dti::Tensor6::from_matrix(t));
+    }
+  }
+  point_tensors_revision_ = revision_;
+  return point_tensors_;
+}
+
 void DtiDocument::attach_tracks(const std::filesystem::path& path) {
   const std::string ext = path.extension().string();
   dti::Tracks t = ext == ".trx" || ext == ".TRX" ? io::dti::read_trx(path) : io::dti::read_trk(path);

@@ -21,6 +21,7 @@ struct Layer::Gpu {
   std::vector<std::unique_ptr<render::GpuCylinders>> cylinders;
   std::vector<std::unique_ptr<render::GpuTori>> tori;
   std::vector<std::unique_ptr<render::GpuSphericalTriangles>> triangles;
+  std::vector<std::unique_ptr<render::GpuTubelets>> tubelets;
 
   void upload(const LayerBatches& b) {
     *this = {};
@@ -51,6 +52,11 @@ struct Layer::Gpu {
       triangles.back()->upload({.origin = t.origin, .probe = t.probe, .vertices = t.vertices, .colors = t.colors,
                                 .cutting_range = t.cutting_range, .cutting_probes = t.cutting_probes});
     }
+    for (const auto& t : b.tubelets) {
+      tubelets.push_back(std::make_unique<render::GpuTubelets>());
+      tubelets.back()->upload({.origin = t.origin, .center_length = t.center_length, .orientation = t.orientation, .radii = t.radii,
+                               .plane_left = t.plane_left, .plane_right = t.plane_right, .rho_right = t.rho_right, .colors = t.colors});
+    }
   }
 
   void draw(const render::Renderer& r, const render::FrameView& f, const LayerBatches& b) const {
@@ -66,6 +72,8 @@ struct Layer::Gpu {
       if (tori[i]->count()) r.draw(f, *tori[i], b.tori[i].style);
     for (std::size_t i = 0; i < triangles.size(); ++i)
       if (triangles[i]->count()) r.draw(f, *triangles[i], b.triangles[i].style);
+    for (std::size_t i = 0; i < tubelets.size(); ++i)
+      if (tubelets[i]->count()) r.draw(f, *tubelets[i], b.tubelets[i].style);
   }
 };
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tessera/app/document.hpp"
 #include "tessera/app/layer.hpp"
@@ -48,6 +49,10 @@ class DtiDocument final : public Document {
   /// Reads a .trk/.trx file in the volume's space; throws tessera::Error naming it.
   void attach_tracks(const std::filesystem::path& path);
 
+  /// The tensor at every track point (tracks().points order, world frame): trilinear where the
+  /// field has a sample, else the nearest masked-in voxel's; computed once per set of tracks.
+  const std::vector<dti::Tensor6>& point_tensors() const;
+
   /// Moves when the tracks change; layers key their batches on it.
   std::uint64_t revision() const { return revision_; }
   /// Model-space origin of the render batches (the grid's centre).
@@ -59,6 +64,8 @@ class DtiDocument final : public Document {
   std::optional<dti::Tracks> tracks_;
   std::optional<dti::TrackingStats> stats_;
   std::string tracks_source_;
+  mutable std::vector<dti::Tensor6> point_tensors_;
+  mutable std::uint64_t point_tensors_revision_ = ~0ull;
   std::uint64_t revision_ = 0;
   LayerStack layers_;
 };

@@ -77,7 +77,21 @@ struct SphericalTriangleData {
   std::size_t count() const { return probe.size(); }
 };
 
-/// Drawn in this order: meshes, lines, spheres, cylinders, tori, spherical triangles.
+/// Hyperstreamline tubelets (render::TubeletBatch, docs/tubelets.md).
+struct TubeletData {
+  glm::dvec3 origin{0.0};
+  std::vector<glm::vec4> center_length;        // xyz relative to origin, w = length between the ellipse centres
+  std::vector<glm::vec4> orientation;          // unit quaternion (x, y, z, w), local -> world
+  std::vector<glm::vec4> radii;                // r1 left, r2 left, r1 right, r2 right
+  std::vector<glm::vec4> plane_left;           // local outward normal of E_l, w = dl_left
+  std::vector<glm::vec4> plane_right;          // the same for E_r, w = dl_right
+  std::vector<float> rho_right;                // rad
+  std::vector<Rgba> colors;                    // 2 per tubelet
+  render::TubeletStyle style;
+  std::size_t count() const { return center_length.size(); }
+};
+
+/// Drawn in this order: meshes, lines, spheres, cylinders, tori, spherical triangles, tubelets.
 struct LayerBatches {
   std::vector<MeshData> meshes;
   std::vector<LineData> lines;
@@ -85,6 +99,7 @@ struct LayerBatches {
   std::vector<CylinderData> cylinders;
   std::vector<TorusData> tori;
   std::vector<SphericalTriangleData> triangles;
+  std::vector<TubeletData> tubelets;
   void clear() { *this = {}; }
 };
 

@@ -13,8 +13,7 @@
 #include "tessera/app/layers/fibres_layer.hpp"
 #include "tessera/app/workbench.hpp"
 #include "tessera/core/status.hpp"
-#include "tessera/dti/tensor_field.hpp"
-#include "tessera/dti/tensor_math.hpp"
+#include "tessera/dti/tubelets.hpp"
 #include "tessera/io/dti/trk.hpp"
 #include "test_paths.hpp"
 
@@ -72,7 +71,7 @@ TEST(DtiDocument, FaSliceIsOneQuadPerVoxelInItsFaGrey) {
   EXPECT_GT(checked, 50);
 }
 
-TEST(DtiDocument, TrackingDrawsOneSegmentPerStepColouredByDirectionOrWestin) {
+TEST(DtiDocument, TrackingDrawsOneTubeletOrSegmentPerStepColouredByDirectionOrWestin) {
   Workbench wb;
   DtiDocument& d = open_small64d(wb);
   d.tracking.min_length_mm = 4;
@@ -80,27 +79,34 @@ TEST(DtiDocument, TrackingDrawsOneSegmentPerStepColouredByDirectionOrWestin) {
   ASSERT_NE(d.tracks(), nullptr);
   const dti::Tracks& t = *d.tracks();
   ASSERT_GT(t.track_count(), 100u);
+  const auto& tensors = d.point_tensors();
+  ASSERT_EQ(tensors.size(), t.points.size());
+  for (const auto& x : tensors) ASSERT_TRUE(x.finite());
   auto& fibres = dynamic_cast<FibresLayer&>(d.layers()[1]);
+  // Tubelets by default: one per step (tracks have no repeated points here), two colours each.
   const LayerBatches& b = fibres.batches();
-  ASSERT_EQ(b.lines.size(), 1u);
-  EXPECT_EQ(b.lines[0].segment_count(), step_count(t));
-  // The first segment's colour is its direction's |x|, |y|, |z|.
-  const Eigen::Vector3f dir = (t.points[1] - t.points[0]).normalized();
-  EXPECT_EQ(b.lines[0].colors[0], direction_color(dir.x(), dir.y(), dir.z()));
-  EXPECT_EQ(direction_color(1, 0, 0), pack_rgba(255, 0, 0));
-  EXPECT_EQ(direction_color(0, -2, 0), pack_rgba(0, 255, 0));
+  ASSERT_EQ(b.tubelets.size(), 1u);
+  EXPECT_EQ(b.tubelets[0].count(), step_count(t));
+  EXPECT_EQ(fibres.tubelet_count(), step_count(t));
+  EXPECT_EQ(b.tubelets[0].colors.size(), 2 * step_count(t));
+  EXPECT_EQ(b.tubelets[0].colors[0], dti::tensor_color(tensors[0], dti::TubeletColoring::direction));
+  for (const glm::vec4& r : b.tubelets[0].radii) {
+    EXPECT_GT(r.x, 0.0f);
+    EXPECT_LE(r.x, 0.5f + 1e-5f);  // radius_scale: the largest eigenvalue's semi-axis
+    EXPECT_LE(r.y, r.x + 1e-6f);   // r1 belongs to l2 >= l3
+  }
+  // Streamlines: one segment per step, the mean of its two points' colours.
+  fibres.edit().mode = FibreMode::streamlines;
+  const LayerBatches& l = fibres.batches();
+  EXPECT_TRUE(l.tubelets.empty());
+  ASSERT_EQ(l.lines.size(), 1u);
+  EXPECT_EQ(l.lines[0].segment_count(), step_count(t));
+  const Rgba c0 = dti::tensor_color(tensors[0], dti::TubeletColoring::direction), c1 = dti::tensor_color(tensors[1], dti::TubeletColoring::direction);
+  EXPECT_EQ(red(l.lines[0].colors[0]), (red(c0) + red(c1)) / 2);
   fibres.edit().coloring = FibreColoring::westin;
-  const LayerBatches& w = fibres.batches();
-  ASSERT_EQ(w.lines.size(), 1u);
-  EXPECT_EQ(westin_color(1, 0, 0), pack_rgba(0, 255, 0));     // linear: green
-  EXPECT_EQ(westin_color(0, 1, 0), pack_rgba(255, 255, 0));   // planar: yellow
-  EXPECT_EQ(westin_color(0, 0, 1), pack_rgba(255, 0, 0));     // spherical: red
-  // The first segment's Westin colour is that of the tensor at its midpoint.
-  const dti::TensorField field(d.volume());
-  Eigen::Matrix3d tensor;
-  ASSERT_TRUE(field.sample_world((0.5 * (t.points[0] + t.points[1])).cast<double>(), tensor));
-  const dti::Westin ws = dti::westin(dti::eigensystem(tensor).values);
-  EXPECT_EQ(w.lines[0].colors[0], westin_color(ws.linear, ws.planar, ws.spherical));
+  const Rgba w0 = dti::tensor_color(tensors[0], dti::TubeletColoring::westin), w1 = dti::tensor_color(tensors[1], dti::TubeletColoring::westin);
+  EXPECT_EQ(green(fibres.batches().lines[0].colors[0]), (green(w0) + green(w1)) / 2);
+  EXPECT_EQ(blue(fibres.batches().lines[0].colors[0]), 0);  // Westin blends green, yellow and red only
 }
 
 TEST(DtiDocument, SessionKeepsTrackingAndTracksAgainOnLoad) {
