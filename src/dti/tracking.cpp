@@ -305,16 +305,18 @@ class Tracker {
   std::vector<Eigen::Vector3d> e1_;
 };
 
+// Per seed: where its points lie in its chunk's buffer (one growing buffer per worker instead
+// of a vector per seed: far fewer allocations and page faults on 100,000 seeds).
 struct SeedTrack {
-  std::vector<Eigen::Vector3f> points;
+  std::size_t chunk = 0, first = 0, count = 0;
+  double length = 0;
   TrackStops stops;
   bool outside = false;
-  bool tracked = false;
 };
 
-double track_length(const std::vector<Eigen::Vector3f>& p) {
+double track_length(const Eigen::Vector3f* p, std::size_t n) {
   double l = 0;
-  for (std::size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
+  for (std::size_t i = 1; i < n; ++i) l += (p[i] - p[i - 1]).norm();
   return l;
 }
 
@@ -352,30 +354,35 @@ TrackingResult track_streamlines(const TensorVolume& volume, const SeedSpec& see
   const Tracker tracker(volume, params);
   const std::size_t n = result.seeds.size();
   std::vector<SeedTrack> out(n);
+  // Chunks are contiguous seed ranges; their buffers are found again through SeedTrack::chunk.
+  std::vector<std::vector<Eigen::Vector3f>> buffers(n);
   std::atomic<bool> cancelled{false};
   std::atomic<std::size_t> done{0};
   parallel_chunks(n, 16, params.threads, [&](std::size_t begin, std::size_t end) {
+    std::vector<Eigen::Vector3f>& buf = buffers[begin];
     std::vector<Eigen::Vector3f> back;
     for (std::size_t s = begin; s < end; ++s) {
       if (cancelled.load(std::memory_order_relaxed)) return;
       SeedTrack& st = out[s];
+      st.chunk = begin;
+      st.first = buf.size();
       const Eigen::Vector3d seed = result.seeds[s];
       if (!volume.grid.contains_voxel(tracker.field().to_voxel(seed))) {
         st.outside = true;
         continue;
       }
-      st.tracked = true;
       const Probe p0 = tracker.probe(seed, Eigen::Vector3d::Zero());
       if (!p0.ok) {
         st.stops = {params.both_directions ? p0.why : StopReason::none, p0.why};
         continue;
       }
       back.clear();
-      st.points.reserve(64);
       if (params.both_directions) st.stops.backward = tracker.half(seed, -p0.dir, back);
-      st.points.assign(back.rbegin(), back.rend());
-      st.points.push_back(seed.cast<float>());
-      st.stops.forward = tracker.half(seed, p0.dir, st.points);
+      buf.insert(buf.end(), back.rbegin(), back.rend());
+      buf.push_back(seed.cast<float>());
+      st.stops.forward = tracker.half(seed, p0.dir, buf);
+      st.count = buf.size() - st.first;
+      st.length = track_length(buf.data() + st.first, st.count);
       if (((done.fetch_add(1) + 1) & 255) == 0) {
         progress.report(double(done.load()) / double(n));
         if (progress.cancelled()) cancelled = true;
@@ -390,8 +397,9 @@ TrackingResult track_streamlines(const TensorVolume& volume, const SeedSpec& see
   TrackingStats& stats = result.stats;
   stats.seeds_tried = n;
   std::size_t total_points = 0;
-  for (const SeedTrack& st : out) total_points += st.points.size();
+  for (const auto& b : buffers) total_points += b.size();
   result.tracks.points.reserve(total_points);
+  result.tracks.offsets.reserve(n + 1);
   for (std::size_t s = 0; s < n; ++s) {
     const SeedTrack& st = out[s];
     if (st.outside) {
@@ -400,7 +408,7 @@ TrackingResult track_streamlines(const TensorVolume& volume, const SeedSpec& see
     }
     count(stats, st.stops.backward);
     count(stats, st.stops.forward);
-    if (st.points.size() < 2 || track_length(st.points) < params.min_length_mm) {
+    if (st.count < 2 || st.length < params.min_length_mm) {
       ++stats.rejected_short;
       continue;
     }
@@ -409,8 +417,9 @@ TrackingResult track_streamlines(const TensorVolume& volume, const SeedSpec& see
       continue;
     }
     ++stats.accepted;
-    result.tracks.add(st.points);
-    std::vector<Eigen::Vector3f>().swap(out[s].points);  // hand the memory back as it is copied
+    const Eigen::Vector3f* p = buffers[st.chunk].data() + st.first;
+    result.tracks.points.insert(result.tracks.points.end(), p, p + st.count);
+    result.tracks.offsets.push_back(result.tracks.points.size());
     result.stops.push_back(st.stops);
     result.seed_of.push_back(s);
   }

@@ -92,31 +92,15 @@ TEST(Tracking, HelixIsFollowedByRk4AndRkf45) {
     seeds.points.push_back(c + Eigen::Vector3d(r0, 0, z0));
     const TrackingResult res = track_streamlines(field, seeds, p);
     ASSERT_EQ(res.tracks.track_count(), 1u);
-    // The helix through the seed: z = z0 + pitch * theta / 2 pi, theta unwrapped along the track.
-    double worst = 0, theta = 0, last = 0;
-    bool first = true;
+    // Along the helix through the seed, r = r0 and z - pitch * theta / 2 pi is constant
+    // (theta unwrapped along the track).
+    double worst = 0, zmin = 1e300, zmax = -1e300, theta = 0, last = 0;
     for (auto k = res.tracks.offsets[0]; k < res.tracks.offsets[1]; ++k) {
       const Eigen::Vector3d q = res.tracks.points[k].cast<double>() - c;
       const double a = std::atan2(q.y(), q.x());
-      if (first) theta = a;
-      else theta += std::remainder(a - last, 2 * M_PI);
-      first = false;
+      theta = k == res.tracks.offsets[0] ? a : theta + std::remainder(a - last, 2 * M_PI);
       last = a;
-      const double r = std::hypot(q.x(), q.y());
-      // theta is measured from the backward end; fix the offset from the seed (theta = 0 there) below.
-      worst = std::max(worst, std::abs(r - r0));
-      (void)theta;
-    }
-    // Axial error: z - pitch * theta / 2pi is constant along a true helix.
-    double zmin = 1e300, zmax = -1e300;
-    theta = 0;
-    first = true;
-    for (auto k = res.tracks.offsets[0]; k < res.tracks.offsets[1]; ++k) {
-      const Eigen::Vector3d q = res.tracks.points[k].cast<double>() - c;
-      const double a = std::atan2(q.y(), q.x());
-      theta = first ? a : theta + std::remainder(a - last, 2 * M_PI);
-      first = false;
-      last = a;
+      worst = std::max(worst, std::abs(std::hypot(q.x(), q.y()) - r0));
       const double z_off = q.z() - pitch * theta / (2 * M_PI);
       zmin = std::min(zmin, z_off);
       zmax = std::max(zmax, z_off);
