@@ -134,7 +134,7 @@ TensorFitResult fit_tensors(const DwiVolume& dwi, const TensorFitParams& params,
       out.tensors[vox] = Tensor6::from_matrix(rot * d * rot.transpose());
       out.mask[vox] = 1;
       if (((done.fetch_add(1) + 1) & 1023) == 0) {
-        progress.report(double(vox - begin) / double(end - begin));
+        progress.report(double(done.load()) / double(n));
         if (progress.cancelled()) stop = true;
       }
     }

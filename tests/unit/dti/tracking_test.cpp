@@ -182,6 +182,13 @@ TEST(Tracking, StopsAreCounted) {
   EXPECT_EQ(r.stats.stopped_by_mask, 1u);
 }
 
+TEST(Tracking, CancelledProgressGivesCancelled) {
+  Progress progress;
+  progress.cancel();
+  const TrackingResult r = track_streamlines(arcs(), SeedSpec{}, TrackingParams{}, progress);
+  EXPECT_EQ(r.status.code, StatusCode::cancelled);
+}
+
 TEST(Tracking, SeedMaskOfTheWrongSizeIsRefusedWithBothSizes) {
   const TensorVolume field = arcs();
   ScalarVolume mask;
