@@ -56,9 +56,9 @@ double fa_invariant(const Eigen::Matrix3d& t) {
   return std::sqrt(1.5 * dev.squaredNorm() / den);
 }
 
-/// e1 in closed form, the tracker's hot path: l1 from the trigonometric solution of the
-/// characteristic cubic, e1 the longest cross product of two rows of T - l1 I (Eigen's
-/// computeDirect does the same for all three vectors). Nearly isotropic tensors, where that
+/// e1 in closed form, the tracker's hot path: l1 as the largest root of the
+/// characteristic cubic (Newton), e1 the longest cross product of two rows of T - l1 I (Eigen's
+/// computeDirect finds its vectors the same way). Nearly isotropic tensors, where that
 /// product vanishes, fall back to the full eigensystem.
 Eigen::Vector3d principal_direction(const Eigen::Matrix3d& t) {
   const double m = t.trace() / 3.0;
@@ -66,7 +66,19 @@ Eigen::Vector3d principal_direction(const Eigen::Matrix3d& t) {
   const double p = std::sqrt(k.squaredNorm() / 6.0);
   if (p > 1e-12 * std::abs(m)) {
     const double r = std::clamp((k / p).determinant() / 2.0, -1.0, 1.0);
-    const double l1 = m + 2.0 * p * std::cos(std::acos(r) / 3.0);
+    // Largest root of b^3 - 3b - 2r = 0 (b = 2 cos(acos(r) / 3), in [1, 2]): Newton from the
+    // upper bound 2 descends monotonically; acos/cos only near the double root at r = -1.
+    double b = 2.0;
+    if (r > -0.9) {
+      for (int it = 0; it < 12; ++it) {
+        const double step = (b * b * b - 3.0 * b - 2.0 * r) / (3.0 * b * b - 3.0);
+        b -= step;
+        if (std::abs(step) < 1e-15) break;
+      }
+    } else {
+      b = 2.0 * std::cos(std::acos(r) / 3.0);
+    }
+    const double l1 = m + p * b;
     const Eigen::Matrix3d a = t - l1 * Eigen::Matrix3d::Identity();
     const Eigen::Vector3d c0 = a.row(0).cross(a.row(1)), c1 = a.row(0).cross(a.row(2)), c2 = a.row(1).cross(a.row(2));
     const double n0 = c0.squaredNorm(), n1 = c1.squaredNorm(), n2 = c2.squaredNorm();
