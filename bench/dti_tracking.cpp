@@ -1,7 +1,8 @@
 // Whole-volume deterministic tracking (thesis §3.7.2, docs/dti_tracking.md): 100,000 seeds on a
 // synthetic 128^3 field must track in < 5 s on 2 threads (issue [DTI]). The field is quarter
 // circles in an annulus (radius 16..56 voxels, 1 mm), isotropic elsewhere, so every track ends
-// at the FA threshold after 25..88 mm; seeds are random in the anisotropic quadrant.
+// at the region's border (FA or turning angle) after 25..88 mm; seeds are random in the
+// anisotropic quadrant.
 #include <benchmark/benchmark.h>
 
 #include <random>
