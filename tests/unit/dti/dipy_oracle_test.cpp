@@ -9,6 +9,9 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "run_command.hpp"
 #include "test_paths.hpp"
@@ -98,7 +101,8 @@ class DipyOracle : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (test::run_command("/usr/bin/python3 -c 'import dipy, nibabel'").rc != 0) return;
-    const auto dir = test::out_dir("dti_dipy");
+    // ctest runs each case in its own process, possibly in parallel: one folder per process.
+    const auto dir = test::out_dir("dti_dipy/" + std::to_string(::getpid()));
     const std::string cmd = "/usr/bin/python3 " + test::shell_quoted(test::source_dir("tests/scripts/dti_dipy_oracle.py").string()) +
                             " " + test::shell_quoted(test::shared_data("dti/dipy_small_64D").string()) + " " +
                             test::shell_quoted(dir.string());
