@@ -95,15 +95,20 @@ class Tracker {
   Tracker(const TensorVolume& volume, const TrackingParams& params)
       : volume_(volume), params_(params), field_(volume, params.interpolation) {
     cos_max_ = std::cos(params.max_angle_deg * M_PI / 180.0);
+    // Per-voxel FA and e1 only where a mode reads them (EuDX, FA map): the default mode works on
+    // the sampled tensor alone, and on a 128^3 volume this pass costs as much as 10,000 tracks.
+    if (params.direction != DirectionMode::eudx_vector && params.fa_stop != FaStopMode::trilinear_fa_map) return;
     const std::size_t n = volume.grid.voxel_count();
     fa_.assign(n, 0.0f);
     e1_.assign(n, Eigen::Vector3d::Zero());
-    for (std::size_t v = 0; v < n; ++v) {
-      if (!volume.mask[v]) continue;
-      const Eigensystem e = eigensystem(volume.tensors[v]);
-      fa_[v] = float(fractional_anisotropy(e.values));
-      e1_[v] = e.vectors.col(0);
-    }
+    parallel_chunks(n, 4096, params.threads, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t v = begin; v < end; ++v) {
+        if (!volume.mask[v]) continue;
+        const Eigensystem e = eigensystem(volume.tensors[v]);
+        fa_[v] = float(fractional_anisotropy(e.values));
+        e1_[v] = e.vectors.col(0);
+      }
+    });
   }
 
   const TensorField& field() const { return field_; }
