@@ -47,46 +47,84 @@ struct Probe {
   double fa = 0;            // FA at the point (for the stop test)
 };
 
+/// A symmetric tensor as doubles, xx xy xz yy yz zz (the hot path never builds a Matrix3d).
+using Sym6 = std::array<double, 6>;
+
+Sym6 to_sym6(const Eigen::Matrix3d& t) { return {t(0, 0), t(0, 1), t(0, 2), t(1, 1), t(1, 2), t(2, 2)}; }
+
 /// FA from the invariants, sqrt(3/2) |D - MD I| / |D| (Frobenius): the same value as from the
 /// eigenvalues without solving for them.
-double fa_invariant(const Eigen::Matrix3d& t) {
-  const double den = t.squaredNorm();
+double fa_invariant(const Sym6& t) {
+  const double off = t[1] * t[1] + t[2] * t[2] + t[4] * t[4];
+  const double den = t[0] * t[0] + t[3] * t[3] + t[5] * t[5] + 2 * off;
   if (!(den > 0)) return 0.0;
-  const Eigen::Matrix3d dev = t - (t.trace() / 3.0) * Eigen::Matrix3d::Identity();
-  return std::sqrt(1.5 * dev.squaredNorm() / den);
+  const double m = (t[0] + t[3] + t[5]) / 3.0;
+  const double a = t[0] - m, d = t[3] - m, f = t[5] - m;
+  return std::sqrt(1.5 * (a * a + d * d + f * f + 2 * off) / den);
 }
 
 /// e1 in closed form, the tracker's hot path: l1 as the largest root of the
 /// characteristic cubic (Newton), e1 the longest cross product of two rows of T - l1 I (Eigen's
 /// computeDirect finds its vectors the same way). Nearly isotropic tensors, where that
-/// product vanishes, fall back to the full eigensystem.
-Eigen::Vector3d principal_direction(const Eigen::Matrix3d& t) {
-  const double m = t.trace() / 3.0;
-  const Eigen::Matrix3d k = t - m * Eigen::Matrix3d::Identity();
-  const double p = std::sqrt(k.squaredNorm() / 6.0);
+/// product vanishes, fall back to the full eigensystem. Scalar code on the six components:
+/// no Matrix3d temporaries, no allocation.
+Eigen::Vector3d principal_direction(const Sym6& t) {
+  const double m = (t[0] + t[3] + t[5]) / 3.0;
+  const double a = t[0] - m, d = t[3] - m, f = t[5] - m, b = t[1], c = t[2], e = t[4];
+  const double off = b * b + c * c + e * e;
+  const double p2 = (a * a + d * d + f * f + 2 * off) / 6.0;
+  const double p = std::sqrt(p2);
   if (p > 1e-12 * std::abs(m)) {
-    const double r = std::clamp((k / p).determinant() / 2.0, -1.0, 1.0);
-    // Largest root of b^3 - 3b - 2r = 0 (b = 2 cos(acos(r) / 3), in [1, 2]): Newton from the
+    // det(K / p) / 2 with K = T - m I.
+    const double det = a * (d * f - e * e) - b * (b * f - e * c) + c * (b * e - d * c);
+    const double r = std::clamp(det / (2.0 * p2 * p), -1.0, 1.0);
+    // Largest root of y^3 - 3y - 2r = 0 (y = 2 cos(acos(r) / 3), in [1, 2]): Newton from the
     // upper bound 2 descends monotonically; acos/cos only near the double root at r = -1.
-    double b = 2.0;
+    double y = 2.0;
     if (r > -0.9) {
       for (int it = 0; it < 12; ++it) {
-        const double step = (b * b * b - 3.0 * b - 2.0 * r) / (3.0 * b * b - 3.0);
-        b -= step;
+        const double step = (y * y * y - 3.0 * y - 2.0 * r) / (3.0 * y * y - 3.0);
+        y -= step;
         if (std::abs(step) < 1e-15) break;
       }
     } else {
-      b = 2.0 * std::cos(std::acos(r) / 3.0);
+      y = 2.0 * std::cos(std::acos(r) / 3.0);
     }
-    const double l1 = m + p * b;
-    const Eigen::Matrix3d a = t - l1 * Eigen::Matrix3d::Identity();
-    const Eigen::Vector3d c0 = a.row(0).cross(a.row(1)), c1 = a.row(0).cross(a.row(2)), c2 = a.row(1).cross(a.row(2));
-    const double n0 = c0.squaredNorm(), n1 = c1.squaredNorm(), n2 = c2.squaredNorm();
-    const Eigen::Vector3d& c = n0 >= n1 && n0 >= n2 ? c0 : (n1 >= n2 ? c1 : c2);
-    const double n = std::max(n0, std::max(n1, n2));
-    if (n > 1e-20 * std::pow(a.squaredNorm(), 2)) return c / std::sqrt(n);
+    const double l1 = m + p * y;
+    const double x0 = t[0] - l1, x1 = t[3] - l1, x2 = t[5] - l1;
+    // Rows (x0 b c), (b x1 e), (c e x2); their pairwise cross products.
+    const double c0x = b * e - c * x1, c0y = c * b - x0 * e, c0z = x0 * x1 - b * b;
+    const double c1x = b * x2 - c * e, c1y = c * c - x0 * x2, c1z = x0 * e - b * c;
+    const double c2x = x1 * x2 - e * e, c2y = e * c - b * x2, c2z = b * e - x1 * c;
+    const double n0 = c0x * c0x + c0y * c0y + c0z * c0z, n1 = c1x * c1x + c1y * c1y + c1z * c1z,
+                 n2 = c2x * c2x + c2y * c2y + c2z * c2z;
+    const double an = x0 * x0 + x1 * x1 + x2 * x2 + 2 * off;
+    if (n0 >= n1 && n0 >= n2) {
+      if (n0 > 1e-20 * an * an) return Eigen::Vector3d(c0x, c0y, c0z) / std::sqrt(n0);
+    } else if (n1 >= n2) {
+      if (n1 > 1e-20 * an * an) return Eigen::Vector3d(c1x, c1y, c1z) / std::sqrt(n1);
+    } else if (n2 > 1e-20 * an * an) {
+      return Eigen::Vector3d(c2x, c2y, c2z) / std::sqrt(n2);
+    }
   }
-  return eigensystem(t).vectors.col(0);
+  Eigen::Matrix3d full;
+  full << t[0], t[1], t[2], t[1], t[3], t[4], t[2], t[4], t[5];
+  return eigensystem(full).vectors.col(0);
+}
+
+/// The 8 corner tensors of the trilinear cell last sampled, as doubles, with their mask: a
+/// track takes 4 or 5 probes per voxel it crosses (RK4 at 0.5 voxel steps), and most of them
+/// stay in the same cell. One per half track; results do not depend on it, only the speed.
+struct CellCache {
+  int i0 = -1, j0 = -1, k0 = -1;  // -1: empty (the interior path needs i0 >= 0)
+  double t[8][6];
+  bool in[8];
+};
+
+/// floor for values above INT_MIN, without the libm call (no SSE4.1 round here).
+inline int floor_int(double x) {
+  const int i = int(x);
+  return i - (x < double(i));
 }
 
 /// Shared, read-only state of one tracking run; every method is safe to call concurrently.
@@ -95,6 +133,7 @@ class Tracker {
   Tracker(const TensorVolume& volume, const TrackingParams& params)
       : volume_(volume), params_(params), field_(volume, params.interpolation) {
     cos_max_ = std::cos(params.max_angle_deg * M_PI / 180.0);
+    fast_trilinear_ = params.interpolation == TensorInterpolation::trilinear;
     // Per-voxel FA and e1 only where a mode reads them (EuDX, FA map): the default mode works on
     // the sampled tensor alone, and on a 128^3 volume this pass costs as much as 10,000 tracks.
     if (params.direction != DirectionMode::eudx_vector && params.fa_stop != FaStopMode::trilinear_fa_map) return;
@@ -113,19 +152,66 @@ class Tracker {
 
   const TensorField& field() const { return field_; }
 
+  /// Trilinear tensor at `ijk` (inside the grid box) through the cell cache: 1 sampled, 0 the
+  /// nearest voxel is masked out, -1 not an interior cell (the caller takes TensorField's path).
+  /// Same sums in the same order as TensorField::sample_voxel, so the same tensor.
+  int sample_cached(const Eigen::Vector3d& ijk, CellCache& cache, Sym6& out) const {
+    const std::array<int, 3>& dims = volume_.grid.dims;
+    const int i0 = floor_int(ijk.x()), j0 = floor_int(ijk.y()), k0 = floor_int(ijk.z());
+    if (i0 < 0 || j0 < 0 || k0 < 0 || i0 + 1 >= dims[0] || j0 + 1 >= dims[1] || k0 + 1 >= dims[2]) return -1;
+    if (i0 != cache.i0 || j0 != cache.j0 || k0 != cache.k0) {
+      const std::size_t base = volume_.grid.index(i0, j0, k0), sy = std::size_t(dims[0]), sz = sy * std::size_t(dims[1]);
+      for (int c = 0; c < 8; ++c) {
+        const std::size_t v = base + std::size_t(c & 1) + ((c >> 1) & 1) * sy + ((c >> 2) & 1) * sz;
+        const Tensor6& t = volume_.tensors[v];
+        cache.in[c] = volume_.mask[v] != 0;
+        cache.t[c][0] = t.xx, cache.t[c][1] = t.xy, cache.t[c][2] = t.xz;
+        cache.t[c][3] = t.yy, cache.t[c][4] = t.yz, cache.t[c][5] = t.zz;
+      }
+      cache.i0 = i0, cache.j0 = j0, cache.k0 = k0;
+    }
+    // Nearest voxel, as TensorField::masked_in rounds (floor(x + 0.5)); one of the 8 corners here.
+    const int ni = floor_int(ijk.x() + 0.5) - i0, nj = floor_int(ijk.y() + 0.5) - j0, nk = floor_int(ijk.z() + 0.5) - k0;
+    if (!cache.in[ni | (nj << 1) | (nk << 2)]) return 0;
+    const double fx = ijk.x() - i0, fy = ijk.y() - j0, fz = ijk.z() - k0;
+    const double wx[2] = {1 - fx, fx}, wy[2] = {1 - fy, fy}, wz[2] = {1 - fz, fz};
+    double sum[6] = {0, 0, 0, 0, 0, 0};
+    double total = 0;
+    for (int c = 0; c < 8; ++c) {
+      if (!cache.in[c]) continue;
+      const double w = wx[c & 1] * wy[(c >> 1) & 1] * wz[(c >> 2) & 1];
+      const double* t = cache.t[c];
+      sum[0] += w * t[0], sum[1] += w * t[1], sum[2] += w * t[2], sum[3] += w * t[3], sum[4] += w * t[4], sum[5] += w * t[5];
+      total += w;
+    }
+    if (!(total > 0)) return 0;
+    const double s = 1.0 / total;
+    out = {sum[0] * s, sum[1] * s, sum[2] * s, sum[3] * s, sum[4] * s, sum[5] * s};
+    return 1;
+  }
+
   /// Direction (sign agreeing with `prev`, none when prev is zero) and FA at world point x.
   /// `with_fa` false skips FA (inner RK4 / RKF45 stages, which only need the direction).
-  Probe probe(const Eigen::Vector3d& x, const Eigen::Vector3d& prev, bool with_fa = true) const {
+  /// `cache` (may be null) keeps the last trilinear cell's corners between calls.
+  Probe probe(const Eigen::Vector3d& x, const Eigen::Vector3d& prev, bool with_fa = true,
+              CellCache* cache = nullptr) const {
     Probe p;
     const Eigen::Vector3d ijk = snapped(field_.to_voxel(x));
     if (!volume_.grid.contains_voxel(ijk)) return fail(p, StopReason::outside);
-    if (!field_.masked_in(ijk)) return fail(p, StopReason::mask);
     if (params_.direction == DirectionMode::tensor_e1) {
-      Eigen::Matrix3d t;
-      if (!field_.sample_voxel(ijk, t)) return fail(p, StopReason::mask);
+      Sym6 t;
+      const int fast = cache && fast_trilinear_ ? sample_cached(ijk, *cache, t) : -1;
+      if (fast == 0) return fail(p, StopReason::mask);
+      if (fast < 0) {
+        if (!field_.masked_in(ijk)) return fail(p, StopReason::mask);
+        Eigen::Matrix3d m;
+        if (!field_.sample_voxel(ijk, m)) return fail(p, StopReason::mask);
+        t = to_sym6(m);
+      }
       p.dir = principal_direction(t);
       if (with_fa) p.fa = params_.fa_stop == FaStopMode::trilinear_fa_map ? fa_trilinear(ijk) : fa_invariant(t);
     } else {
+      if (!field_.masked_in(ijk)) return fail(p, StopReason::mask);
       p.fa = params_.fa_stop == FaStopMode::trilinear_fa_map ? fa_trilinear(ijk) : fa_nearest(ijk);
       if (prev.squaredNorm() == 0) {
         p.dir = e1_[nearest(ijk)];
@@ -146,18 +232,19 @@ class Tracker {
     const double h = params_.step_mm;
     Eigen::Vector3d x = seed, dir = dir0;
     double length = 0;
+    CellCache cache;
     // The direction at the seed takes the sign of dir0 (dipy: the getter starts from the initial direction).
-    Probe here = probe(x, dir);
+    Probe here = probe(x, dir, true, &cache);
     while (true) {
       if (!here.ok) return here.why;
       if (length + h > params_.max_length_mm * (1 + 1e-12)) return StopReason::length;
       Eigen::Vector3d d = here.dir;
       if (params_.integrator == Integrator::rk4) {
-        const Probe k2 = probe(x + 0.5 * h * here.dir, here.dir, false);
+        const Probe k2 = probe(x + 0.5 * h * here.dir, here.dir, false, &cache);
         if (!k2.ok) return k2.why;
-        const Probe k3 = probe(x + 0.5 * h * k2.dir, k2.dir, false);
+        const Probe k3 = probe(x + 0.5 * h * k2.dir, k2.dir, false, &cache);
         if (!k3.ok) return k3.why;
-        const Probe k4 = probe(x + h * k3.dir, k3.dir, false);
+        const Probe k4 = probe(x + h * k3.dir, k3.dir, false, &cache);
         if (!k4.ok) return k4.why;
         d = (here.dir + 2 * k2.dir + 2 * k3.dir + k4.dir) / 6.0;
       }
@@ -166,7 +253,7 @@ class Tracker {
       if (params_.direction == DirectionMode::tensor_e1 && d.dot(dir) < cos_max_ * dn * dir.norm()) return StopReason::angle;
       const Eigen::Vector3d next = x + h * d;
       dir = d / dn;
-      const StopReason stop = stop_at(next, dir, here);
+      const StopReason stop = stop_at(next, dir, here, &cache);
       if (stop != StopReason::none) {
         if (params_.keep_stopping_point) points.push_back(next.cast<float>());
         return stop;
@@ -186,8 +273,8 @@ class Tracker {
 
   /// Stop test at a new point: outside, mask, FA. Leaves the probe there in `here`; a probe that
   /// only lacks a direction (eudx) does not stop here but at the next step, as in dipy.
-  StopReason stop_at(const Eigen::Vector3d& x, const Eigen::Vector3d& dir, Probe& here) const {
-    here = probe(x, dir);
+  StopReason stop_at(const Eigen::Vector3d& x, const Eigen::Vector3d& dir, Probe& here, CellCache* cache = nullptr) const {
+    here = probe(x, dir, true, cache);
     if (!here.ok && (here.why == StopReason::outside || here.why == StopReason::mask)) return here.why;
     if (here.ok || params_.direction == DirectionMode::eudx_vector) {
       const double fa = here.ok ? here.fa : fa_for_stop(x);
@@ -277,11 +364,12 @@ class Tracker {
   StopReason half_rkf45(const Eigen::Vector3d& seed, const Eigen::Vector3d& dir0, std::vector<Eigen::Vector3f>& points) const {
     Eigen::Vector3d last_dir = dir0, last_x = seed;
     StopReason stop = StopReason::none;
-    Probe here = probe(seed, dir0);
+    CellCache cache;
+    Probe here = probe(seed, dir0, true, &cache);
     if (!here.ok) return here.why;
     last_dir = here.dir;
     const Rkf45Rhs rhs = [&](double, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) {
-      const Probe p = probe(y, last_dir, false);
+      const Probe p = probe(y, last_dir, false, &cache);
       dydt = p.ok ? p.dir : last_dir;  // off the field: keep going straight, the step is tested after
     };
     const Rkf45AfterStep after = [&](double, Eigen::VectorXd& y, double h) {
@@ -291,7 +379,7 @@ class Tracker {
         stop = StopReason::angle;
         return false;
       }
-      stop = stop_at(x, chord.normalized(), here);
+      stop = stop_at(x, chord.normalized(), here, &cache);
       if (stop == StopReason::none && !here.ok) stop = here.why;
       if (stop != StopReason::none) {
         if (params_.keep_stopping_point) points.push_back(x.cast<float>());
@@ -318,6 +406,7 @@ class Tracker {
   const TrackingParams& params_;
   TensorField field_;
   double cos_max_ = 0;
+  bool fast_trilinear_ = false;  // tensor_e1 on trilinear samples: the cell-cache path
   std::vector<float> fa_;
   std::vector<Eigen::Vector3d> e1_;
 };
