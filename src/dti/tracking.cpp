@@ -58,7 +58,7 @@ double fa_invariant(const Sym6& t) {
   const double off = t[1] * t[1] + t[2] * t[2] + t[4] * t[4];
   const double den = t[0] * t[0] + t[3] * t[3] + t[5] * t[5] + 2 * off;
   if (!(den > 0)) return 0.0;
-  const double m = (t[0] + t[3] + t[5]) / 3.0;
+  const double m = (t[0] + t[3] + t[5]) * (1.0 / 3.0);
   const double a = t[0] - m, d = t[3] - m, f = t[5] - m;
   return std::sqrt(1.5 * (a * a + d * d + f * f + 2 * off) / den);
 }
@@ -69,10 +69,10 @@ double fa_invariant(const Sym6& t) {
 /// product vanishes, fall back to the full eigensystem. Scalar code on the six components:
 /// no Matrix3d temporaries, no allocation.
 Eigen::Vector3d principal_direction(const Sym6& t) {
-  const double m = (t[0] + t[3] + t[5]) / 3.0;
+  const double m = (t[0] + t[3] + t[5]) * (1.0 / 3.0);
   const double a = t[0] - m, d = t[3] - m, f = t[5] - m, b = t[1], c = t[2], e = t[4];
   const double off = b * b + c * c + e * e;
-  const double p2 = (a * a + d * d + f * f + 2 * off) / 6.0;
+  const double p2 = (a * a + d * d + f * f + 2 * off) * (1.0 / 6.0);
   const double p = std::sqrt(p2);
   if (p > 1e-12 * std::abs(m)) {
     // det(K / p) / 2 with K = T - m I.
@@ -80,12 +80,14 @@ Eigen::Vector3d principal_direction(const Sym6& t) {
     const double r = std::clamp(det / (2.0 * p2 * p), -1.0, 1.0);
     // Largest root of y^3 - 3y - 2r = 0 (y = 2 cos(acos(r) / 3), in [1, 2]): Newton from the
     // upper bound 2 descends monotonically; acos/cos only near the double root at r = -1.
+    // Convergence is quadratic with error <= 2.3 step^2 for r > -0.9 (y >= 1.24), so a step
+    // below 1e-8 leaves y within rounding of the root.
     double y = 2.0;
     if (r > -0.9) {
       for (int it = 0; it < 12; ++it) {
         const double step = (y * y * y - 3.0 * y - 2.0 * r) / (3.0 * y * y - 3.0);
         y -= step;
-        if (std::abs(step) < 1e-15) break;
+        if (std::abs(step) < 1e-8) break;
       }
     } else {
       y = 2.0 * std::cos(std::acos(r) / 3.0);
@@ -100,11 +102,11 @@ Eigen::Vector3d principal_direction(const Sym6& t) {
                  n2 = c2x * c2x + c2y * c2y + c2z * c2z;
     const double an = x0 * x0 + x1 * x1 + x2 * x2 + 2 * off;
     if (n0 >= n1 && n0 >= n2) {
-      if (n0 > 1e-20 * an * an) return Eigen::Vector3d(c0x, c0y, c0z) / std::sqrt(n0);
+      if (n0 > 1e-20 * an * an) return Eigen::Vector3d(c0x, c0y, c0z) * (1.0 / std::sqrt(n0));
     } else if (n1 >= n2) {
-      if (n1 > 1e-20 * an * an) return Eigen::Vector3d(c1x, c1y, c1z) / std::sqrt(n1);
+      if (n1 > 1e-20 * an * an) return Eigen::Vector3d(c1x, c1y, c1z) * (1.0 / std::sqrt(n1));
     } else if (n2 > 1e-20 * an * an) {
-      return Eigen::Vector3d(c2x, c2y, c2z) / std::sqrt(n2);
+      return Eigen::Vector3d(c2x, c2y, c2z) * (1.0 / std::sqrt(n2));
     }
   }
   Eigen::Matrix3d full;
@@ -134,6 +136,7 @@ class Tracker {
       : volume_(volume), params_(params), field_(volume, params.interpolation) {
     cos_max_ = std::cos(params.max_angle_deg * M_PI / 180.0);
     fast_trilinear_ = params.interpolation == TensorInterpolation::trilinear;
+    for (int a = 0; a < 3; ++a) box_[a] = volume.grid.dims[a] - 0.5;
     // Per-voxel FA and e1 only where a mode reads them (EuDX, FA map): the default mode works on
     // the sampled tensor alone, and on a 128^3 volume this pass costs as much as 10,000 tracks.
     if (params.direction != DirectionMode::eudx_vector && params.fa_stop != FaStopMode::trilinear_fa_map) return;
@@ -151,6 +154,12 @@ class Tracker {
   }
 
   const TensorField& field() const { return field_; }
+
+  /// VolumeGrid::contains_voxel, inline: [-0.5, dims - 0.5] per axis.
+  bool in_box(const Eigen::Vector3d& ijk) const {
+    return ijk.x() >= -0.5 && ijk.x() <= box_[0] && ijk.y() >= -0.5 && ijk.y() <= box_[1] && ijk.z() >= -0.5 &&
+           ijk.z() <= box_[2];
+  }
 
   /// Trilinear tensor at `ijk` (inside the grid box) through the cell cache: 1 sampled, 0 the
   /// nearest voxel is masked out, -1 not an interior cell (the caller takes TensorField's path).
@@ -197,7 +206,7 @@ class Tracker {
               CellCache* cache = nullptr) const {
     Probe p;
     const Eigen::Vector3d ijk = snapped(field_.to_voxel(x));
-    if (!volume_.grid.contains_voxel(ijk)) return fail(p, StopReason::outside);
+    if (!in_box(ijk)) return fail(p, StopReason::outside);
     if (params_.direction == DirectionMode::tensor_e1) {
       Sym6 t;
       const int fast = cache && fast_trilinear_ ? sample_cached(ijk, *cache, t) : -1;
@@ -246,13 +255,13 @@ class Tracker {
         if (!k3.ok) return k3.why;
         const Probe k4 = probe(x + h * k3.dir, k3.dir, false, &cache);
         if (!k4.ok) return k4.why;
-        d = (here.dir + 2 * k2.dir + 2 * k3.dir + k4.dir) / 6.0;
+        d = (here.dir + 2 * k2.dir + 2 * k3.dir + k4.dir) * (1.0 / 6.0);
       }
       const double dn = d.norm();
       if (!(dn > 0)) return StopReason::no_direction;
       if (params_.direction == DirectionMode::tensor_e1 && d.dot(dir) < cos_max_ * dn * dir.norm()) return StopReason::angle;
       const Eigen::Vector3d next = x + h * d;
-      dir = d / dn;
+      dir = d * (1.0 / dn);
       const StopReason stop = stop_at(next, dir, here, &cache);
       if (stop != StopReason::none) {
         if (params_.keep_stopping_point) points.push_back(next.cast<float>());
@@ -288,7 +297,7 @@ class Tracker {
   // the integer itself.
   static Eigen::Vector3d snapped(Eigen::Vector3d ijk) {
     for (int a = 0; a < 3; ++a) {
-      const double r = std::floor(ijk[a] + 0.5);
+      const double r = std::abs(ijk[a]) < 1e9 ? double(floor_int(ijk[a] + 0.5)) : std::floor(ijk[a] + 0.5);
       if (std::abs(ijk[a] - r) < 1e-10) ijk[a] = r;
     }
     return ijk;
@@ -406,7 +415,8 @@ class Tracker {
   const TrackingParams& params_;
   TensorField field_;
   double cos_max_ = 0;
-  bool fast_trilinear_ = false;  // tensor_e1 on trilinear samples: the cell-cache path
+  bool fast_trilinear_ = false;
+  double box_[3] = {0, 0, 0};   // dims - 0.5  // tensor_e1 on trilinear samples: the cell-cache path
   std::vector<float> fa_;
   std::vector<Eigen::Vector3d> e1_;
 };
