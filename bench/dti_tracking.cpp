@@ -5,6 +5,8 @@
 // anisotropic quadrant.
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
+
 #include <random>
 
 #include "tessera/dti/synthetic_fields.hpp"
@@ -31,14 +33,28 @@ SeedSpec random_seeds(std::size_t count) {
   return s;
 }
 
+// CPU seconds of the whole process (all threads, user + system), for a figure that the
+// machine's load does not inflate the way it inflates wall time.
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 void track(benchmark::State& state, TrackingParams params) {
   const SeedSpec seeds = random_seeds(std::size_t(state.range(0)));
   params.threads = std::size_t(state.range(1));
+  field();  // built before the clock starts
   TrackingResult r;
+  double cpu = 0;
   for (auto _ : state) {
+    const double c0 = process_cpu_seconds();
     r = track_streamlines(field(), seeds, params);
+    cpu += process_cpu_seconds() - c0;
     benchmark::DoNotOptimize(r.tracks.points.data());
   }
+  state.counters["cpu_all_threads_s"] = cpu / double(state.iterations());
+  state.counters["us_cpu_per_seed"] = 1e6 * cpu / double(state.iterations()) / double(seeds.points.size());
   state.counters["tracks"] = double(r.tracks.track_count());
   state.counters["points"] = double(r.tracks.points.size());
   state.counters["stopped_by_fa"] = double(r.stats.stopped_by_fa);

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "tessera/core/parallel.hpp"
 #include "tessera/core/rkf45.hpp"
@@ -68,15 +69,39 @@ double fa_invariant(const Sym6& t) {
 /// computeDirect finds its vectors the same way). Nearly isotropic tensors, where that
 /// product vanishes, fall back to the full eigensystem. Scalar code on the six components:
 /// no Matrix3d temporaries, no allocation.
-Eigen::Vector3d principal_direction(const Sym6& t) {
+///
+/// `warm` (may be null) carries the largest eigenvalue of the deviator K = T - tr(T)/3 I from
+/// the previous call on the same track (0: none) and receives this one's. Consecutive tensors
+/// along a track are close, so Newton on the deviator's cubic l^3 - 3 p^2 l - det K = 0 from
+/// there needs no sqrt, no acos and one or two steps. It is used only where it cannot reach
+/// another root: above the cubic's inflection p (Newton on the convex branch l > p converges to
+/// the largest root from either side). Otherwise the cold path below.
+Eigen::Vector3d principal_direction(const Sym6& t, double* warm = nullptr) {
   const double m = (t[0] + t[3] + t[5]) * (1.0 / 3.0);
   const double a = t[0] - m, d = t[3] - m, f = t[5] - m, b = t[1], c = t[2], e = t[4];
   const double off = b * b + c * c + e * e;
   const double p2 = (a * a + d * d + f * f + 2 * off) * (1.0 / 6.0);
-  const double p = std::sqrt(p2);
-  if (p > 1e-12 * std::abs(m)) {
-    // det(K / p) / 2 with K = T - m I.
-    const double det = a * (d * f - e * e) - b * (b * f - e * c) + c * (b * e - d * c);
+  // det K.
+  const double det = a * (d * f - e * e) - b * (b * f - e * c) + c * (b * e - d * c);
+  double lam = warm ? *warm : 0.0;
+  bool have = false;
+  if (lam > 0 && lam * lam > 1.44 * p2 && p2 > 1e-24 * m * m) {
+    // g(l) = l^3 - 3 p^2 l - det, g' = 3 (l^2 - p^2) >= 1.3 p^2 here. After a step s the error
+    // is about s^2 l / (l^2 - p^2) <= 1.5 s^2 / l... so |s| < 1e-8 l leaves rounding.
+    for (int it = 0; it < 8; ++it) {
+      const double l2 = lam * lam;
+      const double step = ((l2 - 3.0 * p2) * lam - det) / (3.0 * (l2 - p2));
+      lam -= step;
+      if (std::abs(step) < 1e-8 * lam) {
+        have = lam * lam > 1.44 * p2;  // still on the safe branch
+        break;
+      }
+    }
+  }
+  if (!have) lam = 0;
+  const double p = have ? 0.0 : std::sqrt(p2);
+  if (have || p > 1e-12 * std::abs(m)) {
+    if (!have) {
     const double r = std::clamp(det / (2.0 * p2 * p), -1.0, 1.0);
     // Largest root of y^3 - 3y - 2r = 0 (y = 2 cos(acos(r) / 3), in [1, 2]): Newton from the
     // upper bound 2 descends monotonically; acos/cos only near the double root at r = -1.
@@ -92,7 +117,10 @@ Eigen::Vector3d principal_direction(const Sym6& t) {
     } else {
       y = 2.0 * std::cos(std::acos(r) / 3.0);
     }
-    const double l1 = m + p * y;
+    lam = p * y;
+    }
+    if (warm) *warm = lam;
+    const double l1 = m + lam;
     const double x0 = t[0] - l1, x1 = t[3] - l1, x2 = t[5] - l1;
     // Rows (x0 b c), (b x1 e), (c e x2); their pairwise cross products.
     const double c0x = b * e - c * x1, c0y = c * b - x0 * e, c0z = x0 * x1 - b * b;
@@ -109,6 +137,7 @@ Eigen::Vector3d principal_direction(const Sym6& t) {
       return Eigen::Vector3d(c2x, c2y, c2z) * (1.0 / std::sqrt(n2));
     }
   }
+  if (warm) *warm = 0;
   Eigen::Matrix3d full;
   full << t[0], t[1], t[2], t[1], t[3], t[4], t[2], t[4], t[5];
   return eigensystem(full).vectors.col(0);
@@ -121,6 +150,7 @@ struct CellCache {
   int i0 = -1, j0 = -1, k0 = -1;  // -1: empty (the interior path needs i0 >= 0)
   double t[8][6];
   bool in[8];
+  double lambda = 0;  // principal_direction's warm start (0: none)
 };
 
 /// floor for values above INT_MIN, without the libm call (no SSE4.1 round here).
@@ -154,6 +184,24 @@ class Tracker {
   }
 
   const TensorField& field() const { return field_; }
+
+  /// Starts loading the 8 corners (tensors and mask) of the cell at world point x: a track
+  /// enters a new cell about every other step, and the corners of a random seed's cells are
+  /// rarely in cache. Only a hint: no effect on the result.
+  void prefetch_cell(const Eigen::Vector3d& x) const {
+    if (!fast_trilinear_) return;
+    const Eigen::Vector3d ijk = field_.to_voxel(x);
+    if (!in_box(ijk)) return;
+    const std::array<int, 3>& dims = volume_.grid.dims;
+    const int i0 = floor_int(ijk.x()), j0 = floor_int(ijk.y()), k0 = floor_int(ijk.z());
+    if (i0 < 0 || j0 < 0 || k0 < 0 || i0 + 1 >= dims[0] || j0 + 1 >= dims[1] || k0 + 1 >= dims[2]) return;
+    const std::size_t base = volume_.grid.index(i0, j0, k0), sy = std::size_t(dims[0]), sz = sy * std::size_t(dims[1]);
+    for (std::size_t off : {std::size_t(0), sy, sz, sy + sz}) {
+      __builtin_prefetch(&volume_.tensors[base + off]);
+      __builtin_prefetch(&volume_.tensors[base + off + 1].zz);
+      __builtin_prefetch(&volume_.mask[base + off]);
+    }
+  }
 
   /// VolumeGrid::contains_voxel, inline: [-0.5, dims - 0.5] per axis.
   bool in_box(const Eigen::Vector3d& ijk) const {
@@ -217,7 +265,7 @@ class Tracker {
         if (!field_.sample_voxel(ijk, m)) return fail(p, StopReason::mask);
         t = to_sym6(m);
       }
-      p.dir = principal_direction(t);
+      p.dir = principal_direction(t, cache ? &cache->lambda : nullptr);
       if (with_fa) p.fa = params_.fa_stop == FaStopMode::trilinear_fa_map ? fa_trilinear(ijk) : fa_invariant(t);
     } else {
       if (!field_.masked_in(ijk)) return fail(p, StopReason::mask);
@@ -248,6 +296,7 @@ class Tracker {
       if (!here.ok) return here.why;
       if (length + h > params_.max_length_mm * (1 + 1e-12)) return StopReason::length;
       Eigen::Vector3d d = here.dir;
+      prefetch_cell(x + (2 * h) * here.dir);
       if (params_.integrator == Integrator::rk4) {
         const Probe k2 = probe(x + 0.5 * h * here.dir, here.dir, false, &cache);
         if (!k2.ok) return k2.why;
@@ -421,10 +470,10 @@ class Tracker {
   std::vector<Eigen::Vector3d> e1_;
 };
 
-// Per seed: where its points lie in its chunk's buffer (one growing buffer per worker instead
+// Per seed: where its points lie in its worker's buffer (one growing buffer per worker instead
 // of a vector per seed: far fewer allocations and page faults on 100,000 seeds).
 struct SeedTrack {
-  std::size_t chunk = 0, first = 0, count = 0;
+  std::size_t chunk = 0, first = 0, count = 0;  // chunk: the worker whose buffer holds the points
   double length = 0;
   TrackStops stops;
   bool outside = false;
@@ -470,41 +519,58 @@ TrackingResult track_streamlines(const TensorVolume& volume, const SeedSpec& see
   const Tracker tracker(volume, params);
   const std::size_t n = result.seeds.size();
   std::vector<SeedTrack> out(n);
-  // Chunks are contiguous seed ranges; their buffers are found again through SeedTrack::chunk.
-  std::vector<std::vector<Eigen::Vector3f>> buffers(n);
+  // Workers take chunks of consecutive seeds from a shared counter (on a loaded machine a
+  // static split waits for the slowest thread) and append the points to their own buffer; a
+  // seed's points are found again through SeedTrack::chunk (the worker) and first, and the
+  // result is assembled in seed order, so it does not depend on the threads or the schedule.
+  const std::size_t hw = params.threads ? params.threads : std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 16);
+  const std::size_t workers = std::max<std::size_t>(1, std::min(hw, n / 16));
+  constexpr std::size_t kChunk = 256;
+  std::vector<std::vector<Eigen::Vector3f>> buffers(workers);
   std::atomic<bool> cancelled{false};
-  std::atomic<std::size_t> done{0};
-  parallel_chunks(n, 16, params.threads, [&](std::size_t begin, std::size_t end) {
-    std::vector<Eigen::Vector3f>& buf = buffers[begin];
+  std::atomic<std::size_t> done{0}, next_chunk{0};
+  auto work = [&](std::size_t worker) {
+    std::vector<Eigen::Vector3f>& buf = buffers[worker];
     std::vector<Eigen::Vector3f> back;
-    for (std::size_t s = begin; s < end; ++s) {
-      if (cancelled.load(std::memory_order_relaxed)) return;
-      SeedTrack& st = out[s];
-      st.chunk = begin;
-      st.first = buf.size();
-      const Eigen::Vector3d seed = result.seeds[s];
-      if (!volume.grid.contains_voxel(tracker.field().to_voxel(seed))) {
-        st.outside = true;
-        continue;
-      }
-      const Probe p0 = tracker.probe(seed, Eigen::Vector3d::Zero());
-      if (!p0.ok) {
-        st.stops = {params.both_directions ? p0.why : StopReason::none, p0.why};
-        continue;
-      }
-      back.clear();
-      if (params.both_directions) st.stops.backward = tracker.half(seed, -p0.dir, back);
-      buf.insert(buf.end(), back.rbegin(), back.rend());
-      buf.push_back(seed.cast<float>());
-      st.stops.forward = tracker.half(seed, p0.dir, buf);
-      st.count = buf.size() - st.first;
-      st.length = track_length(buf.data() + st.first, st.count);
-      if (((done.fetch_add(1) + 1) & 255) == 0) {
-        progress.report(double(done.load()) / double(n));
-        if (progress.cancelled()) cancelled = true;
+    while (true) {
+      const std::size_t begin = next_chunk.fetch_add(kChunk, std::memory_order_relaxed);
+      if (begin >= n) return;
+      const std::size_t end = std::min(n, begin + kChunk);
+      for (std::size_t s = begin; s < end; ++s) {
+        if (cancelled.load(std::memory_order_relaxed)) return;
+        SeedTrack& st = out[s];
+        st.chunk = worker;
+        st.first = buf.size();
+        const Eigen::Vector3d seed = result.seeds[s];
+        if (!volume.grid.contains_voxel(tracker.field().to_voxel(seed))) {
+          st.outside = true;
+          continue;
+        }
+        const Probe p0 = tracker.probe(seed, Eigen::Vector3d::Zero());
+        if (!p0.ok) {
+          st.stops = {params.both_directions ? p0.why : StopReason::none, p0.why};
+          continue;
+        }
+        back.clear();
+        if (params.both_directions) st.stops.backward = tracker.half(seed, -p0.dir, back);
+        buf.insert(buf.end(), back.rbegin(), back.rend());
+        buf.push_back(seed.cast<float>());
+        st.stops.forward = tracker.half(seed, p0.dir, buf);
+        st.count = buf.size() - st.first;
+        st.length = track_length(buf.data() + st.first, st.count);
+        if (((done.fetch_add(1) + 1) & 255) == 0) {
+          progress.report(double(done.load()) / double(n));
+          if (progress.cancelled()) cancelled = true;
+        }
       }
     }
-  });
+  };
+  {
+    std::vector<std::thread> pool;
+    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, w);
+    work(0);
+    for (auto& t : pool) t.join();
+  }
   if (cancelled || progress.cancelled()) {
     result.status = Status::cancelled();
     return result;
