@@ -6,6 +6,10 @@
 #include <cmath>
 #include <thread>
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 #include "tessera/core/parallel.hpp"
 #include "tessera/core/rkf45.hpp"
 #include "tessera/dti/fast_tensor.hpp"
@@ -385,6 +389,34 @@ struct SeedTrack {
   bool outside = false;
 };
 
+/// Asks for transparent huge pages on the 2 MiB-aligned interior of a large buffer that is not
+/// yet touched (Linux, THP in "madvise" mode). Filling 100,000 tracks writes about 140 MB twice
+/// (worker buffers, then the result); with 4 KiB pages that is ~70,000 page faults, a second of
+/// system time on the VM. Only a hint: nothing changes when it is refused.
+void advise_huge_pages(const void* data, std::size_t bytes) {
+#ifdef __linux__
+  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
+  if (bytes < 2 * kHuge) return;
+  const std::uintptr_t b = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t e = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+#else
+  (void)data, (void)bytes;
+#endif
+}
+
+/// Room for at least `more` points without a reallocation by push_back, growing by doubling
+/// into a fresh, huge-page-advised block.
+void ensure_room(std::vector<Eigen::Vector3f>& buf, std::size_t more) {
+  if (buf.capacity() - buf.size() >= more) return;
+  const std::size_t cap = std::max({buf.capacity() * 2, buf.size() + more, std::size_t(1) << 20});
+  std::vector<Eigen::Vector3f> bigger;
+  bigger.reserve(cap);
+  advise_huge_pages(bigger.data(), cap * sizeof(Eigen::Vector3f));
+  bigger.insert(bigger.end(), buf.begin(), buf.end());
+  buf.swap(bigger);
+}
+
 double track_length(const Eigen::Vector3f* p, std::size_t n) {
   double l = 0;
   for (std::size_t i = 1; i < n; ++i) l += (p[i] - p[i - 1]).norm();
@@ -459,6 +491,7 @@ TrackingResult track_streamlines(const TensorVolume& volume, const SeedSpec& see
         }
         back.clear();
         if (params.both_directions) st.stops.backward = tracker.half(seed, -p0.dir, back);
+        ensure_room(buf, back.size() + 4096);
         buf.insert(buf.end(), back.rbegin(), back.rend());
         buf.push_back(seed.cast<float>());
         st.stops.forward = tracker.half(seed, p0.dir, buf);
@@ -487,6 +520,7 @@ TrackingResult track_streamlines(const TensorVolume& volume, const SeedSpec& see
   std::size_t total_points = 0;
   for (const auto& b : buffers) total_points += b.size();
   result.tracks.points.reserve(total_points);
+  advise_huge_pages(result.tracks.points.data(), total_points * sizeof(Eigen::Vector3f));
   result.tracks.offsets.reserve(n + 1);
   for (std::size_t s = 0; s < n; ++s) {
     const SeedTrack& st = out[s];
