@@ -59,7 +59,9 @@ struct Probe {
 struct CellCache {
   int i0 = -1, j0 = -1, k0 = -1;  // -1: empty (the interior path needs i0 >= 0)
   double t[8][6];
+  double dx[4][6];    // t[c + 1] - t[c] for the x edges c = 0, 2, 4, 6
   bool in[8];
+  bool all_in = false;  // every corner masked in: nested lerps instead of the renormalised sum
   double lambda = 0;  // principal_direction's warm start (0: none)
 };
 
@@ -121,7 +123,8 @@ class Tracker {
 
   /// Trilinear tensor at `ijk` (inside the grid box) through the cell cache: 1 sampled, 0 the
   /// nearest voxel is masked out, -1 not an interior cell (the caller takes TensorField's path).
-  /// Same sums in the same order as TensorField::sample_voxel, so the same tensor.
+  /// The same trilinear mean as TensorField::sample_voxel (to rounding where all 8 corners are
+  /// in, the same sums in the same order where the mask drops some).
   int sample_cached(const Eigen::Vector3d& ijk, CellCache& cache, Sym6& out) const {
     const std::array<int, 3>& dims = volume_.grid.dims;
     const int i0 = floor_int(ijk.x()), j0 = floor_int(ijk.y()), k0 = floor_int(ijk.z());
@@ -135,12 +138,27 @@ class Tracker {
         cache.t[c][0] = t.xx, cache.t[c][1] = t.xy, cache.t[c][2] = t.xz;
         cache.t[c][3] = t.yy, cache.t[c][4] = t.yz, cache.t[c][5] = t.zz;
       }
+      cache.all_in = true;
+      for (int c = 0; c < 8; ++c) cache.all_in = cache.all_in && cache.in[c];
+      for (int e = 0; e < 4; ++e)
+        for (int q = 0; q < 6; ++q) cache.dx[e][q] = cache.t[2 * e + 1][q] - cache.t[2 * e][q];
       cache.i0 = i0, cache.j0 = j0, cache.k0 = k0;
     }
     // Nearest voxel, as TensorField::masked_in rounds (floor(x + 0.5)); one of the 8 corners here.
     const int ni = floor_int(ijk.x() + 0.5) - i0, nj = floor_int(ijk.y() + 0.5) - j0, nk = floor_int(ijk.z() + 0.5) - k0;
     if (!cache.in[ni | (nj << 1) | (nk << 2)]) return 0;
     const double fx = ijk.x() - i0, fy = ijk.y() - j0, fz = ijk.z() - k0;
+    if (cache.all_in) {
+      // The same trilinear mean (the weights sum to 1), as x, then y, then z lerps: a shorter
+      // dependency chain than 8 accumulations and a division, which bounds a track's speed.
+      for (int q = 0; q < 6; ++q) {
+        const double e0 = cache.t[0][q] + fx * cache.dx[0][q], e1 = cache.t[2][q] + fx * cache.dx[1][q];
+        const double e2 = cache.t[4][q] + fx * cache.dx[2][q], e3 = cache.t[6][q] + fx * cache.dx[3][q];
+        const double f0 = e0 + fy * (e1 - e0), f1 = e2 + fy * (e3 - e2);
+        out[q] = f0 + fz * (f1 - f0);
+      }
+      return 1;
+    }
     const double wx[2] = {1 - fx, fx}, wy[2] = {1 - fy, fy}, wz[2] = {1 - fz, fz};
     double sum[6] = {0, 0, 0, 0, 0, 0};
     double total = 0;
