@@ -168,6 +168,19 @@ inline void expect_content(const std::string& session, const Image& img) {
     EXPECT_GT(double(n(is_red)), 0.3 * area);
     EXPECT_GT(double(grey), 0.3 * area);
     EXPECT_GT(double(n(is_red) + grey), 0.8 * area);
+  } else if (session == "dti_small64d_direction") {
+    // |e1| as RGB: small_64D's bundles run along x (red) and y (green), some along z (blue); the
+    // grey FA slice shows between them.
+    EXPECT_GT(n(is_red), 500u);
+    EXPECT_GT(n(is_green), 500u);
+    EXPECT_GT(n([](int r, int g, int b) { return std::abs(r - g) < 12 && std::abs(g - b) < 12 && r > 60 && r < 235; }), 200u);
+    EXPECT_GT(fg, 0.1);
+  } else if (session == "dti_small64d_westin") {
+    // Westin on moderate anisotropy (median FA 0.35): red (isotropic) and green-yellow mixtures,
+    // never blue.
+    EXPECT_GT(n([](int r, int g, int b) { return r > 120 && b < 60 && g > 60; }), 500u);
+    EXPECT_LT(n([](int r, int g, int b) { return b > r + 40 && b > g + 40; }), 20u);
+    EXPECT_GT(fg, 0.1);
   } else if (session == "tem1_solvent_filter") {
     // The first hydration shell only: waters within 3 Å hug the grey protein lines, coloured by
     // distance on blue-white-red, so both ends show; the bulk water (8,500 molecules) is gone,

@@ -61,6 +61,8 @@ static const GoldenCase kCases[] = {
     {"tem1_pathlines_direct", {}},     // TEM-1's waters through 8 Å around Ser70 OG (persist 5, extended 5 frames), every path a tube coloured by time, speed and direction (Fig. 3.28)
     {"tem1_pathlines_clustered", {}},  // the same paths clustered (Figs. 3.30-3.32): green slow clusters, grey helpers, yellow-to-blue Bézier edges over the thin smoothed paths
     {"tem1_solvent_filter", {}},  // TEM-1 frame 150: the waters within 3 Å of the protein's vdW surface (thesis §3.6.1), blue near to red far
+    {"dti_small64d_direction", {}},  // small_64D tracked at FA 0.2 (seeds FA > 0.3), hyperstreamline tubelets by principal direction over the FA slice k = 2 (thesis Fig. 3.42b)
+    {"dti_small64d_westin", {}},     // the same tubelets by Westin (Fig. 3.36): linear green, planar yellow, isotropic red
     {"tem1_rmsf", {}},        // TEM-1 aligned on the backbone, coloured by RMSF over the 200 frames  // cylinder impostors for bonds, sphere impostors for atoms
 };
 
