@@ -45,6 +45,22 @@ std::size_t covered(const render::Framebuffer& fb) {
 }
 
 // Fragment-bound: one thick helix (48 tubelets, the golden's) filling a good part of the frame.
+// The GPU record of `a` in `gpu`.
+void upload(const dti::TubeletArrays& a, render::GpuTubelets& gpu) {
+  gpu.upload({.origin = a.origin, .center_length = a.center_length, .orientation = a.orientation, .radii = a.radii,
+              .plane_left = a.plane_left, .plane_right = a.plane_right, .rho_right = a.rho_right, .colors = a.colors});
+}
+
+// One frame of `gpu` per iteration, finished before the clock stops.
+template <class Gpu, class Style>
+void time_frames(benchmark::State& state, const render::Framebuffer& fb, const Camera& cam, const Gpu& gpu, const Style& style) {
+  render::Renderer renderer;
+  for (auto _ : state) {
+    renderer.draw(renderer.begin(fb, cam, pack_rgba(255, 255, 255)), gpu, style);
+    glFinish();
+  }
+}
+
 void BM_TubeletCloseup1080p(benchmark::State& state) {
   dti::SyntheticTracks s;
   dti::add_helix(s, {.radius = 10.0, .pitch = 9.0, .turns = 1.5, .points_per_turn = 32, .twist_turns = 1.0});
@@ -53,15 +69,9 @@ void BM_TubeletCloseup1080p(benchmark::State& state) {
                                             {.radius_scale = 2.5, .normalisation = dti::RadiusNormalisation::per_track});
   const dti::TubeletArrays a = dti::to_arrays(tubelets);
   render::GpuTubelets gpu;
-  gpu.upload({.origin = a.origin, .center_length = a.center_length, .orientation = a.orientation, .radii = a.radii,
-              .plane_left = a.plane_left, .plane_right = a.plane_right, .rho_right = a.rho_right, .colors = a.colors});
-  render::Renderer renderer;
+  upload(a, gpu);
   render::Framebuffer fb(1920, 1080);
-  const Camera cam = camera_for(s);
-  for (auto _ : state) {
-    renderer.draw(renderer.begin(fb, cam, pack_rgba(255, 255, 255)), gpu, render::TubeletStyle{});
-    glFinish();
-  }
+  time_frames(state, fb, camera_for(s), gpu, render::TubeletStyle{});
   state.counters["tubelets"] = double(a.size());
   state.counters["covered_px"] = double(covered(fb));
 }
@@ -85,15 +95,9 @@ void BM_TubeletFrame1080p(benchmark::State& state) {
   const auto tubelets = dti::build_tubelets(s.tracks, s.tensors, {.radius_scale = 1.5});
   const dti::TubeletArrays a = dti::to_arrays(tubelets);
   render::GpuTubelets gpu;
-  gpu.upload({.origin = a.origin, .center_length = a.center_length, .orientation = a.orientation, .radii = a.radii,
-              .plane_left = a.plane_left, .plane_right = a.plane_right, .rho_right = a.rho_right, .colors = a.colors});
-  render::Renderer renderer;
+  upload(a, gpu);
   render::Framebuffer fb(1920, 1080);
-  const Camera cam = camera_for(s);
-  for (auto _ : state) {
-    renderer.draw(renderer.begin(fb, cam, pack_rgba(255, 255, 255)), gpu, render::TubeletStyle{});
-    glFinish();
-  }
+  time_frames(state, fb, camera_for(s), gpu, render::TubeletStyle{});
   state.counters["tubelets"] = double(a.size());
   state.counters["bytes_per_tubelet"] = double(render::GpuTubelets::bytes_per_instance);
   state.counters["covered_px"] = double(covered(fb));
@@ -121,13 +125,8 @@ void BM_CylinderFrame1080p(benchmark::State& state) {
   }
   render::GpuCylinders gpu;
   gpu.upload({.start_radius = start, .end = end, .colors = colors});
-  render::Renderer renderer;
   render::Framebuffer fb(1920, 1080);
-  const Camera cam = camera_for(s);
-  for (auto _ : state) {
-    renderer.draw(renderer.begin(fb, cam, pack_rgba(255, 255, 255)), gpu, render::SphereStyle{});
-    glFinish();
-  }
+  time_frames(state, fb, camera_for(s), gpu, render::SphereStyle{});
   state.counters["cylinders"] = double(start.size());
   state.counters["covered_px"] = double(covered(fb));
 }

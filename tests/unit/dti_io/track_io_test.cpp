@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
@@ -97,16 +98,12 @@ TEST(DtiTrk, RoundTrip) {
 }
 
 // Our writer with an oblique grid (the shared small_64D affine, voxel order PLS) read back by
-// nibabel: the same world points.
-TEST(DtiTrk, NibabelReadsOurObliqueFile) {
-  if (run_command("/usr/bin/python3 -c 'import nibabel'").rc != 0) GTEST_SKIP() << "nibabel not installed";
-  const auto dir = case_dir("dti_io");
-  const Tracks a = oblique_tracks();
-  io::write_trk(dir / "oblique.trk", a);
-  const auto ref = dir / "oblique_nibabel.txt";
+// The largest coordinate difference (mm) between `expected` and nibabel's reading of `trk`
+// (written to `ref` by make_trk_reference.py); infinity when the point counts differ.
+double nibabel_difference(const std::filesystem::path& trk, const Tracks& expected, const std::filesystem::path& ref) {
   const auto r = run_command("/usr/bin/python3 " + shell_quoted(source_dir("tests/unit/dti_io/data/make_trk_reference.py").string()) +
-                             " " + shell_quoted((dir / "oblique.trk").string()) + " > " + shell_quoted(ref.string()));
-  ASSERT_EQ(r.rc, 0) << r.err;
+                             " " + shell_quoted(trk.string()) + " > " + shell_quoted(ref.string()));
+  EXPECT_EQ(r.rc, 0) << r.err;
   std::ifstream in(ref);
   std::string line;
   std::size_t i = 0;
@@ -116,12 +113,21 @@ TEST(DtiTrk, NibabelReadsOurObliqueFile) {
     std::istringstream ls(line);
     Eigen::Vector3f p;
     ls >> p.x() >> p.y() >> p.z();
-    ASSERT_LT(i, a.points.size());
-    worst = std::max(worst, double((p - a.points[i++]).cwiseAbs().maxCoeff()));
+    if (i >= expected.points.size()) return INFINITY;
+    worst = std::max(worst, double((p - expected.points[i++]).cwiseAbs().maxCoeff()));
   }
-  EXPECT_EQ(i, a.points.size());
+  return i == expected.points.size() ? worst : INFINITY;
+}
+
+// nibabel: the same world points.
+TEST(DtiTrk, NibabelReadsOurObliqueFile) {
+  if (run_command("/usr/bin/python3 -c 'import nibabel'").rc != 0) GTEST_SKIP() << "nibabel not installed";
+  const auto dir = case_dir("dti_io");
+  const Tracks a = oblique_tracks();
+  io::write_trk(dir / "oblique.trk", a);
+  const double worst = nibabel_difference(dir / "oblique.trk", a, dir / "oblique_nibabel.txt");
   EXPECT_LT(worst, 1e-5);
-  std::printf("  our oblique .trk read by nibabel: %zu points, largest difference %.3g mm\n", i, worst);
+  std::printf("  our oblique .trk read by nibabel: %zu points, largest difference %.3g mm\n", a.points.size(), worst);
 }
 
 TEST(DtiTrk, FlippedVoxelOrderIsApplied) {
@@ -139,24 +145,7 @@ TEST(DtiTrk, FlippedVoxelOrderIsApplied) {
   EXPECT_NEAR(b.points[0].y(), a.points[0].y(), 1e-6);
   // And every point as nibabel reads the flipped file, when it is installed.
   if (run_command("/usr/bin/python3 -c 'import nibabel'").rc != 0) return;
-  const auto ref = dir / "las_nibabel.txt";
-  const auto r = run_command("/usr/bin/python3 " + shell_quoted(source_dir("tests/unit/dti_io/data/make_trk_reference.py").string()) +
-                             " " + shell_quoted((dir / "las.trk").string()) + " > " + shell_quoted(ref.string()));
-  ASSERT_EQ(r.rc, 0) << r.err;
-  std::ifstream in(ref);
-  std::string line;
-  std::size_t i = 0;
-  double worst = 0;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'n' || line[0] == 's') continue;
-    std::istringstream ls(line);
-    Eigen::Vector3f p;
-    ls >> p.x() >> p.y() >> p.z();
-    ASSERT_LT(i, b.points.size());
-    worst = std::max(worst, double((p - b.points[i++]).cwiseAbs().maxCoeff()));
-  }
-  EXPECT_EQ(i, b.points.size());
-  EXPECT_LT(worst, 1e-5);
+  EXPECT_LT(nibabel_difference(dir / "las.trk", b, dir / "las_nibabel.txt"), 1e-5);
 }
 
 TEST(DtiTrk, DamagedFilesAreRefused) {
