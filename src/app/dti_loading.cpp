@@ -1,5 +1,6 @@
 #include "tessera/app/dti_loading.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -33,7 +34,12 @@ fs::path dwi_sibling(const fs::path& nifti, const char* extension) {
 }
 
 bool is_tensor_or_dwi_file(const fs::path& path) {
-  return io::dti::is_tensor_file(path) || (!dwi_sibling(path, ".bval").empty() && !dwi_sibling(path, ".bvec").empty());
+  // By name, not by sniffing: a damaged volume then reaches the reader, which says what is wrong.
+  std::string name = path.filename().string();
+  for (char& c : name) c = char(std::tolower(static_cast<unsigned char>(c)));
+  for (const std::string ext : {".nhdr", ".nrrd", ".nii", ".nii.gz"})
+    if (name.size() > ext.size() && name.compare(name.size() - ext.size(), ext.size(), ext) == 0) return true;
+  return false;
 }
 
 LoadedTensors load_tensors(const fs::path& file, fs::path bval, fs::path bvec, const fs::path& mask) {
@@ -42,11 +48,17 @@ LoadedTensors load_tensors(const fs::path& file, fs::path bval, fs::path bvec, c
     out.volume = io::dti::read_tensor_volume(file);
     return out;
   }
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw Error(StatusCode::io_error, file.string() + ": no such file");
+  if (fs::is_directory(file, ec)) throw Error(StatusCode::invalid_input, file.string() + ": a directory, not a tensor volume or DWI");
   if (bval.empty()) bval = dwi_sibling(file, ".bval");
   if (bvec.empty()) bvec = dwi_sibling(file, ".bvec");
-  if (bval.empty() || bvec.empty())
-    throw Error(StatusCode::invalid_input, file.string() + ": not a tensor volume (NRRD or NIfTI with 6 tensor components); a DWI needs "
-                                                           "--bval and --bvec (or FILE.bval and FILE.bvec beside it)");
+  if (bval.empty() || bvec.empty()) {
+    // No gradient table: it was meant as tensors, and the reader says what is wrong with it
+    // (truncated, a bad header field, too large) better than a sniffer's "no".
+    out.volume = io::dti::read_tensor_volume(file);
+    return out;
+  }
   const dti::DwiVolume dwi = io::dti::read_dwi(file, bval, bvec);
   dti::TensorFitParams fp;
   if (!mask.empty()) {

@@ -21,7 +21,8 @@ struct LoadedTensors {
 /// naming); empty when absent.
 std::filesystem::path dwi_sibling(const std::filesystem::path& nifti, const char* extension);
 
-/// A tensor file or a NIfTI with .bval and .bvec beside it.
+/// A file tessera opens as a DTI document: .nhdr .nrrd .nii .nii.gz (tensors, or a DWI with
+/// its .bval and .bvec beside it); load_tensors says what is wrong with one it cannot read.
 bool is_tensor_or_dwi_file(const std::filesystem::path& path);
 
 /// Throws tessera::Error naming the file (not tensors, no gradient table, a mask of another size).

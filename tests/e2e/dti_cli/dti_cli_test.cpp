@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "file_text.hpp"
@@ -121,6 +122,16 @@ TEST(DtiCli, BadInputIsRefusedWithTheReason) {
   EXPECT_NE(r.err.find(".trk or .trx"), std::string::npos) << r.err;
   r = run_command(tessera_cmd() + " dti info " + shell_quoted((out_dir("dti_cli") / "missing.nhdr").string()));
   EXPECT_EQ(r.rc, 1);
+  // A damaged volume is named with what is wrong, not just "not a tensor volume".
+  const std::string full = slurp(shared_data("dti/small_64D_tensor/small_64D_dti_tensor.nii"));
+  const auto truncated = out_dir("dti_cli") / "truncated.nii";
+  std::ofstream(truncated, std::ios::binary).write(full.data(), std::streamsize(full.size() / 2));
+  r = run_command(tessera_cmd() + " dti info " + shell_quoted(truncated.string()));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("truncated"), std::string::npos) << r.err;
+  r = run_command(tessera_cmd() + " dti track " + shell_quoted((out_dir("dti_cli") / "missing.nii").string()));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("no such file"), std::string::npos) << r.err;
   r = run_command(tessera_cmd() + " dti info " + dti_data("dipy_small_64D/small_64D.bval"));
   EXPECT_EQ(r.rc, 1);
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
