@@ -12,6 +12,9 @@ build=$(realpath -m "${2:-$root/build-fuzz}")
 mkdir -p "$build"
 CC=clang CXX=clang++ cmake -G Ninja -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DTESSERA_FUZZ=ON -DTESSERA_TESTS=OFF -DTESSERA_BENCH=OFF > "$build/cmake-fuzz.log" 2>&1 || { cat "$build/cmake-fuzz.log"; exit 1; }
+# Leaks inside a library's own error paths that tessera cannot free are listed, with reasons, in
+# tests/fuzz/lsan.supp; every other leak fails the run.
+export LSAN_OPTIONS="suppressions=$root/tests/fuzz/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 IFS=";" read -r -a targets < "$build/fuzz_targets.txt" || true  # one line, no newline
 ninja -C "$build" -j"${FUZZ_JOBS:-$(nproc)}" "${targets[@]}"
 status=0
