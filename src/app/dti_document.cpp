@@ -1,5 +1,6 @@
 #include "tessera/app/dti_document.hpp"
 
+#include <cctype>
 #include <cstdio>
 
 #include "tessera/app/dti_loading.hpp"
@@ -139,10 +140,16 @@ const std::vector<dti::Tensor6>& DtiDocument::point_tensors() const {
   return point_tensors_;
 }
 
-void DtiDocument::attach_tracks(const std::filesystem::path& path) {
-  const std::string ext = path.extension().string();
-  dti::Tracks t = ext == ".trx" || ext == ".TRX" ? io::dti::read_trx(path) : io::dti::read_trk(path);
-  tracks_ = std::move(t);
+dti::Tracks read_tracks(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".trx" ? io::dti::read_trx(path) : io::dti::read_trk(path);
+}
+
+void DtiDocument::attach_tracks(const std::filesystem::path& path) { attach_tracks(path, read_tracks(path)); }
+
+void DtiDocument::attach_tracks(const std::filesystem::path& path, dti::Tracks tracks) {
+  tracks_ = std::move(tracks);
   stats_.reset();
   tracks_source_ = std::filesystem::absolute(path).string();
   ++revision_;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 
+#include "tessera/app/dti_document.hpp"
 #include "tessera/app/molecule_document.hpp"
 #include "tessera/core/status.hpp"
+#include "tessera/io/dti/dti_formats.hpp"
 #include "tessera/io/session_file.hpp"
 #include "tessera/io/traj/open_trajectory.hpp"
 
@@ -19,6 +21,7 @@ Workbench::~Workbench() { jobs.cancel_all(); }
 
 Document& Workbench::open(const fs::path& path, std::optional<WorkspaceKind> into) {
   if (is_trajectory_file(path)) return attach_trajectory(path);
+  if (io::dti::is_track_file(path)) return attach_tracks(path);
   return add_document(open_document(path), into);
 }
 
@@ -113,6 +116,19 @@ MoleculeDocument& Workbench::attach_trajectory(const fs::path& path, std::unique
   mol_.current = index;
   set_active(WorkspaceKind::mol);
   log.info(path.string() + ": " + std::to_string(frames) + " frames, attached to " + target->path.filename().string());
+  return *target;
+}
+
+DtiDocument& Workbench::attach_tracks(const fs::path& path) { return attach_tracks(path, read_tracks(path)); }
+
+DtiDocument& Workbench::attach_tracks(const fs::path& path, dti::Tracks tracks) {
+  auto& docs = mol_.documents;
+  DtiDocument* target = mol_.current < docs.size() ? dynamic_cast<DtiDocument*>(docs[mol_.current].get()) : nullptr;
+  for (std::size_t i = 0; !target && i < docs.size(); ++i) target = dynamic_cast<DtiDocument*>(docs[i].get());
+  if (!target) throw Error(StatusCode::invalid_input, path.string() + ": tracks; open their tensor volume (or DWI) first, then attach them");
+  target->attach_tracks(path, std::move(tracks));
+  set_active(WorkspaceKind::mol);
+  log.info(path.string() + ": " + std::to_string(target->tracks()->track_count()) + " tracks, attached to " + target->path.filename().string());
   return *target;
 }
 

@@ -17,6 +17,9 @@
 
 namespace tessera::app {
 
+/// A .trk or .trx file's tracks; throws tessera::Error naming it.
+dti::Tracks read_tracks(const std::filesystem::path& path);
+
 class DtiDocument final : public Document {
  public:
   /// With an FA slice through the middle and a fibres layer (not yet tracked).
@@ -48,6 +51,7 @@ class DtiDocument final : public Document {
   dti::TrackingResult run_tracking(Progress& progress) const;
   /// Reads a .trk/.trx file in the volume's space; throws tessera::Error naming it.
   void attach_tracks(const std::filesystem::path& path);
+  void attach_tracks(const std::filesystem::path& path, dti::Tracks tracks);
 
   /// The tensor at every track point (tracks().points order, world frame): trilinear where the
   /// field has a sample, else the nearest masked-in voxel's; computed once per set of tracks.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tessera/app/document.hpp"
+#include "tessera/dti/tensor_volume.hpp"
 #include "tessera/app/log.hpp"
 #include "tessera/app/undo.hpp"
 #include "tessera/core/camera.hpp"
@@ -16,6 +17,8 @@
 #include "tessera/mol/traj/trajectory.hpp"
 
 namespace tessera::app {
+
+class DtiDocument;
 
 enum class WorkspaceKind { fe, mol };
 const char* to_string(WorkspaceKind w);
@@ -60,6 +63,11 @@ class Workbench {
   /// The same with a reader opened elsewhere (a job).
   MoleculeDocument& attach_trajectory(const std::filesystem::path& path, std::unique_ptr<mol::TrajectoryReader> reader,
                                       MoleculeDocument* target = nullptr);
+  /// Attaches a track file (.trk .trx) to the current DTI volume of the molecular workspace, else
+  /// to the first one open; throws tessera::Error when none is open or the file cannot be read.
+  DtiDocument& attach_tracks(const std::filesystem::path& path);
+  /// The same with tracks read elsewhere (a job).
+  DtiDocument& attach_tracks(const std::filesystem::path& path, dti::Tracks tracks);
   /// Which open structures a trajectory of `atom_count` atoms fits.
   TrajectoryFit trajectory_fit(std::size_t atom_count);
 

@@ -7,6 +7,9 @@
 #include "tessera/core/status.hpp"
 #include "tessera/io/fe/fe_io.hpp"
 #include "tessera/io/input_file.hpp"
+#include "tessera/app/dti_document.hpp"
+#include "tessera/app/dti_loading.hpp"
+#include "tessera/io/dti/dti_formats.hpp"
 #include "tessera/io/traj/open_trajectory.hpp"
 
 namespace tessera::app {
@@ -14,7 +17,9 @@ namespace tessera::app {
 namespace fs = std::filesystem;
 
 bool is_openable(const fs::path& p) {
-  if (p.extension() == ".json" || is_structure_file(p) || is_mesh_file(p) || is_trajectory_file(p)) return true;
+  if (p.extension() == ".json" || is_structure_file(p) || is_mesh_file(p) || is_trajectory_file(p) || is_tensor_or_dwi_file(p) ||
+      io::dti::is_track_file(p))
+    return true;
   // Unknown extensions (.dat, .txt, none): the deck reader's own content sniffing decides.
   std::error_code ec;
   if (!fs::is_regular_file(p, ec)) return false;
@@ -68,7 +73,24 @@ void open_async(Workbench& wb, GuiState& gui, const fs::path& path, std::optiona
     attach_async(wb, gui, path, molecule);
     return;
   }
-  auto doc = std::make_shared<std::unique_ptr<Document>>();
+  if (io::dti::is_track_file(path)) {
+    // Read on the job thread; attached after a volume opened just before it (one job runner, in order).
+    auto tracks = std::make_shared<dti::Tracks>();
+    wb.jobs.submit("Attach " + path.filename().string(), [tracks, path](Progress&) { *tracks = read_tracks(path); },
+                   [&wb, &gui, tracks, path](const Status& s) {
+                     if (!s.ok()) {
+                       if (s.code != StatusCode::cancelled) wb.log.error(s.message);
+                       return;
+                     }
+                     try {
+                       auto& d = wb.attach_tracks(path, std::move(*tracks));
+                       gui.status = "attached " + path.filename().string() + " to " + d.path.filename().string();
+                     } catch (const Error& e) {
+                       wb.log.error(e.what());
+                     }
+                   });
+    return;
+  }  auto doc = std::make_shared<std::unique_ptr<Document>>();
   wb.jobs.submit("Open " + path.filename().string(),
                  [doc, path](Progress& p) {
                    p.set_stage("reading");

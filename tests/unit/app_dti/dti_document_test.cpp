@@ -163,3 +163,19 @@ TEST(DtiDocument, BadSettingsAreRefusedAndLeaveTheDocumentAsItWas) {
   EXPECT_DOUBLE_EQ(d.tracking.fa_threshold, 0.2);
   EXPECT_EQ(d.layers().size(), 2u);
 }
+
+// dipy's EuDX tracks of small_25 shown over their own DWI, fitted on open: a track file opened
+// in the workbench attaches to the DTI volume, as a trajectory attaches to its structure.
+TEST(DtiDocument, ATrackFileOpensOntoTheVolume) {
+  Workbench wb;
+  EXPECT_THROW(wb.open(test::shared_data("dti/dipy_small_25/EuDX_small_25.trk")), Error);  // no volume yet
+  Document& opened = wb.open(test::shared_data("dti/dipy_small_25/small_25.nii.gz"));
+  auto& d = dynamic_cast<DtiDocument&>(opened);
+  EXPECT_EQ(d.volume().grid.dims, (std::array<int, 3>{10, 8, 2}));
+  Document& same = wb.open(test::shared_data("dti/dipy_small_25/EuDX_small_25.trk"));
+  EXPECT_EQ(&same, &d);
+  ASSERT_NE(d.tracks(), nullptr);
+  EXPECT_EQ(d.tracks()->track_count(), 60u);
+  EXPECT_EQ(d.tracks()->points.size(), 228u);
+  EXPECT_EQ(dynamic_cast<FibresLayer&>(d.layers()[1]).batches().tubelets.size(), 1u);
+}
