@@ -20,6 +20,7 @@ using nlohmann::json;
 
 DtiDocument::DtiDocument(std::shared_ptr<const dti::TensorVolume> volume)
     : volume_(std::move(volume)), fa_(std::make_unique<dti::ScalarVolume>(dti::fa_volume(*volume_))) {
+  for (std::uint8_t m : volume_->mask) masked_in_ += m != 0;
   layers_.add(make_dti_layer("fa_slice", *this));
   layers_.add(make_dti_layer("fibres", *this));
 }
@@ -97,11 +98,9 @@ void DtiDocument::apply_settings(const json& s) {
 
 std::string DtiDocument::summary() const {
   const auto& d = volume_->grid.dims;
-  std::size_t inside = 0;
-  for (std::uint8_t m : volume_->mask) inside += m != 0;
   const Eigen::Vector3d sp = volume_->grid.spacing();
   char buf[200];
-  std::snprintf(buf, sizeof buf, "%dx%dx%d tensors of %.3gx%.3gx%.3g mm, %zu inside the mask", d[0], d[1], d[2], sp[0], sp[1], sp[2], inside);
+  std::snprintf(buf, sizeof buf, "%dx%dx%d tensors of %.3gx%.3gx%.3g mm, %zu inside the mask", d[0], d[1], d[2], sp[0], sp[1], sp[2], masked_in_);
   std::string s = buf;
   if (volume_->rejected_voxels) s += ", " + std::to_string(volume_->rejected_voxels) + " rejected";
   if (tracks_) s += ", " + std::to_string(tracks_->track_count()) + " tracks";

@@ -3,30 +3,20 @@
 // through a file of this process with the format's ending. Any exception other than
 // tessera::Error, a sanitizer report, a timeout or a broken invariant (__builtin_trap) is a bug;
 // tests/unit/dti_io/fuzz_corpus_test.cpp replays the corpora through the normal build.
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <filesystem>
-#include <string>
 
+#include "fuzz_input_file.hpp"
 #include "tessera/core/status.hpp"
 
 namespace tessera::fuzz {
 
 template <class Read>
 void dti_file(const std::uint8_t* data, std::size_t size, const char* ext, Read&& read) {
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("tessera-fuzz-dti-" + std::to_string(::getpid()) + ext);
-  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
-    if (size) std::fwrite(data, 1, size, f);
-    std::fclose(f);
-  } else {
-    return;
-  }
+  const auto path = input_file(data, size, "tessera-fuzz-dti-", ext);
+  if (!path) return;
   try {
-    read(path);
+    read(*path);
   } catch (const Error&) {
   }
 }

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <string>
 
+#include "fuzz_input_file.hpp"
 #include "tessera/core/status.hpp"
 #include "tessera/io/mol/structure.hpp"
 #include "tessera/io/traj/frame_check.hpp"
@@ -39,14 +40,9 @@ inline void structure(const std::uint8_t* data, std::size_t size, io::StructureF
 
 // Trajectory readers take a path: the input goes through a file of this process.
 inline void trajectory(const std::uint8_t* data, std::size_t size, const char* ext) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                     ("tessera-fuzz-" + std::to_string(::getpid()) + ext);
-  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
-    if (size) std::fwrite(data, 1, size, f);
-    std::fclose(f);
-  } else {
-    return;
-  }
+  const auto file = input_file(data, size, "tessera-fuzz-", ext);
+  if (!file) return;
+  const std::filesystem::path& path = *file;
   try {
     io::TrajectoryOpenOptions opt;
     opt.use_index_cache = false;

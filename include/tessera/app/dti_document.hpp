@@ -65,6 +65,7 @@ class DtiDocument final : public Document {
  private:
   std::shared_ptr<const dti::TensorVolume> volume_;
   std::unique_ptr<dti::ScalarVolume> fa_;
+  std::size_t masked_in_ = 0;  // the summary is drawn every frame: counted once
   std::optional<dti::Tracks> tracks_;
   std::optional<dti::TrackingStats> stats_;
   std::string tracks_source_;
