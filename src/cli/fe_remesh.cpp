@@ -89,6 +89,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"boundary_edges", r.boundary_edges},
                                     {"feature_edges", r.feature_edges},
                                     {"feature_distance", r.feature_distance},
+                                    {"feature_distance_at", {r.feature_distance_at.x, r.feature_distance_at.y, r.feature_distance_at.z}},
                                     {"warnings", r.warnings},
                                     {"voxel_size", r.voxel_size},
                                     {"valid_voxels", r.valid_voxels},
@@ -96,6 +97,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"peak_rss_mib", peak_rss_mib()},
                                     {"rhombi_removed", r.rhombi_removed},
                                     {"triangles_paired", r.triangles_paired},
+                                    {"feature_diagonals_split", r.feature_diagonals_split},
                                     {"shape_repair", {{"out_of_range_before", r.shape_repair.out_of_range_before},
                                                       {"out_of_range_after", r.shape_repair.out_of_range_after},
                                                       {"nodes_moved", r.shape_repair.nodes_moved},
@@ -107,6 +109,11 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"rim_flat_corners", r.rim_flat_corners},
                                     {"rim_gaps_filled", r.rim_gaps_filled},
                                     {"flipped_shells", r.flipped_shells},
+                                    {"sheets", r.sheets},
+                                    {"t_joint_edges", r.t_joint_edges},
+                                    {"sheets_kept", r.sheets_kept},
+                                    {"stitched_nodes", r.stitched_nodes},
+                                    {"stitch_insertions", r.stitch_insertions},
                                     {"remesh_seconds", r.seconds},
                                     {"seconds", seconds}}
                          .dump(2)

@@ -123,6 +123,11 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
                         what.c_str(), out->quads, out->trias, out->min_angle_deg, out->max_angle_deg, out->hausdorff_to_original,
                         out->hausdorff_from_original, out->boundary_distance);
           wb.log.info(line);
+          if (out->t_joint_edges > 0) {
+            std::snprintf(line, sizeof line, "%s: %d sheets at %d T-joint edges, remeshed one by one and joined (%d nodes merged, %d put into edges)",
+                          what.c_str(), out->sheets, out->t_joint_edges, out->stitched_nodes, out->stitch_insertions);
+            wb.log.info(line);
+          }
           for (const auto& w : out->warnings) wb.log.warning(what + ": " + w);
           wb.log.info("the old mesh is the layer '" + before.label() + "' (hidden: tick it in the layer tree to compare)");
           rs->remesh.last = out;
@@ -135,6 +140,10 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
                        r.quads, r.trias, r.voxel_size, double(r.memory_bytes) / (1024.0 * 1024.0), r.seconds, r.min_angle_deg, r.max_angle_deg,
                        r.max_warping_deg, r.rhombi_removed, r.hausdorff_to_original, r.hausdorff_from_original, r.boundary_distance);
     note_item(gui, "repair.remesh.report");
+    if (r.sheets > 1)
+      ImGui::TextWrapped("%d %s, remeshed one by one%s%s", r.sheets, r.t_joint_edges > 0 ? "sheets at T-joints" : "separate pieces",
+                         r.t_joint_edges > 0 ? " and joined" : "",
+                         r.sheets_kept > 0 ? (", " + std::to_string(r.sheets_kept) + " too thin for the voxel kept as they were").c_str() : "");
     if (r.out_of_range > 0 || !r.warnings.empty())
       ImGui::TextWrapped("%d elements with an angle outside 30..150 deg%s", r.out_of_range, r.warnings.empty() ? "" : "; see the log");
     // The corner angles in 10-degree bins, red outside 30..150 (the thesis's targets).

@@ -85,8 +85,8 @@ struct BlockOut {
 class Builder {
  public:
   Builder(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& params, Progress& progress,
-          DistanceVolumeResult& r)
-      : model_(model), shells_(shells), p_(params), progress_(progress), r_(r) {}
+          DistanceVolumeResult& r, std::span<const std::int32_t> feature_shells)
+      : model_(model), shells_(shells), feature_shells_(feature_shells), p_(params), progress_(progress), r_(r) {}
 
   void run() {
     check_params();
@@ -104,7 +104,7 @@ class Builder {
     fill(blocks);
     progress_.set_stage("volume: feature lines");
     r_.volume.boundary_segments = std::move(ps_.boundary_segments);
-    volume_detail::mark_features(model_, ps_.shells, p_, r_.volume);
+    volume_detail::mark_features(model_, ps_.shells, feature_shells_, p_, r_.volume);
     progress_.report(1.0);
   }
 
@@ -351,7 +351,7 @@ class Builder {
   }
 
   const FeModel& model_;
-  std::span<const std::int32_t> shells_;
+  std::span<const std::int32_t> shells_, feature_shells_;
   const VolumeParams& p_;
   Progress& progress_;
   DistanceVolumeResult& r_;
@@ -363,10 +363,10 @@ class Builder {
 }  // namespace
 
 DistanceVolumeResult build_distance_volume(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& params,
-                                           Progress& progress) {
+                                           Progress& progress, std::span<const std::int32_t> feature_shells) {
   const auto start = std::chrono::steady_clock::now();
   DistanceVolumeResult r;
-  r.status = capture_status([&] { Builder(model, shells, params, progress, r).run(); });
+  r.status = capture_status([&] { Builder(model, shells, params, progress, r, feature_shells).run(); });
   if (!r.status.ok()) r.volume = DistanceVolume();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

@@ -67,17 +67,31 @@ void for_each_cell_on_segment(const glm::dvec3& a, const glm::dvec3& b, const gl
 
 }  // namespace
 
-void mark_features(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& params, DistanceVolume& volume) {
+void mark_features(const FeModel& model, std::span<const std::int32_t> shells, std::span<const std::int32_t> feature_shells,
+                   const VolumeParams& params, DistanceVolume& volume) {
   FeatureParams fp;
   fp.crease_angle = params.feature_angle;
-  fp.only_shells = shells;
+  fp.only_shells = feature_shells.empty() ? shells : feature_shells;
   const FeatureResult fr = detect_features(model, fp);
   throw_if_failed(fr.status);
+  // A sheet of a larger part: its own edges and nodes only (a line of another sheet near it
+  // must not pull its nodes).
+  std::set<std::pair<std::int32_t, std::int32_t>> own_edges;
+  std::set<std::int32_t> own_nodes;
+  if (!feature_shells.empty())
+    for (std::int32_t sh : shells) {
+      const auto c = model.shell_corners(std::size_t(sh));
+      const int n = model.shell_corner_count(std::size_t(sh));
+      for (int k = 0; k < n; ++k) own_nodes.insert(c[k]), own_edges.insert({std::min(c[k], c[(k + 1) % n]), std::max(c[k], c[(k + 1) % n])});
+    }
+  const auto own_edge = [&](std::int32_t a, std::int32_t b) { return feature_shells.empty() || own_edges.count({std::min(a, b), std::max(a, b)}); };
+  const auto own_node = [&](std::int32_t v) { return feature_shells.empty() || own_nodes.count(v); };
   const auto cell_coords = [&](const glm::dvec3& p) { return (p - volume.origin()) / volume.voxel_size(); };
   const glm::ivec3 cells = volume.dims() - 1;
   // Boundary edges are the dual mesh's boundary repair (volume.boundary_segments), not lines to snap to.
   for (std::size_t e = 0; e < fr.feature_edges.size(); ++e) {
     if (!(fr.feature_edge_kinds[e] & (feature_crease | feature_part_border | feature_t_joint))) continue;
+    if (!own_edge(fr.feature_edges[e][0], fr.feature_edges[e][1])) continue;
     const auto seg = std::uint32_t(volume.feature_segments.size());
     const glm::dvec3 a = model.node_position(fr.feature_edges[e][0]), b = model.node_position(fr.feature_edges[e][1]);
     volume.feature_segments.push_back({a, b});
@@ -89,6 +103,7 @@ void mark_features(const FeModel& model, std::span<const std::int32_t> shells, c
   for (const auto& sg : volume.boundary_segments)
     for (const glm::dvec3& p : sg) rim_points.insert({p.x, p.y, p.z});
   for (const auto n : fr.corner_nodes) {
+    if (!own_node(n)) continue;
     const glm::dvec3 p = model.node_position(n);
     const glm::ivec3 c(glm::floor(cell_coords(p)));
     if (!rim_points.count({p.x, p.y, p.z}) && glm::all(glm::greaterThanEqual(c, glm::ivec3(0))) && glm::all(glm::lessThan(c, cells)))

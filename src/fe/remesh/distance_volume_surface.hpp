@@ -43,9 +43,10 @@ struct PartSurface {
 /// shells, a bad index, nothing but degenerate shells, or a non-orientable part.
 PartSurface prepare_surface(const FeModel& model, std::span<const std::int32_t> shells);
 
-/// Fills volume.feature_segments / feature_corners from fe::detect_features over the part, and
-/// marks the cells each segment passes through and the cells holding a corner.
-void mark_features(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& params,
-                   DistanceVolume& volume);
+/// Fills volume.feature_segments / feature_corners from fe::detect_features over
+/// `feature_shells` (empty: `shells`), the edges of `shells` only, and marks the cells each
+/// segment passes through and the cells holding a corner.
+void mark_features(const FeModel& model, std::span<const std::int32_t> shells, std::span<const std::int32_t> feature_shells,
+                   const VolumeParams& params, DistanceVolume& volume);
 
 }  // namespace tessera::fe::volume_detail

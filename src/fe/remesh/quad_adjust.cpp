@@ -100,12 +100,13 @@ int remove_rhombi(QuadMesh& mesh) {
 }
 
 int pair_triangles(QuadMesh& mesh) {
-  // Each edge shared by two triangles, with the quad the pair would make (in the triangles' orientation).
+  // Each edge shared by two triangles and nothing else (an edge of three elements is a T-joint
+  // line), with the quad the pair would make (in the triangles' orientation).
   std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::size_t>> at_edge;
   for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-    if (mesh.faces[f][3] >= 0) continue;
-    for (int k = 0; k < 3; ++k) {
-      const std::int32_t a = mesh.faces[f][std::size_t(k)], b = mesh.faces[f][std::size_t((k + 1) % 3)];
+    const int n = corners(mesh.faces[f]);
+    for (int k = 0; k < n; ++k) {
+      const std::int32_t a = mesh.faces[f][std::size_t(k)], b = mesh.faces[f][std::size_t((k + 1) % n)];
       at_edge[{std::min(a, b), std::max(a, b)}].push_back(f);
     }
   }
@@ -116,7 +117,7 @@ int pair_triangles(QuadMesh& mesh) {
   };
   std::vector<Candidate> candidates;
   for (const auto& [e, tris] : at_edge) {
-    if (tris.size() != 2) continue;
+    if (tris.size() != 2 || mesh.faces[tris[0]][3] >= 0 || mesh.faces[tris[1]][3] >= 0) continue;
     const auto& t0 = mesh.faces[tris[0]];
     const auto& t1 = mesh.faces[tris[1]];
     // t0 runs ... a -> b ..., t1 runs b -> a; the quad is t0's apex, a, t1's apex, b in t0's order.

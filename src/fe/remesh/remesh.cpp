@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <unordered_map>
 
 #include "shape_mender.hpp"
 #include "tessera/fe/quality/quality_metrics.hpp"
 #include "tessera/fe/relax/relax.hpp"
 #include "tessera/fe/remesh/quad_adjust.hpp"
+#include "tessera/fe/remesh/sheets.hpp"
 
 namespace tessera::fe {
 
@@ -62,6 +64,47 @@ void project_onto_part(QuadMesh& mesh, const mend::PartGeometry& part, double re
   }
 }
 
+// The elements of `shells` as they are, for a sheet the volume cannot resolve.
+QuadMesh original_mesh(const FeModel& model, std::span<const std::int32_t> shells) {
+  QuadMesh m;
+  std::unordered_map<std::int32_t, std::int32_t> index;
+  for (std::int32_t sh : shells) {
+    auto c = model.shell_corners(std::size_t(sh));
+    for (auto& v : c) {
+      if (v < 0) continue;
+      const auto [it, fresh] = index.emplace(v, std::int32_t(m.nodes.size()));
+      if (fresh) m.nodes.push_back(model.node_position(std::size_t(v)));
+      v = it->second;
+    }
+    m.faces.push_back(c);
+  }
+  return m;
+}
+
+// Volume, dual mesh and quad adjustment of one sheet (or the whole part) into `out`; the
+// counts go into `r`.
+Status remesh_sheet(const FeModel& model, std::span<const std::int32_t> shells, std::span<const std::int32_t> feature_shells,
+                    const VolumeParams& volume, const RemeshParams& params, Progress& progress, RemeshResult& r, QuadMesh& out) {
+  DistanceVolumeResult vol = build_distance_volume(model, shells, volume, progress, feature_shells);
+  if (!vol.status.ok()) return vol.status;
+  r.voxel_size = vol.volume.voxel_size();
+  r.valid_voxels += vol.volume.valid_count();
+  r.memory_bytes = std::max(r.memory_bytes, vol.volume.memory_bytes());
+  r.flipped_shells += vol.flipped_shells;
+  DualMeshResult dual = extract_dual_mesh(vol.volume, progress);
+  r.feature_nodes += dual.feature_nodes, r.corner_nodes += dual.corner_nodes, r.boundary_nodes += dual.boundary_nodes;
+  r.rim_folds += dual.rim_folds, r.rim_flat_corners += dual.rim_flat_corners, r.rim_gaps_filled += dual.rim_gaps_filled;
+  if (dual.mesh.faces.empty())
+    return Status::error(StatusCode::invalid_input, "remesh: the volume gives no surface (a part thinner than or as small as a voxel of " +
+                                                        std::to_string(r.voxel_size) + "?)");
+  if (params.remove_rhombi) r.rhombi_removed += remove_rhombi(dual.mesh);
+  if (params.pair_triangles) r.triangles_paired += pair_triangles(dual.mesh) + pair_triangles_through_quads(dual.mesh);
+  // After the pairing, which would join the two halves of a flat quad again.
+  r.feature_diagonals_split += split_on_feature_diagonals(dual.mesh, vol.volume.feature_segments, 0.05 * r.voxel_size);
+  out = std::move(dual.mesh);
+  return Status::success();
+}
+
 }  // namespace
 
 RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> shells_in, const VolumeParams& volume,
@@ -73,43 +116,66 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
     if (shells.empty())
       for (std::size_t s = 0; s < model.shell_count(); ++s) shells.push_back(std::int32_t(s));
     if (shells.empty()) return Status::error(StatusCode::invalid_input, "remesh: the part has no shells");
-    DistanceVolumeResult vol = build_distance_volume(model, shells, volume, progress);
-    if (!vol.status.ok()) return vol.status;
-    r.voxel_size = vol.volume.voxel_size();
-    r.valid_voxels = vol.volume.valid_count();
-    r.memory_bytes = vol.volume.memory_bytes();
-    r.flipped_shells = vol.flipped_shells;
-    DualMeshResult dual = extract_dual_mesh(vol.volume, progress);
-    r.feature_nodes = dual.feature_nodes, r.corner_nodes = dual.corner_nodes, r.boundary_nodes = dual.boundary_nodes;
-    r.rim_folds = dual.rim_folds, r.rim_flat_corners = dual.rim_flat_corners, r.rim_gaps_filled = dual.rim_gaps_filled;
-    if (dual.mesh.faces.empty())
-      return Status::error(StatusCode::invalid_input, "remesh: the volume gives no surface (a part thinner than or as small as a voxel of " +
-                                                          std::to_string(r.voxel_size) + "?)");
-    if (params.remove_rhombi) r.rhombi_removed = remove_rhombi(dual.mesh);
-    if (params.pair_triangles) r.triangles_paired = pair_triangles(dual.mesh) + pair_triangles_through_quads(dual.mesh);
+    // A part with T-joints is remeshed sheet by sheet at the part's voxel size, the sheets then
+    // joined along the T-joint lines (sheets.hpp).
+    const SheetSplit split = split_sheets(model, shells);
+    const bool sheets = split.sheets.size() > 1;
+    VolumeParams vp = volume;
+    if (sheets && !vp.voxel_size) vp.voxel_size = part_voxel_size(model, shells, volume);
+    r.sheets = int(split.sheets.size());
+    r.t_joint_edges = int(split.t_joint_lines.size());
+    QuadMesh combined;
+    std::vector<int> face_sheet;
+    for (std::size_t s = 0; s < split.sheets.size(); ++s) {
+      const std::vector<std::int32_t>& sheet = sheets ? split.sheets[s] : shells;
+      QuadMesh part_mesh;
+      const Status made = remesh_sheet(model, sheet, sheets ? std::span<const std::int32_t>(shells) : std::span<const std::int32_t>(), vp,
+                                       params, progress, r, part_mesh);
+      if (made.code == StatusCode::cancelled || (!made.ok() && !sheets)) return made;
+      if (!made.ok()) {  // too small or thin for the voxel: kept as it was
+        part_mesh = original_mesh(model, sheet), ++r.sheets_kept;
+      }
+      const auto base = std::int32_t(combined.nodes.size());
+      combined.nodes.insert(combined.nodes.end(), part_mesh.nodes.begin(), part_mesh.nodes.end());
+      for (auto f : part_mesh.faces) {
+        for (auto& v : f)
+          if (v >= 0) v += base;
+        combined.faces.push_back(f), face_sheet.push_back(int(s));
+      }
+    }
+    if (sheets) {
+      const StitchResult st = stitch_sheets(combined, face_sheet, split.t_joint_lines, r.voxel_size);
+      r.stitched_nodes = st.merged, r.stitch_insertions = st.inserted;
+      // A stitched node can make a sheet's quad have its diagonal on the line the other sheet's edge runs along.
+      r.feature_diagonals_split += split_on_feature_diagonals(combined, split.t_joint_lines, 0.05 * r.voxel_size);
+      if (r.sheets_kept > 0)
+        r.warnings.push_back(std::to_string(r.sheets_kept) + " of " + std::to_string(r.sheets) +
+                             " sheets between T-joints are too small or thin for the voxel and are kept as they were");
+    }
+    QuadMesh& mesh = combined;
     if (params.relax) {
-      const FeModel fresh = quad_mesh_model(dual.mesh);
+      const FeModel fresh = quad_mesh_model(mesh);
       RelaxParams rp;
       rp.crease_angle = volume.feature_angle;
       const RelaxResult relaxed = relax(fresh, rp, progress);
       if (relaxed.status.code == StatusCode::cancelled) return relaxed.status;
-      for (std::size_t i = 0; i < relaxed.nodes.size(); ++i) dual.mesh.nodes[std::size_t(relaxed.nodes[i])] = relaxed.positions[i];
+      for (std::size_t i = 0; i < relaxed.nodes.size(); ++i) mesh.nodes[std::size_t(relaxed.nodes[i])] = relaxed.positions[i];
     }
     ShapeRepairParams sp;
     sp.feature_angle = volume.feature_angle;
     const mend::PartGeometry part(model, shells, sp.feature_angle);  // the surface, boundary and creases the nodes go onto
-    project_onto_part(dual.mesh, part, 2 * r.voxel_size);
+    project_onto_part(mesh, part, 2 * r.voxel_size);
     if (params.repair_shapes) {
-      r.shape_repair = mend::repair_shapes(dual.mesh, part, r.voxel_size, sp);
+      r.shape_repair = mend::repair_shapes(mesh, part, r.voxel_size, sp);
       // The moves and splits leave triangles that now pair into quads within the limits.
-      if (const int paired = params.pair_triangles ? pair_triangles(dual.mesh) + pair_triangles_through_quads(dual.mesh, 10) : 0) {
+      if (const int paired = params.pair_triangles ? pair_triangles(mesh) + pair_triangles_through_quads(mesh, 10) : 0) {
         r.triangles_paired += paired;
-        const ShapeRepairResult again = mend::repair_shapes(dual.mesh, part, r.voxel_size, sp);
+        const ShapeRepairResult again = mend::repair_shapes(mesh, part, r.voxel_size, sp);
         r.shape_repair.out_of_range_after = again.out_of_range_after;
         r.shape_repair.nodes_moved += again.nodes_moved, r.shape_repair.pairs_resplit += again.pairs_resplit;
       }
     }
-    r.mesh = std::move(dual.mesh);
+    r.mesh = std::move(combined);
     static_cast<RemeshFigures&>(r) = measure_remesh(r.mesh, model, shells, progress, volume.feature_angle);
     // Strips narrower than about a voxel have no room for a row of quads between their rims and
     // are trimmed away: say so rather than leave it to the Hausdorff figure.

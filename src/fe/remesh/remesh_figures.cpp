@@ -59,7 +59,7 @@ void measure_features(const QuadMesh& mesh, const FeModel& model, std::span<cons
   if (!old_f.status.ok()) return;
   std::vector<std::array<glm::dvec3, 2>> old_creases, new_creases;
   for (std::size_t e = 0; e < old_f.feature_edges.size(); ++e)
-    if (old_f.feature_edge_kinds[e] & feature_crease)
+    if (old_f.feature_edge_kinds[e] & (feature_crease | feature_t_joint))
       old_creases.push_back({model.node_position(std::size_t(old_f.feature_edges[e][0])), model.node_position(std::size_t(old_f.feature_edges[e][1]))});
   r.feature_edges = int(old_creases.size());
   if (old_creases.empty()) return;
@@ -67,14 +67,17 @@ void measure_features(const QuadMesh& mesh, const FeModel& model, std::span<cons
   FeatureParams np;
   np.crease_angle = feature_angle;
   const FeatureResult new_f = detect_features(fresh, np);
+  // A crease closer to the rim than about half a voxel (a lip) has no room for an element row
+  // beside it: the new mesh keeps it on its boundary, which is a feature line too.
   for (std::size_t e = 0; e < new_f.feature_edges.size(); ++e)
-    if (new_f.feature_edge_kinds[e] & feature_crease)
+    if (new_f.feature_edge_kinds[e] & (feature_crease | feature_boundary | feature_t_joint))
       new_creases.push_back({fresh.node_position(std::size_t(new_f.feature_edges[e][0])), fresh.node_position(std::size_t(new_f.feature_edges[e][1]))});
   const SegmentGrid grid(std::move(new_creases));
   for (const auto& c : old_creases)
     for (double t : {0.0, 0.5, 1.0}) {
-      const double best = grid.distance(glm::mix(c[0], c[1], t));
-      if (std::isfinite(best)) r.feature_distance = std::max(r.feature_distance, best);
+      const glm::dvec3 p = glm::mix(c[0], c[1], t);
+      const double best = grid.distance(p);
+      if (std::isfinite(best) && best > r.feature_distance) r.feature_distance = best, r.feature_distance_at = p;
     }
 }
 

@@ -46,7 +46,7 @@ std::optional<SegmentGrid::Hit> SegmentGrid::closest(const glm::dvec3& p, double
           if (it == cells_.end()) continue;
           for (std::uint32_t i : it->second) consider(i);
         }
-    if (best.distance <= r * cell_) return best;
+    if (best.distance <= r * cell_) return best.distance <= reach ? std::optional<Hit>(best) : std::nullopt;
     if (reach < r * cell_) return std::nullopt;  // nothing within reach
   }
   for (std::uint32_t i = 0; i < segs_.size(); ++i) consider(i);  // far from all: every one

@@ -17,7 +17,7 @@ std::vector<std::array<glm::dvec3, 2>> creases_of(const FeModel& model, std::spa
   const FeatureResult f = detect_features(model, fp);
   std::vector<std::array<glm::dvec3, 2>> out;
   for (std::size_t e = 0; e < f.feature_edges.size(); ++e)
-    if (f.feature_edge_kinds[e] & feature_crease)
+    if (f.feature_edge_kinds[e] & (feature_crease | feature_t_joint))
       out.push_back({model.node_position(std::size_t(f.feature_edges[e][0])), model.node_position(std::size_t(f.feature_edges[e][1]))});
   return out;
 }

@@ -121,8 +121,10 @@ struct DistanceVolumeResult {
   Status status;                // invalid_input: no shells, a non-orientable part; resource_exhausted-like: too large (message says how large)
 };
 
-/// The signed distance volume of `shells` of `model` (all shells when empty).
+/// The signed distance volume of `shells` of `model` (all shells when empty). Feature lines are
+/// those of `feature_shells` (default: `shells`) along edges of `shells`: a sheet of a part
+/// (sheets.hpp) keeps the T-joint lines where the other sheets stand on it.
 DistanceVolumeResult build_distance_volume(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& params = {},
-                                           Progress& progress = Progress::none());
+                                           Progress& progress = Progress::none(), std::span<const std::int32_t> feature_shells = {});
 
 }  // namespace tessera::fe

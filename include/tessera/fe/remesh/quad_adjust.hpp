@@ -3,6 +3,12 @@
 // their neighbours; their nodes have odd degree (3 and 5) where the regular grid's have 4. Such a
 // quad goes by contracting its diagonal between the two lower-degree nodes into one node, which
 // leaves four quads of one orientation.
+#include <array>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
 #include "tessera/fe/remesh/dual_mesh.hpp"
 
 namespace tessera::fe {
@@ -27,6 +33,12 @@ int pair_triangles(QuadMesh& mesh);
 /// already gets no worse). Shorter paths first, then the best shapes; repeated until nothing
 /// changes. Returns how many pairs of triangles went.
 int pair_triangles_through_quads(QuadMesh& mesh, int max_quads = 4);
+
+/// Splits each quad whose diagonal runs along one of `lines` (within `tolerance`) into the two
+/// triangles on either side of it: where a crease or T-joint line crosses the grid diagonally,
+/// the nodes snapped onto it make such quads, folded along the line at a crease and leaving no
+/// edge on it for the sheet standing there at a T-joint. Returns how many were split.
+int split_on_feature_diagonals(QuadMesh& mesh, std::span<const std::array<glm::dvec3, 2>> lines, double tolerance);
 
 /// Drops the nodes no face uses, renumbering the faces.
 void drop_unused_nodes(QuadMesh& mesh);

@@ -42,10 +42,15 @@ struct RemeshResult : RemeshFigures {
   std::size_t valid_voxels = 0, memory_bytes = 0;
   int rhombi_removed = 0;
   int triangles_paired = 0;  // quads made of two triangles
+  int feature_diagonals_split = 0;  // quads folded along a feature line on their diagonal, split in two (quad_adjust.hpp)
   ShapeRepairResult shape_repair;  // of the elements still out of range after the relaxation
   int feature_nodes = 0, corner_nodes = 0, boundary_nodes = 0;
   int rim_folds = 0, rim_flat_corners = 0, rim_gaps_filled = 0;  // of the rim trim (DualMeshResult)
   int flipped_shells = 0;  // of the original part, to orient it for the sign
+  int sheets = 1;          // the part split at its T-joints (sheets.hpp), each remeshed alone
+  int t_joint_edges = 0;   // edges of three or more elements of the original part
+  int sheets_kept = 0;     // sheets too small or thin for the voxel, kept as they were
+  int stitched_nodes = 0, stitch_insertions = 0;  // of joining the sheets (StitchResult)
   double seconds = 0;
   std::vector<std::string> warnings;  // what the user should know of the result (parts of the original left uncovered, ...)
   Status status;

@@ -25,7 +25,8 @@ struct RemeshFigures {
   glm::dvec3 boundary_distance_at{0.0};   // where on the new boundary it is
   int boundary_edges = 0;                 // of the new mesh (0: closed)
   int feature_edges = 0;                  // creases of the original part (elements meeting at more than feature_angle)
-  double feature_distance = 0;            // largest distance of a point of those creases to the new mesh's creases (0: none)
+  double feature_distance = 0;            // largest distance of a point of those creases to the new mesh's feature lines: creases and boundary (0: none)
+  glm::dvec3 feature_distance_at{0.0};    // that point of the original crease
 };
 
 /// The boundary edges of `shells` of `model` (used by one of them), as segments.

@@ -1,0 +1,50 @@
+#pragma once
+// A part with T-joints (a bracket standing on a wall: edges of three or more elements) is no one
+// sheet a signed distance can describe: the wall's two sides differ in sign, and the bracket's
+// sheet runs into the wall. It is split into sheets that are each a surface with a rim, remeshed
+// one by one with the T-joint lines kept as feature lines, and the new sheets are joined again
+// along those lines (stitch_sheets). docs/remesh.md, "T-joints".
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "tessera/fe/model/model.hpp"
+#include "tessera/fe/remesh/distance_volume.hpp"
+#include "tessera/fe/remesh/dual_mesh.hpp"
+
+namespace tessera::fe {
+
+struct SheetSplit {
+  std::vector<std::vector<std::int32_t>> sheets;        // shells of each sheet (one sheet: no T-joints)
+  std::vector<std::array<glm::dvec3, 2>> t_joint_lines;  // the edges of three or more elements, as segments
+};
+
+/// Splits `shells` of `model` at its T-joint edges. At such an edge the elements are paired
+/// where one continues the other (their directions away from the edge within 60 degrees of
+/// straight on), most nearly straight first; the elements left over end at the edge. Sheets are
+/// the elements connected through edges of two elements and through those pairs.
+SheetSplit split_sheets(const FeModel& model, std::span<const std::int32_t> shells);
+
+/// The voxel size build_distance_volume chooses for all of `shells`, so every sheet of a part
+/// is remeshed at the part's size: params.voxel_size, else the median (or the shortest, at least
+/// a 2048th of the extent) element edge of non-zero length.
+double part_voxel_size(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& params);
+
+struct StitchResult {
+  int merged = 0;    // nodes of one sheet merged with a node of another on a T-joint line
+  int inserted = 0;  // times a node of a line went into an element edge along it (no hanging nodes)
+  int dropped = 0;   // elements that collapsed in the merge
+};
+
+/// Joins the sheets of `mesh` (face f belongs to sheet face_sheet[f]; sheets share no nodes)
+/// along `lines`: the nodes of each sheet within a twentieth of `size` of a line merge with the
+/// nearest such node of a sheet taken before (sheets running on through the line first) within
+/// 0.6 `size`, one to one where they can; a node of a line left inside the edge of another
+/// sheet's element along the line is put into that element (a triangle becomes a quad, a quad a
+/// quad and a triangle), so the mesh is conforming.
+StitchResult stitch_sheets(QuadMesh& mesh, std::span<const int> face_sheet, std::span<const std::array<glm::dvec3, 2>> lines, double size);
+
+}  // namespace tessera::fe

@@ -1,0 +1,212 @@
+// Parts with T-joints (fe/remesh/sheets): split into sheets at the edges of three or more
+// elements, each sheet remeshed alone with the T-joint line kept, the sheets joined again along it
+// without hanging nodes; quads folded along a feature line on their diagonal split in two.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "tessera/fe/remesh/quad_adjust.hpp"
+#include "tessera/fe/remesh/remesh.hpp"
+#include "tessera/fe/remesh/sheets.hpp"
+#include "tessera/io/fe/fe_io.hpp"
+#include "test_paths.hpp"
+
+using namespace tessera;
+using namespace tessera::fe;
+
+namespace {
+
+// A wall of 8 x 6 unit quads in z = 0 and a bracket of 4 x 3 standing on it along y = 3
+// (x in [2, 6], z in [0, 3]), sharing the wall's nodes on that line; turned by `turn` radians
+// about z and shifted off the voxel grid.
+FeModel wall_with_bracket(double turn) {
+  FeModel m;
+  const int part = m.push_part({.id = 7, .name = "wall+bracket"});
+  std::map<std::array<int, 3>, std::int32_t> ids;
+  const double c = std::cos(turn), s = std::sin(turn);
+  auto node = [&](int x, int y, int z) {
+    auto [it, fresh] = ids.try_emplace({x, y, z}, std::int32_t(ids.size()));
+    if (fresh) m.push_node(it->second + 1, glm::dvec3(0.13 + c * x - s * y, 0.29 + s * x + c * y, 0.31 + z));
+    return it->second;
+  };
+  int id = 1;
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 8; ++i) m.push_shell(id++, part, {node(i, j, 0), node(i + 1, j, 0), node(i + 1, j + 1, 0), node(i, j + 1, 0)}, "CQUAD4");
+  for (int k = 0; k < 3; ++k)
+    for (int i = 2; i < 6; ++i) m.push_shell(id++, part, {node(i, 3, k), node(i + 1, 3, k), node(i + 1, 3, k + 1), node(i, 3, k + 1)}, "CQUAD4");
+  m.finish_read(nullptr);
+  return m;
+}
+
+VolumeParams voxel_of(double h) {
+  VolumeParams p;
+  p.voxel_size = h;
+  return p;
+}
+
+std::map<std::pair<std::int32_t, std::int32_t>, int> edge_uses_of(const QuadMesh& mesh) {
+  std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
+  for (const auto& f : mesh.faces) {
+    const int n = f[3] < 0 ? 3 : 4;
+    for (int k = 0; k < n; ++k) ++uses[{std::min(f[k], f[(k + 1) % n]), std::max(f[k], f[(k + 1) % n])}];
+  }
+  return uses;
+}
+
+double distance_to_segment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
+  const double t = std::clamp(glm::dot(p - a, b - a) / glm::dot(b - a, b - a), 0.0, 1.0);
+  return glm::length(a + t * (b - a) - p);
+}
+
+}  // namespace
+
+TEST(Sheets, ATJointSplitsIntoTheWallAndTheBracket) {
+  const FeModel m = wall_with_bracket(0);
+  const SheetSplit split = split_sheets(m, std::vector<std::int32_t>{});
+  EXPECT_TRUE(split.sheets.empty()) << "no shells, no sheets";
+  std::vector<std::int32_t> all(m.shell_count());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = std::int32_t(i);
+  const SheetSplit s = split_sheets(m, all);
+  ASSERT_EQ(s.sheets.size(), 2u);
+  EXPECT_EQ(s.sheets[0].size(), 48u) << "the wall runs on through the line";
+  EXPECT_EQ(s.sheets[1].size(), 12u) << "the bracket ends on it";
+  EXPECT_EQ(s.t_joint_lines.size(), 4u);
+}
+
+TEST(Sheets, AnXJointPairsTheStraightElements) {
+  // Two 4 x 4 plates crossing along x = 2 (one in z = 0, one in y = 2): each stays one sheet.
+  FeModel m;
+  const int part = m.push_part({.id = 1, .name = "X"});
+  std::map<std::array<int, 3>, std::int32_t> ids;
+  auto node = [&](int x, int y, int z) {
+    auto [it, fresh] = ids.try_emplace({x, y, z}, std::int32_t(ids.size()));
+    if (fresh) m.push_node(it->second + 1, glm::dvec3(x, y, z));
+    return it->second;
+  };
+  int id = 1;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      m.push_shell(id++, part, {node(i, j, 0), node(i + 1, j, 0), node(i + 1, j + 1, 0), node(i, j + 1, 0)}, "CQUAD4");
+      m.push_shell(id++, part, {node(i, 2, j - 2), node(i + 1, 2, j - 2), node(i + 1, 2, j - 1), node(i, 2, j - 1)}, "CQUAD4");
+    }
+  m.finish_read(nullptr);
+  std::vector<std::int32_t> all(m.shell_count());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = std::int32_t(i);
+  const SheetSplit s = split_sheets(m, all);
+  ASSERT_EQ(s.sheets.size(), 2u);
+  EXPECT_EQ(s.sheets[0].size(), 16u);
+  EXPECT_EQ(s.sheets[1].size(), 16u);
+  for (std::int32_t sh : s.sheets[0]) EXPECT_EQ(sh % 2, 0) << "the z = 0 plate's elements together";
+}
+
+TEST(Sheets, StitchingPutsTheWallsNodesIntoTheBracketsEdges) {
+  // Sheet 0: a strip of 4 unit quads along the line y = 0 (nodes at x = 0..4) on both sides;
+  // sheet 1: two quads 2 wide standing on it (nodes at x = 0, 2, 4 on the line).
+  QuadMesh mesh;
+  for (int x = 0; x <= 4; ++x) mesh.nodes.push_back({x, -1, 0}), mesh.nodes.push_back({x, 0, 0}), mesh.nodes.push_back({x, 1, 0});
+  std::vector<int> sheet;
+  for (int x = 0; x < 4; ++x) {
+    const int b = 3 * x;
+    mesh.faces.push_back({b, b + 3, b + 4, b + 1}), sheet.push_back(0);
+    mesh.faces.push_back({b + 1, b + 4, b + 5, b + 2}), sheet.push_back(0);
+  }
+  const auto base = std::int32_t(mesh.nodes.size());
+  for (int x = 0; x <= 4; x += 2) mesh.nodes.push_back({x + 0.01, 0.0, 0.0}), mesh.nodes.push_back({x, 0.0, 2.0});
+  for (int k = 0; k < 2; ++k) mesh.faces.push_back({base + 2 * k, base + 2 * k + 2, base + 2 * k + 3, base + 2 * k + 1}), sheet.push_back(1);
+  const std::vector<std::array<glm::dvec3, 2>> line{{glm::dvec3(0, 0, 0), glm::dvec3(4, 0, 0)}};
+  const StitchResult r = stitch_sheets(mesh, sheet, line, 1.0);
+  EXPECT_EQ(r.merged, 3) << "the bracket's three nodes on the line";
+  EXPECT_EQ(r.inserted, 2) << "the wall's nodes at x = 1 and 3 go into the bracket's edges";
+  EXPECT_EQ(r.dropped, 0);
+  EXPECT_EQ(mesh.nodes.size(), 18u) << "the merged nodes are gone: 15 + 6 - 3";
+  // Conforming: every edge on the line is used by the two wall elements and one of the bracket.
+  int on_line = 0;
+  for (const auto& [e, n] : edge_uses_of(mesh)) {
+    const glm::dvec3 a = mesh.nodes[std::size_t(e.first)], b = mesh.nodes[std::size_t(e.second)];
+    if (std::abs(a.y) > 1e-9 || std::abs(b.y) > 1e-9 || std::abs(a.z) > 1e-9 || std::abs(b.z) > 1e-9) continue;
+    ++on_line;
+    EXPECT_EQ(n, 3) << "edge x " << a.x << " .. " << b.x;
+  }
+  EXPECT_EQ(on_line, 4);
+}
+
+TEST(Sheets, AQuadFoldedAlongAFeatureDiagonalIsSplitThere) {
+  QuadMesh mesh;
+  mesh.nodes = {{0, 0, 0}, {1, 0, 1}, {1, 1, 0}, {0, 1, 1}, {2, 0, 0}, {2, 1, 0}};
+  mesh.faces = {{0, 1, 2, 3}, {1, 4, 5, 2}};
+  // The line runs along the first quad's diagonal 0-2; the second quad only touches it at node 2.
+  const std::vector<std::array<glm::dvec3, 2>> line{{glm::dvec3(-1, -1, 0), glm::dvec3(2, 2, 0)}};
+  EXPECT_EQ(split_on_feature_diagonals(mesh, line, 0.01), 1);
+  ASSERT_EQ(mesh.faces.size(), 3u);
+  EXPECT_EQ(mesh.faces[0], (std::array<std::int32_t, 4>{0, 1, 2, -1}));
+  EXPECT_EQ(mesh.faces[2], (std::array<std::int32_t, 4>{2, 3, 0, -1}));
+  EXPECT_EQ(mesh.faces[1], (std::array<std::int32_t, 4>{1, 4, 5, 2})) << "untouched";
+  EXPECT_EQ(split_on_feature_diagonals(mesh, {}, 0.01), 0);
+}
+
+class BracketOnAWall : public ::testing::TestWithParam<double> {};
+
+TEST_P(BracketOnAWall, IsRemeshedAsTwoSheetsJoinedAlongTheLine) {
+  const double turn = GetParam();
+  const FeModel m = wall_with_bracket(turn);
+  const double h = 0.5;
+  const RemeshResult r = remesh_part(m, {}, voxel_of(h));
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  std::printf("turn %.2f: %d quads, %d triangles, %d merged, %d inserted, %d diagonals split, boundary %.3f\n", turn, r.quads, r.trias,
+              r.stitched_nodes, r.stitch_insertions, r.feature_diagonals_split, r.boundary_distance);
+  EXPECT_EQ(r.sheets, 2);
+  EXPECT_EQ(r.sheets_kept, 0);
+  EXPECT_EQ(r.t_joint_edges, 4);
+  EXPECT_EQ(r.out_of_range, 0) << "angles " << r.min_angle_deg << " .. " << r.max_angle_deg;
+  EXPECT_GE(double(r.quads) / double(r.quads + r.trias), 0.95);
+  EXPECT_LE(r.boundary_distance, 0.5 * h);
+  EXPECT_LE(r.hausdorff_to_original, 1.0 * h);
+  EXPECT_LE(r.hausdorff_from_original, 1.0 * h);
+  EXPECT_LE(r.feature_distance, 0.5 * h) << "the T-joint line is kept";
+  // The line (x in [2, 6] at y = 3, z = 0 before the turn) is an edge line of three elements
+  // along its whole length, and no boundary edge of the new mesh lies on it (no gap, no
+  // hanging node).
+  const double c = std::cos(turn), s = std::sin(turn);
+  const auto at = [&](double x, double y, double z) { return glm::dvec3(0.13 + c * x - s * y, 0.29 + s * x + c * y, 0.31 + z); };
+  const glm::dvec3 a = at(2, 3, 0), b = at(6, 3, 0);
+  double joint = 0;
+  for (const auto& [e, n] : edge_uses_of(r.mesh)) {
+    const glm::dvec3 p = r.mesh.nodes[std::size_t(e.first)], q = r.mesh.nodes[std::size_t(e.second)];
+    const bool along = distance_to_segment(p, a, b) < 1e-6 && distance_to_segment(q, a, b) < 1e-6;
+    if (n == 1) {
+      EXPECT_FALSE(along) << "a boundary edge on the T-joint line at " << p.x << " " << p.y;
+    }
+    if (n == 3 && along) joint += glm::length(q - p);
+    EXPECT_LE(n, 3);
+  }
+  EXPECT_NEAR(joint, 4.0, 1e-6) << "the whole line is joined";
+}
+
+// Along the grid, and across it (the wall's nodes snapped onto the line in a staircase).
+INSTANTIATE_TEST_SUITE_P(Turns, BracketOnAWall, ::testing::Values(0.0, 0.3, 0.5));
+
+TEST(Sheets, ISatPart7WallsAndBracketsMeetTheBars) {
+  // Four walls with 16 brackets on 80 T-joint edges (docs/remesh.md, "T-joints"): the brackets,
+  // strips about a voxel wide, are kept as they were and joined to the remeshed walls.
+  const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__ISat_Dploy_Sm.dat"));
+  std::vector<std::int32_t> shells;
+  for (std::size_t sh = 0; sh < read.model.shell_count(); ++sh)
+    if (read.model.part(std::size_t(read.model.shell_part(sh))).id == 7) shells.push_back(std::int32_t(sh));
+  ASSERT_EQ(shells.size(), 776u);
+  const RemeshResult r = remesh_part(read.model, shells);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  std::printf("ISat part 7: %d sheets (%d kept), %d quads, %d triangles, angles %.1f .. %.1f, boundary %.3f voxel, %d merged, %d inserted\n",
+              r.sheets, r.sheets_kept, r.quads, r.trias, r.min_angle_deg, r.max_angle_deg, r.boundary_distance / r.voxel_size, r.stitched_nodes,
+              r.stitch_insertions);
+  EXPECT_EQ(r.sheets, 20);
+  EXPECT_EQ(r.t_joint_edges, 80);
+  EXPECT_EQ(r.out_of_range, 0);
+  EXPECT_LE(r.boundary_distance, 0.5 * r.voxel_size);
+  EXPECT_LE(r.hausdorff_to_original, 1.0 * r.voxel_size);
+  EXPECT_LE(r.hausdorff_from_original, 1.0 * r.voxel_size);
+  EXPECT_LE(r.feature_distance, 0.5 * r.voxel_size);
+  EXPECT_GE(double(r.quads) / double(r.quads + r.trias), 0.96);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("kept as they were"), std::string::npos) << r.warnings[0];
+}
