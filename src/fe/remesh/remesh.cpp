@@ -81,8 +81,8 @@ QuadMesh original_mesh(const FeModel& model, std::span<const std::int32_t> shell
   return m;
 }
 
-// Volume, dual mesh and quad adjustment of one sheet (or the whole part) into `out`; the
-// counts go into `r`.
+// Volume, dual mesh and quad adjustment of one sheet (or the whole part) into `out`, which stays
+// empty where the volume gives no surface; the counts go into `r`.
 Status remesh_sheet(const FeModel& model, std::span<const std::int32_t> shells, std::span<const std::int32_t> feature_shells,
                     const VolumeParams& volume, const RemeshParams& params, Progress& progress, RemeshResult& r, QuadMesh& out) {
   DistanceVolumeResult vol = build_distance_volume(model, shells, volume, progress, feature_shells);
@@ -94,9 +94,7 @@ Status remesh_sheet(const FeModel& model, std::span<const std::int32_t> shells, 
   DualMeshResult dual = extract_dual_mesh(vol.volume, progress);
   r.feature_nodes += dual.feature_nodes, r.corner_nodes += dual.corner_nodes, r.boundary_nodes += dual.boundary_nodes;
   r.rim_folds += dual.rim_folds, r.rim_flat_corners += dual.rim_flat_corners, r.rim_gaps_filled += dual.rim_gaps_filled;
-  if (dual.mesh.faces.empty())
-    return Status::error(StatusCode::invalid_input, "remesh: the volume gives no surface (a part thinner than or as small as a voxel of " +
-                                                        std::to_string(r.voxel_size) + "?)");
+  if (dual.mesh.faces.empty()) return Status::success();  // `out` stays empty: thinner than or as small as a voxel
   if (params.remove_rhombi) r.rhombi_removed += remove_rhombi(dual.mesh);
   if (params.pair_triangles) r.triangles_paired += pair_triangles(dual.mesh) + pair_triangles_through_quads(dual.mesh);
   // After the pairing, which would join the two halves of a flat quad again.
@@ -131,9 +129,14 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
       QuadMesh part_mesh;
       const Status made = remesh_sheet(model, sheet, sheets ? std::span<const std::int32_t>(shells) : std::span<const std::int32_t>(), vp,
                                        params, progress, r, part_mesh);
-      if (made.code == StatusCode::cancelled || (!made.ok() && !sheets)) return made;
-      if (!made.ok()) {  // too small or thin for the voxel: kept as it was
-        part_mesh = original_mesh(model, sheet), ++r.sheets_kept;
+      if (!made.ok()) return made;
+      if (part_mesh.faces.empty()) {
+        // Nothing remeshed at all is no remesh; a sheet too small or thin for the voxel among
+        // others is kept as it was.
+        if (++r.sheets_kept == r.sheets)
+          return Status::error(StatusCode::invalid_input, "remesh: the volume gives no surface (a part thinner than or as small as a voxel of " +
+                                                              std::to_string(r.voxel_size) + "?)");
+        part_mesh = original_mesh(model, sheet);
       }
       const auto base = std::int32_t(combined.nodes.size());
       combined.nodes.insert(combined.nodes.end(), part_mesh.nodes.begin(), part_mesh.nodes.end());

@@ -210,3 +210,12 @@ TEST(Sheets, ISatPart7WallsAndBracketsMeetTheBars) {
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_NE(r.warnings[0].find("kept as they were"), std::string::npos) << r.warnings[0];
 }
+
+TEST(Sheets, APartWhoseSheetsAreAllThinnerThanAVoxelIsRefused) {
+  // At a voxel larger than the wall and the bracket, neither gives a surface: no remesh at all,
+  // the reason given (as for a part of one sheet), rather than the old elements back.
+  const RemeshResult r = remesh_part(wall_with_bracket(0), {}, voxel_of(12));
+  EXPECT_FALSE(r.status.ok());
+  EXPECT_NE(r.status.message.find("thinner"), std::string::npos) << r.status.message;
+  EXPECT_TRUE(r.mesh.faces.empty());
+}
