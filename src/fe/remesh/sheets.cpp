@@ -66,7 +66,8 @@ std::vector<Face> split_polygon(const QuadMesh& mesh, const std::vector<std::int
 
 double part_voxel_size(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& params) {
   if (params.voxel_size) return *params.voxel_size;
-  std::vector<double> lengths;
+  std::vector<double> lengths;  // of distinct edges, as the volume counts them
+  std::set<std::pair<std::int32_t, std::int32_t>> seen;
   glm::dvec3 lo(1e300), hi(-1e300);
   for (std::int32_t sh : shells) {
     const auto c = model.shell_corners(std::size_t(sh));
@@ -74,8 +75,9 @@ double part_voxel_size(const FeModel& model, std::span<const std::int32_t> shell
     for (int k = 0; k < n; ++k) {
       const glm::dvec3 p = model.node_position(std::size_t(c[k]));
       lo = glm::min(lo, p), hi = glm::max(hi, p);
+      if (!seen.insert({std::min(c[k], c[(k + 1) % n]), std::max(c[k], c[(k + 1) % n])}).second) continue;
       const double l = glm::length(p - model.node_position(std::size_t(c[(k + 1) % n])));
-      if (l > 0) lengths.push_back(l);
+      if (l > 0 && std::isfinite(l)) lengths.push_back(l);
     }
   }
   if (lengths.empty()) return 0;
