@@ -98,6 +98,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"rhombi_removed", r.rhombi_removed},
                                     {"triangles_paired", r.triangles_paired},
                                     {"feature_diagonals_split", r.feature_diagonals_split},
+                                    {"flat_quads_split", r.flat_quads_split},
                                     {"shape_repair", {{"out_of_range_before", r.shape_repair.out_of_range_before},
                                                       {"out_of_range_after", r.shape_repair.out_of_range_after},
                                                       {"nodes_moved", r.shape_repair.nodes_moved},

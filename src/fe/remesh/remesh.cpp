@@ -178,6 +178,8 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
         r.shape_repair.nodes_moved += again.nodes_moved, r.shape_repair.pairs_resplit += again.pairs_resplit;
       }
     }
+    // A quad left with a straight corner is two triangles from that corner.
+    if (params.repair_shapes) r.flat_quads_split = split_flat_quads(mesh);
     r.mesh = std::move(combined);
     static_cast<RemeshFigures&>(r) = measure_remesh(r.mesh, model, shells, progress, volume.feature_angle);
     // Strips narrower than about a voxel have no room for a row of quads between their rims and

@@ -1,6 +1,7 @@
 // Parts with T-joints (fe/remesh/sheets): split into sheets at the edges of three or more
 // elements, each sheet remeshed alone with the T-joint line kept, the sheets joined again along it
-// without hanging nodes; quads folded along a feature line on their diagonal split in two.
+// without hanging nodes; quads folded along a feature line on their diagonal split in two, and
+// quads with a straight corner split into two triangles from it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -218,4 +219,21 @@ TEST(Sheets, APartWhoseSheetsAreAllThinnerThanAVoxelIsRefused) {
   EXPECT_FALSE(r.status.ok());
   EXPECT_NE(r.status.message.find("thinner"), std::string::npos) << r.status.message;
   EXPECT_TRUE(r.mesh.faces.empty());
+}
+
+TEST(Sheets, AQuadWithAStraightCornerIsTwoTrianglesFromIt) {
+  // Corner 1 of the first quad is straight (three corners in a row): two right triangles from it.
+  // The square beside it is left alone; so is a straight corner whose triangles would be slivers.
+  QuadMesh mesh;
+  mesh.nodes = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 1, 0}, {3, 0, 0}, {3, 1, 0}, {2, 1, 0}};
+  mesh.faces = {{0, 1, 2, 3}, {2, 4, 5, 6}};
+  EXPECT_EQ(split_flat_quads(mesh), 1);
+  ASSERT_EQ(mesh.faces.size(), 3u);
+  EXPECT_EQ(mesh.faces[0], (std::array<std::int32_t, 4>{1, 2, 3, -1}));
+  EXPECT_EQ(mesh.faces[2], (std::array<std::int32_t, 4>{3, 0, 1, -1}));
+  EXPECT_EQ(mesh.faces[1], (std::array<std::int32_t, 4>{2, 4, 5, 6}));
+  QuadMesh thin;
+  thin.nodes = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 0.1, 0}};
+  thin.faces = {{0, 1, 2, 3}};
+  EXPECT_EQ(split_flat_quads(thin), 0) << "its triangles would have 6 degree corners";
 }

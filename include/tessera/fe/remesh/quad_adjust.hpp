@@ -40,6 +40,12 @@ int pair_triangles_through_quads(QuadMesh& mesh, int max_quads = 4);
 /// edge on it for the sheet standing there at a T-joint. Returns how many were split.
 int split_on_feature_diagonals(QuadMesh& mesh, std::span<const std::array<glm::dvec3, 2>> lines, double tolerance);
 
+/// Splits each quad with a corner straighter than `flat_deg` (three corners in a row, along a
+/// crease or the rim, where no node move opens it) into the two triangles on the diagonal from
+/// that corner, where both keep every angle within `min_deg`..180 - `min_deg`. Returns how many
+/// were split.
+int split_flat_quads(QuadMesh& mesh, double flat_deg = 165.0, double min_deg = 30.0);
+
 /// Drops the nodes no face uses, renumbering the faces.
 void drop_unused_nodes(QuadMesh& mesh);
 

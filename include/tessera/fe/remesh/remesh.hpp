@@ -42,6 +42,7 @@ struct RemeshResult : RemeshFigures {
   std::size_t valid_voxels = 0, memory_bytes = 0;
   int rhombi_removed = 0;
   int triangles_paired = 0;  // quads made of two triangles
+  int flat_quads_split = 0;  // quads left with a corner over 165 degrees, split into two triangles at the end
   int feature_diagonals_split = 0;  // quads folded along a feature line on their diagonal, split in two (quad_adjust.hpp)
   ShapeRepairResult shape_repair;  // of the elements still out of range after the relaxation
   int feature_nodes = 0, corner_nodes = 0, boundary_nodes = 0;
