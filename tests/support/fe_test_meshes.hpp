@@ -11,6 +11,22 @@
 
 namespace tessera::test {
 
+/// Nodes of `m` at integer lattice points, each made once (id = index + 1) where `place` puts it.
+class LatticeNodes {
+ public:
+  LatticeNodes(fe::FeModel& m, std::function<glm::dvec3(int, int, int)> place) : m_(m), place_(std::move(place)) {}
+  std::int32_t operator()(int x, int y, int z) {
+    auto [it, fresh] = ids_.try_emplace({x, y, z}, std::int32_t(m_.node_count()));
+    if (fresh) m_.push_node(std::int64_t(it->second) + 1, place_(x, y, z));
+    return it->second;
+  }
+
+ private:
+  fe::FeModel& m_;
+  std::function<glm::dvec3(int, int, int)> place_;
+  std::map<std::tuple<int, int, int>, std::int32_t> ids_;
+};
+
 /// A plate [0, nx] x [0, ny] of unit quads at z = 0.37 (off any unit grid), one part `part_id`.
 inline fe::FeModel plate_of_quads(int nx, int ny, std::int64_t part_id = 1) {
   fe::FeModel m;

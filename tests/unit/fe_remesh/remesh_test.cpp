@@ -23,13 +23,7 @@ namespace {
 FeModel open_box(int n) {
   FeModel m;
   const int part = m.push_part({.id = 3, .name = "box"});
-  std::map<std::array<int, 3>, std::int32_t> ids;
-  const glm::dvec3 o(0.13, 0.27, 0.31);
-  auto node = [&](int x, int y, int z) {
-    auto [it, fresh] = ids.try_emplace({x, y, z}, std::int32_t(ids.size()));
-    if (fresh) m.push_node(it->second + 1, o + glm::dvec3(x, y, z));
-    return it->second;
-  };
+  test::LatticeNodes node(m, [](int x, int y, int z) { return glm::dvec3(0.13, 0.27, 0.31) + glm::dvec3(x, y, z); });
   int id = 1;
   auto quad = [&](std::array<std::int32_t, 4> q) { m.push_shell(id++, part, q, "CQUAD4"); };
   for (int i = 0; i < n; ++i)

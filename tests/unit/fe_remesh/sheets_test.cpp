@@ -11,6 +11,7 @@
 #include "tessera/fe/remesh/remesh.hpp"
 #include "tessera/fe/remesh/sheets.hpp"
 #include "tessera/io/fe/fe_io.hpp"
+#include "fe_test_meshes.hpp"
 #include "test_paths.hpp"
 
 using namespace tessera;
@@ -24,13 +25,8 @@ namespace {
 FeModel wall_with_bracket(double turn) {
   FeModel m;
   const int part = m.push_part({.id = 7, .name = "wall+bracket"});
-  std::map<std::array<int, 3>, std::int32_t> ids;
   const double c = std::cos(turn), s = std::sin(turn);
-  auto node = [&](int x, int y, int z) {
-    auto [it, fresh] = ids.try_emplace({x, y, z}, std::int32_t(ids.size()));
-    if (fresh) m.push_node(it->second + 1, glm::dvec3(0.13 + c * x - s * y, 0.29 + s * x + c * y, 0.31 + z));
-    return it->second;
-  };
+  test::LatticeNodes node(m, [c, s](int x, int y, int z) { return glm::dvec3(0.13 + c * x - s * y, 0.29 + s * x + c * y, 0.31 + z); });
   int id = 1;
   for (int j = 0; j < 6; ++j)
     for (int i = 0; i < 8; ++i) m.push_shell(id++, part, {node(i, j, 0), node(i + 1, j, 0), node(i + 1, j + 1, 0), node(i, j + 1, 0)}, "CQUAD4");
@@ -38,12 +34,6 @@ FeModel wall_with_bracket(double turn) {
     for (int i = 2; i < 6; ++i) m.push_shell(id++, part, {node(i, 3, k), node(i + 1, 3, k), node(i + 1, 3, k + 1), node(i, 3, k + 1)}, "CQUAD4");
   m.finish_read(nullptr);
   return m;
-}
-
-VolumeParams voxel_of(double h) {
-  VolumeParams p;
-  p.voxel_size = h;
-  return p;
 }
 
 std::map<std::pair<std::int32_t, std::int32_t>, int> edge_uses_of(const QuadMesh& mesh) {
@@ -79,12 +69,7 @@ TEST(Sheets, AnXJointPairsTheStraightElements) {
   // Two 4 x 4 plates crossing along x = 2 (one in z = 0, one in y = 2): each stays one sheet.
   FeModel m;
   const int part = m.push_part({.id = 1, .name = "X"});
-  std::map<std::array<int, 3>, std::int32_t> ids;
-  auto node = [&](int x, int y, int z) {
-    auto [it, fresh] = ids.try_emplace({x, y, z}, std::int32_t(ids.size()));
-    if (fresh) m.push_node(it->second + 1, glm::dvec3(x, y, z));
-    return it->second;
-  };
+  test::LatticeNodes node(m, [](int x, int y, int z) { return glm::dvec3(x, y, z); });
   int id = 1;
   for (int j = 0; j < 4; ++j)
     for (int i = 0; i < 4; ++i) {
@@ -152,7 +137,7 @@ TEST_P(BracketOnAWall, IsRemeshedAsTwoSheetsJoinedAlongTheLine) {
   const double turn = GetParam();
   const FeModel m = wall_with_bracket(turn);
   const double h = 0.5;
-  const RemeshResult r = remesh_part(m, {}, voxel_of(h));
+  const RemeshResult r = remesh_part(m, {}, VolumeParams{.voxel_size = h});
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   std::printf("turn %.2f: %d quads, %d triangles, %d merged, %d inserted, %d diagonals split, boundary %.3f\n", turn, r.quads, r.trias,
               r.stitched_nodes, r.stitch_insertions, r.feature_diagonals_split, r.boundary_distance);
@@ -215,7 +200,7 @@ TEST(Sheets, ISatPart7WallsAndBracketsMeetTheBars) {
 TEST(Sheets, APartWhoseSheetsAreAllThinnerThanAVoxelIsRefused) {
   // At a voxel larger than the wall and the bracket, neither gives a surface: no remesh at all,
   // the reason given (as for a part of one sheet), rather than the old elements back.
-  const RemeshResult r = remesh_part(wall_with_bracket(0), {}, voxel_of(12));
+  const RemeshResult r = remesh_part(wall_with_bracket(0), {}, VolumeParams{.voxel_size = 12});
   EXPECT_FALSE(r.status.ok());
   EXPECT_NE(r.status.message.find("thinner"), std::string::npos) << r.status.message;
   EXPECT_TRUE(r.mesh.faces.empty());
