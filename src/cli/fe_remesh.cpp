@@ -109,6 +109,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"rim_folds", r.rim_folds},
                                     {"rim_flat_corners", r.rim_flat_corners},
                                     {"rim_gaps_filled", r.rim_gaps_filled},
+                                    {"strip_elements", r.strip_elements},
                                     {"flipped_shells", r.flipped_shells},
                                     {"sheets", r.sheets},
                                     {"t_joint_edges", r.t_joint_edges},

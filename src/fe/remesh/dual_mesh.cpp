@@ -48,7 +48,7 @@ std::vector<std::array<std::int32_t, 2>> boundary_edges(const QuadMesh& mesh) {
   return out;
 }
 
-DualMeshResult extract_dual_mesh(const DistanceVolume& vol, Progress& progress) {
+DualMeshResult extract_dual_mesh(const DistanceVolume& vol, Progress& progress, bool keep_strips) {
   DualMeshResult out;
   QuadMesh& mesh = out.mesh;
   // A distance changes by at most the voxel size between neighbouring voxels, so a sign change
@@ -196,7 +196,7 @@ DualMeshResult extract_dual_mesh(const DistanceVolume& vol, Progress& progress) 
     ++out.feature_nodes;
   }
   // 4. The rim (dual_rim.cpp).
-  trim_to_rim(vol, cube_of_node, mesh, out, corner_used);
+  trim_to_rim(vol, cube_of_node, mesh, out, corner_used, keep_strips);
   return out;
 }
 

@@ -268,10 +268,26 @@ void merge_at_flat_rim_nodes(QuadMesh& mesh, const std::vector<char>& snap, Dual
   mesh.faces.resize(w);
 }
 
+// Whether element f, its nodes moved onto the rim (`onto`), keeps an area of a quarter voxel
+// and its middle lies before the rim: it then spans a strip from one rim to the other.
+bool spans_a_strip(const DistanceVolume& vol, const std::array<std::int32_t, 4>& f, const std::vector<glm::dvec3>& onto) {
+  const int n = corners_of(f);
+  glm::dvec3 area(0.0), mid(0.0);
+  for (int k = 0; k < n; ++k) {
+    const glm::dvec3& a = onto[std::size_t(f[std::size_t(k)])];
+    area += glm::cross(a, onto[std::size_t(f[std::size_t((k + 1) % n)])]);
+    mid += a / double(n);
+  }
+  const double h = vol.voxel_size();
+  if (0.5 * glm::length(area) < 0.25 * h * h) return false;
+  const glm::ivec3 cube(glm::floor((mid - vol.origin()) / h));
+  return beyond_rim(vol, cube, mid) < 0.5;
+}
+
 }  // namespace
 
 void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_of_node, QuadMesh& mesh, DualMeshResult& out,
-                 std::vector<char>& corner_used) {
+                 std::vector<char>& corner_used, bool keep_strips) {
   if (vol.boundary_segments.empty()) return;
   const double h = vol.voxel_size();
   // Beyond the rim the mesh reaches at most rim_extension (<= 4) voxels: every such node finds the rim.
@@ -287,7 +303,10 @@ void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_
     snap[n] = beyond || (d && *d < kSnap * h);
     lost[n] = beyond && !d;
   }
-  // Elements with a node left inside stay.
+  // Elements with a node left inside stay. With keep_strips, so does one with every node on the
+  // rim where it spans a strip about a voxel wide from rim to rim: on the rim it keeps an area,
+  // and its middle lies before the rim (W1000 part 1: a tab 1.6 voxels tall whose nodes snapped
+  // onto a crease beside one rim and past the other).
   std::vector<std::array<std::int32_t, 4>> kept;
   for (const auto& f : mesh.faces) {
     bool inside = false, gone = false;
@@ -295,6 +314,7 @@ void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_
       inside |= !snap[std::size_t(f[std::size_t(k)])];
       gone |= lost[std::size_t(f[std::size_t(k)])] != 0;
     }
+    if (keep_strips && !inside && !gone && spans_a_strip(vol, f, onto)) inside = true, ++out.strip_elements;
     if (inside && !gone) kept.push_back(f);
     else ++out.rim_skipped;
   }

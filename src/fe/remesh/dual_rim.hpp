@@ -25,7 +25,8 @@ inline std::uint64_t cell_key(const glm::ivec3& c) {
 /// that land on one spot merge and the flat corners this leaves on the rim go; then rim corners
 /// of the part take the nearest rim node. In place of the thesis's split and merge of the rim's
 /// polygons: the new boundary lies on the old one.
+/// With `keep_strips`, elements across a strip about a voxel wide stay (extract_dual_mesh).
 void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_of_node, QuadMesh& mesh, DualMeshResult& out,
-                 std::vector<char>& corner_used);
+                 std::vector<char>& corner_used, bool keep_strips = false);
 
 }  // namespace tessera::fe

@@ -27,10 +27,10 @@ namespace {
 
 // The warning for parts of the original the new mesh leaves uncovered, `voxels` away at most.
 std::string uncovered_warning(double voxels) {
-  char line[200];
+  char line[256];
   std::snprintf(line, sizeof line,
                 "parts of the original lie up to %.1f voxels from the new mesh (strips narrower than about a voxel are lost): "
-                "a smaller voxel size keeps them",
+                "a smaller voxel size keeps them (or keep_strips, with elements out of shape)",
                 voxels);
   return line;
 }
@@ -91,9 +91,10 @@ Status remesh_sheet(const FeModel& model, std::span<const std::int32_t> shells, 
   r.valid_voxels += vol.volume.valid_count();
   r.memory_bytes = std::max(r.memory_bytes, vol.volume.memory_bytes());
   r.flipped_shells += vol.flipped_shells;
-  DualMeshResult dual = extract_dual_mesh(vol.volume, progress);
+  DualMeshResult dual = extract_dual_mesh(vol.volume, progress, params.keep_strips);
   r.feature_nodes += dual.feature_nodes, r.corner_nodes += dual.corner_nodes, r.boundary_nodes += dual.boundary_nodes;
   r.rim_folds += dual.rim_folds, r.rim_flat_corners += dual.rim_flat_corners, r.rim_gaps_filled += dual.rim_gaps_filled;
+  r.strip_elements += dual.strip_elements;
   if (dual.mesh.faces.empty()) return Status::success();  // `out` stays empty: thinner than or as small as a voxel
   if (params.remove_rhombi) r.rhombi_removed += remove_rhombi(dual.mesh);
   if (params.pair_triangles) r.triangles_paired += pair_triangles(dual.mesh) + pair_triangles_through_quads(dual.mesh);

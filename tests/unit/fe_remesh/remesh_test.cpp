@@ -208,6 +208,16 @@ TEST(Remesh, AStripNarrowerThanAVoxelIsNamedInAWarning) {
   EXPECT_GT(r.hausdorff_from_original, r.voxel_size) << "the arm is lost";
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_NE(r.warnings[0].find("smaller voxel size"), std::string::npos) << r.warnings[0];
+  // keep_strips keeps the arm: one row of elements from rim to rim.
+  RemeshParams keep;
+  keep.keep_strips = true;
+  const RemeshResult kept = remesh_part(m, {}, at(1.3), keep);
+  ASSERT_TRUE(kept.status.ok()) << kept.status.message;
+  std::printf("L at 1.3, keep_strips: %d quads, %d triangles, %d strip elements, old->new %.3f voxel, %d out of range\n", kept.quads, kept.trias,
+              kept.strip_elements, kept.hausdorff_from_original / kept.voxel_size, kept.out_of_range);
+  EXPECT_GT(kept.strip_elements, 0);
+  EXPECT_LE(kept.hausdorff_from_original, kept.voxel_size) << "the arm is kept";
+  EXPECT_TRUE(kept.warnings.empty());
   // A strip alone is refused, saying why; the plate at its own element size gets no warning.
   const RemeshResult strip = remesh_part(plate(10, 1), {}, at(1.3));
   EXPECT_FALSE(strip.status.ok());

@@ -29,14 +29,18 @@ struct DualMeshResult {
   int corner_nodes = 0;      // nodes moved onto a feature corner
   int boundary_nodes = 0;    // nodes put onto the part's boundary by the rim trim
   int rim_skipped = 0;       // elements the trim dropped: beyond the rim, or collapsed onto it
+  int strip_elements = 0;    // elements kept across strips about a voxel wide (keep_strips)
   int rim_flat_corners = 0;  // rim quads turned triangles: a corner on the rim flat (over 160 degrees)
   int rim_gaps_filled = 0;   // triangles added where a rim edge cut across a bulge of the part's boundary
   int rim_folds = 0;         // elements the trim turned over (their rim nodes' order reversed)
   double max_boundary_move = 0;  // model units
 };
 
-/// The dual quad mesh of `volume`'s zero isosurface (cube pieces by cube_polygons).
-DualMeshResult extract_dual_mesh(const DistanceVolume& volume, Progress& progress = Progress::none());
+/// The dual quad mesh of `volume`'s zero isosurface (cube pieces by cube_polygons). With
+/// `keep_strips`, an element whose nodes all go onto the rim stays where it spans a strip about a
+/// voxel wide from rim to rim (it keeps an area there and its middle lies before the rim): the
+/// strip is kept, at the cost of elements out of shape.
+DualMeshResult extract_dual_mesh(const DistanceVolume& volume, Progress& progress = Progress::none(), bool keep_strips = false);
 
 /// The boundary edges of a face mesh (used by one face), as node pairs.
 std::vector<std::array<std::int32_t, 2>> boundary_edges(const QuadMesh& mesh);

@@ -26,6 +26,7 @@ struct RemeshParams {
   bool pair_triangles = true; // merge neighbouring triangles (the rim trim's) into quads within 30..150 deg
   bool relax = true;          // spring-mass relaxation of the new mesh, features and boundary kept
   bool repair_shapes = true;  // then mend elements outside 30..150 deg locally (shape_repair.hpp)
+  bool keep_strips = false;   // keep strips about a voxel wide (elements from rim to rim, often out of shape) instead of losing them
 };
 
 inline const FieldTable<RemeshParams> remesh_fields{"remesh", "Quad remeshing through a distance volume (thesis §2.2)", {
@@ -33,6 +34,8 @@ inline const FieldTable<RemeshParams> remesh_fields{"remesh", "Quad remeshing th
     field<&RemeshParams::pair_triangles>("pair_triangles", "", "merge neighbouring triangles into quads whose angles lie within 30..150 deg"),
     field<&RemeshParams::relax>("relax", "", "spring-mass relaxation of the new mesh, features and boundary kept"),
     field<&RemeshParams::repair_shapes>("repair_shapes", "", "then mend elements outside 30..150 deg: node moves on the part, pairs split anew"),
+    field<&RemeshParams::keep_strips>("keep_strips", "",
+                                      "keep strips about a voxel wide (one row of elements from rim to rim, often out of shape) instead of losing them"),
 }};
 
 // The figures (remesh_figures.hpp) of the new part against the original, and how it was made.
@@ -47,6 +50,7 @@ struct RemeshResult : RemeshFigures {
   ShapeRepairResult shape_repair;  // of the elements still out of range after the relaxation
   int feature_nodes = 0, corner_nodes = 0, boundary_nodes = 0;
   int rim_folds = 0, rim_flat_corners = 0, rim_gaps_filled = 0;  // of the rim trim (DualMeshResult)
+  int strip_elements = 0;  // elements kept across strips about a voxel wide (keep_strips)
   int flipped_shells = 0;  // of the original part, to orient it for the sign
   int sheets = 1;          // the part split at its T-joints (sheets.hpp), each remeshed alone
   int t_joint_edges = 0;   // edges of three or more elements of the original part
