@@ -215,6 +215,28 @@ TEST(GuiXdotool, RemeshThePartOfTheSelectionThenUndo) {
   update_docs(out / "fe_volume.png", "workbench_remesh_volume.png");
 }
 
+// Remeshing a part with T-joints in the window: one wall of the ISat's part 7 with four brackets
+// standing on it (data/samples/isat_wall_brackets.off), box-selected and remeshed sheet by sheet
+// (docs/remesh.md, step 0): the log names the sheets and T-joint edges, and the joined mesh keeps
+// the bars.
+TEST(GuiXdotool, RemeshAWallWithBracketsJoinsItsSheets) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  const auto out = out_dir("gui_xdotool/remesh_sheets");
+  auto r = drive("remesh", source_dir("data/samples/isat_wall_brackets.off"), out, 1200, 800);
+  const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
+  ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("Remesh part [0-9]+: ([0-9]+) quads, ([0-9]+) triangles; angles ([0-9.]+) \\.\\. ([0-9.]+) deg")))
+      << log;
+  EXPECT_GE(std::stoi(m[1]), 49 * std::stoi(m[2])) << "at least 98% quads";
+  EXPECT_GE(std::stod(m[3]), 30.0);
+  EXPECT_LE(std::stod(m[4]), 150.0);
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("([0-9]+) sheets at ([0-9]+) T-joint edges, remeshed one by one and joined"))) << log;
+  EXPECT_EQ(m[1], "5") << "the wall and its four brackets";
+  EXPECT_EQ(m[2], "20");
+  EXPECT_NE(log.find("4 of 5 sheets between T-joints are too small or thin"), std::string::npos) << log;
+}
+
 TEST(GuiXdotool, RmsdPlotAppearsAndAClickShowsThatFrame) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
   const auto out = out_dir("gui_xdotool/mol");
