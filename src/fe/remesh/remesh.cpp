@@ -171,16 +171,19 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
     project_onto_part(mesh, part, 2 * r.voxel_size);
     if (params.repair_shapes) {
       r.shape_repair = mend::repair_shapes(mesh, part, r.voxel_size, sp);
-      // The moves and splits leave triangles that now pair into quads within the limits.
-      if (const int paired = params.pair_triangles ? pair_triangles(mesh) + pair_triangles_through_quads(mesh, 10) : 0) {
+      // A quad left with a straight corner (three corners in a row along a line the nodes keep
+      // to) is two triangles from that corner, which the second round can mend by moving their
+      // third node; the moves and splits also leave triangles that now pair into quads.
+      r.flat_quads_split = split_flat_quads(mesh, 165.0, 5.0);
+      const int paired = params.pair_triangles ? pair_triangles(mesh) + pair_triangles_through_quads(mesh, 10) : 0;
+      if (paired > 0 || r.flat_quads_split > 0) {
         r.triangles_paired += paired;
         const ShapeRepairResult again = mend::repair_shapes(mesh, part, r.voxel_size, sp);
         r.shape_repair.out_of_range_after = again.out_of_range_after;
         r.shape_repair.nodes_moved += again.nodes_moved, r.shape_repair.pairs_resplit += again.pairs_resplit;
       }
+      r.flat_quads_split += split_flat_quads(mesh);
     }
-    // A quad left with a straight corner is two triangles from that corner.
-    if (params.repair_shapes) r.flat_quads_split = split_flat_quads(mesh);
     r.mesh = std::move(combined);
     static_cast<RemeshFigures&>(r) = measure_remesh(r.mesh, model, shells, progress, volume.feature_angle);
     // Strips narrower than about a voxel have no room for a row of quads between their rims and

@@ -170,7 +170,7 @@ TEST_P(BracketOnAWall, IsRemeshedAsTwoSheetsJoinedAlongTheLine) {
 }
 
 // Along the grid, and across it (the wall's nodes snapped onto the line in a staircase).
-INSTANTIATE_TEST_SUITE_P(Turns, BracketOnAWall, ::testing::Values(0.0, 0.3, 0.5));
+INSTANTIATE_TEST_SUITE_P(Turns, BracketOnAWall, ::testing::Values(0.0, 0.3, 0.5, 0.6, 0.785));
 
 TEST(Sheets, ISatPart7WallsAndBracketsMeetTheBars) {
   // Four walls with 16 brackets on 80 T-joint edges (docs/remesh.md, "T-joints"): the brackets,
