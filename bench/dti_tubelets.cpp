@@ -51,14 +51,18 @@ void upload(const dti::TubeletArrays& a, render::GpuTubelets& gpu) {
               .plane_left = a.plane_left, .plane_right = a.plane_right, .rho_right = a.rho_right, .colors = a.colors});
 }
 
-// One frame of `gpu` per iteration, finished before the clock stops.
-template <class Gpu, class Style>
-void time_frames(benchmark::State& state, const render::Framebuffer& fb, const Camera& cam, const Gpu& gpu, const Style& style) {
+// One 1920x1080 frame of `gpu` per iteration, finished before the clock stops, with the camera on
+// the tracks of `s`; then the pixels it covered as a counter.
+template <class Gpu, class... Style>
+void time_frames(benchmark::State& state, const dti::SyntheticTracks& s, const Gpu& gpu, const Style&... style) {
   render::Renderer renderer;
+  render::Framebuffer fb(1920, 1080);
+  const Camera cam = camera_for(s);
   for (auto _ : state) {
-    renderer.draw(renderer.begin(fb, cam, pack_rgba(255, 255, 255)), gpu, style);
+    renderer.draw(renderer.begin(fb, cam, pack_rgba(255, 255, 255)), gpu, style...);
     glFinish();
   }
+  state.counters["covered_px"] = double(covered(fb));
 }
 
 void BM_TubeletCloseup1080p(benchmark::State& state) {
@@ -70,10 +74,8 @@ void BM_TubeletCloseup1080p(benchmark::State& state) {
   const dti::TubeletArrays a = dti::to_arrays(tubelets);
   render::GpuTubelets gpu;
   upload(a, gpu);
-  render::Framebuffer fb(1920, 1080);
-  time_frames(state, fb, camera_for(s), gpu, render::TubeletStyle{});
+  time_frames(state, s, gpu, render::TubeletStyle{});
   state.counters["tubelets"] = double(a.size());
-  state.counters["covered_px"] = double(covered(fb));
 }
 BENCHMARK(BM_TubeletCloseup1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
@@ -96,11 +98,9 @@ void BM_TubeletFrame1080p(benchmark::State& state) {
   const dti::TubeletArrays a = dti::to_arrays(tubelets);
   render::GpuTubelets gpu;
   upload(a, gpu);
-  render::Framebuffer fb(1920, 1080);
-  time_frames(state, fb, camera_for(s), gpu, render::TubeletStyle{});
+  time_frames(state, s, gpu, render::TubeletStyle{});
   state.counters["tubelets"] = double(a.size());
   state.counters["bytes_per_tubelet"] = double(render::GpuTubelets::bytes_per_instance);
-  state.counters["covered_px"] = double(covered(fb));
   state.SetLabel(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
 }
 BENCHMARK(BM_TubeletFrame1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
@@ -125,10 +125,8 @@ void BM_CylinderFrame1080p(benchmark::State& state) {
   }
   render::GpuCylinders gpu;
   gpu.upload({.start_radius = start, .end = end, .colors = colors});
-  render::Framebuffer fb(1920, 1080);
-  time_frames(state, fb, camera_for(s), gpu, render::SphereStyle{});
+  time_frames(state, s, gpu, render::SphereStyle{});
   state.counters["cylinders"] = double(start.size());
-  state.counters["covered_px"] = double(covered(fb));
 }
 BENCHMARK(BM_CylinderFrame1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
@@ -138,13 +136,7 @@ void BM_StreamlineFrame1080p(benchmark::State& state) {
   const dti::StreamlineArrays l = dti::build_streamlines(s.tracks, s.tensors, dti::TubeletColoring::direction);
   render::GpuLines gpu;
   gpu.upload({.origin = l.origin, .positions = l.positions, .colors = l.colors});
-  render::Renderer renderer;
-  render::Framebuffer fb(1920, 1080);
-  const Camera cam = camera_for(s);
-  for (auto _ : state) {
-    renderer.draw(renderer.begin(fb, cam, pack_rgba(255, 255, 255)), gpu);
-    glFinish();
-  }
+  time_frames(state, s, gpu);
   state.counters["segments"] = double(l.colors.size());
 }
 BENCHMARK(BM_StreamlineFrame1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();

@@ -121,7 +121,7 @@ NiftiFile::NiftiFile(const std::filesystem::path& path) : path_(path) {
   nifti_image* nim = nifti_image_read(path.c_str(), 0);
   lock.unlock();
   if (!nim) fail(path, "not a readable NIfTI-1/NIfTI-2 header (nifticlib refused it)", StatusCode::parse_error);
-  image_.p = nim;
+  image_.reset(nim);
   const std::int64_t ndim = nim->dim[0];
   if (ndim < 1 || ndim > 7) fail(path, "header dim[0] is not between 1 and 7", StatusCode::parse_error);
   std::vector<std::uint64_t> factors;
@@ -153,22 +153,20 @@ NiftiFile::NiftiFile(const std::filesystem::path& path) : path_(path) {
 
 NiftiFile::~NiftiFile() = default;
 
-NiftiFile::Handle::~Handle() {
-  if (p) nifti_image_free(img(p));
-}
+void NiftiFile::release(void* image) { nifti_image_free(img(image)); }
 
 std::array<std::int64_t, 8> NiftiFile::dims() const {
   std::array<std::int64_t, 8> d{};
-  for (int i = 0; i < 8; ++i) d[i] = (i == 0 || i <= img(image_.p)->dim[0]) ? img(image_.p)->dim[i] : 1;
+  for (int i = 0; i < 8; ++i) d[i] = (i == 0 || i <= img(image_.get())->dim[0]) ? img(image_.get())->dim[i] : 1;
   return d;
 }
 
-int NiftiFile::intent_code() const { return img(image_.p)->intent_code; }
-int NiftiFile::datatype() const { return img(image_.p)->datatype; }
-std::uint64_t NiftiFile::element_count() const { return std::uint64_t(img(image_.p)->nvox); }
+int NiftiFile::intent_code() const { return img(image_.get())->intent_code; }
+int NiftiFile::datatype() const { return img(image_.get())->datatype; }
+std::uint64_t NiftiFile::element_count() const { return std::uint64_t(img(image_.get())->nvox); }
 
 Eigen::Matrix4d NiftiFile::voxel_to_world() const {
-  const nifti_image* nim = img(image_.p);
+  const nifti_image* nim = img(image_.get());
   Eigen::Matrix4d a = Eigen::Matrix4d::Identity();
   const nifti_dmat44* m = nim->sform_code > 0 ? &nim->sto_xyz : nim->qform_code > 0 ? &nim->qto_xyz : nullptr;
   if (m) {
@@ -186,14 +184,14 @@ Eigen::Matrix4d NiftiFile::voxel_to_world() const {
 
 void NiftiFile::load() {
   std::lock_guard<std::mutex> lock(nifti_mutex());
-  if (nifti_image_load(img(image_.p)) != 0 || !img(image_.p)->data)
+  if (nifti_image_load(img(image_.get())) != 0 || !img(image_.get())->data)
     fail(path_, "cannot read the image data (truncated or corrupt)", StatusCode::parse_error);
 }
 
 double NiftiFile::value(std::size_t i) const {
-  const void* d = img(image_.p)->data;
+  const void* d = img(image_.get())->data;
   double v = 0;
-  switch (img(image_.p)->datatype) {
+  switch (img(image_.get())->datatype) {
     case DT_UINT8: v = static_cast<const std::uint8_t*>(d)[i]; break;
     case DT_INT8: v = static_cast<const std::int8_t*>(d)[i]; break;
     case DT_INT16: v = static_cast<const std::int16_t*>(d)[i]; break;

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 namespace tessera::io::dti_detail {
@@ -33,15 +34,9 @@ class NiftiFile {
 
  private:
   std::filesystem::path path_;
-  // nifti_image*, kept out of this header; owned by a member with its own destructor, so a
-  // constructor that throws frees it too.
-  struct Handle {
-    void* p = nullptr;
-    Handle() = default;
-    Handle(const Handle&) = delete;
-    Handle& operator=(const Handle&) = delete;
-    ~Handle();
-  } image_;
+  // nifti_image*, kept out of this header; owned by a member, so a constructor that throws frees it too.
+  static void release(void* image);
+  std::unique_ptr<void, void (*)(void*)> image_{nullptr, &release};
   double slope_ = 1, inter_ = 0;
 };
 

@@ -138,15 +138,15 @@ NrrdFile::NrrdFile(const std::filesystem::path& path) : path_(path) {
   if (suffix != ".nrrd" && suffix != ".nhdr") fail(path, "expected a NRRD file (.nrrd or .nhdr)", StatusCode::unsupported);
   check_data_files(path);
   std::lock_guard<std::mutex> lock(teem_mutex());
-  nrrd_.p = nrrdNew();
+  nrrd_.reset(nrrdNew());
   IoState io;
   nrrdIoStateSet(io.nio, nrrdIoStateSkipData, AIR_TRUE);
-  if (nrrdLoad(nr(nrrd_.p), path.c_str(), io.nio) != 0) {
+  if (nrrdLoad(nr(nrrd_.get()), path.c_str(), io.nio) != 0) {
     std::string msg = "not a readable NRRD header: ";
     msg.append(teem_message());
     fail(path, msg, StatusCode::parse_error);
   }
-  const Nrrd* n = nr(nrrd_.p);
+  const Nrrd* n = nr(nrrd_.get());
   if (n->space == nrrdSpaceLeftPosteriorSuperior) lps_ = true;
   std::vector<std::uint64_t> factors;
   for (unsigned a = 0; a < n->dim; ++a) {
@@ -170,9 +170,7 @@ NrrdFile::NrrdFile(const std::filesystem::path& path) : path_(path) {
 
 NrrdFile::~NrrdFile() = default;
 
-NrrdFile::Handle::~Handle() {
-  if (p) nrrdNuke(nr(p));
-}
+void NrrdFile::release(void* nrrd) { nrrdNuke(nr(nrrd)); }
 
 std::vector<int> NrrdFile::space_axes() const {
   std::vector<int> s;
@@ -182,7 +180,7 @@ std::vector<int> NrrdFile::space_axes() const {
 }
 
 Eigen::Matrix4d NrrdFile::voxel_to_world() const {
-  const Nrrd* n = nr(nrrd_.p);
+  const Nrrd* n = nr(nrrd_.get());
   if (n->spaceDim != 3)
     fail(path_, "no 3D space (expected \"space: right-anterior-superior\" or \"left-posterior-superior\" with space directions)",
          StatusCode::unsupported);
@@ -203,7 +201,7 @@ Eigen::Matrix4d NrrdFile::voxel_to_world() const {
 }
 
 Eigen::Matrix3d NrrdFile::measurement_to_world() const {
-  const Nrrd* n = nr(nrrd_.p);
+  const Nrrd* n = nr(nrrd_.get());
   Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
   if (n->spaceDim == 3 && std::isfinite(n->measurementFrame[0][0])) {
     for (int col = 0; col < 3; ++col)
@@ -216,19 +214,18 @@ Eigen::Matrix3d NrrdFile::measurement_to_world() const {
 void NrrdFile::load() {
   std::lock_guard<std::mutex> lock(teem_mutex());
   IoState io;
-  nrrdNuke(nr(nrrd_.p));
-  nrrd_.p = nrrdNew();
-  if (nrrdLoad(nr(nrrd_.p), path_.c_str(), io.nio) != 0) {
+  nrrd_.reset(nrrdNew());
+  if (nrrdLoad(nr(nrrd_.get()), path_.c_str(), io.nio) != 0) {
     std::string msg = "cannot read the data: ";
     msg.append(teem_message());
     fail(path_, msg, StatusCode::parse_error);
   }
   // The header was read again with the data: it must still say what the checks above accepted.
-  std::uint64_t count = nrrdElementNumber(nr(nrrd_.p));
-  if (count != elements_ || nr(nrrd_.p)->dim != axes_.size()) fail(path_, "the file changed while it was read", StatusCode::io_error);
+  std::uint64_t count = nrrdElementNumber(nr(nrrd_.get()));
+  if (count != elements_ || nr(nrrd_.get())->dim != axes_.size()) fail(path_, "the file changed while it was read", StatusCode::io_error);
 }
 
-double NrrdFile::value(std::size_t index) const { return nrrdDLookup[nr(nrrd_.p)->type](nr(nrrd_.p)->data, index); }
+double NrrdFile::value(std::size_t index) const { return nrrdDLookup[nr(nrrd_.get())->type](nr(nrrd_.get())->data, index); }
 
 bool looks_like_nrrd(const std::filesystem::path& path, bool* tensor) {
   try {

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -42,14 +43,9 @@ class NrrdFile {
 
  private:
   std::filesystem::path path_;
-  // Nrrd*, owned: a member with its own destructor, so a constructor that throws frees it too.
-  struct Handle {
-    void* p = nullptr;
-    Handle() = default;
-    Handle(const Handle&) = delete;
-    Handle& operator=(const Handle&) = delete;
-    ~Handle();
-  } nrrd_;
+  // Nrrd*, kept out of this header; owned by a member, so a constructor that throws frees it too.
+  static void release(void* nrrd);
+  std::unique_ptr<void, void (*)(void*)> nrrd_{nullptr, &release};
   std::vector<NrrdAxis> axes_;
   std::uint64_t elements_ = 0;
   bool lps_ = false;
