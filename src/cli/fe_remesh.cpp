@@ -85,6 +85,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"boundary_distance", r.boundary_distance},
                                     {"boundary_distance_at", {r.boundary_distance_at.x, r.boundary_distance_at.y, r.boundary_distance_at.z}},
                                     {"out_of_range", r.out_of_range},
+                                    {"out_of_range_at_sharp_corners", r.out_of_range_at_sharp_corners},
                                     {"angle_histogram", r.angle_histogram},
                                     {"boundary_edges", r.boundary_edges},
                                     {"feature_edges", r.feature_edges},
@@ -99,6 +100,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"triangles_paired", r.triangles_paired},
                                     {"feature_diagonals_split", r.feature_diagonals_split},
                                     {"flat_quads_split", r.flat_quads_split},
+                                    {"short_edges_collapsed", r.short_edges_collapsed},
                                     {"shape_repair", {{"out_of_range_before", r.shape_repair.out_of_range_before},
                                                       {"out_of_range_after", r.shape_repair.out_of_range_after},
                                                       {"nodes_moved", r.shape_repair.nodes_moved},
@@ -114,6 +116,8 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"sheets", r.sheets},
                                     {"t_joint_edges", r.t_joint_edges},
                                     {"sheets_kept", r.sheets_kept},
+                                    {"strip_sheets", r.strip_sheets},
+                                    {"refined_from", r.refined_from},
                                     {"stitched_nodes", r.stitched_nodes},
                                     {"stitch_insertions", r.stitch_insertions},
                                     {"remesh_seconds", r.seconds},
@@ -126,6 +130,9 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                   applied.removed.size(), r.quads, r.trias, r.voxel_size, r.valid_voxels, double(r.memory_bytes) / (1024.0 * 1024.0), seconds);
       std::printf("  angles %.1f .. %.1f deg, warping up to %.1f deg; %d rhombi removed\n", r.min_angle_deg, r.max_angle_deg,
                   r.max_warping_deg, r.rhombi_removed);
+      if (r.out_of_range > 0)
+        std::printf("  %d elements with an angle outside 30..150 deg, %d of them on corners of the part sharper than 30 deg\n", r.out_of_range,
+                    r.out_of_range_at_sharp_corners);
       std::printf("  Hausdorff %.4g (new to old) / %.4g (old to new), boundary within %.4g\n", r.hausdorff_to_original,
                   r.hausdorff_from_original, r.boundary_distance);
       std::printf("  wrote %s\n", args->deck.output.c_str());

@@ -145,7 +145,11 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
                          r.t_joint_edges > 0 ? " and joined" : "",
                          r.sheets_kept > 0 ? (", " + std::to_string(r.sheets_kept) + " too thin for the voxel kept as they were").c_str() : "");
     if (r.out_of_range > 0 || !r.warnings.empty())
-      ImGui::TextWrapped("%d elements with an angle outside 30..150 deg%s", r.out_of_range, r.warnings.empty() ? "" : "; see the log");
+      ImGui::TextWrapped("%d elements with an angle outside 30..150 deg%s%s", r.out_of_range,
+                         r.out_of_range_at_sharp_corners > 0
+                             ? (" (" + std::to_string(r.out_of_range_at_sharp_corners) + " on corners of the part sharper than 30 deg)").c_str()
+                             : "",
+                         r.warnings.empty() ? "" : "; see the log");
     // The corner angles in 10-degree bins, red outside 30..150 (the thesis's targets).
     std::vector<float> x(r.angle_histogram.size()), y(r.angle_histogram.size());
     for (std::size_t b = 0; b < y.size(); ++b) x[b] = float(10 * b + 5), y[b] = float(r.angle_histogram[b]);

@@ -25,6 +25,8 @@ FeModel quad_mesh_model(const QuadMesh& mesh) {
 
 namespace {
 
+constexpr double kShortEdge = 0.1;  // voxels: an element edge shorter than this is collapsed
+
 // The warning for parts of the original the new mesh leaves uncovered, `voxels` away at most.
 std::string uncovered_warning(double voxels) {
   char line[256];
@@ -82,9 +84,11 @@ QuadMesh original_mesh(const FeModel& model, std::span<const std::int32_t> shell
 }
 
 // Volume, dual mesh and quad adjustment of one sheet (or the whole part) into `out`, which stays
-// empty where the volume gives no surface; the counts go into `r`.
+// empty where the volume gives no surface (even as strips, where `strips_if_empty`); the counts
+// go into `r`.
 Status remesh_sheet(const FeModel& model, std::span<const std::int32_t> shells, std::span<const std::int32_t> feature_shells,
-                    const VolumeParams& volume, const RemeshParams& params, Progress& progress, RemeshResult& r, QuadMesh& out) {
+                    const VolumeParams& volume, const RemeshParams& params, bool strips_if_empty, Progress& progress, RemeshResult& r,
+                    QuadMesh& out) {
   DistanceVolumeResult vol = build_distance_volume(model, shells, volume, progress, feature_shells);
   if (!vol.status.ok()) return vol.status;
   r.voxel_size = vol.volume.voxel_size();
@@ -92,6 +96,13 @@ Status remesh_sheet(const FeModel& model, std::span<const std::int32_t> shells, 
   r.memory_bytes = std::max(r.memory_bytes, vol.volume.memory_bytes());
   r.flipped_shells += vol.flipped_shells;
   DualMeshResult dual = extract_dual_mesh(vol.volume, progress, params.keep_strips);
+  if (dual.mesh.faces.empty() && !params.keep_strips && strips_if_empty) {
+    // A piece that is all strip (a stringer flange one element wide) has nothing but its strips
+    // to give: rim-to-rim elements beat losing it or keeping its old elements. (A bracket on a
+    // T-joint line is better kept: its strip elements do not stitch into shape.)
+    dual = extract_dual_mesh(vol.volume, progress, true);
+    if (!dual.mesh.faces.empty()) ++r.strip_sheets;
+  }
   r.feature_nodes += dual.feature_nodes, r.corner_nodes += dual.corner_nodes, r.boundary_nodes += dual.boundary_nodes;
   r.rim_folds += dual.rim_folds, r.rim_flat_corners += dual.rim_flat_corners, r.rim_gaps_filled += dual.rim_gaps_filled;
   r.strip_elements += dual.strip_elements;
@@ -106,10 +117,12 @@ Status remesh_sheet(const FeModel& model, std::span<const std::int32_t> shells, 
 
 }  // namespace
 
-RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> shells_in, const VolumeParams& volume,
-                         const RemeshParams& params, Progress& progress) {
+namespace {
+
+// The remesh at the voxel `volume` gives, without the refinement of remesh_part.
+RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shells_in, const VolumeParams& volume,
+                       const RemeshParams& params, Progress& progress) {
   RemeshResult r;
-  const auto t0 = std::chrono::steady_clock::now();
   r.status = capture_status([&]() -> Status {
     std::vector<std::int32_t> shells(shells_in.begin(), shells_in.end());
     if (shells.empty())
@@ -129,7 +142,7 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
       const std::vector<std::int32_t>& sheet = sheets ? split.sheets[s] : shells;
       QuadMesh part_mesh;
       const Status made = remesh_sheet(model, sheet, sheets ? std::span<const std::int32_t>(shells) : std::span<const std::int32_t>(), vp,
-                                       params, progress, r, part_mesh);
+                                       params, split.t_joint_lines.empty(), progress, r, part_mesh);
       if (!made.ok()) return made;
       if (part_mesh.faces.empty()) {
         // Nothing remeshed at all is no remesh; a sheet too small or thin for the voxel among
@@ -147,6 +160,10 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
         combined.faces.push_back(f), face_sheet.push_back(int(s));
       }
     }
+    if (r.strip_sheets > 0)
+      r.warnings.push_back(sheets ? std::to_string(r.strip_sheets) + " of " + std::to_string(r.sheets) +
+                                        " sheets are only about a voxel wide and are remeshed as strips (one row of elements from rim to rim)"
+                                  : std::string("the part is only about a voxel wide and is remeshed as a strip (one row of elements from rim to rim)"));
     if (sheets) {
       const StitchResult st = stitch_sheets(combined, face_sheet, split.t_joint_lines, r.voxel_size);
       r.stitched_nodes = st.merged, r.stitch_insertions = st.inserted;
@@ -174,9 +191,11 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
       // A quad left with a straight corner (three corners in a row along a line the nodes keep
       // to) is two triangles from that corner, which the second round can mend by moving their
       // third node; the moves and splits also leave triangles that now pair into quads.
+      // An edge of almost no length (two nodes snapped onto one corner) makes a quad a triangle.
+      r.short_edges_collapsed = collapse_short_edges(mesh, kShortEdge * r.voxel_size);
       r.flat_quads_split = split_flat_quads(mesh, 165.0, 5.0);
       const int paired = params.pair_triangles ? pair_triangles(mesh) + pair_triangles_through_quads(mesh, 10) : 0;
-      if (paired > 0 || r.flat_quads_split > 0) {
+      if (paired > 0 || r.flat_quads_split > 0 || r.short_edges_collapsed > 0) {
         r.triangles_paired += paired;
         const ShapeRepairResult again = mend::repair_shapes(mesh, part, r.voxel_size, sp);
         r.shape_repair.out_of_range_after = again.out_of_range_after;
@@ -192,6 +211,35 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
       r.warnings.push_back(uncovered_warning(r.hausdorff_from_original / r.voxel_size));
     return Status::success();
   });
+  return r;
+}
+
+}  // namespace
+
+RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& volume,
+                         const RemeshParams& params, Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RemeshResult r = remesh_at(model, shells, volume, params, progress);
+  // The median edge's voxel loses strips and tabs about a voxel wide, which the thesis avoids by
+  // the shortest edge (often far finer): half the voxel, once, gives them a row of elements. Kept
+  // only where it then covers the whole part; a voxel the user chose is never changed.
+  if (params.refine_lost && !volume.voxel_size && r.status.ok() && r.hausdorff_from_original > r.voxel_size) {
+    VolumeParams finer = volume;
+    finer.voxel_size = r.voxel_size / 2;
+    RemeshResult again = remesh_at(model, shells, finer, params, progress);
+    if (again.status.code == StatusCode::cancelled) {
+      r = std::move(again);
+    } else if (again.status.ok() && again.hausdorff_from_original <= again.voxel_size) {
+      char line[320];
+      std::snprintf(line, sizeof line,
+                    "at the median edge's voxel %.4g the new mesh lost strips (parts of the original up to %.1f voxels away): "
+                    "remeshed at half that voxel, %.4g, which covers the part (a voxel_size given is kept as it is)",
+                    r.voxel_size, r.hausdorff_from_original / r.voxel_size, again.voxel_size);
+      again.warnings.insert(again.warnings.begin(), line);
+      again.refined_from = r.voxel_size;
+      r = std::move(again);
+    }
+  }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

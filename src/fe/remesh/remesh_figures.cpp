@@ -81,6 +81,42 @@ void measure_features(const QuadMesh& mesh, const FeModel& model, std::span<cons
     }
 }
 
+// The rim corners of the part sharper than 30 degrees (the angles of its elements at a boundary
+// node add up to less): no mesh that keeps the rim has its angles within 30..150 there.
+std::vector<glm::dvec3> sharp_rim_corners(const FeModel& model, std::span<const std::int32_t> shells) {
+  std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
+  std::map<std::int32_t, double> angle;
+  for (std::int32_t sh : shells) {
+    const auto c = model.shell_corners(std::size_t(sh));
+    const int n = model.shell_corner_count(std::size_t(sh));
+    for (int k = 0; k < n; ++k) {
+      ++uses[{std::min(c[k], c[(k + 1) % n]), std::max(c[k], c[(k + 1) % n])}];
+      angle[c[k]] += corner_angle_deg(model.node_position(std::size_t(c[(k + n - 1) % n])), model.node_position(std::size_t(c[k])),
+                                      model.node_position(std::size_t(c[(k + 1) % n])));
+    }
+  }
+  std::vector<glm::dvec3> out;
+  std::map<std::int32_t, char> on_rim;
+  for (const auto& [e, n] : uses)
+    if (n == 1) on_rim[e.first] = on_rim[e.second] = 1;
+  for (const auto& [v, yes] : on_rim)
+    if (angle[v] < 30) out.push_back(model.node_position(std::size_t(v)));
+  return out;
+}
+
+// Whether the element's angle below 30 degrees lies on one of `corners` (within a hundredth of
+// its mean edge).
+bool at_sharp_corner(const std::array<glm::dvec3, 4>& p, int n, std::span<const glm::dvec3> corners) {
+  double mean = 0;
+  for (int k = 0; k < n; ++k) mean += glm::length(p[std::size_t((k + 1) % n)] - p[std::size_t(k)]) / n;
+  for (int k = 0; k < n; ++k) {
+    if (corner_angle_deg(p[std::size_t((k + n - 1) % n)], p[std::size_t(k)], p[std::size_t((k + 1) % n)]) >= 30) continue;
+    const bool on = std::any_of(corners.begin(), corners.end(), [&](const glm::dvec3& c) { return glm::length(c - p[std::size_t(k)]) <= 0.01 * mean; });
+    if (!on) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<std::array<glm::dvec3, 2>> part_boundary_segments(const FeModel& model, std::span<const std::int32_t> shells) {
@@ -106,6 +142,7 @@ RemeshFigures measure_remesh(const QuadMesh& mesh, const FeModel& model, std::sp
   if (shells.empty())
     for (std::size_t s = 0; s < model.shell_count(); ++s) shells.push_back(std::int32_t(s));
   r.min_angle_deg = mesh.faces.empty() ? 0 : 180;
+  const std::vector<glm::dvec3> sharp = sharp_rim_corners(model, shells);
   for (const auto& f : mesh.faces) {
     const int n = f[3] < 0 ? 3 : 4;
     std::array<glm::dvec3, 4> p{};
@@ -115,7 +152,10 @@ RemeshFigures measure_remesh(const QuadMesh& mesh, const FeModel& model, std::sp
     r.min_angle_deg = std::min(r.min_angle_deg, q.min_angle_deg);
     r.max_angle_deg = std::max(r.max_angle_deg, q.max_angle_deg);
     r.max_warping_deg = std::max(r.max_warping_deg, q.warping_deg);
-    if (q.min_angle_deg < 30 || q.max_angle_deg > 150) ++r.out_of_range;
+    if (q.min_angle_deg < 30 || q.max_angle_deg > 150) {
+      ++r.out_of_range;
+      if (q.max_angle_deg <= 150 && !sharp.empty() && at_sharp_corner(p, n, sharp)) ++r.out_of_range_at_sharp_corners;
+    }
     for (int k = 0; k < n; ++k) {
       const double a = corner_angle_deg(p[std::size_t((k + n - 1) % n)], p[std::size_t(k)], p[std::size_t((k + 1) % n)]);
       ++r.angle_histogram[std::size_t(std::clamp(int(a / 10), 0, 17))];

@@ -268,6 +268,11 @@ elif [ "$mode" = remesh ]; then
   sleep 0.5
   screenshot "$out/fe_remesh_undone_shown.png"
   click_item layers.remesh_before.visible
+  # Show volume sits at the fold of the panel: scroll the panel (wheel over the Remesh button).
+  read -r rx ry < <(item repair.remesh.run)
+  xdotool mousemove --window "$win" "$rx" "$ry"; sleep 0.2
+  for _ in 1 2 3 4 5 6 7 8 9 10; do xdotool click 5; sleep 0.1; done
+  sleep 0.5
   click_until repair.remesh.volume "Volume of part [0-9]*: [0-9]* valid voxels"
   step "$(grep -o 'Volume of part [0-9]*: [0-9]* valid voxels, [0-9]* beyond the rim, [0-9]* invalid at the edge' "$out/stderr.txt" | tail -1)"
   # The plate's rim (left of the can's wall in this view) panned to the centre, closer and

@@ -288,3 +288,23 @@ TEST(QuadAdjust, RimTrianglesTwoQuadsApartMeetThroughTheStaircase) {
   }
   EXPECT_NE(m.nodes[8], nodes[8]) << "the straight run at (0, 2) bends (out of the quad now flat there)";
 }
+
+TEST(QuadAdjust, AnEdgeOfAlmostNoLengthInABadQuadIsCollapsed) {
+  // Quad 0 has nodes 0 and 3 0.01 apart (both snapped onto one corner): corners of 0.6, 179.4
+  // and two good ones. It becomes the triangle without that edge, as does quad 1, which shares
+  // the edge; the tiny square 2, of good shape, stays a quad.
+  QuadMesh mesh;
+  mesh.nodes = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0, 0.01, 0}, {-1, 0.5, 0}, {-1, -0.5, 0},
+                {5, 5, 0}, {5.01, 5, 0}, {5.01, 5.01, 0}, {5, 5.01, 0}};
+  mesh.faces = {{0, 1, 2, 3}, {5, 0, 3, 4}, {6, 7, 8, 9}};
+  EXPECT_EQ(collapse_short_edges(mesh, 0.1), 1);
+  ASSERT_EQ(mesh.faces.size(), 3u);
+  EXPECT_EQ(mesh.faces[0][3], -1) << "the bad quad is a triangle";
+  EXPECT_EQ(mesh.faces[1][3], -1) << "its neighbour shared the edge";
+  EXPECT_GE(mesh.faces[2][3], 0) << "a small quad of good shape stays";
+  EXPECT_EQ(mesh.nodes.size(), 9u);
+  const ElementQuality q = tria_quality({mesh.nodes[std::size_t(mesh.faces[0][0])], mesh.nodes[std::size_t(mesh.faces[0][1])],
+                                         mesh.nodes[std::size_t(mesh.faces[0][2])]});
+  EXPECT_GT(q.min_angle_deg, 50);
+  EXPECT_EQ(collapse_short_edges(mesh, 0.1), 0) << "nothing left to collapse";
+}

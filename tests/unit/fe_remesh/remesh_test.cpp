@@ -218,9 +218,74 @@ TEST(Remesh, AStripNarrowerThanAVoxelIsNamedInAWarning) {
   EXPECT_GT(kept.strip_elements, 0);
   EXPECT_LE(kept.hausdorff_from_original, kept.voxel_size) << "the arm is kept";
   EXPECT_TRUE(kept.warnings.empty());
-  // A strip alone is refused, saying why; the plate at its own element size gets no warning.
+  // A part that is all strip (a flange one element wide) is remeshed as a strip rather than
+  // lost, and says so; one far narrower than the voxel is refused, saying why. The plate at its
+  // own element size gets no warning.
   const RemeshResult strip = remesh_part(plate(10, 1), {}, at(1.3));
-  EXPECT_FALSE(strip.status.ok());
-  EXPECT_NE(strip.status.message.find("thinner"), std::string::npos) << strip.status.message;
+  ASSERT_TRUE(strip.status.ok()) << strip.status.message;
+  EXPECT_EQ(strip.strip_sheets, 1);
+  EXPECT_GT(strip.quads, 0);
+  EXPECT_LE(strip.hausdorff_from_original, strip.voxel_size);
+  ASSERT_FALSE(strip.warnings.empty());
+  EXPECT_NE(strip.warnings[0].find("remeshed as a strip"), std::string::npos) << strip.warnings[0];
+  const RemeshResult sliver = remesh_part(plate(10, 1), {}, at(4.0));
+  EXPECT_FALSE(sliver.status.ok());
+  EXPECT_NE(sliver.status.message.find("thinner"), std::string::npos) << sliver.status.message;
   EXPECT_TRUE(remesh_part(plate(10, 6), {}, at(0.5)).warnings.empty());
+}
+
+TEST(Remesh, AStripLostAtTheMedianEdgeIsRemeshedAtHalfTheVoxel) {
+  // The L of unit quads with an arm one element wide: at the median edge (1) the arm has no row
+  // of quads between its rims. Without a voxel size the remesh is done again at 0.5, which
+  // keeps the arm, and says so; refine_lost off, or a voxel given, keeps the voxel.
+  FeModel m;
+  const int part = m.push_part({.id = 1, .name = "L"});
+  for (int j = 0; j <= 6; ++j)
+    for (int i = 0; i <= 12; ++i) m.push_node(j * 13 + i + 1, {double(i), double(j), 0.37});
+  int id = 1;
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 12; ++i)
+      if (i < 6 || j == 0) m.push_shell(id++, part, {j * 13 + i, j * 13 + i + 1, (j + 1) * 13 + i + 1, (j + 1) * 13 + i}, "CQUAD4");
+  m.finish_read(nullptr);
+  RemeshParams once;
+  once.refine_lost = false;
+  const RemeshResult coarse = remesh_part(m, {}, {}, once);
+  ASSERT_TRUE(coarse.status.ok()) << coarse.status.message;
+  EXPECT_DOUBLE_EQ(coarse.voxel_size, 1.0);
+  EXPECT_GT(coarse.hausdorff_from_original, coarse.voxel_size) << "the arm is lost at the median edge";
+  const RemeshResult r = remesh_part(m, {});
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_DOUBLE_EQ(r.voxel_size, 0.5);
+  EXPECT_DOUBLE_EQ(r.refined_from, 1.0);
+  EXPECT_LE(r.hausdorff_from_original, r.voxel_size) << "the arm is kept";
+  EXPECT_LE(r.boundary_distance, 0.5 * r.voxel_size);
+  EXPECT_EQ(r.out_of_range, 0);
+  EXPECT_GE(double(r.quads) / double(r.quads + r.trias), 0.98);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings[0].find("half that voxel"), std::string::npos) << r.warnings[0];
+  EXPECT_DOUBLE_EQ(remesh_part(m, {}, at(1.0)).voxel_size, 1.0) << "a voxel given is kept";
+}
+
+TEST(Remesh, W1000Part1KeepsItsTabAtHalfTheMedianEdge) {
+  // W1000 part 1 (curved, two pieces, 920 quads): at its median edge (12.98) a tab about a voxel
+  // wide is lost (old->new 3.3 voxels); at half of it the part is covered. Its one element out of
+  // range has its 25 degree corner on a rim corner of the part that is 25 degrees itself.
+  const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__W1000BOstat.dat"));
+  std::vector<std::int32_t> shells;
+  for (std::size_t sh = 0; sh < read.model.shell_count(); ++sh)
+    if (read.model.part(std::size_t(read.model.shell_part(sh))).id == 1) shells.push_back(std::int32_t(sh));
+  ASSERT_EQ(shells.size(), 920u);
+  const RemeshResult r = remesh_part(read.model, shells);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  std::printf("W1000 part 1: voxel %.3f (from %.3f), %d quads, %d triangles, %d out of range (%d at sharp corners), old->new %.2f voxel, "
+              "boundary %.2f voxel\n",
+              r.voxel_size, r.refined_from, r.quads, r.trias, r.out_of_range, r.out_of_range_at_sharp_corners,
+              r.hausdorff_from_original / r.voxel_size, r.boundary_distance / r.voxel_size);
+  EXPECT_NEAR(r.refined_from, 12.98, 0.01);
+  EXPECT_NEAR(r.voxel_size, 6.49, 0.01);
+  EXPECT_LE(r.hausdorff_from_original, r.voxel_size);
+  EXPECT_LE(r.hausdorff_to_original, r.voxel_size);
+  EXPECT_GE(double(r.quads) / double(r.quads + r.trias), 0.98);
+  EXPECT_EQ(r.out_of_range, r.out_of_range_at_sharp_corners) << "only where the part's own corner is sharper than 30 degrees";
+  EXPECT_LE(r.out_of_range, 1);
 }

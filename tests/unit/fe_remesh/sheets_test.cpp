@@ -197,6 +197,28 @@ TEST(Sheets, ISatPart7WallsAndBracketsMeetTheBars) {
   EXPECT_NE(r.warnings[0].find("kept as they were"), std::string::npos) << r.warnings[0];
 }
 
+TEST(Sheets, WingboxStringersOneElementWideAreRemeshedAsStrips) {
+  // Wingbox part 4: eight separate stringer flanges, each 2 x 32 elements of 3 mm at a 3 mm
+  // median edge, so no row of quads fits between the rims. Each is remeshed as a strip (rim to
+  // rim), which covers it, rather than the part being refused.
+  const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__wingbox_stitched_together-000.bdf"));
+  std::vector<std::int32_t> shells;
+  for (std::size_t sh = 0; sh < read.model.shell_count(); ++sh)
+    if (read.model.part(std::size_t(read.model.shell_part(sh))).id == 4) shells.push_back(std::int32_t(sh));
+  ASSERT_EQ(shells.size(), 512u);
+  const RemeshResult r = remesh_part(read.model, shells);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_EQ(r.sheets, 8);
+  EXPECT_EQ(r.strip_sheets, 8);
+  EXPECT_EQ(r.trias, 0);
+  EXPECT_GT(r.quads, 0);
+  EXPECT_EQ(r.out_of_range, 0);
+  EXPECT_LE(r.hausdorff_from_original, 0.5 * r.voxel_size);
+  EXPECT_LE(r.boundary_distance, 0.5 * r.voxel_size);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings[0].find("remeshed as strips"), std::string::npos) << r.warnings[0];
+}
+
 TEST(Sheets, APartWhoseSheetsAreAllThinnerThanAVoxelIsRefused) {
   // At a voxel larger than the wall and the bracket, neither gives a surface: no remesh at all,
   // the reason given (as for a part of one sheet), rather than the old elements back.

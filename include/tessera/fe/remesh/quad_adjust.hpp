@@ -40,10 +40,17 @@ int pair_triangles_through_quads(QuadMesh& mesh, int max_quads = 4);
 /// edge on it for the sheet standing there at a T-joint. Returns how many were split.
 int split_on_feature_diagonals(QuadMesh& mesh, std::span<const std::array<glm::dvec3, 2>> lines, double tolerance);
 
+/// Merges the two nodes of every edge shorter than `min_length` of an element with an angle
+/// outside 30..150 degrees into the first of them:
+/// a quad with such an edge becomes a triangle, a triangle goes, as does an element left on the
+/// nodes of another. Returns how many edges went. Nodes left unused are removed.
+int collapse_short_edges(QuadMesh& mesh, double min_length);
+
 /// Splits each quad with a corner straighter than `flat_deg` (three corners in a row, along a
 /// crease or the rim, where no node move opens it) into the two triangles on the diagonal from
-/// that corner, where both keep every angle within `min_deg`..180 - `min_deg`. Returns how many
-/// were split.
+/// that corner, where both keep every angle within `min_deg`..180 - `min_deg`, or where the
+/// corner is beyond 175 degrees (a degenerate quad) and the triangles are nearer 30..150 with no
+/// angle below 10. Returns how many were split.
 int split_flat_quads(QuadMesh& mesh, double flat_deg = 165.0, double min_deg = 30.0);
 
 /// Drops the nodes no face uses, renumbering the faces.

@@ -27,6 +27,7 @@ struct RemeshParams {
   bool relax = true;          // spring-mass relaxation of the new mesh, features and boundary kept
   bool repair_shapes = true;  // then mend elements outside 30..150 deg locally (shape_repair.hpp)
   bool keep_strips = false;   // keep strips about a voxel wide (elements from rim to rim, often out of shape) instead of losing them
+  bool refine_lost = true;    // without a voxel_size: where the default voxel loses strips, remesh once at half of it (kept if that covers the part)
 };
 
 inline const FieldTable<RemeshParams> remesh_fields{"remesh", "Quad remeshing through a distance volume (thesis §2.2)", {
@@ -36,15 +37,20 @@ inline const FieldTable<RemeshParams> remesh_fields{"remesh", "Quad remeshing th
     field<&RemeshParams::repair_shapes>("repair_shapes", "", "then mend elements outside 30..150 deg: node moves on the part, pairs split anew"),
     field<&RemeshParams::keep_strips>("keep_strips", "",
                                       "keep strips about a voxel wide (one row of elements from rim to rim, often out of shape) instead of losing them"),
+    field<&RemeshParams::refine_lost>("refine_lost", "",
+                                      "without a voxel_size: where the default voxel loses strips (the original over a voxel from the new mesh), "
+                                      "remesh once at half that voxel and keep it if it covers the part"),
 }};
 
 // The figures (remesh_figures.hpp) of the new part against the original, and how it was made.
 struct RemeshResult : RemeshFigures {
   QuadMesh mesh;  // the new part (global positions)
   double voxel_size = 0;
+  double refined_from = 0;  // the default voxel, where refine_lost halved it (0: not refined)
   std::size_t valid_voxels = 0, memory_bytes = 0;
   int rhombi_removed = 0;
   int triangles_paired = 0;  // quads made of two triangles
+  int short_edges_collapsed = 0;  // edges under a tenth of a voxel (two nodes on one corner) collapsed after the repair
   int flat_quads_split = 0;  // quads left with a corner over 165 degrees, split into two triangles at the end
   int feature_diagonals_split = 0;  // quads folded along a feature line on their diagonal, split in two (quad_adjust.hpp)
   ShapeRepairResult shape_repair;  // of the elements still out of range after the relaxation
@@ -55,6 +61,7 @@ struct RemeshResult : RemeshFigures {
   int sheets = 1;          // the part split at its T-joints (sheets.hpp), each remeshed alone
   int t_joint_edges = 0;   // edges of three or more elements of the original part
   int sheets_kept = 0;     // sheets too small or thin for the voxel, kept as they were
+  int strip_sheets = 0;    // sheets (or the part) only about a voxel wide, remeshed as strips (keep_strips) rather than lost
   int stitched_nodes = 0, stitch_insertions = 0;  // of joining the sheets (StitchResult)
   double seconds = 0;
   std::vector<std::string> warnings;  // what the user should know of the result (parts of the original left uncovered, ...)
@@ -62,6 +69,8 @@ struct RemeshResult : RemeshFigures {
 };
 
 /// Remeshes `shells` of `model` (one part, or any set; empty: every shell). The model is only read.
+/// Without a voxel_size, a remesh that leaves part of the original over a voxel away (strips lost)
+/// is done once more at half the voxel and that one returned if it covers the part (refine_lost).
 RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& volume = {},
                          const RemeshParams& params = {}, Progress& progress = Progress::none());
 
