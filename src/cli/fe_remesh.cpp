@@ -98,6 +98,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"peak_rss_mib", peak_rss_mib()},
                                     {"rhombi_removed", r.rhombi_removed},
                                     {"triangles_paired", r.triangles_paired},
+                                    {"triangles_paired_with_rim", r.triangles_paired_with_rim},
                                     {"feature_diagonals_split", r.feature_diagonals_split},
                                     {"flat_quads_split", r.flat_quads_split},
                                     {"short_edges_collapsed", r.short_edges_collapsed},

@@ -308,3 +308,33 @@ TEST(QuadAdjust, AnEdgeOfAlmostNoLengthInABadQuadIsCollapsed) {
   EXPECT_GT(q.min_angle_deg, 50);
   EXPECT_EQ(collapse_short_edges(mesh, 0.1), 0) << "nothing left to collapse";
 }
+
+TEST(QuadAdjust, ATriangleAlonePairsWithTheRimThroughTheQuadsBetween) {
+  // Triangle 0 1 2 and the quads 1 3 4 2, 3 5 6 4 beyond it: seven boundary edges, odd, so no
+  // pairing of triangles alone gives all quads. The strip from the triangle's edge 1-2 to the rim
+  // edge 5-6 splits down the middle: three quads become five, the triangle a quad, and the rim
+  // gets a node. Every edge is used once or twice, in opposite directions where twice.
+  QuadMesh mesh;
+  mesh.nodes = {{0, 0.5, 0}, {1, 0, 0}, {1, 1, 0}, {2, 0, 0}, {2, 1, 0}, {3, 0, 0}, {3, 1, 0}};
+  mesh.faces = {{0, 1, 2, -1}, {1, 3, 4, 2}, {3, 5, 6, 4}};
+  EXPECT_FALSE(pair_triangle_with_rim(mesh, 1)) << "face 1 is no triangle";
+  ASSERT_TRUE(pair_triangle_with_rim(mesh, 0));
+  EXPECT_EQ(mesh.faces.size(), 5u);
+  EXPECT_EQ(mesh.nodes.size(), 10u);
+  std::map<std::pair<std::int32_t, std::int32_t>, int> directed;
+  for (const auto& f : mesh.faces) {
+    ASSERT_GE(f[3], 0) << "every element a quad";
+    for (int k = 0; k < 4; ++k) ++directed[{f[std::size_t(k)], f[std::size_t((k + 1) % 4)]}];
+  }
+  int boundary = 0;
+  for (const auto& [e, n] : directed) {
+    EXPECT_EQ(n, 1) << "an edge twice in one direction: faces turned over";
+    if (!directed.count({e.second, e.first})) ++boundary;
+  }
+  EXPECT_EQ(boundary, 8);
+  // The rim node lies in the middle of the old rim edge 5-6; the triangle's new node on its old
+  // edge 1-2 (a straight corner, for the shape repair to move).
+  EXPECT_NEAR(glm::length(mesh.nodes.back() - glm::dvec3(3, 0.5, 0)), 0, 1e-12);
+  EXPECT_NEAR(glm::length(mesh.nodes[7] - glm::dvec3(1, 0.5, 0)), 0, 1e-12);
+  EXPECT_EQ(pair_triangles_with_rim(mesh), 0) << "no triangle left";
+}

@@ -192,7 +192,7 @@ TEST(Sheets, ISatPart7WallsAndBracketsMeetTheBars) {
   EXPECT_LE(r.hausdorff_to_original, 1.0 * r.voxel_size);
   EXPECT_LE(r.hausdorff_from_original, 1.0 * r.voxel_size);
   EXPECT_LE(r.feature_distance, 0.5 * r.voxel_size);
-  EXPECT_GE(double(r.quads) / double(r.quads + r.trias), 0.96);
+  EXPECT_GE(double(r.quads) / double(r.quads + r.trias), 0.98);
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_NE(r.warnings[0].find("kept as they were"), std::string::npos) << r.warnings[0];
 }

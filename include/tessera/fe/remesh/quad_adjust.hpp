@@ -34,6 +34,20 @@ int pair_triangles(QuadMesh& mesh);
 /// changes. Returns how many pairs of triangles went.
 int pair_triangles_through_quads(QuadMesh& mesh, int max_quads = 4);
 
+/// Makes each triangle a quad by splitting the strip of quads (1..`max_quads`, the shortest)
+/// between one of its edges and the rim down the middle: the triangle gets a node in the middle
+/// of that edge, each quad of the strip becomes two, and the rim edge at the end gets a node. A
+/// mesh of quads has an even number of boundary edges, so a part whose rim has an odd number
+/// keeps one triangle however the others pair; this adds the rim node it lacks. The new node of
+/// the triangle lies on its old edge (a corner of 180 degrees) for the shape repair to move.
+/// Strips stop at triangles and at edges of three or more elements. Returns how many triangles
+/// became quads.
+int pair_triangles_with_rim(QuadMesh& mesh, int max_quads = 6);
+
+/// The same for triangle `t` (a face index) alone; false where it is no triangle or has no strip
+/// to the rim.
+bool pair_triangle_with_rim(QuadMesh& mesh, int t, int max_quads = 6);
+
 /// Splits each quad whose diagonal runs along one of `lines` (within `tolerance`) into the two
 /// triangles on either side of it: where a crease or T-joint line crosses the grid diagonally,
 /// the nodes snapped onto it make such quads, folded along the line at a crease and leaving no

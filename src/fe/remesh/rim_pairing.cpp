@@ -1,0 +1,110 @@
+// A triangle left alone (none within reach to pair with, or an odd number of them: a mesh of
+// quads has an even number of boundary edges) pairs with the rim instead: the strip of quads
+// between one of its edges and a boundary edge is split down the middle, which gives the
+// triangle a fourth node and the rim one node more. The shape repair then moves the new node
+// off the triangle's old edge.
+#include <algorithm>
+#include <map>
+#include <optional>
+
+#include "tessera/fe/remesh/quad_adjust.hpp"
+
+namespace tessera::fe {
+
+namespace {
+
+using Face = std::array<std::int32_t, 4>;
+using Edge = std::pair<std::int32_t, std::int32_t>;
+
+int corner_count(const Face& f) { return f[3] < 0 ? 3 : 4; }
+Edge key(std::int32_t a, std::int32_t b) { return {std::min(a, b), std::max(a, b)}; }
+
+std::map<Edge, std::vector<int>> faces_at_edges(const QuadMesh& mesh) {
+  std::map<Edge, std::vector<int>> at;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    const int n = corner_count(mesh.faces[f]);
+    for (int k = 0; k < n; ++k) at[key(mesh.faces[f][std::size_t(k)], mesh.faces[f][std::size_t((k + 1) % n)])].push_back(int(f));
+  }
+  return at;
+}
+
+// Position of edge (a, b) in face f (k: the edge from corner k to k + 1), or -1.
+int edge_in(const Face& f, const Edge& e) {
+  const int n = corner_count(f);
+  for (int k = 0; k < n; ++k)
+    if (key(f[std::size_t(k)], f[std::size_t((k + 1) % n)]) == e) return k;
+  return -1;
+}
+
+struct Strip {
+  int entry = -1;          // the triangle's edge (corner index) the strip leaves from
+  std::vector<int> quads;  // crossed in order
+};
+
+// The shortest strip of quads (at most `max_quads`) from an edge of triangle t to the rim: into
+// the quad across the edge, out through its opposite edge, until that edge is a boundary edge.
+std::optional<Strip> strip_to_rim(const QuadMesh& mesh, const std::map<Edge, std::vector<int>>& at, int t, int max_quads) {
+  std::optional<Strip> best;
+  const Face& tri = mesh.faces[std::size_t(t)];
+  for (int k = 0; k < 3; ++k) {
+    Edge e = key(tri[std::size_t(k)], tri[std::size_t((k + 1) % 3)]);
+    int from = t;
+    Strip s{k, {}};
+    while (int(s.quads.size()) < max_quads) {
+      const std::vector<int>& fs = at.at(e);
+      if (fs.size() != 2) break;  // the rim (only where a quad was crossed) or a T-joint line
+      const int next = fs[0] == from ? fs[1] : fs[0];
+      const Face& q = mesh.faces[std::size_t(next)];
+      if (corner_count(q) != 4 || std::find(s.quads.begin(), s.quads.end(), next) != s.quads.end()) break;
+      s.quads.push_back(next);
+      const int in = edge_in(q, e);
+      e = key(q[std::size_t((in + 2) % 4)], q[std::size_t((in + 3) % 4)]);
+      from = next;
+      if (at.at(e).size() == 1) {
+        if (!best || s.quads.size() < best->quads.size()) best = s;
+        break;
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+bool pair_triangle_with_rim(QuadMesh& mesh, int t, int max_quads) {
+  if (t < 0 || std::size_t(t) >= mesh.faces.size() || corner_count(mesh.faces[std::size_t(t)]) != 3) return false;
+  const std::optional<Strip> s = strip_to_rim(mesh, faces_at_edges(mesh), t, max_quads);
+  if (!s) return false;
+  // A node in the middle of every edge crossed, the triangle's first.
+  const auto middle = [&](std::int32_t a, std::int32_t b) {
+    mesh.nodes.push_back(0.5 * (mesh.nodes[std::size_t(a)] + mesh.nodes[std::size_t(b)]));
+    return std::int32_t(mesh.nodes.size() - 1);
+  };
+  const Face tri = mesh.faces[std::size_t(t)];
+  const int k = s->entry;
+  Edge e = key(tri[std::size_t(k)], tri[std::size_t((k + 1) % 3)]);
+  std::int32_t m = middle(e.first, e.second);
+  mesh.faces[std::size_t(t)] = {tri[std::size_t(k)], m, tri[std::size_t((k + 1) % 3)], tri[std::size_t((k + 2) % 3)]};
+  for (int qi : s->quads) {
+    const Face q = mesh.faces[std::size_t(qi)];
+    const int in = edge_in(q, e);
+    const auto c = [&](int j) { return q[std::size_t((in + j) % 4)]; };
+    const std::int32_t out = middle(c(2), c(3));
+    // Corners c0 c1 (entry edge), c2 c3 (exit edge): halves c0 m out c3 and m c1 c2 out.
+    mesh.faces[std::size_t(qi)] = {c(0), m, out, c(3)};
+    mesh.faces.push_back({m, c(1), c(2), out});
+    e = key(c(2), c(3));
+    m = out;
+  }
+  return true;
+}
+
+int pair_triangles_with_rim(QuadMesh& mesh, int max_quads) {
+  int paired = 0;
+  // Faces keep their indices (the split halves are appended), so one pass sees every triangle.
+  const std::size_t faces = mesh.faces.size();
+  for (std::size_t t = 0; t < faces; ++t) paired += pair_triangle_with_rim(mesh, int(t), max_quads) ? 1 : 0;
+  return paired;
+}
+
+}  // namespace tessera::fe
