@@ -27,7 +27,7 @@ namespace {
 
 constexpr double kShortEdge = 0.1;  // voxels: an element edge shorter than this is collapsed
 constexpr int kRimTrials = 64;      // triangles tried for pairing with the rim, per remesh
-constexpr std::size_t kRimWork = 80000;   // elements copied and repaired over those tries
+constexpr std::size_t kRimWork = 60000;   // elements copied and repaired over those tries
 
 // The warning for parts of the original the new mesh leaves uncovered, `voxels` away at most.
 std::string uncovered_warning(double voxels) {
@@ -101,30 +101,31 @@ void pair_with_rim(QuadMesh& mesh, const mend::PartGeometry& part, RemeshResult&
   std::vector<glm::dvec3> tried;  // centroids: face indices change as the repair splits and drops elements
   double excess = worst_excess(mesh);
   // Each try copies and repairs the whole mesh: the elements tried add up to at most kRimWork.
-  for (std::size_t work = 0; tried.size() < std::size_t(kRimTrials) && work < kRimWork;) {
-    int t = -1;
-    glm::dvec3 at(0.0);
-    for (std::size_t f = 0; f < mesh.faces.size() && t < 0; ++f) {
-      if (mesh.faces[f][3] >= 0) continue;
-      const glm::dvec3 c = (mesh.nodes[std::size_t(mesh.faces[f][0])] + mesh.nodes[std::size_t(mesh.faces[f][1])] + mesh.nodes[std::size_t(mesh.faces[f][2])]) / 3.0;
-      const bool seen = std::any_of(tried.begin(), tried.end(), [&](const glm::dvec3& p) { return glm::length(p - c) < 1e-6 * r.voxel_size; });
-      if (!seen) t = int(f), at = c;
+  std::size_t work = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int t : triangles_with_strip_to_rim(mesh)) {
+      if (tried.size() >= std::size_t(kRimTrials) || work >= kRimWork) return;
+      const auto& f = mesh.faces[std::size_t(t)];
+      const glm::dvec3 c = (mesh.nodes[std::size_t(f[0])] + mesh.nodes[std::size_t(f[1])] + mesh.nodes[std::size_t(f[2])]) / 3.0;
+      if (std::any_of(tried.begin(), tried.end(), [&](const glm::dvec3& p) { return glm::length(p - c) < 1e-6 * r.voxel_size; })) continue;
+      tried.push_back(c);
+      QuadMesh trial = mesh;
+      if (!pair_triangle_with_rim(trial, t)) continue;
+      work += trial.faces.size();
+      const ShapeRepairResult again = mend::repair_shapes(trial, part, r.voxel_size, sp);
+      const double trial_excess = worst_excess(trial);
+      if (again.out_of_range_after > r.shape_repair.out_of_range_after ||
+          (again.out_of_range_after == r.shape_repair.out_of_range_after && trial_excess > excess + 1e-9))
+        continue;
+      excess = trial_excess;
+      mesh = std::move(trial);
+      ++r.triangles_paired_with_rim;
+      r.shape_repair.out_of_range_after = again.out_of_range_after;
+      r.shape_repair.nodes_moved += again.nodes_moved, r.shape_repair.pairs_resplit += again.pairs_resplit;
+      changed = true;  // the faces changed: find the candidates again
+      break;
     }
-    if (t < 0) return;
-    tried.push_back(at);
-    QuadMesh trial = mesh;
-    if (!pair_triangle_with_rim(trial, t)) continue;
-    work += trial.faces.size();
-    const ShapeRepairResult again = mend::repair_shapes(trial, part, r.voxel_size, sp);
-    const double trial_excess = worst_excess(trial);
-    if (again.out_of_range_after > r.shape_repair.out_of_range_after ||
-        (again.out_of_range_after == r.shape_repair.out_of_range_after && trial_excess > excess + 1e-9))
-      continue;
-    excess = trial_excess;
-    mesh = std::move(trial);
-    ++r.triangles_paired_with_rim;
-    r.shape_repair.out_of_range_after = again.out_of_range_after;
-    r.shape_repair.nodes_moved += again.nodes_moved, r.shape_repair.pairs_resplit += again.pairs_resplit;
   }
 }
 

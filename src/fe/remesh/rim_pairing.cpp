@@ -99,6 +99,14 @@ bool pair_triangle_with_rim(QuadMesh& mesh, int t, int max_quads) {
   return true;
 }
 
+std::vector<int> triangles_with_strip_to_rim(const QuadMesh& mesh, int max_quads) {
+  const std::map<Edge, std::vector<int>> at = faces_at_edges(mesh);
+  std::vector<int> out;
+  for (std::size_t t = 0; t < mesh.faces.size(); ++t)
+    if (corner_count(mesh.faces[t]) == 3 && strip_to_rim(mesh, at, int(t), max_quads)) out.push_back(int(t));
+  return out;
+}
+
 int pair_triangles_with_rim(QuadMesh& mesh, int max_quads) {
   int paired = 0;
   // Faces keep their indices (the split halves are appended), so one pass sees every triangle.

@@ -48,6 +48,9 @@ int pair_triangles_with_rim(QuadMesh& mesh, int max_quads = 6);
 /// to the rim.
 bool pair_triangle_with_rim(QuadMesh& mesh, int t, int max_quads = 6);
 
+/// The triangles (face indices) of `mesh` that pair_triangle_with_rim would make quads.
+std::vector<int> triangles_with_strip_to_rim(const QuadMesh& mesh, int max_quads = 6);
+
 /// Splits each quad whose diagonal runs along one of `lines` (within `tolerance`) into the two
 /// triangles on either side of it: where a crease or T-joint line crosses the grid diagonally,
 /// the nodes snapped onto it make such quads, folded along the line at a crease and leaving no
