@@ -132,8 +132,8 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
       std::printf("  angles %.1f .. %.1f deg, warping up to %.1f deg; %d rhombi removed\n", r.min_angle_deg, r.max_angle_deg,
                   r.max_warping_deg, r.rhombi_removed);
       if (r.out_of_range > 0)
-        std::printf("  %d elements with an angle outside 30..150 deg, %d of them on corners of the part sharper than 30 deg\n", r.out_of_range,
-                    r.out_of_range_at_sharp_corners);
+        std::printf("  %d element%s with an angle outside 30..150 deg, %d of them on corners of the part sharper than 30 deg\n", r.out_of_range,
+                    r.out_of_range == 1 ? "" : "s", r.out_of_range_at_sharp_corners);
       std::printf("  Hausdorff %.4g (new to old) / %.4g (old to new), boundary within %.4g\n", r.hausdorff_to_original,
                   r.hausdorff_from_original, r.boundary_distance);
       std::printf("  wrote %s\n", args->deck.output.c_str());

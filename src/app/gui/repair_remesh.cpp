@@ -140,12 +140,14 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
                        r.quads, r.trias, r.voxel_size, double(r.memory_bytes) / (1024.0 * 1024.0), r.seconds, r.min_angle_deg, r.max_angle_deg,
                        r.max_warping_deg, r.rhombi_removed, r.hausdorff_to_original, r.hausdorff_from_original, r.boundary_distance);
     note_item(gui, "repair.remesh.report");
+    if (r.refined_from > 0)
+      ImGui::TextWrapped("voxel halved from %.4g, where the median edge lost strips (Refine lost; a voxel size given is kept)", r.refined_from);
     if (r.sheets > 1)
       ImGui::TextWrapped("%d %s, remeshed one by one%s%s", r.sheets, r.t_joint_edges > 0 ? "sheets at T-joints" : "separate pieces",
                          r.t_joint_edges > 0 ? " and joined" : "",
                          r.sheets_kept > 0 ? (", " + std::to_string(r.sheets_kept) + " too thin for the voxel kept as they were").c_str() : "");
     if (r.out_of_range > 0 || !r.warnings.empty())
-      ImGui::TextWrapped("%d elements with an angle outside 30..150 deg%s%s", r.out_of_range,
+      ImGui::TextWrapped("%d element%s with an angle outside 30..150 deg%s%s", r.out_of_range, r.out_of_range == 1 ? "" : "s",
                          r.out_of_range_at_sharp_corners > 0
                              ? (" (" + std::to_string(r.out_of_range_at_sharp_corners) + " on corners of the part sharper than 30 deg)").c_str()
                              : "",

@@ -237,6 +237,27 @@ TEST(GuiXdotool, RemeshAWallWithBracketsJoinsItsSheets) {
   EXPECT_NE(log.find("4 of 5 sheets between T-joints are too small or thin"), std::string::npos) << log;
 }
 
+// A part whose median edge loses a strip (W1000 part 1, data/samples/w1000_part1.off: a tab about
+// a voxel wide) remeshed in the window: the log says the voxel was halved, the panel shows it,
+// and the result covers the part at the shapes.
+TEST(GuiXdotool, RemeshAPartThatLosesAStripAtTheMedianEdgeHalvesTheVoxel) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  const auto out = out_dir("gui_xdotool/remesh_refine");
+  auto r = drive("remesh", source_dir("data/samples/w1000_part1.off"), out, 1200, 800);
+  const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
+  ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("Remesh part [0-9]+: ([0-9]+) quads, ([0-9]+) triangles; angles ([0-9.]+) \\.\\. ([0-9.]+) deg")))
+      << log;
+  EXPECT_GE(std::stoi(m[1]), 49 * std::stoi(m[2])) << "at least 98% quads";
+  EXPECT_LE(std::stod(m[4]), 150.0);
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("median edge's voxel ([0-9.]+) the new mesh lost strips .*remeshed at half that voxel, ([0-9.]+)")))
+      << log;
+  EXPECT_NEAR(std::stod(m[1]), 12.98, 0.01);
+  EXPECT_NEAR(std::stod(m[2]), 6.49, 0.01);
+  EXPECT_EQ(log.find("strips narrower than about a voxel are lost"), std::string::npos) << "no lost-strip warning once refined\n" << log;
+}
+
 TEST(GuiXdotool, RmsdPlotAppearsAndAClickShowsThatFrame) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
   const auto out = out_dir("gui_xdotool/mol");
