@@ -86,6 +86,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"boundary_distance_at", {r.boundary_distance_at.x, r.boundary_distance_at.y, r.boundary_distance_at.z}},
                                     {"out_of_range", r.out_of_range},
                                     {"out_of_range_at_sharp_corners", r.out_of_range_at_sharp_corners},
+                                    {"degenerate", r.degenerate},
                                     {"angle_histogram", r.angle_histogram},
                                     {"boundary_edges", r.boundary_edges},
                                     {"feature_edges", r.feature_edges},

@@ -256,6 +256,10 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
     // are trimmed away: say so rather than leave it to the Hausdorff figure.
     if (r.hausdorff_from_original > r.voxel_size)
       r.warnings.push_back(uncovered_warning(r.hausdorff_from_original / r.voxel_size));
+    if (r.degenerate > 0)
+      r.warnings.push_back(std::to_string(r.degenerate) + (r.degenerate == 1 ? " element has" : " elements have") +
+                           " an angle under 5 or over 175 degrees (nearly no area, or folded), which a solver rejects; they lie where "
+                           "T-joint lines or rims come closer together than about a voxel (see the quality layer)");
     return Status::success();
   });
   return r;

@@ -154,6 +154,7 @@ RemeshFigures measure_remesh(const QuadMesh& mesh, const FeModel& model, std::sp
     r.max_warping_deg = std::max(r.max_warping_deg, q.warping_deg);
     if (q.min_angle_deg < 30 || q.max_angle_deg > 150) {
       ++r.out_of_range;
+      if (q.min_angle_deg < 5 || q.max_angle_deg > 175) ++r.degenerate;
       if (q.max_angle_deg <= 150 && !sharp.empty() && at_sharp_corner(p, n, sharp)) ++r.out_of_range_at_sharp_corners;
     }
     for (int k = 0; k < n; ++k) {

@@ -133,3 +133,31 @@ TEST(ShapeRepair, TheSharkAtItsMedianEdgeMeetsTheIssuesBars) {
   EXPECT_LE(r.hausdorff_from_original, 1.0 * h);
   EXPECT_GT(r.shape_repair.out_of_range_before, 0) << "the relaxation alone leaves some: the repair is tested here";
 }
+
+TEST(RemeshFigures, ElementsOnThePartsOwnSharpCornersAndDegenerateOnesAreCounted) {
+  // The part: one triangle of 20, 80 and 80 degrees. Measured against itself its one element is
+  // out of range, on the part's own corner of 20 degrees: no mesh keeping the rim does better.
+  FeModel wedge;
+  wedge.push_part({.id = 1, .name = "wedge"});
+  const double h = std::tan(glm::radians(80.0)) * 0.5;
+  wedge.push_node(1, {0, 0, 0}), wedge.push_node(2, {1, 0, 0}), wedge.push_node(3, {0.5, h, 0});
+  wedge.push_shell(1, 0, {0, 1, 2, -1}, "CTRIA3");
+  wedge.finish_read(nullptr);
+  QuadMesh tri;
+  tri.nodes = {{0, 0, 0}, {1, 0, 0}, {0.5, h, 0}};
+  tri.faces = {{0, 1, 2, -1}};
+  const RemeshFigures f = measure_remesh(tri, wedge, {});
+  EXPECT_EQ(f.out_of_range, 1);
+  EXPECT_EQ(f.out_of_range_at_sharp_corners, 1);
+  EXPECT_EQ(f.degenerate, 0);
+  // A quad of a plate with a corner of about 179 degrees: out of range and degenerate, on no
+  // sharp corner of the plate.
+  const FeModel plate = test::plate_of_quads(2, 1);
+  QuadMesh flat;
+  flat.nodes = {{0, 0, 0}, {1, 0, 0}, {2, 0.01, 0}, {0, 1, 0}};
+  flat.faces = {{0, 1, 2, 3}};
+  const RemeshFigures g = measure_remesh(flat, plate, {});
+  EXPECT_EQ(g.out_of_range, 1);
+  EXPECT_EQ(g.out_of_range_at_sharp_corners, 0);
+  EXPECT_EQ(g.degenerate, 1);
+}

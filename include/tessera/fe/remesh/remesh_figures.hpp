@@ -20,6 +20,7 @@ struct RemeshFigures {
   std::array<int, 18> angle_histogram{};  // element corner angles in 10-degree bins, 0-10 ... 170-180
   int out_of_range = 0;                   // elements with an angle below 30 or above 150 degrees
   int out_of_range_at_sharp_corners = 0;  // of those, elements whose angle below 30 lies on a rim corner of the part itself sharper than 30
+  int degenerate = 0;                     // of those, elements with an angle below 5 or above 175 degrees (nearly no area, or folded)
   double hausdorff_to_original = 0;       // new surface -> original part, model units
   double hausdorff_from_original = 0;     // original part -> new surface
   double boundary_distance = 0;           // largest distance of the new boundary (nodes, edge midpoints) to the part's boundary
