@@ -6,6 +6,7 @@
 #include <map>
 #include <numbers>
 #include <tuple>
+#include <vector>
 
 #include "tessera/fe/model/model.hpp"
 
@@ -28,6 +29,14 @@ class LatticeNodes {
 };
 
 /// A plate [0, nx] x [0, ny] of unit quads at z = 0.37 (off any unit grid), one part `part_id`.
+// The shells of the part with id `part_id` (indices), in order.
+inline std::vector<std::int32_t> shells_of_part(const fe::FeModel& model, std::int64_t part_id) {
+  std::vector<std::int32_t> shells;
+  for (std::size_t sh = 0; sh < model.shell_count(); ++sh)
+    if (model.part(std::size_t(model.shell_part(sh))).id == part_id) shells.push_back(std::int32_t(sh));
+  return shells;
+}
+
 inline fe::FeModel plate_of_quads(int nx, int ny, std::int64_t part_id = 1) {
   fe::FeModel m;
   const int part = m.push_part({.id = part_id, .name = "plate"});

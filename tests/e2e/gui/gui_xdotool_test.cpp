@@ -215,6 +215,23 @@ TEST(GuiXdotool, RemeshThePartOfTheSelectionThenUndo) {
   update_docs(out / "fe_volume.png", "workbench_remesh_volume.png");
 }
 
+namespace {
+
+// The figures of the first "Remesh part" line of a window's log (quads -1: none).
+struct LoggedRemesh {
+  int quads = -1, trias = -1;
+  double min_angle = 0, max_angle = 0;
+};
+LoggedRemesh logged_remesh(const std::string& log) {
+  std::smatch m;
+  LoggedRemesh r;
+  if (std::regex_search(log, m, std::regex("Remesh part [0-9]+: ([0-9]+) quads, ([0-9]+) triangles; angles ([0-9.]+) \\.\\. ([0-9.]+) deg")))
+    r = {std::stoi(m[1]), std::stoi(m[2]), std::stod(m[3]), std::stod(m[4])};
+  return r;
+}
+
+}  // namespace
+
 // Remeshing a part with T-joints in the window: one wall of the ISat's part 7 with four brackets
 // standing on it (data/samples/isat_wall_brackets.off), box-selected and remeshed sheet by sheet
 // (docs/remesh.md, step 0): the log names the sheets and T-joint edges, and the joined mesh keeps
@@ -225,12 +242,12 @@ TEST(GuiXdotool, RemeshAWallWithBracketsJoinsItsSheets) {
   auto r = drive("remesh", source_dir("data/samples/isat_wall_brackets.off"), out, 1200, 800);
   const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
   ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
+  const LoggedRemesh done = logged_remesh(log);
+  ASSERT_GE(done.quads, 0) << log;
+  EXPECT_GE(done.quads, 49 * done.trias) << "at least 98% quads";
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(log, m, std::regex("Remesh part [0-9]+: ([0-9]+) quads, ([0-9]+) triangles; angles ([0-9.]+) \\.\\. ([0-9.]+) deg")))
-      << log;
-  EXPECT_GE(std::stoi(m[1]), 49 * std::stoi(m[2])) << "at least 98% quads";
-  EXPECT_GE(std::stod(m[3]), 30.0);
-  EXPECT_LE(std::stod(m[4]), 150.0);
+  EXPECT_GE(done.min_angle, 30.0);
+  EXPECT_LE(done.max_angle, 150.0);
   ASSERT_TRUE(std::regex_search(log, m, std::regex("([0-9]+) sheets at ([0-9]+) T-joint edges, remeshed one by one and joined"))) << log;
   EXPECT_EQ(m[1], "5") << "the wall and its four brackets";
   EXPECT_EQ(m[2], "20");
@@ -246,11 +263,11 @@ TEST(GuiXdotool, RemeshAPartThatLosesAStripAtTheMedianEdgeHalvesTheVoxel) {
   auto r = drive("remesh", source_dir("data/samples/w1000_part1.off"), out, 1200, 800);
   const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
   ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
+  const LoggedRemesh done = logged_remesh(log);
+  ASSERT_GE(done.quads, 0) << log;
+  EXPECT_GE(done.quads, 49 * done.trias) << "at least 98% quads";
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(log, m, std::regex("Remesh part [0-9]+: ([0-9]+) quads, ([0-9]+) triangles; angles ([0-9.]+) \\.\\. ([0-9.]+) deg")))
-      << log;
-  EXPECT_GE(std::stoi(m[1]), 49 * std::stoi(m[2])) << "at least 98% quads";
-  EXPECT_LE(std::stod(m[4]), 150.0);
+  EXPECT_LE(done.max_angle, 150.0);
   ASSERT_TRUE(std::regex_search(log, m, std::regex("median edge's voxel ([0-9.]+) the new mesh lost strips .*remeshed at half that voxel, ([0-9.]+)")))
       << log;
   EXPECT_NEAR(std::stod(m[1]), 12.98, 0.01);

@@ -56,6 +56,20 @@ FeModel tube(double r, double l, int na, int nl) {
   return m;
 }
 
+// A 6 x 6 plate of unit quads with an arm one element wide and 6 long: an L.
+FeModel l_plate() {
+  FeModel m;
+  const int part = m.push_part({.id = 1, .name = "L"});
+  for (int j = 0; j <= 6; ++j)
+    for (int i = 0; i <= 12; ++i) m.push_node(j * 13 + i + 1, {double(i), double(j), 0.37});
+  int id = 1;
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 12; ++i)
+      if (i < 6 || j == 0) m.push_shell(id++, part, {j * 13 + i, j * 13 + i + 1, (j + 1) * 13 + i + 1, (j + 1) * 13 + i}, "CQUAD4");
+  m.finish_read(nullptr);
+  return m;
+}
+
 VolumeParams at(double h) {
   VolumeParams v;
   v.voxel_size = h;
@@ -194,15 +208,7 @@ TEST(Remesh, TheShark) {
 TEST(Remesh, AStripNarrowerThanAVoxelIsNamedInAWarning) {
   // A 6 x 6 plate of unit quads with an arm one element wide and 6 long (an L), remeshed at a
   // voxel of 1.3: the plate stays, the arm has no room for a row of quads between its rims.
-  FeModel m;
-  const int part = m.push_part({.id = 1, .name = "L"});
-  for (int j = 0; j <= 6; ++j)
-    for (int i = 0; i <= 12; ++i) m.push_node(j * 13 + i + 1, {double(i), double(j), 0.37});
-  int id = 1;
-  for (int j = 0; j < 6; ++j)
-    for (int i = 0; i < 12; ++i)
-      if (i < 6 || j == 0) m.push_shell(id++, part, {j * 13 + i, j * 13 + i + 1, (j + 1) * 13 + i + 1, (j + 1) * 13 + i}, "CQUAD4");
-  m.finish_read(nullptr);
+  const FeModel m = l_plate();
   const RemeshResult r = remesh_part(m, {}, at(1.3));
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_GT(r.hausdorff_from_original, r.voxel_size) << "the arm is lost";
@@ -238,15 +244,7 @@ TEST(Remesh, AStripLostAtTheMedianEdgeIsRemeshedAtHalfTheVoxel) {
   // The L of unit quads with an arm one element wide: at the median edge (1) the arm has no row
   // of quads between its rims. Without a voxel size the remesh is done again at 0.5, which
   // keeps the arm, and says so; refine_lost off, or a voxel given, keeps the voxel.
-  FeModel m;
-  const int part = m.push_part({.id = 1, .name = "L"});
-  for (int j = 0; j <= 6; ++j)
-    for (int i = 0; i <= 12; ++i) m.push_node(j * 13 + i + 1, {double(i), double(j), 0.37});
-  int id = 1;
-  for (int j = 0; j < 6; ++j)
-    for (int i = 0; i < 12; ++i)
-      if (i < 6 || j == 0) m.push_shell(id++, part, {j * 13 + i, j * 13 + i + 1, (j + 1) * 13 + i + 1, (j + 1) * 13 + i}, "CQUAD4");
-  m.finish_read(nullptr);
+  const FeModel m = l_plate();
   RemeshParams once;
   once.refine_lost = false;
   const RemeshResult coarse = remesh_part(m, {}, {}, once);
@@ -271,9 +269,7 @@ TEST(Remesh, W1000Part1KeepsItsTabAtHalfTheMedianEdge) {
   // wide is lost (old->new 3.3 voxels); at half of it the part is covered. Its one element out of
   // range has its 25 degree corner on a rim corner of the part that is 25 degrees itself.
   const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__W1000BOstat.dat"));
-  std::vector<std::int32_t> shells;
-  for (std::size_t sh = 0; sh < read.model.shell_count(); ++sh)
-    if (read.model.part(std::size_t(read.model.shell_part(sh))).id == 1) shells.push_back(std::int32_t(sh));
+  const std::vector<std::int32_t> shells = test::shells_of_part(read.model, 1);
   ASSERT_EQ(shells.size(), 920u);
   const RemeshResult r = remesh_part(read.model, shells);
   ASSERT_TRUE(r.status.ok()) << r.status.message;

@@ -176,9 +176,7 @@ TEST(Sheets, ISatPart7WallsAndBracketsMeetTheBars) {
   // Four walls with 16 brackets on 80 T-joint edges (docs/remesh.md, "T-joints"): the brackets,
   // strips about a voxel wide, are kept as they were and joined to the remeshed walls.
   const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__ISat_Dploy_Sm.dat"));
-  std::vector<std::int32_t> shells;
-  for (std::size_t sh = 0; sh < read.model.shell_count(); ++sh)
-    if (read.model.part(std::size_t(read.model.shell_part(sh))).id == 7) shells.push_back(std::int32_t(sh));
+  const std::vector<std::int32_t> shells = test::shells_of_part(read.model, 7);
   ASSERT_EQ(shells.size(), 776u);
   const RemeshResult r = remesh_part(read.model, shells);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
@@ -202,9 +200,7 @@ TEST(Sheets, WingboxStringersOneElementWideAreRemeshedAsStrips) {
   // median edge, so no row of quads fits between the rims. Each is remeshed as a strip (rim to
   // rim), which covers it, rather than the part being refused.
   const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__wingbox_stitched_together-000.bdf"));
-  std::vector<std::int32_t> shells;
-  for (std::size_t sh = 0; sh < read.model.shell_count(); ++sh)
-    if (read.model.part(std::size_t(read.model.shell_part(sh))).id == 4) shells.push_back(std::int32_t(sh));
+  const std::vector<std::int32_t> shells = test::shells_of_part(read.model, 4);
   ASSERT_EQ(shells.size(), 512u);
   const RemeshResult r = remesh_part(read.model, shells);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
