@@ -97,7 +97,7 @@ double worst_excess(const QuadMesh& mesh) {
 
 // The triangles left pair with the rim (quad_adjust.hpp), each tried on a copy and kept where
 // the repair then leaves no more elements out of range than before, the worst no worse.
-void pair_with_rim(QuadMesh& mesh, const mend::PartGeometry& part, RemeshResult& r, const ShapeRepairParams& sp) {
+void pair_with_rim(QuadMesh& mesh, const mend::PartGeometry& part, RemeshResult& r, const ShapeRepairParams& sp, Progress& progress) {
   std::vector<glm::dvec3> tried;  // centroids: face indices change as the repair splits and drops elements
   double excess = worst_excess(mesh);
   // Each try copies and repairs the whole mesh: the elements tried add up to at most kRimWork.
@@ -106,6 +106,7 @@ void pair_with_rim(QuadMesh& mesh, const mend::PartGeometry& part, RemeshResult&
     changed = false;
     for (int t : triangles_with_strip_to_rim(mesh)) {
       if (tried.size() >= std::size_t(kRimTrials) || work >= kRimWork) return;
+      progress.check();
       const auto& f = mesh.faces[std::size_t(t)];
       const glm::dvec3 c = (mesh.nodes[std::size_t(f[0])] + mesh.nodes[std::size_t(f[1])] + mesh.nodes[std::size_t(f[2])]) / 3.0;
       if (std::any_of(tried.begin(), tried.end(), [&](const glm::dvec3& p) { return glm::length(p - c) < 1e-6 * r.voxel_size; })) continue;
@@ -247,7 +248,7 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
         r.shape_repair.out_of_range_after = again.out_of_range_after;
         r.shape_repair.nodes_moved += again.nodes_moved, r.shape_repair.pairs_resplit += again.pairs_resplit;
       }
-      if (params.pair_triangles) pair_with_rim(mesh, part, r, sp);
+      if (params.pair_triangles) pair_with_rim(mesh, part, r, sp, progress);
       r.flat_quads_split += split_flat_quads(mesh);
     }
     r.mesh = std::move(combined);
@@ -277,6 +278,7 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
   if (params.refine_lost && !volume.voxel_size && r.status.ok() && r.hausdorff_from_original > r.voxel_size) {
     VolumeParams finer = volume;
     finer.voxel_size = r.voxel_size / 2;
+    progress.set_stage("remesh at half the voxel: strips lost");
     RemeshResult again = remesh_at(model, shells, finer, params, progress);
     if (again.status.code == StatusCode::cancelled) {
       r = std::move(again);
