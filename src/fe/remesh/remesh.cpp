@@ -162,10 +162,6 @@ Status remesh_sheet(const FeModel& model, std::span<const std::int32_t> shells, 
   return Status::success();
 }
 
-}  // namespace
-
-namespace {
-
 // The remesh at the voxel `volume` gives, without the refinement of remesh_part.
 RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shells_in, const VolumeParams& volume,
                        const RemeshParams& params, Progress& progress) {

@@ -81,23 +81,31 @@ void measure_features(const QuadMesh& mesh, const FeModel& model, std::span<cons
     }
 }
 
+// How many of `shells` use each edge (node pair, smaller first).
+std::map<std::pair<std::int32_t, std::int32_t>, int> edge_uses(const FeModel& model, std::span<const std::int32_t> shells) {
+  std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
+  for (std::int32_t sh : shells) {
+    const auto c = model.shell_corners(std::size_t(sh));
+    const int n = model.shell_corner_count(std::size_t(sh));
+    for (int k = 0; k < n; ++k) ++uses[{std::min(c[k], c[(k + 1) % n]), std::max(c[k], c[(k + 1) % n])}];
+  }
+  return uses;
+}
+
 // The rim corners of the part sharper than 30 degrees (the angles of its elements at a boundary
 // node add up to less): no mesh that keeps the rim has its angles within 30..150 there.
 std::vector<glm::dvec3> sharp_rim_corners(const FeModel& model, std::span<const std::int32_t> shells) {
-  std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
   std::map<std::int32_t, double> angle;
   for (std::int32_t sh : shells) {
     const auto c = model.shell_corners(std::size_t(sh));
     const int n = model.shell_corner_count(std::size_t(sh));
-    for (int k = 0; k < n; ++k) {
-      ++uses[{std::min(c[k], c[(k + 1) % n]), std::max(c[k], c[(k + 1) % n])}];
+    for (int k = 0; k < n; ++k)
       angle[c[k]] += corner_angle_deg(model.node_position(std::size_t(c[(k + n - 1) % n])), model.node_position(std::size_t(c[k])),
                                       model.node_position(std::size_t(c[(k + 1) % n])));
-    }
   }
   std::vector<glm::dvec3> out;
   std::map<std::int32_t, char> on_rim;
-  for (const auto& [e, n] : uses)
+  for (const auto& [e, n] : edge_uses(model, shells))
     if (n == 1) on_rim[e.first] = on_rim[e.second] = 1;
   for (const auto& [v, yes] : on_rim)
     if (angle[v] < 30) out.push_back(model.node_position(std::size_t(v)));
@@ -120,17 +128,8 @@ bool at_sharp_corner(const std::array<glm::dvec3, 4>& p, int n, std::span<const 
 }  // namespace
 
 std::vector<std::array<glm::dvec3, 2>> part_boundary_segments(const FeModel& model, std::span<const std::int32_t> shells) {
-  std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
-  for (std::int32_t sh : shells) {
-    const auto c = model.shell_corners(std::size_t(sh));
-    const int n = model.shell_corner_count(std::size_t(sh));
-    for (int k = 0; k < n; ++k) {
-      const std::int32_t a = c[k], b = c[(k + 1) % n];
-      ++uses[{std::min(a, b), std::max(a, b)}];
-    }
-  }
   std::vector<std::array<glm::dvec3, 2>> out;
-  for (const auto& [e, n] : uses)
+  for (const auto& [e, n] : edge_uses(model, shells))
     if (n == 1) out.push_back({model.node_position(std::size_t(e.first)), model.node_position(std::size_t(e.second))});
   return out;
 }
