@@ -18,10 +18,8 @@ constexpr double kGap = 0.3;          // voxels: a rim edge farther than this fr
 constexpr double kCornerReach = 0.5;  // voxels: a rim corner takes a boundary node this close (farther moves fold rim quads)
 constexpr double kCornerTurn = 45.0;  // deg: a rim corner is one where the rim turns more over a voxel's length
 
-int corners_of(const std::array<std::int32_t, 4>& f) { return f[3] < 0 ? 3 : 4; }
-
 glm::dvec3 newell(const std::vector<glm::dvec3>& at, const std::array<std::int32_t, 4>& f) {
-  const int n = corners_of(f);
+  const int n = corner_count(f);
   glm::dvec3 s(0.0);
   for (int k = 0; k < n; ++k) s += glm::cross(at[std::size_t(f[std::size_t(k)])], at[std::size_t(f[std::size_t((k + 1) % n)])]);
   return s;
@@ -170,16 +168,16 @@ void fill_rim_gaps(const DistanceVolume& vol, const RimGrid& rim, const RimGraph
     // Boundary edges as their face runs them (a -> b), with the face.
     std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
     for (const auto& f : mesh.faces)
-      for (int k = 0; k < corners_of(f); ++k) {
-        const std::int32_t a = f[std::size_t(k)], b = f[std::size_t((k + 1) % corners_of(f))];
+      for (int k = 0; k < corner_count(f); ++k) {
+        const std::int32_t a = f[std::size_t(k)], b = f[std::size_t((k + 1) % corner_count(f))];
         ++uses[{std::min(a, b), std::max(a, b)}];
       }
     const std::size_t faces = mesh.faces.size();
     int added = 0;
     for (std::size_t fi = 0; fi < faces; ++fi) {
       const auto f = mesh.faces[fi];
-      for (int k = 0; k < corners_of(f); ++k) {
-        const std::int32_t a = f[std::size_t(k)], b = f[std::size_t((k + 1) % corners_of(f))];
+      for (int k = 0; k < corner_count(f); ++k) {
+        const std::int32_t a = f[std::size_t(k)], b = f[std::size_t((k + 1) % corner_count(f))];
         if (uses[{std::min(a, b), std::max(a, b)}] != 1) continue;
         const glm::dvec3 pa = mesh.nodes[std::size_t(a)], pb = mesh.nodes[std::size_t(b)];
         glm::dvec3 qa(0.0), qb(0.0);
@@ -215,12 +213,12 @@ void fill_rim_gaps(const DistanceVolume& vol, const RimGrid& rim, const RimGraph
 void merge_at_flat_rim_nodes(QuadMesh& mesh, const std::vector<char>& snap, DualMeshResult& out) {
   std::vector<std::vector<std::size_t>> faces_at(mesh.nodes.size());
   for (std::size_t f = 0; f < mesh.faces.size(); ++f)
-    for (int k = 0; k < corners_of(mesh.faces[f]); ++k) faces_at[std::size_t(mesh.faces[f][std::size_t(k)])].push_back(f);
+    for (int k = 0; k < corner_count(mesh.faces[f]); ++k) faces_at[std::size_t(mesh.faces[f][std::size_t(k)])].push_back(f);
   std::vector<char> gone(mesh.faces.size(), 0);
   // The face's corners as a cycle starting at m.
   const auto from = [&](std::size_t f, std::int32_t m) {
     const auto& g = mesh.faces[f];
-    const int n = corners_of(g);
+    const int n = corner_count(g);
     std::vector<std::int32_t> c;
     int k = 0;
     while (g[std::size_t(k)] != m) ++k;
@@ -230,7 +228,7 @@ void merge_at_flat_rim_nodes(QuadMesh& mesh, const std::vector<char>& snap, Dual
   for (std::size_t m = 0; m < mesh.nodes.size(); ++m) {
     if (m >= snap.size() || !snap[m] || faces_at[m].size() != 2) continue;
     const std::size_t f0 = faces_at[m][0], f1 = faces_at[m][1];
-    if (gone[f0] || gone[f1] || (corners_of(mesh.faces[f0]) == 4 && corners_of(mesh.faces[f1]) == 4)) continue;
+    if (gone[f0] || gone[f1] || (corner_count(mesh.faces[f0]) == 4 && corner_count(mesh.faces[f1]) == 4)) continue;
     auto P = from(f0, std::int32_t(m)), Q = from(f1, std::int32_t(m));
     if (P[1] != Q.back()) std::swap(P, Q);  // P runs m -> d, Q ends d -> m
     if (P[1] != Q.back()) continue;          // not sharing an edge at m
@@ -271,7 +269,7 @@ void merge_at_flat_rim_nodes(QuadMesh& mesh, const std::vector<char>& snap, Dual
 // Whether element f, its nodes moved onto the rim (`onto`), keeps an area of a quarter voxel
 // and its middle lies before the rim: it then spans a strip from one rim to the other.
 bool spans_a_strip(const DistanceVolume& vol, const std::array<std::int32_t, 4>& f, const std::vector<glm::dvec3>& onto) {
-  const int n = corners_of(f);
+  const int n = corner_count(f);
   glm::dvec3 area(0.0), mid(0.0);
   for (int k = 0; k < n; ++k) {
     const glm::dvec3& a = onto[std::size_t(f[std::size_t(k)])];
@@ -310,7 +308,7 @@ void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_
   std::vector<std::array<std::int32_t, 4>> kept;
   for (const auto& f : mesh.faces) {
     bool inside = false, gone = false;
-    for (int k = 0; k < corners_of(f); ++k) {
+    for (int k = 0; k < corner_count(f); ++k) {
       inside |= !snap[std::size_t(f[std::size_t(k)])];
       gone |= lost[std::size_t(f[std::size_t(k)])] != 0;
     }
@@ -324,7 +322,7 @@ void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_
   std::iota(rep.begin(), rep.end(), 0);
   std::vector<char> used(nodes, 0);
   for (const auto& f : kept)
-    for (int k = 0; k < corners_of(f); ++k) used[std::size_t(f[std::size_t(k)])] = 1;
+    for (int k = 0; k < corner_count(f); ++k) used[std::size_t(f[std::size_t(k)])] = 1;
   const double apart = kMerge * h;
   std::unordered_map<std::uint64_t, std::vector<std::int32_t>> placed;
   auto spot = [&](const glm::dvec3& p) { return glm::ivec3(glm::floor((p - vol.origin()) / apart)); };
@@ -355,7 +353,7 @@ void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_
   for (auto f : kept) {
     std::array<std::int32_t, 4> g{-1, -1, -1, -1};
     int m = 0;
-    for (int k = 0; k < corners_of(f); ++k) {
+    for (int k = 0; k < corner_count(f); ++k) {
       const std::int32_t v = rep[std::size_t(f[std::size_t(k)])];
       if (std::find(g.begin(), g.begin() + m, v) == g.begin() + m) g[std::size_t(m++)] = v;
     }
@@ -370,7 +368,7 @@ void trim_to_rim(const DistanceVolume& vol, const std::vector<glm::ivec3>& cube_
   // triangle rather than keep a corner near 180 degrees no relaxation can open.
   std::vector<int> uses(mesh.nodes.size(), 0);
   for (const auto& f : mesh.faces)
-    for (int k = 0; k < corners_of(f); ++k) ++uses[std::size_t(f[std::size_t(k)])];
+    for (int k = 0; k < corner_count(f); ++k) ++uses[std::size_t(f[std::size_t(k)])];
   for (auto& f : mesh.faces) {
     if (f[3] < 0) continue;
     for (int k = 0; k < 4; ++k) {

@@ -14,7 +14,6 @@ namespace tessera::fe {
 
 namespace {
 
-int corners(const std::array<std::int32_t, 4>& f) { return f[3] < 0 ? 3 : 4; }
 
 }  // namespace
 
@@ -22,7 +21,7 @@ void drop_unused_nodes(QuadMesh& mesh) {
   std::vector<std::int32_t> index(mesh.nodes.size(), -1);
   std::vector<glm::dvec3> nodes;
   for (auto& f : mesh.faces)
-    for (int k = 0; k < corners(f); ++k) {
+    for (int k = 0; k < corner_count(f); ++k) {
       auto& v = f[std::size_t(k)];
       if (index[std::size_t(v)] < 0) index[std::size_t(v)] = std::int32_t(nodes.size()), nodes.push_back(mesh.nodes[std::size_t(v)]);
       v = index[std::size_t(v)];
@@ -33,8 +32,8 @@ void drop_unused_nodes(QuadMesh& mesh) {
 std::vector<int> node_degrees(const QuadMesh& mesh, std::vector<char>* boundary) {
   std::vector<std::pair<std::int32_t, std::int32_t>> all;
   for (const auto& f : mesh.faces)
-    for (int k = 0; k < corners(f); ++k) {
-      const std::int32_t a = f[std::size_t(k)], b = f[std::size_t((k + 1) % corners(f))];
+    for (int k = 0; k < corner_count(f); ++k) {
+      const std::int32_t a = f[std::size_t(k)], b = f[std::size_t((k + 1) % corner_count(f))];
       all.emplace_back(std::min(a, b), std::max(a, b));
     }
   std::sort(all.begin(), all.end());
@@ -61,7 +60,7 @@ int remove_rhombi(QuadMesh& mesh) {
     int this_pass = 0;
     for (std::size_t fi = 0; fi < mesh.faces.size(); ++fi) {
       const auto& f = mesh.faces[fi];
-      if (corners(f) != 4) continue;
+      if (corner_count(f) != 4) continue;
       bool ok = true;
       for (std::int32_t v : f) ok = ok && !rim[std::size_t(v)] && !touched[std::size_t(v)] && degree[std::size_t(v)] % 2 == 1;
       if (!ok) continue;
@@ -83,12 +82,12 @@ int remove_rhombi(QuadMesh& mesh) {
     for (std::size_t fi = 0; fi < mesh.faces.size(); ++fi) {
       if (gone[fi]) continue;
       auto f = mesh.faces[fi];
-      for (int k = 0; k < corners(f); ++k)
+      for (int k = 0; k < corner_count(f); ++k)
         if (merge[std::size_t(f[std::size_t(k)])] >= 0) f[std::size_t(k)] = merge[std::size_t(f[std::size_t(k)])];
       // A face that got both ends of a collapsed diagonal loses a corner (or goes).
       std::array<std::int32_t, 4> g{-1, -1, -1, -1};
       int n = 0;
-      for (int k = 0; k < corners(f); ++k)
+      for (int k = 0; k < corner_count(f); ++k)
         if (std::find(g.begin(), g.begin() + n, f[std::size_t(k)]) == g.begin() + n) g[std::size_t(n++)] = f[std::size_t(k)];
       if (n >= 3) faces.push_back(g);
     }
@@ -104,7 +103,7 @@ int pair_triangles(QuadMesh& mesh) {
   // line), with the quad the pair would make (in the triangles' orientation).
   std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::size_t>> at_edge;
   for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-    const int n = corners(mesh.faces[f]);
+    const int n = corner_count(mesh.faces[f]);
     for (int k = 0; k < n; ++k) {
       const std::int32_t a = mesh.faces[f][std::size_t(k)], b = mesh.faces[f][std::size_t((k + 1) % n)];
       at_edge[{std::min(a, b), std::max(a, b)}].push_back(f);
@@ -165,7 +164,7 @@ Edge edge_of(std::int32_t a, std::int32_t b) { return {std::min(a, b), std::max(
 
 glm::dvec3 area_vector(const std::vector<glm::dvec3>& nodes, const Face& f) {
   glm::dvec3 n(0.0);  // Newell's: also for a warped quad
-  for (int k = 0; k < corners(f); ++k) n += glm::cross(nodes[std::size_t(f[std::size_t(k)])], nodes[std::size_t(f[std::size_t((k + 1) % corners(f))])]);
+  for (int k = 0; k < corner_count(f); ++k) n += glm::cross(nodes[std::size_t(f[std::size_t(k)])], nodes[std::size_t(f[std::size_t((k + 1) % corner_count(f))])]);
   return 0.5 * n;
 }
 
@@ -175,8 +174,8 @@ std::vector<std::int32_t> union_boundary(const QuadMesh& mesh, const std::vector
   std::map<Edge, int> directed;  // +1 for a -> b with a < b, -1 for b -> a, 2 inside the union
   std::set<std::int32_t> nodes;
   for (std::size_t f : faces)
-    for (int k = 0; k < corners(mesh.faces[f]); ++k) {
-      const std::int32_t a = mesh.faces[f][std::size_t(k)], b = mesh.faces[f][std::size_t((k + 1) % corners(mesh.faces[f]))];
+    for (int k = 0; k < corner_count(mesh.faces[f]); ++k) {
+      const std::int32_t a = mesh.faces[f][std::size_t(k)], b = mesh.faces[f][std::size_t((k + 1) % corner_count(mesh.faces[f]))];
       nodes.insert(a);
       int& d = directed[edge_of(a, b)];
       if (d == 2 || d == (a < b ? 1 : -1)) return {};
@@ -241,7 +240,7 @@ std::vector<Face> best_split(const std::vector<std::int32_t>& p, Score quad_scor
 // outside), every corner turning as `normal`; -1000 where one does not.
 template <class At>
 double shape_margin(const Face& f, At at, const glm::dvec3& normal) {
-  const int n = corners(f);
+  const int n = corner_count(f);
   std::array<glm::dvec3, 4> p;
   for (int k = 0; k < n; ++k) p[std::size_t(k)] = at(f[std::size_t(k)]);
   for (int k = 0; k < n; ++k)
@@ -267,8 +266,8 @@ int pair_triangles_through_quads(QuadMesh& mesh, int max_quads) {
     std::map<Edge, std::vector<std::size_t>> at_edge;
     std::vector<std::vector<std::size_t>> at_node(mesh.nodes.size());
     for (std::size_t f = 0; f < mesh.faces.size(); ++f)
-      for (int k = 0; k < corners(mesh.faces[f]); ++k) {
-        at_edge[edge_of(mesh.faces[f][std::size_t(k)], mesh.faces[f][std::size_t((k + 1) % corners(mesh.faces[f]))])].push_back(f);
+      for (int k = 0; k < corner_count(mesh.faces[f]); ++k) {
+        at_edge[edge_of(mesh.faces[f][std::size_t(k)], mesh.faces[f][std::size_t((k + 1) % corner_count(mesh.faces[f]))])].push_back(f);
         at_node[std::size_t(mesh.faces[f][std::size_t(k)])].push_back(f);
       }
     std::vector<char> rim;
@@ -379,13 +378,13 @@ int pair_triangles_through_quads(QuadMesh& mesh, int max_quads) {
     int tries = 0, found = 0, steps = 0;
     const auto walk = [&](auto&& self, int quads) -> void {
       const Face& f = mesh.faces[path.back()];
-      for (int k = 0; k < corners(f) && (quads <= kAllPaths || (tries < kTriesPerTriangle && ++steps < kStepsPerTriangle)); ++k) {
-        const auto& across = at_edge.find(edge_of(f[std::size_t(k)], f[std::size_t((k + 1) % corners(f))]))->second;
+      for (int k = 0; k < corner_count(f) && (quads <= kAllPaths || (tries < kTriesPerTriangle && ++steps < kStepsPerTriangle)); ++k) {
+        const auto& across = at_edge.find(edge_of(f[std::size_t(k)], f[std::size_t((k + 1) % corner_count(f))]))->second;
         if (across.size() != 2) continue;
         const std::size_t g = across[0] == path.back() ? across[1] : across[0];
         if (std::find(path.begin(), path.end(), g) != path.end()) continue;
         path.push_back(g);
-        if (corners(mesh.faces[g]) == 3) {
+        if (corner_count(mesh.faces[g]) == 3) {
           if (int(path.size()) == quads + 2 && quads > 0 && g > path.front()) {
             ++tries;
             if (Patch p = patch_of(path); !p.faces.empty()) patches.push_back(std::move(p)), ++found;
@@ -397,7 +396,7 @@ int pair_triangles_through_quads(QuadMesh& mesh, int max_quads) {
       }
     };
     for (std::size_t t = 0; t < mesh.faces.size(); ++t) {
-      if (corners(mesh.faces[t]) != 3) continue;
+      if (corner_count(mesh.faces[t]) != 3) continue;
       tries = 0, found = 0, steps = 0;
       for (int quads = 1; quads <= max_quads && !(quads > kAllPaths && (found > 0 || tries >= kTriesPerTriangle || steps >= kStepsPerTriangle)); ++quads)
         path = {t}, walk(walk, quads);

@@ -16,7 +16,6 @@ namespace {
 using Face = std::array<std::int32_t, 4>;
 using Edge = std::pair<std::int32_t, std::int32_t>;
 
-int corner_count(const Face& f) { return f[3] < 0 ? 3 : 4; }
 Edge key(std::int32_t a, std::int32_t b) { return {std::min(a, b), std::max(a, b)}; }
 
 std::map<Edge, std::vector<int>> faces_at_edges(const QuadMesh& mesh) {

@@ -18,8 +18,6 @@ namespace tessera::fe::mend {
 
 using Face = std::array<std::int32_t, 4>;
 
-inline int corner_count(const Face& f) { return f[3] < 0 ? 3 : 4; }
-
 inline std::uint64_t edge_key(std::int32_t a, std::int32_t b) {
   return (std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b));
 }

@@ -22,6 +22,9 @@ struct QuadMesh {
   std::vector<std::array<std::int32_t, 4>> faces;  // quads; a triangle has corner 3 = -1; normals towards positive distance
 };
 
+/// The corners of a face of a QuadMesh: 3 for a triangle, else 4.
+inline int corner_count(const std::array<std::int32_t, 4>& f) { return f[3] < 0 ? 3 : 4; }
+
 struct DualMeshResult {
   QuadMesh mesh;
   int cubes = 0;             // cubes with a piece of the isosurface
