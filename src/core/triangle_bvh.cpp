@@ -16,7 +16,8 @@ struct TriangleBvh::Impl {
   RTCScene scene = nullptr;
   glm::dvec3 shift{0.0};                     // Embree is single precision: store relative to the centre
   std::vector<glm::vec3> verts;              // relative to shift
-  std::vector<std::uint32_t> tris;
+  std::vector<std::uint32_t> tris;           // three past the last triangle: Embree's padding
+  std::size_t triangle_count = 0;
 };
 
 // Exact closest point on a triangle (Ericson, Real-Time Collision Detection, 5.1.5).
@@ -90,8 +91,12 @@ TriangleBvh::TriangleBvh(std::span<const glm::dvec3> positions, std::span<const 
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
   for (auto& p : positions) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
   impl_->shift = positions.empty() ? glm::dvec3(0) : 0.5 * (lo + hi);
-  impl_->verts.reserve(positions.size());
+  // Embree reads the last vertex and index with 16-byte loads: one element of padding past each
+  // (its shared-buffer rule), not counted in the geometry.
+  impl_->verts.reserve(positions.size() + 1);
   for (auto& p : positions) impl_->verts.emplace_back(p - impl_->shift);
+  impl_->verts.emplace_back(0.0f);
+  impl_->tris.reserve(triangles.size() + 3);
   impl_->tris.assign(triangles.begin(), triangles.end());
   for (auto i : impl_->tris)
     if (i >= positions.size()) throw Error(StatusCode::invalid_input, "bvh: triangle index out of range");
@@ -99,10 +104,12 @@ TriangleBvh::TriangleBvh(std::span<const glm::dvec3> positions, std::span<const 
   if (!impl_->device) throw Error(StatusCode::internal, "bvh: cannot create an Embree device");
   impl_->scene = rtcNewScene(impl_->device);
   RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  impl_->triangle_count = impl_->tris.size() / 3;
+  impl_->tris.insert(impl_->tris.end(), 3, 0u);
   rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, impl_->verts.data(), 0, sizeof(glm::vec3),
-                             impl_->verts.size());
+                             positions.size());
   rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, impl_->tris.data(), 0, 3 * sizeof(std::uint32_t),
-                             impl_->tris.size() / 3);
+                             impl_->triangle_count);
   rtcCommitGeometry(geom);
   rtcAttachGeometry(impl_->scene, geom);
   rtcReleaseGeometry(geom);
@@ -141,7 +148,7 @@ void TriangleBvh::triangles_near(const glm::dvec3& p, double radius, std::vector
   point_query(impl_->scene, state.query, radius, near_callback, &state);
 }
 
-std::size_t TriangleBvh::triangle_count() const { return impl_->tris.size() / 3; }
+std::size_t TriangleBvh::triangle_count() const { return impl_->triangle_count; }
 
 std::optional<RayHit> TriangleBvh::intersect(const glm::dvec3& origin, const glm::dvec3& direction, double max_t) const {
   glm::dvec3 d = glm::normalize(direction), o = origin - impl_->shift;
@@ -165,7 +172,7 @@ std::optional<ClosestPoint> TriangleBvh::closest_point(const glm::dvec3& p, doub
 
 std::optional<ClosestPoint> TriangleBvh::closest_point_in(const glm::dvec3& p, std::span<const std::int32_t> group,
                                                           std::int32_t wanted, double max_distance) const {
-  if (!group.empty() && group.size() != impl_->tris.size() / 3)
+  if (!group.empty() && group.size() != impl_->triangle_count)
     throw Error(StatusCode::invalid_input, "bvh: one group per triangle expected");
   QueryState state{impl_.get(), p - impl_->shift, {}, false, group.empty() ? nullptr : group.data(), wanted};
   point_query(impl_->scene, state.query, max_distance, closest_callback, &state);
