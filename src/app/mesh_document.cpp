@@ -76,6 +76,7 @@ void MeshDocument::set_quality_profile(const fe::QualityProfile& profile) {
 }
 
 std::uint64_t MeshDocument::revision() const {
+  selection();  // emptied first where the model's counts changed, which moves selection_revision_
   std::uint64_t r = combine_revisions(model_->revision(), parts_revision_);
   r = combine_revisions(r, profile_revision_);
   return combine_revisions(r, selection_revision_);
@@ -129,14 +130,40 @@ MeshDocument::CacheCounts MeshDocument::cache_counts() const {
   return {quality_.compute_count(), topology_.compute_count(), geometry_.compute_count(), bvh_.compute_count()};
 }
 
+std::array<std::size_t, 3> MeshDocument::model_counts() const { return {model_->shell_count(), model_->node_count(), model_->part_count()}; }
+
+const fe::EntitySet& MeshDocument::selection() const {
+  if (const auto now = model_counts(); now != selection_counts_) {
+    const bool same_parts = now[2] == selection_counts_[2];
+    selection_counts_ = now;
+    if (!selection_.nodes.empty() || !selection_.shells.empty()) {
+      selection_.nodes.clear(), selection_.shells.clear();
+      selection_.parts = same_parts ? selection_parts_ : std::vector<std::int32_t>{};
+      ++selection_revision_;
+    } else if (!same_parts && !selection_.parts.empty()) {
+      selection_.parts.clear();
+      ++selection_revision_;
+    }
+  }
+  return selection_;
+}
+
 void MeshDocument::set_selection(fe::EntitySet selection) {
   selection_ = std::move(selection);
+  selection_counts_ = model_counts();
+  selection_parts_ = selection_.parts;
+  for (std::int32_t s : selection_.shells)
+    if (s >= 0 && std::size_t(s) < model_->shell_count()) selection_parts_.push_back(model_->shell_part(std::size_t(s)));
+  std::sort(selection_parts_.begin(), selection_parts_.end());
+  selection_parts_.erase(std::unique(selection_parts_.begin(), selection_parts_.end()), selection_parts_.end());
   ++selection_revision_;
 }
 
 void MeshDocument::clear_selection() {
   selection_.nodes.clear();
   selection_.shells.clear();
+  selection_counts_ = model_counts();
+  selection_parts_ = selection_.parts;
   ++selection_revision_;
 }
 

@@ -2,6 +2,7 @@
 // An FE model or surface mesh and its layers (surface, quality colours, Fig. 2.11 diagonals,
 // boundary and T-joint edges). Derived data (quality, topology, the drawn geometry, the picking
 // BVH) is computed when first requested and kept until the revision it came from moves.
+#include <array>
 #include <memory>
 
 #include "tessera/app/cached.hpp"
@@ -85,7 +86,11 @@ class MeshDocument final : public Document {
   CacheCounts cache_counts() const;  // how often each was computed (tests)
 
   // ---- selection (app/picking does the picking) ----
-  const fe::EntitySet& selection() const { return selection_; }
+  /// Once elements or nodes were added or removed since it was made (a remesh, a fill, their
+  /// undo), its elements and nodes go, since their indices then name other entities or none; the
+  /// parts they belonged to stay selected (while the parts are the same), so the part a remesh
+  /// replaced is still the one the panels act on.
+  const fe::EntitySet& selection() const;
   void set_selection(fe::EntitySet selection);
   void clear_selection();
 
@@ -95,8 +100,13 @@ class MeshDocument final : public Document {
   std::uint64_t saved_revision_ = 0;
   PartFilter parts_;
   fe::QualityProfile profile_ = fe::QualityProfile::thesis();
-  std::uint64_t parts_revision_ = 0, profile_revision_ = 0, selection_revision_ = 0;
-  fe::EntitySet selection_{"selection", {}, {}, {}};
+  std::uint64_t parts_revision_ = 0, profile_revision_ = 0;
+  mutable std::uint64_t selection_revision_ = 0;
+  mutable fe::EntitySet selection_{"selection", {}, {}, {}};
+  // The model's counts the selection's indices refer to.
+  mutable std::array<std::size_t, 3> selection_counts_{0, 0, 0};
+  std::vector<std::int32_t> selection_parts_;  // of its elements and parts, when it was made
+  std::array<std::size_t, 3> model_counts() const;
   LayerStack layers_;
   mutable Cached<fe::QualityAnalysis, Rev2> quality_;
   mutable Cached<fe::TopologyResult, std::uint64_t> topology_;

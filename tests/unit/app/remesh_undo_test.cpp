@@ -8,6 +8,7 @@
 #include "gui_driver.hpp"
 #include "imgui_text.hpp"
 #include "tessera/app/layers/remesh_before_layer.hpp"
+#include "tessera/app/layers/surface_layer.hpp"
 #include "tessera/app/mesh_document.hpp"
 #include "../../../src/app/gui/repair_state.hpp"
 
@@ -134,4 +135,37 @@ TEST_F(RemeshUndo, ARemovedBeforeLayerStaysRemovedThroughUndoAndRedo) {
   redo();
   g_.frames(2);
   EXPECT_EQ(layer(), nullptr);
+}
+
+TEST_F(RemeshUndo, TheSelectionOfAReplacedPartKeepsThePartNotIndicesNamingOtherElements) {
+  // Part 8's 40 elements are the model's last (indices 60..99). Remeshed at a coarse voxel the
+  // part has fewer elements, so those indices would lie past the model's end (the view coloured
+  // them: a write past its colour array) or, below it, name elements of another part. The part
+  // stays selected instead, for the panels to act on.
+  repair_state(gui_).remesh.volume.voxel_size = 2.0;
+  const auto span = model_->part_shells(1);
+  const std::vector<std::int32_t> part8(span.begin(), span.end());
+  ASSERT_EQ(part8.size(), 40u);
+  doc_->set_selection({"selection", {}, part8, {}});
+  g_.frames(2);
+  const std::size_t entries = wb_.undo.size();
+  g_.click(g_.center("repair.remesh.run"));
+  wb_.jobs.wait_all();
+  g_.frames(3);
+  ASSERT_EQ(wb_.undo.size(), entries + 1);
+  ASSERT_LT(model_->shell_count(), 100u) << "the remesh has fewer elements: the old indices lie past the end";
+  EXPECT_TRUE(doc_->selection().shells.empty());
+  EXPECT_EQ(doc_->selection().parts, std::vector<std::int32_t>{1}) << "the part stays selected";
+  auto* surface = doc_->layers().find_as<SurfaceLayer>();
+  ASSERT_NE(surface, nullptr);
+  EXPECT_EQ(surface->batches().meshes.size(), 1u);
+  // Moving nodes keeps a selection: the elements are the same ones.
+  doc_->set_selection({"selection", {}, {0, 1}, {}});
+  const std::vector<std::int32_t> node{0};
+  const std::vector<glm::dvec3> to{{0.0, 0.0, 0.1}};
+  model_->apply_node_moves(node, to);
+  EXPECT_EQ(doc_->selection().shells, (std::vector<std::int32_t>{0, 1}));
+  undo();
+  EXPECT_TRUE(doc_->selection().shells.empty()) << "the undo brings the old part's elements back: other indices";
+  EXPECT_EQ(doc_->selection().parts, std::vector<std::int32_t>{0}) << "the part of the elements selected last";
 }
