@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include <sys/resource.h>
 
@@ -24,6 +25,7 @@ struct RemeshArgs {
   fe::RemeshParams params;
   std::int64_t part_id = 0;
   std::string new_part;  // also write the new part alone here
+  std::vector<double> grid_shift;  // voxels, x y z
 };
 
 // The process's peak resident memory (the issue asks for memory to be reported, the volume is only part of it).
@@ -44,6 +46,11 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
   add_field_options(*cmd, fe::remesh_fields, args->params);
   cmd->add_option("--size", args->volume.voxel_size, "Voxel size = new element size (model units); default: from --size-from (the median element edge)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--grid-shift", args->grid_shift,
+                  "Move the voxel grid by X Y Z voxels (0..1) from the part's corner, as the JSON's grid_shift says a remesh did "
+                  "(with --grid-tries 1 it reproduces that remesh)")
+      ->expected(3)
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--new-part", args->new_part, "Also write the new part alone here (format by extension), to inspect or compare it");
   cmd->callback([args, &ctx] {
     run_reporting_errors(args->deck, ctx.exit_code, [&] {
@@ -59,6 +66,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
         for (std::size_t s = 0; s < model.shell_count(); ++s) shells.push_back(std::int32_t(s));
         if (!shells.empty()) part = model.shell_part(0);
       }
+      if (args->grid_shift.size() == 3) args->volume.grid_shift = {args->grid_shift[0], args->grid_shift[1], args->grid_shift[2]};
       const fe::RemeshResult r = fe::remesh_part(model, shells, args->volume, args->params);
       throw_if_failed(r.status);
       for (const auto& w : r.warnings) std::fprintf(stderr, "%s: warning: %s\n", args->deck.input.c_str(), w.c_str());
@@ -106,7 +114,8 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"shape_repair", {{"out_of_range_before", r.shape_repair.out_of_range_before},
                                                       {"out_of_range_after", r.shape_repair.out_of_range_after},
                                                       {"nodes_moved", r.shape_repair.nodes_moved},
-                                                      {"pairs_resplit", r.shape_repair.pairs_resplit}}},
+                                                      {"pairs_resplit", r.shape_repair.pairs_resplit},
+                                                      {"evaluations", r.shape_repair.evaluations}}},
                                     {"feature_nodes", r.feature_nodes},
                                     {"corner_nodes", r.corner_nodes},
                                     {"boundary_nodes", r.boundary_nodes},
@@ -120,6 +129,9 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"sheets_kept", r.sheets_kept},
                                     {"strip_sheets", r.strip_sheets},
                                     {"refined_from", r.refined_from},
+                                    {"grid_shift", {r.grid_shift.x, r.grid_shift.y, r.grid_shift.z}},
+                                    {"grids_tried", r.grids_tried},
+                                    {"bars_missed", r.bars_missed},
                                     {"stitched_nodes", r.stitched_nodes},
                                     {"stitch_insertions", r.stitch_insertions},
                                     {"remesh_seconds", r.seconds},
@@ -137,6 +149,12 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                     r.out_of_range == 1 ? "" : "s", r.out_of_range_at_sharp_corners);
       std::printf("  Hausdorff %.4g (new to old) / %.4g (old to new), boundary within %.4g\n", r.hausdorff_to_original,
                   r.hausdorff_from_original, r.boundary_distance);
+      if (r.bars_missed.empty()) std::printf("  meets every quality bar\n");
+      else {
+        std::printf("  misses:");
+        for (std::size_t i = 0; i < r.bars_missed.size(); ++i) std::printf("%s %s", i ? "," : "", r.bars_missed[i].c_str());
+        std::printf("\n");
+      }
       std::printf("  wrote %s\n", args->deck.output.c_str());
     });
   });

@@ -48,7 +48,11 @@ void draw_volume_row(GuiState& gui, Workbench& wb, MeshDocument& doc, RemeshSect
   ImGui::EndDisabled();
   if (show) {
     const fe::FeModel& m = doc.model();
-    auto work = prepare_remesh_volume(m, part, st.volume);
+    // After a remesh of this part (undone, say), the grid it used: its voxel, halved or moved.
+    fe::VolumeParams vp = st.volume;
+    if (st.last && st.last_part_id == m.part(std::size_t(part)).id && !vp.voxel_size)
+      vp.voxel_size = st.last->voxel_size, vp.grid_shift = st.last->grid_shift;
+    auto work = prepare_remesh_volume(m, part, vp);
     auto out = std::make_shared<std::shared_ptr<const RemeshVolume>>();
     const std::uint64_t revision = m.revision();
     std::weak_ptr<fe::FeModel> target = doc.model_ptr();
@@ -113,7 +117,7 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
           throw_if_failed(out->status);
           fe::apply_remesh(*model, *shells, part, *out);
         },
-        [&wb, target, rs, model, out, shells, part, revision, what](const Status& s) {
+        [&wb, target, rs, model, out, shells, part, part_id = m.part(std::size_t(part)).id, revision, what](const Status& s) {
           MeshDocument* d = finished_on(wb, s, target, revision, what);
           if (!d) return;
           // The old part as a wireframe layer, hidden; it follows the undo entry.
@@ -130,7 +134,14 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
           }
           for (const auto& w : out->warnings) wb.log.warning(what + ": " + w);
           wb.log.info("the old mesh is the layer '" + before.label() + "' (hidden: tick it in the layer tree to compare)");
+          if (out->bars_missed.empty()) wb.log.info(what + ": meets every quality bar");
+          else {
+            std::string m = what + ": misses";
+            for (std::size_t i = 0; i < out->bars_missed.size(); ++i) m += (i ? ", " : " ") + out->bars_missed[i];
+            wb.log.info(m);
+          }
           rs->remesh.last = out;
+          rs->remesh.last_part_id = part_id;
         });
   }
   if (st.last) {
@@ -142,16 +153,34 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
     note_item(gui, "repair.remesh.report");
     if (r.refined_from > 0)
       ImGui::TextWrapped("voxel halved from %.4g, where the median edge lost strips (Refine lost; a voxel size given is kept)", r.refined_from);
+    if (r.grid_shift != glm::dvec3(0.0))
+      ImGui::TextWrapped("voxel grid moved by (%g, %g, %g) voxels: it misses fewer quality bars (%d grids tried; Grid tries)", r.grid_shift.x,
+                         r.grid_shift.y, r.grid_shift.z, r.grids_tried);
+    if (r.bars_missed.empty()) {
+      ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.45f, 1), "meets every quality bar");
+    } else {
+      std::string m = "misses:";
+      for (std::size_t i = 0; i < r.bars_missed.size(); ++i) m += (i ? ", " : " ") + r.bars_missed[i];
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.2f, 1));
+      ImGui::TextWrapped("%s", m.c_str());
+      ImGui::PopStyleColor();
+    }
+    note_item(gui, "repair.remesh.bars");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("the bars: at least 98%% quads; angles within 30..150 deg but on the part's own sharper corners; Hausdorff within a voxel "
+                        "both ways; boundary and creases within half a voxel of the original's");
     if (r.sheets > 1)
       ImGui::TextWrapped("%d %s, remeshed one by one%s%s", r.sheets, r.t_joint_edges > 0 ? "sheets at T-joints" : "separate pieces",
                          r.t_joint_edges > 0 ? " and joined" : "",
                          r.sheets_kept > 0 ? (", " + std::to_string(r.sheets_kept) + " too thin for the voxel kept as they were").c_str() : "");
-    if (r.out_of_range > 0 || !r.warnings.empty())
+    if (r.out_of_range > 0)
       ImGui::TextWrapped("%d element%s with an angle outside 30..150 deg%s%s", r.out_of_range, r.out_of_range == 1 ? "" : "s",
                          r.out_of_range_at_sharp_corners > 0
                              ? (" (" + std::to_string(r.out_of_range_at_sharp_corners) + " on corners of the part sharper than 30 deg)").c_str()
                              : "",
                          r.warnings.empty() ? "" : "; see the log");
+    else if (!r.warnings.empty())
+      ImGui::TextWrapped("%zu warning%s: see the log", r.warnings.size(), r.warnings.size() == 1 ? "" : "s");
     // The corner angles in 10-degree bins, red outside 30..150 (the thesis's targets).
     std::vector<float> x(r.angle_histogram.size()), y(r.angle_histogram.size());
     for (std::size_t b = 0; b < y.size(); ++b) x[b] = float(10 * b + 5), y[b] = float(r.angle_histogram[b]);

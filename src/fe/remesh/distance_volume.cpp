@@ -146,10 +146,13 @@ class Builder {
                          "%g), more than max_megabytes = %g MiB",
                          h, estimate_bytes / kMiB, ps_.area, p_.max_megabytes));
     const double pad = cutoff_ + h;
-    const glm::dvec3 dims = glm::ceil((size + 2 * pad) / h) + 1.0;
+    // A shifted grid starts up to a voxel earlier, so it takes one voxel more to reach the far side.
+    const glm::dvec3 shift = glm::clamp(p_.grid_shift, 0.0, 1.0);
+    const bool shifted = shift != glm::dvec3(0.0);
+    const glm::dvec3 dims = glm::ceil((size + 2 * pad) / h) + (shifted ? 2.0 : 1.0);
     if (std::max({dims.x, dims.y, dims.z}) > kMaxDim)
       throw Error(StatusCode::invalid_input, format("volume: voxel size %g gives more than %g voxels along an axis", h, kMaxDim));
-    r_.volume = DistanceVolume(ps_.lo - pad, h, glm::ivec3(dims));
+    r_.volume = DistanceVolume(ps_.lo - pad - shift * h, h, glm::ivec3(dims));
   }
 
   // Every block with a voxel within the cut-off of some triangle: per triangle, its grown bounding

@@ -28,6 +28,16 @@ namespace {
 constexpr double kShortEdge = 0.1;  // voxels: an element edge shorter than this is collapsed
 constexpr int kRimTrials = 64;      // triangles tried for pairing with the rim, per remesh
 constexpr std::size_t kRimWork = 60000;   // elements copied and repaired over those tries
+// The grids of grid_tries: the unmoved one first, then every other corner of a half-voxel cube.
+constexpr std::array<glm::dvec3, 8> kGridShifts{{{0, 0, 0}, {0.5, 0.5, 0.5}, {0.5, 0, 0}, {0, 0.5, 0}, {0, 0, 0.5}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}}};
+// The work of the grid tries at most, the first remesh's included, in elements remeshed (about
+// 0.1 ms each on two cores, so about a second): a try is made only while another as costly as the
+// first fits.
+constexpr double kGridWork = 10000;
+
+// The work of a remesh in elements: those made, and the shape repair's element measurements,
+// which cost about 1/500 of an element each and grow with the elements out of range.
+double remesh_work(const RemeshResult& r) { return double(r.mesh.faces.size()) + double(r.shape_repair.evaluations) / 500; }
 
 // The warning for parts of the original the new mesh leaves uncovered, `voxels` away at most.
 std::string uncovered_warning(double voxels) {
@@ -115,6 +125,7 @@ void pair_with_rim(QuadMesh& mesh, const mend::PartGeometry& part, RemeshResult&
       if (!pair_triangle_with_rim(trial, t)) continue;
       work += trial.faces.size();
       const ShapeRepairResult again = mend::repair_shapes(trial, part, r.voxel_size, sp);
+      r.shape_repair.evaluations += again.evaluations;
       const double trial_excess = worst_excess(trial);
       if (again.out_of_range_after > r.shape_repair.out_of_range_after ||
           (again.out_of_range_after == r.shape_repair.out_of_range_after && trial_excess > excess + 1e-9))
@@ -241,6 +252,7 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
       if (paired > 0 || r.flat_quads_split > 0 || r.short_edges_collapsed > 0) {
         r.triangles_paired += paired;
         const ShapeRepairResult again = mend::repair_shapes(mesh, part, r.voxel_size, sp);
+        r.shape_repair.evaluations += again.evaluations;
         r.shape_repair.out_of_range_after = again.out_of_range_after;
         r.shape_repair.nodes_moved += again.nodes_moved, r.shape_repair.pairs_resplit += again.pairs_resplit;
       }
@@ -262,11 +274,9 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
   return r;
 }
 
-}  // namespace
-
-RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& volume,
-                         const RemeshParams& params, Progress& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
+// remesh_at, and once more at half the voxel where that loses strips (refine_lost).
+RemeshResult remesh_refined(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& volume,
+                            const RemeshParams& params, Progress& progress) {
   RemeshResult r = remesh_at(model, shells, volume, params, progress);
   // The median edge's voxel loses strips and tabs about a voxel wide, which the thesis avoids by
   // the shortest edge (often far finer): half the voxel, once, gives them a row of elements. Kept
@@ -289,8 +299,46 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
       r = std::move(again);
     }
   }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
+}
+
+}  // namespace
+
+RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& volume,
+                         const RemeshParams& params, Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RemeshResult best = remesh_refined(model, shells, volume, params, progress);
+  best.grid_shift = volume.grid_shift;
+  if (best.status.ok()) best.bars_missed = bars_missed(best, best.voxel_size);
+  // Where the grid's voxels fall against the part's rim and creases decides which cubes the
+  // zero set cuts near them, so a grid moved by half a voxel often meets a bar the first missed
+  // (a triangle fewer, a crease a voxel row nearer). Same voxel, same element size.
+  const double first = remesh_work(best);
+  double work = first;
+  for (int t = 1; t < std::min(params.grid_tries, int(kGridShifts.size())) && best.status.ok() && !best.bars_missed.empty() &&
+                  work + first <= kGridWork;
+       ++t) {
+    VolumeParams moved = volume;
+    moved.grid_shift = kGridShifts[std::size_t(t)];
+    progress.set_stage("remesh on a grid moved by half a voxel: quality bars missed");
+    RemeshResult r = remesh_refined(model, shells, moved, params, progress);
+    if (r.status.code == StatusCode::cancelled) return r;
+    ++best.grids_tried;
+    if (!r.status.ok()) continue;
+    work += remesh_work(r);
+    r.bars_missed = bars_missed(r, r.voxel_size);
+    if (r.bars_missed.size() >= best.bars_missed.size()) continue;
+    r.grid_shift = moved.grid_shift, r.grids_tried = best.grids_tried;
+    best = std::move(r);
+  }
+  if (best.grids_tried > 1 && best.grid_shift != volume.grid_shift) {
+    char line[200];
+    std::snprintf(line, sizeof line, "the voxel grid moved by (%g, %g, %g) voxels misses fewer quality bars than the first grid (%d grids tried)",
+                  best.grid_shift.x, best.grid_shift.y, best.grid_shift.z, best.grids_tried);
+    best.warnings.push_back(line);
+  }
+  best.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return best;
 }
 
 AppliedRemesh apply_remesh(FeModel& model, std::span<const std::int32_t> shells, std::int32_t part, const RemeshResult& result) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdio>
 #include <map>
 
 #include "tessera/fe/deviation/deviation.hpp"
@@ -174,6 +175,24 @@ RemeshFigures measure_remesh(const QuadMesh& mesh, const FeModel& model, std::sp
   }
   measure_features(mesh, model, shells, feature_angle, r);
   return r;
+}
+
+std::vector<std::string> bars_missed(const RemeshFigures& f, double voxel, const RemeshBars& bars) {
+  std::vector<std::string> out;
+  char line[128];
+  const auto say = [&](auto... args) { std::snprintf(line, sizeof line, args...), out.emplace_back(line); };
+  const int elements = f.quads + f.trias;
+  if (elements == 0) return {"no elements"};
+  const double share = double(f.quads) / elements;
+  if (share < bars.quad_share) say("quads %.1f%% < %.0f%%", 100 * share, 100 * bars.quad_share);
+  if (const int off = f.out_of_range - f.out_of_range_at_sharp_corners; off > 0)
+    say("%d element%s outside 30..150 deg", off, off == 1 ? "" : "s");
+  const double h = voxel > 0 ? voxel : 1.0;
+  if (f.hausdorff_to_original > bars.hausdorff * h) say("Hausdorff new->old %.2f > %.2g voxel", f.hausdorff_to_original / h, bars.hausdorff);
+  if (f.hausdorff_from_original > bars.hausdorff * h) say("Hausdorff old->new %.2f > %.2g voxel", f.hausdorff_from_original / h, bars.hausdorff);
+  if (f.boundary_distance > bars.boundary * h) say("boundary %.2f > %.2g voxel", f.boundary_distance / h, bars.boundary);
+  if (f.feature_edges > 0 && f.feature_distance > bars.feature * h) say("creases %.2f > %.2g voxel", f.feature_distance / h, bars.feature);
+  return out;
 }
 
 }  // namespace tessera::fe

@@ -73,6 +73,7 @@ Mender::Mender(QuadMesh& mesh, const PartGeometry& part, const ShapeRepairParams
 }
 
 Mender::Eval Mender::evaluate(const Face& f, const glm::dvec3& ref) const {
+  ++evaluations_;
   const auto P = [&](int k) { return mesh_.nodes[std::size_t(f[std::size_t(k)])]; };
   const ElementQuality q = f[3] < 0 ? tria_quality({P(0), P(1), P(2)}) : quad_quality({P(0), P(1), P(2), P(3)});
   Eval e{std::min(q.min_angle_deg - p_.min_angle, p_.max_angle - q.max_angle_deg), f[3] < 0 ? 0.0 : q.warping_deg};

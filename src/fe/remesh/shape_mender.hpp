@@ -61,6 +61,8 @@ class Mender {
 
   int out_of_range() const;
 
+  std::size_t evaluations() const { return evaluations_; }  // element shapes measured: the mending's work
+
   // Node moves round the elements out of range until they stop helping; returns nodes moved.
   int move_nodes();
 
@@ -163,6 +165,7 @@ class Mender {
   std::vector<glm::dvec3> ref_;      // each element's orientation at the start
   std::vector<double> warp_limit_;   // how far a move may warp each element
   std::vector<std::vector<int>> faces_at_;
+  mutable std::size_t evaluations_ = 0;
 };
 
 }  // namespace tessera::fe::mend

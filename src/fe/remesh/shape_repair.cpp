@@ -68,6 +68,7 @@ ShapeRepairResult repair_shapes(QuadMesh& mesh, const PartGeometry& part, double
     if (split == 0) break;
   }
   r.out_of_range_after = mender.out_of_range();
+  r.evaluations = mender.evaluations();
   // The nodes merged and rim corners dropped (renumbering only then, so a mesh mended by moves keeps its numbers).
   std::vector<char> used(mesh.nodes.size(), 0);
   for (const auto& f : mesh.faces)

@@ -227,8 +227,11 @@ elif [ "$mode" = holes ]; then
   step "undo"
 elif [ "$mode" = remesh ]; then
   wait_log "opened "
+  screenshot "$out/fe_opened.png"
   xdotool keydown ctrl; sleep 0.2
-  drag $((cx - 20)) $((cy - 20)) $((cx + 20)) $((cy + 20))
+  # SELECT_BOX=DX,DY: the box's half size in pixels (default 20,20; larger for a part with a gap at the centre).
+  IFS=, read -r bx by <<< "${SELECT_BOX:-20,20}"
+  drag $((cx - bx)) $((cy - by)) $((cx + bx)) $((cy + by))
   xdotool keyup ctrl; sleep 0.3
   wait_log "selected [1-9][0-9]* element"
   step "$(grep -o 'selected [0-9]* elements*' "$out/stderr.txt" | tail -1)"

@@ -28,19 +28,24 @@ std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-CommandResult run_once(const std::string& mode, const std::filesystem::path& input, const std::filesystem::path& out, int w, int h);
+CommandResult run_once(const std::string& mode, const std::filesystem::path& input, const std::filesystem::path& out, int w, int h,
+                       const std::string& env);
 
-CommandResult drive(const std::string& mode, const std::filesystem::path& input, const std::filesystem::path& out, int w, int h) {
+CommandResult drive(const std::string& mode, const std::filesystem::path& input, const std::filesystem::path& out, int w, int h,
+                    const std::string& env = "") {
   // xvfb-run -a can pick a display number another Xvfb takes at the same moment: try again then.
   for (int attempt = 0;; ++attempt) {
-    auto r = run_once(mode, input, out, w, h);
+    auto r = run_once(mode, input, out, w, h, env);
     if (r.rc == 0 || attempt == 2 || slurp(out / "stderr.txt").find("cannot open a display") == std::string::npos) return r;
   }
 }
 
-CommandResult run_once(const std::string& mode, const std::filesystem::path& input, const std::filesystem::path& out, int w, int h) {
+// `env`: assignments for the script (VAR=value ...), before the command.
+CommandResult run_once(const std::string& mode, const std::filesystem::path& input, const std::filesystem::path& out, int w, int h,
+                       const std::string& env) {
   // Appended word by word (a chain of operator+ trips GCC 12's -Wrestrict, see shell_quoted).
-  std::string cmd = "xvfb-run -a -s '-screen 0 1920x1080x24' bash";
+  std::string cmd = env;
+  cmd.append(env.empty() ? "" : " ").append("xvfb-run -a -s '-screen 0 1920x1080x24' bash");
   for (const std::string& word : {shell_quoted(source_dir("tests/e2e/gui/drive_workbench.sh").string()), mode, tessera_cmd(),
                                   shell_quoted(input.string()), shell_quoted(out.string()), std::to_string(w), std::to_string(h)})
     cmd.append(1, ' ').append(word);
@@ -273,6 +278,25 @@ TEST(GuiXdotool, RemeshAPartThatLosesAStripAtTheMedianEdgeHalvesTheVoxel) {
   EXPECT_NEAR(std::stod(m[1]), 12.98, 0.01);
   EXPECT_NEAR(std::stod(m[2]), 6.49, 0.01);
   EXPECT_EQ(log.find("strips narrower than about a voxel are lost"), std::string::npos) << "no lost-strip warning once refined\n" << log;
+}
+
+// A part whose remesh on the grid at its corner keeps triangles (W1000 part 3,
+// data/samples/w1000_part3.off: 92.7% quads) remeshed in the window: the grid tries keep a grid
+// moved by half a voxel, which the log names, and the log says every quality bar is met.
+TEST(GuiXdotool, RemeshAPartOnAGridMovedByHalfAVoxelMeetsEveryBar) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  const auto out = out_dir("gui_xdotool/remesh_grid");
+  // The part is two flanges with a gap at the centre of the view: a wide box reaches them.
+  auto r = drive("remesh", source_dir("data/samples/w1000_part3.off"), out, 1200, 800, "SELECT_BOX=290,20");
+  const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
+  ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
+  const LoggedRemesh done = logged_remesh(log);
+  ASSERT_GE(done.quads, 0) << log;
+  EXPECT_GE(done.quads, 49 * done.trias) << "at least 98% quads";
+  EXPECT_GE(done.min_angle, 30.0);
+  EXPECT_LE(done.max_angle, 150.0);
+  EXPECT_TRUE(std::regex_search(log, std::regex("the voxel grid moved by \\([0-9.]+, [0-9.]+, [0-9.]+\\) voxels misses fewer quality bars"))) << log;
+  EXPECT_NE(log.find("meets every quality bar"), std::string::npos) << log;
 }
 
 TEST(GuiXdotool, RmsdPlotAppearsAndAClickShowsThatFrame) {

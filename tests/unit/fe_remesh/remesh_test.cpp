@@ -285,3 +285,43 @@ TEST(Remesh, W1000Part1KeepsItsTabAtHalfTheMedianEdge) {
   EXPECT_EQ(r.out_of_range, r.out_of_range_at_sharp_corners) << "only where the part's own corner is sharper than 30 degrees";
   EXPECT_LE(r.out_of_range, 1);
 }
+
+TEST(Remesh, W1000Part3MeetsEveryBarOnAGridMovedByHalfAVoxel) {
+  // W1000 part 3 (76 quads, curved): on the grid at the part's corner its median-edge remesh
+  // keeps 3 triangles of 41 elements (92.7% quads). Where the voxels fall against the rim decides
+  // which cubes the zero set cuts there: a grid moved by half a voxel, same voxel, meets every bar.
+  const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__W1000BOstat.dat"));
+  const std::vector<std::int32_t> shells = test::shells_of_part(read.model, 3);
+  ASSERT_EQ(shells.size(), 76u);
+  RemeshParams first_grid;
+  first_grid.grid_tries = 1;
+  const RemeshResult unmoved = remesh_part(read.model, shells, {}, first_grid);
+  ASSERT_TRUE(unmoved.status.ok()) << unmoved.status.message;
+  EXPECT_LT(double(unmoved.quads) / double(unmoved.quads + unmoved.trias), 0.98);
+  EXPECT_FALSE(unmoved.bars_missed.empty());
+  EXPECT_EQ(unmoved.grids_tried, 1);
+
+  const RemeshResult r = remesh_part(read.model, shells);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  std::printf("W1000 part 3: grid moved by (%g, %g, %g) voxel after %d grids: %d quads, %d triangles\n", r.grid_shift.x, r.grid_shift.y,
+              r.grid_shift.z, r.grids_tried, r.quads, r.trias);
+  EXPECT_DOUBLE_EQ(r.voxel_size, unmoved.voxel_size) << "the element size stays";
+  EXPECT_NE(r.grid_shift, glm::dvec3(0.0));
+  EXPECT_GE(r.grids_tried, 2);
+  EXPECT_TRUE(r.bars_missed.empty()) << r.bars_missed.front();
+  // The bars checked here on their own, not through bars_missed.
+  EXPECT_GE(double(r.quads) / double(r.quads + r.trias), 0.98);
+  EXPECT_EQ(r.out_of_range, r.out_of_range_at_sharp_corners);
+  EXPECT_LE(std::max(r.hausdorff_to_original, r.hausdorff_from_original), r.voxel_size);
+  EXPECT_LE(r.boundary_distance, 0.5 * r.voxel_size);
+  EXPECT_LE(r.feature_distance, 0.5 * r.voxel_size);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings.back().find("grid moved by"), std::string::npos) << r.warnings.back();
+  // The shift the result names gives the same mesh again.
+  VolumeParams moved;
+  moved.grid_shift = r.grid_shift;
+  const RemeshResult again = remesh_part(read.model, shells, moved, first_grid);
+  EXPECT_EQ(again.quads, r.quads);
+  EXPECT_EQ(again.trias, r.trias);
+  EXPECT_EQ(again.grid_shift, r.grid_shift);
+}

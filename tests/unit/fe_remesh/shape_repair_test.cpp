@@ -161,3 +161,30 @@ TEST(RemeshFigures, ElementsOnThePartsOwnSharpCornersAndDegenerateOnesAreCounted
   EXPECT_EQ(g.out_of_range_at_sharp_corners, 0);
   EXPECT_EQ(g.degenerate, 1);
 }
+
+TEST(RemeshFigures, BarsMissedNameEachBarWithItsFigure) {
+  // A remesh within every bar at voxel 2, then each bar missed alone just past its limit.
+  RemeshFigures f;
+  f.quads = 98, f.trias = 2;
+  f.hausdorff_to_original = f.hausdorff_from_original = 2.0;
+  f.boundary_distance = 1.0, f.feature_edges = 5, f.feature_distance = 1.0;
+  f.out_of_range = f.out_of_range_at_sharp_corners = 2;
+  EXPECT_TRUE(bars_missed(f, 2.0).empty());
+  const auto one = [&](auto change, const char* says) {
+    RemeshFigures g = f;
+    change(g);
+    const std::vector<std::string> m = bars_missed(g, 2.0);
+    ASSERT_EQ(m.size(), 1u) << says;
+    EXPECT_NE(m[0].find(says), std::string::npos) << m[0];
+  };
+  one([](RemeshFigures& g) { g.trias = 3; }, "quads 97.0% < 98%");
+  one([](RemeshFigures& g) { g.out_of_range = 3; }, "1 element outside 30..150 deg");
+  one([](RemeshFigures& g) { g.hausdorff_to_original = 2.02; }, "new->old 1.01");
+  one([](RemeshFigures& g) { g.hausdorff_from_original = 2.02; }, "old->new 1.01");
+  one([](RemeshFigures& g) { g.boundary_distance = 1.1; }, "boundary 0.55");
+  one([](RemeshFigures& g) { g.feature_distance = 1.1; }, "creases 0.55");
+  RemeshFigures no_creases = f;
+  no_creases.feature_edges = 0, no_creases.feature_distance = 9;  // a part without creases has no crease bar
+  EXPECT_TRUE(bars_missed(no_creases, 2.0).empty());
+  EXPECT_EQ(bars_missed(RemeshFigures{}, 2.0), std::vector<std::string>{"no elements"});
+}

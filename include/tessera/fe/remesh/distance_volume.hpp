@@ -40,6 +40,10 @@ struct VolumeParams {
   double rim_extension = 2.0;        // voxels: beyond the rim the surface runs on in its tangent plane this far, then voxels are invalid
   double feature_angle = 30.0;       // deg: element normals differing more make an edge a feature line
   double max_megabytes = 2048;       // a volume needing more is refused, saying how much it would need
+  // Voxels (0..1 per axis): the grid moved back by this from the part's corner. Not a user
+  // setting: remesh_part's grid tries set it (RemeshParams::grid_tries), and the volume layer
+  // shows the grid a remesh used.
+  glm::dvec3 grid_shift{0.0};
 };
 
 inline const FieldTable<VolumeParams> volume_fields{"volume", "Signed distance volume of a part (thesis §2.2.2)", {

@@ -28,6 +28,7 @@ struct RemeshParams {
   bool repair_shapes = true;  // then mend elements outside 30..150 deg locally (shape_repair.hpp)
   bool keep_strips = false;   // keep strips about a voxel wide (elements from rim to rim, often out of shape) instead of losing them
   bool refine_lost = true;    // without a voxel_size: where the default voxel loses strips, remesh once at half of it (kept if that covers the part)
+  int grid_tries = 8;         // where a bar is missed, remesh on grids moved by half a voxel (up to this many grids in all); the one missing fewest kept
 };
 
 inline const FieldTable<RemeshParams> remesh_fields{"remesh", "Quad remeshing through a distance volume (thesis §2.2)", {
@@ -40,6 +41,9 @@ inline const FieldTable<RemeshParams> remesh_fields{"remesh", "Quad remeshing th
     field<&RemeshParams::refine_lost>("refine_lost", "",
                                       "without a voxel_size: where the default voxel loses strips (the original over a voxel from the new mesh), "
                                       "remesh once at half that voxel and keep it if it covers the part"),
+    field<&RemeshParams::grid_tries>("grid_tries", range(1, 8), "",
+                                     "where the remesh misses a quality bar, remesh on voxel grids moved by half a voxel (up to this many "
+                                     "grids in all, fewer on large parts) and keep the one that misses fewest; 1: the grid at the part's corner only"),
 }};
 
 // The figures (remesh_figures.hpp) of the new part against the original, and how it was made.
@@ -47,6 +51,9 @@ struct RemeshResult : RemeshFigures {
   QuadMesh mesh;  // the new part (global positions)
   double voxel_size = 0;
   double refined_from = 0;  // the default voxel, where refine_lost halved it (0: not refined)
+  glm::dvec3 grid_shift{0.0};  // voxels: how far the kept grid was moved (grid_tries)
+  int grids_tried = 1;         // grids remeshed on (grid_tries)
+  std::vector<std::string> bars_missed;  // the quality bars the kept remesh misses (remesh_figures.hpp)
   std::size_t valid_voxels = 0, memory_bytes = 0;
   int rhombi_removed = 0;
   int triangles_paired = 0;  // quads made of two triangles
@@ -72,6 +79,8 @@ struct RemeshResult : RemeshFigures {
 /// Remeshes `shells` of `model` (one part, or any set; empty: every shell). The model is only read.
 /// Without a voxel_size, a remesh that leaves part of the original over a voxel away (strips lost)
 /// is done once more at half the voxel and that one returned if it covers the part (refine_lost).
+/// A remesh that misses a quality bar (RemeshBars) is done again on grids moved by half a voxel,
+/// and the one missing fewest bars returned, the first on ties (grid_tries).
 RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& volume = {},
                          const RemeshParams& params = {}, Progress& progress = Progress::none());
 

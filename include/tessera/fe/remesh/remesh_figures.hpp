@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "tessera/core/progress.hpp"
@@ -30,6 +31,21 @@ struct RemeshFigures {
   double feature_distance = 0;            // largest distance of a point of those creases to the new mesh's feature lines: creases and boundary (0: none)
   glm::dvec3 feature_distance_at{0.0};    // that point of the original crease
 };
+
+/// The quality a remesh is held to (the bars), distances in voxels: at least
+/// `quad_share` quads, no element outside 30..150 degrees but on the part's own sharper corners,
+/// Hausdorff both ways within `hausdorff`, the new boundary within `boundary` of the old and
+/// every crease within `feature` of a new feature line.
+struct RemeshBars {
+  double quad_share = 0.98;
+  double hausdorff = 1.0;
+  double boundary = 0.5;
+  double feature = 0.5;
+};
+
+/// The bars `f` misses at voxel `voxel`, each as what was measured against the bar
+/// ("quads 92.7% < 98%"); empty: all met.
+std::vector<std::string> bars_missed(const RemeshFigures& f, double voxel, const RemeshBars& bars = {});
 
 /// The boundary edges of `shells` of `model` (used by one of them), as segments.
 std::vector<std::array<glm::dvec3, 2>> part_boundary_segments(const FeModel& model, std::span<const std::int32_t> shells);

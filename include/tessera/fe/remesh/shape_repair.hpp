@@ -31,6 +31,7 @@ struct ShapeRepairResult {
   int rim_nodes_added = 0;  // on boundary edges cutting across the part's boundary
   int overhangs_removed = 0;  // boundary elements lying off the part
   int coincident_merged = 0;  // corners of one element at one spot, made one node first
+  std::size_t evaluations = 0;  // element shapes measured: the work done, which grows with the elements out of range
 };
 
 /// Mends the elements of `mesh` outside the angle limits, against `shells` of `model` (the part
