@@ -111,6 +111,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"feature_diagonals_split", r.feature_diagonals_split},
                                     {"flat_quads_split", r.flat_quads_split},
                                     {"short_edges_collapsed", r.short_edges_collapsed},
+                                    {"holes_closed", r.holes_closed},
                                     {"shape_repair", {{"out_of_range_before", r.shape_repair.out_of_range_before},
                                                       {"out_of_range_after", r.shape_repair.out_of_range_after},
                                                       {"nodes_moved", r.shape_repair.nodes_moved},

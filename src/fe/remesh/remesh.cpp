@@ -28,6 +28,7 @@ namespace {
 constexpr double kShortEdge = 0.1;  // voxels: an element edge shorter than this is collapsed
 constexpr int kRimTrials = 64;      // triangles tried for pairing with the rim, per remesh
 constexpr std::size_t kRimWork = 60000;   // elements copied and repaired over those tries
+constexpr int kHoleNodes = 8;       // boundary loops of up to this many nodes inside the part are holes to close
 // The grids of grid_tries: the unmoved one first, then every other corner of a half-voxel cube.
 constexpr std::array<glm::dvec3, 8> kGridShifts{{{0, 0, 0}, {0.5, 0.5, 0.5}, {0.5, 0, 0}, {0, 0.5, 0}, {0, 0, 0.5}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}}};
 // The work of the grid tries at most, the first remesh's included, in elements remeshed (about
@@ -228,6 +229,19 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
                              " sheets between T-joints are too small or thin for the voxel and are kept as they were");
     }
     QuadMesh& mesh = combined;
+    ShapeRepairParams sp;
+    sp.feature_angle = volume.feature_angle;
+    const mend::PartGeometry part(model, shells, sp.feature_angle);  // the surface, boundary and creases the nodes go onto
+    // A loop of a few nodes away from the part's rim is a hole of the new mesh (the trim can cut
+    // a cube's pieces apart where lines meet at a box corner); a hole of the part has its rim
+    // along the loop, within half a voxel. Closed before the relaxation evens the elements out.
+    r.holes_closed = close_small_holes(mesh, kHoleNodes, [&](std::span<const glm::dvec3> loop) {
+      glm::dvec3 c(0.0);
+      for (const glm::dvec3& p : loop) c += p / double(loop.size());
+      for (const glm::dvec3& p : loop)
+        if (part.rim().distance(p) < 0.5 * r.voxel_size) return false;
+      return part.rim().distance(c) > r.voxel_size;
+    });
     if (params.relax) {
       const FeModel fresh = quad_mesh_model(mesh);
       RelaxParams rp;
@@ -236,9 +250,6 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
       if (relaxed.status.code == StatusCode::cancelled) return relaxed.status;
       for (std::size_t i = 0; i < relaxed.nodes.size(); ++i) mesh.nodes[std::size_t(relaxed.nodes[i])] = relaxed.positions[i];
     }
-    ShapeRepairParams sp;
-    sp.feature_angle = volume.feature_angle;
-    const mend::PartGeometry part(model, shells, sp.feature_angle);  // the surface, boundary and creases the nodes go onto
     project_onto_part(mesh, part, 2 * r.voxel_size);
     if (params.repair_shapes) {
       r.shape_repair = mend::repair_shapes(mesh, part, r.voxel_size, sp);

@@ -338,3 +338,39 @@ TEST(QuadAdjust, ATriangleAlonePairsWithTheRimThroughTheQuadsBetween) {
   EXPECT_NEAR(glm::length(mesh.nodes[7] - glm::dvec3(1, 0.5, 0)), 0, 1e-12);
   EXPECT_EQ(pair_triangles_with_rim(mesh), 0) << "no triangle left";
 }
+
+TEST(QuadAdjust, ASmallHoleInsideIsClosedByQuadsAndTheRimLoopIsLeft) {
+  // A 4 x 4 plate of unit quads without the two quads (1..3, 1..2): a hole of 6 nodes inside, the
+  // rim a loop of 16. The hole closes by two quads of the same orientation as the plate, every
+  // edge inside then used twice in opposite directions; the rim, longer than 8 nodes, stays.
+  QuadMesh mesh;
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i) mesh.nodes.push_back({double(i), double(j), 0});
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i)
+      if (!(j == 1 && (i == 1 || i == 2))) mesh.faces.push_back({j * 5 + i, j * 5 + i + 1, (j + 1) * 5 + i + 1, (j + 1) * 5 + i});
+  ASSERT_EQ(mesh.faces.size(), 14u);
+  QuadMesh refused = mesh;
+  EXPECT_EQ(close_small_holes(refused, 8, [](std::span<const glm::dvec3>) { return false; }), 0) << "the part's own hole stays";
+  EXPECT_EQ(refused.faces.size(), 14u);
+  std::size_t asked = 0;
+  EXPECT_EQ(close_small_holes(mesh, 8, [&](std::span<const glm::dvec3> loop) { return asked = loop.size(), true; }), 1);
+  EXPECT_EQ(asked, 6u) << "only the loop of up to 8 nodes is asked about";
+  ASSERT_EQ(mesh.faces.size(), 16u);
+  EXPECT_GE(mesh.faces[14][3], 0);
+  EXPECT_GE(mesh.faces[15][3], 0);
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& f : mesh.faces)
+    for (int k = 0; k < 4; ++k) ++directed[{f[k], f[(k + 1) % 4]}];
+  int rim = 0;
+  for (const auto& [e, n] : directed) {
+    EXPECT_EQ(n, 1) << "edge " << e.first << "-" << e.second << " twice in one direction";
+    if (!directed.count({e.second, e.first})) ++rim;
+  }
+  EXPECT_EQ(rim, 16) << "only the plate's rim is left open";
+  for (std::size_t f = 14; f < 16; ++f) {
+    const auto& q = mesh.faces[f];
+    const ElementQuality e = quad_quality({mesh.nodes[std::size_t(q[0])], mesh.nodes[std::size_t(q[1])], mesh.nodes[std::size_t(q[2])], mesh.nodes[std::size_t(q[3])]});
+    EXPECT_NEAR(e.min_angle_deg, 90, 1e-9) << "the two unit squares, not a fan across the hole";
+  }
+}

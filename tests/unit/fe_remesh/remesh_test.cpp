@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "tessera/core/progress.hpp"
 #include "tessera/fe/features/features.hpp"
@@ -324,4 +325,45 @@ TEST(Remesh, W1000Part3MeetsEveryBarOnAGridMovedByHalfAVoxel) {
   EXPECT_EQ(again.quads, r.quads);
   EXPECT_EQ(again.trias, r.trias);
   EXPECT_EQ(again.grid_shift, r.grid_shift);
+}
+
+TEST(Remesh, W1000Part12HasNoHoleOfItsOwnAtTheBoxCorner) {
+  // W1000 part 12 at half its median edge (6.45, refine_lost): where its T-joint lines meet at a
+  // box corner near (3489, -1053, -1223) the trim left a loop of 6 nodes, a hole about 1.5 voxels
+  // across, 2.35 voxels from the part's rim. It is closed: one boundary loop, the part's rim.
+  const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__W1000BOstat.dat"));
+  const std::vector<std::int32_t> shells = test::shells_of_part(read.model, 12);
+  ASSERT_EQ(shells.size(), 285u);
+  RemeshParams first_grid;
+  first_grid.grid_tries = 1;
+  const RemeshResult r = remesh_part(read.model, shells, {}, first_grid);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  std::printf("W1000 part 12: voxel %.3f, %d holes closed, boundary %.2f voxel\n", r.voxel_size, r.holes_closed, r.boundary_distance / r.voxel_size);
+  EXPECT_NEAR(r.voxel_size, 6.445, 0.01);
+  EXPECT_GE(r.holes_closed, 1);
+  EXPECT_LT(r.boundary_distance, r.voxel_size) << "2.35 voxels with the hole";
+  EXPECT_EQ(r.out_of_range, 0);
+  // The new mesh's boundary: one loop.
+  std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
+  for (const auto& f : r.mesh.faces) {
+    const int n = f[3] < 0 ? 3 : 4;
+    for (int k = 0; k < n; ++k) ++uses[{std::min(f[k], f[(k + 1) % n]), std::max(f[k], f[(k + 1) % n])}];
+  }
+  std::map<std::int32_t, std::vector<std::int32_t>> next;
+  for (const auto& [e, n] : uses)
+    if (n == 1) next[e.first].push_back(e.second), next[e.second].push_back(e.first);
+  std::set<std::int32_t> seen;
+  int loops = 0;
+  for (const auto& [v, unused] : next) {
+    if (seen.count(v)) continue;
+    ++loops;
+    std::vector<std::int32_t> stack{v};
+    while (!stack.empty()) {
+      const std::int32_t x = stack.back();
+      stack.pop_back();
+      if (!seen.insert(x).second) continue;
+      for (std::int32_t y : next[x]) stack.push_back(y);
+    }
+  }
+  EXPECT_EQ(loops, 1);
 }

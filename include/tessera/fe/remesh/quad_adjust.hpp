@@ -4,6 +4,7 @@
 // quad goes by contracting its diagonal between the two lower-degree nodes into one node, which
 // leaves four quads of one orientation.
 #include <array>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -69,6 +70,12 @@ int collapse_short_edges(QuadMesh& mesh, double min_length);
 /// corner is beyond 175 degrees (a degenerate quad) and the triangles are nearer 30..150 with no
 /// angle below 10. Returns how many were split.
 int split_flat_quads(QuadMesh& mesh, double flat_deg = 165.0, double min_deg = 30.0);
+
+/// Closes each boundary loop of 3..`max_nodes` nodes for which `is_hole` (given the loop's node
+/// positions) says it is a hole of the new mesh, not the part's own rim: quads fanning from the
+/// corner that gives the best worst angle, and a triangle where the loop is odd. Loops through a
+/// node where two boundary edges leave are left. Returns how many loops were closed.
+int close_small_holes(QuadMesh& mesh, int max_nodes, const std::function<bool(std::span<const glm::dvec3>)>& is_hole);
 
 /// Drops the nodes no face uses, renumbering the faces.
 void drop_unused_nodes(QuadMesh& mesh);

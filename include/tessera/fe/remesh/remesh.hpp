@@ -58,6 +58,7 @@ struct RemeshResult : RemeshFigures {
   int rhombi_removed = 0;
   int triangles_paired = 0;  // quads made of two triangles
   int triangles_paired_with_rim = 0;  // triangles made quads by splitting the strip between them and the rim (quad_adjust.hpp)
+  int holes_closed = 0;  // loops of a few nodes inside the part, away from its rim, closed (quad_adjust.hpp)
   int short_edges_collapsed = 0;  // edges under a tenth of a voxel (two nodes on one corner) collapsed after the repair
   int flat_quads_split = 0;  // quads left with a corner over 165 degrees, split into two triangles at the end
   int feature_diagonals_split = 0;  // quads folded along a feature line on their diagonal, split in two (quad_adjust.hpp)
