@@ -235,6 +235,22 @@ LoggedRemesh logged_remesh(const std::string& log) {
   return r;
 }
 
+// The window's remesh scenario (drive_workbench.sh) on `sample`, into test-out/gui_xdotool/`name`:
+// the run ends well, and its log names the remesh's figures, at least 98% quads.
+struct WindowRemesh {
+  std::string steps, log;
+  LoggedRemesh done;
+};
+void remesh_in_window(const char* sample, const char* name, WindowRemesh& w, const std::string& env = "") {
+  const auto out = out_dir(std::string("gui_xdotool/") + name);
+  auto r = drive("remesh", source_dir(sample), out, 1200, 800, env);
+  w.steps = slurp(out / "steps.txt"), w.log = slurp(out / "stderr.txt");
+  ASSERT_EQ(r.rc, 0) << w.steps << "\n" << w.log << r.err;
+  w.done = logged_remesh(w.log);
+  ASSERT_GE(w.done.quads, 0) << w.log;
+  EXPECT_GE(w.done.quads, 49 * w.done.trias) << "at least 98% quads";
+}
+
 }  // namespace
 
 // Remeshing a part with T-joints in the window: one wall of the ISat's part 7 with four brackets
@@ -243,13 +259,10 @@ LoggedRemesh logged_remesh(const std::string& log) {
 // the bars.
 TEST(GuiXdotool, RemeshAWallWithBracketsJoinsItsSheets) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
-  const auto out = out_dir("gui_xdotool/remesh_sheets");
-  auto r = drive("remesh", source_dir("data/samples/isat_wall_brackets.off"), out, 1200, 800);
-  const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
-  ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
-  const LoggedRemesh done = logged_remesh(log);
-  ASSERT_GE(done.quads, 0) << log;
-  EXPECT_GE(done.quads, 49 * done.trias) << "at least 98% quads";
+  WindowRemesh w;
+  ASSERT_NO_FATAL_FAILURE(remesh_in_window("data/samples/isat_wall_brackets.off", "remesh_sheets", w));
+  const std::string& log = w.log;
+  const LoggedRemesh& done = w.done;
   std::smatch m;
   EXPECT_GE(done.min_angle, 30.0);
   EXPECT_LE(done.max_angle, 150.0);
@@ -264,13 +277,10 @@ TEST(GuiXdotool, RemeshAWallWithBracketsJoinsItsSheets) {
 // and the result covers the part at the shapes.
 TEST(GuiXdotool, RemeshAPartThatLosesAStripAtTheMedianEdgeHalvesTheVoxel) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
-  const auto out = out_dir("gui_xdotool/remesh_refine");
-  auto r = drive("remesh", source_dir("data/samples/w1000_part1.off"), out, 1200, 800);
-  const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
-  ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
-  const LoggedRemesh done = logged_remesh(log);
-  ASSERT_GE(done.quads, 0) << log;
-  EXPECT_GE(done.quads, 49 * done.trias) << "at least 98% quads";
+  WindowRemesh w;
+  ASSERT_NO_FATAL_FAILURE(remesh_in_window("data/samples/w1000_part1.off", "remesh_refine", w));
+  const std::string& log = w.log;
+  const LoggedRemesh& done = w.done;
   std::smatch m;
   EXPECT_LE(done.max_angle, 150.0);
   ASSERT_TRUE(std::regex_search(log, m, std::regex("median edge's voxel ([0-9.]+) the new mesh lost strips .*remeshed at half that voxel, ([0-9.]+)")))
@@ -285,14 +295,11 @@ TEST(GuiXdotool, RemeshAPartThatLosesAStripAtTheMedianEdgeHalvesTheVoxel) {
 // moved by half a voxel, which the log names, and the log says every quality bar is met.
 TEST(GuiXdotool, RemeshAPartOnAGridMovedByHalfAVoxelMeetsEveryBar) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
-  const auto out = out_dir("gui_xdotool/remesh_grid");
   // The part is two flanges with a gap at the centre of the view: a wide box reaches them.
-  auto r = drive("remesh", source_dir("data/samples/w1000_part3.off"), out, 1200, 800, "SELECT_BOX=290,20");
-  const std::string steps = slurp(out / "steps.txt"), log = slurp(out / "stderr.txt");
-  ASSERT_EQ(r.rc, 0) << steps << "\n" << log << r.err;
-  const LoggedRemesh done = logged_remesh(log);
-  ASSERT_GE(done.quads, 0) << log;
-  EXPECT_GE(done.quads, 49 * done.trias) << "at least 98% quads";
+  WindowRemesh w;
+  ASSERT_NO_FATAL_FAILURE(remesh_in_window("data/samples/w1000_part3.off", "remesh_grid", w, "SELECT_BOX=290,20"));
+  const std::string& log = w.log;
+  const LoggedRemesh& done = w.done;
   EXPECT_GE(done.min_angle, 30.0);
   EXPECT_LE(done.max_angle, 150.0);
   EXPECT_TRUE(std::regex_search(log, std::regex("the voxel grid moved by \\([0-9.]+, [0-9.]+, [0-9.]+\\) voxels misses fewer quality bars"))) << log;

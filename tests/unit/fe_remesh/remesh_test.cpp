@@ -41,6 +41,17 @@ FeModel open_box(int n) {
 
 FeModel plate(int nx, int ny) { return test::plate_of_quads(nx, ny); }
 
+// Part `pid` of the W1000 deck (../shared/data/fe), with its shells.
+struct W1000Part {
+  io::FeReadResult read;
+  std::vector<std::int32_t> shells;
+};
+W1000Part w1000_part(std::int64_t pid) {
+  W1000Part w{io::read_fe_file(test::shared_data("fe/pynastran__W1000BOstat.dat")), {}};
+  w.shells = test::shells_of_part(w.read.model, pid);
+  return w;
+}
+
 // A tube of radius r, length l, na x nl quads (coarse: 24 round).
 FeModel tube(double r, double l, int na, int nl) {
   FeModel m;
@@ -269,10 +280,11 @@ TEST(Remesh, W1000Part1KeepsItsTabAtHalfTheMedianEdge) {
   // W1000 part 1 (curved, two pieces, 920 quads): at its median edge (12.98) a tab about a voxel
   // wide is lost (old->new 3.3 voxels); at half of it the part is covered. Its one element out of
   // range has its 25 degree corner on a rim corner of the part that is 25 degrees itself.
-  const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__W1000BOstat.dat"));
-  const std::vector<std::int32_t> shells = test::shells_of_part(read.model, 1);
+  const W1000Part w = w1000_part(1);
+  const FeModel& model = w.read.model;
+  const std::vector<std::int32_t>& shells = w.shells;
   ASSERT_EQ(shells.size(), 920u);
-  const RemeshResult r = remesh_part(read.model, shells);
+  const RemeshResult r = remesh_part(model, shells);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   std::printf("W1000 part 1: voxel %.3f (from %.3f), %d quads, %d triangles, %d out of range (%d at sharp corners), old->new %.2f voxel, "
               "boundary %.2f voxel\n",
@@ -291,18 +303,19 @@ TEST(Remesh, W1000Part3MeetsEveryBarOnAGridMovedByHalfAVoxel) {
   // W1000 part 3 (76 quads, curved): on the grid at the part's corner its median-edge remesh
   // keeps 3 triangles of 41 elements (92.7% quads). Where the voxels fall against the rim decides
   // which cubes the zero set cuts there: a grid moved by half a voxel, same voxel, meets every bar.
-  const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__W1000BOstat.dat"));
-  const std::vector<std::int32_t> shells = test::shells_of_part(read.model, 3);
+  const W1000Part w = w1000_part(3);
+  const FeModel& model = w.read.model;
+  const std::vector<std::int32_t>& shells = w.shells;
   ASSERT_EQ(shells.size(), 76u);
   RemeshParams first_grid;
   first_grid.grid_tries = 1;
-  const RemeshResult unmoved = remesh_part(read.model, shells, {}, first_grid);
+  const RemeshResult unmoved = remesh_part(model, shells, {}, first_grid);
   ASSERT_TRUE(unmoved.status.ok()) << unmoved.status.message;
   EXPECT_LT(double(unmoved.quads) / double(unmoved.quads + unmoved.trias), 0.98);
   EXPECT_FALSE(unmoved.bars_missed.empty());
   EXPECT_EQ(unmoved.grids_tried, 1);
 
-  const RemeshResult r = remesh_part(read.model, shells);
+  const RemeshResult r = remesh_part(model, shells);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   std::printf("W1000 part 3: grid moved by (%g, %g, %g) voxel after %d grids: %d quads, %d triangles\n", r.grid_shift.x, r.grid_shift.y,
               r.grid_shift.z, r.grids_tried, r.quads, r.trias);
@@ -321,7 +334,7 @@ TEST(Remesh, W1000Part3MeetsEveryBarOnAGridMovedByHalfAVoxel) {
   // The shift the result names gives the same mesh again.
   VolumeParams moved;
   moved.grid_shift = r.grid_shift;
-  const RemeshResult again = remesh_part(read.model, shells, moved, first_grid);
+  const RemeshResult again = remesh_part(model, shells, moved, first_grid);
   EXPECT_EQ(again.quads, r.quads);
   EXPECT_EQ(again.trias, r.trias);
   EXPECT_EQ(again.grid_shift, r.grid_shift);
@@ -331,12 +344,13 @@ TEST(Remesh, W1000Part12HasNoHoleOfItsOwnAtTheBoxCorner) {
   // W1000 part 12 at half its median edge (6.45, refine_lost): where its T-joint lines meet at a
   // box corner near (3489, -1053, -1223) the trim left a loop of 6 nodes, a hole about 1.5 voxels
   // across, 2.35 voxels from the part's rim. It is closed: one boundary loop, the part's rim.
-  const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__W1000BOstat.dat"));
-  const std::vector<std::int32_t> shells = test::shells_of_part(read.model, 12);
+  const W1000Part w = w1000_part(12);
+  const FeModel& model = w.read.model;
+  const std::vector<std::int32_t>& shells = w.shells;
   ASSERT_EQ(shells.size(), 285u);
   RemeshParams first_grid;
   first_grid.grid_tries = 1;
-  const RemeshResult r = remesh_part(read.model, shells, {}, first_grid);
+  const RemeshResult r = remesh_part(model, shells, {}, first_grid);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   std::printf("W1000 part 12: voxel %.3f, %d holes closed, boundary %.2f voxel\n", r.voxel_size, r.holes_closed, r.boundary_distance / r.voxel_size);
   EXPECT_NEAR(r.voxel_size, 6.445, 0.01);
