@@ -152,7 +152,9 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
                        r.max_warping_deg, r.rhombi_removed, r.hausdorff_to_original, r.hausdorff_from_original, r.boundary_distance);
     note_item(gui, "repair.remesh.report");
     if (r.refined_from > 0)
-      ImGui::TextWrapped("voxel halved from %.4g, where the median edge lost strips (Refine lost; a voxel size given is kept)", r.refined_from);
+      ImGui::TextWrapped("voxel halved from %.4g: at the median edge's voxel %s (%s; a voxel size given is kept)", r.refined_from,
+                         r.refined_because == "strips lost" ? "strips were lost" : "a crease was missed on every grid",
+                         r.refined_because == "strips lost" ? "Refine lost" : "Refine creases");
     if (r.grid_shift != glm::dvec3(0.0))
       ImGui::TextWrapped("voxel grid moved by (%g, %g, %g) voxels: it misses fewer quality bars (%d grids tried; Grid tries)", r.grid_shift.x,
                          r.grid_shift.y, r.grid_shift.z, r.grids_tried);

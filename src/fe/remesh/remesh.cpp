@@ -1,4 +1,5 @@
 #include "tessera/fe/remesh/remesh.hpp"
+#include "tessera/fe/topology/topology.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -179,9 +180,11 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
                        const RemeshParams& params, Progress& progress) {
   RemeshResult r;
   r.status = capture_status([&]() -> Status {
-    std::vector<std::int32_t> shells(shells_in.begin(), shells_in.end());
-    if (shells.empty())
-      for (std::size_t s = 0; s < model.shell_count(); ++s) shells.push_back(std::int32_t(s));
+    // A duplicate element (the nodes of another) makes T-joint lines along all its edges, which
+    // the sheets would remesh as a bubble: one surface, so one of them is remeshed.
+    std::vector<std::int32_t> shells = without_duplicate_shells(model, shells_in);
+    const std::size_t given = shells_in.empty() ? model.shell_count() : shells_in.size();
+    r.duplicate_shells = int(given - shells.size());
     if (shells.empty()) return Status::error(StatusCode::invalid_input, "remesh: the part has no shells");
     // A part with T-joints is remeshed sheet by sheet at the part's voxel size, the sheets then
     // joined along the T-joint lines (sheets.hpp).
@@ -280,6 +283,9 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
       r.warnings.push_back(std::to_string(r.degenerate) + (r.degenerate == 1 ? " element has" : " elements have") +
                            " an angle under 5 or over 175 degrees (nearly no area, or folded), which a solver rejects; they lie where "
                            "T-joint lines or rims come closer together than about a voxel (see the quality layer)");
+    if (r.duplicate_shells > 0)
+      r.warnings.push_back(std::to_string(r.duplicate_shells) + (r.duplicate_shells == 1 ? " element has" : " elements have") +
+                           " the nodes of another element of the part (a duplicate): remeshed as the one surface they share");
     return Status::success();
   });
   return r;
@@ -307,6 +313,7 @@ RemeshResult remesh_refined(const FeModel& model, std::span<const std::int32_t> 
                     r.voxel_size, r.hausdorff_from_original / r.voxel_size, again.voxel_size);
       again.warnings.insert(again.warnings.begin(), line);
       again.refined_from = r.voxel_size;
+      again.refined_because = "strips lost";
       r = std::move(again);
     }
   }
@@ -341,6 +348,33 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
     if (r.bars_missed.size() >= best.bars_missed.size()) continue;
     r.grid_shift = moved.grid_shift, r.grids_tried = best.grids_tried;
     best = std::move(r);
+  }
+  // Two creases, or a crease and the rim, closer than a voxel share one row of nodes, so one of
+  // them is off on every grid; half the voxel gives each its own row, as refine_lost does for
+  // strips. Only a part whose finer remesh (about four times the work) fits the grid budget.
+  if (params.refine_creases && !volume.voxel_size && best.status.ok() && best.refined_from == 0 && best.feature_edges > 0 &&
+      best.feature_distance > RemeshBars{}.feature * best.voxel_size && 4 * first <= kGridWork) {
+    VolumeParams finer = volume;
+    finer.voxel_size = best.voxel_size / 2;
+    progress.set_stage("remesh at half the voxel: a crease missed");
+    RemeshResult r = remesh_at(model, shells, finer, params, progress);
+    if (r.status.code == StatusCode::cancelled) return r;
+    if (r.status.ok()) {
+      r.bars_missed = bars_missed(r, r.voxel_size);
+      if (r.bars_missed.size() < best.bars_missed.size()) {
+        char line[320];
+        std::snprintf(line, sizeof line,
+                      "at the median edge's voxel %.4g a crease stays %.2f voxel from the new mesh's feature lines on every grid "
+                      "tried (creases closer together, or to the rim, than a voxel): remeshed at half that voxel, %.4g (a "
+                      "voxel_size given is kept as it is)",
+                      best.voxel_size, best.feature_distance / best.voxel_size, r.voxel_size);
+        r.warnings.insert(r.warnings.begin(), line);
+        r.refined_from = best.voxel_size;
+        r.refined_because = "a crease missed";
+        r.grid_shift = volume.grid_shift, r.grids_tried = best.grids_tried;
+        best = std::move(r);
+      }
+    }
   }
   if (best.grids_tried > 1 && best.grid_shift != volume.grid_shift) {
     char line[200];

@@ -262,6 +262,31 @@ TopologyResult analyze(const FeModel& m, const TopologyParams& params, Progress&
 
 }  // namespace
 
+std::vector<std::int32_t> without_duplicate_shells(const FeModel& m, std::span<const std::int32_t> shells) {
+  std::vector<std::int32_t> all(shells.begin(), shells.end());
+  if (all.empty())
+    for (std::size_t s = 0; s < m.shell_count(); ++s) all.push_back(std::int32_t(s));
+  std::vector<std::pair<std::array<std::int32_t, 4>, std::size_t>> sets;  // sorted corner set, position in `all`
+  sets.reserve(all.size());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all[i] < 0 || std::size_t(all[i]) >= m.shell_count()) continue;  // left for the caller to refuse
+    std::array<std::int32_t, 4> c{};
+    const int k = distinct_corners(m, all[i], c);
+    for (int j = k; j < 4; ++j) c[std::size_t(j)] = -1;
+    std::sort(c.begin(), c.end());
+    sets.push_back({c, i});
+  }
+  std::sort(sets.begin(), sets.end());
+  std::vector<char> drop(all.size(), 0);
+  for (std::size_t i = 1; i < sets.size(); ++i)
+    if (sets[i].first == sets[i - 1].first) drop[sets[i].second] = 1;  // the later one of the two
+  std::vector<std::int32_t> out;
+  out.reserve(all.size());
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (!drop[i]) out.push_back(all[i]);
+  return out;
+}
+
 TopologyResult analyze_topology(const FeModel& m, const TopologyParams& params, Progress& progress) {
   TopologyResult r;
   r.status = capture_status([&] { r = analyze(m, params, progress); });

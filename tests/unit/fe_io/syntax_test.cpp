@@ -195,4 +195,8 @@ TEST(Topology, TJointIsNotBoundaryAndPinchCountsOnce) {
   EXPECT_EQ(t.component_count, 1);
   EXPECT_EQ(t.boundary_edge_count, 6 + 0);  // outer rim of the flat pair; the fin's edges are shared by the duplicates
   EXPECT_EQ(t.boundary_loop_count, 1);
+  // Without the later of the two duplicates.
+  EXPECT_EQ(fe::without_duplicate_shells(m), (std::vector<std::int32_t>{0, 1, 2}));
+  const std::vector<std::int32_t> reversed{3, 1, 2};
+  EXPECT_EQ(fe::without_duplicate_shells(m, reversed), (std::vector<std::int32_t>{3, 1})) << "the first given stays";
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -340,23 +341,83 @@ TEST(Remesh, W1000Part3MeetsEveryBarOnAGridMovedByHalfAVoxel) {
   EXPECT_EQ(again.grid_shift, r.grid_shift);
 }
 
-TEST(Remesh, W1000Part12HasNoHoleOfItsOwnAtTheBoxCorner) {
-  // W1000 part 12 at half its median edge (6.45, refine_lost): where its T-joint lines meet at a
-  // box corner near (3489, -1053, -1223) the trim left a loop of 6 nodes, a hole about 1.5 voxels
-  // across, 2.35 voxels from the part's rim. It is closed: one boundary loop, the part's rim.
+TEST(Remesh, W1000Part15KeepsBothCreasesOfItsChamferAtHalfTheVoxel) {
+  // W1000 part 15 (676 elements) has a chamfer about 0.8 of its median-edge voxel (8.89) wide
+  // near (2855, -1003, -1598): its two creases share one row of nodes, so one of them stays 0.75
+  // voxel off on every grid. Half the voxel gives each crease its row (refine_creases).
+  const W1000Part w = w1000_part(15);
+  const FeModel& model = w.read.model;
+  const std::vector<std::int32_t>& shells = w.shells;
+  ASSERT_EQ(shells.size(), 676u);
+  RemeshParams same_voxel;
+  same_voxel.refine_creases = false;
+  const RemeshResult coarse = remesh_part(model, shells, {}, same_voxel);
+  ASSERT_TRUE(coarse.status.ok()) << coarse.status.message;
+  EXPECT_NEAR(coarse.voxel_size, 8.89, 0.01);
+  EXPECT_EQ(coarse.grids_tried, 8) << "every grid misses the crease";
+  EXPECT_GT(coarse.feature_distance, 0.5 * coarse.voxel_size);
+  EXPECT_EQ(coarse.refined_from, 0);
+
+  const RemeshResult r = remesh_part(model, shells);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  std::printf("W1000 part 15: voxel %.3f (from %.3f), %d quads, %d triangles, creases %.2f voxel\n", r.voxel_size, r.refined_from, r.quads,
+              r.trias, r.feature_distance / r.voxel_size);
+  EXPECT_DOUBLE_EQ(r.refined_from, coarse.voxel_size);
+  EXPECT_DOUBLE_EQ(r.voxel_size, coarse.voxel_size / 2);
+  EXPECT_EQ(r.refined_because, "a crease missed");
+  EXPECT_TRUE(r.bars_missed.empty()) << r.bars_missed.front();
+  EXPECT_LE(r.feature_distance, 0.5 * r.voxel_size);
+  EXPECT_LE(r.boundary_distance, 0.5 * r.voxel_size);
+  EXPECT_LE(std::max(r.hausdorff_to_original, r.hausdorff_from_original), r.voxel_size);
+  EXPECT_GE(double(r.quads) / double(r.quads + r.trias), 0.98);
+  EXPECT_EQ(r.out_of_range, 0);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings.front().find("a crease stays 0.75 voxel"), std::string::npos) << r.warnings.front();
+
+  // A voxel the user gives is kept.
+  VolumeParams given;
+  given.voxel_size = coarse.voxel_size;
+  RemeshParams one_grid;
+  one_grid.grid_tries = 1;
+  const RemeshResult kept = remesh_part(model, shells, given, one_grid);
+  EXPECT_DOUBLE_EQ(kept.voxel_size, coarse.voxel_size);
+  EXPECT_EQ(kept.refined_from, 0);
+}
+
+TEST(Remesh, W1000Part12sDuplicateElementIsRemeshedAsOneSurface) {
+  // W1000 part 12 holds one quad twice (the same four nodes, two element ids) near (3489, -1058,
+  // -1227). Each edge of it is then used three times, a T-joint line, and the sheets remeshed a
+  // bubble there: elements 3 units above and below the flat part, a 6-node hole the trim cut, the
+  // rim 2.35 voxels off. The duplicate is left out; the part is one flat sheet again.
   const W1000Part w = w1000_part(12);
   const FeModel& model = w.read.model;
   const std::vector<std::int32_t>& shells = w.shells;
   ASSERT_EQ(shells.size(), 285u);
+  std::set<std::array<std::int32_t, 4>> corner_sets;
+  for (std::int32_t sh : shells) {
+    std::array<std::int32_t, 4> c{-1, -1, -1, -1};
+    for (int k = 0; k < model.shell_corner_count(std::size_t(sh)); ++k) c[std::size_t(k)] = model.shell_corners(std::size_t(sh))[k];
+    std::sort(c.begin(), c.end());
+    corner_sets.insert(c);
+  }
+  ASSERT_EQ(corner_sets.size(), 284u) << "one element is there twice";
   RemeshParams first_grid;
   first_grid.grid_tries = 1;
   const RemeshResult r = remesh_part(model, shells, {}, first_grid);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
-  std::printf("W1000 part 12: voxel %.3f, %d holes closed, boundary %.2f voxel\n", r.voxel_size, r.holes_closed, r.boundary_distance / r.voxel_size);
+  std::printf("W1000 part 12: voxel %.3f, %d duplicates, %d T-joint edges, boundary %.2f voxel\n", r.voxel_size, r.duplicate_shells,
+              r.t_joint_edges, r.boundary_distance / r.voxel_size);
   EXPECT_NEAR(r.voxel_size, 6.445, 0.01);
-  EXPECT_GE(r.holes_closed, 1);
-  EXPECT_LT(r.boundary_distance, r.voxel_size) << "2.35 voxels with the hole";
+  EXPECT_EQ(r.duplicate_shells, 1);
+  EXPECT_EQ(r.t_joint_edges, 0);
+  EXPECT_EQ(r.holes_closed, 0);
+  EXPECT_TRUE(r.bars_missed.empty()) << r.bars_missed.front();
+  EXPECT_LE(r.boundary_distance, 0.5 * r.voxel_size) << "2.35 voxels with the bubble";
+  EXPECT_LE(std::max(r.hausdorff_to_original, r.hausdorff_from_original), r.voxel_size);
   EXPECT_EQ(r.out_of_range, 0);
+  bool said = false;
+  for (const auto& w : r.warnings) said = said || w.find("(a duplicate)") != std::string::npos;
+  EXPECT_TRUE(said);
   // The new mesh's boundary: one loop.
   std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
   for (const auto& f : r.mesh.faces) {

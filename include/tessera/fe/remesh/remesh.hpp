@@ -28,6 +28,7 @@ struct RemeshParams {
   bool repair_shapes = true;  // then mend elements outside 30..150 deg locally (shape_repair.hpp)
   bool keep_strips = false;   // keep strips about a voxel wide (elements from rim to rim, often out of shape) instead of losing them
   bool refine_lost = true;    // without a voxel_size: where the default voxel loses strips, remesh once at half of it (kept if that covers the part)
+  bool refine_creases = true; // without a voxel_size: where every grid misses a crease, remesh once at half the voxel (kept if it misses fewer bars)
   int grid_tries = 8;         // where a bar is missed, remesh on grids moved by half a voxel (up to this many grids in all); the one missing fewest kept
 };
 
@@ -41,6 +42,10 @@ inline const FieldTable<RemeshParams> remesh_fields{"remesh", "Quad remeshing th
     field<&RemeshParams::refine_lost>("refine_lost", "",
                                       "without a voxel_size: where the default voxel loses strips (the original over a voxel from the new mesh), "
                                       "remesh once at half that voxel and keep it if it covers the part"),
+    field<&RemeshParams::refine_creases>("refine_creases", "",
+                                         "without a voxel_size: where every grid tried misses a crease (two creases, or a crease and the rim, "
+                                         "closer than a voxel), remesh once at half the voxel and keep it if it misses fewer bars (parts of up "
+                                         "to about 2,500 elements)"),
     field<&RemeshParams::grid_tries>("grid_tries", range(1, 8), "",
                                      "where the remesh misses a quality bar, remesh on voxel grids moved by half a voxel (up to this many "
                                      "grids in all, fewer on large parts) and keep the one that misses fewest; 1: the grid at the part's corner only"),
@@ -50,7 +55,8 @@ inline const FieldTable<RemeshParams> remesh_fields{"remesh", "Quad remeshing th
 struct RemeshResult : RemeshFigures {
   QuadMesh mesh;  // the new part (global positions)
   double voxel_size = 0;
-  double refined_from = 0;  // the default voxel, where refine_lost halved it (0: not refined)
+  double refined_from = 0;  // the default voxel, where refine_lost or refine_creases halved it (0: not refined)
+  std::string refined_because;  // "strips lost" (refine_lost) or "a crease missed" (refine_creases); empty: not refined
   glm::dvec3 grid_shift{0.0};  // voxels: how far the kept grid was moved (grid_tries)
   int grids_tried = 1;         // grids remeshed on (grid_tries)
   std::vector<std::string> bars_missed;  // the quality bars the kept remesh misses (remesh_figures.hpp)
@@ -69,6 +75,7 @@ struct RemeshResult : RemeshFigures {
   int flipped_shells = 0;  // of the original part, to orient it for the sign
   int sheets = 1;          // the part split at its T-joints (sheets.hpp), each remeshed alone
   int t_joint_edges = 0;   // edges of three or more elements of the original part
+  int duplicate_shells = 0;  // elements of the part with the nodes of an earlier one, left out (one surface)
   int sheets_kept = 0;     // sheets too small or thin for the voxel, kept as they were
   int strip_sheets = 0;    // sheets (or the part) only about a voxel wide, remeshed as strips (keep_strips) rather than lost
   int stitched_nodes = 0, stitch_insertions = 0;  // of joining the sheets (StitchResult)
@@ -81,7 +88,8 @@ struct RemeshResult : RemeshFigures {
 /// Without a voxel_size, a remesh that leaves part of the original over a voxel away (strips lost)
 /// is done once more at half the voxel and that one returned if it covers the part (refine_lost).
 /// A remesh that misses a quality bar (RemeshBars) is done again on grids moved by half a voxel,
-/// and the one missing fewest bars returned, the first on ties (grid_tries).
+/// and the one missing fewest bars returned, the first on ties (grid_tries). Where every grid
+/// misses a crease, the default voxel is halved once more (refine_creases).
 RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& volume = {},
                          const RemeshParams& params = {}, Progress& progress = Progress::none());
 

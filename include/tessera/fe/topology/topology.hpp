@@ -60,6 +60,10 @@ int distinct_corners(const FeModel& model, std::int32_t s, std::array<std::int32
 /// Every edge use of `shells` (all shells when empty), sorted.
 std::vector<EdgeUse> sorted_edge_uses(const FeModel& model, std::span<const std::int32_t> shells = {});
 
+/// `shells` (all shells when empty) less those with the corner set of an earlier one (a duplicate
+/// element: the same nodes, in any order), in their order.
+std::vector<std::int32_t> without_duplicate_shells(const FeModel& model, std::span<const std::int32_t> shells = {});
+
 TopologyResult analyze_topology(const FeModel& model, const TopologyParams& params = {}, Progress& progress = Progress::none());
 
 }  // namespace tessera::fe
