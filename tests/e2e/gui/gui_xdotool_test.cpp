@@ -306,6 +306,22 @@ TEST(GuiXdotool, RemeshAPartOnAGridMovedByHalfAVoxelMeetsEveryBar) {
   EXPECT_NE(log.find("meets every quality bar"), std::string::npos) << log;
 }
 
+// A part holding one element twice (W1000 part 12, data/samples/w1000_part12.off) remeshed in the
+// window: the log says the duplicate was remeshed as one surface, and every quality bar is met
+// (with the duplicate, its T-joint lines gave a bubble and the rim 2.35 voxels off).
+TEST(GuiXdotool, RemeshAPartWithADuplicateElementSaysSoAndMeetsEveryBar) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  WindowRemesh w;
+  // A U of three strips round an empty middle: a box over the whole view reaches them.
+  ASSERT_NO_FATAL_FAILURE(remesh_in_window("data/samples/w1000_part12.off", "remesh_duplicate", w, "SELECT_BOX=280,160"));
+  const std::string& log = w.log;
+  EXPECT_GE(w.done.min_angle, 30.0);
+  EXPECT_LE(w.done.max_angle, 150.0);
+  EXPECT_NE(log.find("1 element has the nodes of another element of the part (a duplicate)"), std::string::npos) << log;
+  EXPECT_EQ(log.find("T-joint edges, remeshed one by one"), std::string::npos) << "one sheet\n" << log;
+  EXPECT_NE(log.find("meets every quality bar"), std::string::npos) << log;
+}
+
 TEST(GuiXdotool, RmsdPlotAppearsAndAClickShowsThatFrame) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
   const auto out = out_dir("gui_xdotool/mol");
