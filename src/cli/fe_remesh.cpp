@@ -128,6 +128,8 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"sheets", r.sheets},
                                     {"t_joint_edges", r.t_joint_edges},
                                     {"duplicate_shells", r.duplicate_shells},
+                                    {"fold_edges", r.fold_edges},
+                                    {"notches_filled", r.notches_filled},
                                     {"sheets_kept", r.sheets_kept},
                                     {"strip_sheets", r.strip_sheets},
                                     {"refined_from", r.refined_from},

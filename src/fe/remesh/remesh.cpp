@@ -29,6 +29,7 @@ namespace {
 constexpr double kShortEdge = 0.1;  // voxels: an element edge shorter than this is collapsed
 constexpr int kRimTrials = 64;      // triangles tried for pairing with the rim, per remesh
 constexpr std::size_t kRimWork = 60000;   // elements copied and repaired over those tries
+constexpr double kFoldAngle = 150;  // deg: elements whose normals differ more fold back onto each other (a wedge under 30 deg)
 constexpr int kHoleNodes = 8;       // boundary loops of up to this many nodes inside the part are holes to close
 // The grids of grid_tries: the unmoved one first, then every other corner of a half-voxel cube.
 constexpr std::array<glm::dvec3, 8> kGridShifts{{{0, 0, 0}, {0.5, 0.5, 0.5}, {0.5, 0, 0}, {0, 0.5, 0}, {0, 0, 0.5}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}}};
@@ -177,7 +178,7 @@ Status remesh_sheet(const FeModel& model, std::span<const std::int32_t> shells, 
 
 // The remesh at the voxel `volume` gives, without the refinement of remesh_part.
 RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shells_in, const VolumeParams& volume,
-                       const RemeshParams& params, Progress& progress) {
+                       const RemeshParams& params, Progress& progress, bool split_folds = false) {
   RemeshResult r;
   r.status = capture_status([&]() -> Status {
     // A duplicate element (the nodes of another) makes T-joint lines along all its edges, which
@@ -188,12 +189,14 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
     if (shells.empty()) return Status::error(StatusCode::invalid_input, "remesh: the part has no shells");
     // A part with T-joints is remeshed sheet by sheet at the part's voxel size, the sheets then
     // joined along the T-joint lines (sheets.hpp).
-    const SheetSplit split = split_sheets(model, shells);
+    SheetSplit split = split_sheets(model, shells);
+    r.t_joint_edges = int(split.t_joint_lines.size());
+    if (split_folds) split = split_at_folds(model, split, kFoldAngle);
+    r.fold_edges = split.folds;
     const bool sheets = split.sheets.size() > 1;
     VolumeParams vp = volume;
     if (sheets && !vp.voxel_size) vp.voxel_size = part_voxel_size(model, shells, volume);
     r.sheets = int(split.sheets.size());
-    r.t_joint_edges = int(split.t_joint_lines.size());
     QuadMesh combined;
     std::vector<int> face_sheet;
     for (std::size_t s = 0; s < split.sheets.size(); ++s) {
@@ -245,6 +248,14 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
         if (part.rim().distance(p) < 0.5 * r.voxel_size) return false;
       return part.rim().distance(c) > r.voxel_size;
     });
+    // Where sheets are joined at the part's rim, one sheet's corner can be cut off: a boundary node
+    // on the joint over half a voxel inside, between two on the rim. A triangle fills the notch.
+    if (sheets)
+      r.notches_filled = fill_rim_notches(mesh, [&](const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+        const double h = r.voxel_size;
+        return part.rim().distance(b) > 0.5 * h && part.rim().distance(a) < 0.5 * h && part.rim().distance(c) < 0.5 * h &&
+               glm::length(a - c) < 1.5 * h;
+      });
     if (params.relax) {
       const FeModel fresh = quad_mesh_model(mesh);
       RelaxParams rp;
@@ -295,6 +306,26 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
 RemeshResult remesh_refined(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& volume,
                             const RemeshParams& params, Progress& progress) {
   RemeshResult r = remesh_at(model, shells, volume, params, progress);
+  // A wedge narrower than a voxel (a trailing edge) is one zero set for the volume, and its tip is
+  // lost; its two sides remeshed apart keep it. Only where the part folds and loses something.
+  bool folds = false;
+  if (params.split_folds && r.status.ok() && r.hausdorff_from_original > r.voxel_size &&
+      split_at_folds(model, split_sheets(model, shells), kFoldAngle).folds > 0) {
+    progress.set_stage("remesh the sides of a fold apart: its tip lost");
+    RemeshResult apart = remesh_at(model, shells, volume, params, progress, true);
+    if (apart.status.code == StatusCode::cancelled) return apart;
+    if (apart.status.ok() && bars_missed(apart, apart.voxel_size).size() < bars_missed(r, r.voxel_size).size()) {
+      char line[320];
+      std::snprintf(line, sizeof line,
+                    "the part folds back onto itself at %d edges (a wedge under %.0f deg, closer than a voxel near its tip, which "
+                    "the volume loses): its two sides were remeshed apart and joined along the fold (old->new %.2f -> %.2f voxel)",
+                    apart.fold_edges, 180 - kFoldAngle, r.hausdorff_from_original / r.voxel_size,
+                    apart.hausdorff_from_original / apart.voxel_size);
+      apart.warnings.insert(apart.warnings.begin(), line);
+      r = std::move(apart);
+      folds = true;
+    }
+  }
   // The median edge's voxel loses strips and tabs about a voxel wide, which the thesis avoids by
   // the shortest edge (often far finer): half the voxel, once, gives them a row of elements. Kept
   // only where it then covers the whole part; a voxel the user chose is never changed.
@@ -302,7 +333,7 @@ RemeshResult remesh_refined(const FeModel& model, std::span<const std::int32_t> 
     VolumeParams finer = volume;
     finer.voxel_size = r.voxel_size / 2;
     progress.set_stage("remesh at half the voxel: strips lost");
-    RemeshResult again = remesh_at(model, shells, finer, params, progress);
+    RemeshResult again = remesh_at(model, shells, finer, params, progress, folds);
     if (again.status.code == StatusCode::cancelled) {
       r = std::move(again);
     } else if (again.status.ok() && again.hausdorff_from_original <= again.voxel_size) {
@@ -357,7 +388,7 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
     VolumeParams finer = volume;
     finer.voxel_size = best.voxel_size / 2;
     progress.set_stage("remesh at half the voxel: a crease missed");
-    RemeshResult r = remesh_at(model, shells, finer, params, progress);
+    RemeshResult r = remesh_at(model, shells, finer, params, progress, best.fold_edges > 0);
     if (r.status.code == StatusCode::cancelled) return r;
     if (r.status.ok()) {
       r.bars_missed = bars_missed(r, r.voxel_size);

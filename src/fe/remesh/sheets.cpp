@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <queue>
+#include <functional>
 #include <set>
 
 
@@ -94,6 +96,108 @@ SheetSplit split_sheets(const FeModel& model, std::span<const std::int32_t> shel
     const auto [it, fresh] = sheet_of_root.emplace(root, out.sheets.size());
     if (fresh) out.sheets.emplace_back();
     out.sheets[it->second].push_back(shells[i]);
+  }
+  return out;
+}
+
+SheetSplit split_at_folds(const FeModel& model, const SheetSplit& split, double fold_angle) {
+  SheetSplit out;
+  out.t_joint_lines = split.t_joint_lines;
+  const double cos_fold = std::cos(glm::radians(fold_angle));
+  for (const std::vector<std::int32_t>& sheet : split.sheets) {
+    // Edges of two elements of the sheet, and which element runs along each the way it is stored.
+    std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::pair<int, bool>>> at_edge;
+    std::vector<glm::dvec3> centroid(sheet.size(), glm::dvec3(0.0)), normal(sheet.size(), glm::dvec3(0.0));
+    for (std::size_t i = 0; i < sheet.size(); ++i) {
+      const auto c = model.shell_corners(std::size_t(sheet[i]));
+      const int n = model.shell_corner_count(std::size_t(sheet[i]));
+      for (int k = 0; k < n; ++k) {
+        const glm::dvec3 p = model.node_position(std::size_t(c[k])), q = model.node_position(std::size_t(c[(k + 1) % n]));
+        centroid[i] += p / double(n);
+        normal[i] += glm::cross(p, q);
+        at_edge[{std::min(c[k], c[(k + 1) % n]), std::max(c[k], c[(k + 1) % n])}].push_back({int(i), c[k] < c[(k + 1) % n]});
+      }
+      if (const double l = glm::length(normal[i]); l > 0) normal[i] /= l;
+    }
+    // Folds: the two elements at an edge turned back onto each other (a wedge).
+    struct Fold {
+      std::pair<std::int32_t, std::int32_t> e;
+      int forward, backward;  // the element running along it lo -> hi, and the other
+    };
+    std::vector<Fold> fold_edges;
+    std::map<std::pair<std::int32_t, std::int32_t>, char> is_fold;
+    std::vector<std::array<glm::dvec3, 2>> folds;
+    for (const auto& [e, users] : at_edge) {
+      if (users.size() != 2 || users[0].second == users[1].second) continue;  // rim, T-joint, or flipped neighbour
+      if (glm::dot(normal[std::size_t(users[0].first)], normal[std::size_t(users[1].first)]) > cos_fold) continue;
+      is_fold[e] = 1;
+      fold_edges.push_back({e, users[0].second ? users[0].first : users[1].first, users[0].second ? users[1].first : users[0].first});
+      folds.push_back({model.node_position(std::size_t(e.first)), model.node_position(std::size_t(e.second))});
+    }
+    // Side 0 along a fold line: the elements that run along it one way (the mesh is oriented, so
+    // one side's elements run along the line's edges end to start); node order says nothing.
+    std::vector<int> side(sheet.size(), -1);
+    {
+      std::map<std::int32_t, std::vector<int>> at_node;
+      for (std::size_t f = 0; f < fold_edges.size(); ++f) at_node[fold_edges[f].e.first].push_back(int(f)), at_node[fold_edges[f].e.second].push_back(int(f));
+      std::vector<int> flip(fold_edges.size(), -1);  // 1: the backward element is side 0
+      for (std::size_t f0 = 0; f0 < fold_edges.size(); ++f0) {
+        if (flip[f0] >= 0) continue;
+        flip[f0] = 0;
+        std::vector<int> stack{int(f0)};
+        while (!stack.empty()) {
+          const Fold& f = fold_edges[std::size_t(stack.back())];
+          const int fl = flip[std::size_t(stack.back())];
+          stack.pop_back();
+          const std::int32_t start = fl ? f.e.second : f.e.first, end = fl ? f.e.first : f.e.second;  // side 0 runs start -> end
+          for (const std::int32_t v : {start, end})
+            for (int g : at_node[v]) {
+              if (flip[std::size_t(g)] >= 0) continue;
+              const auto& ge = fold_edges[std::size_t(g)].e;
+              // Side 0 of g starts where f's ends, and ends where f's starts.
+              flip[std::size_t(g)] = v == end ? (ge.first != v) : (ge.second != v);
+              stack.push_back(g);
+            }
+        }
+      }
+      for (std::size_t f = 0; f < fold_edges.size(); ++f) {
+        side[std::size_t(fold_edges[f].forward)] = flip[f] ? 1 : 0;
+        side[std::size_t(fold_edges[f].backward)] = flip[f] ? 0 : 1;
+      }
+    }
+    if (folds.empty()) {
+      out.sheets.push_back(sheet);
+      continue;
+    }
+    // Each element to the side of the fold it is nearer to, over the element middles (Dijkstra
+    // from both sides at once): the sides meet half way round, where the sheet is cut as well.
+    std::vector<std::vector<std::pair<int, double>>> next(sheet.size());
+    for (const auto& [e, users] : at_edge)
+      if (users.size() == 2 && !is_fold.count(e)) {
+        const int a = users[0].first, b = users[1].first;
+        const double d = glm::length(centroid[std::size_t(a)] - centroid[std::size_t(b)]);
+        next[std::size_t(a)].push_back({b, d}), next[std::size_t(b)].push_back({a, d});
+      }
+    std::vector<double> dist(sheet.size(), 1e300);
+    std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>> queue;
+    for (std::size_t i = 0; i < sheet.size(); ++i)
+      if (side[i] >= 0) dist[i] = 0, queue.push({0.0, int(i)});
+    while (!queue.empty()) {
+      const auto [d, i] = queue.top();
+      queue.pop();
+      if (d > dist[std::size_t(i)]) continue;
+      for (const auto& [j, w] : next[std::size_t(i)])
+        if (d + w < dist[std::size_t(j)]) dist[std::size_t(j)] = d + w, side[std::size_t(j)] = side[std::size_t(i)], queue.push({d + w, j});
+    }
+    std::vector<std::int32_t> parts[3];
+    for (std::size_t i = 0; i < sheet.size(); ++i) parts[side[i] < 0 ? 2 : side[i]].push_back(sheet[i]);
+    for (auto& p : parts)
+      if (!p.empty()) out.sheets.push_back(std::move(p));
+    out.t_joint_lines.insert(out.t_joint_lines.end(), folds.begin(), folds.end());
+    for (const auto& [e, users] : at_edge)
+      if (users.size() == 2 && !is_fold.count(e) && side[std::size_t(users[0].first)] != side[std::size_t(users[1].first)])
+        out.t_joint_lines.push_back({model.node_position(std::size_t(e.first)), model.node_position(std::size_t(e.second))});
+    out.folds += int(folds.size());
   }
   return out;
 }

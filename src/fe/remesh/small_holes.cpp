@@ -86,4 +86,36 @@ int close_small_holes(QuadMesh& mesh, int max_nodes, const std::function<bool(st
   return closed;
 }
 
+int fill_rim_notches(QuadMesh& mesh, const std::function<bool(const glm::dvec3&, const glm::dvec3&, const glm::dvec3&)>& is_notch) {
+  std::unordered_map<std::uint64_t, int> uses;
+  const auto key = [](std::int32_t a, std::int32_t b) { return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b); };
+  for (const auto& f : mesh.faces) {
+    const int n = f[3] < 0 ? 3 : 4;
+    for (int k = 0; k < n; ++k) ++uses[key(std::min(f[k], f[(k + 1) % n]), std::max(f[k], f[(k + 1) % n]))];
+  }
+  // Along the boundary as the faces run: into[b] = a for a face edge a -> b, out[b] = c for b -> c.
+  std::unordered_map<std::int32_t, std::int32_t> into, out;
+  std::unordered_map<std::int32_t, int> count;
+  for (const auto& f : mesh.faces) {
+    const int n = f[3] < 0 ? 3 : 4;
+    for (int k = 0; k < n; ++k) {
+      const std::int32_t a = f[k], b = f[(k + 1) % n];
+      if (uses[key(std::min(a, b), std::max(a, b))] != 1) continue;
+      out[a] = b, into[b] = a, ++count[a], ++count[b];
+    }
+  }
+  std::unordered_map<std::int32_t, char> used;  // a node of a notch filled: its neighbours' notches wait
+  int filled = 0;
+  for (const auto& [b, a] : into) {
+    if (count[b] != 2 || !out.count(b) || used.count(b) || used.count(a)) continue;
+    const std::int32_t c = out[b];
+    if (c == a || used.count(c) || uses.count(key(std::min(a, c), std::max(a, c)))) continue;  // a and c joined already
+    if (!is_notch(mesh.nodes[std::size_t(a)], mesh.nodes[std::size_t(b)], mesh.nodes[std::size_t(c)])) continue;
+    mesh.faces.push_back({b, a, c, -1});  // against the faces beside it: b -> a and c -> b
+    used[a] = used[b] = used[c] = 1;
+    ++filled;
+  }
+  return filled;
+}
+
 }  // namespace tessera::fe

@@ -374,3 +374,31 @@ TEST(QuadAdjust, ASmallHoleInsideIsClosedByQuadsAndTheRimLoopIsLeft) {
     EXPECT_NEAR(e.min_angle_deg, 90, 1e-9) << "the two unit squares, not a fan across the hole";
   }
 }
+
+TEST(QuadAdjust, ANotchAtTheRimIsFilledByATriangleOfTheMeshsOrientation) {
+  // Three quads round node b = (0.5, 1): the rim runs a -> b -> c (a = (0, 0), c = (1, 0)), so b
+  // is a notch one unit into the part. The triangle b, a, c fills it, every inner edge then used
+  // twice in opposite directions; a predicate saying no leaves it.
+  QuadMesh mesh;
+  mesh.nodes = {{-1, 0, 0}, {0, 0, 0}, {0.5, 1, 0}, {-1, 1, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {0.5, 2, 0}};
+  mesh.faces = {{0, 1, 2, 3}, {2, 4, 5, 6}, {3, 2, 6, 7}};
+  QuadMesh refused = mesh;
+  EXPECT_EQ(fill_rim_notches(refused, [](const glm::dvec3&, const glm::dvec3&, const glm::dvec3&) { return false; }), 0);
+  EXPECT_EQ(refused.faces.size(), 3u);
+  glm::dvec3 asked_b(0.0);
+  EXPECT_EQ(fill_rim_notches(mesh, [&](const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+              if (b.y > 0.5 && a.y == 0 && c.y == 0) asked_b = b;
+              return b.y > 0.5 && a.y == 0 && c.y == 0;
+            }),
+            1);
+  EXPECT_EQ(asked_b, glm::dvec3(0.5, 1, 0));
+  ASSERT_EQ(mesh.faces.size(), 4u);
+  EXPECT_EQ(mesh.faces[3], (std::array<std::int32_t, 4>{2, 1, 4, -1}));
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& f : mesh.faces)
+    for (int k = 0; k < corner_count(f); ++k) ++directed[{f[k], f[(k + 1) % corner_count(f)]}];
+  for (const auto& [e, n] : directed) EXPECT_EQ(n, 1) << "edge " << e.first << "-" << e.second << " twice in one direction";
+  EXPECT_TRUE(directed.count({1, 2}) && directed.count({2, 1})) << "a-b now inside";
+  EXPECT_TRUE(directed.count({2, 4}) && directed.count({4, 2})) << "b-c now inside";
+}
+

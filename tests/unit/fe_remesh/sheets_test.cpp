@@ -215,6 +215,98 @@ TEST(Sheets, WingboxStringersOneElementWideAreRemeshedAsStrips) {
   EXPECT_NE(r.warnings[0].find("remeshed as strips"), std::string::npos) << r.warnings[0];
 }
 
+TEST(Sheets, AFoldIsCutIntoItsTwoSidesWhichPartHalfWayRound) {
+  // A hairpin strip, y in [0, 4]: the upper side runs from the tip (10, 0) to (0, 0.5), a flat
+  // nose down to (0, -0.5), the lower side back to the tip, which both sides share: a wedge of
+  // under 6 degrees, its elements' normals 174 degrees apart there.
+  FeModel m;
+  const int part = m.push_part({.id = 1, .name = "hairpin"});
+  std::vector<glm::dvec2> section;  // (x, z), the tip first and not repeated
+  for (int k = 0; k <= 10; ++k) section.push_back({10.0 - k, 0.05 * k});
+  for (int k = 0; k < 10; ++k) section.push_back({double(k), -0.5 + 0.05 * k});
+  const int n = int(section.size());
+  for (int j = 0; j <= 4; ++j)
+    for (int k = 0; k < n; ++k) m.push_node(j * n + k + 1, {section[std::size_t(k)].x, double(j), section[std::size_t(k)].y});
+  int id = 1;
+  for (int j = 0; j < 4; ++j)
+    for (int k = 0; k < n; ++k) m.push_shell(id++, part, {j * n + k, j * n + (k + 1) % n, (j + 1) * n + (k + 1) % n, (j + 1) * n + k}, "CQUAD4");
+  m.finish_read(nullptr);
+  std::vector<std::int32_t> all(m.shell_count());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = std::int32_t(i);
+  const SheetSplit one = split_sheets(m, all);
+  ASSERT_EQ(one.sheets.size(), 1u);
+  const SheetSplit cut = split_at_folds(m, one, 150);
+  EXPECT_EQ(cut.folds, 4) << "the tip's four edges";
+  ASSERT_EQ(cut.sheets.size(), 2u);
+  EXPECT_EQ(cut.sheets[0].size() + cut.sheets[1].size(), all.size());
+  // Each sheet one side: all its element middles above z = 0, or all below (the nose, at z = 0
+  // and equally far from the tip both ways, goes to one of them).
+  for (const auto& sheet : cut.sheets) {
+    int above = 0, below = 0;
+    for (std::int32_t sh : sheet) {
+      glm::dvec3 c(0.0);
+      for (int k = 0; k < 4; ++k) c += m.node_position(std::size_t(m.shell_corners(std::size_t(sh))[k])) / 4.0;
+      above += c.z > 1e-9, below += c.z < -1e-9;
+    }
+    EXPECT_TRUE(above == 0 || below == 0) << above << " above and " << below << " below";
+    EXPECT_EQ(above + below, 40) << "ten elements a row, four rows, and maybe the nose";
+  }
+  // The lines to join along: the fold (4 edges) and where the sides meet at the nose (4).
+  EXPECT_EQ(cut.t_joint_lines.size(), 8u);
+  int at_tip = 0;
+  for (const auto& l : cut.t_joint_lines) at_tip += l[0].x == 10 && l[1].x == 10;
+  EXPECT_EQ(at_tip, 4);
+  // A part without a fold stays as it was.
+  const FeModel wall = wall_with_bracket(0);
+  std::vector<std::int32_t> wall_all(wall.shell_count());
+  for (std::size_t i = 0; i < wall_all.size(); ++i) wall_all[i] = std::int32_t(i);
+  const SheetSplit t = split_sheets(wall, wall_all), same = split_at_folds(wall, t, 150);
+  EXPECT_EQ(same.folds, 0);
+  EXPECT_EQ(same.sheets, t.sheets);
+  EXPECT_EQ(same.t_joint_lines.size(), t.t_joint_lines.size());
+}
+
+TEST(Sheets, TheWingboxSkinKeepsItsTrailingEdgeWhenItsSidesAreRemeshedApart) {
+  // Wingbox part 2, the airfoil skin: its trailing edge at x = 160 is a wedge of 15.5 degrees
+  // (32 edges), so near the tip its two sides are closer than the 3 mm voxel and the volume loses
+  // the last 6 mm. Remeshed as its two sides, joined along the fold and half way round the nose,
+  // it keeps every bar.
+  const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__wingbox_stitched_together-000.bdf"));
+  const std::vector<std::int32_t> shells = test::shells_of_part(read.model, 2);
+  ASSERT_EQ(shells.size(), 1632u);
+  RemeshParams together;
+  together.split_folds = false;
+  together.grid_tries = 1;
+  const RemeshResult lost = remesh_part(read.model, shells, {}, together);
+  ASSERT_TRUE(lost.status.ok()) << lost.status.message;
+  EXPECT_GT(lost.hausdorff_from_original, 1.5 * lost.voxel_size) << "the tip lost";
+  EXPECT_EQ(lost.fold_edges, 0);
+
+  RemeshParams one_grid;
+  one_grid.grid_tries = 1;
+  const RemeshResult r = remesh_part(read.model, shells, {}, one_grid);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  std::printf("wingbox part 2: %d fold edges, %d sheets, %d quads, %d triangles, %d notches filled, old->new %.2f voxel\n", r.fold_edges,
+              r.sheets, r.quads, r.trias, r.notches_filled, r.hausdorff_from_original / r.voxel_size);
+  EXPECT_EQ(r.fold_edges, 32);
+  EXPECT_EQ(r.sheets, 2);
+  EXPECT_TRUE(r.bars_missed.empty()) << r.bars_missed.front();
+  EXPECT_LE(std::max(r.hausdorff_to_original, r.hausdorff_from_original), 0.5 * r.voxel_size);
+  EXPECT_LE(r.boundary_distance, 0.5 * r.voxel_size);
+  EXPECT_LE(r.feature_distance, 0.5 * r.voxel_size) << "the trailing edge is a feature line of the new mesh";
+  EXPECT_GE(double(r.quads) / double(r.quads + r.trias), 0.98);
+  EXPECT_EQ(r.out_of_range, 0);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings.front().find("folds back onto itself at 32 edges"), std::string::npos) << r.warnings.front();
+  // Joined: no boundary edge along the trailing edge or the nose.
+  const auto uses = edge_uses_of(r.mesh);
+  for (const auto& [e, k] : uses)
+    if (k == 1) {
+      const glm::dvec3 a = r.mesh.nodes[std::size_t(e.first)], b = r.mesh.nodes[std::size_t(e.second)];
+      EXPECT_FALSE(std::abs(a.x - 160) < 0.1 && std::abs(b.x - 160) < 0.1) << "a boundary edge on the trailing edge";
+    }
+}
+
 TEST(Sheets, APartWhoseSheetsAreAllThinnerThanAVoxelIsRefused) {
   // At a voxel larger than the wall and the bracket, neither gives a surface: no remesh at all,
   // the reason given (as for a part of one sheet), rather than the old elements back.

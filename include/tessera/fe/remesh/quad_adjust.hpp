@@ -77,6 +77,12 @@ int split_flat_quads(QuadMesh& mesh, double flat_deg = 165.0, double min_deg = 3
 /// node where two boundary edges leave are left. Returns how many loops were closed.
 int close_small_holes(QuadMesh& mesh, int max_nodes, const std::function<bool(std::span<const glm::dvec3>)>& is_hole);
 
+/// Fills each notch of the boundary, a boundary node b between boundary nodes a and c (a -> b ->
+/// c along the rim) for which `is_notch(a, b, c)` says b sticks into the part (where the sheets of
+/// a part are joined at the rim, one sheet's corner can be cut off), with the triangle b, a, c.
+/// Nodes of a notch filled are not used for another. Returns how many were filled.
+int fill_rim_notches(QuadMesh& mesh, const std::function<bool(const glm::dvec3&, const glm::dvec3&, const glm::dvec3&)>& is_notch);
+
 /// Drops the nodes no face uses, renumbering the faces.
 void drop_unused_nodes(QuadMesh& mesh);
 

@@ -28,6 +28,7 @@ struct RemeshParams {
   bool repair_shapes = true;  // then mend elements outside 30..150 deg locally (shape_repair.hpp)
   bool keep_strips = false;   // keep strips about a voxel wide (elements from rim to rim, often out of shape) instead of losing them
   bool refine_lost = true;    // without a voxel_size: where the default voxel loses strips, remesh once at half of it (kept if that covers the part)
+  bool split_folds = true;     // where the part folds back onto itself (a wedge under 30 deg) and loses its tip, remesh its two sides apart
   bool refine_creases = true; // without a voxel_size: where every grid misses a crease, remesh once at half the voxel (kept if it misses fewer bars)
   int grid_tries = 8;         // where a bar is missed, remesh on grids moved by half a voxel (up to this many grids in all); the one missing fewest kept
 };
@@ -42,6 +43,10 @@ inline const FieldTable<RemeshParams> remesh_fields{"remesh", "Quad remeshing th
     field<&RemeshParams::refine_lost>("refine_lost", "",
                                       "without a voxel_size: where the default voxel loses strips (the original over a voxel from the new mesh), "
                                       "remesh once at half that voxel and keep it if it covers the part"),
+    field<&RemeshParams::split_folds>("split_folds", "",
+                                      "where the part folds back onto itself (elements meeting at a wedge under 30 deg, a trailing edge) and "
+                                      "the remesh loses the wedge's tip, remesh the fold's two sides as sheets of their own and join them "
+                                      "(kept if it misses fewer bars)"),
     field<&RemeshParams::refine_creases>("refine_creases", "",
                                          "without a voxel_size: where every grid tried misses a crease (two creases, or a crease and the rim, "
                                          "closer than a voxel), remesh once at half the voxel and keep it if it misses fewer bars (parts of up "
@@ -64,6 +69,7 @@ struct RemeshResult : RemeshFigures {
   int rhombi_removed = 0;
   int triangles_paired = 0;  // quads made of two triangles
   int triangles_paired_with_rim = 0;  // triangles made quads by splitting the strip between them and the rim (quad_adjust.hpp)
+  int notches_filled = 0;  // notches where sheets meet the rim, filled by a triangle (quad_adjust.hpp)
   int holes_closed = 0;  // loops of a few nodes inside the part, away from its rim, closed (quad_adjust.hpp)
   int short_edges_collapsed = 0;  // edges under a tenth of a voxel (two nodes on one corner) collapsed after the repair
   int flat_quads_split = 0;  // quads left with a corner over 165 degrees, split into two triangles at the end
@@ -75,6 +81,7 @@ struct RemeshResult : RemeshFigures {
   int flipped_shells = 0;  // of the original part, to orient it for the sign
   int sheets = 1;          // the part split at its T-joints (sheets.hpp), each remeshed alone
   int t_joint_edges = 0;   // edges of three or more elements of the original part
+  int fold_edges = 0;        // edges where the part folds back onto itself, its sides remeshed apart (split_folds)
   int duplicate_shells = 0;  // elements of the part with the nodes of an earlier one, left out (one surface)
   int sheets_kept = 0;     // sheets too small or thin for the voxel, kept as they were
   int strip_sheets = 0;    // sheets (or the part) only about a voxel wide, remeshed as strips (keep_strips) rather than lost

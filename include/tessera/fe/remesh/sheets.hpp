@@ -19,7 +19,8 @@ namespace tessera::fe {
 
 struct SheetSplit {
   std::vector<std::vector<std::int32_t>> sheets;        // shells of each sheet (one sheet: no T-joints)
-  std::vector<std::array<glm::dvec3, 2>> t_joint_lines;  // the edges of three or more elements, as segments
+  std::vector<std::array<glm::dvec3, 2>> t_joint_lines;  // the edges of three or more elements, as segments (and fold cuts: split_at_folds)
+  int folds = 0;  // fold edges the sheets were cut at (split_at_folds)
 };
 
 /// Splits `shells` of `model` at its T-joint edges. At such an edge the elements are paired
@@ -27,6 +28,14 @@ struct SheetSplit {
 /// straight on), most nearly straight first; the elements left over end at the edge. Sheets are
 /// the elements connected through edges of two elements and through those pairs.
 SheetSplit split_sheets(const FeModel& model, std::span<const std::int32_t> shells);
+
+/// Cuts each sheet of `split` that folds back onto itself (a wedge: two elements at an edge whose
+/// normals differ by more than `fold_angle`, the wingbox's trailing edge) into its two sides:
+/// each element goes to the side of the fold it is nearer to over the sheet (element middles),
+/// so the sides part where they meet half way round. A signed distance cannot tell two sides
+/// closer than a voxel apart; one volume per side can. The fold and the line where the sides
+/// meet join t_joint_lines, to be stitched along like T-joints. Sheets without folds stay.
+SheetSplit split_at_folds(const FeModel& model, const SheetSplit& split, double fold_angle);
 
 /// The voxel size build_distance_volume chooses for all of `shells`, so every sheet of a part
 /// is remeshed at the part's size: params.voxel_size, else the median (or the shortest, at least
