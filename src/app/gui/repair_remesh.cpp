@@ -172,8 +172,9 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
       ImGui::SetTooltip("the bars: at least 98%% quads; angles within 30..150 deg but on the part's own sharper corners; Hausdorff within a voxel "
                         "both ways; boundary and creases within half a voxel of the original's");
     if (r.sheets > 1)
-      ImGui::TextWrapped("%d %s, remeshed one by one%s%s", r.sheets, r.t_joint_edges > 0 ? "sheets at T-joints" : "separate pieces",
-                         r.t_joint_edges > 0 ? " and joined" : "",
+      ImGui::TextWrapped("%d %s, remeshed one by one%s%s", r.sheets,
+                         r.fold_edges > 0 ? "sheets: the sides of a fold (Split folds)" : r.t_joint_edges > 0 ? "sheets at T-joints" : "separate pieces",
+                         r.t_joint_edges > 0 || r.fold_edges > 0 ? " and joined" : "",
                          r.sheets_kept > 0 ? (", " + std::to_string(r.sheets_kept) + " too thin for the voxel kept as they were").c_str() : "");
     if (r.out_of_range > 0)
       ImGui::TextWrapped("%d element%s with an angle outside 30..150 deg%s%s", r.out_of_range, r.out_of_range == 1 ? "" : "s",

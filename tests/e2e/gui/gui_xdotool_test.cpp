@@ -322,6 +322,21 @@ TEST(GuiXdotool, RemeshAPartWithADuplicateElementSaysSoAndMeetsEveryBar) {
   EXPECT_NE(log.find("meets every quality bar"), std::string::npos) << log;
 }
 
+// The wingbox's airfoil skin (data/samples/wingbox_skin.off), whose trailing edge is a wedge of
+// 15.5 degrees, remeshed in the window: the log says its fold's two sides were remeshed apart,
+// and every quality bar is met (as one volume the wedge's last 6 mm were lost).
+TEST(GuiXdotool, RemeshAPartThatFoldsBackOntoItselfKeepsItsTrailingEdge) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  WindowRemesh w;
+  ASSERT_NO_FATAL_FAILURE(remesh_in_window("data/samples/wingbox_skin.off", "remesh_fold", w));
+  const std::string& log = w.log;
+  EXPECT_GE(w.done.min_angle, 30.0);
+  EXPECT_LE(w.done.max_angle, 150.0);
+  EXPECT_NE(log.find("the part folds back onto itself at 32 edges"), std::string::npos) << log;
+  EXPECT_EQ(log.find("strips narrower than about a voxel are lost"), std::string::npos) << "nothing lost\n" << log;
+  EXPECT_NE(log.find("meets every quality bar"), std::string::npos) << log;
+}
+
 TEST(GuiXdotool, RmsdPlotAppearsAndAClickShowsThatFrame) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
   const auto out = out_dir("gui_xdotool/mol");
