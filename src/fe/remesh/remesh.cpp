@@ -310,7 +310,7 @@ RemeshResult remesh_refined(const FeModel& model, std::span<const std::int32_t> 
   // lost; its two sides remeshed apart keep it. Only where the part folds and loses something.
   bool folds = false;
   if (params.split_folds && r.status.ok() && r.hausdorff_from_original > r.voxel_size &&
-      split_at_folds(model, split_sheets(model, shells), kFoldAngle).folds > 0) {
+      split_at_folds(model, split_sheets(model, without_duplicate_shells(model, shells)), kFoldAngle).folds > 0) {  // empty: all
     progress.set_stage("remesh the sides of a fold apart: its tip lost");
     RemeshResult apart = remesh_at(model, shells, volume, params, progress, true);
     if (apart.status.code == StatusCode::cancelled) return apart;

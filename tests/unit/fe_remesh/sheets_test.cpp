@@ -215,22 +215,27 @@ TEST(Sheets, WingboxStringersOneElementWideAreRemeshedAsStrips) {
   EXPECT_NE(r.warnings[0].find("remeshed as strips"), std::string::npos) << r.warnings[0];
 }
 
-TEST(Sheets, AFoldIsCutIntoItsTwoSidesWhichPartHalfWayRound) {
-  // A hairpin strip, y in [0, 4]: the upper side runs from the tip (10, 0) to (0, 0.5), a flat
-  // nose down to (0, -0.5), the lower side back to the tip, which both sides share: a wedge of
-  // under 6 degrees, its elements' normals 174 degrees apart there.
+// A hairpin strip, y in [0, rows]: the upper side runs from the tip (10, 0) to (0, 0.5), a flat
+// nose down to (0, -0.5), the lower side back to the tip, which both sides share: a wedge of
+// under 6 degrees, its elements' normals 174 degrees apart there.
+static FeModel hairpin(int rows) {
   FeModel m;
   const int part = m.push_part({.id = 1, .name = "hairpin"});
   std::vector<glm::dvec2> section;  // (x, z), the tip first and not repeated
   for (int k = 0; k <= 10; ++k) section.push_back({10.0 - k, 0.05 * k});
   for (int k = 0; k < 10; ++k) section.push_back({double(k), -0.5 + 0.05 * k});
   const int n = int(section.size());
-  for (int j = 0; j <= 4; ++j)
+  for (int j = 0; j <= rows; ++j)
     for (int k = 0; k < n; ++k) m.push_node(j * n + k + 1, {section[std::size_t(k)].x, double(j), section[std::size_t(k)].y});
   int id = 1;
-  for (int j = 0; j < 4; ++j)
+  for (int j = 0; j < rows; ++j)
     for (int k = 0; k < n; ++k) m.push_shell(id++, part, {j * n + k, j * n + (k + 1) % n, (j + 1) * n + (k + 1) % n, (j + 1) * n + k}, "CQUAD4");
   m.finish_read(nullptr);
+  return m;
+}
+
+TEST(Sheets, AFoldIsCutIntoItsTwoSidesWhichPartHalfWayRound) {
+  const FeModel m = hairpin(4);
   std::vector<std::int32_t> all(m.shell_count());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = std::int32_t(i);
   const SheetSplit one = split_sheets(m, all);
@@ -264,6 +269,31 @@ TEST(Sheets, AFoldIsCutIntoItsTwoSidesWhichPartHalfWayRound) {
   EXPECT_EQ(same.folds, 0);
   EXPECT_EQ(same.sheets, t.sheets);
   EXPECT_EQ(same.t_joint_lines.size(), t.t_joint_lines.size());
+}
+
+TEST(Sheets, AHairpinRemeshedAsItsTwoSidesIsAllQuadsOnTheOriginal) {
+  // As one volume the hairpin's sides lie within a voxel (0.5) of each other along their whole
+  // length, and the remesh loses nearly all of it; as its two sides (split_folds) it is quads
+  // only, on the original within a twentieth of a voxel, the tip kept.
+  const FeModel m = hairpin(8);
+  RemeshParams together;
+  together.split_folds = false;
+  together.grid_tries = 1;
+  const RemeshResult lost = remesh_part(m, {}, VolumeParams{.voxel_size = 0.5}, together);
+  if (lost.status.ok()) EXPECT_GT(lost.hausdorff_from_original, 0.5) << "more than a voxel lost";
+  const RemeshResult r = remesh_part(m, {}, VolumeParams{.voxel_size = 0.5});
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_EQ(r.fold_edges, 8);
+  EXPECT_EQ(r.sheets, 2);
+  EXPECT_EQ(r.trias, 0);
+  EXPECT_GT(r.quads, 600) << "about 20 x 16 a side and the nose";
+  EXPECT_EQ(r.out_of_range, 0);
+  EXPECT_LE(std::max(r.hausdorff_to_original, r.hausdorff_from_original), 0.025);
+  EXPECT_LE(r.boundary_distance, 0.025);
+  EXPECT_TRUE(r.bars_missed.empty()) << r.bars_missed.front();
+  bool tip = false;
+  for (const glm::dvec3& p : r.mesh.nodes) tip = tip || (std::abs(p.x - 10) < 1e-6 && std::abs(p.z) < 1e-6);
+  EXPECT_TRUE(tip) << "nodes on the tip line";
 }
 
 TEST(Sheets, TheWingboxSkinKeepsItsTrailingEdgeWhenItsSidesAreRemeshedApart) {
