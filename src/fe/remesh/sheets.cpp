@@ -134,8 +134,9 @@ SheetSplit split_at_folds(const FeModel& model, const SheetSplit& split, double 
       fold_edges.push_back({e, users[0].second ? users[0].first : users[1].first, users[0].second ? users[1].first : users[0].first});
       folds.push_back({model.node_position(std::size_t(e.first)), model.node_position(std::size_t(e.second))});
     }
-    // Side 0 along a fold line: the elements that run along it one way (the mesh is oriented, so
-    // one side's elements run along the line's edges end to start); node order says nothing.
+    // Side 0 along a fold line: the elements that run along it one way. The mesh is oriented, so
+    // one side's elements all run along the line one way and the other side's the other way; the
+    // node numbers (lo -> hi) say nothing of which, so the line is walked from edge to edge.
     std::vector<int> side(sheet.size(), -1);
     {
       std::map<std::int32_t, std::vector<int>> at_node;
