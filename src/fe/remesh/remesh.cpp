@@ -42,6 +42,13 @@ constexpr double kGridWork = 10000;
 // which cost about 1/500 of an element each and grow with the elements out of range.
 double remesh_work(const RemeshResult& r) { return double(r.mesh.faces.size()) + double(r.shape_repair.evaluations) / 500; }
 
+// `finer`, a remesh at half the voxel `from`, marked as such: why, and the warning first.
+void mark_refined(RemeshResult& finer, double from, const char* because, const char* warning) {
+  finer.warnings.insert(finer.warnings.begin(), warning);
+  finer.refined_from = from;
+  finer.refined_because = because;
+}
+
 // The warning for parts of the original the new mesh leaves uncovered, `voxels` away at most.
 std::string uncovered_warning(double voxels) {
   char line[256];
@@ -342,9 +349,7 @@ RemeshResult remesh_refined(const FeModel& model, std::span<const std::int32_t> 
                     "at the median edge's voxel %.4g the new mesh lost strips (parts of the original up to %.1f voxels away): "
                     "remeshed at half that voxel, %.4g, which covers the part (a voxel_size given is kept as it is)",
                     r.voxel_size, r.hausdorff_from_original / r.voxel_size, again.voxel_size);
-      again.warnings.insert(again.warnings.begin(), line);
-      again.refined_from = r.voxel_size;
-      again.refined_because = "strips lost";
+      mark_refined(again, r.voxel_size, "strips lost", line);
       r = std::move(again);
     }
   }
@@ -399,9 +404,7 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
                       "tried (creases closer together, or to the rim, than a voxel): remeshed at half that voxel, %.4g (a "
                       "voxel_size given is kept as it is)",
                       best.voxel_size, best.feature_distance / best.voxel_size, r.voxel_size);
-        r.warnings.insert(r.warnings.begin(), line);
-        r.refined_from = best.voxel_size;
-        r.refined_because = "a crease missed";
+        mark_refined(r, best.voxel_size, "a crease missed", line);
         r.grid_shift = volume.grid_shift, r.grids_tried = best.grids_tried;
         best = std::move(r);
       }
