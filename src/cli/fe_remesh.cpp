@@ -98,6 +98,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"angle_histogram", r.angle_histogram},
                                     {"boundary_edges", r.boundary_edges},
                                     {"feature_edges", r.feature_edges},
+                                    {"sliver_creases", r.sliver_creases},
                                     {"feature_distance", r.feature_distance},
                                     {"feature_distance_at", {r.feature_distance_at.x, r.feature_distance_at.y, r.feature_distance_at.z}},
                                     {"warnings", r.warnings},

@@ -171,6 +171,9 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("the bars: at least 98%% quads; angles within 30..150 deg but on the part's own sharper corners; Hausdorff within a voxel "
                         "both ways; boundary and creases within half a voxel of the original's");
+    if (r.sliver_creases > 0)
+      ImGui::TextWrapped("%d edge%s at slivers of the part (angle under 10 deg, narrower than Sliver width) not taken as creases: their normals are noise",
+                         r.sliver_creases, r.sliver_creases == 1 ? "" : "s");
     if (r.sheets > 1)
       ImGui::TextWrapped("%d %s, remeshed one by one%s%s", r.sheets,
                          r.fold_edges > 0 ? "sheets: the sides of a fold (Split folds)" : r.t_joint_edges > 0 ? "sheets at T-joints" : "separate pieces",

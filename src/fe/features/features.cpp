@@ -34,14 +34,32 @@ double turn_angle_deg(const glm::dvec3& a, const glm::dvec3& v, const glm::dvec3
 
 namespace {
 
-/// Unit normal of a shell (quads: cross of the diagonals, the mean plane); zero when degenerate
-/// or not finite, so such a shell never makes a crease.
-glm::dvec3 shell_normal(const FeModel& m, std::int32_t s) {
+/// True when triangle a b c has an angle under 10 degrees and is narrower than `width` over its
+/// longest edge: a node moved by its width turns its normal by anything, so it marks no crease.
+bool is_sliver(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, double width) {
+  const double area2 = glm::length(glm::cross(b - a, c - a));
+  const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+  if (!(longest > 0)) return true;
+  const double height = area2 / longest;
+  // Its smallest angle is opposite its shortest edge; sin of it = height over the longest / the other.
+  const double shortest = std::min({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+  const double other = glm::length(b - a) + glm::length(c - b) + glm::length(a - c) - longest - shortest;
+  const double sin_min = other > 0 ? std::min(1.0, area2 / (longest * other)) : 0.0;
+  return height < width && sin_min < std::sin(10.0 * std::numbers::pi / 180.0);
+}
+
+/// Unit normal of a shell (quads: cross of the diagonals, the mean plane); zero when degenerate,
+/// not finite or a sliver narrower than `sliver_width`, so such a shell never makes a crease.
+glm::dvec3 shell_normal(const FeModel& m, std::int32_t s, double sliver_width) {
   std::array<std::int32_t, 4> c{};
   const int k = distinct_corners(m, s, c);
   glm::dvec3 n{0.0};
   if (k == 4) n = glm::cross(m.node_position(c[2]) - m.node_position(c[0]), m.node_position(c[3]) - m.node_position(c[1]));
-  else if (k == 3) n = glm::cross(m.node_position(c[1]) - m.node_position(c[0]), m.node_position(c[2]) - m.node_position(c[0]));
+  else if (k == 3) {
+    const glm::dvec3 a = m.node_position(c[0]), b = m.node_position(c[1]), d = m.node_position(c[2]);
+    if (sliver_width > 0 && is_sliver(a, b, d, sliver_width)) return glm::dvec3(0.0);
+    n = glm::cross(b - a, d - a);
+  }
   const double l = glm::length(n);
   return l > 0 && std::isfinite(l) ? n / l : glm::dvec3(0.0);
 }
@@ -99,29 +117,80 @@ class Detector {
     progress_.check();
     referenced_.assign(m_.node_count(), 0);
     for (const auto& u : uses) referenced_[u.lo()] = referenced_[u.hi()] = 1;
+    cos_crease_ = std::cos(p_.crease_angle * std::numbers::pi / 180.0);
     normals_.assign(m_.shell_count(), glm::dvec3(0.0));
-    std::vector<std::uint8_t> have(m_.shell_count(), 0);
-    const double cos_crease = std::cos(p_.crease_angle * std::numbers::pi / 180.0);
-    for (std::size_t i = 0; i < uses.size();) {
-      std::size_t j = i + 1;
-      while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+    sliver_.assign(m_.shell_count(), 0);
+    for (const auto& u : uses)
+      if (normals_[u.shell] == glm::dvec3(0.0)) {
+        normals_[u.shell] = shell_normal(m_, u.shell, 0.0);
+        sliver_[u.shell] = p_.sliver_width > 0 && normals_[u.shell] != glm::dvec3(0.0) && shell_normal(m_, u.shell, p_.sliver_width) == glm::dvec3(0.0);
+      }
+    const auto flipped = [&](std::size_t i) {
       const auto lo = uses[i].lo(), hi = uses[i].hi();
+      return runs_forward(m_, uses[i].shell, lo, hi) == runs_forward(m_, uses[i + 1].shell, lo, hi);
+    };
+    const auto for_each_edge = [&](auto&& f) {
+      for (std::size_t i = 0; i < uses.size();) {
+        std::size_t j = i + 1;
+        while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+        f(i, j - i);
+        i = j;
+      }
+    };
+    if (p_.sliver_width > 0) {
+      for_each_edge([&](std::size_t i, std::size_t n) {
+        if (n == 2 && (sliver_[uses[i].shell] || sliver_[uses[i + 1].shell])) {
+          const bool f = flipped(i);
+          sliver_links_.push_back({uses[i].shell, uses[i + 1].shell, f});
+          sliver_links_.push_back({uses[i + 1].shell, uses[i].shell, f});
+        }
+      });
+      std::sort(sliver_links_.begin(), sliver_links_.end(), [](const Link& a, const Link& b) { return a.from < b.from; });
+    }
+    for_each_edge([&](std::size_t i, std::size_t n) {
       std::uint8_t kind = 0;
-      if (j - i == 1) kind = feature_boundary;
-      else if (j - i >= 3) kind = feature_t_joint;
+      if (n == 1) kind = feature_boundary;
+      else if (n >= 3) kind = feature_t_joint;
       else {
         const auto s1 = uses[i].shell, s2 = uses[i + 1].shell;
+        const bool f = flipped(i);
         if (p_.part_borders && m_.shell_part(s1) != m_.shell_part(s2)) kind |= feature_part_border;
-        for (auto s : {s1, s2})
-          if (!have[s]) { normals_[s] = shell_normal(m_, s); have[s] = 1; }
-        glm::dvec3 n2 = normals_[s2];
-        if (runs_forward(m_, s1, lo, hi) == runs_forward(m_, s2, lo, hi)) n2 = -n2;  // flipped neighbour
-        const double c = glm::dot(normals_[s1], n2);
-        if (glm::dot(n2, n2) > 0 && glm::dot(normals_[s1], normals_[s1]) > 0 && c < cos_crease) kind |= feature_crease;
+        const bool raw = creased(normals_[s1], normals_[s2], f);
+        if (!sliver_[s1] && !sliver_[s2] ? raw : !sliver_[s1] || !sliver_[s2] ? creased_across(s1, s2, f) : false) kind |= feature_crease;
+        else if (raw) ++r_.sliver_crease_count;
       }
-      if (kind) { edges_.push_back({lo, hi}); kinds_.push_back(kind); }
-      i = j;
+      if (kind) { edges_.push_back({uses[i].lo(), uses[i].hi()}); kinds_.push_back(kind); }
+    });
+  }
+
+  bool creased(const glm::dvec3& n1, glm::dvec3 n2, bool flipped) const {
+    if (flipped) n2 = -n2;
+    return glm::dot(n2, n2) > 0 && glm::dot(n1, n1) > 0 && glm::dot(n1, n2) < cos_crease_;
+  }
+
+  // Between an element and a sliver, whose own normal is noise: a crease where the surface
+  // turns across the sliver, between the element and those beyond it (through at most three
+  // slivers, oriented as the element is). A sliver fan or flap the surface does not turn over
+  // makes none.
+  bool creased_across(std::int32_t s1, std::int32_t s2, bool flipped) const {
+    const std::int32_t solid = sliver_[s1] ? s2 : s1, thin = sliver_[s1] ? s1 : s2;
+    std::vector<std::pair<std::int32_t, bool>> front{{thin, flipped}}, seen{{thin, flipped}};
+    for (int depth = 0; depth < 3 && !front.empty(); ++depth) {
+      std::vector<std::pair<std::int32_t, bool>> next;
+      for (const auto& [s, flip] : front) {
+        const auto at = std::lower_bound(sliver_links_.begin(), sliver_links_.end(), s, [](const Link& l, std::int32_t v) { return l.from < v; });
+        for (auto l = at; l != sliver_links_.end() && l->from == s; ++l) {
+          if (l->to == solid && s == thin) continue;  // back over the edge itself
+          if (std::any_of(seen.begin(), seen.end(), [&](const auto& x) { return x.first == l->to; })) continue;
+          const bool f = flip != l->flipped;
+          seen.push_back({l->to, f});
+          if (sliver_[l->to]) next.push_back({l->to, f});
+          else if (creased(normals_[solid], normals_[l->to], f)) return true;
+        }
+      }
+      front = std::move(next);
     }
+    return false;
   }
 
   // A crease with no candidate edge continuing it in line at either end is a kink, not a line.
@@ -219,7 +288,11 @@ class Detector {
   std::vector<std::array<std::int32_t, 2>> edges_;
   std::vector<std::uint8_t> kinds_;
   std::vector<std::uint8_t> referenced_;
-  std::vector<glm::dvec3> normals_;
+  double cos_crease_ = 1;
+  std::vector<glm::dvec3> normals_;  // unit, zero for degenerate shells
+  std::vector<std::uint8_t> sliver_;  // narrower than sliver_width with an angle under 10 deg
+  struct Link { std::int32_t from, to; bool flipped; };
+  std::vector<Link> sliver_links_;  // element pairs across an edge, one a sliver, both ways, by `from`
   std::unique_ptr<NodeEdges> adj_;
 };
 

@@ -72,6 +72,7 @@ void mark_features(const FeModel& model, std::span<const std::int32_t> shells, s
   FeatureParams fp;
   fp.crease_angle = params.feature_angle;
   fp.only_shells = feature_shells.empty() ? shells : feature_shells;
+  fp.sliver_width = params.sliver_width * volume.voxel_size();
   const FeatureResult fr = detect_features(model, fp);
   throw_if_failed(fr.status);
   // A sheet of a larger part: its own edges and nodes only (a line of another sheet near it

@@ -244,7 +244,7 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
     QuadMesh& mesh = combined;
     ShapeRepairParams sp;
     sp.feature_angle = volume.feature_angle;
-    const mend::PartGeometry part(model, shells, sp.feature_angle);  // the surface, boundary and creases the nodes go onto
+    const mend::PartGeometry part(model, shells, sp.feature_angle, volume.sliver_width * r.voxel_size);  // the surface, boundary and creases the nodes go onto
     // A loop of a few nodes away from the part's rim is a hole of the new mesh (the trim can cut
     // a cube's pieces apart where lines meet at a box corner); a hole of the part has its rim
     // along the loop, within half a voxel. Closed before the relaxation evens the elements out.
@@ -292,7 +292,7 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
       r.flat_quads_split += split_flat_quads(mesh);
     }
     r.mesh = std::move(combined);
-    static_cast<RemeshFigures&>(r) = measure_remesh(r.mesh, model, shells, progress, volume.feature_angle);
+    static_cast<RemeshFigures&>(r) = measure_remesh(r.mesh, model, shells, progress, volume.feature_angle, volume.sliver_width * r.voxel_size);
     // Strips narrower than about a voxel have no room for a row of quads between their rims and
     // are trimmed away: say so rather than leave it to the Hausdorff figure.
     if (r.hausdorff_from_original > r.voxel_size)

@@ -52,9 +52,10 @@ double corner_angle_deg(const glm::dvec3& prev, const glm::dvec3& at, const glm:
 // Creases kept (the issue: every original feature edge within half a voxel of a new one): the
 // creases of the original part, sampled at their ends and middle, against the new mesh's.
 void measure_features(const QuadMesh& mesh, const FeModel& model, std::span<const std::int32_t> shells, double feature_angle,
-                      RemeshFigures& r) {
+                      double sliver_width, RemeshFigures& r) {
   FeatureParams fp;
   fp.crease_angle = feature_angle;
+  fp.sliver_width = sliver_width;
   fp.only_shells = shells;
   const FeatureResult old_f = detect_features(model, fp);
   if (!old_f.status.ok()) return;
@@ -63,6 +64,7 @@ void measure_features(const QuadMesh& mesh, const FeModel& model, std::span<cons
     if (old_f.feature_edge_kinds[e] & (feature_crease | feature_t_joint))
       old_creases.push_back({model.node_position(std::size_t(old_f.feature_edges[e][0])), model.node_position(std::size_t(old_f.feature_edges[e][1]))});
   r.feature_edges = int(old_creases.size());
+  r.sliver_creases = old_f.sliver_crease_count;
   if (old_creases.empty()) return;
   const FeModel fresh = quad_mesh_model(mesh);
   FeatureParams np;
@@ -136,7 +138,7 @@ std::vector<std::array<glm::dvec3, 2>> part_boundary_segments(const FeModel& mod
 }
 
 RemeshFigures measure_remesh(const QuadMesh& mesh, const FeModel& model, std::span<const std::int32_t> shells_in,
-                             Progress& progress, double feature_angle) {
+                             Progress& progress, double feature_angle, double sliver_width) {
   RemeshFigures r;
   std::vector<std::int32_t> shells(shells_in.begin(), shells_in.end());
   if (shells.empty())
@@ -173,7 +175,7 @@ RemeshFigures measure_remesh(const QuadMesh& mesh, const FeModel& model, std::sp
       if (std::isfinite(best) && best > r.boundary_distance) r.boundary_distance = best, r.boundary_distance_at = p;
     }
   }
-  measure_features(mesh, model, shells, feature_angle, r);
+  measure_features(mesh, model, shells, feature_angle, sliver_width, r);
   return r;
 }
 

@@ -10,9 +10,11 @@ namespace tessera::fe::mend {
 
 namespace {
 
-std::vector<std::array<glm::dvec3, 2>> creases_of(const FeModel& model, std::span<const std::int32_t> shells, double angle) {
+std::vector<std::array<glm::dvec3, 2>> creases_of(const FeModel& model, std::span<const std::int32_t> shells, double angle,
+                                                  double sliver_width) {
   FeatureParams fp;
   fp.crease_angle = angle;
+  fp.sliver_width = sliver_width;
   fp.only_shells = shells;
   const FeatureResult f = detect_features(model, fp);
   std::vector<std::array<glm::dvec3, 2>> out;
@@ -31,8 +33,8 @@ glm::dvec3 newell_normal(const QuadMesh& mesh, const Face& f) {
   return n;
 }
 
-PartGeometry::PartGeometry(const FeModel& model, std::span<const std::int32_t> shells, double feature_angle)
-    : rim_(part_boundary_segments(model, shells)), creases_(creases_of(model, shells, feature_angle)) {
+PartGeometry::PartGeometry(const FeModel& model, std::span<const std::int32_t> shells, double feature_angle, double sliver_width)
+    : rim_(part_boundary_segments(model, shells)), creases_(creases_of(model, shells, feature_angle, sliver_width)) {
   std::vector<std::int32_t> index(model.node_count(), -1);
   const auto at = [&](std::int32_t v) {
     if (index[std::size_t(v)] < 0) index[std::size_t(v)] = std::int32_t(positions_.size()), positions_.push_back(model.node_position(std::size_t(v)));

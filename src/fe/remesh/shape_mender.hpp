@@ -28,7 +28,8 @@ glm::dvec3 newell_normal(const QuadMesh& mesh, const Face& f);
 // Where the nodes may go: the original part's surface, boundary and creases.
 class PartGeometry {
  public:
-  PartGeometry(const FeModel& model, std::span<const std::int32_t> shells, double feature_angle);
+  // sliver_width (model units): triangles narrower with an angle under 10 deg mark no crease.
+  PartGeometry(const FeModel& model, std::span<const std::int32_t> shells, double feature_angle, double sliver_width = 0.0);
   /// The nearest point of the part within `reach` (none beyond).
   std::optional<glm::dvec3> on_surface(const glm::dvec3& p, double reach) const;
   bool has_surface() const { return bvh_.has_value(); }

@@ -305,6 +305,54 @@ TEST(Features, NonFiniteAndCollapsedShellsMakeNoCrease) {
   EXPECT_EQ(r.boundary_edge_count, 16);
 }
 
+// Two plates of unit quads (4 along x) joined by a strip of slivers 0.01 wide (angles under
+// 1 deg): its far row lifted by `lift`, the far plate turned up by `fold_deg` from there.
+FeModel plates_joined_by_slivers(double fold_deg, double lift) {
+  FeModel m;
+  m.push_part({.id = 1, .name = "plates"});
+  const double w = 0.01, f = glm::radians(fold_deg);
+  int id = 1;
+  for (int x = 0; x <= 4; ++x) {
+    m.push_node(id++, {x, -1, 0});
+    m.push_node(id++, {x, 0, 0});
+    m.push_node(id++, {x, w, lift});
+    m.push_node(id++, {x, w + std::cos(f), lift + std::sin(f)});
+  }
+  const auto n = [](int x, int row) { return 4 * x + row; };
+  int sid = 1;
+  for (int x = 0; x < 4; ++x) {
+    m.push_shell(sid++, 0, {n(x, 0), n(x + 1, 0), n(x + 1, 1), n(x, 1)}, "CQUAD4");
+    m.push_shell(sid++, 0, {n(x, 1), n(x + 1, 1), n(x + 1, 2), -1}, "CTRIA3");
+    m.push_shell(sid++, 0, {n(x, 1), n(x + 1, 2), n(x, 2), -1}, "CTRIA3");
+    m.push_shell(sid++, 0, {n(x, 2), n(x + 1, 2), n(x + 1, 3), n(x, 3)}, "CQUAD4");
+  }
+  m.finish_read(nullptr);
+  return m;
+}
+
+TEST(Features, ASliverStripMakesACreaseOnlyWhereTheSurfaceTurnsAcrossIt) {
+  const FeatureParams wide{.sliver_width = 0.05};
+  // A step of 0.01 (the slivers stand at 45 deg between two parallel plates): by their own
+  // normals both rows of the strip are creases; the surface does not turn across it.
+  const FeModel step = plates_joined_by_slivers(0, 0.01);
+  const FeatureResult by_normals = detect_features(step);
+  EXPECT_EQ(by_normals.crease_edge_count, 8);
+  const FeatureResult r = detect_features(step, wide);
+  expect_invariants(step, r, wide);
+  EXPECT_EQ(r.crease_edge_count, 0);
+  EXPECT_EQ(r.sliver_crease_count, 8);
+  // A fold of 40 deg at the strip's far row: a crease either way; across the strip, its near
+  // row is one too (the fold lies within the strip, 0.01 wide).
+  const FeModel fold = plates_joined_by_slivers(40, 0);
+  EXPECT_EQ(detect_features(fold).crease_edge_count, 4);
+  const FeatureResult f = detect_features(fold, wide);
+  expect_invariants(fold, f, wide);
+  EXPECT_EQ(f.crease_edge_count, 8);
+  EXPECT_EQ(f.sliver_crease_count, 0);
+  // Slivers wider than sliver_width keep their own normals.
+  EXPECT_EQ(detect_features(step, {.sliver_width = 0.005}).crease_edge_count, 8);
+}
+
 TEST(Features, CancelGivesCancelledStatus) {
   const FeModel m = box_of_quads(3);
   Progress p;

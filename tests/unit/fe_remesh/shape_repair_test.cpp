@@ -132,6 +132,16 @@ TEST(ShapeRepair, TheSharkAtItsMedianEdgeMeetsTheIssuesBars) {
   EXPECT_LE(r.hausdorff_to_original, 1.0 * h);
   EXPECT_LE(r.hausdorff_from_original, 1.0 * h);
   EXPECT_GT(r.shape_repair.out_of_range_before, 0) << "the relaxation alone leaves some: the repair is tested here";
+  // Its creases are kept (a knot of the triangulation near (0.06, 0.03, -0.1) among them). The
+  // edges at slivers where the model was cut (x = 0.5, y = 0.5: 3..10 deg, folded back or
+  // standing across the surface) are none, and without that rule they are missed by 0.85 voxel.
+  EXPECT_GT(r.feature_edges, 10);
+  EXPECT_LE(r.feature_distance, 0.5 * h);
+  EXPECT_GT(r.sliver_creases, 10);
+  EXPECT_TRUE(bars_missed(r, h).empty()) << bars_missed(r, h).front();
+  const RemeshFigures every_triangle = measure_remesh(r.mesh, m, {}, Progress::none(), 30.0, 0.0);
+  EXPECT_GT(every_triangle.feature_distance, 0.5 * h);
+  EXPECT_EQ(every_triangle.sliver_creases, 0);
 }
 
 TEST(RemeshFigures, ElementsOnThePartsOwnSharpCornersAndDegenerateOnesAreCounted) {

@@ -25,6 +25,7 @@ struct FeatureParams {
   double in_line_angle = 30.0;  // degrees: an edge continues a crease when it turns by at most this much
   double corner_angle = 60.0;   // degrees: a feature line turning by more than this at a node makes it a corner
   bool part_borders = true;     // edges between two parts are feature edges
+  double sliver_width = 0.0;    // model units: a triangle narrower than this with an angle under 10 deg makes no crease (0: off)
   std::span<const std::int32_t> only_shells;  // restrict to these shells (empty = all); not a table field
 };
 
@@ -36,6 +37,8 @@ inline const FieldTable<FeatureParams> feature_fields{"features", "Feature lines
     field<&FeatureParams::corner_angle>("corner_angle", range(0.0, 180.0), "deg",
                                         "a feature line turning more than this at a node makes the node a corner"),
     field<&FeatureParams::part_borders>("part_borders", "", "edges between two parts are feature edges"),
+    field<&FeatureParams::sliver_width>("sliver_width", at_least(0.0), "model units",
+                                        "a triangle narrower than this with an angle under 10 deg makes no crease (0: off)"),
 }};
 
 /// Why an edge is a feature (bits; an edge may be several at once).
@@ -73,6 +76,7 @@ struct FeatureResult {
   int part_border_edge_count = 0;
   int t_joint_edge_count = 0;
   int isolated_crease_count = 0;  // creases dropped because no edge continues them in line
+  int sliver_crease_count = 0;    // edges at a sliver (FeatureParams::sliver_width) left out though their normals differ more
   int corner_count = 0;
   int line_count = 0;
   Status status;

@@ -39,6 +39,7 @@ struct VolumeParams {
   double boundary_angle = 20.0;      // deg: a voxel nearest to the boundary is beyond the rim when its distance vector leaves the normal by more
   double rim_extension = 2.0;        // voxels: beyond the rim the surface runs on in its tangent plane this far, then voxels are invalid
   double feature_angle = 30.0;       // deg: element normals differing more make an edge a feature line
+  double sliver_width = 0.25;        // voxels: a triangle narrower with an angle under 10 deg marks no crease (its normal is noise)
   double max_megabytes = 2048;       // a volume needing more is refused, saying how much it would need
   // Voxels (0..1 per axis): the grid moved back by this from the part's corner. Not a user
   // setting: remesh_part's grid tries set it (RemeshParams::grid_tries), and the volume layer
@@ -56,6 +57,8 @@ inline const FieldTable<VolumeParams> volume_fields{"volume", "Signed distance v
     field<&VolumeParams::rim_extension>("rim_extension", range(0.0, 4.0), "voxels",
                                         "beyond the rim the surface runs on in its tangent plane this far (the dual mesh is trimmed on the rim); 0: invalid at once (thesis)"),
     field<&VolumeParams::feature_angle>("feature_angle", range(1.0, 179.0), "deg", "element normals differing more make a feature line"),
+    field<&VolumeParams::sliver_width>("sliver_width", range(0.0, 1.0), "voxels",
+                                       "a triangle of the part narrower than this with an angle under 10 deg marks no crease (0: every triangle does)"),
     field<&VolumeParams::max_megabytes>("max_megabytes", range(1.0, 1e6), "MiB", "larger volumes are refused"),
 }};
 

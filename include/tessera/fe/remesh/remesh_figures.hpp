@@ -28,6 +28,7 @@ struct RemeshFigures {
   glm::dvec3 boundary_distance_at{0.0};   // where on the new boundary it is
   int boundary_edges = 0;                 // of the new mesh (0: closed)
   int feature_edges = 0;                  // creases of the original part (elements meeting at more than feature_angle)
+  int sliver_creases = 0;                 // edges of the original left out of those: at a sliver (VolumeParams::sliver_width)
   double feature_distance = 0;            // largest distance of a point of those creases to the new mesh's feature lines: creases and boundary (0: none)
   glm::dvec3 feature_distance_at{0.0};    // that point of the original crease
 };
@@ -51,8 +52,9 @@ std::vector<std::string> bars_missed(const RemeshFigures& f, double voxel, const
 std::vector<std::array<glm::dvec3, 2>> part_boundary_segments(const FeModel& model, std::span<const std::int32_t> shells);
 
 /// Measures `mesh` against `shells` of `model` (all shells when empty); creases on both sides
-/// where element normals differ by more than `feature_angle` degrees.
+/// where element normals differ by more than `feature_angle` degrees, except at triangles of the
+/// part narrower than `sliver_width` (model units) with an angle under 10 degrees.
 RemeshFigures measure_remesh(const QuadMesh& mesh, const FeModel& model, std::span<const std::int32_t> shells,
-                             Progress& progress = Progress::none(), double feature_angle = 30.0);
+                             Progress& progress = Progress::none(), double feature_angle = 30.0, double sliver_width = 0.0);
 
 }  // namespace tessera::fe
