@@ -140,6 +140,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"bars_missed", r.bars_missed},
                                     {"stitched_nodes", r.stitched_nodes},
                                     {"stitch_insertions", r.stitch_insertions},
+                                    {"stitch_rim_splits", r.stitch_rim_splits},
                                     {"remesh_seconds", r.seconds},
                                     {"seconds", seconds}}
                          .dump(2)

@@ -132,6 +132,11 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
                           what.c_str(), out->sheets, out->t_joint_edges, out->stitched_nodes, out->stitch_insertions);
             wb.log.info(line);
           }
+          if (out->sliver_creases > 0) {
+            std::snprintf(line, sizeof line, "%s: %d edges at slivers of the part are no creases (their normals are noise; Sliver width)",
+                          what.c_str(), out->sliver_creases);
+            wb.log.info(line);
+          }
           for (const auto& w : out->warnings) wb.log.warning(what + ": " + w);
           wb.log.info("the old mesh is the layer '" + before.label() + "' (hidden: tick it in the layer tree to compare)");
           if (out->bars_missed.empty()) wb.log.info(what + ": meets every quality bar");

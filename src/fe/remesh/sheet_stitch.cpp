@@ -178,6 +178,9 @@ class Stitcher {
       }
     }
     const std::unordered_set<std::int32_t> refused = take_moves(moves);
+    std::unordered_map<std::uint64_t, int> uses;
+    for (const Face& f : faces_)
+      for (int k = 0; k < corners(f); ++k) ++uses[edge_key(f[std::size_t(k)], f[std::size_t((k + 1) % corners(f))])];
     mesh_.faces.clear();
     for (std::size_t g = 0; g < faces_.size(); ++g) {
       const Face& f = faces_[g];
@@ -185,7 +188,8 @@ class Stitcher {
       poly.erase(std::remove_if(poly.begin(), poly.end(),
                                 [&](std::int32_t v) { return refused.count(v) > 0 && std::find(f.begin(), f.end(), v) == f.end(); }),
                  poly.end());
-      const std::vector<Face> split = split_polygon(mesh_, poly);
+      std::vector<Face> split = split_polygon(mesh_, poly);
+      if (corners(f) == 4 && poly.size() == 5) split_at_rim(f, poly, uses, split);
       if (split.empty()) {
         mesh_.faces.push_back(f);  // too many nodes on its edges: left as it was
         continue;
@@ -193,6 +197,35 @@ class Stitcher {
       r_.inserted += int(poly.size()) - corners(f);
       mesh_.faces.insert(mesh_.faces.end(), split.begin(), split.end());
     }
+  }
+
+  // A quad with one node put into an edge is a quad and a triangle; where its opposite edge is
+  // on the rim a node there, as far along, makes it two quads, if they are no worse shaped.
+  void split_at_rim(const Face& f, const std::vector<std::int32_t>& poly, const std::unordered_map<std::uint64_t, int>& uses,
+                    std::vector<Face>& split) {
+    int k = 0;
+    while (k < 4 && poly[std::size_t(k + 1)] == f[std::size_t(k + 1) % 4]) ++k;  // poly[k + 1] is the node put in, on edge k
+    if (k >= 4) return;
+    const std::int32_t a = f[std::size_t(k)], b = f[std::size_t((k + 1) % 4)], c = f[std::size_t((k + 2) % 4)], d = f[std::size_t((k + 3) % 4)];
+    const auto it = uses.find(edge_key(c, d));
+    if (it == uses.end() || it->second != 1) return;
+    const std::int32_t m = poly[std::size_t(k + 1)];
+    const glm::dvec3 pa = mesh_.nodes[std::size_t(a)], pb = mesh_.nodes[std::size_t(b)];
+    const double t = glm::dot(mesh_.nodes[std::size_t(m)] - pa, pb - pa) / glm::dot(pb - pa, pb - pa);
+    const auto n = std::int32_t(mesh_.nodes.size());
+    mesh_.nodes.push_back(glm::mix(mesh_.nodes[std::size_t(d)], mesh_.nodes[std::size_t(c)], t));
+    const std::vector<Face> quads{{a, m, n, d}, {m, b, c, n}};
+    const auto worst = [&](const std::vector<Face>& fs) {
+      double w = 1e300;
+      for (const Face& x : fs) w = std::min(w, shape_score(mesh_, x));
+      return w;
+    };
+    if (!split.empty() && worst(quads) < std::min(30.0, worst(split))) {
+      mesh_.nodes.pop_back();
+      return;
+    }
+    split = quads;
+    ++r_.rim_splits;
   }
 
   // Moves the nodes where the elements at them stay within 30..150 degrees or get no worse;

@@ -337,6 +337,22 @@ TEST(GuiXdotool, RemeshAPartThatFoldsBackOntoItselfKeepsItsTrailingEdge) {
   EXPECT_NE(log.find("meets every quality bar"), std::string::npos) << log;
 }
 
+// The shark, cut from a closed model by two planes, remeshed in the window: the slivers of its cut
+// rims are no creases (the log says how many edges), and every quality bar is met.
+TEST(GuiXdotool, RemeshTheSharkMeetsEveryBarAndLeavesItsSliversOutOfTheCreases) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  WindowRemesh w;
+  const std::string shark = shared_data("fe/cgal__mech-holes-shark.off").string();
+  ASSERT_NO_FATAL_FAILURE(remesh_in_window(shark.c_str(), "remesh_shark", w));
+  const std::string& log = w.log;
+  EXPECT_GE(w.done.min_angle, 30.0);
+  EXPECT_LE(w.done.max_angle, 150.0);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("([0-9]+) edges at slivers of the part are no creases"))) << log;
+  EXPECT_EQ(m[1], "14");
+  EXPECT_NE(log.find("meets every quality bar"), std::string::npos) << log;
+}
+
 TEST(GuiXdotool, RmsdPlotAppearsAndAClickShowsThatFrame) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
   const auto out = out_dir("gui_xdotool/mol");

@@ -4,6 +4,7 @@
 // quads with a straight corner split into two triangles from it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -105,7 +106,15 @@ TEST(Sheets, StitchingPutsTheWallsNodesIntoTheBracketsEdges) {
   EXPECT_EQ(r.merged, 3) << "the bracket's three nodes on the line";
   EXPECT_EQ(r.inserted, 2) << "the wall's nodes at x = 1 and 3 go into the bracket's edges";
   EXPECT_EQ(r.dropped, 0);
-  EXPECT_EQ(mesh.nodes.size(), 18u) << "the merged nodes are gone: 15 + 6 - 3";
+  // Each bracket quad with a node put in has its top edge on the rim: a node there, above it,
+  // makes it two quads 1 x 2 instead of a quad and a triangle.
+  EXPECT_EQ(r.rim_splits, 2);
+  EXPECT_EQ(mesh.nodes.size(), 20u) << "the merged nodes are gone, two on the bracket's rim are new: 15 + 6 - 3 + 2";
+  EXPECT_EQ(mesh.faces.size(), 12u);
+  for (const auto& f : mesh.faces) EXPECT_GE(f[3], 0) << "all quads";
+  for (const double x : {1.0, 3.0})
+    EXPECT_TRUE(std::any_of(mesh.nodes.begin(), mesh.nodes.end(), [&](const glm::dvec3& p) { return glm::length(p - glm::dvec3(x, 0, 2)) < 1e-9; }))
+        << "a rim node above x = " << x;
   // Conforming: every edge on the line is used by the two wall elements and one of the bracket.
   int on_line = 0;
   for (const auto& [e, n] : edge_uses_of(mesh)) {
@@ -193,6 +202,24 @@ TEST(Sheets, ISatPart7WallsAndBracketsMeetTheBars) {
   EXPECT_GE(double(r.quads) / double(r.quads + r.trias), 0.98);
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_NE(r.warnings[0].find("kept as they were"), std::string::npos) << r.warnings[0];
+}
+
+TEST(Sheets, ISatPart38sBracketsAreJoinedByQuadsAndTheDishMeetsEveryBar) {
+  // The antenna dish with three brackets standing on it (28 T-joint edges), kept as they were:
+  // a dish node put into a bracket edge on the line makes that quad two, with a node on the
+  // bracket's top (the rim) as far along, not a quad and a triangle (95.9% quads before).
+  const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__ISat_Dploy_Sm.dat"));
+  const std::vector<std::int32_t> shells = test::shells_of_part(read.model, 38);
+  ASSERT_EQ(shells.size(), 94u);
+  const RemeshResult r = remesh_part(read.model, shells);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  std::printf("ISat part 38: %d sheets (%d kept), %d quads, %d triangles, %d rim splits, angles %.1f .. %.1f, boundary %.2f voxel\n", r.sheets,
+              r.sheets_kept, r.quads, r.trias, r.stitch_rim_splits, r.min_angle_deg, r.max_angle_deg, r.boundary_distance / r.voxel_size);
+  EXPECT_EQ(r.sheets_kept, 3);
+  EXPECT_GE(r.stitch_rim_splits, 3);
+  EXPECT_GE(double(r.quads) / double(r.quads + r.trias), 0.98);
+  const std::vector<std::string> missed = bars_missed(r, r.voxel_size);
+  EXPECT_TRUE(missed.empty()) << missed.front();
 }
 
 TEST(Sheets, WingboxStringersOneElementWideAreRemeshedAsStrips) {

@@ -46,6 +46,7 @@ struct StitchResult {
   int merged = 0;    // nodes of one sheet merged with a node of another on a T-joint line
   int inserted = 0;  // times a node of a line went into an element edge along it (no hanging nodes)
   int dropped = 0;   // elements that collapsed in the merge
+  int rim_splits = 0;  // quads with one node put in split in two by a node on their opposite edge, a rim edge
 };
 
 /// Joins the sheets of `mesh` (face f belongs to sheet face_sheet[f]; sheets share no nodes)
