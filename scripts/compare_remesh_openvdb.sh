@@ -36,7 +36,7 @@ echo "$cases" | while IFS=: read -r deck parts; do
       "$vdb" "$deck" $sel --mode "$mode" --json --write "$out/$name.$part.openvdb_$mode.off" >"$out/$name.$part.openvdb_$mode.json"
     done
     # shellcheck disable=SC2086
-    if ! "$build/tessera" fe remesh "$deck" -o "$out/$name.$part.remeshed.$ext" $sel --json --refine-lost false --grid-tries 1 --new-part "$out/$name.$part.tessera.off" \
+    if ! "$build/tessera" fe remesh "$deck" -o "$out/$name.$part.remeshed.$ext" $sel --json --refine-lost false --refine-creases false --grid-tries 1 --new-part "$out/$name.$part.tessera.off" \
         >"$out/$name.$part.tessera.json"; then
       echo "tessera fe remesh failed on $name part $part" >&2
       rm -f "$out/$name.$part.tessera.json"
