@@ -78,6 +78,30 @@ void draw_volume_row(GuiState& gui, Workbench& wb, MeshDocument& doc, RemeshSect
   if (draw_fields(remesh_volume_layer_fields, layer->params())) layer->touch();
 }
 
+// Where a distance bar is missed, a button frames the spot (four voxels round it) and logs it:
+// the figure alone does not say where to look on a large part.
+void show_miss_buttons(GuiState& gui, Workbench& wb, const fe::RemeshResult& r) {
+  const fe::RemeshBars bars;
+  const double h = r.voxel_size;
+  bool any = false;
+  const auto button = [&](const char* label, const char* id, const char* what, const glm::dvec3& at, double distance) {
+    if (any) ImGui::SameLine();
+    any = true;
+    if (ImGui::SmallButton(label)) {
+      const glm::dvec3 half(4 * h);
+      wb.camera().fit(Bounds{at - half, at + half});
+      char line[200];
+      std::snprintf(line, sizeof line, "framed the %s miss at (%.6g, %.6g, %.6g): %.2f voxel", what, at.x, at.y, at.z, distance / h);
+      wb.log.info(line);
+    }
+    note_item(gui, id);
+  };
+  if (!(h > 0)) return;
+  if (r.boundary_distance > bars.boundary * h) button("Show the boundary miss", "repair.remesh.show_boundary", "boundary", r.boundary_distance_at, r.boundary_distance);
+  if (r.feature_edges > 0 && r.feature_distance > bars.feature * h)
+    button("Show the crease miss", "repair.remesh.show_crease", "crease", r.feature_distance_at, r.feature_distance);
+}
+
 }  // namespace
 
 void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
@@ -171,6 +195,7 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
       ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.2f, 1));
       ImGui::TextWrapped("%s", m.c_str());
       ImGui::PopStyleColor();
+      show_miss_buttons(gui, wb, r);
     }
     note_item(gui, "repair.remesh.bars");
     if (ImGui::IsItemHovered())

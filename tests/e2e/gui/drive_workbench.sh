@@ -246,6 +246,14 @@ elif [ "$mode" = remesh ]; then
   step "$(grep -o 'Remesh part [0-9]*: [0-9]* quads, [0-9]* triangles' "$out/stderr.txt" | tail -1)"
   sleep 0.5
   screenshot "$out/fe_remeshed.png"
+  # SHOW_MISS=boundary or crease: the button that frames where that bar is missed.
+  if [ -n "${SHOW_MISS:-}" ]; then
+    click_item "repair.remesh.show_$SHOW_MISS"
+    wait_log "framed the $SHOW_MISS miss at"
+    step "$(grep -o "framed the $SHOW_MISS miss at .*" "$out/stderr.txt" | tail -1)"
+    sleep 0.5
+    screenshot "$out/fe_remesh_miss.png"
+  fi
   # Before and after in one view: the remesh_before layer ticked in the tree, then unticked. The
   # test compares the view in the three pictures (the one above has the button's tooltip over it).
   step "viewport rect $(rect viewport)"

@@ -274,11 +274,12 @@ TEST(GuiXdotool, RemeshAWallWithBracketsJoinsItsSheets) {
 
 // A part whose median edge loses a strip (W1000 part 1, data/samples/w1000_part1.off: a tab about
 // a voxel wide) remeshed in the window: the log says the voxel was halved, the panel shows it,
-// and the result covers the part at the shapes.
+// and the result covers the part at the shapes. Its rim stays 0.58 voxel off at a neck
+// between its halves: "Show the boundary miss" frames that spot.
 TEST(GuiXdotool, RemeshAPartThatLosesAStripAtTheMedianEdgeHalvesTheVoxel) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
   WindowRemesh w;
-  ASSERT_NO_FATAL_FAILURE(remesh_in_window("data/samples/w1000_part1.off", "remesh_refine", w));
+  ASSERT_NO_FATAL_FAILURE(remesh_in_window("data/samples/w1000_part1.off", "remesh_refine", w, "SHOW_MISS=boundary"));
   const std::string& log = w.log;
   const LoggedRemesh& done = w.done;
   std::smatch m;
@@ -288,6 +289,11 @@ TEST(GuiXdotool, RemeshAPartThatLosesAStripAtTheMedianEdgeHalvesTheVoxel) {
   EXPECT_NEAR(std::stod(m[1]), 12.98, 0.01);
   EXPECT_NEAR(std::stod(m[2]), 6.49, 0.01);
   EXPECT_EQ(log.find("strips narrower than about a voxel are lost"), std::string::npos) << "no lost-strip warning once refined\n" << log;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("framed the boundary miss at \\(([-0-9.]+), ([-0-9.]+), ([-0-9.]+)\\): ([0-9.]+) voxel"))) << log;
+  EXPECT_NEAR(std::stod(m[1]), 3210.6, 1.0);
+  EXPECT_NEAR(std::stod(m[2]), -1065.7, 1.0);
+  EXPECT_NEAR(std::stod(m[3]), -1227.8, 1.0);
+  EXPECT_GT(std::stod(m[4]), 0.5);
 }
 
 // A part whose remesh on the grid at its corner keeps triangles (W1000 part 3,
