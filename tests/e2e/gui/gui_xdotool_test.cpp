@@ -274,8 +274,9 @@ TEST(GuiXdotool, RemeshAWallWithBracketsJoinsItsSheets) {
 
 // A part whose median edge loses a strip (W1000 part 1, data/samples/w1000_part1.off: a tab about
 // a voxel wide) remeshed in the window: the log says the voxel was halved, the panel shows it,
-// and the result covers the part at the issue's shapes. Its rim stays 0.58 voxel off at a neck
-// between its halves: "Show the boundary miss" frames that spot.
+// and the result covers the part at the issue's shapes. Its rim stays 0.58 voxel off where the
+// new mesh cuts through a neck 0.9 voxel wide between a hole and the rim: "Show the boundary
+// miss" frames that spot.
 TEST(GuiXdotool, RemeshAPartThatLosesAStripAtTheMedianEdgeHalvesTheVoxel) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
   WindowRemesh w;
