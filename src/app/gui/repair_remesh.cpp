@@ -7,7 +7,9 @@
 // remesh_volume layer (what is drawn: its settings, here), for looking at the voxels near a rim.
 #include <imgui.h>
 
+#include <cmath>
 #include <cstdio>
+#include <glm/gtc/quaternion.hpp>
 #include <string>
 #include <vector>
 
@@ -78,9 +80,27 @@ void draw_volume_row(GuiState& gui, Workbench& wb, MeshDocument& doc, RemeshSect
   if (draw_fields(remesh_volume_layer_fields, layer->params())) layer->touch();
 }
 
-// Where a distance bar is missed, a button frames the spot (four voxels round it) and logs it:
-// the figure alone does not say where to look on a large part.
-void show_miss_buttons(GuiState& gui, Workbench& wb, const fe::RemeshResult& r) {
+// The unit normal of the model's element nearest to `p` (by its middle); zero when none.
+glm::dvec3 normal_near(const fe::FeModel& m, const glm::dvec3& p) {
+  double best = 1e300;
+  glm::dvec3 n(0.0);
+  for (std::size_t s = 0; s < m.shell_count(); ++s) {
+    const auto c = m.shell_corners(s);
+    const int k = m.shell_corner_count(s);
+    glm::dvec3 mid(0.0);
+    for (int i = 0; i < k; ++i) mid += m.node_position(std::size_t(c[i])) / double(k);
+    if (const double d = glm::length(mid - p); d < best) {
+      best = d;
+      const auto P = [&](int i) { return m.node_position(std::size_t(c[i % k])); };
+      n = k == 4 ? glm::cross(P(2) - P(0), P(3) - P(1)) : glm::cross(P(1) - P(0), P(2) - P(0));
+    }
+  }
+  return glm::length(n) > 0 ? glm::normalize(n) : n;
+}
+
+// Where a distance bar is missed, a button frames the spot (four voxels round it, seen along the
+// surface's normal there) and logs it: the figure alone does not say where to look on a large part.
+void show_miss_buttons(GuiState& gui, Workbench& wb, MeshDocument& doc, const fe::RemeshResult& r) {
   const fe::RemeshBars bars;
   const double h = r.voxel_size;
   bool any = false;
@@ -88,7 +108,8 @@ void show_miss_buttons(GuiState& gui, Workbench& wb, const fe::RemeshResult& r) 
     if (any) ImGui::SameLine();
     any = true;
     if (ImGui::SmallButton(label)) {
-      const glm::dvec3 half(4 * h);
+      const glm::dvec3 half(4 * h), n = normal_near(doc.model(), at);
+      if (glm::length(n) > 0.5) wb.camera().rotation = glm::quatLookAt(-n, std::abs(n.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0));
       wb.camera().fit(Bounds{at - half, at + half});
       char line[200];
       std::snprintf(line, sizeof line, "framed the %s miss at (%.6g, %.6g, %.6g): %.2f voxel", what, at.x, at.y, at.z, distance / h);
@@ -195,7 +216,7 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
       ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.2f, 1));
       ImGui::TextWrapped("%s", m.c_str());
       ImGui::PopStyleColor();
-      show_miss_buttons(gui, wb, r);
+      show_miss_buttons(gui, wb, doc, r);
     }
     note_item(gui, "repair.remesh.bars");
     if (ImGui::IsItemHovered())

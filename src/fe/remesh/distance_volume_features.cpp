@@ -96,6 +96,7 @@ void mark_features(const FeModel& model, std::span<const std::int32_t> shells, s
     const auto seg = std::uint32_t(volume.feature_segments.size());
     const glm::dvec3 a = model.node_position(fr.feature_edges[e][0]), b = model.node_position(fr.feature_edges[e][1]);
     volume.feature_segments.push_back({a, b});
+    volume.feature_segment_joins.push_back((fr.feature_edge_kinds[e] & (feature_t_joint | feature_part_border)) != 0);
     for_each_cell_on_segment(cell_coords(a), cell_coords(b), cells, [&](const glm::ivec3& c) { volume.mark_feature(c, seg); });
   }
   // Corners on the part's boundary are the rim trim's (dual_rim.cpp): on a jagged rim most are

@@ -8,6 +8,7 @@
 
 #include "dual_rim.hpp"
 #include "tessera/fe/remesh/cube_polygons.hpp"
+#include "tessera/fe/quality/quality_metrics.hpp"
 
 namespace tessera::fe {
 
@@ -194,6 +195,56 @@ DualMeshResult extract_dual_mesh(const DistanceVolume& vol, Progress& progress, 
     mesh.nodes[n] = to;
     moved[n] = 1;
     ++out.feature_nodes;
+  }
+  // Two lines closer together than a voxel (a narrow chamfer's creases) cross one cube, whose
+  // node went to the nearer: the other takes the nearest neighbour of that node that no line
+  // crosses, within 0.6 voxel, so each line has a row of nodes.
+  std::vector<std::pair<std::int32_t, glm::dvec3>> second;
+  for (const auto& [n, to] : feature_moves) {
+    if (!moved[n]) continue;
+    for (std::uint32_t s : vol.features_in_cell(cube_of_node[n])) {
+      // A line another sheet joins at has its nodes paired with that sheet's by the stitch.
+      if (s < vol.feature_segment_joins.size() && vol.feature_segment_joins[s]) continue;
+      const auto& sg = vol.feature_segments[s];
+      if (glm::length(closest_on_segment(to, sg[0], sg[1]) - to) < 0.05 * vol.voxel_size()) continue;  // the node is on it
+      double best = 0.6 * vol.voxel_size();
+      std::int32_t pick = -1;
+      glm::dvec3 at(0.0);
+      for (std::int32_t v : neighbours[n]) {
+        if (moved[std::size_t(v)] || !vol.features_in_cell(cube_of_node[std::size_t(v)]).empty()) continue;
+        const glm::dvec3 p = closest_on_segment(mesh.nodes[std::size_t(v)], sg[0], sg[1]);
+        if (const double d = glm::length(p - mesh.nodes[std::size_t(v)]); d < best) best = d, pick = v, at = p;
+      }
+      if (pick >= 0) second.push_back({pick, at});
+    }
+  }
+  std::stable_sort(second.begin(), second.end(), [&](const auto& a, const auto& b) {
+    return glm::length(a.second - mesh.nodes[std::size_t(a.first)]) < glm::length(b.second - mesh.nodes[std::size_t(b.first)]);
+  });
+  std::vector<std::vector<std::size_t>> faces_at(second.empty() ? 0 : mesh.nodes.size());
+  for (std::size_t f = 0; f < mesh.faces.size() && !second.empty(); ++f)
+    for (std::int32_t v : mesh.faces[f]) faces_at[std::size_t(v)].push_back(f);
+  // The elements at a node keep their corners within 15..165 degrees (it moves up to 0.6 voxel).
+  const auto shapely = [&](std::int32_t v) {
+    for (std::size_t f : faces_at[std::size_t(v)]) {
+      const auto P = [&](int k) { return mesh.nodes[std::size_t(mesh.faces[f][std::size_t(k)])]; };
+      const ElementQuality q = quad_quality({P(0), P(1), P(2), P(3)});
+      if (!(q.min_angle_deg >= 15 && q.max_angle_deg <= 165)) return false;
+    }
+    return true;
+  };
+  for (const auto& [v, to] : second) {
+    bool on_taken = moved[std::size_t(v)] != 0;
+    for (std::int32_t w : neighbours[std::size_t(v)]) on_taken = on_taken || (moved[std::size_t(w)] && glm::length(mesh.nodes[std::size_t(w)] - to) < apart);
+    if (on_taken) continue;
+    const glm::dvec3 was = mesh.nodes[std::size_t(v)];
+    mesh.nodes[std::size_t(v)] = to;
+    if (!shapely(v)) {
+      mesh.nodes[std::size_t(v)] = was;
+      continue;
+    }
+    moved[std::size_t(v)] = 1;
+    ++out.feature_nodes, ++out.second_line_nodes;
   }
   // 4. The rim (dual_rim.cpp).
   trim_to_rim(vol, cube_of_node, mesh, out, corner_used, keep_strips);

@@ -172,6 +172,7 @@ Status remesh_sheet(const FeModel& model, std::span<const std::int32_t> shells, 
     if (!dual.mesh.faces.empty()) ++r.strip_sheets;
   }
   r.feature_nodes += dual.feature_nodes, r.corner_nodes += dual.corner_nodes, r.boundary_nodes += dual.boundary_nodes;
+  r.second_line_nodes += dual.second_line_nodes;
   r.rim_folds += dual.rim_folds, r.rim_flat_corners += dual.rim_flat_corners, r.rim_gaps_filled += dual.rim_gaps_filled;
   r.strip_elements += dual.strip_elements;
   if (dual.mesh.faces.empty()) return Status::success();  // `out` stays empty: thinner than or as small as a voxel
@@ -263,6 +264,17 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
         return part.rim().distance(b) > 0.5 * h && part.rim().distance(a) < 0.5 * h && part.rim().distance(c) < 0.5 * h &&
                glm::length(a - c) < 1.5 * h;
       });
+    // A neck of the part narrower than about a voxel (between a hole and the rim) has no room for
+    // a row of cubes, and the trim cuts the new mesh open across it: a quad bridges the slit where
+    // the part lies in its middle, away from the part's rim, and it closes the rim there.
+    r.slits_bridged = bridge_rim_slits(mesh, 1.25 * r.voxel_size, [&](const glm::dvec3& b, const glm::dvec3& a, const glm::dvec3& d, const glm::dvec3& c) {
+      const double h = r.voxel_size;
+      const glm::dvec3 mid = 0.25 * (a + b + c + d);
+      if (!part.on_surface(mid, 0.1 * h) || part.rim().distance(mid) < 0.3 * h) return false;
+      if (part.rim().distance(0.5 * (a + d)) > 0.25 * h || part.rim().distance(0.5 * (b + c)) > 0.25 * h) return false;
+      const ElementQuality q = quad_quality({b, a, d, c});
+      return q.min_angle_deg >= 30 && q.max_angle_deg <= 150;
+    });
     if (params.relax) {
       const FeModel fresh = quad_mesh_model(mesh);
       RelaxParams rp;

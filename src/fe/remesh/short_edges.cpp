@@ -1,6 +1,7 @@
 // Edges the rim trim and the snapping onto creases leave almost zero long (two nodes put on the
 // same corner of a line): their quad has a corner of nearly 180 degrees and two of nearly 0,
-// which no node move mends, while the element without that edge is a good triangle.
+// which no node move mends, while the element without that edge is a good triangle. A quad with
+// two opposite corners on one spot goes (its diagonal collapsed).
 #include <algorithm>
 #include <numeric>
 #include <set>
@@ -46,6 +47,14 @@ int collapse_short_edges(QuadMesh& mesh, double min_length) {
       parent[std::size_t(std::max(a, b))] = std::min(a, b);  // the node kept stays where it was
       ++collapsed;
     }
+    // A quad folded flat onto a line, two opposite corners on one spot: its diagonal collapses
+    // and the quad goes (its neighbours keep their shapes, two edges become one).
+    for (int k = 0; k + 2 < n && n == 4; ++k) {
+      const std::int32_t a = root_of(parent, f[std::size_t(k)]), b = root_of(parent, f[std::size_t(k + 2)]);
+      if (a == b || glm::length(mesh.nodes[std::size_t(a)] - mesh.nodes[std::size_t(b)]) >= min_length) continue;
+      parent[std::size_t(std::max(a, b))] = std::min(a, b);
+      ++collapsed;
+    }
   }
   if (collapsed == 0) return 0;
   std::vector<std::array<std::int32_t, 4>> kept;
@@ -59,7 +68,7 @@ int collapse_short_edges(QuadMesh& mesh, double min_length) {
       if (n == 0 || g[std::size_t(n - 1)] != r) g[std::size_t(n++)] = r;
     }
     if (n > 1 && g[std::size_t(n - 1)] == g[0]) g[std::size_t(--n)] = -1;
-    if (n < 3) continue;
+    if (n < 3 || (n == 4 && (g[0] == g[2] || g[1] == g[3]))) continue;
     std::array<std::int32_t, 4> key = g;
     std::sort(key.begin(), key.end());
     if (!seen.insert(key).second) continue;

@@ -118,4 +118,83 @@ int fill_rim_notches(QuadMesh& mesh, const std::function<bool(const glm::dvec3&,
   return filled;
 }
 
+namespace {
+
+using SlitTest = std::function<bool(const glm::dvec3&, const glm::dvec3&, const glm::dvec3&, const glm::dvec3&)>;
+
+// One pass of bridge_rim_slits: the quads it adds share no node.
+int bridge_slits_once(QuadMesh& mesh, double reach, const SlitTest& is_slit) {
+  std::unordered_map<std::uint64_t, int> uses;
+  const auto key = [](std::int32_t a, std::int32_t b) { return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b); };
+  for (const auto& f : mesh.faces) {
+    const int n = f[3] < 0 ? 3 : 4;
+    for (int k = 0; k < n; ++k) ++uses[key(std::min(f[k], f[(k + 1) % n]), std::max(f[k], f[(k + 1) % n]))];
+  }
+  std::vector<std::array<std::int32_t, 2>> rim;  // boundary half-edges a -> b, as the faces run
+  for (const auto& f : mesh.faces) {
+    const int n = f[3] < 0 ? 3 : 4;
+    for (int k = 0; k < n; ++k)
+      if (uses[key(std::min(f[k], f[(k + 1) % n]), std::max(f[k], f[(k + 1) % n]))] == 1) rim.push_back({f[k], f[(k + 1) % n]});
+  }
+  if (!(reach > 0) || rim.size() < 2) return 0;
+  // Half-edges by the cell of their first node, cells `reach` wide.
+  const auto cell = [&](const glm::dvec3& p) {
+    const glm::ivec3 c(glm::floor(p / reach));
+    return (std::uint64_t(std::uint32_t(c.x) & 0x1fffff) << 42) | (std::uint64_t(std::uint32_t(c.y) & 0x1fffff) << 21) |
+           (std::uint64_t(std::uint32_t(c.z) & 0x1fffff));
+  };
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> by_cell;
+  for (std::size_t e = 0; e < rim.size(); ++e) by_cell[cell(mesh.nodes[std::size_t(rim[e][0])])].push_back(e);
+  std::unordered_map<std::int32_t, char> used;
+  int bridged = 0;
+  for (std::size_t e = 0; e < rim.size(); ++e) {
+    const auto [a, b] = rim[e];
+    if (used.count(a) || used.count(b)) continue;
+    const glm::dvec3 pa = mesh.nodes[std::size_t(a)], pb = mesh.nodes[std::size_t(b)];
+    const glm::ivec3 cb(glm::floor(pb / reach));
+    std::int32_t best_c = -1, best_d = -1;
+    double best = 1e300;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const auto it = by_cell.find(cell(reach * (glm::dvec3(cb + glm::ivec3(dx, dy, dz)) + 0.5)));
+          if (it == by_cell.end()) continue;
+          for (std::size_t g : it->second) {
+            const auto [c, d] = rim[g];
+            if (c == a || c == b || d == a || d == b || used.count(c) || used.count(d)) continue;
+            const glm::dvec3 pc = mesh.nodes[std::size_t(c)], pd = mesh.nodes[std::size_t(d)];
+            const double span = glm::length(pb - pc) + glm::length(pa - pd);
+            if (glm::length(pb - pc) > reach || glm::length(pa - pd) > reach || span >= best) continue;
+            // A pair already joined by an edge along the slit's end (its bottom) shares it; not
+            // across the inside of the mesh.
+            const auto joined = [&](std::int32_t u, std::int32_t v) {
+              const auto it = uses.find(key(std::min(u, v), std::max(u, v)));
+              return it == uses.end() ? 0 : it->second;
+            };
+            if (joined(a, d) > 1 || joined(b, c) > 1 || (joined(a, d) && joined(b, c))) continue;
+            if (!is_slit(pb, pa, pd, pc)) continue;
+            best = span, best_c = c, best_d = d;
+          }
+        }
+    if (best_c < 0) continue;
+    mesh.faces.push_back({b, a, best_d, best_c});  // runs b -> a and d -> c, against the faces beside it
+    used[a] = used[b] = used[best_c] = used[best_d] = 1;
+    ++bridged;
+  }
+  return bridged;
+}
+
+}  // namespace
+
+int bridge_rim_slits(QuadMesh& mesh, double reach, const SlitTest& is_slit) {
+  // A slit deeper than one element takes a quad a pass, from either end.
+  int bridged = 0;
+  for (int pass = 0; pass < 4; ++pass) {
+    const int n = bridge_slits_once(mesh, reach, is_slit);
+    if (n == 0) break;
+    bridged += n;
+  }
+  return bridged;
+}
+
 }  // namespace tessera::fe

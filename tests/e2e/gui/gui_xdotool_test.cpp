@@ -274,13 +274,11 @@ TEST(GuiXdotool, RemeshAWallWithBracketsJoinsItsSheets) {
 
 // A part whose median edge loses a strip (W1000 part 1, data/samples/w1000_part1.off: a tab about
 // a voxel wide) remeshed in the window: the log says the voxel was halved, the panel shows it,
-// and the result covers the part at the issue's shapes. Its rim stays 0.58 voxel off where the
-// new mesh cuts through a neck 0.9 voxel wide between a hole and the rim: "Show the boundary
-// miss" frames that spot.
+// and the result covers the part at the issue's shapes; it meets every quality bar.
 TEST(GuiXdotool, RemeshAPartThatLosesAStripAtTheMedianEdgeHalvesTheVoxel) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
   WindowRemesh w;
-  ASSERT_NO_FATAL_FAILURE(remesh_in_window("data/samples/w1000_part1.off", "remesh_refine", w, "SHOW_MISS=boundary"));
+  ASSERT_NO_FATAL_FAILURE(remesh_in_window("data/samples/w1000_part1.off", "remesh_refine", w));
   const std::string& log = w.log;
   const LoggedRemesh& done = w.done;
   std::smatch m;
@@ -290,10 +288,24 @@ TEST(GuiXdotool, RemeshAPartThatLosesAStripAtTheMedianEdgeHalvesTheVoxel) {
   EXPECT_NEAR(std::stod(m[1]), 12.98, 0.01);
   EXPECT_NEAR(std::stod(m[2]), 6.49, 0.01);
   EXPECT_EQ(log.find("strips narrower than about a voxel are lost"), std::string::npos) << "no lost-strip warning once refined\n" << log;
+  EXPECT_NE(log.find("meets every quality bar"), std::string::npos) << log;
+}
+
+// A part that misses the boundary bar (ISat part 2, data/samples/isat_part2.off: a frame of strips
+// whose wall foot at one corner of three T-joint lines joins nothing, 2.94 voxels off the rim):
+// "Show the boundary miss" frames that corner and the log gives its position.
+TEST(GuiXdotool, AMissedBoundaryIsFramedByItsButton) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  WindowRemesh w;
+  // A frame round an empty middle: a box over the whole view reaches its strips.
+  ASSERT_NO_FATAL_FAILURE(remesh_in_window("data/samples/isat_part2.off", "remesh_show_miss", w, "SHOW_MISS=boundary SELECT_BOX=280,160"));
+  const std::string& log = w.log;
+  std::smatch m;
+  EXPECT_NE(log.find("misses boundary"), std::string::npos) << log;
   ASSERT_TRUE(std::regex_search(log, m, std::regex("framed the boundary miss at \\(([-0-9.]+), ([-0-9.]+), ([-0-9.]+)\\): ([0-9.]+) voxel"))) << log;
-  EXPECT_NEAR(std::stod(m[1]), 3210.6, 1.0);
-  EXPECT_NEAR(std::stod(m[2]), -1065.7, 1.0);
-  EXPECT_NEAR(std::stod(m[3]), -1227.8, 1.0);
+  EXPECT_NEAR(std::stod(m[1]), 7.5, 0.5);
+  EXPECT_NEAR(std::stod(m[2]), 18.1, 0.5);
+  EXPECT_NEAR(std::stod(m[3]), -40.0, 0.5);
   EXPECT_GT(std::stod(m[4]), 0.5);
 }
 

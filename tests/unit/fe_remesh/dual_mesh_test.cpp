@@ -115,6 +115,25 @@ TEST(DualMesh, ALineAlongACellFaceTakesOneRowOfNodes) {
   for (const auto& f : r.mesh.faces) EXPECT_GT(glm::length(face_normal(r.mesh, f)), 0.1) << "no collapsed element";
 }
 
+TEST(DualMesh, TwoLinesThroughOneRowOfCubesEachGetARowOfNodes) {
+  // A plate at z = 3.3 with two lines along y at x = 4.1 and 4.95 (a chamfer 0.85 voxel wide),
+  // both through the cubes x = 4: their node goes to the nearer line (4.1), and the nodes of the
+  // next column (x = 5.5), which no line crosses, to the other. Without that the line at 4.95 has
+  // no node within half a voxel.
+  DistanceVolume v = analytic({9, 6, 8}, [](const glm::dvec3& p) { return p.z - 3.3; });
+  v.feature_segments.push_back({glm::dvec3(4.1, -1, 3.3), glm::dvec3(4.1, 7, 3.3)});
+  v.feature_segments.push_back({glm::dvec3(4.95, -1, 3.3), glm::dvec3(4.95, 7, 3.3)});
+  for (int y = 0; y < 6; ++y) v.mark_feature({4, y, 3}, 0), v.mark_feature({4, y, 3}, 1);
+  const DualMeshResult r = extract_dual_mesh(v);
+  EXPECT_EQ(r.second_line_nodes, 5) << "one per row of cubes (y = 0.5 .. 4.5)";
+  EXPECT_EQ(r.feature_nodes, 10);
+  int first = 0, second = 0;
+  for (const auto& p : r.mesh.nodes) first += std::abs(p.x - 4.1) < 1e-9, second += std::abs(p.x - 4.95) < 1e-9;
+  EXPECT_EQ(first, 5);
+  EXPECT_EQ(second, 5);
+  for (const auto& f : r.mesh.faces) EXPECT_GT(face_normal(r.mesh, f).z, 0.1) << "no element collapsed or turned over";
+}
+
 TEST(QuadAdjust, ARegularGridKeepsEveryQuad) {
   QuadMesh m;
   for (int j = 0; j <= 5; ++j)
@@ -309,6 +328,24 @@ TEST(QuadAdjust, AnEdgeOfAlmostNoLengthInABadQuadIsCollapsed) {
   EXPECT_EQ(collapse_short_edges(mesh, 0.1), 0) << "nothing left to collapse";
 }
 
+TEST(QuadAdjust, AQuadFoldedFlatOntoALineLosesItsDiagonal) {
+  // Quad 0, 1, 2, 3 has its opposite corners 1 and 3 0.004 apart, all four nearly on the line
+  // y = 0 (corners of 0 and 180 degrees, as the stitch left one at ISat part 2's T-joint corner).
+  // Its diagonal collapses and it goes; the quads above and below keep four corners each, now
+  // sharing the edges 0-1 and 1-2.
+  QuadMesh mesh;
+  mesh.nodes = {{-1, 0, 0}, {0, 0.002, 0}, {1, 0, 0}, {0, -0.002, 0}, {-1, 1, 0}, {1, 1, 0}, {-1, -1, 0}, {1, -1, 0}};
+  mesh.faces = {{0, 3, 2, 1}, {0, 1, 5, 4}, {1, 2, 5, -1}, {0, 6, 7, 3}, {3, 7, 2, -1}};
+  EXPECT_EQ(collapse_short_edges(mesh, 0.1), 1);
+  ASSERT_EQ(mesh.faces.size(), 4u);
+  EXPECT_EQ(mesh.nodes.size(), 7u);
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& f : mesh.faces)
+    for (int k = 0; k < corner_count(f); ++k) ++directed[{f[k], f[(k + 1) % corner_count(f)]}];
+  for (const auto& [e, n] : directed) EXPECT_EQ(n, 1) << "edge " << e.first << "-" << e.second << " twice in one direction";
+  for (const auto& f : mesh.faces) EXPECT_GT(std::abs(face_normal(mesh, f).z), 0.1) << "no flat element left";
+}
+
 TEST(QuadAdjust, ATriangleAlonePairsWithTheRimThroughTheQuadsBetween) {
   // Triangle 0 1 2 and the quads 1 3 4 2, 3 5 6 4 beyond it: seven boundary edges, odd, so no
   // pairing of triangles alone gives all quads. The strip from the triangle's edge 1-2 to the rim
@@ -373,6 +410,39 @@ TEST(QuadAdjust, ASmallHoleInsideIsClosedByQuadsAndTheRimLoopIsLeft) {
     const ElementQuality e = quad_quality({mesh.nodes[std::size_t(q[0])], mesh.nodes[std::size_t(q[1])], mesh.nodes[std::size_t(q[2])], mesh.nodes[std::size_t(q[3])]});
     EXPECT_NEAR(e.min_angle_deg, 90, 1e-9) << "the two unit squares, not a fan across the hole";
   }
+}
+
+TEST(QuadAdjust, ASlitCutThroughThePartIsBridgedByQuadsOfTheMeshsOrientation) {
+  // A plate of 5 x 3 unit quads (normal +z) without the two upper quads of its middle column: a
+  // slit one wide and two deep, open at the top. Where the part lies there (the predicate), two
+  // quads bridge it, one a pass, and the plate is whole; where not, it stays open.
+  QuadMesh mesh;
+  for (int y = 0; y <= 3; ++y)
+    for (int x = 0; x <= 5; ++x) mesh.nodes.push_back({x, y, 0});
+  const auto n = [](int x, int y) { return std::int32_t(6 * y + x); };
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 5; ++x)
+      if (x != 2 || y == 0) mesh.faces.push_back({n(x, y), n(x + 1, y), n(x + 1, y + 1), n(x, y + 1)});
+  QuadMesh refused = mesh;
+  const auto never = [](const glm::dvec3&, const glm::dvec3&, const glm::dvec3&, const glm::dvec3&) { return false; };
+  EXPECT_EQ(bridge_rim_slits(refused, 1.25, never), 0);
+  EXPECT_EQ(refused.faces.size(), 13u);
+  int asked = 0;
+  const auto inside_the_plate = [&](const glm::dvec3& b, const glm::dvec3& a, const glm::dvec3& d, const glm::dvec3& c) {
+    ++asked;
+    const glm::dvec3 mid = 0.25 * (a + b + c + d);
+    return mid.x > 2 && mid.x < 3 && mid.y > 1 && mid.y < 3;
+  };
+  EXPECT_EQ(bridge_rim_slits(mesh, 1.25, inside_the_plate), 2);
+  EXPECT_GT(asked, 0);
+  ASSERT_EQ(mesh.faces.size(), 15u);
+  std::map<std::pair<int, int>, int> directed, undirected;
+  for (const auto& f : mesh.faces)
+    for (int k = 0; k < 4; ++k) ++directed[{f[k], f[(k + 1) % 4]}], ++undirected[{std::min(f[k], f[(k + 1) % 4]), std::max(f[k], f[(k + 1) % 4])}];
+  for (const auto& [e, c] : directed) EXPECT_EQ(c, 1) << "edge " << e.first << "-" << e.second << " twice in one direction";
+  int rim = 0;
+  for (const auto& [e, c] : undirected) rim += c == 1;
+  EXPECT_EQ(rim, 16) << "the whole plate's rim, 2 x (5 + 3)";
 }
 
 TEST(QuadAdjust, ANotchAtTheRimIsFilledByATriangleOfTheMeshsOrientation) {

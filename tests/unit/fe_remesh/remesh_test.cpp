@@ -298,6 +298,10 @@ TEST(Remesh, W1000Part1KeepsItsTabAtHalfTheMedianEdge) {
   EXPECT_GE(double(r.quads) / double(r.quads + r.trias), 0.98);
   EXPECT_EQ(r.out_of_range, r.out_of_range_at_sharp_corners) << "only where the part's own corner is sharper than 30 degrees";
   EXPECT_LE(r.out_of_range, 1);
+  // Near (3208, -1066, -1228) a neck 0.9 voxel wide runs between a hole and the rim: the trim cut
+  // the new mesh open across it (the rim 0.58 voxel off), and one quad bridges that slit.
+  EXPECT_EQ(r.slits_bridged, 1);
+  EXPECT_LE(r.boundary_distance, 0.5 * r.voxel_size);
 }
 
 TEST(Remesh, W1000Part3MeetsEveryBarOnAGridMovedByHalfAVoxel) {

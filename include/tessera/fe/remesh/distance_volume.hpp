@@ -100,6 +100,7 @@ class DistanceVolume {
   void mark_corner(const glm::ivec3& c, std::int32_t corner);
 
   std::vector<std::array<glm::dvec3, 2>> feature_segments;  // the part's feature edges (creases, part borders), as segments
+  std::vector<std::uint8_t> feature_segment_joins;          // per segment: 1 on a T-joint line or part border (sheets join there)
   std::vector<glm::dvec3> feature_corners;                  // feature corners (where lines meet or turn sharply)
   std::vector<std::array<glm::dvec3, 2>> boundary_segments; // the part's boundary edges, for the dual mesh's boundary repair
 

@@ -29,6 +29,7 @@ struct DualMeshResult {
   QuadMesh mesh;
   int cubes = 0;             // cubes with a piece of the isosurface
   int feature_nodes = 0;     // nodes moved onto a feature line
+  int second_line_nodes = 0;  // of those, nodes beside a cube two lines cross, moved onto the line its own node left
   int corner_nodes = 0;      // nodes moved onto a feature corner
   int boundary_nodes = 0;    // nodes put onto the part's boundary by the rim trim
   int rim_skipped = 0;       // elements the trim dropped: beyond the rim, or collapsed onto it

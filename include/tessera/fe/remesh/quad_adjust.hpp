@@ -83,6 +83,14 @@ int close_small_holes(QuadMesh& mesh, int max_nodes, const std::function<bool(st
 /// Nodes of a notch filled are not used for another. Returns how many were filled.
 int fill_rim_notches(QuadMesh& mesh, const std::function<bool(const glm::dvec3&, const glm::dvec3&, const glm::dvec3&)>& is_notch);
 
+/// Bridges each slit of the boundary, where the new mesh is cut open through the part: two
+/// boundary edges a -> b and c -> d (as the faces run) facing each other, b within `reach` of c
+/// and a of d, get the quad b, a, d, c where `is_slit(b, a, d, c)` says the part lies between
+/// them (the nearest pair for each edge). Nodes of a slit bridged are not used for another.
+/// Returns how many were bridged.
+int bridge_rim_slits(QuadMesh& mesh, double reach,
+                     const std::function<bool(const glm::dvec3&, const glm::dvec3&, const glm::dvec3&, const glm::dvec3&)>& is_slit);
+
 /// Drops the nodes no face uses, renumbering the faces.
 void drop_unused_nodes(QuadMesh& mesh);
 

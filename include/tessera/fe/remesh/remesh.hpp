@@ -69,6 +69,7 @@ struct RemeshResult : RemeshFigures {
   int rhombi_removed = 0;
   int triangles_paired = 0;  // quads made of two triangles
   int triangles_paired_with_rim = 0;  // triangles made quads by splitting the strip between them and the rim (quad_adjust.hpp)
+  int slits_bridged = 0;   // slits where the new mesh was cut open through a neck of the part, bridged by a quad (quad_adjust.hpp)
   int notches_filled = 0;  // notches where sheets meet the rim, filled by a triangle (quad_adjust.hpp)
   int holes_closed = 0;  // loops of a few nodes inside the part, away from its rim, closed (quad_adjust.hpp)
   int short_edges_collapsed = 0;  // edges under a tenth of a voxel (two nodes on one corner) collapsed after the repair
@@ -76,6 +77,7 @@ struct RemeshResult : RemeshFigures {
   int feature_diagonals_split = 0;  // quads folded along a feature line on their diagonal, split in two (quad_adjust.hpp)
   ShapeRepairResult shape_repair;  // of the elements still out of range after the relaxation
   int feature_nodes = 0, corner_nodes = 0, boundary_nodes = 0;
+  int second_line_nodes = 0;  // feature nodes beside a cube two lines cross (dual_mesh.hpp)
   int rim_folds = 0, rim_flat_corners = 0, rim_gaps_filled = 0;  // of the rim trim (DualMeshResult)
   int strip_elements = 0;  // elements kept across strips about a voxel wide (keep_strips)
   int flipped_shells = 0;  // of the original part, to orient it for the sign
