@@ -1,5 +1,7 @@
-// Holes of a few nodes the remesh leaves inside the part (where T-joint lines or creases meet at
-// a box corner the trim can cut a cube's pieces apart): their loops closed by quads.
+// Where the trim leaves the new mesh open inside the part: holes of a few nodes (T-joint lines or
+// creases meeting at a box corner can cut a cube's pieces apart), closed by quads; notches where
+// joined sheets meet the rim, filled by a triangle; slits across a neck narrower than a voxel,
+// bridged by quads.
 #include <algorithm>
 #include <unordered_map>
 

@@ -77,7 +77,13 @@ drag() {  # x0 y0 x1 y1, in 10 steps
   done
   sleep 0.2; xdotool mouseup 1; sleep 0.4
 }
-screenshot() { rm -f tessera-screenshot.png; press F12; for _ in $(seq 50); do [ -s tessera-screenshot.png ] && break; sleep 0.1; done; mv tessera-screenshot.png "$1"; step "screenshot $1"; }
+# Under load (a build beside the tests) the window may take seconds to write its picture.
+screenshot() {
+  rm -f tessera-screenshot.png; press F12
+  for _ in $(seq 200); do [ -s tessera-screenshot.png ] && break; sleep 0.1; done
+  [ -s tessera-screenshot.png ] || fail "no screenshot for $1 after 20 s"
+  sleep 0.2; mv tessera-screenshot.png "$1"; step "screenshot $1"
+}
 click_item() { wait_item "$1"; read -r ix iy < <(item "$1"); click "$ix" "$iy"; }
 # Clicks a widget until the log has a line matching $2 (3 tries): under load the items file may
 # still hold the place the widget had before the panel's layout changed.
