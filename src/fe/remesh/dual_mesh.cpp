@@ -198,7 +198,7 @@ DualMeshResult extract_dual_mesh(const DistanceVolume& vol, Progress& progress, 
   }
   // Two lines closer together than a voxel (a narrow chamfer's creases) cross one cube, whose
   // node went to the nearer: the other takes the nearest neighbour of that node that no line
-  // crosses, within 0.6 voxel, so each line has a row of nodes.
+  // crosses, within 0.8 voxel, so each line has a row of nodes.
   std::vector<std::pair<std::int32_t, glm::dvec3>> second;
   for (const auto& [n, to] : feature_moves) {
     if (!moved[n]) continue;
@@ -207,7 +207,7 @@ DualMeshResult extract_dual_mesh(const DistanceVolume& vol, Progress& progress, 
       if (s < vol.feature_segment_joins.size() && vol.feature_segment_joins[s]) continue;
       const auto& sg = vol.feature_segments[s];
       if (glm::length(closest_on_segment(to, sg[0], sg[1]) - to) < 0.05 * vol.voxel_size()) continue;  // the node is on it
-      double best = 0.6 * vol.voxel_size();
+      double best = 0.8 * vol.voxel_size();
       std::int32_t pick = -1;
       glm::dvec3 at(0.0);
       for (std::int32_t v : neighbours[n]) {

@@ -345,46 +345,37 @@ TEST(Remesh, W1000Part3MeetsEveryBarOnAGridMovedByHalfAVoxel) {
   EXPECT_EQ(again.grid_shift, r.grid_shift);
 }
 
-TEST(Remesh, W1000Part15KeepsBothCreasesOfItsChamferAtHalfTheVoxel) {
+TEST(Remesh, W1000Part15KeepsBothCreasesOfItsChamferAtItsMedianEdge) {
   // W1000 part 15 (676 elements) has a chamfer about 0.8 of its median-edge voxel (8.89) wide
-  // near (2855, -1003, -1598): its two creases share one row of nodes, so one of them stays 0.75
-  // voxel off on every grid. Half the voxel gives each crease its row (refine_creases).
+  // near (2855, -1003, -1598): both its creases cross one row of cubes, whose nodes go to one of
+  // them; the nodes beside, which no line crosses, go to the other (second-line nodes), so the
+  // part meets every bar at its median edge. Before, one crease stayed 0.75 voxel off on every
+  // grid and the part was remeshed at half the voxel (refine_creases: 2,456 quads).
   const W1000Part w = w1000_part(15);
   const FeModel& model = w.read.model;
   const std::vector<std::int32_t>& shells = w.shells;
   ASSERT_EQ(shells.size(), 676u);
-  RemeshParams same_voxel;
-  same_voxel.refine_creases = false;
-  const RemeshResult coarse = remesh_part(model, shells, {}, same_voxel);
-  ASSERT_TRUE(coarse.status.ok()) << coarse.status.message;
-  EXPECT_NEAR(coarse.voxel_size, 8.89, 0.01);
-  EXPECT_EQ(coarse.grids_tried, 8) << "every grid misses the crease";
-  EXPECT_GT(coarse.feature_distance, 0.5 * coarse.voxel_size);
-  EXPECT_EQ(coarse.refined_from, 0);
-
   const RemeshResult r = remesh_part(model, shells);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
-  std::printf("W1000 part 15: voxel %.3f (from %.3f), %d quads, %d triangles, creases %.2f voxel\n", r.voxel_size, r.refined_from, r.quads,
-              r.trias, r.feature_distance / r.voxel_size);
-  EXPECT_DOUBLE_EQ(r.refined_from, coarse.voxel_size);
-  EXPECT_DOUBLE_EQ(r.voxel_size, coarse.voxel_size / 2);
-  EXPECT_EQ(r.refined_because, "a crease missed");
+  std::printf("W1000 part 15: voxel %.3f, %d quads, %d triangles, %d second-line nodes, creases %.2f voxel\n", r.voxel_size, r.quads,
+              r.trias, r.second_line_nodes, r.feature_distance / r.voxel_size);
+  EXPECT_NEAR(r.voxel_size, 8.89, 0.01);
+  EXPECT_EQ(r.refined_from, 0);
+  EXPECT_GT(r.second_line_nodes, 5);
   EXPECT_TRUE(r.bars_missed.empty()) << r.bars_missed.front();
   EXPECT_LE(r.feature_distance, 0.5 * r.voxel_size);
   EXPECT_LE(r.boundary_distance, 0.5 * r.voxel_size);
   EXPECT_LE(std::max(r.hausdorff_to_original, r.hausdorff_from_original), r.voxel_size);
   EXPECT_GE(double(r.quads) / double(r.quads + r.trias), 0.98);
   EXPECT_EQ(r.out_of_range, 0);
-  ASSERT_FALSE(r.warnings.empty());
-  EXPECT_NE(r.warnings.front().find("a crease stays 0.75 voxel"), std::string::npos) << r.warnings.front();
 
   // A voxel the user gives is kept.
   VolumeParams given;
-  given.voxel_size = coarse.voxel_size;
+  given.voxel_size = 6.0;
   RemeshParams one_grid;
   one_grid.grid_tries = 1;
   const RemeshResult kept = remesh_part(model, shells, given, one_grid);
-  EXPECT_DOUBLE_EQ(kept.voxel_size, coarse.voxel_size);
+  EXPECT_DOUBLE_EQ(kept.voxel_size, 6.0);
   EXPECT_EQ(kept.refined_from, 0);
 }
 
