@@ -7,6 +7,7 @@
 
 #include "tessera/fe/quality/quality_metrics.hpp"
 #include "tessera/fe/remesh/quad_adjust.hpp"
+#include "tessera/fe/topology/topology.hpp"
 
 namespace tessera::fe {
 
@@ -35,26 +36,38 @@ std::vector<std::array<std::int32_t, 4>> pieces_of(const std::vector<std::int32_
   return out;
 }
 
+// The mesh's edges with how many faces use each, and its boundary: the half-edges a -> b, as the
+// faces run, of the edges one face uses (in face order).
+struct MeshRim {
+  std::unordered_map<std::uint64_t, int> uses;
+  std::vector<std::array<std::int32_t, 2>> half_edges;
+  int uses_of(std::int32_t a, std::int32_t b) const {
+    const auto it = uses.find(edge_key(a, b));
+    return it == uses.end() ? 0 : it->second;
+  }
+};
+
+MeshRim rim_of(const QuadMesh& mesh) {
+  MeshRim r;
+  for (const auto& f : mesh.faces) {
+    const int n = f[3] < 0 ? 3 : 4;
+    for (int k = 0; k < n; ++k) ++r.uses[edge_key(f[k], f[(k + 1) % n])];
+  }
+  for (const auto& f : mesh.faces) {
+    const int n = f[3] < 0 ? 3 : 4;
+    for (int k = 0; k < n; ++k)
+      if (r.uses[edge_key(f[k], f[(k + 1) % n])] == 1) r.half_edges.push_back({f[k], f[(k + 1) % n]});
+  }
+  return r;
+}
+
 }  // namespace
 
 int close_small_holes(QuadMesh& mesh, int max_nodes, const std::function<bool(std::span<const glm::dvec3>)>& is_hole) {
-  // Boundary half-edges a -> b (of one face, its edge used once); the hole's face runs b -> a.
-  std::unordered_map<std::uint64_t, int> uses;
-  const auto key = [](std::int32_t a, std::int32_t b) { return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b); };
-  for (const auto& f : mesh.faces) {
-    const int n = f[3] < 0 ? 3 : 4;
-    for (int k = 0; k < n; ++k) ++uses[key(std::min(f[k], f[(k + 1) % n]), std::max(f[k], f[(k + 1) % n]))];
-  }
+  // The hole's face runs against the boundary half-edges a -> b: b -> a.
   std::unordered_map<std::int32_t, std::int32_t> next;  // along the hole: b -> a
   std::unordered_map<std::int32_t, int> starts;         // boundary half-edges ending at a node
-  for (const auto& f : mesh.faces) {
-    const int n = f[3] < 0 ? 3 : 4;
-    for (int k = 0; k < n; ++k) {
-      const std::int32_t a = f[k], b = f[(k + 1) % n];
-      if (uses[key(std::min(a, b), std::max(a, b))] != 1) continue;
-      next[b] = a, ++starts[b];
-    }
-  }
+  for (const auto& [a, b] : rim_of(mesh).half_edges) next[b] = a, ++starts[b];
   std::unordered_map<std::int32_t, char> done;
   int closed = 0;
   for (const auto& [first, unused] : next) {
@@ -89,29 +102,17 @@ int close_small_holes(QuadMesh& mesh, int max_nodes, const std::function<bool(st
 }
 
 int fill_rim_notches(QuadMesh& mesh, const std::function<bool(const glm::dvec3&, const glm::dvec3&, const glm::dvec3&)>& is_notch) {
-  std::unordered_map<std::uint64_t, int> uses;
-  const auto key = [](std::int32_t a, std::int32_t b) { return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b); };
-  for (const auto& f : mesh.faces) {
-    const int n = f[3] < 0 ? 3 : 4;
-    for (int k = 0; k < n; ++k) ++uses[key(std::min(f[k], f[(k + 1) % n]), std::max(f[k], f[(k + 1) % n]))];
-  }
+  const MeshRim rim = rim_of(mesh);
   // Along the boundary as the faces run: into[b] = a for a face edge a -> b, out[b] = c for b -> c.
   std::unordered_map<std::int32_t, std::int32_t> into, out;
   std::unordered_map<std::int32_t, int> count;
-  for (const auto& f : mesh.faces) {
-    const int n = f[3] < 0 ? 3 : 4;
-    for (int k = 0; k < n; ++k) {
-      const std::int32_t a = f[k], b = f[(k + 1) % n];
-      if (uses[key(std::min(a, b), std::max(a, b))] != 1) continue;
-      out[a] = b, into[b] = a, ++count[a], ++count[b];
-    }
-  }
+  for (const auto& [a, b] : rim.half_edges) out[a] = b, into[b] = a, ++count[a], ++count[b];
   std::unordered_map<std::int32_t, char> used;  // a node of a notch filled: its neighbours' notches wait
   int filled = 0;
   for (const auto& [b, a] : into) {
     if (count[b] != 2 || !out.count(b) || used.count(b) || used.count(a)) continue;
     const std::int32_t c = out[b];
-    if (c == a || used.count(c) || uses.count(key(std::min(a, c), std::max(a, c)))) continue;  // a and c joined already
+    if (c == a || used.count(c) || rim.uses_of(a, c) > 0) continue;  // a and c joined already
     if (!is_notch(mesh.nodes[std::size_t(a)], mesh.nodes[std::size_t(b)], mesh.nodes[std::size_t(c)])) continue;
     mesh.faces.push_back({b, a, c, -1});  // against the faces beside it: b -> a and c -> b
     used[a] = used[b] = used[c] = 1;
@@ -126,18 +127,8 @@ using SlitTest = std::function<bool(const glm::dvec3&, const glm::dvec3&, const 
 
 // One pass of bridge_rim_slits: the quads it adds share no node.
 int bridge_slits_once(QuadMesh& mesh, double reach, const SlitTest& is_slit) {
-  std::unordered_map<std::uint64_t, int> uses;
-  const auto key = [](std::int32_t a, std::int32_t b) { return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b); };
-  for (const auto& f : mesh.faces) {
-    const int n = f[3] < 0 ? 3 : 4;
-    for (int k = 0; k < n; ++k) ++uses[key(std::min(f[k], f[(k + 1) % n]), std::max(f[k], f[(k + 1) % n]))];
-  }
-  std::vector<std::array<std::int32_t, 2>> rim;  // boundary half-edges a -> b, as the faces run
-  for (const auto& f : mesh.faces) {
-    const int n = f[3] < 0 ? 3 : 4;
-    for (int k = 0; k < n; ++k)
-      if (uses[key(std::min(f[k], f[(k + 1) % n]), std::max(f[k], f[(k + 1) % n]))] == 1) rim.push_back({f[k], f[(k + 1) % n]});
-  }
+  const MeshRim edges = rim_of(mesh);
+  const std::vector<std::array<std::int32_t, 2>>& rim = edges.half_edges;
   if (!(reach > 0) || rim.size() < 2) return 0;
   // Half-edges by the cell of their first node, cells `reach` wide.
   const auto cell = [&](const glm::dvec3& p) {
@@ -169,11 +160,8 @@ int bridge_slits_once(QuadMesh& mesh, double reach, const SlitTest& is_slit) {
             if (glm::length(pb - pc) > reach || glm::length(pa - pd) > reach || span >= best) continue;
             // A pair already joined by an edge along the slit's end (its bottom) shares it; not
             // across the inside of the mesh.
-            const auto joined = [&](std::int32_t u, std::int32_t v) {
-              const auto it = uses.find(key(std::min(u, v), std::max(u, v)));
-              return it == uses.end() ? 0 : it->second;
-            };
-            if (joined(a, d) > 1 || joined(b, c) > 1 || (joined(a, d) && joined(b, c))) continue;
+            const int ad = edges.uses_of(a, d), bc = edges.uses_of(b, c);
+            if (ad > 1 || bc > 1 || (ad && bc)) continue;
             if (!is_slit(pb, pa, pd, pc)) continue;
             best = span, best_c = c, best_d = d;
           }
