@@ -117,6 +117,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                                       {"out_of_range_after", r.shape_repair.out_of_range_after},
                                                       {"nodes_moved", r.shape_repair.nodes_moved},
                                                       {"pairs_resplit", r.shape_repair.pairs_resplit},
+                                                      {"triangles_merged", r.shape_repair.triangles_merged},
                                                       {"evaluations", r.shape_repair.evaluations}}},
                                     {"feature_nodes", r.feature_nodes},
                                     {"second_line_nodes", r.second_line_nodes},

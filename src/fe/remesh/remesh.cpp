@@ -145,6 +145,7 @@ void pair_with_rim(QuadMesh& mesh, const mend::PartGeometry& part, RemeshResult&
       ++r.triangles_paired_with_rim;
       r.shape_repair.out_of_range_after = again.out_of_range_after;
       r.shape_repair.nodes_moved += again.nodes_moved, r.shape_repair.pairs_resplit += again.pairs_resplit;
+      r.shape_repair.triangles_merged += again.triangles_merged;
       changed = true;  // the faces changed: find the candidates again
       break;
     }
@@ -299,6 +300,7 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
         r.shape_repair.evaluations += again.evaluations;
         r.shape_repair.out_of_range_after = again.out_of_range_after;
         r.shape_repair.nodes_moved += again.nodes_moved, r.shape_repair.pairs_resplit += again.pairs_resplit;
+        r.shape_repair.triangles_merged += again.triangles_merged;
       }
       if (params.pair_triangles) pair_with_rim(mesh, part, r, sp, progress);
       r.flat_quads_split += split_flat_quads(mesh);

@@ -84,6 +84,11 @@ class Mender {
   // Splits pairs of elements anew where one is out of range; returns the pairs changed.
   int resplit();
 
+  // Two triangles side by side, not across a crease, made one quad where moving the nodes round
+  // it (boundary nodes along the boundary) brings the quad within the limits and leaves every
+  // element there within them (or no worse). Returns the pairs merged.
+  int merge_triangles();
+
  private:
   std::unordered_map<std::uint64_t, int> edge_uses() const;
 

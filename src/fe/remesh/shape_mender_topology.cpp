@@ -275,4 +275,54 @@ std::vector<std::int32_t> Mender::polygon(const Face& a, const Face& b, std::int
   return out;
 }
 
+// Two triangles side by side, not across a crease, made one quad where moving the nodes round
+// it (boundary nodes along the boundary) brings the quad within the limits and leaves every
+// element there within them (or no worse). The pairing before the repair takes only quads
+// within the limits as they lie; a corner near 180 deg often needs no more than a node moved.
+// Returns the pairs merged.
+int Mender::merge_triangles() {
+  int merged = 0;
+  std::vector<std::uint64_t> tried;  // shared edges, each tried once
+  const double flat = std::cos(glm::radians(p_.feature_angle));
+  for (bool again = true; again;) {
+    again = false;
+    for (std::size_t f = 0; f < mesh_.faces.size() && !again; ++f) {
+      const Face F = mesh_.faces[f];
+      if (F[3] >= 0) continue;
+      for (int k = 0; k < 3 && !again; ++k) {
+        const std::int32_t u = F[std::size_t(k)], v = F[std::size_t((k + 1) % 3)];
+        if (std::find(tried.begin(), tried.end(), edge_key(u, v)) != tried.end()) continue;
+        int g = -1, sharing = 0;
+        for (int h : faces_at_[std::size_t(u)]) {
+          const Face& H = mesh_.faces[std::size_t(h)];
+          if (h != int(f) && std::find(H.begin(), H.end(), v) != H.end()) g = h, ++sharing;
+        }
+        if (sharing != 1 || mesh_.faces[std::size_t(g)][3] >= 0 || glm::dot(ref_[f], ref_[std::size_t(g)]) < flat) continue;
+        const std::vector<std::int32_t> poly = polygon(F, mesh_.faces[std::size_t(g)], u, v);
+        if (poly.size() != 4) continue;
+        tried.push_back(edge_key(u, v));
+        const std::vector<std::int32_t> round = nodes_round(poly, 1);
+        const double before = worst_at(round);
+        const Snapshot saved = snapshot();
+        // The quad takes face f's place, which removing g changes only where f is the last face.
+        const int q = f + 1 == mesh_.faces.size() ? g : int(f);
+        mesh_.faces[f] = {poly[0], poly[1], poly[2], poly[3]};
+        ref_[f] = glm::normalize(ref_[f] + ref_[std::size_t(g)]);
+        warp_limit_[f] = std::max(p_.max_warping, evaluate(int(f)).warping + 0.5);
+        remove_face(g);
+        for (int sweep = 0; sweep < 6; ++sweep)
+          for (std::int32_t w : round)
+            if (roles_[std::size_t(w)] != NodeRole::corner && roles_[std::size_t(w)] != NodeRole::unused) optimize(w);
+        const Eval e = evaluate(q);
+        if (e.score >= 0 && e.warping <= p_.max_warping && worst_at(round) >= std::min(0.0, before)) {
+          ++merged, again = true;
+        } else {
+          restore(saved);
+        }
+      }
+    }
+  }
+  return merged;
+}
+
 }  // namespace tessera::fe::mend

@@ -10,6 +10,7 @@
 
 #include "tessera/fe/quality/quality_metrics.hpp"
 #include "tessera/fe/remesh/remesh.hpp"
+#include "tessera/fe/remesh/quad_adjust.hpp"
 #include "tessera/fe/remesh/shape_repair.hpp"
 #include "tessera/io/fe/fe_io.hpp"
 #include "fe_test_meshes.hpp"
@@ -101,6 +102,73 @@ TEST(ShapeRepair, AnElementOverANotchOfThePartGoes) {
   EXPECT_EQ(out_of_range(q), 0);
   const RemeshFigures f = measure_remesh(q, notched, {});
   EXPECT_LT(f.boundary_distance, 1e-9) << "the new rim is the notched one";
+}
+
+TEST(ShapeRepair, TwoTrianglesBecomeAQuadOnceANodeMoves) {
+  // A 4 x 4 plate with quad (1,1)-(2,2) two triangles, their far corner (2,2) pulled in to
+  // (1.6,1.6): every element is within 30..150 degrees, the two triangles as one quad are not
+  // (157 degrees at that corner), so the pairing refuses them.
+  const FeModel plate = test::plate_of_quads(4, 4);
+  QuadMesh q = mesh_of(plate);
+  const std::int32_t a = 6, b = 7, c = 12, d = 11;  // the quad's corners (1,1) (2,1) (2,2) (1,2)
+  ASSERT_EQ(q.faces[5], (std::array<std::int32_t, 4>{a, b, c, d}));
+  q.faces[5] = {a, b, c, -1};
+  q.faces.push_back({a, c, d, -1});
+  q.nodes[std::size_t(c)] = {1.6, 1.6, 0.37};
+  ASSERT_EQ(out_of_range(q), 0);
+  QuadMesh paired = q;
+  ASSERT_EQ(pair_triangles(paired), 0) << "the quad as it lies is out of range";
+
+  const ShapeRepairResult r = repair_shapes(q, plate, {}, 1.0);
+  EXPECT_EQ(r.triangles_merged, 1);
+  EXPECT_EQ(q.faces.size(), 16u);
+  EXPECT_TRUE(std::all_of(q.faces.begin(), q.faces.end(), [](const auto& f) { return f[3] >= 0; })) << "quads only";
+  EXPECT_EQ(out_of_range(q), 0);
+  for (const glm::dvec3& p : q.nodes) EXPECT_NEAR(p.z, 0.37, 1e-9) << "on the part";
+  EXPECT_GT(glm::length(q.nodes[std::size_t(c)] - glm::dvec3(1.6, 1.6, 0.37)), 0.1) << "the corner moved out";
+  // Rim nodes may slide along the rim, corners stay.
+  for (std::size_t w = 0; w < q.nodes.size(); ++w) {
+    const int i = int(w % 5), j = int(w / 5);
+    if (i == 0 || i == 4) EXPECT_EQ(q.nodes[w].x, double(i)) << "rim node " << w;
+    if (j == 0 || j == 4) EXPECT_EQ(q.nodes[w].y, double(j)) << "rim node " << w;
+    if ((i == 0 || i == 4) && (j == 0 || j == 4)) EXPECT_EQ(q.nodes[w], plate.node_position(w)) << "corner " << w;
+  }
+}
+
+TEST(ShapeRepair, TwoTrianglesAcrossACreaseStayTwo) {
+  // The same pair with the plate folded by 60 degrees along their shared edge's line x = y: a
+  // quad there would fold across the crease.
+  FeModel plate = test::plate_of_quads(4, 4);
+  QuadMesh q = mesh_of(plate);
+  const auto fold = [](glm::dvec3 p) {
+    if (p.y > p.x) {  // the half above the line turns about it
+      const glm::dvec3 axis = glm::normalize(glm::dvec3(1, 1, 0));
+      const glm::dvec3 o(0, 0, 0.37), r = p - o;
+      const glm::dvec3 along = glm::dot(r, axis) * axis, across = r - along;
+      const double t = glm::radians(60.0);
+      p = o + along + std::cos(t) * across + std::sin(t) * glm::length(across) * glm::dvec3(0, 0, 1);
+    }
+    return p;
+  };
+  FeModel folded;
+  folded.push_part({.id = 1, .name = "folded"});
+  for (std::size_t v = 0; v < plate.node_count(); ++v) folded.push_node(std::int64_t(v + 1), fold(plate.node_position(v)));
+  for (std::size_t s = 0; s < plate.shell_count(); ++s) {
+    const auto k = plate.shell_corners(s);
+    // The quads the line crosses are two triangles along it, in the part and in the mesh.
+    if (s % 5 == 0) {
+      folded.push_shell(std::int64_t(2 * s + 1), 0, {k[0], k[1], k[2]}, "CTRIA3");
+      folded.push_shell(std::int64_t(2 * s + 2), 0, {k[0], k[2], k[3]}, "CTRIA3");
+    } else {
+      folded.push_shell(std::int64_t(2 * s + 1), 0, {k[0], k[1], k[2], k[3]}, "CQUAD4");
+    }
+  }
+  folded.finish_read(nullptr);
+  q = mesh_of(folded);
+  const std::size_t before = q.faces.size();
+  const ShapeRepairResult r = repair_shapes(q, folded, {}, 1.0);
+  EXPECT_EQ(r.triangles_merged, 0);
+  EXPECT_EQ(q.faces.size(), before);
 }
 
 TEST(ShapeRepair, ElementsWithinTheLimitsStayAsTheyAre) {

@@ -222,6 +222,26 @@ TEST(Sheets, ISatPart38sBracketsAreJoinedByQuadsAndTheDishMeetsEveryBar) {
   EXPECT_TRUE(missed.empty()) << missed.front();
 }
 
+TEST(Sheets, ISatPart46sDishesMergeTrianglePairsAtTheirRims) {
+  // Two ribbed dishes (eight sheets between T-joint lines, six kept as they were). Where the grid
+  // meets the round rims, two triangles side by side would make a quad with a corner of 165..170
+  // degrees; the shape repair merges such a pair where moving the nodes round it mends that
+  // corner (9 triangles before, 7 now: 96.8% quads, still under the 98% bar).
+  const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__ISat_Dploy_Sm.dat"));
+  const std::vector<std::int32_t> shells = test::shells_of_part(read.model, 46);
+  ASSERT_EQ(shells.size(), 188u);
+  const RemeshResult r = remesh_part(read.model, shells);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  std::printf("ISat part 46: %d quads, %d triangles, %d pairs merged, angles %.1f .. %.1f, boundary %.2f voxel\n", r.quads, r.trias,
+              r.shape_repair.triangles_merged, r.min_angle_deg, r.max_angle_deg, r.boundary_distance / r.voxel_size);
+  EXPECT_GE(r.shape_repair.triangles_merged, 1);
+  EXPECT_LE(r.trias, 7);
+  EXPECT_EQ(r.out_of_range, 0);
+  EXPECT_LE(r.boundary_distance, 0.5 * r.voxel_size);
+  EXPECT_LE(r.feature_distance, 0.5 * r.voxel_size);
+  EXPECT_LE(r.hausdorff_from_original, r.voxel_size);
+}
+
 TEST(Sheets, WingboxStringersOneElementWideAreRemeshedAsStrips) {
   // Wingbox part 4: eight separate stringer flanges, each 2 x 32 elements of 3 mm at a 3 mm
   // median edge, so no row of quads fits between the rims. Each is remeshed as a strip (rim to

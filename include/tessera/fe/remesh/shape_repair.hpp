@@ -7,6 +7,8 @@
 // further is not taken. Where moving nodes is not enough, the element and a neighbour are split
 // anew (the polygon of the two, along another diagonal: two triangles, a triangle and a quad, or
 // two quads, never more triangles than before). Elements within the limits stay as they are.
+// Last, two triangles side by side become a quad where the node moves can bring it within the
+// limits: a quad the pairing refused (a corner near 180 deg at a curved rim) often can be.
 #include <cstdint>
 #include <span>
 
@@ -28,6 +30,7 @@ struct ShapeRepairResult {
   int out_of_range_before = 0, out_of_range_after = 0;  // elements outside the angle limits
   int nodes_moved = 0;
   int pairs_resplit = 0;  // element pairs split anew
+  int triangles_merged = 0;  // triangle pairs made quads once the nodes round them moved
   int rim_nodes_added = 0;  // on boundary edges cutting across the part's boundary
   int overhangs_removed = 0;  // boundary elements lying off the part
   int coincident_merged = 0;  // corners of one element at one spot, made one node first
