@@ -117,7 +117,8 @@ double worst_excess(const QuadMesh& mesh) {
 
 // The triangles left pair with the rim (quad_adjust.hpp), each tried on a copy and kept where
 // the repair then leaves no more elements out of range than before, the worst no worse.
-void pair_with_rim(QuadMesh& mesh, const mend::PartGeometry& part, RemeshResult& r, const ShapeRepairParams& sp, Progress& progress) {
+void pair_with_rim(QuadMesh& mesh, const mend::PartGeometry& part, RemeshResult& r, ShapeRepairParams sp, Progress& progress) {
+  sp.merge_triangles = false;  // the repair before merged what it could; each try repairs the whole mesh again
   std::vector<glm::dvec3> tried;  // centroids: face indices change as the repair splits and drops elements
   double excess = worst_excess(mesh);
   // Each try copies and repairs the whole mesh: the elements tried add up to at most kRimWork.

@@ -84,9 +84,10 @@ class Mender {
   // Splits pairs of elements anew where one is out of range; returns the pairs changed.
   int resplit();
 
-  // Two triangles side by side, not across a crease, made one quad where moving the nodes round
-  // it (boundary nodes along the boundary) brings the quad within the limits and leaves every
-  // element there within them (or no worse). Returns the pairs merged.
+  // Two triangles, side by side or with up to two quads beside them, none across a crease: the
+  // polygon of the set split into quads where moving the nodes round it (boundary nodes along
+  // the boundary) brings the quads within the limits and leaves every element there within
+  // them (or no worse). shape_mender_merge.cpp. Returns the triangle pairs made quads.
   int merge_triangles();
 
  private:

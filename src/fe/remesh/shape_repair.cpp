@@ -67,7 +67,7 @@ ShapeRepairResult repair_shapes(QuadMesh& mesh, const PartGeometry& part, double
     r.pairs_resplit += split;
     if (split == 0) break;
   }
-  r.triangles_merged = mender.merge_triangles();
+  if (params.merge_triangles) r.triangles_merged = mender.merge_triangles();
   r.out_of_range_after = mender.out_of_range();
   r.evaluations = mender.evaluations();
   // The nodes merged and rim corners dropped (renumbering only then, so a mesh mended by moves keeps its numbers).

@@ -222,11 +222,12 @@ TEST(Sheets, ISatPart38sBracketsAreJoinedByQuadsAndTheDishMeetsEveryBar) {
   EXPECT_TRUE(missed.empty()) << missed.front();
 }
 
-TEST(Sheets, ISatPart46sDishesMergeTrianglePairsAtTheirRims) {
+TEST(Sheets, ISatPart46sDishesMakeTheirRimTrianglesQuads) {
   // Two ribbed dishes (eight sheets between T-joint lines, six kept as they were). Where the grid
-  // meets the round rims, two triangles side by side would make a quad with a corner of 165..170
-  // degrees; the shape repair merges such a pair where moving the nodes round it mends that
-  // corner (9 triangles before, 7 now: 96.8% quads, still under the 98% bar).
+  // meets the round rims, two triangles side by side, or a quad apart, would make quads with a
+  // corner of 165..170 degrees; the shape repair splits their polygon into quads where moving
+  // the nodes round it (rim nodes along the rim) mends that corner. 9 triangles before, 5 now:
+  // 97.7% quads, still under the 98% bar (two of the five lie on a flange lower than a voxel).
   const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__ISat_Dploy_Sm.dat"));
   const std::vector<std::int32_t> shells = test::shells_of_part(read.model, 46);
   ASSERT_EQ(shells.size(), 188u);
@@ -234,8 +235,8 @@ TEST(Sheets, ISatPart46sDishesMergeTrianglePairsAtTheirRims) {
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   std::printf("ISat part 46: %d quads, %d triangles, %d pairs merged, angles %.1f .. %.1f, boundary %.2f voxel\n", r.quads, r.trias,
               r.shape_repair.triangles_merged, r.min_angle_deg, r.max_angle_deg, r.boundary_distance / r.voxel_size);
-  EXPECT_GE(r.shape_repair.triangles_merged, 1);
-  EXPECT_LE(r.trias, 7);
+  EXPECT_GE(r.shape_repair.triangles_merged, 2);
+  EXPECT_LE(r.trias, 5);
   EXPECT_EQ(r.out_of_range, 0);
   EXPECT_LE(r.boundary_distance, 0.5 * r.voxel_size);
   EXPECT_LE(r.feature_distance, 0.5 * r.voxel_size);

@@ -7,8 +7,9 @@
 // further is not taken. Where moving nodes is not enough, the element and a neighbour are split
 // anew (the polygon of the two, along another diagonal: two triangles, a triangle and a quad, or
 // two quads, never more triangles than before). Elements within the limits stay as they are.
-// Last, two triangles side by side become a quad where the node moves can bring it within the
-// limits: a quad the pairing refused (a corner near 180 deg at a curved rim) often can be.
+// Last, two triangles side by side or up to two quads apart become quads (their polygon split
+// anew) where the node moves can bring those within the limits: the pairing before the repair
+// refuses quads out of the limits as they lie (a corner near 180 deg at a curved rim).
 #include <cstdint>
 #include <span>
 
@@ -24,6 +25,7 @@ struct ShapeRepairParams {
   double feature_angle = 30;  // creases of the mesh (element normals differing more) slide along the part's, deg
   double rim_reach = 0.4;   // a boundary edge whose middle lies farther from the part's boundary gets a node there [element sizes]
   int rounds = 4;           // of node moves then splits
+  bool merge_triangles = true;  // then triangle pairs made quads with node moves (shape_mender_merge.cpp)
 };
 
 struct ShapeRepairResult {
