@@ -376,6 +376,59 @@ TEST(QuadAdjust, ATriangleAlonePairsWithTheRimThroughTheQuadsBetween) {
   EXPECT_EQ(pair_triangles_with_rim(mesh), 0) << "no triangle left";
 }
 
+TEST(QuadAdjust, AStripToTheRimSplitsAFlangeOneElementHighOnTheWay) {
+  // The triangle 0 1 2 and quads 1 3 4 2, 3 5 6 4 as above, with a flange one element high
+  // standing on edge 3-4 (a T-joint line: three elements share it), its top 7-8 a rim. The strip
+  // goes on across the line in the quad of the sheet's plane; the flange is split too, from the
+  // node on its foot to one in the middle of its top.
+  QuadMesh mesh;
+  mesh.nodes = {{0, 0.5, 0}, {1, 0, 0}, {1, 1, 0}, {2, 0, 0}, {2, 1, 0}, {3, 0, 0}, {3, 1, 0}, {2, 0, 1}, {2, 1, 1}};
+  mesh.faces = {{0, 1, 2, -1}, {1, 3, 4, 2}, {3, 5, 6, 4}, {4, 3, 7, 8}};
+  ASSERT_TRUE(pair_triangle_with_rim(mesh, 0));
+  EXPECT_EQ(mesh.faces.size(), 7u) << "the triangle a quad, two strip quads and the flange each two";
+  for (const auto& f : mesh.faces) EXPECT_GE(f[3], 0) << "every element a quad";
+  EXPECT_EQ(mesh.nodes.size(), 13u);
+  // The node on the line is a corner of both strip halves on each side and both flange halves.
+  const auto at = [&](const glm::dvec3& p) {
+    for (std::size_t v = 0; v < mesh.nodes.size(); ++v)
+      if (glm::length(mesh.nodes[v] - p) < 1e-12) return std::int32_t(v);
+    return std::int32_t(-1);
+  };
+  const std::int32_t foot = at({2, 0.5, 0}), top = at({2, 0.5, 1});
+  ASSERT_GE(foot, 0);
+  ASSERT_GE(top, 0) << "the flange's top has a node in its middle";
+  int at_foot = 0, at_top = 0;
+  for (const auto& f : mesh.faces) {
+    at_foot += std::count(f.begin(), f.end(), foot);
+    at_top += std::count(f.begin(), f.end(), top);
+  }
+  EXPECT_EQ(at_foot, 6);
+  EXPECT_EQ(at_top, 2);
+  EXPECT_EQ(pair_triangles_with_rim(mesh), 0) << "no triangle left";
+}
+
+TEST(QuadAdjust, AStripBetweenTwoTrianglesMakesBothQuads) {
+  // Triangles 0 1 2 and 3 5 4 with the quad 1 3 4 2 between: the strip from the first ends at
+  // the second, which takes the node on edge 3-4; no rim node is added.
+  QuadMesh mesh;
+  mesh.nodes = {{0, 0.5, 0}, {1, 0, 0}, {1, 1, 0}, {2, 0, 0}, {2, 1, 0}, {3, 0.5, 0}};
+  mesh.faces = {{0, 1, 2, -1}, {1, 3, 4, 2}, {3, 5, 4, -1}};
+  ASSERT_TRUE(pair_triangle_with_rim(mesh, 0));
+  EXPECT_EQ(mesh.faces.size(), 4u);
+  EXPECT_EQ(mesh.nodes.size(), 8u);
+  std::map<std::pair<std::int32_t, std::int32_t>, int> directed;
+  for (const auto& f : mesh.faces) {
+    ASSERT_GE(f[3], 0) << "every element a quad";
+    for (int k = 0; k < 4; ++k) ++directed[{f[std::size_t(k)], f[std::size_t((k + 1) % 4)]}];
+  }
+  int boundary = 0;
+  for (const auto& [e, n] : directed) {
+    EXPECT_EQ(n, 1) << "an edge twice in one direction: faces turned over";
+    if (!directed.count({e.second, e.first})) ++boundary;
+  }
+  EXPECT_EQ(boundary, 6) << "the rim as it was";
+}
+
 TEST(QuadAdjust, ASmallHoleInsideIsClosedByQuadsAndTheRimLoopIsLeft) {
   // A 4 x 4 plate of unit quads without the two quads (1..3, 1..2): a hole of 6 nodes inside, the
   // rim a loop of 16. The hole closes by two quads of the same orientation as the plate, every

@@ -222,25 +222,27 @@ TEST(Sheets, ISatPart38sBracketsAreJoinedByQuadsAndTheDishMeetsEveryBar) {
   EXPECT_TRUE(missed.empty()) << missed.front();
 }
 
-TEST(Sheets, ISatPart46sDishesMakeTheirRimTrianglesQuads) {
-  // Two ribbed dishes (eight sheets between T-joint lines, six kept as they were). Where the grid
-  // meets the round rims, two triangles side by side, or a quad apart, would make quads with a
-  // corner of 165..170 degrees; the shape repair splits their polygon into quads where moving
-  // the nodes round it (rim nodes along the rim) mends that corner. 9 triangles before, 5 now:
-  // 97.7% quads, still under the 98% bar (two of the five lie on a flange lower than a voxel).
+TEST(Sheets, ISatPart46sRibbedDishesMeetEveryBar) {
+  // Two dishes with flanges one element high standing on them (eight sheets between T-joint
+  // lines, six kept as they were). Two mendings leave 3 triangles of 237 (9 before):
+  // - where the grid meets the round rims, two triangles side by side or a quad apart would
+  //   make quads with a corner of 165..170 degrees: the shape repair splits their polygon into
+  //   quads where moving the nodes round it (rim nodes along the rim) mends that corner;
+  // - a triangle alone between flanges pairs through a strip that crosses them (each flange
+  //   element split foot to top), to the rim or to another triangle.
   const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__ISat_Dploy_Sm.dat"));
   const std::vector<std::int32_t> shells = test::shells_of_part(read.model, 46);
   ASSERT_EQ(shells.size(), 188u);
   const RemeshResult r = remesh_part(read.model, shells);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
-  std::printf("ISat part 46: %d quads, %d triangles, %d pairs merged, angles %.1f .. %.1f, boundary %.2f voxel\n", r.quads, r.trias,
-              r.shape_repair.triangles_merged, r.min_angle_deg, r.max_angle_deg, r.boundary_distance / r.voxel_size);
-  EXPECT_GE(r.shape_repair.triangles_merged, 2);
-  EXPECT_LE(r.trias, 5);
-  EXPECT_EQ(r.out_of_range, 0);
-  EXPECT_LE(r.boundary_distance, 0.5 * r.voxel_size);
-  EXPECT_LE(r.feature_distance, 0.5 * r.voxel_size);
-  EXPECT_LE(r.hausdorff_from_original, r.voxel_size);
+  std::printf("ISat part 46: %d quads, %d triangles, %d pairs merged, %d paired by strips, angles %.1f .. %.1f, boundary %.2f voxel\n", r.quads,
+              r.trias, r.shape_repair.triangles_merged, r.triangles_paired_with_rim, r.min_angle_deg, r.max_angle_deg,
+              r.boundary_distance / r.voxel_size);
+  EXPECT_GE(r.shape_repair.triangles_merged, 1);
+  EXPECT_GE(r.triangles_paired_with_rim, 2);
+  EXPECT_LE(r.trias, 3);
+  const std::vector<std::string> missed = bars_missed(r, r.voxel_size);
+  EXPECT_TRUE(missed.empty()) << missed.front();
 }
 
 TEST(Sheets, WingboxStringersOneElementWideAreRemeshedAsStrips) {

@@ -41,16 +41,19 @@ int pair_triangles_through_quads(QuadMesh& mesh, int max_quads = 4);
 /// mesh of quads has an even number of boundary edges, so a part whose rim has an odd number
 /// keeps one triangle however the others pair; this adds the rim node it lacks. The new node of
 /// the triangle lies on its old edge (a corner of 180 degrees) for the shape repair to move.
-/// Strips stop at triangles and at edges of three or more elements. Returns how many triangles
-/// became quads.
-int pair_triangles_with_rim(QuadMesh& mesh, int max_quads = 6);
+/// A strip that meets another triangle ends there, and that triangle gets the last node (two
+/// triangles in regions a T-joint line or a crease keeps apart from any pairing). A strip crosses
+/// a T-joint line where the elements standing on it are quads one element high (their opposite
+/// edge on the rim): each is split in two, foot to top, and the strip goes on in the element most
+/// nearly in its plane. Returns how many triangles became quads.
+int pair_triangles_with_rim(QuadMesh& mesh, int max_quads = 12);
 
 /// The same for triangle `t` (a face index) alone; false where it is no triangle or has no strip
 /// to the rim.
-bool pair_triangle_with_rim(QuadMesh& mesh, int t, int max_quads = 6);
+bool pair_triangle_with_rim(QuadMesh& mesh, int t, int max_quads = 12);
 
 /// The triangles (face indices) of `mesh` that pair_triangle_with_rim would make quads.
-std::vector<int> triangles_with_strip_to_rim(const QuadMesh& mesh, int max_quads = 6);
+std::vector<int> triangles_with_strip_to_rim(const QuadMesh& mesh, int max_quads = 12);
 
 /// Splits each quad whose diagonal runs along one of `lines` (within `tolerance`) into the two
 /// triangles on either side of it: where a crease or T-joint line crosses the grid diagonally,
