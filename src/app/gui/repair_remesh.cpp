@@ -203,8 +203,10 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
     note_item(gui, "repair.remesh.report");
     if (r.refined_from > 0)
       ImGui::TextWrapped("voxel halved from %.4g: at the median edge's voxel %s (%s; a voxel size given is kept)", r.refined_from,
-                         r.refined_because == "strips lost" ? "strips were lost" : "a crease was missed on every grid",
-                         r.refined_because == "strips lost" ? "Refine lost" : "Refine creases");
+                         r.refined_because == "strips lost"        ? "strips were lost"
+                         : r.refined_because == "a crease missed" ? "a crease was missed on every grid"
+                                                                   : "every grid left the quads under 98%",
+                         r.refined_because == "strips lost" ? "Refine lost" : r.refined_because == "a crease missed" ? "Refine creases" : "Refine quads");
     if (r.grid_shift != glm::dvec3(0.0))
       ImGui::TextWrapped("voxel grid moved by (%g, %g, %g) voxels: it misses fewer quality bars (%d grids tried; Grid tries)", r.grid_shift.x,
                          r.grid_shift.y, r.grid_shift.z, r.grids_tried);

@@ -402,24 +402,33 @@ RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> she
   }
   // Two creases, or a crease and the rim, closer than a voxel share one row of nodes, so one of
   // them is off on every grid; half the voxel gives each its own row, as refine_lost does for
-  // strips. Only a part whose finer remesh (about four times the work) fits the grid budget.
-  if (params.refine_creases && !volume.voxel_size && best.status.ok() && best.refined_from == 0 && best.feature_edges > 0 &&
-      best.feature_distance > RemeshBars{}.feature * best.voxel_size && 4 * first <= kGridWork) {
+  // strips. Creases and rims a few voxels apart (a small part's box corners and pointed fins)
+  // split quads into triangles on every grid; half the voxel gives them quads between. Only a
+  // part whose finer remesh (about four times the work) fits the grid budget.
+  const bool crease_missed = params.refine_creases && best.feature_edges > 0 && best.feature_distance > RemeshBars{}.feature * best.voxel_size;
+  const bool quads_missed = params.refine_quads && double(best.quads) < RemeshBars{}.quad_share * double(best.quads + best.trias);
+  if ((crease_missed || quads_missed) && !volume.voxel_size && best.status.ok() && best.refined_from == 0 && 4 * first <= kGridWork) {
     VolumeParams finer = volume;
     finer.voxel_size = best.voxel_size / 2;
-    progress.set_stage("remesh at half the voxel: a crease missed");
+    progress.set_stage(crease_missed ? "remesh at half the voxel: a crease missed" : "remesh at half the voxel: quads under the bar");
     RemeshResult r = remesh_at(model, shells, finer, params, progress, best.fold_edges > 0);
     if (r.status.code == StatusCode::cancelled) return r;
     if (r.status.ok()) {
       r.bars_missed = bars_missed(r, r.voxel_size);
       if (r.bars_missed.size() < best.bars_missed.size()) {
         char line[320];
-        std::snprintf(line, sizeof line,
-                      "at the median edge's voxel %.4g a crease stays %.2f voxel from the new mesh's feature lines on every grid "
-                      "tried (creases closer together, or to the rim, than a voxel): remeshed at half that voxel, %.4g (a "
-                      "voxel_size given is kept as it is)",
-                      best.voxel_size, best.feature_distance / best.voxel_size, r.voxel_size);
-        mark_refined(r, best.voxel_size, "a crease missed", line);
+        if (crease_missed)
+          std::snprintf(line, sizeof line,
+                        "at the median edge's voxel %.4g a crease stays %.2f voxel from the new mesh's feature lines on every grid "
+                        "tried (creases closer together, or to the rim, than a voxel): remeshed at half that voxel, %.4g (a "
+                        "voxel_size given is kept as it is)",
+                        best.voxel_size, best.feature_distance / best.voxel_size, r.voxel_size);
+        else
+          std::snprintf(line, sizeof line,
+                        "at the median edge's voxel %.4g every grid tried leaves %.1f%% quads (creases and rims a few voxels apart "
+                        "split quads into triangles): remeshed at half that voxel, %.4g (a voxel_size given is kept as it is)",
+                        best.voxel_size, 100.0 * best.quads / std::max(1, best.quads + best.trias), r.voxel_size);
+        mark_refined(r, best.voxel_size, crease_missed ? "a crease missed" : "quads under the bar", line);
         r.grid_shift = volume.grid_shift, r.grids_tried = best.grids_tried;
         best = std::move(r);
       }

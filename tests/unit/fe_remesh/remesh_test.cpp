@@ -345,6 +345,32 @@ TEST(Remesh, W1000Part3MeetsEveryBarOnAGridMovedByHalfAVoxel) {
   EXPECT_EQ(again.grid_shift, r.grid_shift);
 }
 
+TEST(Remesh, ISatPart34sStrutMeetsEveryBarAtHalfItsMedianEdge) {
+  // ISat part 34 (88 elements): a column of box section on four pointed fins, its top about two
+  // median-edge voxels (2.89) wide. At that voxel the box's corners and the fins' tips split
+  // quads into triangles on every grid (97.9% quads); half the voxel gives them quads between
+  // (refine_quads).
+  const io::FeReadResult read = io::read_fe_file(test::shared_data("fe/pynastran__ISat_Dploy_Sm.dat"));
+  const std::vector<std::int32_t> shells = test::shells_of_part(read.model, 34);
+  ASSERT_EQ(shells.size(), 88u);
+  const RemeshResult r = remesh_part(read.model, shells);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  std::printf("ISat part 34: voxel %.3f (from %.3f, %s), %d quads, %d triangles\n", r.voxel_size, r.refined_from, r.refined_because.c_str(),
+              r.quads, r.trias);
+  EXPECT_NEAR(r.refined_from, 2.893, 0.001);
+  EXPECT_DOUBLE_EQ(r.voxel_size, r.refined_from / 2);
+  EXPECT_EQ(r.refined_because, "quads under the bar");
+  EXPECT_TRUE(r.bars_missed.empty()) << r.bars_missed.front();
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings[0].find("remeshed at half that voxel"), std::string::npos) << r.warnings[0];
+
+  RemeshParams median;
+  median.refine_quads = false;
+  const RemeshResult coarse = remesh_part(read.model, shells, {}, median);
+  EXPECT_EQ(coarse.refined_from, 0);
+  EXPECT_LT(double(coarse.quads) / double(coarse.quads + coarse.trias), 0.98) << "the median edge misses the quads bar";
+}
+
 TEST(Remesh, W1000Part15KeepsBothCreasesOfItsChamferAtItsMedianEdge) {
   // W1000 part 15 (676 elements) has a chamfer about 0.8 of its median-edge voxel (8.89) wide
   // near (2855, -1003, -1598): both its creases cross one row of cubes, whose nodes go to one of

@@ -30,6 +30,7 @@ struct RemeshParams {
   bool refine_lost = true;    // without a voxel_size: where the default voxel loses strips, remesh once at half of it (kept if that covers the part)
   bool split_folds = true;     // where the part folds back onto itself (a wedge under 30 deg) and loses its tip, remesh its two sides apart
   bool refine_creases = true; // without a voxel_size: where every grid misses a crease, remesh once at half the voxel (kept if it misses fewer bars)
+  bool refine_quads = true;   // the same where every grid leaves the quads under 98% (features a few voxels apart on a small part)
   int grid_tries = 8;         // where a bar is missed, remesh on grids moved by half a voxel (up to this many grids in all); the one missing fewest kept
 };
 
@@ -51,6 +52,10 @@ inline const FieldTable<RemeshParams> remesh_fields{"remesh", "Quad remeshing th
                                          "without a voxel_size: where every grid tried misses a crease (two creases, or a crease and the rim, "
                                          "closer than a voxel), remesh once at half the voxel and keep it if it misses fewer bars (parts of up "
                                          "to about 2,500 elements)"),
+    field<&RemeshParams::refine_quads>("refine_quads", "",
+                                       "without a voxel_size: where every grid tried leaves the quads under 98% (creases and rims a few "
+                                       "voxels apart, which split quads into triangles), remesh once at half the voxel and keep it if it "
+                                       "misses fewer bars (parts of up to about 2,500 elements)"),
     field<&RemeshParams::grid_tries>("grid_tries", range(1, 8), "",
                                      "where the remesh misses a quality bar, remesh on voxel grids moved by half a voxel (up to this many "
                                      "grids in all, fewer on large parts) and keep the one that misses fewest; 1: the grid at the part's corner only"),
@@ -60,8 +65,8 @@ inline const FieldTable<RemeshParams> remesh_fields{"remesh", "Quad remeshing th
 struct RemeshResult : RemeshFigures {
   QuadMesh mesh;  // the new part (global positions)
   double voxel_size = 0;
-  double refined_from = 0;  // the default voxel, where refine_lost or refine_creases halved it (0: not refined)
-  std::string refined_because;  // "strips lost" (refine_lost) or "a crease missed" (refine_creases); empty: not refined
+  double refined_from = 0;  // the default voxel, where refine_lost, refine_creases or refine_quads halved it (0: not refined)
+  std::string refined_because;  // "strips lost" (refine_lost), "a crease missed" (refine_creases) or "quads under the bar" (refine_quads); empty: not refined
   glm::dvec3 grid_shift{0.0};  // voxels: how far the kept grid was moved (grid_tries)
   int grids_tried = 1;         // grids remeshed on (grid_tries)
   std::vector<std::string> bars_missed;  // the quality bars the kept remesh misses (remesh_figures.hpp)
@@ -98,7 +103,8 @@ struct RemeshResult : RemeshFigures {
 /// is done once more at half the voxel and that one returned if it covers the part (refine_lost).
 /// A remesh that misses a quality bar (RemeshBars) is done again on grids moved by half a voxel,
 /// and the one missing fewest bars returned, the first on ties (grid_tries). Where every grid
-/// misses a crease, the default voxel is halved once more (refine_creases).
+/// misses a crease, or leaves the quads under their bar, the default voxel is halved once more
+/// (refine_creases, refine_quads).
 RemeshResult remesh_part(const FeModel& model, std::span<const std::int32_t> shells, const VolumeParams& volume = {},
                          const RemeshParams& params = {}, Progress& progress = Progress::none());
 
