@@ -144,7 +144,12 @@ int Mender::merge_triangles() {
       refused.insert(poly);
       ref = glm::normalize(ref + glm::dvec3(1e-30));
       const std::vector<std::int32_t> round = nodes_round(poly, 1);
-      const double before = worst_at(round);
+      // The elements round the set as they are: none may leave the limits, none out of them get worse.
+      std::vector<std::pair<int, double>> around;
+      for (std::int32_t w : round)
+        for (int h : faces_at_[std::size_t(w)])
+          if (std::find(set.begin(), set.end(), h) == set.end() && std::none_of(around.begin(), around.end(), [&](const auto& a) { return a.first == h; }))
+            around.emplace_back(h, evaluate(h).score);
       for (const std::vector<Face>& quads : quadrangulations(poly)) {
         if (!promising(quads, ref)) continue;
         ++tries;
@@ -174,7 +179,9 @@ int Mender::merge_triangles() {
           for (std::int32_t w : round)
             if (movable(w)) moved += optimize(w);
         }
-        good = good && quads_worst() >= 0 && worst_at(round) >= std::min(0.0, before);
+        good = good && quads_worst() >= 0;
+        for (const auto& [h, was] : around)
+          if (good) good = evaluate(h == last ? gone : h).score >= std::min(0.0, was);
         if (good) {
           ++merged, again = true;
           break;

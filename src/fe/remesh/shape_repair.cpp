@@ -67,7 +67,8 @@ ShapeRepairResult repair_shapes(QuadMesh& mesh, const PartGeometry& part, double
     r.pairs_resplit += split;
     if (split == 0) break;
   }
-  if (params.merge_triangles) r.triangles_merged = mender.merge_triangles();
+  // Only on a mesh within the limits: merged quads change what the later pairings and splits meet.
+  if (params.merge_triangles && mender.out_of_range() == 0) r.triangles_merged = mender.merge_triangles();
   r.out_of_range_after = mender.out_of_range();
   r.evaluations = mender.evaluations();
   // The nodes merged and rim corners dropped (renumbering only then, so a mesh mended by moves keeps its numbers).

@@ -25,7 +25,7 @@ struct ShapeRepairParams {
   double feature_angle = 30;  // creases of the mesh (element normals differing more) slide along the part's, deg
   double rim_reach = 0.4;   // a boundary edge whose middle lies farther from the part's boundary gets a node there [element sizes]
   int rounds = 4;           // of node moves then splits
-  bool merge_triangles = true;  // then triangle pairs made quads with node moves (shape_mender_merge.cpp)
+  bool merge_triangles = true;  // then, where none is out of the limits, triangle pairs made quads with node moves (shape_mender_merge.cpp)
 };
 
 struct ShapeRepairResult {
