@@ -220,6 +220,8 @@ void draw_remesh_section(GuiState& gui, Workbench& wb, MeshDocument& doc) {
       ImGui::PopStyleColor();
       show_miss_buttons(gui, wb, doc, r);
     }
+    // A new report scrolls into view once: the panel's parameters above it can fill the window.
+    if (st.scrolled_to != st.last.get()) ImGui::SetScrollHereY(1.0f), st.scrolled_to = st.last.get();
     note_item(gui, "repair.remesh.bars");
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("the bars: at least 98%% quads; angles within 30..150 deg but on the part's own sharper corners; Hausdorff within a voxel "

@@ -49,6 +49,7 @@ struct RemeshSectionState {
   fe::RemeshParams params;
   int job = 0;
   std::shared_ptr<const fe::RemeshResult> last;  // the report of the last applied remesh
+  const fe::RemeshResult* scrolled_to = nullptr;  // the report the panel last scrolled into view
   std::int64_t last_part_id = 0;                 // of the part it remeshed
   int volume_job = 0;                            // "Show volume" while it runs (the remesh_volume layer)
 };
