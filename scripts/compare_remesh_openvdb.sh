@@ -4,7 +4,8 @@
 # isosurface at half a voxel) + volumeToMesh (bench_openvdb_remesh, built with
 # -DTESSERA_BENCH_OPENVDB=ON) and `tessera fe remesh` on the same parts, all measured by
 # fe::measure_remesh. Both tools take the part's median element edge as voxel size (tessera's
-# refine_lost, which halves it where strips are lost, is off for a like-for-like voxel). Prints two
+# refine_lost, refine_creases and refine_quads, which halve it, and the grid tries are off for a
+# like-for-like voxel). Prints two
 # markdown tables (figures, angle histogram); the JSON of every run stays in BUILD_DIR/compare_remesh_openvdb/.
 #   scripts/compare_remesh_openvdb.sh [BUILD_DIR] [SHARED_DATA_DIR]
 set -eu
@@ -36,7 +37,7 @@ echo "$cases" | while IFS=: read -r deck parts; do
       "$vdb" "$deck" $sel --mode "$mode" --json --write "$out/$name.$part.openvdb_$mode.off" >"$out/$name.$part.openvdb_$mode.json"
     done
     # shellcheck disable=SC2086
-    if ! "$build/tessera" fe remesh "$deck" -o "$out/$name.$part.remeshed.$ext" $sel --json --refine-lost false --refine-creases false --grid-tries 1 --new-part "$out/$name.$part.tessera.off" \
+    if ! "$build/tessera" fe remesh "$deck" -o "$out/$name.$part.remeshed.$ext" $sel --json --refine-lost false --refine-creases false --refine-quads false --grid-tries 1 --new-part "$out/$name.$part.tessera.off" \
         >"$out/$name.$part.tessera.json"; then
       echo "tessera fe remesh failed on $name part $part" >&2
       rm -f "$out/$name.$part.tessera.json"
