@@ -325,6 +325,23 @@ TEST(GuiXdotool, RemeshAPartOnAGridMovedByHalfAVoxelMeetsEveryBar) {
   EXPECT_NE(log.find("meets every quality bar"), std::string::npos) << log;
 }
 
+// Two dishes with flanges one element high standing on them (ISat part 46,
+// data/samples/isat_part46.off) remeshed in the window: the triangles the round rims leave are
+// merged with node moves and paired by strips across the flanges, so every quality bar is met.
+TEST(GuiXdotool, RemeshTwoDishesWithFlangesMeetsEveryBar) {
+  if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
+  WindowRemesh w;
+  // The dishes lie left and right of the view's centre: a wide box reaches them.
+  ASSERT_NO_FATAL_FAILURE(remesh_in_window("data/samples/isat_part46.off", "remesh_dishes", w, "SELECT_BOX=290,60"));
+  const std::string& log = w.log;
+  const LoggedRemesh& done = w.done;
+  EXPECT_GE(done.min_angle, 30.0);
+  EXPECT_LE(done.max_angle, 150.0);
+  EXPECT_GE(double(done.quads) / double(done.quads + done.trias), 0.98) << log;
+  EXPECT_TRUE(std::regex_search(log, std::regex("[0-9]+ sheets at [0-9]+ T-joint edges, remeshed one by one and joined"))) << log;
+  EXPECT_NE(log.find("meets every quality bar"), std::string::npos) << log;
+}
+
 // A part holding one element twice (W1000 part 12, data/samples/w1000_part12.off) remeshed in the
 // window: the log says the duplicate was remeshed as one surface, and every quality bar is met
 // (with the duplicate, its T-joint lines gave a bubble and the rim 2.35 voxels off).
