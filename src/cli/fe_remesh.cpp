@@ -144,6 +144,7 @@ void register_fe_remesh(CLI::App& fe, CommandContext& ctx) {
                                     {"stitched_nodes", r.stitched_nodes},
                                     {"stitch_insertions", r.stitch_insertions},
                                     {"stitch_rim_splits", r.stitch_rim_splits},
+                                    {"stitch_crossings", r.stitch_crossings},
                                     {"remesh_seconds", r.seconds},
                                     {"seconds", seconds}}
                          .dump(2)

@@ -237,7 +237,7 @@ RemeshResult remesh_at(const FeModel& model, std::span<const std::int32_t> shell
                                   : std::string("the part is only about a voxel wide and is remeshed as a strip (one row of elements from rim to rim)"));
     if (sheets) {
       const StitchResult st = stitch_sheets(combined, face_sheet, split.t_joint_lines, r.voxel_size);
-      r.stitched_nodes = st.merged, r.stitch_insertions = st.inserted, r.stitch_rim_splits = st.rim_splits;
+      r.stitched_nodes = st.merged, r.stitch_insertions = st.inserted, r.stitch_rim_splits = st.rim_splits, r.stitch_crossings = st.crossed;
       // A stitched node can make a sheet's quad have its diagonal on the line the other sheet's edge runs along.
       r.feature_diagonals_split += split_on_feature_diagonals(combined, split.t_joint_lines, 0.05 * r.voxel_size);
       if (r.sheets_kept > 0)

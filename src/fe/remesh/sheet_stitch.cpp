@@ -3,6 +3,7 @@
 // inside another sheet's element edge along it go into that element, so no node hangs.
 #include <algorithm>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
@@ -41,6 +42,25 @@ std::vector<Face> split_polygon(const QuadMesh& mesh, const std::vector<std::int
   double best_score = -1e300;
   for (int i = 0; i < n; ++i) {
     // n = 5: a quad i..i+3 and a triangle i+3..i; n = 6: quads i..i+3 and i+3..i.
+    Face a{-1, -1, -1, -1}, b{-1, -1, -1, -1};
+    for (int k = 0; k < 4; ++k) a[std::size_t(k)] = poly[std::size_t((i + k) % n)];
+    for (int k = 0; k < n - 2; ++k) b[std::size_t(k)] = poly[std::size_t((i + 3 + k) % n)];
+    const double s = std::min(shape_score(mesh, a), shape_score(mesh, b));
+    if (s > best_score) best_score = s, best = {a, b};
+  }
+  return best;
+}
+
+// The split of polygon `poly` (5 or 6 corners) into a quad and a triangle or two quads whose
+// diagonal joins two nodes `on` accepts, the one whose worse element is best; empty where none.
+template <class On>
+std::vector<Face> split_along(const QuadMesh& mesh, const std::vector<std::int32_t>& poly, On on) {
+  const int n = int(poly.size());
+  std::vector<Face> best;
+  double best_score = -1e300;
+  if (n != 5 && n != 6) return best;
+  for (int i = 0; i < n; ++i) {
+    if (!on(poly[std::size_t(i)]) || !on(poly[std::size_t((i + 3) % n)])) continue;
     Face a{-1, -1, -1, -1}, b{-1, -1, -1, -1};
     for (int k = 0; k < 4; ++k) a[std::size_t(k)] = poly[std::size_t((i + k) % n)];
     for (int k = 0; k < n - 2; ++k) b[std::size_t(k)] = poly[std::size_t((i + 3 + k) % n)];
@@ -151,6 +171,7 @@ class Stitcher {
       if (target_[v] == std::int32_t(v) && sheet_of_[v] >= 0 &&
           (on_line_[v] || (!on_boundary_[v] && grid_.closest(mesh_.nodes[v], 0.35 * size_).has_value())))
         near.push_back(std::int32_t(v));
+    const std::unordered_map<std::uint64_t, std::int32_t> crossing = crossings(near);
     std::vector<std::vector<std::int32_t>> polys;
     std::unordered_map<std::int32_t, glm::dvec3> moves;
     for (std::size_t g = 0; g < faces_.size(); ++g) {
@@ -159,6 +180,7 @@ class Stitcher {
       for (int k = 0; k < corners(f); ++k) {
         const std::int32_t u = f[std::size_t(k)], w = f[std::size_t((k + 1) % corners(f))];
         poly.push_back(u);
+        if (const auto it = crossing.find(edge_key(u, w)); it != crossing.end()) poly.push_back(it->second);
         if (!on_line_[std::size_t(u)] || !on_line_[std::size_t(w)]) continue;
         const glm::dvec3 a = mesh_.nodes[std::size_t(u)], b = mesh_.nodes[std::size_t(w)];
         const double l2 = glm::dot(b - a, b - a);
@@ -188,15 +210,83 @@ class Stitcher {
       poly.erase(std::remove_if(poly.begin(), poly.end(),
                                 [&](std::int32_t v) { return refused.count(v) > 0 && std::find(f.begin(), f.end(), v) == f.end(); }),
                  poly.end());
-      std::vector<Face> split = split_polygon(mesh_, poly);
-      if (corners(f) == 4 && poly.size() == 5) split_at_rim(f, poly, uses, split);
+      // Put into one of its edges, not one of its own corners (the wall's foot node).
+      const bool crossed = std::any_of(poly.begin(), poly.end(), [&](std::int32_t v) {
+        return std::find(f.begin(), f.end(), v) == f.end() && crossing_node(crossing, v);
+      });
+      std::vector<Face> split = crossed ? split_along(mesh_, poly, [&](std::int32_t v) { return on_line_[std::size_t(v)] != 0; })
+                                        : split_polygon(mesh_, poly);
+      if (corners(f) == 4 && poly.size() == 5 && !crossed) split_at_rim(f, poly, uses, split);
       if (split.empty()) {
         mesh_.faces.push_back(f);  // too many nodes on its edges: left as it was
         continue;
       }
       r_.inserted += int(poly.size()) - corners(f);
+      r_.crossed += crossed;
       mesh_.faces.insert(mesh_.faces.end(), split.begin(), split.end());
     }
+  }
+
+  // Where one sheet's element runs across another's line (a floor quad across a wall's foot at
+  // a corner of three lines), the wall's nodes there join nothing. Such a node of a line, left
+  // unmerged on its own sheet's rim, goes into the crossing edge (edge key -> node) where both
+  // elements at that edge then split along the line (the new diagonal from the node to a node
+  // of the line: the wall's foot an edge of the floor).
+  std::unordered_map<std::uint64_t, std::int32_t> crossings(const std::vector<std::int32_t>& near) const {
+    std::unordered_map<std::uint64_t, std::vector<std::size_t>> at;
+    for (std::size_t g = 0; g < faces_.size(); ++g)
+      for (int k = 0; k < corners(faces_[g]); ++k) at[edge_key(faces_[g][std::size_t(k)], faces_[g][std::size_t((k + 1) % corners(faces_[g]))])].push_back(g);
+    // Inner edges with no end on a line, by the voxel-sized cell of their middle.
+    const auto cell_of = [&](const glm::dvec3& p) {
+      const glm::ivec3 c(glm::floor(p / size_));
+      return (std::uint64_t(std::uint32_t(c.x) & 0x1fffff) << 42) | (std::uint64_t(std::uint32_t(c.y) & 0x1fffff) << 21) | (std::uint32_t(c.z) & 0x1fffff);
+    };
+    std::unordered_map<std::uint64_t, std::vector<std::uint64_t>> cells;
+    for (const auto& [e, fs] : at) {
+      const auto u = std::int32_t(e >> 32), w = std::int32_t(e & 0xffffffffu);
+      if (fs.size() == 2 && !on_line_[std::size_t(u)] && !on_line_[std::size_t(w)])
+        cells[cell_of(0.5 * (mesh_.nodes[std::size_t(u)] + mesh_.nodes[std::size_t(w)]))].push_back(e);
+    }
+    std::unordered_map<std::uint64_t, std::int32_t> out;
+    for (std::int32_t m : near) {
+      if (!on_line_[std::size_t(m)] || !on_boundary_[std::size_t(m)]) continue;
+      const glm::dvec3 p = mesh_.nodes[std::size_t(m)];
+      std::optional<std::uint64_t> found;
+      for (int dx = -1; dx <= 1 && !found; ++dx)
+        for (int dy = -1; dy <= 1 && !found; ++dy)
+          for (int dz = -1; dz <= 1 && !found; ++dz) {
+            const auto it = cells.find(cell_of(p + size_ * glm::dvec3(dx, dy, dz)));
+            if (it == cells.end()) continue;
+            for (std::uint64_t e : it->second) {
+              const auto u = std::int32_t(e >> 32), w = std::int32_t(e & 0xffffffffu);
+              if (out.count(e) || faces_sheet_[at.at(e)[0]] == sheet_of_[std::size_t(m)]) continue;
+              const glm::dvec3 a = mesh_.nodes[std::size_t(u)], b = mesh_.nodes[std::size_t(w)];
+              const double t = glm::dot(p - a, b - a) / std::max(glm::dot(b - a, b - a), 1e-300);
+              if (t > 0.1 && t < 0.9 && glm::length(a + t * (b - a) - p) <= 0.2 * size_) {
+                found = e;
+                break;
+              }
+            }
+          }
+      if (!found) continue;
+      // Both elements split along the line: each has a node of the line to join m to.
+      bool splits = true;
+      for (std::size_t g : at.at(*found)) {
+        std::vector<std::int32_t> poly;
+        const Face& f = faces_[g];
+        for (int k = 0; k < corners(f); ++k) {
+          poly.push_back(f[std::size_t(k)]);
+          if (edge_key(f[std::size_t(k)], f[std::size_t((k + 1) % corners(f))]) == *found) poly.push_back(m);
+        }
+        splits = splits && !split_along(mesh_, poly, [&](std::int32_t v) { return on_line_[std::size_t(v)] != 0; }).empty();
+      }
+      if (splits) out[*found] = m;
+    }
+    return out;
+  }
+
+  static bool crossing_node(const std::unordered_map<std::uint64_t, std::int32_t>& crossing, std::int32_t v) {
+    return std::any_of(crossing.begin(), crossing.end(), [&](const auto& c) { return c.second == v; });
   }
 
   // A quad with one node put into an edge is a quad and a triangle; where its opposite edge is

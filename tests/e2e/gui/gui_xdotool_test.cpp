@@ -292,8 +292,8 @@ TEST(GuiXdotool, RemeshAPartThatLosesAStripAtTheMedianEdgeHalvesTheVoxel) {
 }
 
 // A part that misses the boundary bar (ISat part 2, data/samples/isat_part2.off: a frame of strips
-// whose wall foot at one corner of three T-joint lines joins nothing, 2.94 voxels off the rim):
-// "Show the boundary miss" frames that corner and the log gives its position.
+// whose floor's new rim cuts across a notch about two voxels wide near (-9.0, 13.9, -40), 0.65
+// voxel off): "Show the boundary miss" frames that spot and the log gives its position.
 TEST(GuiXdotool, AMissedBoundaryIsFramedByItsButton) {
   if (run_command("command -v xdotool && command -v xvfb-run").rc != 0) GTEST_SKIP() << "xdotool or xvfb-run missing (scripts/install-deps.sh)";
   WindowRemesh w;
@@ -301,10 +301,10 @@ TEST(GuiXdotool, AMissedBoundaryIsFramedByItsButton) {
   ASSERT_NO_FATAL_FAILURE(remesh_in_window("data/samples/isat_part2.off", "remesh_show_miss", w, "SHOW_MISS=boundary SELECT_BOX=280,160"));
   const std::string& log = w.log;
   std::smatch m;
-  EXPECT_NE(log.find("misses boundary"), std::string::npos) << log;
+  EXPECT_TRUE(std::regex_search(log, std::regex("misses .*boundary [0-9.]+ > 0.5 voxel"))) << log;
   ASSERT_TRUE(std::regex_search(log, m, std::regex("framed the boundary miss at \\(([-0-9.]+), ([-0-9.]+), ([-0-9.]+)\\): ([0-9.]+) voxel"))) << log;
-  EXPECT_NEAR(std::stod(m[1]), 7.5, 0.5);
-  EXPECT_NEAR(std::stod(m[2]), 18.1, 0.5);
+  EXPECT_NEAR(std::stod(m[1]), -9.0, 0.5);
+  EXPECT_NEAR(std::stod(m[2]), 13.9, 0.5);
   EXPECT_NEAR(std::stod(m[3]), -40.0, 0.5);
   EXPECT_GT(std::stod(m[4]), 0.5);
 }

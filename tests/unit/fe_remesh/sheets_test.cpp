@@ -126,6 +126,47 @@ TEST(Sheets, StitchingPutsTheWallsNodesIntoTheBracketsEdges) {
   EXPECT_EQ(on_line, 4);
 }
 
+TEST(Sheets, AFloorQuadAcrossAWallsFootIsSplitAlongIt) {
+  // Sheet 0, a floor in z = 0 left of the line x = 1: two quads whose shared edge (0.5, 1)-(1.5, 1)
+  // runs across the line, their corners (1, 0) and (1, 2) on it. Sheet 1, a wall standing on
+  // the line from y = 0 to 2, its foot node (1, 1) in no floor edge along the line: the node goes
+  // into the crossing edge, and each floor quad is split along the line, so the wall's foot is
+  // two edges of the floor (as at ISat part 2's corner of three T-joint lines).
+  QuadMesh mesh;
+  mesh.nodes = {{1, 0, 0}, {1.5, 1, 0}, {0.5, 1, 0}, {0, 0.2, 0}, {1, 2, 0}, {0, 1.8, 0}};
+  std::vector<int> sheet;
+  mesh.faces = {{0, 1, 2, 3}, {1, 4, 5, 2}};
+  sheet = {0, 0};
+  const auto base = std::int32_t(mesh.nodes.size());
+  for (int y = 0; y <= 2; ++y) mesh.nodes.push_back({1, double(y), 0}), mesh.nodes.push_back({1, double(y), 1});
+  for (int k = 0; k < 2; ++k) mesh.faces.push_back({base + 2 * k, base + 2 * k + 2, base + 2 * k + 3, base + 2 * k + 1}), sheet.push_back(1);
+  const std::vector<std::array<glm::dvec3, 2>> line{{glm::dvec3(1, 0, 0), glm::dvec3(1, 2, 0)}};
+  const StitchResult r = stitch_sheets(mesh, sheet, line, 1.0);
+  EXPECT_EQ(r.merged, 2) << "the wall's and the floor's nodes at y = 0 and 2";
+  EXPECT_EQ(r.crossed, 2) << "both floor quads split along the line";
+  EXPECT_EQ(mesh.faces.size(), 6u) << "the floor's quads each a quad and a triangle, the wall's two quads";
+  // Conforming: each edge of the line is used by a floor quad on its left, a floor triangle on
+  // its right and a wall quad.
+  int on_line = 0;
+  for (const auto& [e, n] : edge_uses_of(mesh)) {
+    const glm::dvec3 a = mesh.nodes[std::size_t(e.first)], b = mesh.nodes[std::size_t(e.second)];
+    if (std::abs(a.x - 1) > 1e-9 || std::abs(b.x - 1) > 1e-9 || std::abs(a.z) > 1e-9 || std::abs(b.z) > 1e-9) continue;
+    ++on_line;
+    EXPECT_EQ(n, 3) << "edge y " << a.y << " .. " << b.y;
+  }
+  EXPECT_EQ(on_line, 2);
+  for (const auto& f : mesh.faces) {
+    const int n = f[3] < 0 ? 3 : 4;
+    for (int k = 0; k < n; ++k) {
+      const glm::dvec3 p = mesh.nodes[std::size_t(f[std::size_t(k)])], prev = mesh.nodes[std::size_t(f[std::size_t((k + n - 1) % n)])],
+                       next = mesh.nodes[std::size_t(f[std::size_t((k + 1) % n)])];
+      const double angle = glm::degrees(std::acos(glm::dot(glm::normalize(prev - p), glm::normalize(next - p))));
+      EXPECT_GT(angle, 20.0) << "no sliver";
+      EXPECT_LT(angle, 170.0) << "no straight corner";
+    }
+  }
+}
+
 TEST(Sheets, AQuadFoldedAlongAFeatureDiagonalIsSplitThere) {
   QuadMesh mesh;
   mesh.nodes = {{0, 0, 0}, {1, 0, 1}, {1, 1, 0}, {0, 1, 1}, {2, 0, 0}, {2, 1, 0}};

@@ -92,7 +92,7 @@ struct RemeshResult : RemeshFigures {
   int duplicate_shells = 0;  // elements of the part with the nodes of an earlier one, left out (one surface)
   int sheets_kept = 0;     // sheets too small or thin for the voxel, kept as they were
   int strip_sheets = 0;    // sheets (or the part) only about a voxel wide, remeshed as strips (keep_strips) rather than lost
-  int stitched_nodes = 0, stitch_insertions = 0, stitch_rim_splits = 0;  // of joining the sheets (StitchResult)
+  int stitched_nodes = 0, stitch_insertions = 0, stitch_rim_splits = 0, stitch_crossings = 0;  // of joining the sheets (StitchResult)
   double seconds = 0;
   std::vector<std::string> warnings;  // what the user should know of the result (parts of the original left uncovered, ...)
   Status status;

@@ -47,6 +47,7 @@ struct StitchResult {
   int inserted = 0;  // times a node of a line went into an element edge along it (no hanging nodes)
   int dropped = 0;   // elements that collapsed in the merge
   int rim_splits = 0;  // quads with one node put in split in two by a node on their opposite edge, a rim edge
+  int crossed = 0;     // elements running across another sheet's line split along it at a node of that line
 };
 
 /// Joins the sheets of `mesh` (face f belongs to sheet face_sheet[f]; sheets share no nodes)
