@@ -31,26 +31,6 @@ double shape_score(const QuadMesh& mesh, const Face& f) {
   return std::min(q.min_angle_deg, 180 - q.max_angle_deg);
 }
 
-// The polygon `poly` (3..6 corners) as one or two elements, the split whose worse element is
-// best; empty when it has more corners.
-std::vector<Face> split_polygon(const QuadMesh& mesh, const std::vector<std::int32_t>& poly) {
-  const int n = int(poly.size());
-  if (n == 3) return {{poly[0], poly[1], poly[2], -1}};
-  if (n == 4) return {{poly[0], poly[1], poly[2], poly[3]}};
-  if (n > 6) return {};
-  std::vector<Face> best;
-  double best_score = -1e300;
-  for (int i = 0; i < n; ++i) {
-    // n = 5: a quad i..i+3 and a triangle i+3..i; n = 6: quads i..i+3 and i+3..i.
-    Face a{-1, -1, -1, -1}, b{-1, -1, -1, -1};
-    for (int k = 0; k < 4; ++k) a[std::size_t(k)] = poly[std::size_t((i + k) % n)];
-    for (int k = 0; k < n - 2; ++k) b[std::size_t(k)] = poly[std::size_t((i + 3 + k) % n)];
-    const double s = std::min(shape_score(mesh, a), shape_score(mesh, b));
-    if (s > best_score) best_score = s, best = {a, b};
-  }
-  return best;
-}
-
 // The split of polygon `poly` (5 or 6 corners) into a quad and a triangle or two quads whose
 // diagonal joins two nodes `on` accepts, the one whose worse element is best; empty where none.
 template <class On>
@@ -61,6 +41,7 @@ std::vector<Face> split_along(const QuadMesh& mesh, const std::vector<std::int32
   if (n != 5 && n != 6) return best;
   for (int i = 0; i < n; ++i) {
     if (!on(poly[std::size_t(i)]) || !on(poly[std::size_t((i + 3) % n)])) continue;
+    // n = 5: a quad i..i+3 and a triangle i+3..i; n = 6: quads i..i+3 and i+3..i.
     Face a{-1, -1, -1, -1}, b{-1, -1, -1, -1};
     for (int k = 0; k < 4; ++k) a[std::size_t(k)] = poly[std::size_t((i + k) % n)];
     for (int k = 0; k < n - 2; ++k) b[std::size_t(k)] = poly[std::size_t((i + 3 + k) % n)];
@@ -68,6 +49,14 @@ std::vector<Face> split_along(const QuadMesh& mesh, const std::vector<std::int32
     if (s > best_score) best_score = s, best = {a, b};
   }
   return best;
+}
+
+// The polygon `poly` (3..6 corners) as one or two elements, the split whose worse element is
+// best; empty when it has more corners.
+std::vector<Face> split_polygon(const QuadMesh& mesh, const std::vector<std::int32_t>& poly) {
+  if (poly.size() == 3) return {{poly[0], poly[1], poly[2], -1}};
+  if (poly.size() == 4) return {{poly[0], poly[1], poly[2], poly[3]}};
+  return split_along(mesh, poly, [](std::int32_t) { return true; });
 }
 
 class Stitcher {

@@ -346,6 +346,22 @@ TEST(QuadAdjust, AQuadFoldedFlatOntoALineLosesItsDiagonal) {
   for (const auto& f : mesh.faces) EXPECT_GT(std::abs(face_normal(mesh, f).z), 0.1) << "no flat element left";
 }
 
+// The boundary edges of a mesh of quads only, each edge used once in each direction at most
+// (faces oriented alike); -1 where an element is no quad.
+int quad_rim_edges(const QuadMesh& mesh) {
+  std::map<std::pair<std::int32_t, std::int32_t>, int> directed;
+  for (const auto& f : mesh.faces) {
+    if (f[3] < 0) return ADD_FAILURE() << "an element is no quad", -1;
+    for (int k = 0; k < 4; ++k) ++directed[{f[std::size_t(k)], f[std::size_t((k + 1) % 4)]}];
+  }
+  int boundary = 0;
+  for (const auto& [e, n] : directed) {
+    EXPECT_EQ(n, 1) << "an edge twice in one direction: faces turned over";
+    if (!directed.count({e.second, e.first})) ++boundary;
+  }
+  return boundary;
+}
+
 TEST(QuadAdjust, ATriangleAlonePairsWithTheRimThroughTheQuadsBetween) {
   // Triangle 0 1 2 and the quads 1 3 4 2, 3 5 6 4 beyond it: seven boundary edges, odd, so no
   // pairing of triangles alone gives all quads. The strip from the triangle's edge 1-2 to the rim
@@ -358,17 +374,7 @@ TEST(QuadAdjust, ATriangleAlonePairsWithTheRimThroughTheQuadsBetween) {
   ASSERT_TRUE(pair_triangle_with_rim(mesh, 0));
   EXPECT_EQ(mesh.faces.size(), 5u);
   EXPECT_EQ(mesh.nodes.size(), 10u);
-  std::map<std::pair<std::int32_t, std::int32_t>, int> directed;
-  for (const auto& f : mesh.faces) {
-    ASSERT_GE(f[3], 0) << "every element a quad";
-    for (int k = 0; k < 4; ++k) ++directed[{f[std::size_t(k)], f[std::size_t((k + 1) % 4)]}];
-  }
-  int boundary = 0;
-  for (const auto& [e, n] : directed) {
-    EXPECT_EQ(n, 1) << "an edge twice in one direction: faces turned over";
-    if (!directed.count({e.second, e.first})) ++boundary;
-  }
-  EXPECT_EQ(boundary, 8);
+  EXPECT_EQ(quad_rim_edges(mesh), 8);
   // The rim node lies in the middle of the old rim edge 5-6; the triangle's new node on its old
   // edge 1-2 (a straight corner, for the shape repair to move).
   EXPECT_NEAR(glm::length(mesh.nodes.back() - glm::dvec3(3, 0.5, 0)), 0, 1e-12);
@@ -416,17 +422,7 @@ TEST(QuadAdjust, AStripBetweenTwoTrianglesMakesBothQuads) {
   ASSERT_TRUE(pair_triangle_with_rim(mesh, 0));
   EXPECT_EQ(mesh.faces.size(), 4u);
   EXPECT_EQ(mesh.nodes.size(), 8u);
-  std::map<std::pair<std::int32_t, std::int32_t>, int> directed;
-  for (const auto& f : mesh.faces) {
-    ASSERT_GE(f[3], 0) << "every element a quad";
-    for (int k = 0; k < 4; ++k) ++directed[{f[std::size_t(k)], f[std::size_t((k + 1) % 4)]}];
-  }
-  int boundary = 0;
-  for (const auto& [e, n] : directed) {
-    EXPECT_EQ(n, 1) << "an edge twice in one direction: faces turned over";
-    if (!directed.count({e.second, e.first})) ++boundary;
-  }
-  EXPECT_EQ(boundary, 6) << "the rim as it was";
+  EXPECT_EQ(quad_rim_edges(mesh), 6) << "the rim as it was";
 }
 
 TEST(QuadAdjust, ASmallHoleInsideIsClosedByQuadsAndTheRimLoopIsLeft) {
