@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 
+#include "shape_mender.hpp"
 #include "tessera/fe/remesh/quad_adjust.hpp"
 
 namespace tessera::fe {
@@ -46,9 +47,7 @@ struct Strip {
 };
 
 glm::dvec3 normal_of(const QuadMesh& mesh, const Face& f) {
-  glm::dvec3 n(0.0);
-  const int k = corner_count(f);
-  for (int i = 0; i < k; ++i) n += glm::cross(mesh.nodes[std::size_t(f[std::size_t(i)])], mesh.nodes[std::size_t(f[std::size_t((i + 1) % k)])]);
+  const glm::dvec3 n = mend::newell_normal(mesh, f);
   return glm::length(n) > 0 ? glm::normalize(n) : n;
 }
 
